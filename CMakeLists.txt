@@ -1,0 +1,76 @@
+cmake_minimum_required(VERSION 3.25)
+project(fiv VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(FIV_WERROR "Treat warnings as errors" OFF)
+option(FIV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FIV_BENCH "Build the benchmarks in bench/ (links the peers when installed)" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(FIV_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(FIV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# POSIX for getline, strdup, mkstemp, rename; the code itself is C11.
+add_compile_definitions(_POSIX_C_SOURCE=200809L)
+
+# Dependencies: each must be found, or configuration stops naming the Debian package to install.
+find_package(PkgConfig QUIET)
+function(fiv_require var header lib package)
+  find_path(${var}_INCLUDE ${header})
+  find_library(${var}_LIBRARY ${lib})
+  if(NOT ${var}_INCLUDE OR NOT ${var}_LIBRARY)
+    message(FATAL_ERROR "fiv needs ${header} and lib${lib}: install the Debian package ${package} "
+                        "(apt-get install ${package})")
+  endif()
+  set(${var}_INCLUDE ${${var}_INCLUDE} PARENT_SCOPE)
+  set(${var}_LIBRARY ${${var}_LIBRARY} PARENT_SCOPE)
+endfunction()
+fiv_require(GMP gmp.h gmp libgmp-dev)
+fiv_require(MPFR mpfr.h mpfr libmpfr-dev)
+fiv_require(MPC mpc.h mpc libmpc-dev)
+fiv_require(GSL gsl/gsl_poly.h gsl libgsl-dev)
+find_library(GSLCBLAS_LIBRARY gslcblas)
+if(NOT GSLCBLAS_LIBRARY)
+  message(FATAL_ERROR "fiv needs libgslcblas: install the Debian package libgsl-dev")
+endif()
+find_package(OpenMP COMPONENTS C)
+
+# Table 1 compiled into the binary, so fiv works from any folder.
+set(FIV_TABLE1 ${CMAKE_SOURCE_DIR}/data/butlin_woodhouse_table1.csv)
+set(FIV_TABLE1_C ${CMAKE_BINARY_DIR}/generated/table1_data.c)
+add_custom_command(
+  OUTPUT ${FIV_TABLE1_C}
+  COMMAND ${CMAKE_COMMAND} -DIN=${FIV_TABLE1} -DOUT=${FIV_TABLE1_C} -P ${CMAKE_SOURCE_DIR}/cmake/embed.cmake
+  DEPENDS ${FIV_TABLE1} ${CMAKE_SOURCE_DIR}/cmake/embed.cmake
+  COMMENT "Embedding data/butlin_woodhouse_table1.csv")
+
+file(GLOB FIV_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.c)
+add_library(fivlib STATIC ${FIV_LIB_SOURCES} ${FIV_TABLE1_C})
+set_target_properties(fivlib PROPERTIES OUTPUT_NAME fiv)
+target_include_directories(fivlib PUBLIC ${CMAKE_SOURCE_DIR}/include
+                           ${GMP_INCLUDE} ${MPFR_INCLUDE} ${MPC_INCLUDE} ${GSL_INCLUDE})
+target_link_libraries(fivlib PUBLIC ${MPC_LIBRARY} ${MPFR_LIBRARY} ${GMP_LIBRARY}
+                      ${GSL_LIBRARY} ${GSLCBLAS_LIBRARY} m)
+if(OpenMP_C_FOUND)
+  target_link_libraries(fivlib PUBLIC OpenMP::OpenMP_C)
+endif()
+
+file(GLOB FIV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.c)
+add_executable(fiv ${FIV_CLI_SOURCES})
+target_link_libraries(fiv PRIVATE fivlib)
+
+enable_testing()
+add_subdirectory(tests)
+if(FIV_BENCH)
+  add_subdirectory(bench)
+endif()

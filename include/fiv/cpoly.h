@@ -1,0 +1,30 @@
+/* A polynomial with MPC coefficients (real or complex) at one precision, and the sources that
+ * produce one at any precision: the coefficients are rounded again from their exact origin (a file's
+ * rationals, the model's algebra) whenever the solver raises its precision. */
+#ifndef FIV_CPOLY_H
+#define FIV_CPOLY_H
+
+#include <mpc.h>
+#include "fiv/error.h"
+
+typedef struct {
+    long degree;
+    mpc_t *c;          /* c[0..degree], owned */
+    int is_real;       /* every imaginary part is zero */
+    mpfr_prec_t prec;
+    double coef_relerr; /* bound on |c_k - exact_k| / |exact_k| (0 when the values are exact) */
+} fiv_cpoly_t;
+
+void fiv_cpoly_init(fiv_cpoly_t *p, long degree, mpfr_prec_t prec);
+void fiv_cpoly_clear(fiv_cpoly_t *p);
+
+/* Where coefficients come from. get() initialises out at precision prec. */
+typedef struct {
+    void *ctx;
+    long degree;
+    int is_real;
+    int (*get)(void *ctx, fiv_cpoly_t *out, mpfr_prec_t prec, fiv_err_t *err);
+    const char *what;  /* "the exact model", "the polynomial as given" ...: said in output */
+} fiv_coef_source_t;
+
+#endif

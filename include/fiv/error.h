@@ -1,0 +1,24 @@
+/* Error reporting shared by every fiv module.
+ * Functions that can fail return an int status (FIV_OK or one of the codes below) and, on failure,
+ * fill a caller-owned fiv_err_t with one line: "FILE:LINE:COL: what is wrong" where a location exists. */
+#ifndef FIV_ERROR_H
+#define FIV_ERROR_H
+
+#include <stdarg.h>
+
+enum {
+    FIV_OK = 0,
+    FIV_EINPUT = 2,   /* bad input or usage: the caller exits with status 2 */
+    FIV_ENOMEM = 3,   /* allocation failed or a stated size limit was exceeded */
+    FIV_ENUM = 4      /* a numerical limit was reached (reported, never silent) */
+};
+
+typedef struct {
+    char msg[512];
+} fiv_err_t;
+
+/* printf-style: sets err->msg (when err is not NULL) and returns code. */
+int fiv_err_set(fiv_err_t *err, int code, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+#endif

@@ -1,0 +1,48 @@
+/* The characteristic functions evaluated straight from the modal sums at a complex point s,
+ * never expanded (PHYSICS.md):
+ *   S_pq = sum_j a_pq^(j) / den_j,  den_j = s^2 + 2 zeta_j w_j s + w_j^2,
+ *   D = S11 + mu S12 + 1/kn,  E1 = D + s eps [(S11 + 1/kn)(S22 + 1/kt) - S12^2],  E2 = 1 + s eps (S22 + 1/kt),
+ * with their s-derivatives, and the pole factor P = prod den_j^(m_j) with P'/P, m_j = 2 for the modes
+ * whose double pole survives in E1 (charpoly.h) and 1 otherwise. The characteristic polynomial is p = F P. */
+#ifndef FIV_MODAL_H
+#define FIV_MODAL_H
+
+#include <complex.h>
+#include <mpc.h>
+#include "fiv/model.h"
+
+/* Double precision evaluator; the arrays are owned. */
+typedef struct {
+    long n;
+    fiv_func_t f;
+    double *w2, *b, *a11, *a12, *a22;
+    double mu, inv_kn, inv_kt, eps;
+    int *mult;           /* m_j */
+} fiv_modal_d_t;
+
+int fiv_modal_d_init(fiv_modal_d_t *e, const fiv_model_t *m, fiv_func_t f);
+void fiv_modal_d_clear(fiv_modal_d_t *e);
+/* F, F' at s, and dlogP = P'/P. P itself is returned as mantissa * 2^exp (it overflows a double
+ * for many modes); any output pointer may be NULL. */
+void fiv_modal_d_eval(const fiv_modal_d_t *e, double complex s, double complex *F, double complex *dF,
+                      double complex *P_mant, long *P_exp, double complex *dlogP);
+
+/* Multiprecision evaluator at a fixed precision. */
+typedef struct {
+    long n;
+    fiv_func_t f;
+    mpfr_prec_t prec;
+    mpfr_t *w2, *b, *a11, *a12, *a22;
+    mpfr_t mu, inv_kn, inv_kt, eps;
+    int *mult;
+} fiv_modal_mp_t;
+
+int fiv_modal_mp_init(fiv_modal_mp_t *e, const fiv_model_t *m, fiv_func_t f, mpfr_prec_t prec);
+void fiv_modal_mp_clear(fiv_modal_mp_t *e);
+/* F, F', P, P' at s, at the evaluator's precision (outputs initialised by the caller; may be NULL). */
+void fiv_modal_mp_eval(const fiv_modal_mp_t *e, const mpc_t s, mpc_ptr F, mpc_ptr dF, mpc_ptr P, mpc_ptr dP);
+
+/* m_j of each mode for f (an array of m->table.n ints, malloc'd). */
+int *fiv_modal_multiplicities(const fiv_model_t *m, fiv_func_t f);
+
+#endif

@@ -1,0 +1,82 @@
+/* The modal model of PHYSICS.md: uncoupled pin and disc modes at the contact point (Table 1),
+ * a selection of them, and the contact parameters. */
+#ifndef FIV_MODEL_H
+#define FIV_MODEL_H
+
+#include <stddef.h>
+#include "fiv/error.h"
+#include "fiv/num.h"
+
+typedef enum { FIV_PIN = 0, FIV_DISC = 1 } fiv_subsystem_t;
+
+typedef struct {
+    fiv_subsystem_t sub;
+    int number;          /* the mode's number within its subsystem: pin 2 -> 2 */
+    char name[24];       /* "pin2", "disc5": the spelling of --modes */
+    fiv_num_t f_hz;      /* natural frequency, Hz, > 0 */
+    fiv_num_t a11, a12, a22; /* modal products at the contact, 1/kg */
+    fiv_num_t zeta;      /* modal damping factor, >= 0 */
+    int has_zeta;        /* zeta came from the table's own column (it overrides --zeta) */
+} fiv_mode_t;
+
+typedef struct {
+    fiv_mode_t *modes;   /* owned; in table order */
+    size_t n;
+} fiv_table_t;
+
+typedef enum { FIV_FUNC_D = 0, FIV_FUNC_E1 = 1, FIV_FUNC_E2 = 2 } fiv_func_t;
+
+typedef struct {
+    fiv_num_t mu;        /* friction coefficient: > 0 clockwise, < 0 anticlockwise */
+    fiv_num_t kn, kt;    /* contact stiffness, N/m, > 0; is_inf means rigid (1/k = 0) */
+    fiv_num_t epsN0;     /* velocity gradient of friction times preload, N s/m, >= 0 */
+    fiv_num_t zeta;      /* uniform damping factor for modes without their own */
+} fiv_contact_t;
+
+typedef struct {
+    fiv_table_t table;   /* the selected modes, each with its zeta resolved */
+    fiv_contact_t c;
+    /* p_E1 as PHYSICS.md writes it, E1 P^2 (0, the default), or reduced (1): E1 P Q with Q the product
+     * over the modes that keep a double pole in E1 (a11 a22 != a12^2 exactly); see charpoly.h. */
+    int reduced_poles;
+} fiv_model_t;
+
+/* The paper's Table 1, compiled into the program (data/butlin_woodhouse_table1.csv). */
+extern const char fiv_table1_csv[];
+extern const char fiv_table1_name[]; /* name used in messages: "data/butlin_woodhouse_table1.csv" */
+
+/* Parses a modal CSV held in memory. `name` is used in messages ("NAME:LINE:COL: ...").
+ * Format: '#' comment lines and blank lines ignored; a header line naming the columns in any order;
+ * required columns subsystem, mode, freq_hz, a11, a12, a22; optional zeta; others ignored.
+ * Errors (FIV_EINPUT, one line naming file, line and column): not a number, NaN, frequency <= 0,
+ * negative zeta, duplicate mode, unknown subsystem, bad mode number, wrong field count,
+ * missing column, duplicate column, empty table. */
+int fiv_table_parse(fiv_table_t *t, const char *text, size_t len, const char *name, fiv_err_t *err);
+
+/* Reads and parses a file. A file that cannot be read is FIV_EINPUT naming the file. */
+int fiv_table_read(fiv_table_t *t, const char *path, fiv_err_t *err);
+
+/* The compiled-in Table 1. */
+int fiv_table_default(fiv_table_t *t, fiv_err_t *err);
+
+void fiv_table_clear(fiv_table_t *t);
+int fiv_table_copy(fiv_table_t *dst, const fiv_table_t *src);
+
+/* Keeps the modes named in `list` ("pin2,pin3,disc5"; NULL or "" keeps all) whose frequency lies in
+ * [fmin, fmax] (pass -INFINITY / INFINITY for no bound). Result in ascending frequency order.
+ * Unknown or repeated names, and a selection that leaves no mode, are FIV_EINPUT. */
+int fiv_table_select(fiv_table_t *out, const fiv_table_t *in, const char *list, double fmin,
+                     double fmax, fiv_err_t *err);
+
+/* Default contact parameters of CLI.md: mu 0.5, kn = kt = inf, epsN0 0, zeta 0.005. */
+void fiv_contact_default(fiv_contact_t *c);
+
+/* Builds a model: copies the table and gives every mode without its own zeta the uniform c->zeta.
+ * Checks the contact parameters (kn, kt > 0, epsN0 >= 0, zeta >= 0, mu finite). */
+int fiv_model_init(fiv_model_t *m, const fiv_table_t *t, const fiv_contact_t *c, fiv_err_t *err);
+void fiv_model_clear(fiv_model_t *m);
+
+const char *fiv_func_name(fiv_func_t f);
+int fiv_func_parse(fiv_func_t *f, const char *text, fiv_err_t *err);
+
+#endif

@@ -1,0 +1,384 @@
+#include "fiv/charpoly.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fiv/qpoly.h"
+
+/* Model quantities at one working precision. In magnitude mode every input is replaced by its
+ * absolute value and every subtraction by an addition, so the same expansion yields, for each
+ * coefficient, the sum of the absolute values of its terms: the scale its rounding error lives on. */
+typedef struct {
+    long n;
+    mpfr_t *w2, *b;            /* w_j^2 and 2 zeta_j w_j */
+    mpfr_t *aD, *a11, *a22, *a12;
+    mpfr_t mu, inv_kn, inv_kt, eps;
+} expand_in_t;
+
+static void in_init(expand_in_t *in, const fiv_model_t *m, mpfr_prec_t wp, int magnitude)
+{
+    long n = (long)m->table.n;
+    in->n = n;
+    mpfr_t **arrays[] = {&in->w2, &in->b, &in->aD, &in->a11, &in->a22, &in->a12};
+    for (size_t k = 0; k < sizeof arrays / sizeof *arrays; k++) {
+        *arrays[k] = malloc(sizeof(mpfr_t) * (size_t)(n > 0 ? n : 1));
+        for (long j = 0; j < n; j++) mpfr_init2((*arrays[k])[j], wp);
+    }
+    mpfr_inits2(wp, in->mu, in->inv_kn, in->inv_kt, in->eps, (mpfr_ptr)0);
+    fiv_num_get_mpfr(in->mu, &m->c.mu);
+    fiv_num_get_mpfr(in->eps, &m->c.epsN0);
+    fiv_num_get_mpfr(in->inv_kn, &m->c.kn);
+    fiv_num_get_mpfr(in->inv_kt, &m->c.kt);
+    mpfr_ui_div(in->inv_kn, 1, in->inv_kn, MPFR_RNDN); /* 1/inf = 0: rigid contact */
+    mpfr_ui_div(in->inv_kt, 1, in->inv_kt, MPFR_RNDN);
+    if (magnitude) mpfr_abs(in->mu, in->mu, MPFR_RNDN);
+
+    mpfr_t t;
+    mpfr_init2(t, wp);
+    for (long j = 0; j < n; j++) {
+        const fiv_mode_t *md = &m->table.modes[j];
+        mpfr_const_pi(t, MPFR_RNDN);
+        fiv_num_get_mpfr(in->b[j], &md->f_hz);
+        mpfr_mul(t, t, in->b[j], MPFR_RNDN);
+        mpfr_mul_2ui(t, t, 1, MPFR_RNDN);                 /* w = 2 pi f */
+        mpfr_sqr(in->w2[j], t, MPFR_RNDN);
+        fiv_num_get_mpfr(in->b[j], &md->zeta);
+        mpfr_mul(in->b[j], in->b[j], t, MPFR_RNDN);
+        mpfr_mul_2ui(in->b[j], in->b[j], 1, MPFR_RNDN);  /* 2 zeta w */
+        fiv_num_get_mpfr(in->a11[j], &md->a11);
+        fiv_num_get_mpfr(in->a12[j], &md->a12);
+        fiv_num_get_mpfr(in->a22[j], &md->a22);
+        if (magnitude) {
+            mpfr_abs(in->a11[j], in->a11[j], MPFR_RNDN);
+            mpfr_abs(in->a12[j], in->a12[j], MPFR_RNDN);
+            mpfr_abs(in->a22[j], in->a22[j], MPFR_RNDN);
+        }
+        mpfr_mul(in->aD[j], in->mu, in->a12[j], MPFR_RNDN);
+        mpfr_add(in->aD[j], in->aD[j], in->a11[j], MPFR_RNDN);
+    }
+    mpfr_clear(t);
+}
+
+static void in_clear(expand_in_t *in)
+{
+    mpfr_t *arrays[] = {in->w2, in->b, in->aD, in->a11, in->a22, in->a12};
+    for (size_t k = 0; k < sizeof arrays / sizeof *arrays; k++) {
+        for (long j = 0; j < in->n; j++) mpfr_clear(arrays[k][j]);
+        free(arrays[k]);
+    }
+    mpfr_clears(in->mu, in->inv_kn, in->inv_kt, in->eps, (mpfr_ptr)0);
+}
+
+/* p <- p * (s^2 + b s + w2), in place, degree grows by two. */
+static void mul_quadratic(fiv_mpoly_t *p, const mpfr_t w2, const mpfr_t b, mpfr_t t)
+{
+    long n = p->degree;
+    fiv_mpoly_set_degree(p, n + 2);
+    for (long k = n + 2; k >= 0; k--) {
+        /* new c_k = c_{k-2} + b c_{k-1} + w2 c_k, with the old coefficients */
+        if (k <= n) mpfr_mul(p->c[k], p->c[k], w2, MPFR_RNDN);
+        else mpfr_set_zero(p->c[k], 1);
+        if (k - 1 >= 0 && k - 1 <= n) {
+            mpfr_mul(t, p->c[k - 1], b, MPFR_RNDN);
+            mpfr_add(p->c[k], p->c[k], t, MPFR_RNDN);
+        }
+        if (k - 2 >= 0 && k - 2 <= n) mpfr_add(p->c[k], p->c[k], p->c[k - 2], MPFR_RNDN);
+    }
+}
+
+/* Expansion state after the first k modes, with PQ = prod den_j^(1 + dbl_j) (dbl_j = 1 for a mode
+ * whose double pole survives in E1, see fiv_charpoly_double_pole):
+ *   W_x = S_x PQ for x in {D, 11, 22, 12} (S_D = S11 + mu S12),  H = G PQ for E1,
+ *   G = (S11 + 1/kn)(S22 + 1/kt) - S12^2.
+ * Adding mode k (den = s^2 + b s + w2, delta = a11 a22 - a12^2):
+ *   X = a11 (W22 + PQ/kt) + a22 (W11 + PQ/kn) - 2 a12 W12            (old W, PQ)
+ *   H <- (H den + X) den + delta PQ   if dbl,   H den + X   otherwise
+ *   W_x <- (W_x den + a_x PQ) den     if dbl,   W_x den + a_x PQ otherwise
+ *   PQ <- PQ den^(1 + dbl). */
+typedef struct {
+    fiv_mpoly_t PQ, W[4], H;
+} expand_state_t;
+
+enum { W_D = 0, W_11 = 1, W_22 = 2, W_12 = 3 };
+
+/* r += x * a, with x = mpfr */
+static void axpy(fiv_mpoly_t *r, const mpfr_t x, const fiv_mpoly_t *a) { fiv_mpoly_addmul_shift(r, a, x, 0); }
+
+static void add_mode(expand_state_t *st, const expand_in_t *in, long j, int need_w, int need_h,
+                     int dbl, int magnitude, mpfr_t t, mpfr_t x)
+{
+    const mpfr_t *a[4] = {&in->aD[j], &in->a11[j], &in->a22[j], &in->a12[j]};
+    const mpfr_t *w2 = &in->w2[j], *b = &in->b[j];
+    if (need_h) {
+        fiv_mpoly_t X;
+        fiv_mpoly_init(&X, 0, st->PQ.prec);
+        axpy(&X, in->a11[j], &st->W[W_22]);
+        mpfr_mul(x, in->a11[j], in->inv_kt, MPFR_RNDN);
+        axpy(&X, x, &st->PQ);
+        axpy(&X, in->a22[j], &st->W[W_11]);
+        mpfr_mul(x, in->a22[j], in->inv_kn, MPFR_RNDN);
+        axpy(&X, x, &st->PQ);
+        mpfr_mul_si(x, in->a12[j], magnitude ? 2 : -2, MPFR_RNDN);
+        axpy(&X, x, &st->W[W_12]);
+        mul_quadratic(&st->H, *w2, *b, t);
+        mpfr_set_ui(x, 1, MPFR_RNDN);
+        axpy(&st->H, x, &X);
+        if (dbl) {
+            mul_quadratic(&st->H, *w2, *b, t);
+            /* delta = a11 a22 - a12^2 (magnitude: |a11 a22| + a12^2) */
+            mpfr_mul(x, in->a11[j], in->a22[j], MPFR_RNDN);
+            mpfr_sqr(t, in->a12[j], MPFR_RNDN);
+            if (magnitude) mpfr_add(x, x, t, MPFR_RNDN);
+            else mpfr_sub(x, x, t, MPFR_RNDN);
+            axpy(&st->H, x, &st->PQ);
+        }
+        fiv_mpoly_clear(&X);
+    }
+    for (int q = 0; q < 4; q++) {
+        if (!(need_w & (1 << q))) continue;
+        mul_quadratic(&st->W[q], *w2, *b, t);
+        axpy(&st->W[q], *a[q], &st->PQ);
+        if (dbl) mul_quadratic(&st->W[q], *w2, *b, t);
+    }
+    mul_quadratic(&st->PQ, *w2, *b, t);
+    if (dbl) mul_quadratic(&st->PQ, *w2, *b, t);
+}
+
+enum { NEED_D = 1 << W_D, NEED_11 = 1 << W_11, NEED_22 = 1 << W_22, NEED_12 = 1 << W_12 };
+
+/* The expansion at working precision wp; magnitude != 0 gives the term magnitudes instead. */
+static void expand(fiv_mpoly_t *out, const fiv_model_t *m, fiv_func_t f, mpfr_prec_t wp, int magnitude)
+{
+    expand_in_t in;
+    in_init(&in, m, wp, magnitude);
+    int has_eps = !mpfr_zero_p(in.eps);
+    int need_h = f == FIV_FUNC_E1 && has_eps;
+    int need_w = f == FIV_FUNC_D ? NEED_D : f == FIV_FUNC_E2 ? (has_eps ? NEED_22 : 0)
+               : need_h ? NEED_D | NEED_11 | NEED_22 | NEED_12 : NEED_D;
+    expand_state_t st;
+    mpfr_t t, x;
+    mpfr_inits2(wp, t, x, (mpfr_ptr)0);
+    fiv_mpoly_init(&st.PQ, 0, wp);
+    mpfr_set_ui(st.PQ.c[0], 1, MPFR_RNDN);
+    for (int q = 0; q < 4; q++) fiv_mpoly_init(&st.W[q], 0, wp);
+    fiv_mpoly_init(&st.H, 0, wp);
+    mpfr_mul(st.H.c[0], in.inv_kn, in.inv_kt, MPFR_RNDN); /* G with no mode: 1/(kn kt) */
+    for (long j = 0; j < in.n; j++) {
+        int dbl = need_h && (!m->reduced_poles || fiv_charpoly_double_pole(&m->table.modes[j]));
+        add_mode(&st, &in, j, need_w, need_h, dbl, magnitude, t, x);
+    }
+    fiv_mpoly_set_degree(out, 0);
+    mpfr_set_zero(out->c[0], 1);
+    if (f == FIV_FUNC_E2) { /* E2 P = P + s eps (W22 + P/kt) */
+        fiv_mpoly_set(out, &st.PQ);
+        if (has_eps) {
+            axpy(&st.W[W_22], in.inv_kt, &st.PQ);
+            fiv_mpoly_addmul_shift(out, &st.W[W_22], in.eps, 1);
+        }
+    } else { /* D P Q = W_D + PQ/kn, and for E1 + s eps H */
+        fiv_mpoly_set(out, &st.W[W_D]);
+        axpy(out, in.inv_kn, &st.PQ);
+        if (need_h) fiv_mpoly_addmul_shift(out, &st.H, in.eps, 1);
+    }
+    mpfr_clears(t, x, (mpfr_ptr)0);
+    fiv_mpoly_clear(&st.PQ);
+    for (int q = 0; q < 4; q++) fiv_mpoly_clear(&st.W[q]);
+    fiv_mpoly_clear(&st.H);
+    in_clear(&in);
+}
+
+/* A number's exact rational value (decimal text, or the hexadecimal of a double). */
+static void num_to_q(mpq_t q, const fiv_num_t *x)
+{
+    if (strstr(x->text, "0x") || strstr(x->text, "0X")) {
+        mpfr_t v;
+        mpfr_init2(v, 64);
+        mpfr_set_str(v, x->text, 0, MPFR_RNDN); /* exact: a double's hex text */
+        mpfr_get_q(q, v);
+        mpfr_clear(v);
+    } else if (fiv_q_set_decimal(q, x->text, NULL) != FIV_OK) {
+        mpq_set_d(q, x->d);
+    }
+}
+
+int fiv_charpoly_double_pole(const fiv_mode_t *md)
+{
+    mpq_t a11, a22, a12, l, r;
+    mpq_inits(a11, a22, a12, l, r, (mpq_ptr)0);
+    num_to_q(a11, &md->a11);
+    num_to_q(a22, &md->a22);
+    num_to_q(a12, &md->a12);
+    mpq_mul(l, a11, a22);
+    mpq_mul(r, a12, a12);
+    int dbl = !mpq_equal(l, r);
+    mpq_clears(a11, a22, a12, l, r, (mpq_ptr)0);
+    return dbl;
+}
+
+long fiv_charpoly_degree(const fiv_model_t *m, fiv_func_t f)
+{
+    long n = (long)m->table.n, dbl = 0;
+    int kn_fin = !m->c.kn.is_inf, kt_fin = !m->c.kt.is_inf, eps = m->c.epsN0.d != 0.0;
+    if (n == 0) return kn_fin ? 0 : -1;
+    long dD = kn_fin ? 2 * n : 2 * n - 2;
+    switch (f) {
+    case FIV_FUNC_D: return dD;
+    case FIV_FUNC_E2: return eps && kt_fin ? 2 * n + 1 : 2 * n;
+    default:
+        if (!eps) return dD; /* E1 = D: p_E1 = p_D */
+        for (long j = 0; j < n; j++) dbl += !m->reduced_poles || fiv_charpoly_double_pole(&m->table.modes[j]);
+        {
+            long dDPQ = dD + 2 * dbl, dsH = 1 + 2 * n + 2 * dbl - 2 * (!kn_fin + !kt_fin);
+            return dDPQ > dsH ? dDPQ : dsH;
+        }
+    }
+}
+
+/* Bound on the relative error of the expansion's terms at working precision wp: every term is a
+ * product of at most 2N + 4 rounded factors built with a few roundings each, summed; a generous
+ * count of roundings per term times the unit roundoff. */
+static double gamma_bound(long n, mpfr_prec_t wp)
+{
+    return (double)(16 * n + 64) * ldexp(1.0, -(int)wp);
+}
+
+/* Highest k with mag_k != 0 (-1 if none). */
+static long top_nonzero(const fiv_mpoly_t *mag)
+{
+    long k = mag->degree;
+    while (k >= 0 && mpfr_zero_p(mag->c[k])) k--;
+    return k;
+}
+
+int fiv_charpoly_mp(fiv_mpoly_t *p, const fiv_model_t *m, fiv_func_t f, mpfr_prec_t prec,
+                    fiv_charpoly_info_t *info, fiv_err_t *err)
+{
+    if (prec < 2 || prec > (1L << 24))
+        return fiv_err_set(err, FIV_EINPUT, "precision %ld bits out of range", (long)prec);
+    if (m->table.n == 0) return fiv_err_set(err, FIV_EINPUT, "the model has no modes");
+    fiv_mpoly_t mag, val;
+    fiv_mpoly_init(&mag, 0, 64);
+    expand(&mag, m, f, 64, 1);
+    long sdeg = top_nonzero(&mag);
+    if (sdeg < 0) {
+        fiv_mpoly_clear(&mag);
+        return fiv_err_set(err, FIV_EINPUT, "%s vanishes identically for this model",
+                           fiv_func_name(f));
+    }
+    long n = (long)m->table.n;
+    mpfr_prec_t cap = 16 * prec + 1024;
+    mpfr_prec_t wp = prec + 32 + (mpfr_prec_t)ceil(log2((double)(16 * n + 64)));
+    fiv_mpoly_init(&val, 0, wp);
+    double worst = 0;
+    long zeroed = 0;
+    for (;;) {
+        fiv_mpoly_clear(&val);
+        fiv_mpoly_init(&val, 0, wp);
+        expand(&val, m, f, wp, 0);
+        /* deficit: how many more bits the worst coefficient needs */
+        double g = gamma_bound(n, wp), need = 0;
+        worst = 0;
+        for (long k = 0; k <= sdeg; k++) {
+            if (mpfr_zero_p(mag.c[k])) continue;
+            double ratio; /* bound on |error| / |c_k|, as a log2 */
+            if (mpfr_zero_p(val.c[k])) ratio = INFINITY;
+            else {
+                long e_mag, e_val;
+                double mm = mpfr_get_d_2exp(&e_mag, mag.c[k], MPFR_RNDN);
+                double vv = fabs(mpfr_get_d_2exp(&e_val, val.c[k], MPFR_RNDN));
+                ratio = log2(g * mm / vv) + (double)(e_mag - e_val);
+            }
+            double deficit = ratio + (double)prec + 1;
+            if (deficit > need) need = deficit;
+            if (ratio > worst || worst == 0) worst = ratio;
+        }
+        if (need <= 0 || wp >= cap) break;
+        mpfr_prec_t next = wp + (mpfr_prec_t)(isinf(need) ? prec : ceil(need)) + 32;
+        wp = next > cap ? cap : next;
+    }
+    /* At the cap, coefficients whose bound still exceeds their value cancel to zero. */
+    double g = gamma_bound(n, wp);
+    for (long k = 0; k <= sdeg; k++) {
+        if (mpfr_zero_p(mag.c[k]) || mpfr_zero_p(val.c[k])) continue;
+        mpfr_t bound;
+        mpfr_init2(bound, 64);
+        mpfr_mul_d(bound, mag.c[k], g, MPFR_RNDU);
+        if (mpfr_cmpabs(val.c[k], bound) <= 0) {
+            mpfr_set_zero(val.c[k], 1);
+            zeroed++;
+        }
+        mpfr_clear(bound);
+    }
+    long deg = sdeg;
+    while (deg > 0 && mpfr_zero_p(val.c[deg])) deg--;
+    long trimmed = sdeg - deg;
+    for (long k = deg + 1; k <= sdeg; k++)
+        if (!mpfr_zero_p(mag.c[k])) zeroed--; /* counted as trimmed, not as interior zeros */
+    if (deg == 0 && mpfr_zero_p(val.c[0])) {
+        fiv_mpoly_clear(&mag);
+        fiv_mpoly_clear(&val);
+        return fiv_err_set(err, FIV_EINPUT, "%s cancels to zero for this model", fiv_func_name(f));
+    }
+    fiv_mpoly_init(p, deg, prec);
+    for (long k = 0; k <= deg; k++) mpfr_set(p->c[k], val.c[k], MPFR_RNDN);
+    if (info) {
+        info->structural_degree = sdeg;
+        info->trimmed = trimmed;
+        info->zeroed = zeroed > 0 ? zeroed : 0;
+        info->work_prec = wp;
+        info->max_relerr = exp2(worst);
+    }
+    fiv_mpoly_clear(&mag);
+    fiv_mpoly_clear(&val);
+    return FIV_OK;
+}
+
+int fiv_charpoly_double(fiv_xpoly_t *p, const fiv_model_t *m, fiv_func_t f, fiv_err_t *err)
+{
+    fiv_mpoly_t ref, val, mag;
+    int rc = fiv_charpoly_mp(&ref, m, f, 128, NULL, err); /* the degree, its trimming, the reference */
+    if (rc) return rc;
+    fiv_mpoly_init(&val, 0, 53);
+    expand(&val, m, f, 53, 0);
+    fiv_mpoly_init(&mag, 0, 64);
+    expand(&mag, m, f, 64, 1);
+    double g = gamma_bound((long)m->table.n, 53);
+    size_t len = (size_t)(ref.degree + 1);
+    p->degree = ref.degree;
+    p->mant = malloc(sizeof(double) * len);
+    p->exp2 = malloc(sizeof(long) * len);
+    p->relerr = malloc(sizeof(double) * len);
+    p->relerr_bound = malloc(sizeof(double) * len);
+    mpfr_t d;
+    mpfr_init2(d, 128);
+    for (long k = 0; k <= p->degree; k++) {
+        p->mant[k] = 0;
+        p->exp2[k] = 0;
+        p->relerr[k] = 0;
+        p->relerr_bound[k] = 0;
+        if (mpfr_zero_p(ref.c[k])) continue; /* cancels exactly: written as 0 */
+        p->mant[k] = mpfr_get_d_2exp(&p->exp2[k], val.c[k], MPFR_RNDN);
+        mpfr_sub(d, val.c[k], ref.c[k], MPFR_RNDN);
+        mpfr_div(d, d, ref.c[k], MPFR_RNDN);
+        p->relerr[k] = fabs(mpfr_get_d(d, MPFR_RNDU));
+        mpfr_div(d, mag.c[k], ref.c[k], MPFR_RNDU);
+        p->relerr_bound[k] = g * fabs(mpfr_get_d(d, MPFR_RNDU));
+    }
+    mpfr_clear(d);
+    fiv_mpoly_clear(&mag);
+    fiv_mpoly_clear(&val);
+    fiv_mpoly_clear(&ref);
+    return FIV_OK;
+}
+
+void fiv_xpoly_clear(fiv_xpoly_t *p)
+{
+    free(p->mant);
+    free(p->exp2);
+    free(p->relerr);
+    free(p->relerr_bound);
+    p->mant = NULL;
+    p->exp2 = NULL;
+    p->relerr = p->relerr_bound = NULL;
+}

@@ -1,0 +1,55 @@
+/* Shared pieces of the fiv program: option parsing, the model options of CLI.md, output. */
+#ifndef FIV_CLI_H
+#define FIV_CLI_H
+
+#include <stdio.h>
+#include "fiv/model.h"
+#include "fiv/roots.h"
+
+/* Exit statuses of CLI.md. */
+enum { EXIT_CERTIFIED = 0, EXIT_UNCERTIFIED = 1, EXIT_BAD_INPUT = 2 };
+
+/* The model options every model-building subcommand takes. */
+typedef struct {
+    const char *model_path;  /* NULL: the compiled-in Table 1 */
+    const char *modes;
+    double fmin, fmax;
+    fiv_contact_t c;
+    int kt_given;
+    int reduced_poles;
+    fiv_func_t f;
+} cli_model_opts_t;
+
+void cli_model_opts_default(cli_model_opts_t *o);
+/* If argv[*i] is a model option, consumes it (and its value) and returns 1; 0 if not a model option;
+ * -1 on a bad value (message in err). */
+int cli_model_opt(cli_model_opts_t *o, int argc, char **argv, int *i, fiv_err_t *err);
+int cli_model_build(fiv_model_t *m, const cli_model_opts_t *o, fiv_err_t *err);
+/* "modes: pin1,disc1,...; mu = ..." for headers. */
+void cli_model_describe(FILE *out, const char *prefix, const fiv_model_t *m, const cli_model_opts_t *o);
+
+/* The value of option argv[*i] (argv[*i + 1]), or NULL with a message when missing. */
+const char *cli_value(int argc, char **argv, int *i, fiv_err_t *err);
+int cli_parse_long(long *out, const char *opt, const char *text, long lo, long hi, fiv_err_t *err);
+
+/* Prints x with exactly the significant digits that an absolute error r leaves certified (at most
+ * max_digits); "0" when |x| <= r. */
+void cli_print_certified(FILE *out, const mpfr_t x, const mpfr_t r, long max_digits);
+
+/* Writes the CSV of roots (CLI.md columns first). Returns the exit status the results call for. */
+int cli_print_roots(FILE *out, fiv_roots_t *r, long digits, long var_log2);
+
+/* Output held in memory until the command has succeeded, so that a failure leaves no partial output. */
+typedef struct {
+    char *buf;
+    size_t len;
+    FILE *f;
+} cli_out_t;
+void cli_out_open(cli_out_t *o);
+void cli_out_commit(cli_out_t *o, FILE *dest);  /* writes and frees */
+void cli_out_discard(cli_out_t *o);
+
+int cmd_poly(int argc, char **argv);
+int cmd_roots(int argc, char **argv);
+
+#endif

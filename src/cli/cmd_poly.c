@@ -1,0 +1,156 @@
+/* fiv poly: the characteristic polynomial in coef or MPSolve format. */
+#include <limits.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "fiv/charpoly.h"
+
+/* The power-of-two scaling t = s / 2^M that makes the exponents of the nonzero coefficients
+ * q_k = c_k 2^(M k) span the least range (a convex function of M, scanned). */
+static long best_scaling(const fiv_xpoly_t *x)
+{
+    long best = 0, best_spread = LONG_MAX;
+    for (long M = -4096; M <= 4096; M++) {
+        long hi = LONG_MIN, lo = LONG_MAX;
+        for (long k = 0; k <= x->degree; k++) {
+            if (x->mant[k] == 0) continue;
+            long e = x->exp2[k] + M * k;
+            if (e > hi) hi = e;
+            if (e < lo) lo = e;
+        }
+        if (hi - lo < best_spread || (hi - lo == best_spread && labs(M) < labs(best))) {
+            best_spread = hi - lo;
+            best = M;
+        }
+    }
+    return best;
+}
+
+static void write_double(FILE *out, const fiv_xpoly_t *x, int mpsolve)
+{
+    const char *cm = mpsolve ? "!" : "#";
+    int fits = 1;
+    double worst = 0, bound = 0;
+    for (long k = 0; k <= x->degree; k++) {
+        if (x->mant[k] != 0 && (x->exp2[k] > 1023 || x->exp2[k] < -1021)) fits = 0;
+        if (x->relerr[k] > worst) worst = x->relerr[k];
+        if (x->relerr_bound[k] > bound) bound = x->relerr_bound[k];
+    }
+    fprintf(out, "%s precision: double (IEEE 53-bit rounding on every operation, exponent unbounded)\n", cm);
+    fprintf(out, "%s componentwise relative error against a faithful 128-bit expansion: max %.3e "
+                 "(a priori bound %.3e)\n", cm, worst, bound);
+    long M = 0, F = 0, under = 0;
+    if (!fits) {
+        M = best_scaling(x);
+        F = LONG_MIN;
+        for (long k = 0; k <= x->degree; k++)
+            if (x->mant[k] != 0 && x->exp2[k] + M * k > F) F = x->exp2[k] + M * k;
+        for (long k = 0; k <= x->degree; k++)
+            if (x->mant[k] != 0 && x->exp2[k] + M * k - F < -1074) under++;
+        fprintf(out, "%s variable: t = s / 2^%ld (w_ref = 2^%ld = %.17g 1/s)\n", cm, M, M, ldexp(1.0, (int)M));
+        fprintf(out, "%s scale: p(s) = 2^%ld * sum_k q_k t^k (the coefficients of p(s) overflow a double)\n",
+                cm, F);
+        if (under)
+            fprintf(out, "%s %ld coefficients are below double's range in this scaling and are written as 0\n",
+                    cm, under);
+    }
+    if (mpsolve)
+        fprintf(out, "Degree = %ld;\nReal;\nPrecision = 16;\nMonomial;\n", x->degree);
+    else
+        fprintf(out, "# coefficients: %s, ascending powers, one per line\n", fits ? "p(s)" : "q_k of t");
+    for (long k = 0; k <= x->degree; k++) {
+        double v = x->mant[k] == 0 ? 0.0 : ldexp(x->mant[k], (int)(x->exp2[k] + M * k - F));
+        fprintf(out, "%.17g\n", v);
+    }
+}
+
+static void write_mp(FILE *out, const fiv_mpoly_t *p, const fiv_charpoly_info_t *info, int mpsolve)
+{
+    const char *cm = mpsolve ? "!" : "#";
+    size_t digits = mpfr_get_str_ndigits(10, p->prec);
+    fprintf(out, "%s precision: %ld bits, faithful (each coefficient within one unit in the last place; "
+                 "expansion ran at %ld bits)\n", cm, (long)p->prec, (long)info->work_prec);
+    if (mpsolve)
+        fprintf(out, "Degree = %ld;\nReal;\nPrecision = %zu;\nMonomial;\n", p->degree, digits);
+    else
+        fprintf(out, "# coefficients: p(s), ascending powers, one per line, %zu significant digits\n", digits);
+    for (long k = 0; k <= p->degree; k++) {
+        if (mpfr_zero_p(p->c[k])) fputs("0\n", out);
+        else mpfr_fprintf(out, "%.*Re\n", (int)digits - 1, p->c[k]);
+    }
+}
+
+int cmd_poly(int argc, char **argv)
+{
+    cli_model_opts_t mo;
+    cli_model_opts_default(&mo);
+    fiv_err_t err;
+    long prec = 256;
+    int dbl = 0, mpsolve = 0;
+    for (int i = 1; i < argc; i++) {
+        int r = cli_model_opt(&mo, argc, argv, &i, &err);
+        if (r < 0) goto bad;
+        if (r > 0) continue;
+        const char *v;
+        if (!strcmp(argv[i], "--prec")) {
+            if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
+            if (!strcmp(v, "double")) dbl = 1;
+            else if (cli_parse_long(&prec, "--prec", v, 2, 1L << 20, &err)) goto bad;
+        } else if (!strcmp(argv[i], "--format")) {
+            if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
+            if (!strcmp(v, "mpsolve")) mpsolve = 1;
+            else if (strcmp(v, "coef")) {
+                fiv_err_set(&err, FIV_EINPUT, "--format: unknown '%s' (expected coef or mpsolve)", v);
+                goto bad;
+            }
+        } else {
+            fiv_err_set(&err, FIV_EINPUT, "poly: unknown option '%s'", argv[i]);
+            goto bad;
+        }
+    }
+    fiv_model_t m;
+    if (cli_model_build(&m, &mo, &err)) goto bad;
+    cli_out_t out;
+    cli_out_open(&out);
+    const char *cm = mpsolve ? "!" : "#";
+    const char *factor = mo.f == FIV_FUNC_D ? "D(s) P(s)" : mo.f == FIV_FUNC_E2 ? "E2(s) P(s)"
+                                                                                : "E1(s) P(s) Q(s)";
+    fprintf(out.f, "%s fiv poly: p_%s(s) = %s, s = i omega (1/s); P = prod_j (s^2 + 2 zeta_j w_j s + w_j^2)%s\n",
+            cm, fiv_func_name(mo.f), factor,
+            mo.f == FIV_FUNC_E1 ? ", Q = prod of den_j over modes with a11 a22 != a12^2 (their double poles)" : "");
+    char prefix[4];
+    snprintf(prefix, sizeof prefix, "%s ", cm);
+    cli_model_describe(out.f, prefix, &m, &mo);
+    fiv_mpoly_t p;
+    fiv_charpoly_info_t info;
+    int rc = fiv_charpoly_mp(&p, &m, mo.f, dbl ? 64 : (mpfr_prec_t)prec, &info, &err);
+    if (rc) {
+        cli_out_discard(&out);
+        fiv_model_clear(&m);
+        goto bad;
+    }
+    fprintf(out.f, "%s degree: %ld (closed form %ld", cm, p.degree, fiv_charpoly_degree(&m, mo.f));
+    if (info.trimmed) fprintf(out.f, "; %ld vanishing leading coefficients trimmed", info.trimmed);
+    if (info.zeroed) fprintf(out.f, "; %ld coefficients cancel to zero", info.zeroed);
+    fprintf(out.f, ")\n");
+    if (dbl) {
+        fiv_xpoly_t x;
+        rc = fiv_charpoly_double(&x, &m, mo.f, &err);
+        if (!rc) write_double(out.f, &x, mpsolve), fiv_xpoly_clear(&x);
+    } else {
+        write_mp(out.f, &p, &info, mpsolve);
+    }
+    fiv_mpoly_clear(&p);
+    fiv_model_clear(&m);
+    if (rc) {
+        cli_out_discard(&out);
+        goto bad;
+    }
+    cli_out_commit(&out, stdout);
+    return EXIT_CERTIFIED;
+bad:
+    fprintf(stderr, "fiv poly: %s\n", err.msg);
+    return EXIT_BAD_INPUT;
+}

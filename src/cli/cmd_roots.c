@@ -1,0 +1,198 @@
+/* fiv roots: every root of a model's characteristic polynomial or of a polynomial file, certified. */
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_poly.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "cli.h"
+#include "fiv/eval_poly.h"
+#include "fiv/polyio.h"
+#include "fiv/sources.h"
+
+typedef enum { METHOD_ABERTH, METHOD_DOUBLE, METHOD_GSL } method_t;
+
+/* GSL's companion-matrix roots of the polynomial scaled by a power of two so that its coefficients fit
+ * a double; the roots come back unscaled, as MPC numbers at 53 bits. Returns 0 or an error. */
+static int gsl_roots(mpc_t **out, const fiv_coef_source_t *src, long *n_out, fiv_err_t *err)
+{
+    fiv_cpoly_t c;
+    int rc = src->get(src->ctx, &c, 128, err);
+    if (rc) return rc;
+    if (!c.is_real) {
+        fiv_cpoly_clear(&c);
+        return fiv_err_set(err, FIV_EINPUT, "--method gsl: GSL solves real polynomials only");
+    }
+    long n = c.degree, low = 0;
+    while (low < n && mpc_cmp_si_si(c.c[low], 0, 0) == 0) low++;
+    long m = n - low;
+    /* choose M minimising the exponent spread of c_k 2^(M k), then normalise by the largest */
+    long bestM = 0, best = LONG_MAX;
+    for (long M = -4096; M <= 4096; M += 1) {
+        long hi = LONG_MIN, lo = LONG_MAX;
+        for (long k = low; k <= n; k++) {
+            if (mpfr_zero_p(mpc_realref(c.c[k]))) continue;
+            long e = mpfr_get_exp(mpc_realref(c.c[k])) + M * (k - low);
+            hi = e > hi ? e : hi;
+            lo = e < lo ? e : lo;
+        }
+        if (hi - lo < best) best = hi - lo, bestM = M;
+    }
+    long top = LONG_MIN;
+    for (long k = low; k <= n; k++)
+        if (!mpfr_zero_p(mpc_realref(c.c[k]))) {
+            long e = mpfr_get_exp(mpc_realref(c.c[k])) + bestM * (k - low);
+            top = e > top ? e : top;
+        }
+    double *a = malloc(sizeof(double) * (size_t)(m + 1)), *z = malloc(sizeof(double) * (size_t)(2 * m + 2));
+    mpfr_t t;
+    mpfr_init2(t, 128);
+    for (long k = 0; k <= m; k++) {
+        mpfr_mul_2si(t, mpc_realref(c.c[k + low]), bestM * k - top, MPFR_RNDN);
+        a[k] = mpfr_get_d(t, MPFR_RNDN);
+    }
+    mpfr_clear(t);
+    fiv_cpoly_clear(&c);
+    *n_out = n;
+    *out = malloc(sizeof(mpc_t) * (size_t)(n > 0 ? n : 1));
+    for (long i = 0; i < n; i++) mpc_init2((*out)[i], 53), mpc_set_ui((*out)[i], 0, MPC_RNDNN);
+    if (m >= 1) {
+        gsl_error_handler_t *old = gsl_set_error_handler_off();
+        gsl_poly_complex_workspace *w = gsl_poly_complex_workspace_alloc((size_t)(m + 1));
+        int status = gsl_poly_complex_solve(a, (size_t)(m + 1), w, z);
+        gsl_poly_complex_workspace_free(w);
+        gsl_set_error_handler(old);
+        if (status != GSL_SUCCESS) {
+            for (long i = 0; i < n; i++) mpc_clear((*out)[i]);
+            free(*out), free(a), free(z);
+            return fiv_err_set(err, FIV_ENUM, "--method gsl: GSL's QR iteration did not converge");
+        }
+        for (long i = 0; i < m; i++) { /* s = 2^M t */
+            mpc_set_d_d((*out)[i], z[2 * i], z[2 * i + 1], MPC_RNDNN);
+            mpc_mul_2si((*out)[i], (*out)[i], bestM, MPC_RNDNN);
+        }
+    }
+    free(a);
+    free(z);
+    return FIV_OK;
+}
+
+int cmd_roots(int argc, char **argv)
+{
+    cli_model_opts_t mo;
+    cli_model_opts_default(&mo);
+    fiv_err_t err;
+    int rc = FIV_EINPUT;
+    const char *poly_path = NULL;
+    long digits = 16;
+    method_t method = METHOD_ABERTH;
+    fiv_roots_opts_t ro;
+    fiv_roots_opts_default(&ro);
+    int model_opts = 0;
+    for (int i = 1; i < argc; i++) {
+        int r = cli_model_opt(&mo, argc, argv, &i, &err);
+        if (r < 0) goto bad;
+        if (r > 0) { model_opts = 1; continue; }
+        const char *v;
+        if (!strcmp(argv[i], "--poly")) {
+            if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
+            poly_path = v;
+        } else if (!strcmp(argv[i], "--digits")) {
+            if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
+            if (cli_parse_long(&digits, "--digits", v, 1, 100000, &err)) goto bad;
+        } else if (!strcmp(argv[i], "--method")) {
+            if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
+            if (!strcmp(v, "aberth")) method = METHOD_ABERTH;
+            else if (!strcmp(v, "double")) method = METHOD_DOUBLE;
+            else if (!strcmp(v, "gsl")) method = METHOD_GSL;
+            else {
+                fiv_err_set(&err, FIV_EINPUT, "--method: unknown '%s' (expected aberth, double or gsl)", v);
+                goto bad;
+            }
+        } else if (!strcmp(argv[i], "--prec")) {
+            if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
+            if (strcmp(v, "double")) {
+                fiv_err_set(&err, FIV_EINPUT, "--prec: roots take 'double' (the precision is otherwise adaptive)");
+                goto bad;
+            }
+            method = METHOD_DOUBLE;
+        } else if (!strcmp(argv[i], "--goal")) {
+            if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
+            if (!strcmp(v, "isolate")) ro.goal = FIV_GOAL_ISOLATE;
+            else if (strcmp(v, "digits")) {
+                fiv_err_set(&err, FIV_EINPUT, "--goal: unknown '%s' (expected digits or isolate)", v);
+                goto bad;
+            }
+        } else {
+            fiv_err_set(&err, FIV_EINPUT, "roots: unknown option '%s'", argv[i]);
+            goto bad;
+        }
+    }
+    if (poly_path && model_opts) {
+        fiv_err_set(&err, FIV_EINPUT, "--poly cannot be combined with model options");
+        goto bad;
+    }
+    ro.digits = digits;
+    if (method == METHOD_DOUBLE) ro.double_only = 1;
+
+    clock_t t0 = clock();
+    fiv_model_t m;
+    fiv_qpoly_t q;
+    fiv_model_source_t ms;
+    fiv_coef_source_t src;
+    long var_log2 = 0;
+    if (poly_path) {
+        if (fiv_poly_read(&q, poly_path, &err)) goto bad;
+        fiv_qpoly_source_init(&src, &q);
+        var_log2 = q.var_log2;
+    } else {
+        if (cli_model_build(&m, &mo, &err)) goto bad;
+        if (fiv_model_source_init(&ms, &src, &m, mo.f, &err)) {
+            fiv_model_clear(&m);
+            goto bad;
+        }
+    }
+    fiv_eval_poly_t *ep = NULL;
+    fiv_eval_t ev;
+    fiv_roots_t res;
+    mpc_t *start = NULL;
+    long start_n = 0;
+    rc = fiv_eval_poly_new(&ep, &ev, &src, &err);
+    if (!rc && method == METHOD_GSL) {
+        rc = gsl_roots(&start, &src, &start_n, &err);
+        if (!rc) { /* GSL's approximations judged as they are, against the exact polynomial */
+            ro.start = start + ev.zero_roots;
+            ro.start_n = start_n - ev.zero_roots;
+            ro.no_iterate = 1;
+            ro.start_prec = 128;
+        }
+    }
+    if (!rc) rc = fiv_roots_solve(&res, &ev, &ro, &err);
+    for (long i = 0; i < start_n; i++) mpc_clear(start[i]);
+    free(start);
+    int status = EXIT_BAD_INPUT;
+    if (!rc) {
+        cli_out_t out;
+        cli_out_open(&out);
+        status = cli_print_roots(out.f, &res, digits, var_log2);
+        cli_out_commit(&out, stdout);
+        long ok = 0, cl = 0, un = 0;
+        for (long i = 0; i < res.n; i++)
+            ok += res.r[i].status == FIV_ROOT_OK, cl += res.r[i].status == FIV_ROOT_CLUSTER,
+                un += res.r[i].status == FIV_ROOT_UNCERTIFIED;
+        fprintf(stderr, "fiv roots: %ld roots of %s (method %s); %ld ok, %ld cluster, %ld uncertified "
+                        "at %ld digits; precision up to %ld bits; %.3f s\n",
+                res.n, ev.what, method == METHOD_ABERTH ? "aberth" : method == METHOD_DOUBLE ? "double" : "gsl",
+                ok, cl, un, digits, (long)res.prec_max, (double)(clock() - t0) / CLOCKS_PER_SEC);
+        fiv_roots_clear(&res);
+    }
+    fiv_eval_poly_free(ep);
+    if (poly_path) fiv_qpoly_clear(&q);
+    else fiv_model_clear(&m);
+    if (rc) goto bad;
+    return status;
+bad:
+    fprintf(stderr, "fiv roots: %s\n", err.msg);
+    return rc == FIV_ENUM ? EXIT_UNCERTIFIED : EXIT_BAD_INPUT;
+}

@@ -1,0 +1,37 @@
+/* fiv: certified roots of the characteristic polynomials of friction-coupled systems. */
+#include <mpfr.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+static void usage(FILE *out)
+{
+    fputs("usage: fiv COMMAND [options]\n"
+          "  poly    write the characteristic polynomial p_D, p_E1 or p_E2 of a model\n"
+          "  roots   all roots, each with a certified inclusion radius\n"
+          "Model options: --model FILE --modes LIST --fmin HZ --fmax HZ --mu X --kn X --kt X\n"
+          "               --epsN0 X --zeta X --function D|E1|E2\n"
+          "See CLI.md (shipped as docs in the README) for every option and output column.\n",
+          out);
+}
+
+int main(int argc, char **argv)
+{
+    int rc;
+    if (argc < 2) {
+        usage(stderr);
+        return EXIT_BAD_INPUT;
+    }
+    if (!strcmp(argv[1], "poly")) rc = cmd_poly(argc - 1, argv + 1);
+    else if (!strcmp(argv[1], "roots")) rc = cmd_roots(argc - 1, argv + 1);
+    else if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
+        usage(stdout);
+        rc = 0;
+    } else {
+        fprintf(stderr, "fiv: unknown command '%s' (expected poly or roots)\n", argv[1]);
+        rc = EXIT_BAD_INPUT;
+    }
+    mpfr_free_cache();
+    return rc;
+}

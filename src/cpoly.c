@@ -1,0 +1,21 @@
+#include "fiv/cpoly.h"
+
+#include <stdlib.h>
+
+void fiv_cpoly_init(fiv_cpoly_t *p, long degree, mpfr_prec_t prec)
+{
+    p->degree = degree;
+    p->prec = prec;
+    p->is_real = 1;
+    p->coef_relerr = 0;
+    p->c = malloc(sizeof(mpc_t) * (size_t)(degree + 1));
+    for (long k = 0; k <= degree; k++) mpc_init2(p->c[k], prec), mpc_set_ui(p->c[k], 0, MPC_RNDNN);
+}
+
+void fiv_cpoly_clear(fiv_cpoly_t *p)
+{
+    for (long k = 0; k <= p->degree; k++) mpc_clear(p->c[k]);
+    free(p->c);
+    p->c = NULL;
+    p->degree = -1;
+}

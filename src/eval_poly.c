@@ -1,0 +1,254 @@
+#include "fiv/eval_poly.h"
+
+#include <limits.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct fiv_eval_poly {
+    fiv_coef_source_t src;
+    long shift;          /* zero roots deflated: p(s) = s^shift q(s) */
+    long n;              /* degree of q */
+    fiv_cpoly_t cur;     /* q at the prepared precision */
+    int have_cur;
+    /* double stage: q_k = (mre_k + i mim_k) 2^ex_k, max(|mre|, |mim|) in [0.5, 1) */
+    double *mre, *mim;
+    long *ex;
+    double *log2abs;
+    mpfr_t *absc;        /* upper bounds on |exact q_k|, 64-bit */
+    mpfr_t lead_lo;      /* lower bound on |exact q_n| */
+};
+
+/* ---- double stage ---- */
+
+static int newton_d(void *ctx, double complex z, double complex *ratio, int *at_noise)
+{
+    const fiv_eval_poly_t *ep = ctx;
+    double zr = creal(z), zi = cimag(z), az = hypot(zr, zi);
+    if (!(az > 0) || !isfinite(az)) return -1;
+    int rho = (int)lround(log2(az));
+    long top = LONG_MIN;
+    for (long k = 0; k <= ep->n; k++)
+        if (ep->mre[k] != 0 || ep->mim[k] != 0) {
+            long e = ep->ex[k] + k * (long)rho;
+            if (e > top) top = e;
+        }
+    double ur = ldexp(zr, -rho), ui = ldexp(zi, -rho), au = hypot(ur, ui);
+    /* Horner for q(u) / 2^top and its derivative, and the magnitude sum for the noise level */
+    double vr = 0, vi = 0, dr = 0, di = 0, mag = 0;
+    for (long k = ep->n; k >= 0; k--) {
+        double tr = dr * ur - di * ui + vr, ti = dr * ui + di * ur + vi;
+        dr = tr, di = ti;
+        long e = ep->ex[k] + k * (long)rho - top;
+        double br = 0, bi = 0;
+        if (e > -1100 && (ep->mre[k] != 0 || ep->mim[k] != 0)) {
+            br = ldexp(ep->mre[k], (int)e);
+            bi = ldexp(ep->mim[k], (int)e);
+        }
+        tr = vr * ur - vi * ui + br, ti = vr * ui + vi * ur + bi;
+        vr = tr, vi = ti;
+        mag = mag * au + hypot(br, bi);
+    }
+    double num = hypot(vr, vi);
+    *at_noise = num <= 4.0 * (double)(ep->n + 2) * 0x1p-53 * mag;
+    double den = dr * dr + di * di;
+    if (!(den > 0) || !isfinite(den) || !isfinite(num)) return -1;
+    /* ratio = 2^rho q / q' */
+    double qr = (vr * dr + vi * di) / den, qi = (vi * dr - vr * di) / den;
+    *ratio = ldexp(qr, rho) + I * ldexp(qi, rho);
+    return isfinite(creal(*ratio)) && isfinite(cimag(*ratio)) ? 0 : -1;
+}
+
+static void log2_coeffs(void *ctx, double *out)
+{
+    const fiv_eval_poly_t *ep = ctx;
+    memcpy(out, ep->log2abs, sizeof(double) * (size_t)(ep->n + 1));
+}
+
+/* ---- multiprecision ---- */
+
+static int prepare(void *ctx, mpfr_prec_t prec, fiv_err_t *err)
+{
+    fiv_eval_poly_t *ep = ctx;
+    if (ep->have_cur && ep->cur.prec == prec) return FIV_OK;
+    fiv_cpoly_t full;
+    int rc = ep->src.get(ep->src.ctx, &full, prec, err);
+    if (rc) return rc;
+    if (ep->have_cur) fiv_cpoly_clear(&ep->cur);
+    fiv_cpoly_init(&ep->cur, ep->n, prec);
+    for (long k = 0; k <= ep->n; k++) mpc_set(ep->cur.c[k], full.c[k + ep->shift], MPC_RNDNN);
+    ep->cur.is_real = full.is_real;
+    ep->cur.coef_relerr = full.coef_relerr;
+    ep->have_cur = 1;
+    fiv_cpoly_clear(&full);
+    return FIV_OK;
+}
+
+static void abs_eval(void *ctx, const mpc_t z, mpfr_t out)
+{
+    const fiv_eval_poly_t *ep = ctx;
+    mpfr_t az;
+    mpfr_init2(az, 64);
+    mpc_abs(az, z, MPFR_RNDU);
+    mpfr_set_zero(out, 1);
+    for (long k = ep->n; k >= 0; k--) {
+        mpfr_mul(out, out, az, MPFR_RNDU);
+        mpfr_add(out, out, ep->absc[k], MPFR_RNDU);
+    }
+    mpfr_clear(az);
+}
+
+static void eval_mp(void *ctx, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err)
+{
+    const fiv_eval_poly_t *ep = ctx;
+    const fiv_cpoly_t *q = &ep->cur;
+    mpc_set(p, q->c[q->degree], MPC_RNDNN);
+    mpc_set_ui(dp, 0, MPC_RNDNN);
+    for (long k = q->degree - 1; k >= 0; k--) {
+        mpc_mul(dp, dp, z, MPC_RNDNN);
+        mpc_add(dp, dp, p, MPC_RNDNN);
+        mpc_mul(p, p, z, MPC_RNDNN);
+        if (q->is_real) mpc_add_fr(p, p, mpc_realref(q->c[k]), MPC_RNDNN);
+        else mpc_add(p, p, q->c[k], MPC_RNDNN);
+    }
+    /* Horner's forward error in complex arithmetic is below 3 n u sum|c_k||z|^k (u = 2^-prec);
+     * (4n + 8) u covers it with room, plus the coefficients' own error against the exact ones. */
+    mpfr_t g;
+    mpfr_init2(g, 64);
+    abs_eval(ctx, z, err);
+    mpfr_set_ui(g, (unsigned long)(4 * q->degree + 8), MPFR_RNDU);
+    mpfr_mul_2si(g, g, -(long)q->prec, MPFR_RNDU);
+    mpfr_add_d(g, g, q->coef_relerr * (1 + 1e-10), MPFR_RNDU);
+    mpfr_mul(err, err, g, MPFR_RNDU);
+    mpfr_clear(g);
+}
+
+static void lead_lower(void *ctx, mpfr_t out)
+{
+    const fiv_eval_poly_t *ep = ctx;
+    mpfr_set(out, ep->lead_lo, MPFR_RNDD);
+}
+
+/* ---- set-up ---- */
+
+/* Fills the double-stage arrays and the 64-bit magnitude bounds from coefficients at some precision. */
+static void fill_magnitudes(fiv_eval_poly_t *ep, const fiv_cpoly_t *full)
+{
+    size_t len = (size_t)(ep->n + 1);
+    ep->mre = malloc(sizeof(double) * len);
+    ep->mim = malloc(sizeof(double) * len);
+    ep->ex = malloc(sizeof(long) * len);
+    ep->log2abs = malloc(sizeof(double) * len);
+    ep->absc = malloc(sizeof(mpfr_t) * len);
+    mpfr_t a;
+    mpfr_init2(a, 64);
+    for (long k = 0; k <= ep->n; k++) {
+        mpc_srcptr c = full->c[k + ep->shift];
+        mpfr_init2(ep->absc[k], 64);
+        mpc_abs(ep->absc[k], c, MPFR_RNDU);
+        mpfr_mul_d(ep->absc[k], ep->absc[k], 1 + full->coef_relerr * (1 + 1e-10), MPFR_RNDU);
+        if (mpc_cmp_si_si(c, 0, 0) == 0) {
+            ep->mre[k] = ep->mim[k] = 0;
+            ep->ex[k] = 0;
+            ep->log2abs[k] = -INFINITY;
+            continue;
+        }
+        /* common exponent of the two parts: that of the larger */
+        long er = LONG_MIN, ei = LONG_MIN;
+        if (!mpfr_zero_p(mpc_realref(c))) er = mpfr_get_exp(mpc_realref(c));
+        if (!mpfr_zero_p(mpc_imagref(c))) ei = mpfr_get_exp(mpc_imagref(c));
+        long e = er > ei ? er : ei;
+        mpfr_mul_2si(a, mpc_realref(c), -e, MPFR_RNDN);
+        ep->mre[k] = mpfr_get_d(a, MPFR_RNDN);
+        mpfr_mul_2si(a, mpc_imagref(c), -e, MPFR_RNDN);
+        ep->mim[k] = mpfr_get_d(a, MPFR_RNDN);
+        ep->ex[k] = e;
+        ep->log2abs[k] = (double)e + log2(hypot(ep->mre[k], ep->mim[k]));
+    }
+    mpfr_init2(ep->lead_lo, 64);
+    mpc_abs(ep->lead_lo, full->c[ep->n + ep->shift], MPFR_RNDD);
+    mpfr_mul_d(ep->lead_lo, ep->lead_lo, 1 - 2 * full->coef_relerr - 0x1p-60, MPFR_RNDD);
+    mpfr_clear(a);
+}
+
+int fiv_eval_poly_new(fiv_eval_poly_t **out, fiv_eval_t *ev, const fiv_coef_source_t *src, fiv_err_t *err)
+{
+    fiv_cpoly_t full;
+    int rc = src->get(src->ctx, &full, 128, err);
+    if (rc) return rc;
+    long top = full.degree, low = 0;
+    while (top >= 0 && mpc_cmp_si_si(full.c[top], 0, 0) == 0) top--;
+    if (top < 0) {
+        fiv_cpoly_clear(&full);
+        return fiv_err_set(err, FIV_EINPUT, "the zero polynomial has no isolated roots");
+    }
+    while (low < top && mpc_cmp_si_si(full.c[low], 0, 0) == 0) low++;
+    fiv_eval_poly_t *ep = calloc(1, sizeof *ep);
+    ep->src = *src;
+    ep->shift = low;
+    ep->n = top - low;
+    fill_magnitudes(ep, &full);
+    fiv_cpoly_clear(&full);
+    *out = ep;
+    memset(ev, 0, sizeof *ev);
+    ev->ctx = ep;
+    ev->degree = ep->n;
+    ev->zero_roots = low;
+    ev->is_real = src->is_real;
+    ev->prepare = prepare;
+    ev->log2_coeffs = log2_coeffs;
+    ev->newton_d = newton_d;
+    ev->eval_mp = eval_mp;
+    ev->lead_lower = lead_lower;
+    ev->abs_eval = abs_eval;
+    ev->what = src->what;
+    return FIV_OK;
+}
+
+void fiv_eval_poly_free(fiv_eval_poly_t *ep)
+{
+    if (!ep) return;
+    if (ep->have_cur) fiv_cpoly_clear(&ep->cur);
+    for (long k = 0; k <= ep->n; k++) mpfr_clear(ep->absc[k]);
+    mpfr_clear(ep->lead_lo);
+    free(ep->absc);
+    free(ep->mre);
+    free(ep->mim);
+    free(ep->ex);
+    free(ep->log2abs);
+    free(ep);
+}
+
+const fiv_cpoly_t *fiv_eval_poly_coeffs(const fiv_eval_poly_t *ep) { return &ep->cur; }
+
+/* ---- fixed source ---- */
+
+static int fixed_get(void *ctx, fiv_cpoly_t *out, mpfr_prec_t prec, fiv_err_t *err)
+{
+    (void)err;
+    const fiv_fixed_source_t *fs = ctx;
+    fiv_cpoly_init(out, fs->p.degree, prec);
+    int inexact = 0;
+    for (long k = 0; k <= fs->p.degree; k++)
+        inexact |= mpc_set(out->c[k], fs->p.c[k], MPC_RNDNN) != 0;
+    out->is_real = fs->p.is_real;
+    /* rounding to nearest: relative error of each part below 2^-prec, of the modulus below 2^(1/2-prec) */
+    out->coef_relerr = fs->p.coef_relerr + (inexact ? ldexp(1.5, -(int)prec) : 0.0);
+    return FIV_OK;
+}
+
+void fiv_fixed_source_init(fiv_fixed_source_t *fs, fiv_coef_source_t *src, const fiv_cpoly_t *p,
+                           const char *what)
+{
+    fiv_cpoly_init(&fs->p, p->degree, p->prec);
+    for (long k = 0; k <= p->degree; k++) mpc_set(fs->p.c[k], p->c[k], MPC_RNDNN);
+    fs->p.is_real = p->is_real;
+    fs->p.coef_relerr = p->coef_relerr;
+    src->ctx = fs;
+    src->degree = p->degree;
+    src->is_real = p->is_real;
+    src->get = fixed_get;
+    src->what = what;
+}
+
+void fiv_fixed_source_clear(fiv_fixed_source_t *fs) { fiv_cpoly_clear(&fs->p); }

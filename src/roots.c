@@ -1,0 +1,544 @@
+/* The Aberth engine: start points, a double-precision stage, then multiprecision stages that raise
+ * the precision only for the roots not yet certified (approximations reused), with inclusion discs,
+ * clusters and real roots decided after each stage. */
+#include "fiv/roots.h"
+#include "fiv/roots_internal.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define LOG2_10 3.32192809488736234787
+
+void fiv_roots_opts_default(fiv_roots_opts_t *o)
+{
+    o->goal = FIV_GOAL_DIGITS;
+    o->digits = 16;
+    o->double_only = 0;
+    o->max_prec = 0;
+    o->max_iter = 0;
+    o->start = NULL;
+    o->start_n = 0;
+    o->no_iterate = 0;
+    o->start_prec = 0;
+}
+
+mpfr_prec_t fiv_roots_prec_cap(const fiv_roots_opts_t *o, long degree)
+{
+    if (o->max_prec) return o->max_prec;
+    /* enough for a root of multiplicity 8 to the digits asked, and never less than 4096 bits */
+    double bits = 8.0 * (double)o->digits * LOG2_10 + 64.0 * log2((double)degree + 2.0);
+    if (bits < 4096) bits = 4096;
+    if (bits > 65536) bits = 65536;
+    return (mpfr_prec_t)bits;
+}
+
+/* ---- working state ---- */
+
+typedef struct {
+    long n;
+    mpc_t *z;          /* approximations at the current precision */
+    mpfr_t *ub;        /* upper bound on |exact p(z_i)| at the last evaluation */
+    mpfr_t *dpabs;     /* |p'(z_i)| at the last evaluation (for cond) */
+    char *final;       /* certified to the goal: no more work */
+    char *at_noise;    /* |p(z_i)| within the evaluation error at the current precision */
+    char *fresh;       /* ub[i] belongs to the current z[i] */
+    char *cluster_met; /* levels at which its cluster's disc already met the goal */
+    mpfr_prec_t prec;
+    long iterations;
+} state_t;
+
+static void state_init(state_t *s, long n, mpfr_prec_t prec)
+{
+    s->n = n;
+    s->prec = prec;
+    s->iterations = 0;
+    s->z = malloc(sizeof(mpc_t) * (size_t)n);
+    s->ub = malloc(sizeof(mpfr_t) * (size_t)n);
+    s->dpabs = malloc(sizeof(mpfr_t) * (size_t)n);
+    s->final = calloc((size_t)n, 1);
+    s->at_noise = calloc((size_t)n, 1);
+    s->fresh = calloc((size_t)n, 1);
+    s->cluster_met = calloc((size_t)n, 1);
+    for (long i = 0; i < n; i++) {
+        mpc_init2(s->z[i], prec);
+        mpfr_init2(s->ub[i], 64);
+        mpfr_init2(s->dpabs[i], 64);
+        mpfr_set_inf(s->ub[i], 1);
+        mpfr_set_zero(s->dpabs[i], 1);
+    }
+}
+
+static void state_clear(state_t *s)
+{
+    for (long i = 0; i < s->n; i++) {
+        mpc_clear(s->z[i]);
+        mpfr_clear(s->ub[i]);
+        mpfr_clear(s->dpabs[i]);
+    }
+    free(s->z);
+    free(s->ub);
+    free(s->dpabs);
+    free(s->final);
+    free(s->at_noise);
+    free(s->fresh);
+    free(s->cluster_met);
+}
+
+/* Raises the precision of every approximation (exactly: the values are kept). */
+static void state_set_prec(state_t *s, mpfr_prec_t prec)
+{
+    for (long i = 0; i < s->n; i++) {
+        mpfr_prec_round(mpc_realref(s->z[i]), prec, MPFR_RNDN);
+        mpfr_prec_round(mpc_imagref(s->z[i]), prec, MPFR_RNDN);
+    }
+    s->prec = prec;
+}
+
+/* ---- double stage ---- */
+
+/* Aberth in double, Gauss-Seidel order. Returns 0, or -1 when the evaluator cannot work in double
+ * here (then the multiprecision stage starts from the start points). */
+static int double_stage(double complex *z, long n, const fiv_eval_t *ev, long max_sweeps, long *iters,
+                        int *converged_count)
+{
+    char *done = calloc((size_t)n, 1);
+    long left = n;
+    int rc = 0;
+    for (long sweep = 0; sweep < max_sweeps && left > 0 && rc == 0; sweep++) {
+        for (long i = 0; i < n; i++) {
+            if (done[i]) continue;
+            double complex ratio;
+            int noise;
+            if (ev->newton_d(ev->ctx, z[i], &ratio, &noise)) {
+                rc = -1;
+                break;
+            }
+            if (noise) {
+                done[i] = 1;
+                left--;
+                continue;
+            }
+            /* A = sum_j 1/(z_i - z_j), by hand to avoid the slow C99 complex division */
+            double ar = 0, ai = 0, zr = creal(z[i]), zi = cimag(z[i]);
+            for (long j = 0; j < n; j++) {
+                if (j == i) continue;
+                double dr = zr - creal(z[j]), di = zi - cimag(z[j]), q = dr * dr + di * di;
+                ar += dr / q;
+                ai -= di / q;
+            }
+            double nr = creal(ratio), ni = cimag(ratio);
+            double wr = 1 - (nr * ar - ni * ai), wi = -(nr * ai + ni * ar); /* 1 - N A */
+            double q = wr * wr + wi * wi;
+            double cr = (nr * wr + ni * wi) / q, ci = (ni * wr - nr * wi) / q;
+            if (!isfinite(cr) || !isfinite(ci)) { rc = -1; break; }
+            z[i] = (zr - cr) + I * (zi - ci);
+            (*iters)++;
+            if (hypot(cr, ci) <= 0x1p-51 * hypot(zr, zi)) { /* no further progress possible in double */
+                done[i] = 1;
+                left--;
+            }
+        }
+    }
+    *converged_count = (int)(n - left);
+    free(done);
+    return rc;
+}
+
+/* ---- multiprecision stage ---- */
+
+/* One evaluation of root i: sets at_noise, ub, dpabs; returns the Newton ratio in N (64-bit). */
+static void evaluate(state_t *s, long i, const fiv_eval_t *ev, mpc_t p, mpc_t dp, mpfr_t err, mpc_t N)
+{
+    mpfr_t ap;
+    mpfr_init2(ap, 64);
+    ev->eval_mp(ev->ctx, s->z[i], p, dp, err);
+    mpc_abs(ap, p, MPFR_RNDU);
+    s->at_noise[i] = mpfr_cmp(ap, err) <= 0;
+    mpfr_add(s->ub[i], ap, err, MPFR_RNDU);
+    mpc_abs(s->dpabs[i], dp, MPFR_RNDN);
+    s->fresh[i] = 1;
+    if (mpc_cmp_si_si(dp, 0, 0) == 0) mpc_set_ui(N, 0, MPC_RNDNN);
+    else mpc_div(N, p, dp, MPC_RNDNN);
+    mpfr_clear(ap);
+}
+
+/* Aberth sweeps at the current precision over the roots not final, until each is at its noise level
+ * or max_sweeps is reached. Corrections N / (1 - N A) need only 64 bits: they are small against z. */
+static void mp_sweeps(state_t *s, const fiv_eval_t *ev, long max_sweeps)
+{
+    long n = s->n;
+    mpc_t p, dp, N, A, d, t;
+    mpfr_t err;
+    mpc_init2(p, s->prec);
+    mpc_init2(dp, s->prec);
+    mpc_init2(N, 64);
+    mpc_init2(A, 64);
+    mpc_init2(d, 64);
+    mpc_init2(t, 64);
+    mpfr_init2(err, 64);
+    for (long i = 0; i < n; i++) s->at_noise[i] = 0, s->fresh[i] = 0;
+    for (long sweep = 0; sweep < max_sweeps; sweep++) {
+        long active = 0;
+        for (long i = 0; i < n; i++) {
+            if (s->final[i] || s->at_noise[i]) continue;
+            evaluate(s, i, ev, p, dp, err, N);
+            if (s->at_noise[i]) continue;
+            active++;
+            mpc_set_ui(A, 0, MPC_RNDNN);
+            for (long j = 0; j < n; j++) {
+                if (j == i) continue;
+                mpc_sub(d, s->z[i], s->z[j], MPC_RNDNN); /* correctly rounded from the exact difference */
+                if (mpc_cmp_si_si(d, 0, 0) == 0) continue;
+                mpc_ui_div(d, 1, d, MPC_RNDNN);
+                mpc_add(A, A, d, MPC_RNDNN);
+            }
+            mpc_mul(t, N, A, MPC_RNDNN);
+            mpc_ui_sub(t, 1, t, MPC_RNDNN);
+            if (mpc_cmp_si_si(t, 0, 0) != 0) mpc_div(N, N, t, MPC_RNDNN);
+            mpc_sub(s->z[i], s->z[i], N, MPC_RNDNN);
+            s->fresh[i] = 0;
+            s->iterations++;
+        }
+        if (active == 0) break;
+    }
+    /* ub must describe the approximations as they now stand */
+    for (long i = 0; i < n; i++)
+        if (!s->final[i] && !s->fresh[i]) evaluate(s, i, ev, p, dp, err, N);
+    mpc_clear(p);
+    mpc_clear(dp);
+    mpc_clear(N);
+    mpc_clear(A);
+    mpc_clear(d);
+    mpc_clear(t);
+    mpfr_clear(err);
+}
+
+/* Certified significant digits of a disc D(z, r): -log10(r / (|z| - r)), 0 when the disc holds 0. */
+static double disc_digits(const mpc_t z, const mpfr_t r)
+{
+    mpfr_t az, rel;
+    mpfr_inits2(64, az, rel, (mpfr_ptr)0);
+    mpc_abs(az, z, MPFR_RNDD);
+    mpfr_sub(az, az, r, MPFR_RNDD);
+    double out = 0;
+    if (mpfr_sgn(az) > 0 && mpfr_number_p(r)) {
+        if (mpfr_zero_p(r)) out = INFINITY;
+        else {
+            mpfr_div(rel, r, az, MPFR_RNDU);
+            mpfr_log10(rel, rel, MPFR_RNDU);
+            out = -mpfr_get_d(rel, MPFR_RNDU);
+            if (out < 0) out = 0;
+        }
+    }
+    mpfr_clears(az, rel, (mpfr_ptr)0);
+    return out;
+}
+
+/* Enclosing disc of a component: centre = mean of its approximations, radius = max(|z_i - c| + r_i). */
+static void component_disc(mpc_t c, mpfr_t R, const state_t *s, const fiv_discs_t *d, long comp)
+{
+    long m = 0;
+    mpc_set_ui(c, 0, MPC_RNDNN);
+    for (long i = 0; i < s->n; i++)
+        if (d->comp[i] == comp) mpc_add(c, c, s->z[i], MPC_RNDNN), m++;
+    mpc_div_ui(c, c, (unsigned long)m, MPC_RNDNN);
+    mpfr_t t, dr, di;
+    mpfr_inits2(64, t, dr, di, (mpfr_ptr)0);
+    mpfr_set_zero(R, 1);
+    for (long i = 0; i < s->n; i++) {
+        if (d->comp[i] != comp) continue;
+        mpfr_sub(dr, mpc_realref(s->z[i]), mpc_realref(c), MPFR_RNDA);
+        mpfr_sub(di, mpc_imagref(s->z[i]), mpc_imagref(c), MPFR_RNDA);
+        mpfr_hypot(t, dr, di, MPFR_RNDU);
+        mpfr_add(t, t, d->radius[i], MPFR_RNDU);
+        if (mpfr_cmp(t, R) > 0) mpfr_set(R, t, MPFR_RNDU);
+    }
+    mpfr_clears(t, dr, di, (mpfr_ptr)0);
+}
+
+/* Marks final the roots that meet the goal: an isolated disc with the digits asked, or a cluster whose
+ * enclosing disc has had the digits asked for two precision levels (one more level to let close but
+ * distinct roots separate; a multiple root never will). Returns the number of roots not final. */
+static long judge(state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o)
+{
+    long left = 0;
+    mpc_t c;
+    mpfr_t R;
+    mpc_init2(c, s->prec);
+    mpfr_init2(R, 64);
+    for (long i = 0; i < s->n; i++) {
+        if (s->final[i]) continue;
+        if (d->comp_size[i] == 1) {
+            if (o->goal == FIV_GOAL_ISOLATE || disc_digits(s->z[i], d->radius[i]) >= (double)o->digits)
+                s->final[i] = 1;
+        } else if (o->goal == FIV_GOAL_DIGITS && d->comp[i] == i) {
+            component_disc(c, R, s, d, i);
+            int met = disc_digits(c, R) >= (double)o->digits &&
+                      !fiv_discs_meets_other(d, s->z, c, R, i);
+            for (long j = i; j < s->n; j++) {
+                if (d->comp[j] != i) continue;
+                s->cluster_met[j] = met ? s->cluster_met[j] + 1 : 0;
+                if (s->cluster_met[j] >= 2) s->final[j] = 1;
+            }
+        }
+    }
+    for (long i = 0; i < s->n; i++) left += !s->final[i];
+    mpc_clear(c);
+    mpfr_clear(R);
+    return left;
+}
+
+/* Precision that should bring the worst non-final isolated disc to the goal, judged from its size. */
+static mpfr_prec_t next_prec(const state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o)
+{
+    double need = 0;
+    for (long i = 0; i < s->n; i++) {
+        if (s->final[i]) continue;
+        double have = disc_digits(s->z[i], d->radius[i]);
+        double want = (double)(o->goal == FIV_GOAL_DIGITS ? o->digits : 1) - have;
+        if (want > need) need = want;
+    }
+    mpfr_prec_t est = s->prec + (mpfr_prec_t)ceil(need * LOG2_10) + 32;
+    mpfr_prec_t dbl = 2 * s->prec;
+    return est > dbl ? est : dbl;
+}
+
+/* First multiprecision level from the condition numbers at 64 bits: the bits the evaluation error,
+ * magnified by kappa and the radius formula's n (4n + 8), leaves for the digits asked. */
+static mpfr_prec_t first_prec(state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, fiv_err_t *err,
+                              int *rc)
+{
+    *rc = ev->prepare(ev->ctx, 64, err);
+    if (*rc || !ev->abs_eval) return 64;
+    mpc_t p, dp, N;
+    mpfr_t e, S, az;
+    mpc_init2(p, 64);
+    mpc_init2(dp, 64);
+    mpc_init2(N, 64);
+    mpfr_inits2(64, e, S, az, (mpfr_ptr)0);
+    double worst = 0;
+    for (long i = 0; i < s->n; i++) {
+        ev->eval_mp(ev->ctx, s->z[i], p, dp, e);
+        ev->abs_eval(ev->ctx, s->z[i], S);
+        mpc_abs(az, dp, MPFR_RNDD);
+        mpfr_div(S, S, az, MPFR_RNDU);
+        mpc_abs(az, s->z[i], MPFR_RNDD);
+        mpfr_div(S, S, az, MPFR_RNDU);       /* kappa_i */
+        double lk = mpfr_number_p(S) ? log2(mpfr_get_d(S, MPFR_RNDU)) : 64;
+        if (lk > worst) worst = lk;
+    }
+    mpc_clear(p);
+    mpc_clear(dp);
+    mpc_clear(N);
+    mpfr_clears(e, S, az, (mpfr_ptr)0);
+    double n = (double)s->n;
+    double digits = o->goal == FIV_GOAL_DIGITS ? (double)o->digits : 4;
+    double bits = worst + log2(n * (4 * n + 8)) + digits * LOG2_10 + 16;
+    mpfr_prec_t prec = (mpfr_prec_t)(ceil(bits / 32) * 32);
+    return prec < 64 ? 64 : prec;
+}
+
+/* Real roots: an isolated disc whose centre moved onto the real axis, enlarged by the move, that still
+ * meets no other disc holds a root equal to its own conjugate. */
+static void mark_real(fiv_roots_t *out, state_t *s, fiv_discs_t *d)
+{
+    mpc_t c;
+    mpfr_t r, ai;
+    mpc_init2(c, s->prec);
+    mpfr_inits2(64, r, ai, (mpfr_ptr)0);
+    for (long i = 0; i < s->n; i++) {
+        fiv_root_t *root = &out->r[i];
+        if (d->comp_size[i] != 1 || !mpfr_number_p(d->radius[i])) continue;
+        mpfr_abs(ai, mpc_imagref(s->z[i]), MPFR_RNDU);
+        if (mpfr_cmp(ai, d->radius[i]) > 0) continue;
+        mpfr_add(r, d->radius[i], ai, MPFR_RNDU);
+        mpc_set_fr(c, mpc_realref(s->z[i]), MPC_RNDNN);
+        if (fiv_discs_meets_other(d, s->z, c, r, d->comp[i])) continue;
+        mpc_set(root->z, c, MPC_RNDNN);
+        mpfr_set(root->radius, r, MPFR_RNDU);
+        root->is_real = 1;
+    }
+    mpc_clear(c);
+    mpfr_clears(r, ai, (mpfr_ptr)0);
+}
+
+static void fill_results(fiv_roots_t *out, state_t *s, fiv_discs_t *d, const fiv_eval_t *ev,
+                         const fiv_roots_opts_t *o)
+{
+    mpc_t c;
+    mpfr_t R, S, t;
+    mpc_init2(c, s->prec);
+    mpfr_inits2(64, R, S, t, (mpfr_ptr)0);
+    for (long i = 0; i < s->n; i++) {
+        fiv_root_t *root = &out->r[i];
+        mpc_set_prec(root->z, mpc_get_prec(s->z[i]));
+        mpc_set(root->z, s->z[i], MPC_RNDNN);
+        mpfr_set(root->radius, d->radius[i], MPFR_RNDU);
+        root->cluster_size = d->comp_size[i];
+        root->is_real = 0;
+        root->cond = NAN;
+        if (ev->abs_eval && mpfr_sgn(s->dpabs[i]) > 0) {
+            ev->abs_eval(ev->ctx, s->z[i], S);
+            mpc_abs(t, s->z[i], MPFR_RNDN);
+            mpfr_mul(t, t, s->dpabs[i], MPFR_RNDN);
+            mpfr_div(S, S, t, MPFR_RNDN);
+            root->cond = mpfr_get_d(S, MPFR_RNDN);
+        }
+    }
+    if (ev->is_real) mark_real(out, s, d);
+    for (long i = 0; i < s->n; i++) {
+        fiv_root_t *root = &out->r[i];
+        if (d->comp_size[i] == 1) {
+            root->digits = disc_digits(root->z, root->radius);
+            int ok = mpfr_number_p(root->radius) &&
+                     (o->goal == FIV_GOAL_ISOLATE || root->digits >= (double)o->digits);
+            root->status = ok ? FIV_ROOT_OK : FIV_ROOT_UNCERTIFIED;
+        } else {
+            component_disc(c, R, s, d, d->comp[i]);
+            int isolated = mpfr_number_p(R) && !fiv_discs_meets_other(d, s->z, c, R, d->comp[i]);
+            mpc_set_prec(root->z, mpc_get_prec(c));
+            mpc_set(root->z, c, MPC_RNDNN);
+            mpfr_set(root->radius, R, MPFR_RNDU);
+            root->digits = disc_digits(root->z, root->radius);
+            root->status = isolated ? FIV_ROOT_CLUSTER : FIV_ROOT_UNCERTIFIED;
+        }
+    }
+    mpc_clear(c);
+    mpfr_clears(R, S, t, (mpfr_ptr)0);
+}
+
+/* ---- driver ---- */
+
+static void results_init(fiv_roots_t *out, long total)
+{
+    out->n = total;
+    out->r = calloc((size_t)(total > 0 ? total : 1), sizeof(fiv_root_t));
+    for (long i = 0; i < total; i++) {
+        mpc_init2(out->r[i].z, 64);
+        mpc_set_ui(out->r[i].z, 0, MPC_RNDNN);
+        mpfr_init2(out->r[i].radius, 64);
+        mpfr_set_zero(out->r[i].radius, 1);
+        out->r[i].status = FIV_ROOT_OK;
+        out->r[i].cluster_size = 1;
+        out->r[i].digits = INFINITY;
+        out->r[i].is_real = 1;
+        out->r[i].cond = NAN;
+    }
+    out->prec_max = 53;
+    out->iterations = 0;
+    out->double_converged = 0;
+}
+
+int fiv_roots_solve(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts_t *o, fiv_err_t *err)
+{
+    long n = ev->degree, total = n + ev->zero_roots;
+    if (o->goal == FIV_GOAL_DIGITS && o->digits < 1)
+        return fiv_err_set(err, FIV_EINPUT, "--digits must be at least 1");
+    results_init(out, total);
+    /* exact zero roots go last: radius 0, real, ok (already so from results_init) */
+    if (n == 0) return FIV_OK;
+    mpfr_prec_t cap = fiv_roots_prec_cap(o, n);
+
+    double *log2c = malloc(sizeof(double) * (size_t)(n + 1));
+    double *lr = malloc(sizeof(double) * (size_t)n), *ang = malloc(sizeof(double) * (size_t)n);
+    ev->log2_coeffs(ev->ctx, log2c);
+    fiv_start_points(lr, ang, log2c, n);
+    int in_range = 1;
+    for (long i = 0; i < n; i++)
+        if (fabs(lr[i]) > 1000) in_range = 0;
+
+    state_t s;
+    state_init(&s, n, 64);
+    int have_double = 0;
+    if (o->start) {
+        if (o->start_n != n) {
+            free(log2c), free(lr), free(ang);
+            state_clear(&s);
+            return fiv_err_set(err, FIV_EINPUT, "%ld approximations given for %ld roots", o->start_n, n);
+        }
+        for (long i = 0; i < n; i++) {
+            mpc_set_prec(s.z[i], mpc_get_prec(o->start[i]));
+            mpc_set(s.z[i], o->start[i], MPC_RNDNN);
+        }
+        have_double = 1;
+    } else if (in_range) {
+        double complex *zd = malloc(sizeof(double complex) * (size_t)n);
+        for (long i = 0; i < n; i++) zd[i] = exp2(lr[i]) * cos(ang[i]) + I * (exp2(lr[i]) * sin(ang[i]));
+        long sweeps = o->max_iter ? o->max_iter : 200 + n;
+        have_double = double_stage(zd, n, ev, sweeps, &out->iterations, &out->double_converged) == 0;
+        if (have_double)
+            for (long i = 0; i < n; i++) mpc_set_dc(s.z[i], zd[i], MPC_RNDNN);
+        free(zd);
+    }
+    if (!have_double) { /* start points straight into MPFR: their moduli may be far beyond double */
+        mpfr_t m;
+        mpfr_init2(m, 64);
+        for (long i = 0; i < n; i++) {
+            mpfr_set_d(m, lr[i], MPFR_RNDN);
+            mpfr_exp2(m, m, MPFR_RNDN);
+            mpfr_mul_d(mpc_realref(s.z[i]), m, cos(ang[i]), MPFR_RNDN);
+            mpfr_mul_d(mpc_imagref(s.z[i]), m, sin(ang[i]), MPFR_RNDN);
+        }
+        mpfr_clear(m);
+    }
+    free(log2c);
+    free(lr);
+    free(ang);
+
+    int rc = FIV_OK;
+    mpfr_prec_t prec = o->double_only ? 53 : 64;
+    if (o->no_iterate) prec = o->start_prec ? o->start_prec : 128;
+    else if (!o->double_only && have_double) {
+        prec = first_prec(&s, ev, o, err, &rc);
+        if (prec > cap) prec = cap;
+    }
+    fiv_discs_t d;
+    fiv_discs_init(&d, n);
+    mpfr_t lead;
+    mpfr_init2(lead, 64);
+    while (rc == FIV_OK) {
+        state_set_prec(&s, prec);
+        rc = ev->prepare(ev->ctx, prec, err);
+        if (rc) break;
+        long sweeps = o->max_iter ? o->max_iter : (have_double || s.iterations ? 60 : 400 + 4 * n);
+        if (o->double_only || o->no_iterate) sweeps = 0; /* judged as they stand */
+        mp_sweeps(&s, ev, sweeps);
+        ev->lead_lower(ev->ctx, lead);
+        fiv_discs_compute(&d, s.z, s.ub, lead);
+        long left = judge(&s, &d, o);
+        if (left == 0 || o->double_only || o->no_iterate || prec >= cap) break;
+        mpfr_prec_t next = next_prec(&s, &d, o);
+        prec = next > cap ? cap : next;
+    }
+    if (rc == FIV_OK) {
+        out->prec_max = s.prec;
+        out->iterations += s.iterations;
+        fill_results(out, &s, &d, ev, o);
+    }
+    mpfr_clear(lead);
+    fiv_discs_clear(&d);
+    state_clear(&s);
+    return rc;
+}
+
+void fiv_roots_clear(fiv_roots_t *r)
+{
+    for (long i = 0; i < r->n; i++) {
+        mpc_clear(r->r[i].z);
+        mpfr_clear(r->r[i].radius);
+    }
+    free(r->r);
+    r->r = NULL;
+    r->n = 0;
+}
+
+static int cmp_root(const void *a, const void *b)
+{
+    const fiv_root_t *x = a, *y = b;
+    int c = mpfr_cmp(mpc_imagref(x->z), mpc_imagref(y->z));
+    if (c) return c;
+    return mpfr_cmp(mpc_realref(x->z), mpc_realref(y->z));
+}
+
+void fiv_roots_sort(fiv_roots_t *r) { qsort(r->r, (size_t)r->n, sizeof(fiv_root_t), cmp_root); }

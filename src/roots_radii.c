@@ -1,0 +1,93 @@
+#include "fiv/roots_internal.h"
+
+#include <stdlib.h>
+
+void fiv_discs_init(fiv_discs_t *d, long n)
+{
+    d->n = n;
+    d->radius = malloc(sizeof(mpfr_t) * (size_t)(n > 0 ? n : 1));
+    d->comp = malloc(sizeof(long) * (size_t)(n > 0 ? n : 1));
+    d->comp_size = malloc(sizeof(long) * (size_t)(n > 0 ? n : 1));
+    for (long i = 0; i < n; i++) mpfr_init2(d->radius[i], 64), mpfr_set_inf(d->radius[i], 1);
+}
+
+void fiv_discs_clear(fiv_discs_t *d)
+{
+    for (long i = 0; i < d->n; i++) mpfr_clear(d->radius[i]);
+    free(d->radius);
+    free(d->comp);
+    free(d->comp_size);
+}
+
+void fiv_dist_lower(mpfr_t out, const mpc_t a, const mpc_t b)
+{
+    /* Each part of a - b is rounded toward zero at 64 bits (so its modulus is not overstated), and
+     * the modulus is rounded down. */
+    mpfr_t dr, di;
+    mpfr_inits2(64, dr, di, (mpfr_ptr)0);
+    mpfr_sub(dr, mpc_realref(a), mpc_realref(b), MPFR_RNDZ);
+    mpfr_sub(di, mpc_imagref(a), mpc_imagref(b), MPFR_RNDZ);
+    mpfr_hypot(out, dr, di, MPFR_RNDD);
+    mpfr_clears(dr, di, (mpfr_ptr)0);
+}
+
+static long find(long *parent, long i)
+{
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+}
+
+void fiv_discs_compute(fiv_discs_t *d, mpc_t *z, mpfr_t *ub, const mpfr_t lead_lo)
+{
+    long n = d->n;
+    mpfr_t prod, dist, sum;
+    mpfr_inits2(64, prod, dist, sum, (mpfr_ptr)0);
+    for (long i = 0; i < n; i++) {
+        /* prod is a lower bound of |c_n| prod |z_i - z_j|, so the radius is an upper bound */
+        mpfr_set(prod, lead_lo, MPFR_RNDD);
+        for (long j = 0; j < n; j++) {
+            if (j == i) continue;
+            fiv_dist_lower(dist, z[i], z[j]);
+            mpfr_mul(prod, prod, dist, MPFR_RNDD);
+        }
+        if (mpfr_zero_p(prod) || !mpfr_number_p(ub[i])) mpfr_set_inf(d->radius[i], 1);
+        else {
+            mpfr_mul_ui(d->radius[i], ub[i], (unsigned long)n, MPFR_RNDU);
+            mpfr_div(d->radius[i], d->radius[i], prod, MPFR_RNDU);
+        }
+    }
+    long *parent = d->comp;
+    for (long i = 0; i < n; i++) parent[i] = i;
+    for (long i = 0; i < n; i++)
+        for (long j = i + 1; j < n; j++) {
+            if (find(parent, i) == find(parent, j)) continue;
+            /* discs are proven apart only when the distance exceeds the sum of radii */
+            mpfr_add(sum, d->radius[i], d->radius[j], MPFR_RNDU);
+            fiv_dist_lower(dist, z[i], z[j]);
+            if (mpfr_cmp(dist, sum) <= 0) {
+                long a = find(parent, i), b = find(parent, j);
+                if (a < b) parent[b] = a;
+                else parent[a] = b;
+            }
+        }
+    for (long i = 0; i < n; i++) d->comp_size[i] = 0;
+    for (long i = 0; i < n; i++) d->comp[i] = find(parent, i);
+    for (long i = 0; i < n; i++) d->comp_size[d->comp[i]]++;
+    for (long i = 0; i < n; i++) d->comp_size[i] = d->comp_size[d->comp[i]];
+    mpfr_clears(prod, dist, sum, (mpfr_ptr)0);
+}
+
+int fiv_discs_meets_other(const fiv_discs_t *d, mpc_t *z, const mpc_t c, const mpfr_t r, long comp)
+{
+    mpfr_t dist, sum;
+    mpfr_inits2(64, dist, sum, (mpfr_ptr)0);
+    int meets = 0;
+    for (long j = 0; j < d->n && !meets; j++) {
+        if (d->comp[j] == comp) continue;
+        mpfr_add(sum, r, d->radius[j], MPFR_RNDU);
+        fiv_dist_lower(dist, c, z[j]);
+        meets = mpfr_cmp(dist, sum) <= 0;
+    }
+    mpfr_clears(dist, sum, (mpfr_ptr)0);
+    return meets;
+}

@@ -1,0 +1,23 @@
+# One executable per test file; each registers as a ctest test of the same name.
+# Tests find the shared peer suite through FIV_SHARED_DIR (../shared beside the checkout).
+get_filename_component(FIV_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOLUTE)
+file(GLOB FIV_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
+add_library(fivtestutil STATIC ${CMAKE_CURRENT_SOURCE_DIR}/util/testutil.c)
+target_link_libraries(fivtestutil PUBLIC fivlib)
+target_include_directories(fivtestutil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/util)
+target_compile_definitions(fivtestutil PUBLIC FIV_SHARED_DIR="${FIV_SHARED_DIR}"
+                           FIV_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FIV_BINARY="$<TARGET_FILE:fiv>")
+foreach(src ${FIV_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE fivtestutil)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()
+# Command-line tests: shell scripts run against the built program.
+file(GLOB FIV_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli_*.sh)
+foreach(script ${FIV_CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME ${name} COMMAND bash ${script} $<TARGET_FILE:fiv> ${FIV_SHARED_DIR})
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+endforeach()

@@ -1,0 +1,141 @@
+#include "testutil.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+void fiv_test_begin(fiv_test_t *t, const char *name)
+{
+    const char *env = getenv("FIV_TEST_SEED");
+    t->name = name;
+    t->checks = 0;
+    t->failures = 0;
+    t->seed = env ? strtoul(env, NULL, 10) : 20261214UL;
+    t->rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(t->rng, t->seed);
+}
+
+int fiv_test_end(fiv_test_t *t)
+{
+    printf("%s: %ld passed, %ld failed\n", t->name, t->checks - t->failures, t->failures);
+    if (t->failures) printf("%s: seed %lu (set FIV_TEST_SEED to reproduce)\n", t->name, t->seed);
+    gsl_rng_free(t->rng);
+    return t->failures ? 1 : 0;
+}
+
+int fiv_test_skip(fiv_test_t *t, const char *why)
+{
+    printf("%s: skipped: %s\n", t->name, why);
+    gsl_rng_free(t->rng);
+    return 77;
+}
+
+double fiv_test_uniform(fiv_test_t *t, double lo, double hi)
+{
+    return lo + (hi - lo) * gsl_rng_uniform(t->rng);
+}
+
+double fiv_test_loguniform(fiv_test_t *t, double lo, double hi)
+{
+    return exp(fiv_test_uniform(t, log(lo), log(hi)));
+}
+
+long fiv_test_int(fiv_test_t *t, long lo, long hi)
+{
+    return lo + (long)gsl_rng_uniform_int(t->rng, (unsigned long)(hi - lo + 1));
+}
+
+int fiv_test_shared(char *buf, size_t size, const char *sub)
+{
+    struct stat st;
+    snprintf(buf, size, "%s/%s", FIV_SHARED_DIR, sub);
+    return stat(buf, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) return strdup("");
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *s = malloc((size_t)n + 1);
+    size_t got = fread(s, 1, (size_t)n, f);
+    s[got] = '\0';
+    fclose(f);
+    return s;
+}
+
+int fiv_test_run(const char *cmd, char **out, char **err)
+{
+    char o[] = "/tmp/fivtest_outXXXXXX", e[] = "/tmp/fivtest_errXXXXXX";
+    int fo = mkstemp(o), fe = mkstemp(e);
+    if (fo < 0 || fe < 0) return -1;
+    close(fo);
+    close(fe);
+    size_t len = strlen(cmd) + strlen(o) + strlen(e) + 32;
+    char *full = malloc(len);
+    snprintf(full, len, "%s >%s 2>%s", cmd, o, e);
+    int rc = system(full);
+    free(full);
+    if (out) *out = slurp(o);
+    if (err) *err = slurp(e);
+    remove(o);
+    remove(e);
+    if (rc == -1 || !WIFEXITED(rc)) return -1;
+    return WEXITSTATUS(rc);
+}
+
+void fiv_test_random_model(fiv_test_t *t, fiv_model_t *m, long n, int kn_inf, int kt_inf, int eps_zero)
+{
+    fiv_table_t tab;
+    tab.n = (size_t)n;
+    tab.modes = calloc((size_t)n, sizeof(fiv_mode_t));
+    for (long j = 0; j < n; j++) {
+        fiv_mode_t *md = &tab.modes[j];
+        md->sub = j % 3 ? FIV_DISC : FIV_PIN;
+        md->number = (int)j + 1;
+        snprintf(md->name, sizeof md->name, "%s%ld", md->sub == FIV_PIN ? "pin" : "disc", j + 1);
+        fiv_num_from_double(&md->f_hz, fiv_test_loguniform(t, 20, 15000));
+        fiv_num_from_double(&md->a11, fiv_test_uniform(t, 0.05, 9));
+        fiv_num_from_double(&md->a12, fiv_test_uniform(t, -15, 15));
+        fiv_num_from_double(&md->a22, fiv_test_uniform(t, 0.01, 60));
+        fiv_num_from_double(&md->zeta, fiv_test_uniform(t, 0, 0.02));
+        md->has_zeta = 1;
+    }
+    fiv_contact_t c;
+    fiv_contact_default(&c);
+    double mu = fiv_test_uniform(t, 0.3, 0.7) * (gsl_rng_uniform(t->rng) < 0.5 ? -1 : 1);
+    fiv_num_from_double(&c.mu, mu);
+    if (kn_inf) fiv_num_from_double(&c.kn, INFINITY);
+    else fiv_num_from_double(&c.kn, fiv_test_loguniform(t, 1e5, 1e8));
+    if (kt_inf) fiv_num_from_double(&c.kt, INFINITY);
+    else fiv_num_from_double(&c.kt, fiv_test_loguniform(t, 1e5, 1e8));
+    fiv_num_from_double(&c.epsN0, eps_zero ? 0.0 : fiv_test_uniform(t, 1, 30));
+    fiv_err_t err;
+    if (fiv_model_init(m, &tab, &c, &err)) {
+        fprintf(stderr, "fiv_test_random_model: %s\n", err.msg);
+        abort();
+    }
+    fiv_table_clear(&tab);
+}
+
+void fiv_test_table1_model(fiv_model_t *m, const char *mu, const char *kn, const char *epsN0,
+                           const char *zeta)
+{
+    fiv_table_t tab;
+    fiv_contact_t c;
+    fiv_err_t err;
+    fiv_contact_default(&c);
+    if (fiv_table_default(&tab, &err) || fiv_num_parse(&c.mu, mu, &err) ||
+        fiv_num_parse_or_inf(&c.kn, kn, &err) || fiv_num_parse_or_inf(&c.kt, kn, &err) ||
+        fiv_num_parse(&c.epsN0, epsN0, &err) || fiv_num_parse(&c.zeta, zeta, &err) ||
+        fiv_model_init(m, &tab, &c, &err)) {
+        fprintf(stderr, "fiv_test_table1_model: %s\n", err.msg);
+        abort();
+    }
+    fiv_table_clear(&tab);
+}

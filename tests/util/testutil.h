@@ -1,0 +1,60 @@
+/* A small property-test harness: checks counted per test, failures printed with their context,
+ * a seeded random generator (seed from FIV_TEST_SEED, else fixed) so failures reproduce. */
+#ifndef FIV_TESTUTIL_H
+#define FIV_TESTUTIL_H
+
+#include <gsl/gsl_rng.h>
+#include <stdio.h>
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+typedef struct {
+    const char *name;
+    long checks;
+    long failures;
+    gsl_rng *rng;
+    unsigned long seed;
+} fiv_test_t;
+
+void fiv_test_begin(fiv_test_t *t, const char *name);
+/* Prints "NAME: N passed, N failed" and returns the process exit status (0 when none failed). */
+int fiv_test_end(fiv_test_t *t);
+/* Exit status 77 (ctest's skip) with a message saying why. */
+int fiv_test_skip(fiv_test_t *t, const char *why);
+
+#define FIV_CHECK(t, cond, ...)                                                   \
+    do {                                                                          \
+        (t)->checks++;                                                            \
+        if (!(cond)) {                                                            \
+            (t)->failures++;                                                      \
+            fprintf(stderr, "%s:%d: check failed: %s: ", __FILE__, __LINE__, #cond); \
+            fprintf(stderr, __VA_ARGS__);                                         \
+            fputc('\n', stderr);                                                  \
+        }                                                                         \
+    } while (0)
+
+/* Uniform in [lo, hi). */
+double fiv_test_uniform(fiv_test_t *t, double lo, double hi);
+/* Log-uniform in [lo, hi), lo > 0. */
+double fiv_test_loguniform(fiv_test_t *t, double lo, double hi);
+long fiv_test_int(fiv_test_t *t, long lo, long hi); /* inclusive */
+
+/* Path of a folder under ../shared (FIV_SHARED_DIR) in buf; returns 1 when it exists. */
+int fiv_test_shared(char *buf, size_t size, const char *sub);
+
+/* Runs a shell command, capturing stdout and stderr into malloc'd strings (NUL-terminated).
+ * Returns the exit status, or -1 when it could not run. */
+int fiv_test_run(const char *cmd, char **out, char **err);
+
+#endif
+
+#include "fiv/model.h"
+/* A random model of n modes: frequencies log-uniform in 20 Hz .. 15 kHz (distinct), modal products
+ * of both signs with the magnitudes of Table 1, zeta uniform in [0, 0.02]; contact parameters
+ * mu in +-[0.3, 0.7], k log-uniform in 1e5 .. 1e8 unless rigid, epsN0 in 1 .. 30 unless zero. */
+void fiv_test_random_model(fiv_test_t *t, fiv_model_t *m, long n, int kn_inf, int kt_inf, int eps_zero);
+/* Table 1 with the given contact parameters (kt = kn; "inf" allowed). */
+void fiv_test_table1_model(fiv_model_t *m, const char *mu, const char *kn, const char *epsN0,
+                           const char *zeta);

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Installs the Debian packages fiv needs that are missing (build, test, charts). Sourced by run.sh and
+# test.sh; a no-op when everything is there.
+fiv_install_deps() {
+    local pkgs=(cmake make gcc pkg-config libgmp-dev libmpfr-dev libmpc-dev libgsl-dev gnuplot-nox valgrind "$@")
+    local missing=()
+    for p in "${pkgs[@]}"; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+    done
+    if [ ${#missing[@]} -gt 0 ]; then
+        echo "fiv: installing ${missing[*]}" >&2
+        local sudo=""
+        [ "$(id -u)" -ne 0 ] && sudo="sudo"
+        $sudo apt-get update -qq >&2 && $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >&2
+    fi
+}
