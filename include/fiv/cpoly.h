@@ -4,6 +4,7 @@
 #ifndef FIV_CPOLY_H
 #define FIV_CPOLY_H
 
+#include <complex.h> /* before mpc.h, which then declares mpc_set_dc */
 #include <mpc.h>
 #include "fiv/error.h"
 

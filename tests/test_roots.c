@@ -1,0 +1,290 @@
+/* Properties of the Aberth engine with the coefficient evaluator (roots.h, eval_poly.h). */
+#include <math.h>
+#include <stdlib.h>
+
+#include "fiv/eval_poly.h"
+#include "fiv/roots.h"
+#include "testutil.h"
+
+/* p = c * prod (s - r_i), computed exactly (the precision holds every product of the double roots). */
+static void poly_from_roots(fiv_cpoly_t *p, const double complex *r, long n, mpfr_prec_t prec)
+{
+    fiv_cpoly_init(p, n, prec);
+    mpc_set_ui(p->c[0], 1, MPC_RNDNN);
+    mpc_t t, root;
+    mpc_init2(t, prec);
+    mpc_init2(root, 64);
+    for (long i = 0; i < n; i++) {
+        mpc_set_dc(root, r[i], MPC_RNDNN);
+        for (long k = i + 1; k >= 0; k--) { /* c_k <- c_{k-1} - r c_k */
+            if (k <= i) mpc_mul(t, p->c[k], root, MPC_RNDNN), mpc_neg(t, t, MPC_RNDNN);
+            else mpc_set_ui(t, 0, MPC_RNDNN);
+            if (k >= 1) mpc_add(t, t, p->c[k - 1], MPC_RNDNN);
+            mpc_set(p->c[k], t, MPC_RNDNN);
+        }
+    }
+    p->is_real = 1;
+    for (long k = 0; k <= n; k++) p->is_real &= mpfr_zero_p(mpc_imagref(p->c[k])) != 0;
+    mpc_clear(t);
+    mpc_clear(root);
+}
+
+typedef struct {
+    long found_in_disc;   /* true roots inside some returned disc, each disc used at most its count */
+    long ok, cluster, uncertified;
+    double worst_rel;     /* max relative distance true root - its disc centre */
+} check_t;
+
+/* Every true root must lie in a returned disc (matching a disc to at most cluster_size roots). */
+static check_t check_roots(const fiv_roots_t *res, const double complex *truth, long n)
+{
+    check_t c = {0, 0, 0, 0, 0};
+    long *used = calloc((size_t)res->n, sizeof(long));
+    mpc_t z;
+    mpfr_t d, rel;
+    mpc_init2(z, 64);
+    mpfr_inits2(64, d, rel, (mpfr_ptr)0);
+    for (long i = 0; i < n; i++) {
+        mpc_set_dc(z, truth[i], MPC_RNDNN);
+        long best = -1;
+        double bestd = INFINITY;
+        for (long j = 0; j < res->n; j++) {
+            if (used[j] >= res->r[j].cluster_size) continue;
+            mpc_t diff;
+            mpc_init2(diff, mpc_get_prec(res->r[j].z) + 64);
+            mpc_sub(diff, res->r[j].z, z, MPC_RNDNN);
+            mpc_abs(d, diff, MPFR_RNDN);
+            mpc_clear(diff);
+            if (mpfr_cmp(d, res->r[j].radius) <= 0 && mpfr_get_d(d, MPFR_RNDN) <= bestd) {
+                best = j;
+                bestd = mpfr_get_d(d, MPFR_RNDN);
+            }
+        }
+        if (best >= 0) {
+            used[best]++;
+            c.found_in_disc++;
+            double r = bestd / cabs(truth[i]);
+            if (r > c.worst_rel) c.worst_rel = r;
+        }
+    }
+    for (long j = 0; j < res->n; j++) {
+        c.ok += res->r[j].status == FIV_ROOT_OK;
+        c.cluster += res->r[j].status == FIV_ROOT_CLUSTER;
+        c.uncertified += res->r[j].status == FIV_ROOT_UNCERTIFIED;
+    }
+    mpc_clear(z);
+    mpfr_clears(d, rel, (mpfr_ptr)0);
+    free(used);
+    return c;
+}
+
+static int solve(fiv_roots_t *res, const fiv_cpoly_t *p, long digits)
+{
+    fiv_fixed_source_t fs;
+    fiv_coef_source_t src;
+    fiv_fixed_source_init(&fs, &src, p, "test polynomial");
+    fiv_eval_poly_t *ep;
+    fiv_eval_t ev;
+    fiv_err_t err;
+    int rc = fiv_eval_poly_new(&ep, &ev, &src, &err);
+    if (!rc) {
+        fiv_roots_opts_t o;
+        fiv_roots_opts_default(&o);
+        o.digits = digits;
+        rc = fiv_roots_solve(res, &ev, &o, &err);
+        fiv_eval_poly_free(ep);
+    }
+    if (rc) fprintf(stderr, "solve: %s\n", err.msg);
+    fiv_fixed_source_clear(&fs);
+    return rc;
+}
+
+/* Property: for random known roots (conjugate pairs and real roots, moduli from 1e-100 to 1e100,
+ * some in tight clusters), every true root lies in a returned disc and the discs meet the digits. */
+static void random_known_roots(fiv_test_t *t)
+{
+    for (int trial = 0; trial < 40; trial++) {
+        long n = fiv_test_int(t, 1, 24);
+        double complex *r = malloc(sizeof(double complex) * (size_t)n);
+        double span = trial < 20 ? 1e3 : 1e100;
+        long i = 0;
+        while (i < n) {
+            double mod = fiv_test_loguniform(t, 1 / span, span), th = fiv_test_uniform(t, 0.1, 3.0);
+            int kind = (int)fiv_test_int(t, 0, 3);
+            if (kind == 0 || i == n - 1) r[i++] = mod * (fiv_test_uniform(t, 0, 1) < 0.5 ? -1 : 1);
+            else {
+                r[i++] = mod * (cos(th) + I * sin(th));
+                r[i] = conj(r[i - 1]);
+                i++;
+                if (kind == 3 && i + 2 <= n) { /* a close pair: 1e-8 relative apart */
+                    r[i] = r[i - 2] * (1 + 1e-8);
+                    r[i + 1] = conj(r[i]);
+                    i += 2;
+                }
+            }
+        }
+        fiv_cpoly_t p;
+        /* exact: every product of n double roots spanning 2^+-333 fits in (53 + 700) n bits */
+        poly_from_roots(&p, r, n, (mpfr_prec_t)(753 * n + 128));
+        fiv_roots_t res;
+        if (solve(&res, &p, 16) == 0) {
+            check_t c = check_roots(&res, r, n);
+            FIV_CHECK(t, c.found_in_disc == n, "trial %d n=%ld: %ld of %ld true roots in their discs", trial, n,
+                      c.found_in_disc, n);
+            FIV_CHECK(t, c.ok == n, "trial %d n=%ld: %ld ok %ld cluster %ld uncertified", trial, n, c.ok,
+                      c.cluster, c.uncertified);
+            FIV_CHECK(t, c.worst_rel < 1e-15, "trial %d: worst relative error %.3e", trial, c.worst_rel);
+            /* conjugate symmetry: a real polynomial's computed roots, conjugated, are roots again */
+            long real_marked = 0;
+            for (long j = 0; j < res.n; j++) real_marked += res.r[j].is_real;
+            long real_true = 0;
+            for (long j = 0; j < n; j++) real_true += cimag(r[j]) == 0;
+            FIV_CHECK(t, real_marked == real_true, "trial %d: %ld roots certified real, %ld are", trial,
+                      real_marked, real_true);
+            fiv_roots_clear(&res);
+        }
+        fiv_cpoly_clear(&p);
+        free(r);
+    }
+}
+
+/* Property: a root of multiplicity k ends as one cluster of k roots whose disc holds the root, and
+ * the solver terminates (no endless loop); simple roots beside it stay ok. */
+static void multiple_root(fiv_test_t *t)
+{
+    long ks[] = {2, 3, 5, 8};
+    for (int q = 0; q < 4; q++) {
+        long k = ks[q], n = k + 3;
+        double complex *r = malloc(sizeof(double complex) * (size_t)n);
+        for (long i = 0; i < k; i++) r[i] = 1.5;
+        r[k] = -2;
+        r[k + 1] = 0.5 + 3 * I;
+        r[k + 2] = 0.5 - 3 * I;
+        fiv_cpoly_t p;
+        poly_from_roots(&p, r, n, 2048);
+        fiv_roots_t res;
+        if (solve(&res, &p, 16) == 0) {
+            check_t c = check_roots(&res, r, n);
+            FIV_CHECK(t, c.found_in_disc == n, "multiplicity %ld: %ld of %ld in discs", k, c.found_in_disc, n);
+            FIV_CHECK(t, c.cluster == k && c.ok == 3, "multiplicity %ld: %ld cluster, %ld ok", k, c.cluster, c.ok);
+            fiv_roots_clear(&res);
+        }
+        fiv_cpoly_clear(&p);
+        free(r);
+    }
+}
+
+/* Sets p from decimal coefficients (ascending). */
+static void poly_from_text(fiv_cpoly_t *p, const char *const *c, long n, mpfr_prec_t prec)
+{
+    fiv_cpoly_init(p, n, prec);
+    for (long k = 0; k <= n; k++) mpc_set_str(p->c[k], c[k], 10, MPC_RNDNN);
+}
+
+/* The polynomials MPSolve 3.2.1 fails on (issue 3): a cubic with coefficients 1e-295 .. 1e185 whose real
+ * root is near -2.05e480, and a quadratic with roots near 8.8e301 and -3.2e-567. Each must come out
+ * certified, real where real, and agree with an independent closed-form value. */
+static void mpsolve_failures(fiv_test_t *t)
+{
+    const char *cubic[] = {"7.925965171636945e+112", "-1.6583144507216154e-264", "6.734565977709723e+185",
+                           "3.2842919874852823e-295"};
+    const char *quad[] = {"9.143252377413755e-293", "2.8756624916409617e+274", "-3.276309880154409e-28"};
+    fiv_cpoly_t p;
+    fiv_roots_t res;
+    poly_from_text(&p, cubic, 3, 64); /* the decimals rounded to 64 bits are the polynomial tested */
+    if (solve(&res, &p, 16) == 0) {
+        long ok = 0, real = 0;
+        for (long i = 0; i < res.n; i++) ok += res.r[i].status == FIV_ROOT_OK, real += res.r[i].is_real;
+        FIV_CHECK(t, ok == 3 && real == 1, "cubic: %ld ok, %ld real", ok, real);
+        /* the real root is about -c2/c3 (the other two are tiny against it) */
+        mpfr_t ref, d;
+        mpfr_inits2(256, ref, d, (mpfr_ptr)0);
+        mpfr_div(ref, mpc_realref(p.c[2]), mpc_realref(p.c[3]), MPFR_RNDN);
+        mpfr_neg(ref, ref, MPFR_RNDN);
+        int found = 0;
+        for (long i = 0; i < res.n; i++) {
+            if (!res.r[i].is_real) continue;
+            mpfr_sub(d, mpc_realref(res.r[i].z), ref, MPFR_RNDN);
+            mpfr_div(d, d, ref, MPFR_RNDN);
+            found = fabs(mpfr_get_d(d, MPFR_RNDN)) < 1e-15 && mpfr_get_exp(ref) > 1590;
+        }
+        FIV_CHECK(t, found, "cubic: real root near -2.05e480 %s", "not found");
+        mpfr_clears(ref, d, (mpfr_ptr)0);
+        fiv_roots_clear(&res);
+    }
+    fiv_cpoly_clear(&p);
+    poly_from_text(&p, quad, 2, 64);
+    if (solve(&res, &p, 16) == 0) {
+        /* closed form at 512 bits: z = (-b -+ sqrt(b^2 - 4ac)) / 2a, small one as 2c / (-b - sqrt) */
+        mpfr_t a, b, c, disc, big, small, d;
+        mpfr_inits2(512, a, b, c, disc, big, small, d, (mpfr_ptr)0);
+        mpfr_set(a, mpc_realref(p.c[2]), MPFR_RNDN);
+        mpfr_set(b, mpc_realref(p.c[1]), MPFR_RNDN);
+        mpfr_set(c, mpc_realref(p.c[0]), MPFR_RNDN);
+        mpfr_sqr(disc, b, MPFR_RNDN);
+        mpfr_mul(d, a, c, MPFR_RNDN);
+        mpfr_mul_2ui(d, d, 2, MPFR_RNDN);
+        mpfr_sub(disc, disc, d, MPFR_RNDN);
+        mpfr_sqrt(disc, disc, MPFR_RNDN);
+        mpfr_add(d, b, disc, MPFR_RNDN);
+        mpfr_neg(d, d, MPFR_RNDN);            /* q = -(b + sqrt) (b > 0) */
+        mpfr_div(big, d, a, MPFR_RNDN);
+        mpfr_mul(a, a, a, MPFR_RNDN);         /* reuse: small = 2c / q */
+        mpfr_mul_2ui(c, c, 1, MPFR_RNDN);
+        mpfr_div(small, c, d, MPFR_RNDN);
+        mpfr_mul_2ui(big, big, 1, MPFR_RNDN);
+        mpfr_div_2ui(big, big, 2, MPFR_RNDN); /* big = q / a */
+        mpfr_div_2ui(small, small, 0, MPFR_RNDN);
+        long good = 0;
+        for (long i = 0; i < res.n; i++) {
+            const mpfr_t *ref = mpfr_cmpabs_ui(mpc_realref(res.r[i].z), 1) > 0 ? &big : &small;
+            mpfr_sub(d, mpc_realref(res.r[i].z), *ref, MPFR_RNDN);
+            mpfr_div(d, d, *ref, MPFR_RNDN);
+            good += res.r[i].status == FIV_ROOT_OK && res.r[i].is_real && fabs(mpfr_get_d(d, MPFR_RNDN)) < 1e-15;
+        }
+        FIV_CHECK(t, good == 2, "quadratic: %ld of 2 roots ok, real and right", good);
+        mpfr_clears(a, b, c, disc, big, small, d, (mpfr_ptr)0);
+        fiv_roots_clear(&res);
+    }
+    fiv_cpoly_clear(&p);
+}
+
+/* Property: c_0 = ... = c_{z-1} = 0 gives z roots exactly 0 with radius 0; degree 1 and 2 exact. */
+static void zero_roots_and_low_degree(fiv_test_t *t)
+{
+    double complex r[6] = {0, 0, 0, 2, -3, 0.25};
+    fiv_cpoly_t p;
+    poly_from_roots(&p, r, 6, 512);
+    fiv_roots_t res;
+    if (solve(&res, &p, 30) == 0) {
+        long zeros = 0;
+        for (long i = 0; i < res.n; i++)
+            zeros += mpc_cmp_si_si(res.r[i].z, 0, 0) == 0 && mpfr_zero_p(res.r[i].radius);
+        check_t c = check_roots(&res, r, 6);
+        FIV_CHECK(t, zeros == 3 && c.found_in_disc == 6 && c.ok == 6, "zero roots: %ld exact zeros", zeros);
+        fiv_roots_clear(&res);
+    }
+    fiv_cpoly_clear(&p);
+    for (long n = 1; n <= 2; n++) {
+        double complex q[2] = {-0.1, 7e5};
+        poly_from_roots(&p, q, n, 512);
+        if (solve(&res, &p, 40) == 0) {
+            check_t c = check_roots(&res, q, n);
+            FIV_CHECK(t, c.found_in_disc == n && c.ok == n, "degree %ld: %ld ok", n, c.ok);
+            fiv_roots_clear(&res);
+        }
+        fiv_cpoly_clear(&p);
+    }
+}
+
+int main(void)
+{
+    fiv_test_t t;
+    fiv_test_begin(&t, "test_roots");
+    random_known_roots(&t);
+    multiple_root(&t);
+    mpsolve_failures(&t);
+    zero_roots_and_low_degree(&t);
+    mpfr_free_cache();
+    return fiv_test_end(&t);
+}
