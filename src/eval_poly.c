@@ -98,26 +98,44 @@ static void abs_eval(void *ctx, const mpc_t z, mpfr_t out)
     mpfr_clear(az);
 }
 
+/* v <- v z + c, by four real products: MPC's correctly rounded product (exact fused forms) costs
+ * several times more, and the error bound below allows for the plain one. */
+static void mul_add(mpc_t v, const mpc_t z, mpc_srcptr c, int c_real, mpfr_t t1, mpfr_t t2, mpfr_t t3)
+{
+    mpfr_mul(t1, mpc_realref(v), mpc_realref(z), MPFR_RNDN);
+    mpfr_mul(t2, mpc_imagref(v), mpc_imagref(z), MPFR_RNDN);
+    mpfr_mul(t3, mpc_realref(v), mpc_imagref(z), MPFR_RNDN);
+    mpfr_mul(mpc_imagref(v), mpc_imagref(v), mpc_realref(z), MPFR_RNDN);
+    mpfr_add(mpc_imagref(v), mpc_imagref(v), t3, MPFR_RNDN);
+    mpfr_sub(mpc_realref(v), t1, t2, MPFR_RNDN);
+    if (c) {
+        mpfr_add(mpc_realref(v), mpc_realref(v), mpc_realref(c), MPFR_RNDN);
+        if (!c_real) mpfr_add(mpc_imagref(v), mpc_imagref(v), mpc_imagref(c), MPFR_RNDN);
+    }
+}
+
 static void eval_mp(void *ctx, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err)
 {
     const fiv_eval_poly_t *ep = ctx;
     const fiv_cpoly_t *q = &ep->cur;
+    mpfr_t t1, t2, t3;
+    mpfr_prec_t wp = mpc_get_prec(p);
+    mpfr_inits2(wp, t1, t2, t3, (mpfr_ptr)0);
     mpc_set(p, q->c[q->degree], MPC_RNDNN);
     mpc_set_ui(dp, 0, MPC_RNDNN);
     for (long k = q->degree - 1; k >= 0; k--) {
-        mpc_mul(dp, dp, z, MPC_RNDNN);
-        mpc_add(dp, dp, p, MPC_RNDNN);
-        mpc_mul(p, p, z, MPC_RNDNN);
-        if (q->is_real) mpc_add_fr(p, p, mpc_realref(q->c[k]), MPC_RNDNN);
-        else mpc_add(p, p, q->c[k], MPC_RNDNN);
+        mul_add(dp, z, p, 0, t1, t2, t3);
+        mul_add(p, z, q->c[k], q->is_real, t1, t2, t3);
     }
-    /* Horner's forward error in complex arithmetic is below 3 n u sum|c_k||z|^k (u = 2^-prec);
-     * (4n + 8) u covers it with room, plus the coefficients' own error against the exact ones. */
+    mpfr_clears(t1, t2, t3, (mpfr_ptr)0);
+    /* Each Horner step, v z (four rounded products, two rounded sums) then + c_k, errs by at most
+     * about 5u |v||z| + u |c_k| in modulus (u = 2^-prec), so the total stays below 6 n u sum|c_k||z|^k;
+     * (8n + 8) u covers it with room, plus the coefficients' own error against the exact ones. */
     mpfr_t g;
     mpfr_init2(g, 64);
     abs_eval(ctx, z, err);
-    mpfr_set_ui(g, (unsigned long)(4 * q->degree + 8), MPFR_RNDU);
-    mpfr_mul_2si(g, g, -(long)q->prec, MPFR_RNDU);
+    mpfr_set_ui(g, (unsigned long)(8 * q->degree + 8), MPFR_RNDU);
+    mpfr_mul_2si(g, g, -(long)(wp < q->prec ? wp : q->prec), MPFR_RNDU);
     mpfr_add_d(g, g, q->coef_relerr * (1 + 1e-10), MPFR_RNDU);
     mpfr_mul(err, err, g, MPFR_RNDU);
     mpfr_clear(g);

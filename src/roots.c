@@ -163,6 +163,31 @@ static void evaluate(state_t *s, long i, const fiv_eval_t *ev, mpc_t p, mpc_t dp
     mpfr_clear(ap);
 }
 
+/* A = sum_{j != i} 1 / (z_i - z_j). The sum only steers the iteration (the certificate does not use
+ * it), so it is formed in double from double copies zd of the approximations, except for pairs that
+ * double cannot tell apart or represent, which take the exact difference rounded to 64 bits. */
+static void aberth_sum(mpc_t A, const state_t *s, long i, const double complex *zd, mpc_t d)
+{
+    double ar = 0, ai = 0, zr = creal(zd[i]), zi = cimag(zd[i]);
+    int zi_ok = isfinite(zr) && isfinite(zi) && (zr != 0 || zi != 0);
+    mpc_set_ui(A, 0, MPC_RNDNN);
+    for (long j = 0; j < s->n; j++) {
+        if (j == i) continue;
+        double dr = zr - creal(zd[j]), di = zi - cimag(zd[j]), q = dr * dr + di * di;
+        if (zi_ok && q > 0x1p-900 * (zr * zr + zi * zi) && isfinite(q)) {
+            ar += dr / q;
+            ai -= di / q;
+            continue;
+        }
+        mpc_sub(d, s->z[i], s->z[j], MPC_RNDNN); /* correctly rounded from the exact difference */
+        if (mpc_cmp_si_si(d, 0, 0) == 0) continue;
+        mpc_ui_div(d, 1, d, MPC_RNDNN);
+        mpc_add(A, A, d, MPC_RNDNN);
+    }
+    mpfr_add_d(mpc_realref(A), mpc_realref(A), ar, MPFR_RNDN);
+    mpfr_add_d(mpc_imagref(A), mpc_imagref(A), ai, MPFR_RNDN);
+}
+
 /* Aberth sweeps at the current precision over the roots not final, until each is at its noise level
  * or max_sweeps is reached. Corrections N / (1 - N A) need only 64 bits: they are small against z. */
 static void mp_sweeps(state_t *s, const fiv_eval_t *ev, long max_sweeps)
@@ -178,6 +203,8 @@ static void mp_sweeps(state_t *s, const fiv_eval_t *ev, long max_sweeps)
     mpc_init2(t, 64);
     mpfr_init2(err, 64);
     for (long i = 0; i < n; i++) s->at_noise[i] = 0, s->fresh[i] = 0;
+    double complex *zd = malloc(sizeof(double complex) * (size_t)n);
+    for (long i = 0; i < n; i++) zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
     for (long sweep = 0; sweep < max_sweeps; sweep++) {
         long active = 0;
         for (long i = 0; i < n; i++) {
@@ -185,23 +212,18 @@ static void mp_sweeps(state_t *s, const fiv_eval_t *ev, long max_sweeps)
             evaluate(s, i, ev, p, dp, err, N);
             if (s->at_noise[i]) continue;
             active++;
-            mpc_set_ui(A, 0, MPC_RNDNN);
-            for (long j = 0; j < n; j++) {
-                if (j == i) continue;
-                mpc_sub(d, s->z[i], s->z[j], MPC_RNDNN); /* correctly rounded from the exact difference */
-                if (mpc_cmp_si_si(d, 0, 0) == 0) continue;
-                mpc_ui_div(d, 1, d, MPC_RNDNN);
-                mpc_add(A, A, d, MPC_RNDNN);
-            }
+            aberth_sum(A, s, i, zd, d);
             mpc_mul(t, N, A, MPC_RNDNN);
             mpc_ui_sub(t, 1, t, MPC_RNDNN);
             if (mpc_cmp_si_si(t, 0, 0) != 0) mpc_div(N, N, t, MPC_RNDNN);
             mpc_sub(s->z[i], s->z[i], N, MPC_RNDNN);
+            zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
             s->fresh[i] = 0;
             s->iterations++;
         }
         if (active == 0) break;
     }
+    free(zd);
     /* ub must describe the approximations as they now stand */
     for (long i = 0; i < n; i++)
         if (!s->final[i] && !s->fresh[i]) evaluate(s, i, ev, p, dp, err, N);

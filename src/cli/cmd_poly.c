@@ -116,10 +116,11 @@ int cmd_poly(int argc, char **argv)
     cli_out_open(&out);
     const char *cm = mpsolve ? "!" : "#";
     const char *factor = mo.f == FIV_FUNC_D ? "D(s) P(s)" : mo.f == FIV_FUNC_E2 ? "E2(s) P(s)"
-                                                                                : "E1(s) P(s) Q(s)";
+                       : m.reduced_poles ? "E1(s) P(s) Q(s)" : "E1(s) P(s)^2";
     fprintf(out.f, "%s fiv poly: p_%s(s) = %s, s = i omega (1/s); P = prod_j (s^2 + 2 zeta_j w_j s + w_j^2)%s\n",
             cm, fiv_func_name(mo.f), factor,
-            mo.f == FIV_FUNC_E1 ? ", Q = prod of den_j over modes with a11 a22 != a12^2 (their double poles)" : "");
+            mo.f == FIV_FUNC_E1 && m.reduced_poles
+                ? ", Q = prod of den_j over modes with a11 a22 != a12^2 (their double poles)" : "");
     char prefix[4];
     snprintf(prefix, sizeof prefix, "%s ", cm);
     cli_model_describe(out.f, prefix, &m, &mo);

@@ -20,7 +20,7 @@ int main(int argc, char **argv)
 {
     int rc;
     if (argc < 2) {
-        usage(stderr);
+        fputs("fiv: no command given (expected poly or roots; fiv --help for usage)\n", stderr);
         return EXIT_BAD_INPUT;
     }
     if (!strcmp(argv[1], "poly")) rc = cmd_poly(argc - 1, argv + 1);

@@ -1,3 +1,4 @@
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -26,8 +27,10 @@ const char *cli_value(int argc, char **argv, int *i, fiv_err_t *err)
 int cli_parse_long(long *out, const char *opt, const char *text, long lo, long hi, fiv_err_t *err)
 {
     char *end;
+    errno = 0;
     long v = strtol(text, &end, 10);
     if (!*text || *end) return fiv_err_set(err, FIV_EINPUT, "%s: '%s' is not an integer", opt, text);
+    if (errno == ERANGE) return fiv_err_set(err, FIV_EINPUT, "%s: %s is out of range [%ld, %ld]", opt, text, lo, hi);
     if (v < lo || v > hi) return fiv_err_set(err, FIV_EINPUT, "%s: %ld is out of range [%ld, %ld]", opt, v, lo, hi);
     *out = v;
     return FIV_OK;
