@@ -280,8 +280,8 @@ static void component_disc(mpc_t c, mpfr_t R, const state_t *s, const fiv_discs_
 }
 
 /* Marks final the roots that meet the goal: an isolated disc with the digits asked, or a cluster whose
- * enclosing disc has had the digits asked for two precision levels (one more level to let close but
- * distinct roots separate; a multiple root never will). Returns the number of roots not final. */
+ * enclosing disc has had the digits asked for three precision levels (two more doublings let close but
+ * distinct roots separate, as Mignotte's pair 1e-30 apart does; a multiple root never will). Returns the number of roots not final. */
 static long judge(state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o)
 {
     long left = 0;
@@ -301,7 +301,7 @@ static long judge(state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o)
             for (long j = i; j < s->n; j++) {
                 if (d->comp[j] != i) continue;
                 s->cluster_met[j] = met ? s->cluster_met[j] + 1 : 0;
-                if (s->cluster_met[j] >= 2) s->final[j] = 1;
+                if (s->cluster_met[j] >= 3) s->final[j] = 1;
             }
         }
     }
