@@ -165,7 +165,8 @@ static void evaluate(state_t *s, long i, const fiv_eval_t *ev, mpc_t p, mpc_t dp
 
 /* A = sum_{j != i} 1 / (z_i - z_j). The sum only steers the iteration (the certificate does not use
  * it), so it is formed in double from double copies zd of the approximations, except for pairs that
- * double cannot tell apart or represent, which take the exact difference rounded to 64 bits. */
+ * double cannot tell apart (closer than 2^-30 relative: their double difference is rounding noise)
+ * or represent, which take the exact difference rounded to 64 bits. */
 static void aberth_sum(mpc_t A, const state_t *s, long i, const double complex *zd, mpc_t d)
 {
     double ar = 0, ai = 0, zr = creal(zd[i]), zi = cimag(zd[i]);
@@ -174,7 +175,7 @@ static void aberth_sum(mpc_t A, const state_t *s, long i, const double complex *
     for (long j = 0; j < s->n; j++) {
         if (j == i) continue;
         double dr = zr - creal(zd[j]), di = zi - cimag(zd[j]), q = dr * dr + di * di;
-        if (zi_ok && q > 0x1p-900 * (zr * zr + zi * zi) && isfinite(q)) {
+        if (zi_ok && q > 0x1p-60 * (zr * zr + zi * zi) && isfinite(q)) {
             ar += dr / q;
             ai -= di / q;
             continue;
