@@ -53,12 +53,24 @@ void fiv_modal_d_clear(fiv_modal_d_t *e)
 void fiv_modal_d_eval(const fiv_modal_d_t *e, double complex s, double complex *F, double complex *dF,
                       double complex *P_mant, long *P_exp, double complex *dlogP)
 {
+    fiv_modal_d_eval_mag(e, s, F, dF, P_mant, P_exp, dlogP, NULL);
+}
+
+void fiv_modal_d_eval_mag(const fiv_modal_d_t *e, double complex s, double complex *F, double complex *dF,
+                          double complex *P_mant, long *P_exp, double complex *dlogP, double *Fmag)
+{
+    double m11 = 0, m12 = 0, m22 = 0, as = cabs(s);
     double complex S11 = 0, S12 = 0, S22 = 0, dS11 = 0, dS12 = 0, dS22 = 0, L = 0, Pm = 1;
     long Pe = 0;
     for (long j = 0; j < e->n; j++) {
         double complex den = (s + e->b[j]) * s + e->w2[j];
         double complex dden = 2 * s + e->b[j];
         double complex r = 1 / den, r2 = -dden * r * r;
+        /* |1/den| times den's own conditioning at s: its rounding error relative to |den| */
+        double mr = cabs(r) * (1 + (as * as + e->b[j] * as + e->w2[j]) * cabs(r));
+        m11 += fabs(e->a11[j]) * mr;
+        m12 += fabs(e->a12[j]) * mr;
+        m22 += fabs(e->a22[j]) * mr;
         S11 += e->a11[j] * r;
         S12 += e->a12[j] * r;
         S22 += e->a22[j] * r;
@@ -90,6 +102,12 @@ void fiv_modal_d_eval(const fiv_modal_d_t *e, double complex s, double complex *
         double complex dG = dS11 * B + A * dS22 - 2 * S12 * dS12;
         val = D + s * e->eps * G;
         der = dD + e->eps * G + s * e->eps * dG;
+    }
+    if (Fmag) {
+        double mD = m11 + fabs(e->mu) * m12 + e->inv_kn;
+        if (e->f == FIV_FUNC_D) *Fmag = mD;
+        else if (e->f == FIV_FUNC_E2) *Fmag = 1 + as * e->eps * (m22 + e->inv_kt);
+        else *Fmag = mD + as * e->eps * ((m11 + e->inv_kn) * (m22 + e->inv_kt) + m12 * m12);
     }
     if (F) *F = val;
     if (dF) *dF = der;

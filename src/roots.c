@@ -114,10 +114,9 @@ static int double_stage(double complex *z, long n, const fiv_eval_t *ev, long ma
                 rc = -1;
                 break;
             }
-            if (noise) {
+            if (noise) { /* one more correction (it is free), then this root is done */
                 done[i] = 1;
                 left--;
-                continue;
             }
             /* A = sum_j 1/(z_i - z_j), by hand to avoid the slow C99 complex division */
             double ar = 0, ai = 0, zr = creal(z[i]), zi = cimag(z[i]);
@@ -134,7 +133,7 @@ static int double_stage(double complex *z, long n, const fiv_eval_t *ev, long ma
             if (!isfinite(cr) || !isfinite(ci)) { rc = -1; break; }
             z[i] = (zr - cr) + I * (zi - ci);
             (*iters)++;
-            if (hypot(cr, ci) <= 0x1p-51 * hypot(zr, zi)) { /* no further progress possible in double */
+            if (!done[i] && hypot(cr, ci) <= 0x1p-51 * hypot(zr, zi)) { /* no further progress in double */
                 done[i] = 1;
                 left--;
             }
@@ -455,11 +454,21 @@ static void results_init(fiv_roots_t *out, long total)
 
 int fiv_roots_solve(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts_t *o, fiv_err_t *err)
 {
-    long n = ev->degree, total = n + ev->zero_roots;
+    long n = ev->degree, total = n + ev->zero_roots + ev->known_roots;
     if (o->goal == FIV_GOAL_DIGITS && o->digits < 1)
         return fiv_err_set(err, FIV_EINPUT, "--digits must be at least 1");
     results_init(out, total);
-    /* exact zero roots go last: radius 0, real, ok (already so from results_init) */
+    /* exact zero roots follow the iterated ones: radius 0, real, ok (already so from results_init);
+     * then the evaluator's known roots */
+    for (long i = 0; i < ev->known_roots; i++) {
+        fiv_root_t *r = &out->r[n + ev->zero_roots + i];
+        mpc_set_prec(r->z, (mpfr_prec_t)((double)o->digits * LOG2_10) + 64);
+        ev->known_root(ev->ctx, i, r->z, r->radius, &r->cluster_size);
+        r->digits = disc_digits(r->z, r->radius);
+        r->is_real = mpfr_zero_p(mpc_imagref(r->z)) != 0;
+        r->status = r->cluster_size > 1 ? FIV_ROOT_CLUSTER : FIV_ROOT_OK;
+        if (o->goal == FIV_GOAL_DIGITS && r->digits < (double)o->digits) r->status = FIV_ROOT_UNCERTIFIED;
+    }
     if (n == 0) return FIV_OK;
     mpfr_prec_t cap = fiv_roots_prec_cap(o, n);
 
@@ -510,7 +519,8 @@ int fiv_roots_solve(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts
     free(ang);
 
     int rc = FIV_OK;
-    mpfr_prec_t prec = o->double_only ? 53 : 64;
+    /* double only: the double approximations as they stand, their discs computed at 128 bits */
+    mpfr_prec_t prec = o->double_only ? 128 : 64;
     if (o->no_iterate) prec = o->start_prec ? o->start_prec : 128;
     else if (!o->double_only && have_double) {
         prec = first_prec(&s, ev, o, err, &rc);

@@ -27,6 +27,11 @@ void fiv_modal_d_clear(fiv_modal_d_t *e);
 void fiv_modal_d_eval(const fiv_modal_d_t *e, double complex s, double complex *F, double complex *dF,
                       double complex *P_mant, long *P_exp, double complex *dlogP);
 
+/* As fiv_modal_d_eval, and Fmag: the sum of the magnitudes of F's terms, each 1/den_j weighted by the
+ * conditioning of den_j at s, the scale of F's rounding error in double (a stopping test, not a bound). */
+void fiv_modal_d_eval_mag(const fiv_modal_d_t *e, double complex s, double complex *F, double complex *dF,
+                          double complex *P_mant, long *P_exp, double complex *dlogP, double *Fmag);
+
 /* Multiprecision evaluator at a fixed precision. */
 typedef struct {
     long n;

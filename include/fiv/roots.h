@@ -19,6 +19,10 @@ typedef struct {
     void *ctx;
     long degree;        /* n: the number of roots the engine finds by iteration */
     long zero_roots;    /* further roots exactly at 0 (c_0 = ... = 0 exactly), reported with radius 0 */
+    /* further roots the evaluator knows in closed form (factors it has divided out), one row each,
+     * repeated per multiplicity: known_root(ctx, i, z, radius, &mult) for i < known_roots. */
+    long known_roots;
+    void (*known_root)(void *ctx, long i, mpc_t z, mpfr_t radius, long *multiplicity);
     int is_real;        /* real coefficients: roots come in conjugate pairs */
     /* Prepares evaluation at precision prec (the coefficients are rounded again at prec). */
     int (*prepare)(void *ctx, mpfr_prec_t prec, fiv_err_t *err);

@@ -7,11 +7,12 @@
 #include <time.h>
 
 #include "cli.h"
+#include "fiv/eval_modal.h"
 #include "fiv/eval_poly.h"
 #include "fiv/polyio.h"
 #include "fiv/sources.h"
 
-typedef enum { METHOD_ABERTH, METHOD_DOUBLE, METHOD_GSL } method_t;
+typedef enum { METHOD_ABERTH, METHOD_DOUBLE, METHOD_GSL, METHOD_MODAL } method_t;
 
 /* GSL's companion-matrix roots of the polynomial scaled by a power of two so that its coefficients fit
  * a double; the roots come back unscaled, as MPC numbers at 53 bits. Returns 0 or an error. */
@@ -78,6 +79,8 @@ static int gsl_roots(mpc_t **out, const fiv_coef_source_t *src, long *n_out, fiv
     return FIV_OK;
 }
 
+static const char *const method_name[] = {"aberth", "double", "gsl", "modal"};
+
 int cmd_roots(int argc, char **argv)
 {
     cli_model_opts_t mo;
@@ -89,7 +92,7 @@ int cmd_roots(int argc, char **argv)
     method_t method = METHOD_ABERTH;
     fiv_roots_opts_t ro;
     fiv_roots_opts_default(&ro);
-    int model_opts = 0;
+    int model_opts = 0, prec_double = 0;
     for (int i = 1; i < argc; i++) {
         int r = cli_model_opt(&mo, argc, argv, &i, &err);
         if (r < 0) goto bad;
@@ -106,8 +109,9 @@ int cmd_roots(int argc, char **argv)
             if (!strcmp(v, "aberth")) method = METHOD_ABERTH;
             else if (!strcmp(v, "double")) method = METHOD_DOUBLE;
             else if (!strcmp(v, "gsl")) method = METHOD_GSL;
+            else if (!strcmp(v, "modal")) method = METHOD_MODAL;
             else {
-                fiv_err_set(&err, FIV_EINPUT, "--method: unknown '%s' (expected aberth, double or gsl)", v);
+                fiv_err_set(&err, FIV_EINPUT, "--method: unknown '%s' (expected aberth, double, gsl or modal)", v);
                 goto bad;
             }
         } else if (!strcmp(argv[i], "--prec")) {
@@ -116,7 +120,7 @@ int cmd_roots(int argc, char **argv)
                 fiv_err_set(&err, FIV_EINPUT, "--prec: roots take 'double' (the precision is otherwise adaptive)");
                 goto bad;
             }
-            method = METHOD_DOUBLE;
+            prec_double = 1;
         } else if (!strcmp(argv[i], "--goal")) {
             if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
             if (!strcmp(v, "isolate")) ro.goal = FIV_GOAL_ISOLATE;
@@ -133,8 +137,13 @@ int cmd_roots(int argc, char **argv)
         fiv_err_set(&err, FIV_EINPUT, "--poly cannot be combined with model options");
         goto bad;
     }
+    if (poly_path && method == METHOD_MODAL) {
+        fiv_err_set(&err, FIV_EINPUT, "--method modal evaluates a model's modal form: it takes model options, not --poly");
+        goto bad;
+    }
+    if (prec_double && method == METHOD_ABERTH) method = METHOD_DOUBLE;
     ro.digits = digits;
-    if (method == METHOD_DOUBLE) ro.double_only = 1;
+    if (method == METHOD_DOUBLE || prec_double) ro.double_only = 1;
 
     clock_t t0 = clock();
     fiv_model_t m;
@@ -154,11 +163,13 @@ int cmd_roots(int argc, char **argv)
         }
     }
     fiv_eval_poly_t *ep = NULL;
+    fiv_eval_modal_t *em = NULL;
     fiv_eval_t ev;
     fiv_roots_t res;
     mpc_t *start = NULL;
     long start_n = 0;
-    rc = fiv_eval_poly_new(&ep, &ev, &src, &err);
+    rc = method == METHOD_MODAL ? fiv_eval_modal_new(&em, &ev, &m, mo.f, &err)
+                                : fiv_eval_poly_new(&ep, &ev, &src, &err);
     if (!rc && method == METHOD_GSL) {
         rc = gsl_roots(&start, &src, &start_n, &err);
         if (!rc) { /* GSL's approximations judged as they are, against the exact polynomial */
@@ -182,12 +193,14 @@ int cmd_roots(int argc, char **argv)
             ok += res.r[i].status == FIV_ROOT_OK, cl += res.r[i].status == FIV_ROOT_CLUSTER,
                 un += res.r[i].status == FIV_ROOT_UNCERTIFIED;
         fprintf(stderr, "fiv roots: %ld roots of %s (method %s); %ld ok, %ld cluster, %ld uncertified "
-                        "at %ld digits; precision up to %ld bits; %.3f s\n",
-                res.n, ev.what, method == METHOD_ABERTH ? "aberth" : method == METHOD_DOUBLE ? "double" : "gsl",
-                ok, cl, un, digits, (long)res.prec_max, (double)(clock() - t0) / CLOCKS_PER_SEC);
+                        "at %ld digits; precision up to %ld bits%s; %.3f s\n",
+                res.n, ev.what, method_name[method],
+                ok, cl, un, digits, (long)res.prec_max, ro.double_only ? " (double-precision roots; their discs certified at 128 bits)" : "",
+                (double)(clock() - t0) / CLOCKS_PER_SEC);
         fiv_roots_clear(&res);
     }
     fiv_eval_poly_free(ep);
+    fiv_eval_modal_free(em);
     if (poly_path) fiv_qpoly_clear(&q);
     else fiv_model_clear(&m);
     if (rc) goto bad;

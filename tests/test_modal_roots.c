@@ -1,0 +1,201 @@
+/* Roots on the modal form (eval_modal.h) against roots of the expanded polynomial (eval_poly.h). */
+#include <math.h>
+#include <stdlib.h>
+
+#include "fiv/charpoly.h"
+#include "fiv/eval_modal.h"
+#include "fiv/eval_poly.h"
+#include "fiv/sources.h"
+#include "testutil.h"
+
+static int solve_expanded(fiv_roots_t *r, const fiv_model_t *m, fiv_func_t f, long digits)
+{
+    fiv_model_source_t ms;
+    fiv_coef_source_t src;
+    fiv_eval_poly_t *ep;
+    fiv_eval_t ev;
+    fiv_err_t err;
+    fiv_roots_opts_t o;
+    fiv_roots_opts_default(&o);
+    o.digits = digits;
+    if (fiv_model_source_init(&ms, &src, m, f, &err) || fiv_eval_poly_new(&ep, &ev, &src, &err)) return -1;
+    int rc = fiv_roots_solve(r, &ev, &o, &err);
+    fiv_eval_poly_free(ep);
+    return rc;
+}
+
+static int solve_modal(fiv_roots_t *r, const fiv_model_t *m, fiv_func_t f, long digits, int double_only)
+{
+    fiv_eval_modal_t *em;
+    fiv_eval_t ev;
+    fiv_err_t err;
+    fiv_roots_opts_t o;
+    fiv_roots_opts_default(&o);
+    o.digits = digits;
+    o.double_only = double_only;
+    if (fiv_eval_modal_new(&em, &ev, m, f, &err)) {
+        fprintf(stderr, "modal: %s\n", err.msg);
+        return -1;
+    }
+    int rc = fiv_roots_solve(r, &ev, &o, &err);
+    fiv_eval_modal_free(em);
+    return rc;
+}
+
+/* One-to-one: each root of a has a root of b whose disc meets its own (greedy, nearest first).
+ * Returns the number of roots of a without a partner. */
+static long unmatched(const fiv_roots_t *a, const fiv_roots_t *b)
+{
+    char *used = calloc((size_t)b->n + 1, 1);
+    long miss = 0;
+    mpc_t d;
+    mpfr_t dist, sum;
+    mpc_init2(d, 512);
+    mpfr_inits2(64, dist, sum, (mpfr_ptr)0);
+    for (long i = 0; i < a->n; i++) {
+        long best = -1;
+        double bestd = INFINITY;
+        for (long j = 0; j < b->n; j++) {
+            if (used[j]) continue;
+            mpc_sub(d, a->r[i].z, b->r[j].z, MPC_RNDNN);
+            mpc_abs(dist, d, MPFR_RNDD);
+            mpfr_add(sum, a->r[i].radius, b->r[j].radius, MPFR_RNDU);
+            if (mpfr_cmp(dist, sum) <= 0 && mpfr_get_d(dist, MPFR_RNDN) < bestd)
+                best = j, bestd = mpfr_get_d(dist, MPFR_RNDN);
+        }
+        if (best < 0) miss++;
+        else used[best] = 1;
+    }
+    mpc_clear(d);
+    mpfr_clears(dist, sum, (mpfr_ptr)0);
+    free(used);
+    return miss;
+}
+
+static long count_status(const fiv_roots_t *r, fiv_root_status_t s)
+{
+    long k = 0;
+    for (long i = 0; i < r->n; i++) k += r->r[i].status == s;
+    return k;
+}
+
+/* Property: the modal form's certified roots and the expanded solver's certified roots are the same
+ * roots (discs meet one to one), all ok, for random models of every contact case, N from 1 to 24 and
+ * one of 40. */
+static void modal_equals_expanded(fiv_test_t *t)
+{
+    for (int trial = 0; trial < 26; trial++) {
+        int kn_inf = trial & 1, kt_inf = (trial >> 1) & 1, eps0 = (trial >> 2) & 1;
+        fiv_func_t f = (fiv_func_t)(trial % 3);
+        long n = trial == 25 ? 40 : fiv_test_int(t, 1, trial < 16 ? 8 : 24);
+        fiv_model_t m;
+        fiv_test_random_model(t, &m, n, kn_inf, kt_inf, eps0);
+        fiv_roots_t a, b;
+        if (solve_modal(&a, &m, f, 16, 0) == 0 && solve_expanded(&b, &m, f, 16) == 0) {
+            FIV_CHECK(t, a.n == b.n, "trial %d: %ld modal roots, %ld expanded", trial, a.n, b.n);
+            long miss = unmatched(&a, &b);
+            FIV_CHECK(t, miss == 0, "trial %d (%s, N=%ld, kn_inf=%d kt_inf=%d eps0=%d): %ld modal roots match no "
+                      "expanded root", trial, fiv_func_name(f), n, kn_inf, kt_inf, eps0, miss);
+            FIV_CHECK(t, count_status(&a, FIV_ROOT_OK) == a.n, "trial %d: %ld of %ld modal roots ok", trial,
+                      count_status(&a, FIV_ROOT_OK), a.n);
+            fiv_roots_clear(&a);
+            fiv_roots_clear(&b);
+        } else {
+            FIV_CHECK(t, 0, "trial %d: a solve failed", trial);
+        }
+        fiv_model_clear(&m);
+    }
+}
+
+/* Property: the closed-form leading coefficient equals the expansion's, in every contact case. */
+static void closed_form_lead(fiv_test_t *t)
+{
+    for (int c = 0; c < 8; c++)
+        for (int fi = 0; fi < 3; fi++) {
+            fiv_model_t m;
+            fiv_test_random_model(t, &m, fiv_test_int(t, 1, 6), c & 1, (c >> 1) & 1, (c >> 2) & 1);
+            fiv_mpoly_t p;
+            fiv_err_t err;
+            fiv_charpoly_mp(&p, &m, (fiv_func_t)fi, 128, NULL, &err);
+            mpfr_t lead, d;
+            mpfr_inits2(128, lead, d, (mpfr_ptr)0);
+            fiv_charpoly_lead(lead, &m, (fiv_func_t)fi);
+            mpfr_sub(d, lead, p.c[p.degree], MPFR_RNDN);
+            mpfr_div(d, d, p.c[p.degree], MPFR_RNDN);
+            FIV_CHECK(t, fabs(mpfr_get_d(d, MPFR_RNDN)) < 1e-30, "case %d %s: closed-form lead off by %.3e", c,
+                      fiv_func_name((fiv_func_t)fi), mpfr_get_d(d, MPFR_RNDN));
+            FIV_CHECK(t, p.degree == fiv_charpoly_degree(&m, (fiv_func_t)fi), "case %d: degree", c);
+            mpfr_clears(lead, d, (mpfr_ptr)0);
+            fiv_mpoly_clear(&p);
+            fiv_model_clear(&m);
+        }
+}
+
+/* Degenerate models the modal form must handle, each against the expansion: two modes at exactly the
+ * same frequency (a double pole of P), a mode with zero coefficients (its den divides p: roots exactly
+ * on the pole, known in closed form), a rank-one mode in E1 (E1 P^2 carries its den: a pole-zero
+ * cancellation). */
+static void degenerate_modes(fiv_test_t *t)
+{
+    for (int kind = 0; kind < 3; kind++)
+        for (int fi = 0; fi < 3; fi++) {
+            fiv_model_t m;
+            fiv_test_random_model(t, &m, 4, 0, 0, 0);
+            fiv_mode_t *md = &m.table.modes[1];
+            if (kind == 0) md->f_hz = m.table.modes[0].f_hz, md->zeta = m.table.modes[0].zeta;
+            if (kind == 1) {
+                fiv_num_parse(&md->a11, "0", NULL);
+                fiv_num_parse(&md->a12, "0", NULL);
+                fiv_num_parse(&md->a22, "0", NULL);
+            }
+            if (kind == 2) {
+                fiv_num_parse(&md->a11, "4", NULL);
+                fiv_num_parse(&md->a12, "-6", NULL);
+                fiv_num_parse(&md->a22, "9", NULL);
+            }
+            fiv_roots_t a, b;
+            if (solve_modal(&a, &m, (fiv_func_t)fi, 16, 0) == 0 && solve_expanded(&b, &m, (fiv_func_t)fi, 16) == 0) {
+                long miss = unmatched(&a, &b);
+                FIV_CHECK(t, a.n == b.n && miss == 0, "degenerate kind %d %s: %ld vs %ld roots, %ld unmatched", kind,
+                          fiv_func_name((fiv_func_t)fi), a.n, b.n, miss);
+                fiv_roots_clear(&a);
+                fiv_roots_clear(&b);
+            } else {
+                FIV_CHECK(t, 0, "degenerate kind %d %s: a solve failed", kind, fiv_func_name((fiv_func_t)fi));
+            }
+            fiv_model_clear(&m);
+        }
+}
+
+/* The paper's global E1 (Table 1, kn = kt = 2e6, epsN0 = 10): the modal form in double alone gives
+ * every root isolated with at least 12 certified digits, and those discs meet the exact roots', while
+ * the monomial double pipeline cannot certify most of them (PHYSICS.md: 28 of 65 wrong by > 1e-6). */
+static void paper_e1_double(fiv_test_t *t)
+{
+    fiv_model_t m;
+    fiv_test_table1_model(&m, "0.5", "2e6", "10", "0.005");
+    fiv_roots_t d, x;
+    if (solve_modal(&d, &m, FIV_FUNC_E1, 16, 1) == 0 && solve_expanded(&x, &m, FIV_FUNC_E1, 16) == 0) {
+        long low = 0;
+        for (long i = 0; i < d.n; i++) low += !(d.r[i].digits >= 12) || d.r[i].cluster_size != 1;
+        FIV_CHECK(t, d.n == 65 && low == 0, "double modal E1: %ld of %ld roots below 12 certified digits", low, d.n);
+        FIV_CHECK(t, unmatched(&d, &x) == 0, "double modal E1 discs miss %ld exact roots", unmatched(&d, &x));
+        fiv_roots_clear(&d);
+        fiv_roots_clear(&x);
+    } else {
+        FIV_CHECK(t, 0, "paper E1: a solve %s", "failed");
+    }
+    fiv_model_clear(&m);
+}
+
+int main(void)
+{
+    fiv_test_t t;
+    fiv_test_begin(&t, "test_modal_roots");
+    closed_form_lead(&t);
+    degenerate_modes(&t);
+    paper_e1_double(&t);
+    modal_equals_expanded(&t);
+    mpfr_free_cache();
+    return fiv_test_end(&t);
+}
