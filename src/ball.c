@@ -16,11 +16,28 @@ void fiv_cball_clear(fiv_cball_t *x)
     mpfr_clear(x->r);
 }
 
-/* Upper bound on |c| at 64 bits. */
-static void abs_up(mpfr_t out, const mpc_t c) { mpc_abs(out, c, MPFR_RNDU); }
+/* Upper bound on |c| at 64 bits: |re| + |im| (at most sqrt 2 too large, and far cheaper than hypot). */
+static void abs_up(mpfr_t out, const mpc_t c)
+{
+    mpfr_t t;
+    mpfr_init2(t, 64);
+    mpfr_abs(t, mpc_imagref(c), MPFR_RNDU);
+    mpfr_set(out, mpc_realref(c), MPFR_RNDU);
+    mpfr_abs(out, out, MPFR_RNDU);
+    mpfr_add(out, out, t, MPFR_RNDU);
+    mpfr_clear(t);
+}
+
+/* Lower bound on |c|: max(|re|, |im|). */
+static void abs_down(mpfr_t out, const mpc_t c)
+{
+    if (mpfr_cmpabs(mpc_realref(c), mpc_imagref(c)) >= 0) mpfr_set(out, mpc_realref(c), MPFR_RNDZ);
+    else mpfr_set(out, mpc_imagref(c), MPFR_RNDZ);
+    mpfr_abs(out, out, MPFR_RNDZ);
+}
 
 /* Adds the rounding error of a result c just rounded to nearest at its precision (each part within
- * half an ulp: |error| <= 2^-p (|re| + |im|) <= 2^(1/2 - p) |c|; 2^(1-p) |c| is used). */
+ * half an ulp: |error| <= 2^-p (|re| + |im|); 2^(1-p) (|re| + |im|) is used). */
 static void add_rounding(mpfr_t r, const mpc_t c, int inexact)
 {
     if (!inexact) return;
@@ -117,7 +134,7 @@ void fiv_cball_inv(fiv_cball_t *z, const fiv_cball_t *x)
     /* |1/x - 1/x'| <= rx / (|x| (|x| - rx)) */
     mpfr_t lo, r, t;
     mpfr_inits2(64, lo, r, t, (mpfr_ptr)0);
-    mpc_abs(lo, x->c, MPFR_RNDD);
+    abs_down(lo, x->c);
     mpfr_sub(t, lo, x->r, MPFR_RNDD);
     if (mpfr_sgn(t) <= 0) {
         mpc_set_ui(z->c, 0, MPC_RNDNN);

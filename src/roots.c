@@ -326,37 +326,34 @@ static mpfr_prec_t next_prec(const state_t *s, const fiv_discs_t *d, const fiv_r
     return est > dbl ? est : dbl;
 }
 
-/* First multiprecision level from the condition numbers at 64 bits: the bits the evaluation error,
- * magnified by kappa and the radius formula's n (4n + 8), leaves for the digits asked. */
+/* First multiprecision level, from one evaluation of every root at 64 bits: the relative radius
+ * n err / (|p'| |z|) that 64 bits leave (err, the evaluator's own bound, scales as 2^-prec, whether it
+ * comes from the coefficients' condition or the modal form's), and the digits asked. */
 static mpfr_prec_t first_prec(state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, fiv_err_t *err,
                               int *rc)
 {
     *rc = ev->prepare(ev->ctx, 64, err);
-    if (*rc || !ev->abs_eval) return 64;
-    mpc_t p, dp, N;
-    mpfr_t e, S, az;
+    if (*rc) return 64;
+    mpc_t p, dp;
+    mpfr_t e, a;
     mpc_init2(p, 64);
     mpc_init2(dp, 64);
-    mpc_init2(N, 64);
-    mpfr_inits2(64, e, S, az, (mpfr_ptr)0);
-    double worst = 0;
+    mpfr_inits2(64, e, a, (mpfr_ptr)0);
+    double worst = -64;
     for (long i = 0; i < s->n; i++) {
         ev->eval_mp(ev->ctx, s->z[i], p, dp, e);
-        ev->abs_eval(ev->ctx, s->z[i], S);
-        mpc_abs(az, dp, MPFR_RNDD);
-        mpfr_div(S, S, az, MPFR_RNDU);
-        mpc_abs(az, s->z[i], MPFR_RNDD);
-        mpfr_div(S, S, az, MPFR_RNDU);       /* kappa_i */
-        double lk = mpfr_number_p(S) ? log2(mpfr_get_d(S, MPFR_RNDU)) : 64;
-        if (lk > worst) worst = lk;
+        mpc_abs(a, dp, MPFR_RNDD);
+        mpfr_div(e, e, a, MPFR_RNDU);
+        mpc_abs(a, s->z[i], MPFR_RNDD);
+        mpfr_div(e, e, a, MPFR_RNDU);          /* err / (|p'| |z|) at 64 bits */
+        double l = mpfr_number_p(e) && !mpfr_zero_p(e) ? log2(mpfr_get_d(e, MPFR_RNDU)) : 0;
+        if (l > worst) worst = l;
     }
     mpc_clear(p);
     mpc_clear(dp);
-    mpc_clear(N);
-    mpfr_clears(e, S, az, (mpfr_ptr)0);
-    double n = (double)s->n;
+    mpfr_clears(e, a, (mpfr_ptr)0);
     double digits = o->goal == FIV_GOAL_DIGITS ? (double)o->digits : 4;
-    double bits = worst + log2(n * (4 * n + 8)) + digits * LOG2_10 + 16;
+    double bits = 64 + worst + log2((double)s->n) + digits * LOG2_10 + 16;
     mpfr_prec_t prec = (mpfr_prec_t)(ceil(bits / 32) * 32);
     return prec < 64 ? 64 : prec;
 }
