@@ -114,7 +114,10 @@ static int double_stage(double complex *z, long n, const fiv_eval_t *ev, long ma
                 rc = -1;
                 break;
             }
-            if (noise) { /* one more correction (it is free), then this root is done */
+            /* At the noise level a root is done only once its Newton step is also small: an approximation
+             * can reach the noise level anywhere inside the wide pseudo-zero set of an ill-conditioned
+             * cluster, and freezing it there would leave some other root without an approximation. */
+            if (noise && cabs(ratio) <= 0x1p-26 * cabs(z[i])) {
                 done[i] = 1;
                 left--;
             }

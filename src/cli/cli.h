@@ -51,5 +51,7 @@ void cli_out_discard(cli_out_t *o);
 
 int cmd_poly(int argc, char **argv);
 int cmd_roots(int argc, char **argv);
+int cmd_certify(int argc, char **argv);
+int cmd_perturb(int argc, char **argv);
 
 #endif

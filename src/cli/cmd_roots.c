@@ -173,7 +173,7 @@ int cmd_roots(int argc, char **argv)
     if (!rc && method == METHOD_GSL) {
         rc = gsl_roots(&start, &src, &start_n, &err);
         if (!rc) { /* GSL's approximations judged as they are, against the exact polynomial */
-            ro.start = start + ev.zero_roots;
+            ro.start = start; /* GSL's nonzero roots come first; the exact zeros are the engine's */
             ro.start_n = start_n - ev.zero_roots;
             ro.no_iterate = 1;
             ro.start_prec = 128;

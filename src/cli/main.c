@@ -10,6 +10,8 @@ static void usage(FILE *out)
     fputs("usage: fiv COMMAND [options]\n"
           "  poly    write the characteristic polynomial p_D, p_E1 or p_E2 of a model\n"
           "  roots   all roots, each with a certified inclusion radius\n"
+          "  perturb clouds of every root under coefficient noise, parameter variation, table rounding\n"
+          "  certify judge another program's roots (--roots FILE): certified discs, correct digits\n"
           "Model options: --model FILE --modes LIST --fmin HZ --fmax HZ --mu X --kn X --kt X\n"
           "               --epsN0 X --zeta X --function D|E1|E2\n"
           "See CLI.md (shipped as docs in the README) for every option and output column.\n",
@@ -25,11 +27,13 @@ int main(int argc, char **argv)
     }
     if (!strcmp(argv[1], "poly")) rc = cmd_poly(argc - 1, argv + 1);
     else if (!strcmp(argv[1], "roots")) rc = cmd_roots(argc - 1, argv + 1);
+    else if (!strcmp(argv[1], "certify")) rc = cmd_certify(argc - 1, argv + 1);
+    else if (!strcmp(argv[1], "perturb")) rc = cmd_perturb(argc - 1, argv + 1);
     else if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
         usage(stdout);
         rc = 0;
     } else {
-        fprintf(stderr, "fiv: unknown command '%s' (expected poly or roots)\n", argv[1]);
+        fprintf(stderr, "fiv: unknown command '%s' (expected poly, roots, certify or perturb)\n", argv[1]);
         rc = EXIT_BAD_INPUT;
     }
     mpfr_free_cache();

@@ -1,0 +1,80 @@
+/* Certifying approximate roots from any program (MATLAB's roots, numpy.roots, GSL, a double Aberth):
+ * for each given value a certified disc around it, the true root it belongs to, how many of its
+ * significant digits are right, and whether it is a sound answer; true roots no given value
+ * claims are reported as missing. Two questions are answered at once: right for the polynomial as
+ * given (e.g. the double-rounded coefficients the other program saw), and right for an exact model.
+ *
+ * How a given value z is judged (given = the polynomial as given, solved here to max_digits + 5
+ * certified digits; every true root w has its certified disc D(w, rho)):
+ *  - claim: z claims its nearest true root (a cluster of true roots sharing one disc counts once,
+ *    with room for as many claimants as it has roots); the nearest claimants keep it, the others are
+ *    wrong (a duplicated value, an extra value, a sign-swapped value landing on a taken root);
+ *    true roots left unclaimed are rows of their own, status missing.
+ *  - disc: when there are exactly as many given values as roots, the engine's inclusion discs of the
+ *    given set as it stands (fiv_roots_solve with no_iterate: Weierstrass radii, rounding bounded);
+ *    otherwise, or when that disc is not isolated, D(z, |z - w| + rho), which holds w's disc whole and
+ *    is isolated when it meets no other true root's disc. Both are rigorous.
+ *  - correct_digits = floor(-log10(e)), e = (|z - w| + rho) / (|w| - rho) an upper bound on the relative
+ *    error |z - w| / |w|, clipped to [0, max_digits] (17 for double input); max_digits when z = w
+ *    exactly, 0 when |w| <= rho (a root at 0 has no significant digits to get right).
+ *  - the exact-model column repeats the digits against the nearest root u of the exact model; the
+ *    error that dominates is the representation error |w - u| / |u| (the root moved by the
+ *    coefficients' rounding) or the solver error e, whichever is larger.
+ *  - status: wrong when the claim was lost, or when either digits column is below ok_digits (default
+ *    6: an error above 1e-6 relative is not ok; a sign-swapped real root, e = 2, has 0 digits); else
+ *    ok when the disc is isolated (or z = w exactly); else cluster (the disc holds several roots:
+ *    the value is right to ok_digits but its roots are too close to tell apart). */
+#ifndef FIV_CERTIFY_H
+#define FIV_CERTIFY_H
+
+#include "fiv/roots.h"
+
+typedef enum { FIV_CERT_OK = 0, FIV_CERT_CLUSTER, FIV_CERT_WRONG, FIV_CERT_MISSING } fiv_cert_status_t;
+typedef enum { FIV_DISC_GIVEN_SET = 0, FIV_DISC_TRUE_ROOT } fiv_cert_disc_t;
+typedef enum { FIV_DOMINANT_NONE = 0, FIV_DOMINANT_SOLVER, FIV_DOMINANT_REPRESENTATION } fiv_cert_dominant_t;
+
+typedef struct {
+    long given;            /* index of the given value; -1 for a missing root */
+    mpc_t z;               /* the given value (for a missing root: the true root) */
+    mpfr_t radius;         /* D(z, radius) is certified to hold the true root (its cluster); may be +Inf */
+    int isolated;          /* that disc holds exactly one root */
+    fiv_cert_disc_t disc_from;
+    long truth;            /* index into truth.r of the true root (the nearest) */
+    long digits;           /* correct significant digits against the polynomial as given */
+    long exact;            /* index into exact.r of the nearest exact-model root; -1 without one */
+    long digits_exact;     /* against the exact model (= digits when the polynomial as given is exact) */
+    mpfr_t solver_err;     /* e above: relative, upward; NaN for a missing root */
+    mpfr_t repr_err;       /* |w - u| / |u| with the radii added, upward; 0 without an exact model */
+    fiv_cert_dominant_t dominant;
+    fiv_cert_status_t status;
+} fiv_cert_row_t;
+
+typedef struct {
+    long max_digits;        /* correct_digits is at most this (default 17: all a double can hold) */
+    long ok_digits;         /* correct digits (both questions) a value needs to be ok, 1..max_digits */
+    mpfr_prec_t start_prec; /* precision of the given set's inclusion discs (default 128) */
+} fiv_cert_opts_t;
+
+typedef struct {
+    long n_rows;
+    fiv_cert_row_t *row;    /* the given values in their order, then one row per missing root */
+    fiv_roots_t truth;      /* the polynomial as given, certified to max_digits + 5 digits */
+    fiv_roots_t exact;      /* the exact model (n = 0 when the polynomial as given is exact) */
+    long ok, cluster, wrong, missing;
+    long truth_uncertified; /* true roots the solver could not certify: their rows are not proofs */
+    int given_set_discs;    /* the count matched the degree: the given set's own discs were computed */
+} fiv_cert_t;
+
+void fiv_cert_opts_default(fiv_cert_opts_t *o);
+
+/* Judges the n values z (not changed; any precision >= 53 bits is kept as given) against the roots of
+ * `given`, and, when exact is not NULL, of `exact` (both evaluators in the same variable). out is
+ * initialised here; free with fiv_cert_clear. Errors only for bad arguments or evaluator failures. */
+int fiv_certify(fiv_cert_t *out, const fiv_eval_t *given, const fiv_eval_t *exact, mpc_t *z, long n,
+                const fiv_cert_opts_t *o, fiv_err_t *err);
+void fiv_cert_clear(fiv_cert_t *c);
+
+const char *fiv_cert_status_name(fiv_cert_status_t s);   /* "ok", "cluster", "wrong", "missing" */
+const char *fiv_cert_dominant_name(fiv_cert_dominant_t d); /* "none", "solver", "representation" */
+
+#endif

@@ -1,0 +1,66 @@
+/* The perturbation harness (the paper's Fig. 17, done with certified roots): clouds of every root under
+ *  - numerical noise: each coefficient of the exact p multiplied by (1 + delta), |delta| <= REL;
+ *  - physical variation: a model parameter swept over a range (mu, kn, kt, epsN0, zeta, f.MODE as a factor);
+ *  - table rounding: a11, a12, a22 and f of every mode moved within half a unit of its last printed digit.
+ * Every perturbed polynomial is solved to certified accuracy (the cloud is the polynomial's, not the
+ * solver's), starting from the nominal roots, so root i of a trial is the continuation of nominal root i.
+ * Random numbers are drawn serially from the seed before the trials run in parallel: the clouds do not
+ * depend on the number of threads. */
+#ifndef FIV_PERTURB_H
+#define FIV_PERTURB_H
+
+#include <complex.h>
+#include "fiv/model.h"
+
+typedef struct {
+    char name[40];       /* mu, kn, kt, epsN0, zeta, or f.MODE (a factor on that mode's frequency) */
+    double lo, hi;
+} fiv_vary_t;
+
+typedef struct {
+    double noise;        /* REL, default 2^-53 */
+    long trials;         /* default 100 */
+    int gaussian;        /* delta ~ N(0, REL) instead of uniform */
+    unsigned long seed;
+    fiv_vary_t vary[8];
+    long nvary;          /* 0: no physical cloud */
+    long samples;        /* per varied parameter, default 21 */
+    int random_samples;  /* random in the range instead of a grid */
+    int table_rounding;
+    long table_samples;  /* default = trials */
+    long digits;         /* digits each perturbed solve is certified to, default 20 */
+    int threads;         /* 0: OpenMP's default */
+} fiv_perturb_opts_t;
+
+void fiv_perturb_opts_default(fiv_perturb_opts_t *o);
+/* "mu=0.4:0.6" or "f.pin3=0.9:1.1" */
+int fiv_vary_parse(fiv_vary_t *v, const char *text, fiv_err_t *err);
+
+enum { FIV_CLOUD_NUMERICAL = 0, FIV_CLOUD_PHYSICAL = 1, FIV_CLOUD_TABLE = 2, FIV_CLOUDS = 3 };
+
+typedef struct {
+    long n;                    /* roots */
+    double complex *nominal;   /* certified nominal roots (double rounding of them) */
+    double *nominal_radius;
+    double *kappa;             /* coefficient condition numbers */
+    long members[FIV_CLOUDS];  /* trials in each cloud */
+    double complex *cloud[FIV_CLOUDS]; /* members x n, row-major: cloud[k][t * n + i] */
+    char *uncertified[FIV_CLOUDS];     /* members x n: the perturbed root's disc missed the digits */
+    double *spread[FIV_CLOUDS];        /* largest |z - nominal| over the cloud, 1/s */
+    int *ambiguous;            /* a trial root moved more than half-way to another nominal root */
+    double *pred_numerical;    /* kappa REL |z| */
+    double *pred_physical;     /* sum over varied parameters of |dz/dtheta| (hi - lo) / 2 */
+    /* Correct digits of double-precision results against the certified root, nearest match: the
+     * modal form's double Aberth (never expanded), and the double Aberth on the double-rounded expansion. */
+    double *digits_modal_double;
+    double *digits_monomial_double;
+} fiv_perturb_t;
+
+int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const fiv_perturb_opts_t *o,
+                    fiv_err_t *err);
+void fiv_perturb_clear(fiv_perturb_t *r);
+
+/* A copy of src with parameter v->name set to value (f.MODE: that mode's frequency times value). */
+int fiv_model_vary(fiv_model_t *dst, const fiv_model_t *src, const char *name, double value, fiv_err_t *err);
+
+#endif

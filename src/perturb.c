@@ -1,0 +1,409 @@
+#include "fiv/perturb.h"
+
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "fiv/charpoly.h"
+#include "fiv/eval_modal.h"
+#include "fiv/eval_poly.h"
+#include "fiv/modal.h"
+#include "fiv/sources.h"
+
+void fiv_perturb_opts_default(fiv_perturb_opts_t *o)
+{
+    memset(o, 0, sizeof *o);
+    o->noise = 0x1p-53;
+    o->trials = 100;
+    o->seed = 1;
+    o->samples = 21;
+    o->digits = 20;
+}
+
+int fiv_vary_parse(fiv_vary_t *v, const char *text, fiv_err_t *err)
+{
+    const char *eq = strchr(text, '=');
+    if (!eq || eq == text || (size_t)(eq - text) >= sizeof v->name)
+        return fiv_err_set(err, FIV_EINPUT, "--vary: '%s' is not NAME=LO:HI", text);
+    memcpy(v->name, text, (size_t)(eq - text));
+    v->name[eq - text] = '\0';
+    static const char *const names[] = {"mu", "kn", "kt", "epsN0", "zeta"};
+    int known = strncmp(v->name, "f.", 2) == 0 && v->name[2];
+    for (size_t k = 0; k < 5; k++) known |= !strcmp(v->name, names[k]);
+    if (!known)
+        return fiv_err_set(err, FIV_EINPUT, "--vary: unknown parameter '%s' (mu, kn, kt, epsN0, zeta, f.MODE)", v->name);
+    char *end;
+    v->lo = strtod(eq + 1, &end);
+    if (end == eq + 1 || *end != ':') return fiv_err_set(err, FIV_EINPUT, "--vary: '%s' is not NAME=LO:HI", text);
+    const char *h = end + 1;
+    v->hi = strtod(h, &end);
+    if (end == h || *end || !isfinite(v->lo) || !isfinite(v->hi) || v->hi < v->lo)
+        return fiv_err_set(err, FIV_EINPUT, "--vary: '%s': want finite LO <= HI", text);
+    return FIV_OK;
+}
+
+int fiv_model_vary(fiv_model_t *dst, const fiv_model_t *src, const char *name, double value, fiv_err_t *err)
+{
+    fiv_contact_t c = src->c;
+    int rc = fiv_model_init(dst, &src->table, &c, err);
+    if (rc) return rc;
+    dst->reduced_poles = src->reduced_poles;
+    if (!strcmp(name, "mu")) fiv_num_from_double(&dst->c.mu, value);
+    else if (!strcmp(name, "kn")) fiv_num_from_double(&dst->c.kn, value);
+    else if (!strcmp(name, "kt")) fiv_num_from_double(&dst->c.kt, value);
+    else if (!strcmp(name, "epsN0")) fiv_num_from_double(&dst->c.epsN0, value);
+    else if (!strcmp(name, "zeta")) {
+        for (size_t j = 0; j < dst->table.n; j++) fiv_num_from_double(&dst->table.modes[j].zeta, value);
+    } else if (!strncmp(name, "f.", 2)) {
+        size_t j;
+        for (j = 0; j < dst->table.n; j++)
+            if (!strcmp(dst->table.modes[j].name, name + 2)) break;
+        if (j == dst->table.n) {
+            fiv_model_clear(dst);
+            return fiv_err_set(err, FIV_EINPUT, "--vary: no mode '%s' in the model", name + 2);
+        }
+        fiv_num_from_double(&dst->table.modes[j].f_hz, dst->table.modes[j].f_hz.d * value);
+    } else {
+        fiv_model_clear(dst);
+        return fiv_err_set(err, FIV_EINPUT, "--vary: unknown parameter '%s'", name);
+    }
+    return FIV_OK;
+}
+
+/* Solves src's polynomial from the start points; roots in start order into z (n of them). */
+static int solve_from(double complex *z, char *unc, const fiv_coef_source_t *src, const double complex *start,
+                      long n, long digits)
+{
+    fiv_eval_poly_t *ep;
+    fiv_eval_t ev;
+    fiv_err_t err;
+    if (fiv_eval_poly_new(&ep, &ev, src, &err)) return -1;
+    long it = ev.degree;
+    mpc_t *st = malloc(sizeof(mpc_t) * (size_t)(it > 0 ? it : 1));
+    for (long i = 0; i < it; i++) mpc_init2(st[i], 53), mpc_set_dc(st[i], start[i < n ? i : n - 1], MPC_RNDNN);
+    fiv_roots_opts_t o;
+    fiv_roots_opts_default(&o);
+    o.digits = digits;
+    o.start = st;
+    o.start_n = it;
+    fiv_roots_t r;
+    int rc = fiv_roots_solve(&r, &ev, &o, &err);
+    if (!rc) {
+        for (long i = 0; i < n && i < r.n; i++) {
+            z[i] = mpc_get_dc(r.r[i].z, MPC_RNDNN);
+            unc[i] = r.r[i].status != FIV_ROOT_OK;
+        }
+        for (long i = r.n; i < n; i++) z[i] = NAN, unc[i] = 1;
+        fiv_roots_clear(&r);
+    }
+    for (long i = 0; i < it; i++) mpc_clear(st[i]);
+    free(st);
+    fiv_eval_poly_free(ep);
+    return rc;
+}
+
+/* Half a unit of the last printed digit of a decimal ("16.89" -> 0.005); 0 for an exact "0". */
+static double half_last_digit(const char *text)
+{
+    const char *dot = strchr(text, '.'), *e = strpbrk(text, "eE");
+    long decimals = 0;
+    if (dot) decimals = (long)((e ? e : text + strlen(text)) - dot - 1);
+    double scale = pow(10.0, -(double)decimals) * 0.5;
+    if (e) scale *= pow(10.0, atof(e + 1));
+    if (!dot && !e && atof(text) == 0) return 0;
+    return scale;
+}
+
+typedef struct {
+    int kind;            /* FIV_CLOUD_* */
+    double *delta;       /* numerical: n+1 relative perturbations; table: 4 per mode */
+    int param;           /* physical: index into o->vary */
+    double value;
+} task_t;
+
+static int run_task(const task_t *tk, double complex *z, char *unc, const fiv_model_t *m, fiv_func_t f,
+                    const fiv_cpoly_t *exact, const fiv_perturb_opts_t *o, const double complex *nominal, long n)
+{
+    fiv_err_t err;
+    int rc;
+    if (tk->kind == FIV_CLOUD_NUMERICAL) {
+        fiv_cpoly_t q;
+        fiv_cpoly_init(&q, exact->degree, 128);
+        mpfr_t one;
+        mpfr_init2(one, 128);
+        for (long k = 0; k <= exact->degree; k++) {
+            mpfr_set_d(one, tk->delta[k], MPFR_RNDN);
+            mpfr_add_ui(one, one, 1, MPFR_RNDN);
+            mpc_mul_fr(q.c[k], exact->c[k], one, MPFR_RNDN);
+        }
+        mpfr_clear(one);
+        fiv_fixed_source_t fs;
+        fiv_coef_source_t src;
+        fiv_fixed_source_init(&fs, &src, &q, "perturbed coefficients");
+        rc = solve_from(z, unc, &src, nominal, n, o->digits);
+        fiv_fixed_source_clear(&fs);
+        fiv_cpoly_clear(&q);
+        return rc;
+    }
+    fiv_model_t v;
+    if (tk->kind == FIV_CLOUD_PHYSICAL) {
+        if (fiv_model_vary(&v, m, o->vary[tk->param].name, tk->value, &err)) return -1;
+    } else {
+        if (fiv_model_init(&v, &m->table, &m->c, &err)) return -1;
+        v.reduced_poles = m->reduced_poles;
+        for (size_t j = 0; j < v.table.n; j++) {
+            fiv_mode_t *md = &v.table.modes[j];
+            fiv_num_t *x[4] = {&md->a11, &md->a12, &md->a22, &md->f_hz};
+            for (int q = 0; q < 4; q++)
+                fiv_num_from_double(x[q], x[q]->d + tk->delta[4 * j + (size_t)q] * half_last_digit(x[q]->text));
+        }
+    }
+    fiv_model_source_t ms;
+    fiv_coef_source_t src;
+    rc = fiv_model_source_init(&ms, &src, &v, f, &err);
+    if (!rc) rc = solve_from(z, unc, &src, nominal, n, o->digits);
+    fiv_model_clear(&v);
+    return rc;
+}
+
+/* Correct digits of each nominal root in a double-precision solve's output (nearest root). */
+static void double_digits(double *digits, const fiv_perturb_t *r, fiv_eval_t *ev)
+{
+    fiv_roots_opts_t o;
+    fiv_roots_opts_default(&o);
+    o.double_only = 1;
+    fiv_roots_t d;
+    fiv_err_t err;
+    for (long i = 0; i < r->n; i++) digits[i] = NAN;
+    if (fiv_roots_solve(&d, ev, &o, &err)) return;
+    for (long i = 0; i < r->n; i++) {
+        double best = INFINITY;
+        for (long j = 0; j < d.n; j++) best = fmin(best, cabs(mpc_get_dc(d.r[j].z, MPC_RNDNN) - r->nominal[i]));
+        double rel = best / cabs(r->nominal[i]);
+        digits[i] = rel > 0 ? fmax(0, -log10(rel)) : 17;
+    }
+    fiv_roots_clear(&d);
+}
+
+/* The double results of the modal form and of the double-rounded monomial expansion. */
+static void compare_double(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const fiv_cpoly_t *exact)
+{
+    r->digits_modal_double = malloc(sizeof(double) * (size_t)(r->n + 1));
+    r->digits_monomial_double = malloc(sizeof(double) * (size_t)(r->n + 1));
+    fiv_err_t err;
+    fiv_eval_modal_t *em;
+    fiv_eval_t ev;
+    if (fiv_eval_modal_new(&em, &ev, m, f, &err) == 0) {
+        double_digits(r->digits_modal_double, r, &ev);
+        fiv_eval_modal_free(em);
+    } else {
+        for (long i = 0; i < r->n; i++) r->digits_modal_double[i] = NAN;
+    }
+    fiv_cpoly_t q;
+    fiv_cpoly_init(&q, exact->degree, 53);
+    for (long k = 0; k <= exact->degree; k++) mpc_set(q.c[k], exact->c[k], MPC_RNDNN); /* rounded to double */
+    fiv_fixed_source_t fs;
+    fiv_coef_source_t src;
+    fiv_fixed_source_init(&fs, &src, &q, "double-rounded coefficients");
+    fiv_eval_poly_t *ep;
+    if (fiv_eval_poly_new(&ep, &ev, &src, &err) == 0) {
+        double_digits(r->digits_monomial_double, r, &ev);
+        fiv_eval_poly_free(ep);
+    } else {
+        for (long i = 0; i < r->n; i++) r->digits_monomial_double[i] = NAN;
+    }
+    fiv_fixed_source_clear(&fs);
+    fiv_cpoly_clear(&q);
+}
+
+/* dz/dtheta = -(dp/dtheta)(z) / p'(z) by a central difference of the modal form at 256 bits. */
+static double complex dz_dtheta(const fiv_model_t *m, fiv_func_t f, const fiv_vary_t *v, double theta0,
+                                double complex z)
+{
+    const mpfr_prec_t prec = 256;
+    double h = fabs(theta0) * 1e-12 + 1e-300;
+    mpc_t s, F, dF, P, dP, pp, pm, d;
+    mpc_init2(s, prec); mpc_init2(F, prec); mpc_init2(dF, prec); mpc_init2(P, prec);
+    mpc_init2(dP, prec); mpc_init2(pp, prec); mpc_init2(pm, prec); mpc_init2(d, prec);
+    mpc_set_dc(s, z, MPC_RNDNN);
+    for (int sign = -1; sign <= 1; sign += 2) {
+        fiv_model_t mv;
+        fiv_err_t err;
+        if (fiv_model_vary(&mv, m, v->name, theta0 + sign * h, &err)) continue;
+        fiv_modal_mp_t e;
+        fiv_modal_mp_init(&e, &mv, f, prec);
+        fiv_modal_mp_eval(&e, s, F, NULL, P, NULL);
+        mpc_mul(sign > 0 ? pp : pm, F, P, MPC_RNDNN);
+        fiv_modal_mp_clear(&e);
+        fiv_model_clear(&mv);
+    }
+    fiv_modal_mp_t e;
+    fiv_modal_mp_init(&e, m, f, prec);
+    fiv_modal_mp_eval(&e, s, F, dF, P, dP);
+    fiv_modal_mp_clear(&e);
+    mpc_mul(dF, dF, P, MPC_RNDNN);   /* p' = F' P + F P' */
+    mpc_mul(F, F, dP, MPC_RNDNN);
+    mpc_add(dF, dF, F, MPC_RNDNN);
+    mpc_sub(d, pp, pm, MPC_RNDNN);
+    mpc_div(d, d, dF, MPC_RNDNN);
+    double complex out = -mpc_get_dc(d, MPC_RNDNN) / (2 * h);
+    mpc_clear(s); mpc_clear(F); mpc_clear(dF); mpc_clear(P);
+    mpc_clear(dP); mpc_clear(pp); mpc_clear(pm); mpc_clear(d);
+    return out;
+}
+
+static double param_value(const fiv_model_t *m, const char *name)
+{
+    if (!strcmp(name, "mu")) return m->c.mu.d;
+    if (!strcmp(name, "kn")) return m->c.kn.d;
+    if (!strcmp(name, "kt")) return m->c.kt.d;
+    if (!strcmp(name, "epsN0")) return m->c.epsN0.d;
+    if (!strcmp(name, "zeta")) return m->table.n ? m->table.modes[0].zeta.d : 0;
+    return 1; /* f.MODE: a factor */
+}
+
+int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const fiv_perturb_opts_t *o,
+                    fiv_err_t *err)
+{
+    memset(r, 0, sizeof *r);
+    for (long k = 0; k < o->nvary; k++) {
+        fiv_model_t t;
+        if (fiv_model_vary(&t, m, o->vary[k].name, o->vary[k].lo, err)) return FIV_EINPUT;
+        fiv_model_clear(&t);
+    }
+    /* nominal roots of the exact model, and its coefficients at 128 bits for the noise trials */
+    fiv_model_source_t ms;
+    fiv_coef_source_t src;
+    int rc = fiv_model_source_init(&ms, &src, m, f, err);
+    if (rc) return rc;
+    fiv_eval_poly_t *ep;
+    fiv_eval_t ev;
+    if ((rc = fiv_eval_poly_new(&ep, &ev, &src, err))) return rc;
+    fiv_roots_opts_t ro;
+    fiv_roots_opts_default(&ro);
+    ro.digits = o->digits;
+    fiv_roots_t nom;
+    if ((rc = fiv_roots_solve(&nom, &ev, &ro, err))) {
+        fiv_eval_poly_free(ep);
+        return rc;
+    }
+    fiv_eval_poly_free(ep);
+    long n = nom.n;
+    r->n = n;
+    r->nominal = malloc(sizeof(double complex) * (size_t)n);
+    r->nominal_radius = malloc(sizeof(double) * (size_t)n);
+    r->kappa = malloc(sizeof(double) * (size_t)n);
+    r->ambiguous = calloc((size_t)n, sizeof(int));
+    r->pred_numerical = calloc((size_t)n, sizeof(double));
+    r->pred_physical = calloc((size_t)n, sizeof(double));
+    for (long i = 0; i < n; i++) {
+        r->nominal[i] = mpc_get_dc(nom.r[i].z, MPC_RNDNN);
+        r->nominal_radius[i] = mpfr_get_d(nom.r[i].radius, MPFR_RNDU);
+        r->kappa[i] = nom.r[i].cond;
+        r->pred_numerical[i] = r->kappa[i] * o->noise * cabs(r->nominal[i]);
+    }
+    fiv_roots_clear(&nom);
+    fiv_cpoly_t exact;
+    src.get(src.ctx, &exact, 128, err);
+
+    /* the tasks, with every random number drawn here, serially */
+    long nphys = o->nvary * o->samples, ntab = o->table_rounding ? (o->table_samples ? o->table_samples : o->trials) : 0;
+    long ntask = o->trials + nphys + ntab;
+    task_t *tasks = calloc((size_t)(ntask > 0 ? ntask : 1), sizeof(task_t));
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, o->seed);
+    long q = 0;
+    for (long t = 0; t < o->trials; t++, q++) {
+        tasks[q].kind = FIV_CLOUD_NUMERICAL;
+        tasks[q].delta = malloc(sizeof(double) * (size_t)(exact.degree + 1));
+        for (long k = 0; k <= exact.degree; k++)
+            tasks[q].delta[k] = o->gaussian ? gsl_ran_gaussian(rng, o->noise) : o->noise * (2 * gsl_rng_uniform(rng) - 1);
+    }
+    for (long k = 0; k < o->nvary; k++)
+        for (long t = 0; t < o->samples; t++, q++) {
+            const fiv_vary_t *v = &o->vary[k];
+            double u = o->random_samples ? gsl_rng_uniform(rng) : (o->samples > 1 ? (double)t / (double)(o->samples - 1) : 0.5);
+            tasks[q].kind = FIV_CLOUD_PHYSICAL;
+            tasks[q].param = (int)k;
+            tasks[q].value = v->lo + u * (v->hi - v->lo);
+        }
+    for (long t = 0; t < ntab; t++, q++) {
+        tasks[q].kind = FIV_CLOUD_TABLE;
+        tasks[q].delta = malloc(sizeof(double) * 4 * (m->table.n > 0 ? m->table.n : 1));
+        for (size_t j = 0; j < 4 * m->table.n; j++) tasks[q].delta[j] = 2 * gsl_rng_uniform(rng) - 1;
+    }
+    gsl_rng_free(rng);
+    long counts[FIV_CLOUDS] = {o->trials, nphys, ntab};
+    for (int k = 0; k < FIV_CLOUDS; k++) {
+        r->members[k] = counts[k];
+        r->cloud[k] = malloc(sizeof(double complex) * (size_t)(counts[k] * n + 1));
+        r->uncertified[k] = calloc((size_t)(counts[k] * n + 1), 1);
+        r->spread[k] = calloc((size_t)n, sizeof(double));
+    }
+    long failed = 0;
+#ifdef _OPENMP
+    if (o->threads > 0) omp_set_num_threads(o->threads);
+#endif
+#pragma omp parallel reduction(+ : failed)
+    {
+#pragma omp for schedule(dynamic, 1)
+        for (long t = 0; t < ntask; t++) {
+            int k = tasks[t].kind;
+            long row = t - (k == FIV_CLOUD_NUMERICAL ? 0 : k == FIV_CLOUD_PHYSICAL ? o->trials : o->trials + nphys);
+            if (run_task(&tasks[t], r->cloud[k] + row * n, r->uncertified[k] + row * n, m, f, &exact, o,
+                         r->nominal, n))
+                failed++;
+        }
+        mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);
+    }
+    for (long t = 0; t < ntask; t++) free(tasks[t].delta);
+    free(tasks);
+    compare_double(r, m, f, &exact);
+    fiv_cpoly_clear(&exact);
+    if (failed) {
+        fiv_perturb_clear(r);
+        return fiv_err_set(err, FIV_ENUM, "%ld perturbed polynomials could not be solved", failed);
+    }
+
+    /* spreads, ambiguity, first-order physical prediction */
+    for (long i = 0; i < n; i++) {
+        double sep = INFINITY;
+        for (long j = 0; j < n; j++)
+            if (j != i && cabs(r->nominal[i] - r->nominal[j]) < sep) sep = cabs(r->nominal[i] - r->nominal[j]);
+        for (int k = 0; k < FIV_CLOUDS; k++)
+            for (long t = 0; t < r->members[k]; t++) {
+                double dd = cabs(r->cloud[k][t * n + i] - r->nominal[i]);
+                if (!(dd <= r->spread[k][i])) r->spread[k][i] = dd; /* NaN propagates as the spread */
+                if (dd > 0.5 * sep) r->ambiguous[i] = 1;
+            }
+        for (long k = 0; k < o->nvary; k++) {
+            double th = param_value(m, o->vary[k].name);
+            double dev = fmax(fabs(o->vary[k].hi - th), fabs(o->vary[k].lo - th));
+            r->pred_physical[i] += cabs(dz_dtheta(m, f, &o->vary[k], th, r->nominal[i])) * dev;
+        }
+    }
+    return FIV_OK;
+}
+
+void fiv_perturb_clear(fiv_perturb_t *r)
+{
+    free(r->nominal);
+    free(r->nominal_radius);
+    free(r->kappa);
+    free(r->ambiguous);
+    free(r->pred_numerical);
+    free(r->pred_physical);
+    free(r->digits_modal_double);
+    free(r->digits_monomial_double);
+    for (int k = 0; k < FIV_CLOUDS; k++) {
+        free(r->cloud[k]);
+        free(r->uncertified[k]);
+        free(r->spread[k]);
+    }
+    memset(r, 0, sizeof *r);
+}

@@ -1,0 +1,451 @@
+/* Properties of certifying given roots (certify.h) and of reading them (rootsfile.h): known roots
+ * perturbed by known relative amounts, dropped, duplicated, sign-swapped and extra values, clusters,
+ * zero roots, and the paper's E1 with GSL's companion-matrix roots of its double-rounded coefficients. */
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_poly.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fiv/certify.h"
+#include "fiv/charpoly.h"
+#include "fiv/eval_poly.h"
+#include "fiv/rootsfile.h"
+#include "fiv/sources.h"
+#include "testutil.h"
+
+/* p = prod (s - r_i), exactly (the precision holds every product of the double roots). */
+static void poly_from_roots(fiv_cpoly_t *p, const double complex *r, long n)
+{
+    mpfr_prec_t prec = 64 * (n + 2);
+    fiv_cpoly_init(p, n, prec);
+    mpc_set_ui(p->c[0], 1, MPC_RNDNN);
+    mpc_t t, root;
+    mpc_init2(t, prec);
+    mpc_init2(root, 64);
+    for (long i = 0; i < n; i++) {
+        mpc_set_dc(root, r[i], MPC_RNDNN);
+        for (long k = i + 1; k >= 0; k--) { /* c_k <- c_{k-1} - r c_k */
+            if (k <= i) mpc_mul(t, p->c[k], root, MPC_RNDNN), mpc_neg(t, t, MPC_RNDNN);
+            else mpc_set_ui(t, 0, MPC_RNDNN);
+            if (k >= 1) mpc_add(t, t, p->c[k - 1], MPC_RNDNN);
+            mpc_set(p->c[k], t, MPC_RNDNN);
+        }
+    }
+    p->is_real = 1;
+    for (long k = 0; k <= n; k++) p->is_real &= mpfr_zero_p(mpc_imagref(p->c[k])) != 0;
+    p->coef_relerr = 0;
+    mpc_clear(t);
+    mpc_clear(root);
+}
+
+/* Certifies the double values z against prod (s - r_i), taken as exact (no exact model). */
+static int certify_roots(fiv_cert_t *c, const double complex *r, long nr, const double complex *z, long n)
+{
+    fiv_cpoly_t p;
+    poly_from_roots(&p, r, nr);
+    fiv_fixed_source_t fs;
+    fiv_coef_source_t src;
+    fiv_fixed_source_init(&fs, &src, &p, "roots test");
+    fiv_cpoly_clear(&p);
+    fiv_eval_poly_t *ep;
+    fiv_eval_t ev;
+    fiv_err_t err;
+    int rc = fiv_eval_poly_new(&ep, &ev, &src, &err);
+    mpc_t *g = malloc(sizeof(mpc_t) * (size_t)(n > 0 ? n : 1));
+    for (long i = 0; i < n; i++) mpc_init2(g[i], 53), mpc_set_dc(g[i], z[i], MPC_RNDNN);
+    fiv_cert_opts_t o;
+    fiv_cert_opts_default(&o);
+    if (!rc) rc = fiv_certify(c, &ev, NULL, g, n, &o, &err);
+    if (rc) fprintf(stderr, "fiv_certify: %s\n", err.msg);
+    for (long i = 0; i < n; i++) mpc_clear(g[i]);
+    free(g);
+    fiv_eval_poly_free(ep);
+    fiv_fixed_source_clear(&fs);
+    return rc;
+}
+
+/* floor(-log10(|z - r| / |r|)) of the double z, exactly enough, clipped to [0, 17]. */
+static long true_digits(double complex z, double complex r)
+{
+    mpc_t a, b;
+    mpfr_t e, m;
+    mpc_init2(a, 256);
+    mpc_init2(b, 256);
+    mpfr_inits2(256, e, m, (mpfr_ptr)0);
+    mpc_set_dc(a, z, MPC_RNDNN);
+    mpc_set_dc(b, r, MPC_RNDNN);
+    mpc_sub(a, a, b, MPC_RNDNN);
+    mpc_abs(e, a, MPFR_RNDN);
+    mpc_abs(m, b, MPFR_RNDN);
+    long d = 17;
+    if (!mpfr_zero_p(e)) {
+        mpfr_div(e, e, m, MPFR_RNDN);
+        mpfr_log10(e, e, MPFR_RNDN);
+        double x = floor(-mpfr_get_d(e, MPFR_RNDN));
+        d = x < 0 ? 0 : x > 17 ? 17 : (long)x;
+    }
+    mpc_clear(a);
+    mpc_clear(b);
+    mpfr_clears(e, m, (mpfr_ptr)0);
+    return d;
+}
+
+/* n roots, moduli log-uniform in [0.1, 100], pairwise at least 5% of the larger modulus apart; with
+ * real_coefs, in conjugate pairs (and one real root when n is odd). */
+static void random_roots(fiv_test_t *t, double complex *r, long n, int real_coefs)
+{
+    for (long i = 0; i < n;) {
+        double mod = fiv_test_loguniform(t, 0.1, 100), ang = fiv_test_uniform(t, 0, 2 * M_PI);
+        int pair = real_coefs && i + 1 < n, real = real_coefs && !pair;
+        double complex z = real ? (ang < M_PI ? mod : -mod) : mod * cexp(I * ang);
+        if (pair && fabs(cimag(z)) < 0.05 * mod) continue;
+        int far = 1;
+        for (long j = 0; j < i && far; j++) far = cabs(z - r[j]) > 0.05 * fmax(mod, cabs(r[j]));
+        if (pair) far = far && cabs(z - conj(z)) > 0.05 * mod;
+        if (!far) continue;
+        r[i++] = z;
+        if (pair) r[i++] = conj(z);
+    }
+}
+
+/* ---- the roots file ---- */
+
+static int parse(fiv_given_roots_t *g, const char *text, fiv_err_t *err)
+{
+    return fiv_given_roots_parse(g, text, strlen(text), "r.txt", err);
+}
+
+static void test_rootsfile(fiv_test_t *t)
+{
+    fiv_given_roots_t g;
+    fiv_err_t err;
+    int rc = parse(&g, "# roots\n1.5 -2\n\n  3e2,4  # a comment\n-0.25\t0.125\n", &err);
+    FIV_CHECK(t, rc == 0 && g.n == 3, "plain file: rc %d n %ld", rc, g.n);
+    if (!rc) {
+        FIV_CHECK(t, mpfr_cmp_d(mpc_realref(g.z[1]), 300) == 0 && mpfr_cmp_d(mpc_imagref(g.z[1]), 4) == 0,
+                  "re,im read");
+        FIV_CHECK(t, g.line[0] == 2 && g.line[1] == 4 && g.line[2] == 5, "lines %ld %ld %ld", g.line[0],
+                  g.line[1], g.line[2]);
+        /* a double printed with 17 digits comes back exactly */
+        FIV_CHECK(t, mpfr_cmp_d(mpc_realref(g.z[2]), -0.25) == 0, "exact");
+        fiv_given_roots_clear(&g);
+    }
+    rc = parse(&g, "0.1000000000000000055511151231257827 0.1\n", &err);
+    FIV_CHECK(t, rc == 0 && mpfr_get_prec(mpc_realref(g.z[0])) > 53, "long decimals keep their precision");
+    if (!rc) fiv_given_roots_clear(&g);
+    /* what fiv roots writes: a header, ten columns, 0 for a part within the radius */
+    rc = parse(&g, "re,im,radius,cond,freq_hz,growth,status,digits,cluster_size,real\n"
+                   "-1.5,0,1e-20,1,0,-1.5,ok,20.0,1,yes\n0,4.0e+04,1.3e+02,3e11,6.3e+03,0,cluster,2.5,2,no\n",
+               &err);
+    FIV_CHECK(t, rc == 0 && g.n == 2, "fiv roots CSV: rc %d %s", rc, rc ? err.msg : "");
+    if (!rc) {
+        FIV_CHECK(t, mpfr_cmp_d(mpc_imagref(g.z[1]), 4e4) == 0 && mpfr_zero_p(mpc_realref(g.z[1])), "CSV values");
+        fiv_given_roots_clear(&g);
+    }
+    rc = parse(&g, "re im\n1 2\n3 4\n", &err);
+    FIV_CHECK(t, rc == 0 && g.n == 2, "whitespace header");
+    if (!rc) fiv_given_roots_clear(&g);
+
+    static const struct { const char *text, *msg; } bad[] = {
+        {"1 2\n3 abc\n", "r.txt:2: 'abc' is not a number"},
+        {"1 2\n\n1 2 3\n", "r.txt:3: expected two numbers"},
+        {"7\n", "r.txt:1: expected two numbers"},
+        {"1,2,3\n", "r.txt:1: expected two numbers"},
+        {"1 nan\n", "r.txt:1: 'nan' is not a number"},
+        {"1 1e999999999999\n", "r.txt:1: '1e999999999999' is not a finite number"},
+        {"re,im,x\n1,2,3\n1,2\n", "r.txt:3: 2 fields, the header on line 1 has 3"},
+        {"re,im\n,2\n", "r.txt:2: empty re field"},
+        {"re,x\n1,2\n", "r.txt:1: the header has no im column"},
+        {"", "r.txt:1: empty file"},
+        {"# only\n\n# comments\n", "r.txt:3: no roots given"},
+        {"1 2\nre,im\n", "r.txt:2: 're' is not a number"},
+    };
+    for (size_t k = 0; k < sizeof bad / sizeof *bad; k++) {
+        rc = parse(&g, bad[k].text, &err);
+        FIV_CHECK(t, rc == FIV_EINPUT && !strncmp(err.msg, bad[k].msg, strlen(bad[k].msg)) &&
+                         !strchr(err.msg, '\n'),
+                  "bad input %zu: got rc %d '%s', expected '%s'", k, rc, rc ? err.msg : "", bad[k].msg);
+    }
+    rc = fiv_given_roots_parse(&g, "1 2\n3\0 4\n", 8, "r.txt", &err);
+    FIV_CHECK(t, rc == FIV_EINPUT && strstr(err.msg, "r.txt:2: NUL"), "NUL byte: %s", err.msg);
+    rc = fiv_given_roots_read(&g, "/nonexistent/roots.txt", &err);
+    FIV_CHECK(t, rc == FIV_EINPUT && strstr(err.msg, "/nonexistent/roots.txt:1: cannot open"), "%s", err.msg);
+}
+
+/* ---- properties ---- */
+
+/* Known roots perturbed by known relative amounts 1e-3 .. 1e-15: digits within one of the truth;
+ * ok when clearly above 6 digits, wrong when clearly below; each value keeps its own root. */
+static void test_perturbed(fiv_test_t *t)
+{
+    for (int trial = 0; trial < 40; trial++) {
+        long n = fiv_test_int(t, 2, 14);
+        double complex r[14], z[14];
+        random_roots(t, r, n, trial % 2);
+        for (long i = 0; i < n; i++) {
+            double delta = pow(10, -fiv_test_uniform(t, 3, 15));
+            z[i] = r[i] * (1 + delta * cexp(I * fiv_test_uniform(t, 0, 2 * M_PI)));
+        }
+        fiv_cert_t c;
+        if (certify_roots(&c, r, n, z, n)) {
+            FIV_CHECK(t, 0, "trial %d: certify failed", trial);
+            continue;
+        }
+        FIV_CHECK(t, c.n_rows == n && c.missing == 0 && c.given_set_discs, "trial %d: rows %ld missing %ld",
+                  trial, c.n_rows, c.missing);
+        for (long i = 0; i < n && i < c.n_rows; i++) {
+            const fiv_cert_row_t *w = &c.row[i];
+            long d = true_digits(z[i], r[i]);
+            FIV_CHECK(t, labs(w->digits - d) <= 1, "trial %d root %ld: digits %ld, truly %ld", trial, i,
+                      w->digits, d);
+            FIV_CHECK(t, w->digits_exact == w->digits, "no exact model: the same digits");
+            fiv_cert_status_t want = d >= 7 ? FIV_CERT_OK : d <= 4 ? FIV_CERT_WRONG : w->status;
+            FIV_CHECK(t, w->status == want, "trial %d root %ld (%ld digits): status %s, expected %s", trial, i, d,
+                      fiv_cert_status_name(w->status), fiv_cert_status_name(want));
+            /* its true root is the one it was made from */
+            double complex tr = mpc_get_dc(c.truth.r[w->truth].z, MPC_RNDNN);
+            FIV_CHECK(t, cabs(tr - r[i]) <= 1e-14 * cabs(r[i]), "trial %d root %ld: matched the wrong root", trial, i);
+            FIV_CHECK(t, w->isolated, "trial %d root %ld: separated roots give isolated discs", trial, i);
+        }
+        fiv_cert_clear(&c);
+    }
+}
+
+/* Exact values: all ok with 17 digits, discs from the given set. */
+static void test_exact(fiv_test_t *t)
+{
+    double complex r[6] = {1, -2, 3 + 4 * I, 3 - 4 * I, 0.5 * I, -0.5 * I};
+    fiv_cert_t c;
+    if (certify_roots(&c, r, 6, r, 6)) {
+        FIV_CHECK(t, 0, "certify failed");
+        return;
+    }
+    FIV_CHECK(t, c.ok == 6 && c.n_rows == 6, "exact: %ld ok of %ld", c.ok, c.n_rows);
+    for (long i = 0; i < c.n_rows; i++) {
+        FIV_CHECK(t, c.row[i].digits == 17, "exact root %ld: %ld digits", i, c.row[i].digits);
+        FIV_CHECK(t, c.row[i].disc_from == FIV_DISC_GIVEN_SET && c.row[i].isolated,
+                  "exact root %ld: the given set's own disc, isolated", i);
+        FIV_CHECK(t, mpfr_cmp_d(c.row[i].radius, 1e-30) < 0, "exact root %ld: tiny disc", i);
+    }
+    fiv_cert_clear(&c);
+}
+
+/* A dropped root is a missing row; a duplicated one is wrong and leaves its root missing; a
+ * sign-swapped real root is wrong; an extra value is wrong. */
+static void test_defects(fiv_test_t *t)
+{
+    for (int trial = 0; trial < 20; trial++) {
+        long n = fiv_test_int(t, 3, 12);
+        double complex r[13], z[13];
+        random_roots(t, r, n, 1);
+        for (long i = 0; i < n; i++) z[i] = r[i] * (1 + 1e-12);
+        long j = fiv_test_int(t, 0, n - 1), k = (j + 1) % n;
+        fiv_cert_t c;
+
+        /* dropped: j removed */
+        double complex d[13];
+        for (long i = 0, m = 0; i < n; i++)
+            if (i != j) d[m++] = z[i];
+        if (!certify_roots(&c, r, n, d, n - 1)) {
+            FIV_CHECK(t, c.missing == 1 && c.ok == n - 1 && c.n_rows == n && !c.given_set_discs,
+                      "dropped: %ld missing, %ld ok", c.missing, c.ok);
+            const fiv_cert_row_t *w = &c.row[c.n_rows - 1];
+            FIV_CHECK(t, w->status == FIV_CERT_MISSING && w->given == -1 &&
+                             cabs(mpc_get_dc(c.truth.r[w->truth].z, MPC_RNDNN) - r[j]) <= 1e-14 * cabs(r[j]),
+                      "dropped: the missing row is the dropped root");
+            fiv_cert_clear(&c);
+        }
+
+        /* duplicated: j's value replaced by k's, slightly moved */
+        memcpy(d, z, sizeof(double complex) * (size_t)n);
+        d[j] = r[k] * (1 + 3e-11);
+        if (!certify_roots(&c, r, n, d, n)) {
+            FIV_CHECK(t, c.row[j].status == FIV_CERT_WRONG && c.row[k].status == FIV_CERT_OK,
+                      "duplicate: %s (nearest claimant keeps %s)", fiv_cert_status_name(c.row[j].status),
+                      fiv_cert_status_name(c.row[k].status));
+            FIV_CHECK(t, c.missing == 1 && c.wrong == 1 && c.n_rows == n + 1, "duplicate: %ld missing %ld wrong",
+                      c.missing, c.wrong);
+            fiv_cert_clear(&c);
+        }
+
+        /* sign-swapped: a real root, or a pair's real part */
+        memcpy(d, z, sizeof(double complex) * (size_t)n);
+        long s = n % 2 ? n - 1 : j; /* n odd: the last root is real */
+        d[s] = -creal(z[s]) + I * cimag(z[s]);
+        if (!certify_roots(&c, r, n, d, n)) {
+            int want_wrong = cabs(d[s] - r[s]) > 1e-6 * cabs(r[s]);
+            FIV_CHECK(t, !want_wrong || (c.row[s].status == FIV_CERT_WRONG && c.row[s].digits < 6),
+                      "sign swap: %s, %ld digits", fiv_cert_status_name(c.row[s].status), c.row[s].digits);
+            FIV_CHECK(t, !want_wrong || c.ok < c.n_rows, "sign swap: reported");
+            fiv_cert_clear(&c);
+        }
+
+        /* extra: one more value than roots */
+        memcpy(d, z, sizeof(double complex) * (size_t)n);
+        d[n] = r[j] * (1 + 1e-5);
+        if (!certify_roots(&c, r, n, d, n + 1)) {
+            FIV_CHECK(t, c.row[n].status == FIV_CERT_WRONG && c.wrong == 1 && c.missing == 0 && c.ok == n,
+                      "extra: %s, %ld wrong, %ld ok", fiv_cert_status_name(c.row[n].status), c.wrong, c.ok);
+            fiv_cert_clear(&c);
+        }
+    }
+}
+
+/* A double root is one target for two values (cluster, not wrong); exact zero roots are matched too. */
+static void test_cluster_and_zero(fiv_test_t *t)
+{
+    double complex r[3] = {1, 1, 3}, z[3] = {1 + 1e-8, 1 - 1e-8, 3};
+    fiv_cert_t c;
+    if (!certify_roots(&c, r, 3, z, 3)) {
+        FIV_CHECK(t, c.row[0].status == FIV_CERT_CLUSTER && c.row[1].status == FIV_CERT_CLUSTER &&
+                         c.row[2].status == FIV_CERT_OK && c.missing == 0,
+                  "double root: %s %s %s, %ld missing", fiv_cert_status_name(c.row[0].status),
+                  fiv_cert_status_name(c.row[1].status), fiv_cert_status_name(c.row[2].status), c.missing);
+        FIV_CHECK(t, labs(c.row[0].digits - 8) <= 1 && labs(c.row[1].digits - 8) <= 1, "double root digits %ld %ld",
+                  c.row[0].digits, c.row[1].digits);
+        fiv_cert_clear(&c);
+    }
+    double complex r0[4] = {0, 0, 2, -5}, z0[4] = {-5, 0, 2, 0};
+    if (!certify_roots(&c, r0, 4, z0, 4)) {
+        FIV_CHECK(t, c.ok == 4 && c.n_rows == 4 && c.given_set_discs, "zero roots: %ld ok of %ld", c.ok, c.n_rows);
+        fiv_cert_clear(&c);
+    }
+    z0[1] = 1e-10; /* a root at 0 has no significant digits to get right but 0 itself */
+    if (!certify_roots(&c, r0, 4, z0, 4)) {
+        FIV_CHECK(t, c.row[1].status == FIV_CERT_WRONG && c.row[1].digits == 0, "near zero: %s",
+                  fiv_cert_status_name(c.row[1].status));
+        fiv_cert_clear(&c);
+    }
+}
+
+/* ---- the paper's E1 with GSL's roots of its double-rounded coefficients ---- */
+
+/* Relative distance from z to the nearest root of ref (double: errors above 1e-6 matter). */
+static double rel_to_nearest(const mpc_t z, const fiv_roots_t *ref)
+{
+    double best = INFINITY;
+    mpc_t d;
+    mpfr_t a, m;
+    mpc_init2(d, 256);
+    mpfr_inits2(64, a, m, (mpfr_ptr)0);
+    for (long k = 0; k < ref->n; k++) {
+        mpc_sub(d, z, ref->r[k].z, MPC_RNDNN);
+        mpc_abs(a, d, MPFR_RNDN);
+        mpc_abs(m, ref->r[k].z, MPFR_RNDN);
+        mpfr_div(a, a, m, MPFR_RNDN);
+        double e = mpfr_get_d(a, MPFR_RNDN);
+        if (e < best) best = e;
+    }
+    mpc_clear(d);
+    mpfr_clears(a, m, (mpfr_ptr)0);
+    return best;
+}
+
+static long digits_from(double e) { return e == 0 ? 17 : e >= 1 ? 0 : fmin(17, floor(-log10(e))); }
+
+static void test_e1_gsl(fiv_test_t *t)
+{
+    fiv_model_t m;
+    fiv_test_table1_model(&m, "0.5", "2e6", "10", "0.005");
+    fiv_err_t err;
+    fiv_xpoly_t x;
+    if (fiv_charpoly_double(&x, &m, FIV_FUNC_E1, &err)) {
+        FIV_CHECK(t, 0, "charpoly_double: %s", err.msg);
+        fiv_model_clear(&m);
+        return;
+    }
+    long n = x.degree;
+    FIV_CHECK(t, n == 65, "E1 degree %ld", n);
+    /* the doubles `fiv poly --prec double` writes (they fit a double here), given to GSL as they are */
+    double *a = malloc(sizeof(double) * (size_t)(n + 1)), *zz = malloc(sizeof(double) * (size_t)(2 * n));
+    fiv_cpoly_t cp;
+    fiv_cpoly_init(&cp, n, 53);
+    for (long k = 0; k <= n; k++) {
+        a[k] = ldexp(x.mant[k], (int)x.exp2[k]);
+        FIV_CHECK(t, isfinite(a[k]) && a[k] != 0, "coefficient %ld fits a double", k);
+        mpc_set_d(cp.c[k], a[k], MPC_RNDNN);
+    }
+    cp.is_real = 1;
+    cp.coef_relerr = 0;
+    fiv_xpoly_clear(&x);
+    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    gsl_poly_complex_workspace *w = gsl_poly_complex_workspace_alloc((size_t)(n + 1));
+    int st = gsl_poly_complex_solve(a, (size_t)(n + 1), w, zz);
+    gsl_poly_complex_workspace_free(w);
+    gsl_set_error_handler(old);
+    FIV_CHECK(t, st == GSL_SUCCESS, "GSL solved");
+
+    fiv_fixed_source_t fs;
+    fiv_coef_source_t src_g, src_e;
+    fiv_model_source_t ms;
+    fiv_eval_poly_t *epg = NULL, *epe = NULL;
+    fiv_eval_t evg, eve;
+    fiv_fixed_source_init(&fs, &src_g, &cp, "E1 rounded to double");
+    fiv_cpoly_clear(&cp);
+    int rc = fiv_eval_poly_new(&epg, &evg, &src_g, &err);
+    if (!rc) rc = fiv_model_source_init(&ms, &src_e, &m, FIV_FUNC_E1, &err);
+    if (!rc) rc = fiv_eval_poly_new(&epe, &eve, &src_e, &err);
+    mpc_t *z = malloc(sizeof(mpc_t) * (size_t)n);
+    for (long i = 0; i < n; i++) mpc_init2(z[i], 53), mpc_set_d_d(z[i], zz[2 * i], zz[2 * i + 1], MPC_RNDNN);
+    fiv_cert_t c;
+    fiv_cert_opts_t o;
+    fiv_cert_opts_default(&o);
+    if (!rc) rc = fiv_certify(&c, &evg, &eve, z, n, &o, &err);
+    /* independent references at 40 digits: the exact model and the polynomial GSL saw */
+    fiv_roots_t ref_e, ref_g;
+    fiv_roots_opts_t ro;
+    fiv_roots_opts_default(&ro);
+    ro.digits = 40;
+    if (!rc) rc = fiv_roots_solve(&ref_e, &eve, &ro, &err);
+    if (!rc) rc = fiv_roots_solve(&ref_g, &evg, &ro, &err);
+    FIV_CHECK(t, rc == 0, "E1 certify: %s", rc ? err.msg : "");
+    if (!rc) {
+        long wrong_1e6 = 0, below_6 = 0, mismatch = 0, not_ok = 0, ok_but_wrong = 0;
+        for (long i = 0; i < n; i++) {
+            const fiv_cert_row_t *r = &c.row[i];
+            double e = rel_to_nearest(z[i], &ref_e), eg = rel_to_nearest(z[i], &ref_g);
+            int wrong = e > 1e-6, few = r->digits_exact < 6;
+            wrong_1e6 += wrong, below_6 += few, mismatch += wrong != few;
+            not_ok += r->status != FIV_CERT_OK;
+            ok_but_wrong += (e > 1e-6 || eg > 1e-6) && r->status == FIV_CERT_OK;
+            FIV_CHECK(t, labs(r->digits_exact - digits_from(e)) <= 1, "root %ld: exact-model digits %ld, truly %ld",
+                      i, r->digits_exact, digits_from(e));
+            FIV_CHECK(t, labs(r->digits - digits_from(eg)) <= 1, "root %ld: as-given digits %ld, truly %ld", i,
+                      r->digits, digits_from(eg));
+        }
+        FIV_CHECK(t, mismatch == 0, "E1/GSL: %ld roots wrong by > 1e-6 but %ld with < 6 digits (%ld differ)",
+                  wrong_1e6, below_6, mismatch);
+        FIV_CHECK(t, ok_but_wrong == 0, "E1/GSL: %ld roots wrong by > 1e-6 are ok", ok_but_wrong);
+        FIV_CHECK(t, wrong_1e6 > 0 && wrong_1e6 < n, "E1/GSL: some but not all GSL roots are wrong (%ld)", wrong_1e6);
+        printf("E1/GSL: %ld of %ld GSL roots wrong by > 1e-6 against the exact model, %ld reported with < 6 "
+               "digits; status: %ld ok, %ld cluster, %ld wrong, %ld missing\n",
+               wrong_1e6, n, below_6, c.ok, c.cluster, c.wrong, c.missing);
+        (void)not_ok;
+        fiv_roots_clear(&ref_e);
+        fiv_roots_clear(&ref_g);
+        fiv_cert_clear(&c);
+    }
+    for (long i = 0; i < n; i++) mpc_clear(z[i]);
+    free(z);
+    free(a);
+    free(zz);
+    fiv_eval_poly_free(epg);
+    fiv_eval_poly_free(epe);
+    fiv_fixed_source_clear(&fs);
+    fiv_model_clear(&m);
+}
+
+int main(void)
+{
+    fiv_test_t t;
+    fiv_test_begin(&t, "test_certify");
+    test_rootsfile(&t);
+    test_exact(&t);
+    test_perturbed(&t);
+    test_defects(&t);
+    test_cluster_and_zero(&t);
+    test_e1_gsl(&t);
+    mpfr_free_cache();
+    return fiv_test_end(&t);
+}
