@@ -53,5 +53,6 @@ int cmd_poly(int argc, char **argv);
 int cmd_roots(int argc, char **argv);
 int cmd_certify(int argc, char **argv);
 int cmd_perturb(int argc, char **argv);
+int cmd_study(int argc, char **argv);
 
 #endif

@@ -10,6 +10,7 @@ static void usage(FILE *out)
     fputs("usage: fiv COMMAND [options]\n"
           "  poly    write the characteristic polynomial p_D, p_E1 or p_E2 of a model\n"
           "  roots   all roots, each with a certified inclusion radius\n"
+          "  study   the paper's whole analysis of Table 1 as out/report.md with charts\n"
           "  perturb clouds of every root under coefficient noise, parameter variation, table rounding\n"
           "  certify judge another program's roots (--roots FILE): certified discs, correct digits\n"
           "Model options: --model FILE --modes LIST --fmin HZ --fmax HZ --mu X --kn X --kt X\n"
@@ -29,6 +30,7 @@ int main(int argc, char **argv)
     else if (!strcmp(argv[1], "roots")) rc = cmd_roots(argc - 1, argv + 1);
     else if (!strcmp(argv[1], "certify")) rc = cmd_certify(argc - 1, argv + 1);
     else if (!strcmp(argv[1], "perturb")) rc = cmd_perturb(argc - 1, argv + 1);
+    else if (!strcmp(argv[1], "study")) rc = cmd_study(argc - 1, argv + 1);
     else if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
         usage(stdout);
         rc = 0;

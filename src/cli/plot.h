@@ -1,0 +1,29 @@
+/* Charts by gnuplot from CSV files the program wrote: one call, one chart, PNG and SVG. */
+#ifndef FIV_CLI_PLOT_H
+#define FIV_CLI_PLOT_H
+
+typedef struct {
+    const char *csv;     /* data file (comma separated, with a header line) */
+    const char *using;   /* gnuplot "using" clause, e.g. "1:2" or "($4>0?$4:1/0):5" */
+    const char *style;   /* e.g. "points pt 7 ps 0.5 lc rgb '#d02020'" */
+    const char *title;
+} plot_series_t;
+
+typedef struct {
+    const char *dir;     /* output folder */
+    const char *name;    /* file stem: NAME.png, NAME.svg, NAME.gp */
+    const char *title;
+    const char *xlabel, *ylabel;
+    const char *xrange, *yrange; /* "[0:5000]" or NULL for automatic */
+    double vlines[4];    /* vertical dashed lines (band of validity), NaN-terminated or nvlines */
+    int nvlines;
+    const char *extra;   /* further gnuplot commands, or NULL */
+} plot_t;
+
+/* Writes NAME.gp and runs gnuplot for NAME.png and NAME.svg. Returns 1 when the PNG exists afterwards. */
+int plot_chart(const plot_t *p, const plot_series_t *series, int nseries);
+
+/* 1 when gnuplot can be run. */
+int plot_available(void);
+
+#endif
