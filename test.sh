@@ -10,5 +10,8 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFIV_WERROR=ON -DFIV_S
 cmake --build "$build" -j"$(nproc)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-cd "$build"
-ctest --output-on-failure -j"$(nproc)" --timeout 900
+(cd "$build" && ctest --output-on-failure -j"$(nproc)" --timeout 900)
+# valgrind memcheck over a representative subset, on a build without sanitizers
+cmake -S . -B build-valgrind -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFIV_WERROR=ON -DFIV_SANITIZE=OFF >/dev/null
+cmake --build build-valgrind -j"$(nproc)" --target fiv >/dev/null
+bash tests/valgrind.sh build-valgrind/fiv
