@@ -52,6 +52,13 @@ void cli_out_discard(cli_out_t *o);
 int cmd_poly(int argc, char **argv);
 int cmd_roots(int argc, char **argv);
 int cmd_certify(int argc, char **argv);
+
+/* fiv certify's work on values already read: prints the certify CSV and summary; returns the exit
+ * status, with *rc the library status (non-zero: err says why, nothing printed). */
+#include "fiv/certify.h"
+#include "fiv/rootsfile.h"
+int cli_certify_given(const fiv_given_roots_t *g, const char *poly_path, const cli_model_opts_t *mo,
+                      const fiv_cert_opts_t *co, fiv_err_t *err, int *rc);
 int cmd_perturb(int argc, char **argv);
 int cmd_study(int argc, char **argv);
 

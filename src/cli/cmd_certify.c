@@ -172,6 +172,35 @@ static void polys_close(polys_t *p)
     if (p->have_q) fiv_qpoly_clear(&p->q);
 }
 
+int cli_certify_given(const fiv_given_roots_t *gin, const char *poly_path, const cli_model_opts_t *mo,
+                      const fiv_cert_opts_t *co, fiv_err_t *err, int *rc_out)
+{
+    clock_t t0 = clock();
+    fiv_given_roots_t g = *gin; /* scaled in place and back: the values are the caller's */
+    polys_t p;
+    int status = EXIT_BAD_INPUT;
+    int rc = polys_open(&p, poly_path, mo, err);
+    if (!rc) {
+        fiv_cert_t c;
+        scale_given(&g, -p.var_log2);
+        rc = fiv_certify(&c, &p.ev_given, p.ep_exact ? &p.ev_exact : NULL, g.z, g.n, co, err);
+        scale_given(&g, p.var_log2);
+        if (!rc) {
+            scale_results(&c, p.var_log2);
+            cli_out_t out;
+            cli_out_open(&out);
+            print_rows(out.f, &c, &g, co->max_digits);
+            cli_out_commit(&out, stdout);
+            summary(&c, g.n, p.ev_given.what, p.ep_exact != NULL, co->ok_digits, (double)(clock() - t0) / CLOCKS_PER_SEC);
+            status = c.ok == c.n_rows && c.truth_uncertified == 0 ? EXIT_CERTIFIED : EXIT_UNCERTIFIED;
+            fiv_cert_clear(&c);
+        }
+    }
+    polys_close(&p);
+    *rc_out = rc;
+    return status;
+}
+
 int cmd_certify(int argc, char **argv)
 {
     cli_model_opts_t mo;
@@ -220,29 +249,9 @@ int cmd_certify(int argc, char **argv)
         goto bad;
     }
 
-    clock_t t0 = clock();
     fiv_given_roots_t g;
     if ((rc = fiv_given_roots_read(&g, roots_path, &err))) goto bad;
-    polys_t p;
-    int status = EXIT_BAD_INPUT;
-    rc = polys_open(&p, poly_path, &mo, &err);
-    if (!rc) {
-        fiv_cert_t c;
-        scale_given(&g, -p.var_log2);
-        rc = fiv_certify(&c, &p.ev_given, p.ep_exact ? &p.ev_exact : NULL, g.z, g.n, &co, &err);
-        scale_given(&g, p.var_log2);
-        if (!rc) {
-            scale_results(&c, p.var_log2);
-            cli_out_t out;
-            cli_out_open(&out);
-            print_rows(out.f, &c, &g, co.max_digits);
-            cli_out_commit(&out, stdout);
-            summary(&c, g.n, p.ev_given.what, p.ep_exact != NULL, co.ok_digits, (double)(clock() - t0) / CLOCKS_PER_SEC);
-            status = c.ok == c.n_rows && c.truth_uncertified == 0 ? EXIT_CERTIFIED : EXIT_UNCERTIFIED;
-            fiv_cert_clear(&c);
-        }
-    }
-    polys_close(&p);
+    int status = cli_certify_given(&g, poly_path, &mo, &co, &err, &rc);
     fiv_given_roots_clear(&g);
     if (rc) goto bad;
     return status;

@@ -92,7 +92,7 @@ int cmd_roots(int argc, char **argv)
     method_t method = METHOD_ABERTH;
     fiv_roots_opts_t ro;
     fiv_roots_opts_default(&ro);
-    int model_opts = 0, prec_double = 0;
+    int model_opts = 0, prec_double = 0, certify = 0;
     for (int i = 1; i < argc; i++) {
         int r = cli_model_opt(&mo, argc, argv, &i, &err);
         if (r < 0) goto bad;
@@ -121,6 +121,8 @@ int cmd_roots(int argc, char **argv)
                 goto bad;
             }
             prec_double = 1;
+        } else if (!strcmp(argv[i], "--certify")) {
+            certify = 1;
         } else if (!strcmp(argv[i], "--goal")) {
             if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
             if (!strcmp(v, "isolate")) ro.goal = FIV_GOAL_ISOLATE;
@@ -142,6 +144,10 @@ int cmd_roots(int argc, char **argv)
         goto bad;
     }
     if (prec_double && method == METHOD_ABERTH) method = METHOD_DOUBLE;
+    if (certify && method != METHOD_DOUBLE && method != METHOD_GSL) {
+        fiv_err_set(&err, FIV_EINPUT, "--certify judges double-precision results: use it with --method double or gsl");
+        goto bad;
+    }
     ro.digits = digits;
     if (method == METHOD_DOUBLE || prec_double) ro.double_only = 1;
 
@@ -180,10 +186,25 @@ int cmd_roots(int argc, char **argv)
         }
     }
     if (!rc) rc = fiv_roots_solve(&res, &ev, &ro, &err);
-    for (long i = 0; i < start_n; i++) mpc_clear(start[i]);
-    free(start);
     int status = EXIT_BAD_INPUT;
-    if (!rc) {
+    if (!rc && certify) { /* the double results, judged by fiv certify: as given and for the exact model */
+        fiv_given_roots_t g;
+        g.n = res.n;
+        g.z = malloc(sizeof(mpc_t) * (size_t)(res.n + 1));
+        g.line = calloc((size_t)(res.n + 1), sizeof(long));
+        for (long i = 0; i < res.n; i++) {
+            /* GSL's values as it returned them; the double Aberth's as the engine left them (a cluster's
+             * row holds the cluster's centre) */
+            mpc_init2(g.z[i], 53);
+            mpc_set(g.z[i], i < start_n ? start[i] : res.r[i].z, MPC_RNDNN);
+            mpc_mul_2si(g.z[i], g.z[i], var_log2, MPC_RNDNN);
+        }
+        fiv_cert_opts_t co;
+        fiv_cert_opts_default(&co);
+        status = cli_certify_given(&g, poly_path, &mo, &co, &err, &rc);
+        fiv_given_roots_clear(&g);
+        fiv_roots_clear(&res);
+    } else if (!rc) {
         cli_out_t out;
         cli_out_open(&out);
         status = cli_print_roots(out.f, &res, digits, var_log2);
@@ -199,6 +220,8 @@ int cmd_roots(int argc, char **argv)
                 (double)(clock() - t0) / CLOCKS_PER_SEC);
         fiv_roots_clear(&res);
     }
+    for (long i = 0; i < start_n; i++) mpc_clear(start[i]);
+    free(start);
     fiv_eval_poly_free(ep);
     fiv_eval_modal_free(em);
     if (poly_path) fiv_qpoly_clear(&q);
