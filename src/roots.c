@@ -44,6 +44,8 @@ typedef struct {
     char *at_noise;    /* |p(z_i)| within the evaluation error at the current precision */
     char *fresh;       /* ub[i] belongs to the current z[i] */
     char *cluster_met; /* levels at which its cluster's disc already met the goal */
+    long *partner;     /* real coefficients: the conjugate partner (i itself: kept real; -1: none) */
+    char *slave;       /* the conjugate of its partner, never evaluated: p(conj z) = conj p(z) */
     mpfr_prec_t prec;
     long iterations;
 } state_t;
@@ -60,6 +62,9 @@ static void state_init(state_t *s, long n, mpfr_prec_t prec)
     s->at_noise = calloc((size_t)n, 1);
     s->fresh = calloc((size_t)n, 1);
     s->cluster_met = calloc((size_t)n, 1);
+    s->partner = malloc(sizeof(long) * (size_t)n);
+    s->slave = calloc((size_t)n, 1);
+    for (long i = 0; i < n; i++) s->partner[i] = -1;
     for (long i = 0; i < n; i++) {
         mpc_init2(s->z[i], prec);
         mpfr_init2(s->ub[i], 64);
@@ -83,6 +88,77 @@ static void state_clear(state_t *s)
     free(s->at_noise);
     free(s->fresh);
     free(s->cluster_met);
+    free(s->partner);
+    free(s->slave);
+}
+
+/* Real coefficients: pairs each approximation above the real axis with its mutual nearest below, and
+ * makes the pair exactly conjugate; approximations within 2^-40 |z| of the axis are put on it. Each
+ * pair is then iterated and evaluated once (the conjugate follows), which halves the work. */
+static void pair_conjugates(state_t *s)
+{
+    long n = s->n;
+    double complex *zd = malloc(sizeof(double complex) * (size_t)n);
+    for (long i = 0; i < n; i++) zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
+    for (long i = 0; i < n; i++)
+        if (fabs(cimag(zd[i])) <= 0x1p-40 * cabs(zd[i])) {
+            s->partner[i] = i;
+            mpfr_set_zero(mpc_imagref(s->z[i]), 1);
+        }
+    for (long i = 0; i < n; i++) {
+        if (s->partner[i] >= 0 || !(cimag(zd[i]) > 0)) continue;
+        long best = -1;
+        double bd = INFINITY;
+        for (long j = 0; j < n; j++)
+            if (s->partner[j] < 0 && cimag(zd[j]) < 0 && cabs(zd[j] - conj(zd[i])) < bd)
+                bd = cabs(zd[j] - conj(zd[i])), best = j;
+        if (best < 0 || bd > 1e-6 * cabs(zd[i])) continue;
+        int mutual = 1; /* no other root above the axis is nearer to best's conjugate */
+        for (long k = 0; k < n && mutual; k++)
+            if (k != i && s->partner[k] < 0 && cimag(zd[k]) > 0 && cabs(zd[k] - conj(zd[best])) < bd) mutual = 0;
+        if (!mutual) continue;
+        s->partner[i] = best;
+        s->partner[best] = i;
+        s->slave[best] = 1;
+        mpc_conj(s->z[best], s->z[i], MPC_RNDNN);
+    }
+    free(zd);
+}
+
+/* The slave of a pair takes its master's state, conjugated. */
+static void follow_partner(state_t *s, long i, double complex *zd)
+{
+    long j = s->partner[i];
+    if (j == i) {
+        mpfr_set_zero(mpc_imagref(s->z[i]), 1);
+        if (zd) zd[i] = creal(zd[i]);
+        return;
+    }
+    if (j < 0) return;
+    mpc_conj(s->z[j], s->z[i], MPC_RNDNN);
+    if (zd) zd[j] = conj(zd[i]);
+    mpfr_set(s->ub[j], s->ub[i], MPFR_RNDU);
+    mpfr_set(s->dpabs[j], s->dpabs[i], MPFR_RNDN);
+    s->at_noise[j] = s->at_noise[i];
+    s->fresh[j] = s->fresh[i];
+}
+
+/* A root kept on the real axis that did not converge there may be half of a close complex pair:
+ * it is set free, off the axis, for the next level. */
+static void release_stuck_reals(state_t *s)
+{
+    long k = 0;
+    for (long i = 0; i < s->n; i++) {
+        if (s->partner[i] != i || s->at_noise[i] || s->final[i]) continue;
+        s->partner[i] = -1;
+        mpfr_t a;
+        mpfr_init2(a, 64);
+        mpc_abs(a, s->z[i], MPFR_RNDN);
+        mpfr_mul_2si(a, a, -40, MPFR_RNDN);
+        if (k++ % 2) mpfr_neg(a, a, MPFR_RNDN);
+        mpfr_set(mpc_imagref(s->z[i]), a, MPFR_RNDN);
+        mpfr_clear(a);
+    }
 }
 
 /* Raises the precision of every approximation (exactly: the values are kept). */
@@ -211,9 +287,12 @@ static void mp_sweeps(state_t *s, const fiv_eval_t *ev, long max_sweeps)
     for (long sweep = 0; sweep < max_sweeps; sweep++) {
         long active = 0;
         for (long i = 0; i < n; i++) {
-            if (s->final[i] || s->at_noise[i]) continue;
+            if (s->final[i] || s->at_noise[i] || s->slave[i]) continue;
             evaluate(s, i, ev, p, dp, err, N);
-            if (s->at_noise[i]) continue;
+            if (s->at_noise[i]) {
+                follow_partner(s, i, zd);
+                continue;
+            }
             active++;
             aberth_sum(A, s, i, zd, d);
             mpc_mul(t, N, A, MPC_RNDNN);
@@ -222,6 +301,7 @@ static void mp_sweeps(state_t *s, const fiv_eval_t *ev, long max_sweeps)
             mpc_sub(s->z[i], s->z[i], N, MPC_RNDNN);
             zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
             s->fresh[i] = 0;
+            follow_partner(s, i, zd);
             s->iterations++;
         }
         if (active == 0) break;
@@ -229,7 +309,10 @@ static void mp_sweeps(state_t *s, const fiv_eval_t *ev, long max_sweeps)
     free(zd);
     /* ub must describe the approximations as they now stand */
     for (long i = 0; i < n; i++)
-        if (!s->final[i] && !s->fresh[i]) evaluate(s, i, ev, p, dp, err, N);
+        if (!s->final[i] && !s->fresh[i] && !s->slave[i]) {
+            evaluate(s, i, ev, p, dp, err, N);
+            follow_partner(s, i, NULL);
+        }
     mpc_clear(p);
     mpc_clear(dp);
     mpc_clear(N);
@@ -526,6 +609,7 @@ int fiv_roots_solve(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts
         prec = first_prec(&s, ev, o, err, &rc);
         if (prec > cap) prec = cap;
     }
+    if (ev->is_real && !o->no_iterate && !o->double_only) pair_conjugates(&s);
     fiv_discs_t d;
     fiv_discs_init(&d, n);
     mpfr_t lead;
@@ -543,6 +627,7 @@ int fiv_roots_solve(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts
         if (left == 0 || o->double_only || o->no_iterate || prec >= cap) break;
         mpfr_prec_t next = next_prec(&s, &d, o);
         prec = next > cap ? cap : next;
+        release_stuck_reals(&s); /* moves approximations: only between levels, never after the last discs */
     }
     if (rc == FIV_OK) {
         out->prec_max = s.prec;

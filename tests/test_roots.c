@@ -141,6 +141,18 @@ static void random_known_roots(fiv_test_t *t)
             for (long j = 0; j < n; j++) real_true += cimag(r[j]) == 0;
             FIV_CHECK(t, real_marked == real_true, "trial %d: %ld roots certified real, %ld are", trial,
                       real_marked, real_true);
+            /* pairs are solved once: each root above the axis has its exact conjugate in the output */
+            long unpaired = 0;
+            for (long j = 0; j < res.n; j++) {
+                if (mpfr_sgn(mpc_imagref(res.r[j].z)) <= 0) continue;
+                int found = 0;
+                for (long k = 0; k < res.n && !found; k++)
+                    found = mpfr_equal_p(mpc_realref(res.r[k].z), mpc_realref(res.r[j].z)) &&
+                            mpfr_cmpabs(mpc_imagref(res.r[k].z), mpc_imagref(res.r[j].z)) == 0 &&
+                            mpfr_sgn(mpc_imagref(res.r[k].z)) < 0;
+                unpaired += !found;
+            }
+            FIV_CHECK(t, unpaired == 0, "trial %d: %ld roots without their exact conjugate", trial, unpaired);
             fiv_roots_clear(&res);
         }
         fiv_cpoly_clear(&p);
