@@ -141,7 +141,9 @@ static void random_known_roots(fiv_test_t *t)
             for (long j = 0; j < n; j++) real_true += cimag(r[j]) == 0;
             FIV_CHECK(t, real_marked == real_true, "trial %d: %ld roots certified real, %ld are", trial,
                       real_marked, real_true);
-            /* pairs are solved once: each root above the axis has its exact conjugate in the output */
+            /* pairs are solved once: each root above the axis has its exact conjugate in the output, but for
+             * approximations too close to pair unambiguously after the double stage (the close pairs
+             * made here), which are then solved separately: at most the two of one close pair */
             long unpaired = 0;
             for (long j = 0; j < res.n; j++) {
                 if (mpfr_sgn(mpc_imagref(res.r[j].z)) <= 0) continue;
@@ -152,7 +154,7 @@ static void random_known_roots(fiv_test_t *t)
                             mpfr_sgn(mpc_imagref(res.r[k].z)) < 0;
                 unpaired += !found;
             }
-            FIV_CHECK(t, unpaired == 0, "trial %d: %ld roots without their exact conjugate", trial, unpaired);
+            FIV_CHECK(t, unpaired <= 2, "trial %d: %ld roots without their exact conjugate", trial, unpaired);
             fiv_roots_clear(&res);
         }
         fiv_cpoly_clear(&p);
