@@ -238,3 +238,39 @@ void fiv_modal_mp_eval(const fiv_modal_mp_t *e, const mpc_t s, mpc_ptr F, mpc_pt
     if (dP) mpc_mul(dP, v[PP], v[L], MPC_RNDNN);
     for (int k = 0; k < NT; k++) mpc_clear(v[k]);
 }
+
+/* Structured condition number of a root z of p = F Pf against relative perturbations of every model
+ * parameter theta (a11, a12, a22, w and zeta of each mode, mu, 1/kn, 1/kt, epsN0):
+ *   kappa_modal = sum_theta |theta dp/dtheta| / (|z| |p'(z)|),
+ * with everything divided by Pf (a common factor): dp/dtheta / Pf = dF/dtheta + F (dPf/dtheta) / Pf. */
+double fiv_modal_cond_d(const fiv_modal_d_t *e, double complex s)
+{
+    double complex S11 = 0, S12 = 0, S22 = 0, F, dF, Pm, L;
+    long Pe;
+    fiv_modal_d_eval(e, s, &F, &dF, &Pm, &Pe, &L);
+    for (long j = 0; j < e->n; j++) {
+        double complex r = 1 / ((s + e->b[j]) * s + e->w2[j]);
+        S11 += e->a11[j] * r, S12 += e->a12[j] * r, S22 += e->a22[j] * r;
+    }
+    int E1 = e->f == FIV_FUNC_E1, E2 = e->f == FIV_FUNC_E2;
+    double complex se = s * e->eps, A = S11 + e->inv_kn, B = S22 + e->inv_kt;
+    double sum = 0;
+    for (long j = 0; j < e->n; j++) {
+        double w = sqrt(e->w2[j]), zeta = w > 0 ? e->b[j] / (2 * w) : 0;
+        double complex den = (s + e->b[j]) * s + e->w2[j], r = 1 / den;
+        /* dF / d a_pq^(j) */
+        double complex d11 = E2 ? 0 : r + (E1 ? se * B * r : 0);
+        double complex d12 = E2 ? 0 : e->mu * r - (E1 ? 2 * se * S12 * r : 0);
+        double complex d22 = E2 ? se * r : E1 ? se * A * r : 0;
+        sum += cabs(e->a11[j] * d11) + cabs(e->a12[j] * d12) + cabs(e->a22[j] * d22);
+        /* d/d den_j of F (through the sums) and of Pf (order mult_j), then den's dependence on w, zeta */
+        double complex dFden = -(d11 * e->a11[j] + d12 * e->a12[j] + d22 * e->a22[j]) * r;
+        double complex dpden = dFden + F * e->mult[j] * r;
+        sum += cabs(w * dpden * (2 * zeta * s + 2 * w)) + cabs(zeta * dpden * 2 * w * s);
+    }
+    if (!E2) sum += cabs(e->mu * S12) + cabs(e->inv_kn * (1 + (E1 ? se * B : 0)));
+    if (E1) sum += cabs(e->inv_kt * se * A) + cabs(e->eps * s * (A * B - S12 * S12));
+    if (E2) sum += cabs(e->inv_kt * se) + cabs(se * B);
+    double complex dp = dF + F * L;
+    return sum / (cabs(s) * cabs(dp));
+}

@@ -298,6 +298,9 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
     r->nominal = malloc(sizeof(double complex) * (size_t)n);
     r->nominal_radius = malloc(sizeof(double) * (size_t)n);
     r->kappa = malloc(sizeof(double) * (size_t)n);
+    r->kappa_modal = malloc(sizeof(double) * (size_t)n);
+    fiv_modal_d_t md;
+    fiv_modal_d_init(&md, m, f);
     r->ambiguous = calloc((size_t)n, sizeof(int));
     r->pred_numerical = calloc((size_t)n, sizeof(double));
     r->pred_physical = calloc((size_t)n, sizeof(double));
@@ -306,7 +309,9 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
         r->nominal_radius[i] = mpfr_get_d(nom.r[i].radius, MPFR_RNDU);
         r->kappa[i] = nom.r[i].cond;
         r->pred_numerical[i] = r->kappa[i] * o->noise * cabs(r->nominal[i]);
+        r->kappa_modal[i] = fiv_modal_cond_d(&md, r->nominal[i]);
     }
+    fiv_modal_d_clear(&md);
     fiv_roots_clear(&nom);
     fiv_cpoly_t exact;
     src.get(src.ctx, &exact, 128, err);
@@ -395,6 +400,7 @@ void fiv_perturb_clear(fiv_perturb_t *r)
     free(r->nominal);
     free(r->nominal_radius);
     free(r->kappa);
+    free(r->kappa_modal);
     free(r->ambiguous);
     free(r->pred_numerical);
     free(r->pred_physical);

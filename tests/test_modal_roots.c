@@ -5,6 +5,7 @@
 #include "fiv/charpoly.h"
 #include "fiv/eval_modal.h"
 #include "fiv/eval_poly.h"
+#include "fiv/modal.h"
 #include "fiv/sources.h"
 #include "testutil.h"
 
@@ -188,6 +189,56 @@ static void paper_e1_double(fiv_test_t *t)
     fiv_model_clear(&m);
 }
 
+/* Property: the modal condition number bounds the first-order motion of every root when every model
+ * parameter moves by a relative u (|dz| / |z| <= kappa_modal u, up to second order), and is not
+ * vacuous: some root moves by a good fraction of its bound. */
+static void modal_condition_bounds(fiv_test_t *t)
+{
+    fiv_model_t m;
+    fiv_test_table1_model(&m, "0.5", "2e6", "10", "0.005");
+    fiv_roots_t a;
+    if (solve_modal(&a, &m, FIV_FUNC_E1, 30, 0)) {
+        FIV_CHECK(t, 0, "nominal solve %s", "failed");
+        return;
+    }
+    fiv_modal_d_t md;
+    fiv_modal_d_init(&md, &m, FIV_FUNC_E1);
+    const double u = 1e-9;
+    double worst = 0, best = 0;
+    for (int trial = 0; trial < 4; trial++) {
+        fiv_model_t v;
+        fiv_err_t err;
+        fiv_model_init(&v, &m.table, &m.c, &err);
+        fiv_num_t *x[5 * 16 + 4];
+        long k = 0;
+        for (size_t j = 0; j < v.table.n; j++) {
+            fiv_mode_t *q = &v.table.modes[j];
+            x[k++] = &q->a11, x[k++] = &q->a12, x[k++] = &q->a22, x[k++] = &q->f_hz, x[k++] = &q->zeta;
+        }
+        x[k++] = &v.c.mu, x[k++] = &v.c.kn, x[k++] = &v.c.kt, x[k++] = &v.c.epsN0;
+        for (long q = 0; q < k; q++) /* 1/k moves by -u when k moves by +u: same size */
+            fiv_num_from_double(x[q], x[q]->d * (1 + u * (gsl_rng_uniform(t->rng) < 0.5 ? -1 : 1)));
+        fiv_roots_t b;
+        if (solve_modal(&b, &v, FIV_FUNC_E1, 30, 0) == 0) {
+            for (long i = 0; i < a.n; i++) {
+                double complex z = mpc_get_dc(a.r[i].z, MPC_RNDNN);
+                double dmin = INFINITY;
+                for (long j = 0; j < b.n; j++) dmin = fmin(dmin, cabs(mpc_get_dc(b.r[j].z, MPC_RNDNN) - z));
+                double ratio = dmin / cabs(z) / (fiv_modal_cond_d(&md, z) * u);
+                worst = fmax(worst, ratio);
+                best = fmax(best, ratio);
+            }
+            fiv_roots_clear(&b);
+        }
+        fiv_model_clear(&v);
+    }
+    FIV_CHECK(t, worst <= 1.01, "a root moved %.3f times its modal-condition bound", worst);
+    FIV_CHECK(t, best >= 0.05, "the modal-condition bound is loose everywhere (best ratio %.3f)", best);
+    fiv_modal_d_clear(&md);
+    fiv_roots_clear(&a);
+    fiv_model_clear(&m);
+}
+
 int main(void)
 {
     fiv_test_t t;
@@ -195,6 +246,7 @@ int main(void)
     closed_form_lead(&t);
     degenerate_modes(&t);
     paper_e1_double(&t);
+    modal_condition_bounds(&t);
     modal_equals_expanded(&t);
     mpfr_free_cache();
     return fiv_test_end(&t);

@@ -32,6 +32,12 @@ void fiv_modal_d_eval(const fiv_modal_d_t *e, double complex s, double complex *
 void fiv_modal_d_eval_mag(const fiv_modal_d_t *e, double complex s, double complex *F, double complex *dF,
                           double complex *P_mant, long *P_exp, double complex *dlogP, double *Fmag);
 
+/* The modal form's own condition number at a root z: sum over every model parameter theta of
+ * |theta dp/dtheta| / (|z| |p'(z)|), so a relative perturbation u of all of them moves z by about
+ * kappa_modal u |z|. Beside the coefficient condition number it tells what the model's data, not its
+ * expansion, can resolve. */
+double fiv_modal_cond_d(const fiv_modal_d_t *e, double complex s);
+
 /* Multiprecision evaluator at a fixed precision. */
 typedef struct {
     long n;

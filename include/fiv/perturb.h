@@ -43,6 +43,7 @@ typedef struct {
     double complex *nominal;   /* certified nominal roots (double rounding of them) */
     double *nominal_radius;
     double *kappa;             /* coefficient condition numbers */
+    double *kappa_modal;       /* the modal form's structured condition numbers (modal.h) */
     long members[FIV_CLOUDS];  /* trials in each cloud */
     double complex *cloud[FIV_CLOUDS]; /* members x n, row-major: cloud[k][t * n + i] */
     char *uncertified[FIV_CLOUDS];     /* members x n: the perturbed root's disc missed the digits */

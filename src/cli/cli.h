@@ -36,8 +36,10 @@ int cli_parse_long(long *out, const char *opt, const char *text, long lo, long h
  * max_digits); "0" when |x| <= r. */
 void cli_print_certified(FILE *out, const mpfr_t x, const mpfr_t r, long max_digits);
 
-/* Writes the CSV of roots (CLI.md columns first). Returns the exit status the results call for. */
-int cli_print_roots(FILE *out, fiv_roots_t *r, long digits, long var_log2);
+/* Writes the CSV of roots (CLI.md columns first; with a model, also cond_modal, the modal form's own
+ * condition number). Returns the exit status the results call for. */
+#include "fiv/modal.h"
+int cli_print_roots(FILE *out, fiv_roots_t *r, long digits, long var_log2, const fiv_modal_d_t *modal);
 
 /* Output held in memory until the command has succeeded, so that a failure leaves no partial output. */
 typedef struct {

@@ -34,20 +34,20 @@ static void write_table(FILE *out, const fiv_perturb_t *r, int have_phys)
     const double two_pi = 6.283185307179586476925286766559;
     fputs("freq_hz,growth,numerical_spread,physical_spread,table_spread,ratio,verdict,stable_certain,"
           "stable_numerical,stable_physical,stable_table,kappa,pred_numerical,pred_physical,ambiguous,"
-          "digits_modal_double,digits_monomial_double,re,im,radius\n",
+          "digits_modal_double,digits_monomial_double,kappa_modal,re,im,radius\n",
           out);
     for (long i = 0; i < r->n; i++) {
         double num = r->spread[FIV_CLOUD_NUMERICAL][i], phys = r->spread[FIV_CLOUD_PHYSICAL][i];
         int sn = sign_kept(r, FIV_CLOUD_NUMERICAL, i), sp = sign_kept(r, FIV_CLOUD_PHYSICAL, i),
             st = sign_kept(r, FIV_CLOUD_TABLE, i);
-        fprintf(out, "%.12g,%.12g,%.3e,%.3e,%.3e,%.3e,%s,%s,%s,%s,%s,%.3e,%.3e,%.3e,%s,%.1f,%.1f,%.15e,%.15e,%.3e\n",
+        fprintf(out, "%.12g,%.12g,%.3e,%.3e,%.3e,%.3e,%s,%s,%s,%s,%s,%.3e,%.3e,%.3e,%s,%.1f,%.1f,%.3e,%.15e,%.15e,%.3e\n",
                 cimag(r->nominal[i]) / two_pi, creal(r->nominal[i]), num, phys,
                 r->spread[FIV_CLOUD_TABLE][i], phys > 0 ? num / phys : INFINITY, verdict(num, phys, have_phys),
                 sn && sp && st ? "yes" : "no", sn ? "yes" : "no",
                 r->members[FIV_CLOUD_PHYSICAL] ? (sp ? "yes" : "no") : "n/a",
                 r->members[FIV_CLOUD_TABLE] ? (st ? "yes" : "no") : "n/a", r->kappa[i], r->pred_numerical[i],
                 r->pred_physical[i], r->ambiguous[i] ? "yes" : "no", r->digits_modal_double[i],
-                r->digits_monomial_double[i], creal(r->nominal[i]), cimag(r->nominal[i]),
+                r->digits_monomial_double[i], r->kappa_modal[i], creal(r->nominal[i]), cimag(r->nominal[i]),
                 r->nominal_radius[i]);
     }
 }

@@ -207,7 +207,10 @@ int cmd_roots(int argc, char **argv)
     } else if (!rc) {
         cli_out_t out;
         cli_out_open(&out);
-        status = cli_print_roots(out.f, &res, digits, var_log2);
+        fiv_modal_d_t md;
+        if (!poly_path) fiv_modal_d_init(&md, &m, mo.f);
+        status = cli_print_roots(out.f, &res, digits, var_log2, poly_path ? NULL : &md);
+        if (!poly_path) fiv_modal_d_clear(&md);
         cli_out_commit(&out, stdout);
         long ok = 0, cl = 0, un = 0;
         for (long i = 0; i < res.n; i++)

@@ -261,7 +261,8 @@ static void part_fig17(study_t *s)
         snprintf(rf, sizeof rf, "fig17_%s_roots.csv", dn[d]);
         FILE *fn = fopen(path(s, nf), "w"), *fp = fopen(path(s, pf), "w"), *fr = fopen(path(s, rf), "w");
         long limited = 0, mono_bad = 0, modal_min_pos = 0;
-        double modal_min = INFINITY;
+        double modal_min = INFINITY, kmax = 0, kmodal_max = 0;
+        for (long i = 0; i < r.n; i++) kmax = fmax(kmax, r.kappa[i]), kmodal_max = fmax(kmodal_max, r.kappa_modal[i]);
         if (fn && fp && fr) {
             fputs("freq_hz,growth\n", fn);
             fputs("freq_hz,growth\n", fp);
@@ -289,8 +290,11 @@ static void part_fig17(study_t *s)
         fprintf(s->report, "\n**%s** (%.1f s): %ld of %ld roots have a coefficient-noise cloud at least as large as the "
                            "parameter cloud (numerically limited in double); the double-rounded monomial pipeline gets %ld "
                            "roots wrong in the 6th digit or worse; the modal form in double gets every root to at least "
-                           "%.1f digits. Per-root table: [%s](%s).\n",
-                d ? "Anticlockwise" : "Clockwise", now() - t0, limited, r.n, mono_bad, modal_min, rf, rf);
+                           "%.1f digits. The largest coefficient condition number is %.2e; the largest condition number "
+                           "of the modal form against relative changes of every model parameter is %.3g: the roots are "
+                           "well determined by the model's data, and the sensitivity the paper saw came from expanding "
+                           "the polynomial. Per-root table: [%s](%s).\n",
+                d ? "Anticlockwise" : "Clockwise", now() - t0, limited, r.n, mono_bad, modal_min, kmax, kmodal_max, rf, rf);
         char stem[64], title[160];
         snprintf(stem, sizeof stem, "fig17_%s", dn[d]);
         snprintf(title, sizeof title, "p_E1 %s: coefficient noise at 2^-53 (red) against |mu| 0.4..0.6 (blue)",

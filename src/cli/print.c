@@ -37,10 +37,11 @@ static const char *status_name(fiv_root_status_t s)
     return s == FIV_ROOT_OK ? "ok" : s == FIV_ROOT_CLUSTER ? "cluster" : "uncertified";
 }
 
-int cli_print_roots(FILE *out, fiv_roots_t *res, long digits, long var_log2)
+int cli_print_roots(FILE *out, fiv_roots_t *res, long digits, long var_log2, const fiv_modal_d_t *modal)
 {
     int status = EXIT_CERTIFIED;
-    fputs("re,im,radius,cond,freq_hz,growth,status,digits,cluster_size,real\n", out);
+    fputs(modal ? "re,im,radius,cond,freq_hz,growth,status,digits,cluster_size,real,cond_modal\n"
+                : "re,im,radius,cond,freq_hz,growth,status,digits,cluster_size,real\n", out);
     mpfr_t f, rf, two_pi;
     for (long i = 0; i < res->n; i++) {
         fiv_root_t *r = &res->r[i];
@@ -77,8 +78,9 @@ int cli_print_roots(FILE *out, fiv_roots_t *res, long digits, long var_log2)
         fputc(',', out);
         cli_print_certified(out, mpc_realref(r->z), r->radius, digits);
         double dg = r->digits > 9999 ? 9999 : r->digits;
-        fprintf(out, ",%s,%.1f,%ld,%s\n", status_name(r->status), dg, r->cluster_size,
-                r->is_real ? "yes" : "no");
+        fprintf(out, ",%s,%.1f,%ld,%s", status_name(r->status), dg, r->cluster_size, r->is_real ? "yes" : "no");
+        if (modal) fprintf(out, ",%.3e", fiv_modal_cond_d(modal, mpc_get_dc(r->z, MPC_RNDNN)));
+        fputc('\n', out);
         if (r->status == FIV_ROOT_UNCERTIFIED ||
             (r->status == FIV_ROOT_CLUSTER && r->digits < (double)digits))
             status = EXIT_UNCERTIFIED;
