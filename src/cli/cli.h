@@ -9,6 +9,9 @@
 /* Exit statuses of CLI.md. */
 enum { EXIT_CERTIFIED = 0, EXIT_UNCERTIFIED = 1, EXIT_BAD_INPUT = 2 };
 
+/* Models larger than this are refused (E1's degree is 4N + 1; the solver's work grows as its square). */
+#define CLI_MODES_MAX 2500
+
 /* The model options every model-building subcommand takes. */
 typedef struct {
     const char *model_path;  /* NULL: the compiled-in Table 1 */

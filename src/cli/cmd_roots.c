@@ -151,6 +151,10 @@ int cmd_roots(int argc, char **argv)
     ro.digits = digits;
     if (method == METHOD_DOUBLE || prec_double) ro.double_only = 1;
 
+    if ((double)digits * 3.3219280948873623 + 64 > (double)fiv_roots_prec_cap(&ro, 1))
+        fprintf(stderr, "fiv roots: --digits %ld needs more than the precision cap of %ld bits (about %ld digits): "
+                        "roots that cannot reach it are reported uncertified\n",
+                digits, (long)fiv_roots_prec_cap(&ro, 1), (long)((double)fiv_roots_prec_cap(&ro, 1) / 3.3219280948873623));
     clock_t t0 = clock();
     fiv_model_t m;
     fiv_qpoly_t q;

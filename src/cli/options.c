@@ -87,6 +87,12 @@ int cli_model_build(fiv_model_t *m, const cli_model_opts_t *o, fiv_err_t *err)
     rc = fiv_table_select(&sel, &all, o->modes, o->fmin, o->fmax, err);
     fiv_table_clear(&all);
     if (rc) return rc;
+    if (sel.n > CLI_MODES_MAX) { /* E1 of N modes has degree 4N + 1: bounded, and said so */
+        fiv_err_set(err, FIV_EINPUT, "%s: %zu modes selected; at most %d (use --modes, --fmin, --fmax)",
+                    o->model_path ? o->model_path : fiv_table1_name, sel.n, CLI_MODES_MAX);
+        fiv_table_clear(&sel);
+        return FIV_EINPUT;
+    }
     fiv_contact_t c = o->c;
     if (!o->kt_given) c.kt = c.kn; /* kt defaults to kn (CLI.md) */
     rc = fiv_model_init(m, &sel, &c, err);
