@@ -65,6 +65,8 @@ int cmd_certify(int argc, char **argv);
 int cli_certify_given(const fiv_given_roots_t *g, const char *poly_path, const cli_model_opts_t *mo,
                       const fiv_cert_opts_t *co, fiv_err_t *err, int *rc);
 int cmd_perturb(int argc, char **argv);
+int cmd_reduce(int argc, char **argv);
+int cmd_locus(int argc, char **argv);
 int cmd_study(int argc, char **argv);
 
 #endif

@@ -476,8 +476,9 @@ int cmd_study(int argc, char **argv)
     struct { const char *name; void (*run)(study_t *); } parts[] = {
         {"nominal roots", part_nominal}, {"local against global", part_local_global},
         {"consecutive three-mode models", part_consecutive}, {"Fig. 17", part_fig17},
-        {"damping", part_damping}, {"claims", part_claims_checks}};
-    double times[8];
+        {"damping", part_damping}, {"claims", part_claims_checks}, {"root loci", study_part_loci},
+        {"mode reduction", study_part_reduction}};
+    double times[16];
     for (size_t k = 0; k < sizeof parts / sizeof *parts; k++) {
         double t0 = now();
         parts[k].run(&s);

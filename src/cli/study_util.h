@@ -32,4 +32,8 @@ void study_claim(study_t *s, const char *claim, const char *paper, const char *f
 /* Count of roots with growth > 0 and positive frequency, and the largest growth among them. */
 long study_unstable(const double complex *z, long n, double *max_growth, double *at_freq);
 
+/* The parts written in study_paper2.c. */
+void study_part_loci(study_t *s);
+void study_part_reduction(study_t *s);
+
 #endif

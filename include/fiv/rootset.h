@@ -1,0 +1,46 @@
+/* The certified roots of a model (or of any coefficient source) as plain doubles with their radii:
+ * what the study-level tools (reduce.h, locus.h) compare, match and plot. The roots themselves come
+ * from the certified solver (roots.h) on the exact expansion (sources.h, eval_poly.h); only the final
+ * copy is rounded to double, so |z_double - root| <= radius + one ulp of z. */
+#ifndef FIV_ROOTSET_H
+#define FIV_ROOTSET_H
+
+#include <complex.h>
+#include "fiv/cpoly.h"
+#include "fiv/model.h"
+#include "fiv/roots.h"
+
+typedef struct {
+    long n;                     /* all roots, with multiplicity */
+    long iterated;              /* the first `iterated` come from the Aberth iteration (the rest are exact zeros) */
+    double complex *z;
+    double *radius;             /* certified inclusion radius (absolute, rounded up); +inf when none */
+    fiv_root_status_t *status;
+    mpfr_prec_t prec_max;       /* highest working precision the solve needed */
+} fiv_rootset_t;
+
+/* Roots of the model's characteristic polynomial for f, certified to `digits` significant digits.
+ * start: NULL, or approximations to start the iteration from (continuation), start_n of them; when
+ * start_n differs from the number of iterated roots the solve starts afresh. Root i of the result
+ * continues start[i] (the engine keeps the order of its start points). */
+int fiv_rootset_solve(fiv_rootset_t *rs, const fiv_model_t *m, fiv_func_t f, long digits,
+                      const double complex *start, long start_n, fiv_err_t *err);
+/* The same from a coefficient source. */
+int fiv_rootset_solve_source(fiv_rootset_t *rs, const fiv_coef_source_t *src, long digits,
+                             const double complex *start, long start_n, fiv_err_t *err);
+void fiv_rootset_clear(fiv_rootset_t *rs);
+/* Roots not certified to the digits asked (status other than ok). */
+long fiv_rootset_uncertified(const fiv_rootset_t *rs);
+
+/* The uncoupled poles, roots of den_j = s^2 + 2 zeta_j w_j s + w_j^2, two per mode in table order
+ * (upper half-plane first); out holds 2 m->table.n values. */
+void fiv_uncoupled_poles(double complex *out, const fiv_model_t *m);
+
+/* Greedy one-to-one matching of points a[0..na) to b[0..nb) by increasing distance (closest pairs
+ * first), the distance measured relative to max(|b_j|, scale): match[i] = j or -1 (when nb < na),
+ * rel[i] the relative distance of the pair. Good enough for limit checks, where the matched pairs are
+ * far closer than the points of either set are to each other. */
+void fiv_match_points(long *match, double *rel, const double complex *a, long na, const double complex *b,
+                      long nb, double scale);
+
+#endif

@@ -1,0 +1,133 @@
+/* CSV and chart writers for root loci (locus.h). */
+#include <math.h>
+#include <string.h>
+
+#include "fiv/locus.h"
+
+static const double TWO_PI = 6.283185307179586476925286766559;
+
+static const char *status_name(fiv_root_status_t st)
+{
+    return st == FIV_ROOT_OK ? "ok" : st == FIV_ROOT_CLUSTER ? "cluster" : "uncertified";
+}
+
+void fiv_locus_write_csv(FILE *out, const fiv_locus_t *l)
+{
+    fprintf(out, "%s,root,re,im,radius,status,freq_hz,growth\n", l->sweep.name);
+    for (long k = 0; k < l->steps; k++)
+        for (long i = 0; i < l->n; i++) {
+            double complex z = l->z[k * l->n + i];
+            fprintf(out, "%.10g,%ld,%.15e,%.15e,%.3e,%s,%.10g,%.10g\n", l->value[k], i, creal(z), cimag(z),
+                    l->radius[k * l->n + i], status_name(l->status[k * l->n + i]), cimag(z) / TWO_PI, creal(z));
+        }
+}
+
+void fiv_locus_write_paths(FILE *out, const fiv_locus_t *l)
+{
+    fprintf(out, "# freq_hz,growth,%s,root: one block per root, in sweep order\n", l->sweep.name);
+    for (long i = 0; i < l->n; i++) {
+        for (long k = 0; k < l->ntrace; k++) {
+            double complex z = l->trace_z[k * l->n + i];
+            fprintf(out, "%.10g,%.10g,%.10g,%ld\n", cimag(z) / TWO_PI, creal(z), l->trace_value[k], i);
+        }
+        fputc('\n', out);
+    }
+}
+
+void fiv_locus_write_points(FILE *out, const fiv_locus_t *l)
+{
+    fputs("kind,freq_hz,growth\n", out);
+    for (long i = 0; i < l->npoles; i++)
+        fprintf(out, "pole,%.10g,%.10g\n", cimag(l->poles[i]) / TWO_PI, creal(l->poles[i]));
+    for (long i = 0; i < l->n; i++) {
+        double complex z = l->z[(l->steps - 1) * l->n + i];
+        fprintf(out, "final,%.10g,%.10g\n", cimag(z) / TWO_PI, creal(z));
+    }
+}
+
+void fiv_locus_write_checks(FILE *out, const fiv_locus_t *l)
+{
+    fputs("check,at,roots,limits,matched,worst_rel,tol,left,asymptote,asymptote_err,uncertified,pass\n", out);
+    for (long c = 0; c < l->nchecks; c++) {
+        const fiv_locus_check_t *k = &l->checks[c];
+        fprintf(out, "\"%s\",%.6g,%ld,%ld,%ld,%.3e,%.1e,%ld,", k->what, k->at, k->roots, k->limits, k->matched,
+                k->worst, k->tol, k->left);
+        if (k->has_asym) fprintf(out, "%.10g,%.3e,", k->asym, k->asym_err);
+        else fputs(",,", out);
+        fprintf(out, "%ld,%s\n", k->uncertified, k->pass ? "yes" : "no");
+    }
+}
+
+/* Growth range of the chart. The poles set the scale; the end points of the loci inside the frequency
+ * window (zoom), and the paths themselves (full), widen it, except for points more than 50 pole spans
+ * away, and real roots (frequency 0, drawn on the left edge: the root running off along the real axis as
+ * epsN0 -> 0 or kn -> inf), are clipped, so that the loci near the poles stay readable. */
+static void growth_range(const fiv_locus_t *l, double fmax_hz, int zoom, double *lo, double *hi)
+{
+    double a = 0, b = 0; /* the stability boundary always shows */
+    for (long i = 0; i < l->npoles; i++) a = fmin(a, creal(l->poles[i])), b = fmax(b, creal(l->poles[i]));
+    double span = fmax(b - a, 1), wlo = a - 50 * span, whi = b + 50 * span;
+#define TAKE(z)                                                                       \
+    do {                                                                              \
+        double f_ = cimag(z) / TWO_PI, g_ = creal(z);                                 \
+        if (f_ > 0 && f_ <= fmax_hz && g_ >= wlo && g_ <= whi) a = fmin(a, g_), b = fmax(b, g_); \
+    } while (0)
+    for (long i = 0; i < l->n; i++) {
+        TAKE(l->z[i]);
+        TAKE(l->z[(l->steps - 1) * l->n + i]);
+    }
+    for (long c = 0; c < l->nchecks; c++)
+        if (l->checks[c].has_asym) a = fmin(a, l->checks[c].asym), b = fmax(b, l->checks[c].asym);
+    if (!zoom)
+        for (long k = 0; k < l->ntrace * l->n; k++) TAKE(l->trace_z[k]);
+#undef TAKE
+    span = fmax(b - a, 1);
+    *lo = a - 0.06 * span;
+    *hi = b + 0.06 * span;
+}
+
+/* 1 when the full chart's growth range is much wider than the zoom's: a zoom is worth drawing. */
+static int zoom_differs(const fiv_locus_t *l, double fmax_hz)
+{
+    double a, b, c, d;
+    growth_range(l, fmax_hz, 0, &a, &b);
+    growth_range(l, fmax_hz, 1, &c, &d);
+    return b - a > 2 * (d - c);
+}
+
+void fiv_locus_write_gnuplot(FILE *out, const fiv_locus_t *l, double fmax_hz, const char *dir, const char *base,
+                             const char *title)
+{
+    fprintf(out, "set datafile separator ','\nset key outside top center horizontal\n"
+                 "set xlabel 'frequency Im s / 2 pi (Hz)'\nset ylabel 'growth rate Re s (1/s), > 0 unstable'\n"
+                 "set grid\nset xrange [0:%.6g]\n"
+                 "set arrow from graph 0, first 0 to graph 1, first 0 nohead lc rgb '#888888' lw 1 back\n",
+            fmax_hz);
+    const fiv_locus_check_t *asym = NULL;
+    for (long c = 0; c < l->nchecks; c++)
+        if (l->checks[c].has_asym) asym = &l->checks[c];
+    const char *terms[3][3] = {{"pngcairo size 1100,700 font ',10'", "png", ""},
+                               {"svg size 1100,700", "svg", ""},
+                               {"pngcairo size 1100,700 font ',10'", "png", "_zoom"}};
+    int charts = zoom_differs(l, fmax_hz) ? 3 : 2;
+    for (int t = 0; t < charts; t++) {
+        double ylo, yhi;
+        growth_range(l, fmax_hz, t == 2, &ylo, &yhi);
+        fprintf(out, "set yrange [%.6g:%.6g]\nset terminal %s\nset output '%s/%s%s.%s'\nset title \"%s%s\" noenhanced\n",
+                ylo, yhi, terms[t][0], dir, base, terms[t][2], terms[t][1], title,
+                t == 2 ? " (zoom on the poles and end points)" : "");
+        fprintf(out,
+                "plot '%s/%s_paths.csv' using 1:2 with lines lw 1.2 lc rgb '#3060c0' title 'root loci', \\\n"
+                "     '%s/%s_points.csv' skip 1 using (strcol(1) eq 'pole' ? $2 : 1/0):3 with points pt 6 ps 1.6 lw 1.5 "
+                "lc rgb '#202020' title 'uncoupled poles', \\\n"
+                "     '%s/%s_points.csv' skip 1 using (strcol(1) eq 'final' ? $2 : 1/0):3 with points pt 2 ps 1.6 lw 2 "
+                "lc rgb '#d02020' title 'roots at %s = %g'",
+                dir, base, dir, base, dir, base, l->sweep.name, l->value[l->steps - 1]);
+        if (asym)
+            fprintf(out, ", \\\n     %.10g with lines dt 2 lw 1.5 lc rgb '#208020' title 'asymptote of the vanishing "
+                         "roots, Re s = %.4g (eq. 13)'",
+                    asym->asym, asym->asym);
+        fputc('\n', out);
+    }
+    fputs("set output\n", out);
+}

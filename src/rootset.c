@@ -1,0 +1,157 @@
+/* Certified roots as doubles (rootset.h): one place that drives the solver for the study tools. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "fiv/eval_poly.h"
+#include "fiv/rootset.h"
+#include "fiv/sources.h"
+
+static int alloc_set(fiv_rootset_t *rs, long n)
+{
+    rs->n = n;
+    size_t k = (size_t)(n > 0 ? n : 1);
+    rs->z = malloc(sizeof(double complex) * k);
+    rs->radius = malloc(sizeof(double) * k);
+    rs->status = malloc(sizeof(fiv_root_status_t) * k);
+    return rs->z && rs->radius && rs->status ? FIV_OK : FIV_ENOMEM;
+}
+
+int fiv_rootset_solve_source(fiv_rootset_t *rs, const fiv_coef_source_t *src, long digits,
+                             const double complex *start, long start_n, fiv_err_t *err)
+{
+    rs->n = 0;
+    rs->z = NULL, rs->radius = NULL, rs->status = NULL;
+    rs->iterated = 0;
+    rs->prec_max = 0;
+    if (src->degree <= 0) /* a constant has no roots (e.g. one mode, rigid contact, D): none to report */
+        return alloc_set(rs, 0) ? fiv_err_set(err, FIV_ENOMEM, "out of memory") : FIV_OK;
+    fiv_eval_poly_t *ep;
+    fiv_eval_t ev;
+    int rc = fiv_eval_poly_new(&ep, &ev, src, err);
+    if (rc) return rc;
+    fiv_roots_opts_t o;
+    fiv_roots_opts_default(&o);
+    o.digits = digits;
+    mpc_t *st = NULL;
+    if (start && start_n == ev.degree && ev.degree > 0) {
+        st = malloc(sizeof(mpc_t) * (size_t)start_n);
+        if (!st) {
+            fiv_eval_poly_free(ep);
+            return fiv_err_set(err, FIV_ENOMEM, "out of memory");
+        }
+        for (long i = 0; i < start_n; i++) {
+            mpc_init2(st[i], 53);
+            mpc_set_dc(st[i], start[i], MPC_RNDNN);
+        }
+        o.start = st;
+        o.start_n = start_n;
+    }
+    fiv_roots_t r;
+    rc = fiv_roots_solve(&r, &ev, &o, err);
+    if (st) {
+        for (long i = 0; i < start_n; i++) mpc_clear(st[i]);
+        free(st);
+    }
+    if (!rc) {
+        if (alloc_set(rs, r.n)) rc = fiv_err_set(err, FIV_ENOMEM, "out of memory");
+        else {
+            rs->iterated = ev.degree;
+            rs->prec_max = r.prec_max;
+            for (long i = 0; i < r.n; i++) {
+                rs->z[i] = mpc_get_dc(r.r[i].z, MPC_RNDNN);
+                rs->radius[i] = mpfr_get_d(r.r[i].radius, MPFR_RNDU);
+                rs->status[i] = r.r[i].status;
+            }
+        }
+        fiv_roots_clear(&r);
+    }
+    fiv_eval_poly_free(ep);
+    if (rc) fiv_rootset_clear(rs);
+    return rc;
+}
+
+int fiv_rootset_solve(fiv_rootset_t *rs, const fiv_model_t *m, fiv_func_t f, long digits,
+                      const double complex *start, long start_n, fiv_err_t *err)
+{
+    fiv_model_source_t ms;
+    fiv_coef_source_t src;
+    rs->n = 0;
+    rs->z = NULL, rs->radius = NULL, rs->status = NULL;
+    int rc = fiv_model_source_init(&ms, &src, m, f, err);
+    if (rc) return rc;
+    return fiv_rootset_solve_source(rs, &src, digits, start, start_n, err);
+}
+
+void fiv_rootset_clear(fiv_rootset_t *rs)
+{
+    free(rs->z);
+    free(rs->radius);
+    free(rs->status);
+    rs->z = NULL, rs->radius = NULL, rs->status = NULL;
+    rs->n = 0;
+}
+
+long fiv_rootset_uncertified(const fiv_rootset_t *rs)
+{
+    long k = 0;
+    for (long i = 0; i < rs->n; i++) k += rs->status[i] != FIV_ROOT_OK;
+    return k;
+}
+
+void fiv_uncoupled_poles(double complex *out, const fiv_model_t *m)
+{
+    const double two_pi = 6.283185307179586476925286766559;
+    for (size_t j = 0; j < m->table.n; j++) {
+        double w = two_pi * m->table.modes[j].f_hz.d, z = m->table.modes[j].zeta.d;
+        if (z < 1) { /* underdamped: -zeta w +- i w sqrt(1 - zeta^2) */
+            double wd = w * sqrt((1 - z) * (1 + z));
+            out[2 * j] = CMPLX(-z * w, wd);
+            out[2 * j + 1] = CMPLX(-z * w, -wd);
+        } else { /* overdamped: two real poles */
+            double r = w * sqrt((z - 1) * (z + 1));
+            out[2 * j] = CMPLX(-z * w + r, 0);
+            out[2 * j + 1] = CMPLX(-z * w - r, 0);
+        }
+    }
+}
+
+typedef struct {
+    double d;
+    long i, j;
+} pair_t;
+
+static int cmp_pair(const void *a, const void *b)
+{
+    const pair_t *x = a, *y = b;
+    if (x->d != y->d) return x->d < y->d ? -1 : 1;
+    if (x->i != y->i) return x->i < y->i ? -1 : 1;
+    return (x->j > y->j) - (x->j < y->j);
+}
+
+void fiv_match_points(long *match, double *rel, const double complex *a, long na, const double complex *b,
+                      long nb, double scale)
+{
+    for (long i = 0; i < na; i++) match[i] = -1, rel[i] = INFINITY;
+    if (na == 0 || nb == 0) return;
+    pair_t *p = malloc(sizeof(pair_t) * (size_t)na * (size_t)nb);
+    char *used = calloc((size_t)nb, 1);
+    if (!p || !used) {
+        free(p), free(used);
+        return;
+    }
+    long k = 0;
+    for (long i = 0; i < na; i++)
+        for (long j = 0; j < nb; j++) {
+            double d = cabs(a[i] - b[j]) / fmax(cabs(b[j]), scale);
+            p[k++] = (pair_t){isnan(d) ? INFINITY : d, i, j};
+        }
+    qsort(p, (size_t)k, sizeof *p, cmp_pair);
+    for (long q = 0; q < k; q++)
+        if (match[p[q].i] < 0 && !used[p[q].j]) {
+            match[p[q].i] = p[q].j;
+            rel[p[q].i] = p[q].d;
+            used[p[q].j] = 1;
+        }
+    free(p);
+    free(used);
+}
