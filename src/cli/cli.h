@@ -54,6 +54,9 @@ void cli_out_open(cli_out_t *o);
 void cli_out_commit(cli_out_t *o, FILE *dest);  /* writes and frees */
 void cli_out_discard(cli_out_t *o);
 
+/* Installs the SIGINT/SIGTERM handler: one line on stderr, exit 128 + signal, nothing partial. */
+void cli_handle_interrupts(void);
+
 int cmd_poly(int argc, char **argv);
 int cmd_roots(int argc, char **argv);
 int cmd_certify(int argc, char **argv);

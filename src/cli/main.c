@@ -24,6 +24,7 @@ static void usage(FILE *out)
 int main(int argc, char **argv)
 {
     int rc;
+    cli_handle_interrupts();
     if (argc < 2) {
         fputs("fiv: no command given (expected poly or roots; fiv --help for usage)\n", stderr);
         return EXIT_BAD_INPUT;
