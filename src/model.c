@@ -7,6 +7,7 @@
  * missing/extra field. */
 #include "fiv/model.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <limits.h>
 #include <math.h>
@@ -39,25 +40,52 @@ typedef struct {
 } parser_t;
 
 /* ---------------------------------------------------------------------------------------------
- * Messages */
+ * Messages: one line each, so text from the input is shown through `shown` (at most max bytes,
+ * then "...", non-printing bytes as '?') and file names through `shown_name` (control bytes as
+ * '?', the rest kept: a name may be UTF-8). */
+
+#define SHOWN_MAX 104 /* room for shown(..., 100) */
+
+static const char *shown(char out[SHOWN_MAX], const char *text, size_t max)
+{
+    size_t n = 0;
+    for (; text[n] && n < max && n + 4 < SHOWN_MAX; n++)
+        out[n] = isprint((unsigned char)text[n]) ? text[n] : '?';
+    out[n] = '\0';
+    if (text[n]) strcpy(out + n, "...");
+    return out;
+}
+
+static const char *shown_name(char out[256], const char *name)
+{
+    size_t n = 0;
+    for (; name[n] && n < 255; n++) {
+        unsigned char c = (unsigned char)name[n];
+        out[n] = c < 0x20 || c == 0x7f ? '?' : name[n];
+    }
+    out[n] = '\0';
+    return out;
+}
 
 static int perr(const parser_t *p, size_t col, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
 static int perr(const parser_t *p, size_t col, const char *fmt, ...)
 {
-    char what[sizeof p->err->msg];
+    char what[sizeof p->err->msg], name[256];
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(what, sizeof what, fmt, ap);
     va_end(ap);
-    return fiv_err_set(p->err, FIV_EINPUT, "%s:%zu:%zu: %s", p->name, p->line ? p->line : 1, col,
-                       what);
+    return fiv_err_set(p->err, FIV_EINPUT, "%s:%zu:%zu: %s", shown_name(name, p->name),
+                       p->line ? p->line : 1, col, what);
 }
 
 static int nomem(const parser_t *p)
 {
-    return fiv_err_set(p->err, FIV_ENOMEM, "%s: out of memory reading the modal table", p->name);
+    char name[256];
+    return fiv_err_set(p->err, FIV_ENOMEM, "%s: out of memory reading the modal table",
+                       shown_name(name, p->name));
 }
 
 /* ---------------------------------------------------------------------------------------------
@@ -112,12 +140,13 @@ static int column_id(const char *name)
 
 static int check_names(const parser_t *p, char **names, size_t nf)
 {
+    char q[SHOWN_MAX];
     for (size_t i = 0; i < nf; i++) {
         if (names[i][0] == '\0') return perr(p, i + 1, "header: column %zu has no name", i + 1);
         for (size_t j = 0; j < i; j++)
             if (strcmp(names[i], names[j]) == 0)
-                return perr(p, i + 1, "header: duplicate column '%.40s' (also column %zu)",
-                            names[i], j + 1);
+                return perr(p, i + 1, "header: duplicate column '%s' (also column %zu)",
+                            shown(q, names[i], 40), j + 1);
     }
     return FIV_OK;
 }
@@ -180,9 +209,11 @@ static int parse_subsystem(const parser_t *p, fiv_mode_t *m, const char *text, s
     /* Case-insensitive: "Pin" can only mean pin; the mode's name is spelled lower-case anyway. */
     if (strcasecmp(text, "pin") == 0) m->sub = FIV_PIN;
     else if (strcasecmp(text, "disc") == 0) m->sub = FIV_DISC;
-    else
-        return perr(p, i + 1, "column subsystem: unknown subsystem '%.40s' (expected pin or disc)",
-                    text);
+    else {
+        char q[SHOWN_MAX];
+        return perr(p, i + 1, "column subsystem: unknown subsystem '%s' (expected pin or disc)",
+                    shown(q, text, 40));
+    }
     return FIV_OK;
 }
 
@@ -197,8 +228,10 @@ static int parse_mode_number(const parser_t *p, fiv_mode_t *m, const char *text,
         v = strtol(text, NULL, 10);
         ok = errno == 0 && v >= 1 && v <= INT_MAX;
     }
+    char q[SHOWN_MAX];
     if (!ok)
-        return perr(p, i + 1, "column mode: '%.40s' is not a positive integer mode number", text);
+        return perr(p, i + 1, "column mode: '%s' is not a positive integer mode number",
+                    shown(q, text, 40));
     m->number = (int)v;
     return FIV_OK;
 }
@@ -380,15 +413,16 @@ int fiv_table_parse(fiv_table_t *t, const char *text, size_t len, const char *na
 
 static int read_error(const char *path, int errnum, fiv_err_t *err)
 {
-    char why[128];
+    char why[128], name[256];
     if (strerror_r(errnum, why, sizeof why) != 0) snprintf(why, sizeof why, "error %d", errnum);
-    return fiv_err_set(err, FIV_EINPUT, "%s: cannot read: %s", path, why);
+    return fiv_err_set(err, FIV_EINPUT, "%s: cannot read: %s", shown_name(name, path), why);
 }
 
 static int too_large(const char *path, fiv_err_t *err)
 {
-    return fiv_err_set(err, FIV_EINPUT, "%s: file larger than %u MiB, not a modal table", path,
-                       FILE_MAX_BYTES / (1024u * 1024u));
+    char name[256];
+    return fiv_err_set(err, FIV_EINPUT, "%s: file larger than %u MiB, not a modal table",
+                       shown_name(name, path), FILE_MAX_BYTES / (1024u * 1024u));
 }
 
 /* Reads at most FILE_MAX_BYTES into a malloc'd buffer; the size check before reading spares
@@ -404,12 +438,13 @@ static int slurp(const char *path, char **out, size_t *len, fiv_err_t *err)
     }
     size_t cap = 8192, n = 0;
     char *buf = malloc(cap);
-    int rc = buf ? FIV_OK : fiv_err_set(err, FIV_ENOMEM, "%s: out of memory", path);
+    char name[256];
+    int rc = buf ? FIV_OK : fiv_err_set(err, FIV_ENOMEM, "%s: out of memory", shown_name(name, path));
     while (rc == FIV_OK) {
         if (n == cap) {
             char *bigger = realloc(buf, 2 * cap); /* n > FILE_MAX_BYTES stops the loop first */
             if (!bigger) {
-                rc = fiv_err_set(err, FIV_ENOMEM, "%s: out of memory", path);
+                rc = fiv_err_set(err, FIV_ENOMEM, "%s: out of memory", name);
                 break;
             }
             buf = bigger;
@@ -496,9 +531,10 @@ static int mark_one(unsigned char *keep, const fiv_table_t *in, const char *name
         keep[i] = 1;
         return FIV_OK;
     }
-    char known[300];
+    char known[300], q[SHOWN_MAX];
     known_names(known, sizeof known, in);
-    return fiv_err_set(err, FIV_EINPUT, "--modes: unknown mode '%.40s' (known: %s)", name, known);
+    return fiv_err_set(err, FIV_EINPUT, "--modes: unknown mode '%s' (known: %s)",
+                       shown(q, name, 40), known);
 }
 
 static int mark_listed(unsigned char *keep, const fiv_table_t *in, const char *list, fiv_err_t *err)
@@ -508,10 +544,12 @@ static int mark_listed(unsigned char *keep, const fiv_table_t *in, const char *l
     if (!copy) return fiv_err_set(err, FIV_ENOMEM, "--modes: out of memory");
     memcpy(copy, list, len + 1);
     int rc = FIV_OK;
+    char q[SHOWN_MAX];
     for (char *cur = copy; cur && rc == FIV_OK;) {
         const char *name = next_field(&cur);
         if (name[0] == '\0')
-            rc = fiv_err_set(err, FIV_EINPUT, "--modes: empty name in the list '%.100s'", list);
+            rc = fiv_err_set(err, FIV_EINPUT, "--modes: empty name in the list '%s'",
+                             shown(q, list, 100));
         else
             rc = mark_one(keep, in, name, err);
     }
@@ -568,10 +606,11 @@ int fiv_table_select(fiv_table_t *out, const fiv_table_t *in, const char *list, 
         keep[i] = (keep[i] || !listed) && f >= fmin && f <= fmax;
         n += keep[i];
     }
+    char q[SHOWN_MAX];
     if (rc == FIV_OK && n == 0)
         rc = fiv_err_set(err, FIV_EINPUT,
-                         "no mode left after selection (--modes '%.100s', band %g..%g Hz)",
-                         listed ? list : "all", fmin, fmax);
+                         "no mode left after selection (--modes '%s', band %g..%g Hz)",
+                         listed ? shown(q, list, 100) : "all", fmin, fmax);
     if (rc == FIV_OK) rc = gather_sorted(out, in, keep, n, err);
     free(keep);
     return rc;
@@ -646,5 +685,7 @@ int fiv_func_parse(fiv_func_t *f, const char *text, fiv_err_t *err)
             *f = all[i];
             return FIV_OK;
         }
-    return fiv_err_set(err, FIV_EINPUT, "--function: unknown '%.40s' (expected D, E1 or E2)", text);
+    char q[SHOWN_MAX];
+    return fiv_err_set(err, FIV_EINPUT, "--function: unknown '%s' (expected D, E1 or E2)",
+                       shown(q, text, 40));
 }

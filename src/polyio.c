@@ -21,15 +21,20 @@
 static int fail_at(fiv_err_t *err, int code, const char *name, long line, const char *fmt, ...)
     __attribute__((format(printf, 5, 6)));
 
-/* Every reader error is one line "NAME:LINE: what is wrong". */
+/* Every reader error is one line "NAME:LINE: what is wrong" (control bytes of NAME shown as '?';
+ * the rest is kept, as a name may be UTF-8). */
 static int fail_at(fiv_err_t *err, int code, const char *name, long line, const char *fmt, ...)
 {
-    char msg[448];
+    char msg[448], shown[256];
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
-    return fiv_err_set(err, code, "%s:%ld: %s", name, line, msg);
+    size_t n = 0;
+    for (; name[n] && n + 1 < sizeof shown; n++)
+        shown[n] = (unsigned char)name[n] < 0x20 || name[n] == 0x7f ? '?' : name[n];
+    shown[n] = '\0';
+    return fiv_err_set(err, code, "%s:%ld: %s", shown, line, msg);
 }
 
 /* A token as it may appear in a one-line message: at most 40 characters, non-printing bytes '?'. */
@@ -534,8 +539,9 @@ static int coef_fields(const char *s, size_t b, size_t e, size_t f[4], int *has_
     return f[1] > f[0] && f[3] > f[2] && skip_blank(s, i, e) == e;
 }
 
-/* "# variable: t = s / 2^M" (blanks optional) sets *m; 0 when the comment is not about the
- * variable, 1 when it is and was read, -1 when it is but is malformed. */
+/* "# variable: t = s / 2^M" (blanks optional) sets *m; a remark in parentheses may follow, as in
+ * what `fiv poly` writes: "# variable: t = s / 2^13 (w_ref = 2^13 = 8192 1/s)". 0 when the comment
+ * is not about the variable, 1 when it is and was read, -1 when it is but is malformed. */
 static int variable_line(const char *s, size_t b, size_t e, long *m)
 {
     b = skip_blank(s, b + 1, e);
@@ -544,7 +550,7 @@ static int variable_line(const char *s, size_t b, size_t e, long *m)
     if (b >= e || s[b] != ':') return 0;
     char compact[64];
     size_t n = 0;
-    for (size_t i = b + 1; i < e; i++)
+    for (size_t i = b + 1; i < e && s[i] != '('; i++)
         if (!isspace((unsigned char)s[i])) {
             if (n + 1 >= sizeof compact) return -1;
             compact[n++] = s[i];

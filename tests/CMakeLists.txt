@@ -14,6 +14,8 @@ foreach(src ${FIV_TEST_SOURCES})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+# The fuzz targets' invariants (tests/fuzz/checks.c), replayed on the corpus and regress inputs.
+target_sources(test_fuzz_regress PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/checks.c)
 # Command-line tests: shell scripts run against the built program.
 file(GLOB FIV_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli_*.sh)
 foreach(script ${FIV_CLI_TESTS})

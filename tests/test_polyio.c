@@ -431,9 +431,9 @@ static void random_q(fiv_test_t *t, mpq_t x, int decimal_form)
     mpq_canonicalize(x);
 }
 
-/* Property: a polynomial written in coef format (comments anywhere, "# variable" line, blank or
- * comma separators, trailing zero coefficients) reads back exactly, with var_log2 and the trimmed
- * count, from text and from a file. */
+/* Property: a polynomial written in coef format (comments anywhere, "# variable" line, bare or with
+ * the "(w_ref = ...)" remark fiv poly adds, blank or comma separators, trailing zero coefficients)
+ * reads back exactly, with var_log2 and the trimmed count, from text and from a file. */
 static void test_coef_roundtrip(fiv_test_t *t)
 {
     for (int trial = 0; trial < 40; trial++) {
@@ -444,8 +444,12 @@ static void test_coef_roundtrip(fiv_test_t *t)
         fiv_qpoly_init(&want, n, cplx);
         size_t cap = 4096, len = 0;
         char *text = malloc(cap);
-        len += (size_t)snprintf(text, cap, "# fiv poly: test %d%s# variable: t = s / 2^%ld%s", trial,
-                                eol, m, eol);
+        /* Odd trials: the variable line as `fiv poly` writes it, with its w_ref remark. */
+        char remark[64] = "";
+        if (trial % 2)
+            snprintf(remark, sizeof remark, " (w_ref = 2^%ld = %.17g 1/s)", m, ldexp(1, (int)m));
+        len += (size_t)snprintf(text, cap, "# fiv poly: test %d%s# variable: t = s / 2^%ld%s%s", trial,
+                                eol, m, remark, eol);
         for (long k = 0; k <= n + zeros; k++) {
             char *re = NULL, *im = NULL;
             if (k <= n) {

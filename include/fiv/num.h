@@ -15,7 +15,9 @@ typedef struct {
 } fiv_num_t;
 
 /* Parses a finite decimal number ("1.5", "-2e-3", "+7"). Rejects empty text, trailing junk,
- * NaN, infinities, hexadecimal, overflow to +-inf in double, and text longer than FIV_NUM_TEXT_MAX-1.
+ * NaN, infinities, hexadecimal, overflow to +-inf in double, nonzero values below double's normal range
+ * (2.2e-308: the double and multiprecision readings would differ), exponents beyond +-1000, and text
+ * longer than FIV_NUM_TEXT_MAX-1. Messages show unprintable bytes of the text as '?'.
  * On failure returns FIV_EINPUT and puts a short reason (no location) in err. */
 int fiv_num_parse(fiv_num_t *x, const char *text, fiv_err_t *err);
 

@@ -9,7 +9,7 @@
 /* Reads a polynomial, detecting the format:
  *  - coef (what `fiv poly --format coef` writes): '#' comment lines, then one coefficient per line in
  *    ascending powers, "re" or "re im" (whitespace or comma separated); a comment line
- *    "# variable: t = s / 2^M" sets var_log2 = M;
+ *    "# variable: t = s / 2^M" sets var_log2 = M (a remark in parentheses may follow, as fiv poly writes);
  *  - MPSolve legacy .pol: '!' comments, a type code [ds][rc][iqf], input precision, degree, coefficients
  *    (dense: n+1 values from degree 0; sparse: a count, then "degree value" entries; complex: re im;
  *    rational: numerator denominator);

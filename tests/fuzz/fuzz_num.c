@@ -1,0 +1,20 @@
+/* libFuzzer target for numeric option values: fiv_num_parse and fiv_num_parse_or_inf on the bytes
+ * as a C string.
+ * The invariants are in checks.c (shared with tests/test_fuzz_regress.c); build and run with
+ * tests/fuzz/run.sh. A broken invariant aborts, which libFuzzer reports as a crash. */
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "checks.h"
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    char why[1024];
+    if (fiv_fuzz_check_num(data, size, why, sizeof why)) {
+        fprintf(stderr, "fuzz_num: invariant broken: %s\n", why);
+        abort();
+    }
+    return 0;
+}
