@@ -121,7 +121,7 @@ static void one_reduction(study_t *s, double f_hz, const char *mu, const char *p
     char claim[128], found[300];
     snprintf(claim, sizeof claim, "Automatic reduction at %.0f Hz, %s (eq. 15, 21 samples over +-10%%)", f_hz, dir);
     snprintf(found, sizeof found, "selected: %s", names);
-    study_claim(s, claim, paper_sel, found, strcmp(names, paper_sel) == 0);
+    study_claim(s, claim, paper_sel, found, strcmp(found, paper_sel) == 0);
     double lo, hi;
     fiv_selection_span(&lo, &hi, &sel, &g);
     fiv_compare_t c;
