@@ -3,8 +3,10 @@
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -350,7 +352,8 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
         r->uncertified[k] = calloc((size_t)(counts[k] * n + 1), 1);
         r->spread[k] = calloc((size_t)n, sizeof(double));
     }
-    long failed = 0;
+    long failed = 0, done = 0;
+    int progress = isatty(STDERR_FILENO);
 #ifdef _OPENMP
     if (o->threads > 0) omp_set_num_threads(o->threads);
 #endif
@@ -363,9 +366,14 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
             if (run_task(&tasks[t], r->cloud[k] + row * n, r->uncertified[k] + row * n, m, f, &exact, o,
                          r->nominal, n))
                 failed++;
+            if (progress) { /* only when stderr is a terminal */
+#pragma omp critical
+                fprintf(stderr, "\rfiv perturb: %ld of %ld solves", ++done, ntask);
+            }
         }
         mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);
     }
+    if (progress) fputs("\n", stderr);
     for (long t = 0; t < ntask; t++) free(tasks[t].delta);
     free(tasks);
     compare_double(r, m, f, &exact);
