@@ -179,6 +179,7 @@ static int double_stage(double complex *z, long n, const fiv_eval_t *ev, long ma
                         int *converged_count)
 {
     char *done = calloc((size_t)n, 1);
+    unsigned char *noisy = calloc((size_t)n, 1); /* sweeps spent at the noise level */
     long left = n;
     int rc = 0;
     for (long sweep = 0; sweep < max_sweeps && left > 0 && rc == 0; sweep++) {
@@ -190,10 +191,12 @@ static int double_stage(double complex *z, long n, const fiv_eval_t *ev, long ma
                 rc = -1;
                 break;
             }
-            /* At the noise level a root is done only once its Newton step is also small: an approximation
-             * can reach the noise level anywhere inside the wide pseudo-zero set of an ill-conditioned
-             * cluster, and freezing it there would leave some other root without an approximation. */
-            if (noise && cabs(ratio) <= 0x1p-26 * cabs(z[i])) {
+            /* At the noise level a root is done once its Newton step is also small, or after a dozen sweeps
+             * there: an approximation can reach the noise level anywhere inside the wide pseudo-zero set of
+             * an ill-conditioned cluster, and freezing it at once would leave some other root without an
+             * approximation; a few more sweeps let the others' repulsion sort them out. */
+            if (noise) noisy[i]++;
+            if (noise && (cabs(ratio) <= 0x1p-26 * cabs(z[i]) || noisy[i] >= 12)) {
                 done[i] = 1;
                 left--;
             }
@@ -220,6 +223,7 @@ static int double_stage(double complex *z, long n, const fiv_eval_t *ev, long ma
     }
     *converged_count = (int)(n - left);
     free(done);
+    free(noisy);
     return rc;
 }
 
