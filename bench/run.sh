@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# The benchmarks: fiv against MPSolve, Arb and GSL on the same polynomials in the same run.
+#   ./bench/run.sh           the whole set (paper, synthetic 16..128 modes, classic, issue 3, MPSolve's suite)
+#   ./bench/run.sh --quick   the paper's polynomials only (a few minutes)
+# Further options go to fivbench (--only NAME,..., --budget S, --timeout S). Installs what is missing
+# (apt-get: the build, and the peers libmps-dev, libflint-arb-dev, libgsl-dev, gnuplot-nox; a peer
+# that cannot be installed is skipped with a message), builds in build-bench/ with -DFIV_BENCH=ON,
+# and writes bench/RESULTS.md, bench/results.csv and bench/charts/. Prints the ratio lines.
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+root="$(dirname "$here")"
+cd "$root"
+source tools/deps.sh
+fiv_install_deps
+missing=()
+for p in libmps-dev libflint-arb-dev libgsl-dev gnuplot-nox; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    echo "bench/run.sh: installing ${missing[*]}" >&2
+    sudo=""
+    [ "$(id -u)" -ne 0 ] && sudo="sudo"
+    if ! { $sudo apt-get update -qq >&2 && $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >&2; }; then
+        echo "bench/run.sh: could not install all of ${missing[*]}: the missing peers are skipped" >&2
+        for p in "${missing[@]}"; do # one at a time, so one failure does not stop the others
+            $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$p" >&2 || echo "bench/run.sh: $p not installed" >&2
+        done
+    fi
+fi
+cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DFIV_WERROR=OFF -DFIV_SANITIZE=OFF -DFIV_BENCH=ON >/dev/null
+cmake --build build-bench -j"$(nproc)" --target fivbench >/dev/null
+shared="$root/../shared"
+exec build-bench/bench/fivbench --out "$here" --shared "$shared" "$@"

@@ -1,0 +1,80 @@
+/* fiv's own methods, driven as `fiv roots` drives them (src/cli/cmd_roots.c): one engine
+ * (fiv_roots_solve) behind an evaluator on expanded coefficients (the exact polynomial as given, or
+ * the model expanded again at each precision) or on the modal form. */
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bench.h"
+#include "fiv/eval_modal.h"
+#include "fiv/eval_poly.h"
+#include "fiv/qpoly.h"
+#include "fiv/roots.h"
+#include "fiv/sources.h"
+
+int bench_solve_fiv(bench_roots_t *out, const bench_poly_t *p, const bench_setting_t *s, char *msg)
+{
+    fiv_err_t err;
+    fiv_qpoly_t q; /* a view of p's coefficients: never cleared here */
+    memset(&q, 0, sizeof q);
+    q.degree = p->degree;
+    q.re = p->re;
+    q.im = p->im;
+    q.is_complex = p->is_complex;
+    fiv_coef_source_t src;
+    fiv_model_source_t ms;
+    fiv_eval_poly_t *ep = NULL;
+    fiv_eval_modal_t *em = NULL;
+    fiv_eval_t ev;
+    int rc;
+    if ((s->solver == SOLVER_FIV_MODEL || s->solver == SOLVER_FIV_MODAL) && !p->model) {
+        snprintf(msg, 256, "needs a model");
+        return 2;
+    }
+    if (s->solver == SOLVER_FIV_MODAL) {
+        rc = fiv_eval_modal_new(&em, &ev, p->model, (fiv_func_t)p->func, &err);
+    } else {
+        if (s->solver == SOLVER_FIV_MODEL) {
+            rc = fiv_model_source_init(&ms, &src, p->model, (fiv_func_t)p->func, &err);
+            if (rc) goto done;
+        } else {
+            fiv_qpoly_source_init(&src, &q);
+        }
+        rc = fiv_eval_poly_new(&ep, &ev, &src, &err);
+    }
+    if (rc) goto done;
+    fiv_roots_opts_t o;
+    fiv_roots_opts_default(&o);
+    long claim_digits = s->digits > 0 ? s->digits : 16;
+    o.digits = claim_digits;
+    if (s->solver == SOLVER_FIV_DOUBLE) o.double_only = 1;
+    if (s->solver == SOLVER_FIV_FIXED) { /* one stage at the cap: digits beyond reach, cap = bits */
+        o.digits = 100000;
+        o.max_prec = s->bits;
+    }
+    fiv_roots_t res;
+    rc = fiv_roots_solve(&res, &ev, &o, &err);
+    if (rc) goto done;
+    bench_roots_init(out, res.n, 64);
+    snprintf(out->info, sizeof out->info, "up to %ld bits; %ld Aberth steps; %d/%ld roots converged in the double stage",
+             (long)res.prec_max, res.iterations, res.double_converged, ev.degree);
+    for (long i = 0; i < res.n; i++) {
+        const fiv_root_t *r = &res.r[i];
+        mpfr_set_prec(out->re[i], mpc_get_prec(r->z));
+        mpfr_set_prec(out->im[i], mpc_get_prec(r->z));
+        mpfr_set(out->re[i], mpc_realref(r->z), MPFR_RNDN);
+        mpfr_set(out->im[i], mpc_imagref(r->z), MPFR_RNDN);
+        mpfr_set(out->rad[i], r->radius, MPFR_RNDU);
+        out->cond[i] = r->cond;
+        out->claimed[i] = r->status != FIV_ROOT_UNCERTIFIED && r->digits >= (double)claim_digits;
+        if (s->solver == SOLVER_FIV_FIXED || s->solver == SOLVER_FIV_DOUBLE)
+            out->claimed[i] = mpfr_number_p(r->radius) && r->digits >= (double)claim_digits;
+    }
+    fiv_roots_clear(&res);
+done:
+    if (rc) snprintf(msg, 256, "%.250s", err.msg);
+    fiv_eval_poly_free(ep);
+    fiv_eval_modal_free(em);
+    return rc;
+}
