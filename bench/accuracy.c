@@ -143,6 +143,7 @@ void bench_accuracy(bench_acc_t *a, const bench_roots_t *got, const bench_roots_
             mpfr_fprintf(stderr, "  ref %ld (%.20Re, %.20Re) r %.3Re <- got %ld (%.20Re, %.20Re) rad %.3Re log10err %.2f%s\n", i,
                          ref->re[i], ref->im[i], ref->rad[i], j, got->re[j], got->im[j], got->rad[j], l, outside ? " OUTSIDE" : "");
         double c = ref->cond[i];
+        if (isfinite(c) && c > a->max_cond) a->max_cond = c;
         if (isfinite(c) && c > 0 && isfinite(l)) {
             double r = pow(10.0, l) / (c * 0x1p-53);
             if (r > a->max_err_ku) a->max_err_ku = r;

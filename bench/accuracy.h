@@ -17,6 +17,7 @@ typedef struct {
     long outside;           /* reference root outside the solver's own disc (radius + reference radius) */
     long with_radius;       /* roots that came with a finite radius */
     double max_err_ku;      /* max over roots of error / (cond * 2^-53), cond from the reference */
+    double max_cond;        /* the largest condition number of the reference's roots */
 } bench_acc_t;
 
 /* Matches got's roots one-to-one to ref's (greedy on relative distance, nearest pairs first; pairs

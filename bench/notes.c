@@ -76,41 +76,65 @@ void bench_report_notes(FILE *md, const bench_results_t *res, const bench_set_t 
         fprintf(md, "\n\n");
     }
     if (d && d->status == RUN_OK) {
-        char td[32] = "?", tg[32] = "?";
+        char td[32] = "?", tg[32] = "?", speed[400] = "";
         snprintf(td, sizeof td, "%.2f", d->t_med * 1e3);
-        if (g && g->status == RUN_OK) snprintf(tg, sizeof tg, "%.2f", g->t_med * 1e3);
+        int conv = -1;
+        long nn = 0;
+        const char *q = strstr(d->info, "Aberth steps; ");
+        if (q && sscanf(q, "Aberth steps; %d/%ld", &conv, &nn) != 2) conv = -1;
+        if (g && g->status == RUN_OK) {
+            snprintf(tg, sizeof tg, "%.2f", g->t_med * 1e3);
+            if (d->t_med > g->t_med)
+                snprintf(speed, sizeof speed, " It is slower than GSL here (%s ms against %s ms): its time includes the "
+                                              "128-bit discs that back what it claims%s.",
+                         td, tg, conv >= 0 && conv < nn ? ", and its double stage ran its whole budget of sweeps for the "
+                                                          "roots that never reached its noise test" : "");
+            else
+                snprintf(speed, sizeof speed, " It is faster than GSL here (%s ms against %s ms), its 128-bit discs included.",
+                         td, tg);
+        }
         fprintf(md, "**fiv's double Aberth.** It iterates on the coefficients rounded to double. On E1_cw its worst root is "
                     "within %.3g times kappa * 2^-53 of the truth — as accurate as double coefficients allow — and still %ld of "
-                    "65 roots are wrong by more than 1e-10 (worst %s), because their condition numbers are beyond 1e6: this is "
-                    "the paper's finding (rounding the coefficients moves the high-frequency roots), not a fault of the "
-                    "iteration. Its discs, computed at 128 bits inside the timed call, say so: it claimed %ld roots to 16 "
-                    "digits, and no reference root fell outside its discs (%ld). It is slower than GSL here (%s ms against "
-                    "%s ms) because of those 128-bit discs and because its double stage runs its full budget of sweeps when "
-                    "roots cannot reach its noise test (%s).",
-                d->acc.max_err_ku, d->acc.n_wrong, pow10s(a, d->acc.lmax), d->acc.claimed, d->acc.outside, td, tg,
-                d->info);
+                    "65 roots are wrong by more than 1e-10 (worst %s), which for an error within that factor takes a condition "
+                    "number above %.1e: this is the paper's finding (rounding the coefficients moves the high-frequency "
+                    "roots), not a fault of the iteration. Its discs, computed at 128 bits inside the timed call, say so: it "
+                    "claimed %ld roots to 16 digits, and no reference root fell outside its discs (%ld).%s (Its own account: "
+                    "%s.)",
+                d->acc.max_err_ku, d->acc.n_wrong, pow10s(a, d->acc.lmax),
+                1e-10 / (fmax(d->acc.max_err_ku, 1.0) * 0x1p-53), d->acc.claimed, d->acc.outside, speed, d->info);
         int first = 1;
         for (long i = 0; i < res->n; i++) {
             const bench_row_t *r = &res->r[i];
             if (strcmp(r->s.label, "fiv double") || r->status != RUN_OK) continue;
             if (!(r->acc.lmed > -2) || r->acc.max_err_ku < 1e3) continue;
-            if (first) fprintf(md, " It **fails outright** — median relative error near 1, errors far beyond kappa * 2^-53, i.e. "
-                                   "the double iteration did not converge — on");
-            fprintf(md, "%s %s (n = %ld: median error %s, up to %.2g kappa u; %s)", first ? "" : ";", set->p[r->poly].name,
-                    set->p[r->poly].degree, pow10s(a, r->acc.lmed), r->acc.max_err_ku, r->info);
+            if (first) fprintf(md, " It **fails outright** — median relative error near 1, errors far beyond kappa * 2^-53 even "
+                                   "for the well-conditioned roots — on");
+            fprintf(md, "%s %s (n = %ld: median error %s, up to %.2g kappa u; condition numbers up to %.1e; %s)",
+                    first ? "" : ";", set->p[r->poly].name, set->p[r->poly].degree, pow10s(a, r->acc.lmed),
+                    r->acc.max_err_ku, r->acc.max_cond, r->info);
             first = 0;
         }
-        if (!first) fprintf(md, ". Its discs are honest there too (nothing claimed that was wrong); the adaptive methods, "
-                                "which go on in MPC from the same start, are unaffected.");
+        if (!first) fprintf(md, ". There the coefficients rounded to double do not determine most of the roots at all (kappa "
+                                "u far above 1), and the coupled iteration settles, at its noise level, far from all of them. "
+                                "Its discs are honest there too (they merge into clusters; nothing claimed, no disc missed its "
+                                "root); the adaptive methods, which go on in MPC from the same start, are unaffected.");
         fprintf(md, "\n\n");
     }
     const bench_row_t *f64 = row(res, set, "E1_cw", "fiv fixed 64b");
-    if (f64 && f64->status == RUN_OK && f64->acc.n_wrong)
-        fprintf(md, "**fiv at a fixed 64 bits.** One MPC stage at 64 bits after the double stage cannot resolve what double "
-                    "cannot: on E1_cw %ld roots stay wrong by more than 1e-10. From 128 bits on the fixed runs are right on the "
-                    "paper's polynomials, and the adaptive run picks its precision itself (the info column: the precision it "
-                    "reached).\n\n",
-                f64->acc.n_wrong);
+    if (f64 && f64->status == RUN_OK && f64->acc.n_wrong) {
+        long bad128 = 0, n128 = 0;
+        for (long i = 0; i < res->n; i++) {
+            const bench_row_t *r = &res->r[i];
+            if (strcmp(set->p[r->poly].family, "paper") || strcmp(r->s.label, "fiv fixed 128b")) continue;
+            n128++;
+            bad128 += r->status != RUN_OK || r->acc.n_wrong > 0;
+        }
+        fprintf(md, "**fiv at a fixed 64 bits.** One MPC stage at 64 bits after the double stage does not get what double "
+                    "does not: on E1_cw %ld roots stay wrong by more than 1e-10. At 128 bits %ld of the %ld paper polynomials "
+                    "still have a root wrong by more than 1e-10; the adaptive run picks its precision itself (the info column: "
+                    "the precision it reached).\n\n",
+                f64->acc.n_wrong, bad128, n128);
+    }
     /* Arb */
     {
         double worst = 0, best = INFINITY;

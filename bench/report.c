@@ -341,6 +341,24 @@ static int chart_degree(series_t *S, long ns, const char *family, const char *di
     snprintf(path, sizeof path, "%s/degree.gp", dir);
     f = fopen(path, "w");
     if (!f) return -1;
+    char xtics[160] = "";
+    double xlo = INFINITY, xhi = 0;
+    for (long i = 0; i < ns; i++)
+        for (long j = 0; j < S[i].n; j++) xlo = fmin(xlo, S[i].x[j]), xhi = fmax(xhi, S[i].x[j]);
+    if (!(xhi > 0)) xlo = 1, xhi = 1000;
+    { /* a tic at each degree present */
+        size_t k = 0;
+        double seen[32];
+        int ns2 = 0;
+        for (long i = 0; i < ns; i++)
+            for (long j = 0; j < S[i].n; j++) {
+                int dup = 0;
+                for (int q = 0; q < ns2; q++) dup |= seen[q] == S[i].x[j];
+                if (dup || ns2 == 32) continue;
+                seen[ns2++] = S[i].x[j];
+                k += (size_t)snprintf(xtics + k, sizeof xtics - k, "%s%.0f", k ? ", " : "", S[i].x[j]);
+            }
+    }
     static const char *const colors[] = {"#1f77b4", "#17becf", "#08306b", "#7f7f7f", "#d62728", "#ff7f0e", "#2ca02c", "#9467bd"};
     for (int t = 0; t < 2; t++) {
         if (t == 0) fprintf(f, "set terminal pngcairo noenhanced size 1000,700 font 'Sans,10'\nset output 'degree.png'\n");
@@ -348,9 +366,10 @@ static int chart_degree(series_t *S, long ns, const char *family, const char *di
         fprintf(f, "set title \"Time against degree, 16 digits asked (%s), log-log; slope = least-squares fit of log t on log n\"\n"
                    "set xlabel 'degree n'\nset ylabel 'median time per solve (ms)'\n"
                    "set logscale xy\nset grid\nset key top left box opaque\n"
-                   "set xtics (30, 33, 65, 129, 257, 513)\nset offsets graph 0.05, graph 0.05, 0, 0\nplot ",
+                   "set xtics (%s)\nset xrange [%.0f:%.0f]\nplot ",
                 !strcmp(family, "synthetic") ? "synthetic p_E1, 16 to 128 modes"
-                                             : "quick run: the paper's p_D, p_E2, p_E1, clockwise");
+                                             : "quick run: the paper's p_D, p_E2, p_E1, clockwise",
+                xtics, 0.85 * xlo, 1.15 * xhi);
         for (long i = 0; i < ns; i++) {
             int c = 0;
             for (int l = 0; l < N_DEGREE_LABELS; l++)
@@ -660,19 +679,25 @@ int bench_report(const bench_results_t *res, const bench_set_t *set, const char 
         fprintf(md, "| ... and at least 3x faster than Arb's find+validate loop (fiv/Arb ≤ 0.333) | %s | %s |\n", txt,
                 worst <= 1.0 / 3.0 ? "yes" : "**no**");
         /* double: componentwise accuracy and against GSL */
-        double ku = 0;
-        long nku = 0;
-        for (long i = 0; i < res->n; i++) {
-            const bench_row_t *r = &res->r[i];
-            if (r->s.solver != SOLVER_FIV_DOUBLE || r->status != RUN_OK) continue;
-            const char *fam = set->p[r->poly].family;
-            if (strcmp(fam, "paper") && strcmp(fam, "synthetic") && strcmp(fam, "classic")) continue;
-            ku = fmax(ku, r->acc.max_err_ku);
-            nku++;
+        /* per family: the largest error / (kappa u) of fiv double */
+        static const char *const fams[] = {"paper", "synthetic", "classic"};
+        double kmax = 0;
+        k = 0, txt[0] = 0;
+        for (int fi = 0; fi < 3; fi++) {
+            double ku = -1;
+            const char *where = "";
+            for (long i = 0; i < res->n; i++) {
+                const bench_row_t *r = &res->r[i];
+                if (r->s.solver != SOLVER_FIV_DOUBLE || r->status != RUN_OK || strcmp(set->p[r->poly].family, fams[fi])) continue;
+                if (r->acc.max_err_ku > ku) ku = r->acc.max_err_ku, where = set->p[r->poly].name;
+            }
+            if (ku < 0) continue;
+            kmax = fmax(kmax, ku);
+            k += (size_t)snprintf(txt + k, sizeof txt - k, "%s%s: %.3g (worst: %s)", k ? "; " : "", fams[fi], ku, where);
         }
-        fprintf(md, "| fiv double: each root's error within a small factor of kappa * 2^-53 | max over the %ld paper, synthetic "
-                    "and classic polynomials of error / (kappa u): %.3g | %s |\n",
-                nku, ku, ku <= 16 ? "yes (factor ≤ 16)" : "**no**");
+        fprintf(md, "| fiv double: each root's error within a small factor of kappa * 2^-53 | largest error / (kappa u) by "
+                    "family, %s | %s |\n",
+                txt, kmax <= 16 ? "yes (factor ≤ 16)" : "**no** (see *fiv's double Aberth* below)");
         k = 0, txt[0] = 0;
         int all_faster = 1, n64 = 0;
         for (long pi = 0; pi < set->n; pi++) {

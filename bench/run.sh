@@ -27,7 +27,14 @@ if [ ${#missing[@]} -gt 0 ]; then
         done
     fi
 fi
+# one run at a time: a second run would rebuild build-bench/ under the first and overwrite its results
+mkdir -p build-bench
+exec 9>build-bench/.run.lock
+if ! flock -n 9; then
+    echo "bench/run.sh: another bench/run.sh is running; waiting for it" >&2
+    flock 9
+fi
 cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DFIV_WERROR=OFF -DFIV_SANITIZE=OFF -DFIV_BENCH=ON >/dev/null
 cmake --build build-bench -j"$(nproc)" --target fivbench >/dev/null
 shared="$root/../shared"
-exec build-bench/bench/fivbench --out "$here" --shared "$shared" "$@"
+build-bench/bench/fivbench --out "$here" --shared "$shared" "$@"
