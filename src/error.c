@@ -9,6 +9,10 @@ int fiv_err_set(fiv_err_t *err, int code, const char *fmt, ...)
         va_start(ap, fmt);
         vsnprintf(err->msg, sizeof err->msg, fmt, ap);
         va_end(ap);
+        /* A message is one line whatever text it quotes (a file's bytes, an argument): control
+         * characters (a newline, an escape sequence) become '?'. */
+        for (char *c = err->msg; *c; c++)
+            if ((unsigned char)*c < 0x20 || *c == 0x7f) *c = '?';
     }
     return code;
 }

@@ -1,6 +1,7 @@
 /* Error reporting shared by every fiv module.
  * Functions that can fail return an int status (FIV_OK or one of the codes below) and, on failure,
- * fill a caller-owned fiv_err_t with one line: "FILE:LINE:COL: what is wrong" where a location exists. */
+ * fill a caller-owned fiv_err_t with one line: "FILE:LINE:COL: what is wrong" where a location exists.
+ * fiv_err_set keeps it one line: control characters in what it quotes are shown as '?'. */
 #ifndef FIV_ERROR_H
 #define FIV_ERROR_H
 
