@@ -1,4 +1,4 @@
-/* Root loci by continuation (locus.h): sweep parsing, the stepping, the result arrays. */
+/* Root loci by continuation (locus.h): the stepping, the result arrays. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -6,67 +6,6 @@
 
 #include "fiv/locus.h"
 #include "fiv/perturb.h"
-
-static const char *const SWEEP_NAMES[] = {"kn", "kt", "epsN0", "mu"};
-
-int fiv_sweep_parse(fiv_sweep_t *s, const char *text, fiv_err_t *err)
-{
-    memset(s, 0, sizeof *s);
-    const char *eq = strchr(text, '=');
-    size_t k, nn = sizeof SWEEP_NAMES / sizeof *SWEEP_NAMES;
-    if (!eq) return fiv_err_set(err, FIV_EINPUT, "--sweep: '%s' is not NAME=LO:HI[:N] (NAME kn, kt, epsN0 or mu)", text);
-    for (k = 0; k < nn; k++)
-        if (strlen(SWEEP_NAMES[k]) == (size_t)(eq - text) && !strncmp(text, SWEEP_NAMES[k], (size_t)(eq - text))) break;
-    if (k == nn)
-        return fiv_err_set(err, FIV_EINPUT, "--sweep: unknown parameter '%.*s' (expected kn, kt, epsN0 or mu)",
-                           (int)(eq - text), text);
-    strcpy(s->name, SWEEP_NAMES[k]);
-    s->log = k < 3;
-    /* split LO:HI[:N] */
-    char buf[3][96];
-    int parts = 0;
-    const char *p = eq + 1;
-    while (parts < 3) {
-        const char *c = strchr(p, ':');
-        size_t len = c ? (size_t)(c - p) : strlen(p);
-        if (len >= sizeof buf[0]) return fiv_err_set(err, FIV_EINPUT, "--sweep: '%s': a value is too long", text);
-        memcpy(buf[parts], p, len);
-        buf[parts++][len] = 0;
-        if (!c) break;
-        p = c + 1;
-        if (parts == 3) return fiv_err_set(err, FIV_EINPUT, "--sweep: '%s' is not NAME=LO:HI[:N]", text);
-    }
-    if (parts < 2) return fiv_err_set(err, FIV_EINPUT, "--sweep: '%s' is not NAME=LO:HI[:N]", text);
-    fiv_num_t lo, hi;
-    fiv_err_t e;
-    if (fiv_num_parse(&lo, buf[0], &e) || fiv_num_parse(&hi, buf[1], &e))
-        return fiv_err_set(err, FIV_EINPUT, "--sweep: '%s': %s (finite values only: the degree of p changes at 1/k = 0)",
-                           text, e.msg);
-    if (s->log && !(lo.d > 0 && hi.d > 0))
-        return fiv_err_set(err, FIV_EINPUT, "--sweep: '%s': %s is swept on a log scale, its bounds must be > 0", text,
-                           s->name);
-    if (lo.d == hi.d) return fiv_err_set(err, FIV_EINPUT, "--sweep: '%s': LO = HI, nothing to sweep", text);
-    s->lo = lo.d, s->hi = hi.d;
-    if (parts == 3) {
-        char *end;
-        long n = strtol(buf[2], &end, 10);
-        if (!*buf[2] || *end || n < 2 || n > 100000)
-            return fiv_err_set(err, FIV_EINPUT, "--sweep: '%s': N = '%s', expected an integer in 2..100000", text, buf[2]);
-        s->steps = n;
-    } else if (s->log) { /* 10 values per decade */
-        long n = (long)ceil(10 * fabs(log10(s->hi / s->lo)) - 1e-9) + 1;
-        s->steps = n < 11 ? 11 : n > 100000 ? 100000 : n;
-    } else s->steps = 21;
-    return FIV_OK;
-}
-
-double fiv_sweep_value(const fiv_sweep_t *s, long k)
-{
-    if (k <= 0) return s->lo;
-    if (k >= s->steps - 1) return s->hi;
-    double t = (double)k / (double)(s->steps - 1);
-    return s->log ? s->lo * pow(s->hi / s->lo, t) : s->lo + t * (s->hi - s->lo);
-}
 
 void fiv_locus_opts_default(fiv_locus_opts_t *o)
 {

@@ -27,28 +27,6 @@ void fiv_perturb_opts_default(fiv_perturb_opts_t *o)
     o->digits = 20;
 }
 
-int fiv_vary_parse(fiv_vary_t *v, const char *text, fiv_err_t *err)
-{
-    const char *eq = strchr(text, '=');
-    if (!eq || eq == text || (size_t)(eq - text) >= sizeof v->name)
-        return fiv_err_set(err, FIV_EINPUT, "--vary: '%s' is not NAME=LO:HI", text);
-    memcpy(v->name, text, (size_t)(eq - text));
-    v->name[eq - text] = '\0';
-    static const char *const names[] = {"mu", "kn", "kt", "epsN0", "zeta"};
-    int known = strncmp(v->name, "f.", 2) == 0 && v->name[2];
-    for (size_t k = 0; k < 5; k++) known |= !strcmp(v->name, names[k]);
-    if (!known)
-        return fiv_err_set(err, FIV_EINPUT, "--vary: unknown parameter '%s' (mu, kn, kt, epsN0, zeta, f.MODE)", v->name);
-    char *end;
-    v->lo = strtod(eq + 1, &end);
-    if (end == eq + 1 || *end != ':') return fiv_err_set(err, FIV_EINPUT, "--vary: '%s' is not NAME=LO:HI", text);
-    const char *h = end + 1;
-    v->hi = strtod(h, &end);
-    if (end == h || *end || !isfinite(v->lo) || !isfinite(v->hi) || v->hi < v->lo)
-        return fiv_err_set(err, FIV_EINPUT, "--vary: '%s': want finite LO <= HI", text);
-    return FIV_OK;
-}
-
 int fiv_model_vary(fiv_model_t *dst, const fiv_model_t *src, const char *name, double value, fiv_err_t *err)
 {
     fiv_contact_t c = src->c;

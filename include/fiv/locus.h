@@ -28,21 +28,9 @@
 #include <complex.h>
 #include <stdio.h>
 #include "fiv/model.h"
+#include "fiv/params.h"
 #include "fiv/rootset.h"
 
-typedef struct {
-    char name[8];       /* kn, kt, epsN0, mu */
-    double lo, hi;      /* first and last value (either order) */
-    long steps;         /* values, both ends included, >= 2 */
-    int log;            /* log-spaced (kn, kt, epsN0) or linear (mu) */
-} fiv_sweep_t;
-
-/* "kn=1e2:1e10", "epsN0=1e-4:1e4:41", "mu=-0.6:-0.4". N defaults to 10 values per decade + 1 for log
- * sweeps (at least 11) and 21 for mu. Errors (FIV_EINPUT, one line): unknown parameter, not NAME=LO:HI[:N],
- * non-finite or (log) non-positive bounds, LO = HI, N outside 2..100000. */
-int fiv_sweep_parse(fiv_sweep_t *s, const char *text, fiv_err_t *err);
-/* Value k of the sweep (k = 0 and steps - 1 give lo and hi exactly). */
-double fiv_sweep_value(const fiv_sweep_t *s, long k);
 
 typedef struct {
     long digits;        /* certified digits of each root (default 16) */

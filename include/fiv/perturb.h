@@ -11,11 +11,8 @@
 
 #include <complex.h>
 #include "fiv/model.h"
+#include "fiv/params.h"
 
-typedef struct {
-    char name[40];       /* mu, kn, kt, epsN0, zeta, or f.MODE (a factor on that mode's frequency) */
-    double lo, hi;
-} fiv_vary_t;
 
 typedef struct {
     double noise;        /* REL, default 2^-53 */
@@ -33,8 +30,6 @@ typedef struct {
 } fiv_perturb_opts_t;
 
 void fiv_perturb_opts_default(fiv_perturb_opts_t *o);
-/* "mu=0.4:0.6" or "f.pin3=0.9:1.1" */
-int fiv_vary_parse(fiv_vary_t *v, const char *text, fiv_err_t *err);
 
 enum { FIV_CLOUD_NUMERICAL = 0, FIV_CLOUD_PHYSICAL = 1, FIV_CLOUD_TABLE = 2, FIV_CLOUDS = 3 };
 
