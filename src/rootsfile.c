@@ -39,14 +39,22 @@ static const char *quote(char out[48], const char *s, size_t b, size_t e)
 typedef struct {
     size_t *b, *e;
     long n, cap;
+    int oom;    /* a push failed: the fields are incomplete */
 } fields_t;
 
 static void fields_push(fields_t *f, size_t b, size_t e)
 {
     if (f->n == f->cap) {
-        f->cap = f->cap ? 2 * f->cap : 16;
-        f->b = realloc(f->b, sizeof(size_t) * (size_t)f->cap);
-        f->e = realloc(f->e, sizeof(size_t) * (size_t)f->cap);
+        long cap = f->cap ? 2 * f->cap : 16;
+        size_t *nb = realloc(f->b, sizeof(size_t) * (size_t)cap);
+        if (nb) f->b = nb;
+        size_t *ne = nb ? realloc(f->e, sizeof(size_t) * (size_t)cap) : NULL;
+        if (ne) f->e = ne;
+        if (!ne) {
+            f->oom = 1;
+            return;
+        }
+        f->cap = cap;
     }
     f->b[f->n] = b, f->e[f->n] = e, f->n++;
 }
@@ -90,7 +98,7 @@ static long split_plain(fields_t *f, const char *s, size_t b, size_t e)
 /* ---- numbers ---- */
 
 /* A decimal [+-]digits[.digits][(e|E)[+-]digits] into x (initialised here, also on failure) at
- * max(53, the bits its significant digits carry). 0 ok, 1 not a number, 2 not finite. */
+ * max(53, the bits its significant digits carry). 0 ok, 1 not a number, 2 not finite, 3 out of memory. */
 static int parse_number(mpfr_t x, const char *s, size_t b, size_t e)
 {
     size_t p = b;
@@ -116,6 +124,7 @@ static int parse_number(mpfr_t x, const char *s, size_t b, size_t e)
     mpfr_init2(x, bits < 53 ? 53 : bits > FIV_GIVEN_PREC_MAX ? FIV_GIVEN_PREC_MAX : (mpfr_prec_t)bits);
     if (!ok) return 1;
     char *t = malloc(e - b + 1);
+    if (!t) return 3;
     memcpy(t, s + b, e - b);
     t[e - b] = '\0';
     ok = mpfr_set_str(x, t, 10, MPFR_RNDN) == 0;
@@ -145,6 +154,7 @@ static int add_root(acc_t *a, const char *s, size_t rb, size_t re, size_t ib, si
             char q[48];
             mpfr_clear(x[k]);
             if (k) mpfr_clear(x[0]);
+            if (rc == 3) return fiv_err_set(err, FIV_ENOMEM, "%s:%ld: out of memory", name, line);
             if (fb[k] == fe[k]) return fail_at(err, name, line, "empty %s field", k ? "im" : "re");
             return fail_at(err, name, line, "'%s' is %s", quote(q, s, fb[k], fe[k]),
                            rc == 1 ? "not a number (expected a decimal such as -1.25e+03)"
@@ -152,9 +162,16 @@ static int add_root(acc_t *a, const char *s, size_t rb, size_t re, size_t ib, si
         }
     }
     if (g->n == a->cap) {
-        a->cap = a->cap ? 2 * a->cap : 64;
-        g->z = realloc(g->z, sizeof(mpc_t) * (size_t)a->cap);
-        g->line = realloc(g->line, sizeof(long) * (size_t)a->cap);
+        long cap = a->cap ? 2 * a->cap : 64;
+        mpc_t *z = realloc(g->z, sizeof(mpc_t) * (size_t)cap);
+        if (z) g->z = z;
+        long *l = z ? realloc(g->line, sizeof(long) * (size_t)cap) : NULL;
+        if (l) g->line = l;
+        if (!l) {
+            mpfr_clears(x[0], x[1], (mpfr_ptr)0);
+            return fiv_err_set(err, FIV_ENOMEM, "%s:%ld: out of memory after %ld roots", name, line, g->n);
+        }
+        a->cap = cap;
     }
     mpfr_prec_t p0 = mpfr_get_prec(x[0]), p1 = mpfr_get_prec(x[1]);
     mpc_init2(g->z[g->n], p0 > p1 ? p0 : p1); /* one precision for both parts; exact copy */
@@ -178,7 +195,7 @@ int fiv_given_roots_parse(fiv_given_roots_t *g, const char *s, size_t len, const
     g->z = NULL;
     g->line = NULL;
     acc_t a = {g, 0};
-    fields_t f = {NULL, NULL, 0, 0};
+    fields_t f = {NULL, NULL, 0, 0, 0};
     long line = 0, header_fields = 0, header_line = 0;
     int col_re = -1, col_im = -1, header_csv = 0, rc = FIV_OK;
     const char *nul = memchr(s, '\0', len); /* it would silently end every C-string routine */
@@ -197,10 +214,12 @@ int fiv_given_roots_parse(fiv_given_roots_t *g, const char *s, size_t len, const
         trim(s, &b, &e);
         if (b == e) continue;
         if (!header_line && g->n == 0) { /* a header: first field "re" */
-            split_plain(&f, s, b, e);
-            if (f.e[0] - f.b[0] == 2 && !strncasecmp(s + f.b[0], "re", 2)) {
-                header_csv = memchr(s + b, ',', e - b) != NULL; /* else columns split by whitespace */
-                if (header_csv) split_csv(&f, s, b, e);
+            int csv = memchr(s + b, ',', e - b) != NULL; /* else columns split by whitespace */
+            if (csv) split_csv(&f, s, b, e);
+            else split_plain(&f, s, b, e);
+            if (f.oom) rc = fiv_err_set(err, FIV_ENOMEM, "%s:%ld: out of memory", name, line);
+            else if (f.n > 0 && f.e[0] - f.b[0] == 2 && !strncasecmp(s + f.b[0], "re", 2)) {
+                header_csv = csv;
                 header_line = line;
                 header_fields = f.n;
                 col_re = header_column(s, &f, "re");
@@ -208,11 +227,13 @@ int fiv_given_roots_parse(fiv_given_roots_t *g, const char *s, size_t len, const
                 if (col_im < 0) rc = fail_at(err, name, line, "the header has no im column");
                 continue;
             }
+            if (rc) break;
         }
         if (header_line) {
             if (header_csv) split_csv(&f, s, b, e);
             else split_plain(&f, s, b, e);
-            if (f.n != header_fields)
+            if (f.oom) rc = fiv_err_set(err, FIV_ENOMEM, "%s:%ld: out of memory", name, line);
+            else if (f.n != header_fields)
                 rc = fail_at(err, name, line, "%ld fields, the header on line %ld has %ld", f.n, header_line,
                              header_fields);
             else
@@ -220,7 +241,8 @@ int fiv_given_roots_parse(fiv_given_roots_t *g, const char *s, size_t len, const
             continue;
         }
         long commas = split_plain(&f, s, b, e);
-        if (f.n != 2 || commas > 1)
+        if (f.oom) rc = fiv_err_set(err, FIV_ENOMEM, "%s:%ld: out of memory", name, line);
+        else if (f.n != 2 || commas > 1)
             rc = fail_at(err, name, line, "expected two numbers 're im' or 're,im', found %ld field%s%s", f.n,
                          f.n == 1 ? "" : "s", commas > 1 ? " and more than one comma" : "");
         else rc = add_root(&a, s, f.b[0], f.e[0], f.b[1], f.e[1], line, name, err);

@@ -13,8 +13,10 @@
 
 #include "fiv/model.h"
 #include "fiv/num.h"
+#include "fiv/params.h"
 #include "fiv/polyio.h"
 #include "fiv/qpoly.h"
+#include "fiv/rootsfile.h"
 
 /* ---- reporting --------------------------------------------------------------------------- */
 
@@ -610,12 +612,132 @@ int fiv_fuzz_check_modes(const uint8_t *data, size_t size, char *why, size_t why
     return bad;
 }
 
+/* ---- the roots file of fiv certify ------------------------------------------------------- */
+
+/* Success: at least one root, no more than lines, every root finite at a precision of 53 to
+ * FIV_GIVEN_PREC_MAX bits (one precision for both parts), its line in 1..lines and not before the
+ * previous root's. Failure: nothing left, and "fuzz.roots:LINE: problem". */
+int fiv_fuzz_check_roots(const uint8_t *data, size_t size, char *why, size_t why_size)
+{
+    fiv_given_roots_t g;
+    fiv_err_t err = {""};
+    size_t lines = count_lines(data, size);
+    int rc = fiv_given_roots_parse(&g, (const char *)data, size, "fuzz.roots", &err), bad = 0;
+    if (rc == FIV_OK) {
+        if (g.n < 1 || (size_t)g.n > lines || !g.z || !g.line)
+            bad = broke(why, why_size, "success with %ld roots from %zu lines", g.n, lines);
+        for (long i = 0; i < g.n && !bad; i++) {
+            mpfr_srcptr re = mpc_realref(g.z[i]), im = mpc_imagref(g.z[i]);
+            mpfr_prec_t p = mpfr_get_prec(re);
+            if (p != mpfr_get_prec(im) || p < 53 || p > FIV_GIVEN_PREC_MAX)
+                bad = broke(why, why_size, "root %ld at precision %ld/%ld", i, (long)p, (long)mpfr_get_prec(im));
+            else if (!mpfr_number_p(re) || !mpfr_number_p(im))
+                bad = broke(why, why_size, "root %ld is not finite", i);
+            else if (g.line[i] < 1 || (size_t)g.line[i] > lines || (i > 0 && g.line[i] <= g.line[i - 1]))
+                bad = broke(why, why_size, "root %ld on line %ld (previous %ld, %zu lines)", i, g.line[i],
+                            i ? g.line[i - 1] : 0L, lines);
+        }
+        fiv_given_roots_clear(&g);
+        return bad;
+    }
+    if (rc != FIV_EINPUT && rc != FIV_ENOMEM) return broke(why, why_size, "status %d", rc);
+    if (g.n || g.z || g.line) return broke(why, why_size, "failure leaves %ld roots", g.n);
+    const char *after;
+    if (check_message(&err, "fuzz.roots:", lines, &after, why, why_size)) return 1;
+    char s[640];
+    if (after[0] != ' ' || after[1] == '\0')
+        return broke(why, why_size, "message '%s' is not NAME:LINE: problem", shown(s, err.msg));
+    return 0;
+}
+
+/* ---- --vary and --sweep ------------------------------------------------------------------ */
+
+static char *c_string(const uint8_t *data, size_t size)
+{
+    char *text = malloc(size + 1);
+    if (text) {
+        memcpy(text, data, size);
+        text[size] = '\0';
+    }
+    return text;
+}
+
+/* Success: a known name, finite LO <= HI in the parameter's domain, and the same range read back
+ * from "%s=%.17g:%.17g". Failure: one line starting "--vary: ". */
+int fiv_fuzz_check_vary(const uint8_t *data, size_t size, char *why, size_t why_size)
+{
+    char *text = c_string(data, size);
+    if (!text) return broke(why, why_size, "out of memory in the check");
+    fiv_vary_t v, w;
+    fiv_err_t err = {""};
+    int rc = fiv_vary_parse(&v, text, &err), bad = 0;
+    if (rc == FIV_OK) {
+        const char *n = v.name;
+        int is_f = !strncmp(n, "f.", 2) && n[2], known = is_f;
+        static const char *const names[] = {"mu", "kn", "kt", "epsN0", "zeta"};
+        for (int k = 0; k < 5; k++) known |= !strcmp(n, names[k]);
+        if (!memchr(n, '\0', sizeof v.name) || !known) bad = broke(why, why_size, "name '%.40s' accepted", n);
+        else if (strncmp(text, n, strlen(n)) || text[strlen(n)] != '=')
+            bad = broke(why, why_size, "name '%s' is not the text's", n);
+        else if (!isfinite(v.lo) || !isfinite(v.hi) || v.lo > v.hi)
+            bad = broke(why, why_size, "range %g:%g accepted", v.lo, v.hi);
+        else if ((is_f || !strcmp(n, "kn") || !strcmp(n, "kt")) && !(v.lo > 0))
+            bad = broke(why, why_size, "%s from %g accepted", n, v.lo);
+        else if ((!strcmp(n, "epsN0") || !strcmp(n, "zeta")) && v.lo < 0)
+            bad = broke(why, why_size, "%s from %g accepted", n, v.lo);
+        if (!bad) {
+            char again[128];
+            fiv_err_t e2;
+            snprintf(again, sizeof again, "%s=%.17g:%.17g", n, v.lo, v.hi);
+            if (fiv_vary_parse(&w, again, &e2) != FIV_OK || strcmp(w.name, v.name) || w.lo != v.lo || w.hi != v.hi)
+                bad = broke(why, why_size, "'%s' does not read back as itself", again);
+        }
+    } else if (rc != FIV_EINPUT) bad = broke(why, why_size, "status %d", rc);
+    else bad = check_message(&err, "--vary: ", 0, NULL, why, why_size);
+    free(text);
+    return bad;
+}
+
+/* Success: a known name, finite LO != HI (both > 0 on a log scale), 2..100000 steps, values from LO
+ * exactly to HI exactly, finite and monotone. Failure: one line starting "--sweep: ". */
+int fiv_fuzz_check_sweep(const uint8_t *data, size_t size, char *why, size_t why_size)
+{
+    char *text = c_string(data, size);
+    if (!text) return broke(why, why_size, "out of memory in the check");
+    fiv_sweep_t s;
+    fiv_err_t err = {""};
+    int rc = fiv_sweep_parse(&s, text, &err), bad = 0;
+    if (rc == FIV_OK) {
+        static const char *const names[] = {"kn", "kt", "epsN0", "mu"};
+        int k = 0;
+        while (k < 4 && strcmp(s.name, names[k])) k++;
+        if (k == 4) bad = broke(why, why_size, "name '%.8s' accepted", s.name);
+        else if (s.log != (k < 3)) bad = broke(why, why_size, "%s with log = %d", s.name, s.log);
+        else if (!isfinite(s.lo) || !isfinite(s.hi) || s.lo == s.hi || (s.log && !(s.lo > 0 && s.hi > 0)))
+            bad = broke(why, why_size, "%s range %g:%g accepted", s.name, s.lo, s.hi);
+        else if (s.steps < 2 || s.steps > 100000) bad = broke(why, why_size, "%ld steps", s.steps);
+        else if (fiv_sweep_value(&s, 0) != s.lo || fiv_sweep_value(&s, s.steps - 1) != s.hi)
+            bad = broke(why, why_size, "the ends are not LO and HI");
+        double dir = s.hi > s.lo ? 1 : -1, prev = s.lo;
+        for (long i = 1; i < s.steps && !bad; i++) {
+            double x = fiv_sweep_value(&s, i);
+            if (!isfinite(x) || dir * (x - prev) < 0)
+                bad = broke(why, why_size, "value %ld = %.17g after %.17g (%g to %g)", i, x, prev, s.lo, s.hi);
+            prev = x;
+        }
+    } else if (rc != FIV_EINPUT) bad = broke(why, why_size, "status %d", rc);
+    else bad = check_message(&err, "--sweep: ", 0, NULL, why, why_size);
+    free(text);
+    return bad;
+}
+
 fiv_fuzz_check_fn fiv_fuzz_check_by_name(const char *target)
 {
     static const struct { const char *name; fiv_fuzz_check_fn fn; } all[] = {
         {"table", fiv_fuzz_check_table}, {"poly", fiv_fuzz_check_poly},
         {"res", fiv_fuzz_check_res},     {"num", fiv_fuzz_check_num},
-        {"modes", fiv_fuzz_check_modes}};
+        {"modes", fiv_fuzz_check_modes}, {"roots", fiv_fuzz_check_roots},
+        {"vary", fiv_fuzz_check_vary},   {"sweep", fiv_fuzz_check_sweep}};
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
         if (strcmp(all[i].name, target) == 0) return all[i].fn;
     return NULL;

@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets of tests/fuzz with clang (-fsanitize=fuzzer,address,undefined) and
 # runs each for SECONDS, printing its executions and coverage.
 #
-#   tests/fuzz/run.sh SECONDS [TARGET...]     targets: table poly res num modes (default: all)
+#   tests/fuzz/run.sh SECONDS [TARGET...]     targets: table poly res num modes roots vary sweep (default: all)
 #   FUZZ_JOBS=2 tests/fuzz/run.sh 600         run two targets at a time (default 1)
 #   FUZZ_BUILD_ONLY=1 tests/fuzz/run.sh 0     only build
 #   tests/fuzz/run.sh 0                       no fuzzing: the line coverage of the corpora only
@@ -20,13 +20,13 @@ root=$(cd "$here/../.." && pwd)
 build=$here/build
 
 if [ $# -lt 1 ] || ! [[ $1 =~ ^[0-9]+$ ]]; then
-    echo "usage: $0 SECONDS [table|poly|res|num|modes ...]" >&2
+    echo "usage: $0 SECONDS [table|poly|res|num|modes|roots|vary|sweep ...]" >&2
     exit 2
 fi
 seconds=$1
 shift
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(table poly res num modes)
+[ ${#targets[@]} -gt 0 ] || targets=(table poly res num modes roots vary sweep)
 jobs=${FUZZ_JOBS:-1}
 
 cc=${CC_FUZZ:-clang}
@@ -42,7 +42,7 @@ cmake -DIN="$root/data/butlin_woodhouse_table1.csv" -DOUT="$build/table1_data.c"
 
 # The readers and what they use (not src/*.c as a whole: the solver is not fuzzed here, and its
 # instrumentation would only dilute the coverage figures).
-lib=(model.c num.c error.c polyio.c qpoly.c)
+lib=(model.c num.c error.c polyio.c qpoly.c rootsfile.c params.c)
 cflags=(-std=c11 -D_POSIX_C_SOURCE=200809L -g -O1 -fno-omit-frame-pointer
         -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
         -Wall -Wextra -I"$root/include" -I"$here")
@@ -106,7 +106,10 @@ line_coverage() {
         >"$cov/$t.log" 2>&1 || true
     llvm-profdata merge -o "$cov/$t.profdata" "$cov/$t.profraw"
     local read=(model.c num.c) # the sources each target reads through
-    case $t in poly | res) read=(polyio.c qpoly.c) ;; num) read=(num.c) ;; modes) read=(model.c) ;; esac
+    case $t in
+    poly | res) read=(polyio.c qpoly.c) ;; num) read=(num.c) ;; modes) read=(model.c) ;;
+    roots) read=(rootsfile.c) ;; vary | sweep) read=(params.c) ;;
+    esac
     llvm-cov report "$cov/fuzz_$t" -instr-profile="$cov/$t.profdata" \
         "${read[@]/#/$root/src/}" 2>/dev/null | cov_lines "$t"
 }
@@ -117,7 +120,7 @@ cov_lines() {
         printf "%-6s line coverage %-10s %7s of %4d lines, %7s of %3d branches\n", t, $1, $10, $8, $13, $11 }'
 }
 
-# All targets' profiles together, over the four reader sources.
+# All targets' profiles together, over the reader sources.
 all_coverage() {
     local cov=$build/cov objs=() raws=()
     command -v llvm-profdata >/dev/null && command -v llvm-cov >/dev/null || return 0
@@ -128,7 +131,7 @@ all_coverage() {
     done
     [ ${#raws[@]} -gt 1 ] || return 0
     llvm-profdata merge -o "$cov/all.profdata" "${raws[@]}"
-    llvm-cov report "${objs[@]}" -instr-profile="$cov/all.profdata" "$root"/src/{model,num,polyio,qpoly}.c \
+    llvm-cov report "${objs[@]}" -instr-profile="$cov/all.profdata" "$root"/src/{model,num,polyio,qpoly,rootsfile,params}.c \
         2>/dev/null | cov_lines all
 }
 
