@@ -83,6 +83,10 @@ bad() {
     local p=""
     [ "$RC" -eq 2 ] || p+=" exit status $(describe_rc), expected 2;"
     [ -s "$OUT" ] && p+=" stdout not empty ($(wc -c <"$OUT") bytes);"
+    if [ -n "$(ls -A "$T/run")" ]; then # a --out folder or file left behind
+        p+=" left $(ls -A "$T/run" | head -3 | tr '\n' ' ')in the working folder;"
+        rm -rf "${T:?}/run/"* "$T/run/".[!.]* 2>/dev/null
+    fi
     local nl
     nl=$(wc -l <"$ERR")
     if [ ! -s "$ERR" ]; then
@@ -280,6 +284,86 @@ bad pol_user_program "$T/user.pol" 1 'uri|user' -- roots --poly "$T/user.pol"
 bad poly_with_mu --poly - '--mu|model option|combin|together|both' -- roots --poly "$T/good.txt" --mu 0.3
 bad mu_with_poly --poly - '--mu|model option|combin|together|both' -- roots --mu 0.3 --poly "$T/good.txt"
 bad poly_with_function --poly - '--function|model option|combin|together|both' -- roots --poly "$T/good.txt" --function E1
+
+# ---- certify --roots FILE -----------------------------------------------------------------------
+
+printf '1 0\n2.0000000000000001 0\n3 -1e-30\n' >"$T/r_good.txt"
+printf '# roots\n1 2\nnan 0\n' >"$T/r_nan.txt"
+printf '1 2\n\n3 inf\n' >"$T/r_inf.txt"
+printf '1 2\n3 4 5\n' >"$T/r_three.txt"
+printf '1 2\n3\n' >"$T/r_one.txt"
+printf '1,2\n3,,4\n' >"$T/r_commas.txt"
+printf '1 2\n0x1p3 0\n' >"$T/r_hex.txt"
+printf 're,radius\n1,2\n' >"$T/r_no_im.csv"
+printf 're,im,status\n1,2,ok\n3,4\n' >"$T/r_short_row.csv"
+printf 're,im\n1,\n' >"$T/r_empty_im.csv"
+printf ',,,\n1 2\n' >"$T/r_only_commas.txt"
+printf 're i,re,im\n1 2\n' >"$T/r_csv_header.txt"
+printf '1 2\n\000\n' >"$T/r_nul.txt"
+printf '# nothing\n\n' >"$T/r_comments.txt"
+: >"$T/r_empty.txt"
+mkdir "$T/r_directory"
+
+good control_certify certify --poly "$T/good.txt" --roots "$T/r_good.txt"
+head -n 1 "$OUT" | grep -q '^re,im,radius,correct_digits,status' || GOOD_P+=" header;"
+report control_certify "$GOOD_P" certify --poly "$T/good.txt" --roots "$T/r_good.txt"
+
+bad certify_nan "$T/r_nan.txt" 3 'nan' -- certify --poly "$T/good.txt" --roots "$T/r_nan.txt"
+bad certify_inf "$T/r_inf.txt" 3 'inf' -- certify --poly "$T/good.txt" --roots "$T/r_inf.txt"
+bad certify_three_fields "$T/r_three.txt" 2 'field|number' -- certify --poly "$T/good.txt" --roots "$T/r_three.txt"
+bad certify_one_field "$T/r_one.txt" 2 'field|number' -- certify --poly "$T/good.txt" --roots "$T/r_one.txt"
+bad certify_two_commas "$T/r_commas.txt" 2 'comma|field' -- certify --poly "$T/good.txt" --roots "$T/r_commas.txt"
+bad certify_hex "$T/r_hex.txt" 2 '0x1p3' -- certify --poly "$T/good.txt" --roots "$T/r_hex.txt"
+bad certify_header_no_im "$T/r_no_im.csv" 1 'im' -- certify --poly "$T/good.txt" --roots "$T/r_no_im.csv"
+bad certify_short_row "$T/r_short_row.csv" 3 'field' -- certify --poly "$T/good.txt" --roots "$T/r_short_row.csv"
+bad certify_empty_im "$T/r_empty_im.csv" 2 'empty|im' -- certify --poly "$T/good.txt" --roots "$T/r_empty_im.csv"
+bad certify_only_commas "$T/r_only_commas.txt" 1 'field|number' -- certify --poly "$T/good.txt" --roots "$T/r_only_commas.txt"
+bad certify_csv_header_not_re "$T/r_csv_header.txt" 1 'field|number' -- certify --poly "$T/good.txt" --roots "$T/r_csv_header.txt"
+bad certify_nul "$T/r_nul.txt" 2 'NUL|binary' -- certify --poly "$T/good.txt" --roots "$T/r_nul.txt"
+bad certify_only_comments "$T/r_comments.txt" any 'no roots|empty' -- certify --poly "$T/good.txt" --roots "$T/r_comments.txt"
+bad certify_empty "$T/r_empty.txt" any 'empty' -- certify --poly "$T/good.txt" --roots "$T/r_empty.txt"
+bad certify_missing "$T/r_missing.txt" - 'no such file|cannot' -- certify --poly "$T/good.txt" --roots "$T/r_missing.txt"
+bad certify_directory "$T/r_directory" - 'directory|cannot' -- certify --poly "$T/good.txt" --roots "$T/r_directory"
+bad certify_no_roots --roots - 'required' -- certify --poly "$T/good.txt"
+bad certify_bad_poly "$T/coef_nan_line.txt" 4 'abc' -- certify --poly "$T/coef_nan_line.txt" --roots "$T/r_good.txt"
+bad certify_model_error --kn - 'positive' -- certify --kn 0 --roots "$T/r_good.txt"
+
+# ---- perturb, locus, reduce, study options ------------------------------------------------------
+
+M=(--modes pin2,pin3 --function E1 --kn 2e6)
+bad perturb_vary_no_range --vary - 'NAME=LO:HI' -- perturb "${M[@]}" --vary mu
+bad perturb_vary_unknown --vary - 'unknown' 'xi' -- perturb "${M[@]}" --vary xi=0:1
+bad perturb_vary_reversed --vary - 'LO > HI' -- perturb "${M[@]}" --vary mu=0.6:0.4
+bad perturb_vary_nan --vary - 'nan' -- perturb "${M[@]}" --vary mu=nan:0.6
+bad perturb_vary_hex --vary - '0x1' -- perturb "${M[@]}" --vary mu=0x1:2
+bad perturb_vary_kn_zero --vary - '> 0' -- perturb "${M[@]}" --vary kn=0:1e6
+bad perturb_vary_no_mode --vary - 'pin9' -- perturb "${M[@]}" --vary f.pin9=0.9:1.1 --out "$T/run/pert"
+bad perturb_trials --trials - 'range' -- perturb "${M[@]}" --trials -1
+bad perturb_noise --noise - 'noise' -- perturb "${M[@]}" --noise 2
+bad perturb_out_missing_parent "$T/no/such/dir" - 'cannot|no such' -- perturb "${M[@]}" --trials 1 --out "$T/no/such/dir"
+bad locus_no_sweep --sweep - 'required' -- locus "${M[@]}"
+bad locus_sweep_equal --sweep - 'LO = HI' -- locus "${M[@]}" --sweep kn=1e6:1e6
+bad locus_sweep_log_negative --sweep - '> 0' -- locus "${M[@]}" --sweep kt=-1:1e6
+bad locus_sweep_steps --sweep - '2..100000' -- locus "${M[@]}" --sweep mu=0:1:1
+bad locus_sweep_inf --sweep - 'inf' -- locus "${M[@]}" --sweep kn=1e3:inf
+bad locus_sweep_twice --sweep - 'twice' -- locus "${M[@]}" --sweep mu=0:1 --sweep kn=1e3:1e6
+bad locus_bad_option_out --sweep - 'abc' -- locus "${M[@]}" --sweep mu=0:1:abc --out "$T/run/loc"
+bad reduce_freq --freq - 'abc' -- reduce --freq abc
+bad reduce_freq_negative --freq - 'negative|>= ?0' -- reduce --freq -5
+bad reduce_scan --scan - 'LO' -- reduce --scan 5:1
+bad reduce_both --freq - 'exactly one' -- reduce --freq 100 --scan 100:200
+bad study_unknown --bogus - 'unknown' -- study --bogus --out "$T/run/study"
+bad study_out_missing_parent "$T/no/such/study" - 'cannot|no such' -- study --out "$T/no/such/study"
+
+# ---- arguments: repeated, empty, unprintable ----------------------------------------------------
+
+bad poly_given_twice --poly - 'twice' -- roots --poly "$T/good.txt" --poly "$T/good.pol"
+bad roots_given_twice --roots - 'twice' -- certify --poly "$T/good.txt" --roots "$T/r_good.txt" --roots "$T/r_nan.txt"
+bad mu_given_twice --mu - 'twice' -- poly --mu 0.3 --mu 0.4
+bad modes_empty --modes - 'empty' -- roots --modes ''
+bad modes_newline --modes - 'pin2' -- roots --modes $'pin2\npin3'
+bad mu_escape --mu - 'number' -- roots --mu $'0.5\033[2J'
+bad command_newline "" - 'unknown command' -- $'ro\nots'
 
 # ---- the command itself -------------------------------------------------------------------------
 

@@ -7,6 +7,9 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 printf '7\n-3\n0\n2\n' > "$work/p.txt"
 printf '0.5 0.5\n0.5 -0.5\n-1.5 0\n' > "$work/r.txt"
+printf 're,im\n1,2\nnan,0\n' > "$work/r_bad.csv"
+printf '0\n0\n0\n-1\n3\n-3\n1\n' > "$work/zeros_mult3.txt" # s^3 (s - 1)^3
+"$fiv" roots --function E1 --modes pin2,pin3,disc5 --kn 2e6 --method gsl > "$work/gsl.csv" 2>/dev/null
 cases=(
   "roots --function E1 --modes pin2,pin3,disc5 --kn 2e6 --epsN0 10"
   "roots --function D --modes pin2,pin3,disc5 --method modal"
@@ -16,6 +19,11 @@ cases=(
   "poly --function E1 --kn 2e6 --epsN0 10 --prec 128"
   "perturb --function D --modes pin2,pin3,disc5 --trials 3 --samples 3 --threads 1"
   "roots --poly $work/missing.txt"
+  "roots --poly $work/zeros_mult3.txt --digits 20"
+  "roots --function E1 --modes pin2,pin3,disc5 --kn 2e6 --prec double"
+  "certify --function E1 --modes pin2,pin3,disc5 --kn 2e6 --roots $work/gsl.csv"
+  "certify --poly $work/p.txt --roots $work/r_bad.csv"
+  "locus --modes pin2,pin3 --function E1 --kn 2e6 --sweep mu=0.4:0.6:3"
 )
 pass=0 fail=0
 for c in "${cases[@]}"; do

@@ -445,7 +445,7 @@ int cmd_study(int argc, char **argv)
             if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
             dir = v;
         } else {
-            fiv_err_set(&err, FIV_EINPUT, "study: unknown option '%s'", argv[i]);
+            fiv_err_set(&err, FIV_EINPUT, "unknown option '%s'", argv[i]);
             goto bad;
         }
     }

@@ -21,6 +21,24 @@ static void usage(FILE *out)
           out);
 }
 
+/* An option given twice is refused rather than resolved silently (the last --poly winning over the
+ * first would certify the wrong file); only --vary is a list. A value that looks like an option
+ * ("--modes --mu") is the subcommand's to refuse. Returns 0, or prints the message and returns 1. */
+static int refuse_repeated(int argc, char **argv)
+{
+    for (int i = 2; i < argc; i++) {
+        if (strncmp(argv[i], "--", 2) || !strcmp(argv[i], "--vary")) continue;
+        for (int j = 2; j < i; j++)
+            if (!strcmp(argv[i], argv[j])) {
+                fiv_err_t e;
+                fiv_err_set(&e, FIV_EINPUT, "fiv %s: %.60s given twice (give each option once)", argv[1], argv[i]);
+                fprintf(stderr, "%s\n", e.msg);
+                return 1;
+            }
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     int rc;
@@ -29,18 +47,20 @@ int main(int argc, char **argv)
         fputs("fiv: no command given (expected poly or roots; fiv --help for usage)\n", stderr);
         return EXIT_BAD_INPUT;
     }
-    if (!strcmp(argv[1], "poly")) rc = cmd_poly(argc - 1, argv + 1);
-    else if (!strcmp(argv[1], "roots")) rc = cmd_roots(argc - 1, argv + 1);
-    else if (!strcmp(argv[1], "certify")) rc = cmd_certify(argc - 1, argv + 1);
-    else if (!strcmp(argv[1], "perturb")) rc = cmd_perturb(argc - 1, argv + 1);
-    else if (!strcmp(argv[1], "reduce")) rc = cmd_reduce(argc - 1, argv + 1);
-    else if (!strcmp(argv[1], "locus")) rc = cmd_locus(argc - 1, argv + 1);
-    else if (!strcmp(argv[1], "study")) rc = cmd_study(argc - 1, argv + 1);
+    static const struct { const char *name; int (*run)(int, char **); } commands[] = {
+        {"poly", cmd_poly},       {"roots", cmd_roots}, {"certify", cmd_certify}, {"perturb", cmd_perturb},
+        {"reduce", cmd_reduce},   {"locus", cmd_locus}, {"study", cmd_study}};
+    size_t k, count = sizeof commands / sizeof *commands;
+    for (k = 0; k < count && strcmp(argv[1], commands[k].name); k++) continue;
+    if (k < count) rc = refuse_repeated(argc, argv) ? EXIT_BAD_INPUT : commands[k].run(argc - 1, argv + 1);
     else if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
         usage(stdout);
         rc = 0;
     } else {
-        fprintf(stderr, "fiv: unknown command '%s' (expected poly, roots, certify, perturb, reduce, locus or study)\n", argv[1]);
+        fiv_err_t e; /* one line whatever argv[1] holds */
+        fiv_err_set(&e, FIV_EINPUT, "fiv: unknown command '%.40s' (expected poly, roots, certify, perturb, reduce, locus or study)",
+                    argv[1]);
+        fprintf(stderr, "%s\n", e.msg);
         rc = EXIT_BAD_INPUT;
     }
     mpfr_free_cache();

@@ -64,7 +64,10 @@ int cli_model_opt(cli_model_opts_t *o, int argc, char **argv, int *i, fiv_err_t 
     int rc = FIV_OK;
     switch (k) {
     case 0: o->model_path = v; break;
-    case 1: o->modes = v; break;
+    case 1:
+        if (!*v) rc = fiv_err_set(err, FIV_EINPUT, "--modes: empty list (name modes such as pin2,disc5, or omit --modes)");
+        o->modes = v;
+        break;
     case 2: case 3:
         rc = num_opt(&x, opt, v, 0, err);
         if (!rc) *(k == 2 ? &o->fmin : &o->fmax) = x.d;
