@@ -5,6 +5,8 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "fiv/ball.h"
+
 void fiv_cert_opts_default(fiv_cert_opts_t *o)
 {
     o->max_digits = 17;
@@ -33,35 +35,13 @@ static mpfr_prec_t prec_of(const mpc_t z)
 
 /* ---- rigorous distances (64-bit) ---- */
 
-/* Upper bound on |a - b|: each part of the exact difference rounded away from zero, modulus upward
- * (exact cancellation is kept: MPFR rounds the exact difference, whatever the precisions). */
-static void dist_up(mpfr_t out, const mpc_t a, const mpc_t b)
-{
-    mpfr_t dr, di;
-    mpfr_inits2(64, dr, di, (mpfr_ptr)0);
-    mpfr_sub(dr, mpc_realref(a), mpc_realref(b), MPFR_RNDA);
-    mpfr_sub(di, mpc_imagref(a), mpc_imagref(b), MPFR_RNDA);
-    mpfr_hypot(out, dr, di, MPFR_RNDU);
-    mpfr_clears(dr, di, (mpfr_ptr)0);
-}
-
-static void dist_down(mpfr_t out, const mpc_t a, const mpc_t b)
-{
-    mpfr_t dr, di;
-    mpfr_inits2(64, dr, di, (mpfr_ptr)0);
-    mpfr_sub(dr, mpc_realref(a), mpc_realref(b), MPFR_RNDZ);
-    mpfr_sub(di, mpc_imagref(a), mpc_imagref(b), MPFR_RNDZ);
-    mpfr_hypot(out, dr, di, MPFR_RNDD);
-    mpfr_clears(dr, di, (mpfr_ptr)0);
-}
-
 /* Upper bound on |z - w| / |w| for a root known only as D(w, rho): (|z - w| + extra) / (|w| - rho),
  * +Inf when the disc holds 0 (no relative accuracy is defined). extra is rho, or more. */
 static void rel_err_up(mpfr_t out, const mpc_t z, const mpc_t w, const mpfr_t rho, const mpfr_t extra)
 {
     mpfr_t den;
     mpfr_init2(den, 64);
-    dist_up(out, z, w);
+    fiv_dist_upper(out, z, w);
     mpfr_add(out, out, extra, MPFR_RNDU);
     mpc_abs(den, w, MPFR_RNDD);
     mpfr_sub(den, den, rho, MPFR_RNDD);
@@ -92,7 +72,7 @@ static long nearest(mpfr_t d, const mpc_t z, const fiv_roots_t *r)
     mpfr_t t;
     mpfr_init2(t, 64);
     for (long k = 0; k < r->n; k++) {
-        dist_up(t, z, r->r[k].z);
+        fiv_dist_upper(t, z, r->r[k].z);
         if (best < 0 || mpfr_cmp(t, d) < 0) mpfr_set(d, t, MPFR_RNDU), best = k;
     }
     mpfr_clear(t);
@@ -179,7 +159,7 @@ static long match(long *truth, char *kept, long *missing, mpfr_t *dist, const lo
 static int match_disc(mpfr_t R, const mpc_t z, const fiv_roots_t *t, const long *group, long k)
 {
     const fiv_root_t *w = &t->r[k];
-    dist_up(R, z, w->z);
+    fiv_dist_upper(R, z, w->z);
     mpfr_add(R, R, w->radius, MPFR_RNDU);
     if (!mpfr_number_p(R) || w->cluster_size != 1) return 0;
     int iso = 1;
@@ -191,7 +171,7 @@ static int match_disc(mpfr_t R, const mpc_t z, const fiv_roots_t *t, const long 
             continue;
         }
         mpfr_add(s, R, t->r[j].radius, MPFR_RNDU);
-        dist_down(d, z, t->r[j].z);
+        fiv_dist_lower(d, z, t->r[j].z);
         iso = mpfr_cmp(d, s) > 0;
     }
     mpfr_clears(d, s, (mpfr_ptr)0);
@@ -249,7 +229,7 @@ static int given_set_discs(mpfr_t *eng_r, char *eng_iso, const fiv_eval_t *ev, m
             if (r->cluster_size == 1) {
                 mpfr_set(eng_r[i], r->radius, MPFR_RNDU);
             } else { /* the component's disc, seen from the given value */
-                dist_up(eng_r[i], z[i], r->z);
+                fiv_dist_upper(eng_r[i], z[i], r->z);
                 mpfr_add(eng_r[i], eng_r[i], r->radius, MPFR_RNDU);
             }
             eng_iso[i] = r->cluster_size == 1 && mpfr_number_p(r->radius);

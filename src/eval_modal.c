@@ -256,15 +256,7 @@ static void lead_lower(void *ctx, mpfr_t out)
 static void abs_eval(void *ctx, const mpc_t z, mpfr_t out)
 {
     const fiv_eval_modal_t *em = ctx;
-    mpfr_t az;
-    mpfr_init2(az, 64);
-    mpc_abs(az, z, MPFR_RNDU);
-    mpfr_set_zero(out, 1);
-    for (long k = em->n; k >= 0; k--) {
-        mpfr_mul(out, out, az, MPFR_RNDU);
-        mpfr_add(out, out, em->absc[k], MPFR_RNDU);
-    }
-    mpfr_clear(az);
+    fiv_abs_horner_upper(out, em->absc, em->n, z);
 }
 
 /* Root i of the divided-out factors den_j = s^2 + 2 zeta w s + w^2: -zeta w +- w sqrt(zeta^2 - 1),

@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fiv/ball.h"
+
 struct fiv_eval_poly {
     fiv_coef_source_t src;
     long shift;          /* zero roots deflated: p(s) = s^shift q(s) */
@@ -87,15 +89,7 @@ static int prepare(void *ctx, mpfr_prec_t prec, fiv_err_t *err)
 static void abs_eval(void *ctx, const mpc_t z, mpfr_t out)
 {
     const fiv_eval_poly_t *ep = ctx;
-    mpfr_t az;
-    mpfr_init2(az, 64);
-    mpc_abs(az, z, MPFR_RNDU);
-    mpfr_set_zero(out, 1);
-    for (long k = ep->n; k >= 0; k--) {
-        mpfr_mul(out, out, az, MPFR_RNDU);
-        mpfr_add(out, out, ep->absc[k], MPFR_RNDU);
-    }
-    mpfr_clear(az);
+    fiv_abs_horner_upper(out, ep->absc, ep->n, z);
 }
 
 /* v <- v z + c, by four real products: MPC's correctly rounded product (exact fused forms) costs

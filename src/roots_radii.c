@@ -20,18 +20,6 @@ void fiv_discs_clear(fiv_discs_t *d)
     free(d->comp_size);
 }
 
-void fiv_dist_lower(mpfr_t out, const mpc_t a, const mpc_t b)
-{
-    /* Each part of a - b is rounded toward zero at 64 bits (so its modulus is not overstated), and
-     * the modulus is rounded down. */
-    mpfr_t dr, di;
-    mpfr_inits2(64, dr, di, (mpfr_ptr)0);
-    mpfr_sub(dr, mpc_realref(a), mpc_realref(b), MPFR_RNDZ);
-    mpfr_sub(di, mpc_imagref(a), mpc_imagref(b), MPFR_RNDZ);
-    mpfr_hypot(out, dr, di, MPFR_RNDD);
-    mpfr_clears(dr, di, (mpfr_ptr)0);
-}
-
 /* Lower bound on |a - b| in double, or -1 when the difference is outside double's comfortable range:
  * each part of a - b is rounded toward zero to 53 bits, and hypot's rounding (within one ulp) is
  * taken off. */

@@ -14,36 +14,11 @@
 #include "fiv/sources.h"
 #include "testutil.h"
 
-/* p = prod (s - r_i), exactly (the precision holds every product of the double roots). */
-static void poly_from_roots(fiv_cpoly_t *p, const double complex *r, long n)
-{
-    mpfr_prec_t prec = 64 * (n + 2);
-    fiv_cpoly_init(p, n, prec);
-    mpc_set_ui(p->c[0], 1, MPC_RNDNN);
-    mpc_t t, root;
-    mpc_init2(t, prec);
-    mpc_init2(root, 64);
-    for (long i = 0; i < n; i++) {
-        mpc_set_dc(root, r[i], MPC_RNDNN);
-        for (long k = i + 1; k >= 0; k--) { /* c_k <- c_{k-1} - r c_k */
-            if (k <= i) mpc_mul(t, p->c[k], root, MPC_RNDNN), mpc_neg(t, t, MPC_RNDNN);
-            else mpc_set_ui(t, 0, MPC_RNDNN);
-            if (k >= 1) mpc_add(t, t, p->c[k - 1], MPC_RNDNN);
-            mpc_set(p->c[k], t, MPC_RNDNN);
-        }
-    }
-    p->is_real = 1;
-    for (long k = 0; k <= n; k++) p->is_real &= mpfr_zero_p(mpc_imagref(p->c[k])) != 0;
-    p->coef_relerr = 0;
-    mpc_clear(t);
-    mpc_clear(root);
-}
-
 /* Certifies the double values z against prod (s - r_i), taken as exact (no exact model). */
 static int certify_roots(fiv_cert_t *c, const double complex *r, long nr, const double complex *z, long n)
 {
     fiv_cpoly_t p;
-    poly_from_roots(&p, r, nr);
+    fiv_test_poly_from_roots(&p, r, nr, 64 * (nr + 2));
     fiv_fixed_source_t fs;
     fiv_coef_source_t src;
     fiv_fixed_source_init(&fs, &src, &p, "roots test");

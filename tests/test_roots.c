@@ -6,29 +6,6 @@
 #include "fiv/roots.h"
 #include "testutil.h"
 
-/* p = c * prod (s - r_i), computed exactly (the precision holds every product of the double roots). */
-static void poly_from_roots(fiv_cpoly_t *p, const double complex *r, long n, mpfr_prec_t prec)
-{
-    fiv_cpoly_init(p, n, prec);
-    mpc_set_ui(p->c[0], 1, MPC_RNDNN);
-    mpc_t t, root;
-    mpc_init2(t, prec);
-    mpc_init2(root, 64);
-    for (long i = 0; i < n; i++) {
-        mpc_set_dc(root, r[i], MPC_RNDNN);
-        for (long k = i + 1; k >= 0; k--) { /* c_k <- c_{k-1} - r c_k */
-            if (k <= i) mpc_mul(t, p->c[k], root, MPC_RNDNN), mpc_neg(t, t, MPC_RNDNN);
-            else mpc_set_ui(t, 0, MPC_RNDNN);
-            if (k >= 1) mpc_add(t, t, p->c[k - 1], MPC_RNDNN);
-            mpc_set(p->c[k], t, MPC_RNDNN);
-        }
-    }
-    p->is_real = 1;
-    for (long k = 0; k <= n; k++) p->is_real &= mpfr_zero_p(mpc_imagref(p->c[k])) != 0;
-    mpc_clear(t);
-    mpc_clear(root);
-}
-
 typedef struct {
     long found_in_disc;   /* true roots inside some returned disc, each disc used at most its count */
     long ok, cluster, uncertified;
@@ -125,7 +102,7 @@ static void random_known_roots(fiv_test_t *t)
         }
         fiv_cpoly_t p;
         /* exact: every product of n double roots spanning 2^+-333 fits in (53 + 700) n bits */
-        poly_from_roots(&p, r, n, (mpfr_prec_t)(753 * n + 128));
+        fiv_test_poly_from_roots(&p, r, n, (mpfr_prec_t)(753 * n + 128));
         fiv_roots_t res;
         if (solve(&res, &p, 16) == 0) {
             check_t c = check_roots(&res, r, n);
@@ -175,7 +152,7 @@ static void multiple_root(fiv_test_t *t)
         r[k + 1] = 0.5 + 3 * I;
         r[k + 2] = 0.5 - 3 * I;
         fiv_cpoly_t p;
-        poly_from_roots(&p, r, n, 2048);
+        fiv_test_poly_from_roots(&p, r, n, 2048);
         fiv_roots_t res;
         if (solve(&res, &p, 16) == 0) {
             check_t c = check_roots(&res, r, n);
@@ -268,7 +245,7 @@ static void zero_roots_and_low_degree(fiv_test_t *t)
 {
     double complex r[6] = {0, 0, 0, 2, -3, 0.25};
     fiv_cpoly_t p;
-    poly_from_roots(&p, r, 6, 512);
+    fiv_test_poly_from_roots(&p, r, 6, 512);
     fiv_roots_t res;
     if (solve(&res, &p, 30) == 0) {
         long zeros = 0;
@@ -281,7 +258,7 @@ static void zero_roots_and_low_degree(fiv_test_t *t)
     fiv_cpoly_clear(&p);
     for (long n = 1; n <= 2; n++) {
         double complex q[2] = {-0.1, 7e5};
-        poly_from_roots(&p, q, n, 512);
+        fiv_test_poly_from_roots(&p, q, n, 512);
         if (solve(&res, &p, 40) == 0) {
             check_t c = check_roots(&res, q, n);
             FIV_CHECK(t, c.found_in_disc == n && c.ok == n, "degree %ld: %ld ok", n, c.ok);

@@ -2,6 +2,7 @@
 #ifndef FIV_ROOTS_INTERNAL_H
 #define FIV_ROOTS_INTERNAL_H
 
+#include "fiv/ball.h"
 #include "fiv/roots.h"
 
 /* Start points from the Newton polygon (upper convex hull of (k, log2|c_k|)): for each hull edge
@@ -23,7 +24,5 @@ void fiv_discs_clear(fiv_discs_t *d);
 void fiv_discs_compute(fiv_discs_t *d, mpc_t *z, mpfr_t *ub, const mpfr_t lead_lo);
 /* Does D(c, r) meet any disc other than those of component `comp`? */
 int fiv_discs_meets_other(const fiv_discs_t *d, mpc_t *z, const mpc_t c, const mpfr_t r, long comp);
-/* Lower bound on |a - b| (64-bit). */
-void fiv_dist_lower(mpfr_t out, const mpc_t a, const mpc_t b);
 
 #endif

@@ -139,3 +139,26 @@ void fiv_test_table1_model(fiv_model_t *m, const char *mu, const char *kn, const
     }
     fiv_table_clear(&tab);
 }
+
+void fiv_test_poly_from_roots(fiv_cpoly_t *p, const double complex *r, long n, mpfr_prec_t prec)
+{
+    fiv_cpoly_init(p, n, prec);
+    mpc_set_ui(p->c[0], 1, MPC_RNDNN);
+    mpc_t t, root;
+    mpc_init2(t, prec);
+    mpc_init2(root, 64);
+    for (long i = 0; i < n; i++) {
+        mpc_set_dc(root, r[i], MPC_RNDNN);
+        for (long k = i + 1; k >= 0; k--) { /* c_k <- c_{k-1} - r c_k */
+            if (k <= i) mpc_mul(t, p->c[k], root, MPC_RNDNN), mpc_neg(t, t, MPC_RNDNN);
+            else mpc_set_ui(t, 0, MPC_RNDNN);
+            if (k >= 1) mpc_add(t, t, p->c[k - 1], MPC_RNDNN);
+            mpc_set(p->c[k], t, MPC_RNDNN);
+        }
+    }
+    p->is_real = 1;
+    for (long k = 0; k <= n; k++) p->is_real &= mpfr_zero_p(mpc_imagref(p->c[k])) != 0;
+    p->coef_relerr = 0;
+    mpc_clear(t);
+    mpc_clear(root);
+}

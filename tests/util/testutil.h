@@ -3,8 +3,12 @@
 #ifndef FIV_TESTUTIL_H
 #define FIV_TESTUTIL_H
 
+#include <complex.h>
 #include <gsl/gsl_rng.h>
 #include <stdio.h>
+
+#include "fiv/cpoly.h"
+#include "fiv/model.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -48,9 +52,6 @@ int fiv_test_shared(char *buf, size_t size, const char *sub);
  * Returns the exit status, or -1 when it could not run. */
 int fiv_test_run(const char *cmd, char **out, char **err);
 
-#endif
-
-#include "fiv/model.h"
 /* A random model of n modes: frequencies log-uniform in 20 Hz .. 15 kHz (distinct), modal products
  * of both signs with the magnitudes of Table 1, zeta uniform in [0, 0.02]; contact parameters
  * mu in +-[0.3, 0.7], k log-uniform in 1e5 .. 1e8 unless rigid, epsN0 in 1 .. 30 unless zero. */
@@ -58,3 +59,8 @@ void fiv_test_random_model(fiv_test_t *t, fiv_model_t *m, long n, int kn_inf, in
 /* Table 1 with the given contact parameters (kt = kn; "inf" allowed). */
 void fiv_test_table1_model(fiv_model_t *m, const char *mu, const char *kn, const char *epsN0,
                            const char *zeta);
+/* p = prod (s - r_i) at precision prec, exact when prec holds every product of the double roots
+ * (64 (n + 2) bits always do); is_real set when every coefficient is real. */
+void fiv_test_poly_from_roots(fiv_cpoly_t *p, const double complex *r, long n, mpfr_prec_t prec);
+
+#endif
