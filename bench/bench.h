@@ -50,8 +50,11 @@ typedef enum {
     SOLVER_MPS_SECULAR,  /* MPSolve, secular-equation algorithm (its default, "s") */
     SOLVER_MPS_STANDARD, /* MPSolve, standard MPSolve algorithm ("u", unisolve) */
     SOLVER_ARB,          /* Arb: acb_poly_find_roots + acb_poly_validate_roots, doubling precision */
-    SOLVER_GSL           /* GSL's companion matrix (gsl_poly_complex_solve) */
+    SOLVER_GSL,          /* GSL's companion matrix (gsl_poly_complex_solve) */
+    SOLVER_FIV_PERTURB   /* fiv perturb: the coefficient-noise and mu experiment (solve_perturb.c) */
 } bench_solver_t;
+
+#define BENCH_PERTURB_TRIALS 100
 
 typedef struct {
     bench_solver_t solver;
@@ -78,6 +81,7 @@ int bench_solve_fiv(bench_roots_t *out, const bench_poly_t *p, const bench_setti
 int bench_solve_mpsolve(bench_roots_t *out, const bench_poly_t *p, const bench_setting_t *s, char *msg);
 int bench_solve_arb(bench_roots_t *out, const bench_poly_t *p, const bench_setting_t *s, char *msg);
 int bench_solve_gsl(bench_roots_t *out, const bench_poly_t *p, const bench_setting_t *s, char *msg);
+int bench_solve_perturb(bench_roots_t *out, const bench_poly_t *p, const bench_setting_t *s, char *msg);
 
 /* The polynomial as text (for the MPSolve helper): "P degree is_complex", then one line per
  * coefficient, "re" or "re im", each an exact rational num/den in base 10. */

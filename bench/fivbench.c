@@ -34,14 +34,17 @@ static void setting(bench_setting_t *out, bench_solver_t solver, long digits, lo
     out->solver = solver;
     out->digits = digits;
     out->bits = bits;
-    static const char *const fam[] = {"fiv", "fiv", "fiv", "fiv", "fiv", "mpsolve", "mpsolve", "arb", "gsl"};
-    static const char *const meth[] = {"aberth", "model", "modal", "double", "fixed", "secular", "standard", "find+validate", "companion"};
+    static const char *const fam[] = {"fiv", "fiv", "fiv", "fiv", "fiv", "mpsolve", "mpsolve", "arb", "gsl", "fiv"};
+    static const char *const meth[] = {"aberth",   "model",    "modal",         "double",    "fixed",
+                                       "secular",  "standard", "find+validate", "companion", "perturb"};
     out->family = fam[solver];
     snprintf(out->method, sizeof out->method, "%s", meth[solver]);
-    out->certifying = solver != SOLVER_FIV_DOUBLE && solver != SOLVER_FIV_FIXED && solver != SOLVER_GSL;
+    out->certifying = solver != SOLVER_FIV_DOUBLE && solver != SOLVER_FIV_FIXED && solver != SOLVER_GSL &&
+                      solver != SOLVER_FIV_PERTURB;
     switch (solver) {
     case SOLVER_FIV_DOUBLE: snprintf(out->label, sizeof out->label, "fiv double"); break;
     case SOLVER_GSL: snprintf(out->label, sizeof out->label, "gsl companion"); break;
+    case SOLVER_FIV_PERTURB: snprintf(out->label, sizeof out->label, "fiv perturb %d", BENCH_PERTURB_TRIALS); break;
     case SOLVER_FIV_FIXED: snprintf(out->label, sizeof out->label, "fiv fixed %ldb", bits); break;
     case SOLVER_MPS_SECULAR: snprintf(out->label, sizeof out->label, "mpsolve s %ldd", digits); break;
     case SOLVER_MPS_STANDARD: snprintf(out->label, sizeof out->label, "mpsolve u %ldd", digits); break;
@@ -76,6 +79,9 @@ static long settings_for(bench_setting_t *out, const bench_poly_t *p, int have_m
     setting(&out[k++], SOLVER_FIV_DOUBLE, 0, 0);
     for (long i = 0; i < nb; i++) setting(&out[k++], SOLVER_FIV_FIXED, 0, bl[i]);
     if (!p->is_complex) setting(&out[k++], SOLVER_GSL, 0, 0);
+    /* the perturbation experiment on the paper's E1 (issue: 100 trials in under 2 s) */
+    if (p->model && !strcmp(p->family, "paper") && !strncmp(p->name, "E1_", 3))
+        setting(&out[k++], SOLVER_FIV_PERTURB, 0, 0);
     return k;
 }
 
@@ -86,6 +92,7 @@ static bench_solve_fn solver_fn(bench_solver_t s)
     case SOLVER_MPS_STANDARD: return NULL; /* run by the fivbench-mpsolve helper (runner.c) */
     case SOLVER_ARB: return bench_solve_arb;
     case SOLVER_GSL: return bench_solve_gsl;
+    case SOLVER_FIV_PERTURB: return bench_solve_perturb;
     default: return bench_solve_fiv;
     }
 }

@@ -726,6 +726,33 @@ int bench_report(const bench_results_t *res, const bench_set_t *set, const char 
         else
             fprintf(md, "| fiv's certified time grows no faster than degree^2.2 from 65 to 513 | not measured in a quick run "
                         "(the synthetic models run in the full run) | not measured |\n");
+        /* the perturbation experiment: absolute goal (the 2 s) and against MPSolve doing its solves */
+        k = 0, txt[0] = 0;
+        int perturb_rows = 0, perturb_met = 1;
+        for (long pi = 0; pi < set->n; pi++) {
+            const bench_row_t *pr = find_row(res, pi, "fiv perturb 100");
+            if (!pr) continue;
+            perturb_rows++;
+            if (pr->status != RUN_OK) {
+                perturb_met = 0;
+                k += (size_t)snprintf(txt + k, sizeof txt - k, "%s%s: did not run", k ? "; " : "", set->p[pi].name);
+                continue;
+            }
+            ratio_t g;
+            ratios(&g, res, pi, 16);
+            /* 100 noise trials + 21 mu samples + the nominal solve */
+            double solves = BENCH_PERTURB_TRIALS + 21 + 1;
+            char peer[96] = "";
+            if (g.mps) snprintf(peer, sizeof peer, "; %.2f times the time of %.0f MPSolve 16-digit solves", pr->t_med / (solves * g.mps->t_med), solves);
+            k += (size_t)snprintf(txt + k, sizeof txt - k, "%s%s: %.2f s (%.2f–%.2f, CPU %.2f s)%s", k ? "; " : "",
+                                  set->p[pi].name, pr->t_med, pr->t_min, pr->t_max, pr->cpu_med, peer);
+            if (!(pr->t_med < 2.0)) perturb_met = 0;
+            if (k >= sizeof txt - 120) break;
+        }
+        if (perturb_rows)
+            fprintf(md, "| fiv perturb: 100 noise trials and 21 mu samples of the paper's E1, every root certified, in under 2 s "
+                        "(median wall time; the time of the same number of MPSolve solves beside it) | %s | %s |\n",
+                    txt, perturb_met ? "yes" : "**no**");
     }
     fprintf(md, "\n");
 
