@@ -1,6 +1,7 @@
 #include "fiv/eval_poly.h"
 
 #include <limits.h>
+#include <stdint.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,6 +16,7 @@ struct fiv_eval_poly {
     int have_cur;
     /* double stage: q_k = (mre_k + i mim_k) 2^ex_k, max(|mre|, |mim|) in [0.5, 1) */
     double *mre, *mim;
+    double *mabs;        /* |mre_k + i mim_k| */
     long *ex;
     double *log2abs;
     mpfr_t *absc;        /* upper bounds on |exact q_k|, 64-bit */
@@ -22,6 +24,14 @@ struct fiv_eval_poly {
 };
 
 /* ---- double stage ---- */
+
+/* 2^e for -1022 <= e <= 1023, from its bits. */
+static double pow2_normal(long e)
+{
+    union { uint64_t u; double d; } v;
+    v.u = (uint64_t)(e + 1023) << 52;
+    return v.d;
+}
 
 static int newton_d(void *ctx, double complex z, double complex *ratio, int *at_noise)
 {
@@ -31,7 +41,7 @@ static int newton_d(void *ctx, double complex z, double complex *ratio, int *at_
     int rho = (int)lround(log2(az));
     long top = LONG_MIN;
     for (long k = 0; k <= ep->n; k++)
-        if (ep->mre[k] != 0 || ep->mim[k] != 0) {
+        if (ep->mabs[k] != 0) {
             long e = ep->ex[k] + k * (long)rho;
             if (e > top) top = e;
         }
@@ -41,15 +51,17 @@ static int newton_d(void *ctx, double complex z, double complex *ratio, int *at_
     for (long k = ep->n; k >= 0; k--) {
         double tr = dr * ur - di * ui + vr, ti = dr * ui + di * ur + vi;
         dr = tr, di = ti;
-        long e = ep->ex[k] + k * (long)rho - top;
-        double br = 0, bi = 0;
-        if (e > -1100 && (ep->mre[k] != 0 || ep->mim[k] != 0)) {
-            br = ldexp(ep->mre[k], (int)e);
-            bi = ldexp(ep->mim[k], (int)e);
+        long e = ep->ex[k] + k * (long)rho - top; /* <= 0 */
+        double br = 0, bi = 0, ba = 0;
+        if (ep->mabs[k] != 0 && e >= -1022) { /* the same products as ldexp, without its cost */
+            double scale = pow2_normal(e);
+            br = ep->mre[k] * scale, bi = ep->mim[k] * scale, ba = ep->mabs[k] * scale;
+        } else if (ep->mabs[k] != 0 && e > -1100) {
+            br = ldexp(ep->mre[k], (int)e), bi = ldexp(ep->mim[k], (int)e), ba = ldexp(ep->mabs[k], (int)e);
         }
         tr = vr * ur - vi * ui + br, ti = vr * ui + vi * ur + bi;
         vr = tr, vi = ti;
-        mag = mag * au + hypot(br, bi);
+        mag = mag * au + ba;
     }
     double num = hypot(vr, vi);
     *at_noise = num <= 4.0 * (double)(ep->n + 2) * 0x1p-53 * mag;
@@ -149,6 +161,7 @@ static void fill_magnitudes(fiv_eval_poly_t *ep, const fiv_cpoly_t *full)
     size_t len = (size_t)(ep->n + 1);
     ep->mre = malloc(sizeof(double) * len);
     ep->mim = malloc(sizeof(double) * len);
+    ep->mabs = malloc(sizeof(double) * len);
     ep->ex = malloc(sizeof(long) * len);
     ep->log2abs = malloc(sizeof(double) * len);
     ep->absc = malloc(sizeof(mpfr_t) * len);
@@ -160,7 +173,7 @@ static void fill_magnitudes(fiv_eval_poly_t *ep, const fiv_cpoly_t *full)
         mpc_abs(ep->absc[k], c, MPFR_RNDU);
         mpfr_mul_d(ep->absc[k], ep->absc[k], 1 + full->coef_relerr * (1 + 1e-10), MPFR_RNDU);
         if (mpc_cmp_si_si(c, 0, 0) == 0) {
-            ep->mre[k] = ep->mim[k] = 0;
+            ep->mre[k] = ep->mim[k] = ep->mabs[k] = 0;
             ep->ex[k] = 0;
             ep->log2abs[k] = -INFINITY;
             continue;
@@ -175,7 +188,8 @@ static void fill_magnitudes(fiv_eval_poly_t *ep, const fiv_cpoly_t *full)
         mpfr_mul_2si(a, mpc_imagref(c), -e, MPFR_RNDN);
         ep->mim[k] = mpfr_get_d(a, MPFR_RNDN);
         ep->ex[k] = e;
-        ep->log2abs[k] = (double)e + log2(hypot(ep->mre[k], ep->mim[k]));
+        ep->mabs[k] = hypot(ep->mre[k], ep->mim[k]);
+        ep->log2abs[k] = (double)e + log2(ep->mabs[k]);
     }
     mpfr_init2(ep->lead_lo, 64);
     mpc_abs(ep->lead_lo, full->c[ep->n + ep->shift], MPFR_RNDD);
@@ -226,6 +240,7 @@ void fiv_eval_poly_free(fiv_eval_poly_t *ep)
     free(ep->absc);
     free(ep->mre);
     free(ep->mim);
+    free(ep->mabs);
     free(ep->ex);
     free(ep->log2abs);
     free(ep);

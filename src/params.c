@@ -112,7 +112,14 @@ double fiv_sweep_value(const fiv_sweep_t *s, long k)
     if (k <= 0) return s->lo;
     if (k >= s->steps - 1) return s->hi;
     double t = (double)k / (double)(s->steps - 1);
-    /* In logarithms: hi / lo can overflow or underflow (1e-300 to 1e300). */
-    if (s->log) return exp(log(s->lo) + t * (log(s->hi) - log(s->lo)));
-    return s->lo + t * (s->hi - s->lo);
+    if (s->log) {
+        /* In logarithms: hi / lo can overflow or underflow (1e-300 to 1e300). exp(log(lo)) is not lo
+         * exactly, so the value is kept within the bounds (a monotone clamp of a monotone function). */
+        double x = exp(log(s->lo) + t * (log(s->hi) - log(s->lo)));
+        double a = fmin(s->lo, s->hi), b = fmax(s->lo, s->hi);
+        return x < a ? a : x > b ? b : x;
+    }
+    double width = s->hi - s->lo;
+    /* -1e308:1e308 has no finite width; the two terms then have one sign each way and grow together */
+    return isfinite(width) ? s->lo + t * width : (1 - t) * s->lo + t * s->hi;
 }

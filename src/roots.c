@@ -204,9 +204,9 @@ static int double_stage(double complex *z, long n, const fiv_eval_t *ev, long ma
             double ar = 0, ai = 0, zr = creal(z[i]), zi = cimag(z[i]);
             for (long j = 0; j < n; j++) {
                 if (j == i) continue;
-                double dr = zr - creal(z[j]), di = zi - cimag(z[j]), q = dr * dr + di * di;
-                ar += dr / q;
-                ai -= di / q;
+                double dr = zr - creal(z[j]), di = zi - cimag(z[j]), q = 1 / (dr * dr + di * di);
+                ar += dr * q;
+                ai -= di * q;
             }
             double nr = creal(ratio), ni = cimag(ratio);
             double wr = 1 - (nr * ar - ni * ai), wi = -(nr * ai + ni * ar); /* 1 - N A */
@@ -336,10 +336,12 @@ static double disc_digits(const mpc_t z, const mpfr_t r)
     double out = 0;
     if (mpfr_sgn(az) > 0 && mpfr_number_p(r)) {
         if (mpfr_zero_p(r)) out = INFINITY;
-        else {
+        else { /* rel = m 2^e, m in [1/2, 1): log10 in double (mpfr_log10 cost as much as a Horner step),
+                * understated by 1e-9 to cover its rounding */
             mpfr_div(rel, r, az, MPFR_RNDU);
-            mpfr_log10(rel, rel, MPFR_RNDU);
-            out = -mpfr_get_d(rel, MPFR_RNDU);
+            long e;
+            double m = mpfr_get_d_2exp(&e, rel, MPFR_RNDU);
+            out = -(log10(m) + (double)e * 0.30102999566398119521) - 1e-9;
             if (out < 0) out = 0;
         }
     }

@@ -14,6 +14,7 @@ void fiv_start_points(double *log2r, double *angle, const double *log2c, long n)
 typedef struct {
     long n;
     mpfr_t *radius;   /* 64-bit, rounded up; +Inf when p' vanished or no bound */
+    double *radius_d; /* the same rounded up to double (+Inf beyond double's range), for fast tests */
     long *comp;       /* component id (the smallest root index in it) */
     long *comp_size;
 } fiv_discs_t;
