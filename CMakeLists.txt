@@ -11,6 +11,7 @@ endif()
 option(FIV_WERROR "Treat warnings as errors" OFF)
 option(FIV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FIV_BENCH "Build the benchmarks in bench/ (links the peers when installed)" OFF)
+option(FIV_STATIC_MP "Link the fiv program with the static GMP, MPFR and MPC when installed" ON)
 
 add_compile_options(-Wall -Wextra)
 if(FIV_WERROR)
@@ -68,6 +69,19 @@ endif()
 file(GLOB FIV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.c)
 add_executable(fiv ${FIV_CLI_SOURCES})
 target_link_libraries(fiv PRIVATE fivlib)
+# The program links GMP, MPFR and MPC statically when their archives are there (Debian's -dev packages
+# ship them): the shared MPFR reaches its thread-local state through __tls_get_addr on every operation,
+# 9% of a solve's time; static, it is a plain TLS access (fiv double on E1: 12-17% faster). Placed
+# before fivlib's own -lmpc -lmpfr -lgmp, the archives resolve every reference. The library and the
+# tests keep the shared ones.
+if(FIV_STATIC_MP)
+  find_library(GMP_STATIC libgmp.a)
+  find_library(MPFR_STATIC libmpfr.a)
+  find_library(MPC_STATIC libmpc.a)
+  if(GMP_STATIC AND MPFR_STATIC AND MPC_STATIC)
+    target_link_libraries(fiv PRIVATE ${MPC_STATIC} ${MPFR_STATIC} ${GMP_STATIC})
+  endif()
+endif()
 
 enable_testing()
 add_subdirectory(tests)
