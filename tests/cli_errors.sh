@@ -267,6 +267,8 @@ bad poly_prec_1 --prec - 'range|at least|too small|minimum|must be' -- poly --pr
 bad poly_format_xml --format - 'xml' -- poly --format xml
 bad roots_digits_0 --digits - 'range|at least|positive|>= ?1|must be' -- roots --digits 0
 bad roots_digits_abc --digits - 'abc|integer|number' -- roots --digits abc
+bad roots_digits_blank --digits - 'integer' -- roots --digits ' 5'
+bad perturb_trials_hex --trials - 'integer' -- perturb --trials 0x10
 
 # ---- roots --poly FILE --------------------------------------------------------------------------
 

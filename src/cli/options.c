@@ -28,8 +28,11 @@ int cli_parse_long(long *out, const char *opt, const char *text, long lo, long h
 {
     char *end;
     errno = 0;
+    /* strict like the numbers: an optional sign then digits, no blanks (strtol skips leading ones) */
+    const char *d = text + (text[0] == '-' || text[0] == '+');
+    if (*d < '0' || *d > '9') return fiv_err_set(err, FIV_EINPUT, "%s: '%.40s' is not an integer", opt, text);
     long v = strtol(text, &end, 10);
-    if (!*text || *end) return fiv_err_set(err, FIV_EINPUT, "%s: '%s' is not an integer", opt, text);
+    if (*end) return fiv_err_set(err, FIV_EINPUT, "%s: '%.40s' is not an integer", opt, text);
     if (errno == ERANGE) return fiv_err_set(err, FIV_EINPUT, "%s: %s is out of range [%ld, %ld]", opt, text, lo, hi);
     if (v < lo || v > hi) return fiv_err_set(err, FIV_EINPUT, "%s: %ld is out of range [%ld, %ld]", opt, v, lo, hi);
     *out = v;
