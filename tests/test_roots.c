@@ -55,6 +55,24 @@ static check_t check_roots(const fiv_roots_t *res, const double complex *truth, 
     return c;
 }
 
+static int solve_opts(fiv_roots_t *res, const fiv_cpoly_t *p, const fiv_roots_opts_t *o)
+{
+    fiv_fixed_source_t fs;
+    fiv_coef_source_t src;
+    fiv_fixed_source_init(&fs, &src, p, "test polynomial");
+    fiv_eval_poly_t *ep;
+    fiv_eval_t ev;
+    fiv_err_t err;
+    int rc = fiv_eval_poly_new(&ep, &ev, &src, &err);
+    if (!rc) {
+        rc = fiv_roots_solve(res, &ev, o, &err);
+        fiv_eval_poly_free(ep);
+    }
+    if (rc) fprintf(stderr, "solve: %s\n", err.msg);
+    fiv_fixed_source_clear(&fs);
+    return rc;
+}
+
 static int solve(fiv_roots_t *res, const fiv_cpoly_t *p, long digits)
 {
     fiv_fixed_source_t fs;
@@ -143,8 +161,8 @@ static void random_known_roots(fiv_test_t *t)
  * the solver terminates (no endless loop); simple roots beside it stay ok. */
 static void multiple_root(fiv_test_t *t)
 {
-    long ks[] = {2, 3, 5, 8};
-    for (int q = 0; q < 4; q++) {
+    long ks[] = {2, 3, 5, 8, 20};
+    for (int q = 0; q < 5; q++) {
         long k = ks[q], n = k + 3;
         double complex *r = malloc(sizeof(double complex) * (size_t)n);
         for (long i = 0; i < k; i++) r[i] = 1.5;
@@ -268,6 +286,49 @@ static void zero_roots_and_low_degree(fiv_test_t *t)
     }
 }
 
+/* Property: caps end the work, never loop, and what they leave is honest. With one Aberth sweep per
+ * level and a 128-bit precision cap, Wilkinson's 20 and a multiplicity-6 root beside simple ones come
+ * back promptly; every root is ok, cluster or uncertified, each ok disc holds a true root and meets
+ * the digits, and some roots end short of them, uncertified or as a cluster without the digits (the caps
+ * did bite, and say so). */
+static void caps_end_uncertified(fiv_test_t *t)
+{
+    double complex w[20], m[9];
+    for (long i = 0; i < 20; i++) w[i] = (double)(i + 1);
+    for (long i = 0; i < 6; i++) m[i] = -0.75;
+    m[6] = 2, m[7] = 1 + 2 * I, m[8] = 1 - 2 * I;
+    const double complex *sets[2] = {w, m};
+    long sizes[2] = {20, 9};
+    for (int q = 0; q < 2; q++) {
+        fiv_cpoly_t p;
+        fiv_test_poly_from_roots(&p, sets[q], sizes[q], 2048);
+        fiv_roots_opts_t o;
+        fiv_roots_opts_default(&o);
+        o.digits = 30;
+        o.max_iter = 1;
+        o.max_prec = 128;
+        fiv_roots_t res;
+        if (solve_opts(&res, &p, &o) == 0) {
+            check_t c = check_roots(&res, sets[q], sizes[q]);
+            long bad_ok = 0, unmet = 0;
+            for (long i = 0; i < res.n; i++) {
+                bad_ok += res.r[i].status == FIV_ROOT_OK && res.r[i].digits < 30;
+                /* what fiv roots exits 1 for: uncertified, or a cluster short of the digits */
+                unmet += res.r[i].status == FIV_ROOT_UNCERTIFIED ||
+                         (res.r[i].status == FIV_ROOT_CLUSTER && res.r[i].digits < 30);
+            }
+            FIV_CHECK(t, c.found_in_disc == sizes[q], "caps, set %d: %ld of %ld true roots in discs", q, c.found_in_disc,
+                      sizes[q]);
+            FIV_CHECK(t, bad_ok == 0 && c.ok + c.cluster + c.uncertified == sizes[q],
+                      "caps, set %d: %ld ok without the digits", q, bad_ok);
+            FIV_CHECK(t, unmet > 0, "caps, set %d: the caps left every root with its digits (%ld ok, %ld cluster)", q,
+                      c.ok, c.cluster);
+            fiv_roots_clear(&res);
+        }
+        fiv_cpoly_clear(&p);
+    }
+}
+
 int main(void)
 {
     fiv_test_t t;
@@ -276,6 +337,7 @@ int main(void)
     multiple_root(&t);
     mpsolve_failures(&t);
     zero_roots_and_low_degree(&t);
+    caps_end_uncertified(&t);
     mpfr_free_cache();
     return fiv_test_end(&t);
 }
