@@ -75,23 +75,10 @@ static int solve_opts(fiv_roots_t *res, const fiv_cpoly_t *p, const fiv_roots_op
 
 static int solve(fiv_roots_t *res, const fiv_cpoly_t *p, long digits)
 {
-    fiv_fixed_source_t fs;
-    fiv_coef_source_t src;
-    fiv_fixed_source_init(&fs, &src, p, "test polynomial");
-    fiv_eval_poly_t *ep;
-    fiv_eval_t ev;
-    fiv_err_t err;
-    int rc = fiv_eval_poly_new(&ep, &ev, &src, &err);
-    if (!rc) {
-        fiv_roots_opts_t o;
-        fiv_roots_opts_default(&o);
-        o.digits = digits;
-        rc = fiv_roots_solve(res, &ev, &o, &err);
-        fiv_eval_poly_free(ep);
-    }
-    if (rc) fprintf(stderr, "solve: %s\n", err.msg);
-    fiv_fixed_source_clear(&fs);
-    return rc;
+    fiv_roots_opts_t o;
+    fiv_roots_opts_default(&o);
+    o.digits = digits;
+    return solve_opts(res, p, &o);
 }
 
 /* Property: for random known roots (conjugate pairs and real roots, moduli from 1e-100 to 1e100,
