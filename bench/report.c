@@ -144,8 +144,9 @@ static void git_rev(char *out, size_t n)
     snprintf(out, n, "unknown commit");
     char cmd[1024];
     snprintf(cmd, sizeof cmd, "git -C '%s' rev-parse --short HEAD 2>/dev/null && "
-                              "git -C '%s' status --porcelain 2>/dev/null | grep -q . && echo dirty",
-             FIV_SOURCE_DIR, FIV_SOURCE_DIR);
+                              "git -C '%s' status --porcelain -- . ':(exclude)bench/RESULTS.md' "
+                              "':(exclude)bench/results.csv' ':(exclude)bench/charts' 2>/dev/null | grep -q . && echo dirty",
+             FIV_SOURCE_DIR, FIV_SOURCE_DIR); /* the run's own outputs, being rewritten, do not count */
     FILE *f = popen(cmd, "r");
     if (!f) return;
     char a[64] = "", b[64] = "";
