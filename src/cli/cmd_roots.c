@@ -7,12 +7,19 @@
 #include <time.h>
 
 #include "cli.h"
+#include "fiv/charpoly.h"
 #include "fiv/eval_modal.h"
 #include "fiv/eval_poly.h"
 #include "fiv/polyio.h"
 #include "fiv/sources.h"
 
-typedef enum { METHOD_ABERTH, METHOD_DOUBLE, METHOD_GSL, METHOD_MODAL } method_t;
+typedef enum { METHOD_ABERTH, METHOD_DOUBLE, METHOD_GSL, METHOD_MODAL, METHOD_AUTO } method_t;
+
+/* --method auto on a model: the expanded coefficients up to this degree, the modal form above. In
+ * bench/RESULTS.md (synthetic p_E1) the expanded solver is faster at degree 65 and 129 (8.6 and 75 ms
+ * against 22 and 130), the modal one from 257 (0.40 s against 1.2 s; 1.7 s against 10 s at 513): the
+ * precision the expansion needs grows with the degree, the modal form's does not. */
+#define AUTO_MODAL_DEGREE 192
 
 /* GSL's companion-matrix roots of the polynomial scaled by a power of two so that its coefficients fit
  * a double; the roots come back unscaled, as MPC numbers at 53 bits. Returns 0 or an error. */
@@ -79,7 +86,7 @@ static int gsl_roots(mpc_t **out, const fiv_coef_source_t *src, long *n_out, fiv
     return FIV_OK;
 }
 
-static const char *const method_name[] = {"aberth", "double", "gsl", "modal"};
+static const char *const method_name[] = {"aberth", "double", "gsl", "modal", "auto"};
 
 int cmd_roots(int argc, char **argv)
 {
@@ -89,7 +96,7 @@ int cmd_roots(int argc, char **argv)
     int rc = FIV_EINPUT;
     const char *poly_path = NULL;
     long digits = 16;
-    method_t method = METHOD_ABERTH;
+    method_t method = METHOD_AUTO;
     fiv_roots_opts_t ro;
     fiv_roots_opts_default(&ro);
     int model_opts = 0, prec_double = 0, certify = 0;
@@ -107,11 +114,12 @@ int cmd_roots(int argc, char **argv)
         } else if (!strcmp(argv[i], "--method")) {
             if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
             if (!strcmp(v, "aberth")) method = METHOD_ABERTH;
+            else if (!strcmp(v, "auto")) method = METHOD_AUTO;
             else if (!strcmp(v, "double")) method = METHOD_DOUBLE;
             else if (!strcmp(v, "gsl")) method = METHOD_GSL;
             else if (!strcmp(v, "modal")) method = METHOD_MODAL;
             else {
-                fiv_err_set(&err, FIV_EINPUT, "--method: unknown '%s' (expected aberth, double, gsl or modal)", v);
+                fiv_err_set(&err, FIV_EINPUT, "--method: unknown '%.40s' (expected auto, aberth, modal, double or gsl)", v);
                 goto bad;
             }
         } else if (!strcmp(argv[i], "--prec")) {
@@ -131,7 +139,7 @@ int cmd_roots(int argc, char **argv)
                 goto bad;
             }
         } else {
-            fiv_err_set(&err, FIV_EINPUT, "roots: unknown option '%s'", argv[i]);
+            fiv_err_set(&err, FIV_EINPUT, "unknown option '%.60s'", argv[i]);
             goto bad;
         }
     }
@@ -143,7 +151,9 @@ int cmd_roots(int argc, char **argv)
         fiv_err_set(&err, FIV_EINPUT, "--method modal evaluates a model's modal form: it takes model options, not --poly");
         goto bad;
     }
-    if (prec_double && method == METHOD_ABERTH) method = METHOD_DOUBLE;
+    if (prec_double && (method == METHOD_ABERTH || method == METHOD_AUTO)) method = METHOD_DOUBLE;
+    int auto_chosen = method == METHOD_AUTO;
+    if (poly_path && method == METHOD_AUTO) method = METHOD_ABERTH;
     if (certify && method != METHOD_DOUBLE && method != METHOD_GSL) {
         fiv_err_set(&err, FIV_EINPUT, "--certify judges double-precision results: use it with --method double or gsl");
         goto bad;
@@ -167,6 +177,7 @@ int cmd_roots(int argc, char **argv)
         var_log2 = q.var_log2;
     } else {
         if (cli_model_build(&m, &mo, &err)) goto bad;
+        if (method == METHOD_AUTO) method = fiv_charpoly_degree(&m, mo.f) > AUTO_MODAL_DEGREE ? METHOD_MODAL : METHOD_ABERTH;
         if (fiv_model_source_init(&ms, &src, &m, mo.f, &err)) {
             fiv_model_clear(&m);
             goto bad;
@@ -222,7 +233,7 @@ int cmd_roots(int argc, char **argv)
                 un += res.r[i].status == FIV_ROOT_UNCERTIFIED;
         fprintf(stderr, "fiv roots: %ld roots of %s (method %s); %ld ok, %ld cluster, %ld uncertified "
                         "at %ld digits; precision up to %ld bits%s; %.3f s\n",
-                res.n, ev.what, method_name[method],
+                res.n, ev.what, auto_chosen ? (method == METHOD_MODAL ? "modal, chosen for degree > 192" : method == METHOD_DOUBLE ? "double" : "aberth, chosen for degree <= 192") : method_name[method],
                 ok, cl, un, digits, (long)res.prec_max, ro.double_only ? " (double-precision roots; their discs certified at 128 bits)" : "",
                 (double)(clock() - t0) / CLOCKS_PER_SEC);
         fiv_roots_clear(&res);
