@@ -28,6 +28,12 @@ check "degree 189: the same output as --method aberth" 'cmp -s "$T/auto47.csv" "
 check "degree 193: auto chose modal and said so" 'grep -q "193 roots.*method modal, chosen for degree > 192" "$T/auto48.err"'
 check "degree 193: the same output as --method modal" 'cmp -s "$T/auto48.csv" "$T/modal48.csv"'
 check "both exit 0 with every root certified" 'grep -q "rc 0" "$T/auto47.err" && grep -q "rc 0" "$T/auto48.err"'
+# fiv certify takes the same route for its exact model: the modal form's roots of degree 193, given back
+# with their certified digits, are right to every digit they print
+awk -F, 'NR > 1 { print $1, $2 }' "$T/auto48.csv" >"$T/given48.txt"
+"$FIV" certify --model "$T/m48.csv" "${C[@]}" --roots "$T/given48.txt" >"$T/cert48.csv" 2>"$T/cert48.err"
+check "certify, degree 193: every printed root ok against the exact model" \
+    '[ "$(awk -F, '"'"'NR > 1 && $10 + 0 >= 15 { n++ } END { print n + 0 }'"'"' "$T/cert48.csv")" -eq 193 ] && grep -q "the 193 of the exact model" "$T/cert48.err"'
 printf '2\n-3\n1\n' >"$T/p.txt"
 "$FIV" roots --poly "$T/p.txt" >/dev/null 2>"$T/poly.err"
 check "--poly: auto is aberth (no model to take the modal form of)" 'grep -q "method aberth" "$T/poly.err"'

@@ -11,6 +11,11 @@ enum { EXIT_CERTIFIED = 0, EXIT_UNCERTIFIED = 1, EXIT_BAD_INPUT = 2 };
 
 /* Models larger than this are refused (E1's degree is 4N + 1; the solver's work grows as its square). */
 #define CLI_MODES_MAX 2500
+/* Models above this degree are solved in their modal form by default (fiv roots --method auto, and
+ * fiv certify's exact model). In bench/RESULTS.md (synthetic p_E1) the expanded solver is faster at
+ * degree 65 and 129 (8.6 and 75 ms against 22 and 130), the modal one from 257 (0.40 s against 1.2 s;
+ * 1.7 s against 10 s at 513): the precision the expansion needs grows with the degree. */
+#define CLI_AUTO_MODAL_DEGREE 192
 
 /* The model options every model-building subcommand takes. */
 typedef struct {

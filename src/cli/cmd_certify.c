@@ -17,6 +17,8 @@
 
 #include "cli.h"
 #include "fiv/certify.h"
+#include "fiv/charpoly.h"
+#include "fiv/eval_modal.h"
 #include "fiv/eval_poly.h"
 #include "fiv/polyio.h"
 #include "fiv/rootsfile.h"
@@ -136,7 +138,9 @@ typedef struct {
     int have_q, have_m, have_fs;
     fiv_coef_source_t src_given, src_exact;
     fiv_eval_poly_t *ep_given, *ep_exact;
+    fiv_eval_modal_t *em_exact;      /* the exact model in its modal form, above CLI_AUTO_MODAL_DEGREE */
     fiv_eval_t ev_given, ev_exact;
+    int have_exact;
     long var_log2;
 } polys_t;
 
@@ -159,6 +163,10 @@ static int polys_open(polys_t *p, const char *poly_path, const cli_model_opts_t 
     p->have_fs = 1;
     fiv_cpoly_clear(&dbl);
     if ((rc = fiv_eval_poly_new(&p->ep_given, &p->ev_given, &p->src_given, err))) return rc;
+    p->have_exact = 1;
+    if (fiv_charpoly_degree(&p->m, mo->f) > CLI_AUTO_MODAL_DEGREE &&
+        fiv_eval_modal_new(&p->em_exact, &p->ev_exact, &p->m, mo->f, NULL) == FIV_OK)
+        return FIV_OK; /* else (p(0) = 0, which the modal form cannot deflate) the expansion */
     if ((rc = fiv_model_source_init(&p->ms, &p->src_exact, &p->m, mo->f, err))) return rc;
     return fiv_eval_poly_new(&p->ep_exact, &p->ev_exact, &p->src_exact, err);
 }
@@ -167,6 +175,7 @@ static void polys_close(polys_t *p)
 {
     fiv_eval_poly_free(p->ep_given);
     fiv_eval_poly_free(p->ep_exact);
+    fiv_eval_modal_free(p->em_exact);
     if (p->have_fs) fiv_fixed_source_clear(&p->fs);
     if (p->have_m) fiv_model_clear(&p->m);
     if (p->have_q) fiv_qpoly_clear(&p->q);
@@ -183,7 +192,7 @@ int cli_certify_given(const fiv_given_roots_t *gin, const char *poly_path, const
     if (!rc) {
         fiv_cert_t c;
         scale_given(&g, -p.var_log2);
-        rc = fiv_certify(&c, &p.ev_given, p.ep_exact ? &p.ev_exact : NULL, g.z, g.n, co, err);
+        rc = fiv_certify(&c, &p.ev_given, p.have_exact ? &p.ev_exact : NULL, g.z, g.n, co, err);
         scale_given(&g, p.var_log2);
         if (!rc) {
             scale_results(&c, p.var_log2);
@@ -191,7 +200,7 @@ int cli_certify_given(const fiv_given_roots_t *gin, const char *poly_path, const
             cli_out_open(&out);
             print_rows(out.f, &c, &g, co->max_digits);
             cli_out_commit(&out, stdout);
-            summary(&c, g.n, p.ev_given.what, p.ep_exact != NULL, co->ok_digits, (double)(clock() - t0) / CLOCKS_PER_SEC);
+            summary(&c, g.n, p.ev_given.what, p.have_exact, co->ok_digits, (double)(clock() - t0) / CLOCKS_PER_SEC);
             status = c.ok == c.n_rows && c.truth_uncertified == 0 ? EXIT_CERTIFIED : EXIT_UNCERTIFIED;
             fiv_cert_clear(&c);
         }

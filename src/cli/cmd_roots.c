@@ -15,12 +15,6 @@
 
 typedef enum { METHOD_ABERTH, METHOD_DOUBLE, METHOD_GSL, METHOD_MODAL, METHOD_AUTO } method_t;
 
-/* --method auto on a model: the expanded coefficients up to this degree, the modal form above. In
- * bench/RESULTS.md (synthetic p_E1) the expanded solver is faster at degree 65 and 129 (8.6 and 75 ms
- * against 22 and 130), the modal one from 257 (0.40 s against 1.2 s; 1.7 s against 10 s at 513): the
- * precision the expansion needs grows with the degree, the modal form's does not. */
-#define AUTO_MODAL_DEGREE 192
-
 /* GSL's companion-matrix roots of the polynomial scaled by a power of two so that its coefficients fit
  * a double; the roots come back unscaled, as MPC numbers at 53 bits. Returns 0 or an error. */
 static int gsl_roots(mpc_t **out, const fiv_coef_source_t *src, long *n_out, fiv_err_t *err)
@@ -177,7 +171,7 @@ int cmd_roots(int argc, char **argv)
         var_log2 = q.var_log2;
     } else {
         if (cli_model_build(&m, &mo, &err)) goto bad;
-        if (method == METHOD_AUTO) method = fiv_charpoly_degree(&m, mo.f) > AUTO_MODAL_DEGREE ? METHOD_MODAL : METHOD_ABERTH;
+        if (method == METHOD_AUTO) method = fiv_charpoly_degree(&m, mo.f) > CLI_AUTO_MODAL_DEGREE ? METHOD_MODAL : METHOD_ABERTH;
         if (fiv_model_source_init(&ms, &src, &m, mo.f, &err)) {
             fiv_model_clear(&m);
             goto bad;
@@ -191,6 +185,10 @@ int cmd_roots(int argc, char **argv)
     long start_n = 0;
     rc = method == METHOD_MODAL ? fiv_eval_modal_new(&em, &ev, &m, mo.f, &err)
                                 : fiv_eval_poly_new(&ep, &ev, &src, &err);
+    if (rc == FIV_EINPUT && auto_chosen && method == METHOD_MODAL) { /* p(0) = 0: the modal form cannot */
+        method = METHOD_ABERTH;
+        rc = fiv_eval_poly_new(&ep, &ev, &src, &err);
+    }
     if (!rc && method == METHOD_GSL) {
         rc = gsl_roots(&start, &src, &start_n, &err);
         if (!rc) { /* GSL's approximations judged as they are, against the exact polynomial */
