@@ -406,6 +406,7 @@ int fiv_eval_modal_new(fiv_eval_modal_t **out, fiv_eval_t *ev, const fiv_model_t
     ev->prepare = prepare;
     ev->log2_coeffs = log2_coeffs;
     ev->newton_d = newton_d;
+    ev->newton_dd = NULL; /* its double evaluation is already as accurate as the modal form allows */
     ev->eval_mp = eval_mp;
     ev->lead_lower = lead_lower;
     ev->abs_eval = abs_eval;

@@ -33,44 +33,117 @@ static double pow2_normal(long e)
     return v.d;
 }
 
+/* z = u 2^rho with |u| near 1; top: the exponent of the largest scaled term, so that the scaled
+ * coefficients b_k = q_k 2^(k rho - top) stay within double's range. */
+typedef struct {
+    int rho;
+    long top;
+    double ur, ui, au;
+} scaled_point;
+
+static int scale_point(const fiv_eval_poly_t *ep, double complex z, scaled_point *s)
+{
+    double zr = creal(z), zi = cimag(z), az = hypot(zr, zi);
+    if (!(az > 0) || !isfinite(az)) return -1;
+    s->rho = (int)lround(log2(az));
+    s->top = LONG_MIN;
+    for (long k = 0; k <= ep->n; k++)
+        if (ep->mabs[k] != 0) {
+            long e = ep->ex[k] + k * (long)s->rho;
+            if (e > s->top) s->top = e;
+        }
+    s->ur = ldexp(zr, -s->rho), s->ui = ldexp(zi, -s->rho), s->au = hypot(s->ur, s->ui);
+    return 0;
+}
+
+/* b_k (real, imaginary part, modulus); terms below 2^-1100 of the largest are dropped. */
+static void scaled_coef(const fiv_eval_poly_t *ep, long k, const scaled_point *s, double *br, double *bi, double *ba)
+{
+    long e = ep->ex[k] + k * (long)s->rho - s->top; /* <= 0 */
+    *br = *bi = *ba = 0;
+    if (ep->mabs[k] != 0 && e >= -1022) { /* the same products as ldexp, without its cost */
+        double scale = pow2_normal(e);
+        *br = ep->mre[k] * scale, *bi = ep->mim[k] * scale, *ba = ep->mabs[k] * scale;
+    } else if (ep->mabs[k] != 0 && e > -1100) {
+        *br = ldexp(ep->mre[k], (int)e), *bi = ldexp(ep->mim[k], (int)e), *ba = ldexp(ep->mabs[k], (int)e);
+    }
+}
+
+/* 2^rho v / d, or -1 when it is not finite. */
+static int unscaled_ratio(double vr, double vi, double dr, double di, int rho, double complex *ratio)
+{
+    double den = dr * dr + di * di;
+    if (!(den > 0) || !isfinite(den) || !isfinite(vr) || !isfinite(vi)) return -1;
+    double qr = (vr * dr + vi * di) / den, qi = (vi * dr - vr * di) / den;
+    *ratio = ldexp(qr, rho) + I * ldexp(qi, rho);
+    return isfinite(creal(*ratio)) && isfinite(cimag(*ratio)) ? 0 : -1;
+}
+
 static int newton_d(void *ctx, double complex z, double complex *ratio, int *at_noise)
 {
     const fiv_eval_poly_t *ep = ctx;
-    double zr = creal(z), zi = cimag(z), az = hypot(zr, zi);
-    if (!(az > 0) || !isfinite(az)) return -1;
-    int rho = (int)lround(log2(az));
-    long top = LONG_MIN;
-    for (long k = 0; k <= ep->n; k++)
-        if (ep->mabs[k] != 0) {
-            long e = ep->ex[k] + k * (long)rho;
-            if (e > top) top = e;
-        }
-    double ur = ldexp(zr, -rho), ui = ldexp(zi, -rho), au = hypot(ur, ui);
+    scaled_point s;
+    if (scale_point(ep, z, &s)) return -1;
+    double ur = s.ur, ui = s.ui;
     /* Horner for q(u) / 2^top and its derivative, and the magnitude sum for the noise level */
     double vr = 0, vi = 0, dr = 0, di = 0, mag = 0;
     for (long k = ep->n; k >= 0; k--) {
         double tr = dr * ur - di * ui + vr, ti = dr * ui + di * ur + vi;
         dr = tr, di = ti;
-        long e = ep->ex[k] + k * (long)rho - top; /* <= 0 */
-        double br = 0, bi = 0, ba = 0;
-        if (ep->mabs[k] != 0 && e >= -1022) { /* the same products as ldexp, without its cost */
-            double scale = pow2_normal(e);
-            br = ep->mre[k] * scale, bi = ep->mim[k] * scale, ba = ep->mabs[k] * scale;
-        } else if (ep->mabs[k] != 0 && e > -1100) {
-            br = ldexp(ep->mre[k], (int)e), bi = ldexp(ep->mim[k], (int)e), ba = ldexp(ep->mabs[k], (int)e);
-        }
+        double br, bi, ba;
+        scaled_coef(ep, k, &s, &br, &bi, &ba);
         tr = vr * ur - vi * ui + br, ti = vr * ui + vi * ur + bi;
         vr = tr, vi = ti;
-        mag = mag * au + ba;
+        mag = mag * s.au + ba;
     }
-    double num = hypot(vr, vi);
-    *at_noise = num <= 4.0 * (double)(ep->n + 2) * 0x1p-53 * mag;
-    double den = dr * dr + di * di;
-    if (!(den > 0) || !isfinite(den) || !isfinite(num)) return -1;
-    /* ratio = 2^rho q / q' */
-    double qr = (vr * dr + vi * di) / den, qi = (vi * dr - vr * di) / den;
-    *ratio = ldexp(qr, rho) + I * ldexp(qi, rho);
-    return isfinite(creal(*ratio)) && isfinite(cimag(*ratio)) ? 0 : -1;
+    *at_noise = hypot(vr, vi) <= 4.0 * (double)(ep->n + 2) * 0x1p-53 * mag;
+    return unscaled_ratio(vr, vi, dr, di, s.rho, ratio);
+}
+
+/* Error-free transformations: a + b = s + e and a b = p + e exactly (fma rounds once). */
+static void two_sum(double a, double b, double *s, double *e)
+{
+    *s = a + b;
+    double bb = *s - a;
+    *e = (a - (*s - bb)) + (b - bb);
+}
+
+static void two_prod(double a, double b, double *p, double *e)
+{
+    *p = a * b;
+    *e = fma(a, b, -*p);
+}
+
+/* The Newton ratio with q(u) by compensated Horner (Graillat and Menissier-Morain's complex form):
+ * each step's rounding errors, exact by the transformations above, are summed by a second Horner, so
+ * q comes out as if evaluated in twice the precision, on the same double coefficients. q' in plain
+ * double (it only scales the step). */
+static int newton_dd(void *ctx, double complex z, double complex *ratio)
+{
+    const fiv_eval_poly_t *ep = ctx;
+    scaled_point s;
+    if (scale_point(ep, z, &s)) return -1;
+    double ur = s.ur, ui = s.ui;
+    double vr = 0, vi = 0, wr = 0, wi = 0, dr = 0, di = 0;
+    for (long k = ep->n; k >= 0; k--) {
+        double tr = dr * ur - di * ui + vr, ti = dr * ui + di * ur + vi;
+        dr = tr, di = ti;
+        double br, bi, ba, p1, e1, p2, e2, p3, e3, p4, e4, re, er, im, ei, nr, enr, ni, eni;
+        scaled_coef(ep, k, &s, &br, &bi, &ba);
+        two_prod(vr, ur, &p1, &e1);
+        two_prod(vi, ui, &p2, &e2);
+        two_prod(vr, ui, &p3, &e3);
+        two_prod(vi, ur, &p4, &e4);
+        two_sum(p1, -p2, &re, &er);
+        two_sum(p3, p4, &im, &ei);
+        two_sum(re, br, &nr, &enr);
+        two_sum(im, bi, &ni, &eni);
+        double cr = e1 - e2 + er + enr, ci = e3 + e4 + ei + eni; /* this step's error, exactly */
+        tr = wr * ur - wi * ui + cr, ti = wr * ui + wi * ur + ci;
+        wr = tr, wi = ti;
+        vr = nr, vi = ni;
+    }
+    return unscaled_ratio(vr + wr, vi + wi, dr, di, s.rho, ratio);
 }
 
 static void log2_coeffs(void *ctx, double *out)
@@ -224,6 +297,7 @@ int fiv_eval_poly_new(fiv_eval_poly_t **out, fiv_eval_t *ev, const fiv_coef_sour
     ev->prepare = prepare;
     ev->log2_coeffs = log2_coeffs;
     ev->newton_d = newton_d;
+    ev->newton_dd = newton_dd;
     ev->eval_mp = eval_mp;
     ev->lead_lower = lead_lower;
     ev->abs_eval = abs_eval;

@@ -173,6 +173,46 @@ static void state_set_prec(state_t *s, mpfr_prec_t prec)
 
 /* ---- double stage ---- */
 
+/* A = sum_{j != i} 1 / (z_i - z_j) in double, by hand (C99's complex division is slow). */
+static double complex aberth_sum_d(const double complex *z, long n, long i)
+{
+    double ar = 0, ai = 0, zr = creal(z[i]), zi = cimag(z[i]);
+    for (long j = 0; j < n; j++) {
+        if (j == i) continue;
+        double dr = zr - creal(z[j]), di = zi - cimag(z[j]), q = 1 / (dr * dr + di * di);
+        ar += dr * q;
+        ai -= di * q;
+    }
+    return ar + I * ai;
+}
+
+/* z_i - N / (1 - N A), or z_i itself when that is not finite. */
+static double complex aberth_step(double complex zi, double complex ratio, double complex A, int *ok)
+{
+    double nr = creal(ratio), ni = cimag(ratio), ar = creal(A), ai = cimag(A);
+    double wr = 1 - (nr * ar - ni * ai), wi = -(nr * ai + ni * ar); /* 1 - N A */
+    double q = wr * wr + wi * wi;
+    double cr = (nr * wr + ni * wi) / q, ci = (ni * wr - nr * wi) / q;
+    *ok = isfinite(cr) && isfinite(ci);
+    return *ok ? (creal(zi) - cr) + I * (cimag(zi) - ci) : zi;
+}
+
+/* Two Aberth sweeps with p from the evaluator's compensated double evaluation: the double stage stops
+ * anywhere in a root's pseudo-zero set, up to about 4 (n + 2) kappa 2^-53 away; with p evaluated as in
+ * twice the precision the approximations move to the roots of the double data themselves, which the
+ * coefficients' own rounding places within about kappa 2^-53 of the exact ones. */
+static void polish_d(double complex *z, long n, const fiv_eval_t *ev, long *iters)
+{
+    for (int sweep = 0; sweep < 2; sweep++)
+        for (long i = 0; i < n; i++) {
+            double complex ratio;
+            int ok;
+            if (ev->newton_dd(ev->ctx, z[i], &ratio)) continue;
+            z[i] = aberth_step(z[i], ratio, aberth_sum_d(z, n, i), &ok);
+            *iters += ok;
+        }
+}
+
 /* Aberth in double, Gauss-Seidel order. Returns 0, or -1 when the evaluator cannot work in double
  * here (then the multiprecision stage starts from the start points). */
 static int double_stage(double complex *z, long n, const fiv_eval_t *ev, long max_sweeps, long *iters,
@@ -200,28 +240,19 @@ static int double_stage(double complex *z, long n, const fiv_eval_t *ev, long ma
                 done[i] = 1;
                 left--;
             }
-            /* A = sum_j 1/(z_i - z_j), by hand to avoid the slow C99 complex division */
-            double ar = 0, ai = 0, zr = creal(z[i]), zi = cimag(z[i]);
-            for (long j = 0; j < n; j++) {
-                if (j == i) continue;
-                double dr = zr - creal(z[j]), di = zi - cimag(z[j]), q = 1 / (dr * dr + di * di);
-                ar += dr * q;
-                ai -= di * q;
-            }
-            double nr = creal(ratio), ni = cimag(ratio);
-            double wr = 1 - (nr * ar - ni * ai), wi = -(nr * ai + ni * ar); /* 1 - N A */
-            double q = wr * wr + wi * wi;
-            double cr = (nr * wr + ni * wi) / q, ci = (ni * wr - nr * wi) / q;
-            if (!isfinite(cr) || !isfinite(ci)) { rc = -1; break; }
-            z[i] = (zr - cr) + I * (zi - ci);
+            double complex before = z[i];
+            int ok;
+            z[i] = aberth_step(z[i], ratio, aberth_sum_d(z, n, i), &ok);
+            if (!ok) { rc = -1; break; }
             (*iters)++;
-            if (!done[i] && hypot(cr, ci) <= 0x1p-51 * hypot(zr, zi)) { /* no further progress in double */
+            if (!done[i] && cabs(z[i] - before) <= 0x1p-51 * cabs(before)) { /* no further progress in double */
                 done[i] = 1;
                 left--;
             }
         }
     }
     *converged_count = (int)(n - left);
+    if (rc == 0 && ev->newton_dd) polish_d(z, n, ev, iters);
     free(done);
     free(noisy);
     return rc;

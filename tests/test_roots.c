@@ -4,6 +4,7 @@
 
 #include "fiv/eval_poly.h"
 #include "fiv/roots.h"
+#include "fiv/sources.h"
 #include "testutil.h"
 
 typedef struct {
@@ -316,6 +317,60 @@ static void caps_end_uncertified(fiv_test_t *t)
     }
 }
 
+/* Property: the double stage is as accurate as double coefficients allow: on Table 1's p_E1 (both
+ * directions, degree 65, condition numbers up to 1e15) and p_D, every double root is within 16 kappa
+ * 2^-53 of the certified one (kappa: the certified root's coefficient condition number). Where the
+ * double iteration stops inside a pseudo-zero set it can be 4 (n + 2) kappa 2^-53 away (51 kappa u on
+ * E1 clockwise before the compensated polish). */
+static void double_as_accurate_as_double_data(fiv_test_t *t)
+{
+    static const struct { const char *mu, *kn, *eps; fiv_func_t f; } cases[] = {
+        {"0.5", "2e6", "10", FIV_FUNC_E1}, {"-0.5", "2e6", "10", FIV_FUNC_E1}, {"0.5", "2e6", "10", FIV_FUNC_D}};
+    for (size_t c = 0; c < sizeof cases / sizeof *cases; c++) {
+        fiv_model_t m;
+        fiv_test_table1_model(&m, cases[c].mu, cases[c].kn, cases[c].eps, "0.005");
+        fiv_model_source_t ms;
+        fiv_coef_source_t src;
+        fiv_eval_poly_t *ep = NULL;
+        fiv_eval_t ev;
+        fiv_err_t err;
+        fiv_roots_t ref, dbl;
+        int rc = fiv_model_source_init(&ms, &src, &m, cases[c].f, &err);
+        if (!rc) rc = fiv_eval_poly_new(&ep, &ev, &src, &err);
+        fiv_roots_opts_t o;
+        fiv_roots_opts_default(&o);
+        o.digits = 30;
+        if (!rc) rc = fiv_roots_solve(&ref, &ev, &o, &err);
+        o.digits = 16;
+        o.double_only = 1;
+        if (!rc && (rc = fiv_roots_solve(&dbl, &ev, &o, &err))) fiv_roots_clear(&ref);
+        FIV_CHECK(t, rc == 0, "case %zu: %s", c, rc ? err.msg : "");
+        if (rc == 0) {
+            double worst = 0;
+            char *used = calloc((size_t)dbl.n, 1);
+            for (long i = 0; i < ref.n; i++) { /* nearest unused double root */
+                double complex r = mpc_get_dc(ref.r[i].z, MPC_RNDNN);
+                long best = -1;
+                double bd = INFINITY;
+                for (long j = 0; j < dbl.n; j++) {
+                    double d = cabs(mpc_get_dc(dbl.r[j].z, MPC_RNDNN) - r);
+                    if (!used[j] && d < bd) bd = d, best = j;
+                }
+                if (best >= 0) used[best] = 1;
+                double ku = bd / (cabs(r) * ref.r[i].cond * 0x1p-53);
+                if (ku > worst) worst = ku;
+            }
+            FIV_CHECK(t, worst <= 16, "case %zu (%s, mu %s): a double root %.3g kappa 2^-53 from the certified one", c,
+                      fiv_func_name(cases[c].f), cases[c].mu, worst);
+            free(used);
+            fiv_roots_clear(&ref);
+            fiv_roots_clear(&dbl);
+        }
+        fiv_eval_poly_free(ep);
+        fiv_model_clear(&m);
+    }
+}
+
 int main(void)
 {
     fiv_test_t t;
@@ -325,6 +380,7 @@ int main(void)
     mpsolve_failures(&t);
     zero_roots_and_low_degree(&t);
     caps_end_uncertified(&t);
+    double_as_accurate_as_double_data(&t);
     mpfr_free_cache();
     return fiv_test_end(&t);
 }

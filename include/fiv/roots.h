@@ -32,6 +32,10 @@ typedef struct {
      * of its evaluation (iterating further at this precision is pointless). Returns 0, or -1 when z
      * cannot be evaluated in double (outside the range the evaluator handles). */
     int (*newton_d)(void *ctx, double complex z, double complex *ratio, int *at_noise);
+    /* The same ratio with p(z) evaluated in compensated double arithmetic (as if in twice the
+     * precision, on the same double data), for polishing after the double stage; NULL when the
+     * evaluator has none. Returns 0 or -1 as newton_d. */
+    int (*newton_dd)(void *ctx, double complex z, double complex *ratio);
     /* At the prepared precision: p(z), p'(z), and err >= |computed p(z) - exact p(z)| (upward). */
     void (*eval_mp)(void *ctx, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err);
     /* A lower bound on |c_n| (the exact leading coefficient), 64-bit. */
