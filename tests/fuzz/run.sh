@@ -48,11 +48,11 @@ cflags=(-std=c11 -D_POSIX_C_SOURCE=200809L -g -O1 -fno-omit-frame-pointer
         -Wall -Wextra -I"$root/include" -I"$here")
 libs=(-lmpc -lmpfr -lgmp -lm)
 for t in "${targets[@]}"; do
-    [ -f "$here/fuzz_$t.c" ] || { echo "$0: unknown target '$t'" >&2; exit 2; }
-    srcs=("$here/fuzz_$t.c" "$here/checks.c" "$build/table1_data.c")
+    [ -d "$here/corpus/$t" ] || { echo "$0: unknown target '$t'" >&2; exit 2; }
+    srcs=("$here/fuzz_target.c" "$here/checks.c" "$build/table1_data.c")
     for f in "${lib[@]}"; do srcs+=("$root/src/$f"); done
     echo "building $build/fuzz_$t"
-    "$cc" "${cflags[@]}" "${srcs[@]}" "${libs[@]}" -o "$build/fuzz_$t"
+    "$cc" "${cflags[@]}" -DFIV_FUZZ_TARGET="\"$t\"" "${srcs[@]}" "${libs[@]}" -o "$build/fuzz_$t"
 done
 [ -z "${FUZZ_BUILD_ONLY:-}" ] || exit 0
 
@@ -96,9 +96,9 @@ line_coverage() {
     local t=$1 cov=$build/cov
     command -v llvm-profdata >/dev/null && command -v llvm-cov >/dev/null || return 0
     mkdir -p "$cov"
-    local srcs=("$here/fuzz_$t.c" "$here/checks.c" "$build/table1_data.c")
+    local srcs=("$here/fuzz_target.c" "$here/checks.c" "$build/table1_data.c")
     for f in "${lib[@]}"; do srcs+=("$root/src/$f"); done
-    "$cc" -std=c11 -D_POSIX_C_SOURCE=200809L -O0 -fsanitize=fuzzer -fprofile-instr-generate \
+    "$cc" -std=c11 -D_POSIX_C_SOURCE=200809L -DFIV_FUZZ_TARGET="\"$t\"" -O0 -fsanitize=fuzzer -fprofile-instr-generate \
         -fcoverage-mapping -I"$root/include" -I"$here" "${srcs[@]}" "${libs[@]}" -o "$cov/fuzz_$t"
     local dirs=("$build/corpus/$t" "$here/corpus/$t")
     [ -d "$here/regress/$t" ] && dirs+=("$here/regress/$t")
