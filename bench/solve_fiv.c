@@ -61,10 +61,13 @@ int bench_solve_fiv(bench_roots_t *out, const bench_poly_t *p, const bench_setti
              (long)res.prec_max, res.iterations, res.double_converged, ev.degree);
     for (long i = 0; i < res.n; i++) {
         const fiv_root_t *r = &res.r[i];
-        mpfr_set_prec(out->re[i], mpc_get_prec(r->z));
-        mpfr_set_prec(out->im[i], mpc_get_prec(r->z));
-        mpfr_set(out->re[i], mpc_realref(r->z), MPFR_RNDN);
-        mpfr_set(out->im[i], mpc_imagref(r->z), MPFR_RNDN);
+        /* fiv double's approximations themselves: a cluster's row holds its disc's centre, which is
+         * not what the double iteration computed (its disc is still the cluster's) */
+        mpc_srcptr v = s->solver == SOLVER_FIV_DOUBLE ? r->approx : r->z;
+        mpfr_set_prec(out->re[i], mpc_get_prec(v));
+        mpfr_set_prec(out->im[i], mpc_get_prec(v));
+        mpfr_set(out->re[i], mpc_realref(v), MPFR_RNDN);
+        mpfr_set(out->im[i], mpc_imagref(v), MPFR_RNDN);
         mpfr_set(out->rad[i], r->radius, MPFR_RNDU);
         out->cond[i] = r->cond;
         out->claimed[i] = r->status != FIV_ROOT_UNCERTIFIED && r->digits >= (double)claim_digits;

@@ -516,6 +516,8 @@ static void fill_results(fiv_roots_t *out, state_t *s, fiv_discs_t *d, const fiv
         fiv_root_t *root = &out->r[i];
         mpc_set_prec(root->z, mpc_get_prec(s->z[i]));
         mpc_set(root->z, s->z[i], MPC_RNDNN);
+        mpc_set_prec(root->approx, mpc_get_prec(s->z[i]));
+        mpc_set(root->approx, s->z[i], MPC_RNDNN);
         mpfr_set(root->radius, d->radius[i], MPFR_RNDU);
         root->cluster_size = d->comp_size[i];
         root->is_real = 0;
@@ -559,6 +561,8 @@ static void results_init(fiv_roots_t *out, long total)
     for (long i = 0; i < total; i++) {
         mpc_init2(out->r[i].z, 64);
         mpc_set_ui(out->r[i].z, 0, MPC_RNDNN);
+        mpc_init2(out->r[i].approx, 64);
+        mpc_set_ui(out->r[i].approx, 0, MPC_RNDNN);
         mpfr_init2(out->r[i].radius, 64);
         mpfr_set_zero(out->r[i].radius, 1);
         out->r[i].status = FIV_ROOT_OK;
@@ -584,6 +588,8 @@ int fiv_roots_solve(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts
         fiv_root_t *r = &out->r[n + ev->zero_roots + i];
         mpc_set_prec(r->z, (mpfr_prec_t)((double)o->digits * LOG2_10) + 64);
         ev->known_root(ev->ctx, i, r->z, r->radius, &r->cluster_size);
+        mpc_set_prec(r->approx, mpc_get_prec(r->z));
+        mpc_set(r->approx, r->z, MPC_RNDNN);
         r->digits = disc_digits(r->z, r->radius);
         r->is_real = mpfr_zero_p(mpc_imagref(r->z)) != 0;
         r->status = r->cluster_size > 1 ? FIV_ROOT_CLUSTER : FIV_ROOT_OK;
@@ -681,6 +687,7 @@ void fiv_roots_clear(fiv_roots_t *r)
 {
     for (long i = 0; i < r->n; i++) {
         mpc_clear(r->r[i].z);
+        mpc_clear(r->r[i].approx);
         mpfr_clear(r->r[i].radius);
     }
     free(r->r);

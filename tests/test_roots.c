@@ -353,7 +353,7 @@ static void double_as_accurate_as_double_data(fiv_test_t *t)
                 long best = -1;
                 double bd = INFINITY;
                 for (long j = 0; j < dbl.n; j++) {
-                    double d = cabs(mpc_get_dc(dbl.r[j].z, MPC_RNDNN) - r);
+                    double d = cabs(mpc_get_dc(dbl.r[j].approx, MPC_RNDNN) - r);
                     if (!used[j] && d < bd) bd = d, best = j;
                 }
                 if (best >= 0) used[best] = 1;

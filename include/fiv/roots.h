@@ -49,6 +49,7 @@ typedef enum { FIV_ROOT_OK = 0, FIV_ROOT_CLUSTER = 1, FIV_ROOT_UNCERTIFIED = 2 }
 
 typedef struct {
     mpc_t z;            /* the approximation; for a cluster, the centre of the cluster's disc */
+    mpc_t approx;       /* the iterate itself, also for a cluster member (z is then the centre) */
     mpfr_t radius;      /* certified inclusion radius (absolute, 64-bit, rounded up); +Inf when none */
     double cond;        /* coefficient condition number sum|c_k||z|^k / (|z||p'(z)|); NaN if unknown */
     fiv_root_status_t status;

@@ -206,10 +206,10 @@ int cmd_roots(int argc, char **argv)
         g.z = malloc(sizeof(mpc_t) * (size_t)(res.n + 1));
         g.line = calloc((size_t)(res.n + 1), sizeof(long));
         for (long i = 0; i < res.n; i++) {
-            /* GSL's values as it returned them; the double Aberth's as the engine left them (a cluster's
-             * row holds the cluster's centre) */
+            /* GSL's values as it returned them; the double Aberth's as it computed them (approx: for a
+             * cluster member its own value, not the cluster's centre) */
             mpc_init2(g.z[i], 53);
-            mpc_set(g.z[i], i < start_n ? start[i] : res.r[i].z, MPC_RNDNN);
+            mpc_set(g.z[i], i < start_n ? start[i] : res.r[i].approx, MPC_RNDNN);
             mpc_mul_2si(g.z[i], g.z[i], var_log2, MPC_RNDNN);
         }
         fiv_cert_opts_t co;
