@@ -69,11 +69,7 @@ int cmd_locus(int argc, char **argv)
             continue;
         }
         if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
-        if (!strcmp(opt, "--sweep")) {
-            if (have_sweep) {
-                fiv_err_set(&err, FIV_EINPUT, "--sweep: given twice (one parameter per locus)");
-                goto bad;
-            }
+        if (!strcmp(opt, "--sweep")) { /* given twice: refused before this (main.c) */
             if (fiv_sweep_parse(&sw, v, &err)) goto bad;
             have_sweep = 1;
         } else if (!strcmp(opt, "--digits")) {

@@ -148,6 +148,7 @@ int cmd_roots(int argc, char **argv)
     if (prec_double && (method == METHOD_ABERTH || method == METHOD_AUTO)) method = METHOD_DOUBLE;
     int auto_chosen = method == METHOD_AUTO;
     if (poly_path && method == METHOD_AUTO) method = METHOD_ABERTH;
+    const char *method_label = NULL; /* the summary's name for the method: why, when auto chose it */
     if (certify && method != METHOD_DOUBLE && method != METHOD_GSL) {
         fiv_err_set(&err, FIV_EINPUT, "--certify judges double-precision results: use it with --method double or gsl");
         goto bad;
@@ -171,7 +172,11 @@ int cmd_roots(int argc, char **argv)
         var_log2 = q.var_log2;
     } else {
         if (cli_model_build(&m, &mo, &err)) goto bad;
-        if (method == METHOD_AUTO) method = fiv_charpoly_degree(&m, mo.f) > CLI_AUTO_MODAL_DEGREE ? METHOD_MODAL : METHOD_ABERTH;
+        if (method == METHOD_AUTO) {
+            int modal = fiv_charpoly_degree(&m, mo.f) > CLI_AUTO_MODAL_DEGREE;
+            method = modal ? METHOD_MODAL : METHOD_ABERTH;
+            method_label = modal ? "modal, chosen for degree > 192" : "aberth, chosen for degree <= 192";
+        }
         if (fiv_model_source_init(&ms, &src, &m, mo.f, &err)) {
             fiv_model_clear(&m);
             goto bad;
@@ -187,6 +192,7 @@ int cmd_roots(int argc, char **argv)
                                 : fiv_eval_poly_new(&ep, &ev, &src, &err);
     if (rc == FIV_EINPUT && auto_chosen && method == METHOD_MODAL) { /* p(0) = 0: the modal form cannot */
         method = METHOD_ABERTH;
+        method_label = "aberth, chosen as the modal form cannot take p(0) = 0";
         rc = fiv_eval_poly_new(&ep, &ev, &src, &err);
     }
     if (!rc && method == METHOD_GSL) {
@@ -231,7 +237,7 @@ int cmd_roots(int argc, char **argv)
                 un += res.r[i].status == FIV_ROOT_UNCERTIFIED;
         fprintf(stderr, "fiv roots: %ld roots of %s (method %s); %ld ok, %ld cluster, %ld uncertified "
                         "at %ld digits; precision up to %ld bits%s; %.3f s\n",
-                res.n, ev.what, auto_chosen ? (method == METHOD_MODAL ? "modal, chosen for degree > 192" : method == METHOD_DOUBLE ? "double" : "aberth, chosen for degree <= 192") : method_name[method],
+                res.n, ev.what, method_label ? method_label : method_name[method],
                 ok, cl, un, digits, (long)res.prec_max, ro.double_only ? " (double-precision roots; their discs certified at 128 bits)" : "",
                 (double)(clock() - t0) / CLOCKS_PER_SEC);
         fiv_roots_clear(&res);
