@@ -4,25 +4,15 @@
 
 #include "fiv/charpoly.h"
 #include "fiv/eval_modal.h"
-#include "fiv/eval_poly.h"
 #include "fiv/modal.h"
-#include "fiv/sources.h"
 #include "testutil.h"
 
 static int solve_expanded(fiv_roots_t *r, const fiv_model_t *m, fiv_func_t f, long digits)
 {
-    fiv_model_source_t ms;
-    fiv_coef_source_t src;
-    fiv_eval_poly_t *ep;
-    fiv_eval_t ev;
-    fiv_err_t err;
     fiv_roots_opts_t o;
     fiv_roots_opts_default(&o);
     o.digits = digits;
-    if (fiv_model_source_init(&ms, &src, m, f, &err) || fiv_eval_poly_new(&ep, &ev, &src, &err)) return -1;
-    int rc = fiv_roots_solve(r, &ev, &o, &err);
-    fiv_eval_poly_free(ep);
-    return rc;
+    return fiv_test_solve_model(r, m, f, &o);
 }
 
 static int solve_modal(fiv_roots_t *r, const fiv_model_t *m, fiv_func_t f, long digits, int double_only)

@@ -2,25 +2,17 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "fiv/eval_poly.h"
-#include "fiv/sources.h"
 #include "testutil.h"
 
 /* Unstable roots of positive frequency (growth > 0 beyond the root's certified radius); the largest. */
 static long unstable(const fiv_model_t *m, fiv_func_t f, double *freq, double *growth, long *uncertified)
 {
-    fiv_model_source_t ms;
-    fiv_coef_source_t src;
-    fiv_eval_poly_t *ep;
-    fiv_eval_t ev;
-    fiv_err_t err;
     fiv_roots_opts_t o;
     fiv_roots_opts_default(&o);
     fiv_roots_t r;
-    if (fiv_model_source_init(&ms, &src, m, f, &err) || fiv_eval_poly_new(&ep, &ev, &src, &err)) return -1;
     long k = -1;
     *growth = -INFINITY;
-    if (fiv_roots_solve(&r, &ev, &o, &err) == 0) {
+    if (fiv_test_solve_model(&r, m, f, &o) == 0) {
         k = 0;
         *uncertified = 0;
         for (long i = 0; i < r.n; i++) {
@@ -33,7 +25,6 @@ static long unstable(const fiv_model_t *m, fiv_func_t f, double *freq, double *g
         }
         fiv_roots_clear(&r);
     }
-    fiv_eval_poly_free(ep);
     return k;
 }
 

@@ -329,22 +329,15 @@ static void double_as_accurate_as_double_data(fiv_test_t *t)
     for (size_t c = 0; c < sizeof cases / sizeof *cases; c++) {
         fiv_model_t m;
         fiv_test_table1_model(&m, cases[c].mu, cases[c].kn, cases[c].eps, "0.005");
-        fiv_model_source_t ms;
-        fiv_coef_source_t src;
-        fiv_eval_poly_t *ep = NULL;
-        fiv_eval_t ev;
-        fiv_err_t err;
         fiv_roots_t ref, dbl;
-        int rc = fiv_model_source_init(&ms, &src, &m, cases[c].f, &err);
-        if (!rc) rc = fiv_eval_poly_new(&ep, &ev, &src, &err);
         fiv_roots_opts_t o;
         fiv_roots_opts_default(&o);
         o.digits = 30;
-        if (!rc) rc = fiv_roots_solve(&ref, &ev, &o, &err);
+        int rc = fiv_test_solve_model(&ref, &m, cases[c].f, &o);
         o.digits = 16;
         o.double_only = 1;
-        if (!rc && (rc = fiv_roots_solve(&dbl, &ev, &o, &err))) fiv_roots_clear(&ref);
-        FIV_CHECK(t, rc == 0, "case %zu: %s", c, rc ? err.msg : "");
+        if (!rc && (rc = fiv_test_solve_model(&dbl, &m, cases[c].f, &o))) fiv_roots_clear(&ref);
+        FIV_CHECK(t, rc == 0, "case %zu: both solves", c);
         if (rc == 0) {
             double worst = 0;
             char *used = calloc((size_t)dbl.n, 1);
@@ -366,7 +359,6 @@ static void double_as_accurate_as_double_data(fiv_test_t *t)
             fiv_roots_clear(&ref);
             fiv_roots_clear(&dbl);
         }
-        fiv_eval_poly_free(ep);
         fiv_model_clear(&m);
     }
 }

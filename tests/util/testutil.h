@@ -9,9 +9,15 @@
 
 #include "fiv/cpoly.h"
 #include "fiv/model.h"
+#include "fiv/roots.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
+/* Solves p_f of model m with the engine on its expanded coefficients (expanded again at each precision
+ * the engine asks, so the certificate is for the exact model), options o. Returns the status, the
+ * message printed on failure. */
+int fiv_test_solve_model(fiv_roots_t *r, const fiv_model_t *m, fiv_func_t f, const fiv_roots_opts_t *o);
+
 #endif
 
 typedef struct {
@@ -62,5 +68,10 @@ void fiv_test_table1_model(fiv_model_t *m, const char *mu, const char *kn, const
 /* p = prod (s - r_i) at precision prec, exact when prec holds every product of the double roots
  * (64 (n + 2) bits always do); is_real set when every coefficient is real. */
 void fiv_test_poly_from_roots(fiv_cpoly_t *p, const double complex *r, long n, mpfr_prec_t prec);
+
+/* Solves p_f of model m with the engine on its expanded coefficients (expanded again at each precision
+ * the engine asks, so the certificate is for the exact model), options o. Returns the status, the
+ * message printed on failure. */
+int fiv_test_solve_model(fiv_roots_t *r, const fiv_model_t *m, fiv_func_t f, const fiv_roots_opts_t *o);
 
 #endif
