@@ -455,6 +455,14 @@ static void ratios(ratio_t *q, const bench_results_t *res, long pi, long digits)
     }
 }
 
+/* Does polynomial pi have runs at this digits level? */
+static int has_rows(const bench_results_t *res, long pi, long digits)
+{
+    for (long i = 0; i < res->n; i++)
+        if (res->r[i].poly == pi && res->r[i].s.digits == digits) return 1;
+    return 0;
+}
+
 static void ratio_table(FILE *md, const bench_results_t *res, const bench_set_t *set, const char *family)
 {
     fprintf(md, "| polynomial | n | digits | fiv's fastest certified | ms | MPSolve's fastest | ms | fiv/MPSolve (range) | "
@@ -463,9 +471,7 @@ static void ratio_table(FILE *md, const bench_results_t *res, const bench_set_t 
     for (long pi = 0; pi < set->n; pi++) {
         if (strcmp(set->p[pi].family, family)) continue;
         for (int d = 0; d < 3; d++) {
-            int any = 0;
-            for (long i = 0; i < res->n; i++) any |= res->r[i].poly == pi && res->r[i].s.digits == dl[d];
-            if (!any) continue;
+            if (!has_rows(res, pi, dl[d])) continue;
             ratio_t q;
             ratios(&q, res, pi, dl[d]);
             char a[32], b[32], c[32], e[32], f2[32], g[32], h[32], k[32], m[32];
@@ -600,9 +606,7 @@ int bench_report(const bench_results_t *res, const bench_set_t *set, const char 
     for (long pi = 0; pi < set->n; pi++) {
         if (strcmp(set->p[pi].family, "paper") && strcmp(set->p[pi].family, "synthetic")) continue;
         for (int d = 0; d < 3; d++) {
-            int any = 0;
-            for (long i = 0; i < res->n; i++) any |= res->r[i].poly == pi && res->r[i].s.digits == dl[d];
-            if (!any) continue;
+            if (!has_rows(res, pi, dl[d])) continue;
             ratio_t q;
             ratios(&q, res, pi, dl[d]);
             char a[32], b[32];
