@@ -2,7 +2,7 @@
  * the precision only for the roots not yet certified (approximations reused), with inclusion discs,
  * clusters and real roots decided after each stage. */
 #include "fiv/roots.h"
-#include "fiv/roots_internal.h"
+#include "roots_internal.h"
 
 #include <math.h>
 #include <stdlib.h>

@@ -1,4 +1,4 @@
-#include "fiv/roots_internal.h"
+#include "roots_internal.h"
 
 #include <math.h>
 #include <stdlib.h>

@@ -9,7 +9,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "fiv/roots_internal.h"
+#include "../src/roots_internal.h"
 #include "testutil.h"
 
 #define PREC 512

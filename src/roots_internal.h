@@ -1,4 +1,4 @@
-/* Pieces of the Aberth engine shared by its source files (not part of the public API). */
+/* Pieces of the Aberth engine shared by its source files: internal, so under src/, not include/. */
 #ifndef FIV_ROOTS_INTERNAL_H
 #define FIV_ROOTS_INTERNAL_H
 
