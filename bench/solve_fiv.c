@@ -1,5 +1,5 @@
 /* fiv's own methods, driven as `fiv roots` drives them (src/cli/cmd_roots.c): one engine
- * (fiv_roots_solve) behind an evaluator on expanded coefficients (the exact polynomial as given, or
+ * (fiv_roots_find) behind an evaluator on expanded coefficients (the exact polynomial as given, or
  * the model expanded again at each precision) or on the modal form. */
 #include <complex.h>
 #include <math.h>
@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "bench.h"
-#include "fiv/eval_modal.h"
+#include "fiv/evaluator.h"
 #include "fiv/eval_poly.h"
 #include "fiv/qpoly.h"
 #include "fiv/roots.h"
@@ -23,25 +23,19 @@ int bench_solve_fiv(bench_roots_t *out, const bench_poly_t *p, const bench_setti
     q.im = p->im;
     q.is_complex = p->is_complex;
     fiv_coef_source_t src;
-    fiv_model_source_t ms;
-    fiv_eval_poly_t *ep = NULL;
-    fiv_eval_modal_t *em = NULL;
     fiv_eval_t ev;
+    memset(&ev, 0, sizeof ev);
     int rc;
     if ((s->solver == SOLVER_FIV_MODEL || s->solver == SOLVER_FIV_MODAL) && !p->model) {
         snprintf(msg, 256, "needs a model");
         return 2;
     }
-    if (s->solver == SOLVER_FIV_MODAL) {
-        rc = fiv_eval_modal_new(&em, &ev, p->model, (fiv_func_t)p->func, &err);
+    if (s->solver == SOLVER_FIV_MODAL || s->solver == SOLVER_FIV_MODEL) {
+        fiv_eval_kind_t kind = s->solver == SOLVER_FIV_MODAL ? FIV_EVAL_MODAL : FIV_EVAL_EXPANDED;
+        rc = fiv_eval_model_init(&ev, p->model, (fiv_func_t)p->func, kind, NULL, NULL, &err);
     } else {
-        if (s->solver == SOLVER_FIV_MODEL) {
-            rc = fiv_model_source_init(&ms, &src, p->model, (fiv_func_t)p->func, &err);
-            if (rc) goto done;
-        } else {
-            fiv_qpoly_source_init(&src, &q);
-        }
-        rc = fiv_eval_poly_new(&ep, &ev, &src, &err);
+        fiv_qpoly_source_init(&src, &q);
+        rc = fiv_eval_poly_init(&ev, &src, &err);
     }
     if (rc) goto done;
     fiv_roots_opts_t o;
@@ -52,9 +46,10 @@ int bench_solve_fiv(bench_roots_t *out, const bench_poly_t *p, const bench_setti
     if (s->solver == SOLVER_FIV_FIXED) { /* one stage at the cap: digits beyond reach, cap = bits */
         o.digits = 100000;
         o.max_prec = s->bits;
+        o.no_fp_tier = 1;
     }
     fiv_roots_t res;
-    rc = fiv_roots_solve(&res, &ev, &o, &err);
+    rc = fiv_roots_find(&res, &ev, &o, &err);
     if (rc) goto done;
     bench_roots_init(out, res.n, 64);
     snprintf(out->info, sizeof out->info, "up to %ld bits; %ld Aberth steps; %d/%ld roots converged in the double stage",
@@ -77,7 +72,6 @@ int bench_solve_fiv(bench_roots_t *out, const bench_poly_t *p, const bench_setti
     fiv_roots_clear(&res);
 done:
     if (rc) snprintf(msg, 256, "%.250s", err.msg);
-    fiv_eval_poly_free(ep);
-    fiv_eval_modal_free(em);
+    fiv_eval_clear(&ev);
     return rc;
 }

@@ -11,7 +11,7 @@ void fiv_cert_opts_default(fiv_cert_opts_t *o)
 {
     o->max_digits = 17;
     o->ok_digits = 6;
-    o->start_prec = 128;
+    o->start_prec = 0; /* the engine's choice: double-double when the values fit, else 128 bits */
 }
 
 const char *fiv_cert_status_name(fiv_cert_status_t s)
@@ -207,21 +207,14 @@ static int given_set_discs(mpfr_t *eng_r, char *eng_iso, const fiv_eval_t *ev, m
     for (long j = 0; j < m; j++) {
         mpc_init2(start[j], prec_of(z[idx[j]]));
         mpc_set(start[j], z[idx[j]], MPC_RNDNN);
-        if (prec_of(z[idx[j]]) > prec) prec = prec_of(z[idx[j]]); /* the engine must not round them */
     }
-    /* is_real off: the engine would otherwise move a disc's centre onto the real axis, and the disc
-     * reported must be centred on the value given */
-    fiv_eval_t e = *ev;
-    e.is_real = 0;
+    /* keep_centres: the disc reported must be centred on the value given, not moved onto the axis */
     fiv_roots_opts_t ro;
     fiv_roots_opts_default(&ro);
     ro.goal = FIV_GOAL_ISOLATE;
-    ro.start = start;
-    ro.start_n = m;
-    ro.no_iterate = 1;
-    ro.start_prec = prec;
+    ro.keep_centres = 1;
     fiv_roots_t res;
-    *rc = fiv_roots_solve(&res, &e, &ro, err);
+    *rc = fiv_roots_validate(&res, ev, start, m, prec, &ro, err);
     if (*rc == FIV_OK) {
         for (long j = 0; j < m; j++) {
             const fiv_root_t *r = &res.r[j];
@@ -333,7 +326,7 @@ static int solve_truth(fiv_roots_t *out, const fiv_eval_t *ev, long digits, fiv_
     fiv_roots_opts_t ro;
     fiv_roots_opts_default(&ro);
     ro.digits = digits;
-    return fiv_roots_solve(out, ev, &ro, err);
+    return fiv_roots_find(out, ev, &ro, err);
 }
 
 int fiv_certify(fiv_cert_t *out, const fiv_eval_t *given, const fiv_eval_t *exact, mpc_t *z, long n,

@@ -1,3 +1,6 @@
+/* The evaluator on expanded coefficients (eval_poly.h): a scaled Horner in double for the double
+ * stage, a compensated one for its polish, a double-double Horner with a running error bound for the
+ * floating-point certified tier, and Horner in MPC with an a priori bound for the multiprecision stages. */
 #include "fiv/eval_poly.h"
 
 #include <limits.h>
@@ -6,22 +9,29 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "dd.h"
 #include "fiv/ball.h"
+#include "fiv/sources.h"
+#include "roots_internal.h"
+#include "xd.h"
 
-struct fiv_eval_poly {
+typedef struct fiv_eval_poly {
     fiv_coef_source_t src;
     long shift;          /* zero roots deflated: p(s) = s^shift q(s) */
     long n;              /* degree of q */
     fiv_cpoly_t cur;     /* q at the prepared precision */
     int have_cur;
-    /* double stage: q_k = (mre_k + i mim_k) 2^ex_k, max(|mre|, |mim|) in [0.5, 1) */
-    double *mre, *mim;
+    /* q_k = (mre_k + i mim_k) 2^ex_k, max(|mre|, |mim|) in [0.5, 1); the double-double tier adds the
+     * low parts lre, lim (q_k to within dd_relerr of the exact coefficient) */
+    double *mre, *mim, *lre, *lim;
     double *mabs;        /* |mre_k + i mim_k| */
     long *ex;
     double *log2abs;
+    double dd_relerr;    /* |exact q_k - double-double q_k| <= dd_relerr |exact q_k| */
     mpfr_t *absc;        /* upper bounds on |exact q_k|, 64-bit */
     mpfr_t lead_lo;      /* lower bound on |exact q_n| */
-};
+    fiv_model_source_t *ms; /* the model source this evaluator owns (fiv_eval_expanded_init), or NULL */
+} fiv_eval_poly_t;
 
 /* ---- double stage ---- */
 
@@ -146,10 +156,62 @@ static int newton_dd(void *ctx, double complex z, double complex *ratio)
     return unscaled_ratio(vr + wr, vi + wi, dr, di, s.rho, ratio);
 }
 
-static void log2_coeffs(void *ctx, double *out)
+/* Start points from the Newton polygon of the coefficients' magnitudes. */
+static int start_points(void *ctx, double *log2r, double *angle)
 {
     const fiv_eval_poly_t *ep = ctx;
-    memcpy(out, ep->log2abs, sizeof(double) * (size_t)(ep->n + 1));
+    return fiv_start_points(log2r, angle, ep->log2abs, ep->n);
+}
+
+/* ---- the floating-point certified tier ---- */
+
+/* p(z) at a double-double point: Horner in double-double on q(u) = sum b_k u^k, z = u 2^rho,
+ * b_k = q_k 2^(k rho - top), with the running error bound e_k = e_{k+1} |u| + eps_mul |v_{k+1}| |u|
+ * + eps_add' |v_k| (v the computed values; |fl(x y) - x y| <= eps_mul |x||y|, |fl(x + y) - (x + y)| <=
+ * eps_add |x + y| <= eps_add' |fl(x + y)|), so |v_0 - q(u)| <= e_0 for the double-double b_k; then the
+ * coefficients' own error dd_relerr sum |b_k||u|^k, and terms too small to scale (below 2^-900 of the
+ * largest) bounded by their magnitudes. Each bound is summed in double rounding to nearest and
+ * enlarged at the end by 1 + 5 (n + 2) 2^-53, which covers its roundings (four per step), plus
+ * 2^-1000 per step for underflow. p' in plain double (it only steers). */
+static int eval_dd(void *ctx, const fiv_ddc_t *z, fiv_eval_dd_t *out)
+{
+    const fiv_eval_poly_t *ep = ctx;
+    double complex zh = CMPLX(z->re.hi, z->im.hi);
+    scaled_point sp;
+    if (scale_point(ep, zh, &sp)) return -1;
+    fiv_ddc_t u = fiv_ddc_ldexp(*z, -sp.rho);
+    double au = fiv_ddc_abs_up(u), ur = u.re.hi, ui = u.im.hi;
+    const double eps_add = FIV_DDC_ADD_EPS * (1 + 0x1p-90);
+    fiv_ddc_t v = fiv_ddc_d(0, 0);
+    double e = 0, S = 0, drop = 0, dr = 0, di = 0, av_prev = 0;
+    for (long k = ep->n; k >= 0; k--) {
+        double tr = dr * ur - di * ui + v.re.hi, ti = dr * ui + di * ur + v.im.hi; /* q' in double */
+        dr = tr, di = ti;
+        long sh = ep->ex[k] + k * (long)sp.rho - sp.top; /* <= 0 */
+        fiv_ddc_t b = fiv_ddc_d(0, 0);
+        double ab = 0, dropped = 0;
+        if (ep->mabs[k] != 0 && sh >= -900) {
+            b = fiv_ddc_make(fiv_dd_ldexp((fiv_dd_t){ep->mre[k], ep->lre[k]}, (int)sh),
+                             fiv_dd_ldexp((fiv_dd_t){ep->mim[k], ep->lim[k]}, (int)sh));
+            ab = fiv_ddc_abs_up(b);
+        } else if (ep->mabs[k] != 0) { /* |b_k| < 2^(sh + 1): left out of the value, into the bound */
+            dropped = sh > -1000 ? ldexp(2.0, (int)sh) : 0x1p-999;
+        }
+        v = fiv_ddc_add(fiv_ddc_mul(v, u), b);
+        double av = fiv_ddc_abs_up(v);
+        e = e * au + FIV_DDC_MUL_EPS * av_prev * au + eps_add * av + 0x1p-1000;
+        S = S * au + ab;
+        drop = drop * au + dropped;
+        av_prev = av;
+    }
+    double grow = 1 + 5.0 * (double)(ep->n + 2) * 0x1p-53;
+    double err = (e + ep->dd_relerr * S * (1 + 0x1p-40) + drop) * grow * (1 + 0x1p-50);
+    double av = fiv_ddc_abs_up(v);
+    if (!isfinite(err) || !isfinite(av) || !isfinite(dr) || !isfinite(di)) return -1;
+    out->ub = fiv_xd_mul_up(fiv_xd_d((av + err) * (1 + 0x1p-50)), fiv_xd_norm(0.5, sp.top + 1));
+    out->at_noise = av <= err;
+    out->dp = fiv_xd_mul_up(fiv_xd_d(hypot(dr, di)), fiv_xd_norm(0.5, sp.top - sp.rho + 1));
+    return unscaled_ratio(v.re.hi + v.re.lo, v.im.hi + v.im.lo, dr, di, sp.rho, &out->ratio);
 }
 
 /* ---- multiprecision ---- */
@@ -171,10 +233,19 @@ static int prepare(void *ctx, mpfr_prec_t prec, fiv_err_t *err)
     return FIV_OK;
 }
 
-static void abs_eval(void *ctx, const mpc_t z, mpfr_t out)
+static void abs_eval_mp(const fiv_eval_poly_t *ep, const mpc_t z, mpfr_t out)
+{
+    fiv_abs_horner_upper(out, ep->absc, ep->n, z);
+}
+
+/* sum |q_k| r^k by Horner on extended magnitudes (an estimate for condition numbers). */
+static fiv_xd_t abs_eval(void *ctx, fiv_xd_t r)
 {
     const fiv_eval_poly_t *ep = ctx;
-    fiv_abs_horner_upper(out, ep->absc, ep->n, z);
+    fiv_xd_t acc = fiv_xd_d(0);
+    for (long k = ep->n; k >= 0; k--)
+        acc = fiv_xd_add_up(fiv_xd_mul_up(acc, r), fiv_xd_norm(ep->mabs[k], ep->ex[k]));
+    return acc;
 }
 
 /* v <- v z + c, by four real products: MPC's correctly rounded product (exact fused forms) costs
@@ -193,7 +264,7 @@ static void mul_add(mpc_t v, const mpc_t z, mpc_srcptr c, int c_real, mpfr_t t1,
     }
 }
 
-static void eval_mp(void *ctx, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err)
+static int eval_mp(void *ctx, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err)
 {
     const fiv_eval_poly_t *ep = ctx;
     const fiv_cpoly_t *q = &ep->cur;
@@ -212,12 +283,13 @@ static void eval_mp(void *ctx, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err)
      * (8n + 8) u covers it with room, plus the coefficients' own error against the exact ones. */
     mpfr_t g;
     mpfr_init2(g, 64);
-    abs_eval(ctx, z, err);
+    abs_eval_mp(ep, z, err);
     mpfr_set_ui(g, (unsigned long)(8 * q->degree + 8), MPFR_RNDU);
     mpfr_mul_2si(g, g, -(long)(wp < q->prec ? wp : q->prec), MPFR_RNDU);
     mpfr_add_d(g, g, q->coef_relerr * (1 + 1e-10), MPFR_RNDU);
     mpfr_mul(err, err, g, MPFR_RNDU);
     mpfr_clear(g);
+    return FIV_OK;
 }
 
 static void lead_lower(void *ctx, mpfr_t out)
@@ -228,38 +300,62 @@ static void lead_lower(void *ctx, mpfr_t out)
 
 /* ---- set-up ---- */
 
-/* Fills the double-stage arrays and the 64-bit magnitude bounds from coefficients at some precision. */
-static void fill_magnitudes(fiv_eval_poly_t *ep, const fiv_cpoly_t *full)
+static void poly_free(void *ctx)
+{
+    fiv_eval_poly_t *ep = ctx;
+    if (!ep) return;
+    if (ep->have_cur) fiv_cpoly_clear(&ep->cur);
+    if (ep->absc) {
+        for (long k = 0; k <= ep->n; k++) mpfr_clear(ep->absc[k]);
+        mpfr_clear(ep->lead_lo);
+    }
+    free(ep->absc);
+    free(ep->mre);
+    free(ep->mim);
+    free(ep->lre);
+    free(ep->lim);
+    free(ep->mabs);
+    free(ep->ex);
+    free(ep->log2abs);
+    free(ep->ms);
+    free(ep);
+}
+
+/* Fills the double and double-double arrays and the 64-bit magnitude bounds from coefficients at some
+ * precision (128 bits: the double-double parts are then within 2^-104 of them). */
+static int fill_magnitudes(fiv_eval_poly_t *ep, const fiv_cpoly_t *full)
 {
     size_t len = (size_t)(ep->n + 1);
-    ep->mre = malloc(sizeof(double) * len);
-    ep->mim = malloc(sizeof(double) * len);
-    ep->mabs = malloc(sizeof(double) * len);
-    ep->ex = malloc(sizeof(long) * len);
-    ep->log2abs = malloc(sizeof(double) * len);
-    ep->absc = malloc(sizeof(mpfr_t) * len);
+    double **arr[] = {&ep->mre, &ep->mim, &ep->lre, &ep->lim, &ep->mabs, &ep->log2abs};
+    for (size_t q = 0; q < sizeof arr / sizeof *arr; q++)
+        if (!(*arr[q] = malloc(sizeof(double) * len))) return FIV_ENOMEM;
+    if (!(ep->ex = malloc(sizeof(long) * len))) return FIV_ENOMEM;
+    if (!(ep->absc = malloc(sizeof(mpfr_t) * len))) return FIV_ENOMEM;
+    ep->dd_relerr = full->coef_relerr * (1 + 0x1p-40) + 0x1p-104;
     mpfr_t a;
-    mpfr_init2(a, 64);
+    mpfr_init2(a, mpc_get_prec(full->c[0]) + 64);
     for (long k = 0; k <= ep->n; k++) {
         mpc_srcptr c = full->c[k + ep->shift];
         mpfr_init2(ep->absc[k], 64);
         mpc_abs(ep->absc[k], c, MPFR_RNDU);
         mpfr_mul_d(ep->absc[k], ep->absc[k], 1 + full->coef_relerr * (1 + 1e-10), MPFR_RNDU);
-        if (mpc_cmp_si_si(c, 0, 0) == 0) {
-            ep->mre[k] = ep->mim[k] = ep->mabs[k] = 0;
-            ep->ex[k] = 0;
-            ep->log2abs[k] = -INFINITY;
-            continue;
-        }
+        ep->mre[k] = ep->mim[k] = ep->lre[k] = ep->lim[k] = ep->mabs[k] = 0;
+        ep->ex[k] = 0;
+        ep->log2abs[k] = -INFINITY;
+        if (mpc_cmp_si_si(c, 0, 0) == 0) continue;
         /* common exponent of the two parts: that of the larger */
         long er = LONG_MIN, ei = LONG_MIN;
         if (!mpfr_zero_p(mpc_realref(c))) er = mpfr_get_exp(mpc_realref(c));
         if (!mpfr_zero_p(mpc_imagref(c))) ei = mpfr_get_exp(mpc_imagref(c));
         long e = er > ei ? er : ei;
-        mpfr_mul_2si(a, mpc_realref(c), -e, MPFR_RNDN);
-        ep->mre[k] = mpfr_get_d(a, MPFR_RNDN);
-        mpfr_mul_2si(a, mpc_imagref(c), -e, MPFR_RNDN);
-        ep->mim[k] = mpfr_get_d(a, MPFR_RNDN);
+        double *hi[2] = {&ep->mre[k], &ep->mim[k]}, *lo[2] = {&ep->lre[k], &ep->lim[k]};
+        mpfr_srcptr part[2] = {mpc_realref(c), mpc_imagref(c)};
+        for (int q = 0; q < 2; q++) {
+            mpfr_mul_2si(a, part[q], -e, MPFR_RNDN); /* exact */
+            *hi[q] = mpfr_get_d(a, MPFR_RNDN);
+            mpfr_sub_d(a, a, *hi[q], MPFR_RNDN);     /* exact */
+            *lo[q] = mpfr_get_d(a, MPFR_RNDN);
+        }
         ep->ex[k] = e;
         ep->mabs[k] = hypot(ep->mre[k], ep->mim[k]);
         ep->log2abs[k] = (double)e + log2(ep->mabs[k]);
@@ -268,10 +364,12 @@ static void fill_magnitudes(fiv_eval_poly_t *ep, const fiv_cpoly_t *full)
     mpc_abs(ep->lead_lo, full->c[ep->n + ep->shift], MPFR_RNDD);
     mpfr_mul_d(ep->lead_lo, ep->lead_lo, 1 - 2 * full->coef_relerr - 0x1p-60, MPFR_RNDD);
     mpfr_clear(a);
+    return FIV_OK;
 }
 
-int fiv_eval_poly_new(fiv_eval_poly_t **out, fiv_eval_t *ev, const fiv_coef_source_t *src, fiv_err_t *err)
+int fiv_eval_poly_init(fiv_eval_t *ev, const fiv_coef_source_t *src, fiv_err_t *err)
 {
+    memset(ev, 0, sizeof *ev);
     fiv_cpoly_t full;
     int rc = src->get(src->ctx, &full, 128, err);
     if (rc) return rc;
@@ -283,44 +381,57 @@ int fiv_eval_poly_new(fiv_eval_poly_t **out, fiv_eval_t *ev, const fiv_coef_sour
     }
     while (low < top && mpc_cmp_si_si(full.c[low], 0, 0) == 0) low++;
     fiv_eval_poly_t *ep = calloc(1, sizeof *ep);
+    if (!ep) {
+        fiv_cpoly_clear(&full);
+        return fiv_err_set(err, FIV_ENOMEM, "out of memory (degree %ld)", top);
+    }
     ep->src = *src;
     ep->shift = low;
     ep->n = top - low;
-    fill_magnitudes(ep, &full);
+    rc = fill_magnitudes(ep, &full);
     fiv_cpoly_clear(&full);
-    *out = ep;
-    memset(ev, 0, sizeof *ev);
+    if (rc) {
+        poly_free(ep);
+        return fiv_err_set(err, FIV_ENOMEM, "out of memory (degree %ld)", top);
+    }
     ev->ctx = ep;
     ev->degree = ep->n;
     ev->zero_roots = low;
     ev->is_real = src->is_real;
     ev->prepare = prepare;
-    ev->log2_coeffs = log2_coeffs;
+    ev->start_points = start_points;
     ev->newton_d = newton_d;
     ev->newton_dd = newton_dd;
+    ev->eval_dd = eval_dd;
     ev->eval_mp = eval_mp;
     ev->lead_lower = lead_lower;
     ev->abs_eval = abs_eval;
+    ev->free = poly_free;
     ev->what = src->what;
     return FIV_OK;
 }
 
-void fiv_eval_poly_free(fiv_eval_poly_t *ep)
+int fiv_eval_expanded_init(fiv_eval_t *ev, const fiv_model_t *m, fiv_func_t f, fiv_err_t *err)
 {
-    if (!ep) return;
-    if (ep->have_cur) fiv_cpoly_clear(&ep->cur);
-    for (long k = 0; k <= ep->n; k++) mpfr_clear(ep->absc[k]);
-    mpfr_clear(ep->lead_lo);
-    free(ep->absc);
-    free(ep->mre);
-    free(ep->mim);
-    free(ep->mabs);
-    free(ep->ex);
-    free(ep->log2abs);
-    free(ep);
+    memset(ev, 0, sizeof *ev);
+    fiv_model_source_t *ms = malloc(sizeof *ms);
+    fiv_coef_source_t src;
+    if (!ms) return fiv_err_set(err, FIV_ENOMEM, "out of memory (model source)");
+    int rc = fiv_model_source_init(ms, &src, m, f, err);
+    if (!rc) rc = fiv_eval_poly_init(ev, &src, err);
+    if (rc) {
+        free(ms);
+        return rc;
+    }
+    ((fiv_eval_poly_t *)ev->ctx)->ms = ms;
+    return FIV_OK;
 }
 
-const fiv_cpoly_t *fiv_eval_poly_coeffs(const fiv_eval_poly_t *ep) { return &ep->cur; }
+const fiv_cpoly_t *fiv_eval_poly_coeffs(const fiv_eval_t *ev)
+{
+    const fiv_eval_poly_t *ep = ev->ctx;
+    return &ep->cur;
+}
 
 /* ---- fixed source ---- */
 

@@ -1,253 +1,169 @@
+/* The modal form in plain double (modal.h): the parameters and the sums of the templates
+ * modal_params.h and modal_sums.h over IEEE double arithmetic, and the structured condition number. */
 #include "fiv/modal.h"
 
 #include <math.h>
 #include <stdlib.h>
 
-#include "fiv/charpoly.h"
+#include "modal_internal.h"
 
-int *fiv_modal_multiplicities(const fiv_model_t *m, fiv_func_t f)
+/* ---- double complex, by hand: C99's complex division calls a slow library routine ---- */
+
+static inline fiv_dc_t dc(double re, double im)
 {
-    int *mult = malloc(sizeof(int) * (m->table.n > 0 ? m->table.n : 1));
-    int e1 = f == FIV_FUNC_E1 && m->c.epsN0.d != 0.0;
-    for (size_t j = 0; j < m->table.n; j++)
-        mult[j] = 1 + (e1 && (!m->reduced_poles || fiv_charpoly_double_pole(&m->table.modes[j])));
-    return mult;
+    fiv_dc_t z = {re, im};
+    return z;
 }
 
-/* ---- double ---- */
+static inline fiv_dc_t dc_mul(fiv_dc_t x, fiv_dc_t y) { return dc(x.re * y.re - x.im * y.im, x.re * y.im + x.im * y.re); }
+
+static inline int dc_inv(fiv_dc_t *z, fiv_dc_t x)
+{
+    double q = x.re * x.re + x.im * x.im;
+    if (!(q > 0) || !isfinite(q)) return 0;
+    *z = dc(x.re / q, -x.im / q);
+    return 1;
+}
+
+/* ---- parameters ---- */
+
+#define PM_T fiv_modal_pd_t
+#define PM_R double
+#define PM_R_INIT(x) (*(x) = 0)
+#define PM_R_CLEAR(x) ((void)(x))
+#define PM_SET_NUM(x, num) (*(x) = (num)->d)
+#define PM_SET_PI(x) (*(x) = 3.141592653589793238462643383279502884)
+#define PM_SET_0(x) (*(x) = 0)
+#define PM_MUL(z, x, y) (*(z) = *(x) * *(y))
+#define PM_MUL_2(z, x) (*(z) = 2 * *(x))
+#define PM_INV(z, x) (*(z) = 1 / *(x))
+#define PM_FN params_init
+#define PM_CLEAR_FN params_clear
+#include "modal_params.h"
+
+int fiv_modal_pd_init(fiv_modal_pd_t *p, const fiv_model_t *m, fiv_func_t f, const int *pole, const int *inert)
+{
+    p->own = NULL;
+    return params_init(p, m, f, pole, inert);
+}
+
+void fiv_modal_pd_clear(fiv_modal_pd_t *p) { params_clear(p); }
+
+/* ---- sums ---- */
+
+#define MS_FN sums_d
+#define MS_PARAMS fiv_modal_pd_t
+#define MS_T fiv_dc_t
+#define MS_PT int
+#define MS_SET_0(z) (*(z) = dc(0, 0))
+#define MS_SET_1(z) (*(z) = dc(1, 0))
+#define MS_SET(z, x) (*(z) = *(x))
+#define MS_ADD(z, x, y) (*(z) = dc((x)->re + (y)->re, (x)->im + (y)->im))
+#define MS_SUB(z, x, y) (*(z) = dc((x)->re - (y)->re, (x)->im - (y)->im))
+#define MS_MUL(z, x, y) (*(z) = dc_mul(*(x), *(y)))
+#define MS_ADD_R(z, x, r) (*(z) = dc((x)->re + *(r), (x)->im))
+#define MS_MUL_R(z, x, r) (*(z) = dc((x)->re * *(r), (x)->im * *(r)))
+#define MS_MUL_2(z, x) (*(z) = dc(2 * (x)->re, 2 * (x)->im))
+#define MS_NEG(z, x) (*(z) = dc(-(x)->re, -(x)->im))
+#define MS_INV(z, x) dc_inv((z), *(x))
+#define MS_P_INIT(P) ((void)(P))
+#define MS_P_MUL(P, den) ((void)(P))
+/* |1/den| times den's own conditioning at s: its rounding error relative to |den| */
+#define MS_MAG(m11, m12, m22, j, s, r)                                                                   \
+    do {                                                                                                \
+        double as_ = hypot((s)->re, (s)->im), ar_ = hypot((r)->re, (r)->im);                             \
+        double mr_ = ar_ * (1 + (as_ * as_ + p->b[j] * as_ + p->w2[j]) * ar_);                           \
+        m11 += fabs(p->a11[j]) * mr_;                                                                   \
+        m12 += fabs(p->a12[j]) * mr_;                                                                   \
+        m22 += fabs(p->a22[j]) * mr_;                                                                   \
+    } while (0)
+#define MS_MAG_TOTAL(mag, m11, m12, m22, s)                                                              \
+    do {                                                                                                \
+        double as_ = hypot((s)->re, (s)->im), mD_ = m11 + fabs(p->mu) * m12 + p->inv_kn;                 \
+        if (mag)                                                                                        \
+            *(mag) = p->f == FIV_FUNC_D    ? mD_                                                        \
+                     : p->f == FIV_FUNC_E2 ? 1 + as_ * p->eps * (m22 + p->inv_kt)                       \
+                                           : mD_ + as_ * p->eps * ((m11 + p->inv_kn) * (m22 + p->inv_kt) + m12 * m12); \
+    } while (0)
+#include "modal_sums.h"
+
+int fiv_modal_sums_d(const fiv_modal_pd_t *p, fiv_dc_t s, fiv_modal_out_d_t *out)
+{
+    fiv_dc_t tmp[MS_TEMPS];
+    int P;
+    return sums_d(p, &s, &out->F, &out->dF, &out->L, &P, tmp, &out->Fmag);
+}
+
+/* ---- the public double evaluator ---- */
 
 int fiv_modal_d_init(fiv_modal_d_t *e, const fiv_model_t *m, fiv_func_t f)
 {
     long n = (long)m->table.n;
-    e->n = n;
-    e->f = f;
-    double **arrays[] = {&e->w2, &e->b, &e->a11, &e->a12, &e->a22};
-    for (size_t k = 0; k < 5; k++) *arrays[k] = malloc(sizeof(double) * (size_t)(n > 0 ? n : 1));
+    int *mult = fiv_modal_multiplicities(m, f);
+    int *own = malloc(sizeof(int) * (size_t)(2 * n + 1));
+    if (!mult || !own) {
+        free(mult);
+        free(own);
+        return FIV_ENOMEM;
+    }
     for (long j = 0; j < n; j++) {
         const fiv_mode_t *md = &m->table.modes[j];
-        double w = 6.283185307179586476925286766559 * md->f_hz.d; /* 2 pi f */
-        e->w2[j] = w * w;
-        e->b[j] = 2 * md->zeta.d * w;
-        e->a11[j] = md->a11.d;
-        e->a12[j] = md->a12.d;
-        e->a22[j] = md->a22.d;
+        own[j] = mult[j];
+        own[n + j] = md->a11.d == 0 && md->a12.d == 0 && md->a22.d == 0;
     }
-    e->mu = m->c.mu.d;
-    e->inv_kn = 1.0 / m->c.kn.d; /* 1/inf = 0 */
-    e->inv_kt = 1.0 / m->c.kt.d;
-    e->eps = m->c.epsN0.d;
-    e->mult = fiv_modal_multiplicities(m, f);
-    return 0;
+    free(mult);
+    int rc = params_init(e, m, f, own, own + n);
+    if (rc) {
+        free(own);
+        return rc;
+    }
+    e->own = own;
+    return FIV_OK;
 }
 
 void fiv_modal_d_clear(fiv_modal_d_t *e)
 {
-    free(e->w2);
-    free(e->b);
-    free(e->a11);
-    free(e->a12);
-    free(e->a22);
-    free(e->mult);
+    params_clear(e);
+    free(e->own);
+    e->own = NULL;
 }
+
+static double complex to_c(fiv_dc_t z) { return CMPLX(z.re, z.im); }
 
 void fiv_modal_d_eval(const fiv_modal_d_t *e, double complex s, double complex *F, double complex *dF,
                       double complex *P_mant, long *P_exp, double complex *dlogP)
 {
-    fiv_modal_d_eval_mag(e, s, F, dF, P_mant, P_exp, dlogP, NULL);
-}
-
-void fiv_modal_d_eval_mag(const fiv_modal_d_t *e, double complex s, double complex *F, double complex *dF,
-                          double complex *P_mant, long *P_exp, double complex *dlogP, double *Fmag)
-{
-    double m11 = 0, m12 = 0, m22 = 0, as = cabs(s);
-    double complex S11 = 0, S12 = 0, S22 = 0, dS11 = 0, dS12 = 0, dS22 = 0, L = 0, Pm = 1;
-    long Pe = 0;
-    for (long j = 0; j < e->n; j++) {
-        double complex den = (s + e->b[j]) * s + e->w2[j];
-        double complex dden = 2 * s + e->b[j];
-        double complex r = 1 / den, r2 = -dden * r * r;
-        /* |1/den| times den's own conditioning at s: its rounding error relative to |den| */
-        double mr = cabs(r) * (1 + (as * as + e->b[j] * as + e->w2[j]) * cabs(r));
-        m11 += fabs(e->a11[j]) * mr;
-        m12 += fabs(e->a12[j]) * mr;
-        m22 += fabs(e->a22[j]) * mr;
-        S11 += e->a11[j] * r;
-        S12 += e->a12[j] * r;
-        S22 += e->a22[j] * r;
-        dS11 += e->a11[j] * r2;
-        dS12 += e->a12[j] * r2;
-        dS22 += e->a22[j] * r2;
-        L += e->mult[j] * dden * r;
-        Pm *= e->mult[j] == 2 ? den * den : den;
-        int ex;
-        double big = fmax(fabs(creal(Pm)), fabs(cimag(Pm)));
-        if (big != 0 && isfinite(big)) { /* keep the mantissa near 1 so P never overflows */
-            frexp(big, &ex);
-            Pm = ldexp(creal(Pm), -ex) + I * ldexp(cimag(Pm), -ex);
-            Pe += ex;
+    fiv_modal_out_d_t o;
+    if (!fiv_modal_sums_d(e, dc(creal(s), cimag(s)), &o)) o.F = o.dF = o.L = dc(NAN, NAN);
+    if (F) *F = to_c(o.F);
+    if (dF) *dF = to_c(o.dF);
+    if (dlogP) *dlogP = to_c(o.L);
+    if (P_mant || P_exp) { /* P = prod den_j^m_j, its mantissa kept near 1 so that it never overflows */
+        double complex Pm = 1;
+        long Pe = 0;
+        for (long j = 0; j < e->n; j++) {
+            double complex den = (s + e->b[j]) * s + e->w2[j];
+            for (int q = 0; q < e->pole[j]; q++) Pm *= den;
+            double big = fmax(fabs(creal(Pm)), fabs(cimag(Pm)));
+            if (big != 0 && isfinite(big)) {
+                int ex;
+                frexp(big, &ex);
+                Pm = ldexp(creal(Pm), -ex) + I * ldexp(cimag(Pm), -ex);
+                Pe += ex;
+            }
         }
+        if (P_mant) *P_mant = Pm;
+        if (P_exp) *P_exp = Pe;
     }
-    double complex val, der;
-    double complex D = S11 + e->mu * S12 + e->inv_kn, dD = dS11 + e->mu * dS12;
-    if (e->f == FIV_FUNC_D) {
-        val = D;
-        der = dD;
-    } else if (e->f == FIV_FUNC_E2) {
-        double complex B = S22 + e->inv_kt;
-        val = 1 + s * e->eps * B;
-        der = e->eps * B + s * e->eps * dS22;
-    } else {
-        double complex A = S11 + e->inv_kn, B = S22 + e->inv_kt;
-        double complex G = A * B - S12 * S12;
-        double complex dG = dS11 * B + A * dS22 - 2 * S12 * dS12;
-        val = D + s * e->eps * G;
-        der = dD + e->eps * G + s * e->eps * dG;
-    }
-    if (Fmag) {
-        double mD = m11 + fabs(e->mu) * m12 + e->inv_kn;
-        if (e->f == FIV_FUNC_D) *Fmag = mD;
-        else if (e->f == FIV_FUNC_E2) *Fmag = 1 + as * e->eps * (m22 + e->inv_kt);
-        else *Fmag = mD + as * e->eps * ((m11 + e->inv_kn) * (m22 + e->inv_kt) + m12 * m12);
-    }
-    if (F) *F = val;
-    if (dF) *dF = der;
-    if (P_mant) *P_mant = Pm;
-    if (P_exp) *P_exp = Pe;
-    if (dlogP) *dlogP = L;
 }
-
-/* ---- multiprecision ---- */
-
-int fiv_modal_mp_init(fiv_modal_mp_t *e, const fiv_model_t *m, fiv_func_t f, mpfr_prec_t prec)
-{
-    long n = (long)m->table.n;
-    e->n = n;
-    e->f = f;
-    e->prec = prec;
-    mpfr_t **arrays[] = {&e->w2, &e->b, &e->a11, &e->a12, &e->a22};
-    for (size_t k = 0; k < 5; k++) {
-        *arrays[k] = malloc(sizeof(mpfr_t) * (size_t)(n > 0 ? n : 1));
-        for (long j = 0; j < n; j++) mpfr_init2((*arrays[k])[j], prec);
-    }
-    mpfr_t w;
-    mpfr_init2(w, prec);
-    for (long j = 0; j < n; j++) {
-        const fiv_mode_t *md = &m->table.modes[j];
-        fiv_num_get_mpfr(w, &md->f_hz);
-        mpfr_const_pi(e->b[j], MPFR_RNDN);
-        mpfr_mul(w, w, e->b[j], MPFR_RNDN);
-        mpfr_mul_2ui(w, w, 1, MPFR_RNDN);
-        mpfr_sqr(e->w2[j], w, MPFR_RNDN);
-        fiv_num_get_mpfr(e->b[j], &md->zeta);
-        mpfr_mul(e->b[j], e->b[j], w, MPFR_RNDN);
-        mpfr_mul_2ui(e->b[j], e->b[j], 1, MPFR_RNDN);
-        fiv_num_get_mpfr(e->a11[j], &md->a11);
-        fiv_num_get_mpfr(e->a12[j], &md->a12);
-        fiv_num_get_mpfr(e->a22[j], &md->a22);
-    }
-    mpfr_clear(w);
-    mpfr_inits2(prec, e->mu, e->inv_kn, e->inv_kt, e->eps, (mpfr_ptr)0);
-    fiv_num_get_mpfr(e->mu, &m->c.mu);
-    fiv_num_get_mpfr(e->eps, &m->c.epsN0);
-    fiv_num_get_mpfr(e->inv_kn, &m->c.kn);
-    fiv_num_get_mpfr(e->inv_kt, &m->c.kt);
-    mpfr_ui_div(e->inv_kn, 1, e->inv_kn, MPFR_RNDN);
-    mpfr_ui_div(e->inv_kt, 1, e->inv_kt, MPFR_RNDN);
-    e->mult = fiv_modal_multiplicities(m, f);
-    return 0;
-}
-
-void fiv_modal_mp_clear(fiv_modal_mp_t *e)
-{
-    mpfr_t *arrays[] = {e->w2, e->b, e->a11, e->a12, e->a22};
-    for (size_t k = 0; k < 5; k++) {
-        for (long j = 0; j < e->n; j++) mpfr_clear(arrays[k][j]);
-        free(arrays[k]);
-    }
-    mpfr_clears(e->mu, e->inv_kn, e->inv_kt, e->eps, (mpfr_ptr)0);
-    free(e->mult);
-}
-
-void fiv_modal_mp_eval(const fiv_modal_mp_t *e, const mpc_t s, mpc_ptr F, mpc_ptr dF, mpc_ptr P, mpc_ptr dP)
-{
-    mpfr_prec_t p = e->prec;
-    enum { S11, S12, S22, D11, D12, D22, L, PP, DEN, DDEN, R, R2, T, A, B, G, DG, U, NT };
-    mpc_t v[NT];
-    for (int k = 0; k < NT; k++) mpc_init2(v[k], p), mpc_set_ui(v[k], 0, MPC_RNDNN);
-    mpc_set_ui(v[PP], 1, MPC_RNDNN);
-    for (long j = 0; j < e->n; j++) {
-        mpc_add_fr(v[DEN], s, e->b[j], MPC_RNDNN);       /* den = (s + b) s + w2 */
-        mpc_mul(v[DEN], v[DEN], s, MPC_RNDNN);
-        mpc_add_fr(v[DEN], v[DEN], e->w2[j], MPC_RNDNN);
-        mpc_mul_2ui(v[DDEN], s, 1, MPC_RNDNN);           /* den' = 2 s + b */
-        mpc_add_fr(v[DDEN], v[DDEN], e->b[j], MPC_RNDNN);
-        mpc_ui_div(v[R], 1, v[DEN], MPC_RNDNN);
-        mpc_sqr(v[R2], v[R], MPC_RNDNN);
-        mpc_mul(v[R2], v[R2], v[DDEN], MPC_RNDNN);
-        mpc_neg(v[R2], v[R2], MPC_RNDNN);                /* -den'/den^2 */
-        const mpfr_t *a[3] = {&e->a11[j], &e->a12[j], &e->a22[j]};
-        for (int q = 0; q < 3; q++) {
-            mpc_mul_fr(v[T], v[R], *a[q], MPC_RNDNN);
-            mpc_add(v[S11 + q], v[S11 + q], v[T], MPC_RNDNN);
-            mpc_mul_fr(v[T], v[R2], *a[q], MPC_RNDNN);
-            mpc_add(v[D11 + q], v[D11 + q], v[T], MPC_RNDNN);
-        }
-        mpc_mul(v[T], v[DDEN], v[R], MPC_RNDNN);
-        mpc_mul_ui(v[T], v[T], (unsigned long)e->mult[j], MPC_RNDNN);
-        mpc_add(v[L], v[L], v[T], MPC_RNDNN);
-        for (int q = 0; q < e->mult[j]; q++) mpc_mul(v[PP], v[PP], v[DEN], MPC_RNDNN);
-    }
-    /* D = S11 + mu S12 + 1/kn and D' into A, B */
-    mpc_mul_fr(v[A], v[S12], e->mu, MPC_RNDNN);
-    mpc_add(v[A], v[A], v[S11], MPC_RNDNN);
-    mpc_add_fr(v[A], v[A], e->inv_kn, MPC_RNDNN);
-    mpc_mul_fr(v[B], v[D12], e->mu, MPC_RNDNN);
-    mpc_add(v[B], v[B], v[D11], MPC_RNDNN);
-    if (e->f == FIV_FUNC_E2) {
-        mpc_add_fr(v[U], v[S22], e->inv_kt, MPC_RNDNN);  /* S22 + 1/kt */
-        mpc_mul_fr(v[U], v[U], e->eps, MPC_RNDNN);       /* eps (S22 + 1/kt) */
-        mpc_mul(v[A], v[U], s, MPC_RNDNN);
-        mpc_add_ui(v[A], v[A], 1, MPC_RNDNN);
-        mpc_mul_fr(v[B], v[D22], e->eps, MPC_RNDNN);
-        mpc_mul(v[B], v[B], s, MPC_RNDNN);
-        mpc_add(v[B], v[B], v[U], MPC_RNDNN);
-    } else if (e->f == FIV_FUNC_E1) {
-        /* G = (S11 + 1/kn)(S22 + 1/kt) - S12^2, G' = S11'(S22 + 1/kt) + (S11 + 1/kn) S22' - 2 S12 S12' */
-        mpc_add_fr(v[S11], v[S11], e->inv_kn, MPC_RNDNN);
-        mpc_add_fr(v[S22], v[S22], e->inv_kt, MPC_RNDNN);
-        mpc_mul(v[G], v[S11], v[S22], MPC_RNDNN);
-        mpc_sqr(v[T], v[S12], MPC_RNDNN);
-        mpc_sub(v[G], v[G], v[T], MPC_RNDNN);
-        mpc_mul(v[DG], v[D11], v[S22], MPC_RNDNN);
-        mpc_mul(v[T], v[S11], v[D22], MPC_RNDNN);
-        mpc_add(v[DG], v[DG], v[T], MPC_RNDNN);
-        mpc_mul(v[T], v[S12], v[D12], MPC_RNDNN);
-        mpc_mul_2ui(v[T], v[T], 1, MPC_RNDNN);
-        mpc_sub(v[DG], v[DG], v[T], MPC_RNDNN);
-        mpc_mul_fr(v[G], v[G], e->eps, MPC_RNDNN);       /* eps G */
-        mpc_mul_fr(v[DG], v[DG], e->eps, MPC_RNDNN);     /* eps G' */
-        mpc_mul(v[T], v[G], s, MPC_RNDNN);
-        mpc_add(v[A], v[A], v[T], MPC_RNDNN);            /* E1 = D + s eps G */
-        mpc_mul(v[T], v[DG], s, MPC_RNDNN);
-        mpc_add(v[B], v[B], v[T], MPC_RNDNN);
-        mpc_add(v[B], v[B], v[G], MPC_RNDNN);            /* E1' = D' + eps G + s eps G' */
-    }
-    if (F) mpc_set(F, v[A], MPC_RNDNN);
-    if (dF) mpc_set(dF, v[B], MPC_RNDNN);
-    if (P) mpc_set(P, v[PP], MPC_RNDNN);
-    if (dP) mpc_mul(dP, v[PP], v[L], MPC_RNDNN);
-    for (int k = 0; k < NT; k++) mpc_clear(v[k]);
-}
-
 /* Structured condition number of a root z of p = F Pf against relative perturbations of every model
  * parameter theta (a11, a12, a22, w and zeta of each mode, mu, 1/kn, 1/kt, epsN0):
  *   kappa_modal = sum_theta |theta dp/dtheta| / (|z| |p'(z)|),
  * with everything divided by Pf (a common factor): dp/dtheta / Pf = dF/dtheta + F (dPf/dtheta) / Pf. */
 double fiv_modal_cond_d(const fiv_modal_d_t *e, double complex s)
 {
-    double complex S11 = 0, S12 = 0, S22 = 0, F, dF, Pm, L;
-    long Pe;
-    fiv_modal_d_eval(e, s, &F, &dF, &Pm, &Pe, &L);
+    double complex S11 = 0, S12 = 0, S22 = 0, F, dF, L;
+    fiv_modal_d_eval(e, s, &F, &dF, NULL, NULL, &L);
     for (long j = 0; j < e->n; j++) {
         double complex r = 1 / ((s + e->b[j]) * s + e->w2[j]);
         S11 += e->a11[j] * r, S12 += e->a12[j] * r, S22 += e->a22[j] * r;
@@ -265,7 +181,7 @@ double fiv_modal_cond_d(const fiv_modal_d_t *e, double complex s)
         sum += cabs(e->a11[j] * d11) + cabs(e->a12[j] * d12) + cabs(e->a22[j] * d22);
         /* d/d den_j of F (through the sums) and of Pf (order mult_j), then den's dependence on w, zeta */
         double complex dFden = -(d11 * e->a11[j] + d12 * e->a12[j] + d22 * e->a22[j]) * r;
-        double complex dpden = dFden + F * e->mult[j] * r;
+        double complex dpden = dFden + F * e->pole[j] * r;
         sum += cabs(w * dpden * (2 * zeta * s + 2 * w)) + cabs(zeta * dpden * 2 * w * s);
     }
     if (!E2) sum += cabs(e->mu * S12) + cabs(e->inv_kn * (1 + (E1 ? se * B : 0)));

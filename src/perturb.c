@@ -14,6 +14,7 @@
 #include "fiv/charpoly.h"
 #include "fiv/eval_modal.h"
 #include "fiv/eval_poly.h"
+#include "fiv/evaluator.h"
 #include "fiv/modal.h"
 #include "fiv/sources.h"
 
@@ -55,35 +56,52 @@ int fiv_model_vary(fiv_model_t *dst, const fiv_model_t *src, const char *name, d
     return FIV_OK;
 }
 
-/* Solves src's polynomial from the start points; roots in start order into z (n of them). */
-static int solve_from(double complex *z, char *unc, const fiv_coef_source_t *src, const double complex *start,
-                      long n, long digits)
+/* Solves ev's polynomial from the nominal roots: root i < ev->degree of the result continues nominal[i]
+ * (the engine keeps its start points' order); the rest (known or exact zero roots) take the nominal
+ * indices left over, nearest first. z and unc receive n values in nominal order. */
+static int solve_from(double complex *z, char *unc, const fiv_eval_t *ev, const double complex *nominal, long n,
+                      long digits)
 {
-    fiv_eval_poly_t *ep;
-    fiv_eval_t ev;
+    long it = ev->degree;
+    if (it > n) return -1;
     fiv_err_t err;
-    if (fiv_eval_poly_new(&ep, &ev, src, &err)) return -1;
-    long it = ev.degree;
     mpc_t *st = malloc(sizeof(mpc_t) * (size_t)(it > 0 ? it : 1));
-    for (long i = 0; i < it; i++) mpc_init2(st[i], 53), mpc_set_dc(st[i], start[i < n ? i : n - 1], MPC_RNDNN);
+    char *taken = calloc((size_t)(n > 0 ? n : 1), 1);
+    if (!st || !taken) {
+        free(st);
+        free(taken);
+        return -1;
+    }
+    for (long i = 0; i < it; i++) mpc_init2(st[i], 53), mpc_set_dc(st[i], nominal[i], MPC_RNDNN);
     fiv_roots_opts_t o;
     fiv_roots_opts_default(&o);
     o.digits = digits;
     o.start = st;
     o.start_n = it;
     fiv_roots_t r;
-    int rc = fiv_roots_solve(&r, &ev, &o, &err);
+    int rc = fiv_roots_find(&r, ev, &o, &err);
     if (!rc) {
-        for (long i = 0; i < n && i < r.n; i++) {
+        for (long i = 0; i < n; i++) z[i] = NAN, unc[i] = 1;
+        for (long i = 0; i < it && i < r.n; i++) {
             z[i] = mpc_get_dc(r.r[i].z, MPC_RNDNN);
             unc[i] = r.r[i].status != FIV_ROOT_OK;
+            taken[i] = 1;
         }
-        for (long i = r.n; i < n; i++) z[i] = NAN, unc[i] = 1;
+        for (long i = it; i < r.n; i++) {
+            double complex w = mpc_get_dc(r.r[i].z, MPC_RNDNN);
+            long best = -1;
+            for (long j = 0; j < n; j++)
+                if (!taken[j] && (best < 0 || cabs(nominal[j] - w) < cabs(nominal[best] - w))) best = j;
+            if (best < 0) break;
+            taken[best] = 1;
+            z[best] = w;
+            unc[best] = r.r[i].status != FIV_ROOT_OK && r.r[i].status != FIV_ROOT_CLUSTER;
+        }
         fiv_roots_clear(&r);
     }
     for (long i = 0; i < it; i++) mpc_clear(st[i]);
     free(st);
-    fiv_eval_poly_free(ep);
+    free(taken);
     return rc;
 }
 
@@ -124,8 +142,11 @@ static int run_task(const task_t *tk, double complex *z, char *unc, const fiv_mo
         mpfr_clear(one);
         fiv_fixed_source_t fs;
         fiv_coef_source_t src;
+        fiv_eval_t ev;
         fiv_fixed_source_init(&fs, &src, &q, "perturbed coefficients");
-        rc = solve_from(z, unc, &src, nominal, n, o->digits);
+        rc = fiv_eval_poly_init(&ev, &src, &err);
+        if (!rc) rc = solve_from(z, unc, &ev, nominal, n, o->digits);
+        if (!rc) fiv_eval_clear(&ev);
         fiv_fixed_source_clear(&fs);
         fiv_cpoly_clear(&q);
         return rc;
@@ -143,10 +164,12 @@ static int run_task(const task_t *tk, double complex *z, char *unc, const fiv_mo
                 fiv_num_from_double(x[q], x[q]->d + tk->delta[4 * j + (size_t)q] * half_last_digit(x[q]->text));
         }
     }
-    fiv_model_source_t ms;
-    fiv_coef_source_t src;
-    rc = fiv_model_source_init(&ms, &src, &v, f, &err);
-    if (!rc) rc = solve_from(z, unc, &src, nominal, n, o->digits);
+    fiv_eval_t ev;
+    rc = fiv_eval_model_init(&ev, &v, f, FIV_EVAL_AUTO, NULL, NULL, &err);
+    if (!rc) {
+        rc = solve_from(z, unc, &ev, nominal, n, o->digits);
+        fiv_eval_clear(&ev);
+    }
     fiv_model_clear(&v);
     return rc;
 }
@@ -160,7 +183,7 @@ static void double_digits(double *digits, const fiv_perturb_t *r, fiv_eval_t *ev
     fiv_roots_t d;
     fiv_err_t err;
     for (long i = 0; i < r->n; i++) digits[i] = NAN;
-    if (fiv_roots_solve(&d, ev, &o, &err)) return;
+    if (fiv_roots_find(&d, ev, &o, &err)) return;
     for (long i = 0; i < r->n; i++) {
         double best = INFINITY;
         for (long j = 0; j < d.n; j++) best = fmin(best, cabs(mpc_get_dc(d.r[j].z, MPC_RNDNN) - r->nominal[i]));
@@ -176,11 +199,10 @@ static void compare_double(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f,
     r->digits_modal_double = malloc(sizeof(double) * (size_t)(r->n + 1));
     r->digits_monomial_double = malloc(sizeof(double) * (size_t)(r->n + 1));
     fiv_err_t err;
-    fiv_eval_modal_t *em;
     fiv_eval_t ev;
-    if (fiv_eval_modal_new(&em, &ev, m, f, &err) == 0) {
+    if (fiv_eval_modal_init(&ev, m, f, &err) == 0) {
         double_digits(r->digits_modal_double, r, &ev);
-        fiv_eval_modal_free(em);
+        fiv_eval_clear(&ev);
     } else {
         for (long i = 0; i < r->n; i++) r->digits_modal_double[i] = NAN;
     }
@@ -190,10 +212,9 @@ static void compare_double(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f,
     fiv_fixed_source_t fs;
     fiv_coef_source_t src;
     fiv_fixed_source_init(&fs, &src, &q, "double-rounded coefficients");
-    fiv_eval_poly_t *ep;
-    if (fiv_eval_poly_new(&ep, &ev, &src, &err) == 0) {
+    if (fiv_eval_poly_init(&ev, &src, &err) == 0) {
         double_digits(r->digits_monomial_double, r, &ev);
-        fiv_eval_poly_free(ep);
+        fiv_eval_clear(&ev);
     } else {
         for (long i = 0; i < r->n; i++) r->digits_monomial_double[i] = NAN;
     }
@@ -237,6 +258,36 @@ static double complex dz_dtheta(const fiv_model_t *m, fiv_func_t f, const fiv_va
     return out;
 }
 
+/* The coefficient condition number sum |c_k||z|^k / (|z||p'(z)|) of the full expanded polynomial c
+ * (the one the noise trials perturb) at z, by Horner at 64 bits. */
+static double coef_cond(const fiv_cpoly_t *c, double complex z)
+{
+    mpc_t zz, v, dv;
+    mpfr_t az, mag, a;
+    mpc_init2(zz, 64), mpc_init2(v, 64), mpc_init2(dv, 64);
+    mpfr_inits2(64, az, mag, a, (mpfr_ptr)0);
+    mpc_set_dc(zz, z, MPC_RNDNN);
+    mpc_abs(az, zz, MPFR_RNDN);
+    mpc_set_ui(v, 0, MPC_RNDNN), mpc_set_ui(dv, 0, MPC_RNDNN);
+    mpfr_set_zero(mag, 1);
+    for (long k = c->degree; k >= 0; k--) {
+        mpc_mul(dv, dv, zz, MPC_RNDNN);
+        mpc_add(dv, dv, v, MPC_RNDNN);
+        mpc_mul(v, v, zz, MPC_RNDNN);
+        mpc_add(v, v, c->c[k], MPC_RNDNN);
+        mpc_abs(a, c->c[k], MPFR_RNDN);
+        mpfr_mul(mag, mag, az, MPFR_RNDN);
+        mpfr_add(mag, mag, a, MPFR_RNDN);
+    }
+    mpc_abs(a, dv, MPFR_RNDN);
+    mpfr_mul(a, a, az, MPFR_RNDN);
+    mpfr_div(mag, mag, a, MPFR_RNDN);
+    double out = mpfr_get_d(mag, MPFR_RNDN);
+    mpc_clear(zz), mpc_clear(v), mpc_clear(dv);
+    mpfr_clears(az, mag, a, (mpfr_ptr)0);
+    return out;
+}
+
 static double param_value(const fiv_model_t *m, const char *name)
 {
     if (!strcmp(name, "mu")) return m->c.mu.d;
@@ -256,23 +307,22 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
         if (fiv_model_vary(&t, m, o->vary[k].name, o->vary[k].lo, err)) return FIV_EINPUT;
         fiv_model_clear(&t);
     }
-    /* nominal roots of the exact model, and its coefficients at 128 bits for the noise trials */
+    /* nominal roots of the exact model (the evaluator the library chooses), the coefficient condition
+     * numbers and the coefficients at 128 bits for the noise trials from its expansion */
     fiv_model_source_t ms;
     fiv_coef_source_t src;
     int rc = fiv_model_source_init(&ms, &src, m, f, err);
     if (rc) return rc;
-    fiv_eval_poly_t *ep;
-    fiv_eval_t ev;
-    if ((rc = fiv_eval_poly_new(&ep, &ev, &src, err))) return rc;
     fiv_roots_opts_t ro;
     fiv_roots_opts_default(&ro);
     ro.digits = o->digits;
     fiv_roots_t nom;
-    if ((rc = fiv_roots_solve(&nom, &ev, &ro, err))) {
-        fiv_eval_poly_free(ep);
+    if ((rc = fiv_roots_of_model(&nom, m, f, FIV_EVAL_AUTO, &ro, NULL, err))) return rc;
+    fiv_cpoly_t exact;
+    if ((rc = src.get(src.ctx, &exact, 128, err))) {
+        fiv_roots_clear(&nom);
         return rc;
     }
-    fiv_eval_poly_free(ep);
     long n = nom.n;
     r->n = n;
     r->nominal = malloc(sizeof(double complex) * (size_t)n);
@@ -287,14 +337,12 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
     for (long i = 0; i < n; i++) {
         r->nominal[i] = mpc_get_dc(nom.r[i].z, MPC_RNDNN);
         r->nominal_radius[i] = mpfr_get_d(nom.r[i].radius, MPFR_RNDU);
-        r->kappa[i] = nom.r[i].cond;
+        r->kappa[i] = coef_cond(&exact, r->nominal[i]);
         r->pred_numerical[i] = r->kappa[i] * o->noise * cabs(r->nominal[i]);
         r->kappa_modal[i] = fiv_modal_cond_d(&md, r->nominal[i]);
     }
     fiv_modal_d_clear(&md);
     fiv_roots_clear(&nom);
-    fiv_cpoly_t exact;
-    src.get(src.ctx, &exact, 128, err);
 
     /* the tasks, with every random number drawn here, serially */
     long nphys = o->nvary * o->samples, ntab = o->table_rounding ? (o->table_samples ? o->table_samples : o->trials) : 0;

@@ -1,14 +1,64 @@
-/* Pieces of the Aberth engine shared by its source files: internal, so under src/, not include/. */
+/* Pieces of the Aberth engine shared by its source files: internal, so under src/, not include/.
+ *   roots.c         the driver (find, validate), judging and results
+ *   roots_double.c  the double-precision stage
+ *   roots_fp.c      the double-double tier: refinement and rigorous floating-point discs
+ *   roots_mp.c      the multiprecision stages
+ *   roots_radii.c   inclusion discs and their components, from MPFR or double-double data
+ *   roots_start.c   start points from a Newton polygon (for evaluators on coefficients) */
 #ifndef FIV_ROOTS_INTERNAL_H
 #define FIV_ROOTS_INTERNAL_H
+
+#include <complex.h> /* before mpc.h, which then declares mpc_get_dc */
 
 #include "fiv/ball.h"
 #include "fiv/roots.h"
 
 /* Start points from the Newton polygon (upper convex hull of (k, log2|c_k|)): for each hull edge
  * from i to j, j - i points on the circle of radius 2^((l_i - l_j)/(j - i)). Each point is given as
- * log2 of its modulus and its angle, so radii beyond double's range are fine. */
-void fiv_start_points(double *log2r, double *angle, const double *log2c, long n);
+ * log2 of its modulus and its angle, so radii beyond double's range are fine. Returns FIV_OK or
+ * FIV_ENOMEM. */
+int fiv_start_points(double *log2r, double *angle, const double *log2c, long n);
+
+/* The larger precision of z's two parts (mpc_get_prec says 0 when they differ). */
+static inline mpfr_prec_t fiv_mpc_prec(const mpc_t z)
+{
+    mpfr_prec_t a = mpfr_get_prec(mpc_realref(z)), b = mpfr_get_prec(mpc_imagref(z));
+    return a > b ? a : b;
+}
+
+/* ---- the engine's working state ---- */
+
+typedef struct {
+    long n;
+    mpc_t *z;          /* approximations, exactly (the double-double tier's values are held exactly);
+                        * both parts of each always at one precision */
+    mpfr_t *ub;        /* upper bound on |exact p(z_i)| at the last evaluation */
+    mpfr_t *dpabs;     /* |p'(z_i)| at the last evaluation (for cond) */
+    char *final;       /* certified to the goal: no more work */
+    char *at_noise;    /* |p(z_i)| within the evaluation error at the current precision */
+    char *fresh;       /* ub[i] belongs to the current z[i] */
+    char *cluster_met; /* levels at which its cluster's disc already met the goal */
+    long *partner;     /* real coefficients: the conjugate partner (i itself: kept real; -1: none) */
+    char *slave;       /* the conjugate of its partner, never evaluated: p(conj z) = conj p(z) */
+    mpfr_prec_t prec;
+    long iterations;
+} fiv_state_t;
+
+int fiv_state_init(fiv_state_t *s, long n, mpfr_prec_t prec);
+void fiv_state_clear(fiv_state_t *s);
+/* Raises the precision of every approximation to at least prec (the values are kept exactly). */
+void fiv_state_raise_prec(fiv_state_t *s, mpfr_prec_t prec);
+/* Real coefficients: pairs approximations into exact conjugates (see roots.c). */
+int fiv_state_pair_conjugates(fiv_state_t *s);
+/* The slave of a pair takes its master's state, conjugated (zd: double copies to update, or NULL). */
+void fiv_state_follow_partner(fiv_state_t *s, long i, double complex *zd);
+
+/* ---- stages ---- */
+
+/* Aberth in double, Gauss-Seidel order, from z (n points) in place. Returns 0, or -1 when the evaluator
+ * cannot work in double there. */
+int fiv_double_stage(double complex *z, long n, const fiv_eval_t *ev, long max_sweeps, long *iters,
+                     int *converged_count);
 
 /* Inclusion discs and their connected components. */
 typedef struct {
@@ -19,11 +69,38 @@ typedef struct {
     long *comp_size;
 } fiv_discs_t;
 
-void fiv_discs_init(fiv_discs_t *d, long n);
+int fiv_discs_init(fiv_discs_t *d, long n);
 void fiv_discs_clear(fiv_discs_t *d);
 /* r_i = n ub_i / (lead_lo prod_{j != i} |z_i - z_j|), then components of overlapping discs. */
-void fiv_discs_compute(fiv_discs_t *d, mpc_t *z, mpfr_t *ub, const mpfr_t lead_lo);
+int fiv_discs_compute(fiv_discs_t *d, mpc_t *z, mpfr_t *ub, const mpfr_t lead_lo);
+/* The same from double-double approximations and extended-magnitude bounds; rad receives the radii
+ * as extended magnitudes (d->radius and d->radius_d hold them too). */
+int fiv_discs_compute_dd(fiv_discs_t *d, fiv_xd_t *rad, const fiv_ddc_t *z, const fiv_xd_t *ub, fiv_xd_t lead_lo);
 /* Does D(c, r) meet any disc other than those of component `comp`? */
 int fiv_discs_meets_other(const fiv_discs_t *d, mpc_t *z, const mpc_t c, const mpfr_t r, long comp);
+
+/* The floating-point tier (roots_fp.c): from the double stage's approximations in s (z at 53 bits),
+ * refines them in double-double and certifies in floating point; on return s->z, s->ub, s->dpabs hold
+ * exact values for every root, s->final marks those that meet the goal, and d their discs. Returns
+ * the number of roots left, or -1 when the tier could not run (s is then as it was). refine = 0: the
+ * approximations are judged as they stand (double_only, validation). */
+long fiv_fp_stage(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o, int refine,
+                  fiv_err_t *err, int *rc);
+
+/* The multiprecision stages (roots_mp.c): Aberth sweeps at s->prec over the roots not final, until
+ * each is at its noise level or max_sweeps is reached (ub then describes every approximation); the
+ * first level's precision, from one 64-bit evaluation of each root left (what 64 bits leave of its
+ * relative radius, and the digits asked); the next level's, from the worst disc left; and the release
+ * of roots kept on the real axis that did not converge there (half of a close complex pair). */
+int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, long max_sweeps);
+mpfr_prec_t fiv_mp_first_prec(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, fiv_err_t *err,
+                              int *rc);
+mpfr_prec_t fiv_mp_next_prec(const fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o);
+void fiv_mp_release_stuck_reals(fiv_state_t *s);
+
+/* Judging (roots.c): marks final the roots that meet the goal; returns the number left. */
+long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o);
+/* Certified significant digits of a disc D(z, r). */
+double fiv_disc_digits(const mpc_t z, const mpfr_t r);
 
 #endif

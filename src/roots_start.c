@@ -1,3 +1,4 @@
+/* Start points from the Newton polygon of the coefficients' magnitudes (roots_internal.h). */
 #include "roots_internal.h"
 
 #include <math.h>
@@ -21,9 +22,10 @@ static long upper_hull(long *hull, const double *log2c, long n)
     return h;
 }
 
-void fiv_start_points(double *log2r, double *angle, const double *log2c, long n)
+int fiv_start_points(double *log2r, double *angle, const double *log2c, long n)
 {
     long *hull = malloc(sizeof(long) * (size_t)(n + 1));
+    if (!hull) return FIV_ENOMEM;
     long h = upper_hull(hull, log2c, n);
     const double two_pi = 6.283185307179586476925286766559;
     long idx = 0;
@@ -40,4 +42,5 @@ void fiv_start_points(double *log2r, double *angle, const double *log2c, long n)
         }
     }
     free(hull);
+    return FIV_OK;
 }

@@ -2,9 +2,12 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "fiv/charpoly.h"
 #include "fiv/eval_poly.h"
+#include "fiv/evaluator.h"
 #include "fiv/rootset.h"
 #include "fiv/sources.h"
+#include "modal_internal.h"
 
 static int alloc_set(fiv_rootset_t *rs, long n)
 {
@@ -16,29 +19,17 @@ static int alloc_set(fiv_rootset_t *rs, long n)
     return rs->z && rs->radius && rs->status ? FIV_OK : FIV_ENOMEM;
 }
 
-int fiv_rootset_solve_source(fiv_rootset_t *rs, const fiv_coef_source_t *src, long digits,
-                             const double complex *start, long start_n, fiv_err_t *err)
+/* The engine on ev, from start when it has one point per iterated root, into rs. */
+static int solve_ev(fiv_rootset_t *rs, const fiv_eval_t *ev, long digits, const double complex *start, long start_n,
+                    fiv_err_t *err)
 {
-    rs->n = 0;
-    rs->z = NULL, rs->radius = NULL, rs->status = NULL;
-    rs->iterated = 0;
-    rs->prec_max = 0;
-    if (src->degree <= 0) /* a constant has no roots (e.g. one mode, rigid contact, D): none to report */
-        return alloc_set(rs, 0) ? fiv_err_set(err, FIV_ENOMEM, "out of memory") : FIV_OK;
-    fiv_eval_poly_t *ep;
-    fiv_eval_t ev;
-    int rc = fiv_eval_poly_new(&ep, &ev, src, err);
-    if (rc) return rc;
     fiv_roots_opts_t o;
     fiv_roots_opts_default(&o);
     o.digits = digits;
     mpc_t *st = NULL;
-    if (start && start_n == ev.degree && ev.degree > 0) {
+    if (start && start_n == ev->degree && ev->degree > 0) {
         st = malloc(sizeof(mpc_t) * (size_t)start_n);
-        if (!st) {
-            fiv_eval_poly_free(ep);
-            return fiv_err_set(err, FIV_ENOMEM, "out of memory");
-        }
+        if (!st) return fiv_err_set(err, FIV_ENOMEM, "out of memory");
         for (long i = 0; i < start_n; i++) {
             mpc_init2(st[i], 53);
             mpc_set_dc(st[i], start[i], MPC_RNDNN);
@@ -47,25 +38,45 @@ int fiv_rootset_solve_source(fiv_rootset_t *rs, const fiv_coef_source_t *src, lo
         o.start_n = start_n;
     }
     fiv_roots_t r;
-    rc = fiv_roots_solve(&r, &ev, &o, err);
+    int rc = fiv_roots_find(&r, ev, &o, err);
     if (st) {
         for (long i = 0; i < start_n; i++) mpc_clear(st[i]);
         free(st);
     }
-    if (!rc) {
-        if (alloc_set(rs, r.n)) rc = fiv_err_set(err, FIV_ENOMEM, "out of memory");
-        else {
-            rs->iterated = ev.degree;
-            rs->prec_max = r.prec_max;
-            for (long i = 0; i < r.n; i++) {
-                rs->z[i] = mpc_get_dc(r.r[i].z, MPC_RNDNN);
-                rs->radius[i] = mpfr_get_d(r.r[i].radius, MPFR_RNDU);
-                rs->status[i] = r.r[i].status;
-            }
+    if (rc) return rc;
+    if (alloc_set(rs, r.n)) rc = fiv_err_set(err, FIV_ENOMEM, "out of memory");
+    else {
+        rs->iterated = ev->degree;
+        rs->prec_max = r.prec_max;
+        for (long i = 0; i < r.n; i++) {
+            rs->z[i] = mpc_get_dc(r.r[i].z, MPC_RNDNN);
+            rs->radius[i] = mpfr_get_d(r.r[i].radius, MPFR_RNDU);
+            rs->status[i] = r.r[i].status;
         }
-        fiv_roots_clear(&r);
     }
-    fiv_eval_poly_free(ep);
+    fiv_roots_clear(&r);
+    return rc;
+}
+
+static void rootset_empty(fiv_rootset_t *rs)
+{
+    rs->n = 0;
+    rs->z = NULL, rs->radius = NULL, rs->status = NULL;
+    rs->iterated = 0;
+    rs->prec_max = 0;
+}
+
+int fiv_rootset_solve_source(fiv_rootset_t *rs, const fiv_coef_source_t *src, long digits,
+                             const double complex *start, long start_n, fiv_err_t *err)
+{
+    rootset_empty(rs);
+    if (src->degree <= 0) /* a constant has no roots (e.g. one mode, rigid contact, D): none to report */
+        return alloc_set(rs, 0) ? fiv_err_set(err, FIV_ENOMEM, "out of memory") : FIV_OK;
+    fiv_eval_t ev;
+    int rc = fiv_eval_poly_init(&ev, src, err);
+    if (rc) return rc;
+    rc = solve_ev(rs, &ev, digits, start, start_n, err);
+    fiv_eval_clear(&ev);
     if (rc) fiv_rootset_clear(rs);
     return rc;
 }
@@ -73,13 +84,16 @@ int fiv_rootset_solve_source(fiv_rootset_t *rs, const fiv_coef_source_t *src, lo
 int fiv_rootset_solve(fiv_rootset_t *rs, const fiv_model_t *m, fiv_func_t f, long digits,
                       const double complex *start, long start_n, fiv_err_t *err)
 {
-    fiv_model_source_t ms;
-    fiv_coef_source_t src;
-    rs->n = 0;
-    rs->z = NULL, rs->radius = NULL, rs->status = NULL;
-    int rc = fiv_model_source_init(&ms, &src, m, f, err);
+    rootset_empty(rs);
+    if (fiv_charpoly_degree(m, f) <= 0)
+        return alloc_set(rs, 0) ? fiv_err_set(err, FIV_ENOMEM, "out of memory") : FIV_OK;
+    fiv_eval_t ev;
+    int rc = fiv_eval_model_init(&ev, m, f, FIV_EVAL_AUTO, NULL, NULL, err);
     if (rc) return rc;
-    return fiv_rootset_solve_source(rs, &src, digits, start, start_n, err);
+    rc = solve_ev(rs, &ev, digits, start, start_n, err);
+    fiv_eval_clear(&ev);
+    if (rc) fiv_rootset_clear(rs);
+    return rc;
 }
 
 void fiv_rootset_clear(fiv_rootset_t *rs)
@@ -100,18 +114,9 @@ long fiv_rootset_uncertified(const fiv_rootset_t *rs)
 
 void fiv_uncoupled_poles(double complex *out, const fiv_model_t *m)
 {
-    const double two_pi = 6.283185307179586476925286766559;
     for (size_t j = 0; j < m->table.n; j++) {
-        double w = two_pi * m->table.modes[j].f_hz.d, z = m->table.modes[j].zeta.d;
-        if (z < 1) { /* underdamped: -zeta w +- i w sqrt(1 - zeta^2) */
-            double wd = w * sqrt((1 - z) * (1 + z));
-            out[2 * j] = CMPLX(-z * w, wd);
-            out[2 * j + 1] = CMPLX(-z * w, -wd);
-        } else { /* overdamped: two real poles */
-            double r = w * sqrt((z - 1) * (z + 1));
-            out[2 * j] = CMPLX(-z * w + r, 0);
-            out[2 * j + 1] = CMPLX(-z * w - r, 0);
-        }
+        out[2 * j] = fiv_modal_pole_d(&m->table.modes[j], 1);
+        out[2 * j + 1] = fiv_modal_pole_d(&m->table.modes[j], 0);
     }
 }
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# fiv roots --method auto (the default) on a model: the expanded coefficients up to degree 192, the modal
-# form above (cmd_roots.c, AUTO_MODAL_DEGREE), and exactly the output of the method it names. Synthetic
-# tables of 47 and 48 modes give p_E1 of degree 189 and 193, one each side of the threshold.
+# fiv roots --method auto (the default) on a model: the library's choice (evaluator.h), the modal form
+# unless it declines the model (p(0) = 0), and exactly the output of the method it names. Synthetic
+# tables of 47 and 48 modes give p_E1 of degree 189 and 193 (the old expansion/modal threshold of 192).
 # Usage (ctest): bash tests/cli_roots_auto.sh PATH_TO_FIV SHARED_DIR
 set -u
 FIV=${1:-}
@@ -22,12 +22,23 @@ for n in 47 48; do
     echo "rc $?" >>"$T/auto$n.err"
 done
 "$FIV" roots --model "$T/m47.csv" "${C[@]}" --method aberth >"$T/aberth47.csv" 2>/dev/null
+"$FIV" roots --model "$T/m47.csv" "${C[@]}" --method modal >"$T/modal47.csv" 2>/dev/null
 "$FIV" roots --model "$T/m48.csv" "${C[@]}" --method modal >"$T/modal48.csv" 2>/dev/null
-check "degree 189: auto chose aberth and said so" 'grep -q "189 roots.*method aberth, chosen for degree <= 192" "$T/auto47.err"'
-check "degree 189: the same output as --method aberth" 'cmp -s "$T/auto47.csv" "$T/aberth47.csv"'
-check "degree 193: auto chose modal and said so" 'grep -q "193 roots.*method modal, chosen for degree > 192" "$T/auto48.err"'
+check "degree 189: auto chose modal and said so" 'grep -q "189 roots.*method modal, chosen" "$T/auto47.err"'
+check "degree 189: the same output as --method modal" 'cmp -s "$T/auto47.csv" "$T/modal47.csv"'
+check "degree 193: auto chose modal and said so" 'grep -q "193 roots.*method modal, chosen" "$T/auto48.err"'
 check "degree 193: the same output as --method modal" 'cmp -s "$T/auto48.csv" "$T/modal48.csv"'
 check "both exit 0 with every root certified" 'grep -q "rc 0" "$T/auto47.err" && grep -q "rc 0" "$T/auto48.err"'
+# the modal form and the expansion agree: every root of the expansion's run lies in a disc of the modal one
+# (the printed centres differ by less than the sum of the printed radii)
+paste -d, "$T/modal47.csv" "$T/aberth47.csv" >"$T/both47.csv"
+check "degree 189: the expansion's roots are the modal form's" \
+    'awk -F, '"'"'NR > 1 { d = sqrt(($1 - $12)^2 + ($2 - $13)^2); if (d > $3 + $14 + 1e-9 * sqrt($1^2 + $2^2)) bad++ } END { exit bad > 0 }'"'"' "$T/both47.csv"'
+# a model whose p(0) = 0 (D(0) = 1/100^2 - 4/200^2 = 0 exactly, rigid contact): the modal form cannot
+# deflate the root at 0 and declines; auto takes the expansion and says why
+printf 'subsystem,mode,freq_hz,a11,a12,a22\npin,1,100,1,0,1\ndisc,1,200,0,-8,1\n' >"$T/zero.csv"
+"$FIV" roots --model "$T/zero.csv" --mu 0.5 >/dev/null 2>"$T/zero.err"
+check "p(0) = 0: auto takes the expansion and says why" 'grep -q "method aberth, chosen as the modal form declined" "$T/zero.err"'
 # fiv certify takes the same route for its exact model: the modal form's roots of degree 193, given back
 # with their certified digits, are right to every digit they print
 awk -F, 'NR > 1 { print $1, $2 }' "$T/auto48.csv" >"$T/given48.txt"

@@ -23,10 +23,9 @@ static int certify_roots(fiv_cert_t *c, const double complex *r, long nr, const 
     fiv_coef_source_t src;
     fiv_fixed_source_init(&fs, &src, &p, "roots test");
     fiv_cpoly_clear(&p);
-    fiv_eval_poly_t *ep;
     fiv_eval_t ev;
     fiv_err_t err;
-    int rc = fiv_eval_poly_new(&ep, &ev, &src, &err);
+    int rc = fiv_eval_poly_init(&ev, &src, &err);
     mpc_t *g = malloc(sizeof(mpc_t) * (size_t)(n > 0 ? n : 1));
     for (long i = 0; i < n; i++) mpc_init2(g[i], 53), mpc_set_dc(g[i], z[i], MPC_RNDNN);
     fiv_cert_opts_t o;
@@ -35,7 +34,7 @@ static int certify_roots(fiv_cert_t *c, const double complex *r, long nr, const 
     if (rc) fprintf(stderr, "fiv_certify: %s\n", err.msg);
     for (long i = 0; i < n; i++) mpc_clear(g[i]);
     free(g);
-    fiv_eval_poly_free(ep);
+    fiv_eval_clear(&ev);
     fiv_fixed_source_clear(&fs);
     return rc;
 }
@@ -201,7 +200,8 @@ static void test_exact(fiv_test_t *t)
         FIV_CHECK(t, c.row[i].digits == 17, "exact root %ld: %ld digits", i, c.row[i].digits);
         FIV_CHECK(t, c.row[i].disc_from == FIV_DISC_GIVEN_SET && c.row[i].isolated,
                   "exact root %ld: the given set's own disc, isolated", i);
-        FIV_CHECK(t, mpfr_cmp_d(c.row[i].radius, 1e-30) < 0, "exact root %ld: tiny disc", i);
+        /* the double-double tier's bounds (2^-96 relative per operation): far below a double's resolution */
+        FIV_CHECK(t, mpfr_cmp_d(c.row[i].radius, 1e-24) < 0, "exact root %ld: tiny disc", i);
     }
     fiv_cert_clear(&c);
 }
@@ -354,13 +354,13 @@ static void test_e1_gsl(fiv_test_t *t)
     fiv_fixed_source_t fs;
     fiv_coef_source_t src_g, src_e;
     fiv_model_source_t ms;
-    fiv_eval_poly_t *epg = NULL, *epe = NULL;
     fiv_eval_t evg, eve;
+    memset(&evg, 0, sizeof evg), memset(&eve, 0, sizeof eve);
     fiv_fixed_source_init(&fs, &src_g, &cp, "E1 rounded to double");
     fiv_cpoly_clear(&cp);
-    int rc = fiv_eval_poly_new(&epg, &evg, &src_g, &err);
+    int rc = fiv_eval_poly_init(&evg, &src_g, &err);
     if (!rc) rc = fiv_model_source_init(&ms, &src_e, &m, FIV_FUNC_E1, &err);
-    if (!rc) rc = fiv_eval_poly_new(&epe, &eve, &src_e, &err);
+    if (!rc) rc = fiv_eval_poly_init(&eve, &src_e, &err);
     mpc_t *z = malloc(sizeof(mpc_t) * (size_t)n);
     for (long i = 0; i < n; i++) mpc_init2(z[i], 53), mpc_set_d_d(z[i], zz[2 * i], zz[2 * i + 1], MPC_RNDNN);
     fiv_cert_t c;
@@ -372,8 +372,8 @@ static void test_e1_gsl(fiv_test_t *t)
     fiv_roots_opts_t ro;
     fiv_roots_opts_default(&ro);
     ro.digits = 40;
-    if (!rc) rc = fiv_roots_solve(&ref_e, &eve, &ro, &err);
-    if (!rc) rc = fiv_roots_solve(&ref_g, &evg, &ro, &err);
+    if (!rc) rc = fiv_roots_find(&ref_e, &eve, &ro, &err);
+    if (!rc) rc = fiv_roots_find(&ref_g, &evg, &ro, &err);
     FIV_CHECK(t, rc == 0, "E1 certify: %s", rc ? err.msg : "");
     if (!rc) {
         long wrong_1e6 = 0, below_6 = 0, mismatch = 0, not_ok = 0, ok_but_wrong = 0;
@@ -405,8 +405,8 @@ static void test_e1_gsl(fiv_test_t *t)
     free(z);
     free(a);
     free(zz);
-    fiv_eval_poly_free(epg);
-    fiv_eval_poly_free(epe);
+    fiv_eval_clear(&evg);
+    fiv_eval_clear(&eve);
     fiv_fixed_source_clear(&fs);
     fiv_model_clear(&m);
 }

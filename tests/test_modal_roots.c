@@ -17,19 +17,18 @@ static int solve_expanded(fiv_roots_t *r, const fiv_model_t *m, fiv_func_t f, lo
 
 static int solve_modal(fiv_roots_t *r, const fiv_model_t *m, fiv_func_t f, long digits, int double_only)
 {
-    fiv_eval_modal_t *em;
     fiv_eval_t ev;
     fiv_err_t err;
     fiv_roots_opts_t o;
     fiv_roots_opts_default(&o);
     o.digits = digits;
     o.double_only = double_only;
-    if (fiv_eval_modal_new(&em, &ev, m, f, &err)) {
+    if (fiv_eval_modal_init(&ev, m, f, &err)) {
         fprintf(stderr, "modal: %s\n", err.msg);
         return -1;
     }
-    int rc = fiv_roots_solve(r, &ev, &o, &err);
-    fiv_eval_modal_free(em);
+    int rc = fiv_roots_find(r, &ev, &o, &err);
+    fiv_eval_clear(&ev);
     return rc;
 }
 

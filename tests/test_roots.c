@@ -61,13 +61,12 @@ static int solve_opts(fiv_roots_t *res, const fiv_cpoly_t *p, const fiv_roots_op
     fiv_fixed_source_t fs;
     fiv_coef_source_t src;
     fiv_fixed_source_init(&fs, &src, p, "test polynomial");
-    fiv_eval_poly_t *ep;
     fiv_eval_t ev;
     fiv_err_t err;
-    int rc = fiv_eval_poly_new(&ep, &ev, &src, &err);
+    int rc = fiv_eval_poly_init(&ev, &src, &err);
     if (!rc) {
-        rc = fiv_roots_solve(res, &ev, o, &err);
-        fiv_eval_poly_free(ep);
+        rc = fiv_roots_find(res, &ev, o, &err);
+        fiv_eval_clear(&ev);
     }
     if (rc) fprintf(stderr, "solve: %s\n", err.msg);
     fiv_fixed_source_clear(&fs);

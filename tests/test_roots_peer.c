@@ -480,7 +480,6 @@ typedef struct {
 static double solve_and_check(fiv_test_t *t, const peer_file_t *pf, long digits)
 {
     fiv_coef_source_t src;
-    fiv_eval_poly_t *ep = NULL;
     fiv_eval_t ev;
     fiv_roots_t res;
     fiv_roots_opts_t o;
@@ -489,17 +488,14 @@ static double solve_and_check(fiv_test_t *t, const peer_file_t *pf, long digits)
     o.digits = digits;
     double t0 = now_s();
     fiv_qpoly_source_init(&src, pf->q);
-    int rc = fiv_eval_poly_new(&ep, &ev, &src, &err);
+    int rc = fiv_eval_poly_init(&ev, &src, &err);
     FIV_CHECK(t, rc == FIV_OK, "%s: evaluator: %s", pf->name, err.msg);
-    if (rc) {
-        fiv_eval_poly_free(ep);
-        return now_s() - t0;
-    }
-    rc = fiv_roots_solve(&res, &ev, &o, &err);
+    if (rc) return now_s() - t0;
+    rc = fiv_roots_find(&res, &ev, &o, &err);
     double elapsed = now_s() - t0;
-    FIV_CHECK(t, rc == FIV_OK, "%s @%ld digits: fiv_roots_solve: %s", pf->name, digits, err.msg);
+    FIV_CHECK(t, rc == FIV_OK, "%s @%ld digits: fiv_roots_find: %s", pf->name, digits, err.msg);
     if (rc) {
-        fiv_eval_poly_free(ep);
+        fiv_eval_clear(&ev);
         return elapsed;
     }
     long n = res.n;
@@ -595,7 +591,7 @@ static double solve_and_check(fiv_test_t *t, const peer_file_t *pf, long digits)
     free(order);
     free(claimed);
     fiv_roots_clear(&res);
-    fiv_eval_poly_free(ep);
+    fiv_eval_clear(&ev);
     return elapsed;
 }
 

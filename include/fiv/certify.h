@@ -52,7 +52,8 @@ typedef struct {
 typedef struct {
     long max_digits;        /* correct_digits is at most this (default 17: all a double can hold) */
     long ok_digits;         /* correct digits (both questions) a value needs to be ok, 1..max_digits */
-    mpfr_prec_t start_prec; /* precision of the given set's inclusion discs (default 128) */
+    mpfr_prec_t start_prec; /* precision of the given set's inclusion discs; 0 (default): double-double
+                             * when the values fit, else 128 bits */
 } fiv_cert_opts_t;
 
 typedef struct {

@@ -1,22 +1,25 @@
-/* The evaluator on expanded coefficients: Horner's rule with a rigorous error bound in MPC, and a
- * scaled Horner in double (each evaluation rescales the variable by a power of two near |z| and the
- * coefficients by their largest term, so it never overflows whatever the coefficients' range).
- * Exact zero roots (c_0 = c_1 = ... = 0) are deflated and reported as zero_roots. */
+/* The evaluator on expanded coefficients: Horner's rule with a rigorous error bound in MPC and in
+ * double-double (the floating-point certified tier), and a scaled Horner in double (each evaluation
+ * rescales the variable by a power of two near |z| and the coefficients by their largest term, so it
+ * never overflows whatever the coefficients' range). Exact zero roots (c_0 = c_1 = ... = 0) are
+ * deflated and reported as zero_roots. */
 #ifndef FIV_EVAL_POLY_H
 #define FIV_EVAL_POLY_H
 
 #include "fiv/cpoly.h"
 #include "fiv/roots.h"
 
-typedef struct fiv_eval_poly fiv_eval_poly_t;
+#ifdef __cplusplus
+extern "C" {
+#endif
 
-/* Creates the evaluator for src and fills ev (which then refers to the returned object).
+/* Fills ev with the evaluator for src (src's context must outlive ev; release with fiv_eval_clear).
  * Fails for the zero polynomial and for a degree-0 polynomial (no roots: reported to the caller). */
-int fiv_eval_poly_new(fiv_eval_poly_t **ep, fiv_eval_t *ev, const fiv_coef_source_t *src, fiv_err_t *err);
-void fiv_eval_poly_free(fiv_eval_poly_t *ep);
+int fiv_eval_poly_init(fiv_eval_t *ev, const fiv_coef_source_t *src, fiv_err_t *err);
 
-/* The coefficients currently in use (at the last prepared precision), deflated of zero roots. */
-const fiv_cpoly_t *fiv_eval_poly_coeffs(const fiv_eval_poly_t *ep);
+/* The coefficients currently in use (at the last prepared precision), deflated of zero roots;
+ * ev must come from fiv_eval_poly_init. */
+const fiv_cpoly_t *fiv_eval_poly_coeffs(const fiv_eval_t *ev);
 
 /* A source over a fixed cpoly, whose values are taken as exact (they are copied; p stays the caller's). */
 typedef struct {
@@ -25,5 +28,9 @@ typedef struct {
 void fiv_fixed_source_init(fiv_fixed_source_t *fs, fiv_coef_source_t *src, const fiv_cpoly_t *p,
                            const char *what);
 void fiv_fixed_source_clear(fiv_fixed_source_t *fs);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -18,7 +18,7 @@
 #include "cli.h"
 #include "fiv/certify.h"
 #include "fiv/charpoly.h"
-#include "fiv/eval_modal.h"
+#include "fiv/evaluator.h"
 #include "fiv/eval_poly.h"
 #include "fiv/polyio.h"
 #include "fiv/rootsfile.h"
@@ -133,13 +133,10 @@ static void summary(const fiv_cert_t *c, long n_given, const char *given_what, i
 typedef struct {
     fiv_qpoly_t q;
     fiv_model_t m;
-    fiv_model_source_t ms;
     fiv_fixed_source_t fs;
     int have_q, have_m, have_fs;
-    fiv_coef_source_t src_given, src_exact;
-    fiv_eval_poly_t *ep_given, *ep_exact;
-    fiv_eval_modal_t *em_exact;      /* the exact model in its modal form, above CLI_AUTO_MODAL_DEGREE */
-    fiv_eval_t ev_given, ev_exact;
+    fiv_coef_source_t src_given;
+    fiv_eval_t ev_given, ev_exact;   /* the exact model's: the library's choice (evaluator.h) */
     int have_exact;
     long var_log2;
 } polys_t;
@@ -153,7 +150,7 @@ static int polys_open(polys_t *p, const char *poly_path, const cli_model_opts_t 
         p->have_q = 1;
         fiv_qpoly_source_init(&p->src_given, &p->q);
         p->var_log2 = p->q.var_log2;
-        return fiv_eval_poly_new(&p->ep_given, &p->ev_given, &p->src_given, err);
+        return fiv_eval_poly_init(&p->ev_given, &p->src_given, err);
     }
     if ((rc = cli_model_build(&p->m, mo, err))) return rc;
     p->have_m = 1;
@@ -162,20 +159,16 @@ static int polys_open(polys_t *p, const char *poly_path, const cli_model_opts_t 
     fiv_fixed_source_init(&p->fs, &p->src_given, &dbl, "the model's coefficients rounded to double");
     p->have_fs = 1;
     fiv_cpoly_clear(&dbl);
-    if ((rc = fiv_eval_poly_new(&p->ep_given, &p->ev_given, &p->src_given, err))) return rc;
+    if ((rc = fiv_eval_poly_init(&p->ev_given, &p->src_given, err))) return rc;
+    if ((rc = fiv_eval_model_init(&p->ev_exact, &p->m, mo->f, FIV_EVAL_AUTO, NULL, NULL, err))) return rc;
     p->have_exact = 1;
-    if (fiv_charpoly_degree(&p->m, mo->f) > CLI_AUTO_MODAL_DEGREE &&
-        fiv_eval_modal_new(&p->em_exact, &p->ev_exact, &p->m, mo->f, NULL) == FIV_OK)
-        return FIV_OK; /* else (p(0) = 0, which the modal form cannot deflate) the expansion */
-    if ((rc = fiv_model_source_init(&p->ms, &p->src_exact, &p->m, mo->f, err))) return rc;
-    return fiv_eval_poly_new(&p->ep_exact, &p->ev_exact, &p->src_exact, err);
+    return FIV_OK;
 }
 
 static void polys_close(polys_t *p)
 {
-    fiv_eval_poly_free(p->ep_given);
-    fiv_eval_poly_free(p->ep_exact);
-    fiv_eval_modal_free(p->em_exact);
+    fiv_eval_clear(&p->ev_given);
+    fiv_eval_clear(&p->ev_exact);
     if (p->have_fs) fiv_fixed_source_clear(&p->fs);
     if (p->have_m) fiv_model_clear(&p->m);
     if (p->have_q) fiv_qpoly_clear(&p->q);

@@ -8,7 +8,7 @@
 
 #include "cli.h"
 #include "fiv/charpoly.h"
-#include "fiv/eval_modal.h"
+#include "fiv/evaluator.h"
 #include "fiv/eval_poly.h"
 #include "fiv/polyio.h"
 #include "fiv/sources.h"
@@ -146,9 +146,10 @@ int cmd_roots(int argc, char **argv)
         goto bad;
     }
     if (prec_double && (method == METHOD_ABERTH || method == METHOD_AUTO)) method = METHOD_DOUBLE;
-    int auto_chosen = method == METHOD_AUTO;
     if (poly_path && method == METHOD_AUTO) method = METHOD_ABERTH;
     const char *method_label = NULL; /* the summary's name for the method: why, when auto chose it */
+    char label_buf[160];
+    fiv_model_source_t ms;
     if (certify && method != METHOD_DOUBLE && method != METHOD_GSL) {
         fiv_err_set(&err, FIV_EINPUT, "--certify judges double-precision results: use it with --method double or gsl");
         goto bad;
@@ -163,48 +164,37 @@ int cmd_roots(int argc, char **argv)
     clock_t t0 = clock();
     fiv_model_t m;
     fiv_qpoly_t q;
-    fiv_model_source_t ms;
     fiv_coef_source_t src;
     long var_log2 = 0;
+    fiv_eval_t ev;
+    memset(&ev, 0, sizeof ev);
     if (poly_path) {
         if (fiv_poly_read(&q, poly_path, &err)) goto bad;
         fiv_qpoly_source_init(&src, &q);
         var_log2 = q.var_log2;
+        rc = fiv_eval_poly_init(&ev, &src, &err);
     } else {
         if (cli_model_build(&m, &mo, &err)) goto bad;
+        /* the library chooses for auto; double and gsl judge double results on the expansion */
+        fiv_eval_kind_t kind = method == METHOD_AUTO ? FIV_EVAL_AUTO : method == METHOD_MODAL ? FIV_EVAL_MODAL
+                                                                                             : FIV_EVAL_EXPANDED, got;
+        const char *why = NULL;
+        rc = fiv_eval_model_init(&ev, &m, mo.f, kind, &got, &why, &err);
         if (method == METHOD_AUTO) {
-            int modal = fiv_charpoly_degree(&m, mo.f) > CLI_AUTO_MODAL_DEGREE;
-            method = modal ? METHOD_MODAL : METHOD_ABERTH;
-            method_label = modal ? "modal, chosen for degree > 192" : "aberth, chosen for degree <= 192";
+            method = got == FIV_EVAL_MODAL ? METHOD_MODAL : METHOD_ABERTH;
+            snprintf(label_buf, sizeof label_buf, "%s, %s", fiv_eval_kind_name(got), why);
+            method_label = label_buf;
         }
-        if (fiv_model_source_init(&ms, &src, &m, mo.f, &err)) {
-            fiv_model_clear(&m);
-            goto bad;
-        }
+        if (!rc && method == METHOD_GSL) rc = fiv_model_source_init(&ms, &src, &m, mo.f, &err);
     }
-    fiv_eval_poly_t *ep = NULL;
-    fiv_eval_modal_t *em = NULL;
-    fiv_eval_t ev;
     fiv_roots_t res;
     mpc_t *start = NULL;
     long start_n = 0;
-    rc = method == METHOD_MODAL ? fiv_eval_modal_new(&em, &ev, &m, mo.f, &err)
-                                : fiv_eval_poly_new(&ep, &ev, &src, &err);
-    if (rc == FIV_EINPUT && auto_chosen && method == METHOD_MODAL) { /* p(0) = 0: the modal form cannot */
-        method = METHOD_ABERTH;
-        method_label = "aberth, chosen as the modal form cannot take p(0) = 0";
-        rc = fiv_eval_poly_new(&ep, &ev, &src, &err);
-    }
-    if (!rc && method == METHOD_GSL) {
-        rc = gsl_roots(&start, &src, &start_n, &err);
-        if (!rc) { /* GSL's approximations judged as they are, against the exact polynomial */
-            ro.start = start; /* GSL's nonzero roots come first; the exact zeros are the engine's */
-            ro.start_n = start_n - ev.zero_roots;
-            ro.no_iterate = 1;
-            ro.start_prec = 128;
-        }
-    }
-    if (!rc) rc = fiv_roots_solve(&res, &ev, &ro, &err);
+    if (!rc && method == METHOD_GSL) rc = gsl_roots(&start, &src, &start_n, &err);
+    /* GSL's approximations judged as they are, against the exact polynomial; its nonzero roots come
+     * first, the exact zeros are the engine's */
+    if (!rc) rc = method == METHOD_GSL ? fiv_roots_validate(&res, &ev, start, start_n - ev.zero_roots, 0, &ro, &err)
+                                       : fiv_roots_find(&res, &ev, &ro, &err);
     int status = EXIT_BAD_INPUT;
     if (!rc && certify) { /* the double results, judged by fiv certify: as given and for the exact model */
         fiv_given_roots_t g;
@@ -238,14 +228,13 @@ int cmd_roots(int argc, char **argv)
         fprintf(stderr, "fiv roots: %ld roots of %s (method %s); %ld ok, %ld cluster, %ld uncertified "
                         "at %ld digits; precision up to %ld bits%s; %.3f s\n",
                 res.n, ev.what, method_label ? method_label : method_name[method],
-                ok, cl, un, digits, (long)res.prec_max, ro.double_only ? " (double-precision roots; their discs certified at 128 bits)" : "",
+                ok, cl, un, digits, (long)res.prec_max, ro.double_only ? " (double-precision roots; their discs certified)" : "",
                 (double)(clock() - t0) / CLOCKS_PER_SEC);
         fiv_roots_clear(&res);
     }
     for (long i = 0; i < start_n; i++) mpc_clear(start[i]);
     free(start);
-    fiv_eval_poly_free(ep);
-    fiv_eval_modal_free(em);
+    fiv_eval_clear(&ev);
     if (poly_path) fiv_qpoly_clear(&q);
     else fiv_model_clear(&m);
     if (rc) goto bad;

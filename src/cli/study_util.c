@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "fiv/eval_poly.h"
+#include "fiv/evaluator.h"
 #include "fiv/sources.h"
 
 #define TWO_PI 6.283185307179586476925286766559
@@ -33,17 +34,10 @@ static int by_freq(const void *a, const void *b)
 
 long study_roots(double complex **z, const fiv_model_t *m, fiv_func_t f, long *uncertified)
 {
-    fiv_model_source_t ms;
-    fiv_coef_source_t src;
-    fiv_eval_poly_t *ep;
-    fiv_eval_t ev;
     fiv_err_t err;
-    if (fiv_model_source_init(&ms, &src, m, f, &err) || fiv_eval_poly_new(&ep, &ev, &src, &err)) return -1;
-    fiv_roots_opts_t o;
-    fiv_roots_opts_default(&o);
     fiv_roots_t r;
     long n = -1;
-    if (fiv_roots_solve(&r, &ev, &o, &err) == 0) {
+    if (fiv_roots_of_model(&r, m, f, FIV_EVAL_AUTO, NULL, NULL, &err) == 0) {
         n = r.n;
         *z = malloc(sizeof(double complex) * (size_t)(n + 1));
         long un = 0;
@@ -55,7 +49,6 @@ long study_roots(double complex **z, const fiv_model_t *m, fiv_func_t f, long *u
         qsort(*z, (size_t)n, sizeof(double complex), by_freq);
         fiv_roots_clear(&r);
     }
-    fiv_eval_poly_free(ep);
     return n;
 }
 

@@ -1,4 +1,5 @@
 #include "testutil.h"
+#include "fiv/evaluator.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -168,15 +169,8 @@ void fiv_test_poly_from_roots(fiv_cpoly_t *p, const double complex *r, long n, m
 
 int fiv_test_solve_model(fiv_roots_t *r, const fiv_model_t *m, fiv_func_t f, const fiv_roots_opts_t *o)
 {
-    fiv_model_source_t ms;
-    fiv_coef_source_t src;
-    fiv_eval_poly_t *ep = NULL;
-    fiv_eval_t ev;
     fiv_err_t err;
-    int rc = fiv_model_source_init(&ms, &src, m, f, &err);
-    if (!rc) rc = fiv_eval_poly_new(&ep, &ev, &src, &err);
-    if (!rc) rc = fiv_roots_solve(r, &ev, o, &err);
+    int rc = fiv_roots_of_model(r, m, f, FIV_EVAL_EXPANDED, o, NULL, &err);
     if (rc) fprintf(stderr, "fiv_test_solve_model: %s\n", err.msg);
-    fiv_eval_poly_free(ep);
     return rc;
 }

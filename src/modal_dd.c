@@ -1,0 +1,115 @@
+/* The modal form in double-double balls (modal_internal.h): the templates modal_params.h and
+ * modal_sums.h over ddball.h, for the engine's floating-point certified tier. The model's decimal
+ * numbers are read at 256 bits and rounded to double-double; each ball's radius covers both roundings,
+ * so a result ball holds the exact model's value. */
+#include <stdlib.h>
+
+#include "modal_internal.h"
+
+/* x = the decimal text's value as a ball: hi + lo from a 256-bit reading, radius the exact remainder
+ * plus the reading's own error (2^-255 relative at most when inexact). */
+static void ddr_set_mpfr(fiv_ddr_t *x, mpfr_t v, int inexact)
+{
+    mpfr_t d;
+    mpfr_init2(d, 256);
+    x->c.hi = mpfr_get_d(v, MPFR_RNDN);
+    mpfr_sub_d(d, v, x->c.hi, MPFR_RNDN); /* exact: v and hi share v's 256-bit window */
+    x->c.lo = mpfr_get_d(d, MPFR_RNDN);
+    mpfr_sub_d(d, d, x->c.lo, MPFR_RNDN); /* exact likewise */
+    double r = fabs(mpfr_get_d(d, MPFR_RNDU));
+    if (inexact) r += fabs(mpfr_get_d(v, MPFR_RNDU)) * 0x1p-255;
+    x->r = fiv_ddb_round_up(r);
+    mpfr_clear(d);
+}
+
+static void ddr_set_num(fiv_ddr_t *x, const fiv_num_t *num)
+{
+    mpfr_t v;
+    mpfr_init2(v, 256);
+    int inex = mpfr_set_str(v, num->text, 0, MPFR_RNDN);
+    ddr_set_mpfr(x, v, inex != 0);
+    mpfr_clear(v);
+}
+
+static void ddr_set_pi(fiv_ddr_t *x)
+{
+    mpfr_t v;
+    mpfr_init2(v, 256);
+    mpfr_const_pi(v, MPFR_RNDN);
+    ddr_set_mpfr(x, v, 1);
+    mpfr_clear(v);
+}
+
+static void ddr_inv(fiv_ddr_t *z, const fiv_ddr_t *x)
+{
+    if (!fiv_ddr_inv(z, *x)) *z = fiv_ddr_make(fiv_dd_d(0), INFINITY); /* k holds 0: no bound */
+}
+
+#define PM_T fiv_modal_pdd_t
+#define PM_R fiv_ddr_t
+#define PM_R_INIT(x) (*(x) = fiv_ddr_make(fiv_dd_d(0), 0))
+#define PM_R_CLEAR(x) ((void)(x))
+#define PM_SET_NUM(x, num) ddr_set_num((x), (num))
+#define PM_SET_PI(x) ddr_set_pi(x)
+#define PM_SET_0(x) (*(x) = fiv_ddr_make(fiv_dd_d(0), 0))
+#define PM_MUL(z, x, y) (*(z) = fiv_ddr_mul(*(x), *(y)))
+#define PM_MUL_2(z, x) (*(z) = fiv_ddr_make(fiv_dd_ldexp((x)->c, 1), 2 * (x)->r))
+#define PM_INV(z, x) ddr_inv((z), (x))
+#define PM_FN params_init
+#define PM_CLEAR_FN params_clear
+#include "modal_params.h"
+
+int fiv_modal_pdd_init(fiv_modal_pdd_t *p, const fiv_model_t *m, fiv_func_t f, const int *pole, const int *inert)
+{
+    return params_init(p, m, f, pole, inert);
+}
+
+void fiv_modal_pdd_clear(fiv_modal_pdd_t *p) { params_clear(p); }
+
+/* The pole factor: a ball mantissa and an exponent, renormalised after each product (exactly, by a
+ * power of two) so that it never overflows. */
+typedef struct {
+    fiv_ddb_t m;
+    long e;
+} pole_factor_t;
+
+static inline void pf_mul(pole_factor_t *P, const fiv_ddb_t *den)
+{
+    P->m = fiv_ddb_mul(P->m, *den);
+    double big = fmax(fabs(P->m.c.re.hi), fabs(P->m.c.im.hi));
+    if (big > 0x1p64 || (big < 0x1p-64 && big > 0)) {
+        int k = ilogb(big);
+        P->m = fiv_ddb_ldexp(P->m, -k);
+        P->e += k;
+    }
+}
+
+#define MS_FN sums_dd
+#define MS_PARAMS fiv_modal_pdd_t
+#define MS_T fiv_ddb_t
+#define MS_PT pole_factor_t
+#define MS_SET_0(z) (*(z) = fiv_ddb_exact(fiv_ddc_d(0, 0)))
+#define MS_SET_1(z) (*(z) = fiv_ddb_exact(fiv_ddc_d(1, 0)))
+#define MS_SET(z, x) (*(z) = *(x))
+#define MS_ADD(z, x, y) (*(z) = fiv_ddb_add(*(x), *(y)))
+#define MS_SUB(z, x, y) (*(z) = fiv_ddb_sub(*(x), *(y)))
+#define MS_MUL(z, x, y) (*(z) = fiv_ddb_mul(*(x), *(y)))
+#define MS_ADD_R(z, x, r) (*(z) = fiv_ddb_add_r(*(x), *(r)))
+#define MS_MUL_R(z, x, r) (*(z) = fiv_ddb_mul_r(*(x), *(r)))
+#define MS_MUL_2(z, x) (*(z) = fiv_ddb_ldexp(*(x), 1))
+#define MS_NEG(z, x) (*(z) = fiv_ddb_neg(*(x)))
+#define MS_INV(z, x) fiv_ddb_inv((z), *(x))
+#define MS_P_INIT(P) ((P)->m = fiv_ddb_exact(fiv_ddc_d(1, 0)), (P)->e = 0)
+#define MS_P_MUL(P, den) pf_mul((P), (den))
+#include "modal_sums.h"
+
+int fiv_modal_sums_dd(const fiv_modal_pdd_t *p, const fiv_ddb_t *s, fiv_modal_out_dd_t *out)
+{
+    fiv_ddb_t tmp[MS_TEMPS];
+    pole_factor_t P;
+    if (!sums_dd(p, s, &out->F, &out->dF, &out->L, &P, tmp, NULL)) return 0;
+    out->Pm = P.m;
+    out->Pe = P.e;
+    return fiv_ddb_is_finite(&out->F) && fiv_ddb_is_finite(&out->dF) && fiv_ddb_is_finite(&out->L) &&
+           fiv_ddb_is_finite(&out->Pm);
+}

@@ -1,0 +1,97 @@
+/* The engine's double-precision stage: Aberth's iteration in Gauss-Seidel order with the evaluator's
+ * double Newton ratio, then a compensated polish where the evaluator has one. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "roots_internal.h"
+
+/* A = sum_{j != i} 1 / (z_i - z_j) in double, by hand (C99's complex division is slow). */
+static double complex aberth_sum_d(const double complex *z, long n, long i)
+{
+    double ar = 0, ai = 0, zr = creal(z[i]), zi = cimag(z[i]);
+    for (long j = 0; j < n; j++) {
+        if (j == i) continue;
+        double dr = zr - creal(z[j]), di = zi - cimag(z[j]), q = 1 / (dr * dr + di * di);
+        ar += dr * q;
+        ai -= di * q;
+    }
+    return CMPLX(ar, ai);
+}
+
+/* z_i - N / (1 - N A), or z_i itself when that is not finite. */
+static double complex aberth_step(double complex zi, double complex ratio, double complex A, int *ok)
+{
+    double nr = creal(ratio), ni = cimag(ratio), ar = creal(A), ai = cimag(A);
+    double wr = 1 - (nr * ar - ni * ai), wi = -(nr * ai + ni * ar); /* 1 - N A */
+    double q = wr * wr + wi * wi;
+    double cr = (nr * wr + ni * wi) / q, ci = (ni * wr - nr * wi) / q;
+    *ok = isfinite(cr) && isfinite(ci);
+    return *ok ? CMPLX(creal(zi) - cr, cimag(zi) - ci) : zi;
+}
+
+/* Two Aberth sweeps with p from the evaluator's compensated double evaluation: the double stage stops
+ * anywhere in a root's pseudo-zero set, up to about 4 (n + 2) kappa 2^-53 away; with p evaluated as in
+ * twice the precision the approximations move to the roots of the double data themselves, which the
+ * coefficients' own rounding places within about kappa 2^-53 of the exact ones. */
+static void polish_d(double complex *z, long n, const fiv_eval_t *ev, long *iters)
+{
+    for (int sweep = 0; sweep < 2; sweep++)
+        for (long i = 0; i < n; i++) {
+            double complex ratio;
+            int ok;
+            if (ev->newton_dd(ev->ctx, z[i], &ratio)) continue;
+            z[i] = aberth_step(z[i], ratio, aberth_sum_d(z, n, i), &ok);
+            *iters += ok;
+        }
+}
+
+int fiv_double_stage(double complex *z, long n, const fiv_eval_t *ev, long max_sweeps, long *iters,
+                     int *converged_count)
+{
+    char *done = calloc((size_t)n, 1);
+    unsigned char *noisy = calloc((size_t)n, 1); /* sweeps spent at the noise level */
+    if (!done || !noisy) {
+        free(done);
+        free(noisy);
+        return -1;
+    }
+    long left = n;
+    int rc = 0;
+    for (long sweep = 0; sweep < max_sweeps && left > 0 && rc == 0; sweep++) {
+        for (long i = 0; i < n; i++) {
+            if (done[i]) continue;
+            double complex ratio;
+            int noise;
+            if (ev->newton_d(ev->ctx, z[i], &ratio, &noise)) {
+                rc = -1;
+                break;
+            }
+            /* At the noise level a root is done once its Newton step is also small, or after a dozen sweeps
+             * there: an approximation can reach the noise level anywhere inside the wide pseudo-zero set of
+             * an ill-conditioned cluster, and freezing it at once would leave some other root without an
+             * approximation; a few more sweeps let the others' repulsion sort them out. */
+            if (noise) noisy[i]++;
+            if (noise && (cabs(ratio) <= 0x1p-26 * cabs(z[i]) || noisy[i] >= 12)) {
+                done[i] = 1;
+                left--;
+            }
+            double complex before = z[i];
+            int ok;
+            z[i] = aberth_step(z[i], ratio, aberth_sum_d(z, n, i), &ok);
+            if (!ok) {
+                rc = -1;
+                break;
+            }
+            (*iters)++;
+            if (!done[i] && cabs(z[i] - before) <= 0x1p-51 * cabs(before)) { /* no further progress in double */
+                done[i] = 1;
+                left--;
+            }
+        }
+    }
+    *converged_count = (int)(n - left);
+    if (rc == 0 && ev->newton_dd) polish_d(z, n, ev, iters);
+    free(done);
+    free(noisy);
+    return rc;
+}

@@ -1,0 +1,248 @@
+/* The engine's floating-point certified tier: the double stage's approximations refined in
+ * double-double (Aberth corrections from the evaluator's rigorous double-double evaluation) and
+ * certified with floating-point discs (roots_radii.c), so that well-conditioned roots reach their
+ * digits without MPFR. Each round evaluates the roots not yet final, computes every disc, marks final
+ * the isolated discs with the digits asked, and corrects the others once; a root the tier cannot
+ * evaluate, or that stops improving, is left to the multiprecision stages. */
+#include <math.h>
+#include <stdio.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dd.h"
+#include "roots_internal.h"
+#include "xd.h"
+
+#define LOG10_2 0.30102999566398119521
+
+enum { SWEEPS_MAX = 12 };
+
+typedef struct {
+    long n;
+    fiv_ddc_t *z;
+    fiv_xd_t *ub, *rad;
+    double *dp;
+    char *usable;   /* the evaluator works here (else the root goes to MPFR) */
+    char *noise;    /* its value is at the noise level of double-double */
+} fp_t;
+
+static int fp_init(fp_t *f, long n)
+{
+    size_t k = (size_t)(n > 0 ? n : 1);
+    f->n = n;
+    f->z = malloc(sizeof(fiv_ddc_t) * k);
+    f->ub = malloc(sizeof(fiv_xd_t) * k);
+    f->rad = malloc(sizeof(fiv_xd_t) * k);
+    f->dp = malloc(sizeof(double) * k);
+    f->usable = malloc(k);
+    f->noise = calloc(k, 1);
+    return f->z && f->ub && f->rad && f->dp && f->usable && f->noise ? FIV_OK : FIV_ENOMEM;
+}
+
+static void fp_clear(fp_t *f)
+{
+    free(f->z);
+    free(f->ub);
+    free(f->rad);
+    free(f->dp);
+    free(f->usable);
+    free(f->noise);
+}
+
+/* x as hi + lo exactly, or 0 when it does not fit (more than a double-double holds). */
+static int dd_from_mpfr(fiv_dd_t *out, const mpfr_t x)
+{
+    if (!mpfr_number_p(x)) return 0;
+    out->hi = mpfr_get_d(x, MPFR_RNDN);
+    if (!isfinite(out->hi)) return 0;
+    mpfr_t r;
+    mpfr_init2(r, mpfr_get_prec(x) + 64);
+    mpfr_sub_d(r, x, out->hi, MPFR_RNDN);
+    out->lo = mpfr_get_d(r, MPFR_RNDN);
+    int exact = mpfr_sub_d(r, r, out->lo, MPFR_RNDN) == 0 && mpfr_zero_p(r);
+    mpfr_clear(r);
+    return exact && (out->hi == 0 || fabs(out->hi) > 0x1p-900);
+}
+
+/* Bits that hold hi + lo exactly. */
+static mpfr_prec_t dd_bits(fiv_dd_t v)
+{
+    if (v.lo == 0 || v.hi == 0) return 64;
+    int eh, el;
+    frexp(v.hi, &eh);
+    frexp(v.lo, &el);
+    mpfr_prec_t p = 53 + (eh - el) + 2;
+    return p < 64 ? 64 : p;
+}
+
+static void to_state(fiv_state_t *s, const fp_t *f, long i)
+{
+    /* both parts at one precision (mpc_get_prec is 0 otherwise), raised to hold them exactly */
+    mpfr_prec_t p = dd_bits(f->z[i].re), q = dd_bits(f->z[i].im), have = mpfr_get_prec(mpc_realref(s->z[i]));
+    if (q > p) p = q;
+    if (mpfr_get_prec(mpc_imagref(s->z[i])) > have) have = mpfr_get_prec(mpc_imagref(s->z[i]));
+    if (have > p) p = have;
+    mpc_set_prec(s->z[i], p);
+    mpfr_set_d(mpc_realref(s->z[i]), f->z[i].re.hi, MPFR_RNDN);
+    mpfr_add_d(mpc_realref(s->z[i]), mpc_realref(s->z[i]), f->z[i].re.lo, MPFR_RNDN); /* exact */
+    mpfr_set_d(mpc_imagref(s->z[i]), f->z[i].im.hi, MPFR_RNDN);
+    mpfr_add_d(mpc_imagref(s->z[i]), mpc_imagref(s->z[i]), f->z[i].im.lo, MPFR_RNDN);
+    fiv_xd_get_mpfr(s->ub[i], f->ub[i]);
+    mpfr_set_d(s->dpabs[i], f->dp[i], MPFR_RNDN);
+    s->fresh[i] = 1;
+}
+
+/* Certified digits of D(z, r), from below: -log10(r / (|z| - r)), 0 when the disc may hold 0. */
+static double digits_dd(const fiv_ddc_t *z, fiv_xd_t r)
+{
+    if (fiv_xd_is_zero(r)) return INFINITY;
+    fiv_xd_t az = fiv_xd_d(fiv_ddc_abs_down(*z)), gap = fiv_xd_sub_down(az, r);
+    if (fiv_xd_is_zero(gap) || !fiv_xd_is_finite(r)) return 0;
+    double d = -fiv_xd_log2(fiv_xd_div_up(r, gap)) * LOG10_2 - 1e-9;
+    return d > 0 ? d : 0;
+}
+
+/* One evaluation of every root not final (or of those marked in only, when not NULL; masters only; a slave copies its master's bound, since
+ * |p(conj z)| = |p(z)| for real p). ratio receives the Newton ratios. */
+static void evaluate_all(fp_t *f, fiv_state_t *s, const fiv_eval_t *ev, double complex *ratio, const char *only)
+{
+    for (long i = 0; i < f->n; i++) {
+        if (s->final[i] || s->slave[i] || !f->usable[i] || (only && !only[i])) continue;
+        fiv_eval_dd_t o;
+        if (ev->eval_dd(ev->ctx, &f->z[i], &o)) {
+            f->usable[i] = 0;
+            f->ub[i] = fiv_xd_norm(INFINITY, 0);
+        } else {
+            f->ub[i] = o.ub;
+            f->dp[i] = fiv_xd_get_d_up(o.dp);
+            f->noise[i] = o.at_noise;
+            ratio[i] = o.ratio;
+        }
+        long j = s->partner[i];
+        if (j >= 0 && j != i) {
+            f->ub[j] = f->ub[i], f->dp[j] = f->dp[i], f->noise[j] = f->noise[i], f->usable[j] = f->usable[i];
+        }
+    }
+}
+
+/* Final: isolated with the digits asked (or merely isolated, for goal isolate). Returns those left. */
+static long judge_fp(fiv_state_t *s, const fp_t *f, const fiv_discs_t *d, const fiv_roots_opts_t *o)
+{
+    long left = 0;
+    for (long i = 0; i < f->n; i++) {
+        if (!s->final[i] && d->comp_size[i] == 1 && fiv_xd_is_finite(f->rad[i]) &&
+            (o->goal == FIV_GOAL_ISOLATE || digits_dd(&f->z[i], f->rad[i]) >= (double)o->digits))
+            s->final[i] = 1;
+        left += !s->final[i];
+    }
+    return left;
+}
+
+/* A = sum_{j != i} 1 / (z_i - z_j): it only steers, so in double from the high parts, except for
+ * pairs closer than 2^-30 relative, whose difference is taken in double-double first. */
+static double complex aberth_sum_dd(const fp_t *f, long i)
+{
+    double ar = 0, ai = 0, zr = f->z[i].re.hi, zi = f->z[i].im.hi, z2 = zr * zr + zi * zi;
+    for (long j = 0; j < f->n; j++) {
+        if (j == i) continue;
+        double dr = zr - f->z[j].re.hi, di = zi - f->z[j].im.hi, q = dr * dr + di * di;
+        if (!(q > 0x1p-60 * z2)) {
+            fiv_dd_t er = fiv_dd_sub(f->z[i].re, f->z[j].re), ei = fiv_dd_sub(f->z[i].im, f->z[j].im);
+            dr = er.hi + er.lo, di = ei.hi + ei.lo, q = dr * dr + di * di;
+        }
+        if (!(q > 0) || !isfinite(q)) continue;
+        ar += dr / q;
+        ai -= di / q;
+    }
+    return CMPLX(ar, ai);
+}
+
+/* One Aberth correction of every root that can still improve: z_i -= N / (1 - N A), Gauss-Seidel,
+ * from the Newton ratio of its last evaluation. A root whose correction is below 2^-100 |z| (or whose
+ * value is at the noise level) is left where it is, converged: its last bound stays valid. Returns
+ * the number corrected (stale[i] = 1 for each: its bound no longer describes it). */
+static long correct_all(fp_t *f, fiv_state_t *s, const double complex *ratio, char *converged, char *stale)
+{
+    long moved = 0;
+    for (long i = 0; i < f->n; i++) {
+        if (s->final[i] || s->slave[i] || !f->usable[i] || converged[i]) continue;
+        double complex N = ratio[i], A = aberth_sum_dd(f, i), w = 1 - N * A;
+        double complex c = w != 0 ? N / w : N;
+        double az = fabs(f->z[i].re.hi) + fabs(f->z[i].im.hi);
+        if (f->noise[i] || !isfinite(creal(c)) || !isfinite(cimag(c)) || cabs(c) <= 0x1p-100 * az) {
+            converged[i] = 1;
+            continue;
+        }
+        f->z[i].re = fiv_dd_add_d(f->z[i].re, -creal(c));
+        long j = s->partner[i];
+        if (j == i) f->z[i].im = fiv_dd_d(0); /* kept on the real axis */
+        else f->z[i].im = fiv_dd_add_d(f->z[i].im, -cimag(c));
+        if (j >= 0 && j != i) f->z[j] = fiv_ddc_make(f->z[i].re, fiv_dd_neg(f->z[i].im));
+        stale[i] = 1;
+        moved++;
+        s->iterations++;
+    }
+    return moved;
+}
+
+static int discs_and_judge(fiv_state_t *s, fp_t *f, fiv_discs_t *d, const fiv_roots_opts_t *o, fiv_xd_t lead_lo,
+                           long *left, fiv_err_t *err)
+{
+    int rc = fiv_discs_compute_dd(d, f->rad, f->z, f->ub, lead_lo);
+    if (rc) return fiv_err_set(err, rc, "out of memory (%ld roots)", f->n);
+    *left = judge_fp(s, f, d, o);
+    if (getenv("FIV_DEBUG")) { /* DEBUG */
+        long nu = 0, nn = 0;
+        for (long i = 0; i < f->n; i++) nu += !f->usable[i], nn += f->noise[i];
+        fprintf(stderr, "fp: left %ld unusable %ld noise %ld\n", *left, nu, nn);
+    }
+    return FIV_OK;
+}
+
+long fiv_fp_stage(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o, int refine,
+                  fiv_err_t *err, int *rc)
+{
+    *rc = FIV_OK;
+    if (!ev->eval_dd) return -1;
+    long n = s->n;
+    size_t k = (size_t)(n > 0 ? n : 1);
+    fp_t f;
+    double complex *ratio = malloc(sizeof(double complex) * k);
+    char *converged = calloc(k, 1), *stale = calloc(k, 1);
+    if (fp_init(&f, n) || !ratio || !converged || !stale) {
+        fp_clear(&f);
+        free(ratio), free(converged), free(stale);
+        *rc = fiv_err_set(err, FIV_ENOMEM, "out of memory (%ld roots)", n);
+        return -1;
+    }
+    long left = -1;
+    for (long i = 0; i < n; i++) {
+        f.usable[i] = dd_from_mpfr(&f.z[i].re, mpc_realref(s->z[i])) && dd_from_mpfr(&f.z[i].im, mpc_imagref(s->z[i]));
+        if (!f.usable[i] && !s->final[i]) goto done; /* an approximation beyond double-double: MPFR judges them all */
+        f.ub[i] = fiv_xd_norm(INFINITY, 0);
+        f.dp[i] = 0;
+    }
+    mpfr_t lead;
+    mpfr_init2(lead, 64);
+    ev->lead_lower(ev->ctx, lead);
+    fiv_xd_t lead_lo = fiv_xd_from_mpfr(lead, 0);
+    mpfr_clear(lead);
+    /* the approximations as they stand; then, for the roots left, double-double Aberth sweeps until each
+     * has converged (every bound then describes its root as it stands), and the discs again */
+    evaluate_all(&f, s, ev, ratio, NULL);
+    if ((*rc = discs_and_judge(s, &f, d, o, lead_lo, &left, err))) goto done;
+    if (left > 0 && refine) {
+        for (int sweep = 0; sweep < SWEEPS_MAX; sweep++) {
+            memset(stale, 0, k);
+            if (correct_all(&f, s, ratio, converged, stale) == 0) break;
+            evaluate_all(&f, s, ev, ratio, stale);
+        }
+        if ((*rc = discs_and_judge(s, &f, d, o, lead_lo, &left, err))) goto done;
+    }
+    for (long i = 0; i < n; i++) to_state(s, &f, i);
+done:
+    fp_clear(&f);
+    free(ratio), free(converged), free(stale);
+    return *rc ? -1 : left;
+}

@@ -1,0 +1,172 @@
+/* The engine's multiprecision stages (MPFR/MPC): Aberth sweeps at a working precision over the roots
+ * not yet final, with the evaluator's rigorous bound at every evaluation, and the choice of the next
+ * precision. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "roots_internal.h"
+
+#define LOG2_10 3.32192809488736234787
+
+/* One evaluation of root i: sets at_noise, ub, dpabs; returns the Newton ratio in N (64-bit). */
+static int evaluate(fiv_state_t *s, long i, const fiv_eval_t *ev, mpc_t p, mpc_t dp, mpfr_t err, mpc_t N)
+{
+    int rc = ev->eval_mp(ev->ctx, s->z[i], p, dp, err);
+    if (rc) return rc;
+    mpfr_t ap;
+    mpfr_init2(ap, 64);
+    mpc_abs(ap, p, MPFR_RNDU);
+    s->at_noise[i] = mpfr_cmp(ap, err) <= 0;
+    mpfr_add(s->ub[i], ap, err, MPFR_RNDU);
+    mpc_abs(s->dpabs[i], dp, MPFR_RNDN);
+    s->fresh[i] = 1;
+    if (mpc_cmp_si_si(dp, 0, 0) == 0) mpc_set_ui(N, 0, MPC_RNDNN);
+    else mpc_div(N, p, dp, MPC_RNDNN);
+    mpfr_clear(ap);
+    return FIV_OK;
+}
+
+/* A = sum_{j != i} 1 / (z_i - z_j). The sum only steers the iteration (the certificate does not use
+ * it), so it is formed in double from double copies zd of the approximations, except for pairs that
+ * double cannot tell apart (closer than 2^-30 relative: their double difference is rounding noise)
+ * or represent, which take the exact difference rounded to 64 bits. */
+static void aberth_sum(mpc_t A, const fiv_state_t *s, long i, const double complex *zd, mpc_t d)
+{
+    double ar = 0, ai = 0, zr = creal(zd[i]), zi = cimag(zd[i]);
+    int zi_ok = isfinite(zr) && isfinite(zi) && (zr != 0 || zi != 0);
+    mpc_set_ui(A, 0, MPC_RNDNN);
+    for (long j = 0; j < s->n; j++) {
+        if (j == i) continue;
+        double dr = zr - creal(zd[j]), di = zi - cimag(zd[j]), q = dr * dr + di * di;
+        if (zi_ok && q > 0x1p-60 * (zr * zr + zi * zi) && isfinite(q)) {
+            ar += dr / q;
+            ai -= di / q;
+            continue;
+        }
+        mpc_sub(d, s->z[i], s->z[j], MPC_RNDNN); /* correctly rounded from the exact difference */
+        if (mpc_cmp_si_si(d, 0, 0) == 0) continue;
+        mpc_ui_div(d, 1, d, MPC_RNDNN);
+        mpc_add(A, A, d, MPC_RNDNN);
+    }
+    mpfr_add_d(mpc_realref(A), mpc_realref(A), ar, MPFR_RNDN);
+    mpfr_add_d(mpc_imagref(A), mpc_imagref(A), ai, MPFR_RNDN);
+}
+
+int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, long max_sweeps)
+{
+    long n = s->n;
+    double complex *zd = malloc(sizeof(double complex) * (size_t)(n > 0 ? n : 1));
+    if (!zd) return FIV_ENOMEM;
+    mpc_t p, dp, N, A, d, t;
+    mpfr_t err;
+    mpc_init2(p, s->prec);
+    mpc_init2(dp, s->prec);
+    mpc_init2(N, 64);
+    mpc_init2(A, 64);
+    mpc_init2(d, 64);
+    mpc_init2(t, 64);
+    mpfr_init2(err, 64);
+    int rc = FIV_OK;
+    for (long i = 0; i < n; i++) s->at_noise[i] = 0, s->fresh[i] = 0;
+    for (long i = 0; i < n; i++) zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
+    for (long sweep = 0; sweep < max_sweeps && rc == FIV_OK; sweep++) {
+        long active = 0;
+        for (long i = 0; i < n; i++) {
+            if (s->final[i] || s->at_noise[i] || s->slave[i]) continue;
+            if ((rc = evaluate(s, i, ev, p, dp, err, N))) break;
+            if (s->at_noise[i]) {
+                fiv_state_follow_partner(s, i, zd);
+                continue;
+            }
+            active++;
+            aberth_sum(A, s, i, zd, d);
+            mpc_mul(t, N, A, MPC_RNDNN);
+            mpc_ui_sub(t, 1, t, MPC_RNDNN);
+            if (mpc_cmp_si_si(t, 0, 0) != 0) mpc_div(N, N, t, MPC_RNDNN);
+            mpc_sub(s->z[i], s->z[i], N, MPC_RNDNN);
+            zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
+            s->fresh[i] = 0;
+            fiv_state_follow_partner(s, i, zd);
+            s->iterations++;
+        }
+        if (active == 0) break;
+    }
+    /* ub must describe the approximations as they now stand */
+    for (long i = 0; i < n && rc == FIV_OK; i++)
+        if (!s->final[i] && !s->fresh[i] && !s->slave[i]) {
+            if ((rc = evaluate(s, i, ev, p, dp, err, N))) break;
+            fiv_state_follow_partner(s, i, NULL);
+        }
+    free(zd);
+    mpc_clear(p);
+    mpc_clear(dp);
+    mpc_clear(N);
+    mpc_clear(A);
+    mpc_clear(d);
+    mpc_clear(t);
+    mpfr_clear(err);
+    return rc;
+}
+
+mpfr_prec_t fiv_mp_next_prec(const fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o)
+{
+    double need = 0;
+    for (long i = 0; i < s->n; i++) {
+        if (s->final[i]) continue;
+        double have = fiv_disc_digits(s->z[i], d->radius[i]);
+        double want = (double)(o->goal == FIV_GOAL_DIGITS ? o->digits : 1) - have;
+        if (want > need) need = want;
+    }
+    mpfr_prec_t est = s->prec + (mpfr_prec_t)ceil(need * LOG2_10) + 32;
+    mpfr_prec_t dbl = 2 * s->prec;
+    return est > dbl ? est : dbl;
+}
+
+mpfr_prec_t fiv_mp_first_prec(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, fiv_err_t *err,
+                              int *rc)
+{
+    *rc = ev->prepare(ev->ctx, 64, err);
+    if (*rc) return 64;
+    mpc_t p, dp;
+    mpfr_t e, a;
+    mpc_init2(p, 64);
+    mpc_init2(dp, 64);
+    mpfr_inits2(64, e, a, (mpfr_ptr)0);
+    double worst = -64;
+    for (long i = 0; i < s->n && *rc == FIV_OK; i++) {
+        if (s->final[i] || s->slave[i]) continue;
+        if ((*rc = ev->eval_mp(ev->ctx, s->z[i], p, dp, e))) {
+            fiv_err_set(err, *rc, "out of memory evaluating p");
+            break;
+        }
+        mpc_abs(a, dp, MPFR_RNDD);
+        mpfr_div(e, e, a, MPFR_RNDU);
+        mpc_abs(a, s->z[i], MPFR_RNDD);
+        mpfr_div(e, e, a, MPFR_RNDU);          /* err / (|p'| |z|) at 64 bits */
+        double l = mpfr_number_p(e) && !mpfr_zero_p(e) ? log2(mpfr_get_d(e, MPFR_RNDU)) : 0;
+        if (l > worst) worst = l;
+    }
+    mpc_clear(p);
+    mpc_clear(dp);
+    mpfr_clears(e, a, (mpfr_ptr)0);
+    double digits = o->goal == FIV_GOAL_DIGITS ? (double)o->digits : 4;
+    double bits = 64 + worst + log2((double)s->n) + digits * LOG2_10 + 16;
+    mpfr_prec_t prec = (mpfr_prec_t)(ceil(bits / 32) * 32);
+    return prec < 64 ? 64 : prec;
+}
+
+void fiv_mp_release_stuck_reals(fiv_state_t *s)
+{
+    long k = 0;
+    mpfr_t a;
+    mpfr_init2(a, 64);
+    for (long i = 0; i < s->n; i++) {
+        if (s->partner[i] != i || s->at_noise[i] || s->final[i]) continue;
+        s->partner[i] = -1;
+        mpc_abs(a, s->z[i], MPFR_RNDN);
+        mpfr_mul_2si(a, a, -40, MPFR_RNDN);
+        if (k++ % 2) mpfr_neg(a, a, MPFR_RNDN);
+        mpfr_set(mpc_imagref(s->z[i]), a, MPFR_RNDN);
+    }
+    mpfr_clear(a);
+}
