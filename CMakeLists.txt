@@ -21,6 +21,15 @@ if(FIV_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# The floating-point tier's error-free products want the processor's fused multiply-add (src/dd.h):
+# added when this machine has one, since the build runs where fiv runs. No contraction of a*b+c
+# anywhere else: the error-free transformations and the error bounds count every rounding.
+include(CheckCSourceRuns)
+check_c_source_runs("int main(void) { __builtin_cpu_init(); return !__builtin_cpu_supports(\"fma\"); }" FIV_HAVE_FMA)
+if(FIV_HAVE_FMA)
+  add_compile_options(-mfma)
+endif()
+add_compile_options(-ffp-contract=off)
 # POSIX for getline, strdup, mkstemp, rename; the code itself is C11.
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
 

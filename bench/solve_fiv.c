@@ -43,6 +43,9 @@ int bench_solve_fiv(bench_roots_t *out, const bench_poly_t *p, const bench_setti
     long claim_digits = s->digits > 0 ? s->digits : 16;
     o.digits = claim_digits;
     if (s->solver == SOLVER_FIV_DOUBLE) o.double_only = 1;
+    /* condition numbers for the accuracy notes come from the reference, an expanded-coefficient run,
+     * where they cost a Horner on magnitudes per root; the modal form would need an expansion */
+    o.want_cond = s->solver == SOLVER_FIV_ABERTH;
     if (s->solver == SOLVER_FIV_FIXED) { /* one stage at the cap: digits beyond reach, cap = bits */
         o.digits = 100000;
         o.max_prec = s->bits;

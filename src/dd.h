@@ -15,8 +15,35 @@
 #define FIV_DD_H
 
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
 
 #include "fiv/fp.h"
+
+/* 2^k exactly, from its bits, for -1022 <= k <= 1023 (glibc's ldexp is a call per use). */
+static inline double fiv_pow2(int k)
+{
+    uint64_t u = (uint64_t)(k + 1023) << 52;
+    double d;
+    memcpy(&d, &u, sizeof d);
+    return d;
+}
+
+/* x 2^k: a product by an exact power of two where 2^k is a normal double, else ldexp. */
+static inline double fiv_ldexp(double x, int k) { return k >= -1022 && k <= 1023 ? x * fiv_pow2(k) : ldexp(x, k); }
+
+/* frexp for normal numbers from the bits; zero, subnormals, infinities and NaN through frexp. */
+static inline double fiv_frexp(double x, int *e)
+{
+    uint64_t u;
+    memcpy(&u, &x, sizeof u);
+    int be = (int)((u >> 52) & 0x7ff);
+    if (be == 0 || be == 0x7ff) return frexp(x, e);
+    *e = be - 1022;
+    u = (u & ~((uint64_t)0x7ff << 52)) | ((uint64_t)1022 << 52);
+    memcpy(&x, &u, sizeof x);
+    return x;
+}
 
 #define FIV_DD_EPS 0x1p-100
 /* Complex product: each part is a difference (or sum) of two real products, so its error is at most
@@ -45,10 +72,28 @@ static inline void fiv_fast_two_sum(double a, double b, double *s, double *e)
     *e = b - (*s - a);
 }
 
+/* a b + c rounded once where the processor has a fused multiply-add (the build adds -mfma when the
+ * machine has one: without it, C's fma is a slow library call); otherwise rounded twice, which the
+ * 64 u^2 bound above still covers for the products below. */
+#ifdef __FMA__
+#define FIV_FMA(a, b, c) __builtin_fma((a), (b), (c))
+#else
+#define FIV_FMA(a, b, c) ((a) * (b) + (c))
+#endif
+
+/* a b = p + e exactly: with fma, e = fma(a, b, -p); without, Dekker's product of halves (Veltkamp's
+ * split), exact barring overflow of the split. */
 static inline void fiv_two_prod(double a, double b, double *p, double *e)
 {
     *p = a * b;
-    *e = fma(a, b, -*p);
+#ifdef __FMA__
+    *e = __builtin_fma(a, b, -*p);
+#else
+    const double split = 134217729.0; /* 2^27 + 1 */
+    double ca = split * a, cb = split * b;
+    double ah = ca - (ca - a), al = a - ah, bh = cb - (cb - b), bl = b - bh;
+    *e = ((ah * bh - *p) + ah * bl + al * bh) + al * bl;
+#endif
 }
 
 /* ---- real ---- */
@@ -91,8 +136,8 @@ static inline fiv_dd_t fiv_dd_mul(fiv_dd_t x, fiv_dd_t y)
 {
     double ch, cl;
     fiv_two_prod(x.hi, y.hi, &ch, &cl);
-    double t = fma(x.hi, y.lo, x.lo * y.lo);
-    t = fma(x.lo, y.hi, t);
+    double t = FIV_FMA(x.hi, y.lo, x.lo * y.lo);
+    t = FIV_FMA(x.lo, y.hi, t);
     fiv_dd_t z;
     fiv_fast_two_sum(ch, cl + t, &z.hi, &z.lo);
     return z;
@@ -103,14 +148,14 @@ static inline fiv_dd_t fiv_dd_mul_d(fiv_dd_t x, double a)
     double ch, cl;
     fiv_two_prod(x.hi, a, &ch, &cl);
     fiv_dd_t z;
-    fiv_fast_two_sum(ch, fma(x.lo, a, cl), &z.hi, &z.lo);
+    fiv_fast_two_sum(ch, FIV_FMA(x.lo, a, cl), &z.hi, &z.lo);
     return z;
 }
 
 /* x * 2^k, exact (no overflow or underflow assumed). */
 static inline fiv_dd_t fiv_dd_ldexp(fiv_dd_t x, int k)
 {
-    fiv_dd_t z = {ldexp(x.hi, k), ldexp(x.lo, k)};
+    fiv_dd_t z = {fiv_ldexp(x.hi, k), fiv_ldexp(x.lo, k)};
     return z;
 }
 

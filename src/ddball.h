@@ -81,7 +81,14 @@ static inline fiv_ddb_t fiv_ddb_mul_r(fiv_ddb_t x, fiv_ddr_t a)
 /* x 2^k and -x: exact on the centre, the radius scaled exactly (before the floor). */
 static inline fiv_ddb_t fiv_ddb_ldexp(fiv_ddb_t x, int k)
 {
-    return fiv_ddb_make(fiv_ddc_ldexp(x.c, k), ldexp(x.r, k) + FIV_DDB_FLOOR);
+    return fiv_ddb_make(fiv_ddc_ldexp(x.c, k), fiv_ldexp(x.r, k) + FIV_DDB_FLOOR);
+}
+
+/* 2 x: exact (no overflow assumed; callers test finiteness at the end). */
+static inline fiv_ddb_t fiv_ddb_mul2(fiv_ddb_t x)
+{
+    fiv_ddc_t c = {{2 * x.c.re.hi, 2 * x.c.re.lo}, {2 * x.c.im.hi, 2 * x.c.im.lo}};
+    return fiv_ddb_make(c, 2 * x.r);
 }
 
 static inline fiv_ddb_t fiv_ddb_neg(fiv_ddb_t x)

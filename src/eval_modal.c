@@ -51,7 +51,8 @@ static int newton_d(void *ctx, double complex z, double complex *ratio, int *at_
     if (!fiv_modal_sums_d(&em->pd, s, &o)) return -1;
     double complex F = CMPLX(o.F.re, o.F.im), dF = CMPLX(o.dF.re, o.dF.im), L = CMPLX(o.L.re, o.L.im);
     if (!isfinite(creal(F)) || !isfinite(cimag(F)) || !isfinite(creal(dF)) || !isfinite(cimag(dF))) return -1;
-    *at_noise = cabs(F) <= 16.0 * (double)(em->sh.n + 2) * 0x1p-53 * o.Fmag;
+    double bound = 16.0 * (double)(em->sh.n + 2) * 0x1p-53 * o.Fmag;
+    *at_noise = creal(F) * creal(F) + cimag(F) * cimag(F) <= bound * bound;
     if (F == 0) {
         *ratio = 0;
         *at_noise = 1;
@@ -79,6 +80,9 @@ static int eval_dd(void *ctx, const fiv_ddc_t *z, fiv_eval_dd_t *out)
     fiv_ddb_t p = fiv_ddb_mul(o.F, o.Pm); /* p = F Pf, Pf = Pm 2^Pe */
     if (!fiv_ddb_is_finite(&p)) return -1;
     double ap = fiv_ddc_abs_up(p.c);
+    out->p = p.c;
+    out->p_exp = o.Pe;
+    out->err = fiv_xd_mul_up(fiv_xd_d(p.r), fiv_xd_norm(0.5, o.Pe + 1));
     out->ub = fiv_xd_mul_up(fiv_xd_d((ap + p.r) * (1 + 0x1p-50)), fiv_xd_norm(0.5, o.Pe + 1));
     out->at_noise = ap <= p.r;
     double complex F = ddb_centre(&o.F), dF = ddb_centre(&o.dF), L = ddb_centre(&o.L), Pm = ddb_centre(&o.Pm);

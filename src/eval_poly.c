@@ -31,6 +31,11 @@ typedef struct fiv_eval_poly {
     mpfr_t *absc;        /* upper bounds on |exact q_k|, 64-bit */
     mpfr_t lead_lo;      /* lower bound on |exact q_n| */
     fiv_model_source_t *ms; /* the model source this evaluator owns (fiv_eval_expanded_init), or NULL */
+    /* the double stage's fast path: q in the variable t = z / 2^M with M chosen so that the
+     * coefficients' exponents spread least, b_k = q_k 2^(M k - gtop) (|b_k| <= 1, below 2^-1000 taken
+     * as 0: they only steer), evaluated by plain Horner where |t|^n stays in range */
+    int M;
+    double *gre, *gim, *gabs;
 } fiv_eval_poly_t;
 
 /* ---- double stage ---- */
@@ -89,12 +94,40 @@ static int unscaled_ratio(double vr, double vi, double dr, double di, int rho, d
     return isfinite(creal(*ratio)) && isfinite(cimag(*ratio)) ? 0 : -1;
 }
 
+/* The fast path's variable t = z / 2^M, when Horner on the b_k stays within double's range there:
+ * |t|^n between 2^-900 and 2^900 (with room for the n + 1 terms and the derivative's factor n). */
+static int fast_point(const fiv_eval_poly_t *ep, double complex z, double *tr, double *ti, double *at)
+{
+    *tr = fiv_ldexp(creal(z), -ep->M), *ti = fiv_ldexp(cimag(z), -ep->M);
+    double a = fabs(*tr) + fabs(*ti);
+    int e;
+    fiv_frexp(a, &e);
+    if (!(a > 0) || !isfinite(a) || (double)labs((long)e) * (double)ep->n > 900 - 2 * log2((double)ep->n + 2))
+        return 0;
+    *at = sqrt(*tr * *tr + *ti * *ti);
+    return 1;
+}
+
 static int newton_d(void *ctx, double complex z, double complex *ratio, int *at_noise)
 {
     const fiv_eval_poly_t *ep = ctx;
+    double ur, ui, au;
+    if (fast_point(ep, z, &ur, &ui, &au)) { /* Horner for q(t) and q'(t), and the magnitude sum */
+        double vr = 0, vi = 0, dr = 0, di = 0, mag = 0;
+        for (long k = ep->n; k >= 0; k--) {
+            double tr = dr * ur - di * ui + vr, ti = dr * ui + di * ur + vi;
+            dr = tr, di = ti;
+            tr = vr * ur - vi * ui + ep->gre[k], ti = vr * ui + vi * ur + ep->gim[k];
+            vr = tr, vi = ti;
+            mag = mag * au + ep->gabs[k];
+        }
+        double lim = 4.0 * (double)(ep->n + 2) * 0x1p-53 * mag;
+        *at_noise = vr * vr + vi * vi <= lim * lim;
+        return unscaled_ratio(vr, vi, dr, di, ep->M, ratio);
+    }
     scaled_point s;
     if (scale_point(ep, z, &s)) return -1;
-    double ur = s.ur, ui = s.ui;
+    ur = s.ur, ui = s.ui;
     /* Horner for q(u) / 2^top and its derivative, and the magnitude sum for the noise level */
     double vr = 0, vi = 0, dr = 0, di = 0, mag = 0;
     for (long k = ep->n; k >= 0; k--) {
@@ -110,20 +143,6 @@ static int newton_d(void *ctx, double complex z, double complex *ratio, int *at_
     return unscaled_ratio(vr, vi, dr, di, s.rho, ratio);
 }
 
-/* Error-free transformations: a + b = s + e and a b = p + e exactly (fma rounds once). */
-static void two_sum(double a, double b, double *s, double *e)
-{
-    *s = a + b;
-    double bb = *s - a;
-    *e = (a - (*s - bb)) + (b - bb);
-}
-
-static void two_prod(double a, double b, double *p, double *e)
-{
-    *p = a * b;
-    *e = fma(a, b, -*p);
-}
-
 /* The Newton ratio with q(u) by compensated Horner (Graillat and Menissier-Morain's complex form):
  * each step's rounding errors, exact by the transformations above, are summed by a second Horner, so
  * q comes out as if evaluated in twice the precision, on the same double coefficients. q' in plain
@@ -132,28 +151,33 @@ static int newton_dd(void *ctx, double complex z, double complex *ratio)
 {
     const fiv_eval_poly_t *ep = ctx;
     scaled_point s;
-    if (scale_point(ep, z, &s)) return -1;
-    double ur = s.ur, ui = s.ui;
+    double ur, ui, au;
+    int fast = fast_point(ep, z, &ur, &ui, &au);
+    if (!fast) {
+        if (scale_point(ep, z, &s)) return -1;
+        ur = s.ur, ui = s.ui;
+    }
     double vr = 0, vi = 0, wr = 0, wi = 0, dr = 0, di = 0;
     for (long k = ep->n; k >= 0; k--) {
         double tr = dr * ur - di * ui + vr, ti = dr * ui + di * ur + vi;
         dr = tr, di = ti;
         double br, bi, ba, p1, e1, p2, e2, p3, e3, p4, e4, re, er, im, ei, nr, enr, ni, eni;
-        scaled_coef(ep, k, &s, &br, &bi, &ba);
-        two_prod(vr, ur, &p1, &e1);
-        two_prod(vi, ui, &p2, &e2);
-        two_prod(vr, ui, &p3, &e3);
-        two_prod(vi, ur, &p4, &e4);
-        two_sum(p1, -p2, &re, &er);
-        two_sum(p3, p4, &im, &ei);
-        two_sum(re, br, &nr, &enr);
-        two_sum(im, bi, &ni, &eni);
+        if (fast) br = ep->gre[k], bi = ep->gim[k];
+        else scaled_coef(ep, k, &s, &br, &bi, &ba);
+        fiv_two_prod(vr, ur, &p1, &e1);
+        fiv_two_prod(vi, ui, &p2, &e2);
+        fiv_two_prod(vr, ui, &p3, &e3);
+        fiv_two_prod(vi, ur, &p4, &e4);
+        fiv_two_sum(p1, -p2, &re, &er);
+        fiv_two_sum(p3, p4, &im, &ei);
+        fiv_two_sum(re, br, &nr, &enr);
+        fiv_two_sum(im, bi, &ni, &eni);
         double cr = e1 - e2 + er + enr, ci = e3 + e4 + ei + eni; /* this step's error, exactly */
         tr = wr * ur - wi * ui + cr, ti = wr * ui + wi * ur + ci;
         wr = tr, wi = ti;
         vr = nr, vi = ni;
     }
-    return unscaled_ratio(vr + wr, vi + wi, dr, di, s.rho, ratio);
+    return unscaled_ratio(vr + wr, vi + wi, dr, di, fast ? ep->M : s.rho, ratio);
 }
 
 /* Start points from the Newton polygon of the coefficients' magnitudes. */
@@ -208,6 +232,9 @@ static int eval_dd(void *ctx, const fiv_ddc_t *z, fiv_eval_dd_t *out)
     double err = (e + ep->dd_relerr * S * (1 + 0x1p-40) + drop) * grow * (1 + 0x1p-50);
     double av = fiv_ddc_abs_up(v);
     if (!isfinite(err) || !isfinite(av) || !isfinite(dr) || !isfinite(di)) return -1;
+    out->p = v;
+    out->p_exp = sp.top;
+    out->err = fiv_xd_mul_up(fiv_xd_d(err), fiv_xd_norm(0.5, sp.top + 1));
     out->ub = fiv_xd_mul_up(fiv_xd_d((av + err) * (1 + 0x1p-50)), fiv_xd_norm(0.5, sp.top + 1));
     out->at_noise = av <= err;
     out->dp = fiv_xd_mul_up(fiv_xd_d(hypot(dr, di)), fiv_xd_norm(0.5, sp.top - sp.rho + 1));
@@ -317,8 +344,53 @@ static void poly_free(void *ctx)
     free(ep->mabs);
     free(ep->ex);
     free(ep->log2abs);
+    free(ep->gre);
+    free(ep->gim);
+    free(ep->gabs);
     free(ep->ms);
     free(ep);
+}
+
+/* The spread of the exponents e_k + k M of q_k 2^(k M) (convex in M). */
+static long spread(const fiv_eval_poly_t *ep, long M)
+{
+    long hi = LONG_MIN, lo = LONG_MAX;
+    for (long k = 0; k <= ep->n; k++) {
+        if (ep->mabs[k] == 0) continue;
+        long e = ep->ex[k] + k * M;
+        hi = e > hi ? e : hi;
+        lo = e < lo ? e : lo;
+    }
+    return hi - lo;
+}
+
+/* The fast path's M (the smallest spread, by ternary search on integers) and its coefficients. */
+static int global_scaling(fiv_eval_poly_t *ep)
+{
+    long a = -(1L << 24), b = 1L << 24;
+    while (b - a > 2) {
+        long m1 = a + (b - a) / 3, m2 = b - (b - a) / 3;
+        if (spread(ep, m1) <= spread(ep, m2)) b = m2;
+        else a = m1;
+    }
+    long M = a;
+    for (long m = a + 1; m <= b; m++)
+        if (spread(ep, m) < spread(ep, M)) M = m;
+    ep->M = (int)M;
+    size_t len = (size_t)(ep->n + 1);
+    ep->gre = malloc(sizeof(double) * len);
+    ep->gim = malloc(sizeof(double) * len);
+    ep->gabs = malloc(sizeof(double) * len);
+    if (!ep->gre || !ep->gim || !ep->gabs) return FIV_ENOMEM;
+    long top = LONG_MIN;
+    for (long k = 0; k <= ep->n; k++)
+        if (ep->mabs[k] != 0 && ep->ex[k] + k * M > top) top = ep->ex[k] + k * M;
+    for (long k = 0; k <= ep->n; k++) {
+        long e = ep->ex[k] + k * M - top;
+        double sc = ep->mabs[k] != 0 && e >= -1000 ? fiv_pow2((int)e) : 0;
+        ep->gre[k] = ep->mre[k] * sc, ep->gim[k] = ep->mim[k] * sc, ep->gabs[k] = ep->mabs[k] * sc;
+    }
+    return FIV_OK;
 }
 
 /* Fills the double and double-double arrays and the 64-bit magnitude bounds from coefficients at some
@@ -360,6 +432,7 @@ static int fill_magnitudes(fiv_eval_poly_t *ep, const fiv_cpoly_t *full)
         ep->mabs[k] = hypot(ep->mre[k], ep->mim[k]);
         ep->log2abs[k] = (double)e + log2(ep->mabs[k]);
     }
+    if (global_scaling(ep)) return FIV_ENOMEM;
     mpfr_init2(ep->lead_lo, 64);
     mpc_abs(ep->lead_lo, full->c[ep->n + ep->shift], MPFR_RNDD);
     mpfr_mul_d(ep->lead_lo, ep->lead_lo, 1 - 2 * full->coef_relerr - 0x1p-60, MPFR_RNDD);

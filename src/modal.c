@@ -68,10 +68,11 @@ void fiv_modal_pd_clear(fiv_modal_pd_t *p) { params_clear(p); }
 #define MS_INV(z, x) dc_inv((z), *(x))
 #define MS_P_INIT(P) ((void)(P))
 #define MS_P_MUL(P, den) ((void)(P))
-/* |1/den| times den's own conditioning at s: its rounding error relative to |den| */
+/* |1/den| times den's own conditioning at s: its rounding error relative to |den| (moduli as
+ * |re| + |im|, within sqrt 2: a scale, not a bound) */
 #define MS_MAG(m11, m12, m22, j, s, r)                                                                   \
     do {                                                                                                \
-        double as_ = hypot((s)->re, (s)->im), ar_ = hypot((r)->re, (r)->im);                             \
+        double as_ = fabs((s)->re) + fabs((s)->im), ar_ = fabs((r)->re) + fabs((r)->im);                 \
         double mr_ = ar_ * (1 + (as_ * as_ + p->b[j] * as_ + p->w2[j]) * ar_);                           \
         m11 += fabs(p->a11[j]) * mr_;                                                                   \
         m12 += fabs(p->a12[j]) * mr_;                                                                   \
@@ -79,7 +80,7 @@ void fiv_modal_pd_clear(fiv_modal_pd_t *p) { params_clear(p); }
     } while (0)
 #define MS_MAG_TOTAL(mag, m11, m12, m22, s)                                                              \
     do {                                                                                                \
-        double as_ = hypot((s)->re, (s)->im), mD_ = m11 + fabs(p->mu) * m12 + p->inv_kn;                 \
+        double as_ = fabs((s)->re) + fabs((s)->im), mD_ = m11 + fabs(p->mu) * m12 + p->inv_kn;                 \
         if (mag)                                                                                        \
             *(mag) = p->f == FIV_FUNC_D    ? mD_                                                        \
                      : p->f == FIV_FUNC_E2 ? 1 + as_ * p->eps * (m22 + p->inv_kt)                       \

@@ -46,15 +46,15 @@ static int MS_FN(const MS_PARAMS *p, const MS_T *s, MS_T *F, MS_T *dF, MS_T *L, 
             break;
         }
         for (int q = 0; q < p->pole[j]; q++) MS_P_MUL(P, den);
-        if (p->pole[j]) {
-            MS_MUL(t, dden, r);
-            if (p->pole[j] == 2) MS_MUL_2(t, t);
-            MS_ADD(L_sum, L_sum, t);          /* Pf'/Pf */
+        MS_MUL(u, dden, r);                     /* den'/den */
+        if (p->pole[j] == 1) MS_ADD(L_sum, L_sum, u);
+        else if (p->pole[j] == 2) {
+            MS_MUL_2(t, u);
+            MS_ADD(L_sum, L_sum, t);            /* Pf'/Pf */
         }
         if (p->inert[j]) continue;
-        MS_MUL(r2, r, r);
-        MS_MUL(r2, r2, dden);
-        MS_NEG(r2, r2);                         /* (1/den)' */
+        MS_MUL(r2, u, r);
+        MS_NEG(r2, r2);                         /* (1/den)' = -(den'/den) / den */
         MS_MUL_R(t, r, &p->a11[j]);
         MS_ADD(S11, S11, t);
         MS_MUL_R(t, r, &p->a12[j]);

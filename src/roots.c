@@ -8,10 +8,23 @@
 #include <stdlib.h>
 #include <string.h>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "roots_internal.h"
 #include "xd.h"
 
 #define LOG2_10 3.32192809488736234787
+
+int fiv_default_threads(void)
+{
+#ifdef _OPENMP
+    return omp_get_max_threads();
+#else
+    return 1;
+#endif
+}
 
 void fiv_eval_clear(fiv_eval_t *ev)
 {
@@ -288,7 +301,7 @@ static void fill_results(fiv_roots_t *out, fiv_state_t *s, fiv_discs_t *d, const
         mpfr_set(root->radius, d->radius[i], MPFR_RNDU);
         root->cluster_size = d->comp_size[i];
         root->is_real = 0;
-        root->cond = cond_number(ev, s->z[i], s->dpabs[i]);
+        root->cond = o->want_cond ? cond_number(ev, s->z[i], s->dpabs[i]) : NAN;
     }
     if (ev->is_real && !o->keep_centres) mark_real(out, s, d);
     for (long i = 0; i < s->n; i++) {

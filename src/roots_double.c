@@ -5,6 +5,9 @@
 
 #include "roots_internal.h"
 
+/* |z|^2 without hypot's care (the stopping tests compare squares, in range for any root double holds). */
+static inline double abs2(double complex z) { return creal(z) * creal(z) + cimag(z) * cimag(z); }
+
 /* A = sum_{j != i} 1 / (z_i - z_j) in double, by hand (C99's complex division is slow). */
 static double complex aberth_sum_d(const double complex *z, long n, long i)
 {
@@ -71,7 +74,7 @@ int fiv_double_stage(double complex *z, long n, const fiv_eval_t *ev, long max_s
              * an ill-conditioned cluster, and freezing it at once would leave some other root without an
              * approximation; a few more sweeps let the others' repulsion sort them out. */
             if (noise) noisy[i]++;
-            if (noise && (cabs(ratio) <= 0x1p-26 * cabs(z[i]) || noisy[i] >= 12)) {
+            if (noise && (abs2(ratio) <= 0x1p-52 * abs2(z[i]) || noisy[i] >= 12)) {
                 done[i] = 1;
                 left--;
             }
@@ -83,7 +86,7 @@ int fiv_double_stage(double complex *z, long n, const fiv_eval_t *ev, long max_s
                 break;
             }
             (*iters)++;
-            if (!done[i] && cabs(z[i] - before) <= 0x1p-51 * cabs(before)) { /* no further progress in double */
+            if (!done[i] && abs2(z[i] - before) <= 0x1p-102 * abs2(before)) { /* no further progress in double */
                 done[i] = 1;
                 left--;
             }

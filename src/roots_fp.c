@@ -5,8 +5,6 @@
  * the isolated discs with the digits asked, and corrects the others once; a root the tier cannot
  * evaluate, or that stops improving, is left to the multiprecision stages. */
 #include <math.h>
-#include <stdio.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -105,9 +103,14 @@ static double digits_dd(const fiv_ddc_t *z, fiv_xd_t r)
 
 /* One evaluation of every root not final (or of those marked in only, when not NULL; masters only; a slave copies its master's bound, since
  * |p(conj z)| = |p(z)| for real p). ratio receives the Newton ratios. */
-static void evaluate_all(fp_t *f, fiv_state_t *s, const fiv_eval_t *ev, double complex *ratio, const char *only)
+static void evaluate_all(fp_t *f, fiv_state_t *s, const fiv_eval_t *ev, double complex *ratio, const char *only,
+                         int threads)
 {
-    for (long i = 0; i < f->n; i++) {
+    /* each root's evaluation is its own (the evaluators keep no state between double-double calls),
+     * so threads change nothing in the result */
+    long n = f->n;
+#pragma omp parallel for schedule(dynamic, 16) num_threads(threads) if (n >= FIV_THREADS_MIN_DEGREE && threads != 1)
+    for (long i = 0; i < n; i++) {
         if (s->final[i] || s->slave[i] || !f->usable[i] || (only && !only[i])) continue;
         fiv_eval_dd_t o;
         if (ev->eval_dd(ev->ctx, &f->z[i], &o)) {
@@ -189,14 +192,9 @@ static long correct_all(fp_t *f, fiv_state_t *s, const double complex *ratio, ch
 static int discs_and_judge(fiv_state_t *s, fp_t *f, fiv_discs_t *d, const fiv_roots_opts_t *o, fiv_xd_t lead_lo,
                            long *left, fiv_err_t *err)
 {
-    int rc = fiv_discs_compute_dd(d, f->rad, f->z, f->ub, lead_lo);
+    int rc = fiv_discs_compute_dd(d, f->rad, f->z, f->ub, lead_lo, o->threads);
     if (rc) return fiv_err_set(err, rc, "out of memory (%ld roots)", f->n);
     *left = judge_fp(s, f, d, o);
-    if (getenv("FIV_DEBUG")) { /* DEBUG */
-        long nu = 0, nn = 0;
-        for (long i = 0; i < f->n; i++) nu += !f->usable[i], nn += f->noise[i];
-        fprintf(stderr, "fp: left %ld unusable %ld noise %ld\n", *left, nu, nn);
-    }
     return FIV_OK;
 }
 
@@ -217,6 +215,7 @@ long fiv_fp_stage(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fi
         return -1;
     }
     long left = -1;
+    int threads = o->threads > 0 ? o->threads : fiv_default_threads();
     for (long i = 0; i < n; i++) {
         f.usable[i] = dd_from_mpfr(&f.z[i].re, mpc_realref(s->z[i])) && dd_from_mpfr(&f.z[i].im, mpc_imagref(s->z[i]));
         if (!f.usable[i] && !s->final[i]) goto done; /* an approximation beyond double-double: MPFR judges them all */
@@ -230,13 +229,16 @@ long fiv_fp_stage(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fi
     mpfr_clear(lead);
     /* the approximations as they stand; then, for the roots left, double-double Aberth sweeps until each
      * has converged (every bound then describes its root as it stands), and the discs again */
-    evaluate_all(&f, s, ev, ratio, NULL);
-    if ((*rc = discs_and_judge(s, &f, d, o, lead_lo, &left, err))) goto done;
-    if (left > 0 && refine) {
+    evaluate_all(&f, s, ev, ratio, NULL, threads);
+    /* a double approximation has at best about 15 digits: asked for more, its discs would be computed
+     * for nothing (the rule only saves time; the discs after refinement decide) */
+    int hopeless = refine && o->goal == FIV_GOAL_DIGITS && o->digits > 14;
+    if (!hopeless && (*rc = discs_and_judge(s, &f, d, o, lead_lo, &left, err))) goto done;
+    if (hopeless || (left > 0 && refine)) {
         for (int sweep = 0; sweep < SWEEPS_MAX; sweep++) {
             memset(stale, 0, k);
             if (correct_all(&f, s, ratio, converged, stale) == 0) break;
-            evaluate_all(&f, s, ev, ratio, stale);
+            evaluate_all(&f, s, ev, ratio, stale, threads);
         }
         if ((*rc = discs_and_judge(s, &f, d, o, lead_lo, &left, err))) goto done;
     }

@@ -26,6 +26,12 @@ static inline mpfr_prec_t fiv_mpc_prec(const mpc_t z)
     return a > b ? a : b;
 }
 
+/* Threads pay for one polynomial from this degree (each root's evaluation is then long enough). */
+#define FIV_THREADS_MIN_DEGREE 256
+
+/* OpenMP's default team size, or 1 without OpenMP. */
+int fiv_default_threads(void);
+
 /* ---- the engine's working state ---- */
 
 typedef struct {
@@ -75,7 +81,8 @@ void fiv_discs_clear(fiv_discs_t *d);
 int fiv_discs_compute(fiv_discs_t *d, mpc_t *z, mpfr_t *ub, const mpfr_t lead_lo);
 /* The same from double-double approximations and extended-magnitude bounds; rad receives the radii
  * as extended magnitudes (d->radius and d->radius_d hold them too). */
-int fiv_discs_compute_dd(fiv_discs_t *d, fiv_xd_t *rad, const fiv_ddc_t *z, const fiv_xd_t *ub, fiv_xd_t lead_lo);
+int fiv_discs_compute_dd(fiv_discs_t *d, fiv_xd_t *rad, const fiv_ddc_t *z, const fiv_xd_t *ub, fiv_xd_t lead_lo,
+                         int threads);
 /* Does D(c, r) meet any disc other than those of component `comp`? */
 int fiv_discs_meets_other(const fiv_discs_t *d, mpc_t *z, const mpc_t c, const mpfr_t r, long comp);
 

@@ -71,13 +71,15 @@ static point_d dd_point_d(const fiv_ddc_t *a)
 
 /* Lower bound on |a - b| from the double copies, or -1 when it would not be tight to 2^-32 (points
  * closer than about 2^-21 of their size) or the copies are out of range. Each part of each copy is
- * within 2^-53 of its own size, each double difference within 2^-53 of its result, hypot within
- * 2 ulps: the error terms below are those with a factor 4 to spare, which also covers the rounding of
+ * within 2^-53 of its own size, each double difference within 2^-53 of its result, the modulus within
+ * 3 ulps: the error terms below are those with a factor 4 to spare, which also covers the rounding of
  * this expression. */
 static double dist_lower_d(const point_d *a, const point_d *b)
 {
     if (!a->ok || !b->ok) return -1;
-    double dr = a->re - b->re, di = a->im - b->im, h = hypot(dr, di);
+    double dr = a->re - b->re, di = a->im - b->im, q = dr * dr + di * di;
+    /* sqrt of the sum of squares is within 3 ulps where the squares are in range, as hypot is */
+    double h = q < 0x1p1000 && q > 0x1p-1000 ? sqrt(q) : hypot(dr, di);
     double slack = 0x1p-51 * (fabs(a->re) + fabs(b->re) + fabs(a->im) + fabs(b->im) + fabs(dr) + fabs(di));
     double lower = h * (1 - 0x1p-48) - slack;
     if (!(slack <= 0x1p-32 * h) || !(h < 0x1p1000) || !(lower > 0x1p-1000)) return -1; /* keeps it tight */
@@ -159,7 +161,7 @@ int fiv_discs_compute(fiv_discs_t *d, mpc_t *z, mpfr_t *ub, const mpfr_t lead_lo
                 continue;
             }
             int ex;
-            m = frexp(m * dj, &ex);
+            m = fiv_frexp(m * dj, &ex);
             e += ex;
         }
         mpfr_mul_d(prod, prod, m * (1 - (double)(n + 2) * 0x1p-52), MPFR_RNDD);
@@ -188,12 +190,16 @@ static int discs_meet_dd(const fiv_ddc_t *a, const point_d *ad, fiv_xd_t ra, dou
     return fiv_xd_cmp(dist_lower_dd(a, b, ad, bd), fiv_xd_add_up(ra, rb)) <= 0;
 }
 
-int fiv_discs_compute_dd(fiv_discs_t *d, fiv_xd_t *rad, const fiv_ddc_t *z, const fiv_xd_t *ub, fiv_xd_t lead_lo)
+int fiv_discs_compute_dd(fiv_discs_t *d, fiv_xd_t *rad, const fiv_ddc_t *z, const fiv_xd_t *ub, fiv_xd_t lead_lo,
+                         int threads)
 {
     long n = d->n;
     point_d *zd = malloc(sizeof(point_d) * (size_t)(n > 0 ? n : 1));
     if (!zd) return FIV_ENOMEM;
     for (long i = 0; i < n; i++) zd[i] = dd_point_d(&z[i]);
+    if (threads <= 0) threads = fiv_default_threads();
+    /* each radius is its own product: threads change nothing in it */
+#pragma omp parallel for schedule(static) num_threads(threads) if (n >= FIV_THREADS_MIN_DEGREE && threads != 1)
     for (long i = 0; i < n; i++) {
         /* as above: the product of the distances' lower bounds in double with its own exponent,
          * (n + 2) 2^-52 taken off for its roundings */
@@ -208,7 +214,7 @@ int fiv_discs_compute_dd(fiv_discs_t *d, fiv_xd_t *rad, const fiv_ddc_t *z, cons
                 continue;
             }
             int ex;
-            m = frexp(m * dj, &ex);
+            m = fiv_frexp(m * dj, &ex);
             e += ex;
         }
         fiv_xd_t prod = fiv_xd_mul_down(fiv_xd_norm(m * (1 - (double)(n + 2) * 0x1p-52), e), slow);

@@ -10,6 +10,7 @@
 #include <math.h>
 #include <mpfr.h>
 
+#include "dd.h"
 #include "fiv/fp.h"
 
 #define FIV_XD_UP (1 + 0x1p-50)
@@ -24,7 +25,7 @@ static inline fiv_xd_t fiv_xd_norm(double m, long e)
         return r;
     }
     int k;
-    r.m = frexp(m, &k);
+    r.m = fiv_frexp(m, &k);
     r.e = e + k;
     return r;
 }
@@ -64,7 +65,7 @@ static inline fiv_xd_t fiv_xd_add_up(fiv_xd_t a, fiv_xd_t b)
         b = t;
     }
     long d = a.e - b.e;
-    double small = d < 1000 ? ldexp(b.m, (int)-d) : 0x1p-1000;
+    double small = d < 1000 ? fiv_ldexp(b.m, (int)-d) : 0x1p-1000;
     return fiv_xd_norm((a.m + small) * FIV_XD_UP, a.e);
 }
 
@@ -76,7 +77,7 @@ static inline fiv_xd_t fiv_xd_sub_down(fiv_xd_t a, fiv_xd_t b)
     if (!isfinite(a.m)) return a;
     if (a.e < b.e) return fiv_xd_norm(0, 0);
     long d = a.e - b.e;
-    double small = d < 1000 ? ldexp(b.m, (int)-d) * FIV_XD_UP : 0x1p-1000;
+    double small = d < 1000 ? fiv_ldexp(b.m, (int)-d) * FIV_XD_UP : 0x1p-1000;
     double m = (a.m - small) * FIV_XD_DOWN;
     return fiv_xd_norm(m > 0 ? m : 0, a.e);
 }
@@ -98,7 +99,7 @@ static inline double fiv_xd_get_d_up(fiv_xd_t a)
     if (a.m == 0 || !isfinite(a.m)) return a.m;
     if (a.e > 1020) return INFINITY;
     if (a.e < -1000) return 0x1p-1000;
-    return ldexp(a.m, (int)a.e);
+    return fiv_ldexp(a.m, (int)a.e);
 }
 
 /* Exact into an MPFR number (its precision >= 53), or +Inf. */

@@ -1,5 +1,6 @@
-/* The inclusion-disc bounds of the engine (roots_radii.c) against the same quantities computed
- * exactly enough to judge them (MPFR at 512 bits from the exact differences):
+/* The inclusion-disc bounds of the engine (roots_radii.c), from MPFR approximations and from the
+ * floating-point tier's double-double ones, against the same quantities computed exactly enough to
+ * judge them (MPFR at 512 bits from the exact differences):
  *  - each radius is at least n ub_i / (lead prod_j |z_i - z_j|) (the Weierstrass bound it must not
  *    understate), and not more than 1e-9 above it when the points are in double's range (the fast
  *    double paths must stay tight);
@@ -10,6 +11,7 @@
 #include <stdlib.h>
 
 #include "../src/roots_internal.h"
+#include "../src/xd.h"
 #include "testutil.h"
 
 #define PREC 512
@@ -49,7 +51,7 @@ static void draw_points(fiv_test_t *t, mpc_t *z, long n, long scale)
     mpfr_clear(e);
 }
 
-static void one_case(fiv_test_t *t, long n, long scale)
+static void one_case(fiv_test_t *t, long n, long scale, int dd)
 {
     mpc_t *z = malloc(sizeof(mpc_t) * (size_t)n);
     mpfr_t *ub = malloc(sizeof(mpfr_t) * (size_t)n);
@@ -64,9 +66,33 @@ static void one_case(fiv_test_t *t, long n, long scale)
         mpfr_set_d(ub[i], gsl_rng_uniform(t->rng) + 0.1, MPFR_RNDN);
         mpfr_mul_2si(ub[i], ub[i], -(long)gsl_rng_uniform_int(t->rng, 200), MPFR_RNDN);
     }
+    /* dd: the points rounded to double-double and taken as exact from there, for both computations */
+    fiv_ddc_t *zdd = malloc(sizeof(fiv_ddc_t) * (size_t)n);
+    fiv_xd_t *ubx = malloc(sizeof(fiv_xd_t) * (size_t)n), *rad = malloc(sizeof(fiv_xd_t) * (size_t)n);
+    if (dd) {
+        mpfr_t r;
+        mpfr_init2(r, PREC);
+        for (long i = 0; i < n; i++) {
+            mpfr_srcptr part[2] = {mpc_realref(z[i]), mpc_imagref(z[i])};
+            fiv_dd_t *out[2] = {&zdd[i].re, &zdd[i].im};
+            for (int q = 0; q < 2; q++) {
+                out[q]->hi = mpfr_get_d(part[q], MPFR_RNDN);
+                mpfr_sub_d(r, part[q], out[q]->hi, MPFR_RNDN);
+                out[q]->lo = mpfr_get_d(r, MPFR_RNDN);
+            }
+            mpfr_set_d(mpc_realref(z[i]), zdd[i].re.hi, MPFR_RNDN);
+            mpfr_add_d(mpc_realref(z[i]), mpc_realref(z[i]), zdd[i].re.lo, MPFR_RNDN);
+            mpfr_set_d(mpc_imagref(z[i]), zdd[i].im.hi, MPFR_RNDN);
+            mpfr_add_d(mpc_imagref(z[i]), mpc_imagref(z[i]), zdd[i].im.lo, MPFR_RNDN);
+            ubx[i] = fiv_xd_from_mpfr(ub[i], 1);
+            fiv_xd_get_mpfr(ub[i], ubx[i]); /* the bound the tier sees */
+        }
+        mpfr_clear(r);
+    }
     fiv_discs_t d;
     fiv_discs_init(&d, n);
-    fiv_discs_compute(&d, z, ub, lead);
+    if (dd) fiv_discs_compute_dd(&d, rad, zdd, ubx, fiv_xd_from_mpfr(lead, 0), n % 2 ? 1 : 2);
+    else fiv_discs_compute(&d, z, ub, lead);
     long understated = 0, loose = 0, merged_apart = 0, isolated_meeting = 0;
     for (long i = 0; i < n; i++) {
         mpfr_set(prod, lead, MPFR_RNDN);
@@ -89,7 +115,8 @@ static void one_case(fiv_test_t *t, long n, long scale)
             /* an isolated disc next to another it meets would be a wrong "isolated" */
             if (meet && (d.comp_size[i] == 1 || d.comp_size[j] == 1)) isolated_meeting++;
         }
-    FIV_CHECK(t, understated == 0, "n %ld scale 2^%ld: %ld radii below the Weierstrass bound", n, scale, understated);
+    FIV_CHECK(t, understated == 0, "n %ld scale 2^%ld dd %d: %ld radii below the Weierstrass bound", n, scale, dd,
+              understated);
     FIV_CHECK(t, loose == 0, "n %ld scale 2^%ld: %ld radii more than 1e-9 above it", n, scale, loose);
     FIV_CHECK(t, merged_apart == 0 && isolated_meeting == 0,
               "n %ld scale 2^%ld: %ld meeting pairs in different components, %ld isolated discs meeting another", n,
@@ -109,6 +136,9 @@ static void one_case(fiv_test_t *t, long n, long scale)
     FIV_CHECK(t, wrong_meets == 0, "n %ld scale 2^%ld: fiv_discs_meets_other missed %ld meetings", n, scale, wrong_meets);
     fiv_discs_clear(&d);
     for (long i = 0; i < n; i++) mpc_clear(z[i]), mpfr_clear(ub[i]);
+    free(zdd);
+    free(ubx);
+    free(rad);
     free(z);
     free(ub);
     mpfr_clears(lead, want, dist, prod, sum, (mpfr_ptr)0);
@@ -120,7 +150,11 @@ int main(void)
     fiv_test_begin(&t, "test_radii");
     static const long scales[] = {0, 20, -40, 1100, -1100, 3000};
     for (int rep = 0; rep < 20; rep++)
-        for (size_t k = 0; k < sizeof scales / sizeof *scales; k++) one_case(&t, 2 + rep * 3, scales[k]);
+        for (size_t k = 0; k < sizeof scales / sizeof *scales; k++) {
+            one_case(&t, 2 + rep * 3, scales[k], 0);
+            if (labs(scales[k]) < 900) one_case(&t, 2 + rep * 3, scales[k], 1); /* double-double points */
+        }
+    one_case(&t, 300, 0, 1); /* threads over the radii (degree >= 256) */
     mpfr_free_cache();
     return fiv_test_end(&t);
 }

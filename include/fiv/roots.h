@@ -26,7 +26,10 @@ extern "C" {
 /* What a rigorous floating-point evaluation at a double-double point returns. */
 typedef struct {
     double complex ratio;  /* p(z) / p'(z), from p's double-double value (steering: not a bound) */
-    fiv_xd_t ub;           /* >= |exact p(z)|: the computed value plus every error, upward */
+    fiv_ddc_t p;           /* the computed p(z) is p 2^p_exp */
+    long p_exp;
+    fiv_xd_t err;          /* >= |computed p(z) - exact p(z)|: rounding and the data's own error */
+    fiv_xd_t ub;           /* >= |exact p(z)|: |computed p(z)| + err, upward */
     fiv_xd_t dp;           /* |p'(z)|, an estimate (condition numbers) */
     int at_noise;          /* |computed p(z)| is within the error bound: refining here is pointless */
 } fiv_eval_dd_t;
@@ -79,7 +82,8 @@ typedef struct {
     mpc_t z;            /* the approximation; for a cluster, the centre of the cluster's disc */
     mpc_t approx;       /* the iterate itself, also for a cluster member (z is then the centre) */
     mpfr_t radius;      /* certified inclusion radius (absolute, 64-bit, rounded up); +Inf when none */
-    double cond;        /* coefficient condition number sum|c_k||z|^k / (|z||p'(z)|); NaN if unknown */
+    double cond;        /* coefficient condition number sum|c_k||z|^k / (|z||p'(z)|); NaN if unknown or
+                         * not asked for (want_cond) */
     fiv_root_status_t status;
     long cluster_size;  /* roots in its connected component (1 when isolated) */
     int is_real;        /* certified real (its isolated disc is symmetric about the real axis) */
@@ -105,6 +109,9 @@ typedef struct {
     long max_iter;          /* Aberth sweeps per precision level; 0 chooses */
     int no_fp_tier;         /* skip the double-double tier (tests and benchmarks of the MPFR path) */
     int keep_centres;       /* every disc around its approximation (no move onto the real axis) */
+    int want_cond;          /* fill fiv_root_t.cond (for the modal form this costs an expansion of p) */
+    int threads;            /* OpenMP threads for one large polynomial (degree >= 256); 0: OpenMP's
+                             * default, 1: none. The result does not depend on it. */
     /* Approximations to start from instead of the evaluator's start points (continuation), start_n of
      * them (= the evaluator's degree), any precision. */
     mpc_t *start;

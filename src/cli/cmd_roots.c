@@ -155,6 +155,7 @@ int cmd_roots(int argc, char **argv)
         goto bad;
     }
     ro.digits = digits;
+    ro.want_cond = 1;
     if (method == METHOD_DOUBLE || prec_double) ro.double_only = 1;
 
     if ((double)digits * 3.3219280948873623 + 64 > (double)fiv_roots_prec_cap(&ro, 1))

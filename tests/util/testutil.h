@@ -13,11 +13,6 @@
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
-/* Solves p_f of model m with the engine on its expanded coefficients (expanded again at each precision
- * the engine asks, so the certificate is for the exact model), options o. Returns the status, the
- * message printed on failure. */
-int fiv_test_solve_model(fiv_roots_t *r, const fiv_model_t *m, fiv_func_t f, const fiv_roots_opts_t *o);
-
 #endif
 
 typedef struct {
