@@ -5,69 +5,66 @@
 #include <string.h>
 
 #include "fiv/qpoly.h"
+#include "modal_internal.h"
 
-/* Model quantities at one working precision. In magnitude mode every input is replaced by its
- * absolute value and every subtraction by an addition, so the same expansion yields, for each
- * coefficient, the sum of the absolute values of its terms: the scale its rounding error lives on. */
+/* Model quantities at one working precision, derived by the modal form's one derivation
+ * (modal_params.h). In magnitude mode every input is replaced by its absolute value and every
+ * subtraction by an addition, so the same expansion yields, for each coefficient, the sum of the
+ * absolute values of its terms: the scale its rounding error lives on. */
 typedef struct {
     long n;
+    fiv_func_t f;
+    const int *pole, *inert;   /* unused by the expansion (modal_params.h sets them) */
+    mpfr_prec_t prec;
     mpfr_t *w2, *b;            /* w_j^2 and 2 zeta_j w_j */
-    mpfr_t *aD, *a11, *a22, *a12;
+    mpfr_t *a11, *a12, *a22;
     mpfr_t mu, inv_kn, inv_kt, eps;
+    mpfr_t *aD;                /* a11 + mu a12 */
 } expand_in_t;
 
-static void in_init(expand_in_t *in, const fiv_model_t *m, mpfr_prec_t wp, int magnitude)
-{
-    long n = (long)m->table.n;
-    in->n = n;
-    mpfr_t **arrays[] = {&in->w2, &in->b, &in->aD, &in->a11, &in->a22, &in->a12};
-    for (size_t k = 0; k < sizeof arrays / sizeof *arrays; k++) {
-        *arrays[k] = malloc(sizeof(mpfr_t) * (size_t)(n > 0 ? n : 1));
-        for (long j = 0; j < n; j++) mpfr_init2((*arrays[k])[j], wp);
-    }
-    mpfr_inits2(wp, in->mu, in->inv_kn, in->inv_kt, in->eps, (mpfr_ptr)0);
-    fiv_num_get_mpfr(in->mu, &m->c.mu);
-    fiv_num_get_mpfr(in->eps, &m->c.epsN0);
-    fiv_num_get_mpfr(in->inv_kn, &m->c.kn);
-    fiv_num_get_mpfr(in->inv_kt, &m->c.kt);
-    mpfr_ui_div(in->inv_kn, 1, in->inv_kn, MPFR_RNDN); /* 1/inf = 0: rigid contact */
-    mpfr_ui_div(in->inv_kt, 1, in->inv_kt, MPFR_RNDN);
-    if (magnitude) mpfr_abs(in->mu, in->mu, MPFR_RNDN);
+#define PM_T expand_in_t
+#define PM_R mpfr_t
+#define PM_R_INIT(x) mpfr_init2(*(x), p->prec)
+#define PM_R_CLEAR(x) mpfr_clear(*(x))
+#define PM_SET_NUM(x, num) fiv_num_get_mpfr(*(x), (num))
+#define PM_SET_PI(x) mpfr_const_pi(*(x), MPFR_RNDN)
+#define PM_SET_0(x) mpfr_set_zero(*(x), 1)
+#define PM_MUL(z, x, y) mpfr_mul(*(z), *(x), *(y), MPFR_RNDN)
+#define PM_MUL_2(z, x) mpfr_mul_2ui(*(z), *(x), 1, MPFR_RNDN)
+#define PM_INV(z, x) mpfr_ui_div(*(z), 1, *(x), MPFR_RNDN)
+#define PM_FN params_init
+#define PM_CLEAR_FN params_clear
+#include "modal_params.h"
 
-    mpfr_t t;
-    mpfr_init2(t, wp);
+static int in_init(expand_in_t *in, const fiv_model_t *m, mpfr_prec_t wp, int magnitude)
+{
+    in->prec = wp;
+    in->aD = NULL;
+    if (params_init(in, m, FIV_FUNC_D, NULL, NULL)) return FIV_ENOMEM;
+    long n = in->n;
+    if (!(in->aD = malloc(sizeof(mpfr_t) * (size_t)(n > 0 ? n : 1)))) {
+        params_clear(in);
+        return FIV_ENOMEM;
+    }
+    if (magnitude) mpfr_abs(in->mu, in->mu, MPFR_RNDN);
     for (long j = 0; j < n; j++) {
-        const fiv_mode_t *md = &m->table.modes[j];
-        mpfr_const_pi(t, MPFR_RNDN);
-        fiv_num_get_mpfr(in->b[j], &md->f_hz);
-        mpfr_mul(t, t, in->b[j], MPFR_RNDN);
-        mpfr_mul_2ui(t, t, 1, MPFR_RNDN);                 /* w = 2 pi f */
-        mpfr_sqr(in->w2[j], t, MPFR_RNDN);
-        fiv_num_get_mpfr(in->b[j], &md->zeta);
-        mpfr_mul(in->b[j], in->b[j], t, MPFR_RNDN);
-        mpfr_mul_2ui(in->b[j], in->b[j], 1, MPFR_RNDN);  /* 2 zeta w */
-        fiv_num_get_mpfr(in->a11[j], &md->a11);
-        fiv_num_get_mpfr(in->a12[j], &md->a12);
-        fiv_num_get_mpfr(in->a22[j], &md->a22);
         if (magnitude) {
             mpfr_abs(in->a11[j], in->a11[j], MPFR_RNDN);
             mpfr_abs(in->a12[j], in->a12[j], MPFR_RNDN);
             mpfr_abs(in->a22[j], in->a22[j], MPFR_RNDN);
         }
+        mpfr_init2(in->aD[j], wp);
         mpfr_mul(in->aD[j], in->mu, in->a12[j], MPFR_RNDN);
         mpfr_add(in->aD[j], in->aD[j], in->a11[j], MPFR_RNDN);
     }
-    mpfr_clear(t);
+    return FIV_OK;
 }
 
 static void in_clear(expand_in_t *in)
 {
-    mpfr_t *arrays[] = {in->w2, in->b, in->aD, in->a11, in->a22, in->a12};
-    for (size_t k = 0; k < sizeof arrays / sizeof *arrays; k++) {
-        for (long j = 0; j < in->n; j++) mpfr_clear(arrays[k][j]);
-        free(arrays[k]);
-    }
-    mpfr_clears(in->mu, in->inv_kn, in->inv_kt, in->eps, (mpfr_ptr)0);
+    for (long j = 0; j < in->n; j++) mpfr_clear(in->aD[j]);
+    free(in->aD);
+    params_clear(in);
 }
 
 /* p <- p * (s^2 + b s + w2), in place, degree grows by two. */
@@ -148,10 +145,10 @@ static void add_mode(expand_state_t *st, const expand_in_t *in, long j, int need
 enum { NEED_D = 1 << W_D, NEED_11 = 1 << W_11, NEED_22 = 1 << W_22, NEED_12 = 1 << W_12 };
 
 /* The expansion at working precision wp; magnitude != 0 gives the term magnitudes instead. */
-static void expand(fiv_mpoly_t *out, const fiv_model_t *m, fiv_func_t f, mpfr_prec_t wp, int magnitude)
+static int expand(fiv_mpoly_t *out, const fiv_model_t *m, fiv_func_t f, mpfr_prec_t wp, int magnitude)
 {
     expand_in_t in;
-    in_init(&in, m, wp, magnitude);
+    if (in_init(&in, m, wp, magnitude)) return FIV_ENOMEM;
     int has_eps = !mpfr_zero_p(in.eps);
     int need_h = f == FIV_FUNC_E1 && has_eps;
     int need_w = f == FIV_FUNC_D ? NEED_D : f == FIV_FUNC_E2 ? (has_eps ? NEED_22 : 0)
@@ -186,6 +183,7 @@ static void expand(fiv_mpoly_t *out, const fiv_model_t *m, fiv_func_t f, mpfr_pr
     for (int q = 0; q < 4; q++) fiv_mpoly_clear(&st.W[q]);
     fiv_mpoly_clear(&st.H);
     in_clear(&in);
+    return FIV_OK;
 }
 
 void fiv_charpoly_lead(mpfr_t out, const fiv_model_t *m, fiv_func_t f)
@@ -294,7 +292,10 @@ int fiv_charpoly_mp(fiv_mpoly_t *p, const fiv_model_t *m, fiv_func_t f, mpfr_pre
     if (m->table.n == 0) return fiv_err_set(err, FIV_EINPUT, "the model has no modes");
     fiv_mpoly_t mag, val;
     fiv_mpoly_init(&mag, 0, 64);
-    expand(&mag, m, f, 64, 1);
+    if (expand(&mag, m, f, 64, 1)) {
+        fiv_mpoly_clear(&mag);
+        return fiv_err_set(err, FIV_ENOMEM, "out of memory expanding the characteristic polynomial");
+    }
     long sdeg = top_nonzero(&mag);
     if (sdeg < 0) {
         fiv_mpoly_clear(&mag);
@@ -310,7 +311,11 @@ int fiv_charpoly_mp(fiv_mpoly_t *p, const fiv_model_t *m, fiv_func_t f, mpfr_pre
     for (;;) {
         fiv_mpoly_clear(&val);
         fiv_mpoly_init(&val, 0, wp);
-        expand(&val, m, f, wp, 0);
+        if (expand(&val, m, f, wp, 0)) {
+            fiv_mpoly_clear(&mag);
+            fiv_mpoly_clear(&val);
+            return fiv_err_set(err, FIV_ENOMEM, "out of memory expanding the characteristic polynomial");
+        }
         /* deficit: how many more bits the worst coefficient needs */
         double g = gamma_bound(n, wp), need = 0;
         worst = 0;
@@ -375,9 +380,13 @@ int fiv_charpoly_double(fiv_xpoly_t *p, const fiv_model_t *m, fiv_func_t f, fiv_
     int rc = fiv_charpoly_mp(&ref, m, f, 128, NULL, err); /* the degree, its trimming, the reference */
     if (rc) return rc;
     fiv_mpoly_init(&val, 0, 53);
-    expand(&val, m, f, 53, 0);
     fiv_mpoly_init(&mag, 0, 64);
-    expand(&mag, m, f, 64, 1);
+    if (expand(&val, m, f, 53, 0) || expand(&mag, m, f, 64, 1)) {
+        fiv_mpoly_clear(&val);
+        fiv_mpoly_clear(&mag);
+        fiv_mpoly_clear(&ref);
+        return fiv_err_set(err, FIV_ENOMEM, "out of memory expanding the characteristic polynomial");
+    }
     double g = gamma_bound((long)m->table.n, 53);
     size_t len = (size_t)(ref.degree + 1);
     p->degree = ref.degree;
