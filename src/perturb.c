@@ -60,7 +60,7 @@ int fiv_model_vary(fiv_model_t *dst, const fiv_model_t *src, const char *name, d
  * (the engine keeps its start points' order); the rest (known or exact zero roots) take the nominal
  * indices left over, nearest first. z and unc receive n values in nominal order. */
 static int solve_from(double complex *z, char *unc, const fiv_eval_t *ev, const double complex *nominal, long n,
-                      long digits)
+                      long digits, const long *digits_each)
 {
     long it = ev->degree;
     if (it > n) return -1;
@@ -78,6 +78,7 @@ static int solve_from(double complex *z, char *unc, const fiv_eval_t *ev, const 
     o.digits = digits;
     o.start = st;
     o.start_n = it;
+    o.digits_each = digits_each;
     fiv_roots_t r;
     int rc = fiv_roots_find(&r, ev, &o, &err);
     if (!rc) {
@@ -125,7 +126,8 @@ typedef struct {
 } task_t;
 
 static int run_task(const task_t *tk, double complex *z, char *unc, const fiv_model_t *m, fiv_func_t f,
-                    const fiv_cpoly_t *exact, const fiv_perturb_opts_t *o, const double complex *nominal, long n)
+                    const fiv_cpoly_t *exact, const fiv_perturb_opts_t *o, const double complex *nominal, long n,
+                    const long *digits_noise)
 {
     fiv_err_t err;
     int rc;
@@ -145,7 +147,7 @@ static int run_task(const task_t *tk, double complex *z, char *unc, const fiv_mo
         fiv_eval_t ev;
         fiv_fixed_source_init(&fs, &src, &q, "perturbed coefficients");
         rc = fiv_eval_poly_init(&ev, &src, &err);
-        if (!rc) rc = solve_from(z, unc, &ev, nominal, n, o->digits);
+        if (!rc) rc = solve_from(z, unc, &ev, nominal, n, o->digits, digits_noise);
         if (!rc) fiv_eval_clear(&ev);
         fiv_fixed_source_clear(&fs);
         fiv_cpoly_clear(&q);
@@ -167,7 +169,7 @@ static int run_task(const task_t *tk, double complex *z, char *unc, const fiv_mo
     fiv_eval_t ev;
     rc = fiv_eval_model_init(&ev, &v, f, FIV_EVAL_AUTO, NULL, NULL, &err);
     if (!rc) {
-        rc = solve_from(z, unc, &ev, nominal, n, o->digits);
+        rc = solve_from(z, unc, &ev, nominal, n, o->digits, NULL);
         fiv_eval_clear(&ev);
     }
     fiv_model_clear(&v);
@@ -343,6 +345,18 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
     }
     fiv_modal_d_clear(&md);
     fiv_roots_clear(&nom);
+    /* a noise trial's root moves by about kappa REL |z|: three digits of that move are all its cloud
+     * needs (the fewest bits), at least 4 digits, at most the digits asked */
+    long *digits_noise = malloc(sizeof(long) * (size_t)(n + 1));
+    if (!digits_noise) {
+        fiv_cpoly_clear(&exact);
+        fiv_perturb_clear(r);
+        return fiv_err_set(err, FIV_ENOMEM, "out of memory");
+    }
+    for (long i = 0; i < n; i++) {
+        double d = ceil(3 - log10(fmax(r->kappa[i], 1) * o->noise));
+        digits_noise[i] = !isfinite(d) || d > (double)o->digits ? o->digits : d < 4 ? 4 : (long)d;
+    }
 
     /* the tasks, with every random number drawn here, serially */
     long nphys = o->nvary * o->samples, ntab = o->table_rounding ? (o->table_samples ? o->table_samples : o->trials) : 0;
@@ -390,7 +404,7 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
             int k = tasks[t].kind;
             long row = t - (k == FIV_CLOUD_NUMERICAL ? 0 : k == FIV_CLOUD_PHYSICAL ? o->trials : o->trials + nphys);
             if (run_task(&tasks[t], r->cloud[k] + row * n, r->uncertified[k] + row * n, m, f, &exact, o,
-                         r->nominal, n))
+                         r->nominal, n, digits_noise))
                 failed++;
             if (progress) { /* only when stderr is a terminal */
 #pragma omp critical
@@ -402,6 +416,7 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
     if (progress) fputs("\n", stderr);
     for (long t = 0; t < ntask; t++) free(tasks[t].delta);
     free(tasks);
+    free(digits_noise);
     compare_double(r, m, f, &exact);
     fiv_cpoly_clear(&exact);
     if (failed) {

@@ -226,11 +226,14 @@ long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o)
     for (long i = 0; i < s->n; i++) {
         if (s->final[i]) continue;
         if (d->comp_size[i] == 1) {
-            if (o->goal == FIV_GOAL_ISOLATE || fiv_disc_digits(s->z[i], d->radius[i]) >= (double)o->digits)
+            if (o->goal == FIV_GOAL_ISOLATE || fiv_disc_digits(s->z[i], d->radius[i]) >= fiv_want_digits(o, i))
                 s->final[i] = 1;
         } else if (o->goal == FIV_GOAL_DIGITS && d->comp[i] == i) {
             component_disc(c, R, s, d, i);
-            int met = fiv_disc_digits(c, R) >= (double)o->digits && !fiv_discs_meets_other(d, s->z, c, R, i);
+            double want = 0;
+            for (long j = i; j < s->n; j++)
+                if (d->comp[j] == i && fiv_want_digits(o, j) > want) want = fiv_want_digits(o, j);
+            int met = fiv_disc_digits(c, R) >= want && !fiv_discs_meets_other(d, s->z, c, R, i);
             for (long j = i; j < s->n; j++) {
                 if (d->comp[j] != i) continue;
                 s->cluster_met[j] = met ? s->cluster_met[j] + 1 : 0;
@@ -309,7 +312,7 @@ static void fill_results(fiv_roots_t *out, fiv_state_t *s, fiv_discs_t *d, const
         if (d->comp_size[i] == 1) {
             root->digits = fiv_disc_digits(root->z, root->radius);
             int ok = mpfr_number_p(root->radius) &&
-                     (o->goal == FIV_GOAL_ISOLATE || root->digits >= (double)o->digits);
+                     (o->goal == FIV_GOAL_ISOLATE || root->digits >= fiv_want_digits(o, i));
             root->status = ok ? FIV_ROOT_OK : FIV_ROOT_UNCERTIFIED;
         } else {
             mpc_set_prec(c, s->prec > 64 ? s->prec : 64);

@@ -135,7 +135,7 @@ static long judge_fp(fiv_state_t *s, const fp_t *f, const fiv_discs_t *d, const 
     long left = 0;
     for (long i = 0; i < f->n; i++) {
         if (!s->final[i] && d->comp_size[i] == 1 && fiv_xd_is_finite(f->rad[i]) &&
-            (o->goal == FIV_GOAL_ISOLATE || digits_dd(&f->z[i], f->rad[i]) >= (double)o->digits))
+            (o->goal == FIV_GOAL_ISOLATE || digits_dd(&f->z[i], f->rad[i]) >= fiv_want_digits(o, i)))
             s->final[i] = 1;
         left += !s->final[i];
     }
@@ -232,7 +232,8 @@ long fiv_fp_stage(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fi
     evaluate_all(&f, s, ev, ratio, NULL, threads);
     /* a double approximation has at best about 15 digits: asked for more, its discs would be computed
      * for nothing (the rule only saves time; the discs after refinement decide) */
-    int hopeless = refine && o->goal == FIV_GOAL_DIGITS && o->digits > 14;
+    int hopeless = refine && o->goal == FIV_GOAL_DIGITS;
+    for (long i = 0; i < n && hopeless; i++) hopeless = fiv_want_digits(o, i) > 14;
     if (!hopeless && (*rc = discs_and_judge(s, &f, d, o, lead_lo, &left, err))) goto done;
     if (hopeless || (left > 0 && refine)) {
         for (int sweep = 0; sweep < SWEEPS_MAX; sweep++) {

@@ -32,6 +32,12 @@ static inline mpfr_prec_t fiv_mpc_prec(const mpc_t z)
 /* OpenMP's default team size, or 1 without OpenMP. */
 int fiv_default_threads(void);
 
+/* The digits root i must reach (goal digits). */
+static inline double fiv_want_digits(const fiv_roots_opts_t *o, long i)
+{
+    return (double)(o->digits_each ? o->digits_each[i] : o->digits);
+}
+
 /* ---- the engine's working state ---- */
 
 typedef struct {

@@ -114,7 +114,7 @@ mpfr_prec_t fiv_mp_next_prec(const fiv_state_t *s, const fiv_discs_t *d, const f
     for (long i = 0; i < s->n; i++) {
         if (s->final[i]) continue;
         double have = fiv_disc_digits(s->z[i], d->radius[i]);
-        double want = (double)(o->goal == FIV_GOAL_DIGITS ? o->digits : 1) - have;
+        double want = (o->goal == FIV_GOAL_DIGITS ? fiv_want_digits(o, i) : 1) - have;
         if (want > need) need = want;
     }
     mpfr_prec_t est = s->prec + (mpfr_prec_t)ceil(need * LOG2_10) + 32;
@@ -132,9 +132,10 @@ mpfr_prec_t fiv_mp_first_prec(fiv_state_t *s, const fiv_eval_t *ev, const fiv_ro
     mpc_init2(p, 64);
     mpc_init2(dp, 64);
     mpfr_inits2(64, e, a, (mpfr_ptr)0);
-    double worst = -64;
+    double worst = -64, most = 0;
     for (long i = 0; i < s->n && *rc == FIV_OK; i++) {
         if (s->final[i] || s->slave[i]) continue;
+        if (fiv_want_digits(o, i) > most) most = fiv_want_digits(o, i);
         if ((*rc = ev->eval_mp(ev->ctx, s->z[i], p, dp, e))) {
             fiv_err_set(err, *rc, "out of memory evaluating p");
             break;
@@ -149,7 +150,7 @@ mpfr_prec_t fiv_mp_first_prec(fiv_state_t *s, const fiv_eval_t *ev, const fiv_ro
     mpc_clear(p);
     mpc_clear(dp);
     mpfr_clears(e, a, (mpfr_ptr)0);
-    double digits = o->goal == FIV_GOAL_DIGITS ? (double)o->digits : 4;
+    double digits = o->goal == FIV_GOAL_DIGITS ? most : 4;
     double bits = 64 + worst + log2((double)s->n) + digits * LOG2_10 + 16;
     mpfr_prec_t prec = (mpfr_prec_t)(ceil(bits / 32) * 32);
     return prec < 64 ? 64 : prec;

@@ -116,6 +116,10 @@ typedef struct {
      * them (= the evaluator's degree), any precision. */
     mpc_t *start;
     long start_n;
+    /* Digits wanted of each iterated root (root i continues start[i]), each at most digits (which
+     * sets the precision cap and the known roots' digits); NULL: digits for all. The fewest bits
+     * each root needs: the perturbation harness asks a root only what its cloud can show. */
+    const long *digits_each;
 } fiv_roots_opts_t;
 
 void fiv_roots_opts_default(fiv_roots_opts_t *o);
