@@ -1,14 +1,12 @@
-/* GSL's companion-matrix roots (gsl_poly_complex_solve: balanced Hessenberg QR), on the
- * polynomial's coefficients rounded to double after the preprocessing of scale.c (zero roots
- * deflated, s = 2^M t, coefficients divided by a power of two), as `fiv roots --method gsl` does.
- * GSL gives no error estimate: it claims nothing. Real coefficients only. */
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_poly.h>
+/* GSL's companion-matrix roots through the library's bridge (fiv/gsl_roots.h: zero roots deflated,
+ * s = 2^M t, coefficients divided by a power of two and rounded to double), as `fiv roots --method gsl`
+ * does. GSL gives no error estimate: it claims nothing. Real coefficients only. */
+#include <complex.h> /* before mpc.h */
 #include <gsl/gsl_version.h>
-#include <limits.h>
 #include <stdlib.h>
 
 #include "bench.h"
+#include "fiv/gsl_roots.h"
 
 const char *bench_gsl_version(void) { return GSL_VERSION; }
 
@@ -19,49 +17,24 @@ int bench_solve_gsl(bench_roots_t *out, const bench_poly_t *p, const bench_setti
         snprintf(msg, 256, "GSL solves real polynomials only");
         return 2;
     }
-    long n = p->degree, low = bench_zero_roots(p), m = n - low;
-    long M = bench_balance_exponent(p, low);
-    mpfr_t t;
-    mpfr_init2(t, 64);
-    long top = LONG_MIN;
-    for (long j = 0; j <= m; j++) {
-        if (mpq_sgn(p->re[j + low]) == 0) continue;
-        mpfr_set_q(t, p->re[j + low], MPFR_RNDN);
-        long e = mpfr_get_exp(t) + M * j;
-        top = e > top ? e : top;
+    fiv_cpoly_t c; /* the rationals at 64 bits, rounded again to double after the exact scaling */
+    fiv_cpoly_init(&c, p->degree, 64);
+    for (long k = 0; k <= p->degree; k++) mpc_set_q(c.c[k], p->re[k], MPC_RNDNN);
+    c.is_real = 1;
+    fiv_gsl_roots_t g;
+    fiv_err_t err;
+    int rc = fiv_gsl_roots(&g, &c, &err);
+    fiv_cpoly_clear(&c);
+    if (rc) {
+        snprintf(msg, 256, "%.250s", err.msg);
+        return rc == FIV_EINPUT ? 2 : 4;
     }
-    double *a = malloc(sizeof(double) * (size_t)(m + 1)), *z = malloc(sizeof(double) * (size_t)(2 * m + 2));
-    for (long j = 0; j <= m; j++) {
-        mpfr_set_q(t, p->re[j + low], MPFR_RNDN);
-        mpfr_mul_2si(t, t, M * j - top, MPFR_RNDN);
-        a[j] = mpfr_get_d(t, MPFR_RNDN); /* underflows to 0 where the spread exceeds double's range */
+    bench_roots_init(out, g.n, 53);
+    for (long i = 0; i < g.n; i++) { /* the exact zeros come last, 0 with radius 0 */
+        mpfr_set(out->re[i], mpc_realref(g.z[i]), MPFR_RNDN);
+        mpfr_set(out->im[i], mpc_imagref(g.z[i]), MPFR_RNDN);
+        if (i >= g.n - g.zero_roots) mpfr_set_zero(out->rad[i], 1);
     }
-    int status = GSL_SUCCESS;
-    if (m >= 1) {
-        if (a[m] == 0) {
-            snprintf(msg, 256, "leading coefficient underflows double after scaling");
-            free(a), free(z), mpfr_clear(t);
-            return 4;
-        }
-        gsl_error_handler_t *old = gsl_set_error_handler_off();
-        gsl_poly_complex_workspace *w = gsl_poly_complex_workspace_alloc((size_t)(m + 1));
-        status = gsl_poly_complex_solve(a, (size_t)(m + 1), w, z);
-        gsl_poly_complex_workspace_free(w);
-        gsl_set_error_handler(old);
-    }
-    if (status != GSL_SUCCESS) {
-        snprintf(msg, 256, "gsl_poly_complex_solve: %s", gsl_strerror(status));
-        free(a), free(z), mpfr_clear(t);
-        return 4;
-    }
-    bench_roots_init(out, n, 53);
-    for (long i = 0; i < m; i++) { /* s = 2^M t */
-        mpfr_set_d(out->re[i], z[2 * i], MPFR_RNDN);
-        mpfr_set_d(out->im[i], z[2 * i + 1], MPFR_RNDN);
-        mpfr_mul_2si(out->re[i], out->re[i], M, MPFR_RNDN);
-        mpfr_mul_2si(out->im[i], out->im[i], M, MPFR_RNDN);
-    }
-    for (long i = m; i < n; i++) mpfr_set_zero(out->rad[i], 1); /* exact zeros: 0 with radius 0 */
-    free(a), free(z), mpfr_clear(t);
+    fiv_gsl_roots_clear(&g);
     return 0;
 }
