@@ -582,8 +582,13 @@ int fiv_roots_solve(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts
     if (o->goal == FIV_GOAL_DIGITS && o->digits < 1)
         return fiv_err_set(err, FIV_EINPUT, "--digits must be at least 1");
     results_init(out, total);
-    /* exact zero roots follow the iterated ones: radius 0, real, ok (already so from results_init);
-     * then the evaluator's known roots */
+    /* exact zero roots follow the iterated ones: radius 0, real (already so from results_init), all k
+     * of them in the one point disc D(0, 0), reported as any multiple root is: a cluster of size k (ok
+     * when simple); then the evaluator's known roots */
+    for (long i = 0; i < ev->zero_roots; i++) {
+        out->r[n + i].cluster_size = ev->zero_roots;
+        out->r[n + i].status = ev->zero_roots > 1 ? FIV_ROOT_CLUSTER : FIV_ROOT_OK;
+    }
     for (long i = 0; i < ev->known_roots; i++) {
         fiv_root_t *r = &out->r[n + ev->zero_roots + i];
         mpc_set_prec(r->z, (mpfr_prec_t)((double)o->digits * LOG2_10) + 64);

@@ -57,7 +57,7 @@ if [ "$RC" -eq 0 ] && [ "$(rows 1)" -eq 1 ] && [ "$n" -eq 1 ]; then ok leading_z
 
 { for _ in $(seq 30); do echo 0; done; printf '%s\n' -2 1; } >"$T/zeros.txt" # s^30 (s - 2)
 run roots --poly "$T/zeros.txt"
-z=$(rows '$1 + 0 == 0 && $2 + 0 == 0 && $3 + 0 == 0 && $7 == "ok"')
+z=$(rows '$1 + 0 == 0 && $2 + 0 == 0 && $3 + 0 == 0 && $7 == "cluster" && $9 == 30') # one 30-fold root
 two=$(rows '$1 + 0 == 2 && $7 == "ok"')
 if [ "$RC" -eq 0 ] && [ "$z" -eq 30 ] && [ "$two" -eq 1 ]; then ok zero_roots_30; else no zero_roots_30 "exit $RC, $z exact zeros, $two at 2"; fi
 

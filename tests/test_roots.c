@@ -246,7 +246,8 @@ static void mpsolve_failures(fiv_test_t *t)
     fiv_cpoly_clear(&p);
 }
 
-/* Property: c_0 = ... = c_{z-1} = 0 gives z roots exactly 0 with radius 0; degree 1 and 2 exact. */
+/* Property: c_0 = ... = c_{z-1} = 0 gives z roots exactly 0 with radius 0, reported as any multiple root
+ * is (status cluster, cluster_size z on each of the z rows); degree 1 and 2 exact. */
 static void zero_roots_and_low_degree(fiv_test_t *t)
 {
     double complex r[6] = {0, 0, 0, 2, -3, 0.25};
@@ -256,9 +257,11 @@ static void zero_roots_and_low_degree(fiv_test_t *t)
     if (solve(&res, &p, 30) == 0) {
         long zeros = 0;
         for (long i = 0; i < res.n; i++)
-            zeros += mpc_cmp_si_si(res.r[i].z, 0, 0) == 0 && mpfr_zero_p(res.r[i].radius);
+            zeros += mpc_cmp_si_si(res.r[i].z, 0, 0) == 0 && mpfr_zero_p(res.r[i].radius) &&
+                     res.r[i].status == FIV_ROOT_CLUSTER && res.r[i].cluster_size == 3;
         check_t c = check_roots(&res, r, 6);
-        FIV_CHECK(t, zeros == 3 && c.found_in_disc == 6 && c.ok == 6, "zero roots: %ld exact zeros", zeros);
+        FIV_CHECK(t, zeros == 3 && c.found_in_disc == 6 && c.ok == 3 && c.cluster == 3,
+                  "zero roots: %ld exact zeros reported as a cluster of 3; %ld ok", zeros, c.ok);
         fiv_roots_clear(&res);
     }
     fiv_cpoly_clear(&p);

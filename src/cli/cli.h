@@ -40,14 +40,26 @@ void cli_model_describe(FILE *out, const char *prefix, const fiv_model_t *m, con
 const char *cli_value(int argc, char **argv, int *i, fiv_err_t *err);
 int cli_parse_long(long *out, const char *opt, const char *text, long lo, long hi, fiv_err_t *err);
 
-/* Prints x with exactly the significant digits that an absolute error r leaves certified (at most
- * max_digits); "0" when |x| <= r. */
-void cli_print_certified(FILE *out, const mpfr_t x, const mpfr_t r, long max_digits);
-
 /* Writes the CSV of roots (CLI.md columns first; with a model, also cond_modal, the modal form's own
- * condition number). Returns the exit status the results call for. */
+ * condition number; then stability, on_axis, freq_radius): every row's disc as printed holds its
+ * roots (fiv/decimal.h). Roots in the file's variable t = s / 2^var_log2 are rescaled here. When the
+ * polynomial is axis-symmetric, the roots on the imaginary axis are proven there first (stability.h).
+ * Returns FIV_OK or FIV_ENOMEM (nothing written); *exit_status the status the results call for. */
 #include "fiv/modal.h"
-int cli_print_roots(FILE *out, fiv_roots_t *r, long digits, long var_log2, const fiv_modal_d_t *modal);
+typedef struct {
+    long digits;                 /* digits asked */
+    long var_log2;
+    const fiv_modal_d_t *modal;  /* NULL: no cond_modal column */
+    int double_centres;          /* a double method's approximations: printed with the full double */
+    int axis_symmetric;          /* p(-s) = +-p(s) with real coefficients */
+} cli_print_opts_t;
+typedef struct {
+    long ok, cluster, uncertified;   /* statuses as printed */
+    long unstable, marginal, stable; /* stability of the printed discs */
+    long on_axis;                    /* roots proven on the imaginary axis */
+} cli_root_counts_t;
+int cli_print_roots(FILE *out, fiv_roots_t *r, const cli_print_opts_t *o, cli_root_counts_t *counts,
+                    int *exit_status);
 
 /* Output held in memory until the command has succeeded, so that a failure leaves no partial output. */
 typedef struct {

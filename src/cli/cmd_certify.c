@@ -18,6 +18,7 @@
 #include "cli.h"
 #include "fiv/certify.h"
 #include "fiv/charpoly.h"
+#include "fiv/decimal.h"
 #include "fiv/eval_modal.h"
 #include "fiv/eval_poly.h"
 #include "fiv/polyio.h"
@@ -42,43 +43,48 @@ static int double_rounded(fiv_cpoly_t *out, const fiv_model_t *m, fiv_func_t f, 
     return FIV_OK;
 }
 
-/* A given value as given: every digit its precision holds, so that it reads back exactly. */
-static void print_given(FILE *out, const mpfr_t x)
+/* The rows: a given value printed with every digit its precision holds (it reads back as given), its
+ * radius covering that printing; the true roots (and a missing row's root) as certified discs printed
+ * (fiv/decimal.h), to the digits they are certified to. */
+static int print_rows(FILE *out, const fiv_cert_t *c, const fiv_given_roots_t *g, long max_digits)
 {
-    if (mpfr_zero_p(x)) fputs("0", out);
-    else mpfr_fprintf(out, "%.*Re", (int)mpfr_get_str_ndigits(10, mpfr_get_prec(x)) - 1, x);
-}
-
-static void print_rows(FILE *out, const fiv_cert_t *c, const fiv_given_roots_t *g, long max_digits)
-{
+    long m = c->truth.n;
+    fiv_decimal_disc_t *truth = malloc(sizeof *truth * (size_t)(m > 0 ? m : 1));
+    if (!truth) return FIV_ENOMEM;
+    fiv_decimal_opts_t to, go;
+    fiv_decimal_opts_default(&to, max_digits + 5); /* the true roots are certified to this many digits */
+    fiv_decimal_opts_default(&go, max_digits);
+    go.round_trip = 1;
+    int rc = fiv_decimal_roots(truth, NULL, &c->truth, &to);
     fputs("re,im,radius,correct_digits,status,isolated,true_re,true_im,true_radius,"
           "correct_digits_exact_model,dominant_error,solver_error,representation_error,disc_from,line\n",
           out);
-    long shown = max_digits + 5; /* the true roots are certified to this many digits */
-    for (long i = 0; i < c->n_rows; i++) {
+    for (long i = 0; i < c->n_rows && !rc; i++) {
         const fiv_cert_row_t *r = &c->row[i];
-        const fiv_root_t *w = &c->truth.r[r->truth];
+        const fiv_decimal_disc_t *w = &truth[r->truth];
+        fiv_decimal_disc_t given;
         if (r->given >= 0) {
-            print_given(out, mpc_realref(r->z));
-            fputc(',', out);
-            print_given(out, mpc_imagref(r->z));
-        } else {
-            cli_print_certified(out, mpc_realref(r->z), r->radius, shown);
-            fputc(',', out);
-            cli_print_certified(out, mpc_imagref(r->z), r->radius, shown);
+            if ((rc = fiv_decimal_disc(&given, r->z, r->radius, &go))) {
+                fiv_decimal_disc_clear(&given);
+                break;
+            }
+            fprintf(out, "%s,%s,%s,", given.re, given.im, given.radius);
+            fiv_decimal_disc_clear(&given);
+        } else { /* a missing root: its own certified disc */
+            fprintf(out, "%s,%s,%s,", w->re, w->im, w->radius);
         }
-        mpfr_fprintf(out, ",%.3RUe,%ld,%s,%s,", r->radius, r->digits, fiv_cert_status_name(r->status),
-                     r->isolated ? "yes" : "no");
-        cli_print_certified(out, mpc_realref(w->z), w->radius, shown);
-        fputc(',', out);
-        cli_print_certified(out, mpc_imagref(w->z), w->radius, shown);
-        mpfr_fprintf(out, ",%.3RUe,%ld,%s,", w->radius, r->digits_exact, fiv_cert_dominant_name(r->dominant));
+        fprintf(out, "%ld,%s,%s,%s,%s,%s,%ld,%s,", r->digits, fiv_cert_status_name(r->status),
+                r->isolated ? "yes" : "no", w->re, w->im, w->radius, r->digits_exact,
+                fiv_cert_dominant_name(r->dominant));
         if (mpfr_nan_p(r->solver_err)) fputs("nan", out);
         else mpfr_fprintf(out, "%.3RUe", r->solver_err);
         mpfr_fprintf(out, ",%.3RUe,%s,%ld\n", r->repr_err,
                      r->disc_from == FIV_DISC_GIVEN_SET ? "given_set" : "true_root",
                      r->given >= 0 ? g->line[r->given] : 0L);
     }
+    for (long k = 0; k < m; k++) fiv_decimal_disc_clear(&truth[k]);
+    free(truth);
+    return rc;
 }
 
 /* Roots of a file in t = s / 2^M: the given values (in s) are scaled exactly into t before, and
@@ -198,10 +204,15 @@ int cli_certify_given(const fiv_given_roots_t *gin, const char *poly_path, const
             scale_results(&c, p.var_log2);
             cli_out_t out;
             cli_out_open(&out);
-            print_rows(out.f, &c, &g, co->max_digits);
-            cli_out_commit(&out, stdout);
-            summary(&c, g.n, p.ev_given.what, p.have_exact, co->ok_digits, (double)(clock() - t0) / CLOCKS_PER_SEC);
-            status = c.ok == c.n_rows && c.truth_uncertified == 0 ? EXIT_CERTIFIED : EXIT_UNCERTIFIED;
+            if ((rc = print_rows(out.f, &c, &g, co->max_digits))) {
+                cli_out_discard(&out);
+                fiv_err_set(err, rc, "out of memory writing %ld rows", c.n_rows);
+            } else {
+                cli_out_commit(&out, stdout);
+                summary(&c, g.n, p.ev_given.what, p.have_exact, co->ok_digits,
+                        (double)(clock() - t0) / CLOCKS_PER_SEC);
+                status = c.ok == c.n_rows && c.truth_uncertified == 0 ? EXIT_CERTIFIED : EXIT_UNCERTIFIED;
+            }
             fiv_cert_clear(&c);
         }
     }

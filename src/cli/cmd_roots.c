@@ -1,6 +1,4 @@
 /* fiv roots: every root of a model's characteristic polynomial or of a polynomial file, certified. */
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_poly.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,74 +8,27 @@
 #include "fiv/charpoly.h"
 #include "fiv/eval_modal.h"
 #include "fiv/eval_poly.h"
+#include "fiv/gsl_roots.h"
 #include "fiv/polyio.h"
 #include "fiv/sources.h"
+#include "fiv/stability.h"
 
 typedef enum { METHOD_ABERTH, METHOD_DOUBLE, METHOD_GSL, METHOD_MODAL, METHOD_AUTO } method_t;
 
-/* GSL's companion-matrix roots of the polynomial scaled by a power of two so that its coefficients fit
- * a double; the roots come back unscaled, as MPC numbers at 53 bits. Returns 0 or an error. */
-static int gsl_roots(mpc_t **out, const fiv_coef_source_t *src, long *n_out, fiv_err_t *err)
+/* GSL's roots of the polynomial (fiv/gsl_roots.h), its coefficients taken at 128 bits. */
+static int gsl_roots(fiv_gsl_roots_t *g, const fiv_coef_source_t *src, fiv_err_t *err)
 {
     fiv_cpoly_t c;
     int rc = src->get(src->ctx, &c, 128, err);
     if (rc) return rc;
-    if (!c.is_real) {
-        fiv_cpoly_clear(&c);
-        return fiv_err_set(err, FIV_EINPUT, "--method gsl: GSL solves real polynomials only");
-    }
-    long n = c.degree, low = 0;
-    while (low < n && mpc_cmp_si_si(c.c[low], 0, 0) == 0) low++;
-    long m = n - low;
-    /* choose M minimising the exponent spread of c_k 2^(M k), then normalise by the largest */
-    long bestM = 0, best = LONG_MAX;
-    for (long M = -4096; M <= 4096; M += 1) {
-        long hi = LONG_MIN, lo = LONG_MAX;
-        for (long k = low; k <= n; k++) {
-            if (mpfr_zero_p(mpc_realref(c.c[k]))) continue;
-            long e = mpfr_get_exp(mpc_realref(c.c[k])) + M * (k - low);
-            hi = e > hi ? e : hi;
-            lo = e < lo ? e : lo;
-        }
-        if (hi - lo < best) best = hi - lo, bestM = M;
-    }
-    long top = LONG_MIN;
-    for (long k = low; k <= n; k++)
-        if (!mpfr_zero_p(mpc_realref(c.c[k]))) {
-            long e = mpfr_get_exp(mpc_realref(c.c[k])) + bestM * (k - low);
-            top = e > top ? e : top;
-        }
-    double *a = malloc(sizeof(double) * (size_t)(m + 1)), *z = malloc(sizeof(double) * (size_t)(2 * m + 2));
-    mpfr_t t;
-    mpfr_init2(t, 128);
-    for (long k = 0; k <= m; k++) {
-        mpfr_mul_2si(t, mpc_realref(c.c[k + low]), bestM * k - top, MPFR_RNDN);
-        a[k] = mpfr_get_d(t, MPFR_RNDN);
-    }
-    mpfr_clear(t);
+    rc = fiv_gsl_roots(g, &c, err);
     fiv_cpoly_clear(&c);
-    *n_out = n;
-    *out = malloc(sizeof(mpc_t) * (size_t)(n > 0 ? n : 1));
-    for (long i = 0; i < n; i++) mpc_init2((*out)[i], 53), mpc_set_ui((*out)[i], 0, MPC_RNDNN);
-    if (m >= 1) {
-        gsl_error_handler_t *old = gsl_set_error_handler_off();
-        gsl_poly_complex_workspace *w = gsl_poly_complex_workspace_alloc((size_t)(m + 1));
-        int status = gsl_poly_complex_solve(a, (size_t)(m + 1), w, z);
-        gsl_poly_complex_workspace_free(w);
-        gsl_set_error_handler(old);
-        if (status != GSL_SUCCESS) {
-            for (long i = 0; i < n; i++) mpc_clear((*out)[i]);
-            free(*out), free(a), free(z);
-            return fiv_err_set(err, FIV_ENUM, "--method gsl: GSL's QR iteration did not converge");
-        }
-        for (long i = 0; i < m; i++) { /* s = 2^M t */
-            mpc_set_d_d((*out)[i], z[2 * i], z[2 * i + 1], MPC_RNDNN);
-            mpc_mul_2si((*out)[i], (*out)[i], bestM, MPC_RNDNN);
-        }
+    if (rc) { /* the method named in the message */
+        char why[sizeof err->msg];
+        snprintf(why, sizeof why, "%s", err->msg);
+        fiv_err_set(err, rc, "--method gsl: %s", why);
     }
-    free(a);
-    free(z);
-    return FIV_OK;
+    return rc;
 }
 
 static const char *const method_name[] = {"aberth", "double", "gsl", "modal", "auto"};
@@ -186,8 +137,6 @@ int cmd_roots(int argc, char **argv)
     fiv_eval_modal_t *em = NULL;
     fiv_eval_t ev;
     fiv_roots_t res;
-    mpc_t *start = NULL;
-    long start_n = 0;
     rc = method == METHOD_MODAL ? fiv_eval_modal_new(&em, &ev, &m, mo.f, &err)
                                 : fiv_eval_poly_new(&ep, &ev, &src, &err);
     if (rc == FIV_EINPUT && auto_chosen && method == METHOD_MODAL) { /* p(0) = 0: the modal form cannot */
@@ -195,11 +144,15 @@ int cmd_roots(int argc, char **argv)
         method_label = "aberth, chosen as the modal form cannot take p(0) = 0";
         rc = fiv_eval_poly_new(&ep, &ev, &src, &err);
     }
+    fiv_gsl_roots_t gsl = {0};
     if (!rc && method == METHOD_GSL) {
-        rc = gsl_roots(&start, &src, &start_n, &err);
-        if (!rc) { /* GSL's approximations judged as they are, against the exact polynomial */
-            ro.start = start; /* GSL's nonzero roots come first; the exact zeros are the engine's */
-            ro.start_n = start_n - ev.zero_roots;
+        rc = gsl_roots(&gsl, &src, &err);
+        if (!rc && gsl.n - gsl.zero_roots != ev.degree) {
+            rc = fiv_err_set(&err, FIV_ENUM, "--method gsl: GSL deflated %ld zero roots, the evaluator %ld",
+                             gsl.zero_roots, ev.zero_roots);
+        } else if (!rc) { /* GSL's approximations judged as they are, against the exact polynomial */
+            ro.start = gsl.z; /* GSL's nonzero roots come first; the exact zeros are the engine's */
+            ro.start_n = gsl.n - gsl.zero_roots;
             ro.no_iterate = 1;
             ro.start_prec = 128;
         }
@@ -215,7 +168,7 @@ int cmd_roots(int argc, char **argv)
             /* GSL's values as it returned them; the double Aberth's as it computed them (approx: for a
              * cluster member its own value, not the cluster's centre) */
             mpc_init2(g.z[i], 53);
-            mpc_set(g.z[i], i < start_n ? start[i] : res.r[i].approx, MPC_RNDNN);
+            mpc_set(g.z[i], i < gsl.n ? gsl.z[i] : res.r[i].approx, MPC_RNDNN);
             mpc_mul_2si(g.z[i], g.z[i], var_log2, MPC_RNDNN);
         }
         fiv_cert_opts_t co;
@@ -228,22 +181,30 @@ int cmd_roots(int argc, char **argv)
         cli_out_open(&out);
         fiv_modal_d_t md;
         if (!poly_path) fiv_modal_d_init(&md, &m, mo.f);
-        status = cli_print_roots(out.f, &res, digits, var_log2, poly_path ? NULL : &md);
+        cli_print_opts_t po = {digits, var_log2, poly_path ? NULL : &md, method == METHOD_DOUBLE || method == METHOD_GSL,
+                               poly_path ? fiv_qpoly_axis_symmetric(&q) : fiv_model_axis_symmetric(&m, mo.f)};
+        cli_root_counts_t k;
+        rc = cli_print_roots(out.f, &res, &po, &k, &status);
         if (!poly_path) fiv_modal_d_clear(&md);
-        cli_out_commit(&out, stdout);
-        long ok = 0, cl = 0, un = 0;
-        for (long i = 0; i < res.n; i++)
-            ok += res.r[i].status == FIV_ROOT_OK, cl += res.r[i].status == FIV_ROOT_CLUSTER,
-                un += res.r[i].status == FIV_ROOT_UNCERTIFIED;
-        fprintf(stderr, "fiv roots: %ld roots of %s (method %s); %ld ok, %ld cluster, %ld uncertified "
-                        "at %ld digits; precision up to %ld bits%s; %.3f s\n",
-                res.n, ev.what, method_label ? method_label : method_name[method],
-                ok, cl, un, digits, (long)res.prec_max, ro.double_only ? " (double-precision roots; their discs certified at 128 bits)" : "",
-                (double)(clock() - t0) / CLOCKS_PER_SEC);
+        if (rc) {
+            cli_out_discard(&out);
+            fiv_err_set(&err, rc, "out of memory writing %ld roots", res.n);
+        } else {
+            cli_out_commit(&out, stdout);
+            fprintf(stderr, "fiv roots: %ld roots of %s (method %s); %ld ok, %ld cluster, %ld uncertified "
+                            "at %ld digits; %ld unstable, %ld marginal, %ld stable (from the printed discs",
+                    res.n, ev.what, method_label ? method_label : method_name[method], k.ok, k.cluster,
+                    k.uncertified, digits, k.unstable, k.marginal, k.stable);
+            if (po.axis_symmetric) fprintf(stderr, "; %ld proven on the imaginary axis, p(-s) = +-p(s)", k.on_axis);
+            if (gsl.underflowed)
+                fprintf(stderr, "; %ld of GSL's scaled coefficients underflowed to 0 in double", gsl.underflowed);
+            fprintf(stderr, "); precision up to %ld bits%s; %.3f s\n", (long)res.prec_max,
+                    ro.double_only ? " (double-precision roots; their discs certified at 128 bits)" : "",
+                    (double)(clock() - t0) / CLOCKS_PER_SEC);
+        }
         fiv_roots_clear(&res);
     }
-    for (long i = 0; i < start_n; i++) mpc_clear(start[i]);
-    free(start);
+    if (gsl.z) fiv_gsl_roots_clear(&gsl);
     fiv_eval_poly_free(ep);
     fiv_eval_modal_free(em);
     if (poly_path) fiv_qpoly_clear(&q);

@@ -1,90 +1,102 @@
-/* Printing certified numbers: never a digit that the radius does not certify. */
+/* The roots CSV of fiv roots: every row the certified disc as printed (decimal.h), sorted by the printed
+ * frequency, then growth; its stability, realness and digits read from that printed disc. */
 #include <math.h>
+#include <stdlib.h>
 
 #include "cli.h"
+#include "fiv/decimal.h"
 
-void cli_print_certified(FILE *out, const mpfr_t x, const mpfr_t r, long max_digits)
+typedef struct {
+    const fiv_root_t *root;
+    fiv_decimal_disc_t *d;
+    fiv_root_status_t status; /* as printed: uncertified when the printed disc cannot keep the claim */
+    int on_axis;
+    mpfr_t freq, growth;      /* the printed values, for sorting */
+} row_t;
+
+static int cmp_rows(const void *a, const void *b)
 {
-    if (mpfr_zero_p(x)) {
-        fputs("0", out);
-        return;
-    }
-    long digits = max_digits;
-    if (!mpfr_zero_p(r)) {
-        if (!mpfr_number_p(r) || mpfr_cmpabs(x, r) <= 0) {
-            fputs("0", out);
-            return;
-        }
-        /* significant digits left by an absolute error r: floor(log10(|x| / r)) */
-        mpfr_t q;
-        mpfr_init2(q, 64);
-        mpfr_div(q, x, r, MPFR_RNDZ);
-        mpfr_abs(q, q, MPFR_RNDZ);
-        mpfr_log10(q, q, MPFR_RNDZ);
-        long d = (long)floor(mpfr_get_d(q, MPFR_RNDZ));
-        mpfr_clear(q);
-        if (d < digits) digits = d;
-    }
-    if (digits < 1) {
-        fputs("0", out);
-        return;
-    }
-    mpfr_fprintf(out, "%.*Re", (int)(digits - 1), x);
+    const row_t *x = a, *y = b;
+    int c = mpfr_cmp(x->freq, y->freq);
+    if (!c) c = mpfr_cmp(x->growth, y->growth);
+    return c ? c : (x->root > y->root) - (x->root < y->root);
 }
 
-static const char *status_name(fiv_root_status_t s)
+static void print_row(FILE *out, const row_t *w, const cli_print_opts_t *o)
 {
-    return s == FIV_ROOT_OK ? "ok" : s == FIV_ROOT_CLUSTER ? "cluster" : "uncertified";
+    const fiv_root_t *r = w->root;
+    const fiv_decimal_disc_t *d = w->d;
+    fprintf(out, "%s,%s,%s,", d->re, d->im, d->radius);
+    if (isnan(r->cond)) fputs("nan", out);
+    else fprintf(out, "%.3e", r->cond);
+    fprintf(out, ",%s,%s,%s,%.1f,%ld,%s", d->freq, d->re, fiv_root_status_name(w->status), d->digits, r->cluster_size,
+            r->is_real ? "yes" : d->off_real_axis ? "no" : "unknown");
+    if (o->modal) fprintf(out, ",%.3e", fiv_modal_cond_d(o->modal, mpc_get_dc(r->z, MPC_RNDNN)));
+    fprintf(out, ",%s,%s,%s\n", fiv_stability_name(d->stability), w->on_axis ? "yes" : "no", d->freq_radius);
 }
 
-int cli_print_roots(FILE *out, fiv_roots_t *res, long digits, long var_log2, const fiv_modal_d_t *modal)
+int cli_print_roots(FILE *out, fiv_roots_t *res, const cli_print_opts_t *o, cli_root_counts_t *counts,
+                    int *exit_status)
 {
-    int status = EXIT_CERTIFIED;
-    fputs(modal ? "re,im,radius,cond,freq_hz,growth,status,digits,cluster_size,real,cond_modal\n"
-                : "re,im,radius,cond,freq_hz,growth,status,digits,cluster_size,real\n", out);
-    mpfr_t f, rf, two_pi;
-    for (long i = 0; i < res->n; i++) {
+    long n = res->n;
+    for (long i = 0; i < n; i++) {
         fiv_root_t *r = &res->r[i];
-        if (var_log2) { /* roots of the file's variable t = s / 2^M: exact rescaling */
-            mpc_mul_2si(r->z, r->z, var_log2, MPC_RNDNN);
-            mpfr_mul_2si(r->radius, r->radius, var_log2, MPFR_RNDU);
+        if (o->var_log2) { /* roots of the file's variable t = s / 2^M: exact rescaling */
+            mpc_mul_2si(r->z, r->z, o->var_log2, MPC_RNDNN);
+            mpfr_mul_2si(r->radius, r->radius, o->var_log2, MPFR_RNDU);
         }
     }
-    fiv_roots_sort(res);
-    for (long i = 0; i < res->n; i++) {
-        fiv_root_t *r = &res->r[i];
-        mpfr_prec_t p = mpc_get_prec(r->z);
-        mpfr_inits2(p + 16, f, rf, two_pi, (mpfr_ptr)0);
-        cli_print_certified(out, mpc_realref(r->z), r->radius, digits);
-        fputc(',', out);
-        cli_print_certified(out, mpc_imagref(r->z), r->radius, digits);
-        mpfr_fprintf(out, ",%.3RUe,", r->radius);
-        if (isnan(r->cond)) fputs("nan", out);
-        else fprintf(out, "%.3e", r->cond);
-        fputc(',', out);
-        /* freq = im / 2 pi: its radius is r / 2 pi plus the rounding of the division */
-        mpfr_const_pi(two_pi, MPFR_RNDD);
-        mpfr_mul_2ui(two_pi, two_pi, 1, MPFR_RNDD);
-        mpfr_div(f, mpc_imagref(r->z), two_pi, MPFR_RNDN);
-        mpfr_div(rf, r->radius, two_pi, MPFR_RNDU);
-        mpfr_t ulp;
-        mpfr_init2(ulp, 64);
-        mpfr_abs(ulp, f, MPFR_RNDU);
-        mpfr_mul_2si(ulp, ulp, -(long)p + 2, MPFR_RNDU);
-        mpfr_add(rf, rf, ulp, MPFR_RNDU);
-        mpfr_clear(ulp);
-        if (r->is_real && mpfr_zero_p(mpc_imagref(r->z))) fputs("0", out);
-        else cli_print_certified(out, f, rf, digits);
-        fputc(',', out);
-        cli_print_certified(out, mpc_realref(r->z), r->radius, digits);
-        double dg = r->digits > 9999 ? 9999 : r->digits;
-        fprintf(out, ",%s,%.1f,%ld,%s", status_name(r->status), dg, r->cluster_size, r->is_real ? "yes" : "no");
-        if (modal) fprintf(out, ",%.3e", fiv_modal_cond_d(modal, mpc_get_dc(r->z, MPC_RNDNN)));
-        fputc('\n', out);
-        if (r->status == FIV_ROOT_UNCERTIFIED ||
-            (r->status == FIV_ROOT_CLUSTER && r->digits < (double)digits))
-            status = EXIT_UNCERTIFIED;
-        mpfr_clears(f, rf, two_pi, (mpfr_ptr)0);
+    size_t sz = (size_t)(n > 0 ? n : 1);
+    fiv_decimal_disc_t *discs = malloc(sizeof *discs * sz);
+    char *kept = calloc(sz, 1), *axis = calloc(sz, 1);
+    row_t *rows = malloc(sizeof *rows * sz);
+    if (!discs || !kept || !axis || !rows) {
+        free(discs), free(kept), free(axis), free(rows);
+        return FIV_ENOMEM;
     }
-    return status;
+    *counts = (cli_root_counts_t){0};
+    if (o->axis_symmetric) counts->on_axis = fiv_roots_prove_on_axis(res, axis, o->digits);
+    fiv_decimal_opts_t dopt;
+    if (o->double_centres) fiv_decimal_opts_double(&dopt, o->digits);
+    else fiv_decimal_opts_default(&dopt, o->digits);
+    int rc = fiv_decimal_roots(discs, kept, res, &dopt);
+    for (long i = 0; i < n; i++) {
+        row_t *w = &rows[i];
+        w->root = &res->r[i];
+        w->d = &discs[i];
+        w->status = kept[i] || rc ? res->r[i].status : FIV_ROOT_UNCERTIFIED;
+        w->on_axis = axis[i];
+        mpfr_inits2(64, w->freq, w->growth, (mpfr_ptr)0);
+        if (rc) continue;
+        fiv_decimal_value(w->freq, w->d->freq);
+        fiv_decimal_value(w->growth, w->d->re);
+    }
+    *exit_status = EXIT_CERTIFIED;
+    if (!rc) {
+        qsort(rows, (size_t)n, sizeof *rows, cmp_rows);
+        fputs(o->modal ? "re,im,radius,cond,freq_hz,growth,status,digits,cluster_size,real,cond_modal,"
+                         "stability,on_axis,freq_radius\n"
+                       : "re,im,radius,cond,freq_hz,growth,status,digits,cluster_size,real,"
+                         "stability,on_axis,freq_radius\n",
+              out);
+        for (long i = 0; i < n; i++) {
+            const row_t *w = &rows[i];
+            print_row(out, w, o);
+            counts->ok += w->status == FIV_ROOT_OK;
+            counts->cluster += w->status == FIV_ROOT_CLUSTER;
+            counts->uncertified += w->status == FIV_ROOT_UNCERTIFIED;
+            counts->unstable += w->d->stability == FIV_UNSTABLE;
+            counts->marginal += w->d->stability == FIV_MARGINAL;
+            counts->stable += w->d->stability == FIV_STABLE;
+            if (w->status == FIV_ROOT_UNCERTIFIED ||
+                (w->status == FIV_ROOT_CLUSTER && w->d->digits < (double)o->digits))
+                *exit_status = EXIT_UNCERTIFIED;
+        }
+    }
+    for (long i = 0; i < n; i++) {
+        fiv_decimal_disc_clear(&discs[i]);
+        mpfr_clears(rows[i].freq, rows[i].growth, (mpfr_ptr)0);
+    }
+    free(discs), free(kept), free(axis), free(rows);
+    return rc;
 }
