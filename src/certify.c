@@ -79,7 +79,7 @@ static long nearest(mpfr_t d, const mpc_t z, const fiv_roots_t *r)
     return best;
 }
 
-/* ---- true roots: groups and claims ---- */
+/* ---- true roots: groups and the matching ---- */
 
 /* Roots the solver reports with one shared disc (a cluster, or a multiple root at 0 with radius 0)
  * are one target with room for as many claimants as it has roots: group[k] = its first member. */
@@ -99,55 +99,96 @@ static void group_roots(long *group, const fiv_roots_t *t)
     }
 }
 
+/* Candidate pairs per given value: its nearest groups. Values farther than that from every free root
+ * are no answer to any of them. */
+#define MATCH_CANDIDATES 32
+
 typedef struct {
     long i, g;
     mpfr_srcptr d;
-} claim_t;
+} pair_t;
 
-static int cmp_claim(const void *a, const void *b)
+static int cmp_pair(const void *a, const void *b)
 {
-    const claim_t *x = a, *y = b;
-    if (x->g != y->g) return x->g < y->g ? -1 : 1;
+    const pair_t *x = a, *y = b;
     int c = mpfr_cmp(x->d, y->d);
-    return c ? c : (x->i < y->i ? -1 : x->i > y->i);
+    if (c) return c;
+    if (x->i != y->i) return x->i < y->i ? -1 : 1;
+    return (x->g > y->g) - (x->g < y->g);
 }
 
-/* Each given value claims its nearest true root's group; the nearest claimants, up to the group's
- * size, keep one member each (truth[i] >= 0, kept[i] = 1), the others keep their nearest root as
- * truth[i] with kept[i] = 0. Members nobody kept are listed in missing (returns their count). */
-static long match(long *truth, char *kept, long *missing, mpfr_t *dist, const long *group,
-                  const fiv_roots_t *t, mpc_t *z, long n)
+/* A given value's candidates: its K nearest groups (leaders), nearest first, distances upward in d. */
+static long candidates(long *g, mpfr_t *d, long K, const mpc_t z, const long *group, const fiv_roots_t *t)
 {
-    long m = t->n;
-    claim_t *c = malloc(sizeof(claim_t) * (size_t)(n > 0 ? n : 1));
-    long *used = calloc((size_t)(m > 0 ? m : 1), sizeof(long));
-    for (long i = 0; i < n; i++) {
-        truth[i] = nearest(dist[i], z[i], t);
-        c[i] = (claim_t){i, group[truth[i]], dist[i]};
+    long c = 0;
+    mpfr_t x;
+    mpfr_init2(x, 64);
+    for (long k = 0; k < t->n; k++) {
+        if (group[k] != k) continue;
+        fiv_dist_upper(x, z, t->r[k].z);
+        if (c == K && mpfr_cmp(x, d[K - 1]) >= 0) continue;
+        long at = c < K ? c++ : K - 1; /* insertion: the farthest drops out */
+        while (at > 0 && mpfr_cmp(x, d[at - 1]) < 0) {
+            g[at] = g[at - 1];
+            mpfr_swap(d[at], d[at - 1]);
+            at--;
+        }
+        g[at] = k;
+        mpfr_set(d[at], x, MPFR_RNDU);
     }
-    qsort(c, (size_t)n, sizeof *c, cmp_claim);
-    for (long q = 0; q < n; q++) {
-        long i = c[q].i, g = c[q].g;
+    mpfr_clear(x);
+    return c;
+}
+
+/* A one-to-one matching of the given values to the true roots, closest pairs first, as MPSolve's own
+ * check pairs each computed root with a root of its own: the pairs (value, group) over each value's
+ * nearest groups, by increasing distance, are taken while the value is unmatched and the group has
+ * room (a group has room for as many values as it has roots). A matched value keeps a member of its
+ * group (truth[i], kept[i] = 1); a value left over (more values than roots, or every near root taken
+ * by closer values) keeps its nearest root with kept[i] = 0. Members nobody kept are listed in missing
+ * (returns their count). Returns -1 when out of memory. */
+static long match(long *truth, char *kept, long *missing, const long *group, const fiv_roots_t *t, mpc_t *z,
+                  long n)
+{
+    long m = t->n, K = MATCH_CANDIDATES < m ? MATCH_CANDIDATES : m;
+    size_t np = (size_t)(n > 0 ? n : 1) * (size_t)(K > 0 ? K : 1);
+    pair_t *p = malloc(sizeof *p * np);
+    mpfr_t *d = malloc(sizeof(mpfr_t) * np);
+    long *g = malloc(sizeof(long) * np), *used = calloc((size_t)(m > 0 ? m : 1), sizeof(long));
+    if (!p || !d || !g || !used) {
+        free(p), free(d), free(g), free(used);
+        return -1;
+    }
+    for (size_t q = 0; q < np; q++) mpfr_init2(d[q], 64);
+    long npairs = 0;
+    for (long i = 0; i < n; i++) {
+        long c = candidates(g + i * K, d + i * K, K, z[i], group, t);
+        truth[i] = c ? g[i * K] : 0;
         kept[i] = 0;
-        /* the used[g]-th member of group g, in index order */
-        for (long k = g, seen = 0; k < m; k++) {
-            if (group[k] != g) continue;
-            if (seen++ == used[g]) {
+        for (long q = 0; q < c; q++) p[npairs++] = (pair_t){i, g[i * K + q], d[i * K + q]};
+    }
+    qsort(p, (size_t)npairs, sizeof *p, cmp_pair);
+    for (long q = 0; q < npairs; q++) {
+        long i = p[q].i, gl = p[q].g;
+        if (kept[i]) continue;
+        for (long k = gl, seen = 0; k < m; k++) { /* the used[gl]-th member of the group, in index order */
+            if (group[k] != gl) continue;
+            if (seen++ == used[gl]) {
                 truth[i] = k;
                 kept[i] = 1;
-                used[g]++;
+                used[gl]++;
                 break;
             }
         }
     }
     long nmiss = 0;
-    for (long g = 0; g < m; g++) {
-        if (group[g] != g) continue;
-        for (long k = g, seen = 0; k < m; k++)
-            if (group[k] == g && seen++ >= used[g]) missing[nmiss++] = k;
+    for (long gl = 0; gl < m; gl++) {
+        if (group[gl] != gl) continue;
+        for (long k = gl, seen = 0; k < m; k++)
+            if (group[k] == gl && seen++ >= used[gl]) missing[nmiss++] = k;
     }
-    free(c);
-    free(used);
+    for (size_t q = 0; q < np; q++) mpfr_clear(d[q]);
+    free(p), free(d), free(g), free(used);
     return nmiss;
 }
 
@@ -362,15 +403,15 @@ int fiv_certify(fiv_cert_t *out, const fiv_eval_t *given, const fiv_eval_t *exac
     long *group = malloc(sizeof(long) * (size_t)(m > 0 ? m : 1));
     long *truth = malloc(sizeof(long) * (size_t)sz), *missing = malloc(sizeof(long) * (size_t)(m > 0 ? m : 1));
     char *kept = malloc((size_t)sz), *eng_iso = calloc((size_t)sz, 1);
-    mpfr_t *dist = malloc(sizeof(mpfr_t) * (size_t)sz), *eng_r = malloc(sizeof(mpfr_t) * (size_t)sz);
+    mpfr_t *eng_r = malloc(sizeof(mpfr_t) * (size_t)sz);
     for (long i = 0; i < n; i++) {
-        mpfr_init2(dist[i], 64);
         mpfr_init2(eng_r[i], 64);
         mpfr_set_inf(eng_r[i], 1);
     }
     group_roots(group, &out->truth);
-    long nmiss = match(truth, kept, missing, dist, group, &out->truth, z, n);
-    out->given_set_discs = given_set_discs(eng_r, eng_iso, given, z, n, o->start_prec, err, &rc);
+    long nmiss = match(truth, kept, missing, group, &out->truth, z, n);
+    if (nmiss < 0) rc = fiv_err_set(err, FIV_ENOMEM, "certify: out of memory matching %ld values", n);
+    else out->given_set_discs = given_set_discs(eng_r, eng_iso, given, z, n, o->start_prec, err, &rc);
 
     if (rc == FIV_OK) {
         out->n_rows = n + nmiss;
@@ -397,8 +438,8 @@ int fiv_certify(fiv_cert_t *out, const fiv_eval_t *given, const fiv_eval_t *exac
             out->wrong += s == FIV_CERT_WRONG, out->missing += s == FIV_CERT_MISSING;
         }
     }
-    for (long i = 0; i < n; i++) mpfr_clear(dist[i]), mpfr_clear(eng_r[i]);
-    free(dist), free(eng_r), free(group), free(truth), free(missing), free(kept), free(eng_iso);
+    for (long i = 0; i < n; i++) mpfr_clear(eng_r[i]);
+    free(eng_r), free(group), free(truth), free(missing), free(kept), free(eng_iso);
     if (rc) {
         fiv_roots_clear(&out->truth);
         if (out->exact.r) fiv_roots_clear(&out->exact);

@@ -83,16 +83,17 @@ report dropped_root "$P"
 run_fiv certify --poly p3.txt --roots dup.txt
 P=""
 [ "$RC" -eq 1 ] || P+=" exit $RC, expected 1;"
-check_csv 4
-[ "$(statuses)" = "missing=1 ok=2 wrong=1" ] || P+=" statuses $(statuses);"
-[ "$(awk -F, 'NR == 3 { print $5 }' "$OUT")" = wrong ] || P+=" the duplicate (line 2) is not wrong;"
+check_csv 3
+[ "$(statuses)" = "ok=2 wrong=1" ] || P+=" statuses $(statuses);" # one-to-one: the duplicate takes the root 2
+[ "$(awk -F, 'NR == 3 { print $5 "," $7 }' "$OUT")" = wrong,2.0000000000000000000000e+00 ] ||
+    P+=" the duplicate (line 2) is not wrong against the root 2;"
 report duplicated_root "$P"
 
 run_fiv certify --poly p3.txt --roots swapped.txt
 P=""
 [ "$RC" -eq 1 ] || P+=" exit $RC, expected 1;"
 [ "$(awk -F, 'NR == 4 { print $4 "," $5 }' "$OUT")" = "0,wrong" ] || P+=" the swapped root is not 0 digits, wrong;"
-grep -q ',missing,' "$OUT" || P+=" the root 3 is not reported missing;"
+! grep -q ',missing,' "$OUT" || P+=" a root reported missing (the swapped value is matched to 3);"
 report sign_swapped_root "$P"
 
 "$FIV" roots --poly p3.txt >fivroots.csv 2>/dev/null

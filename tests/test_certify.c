@@ -206,8 +206,9 @@ static void test_exact(fiv_test_t *t)
     fiv_cert_clear(&c);
 }
 
-/* A dropped root is a missing row; a duplicated one is wrong and leaves its root missing; a
- * sign-swapped real root is wrong; an extra value is wrong. */
+/* A dropped root is a missing row; a duplicated value is matched to the root it left (one-to-one, as
+ * MPSolve's check) and is wrong there, nothing missing; a sign-swapped real root is wrong; an extra value
+ * is wrong. */
 static void test_defects(fiv_test_t *t)
 {
     for (int trial = 0; trial < 20; trial++) {
@@ -237,10 +238,12 @@ static void test_defects(fiv_test_t *t)
         d[j] = r[k] * (1 + 3e-11);
         if (!certify_roots(&c, r, n, d, n)) {
             FIV_CHECK(t, c.row[j].status == FIV_CERT_WRONG && c.row[k].status == FIV_CERT_OK,
-                      "duplicate: %s (nearest claimant keeps %s)", fiv_cert_status_name(c.row[j].status),
+                      "duplicate: %s (the nearer value keeps %s)", fiv_cert_status_name(c.row[j].status),
                       fiv_cert_status_name(c.row[k].status));
-            FIV_CHECK(t, c.missing == 1 && c.wrong == 1 && c.n_rows == n + 1, "duplicate: %ld missing %ld wrong",
+            FIV_CHECK(t, c.missing == 0 && c.wrong == 1 && c.n_rows == n, "duplicate: %ld missing %ld wrong",
                       c.missing, c.wrong);
+            FIV_CHECK(t, cabs(mpc_get_dc(c.truth.r[c.row[j].truth].z, MPC_RNDNN) - r[j]) <= 1e-14 * cabs(r[j]),
+                      "duplicate: judged against the root it left");
             fiv_cert_clear(&c);
         }
 
@@ -290,6 +293,23 @@ static void test_cluster_and_zero(fiv_test_t *t)
     if (!certify_roots(&c, r0, 4, z0, 4)) {
         FIV_CHECK(t, c.row[1].status == FIV_CERT_WRONG && c.row[1].digits == 0, "near zero: %s",
                   fiv_cert_status_name(c.row[1].status));
+        fiv_cert_clear(&c);
+    }
+}
+
+/* Two values -2, -2 for the close pair -2 +- 1e-10 i: matched one-to-one (as MPSolve's check pairs
+ * roots), each takes one root of the pair, both right to 10 digits, nothing missing (nearest-only
+ * claims gave one cluster, one wrong and one missing). */
+static void test_duplicate_close_pair(fiv_test_t *t)
+{
+    double complex r[2] = {-2 + 1e-10 * I, -2 - 1e-10 * I}, z[2] = {-2, -2};
+    fiv_cert_t c;
+    if (!certify_roots(&c, r, 2, z, 2)) {
+        FIV_CHECK(t, c.n_rows == 2 && c.missing == 0 && c.wrong == 0 && c.row[0].truth != c.row[1].truth,
+                  "-2, -2: %ld rows, %ld missing, %ld wrong, roots %ld and %ld", c.n_rows, c.missing, c.wrong,
+                  c.row[0].truth, c.row[1].truth);
+        FIV_CHECK(t, c.row[0].digits == 10 && c.row[1].digits == 10, "-2, -2: %ld and %ld digits", c.row[0].digits,
+                  c.row[1].digits);
         fiv_cert_clear(&c);
     }
 }
@@ -420,6 +440,7 @@ int main(void)
     test_perturbed(&t);
     test_defects(&t);
     test_cluster_and_zero(&t);
+    test_duplicate_close_pair(&t);
     test_e1_gsl(&t);
     mpfr_free_cache();
     return fiv_test_end(&t);

@@ -6,10 +6,13 @@
  *
  * How a given value z is judged (given = the polynomial as given, solved here to max_digits + 5
  * certified digits; every true root w has its certified disc D(w, rho)):
- *  - claim: z claims its nearest true root (a cluster of true roots sharing one disc counts once,
- *    with room for as many claimants as it has roots); the nearest claimants keep it, the others are
- *    wrong (a duplicated value, an extra value, a sign-swapped value landing on a taken root);
- *    true roots left unclaimed are rows of their own, status missing.
+ *  - matching: each given value is matched to a true root of its own, as MPSolve's check pairs each
+ *    computed root with a distinct true root: closest pairs first (over each value's 32 nearest
+ *    groups; a cluster of true roots sharing one disc is one group with room for as many values as it
+ *    has roots). Two values -2, -2 for the roots -2 +- 1e-10 i each get one of them. A value left over
+ *    (more values than roots, or every near root taken by closer values) is wrong; true roots left
+ *    unmatched are rows of their own, status missing. A duplicated value is thus matched to the root
+ *    it left (and judged, usually wrong, against it), not reported beside a missing row.
  *  - disc: when there are exactly as many given values as roots, the engine's inclusion discs of the
  *    given set as it stands (fiv_roots_solve with no_iterate: Weierstrass radii, rounding bounded);
  *    otherwise, or when that disc is not isolated, D(z, |z - w| + rho), which holds w's disc whole and
@@ -20,7 +23,7 @@
  *  - the exact-model column repeats the digits against the nearest root u of the exact model; the
  *    error that dominates is the representation error |w - u| / |u| (the root moved by the
  *    coefficients' rounding) or the solver error e, whichever is larger.
- *  - status: wrong when the claim was lost, or when either digits column is below ok_digits (default
+ *  - status: wrong when the value was left over, or when either digits column is below ok_digits (default
  *    6: an error above 1e-6 relative is not ok; a sign-swapped real root, e = 2, has 0 digits); else
  *    ok when the disc is isolated (or z = w exactly); else cluster (the disc holds several roots:
  *    the value is right to ok_digits but its roots are too close to tell apart). */
@@ -39,7 +42,7 @@ typedef struct {
     mpfr_t radius;         /* D(z, radius) is certified to hold the true root (its cluster); may be +Inf */
     int isolated;          /* that disc holds exactly one root */
     fiv_cert_disc_t disc_from;
-    long truth;            /* index into truth.r of the true root (the nearest) */
+    long truth;            /* index into truth.r of the matched true root (the nearest when left over) */
     long digits;           /* correct significant digits against the polynomial as given */
     long exact;            /* index into exact.r of the nearest exact-model root; -1 without one */
     long digits_exact;     /* against the exact model (= digits when the polynomial as given is exact) */
