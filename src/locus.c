@@ -152,6 +152,7 @@ int fiv_locus_run(fiv_locus_t *l, const fiv_model_t *m, fiv_func_t f, const fiv_
     l->sweep = *sw;
     l->f = f;
     l->tie_kt = o->tie_kt && !strcmp(sw->name, "kn");
+    l->digits = o->digits;
     l->steps = sw->steps;
     stepper_t st = {m, sw, o, f, l->tie_kt, 0, 0, l, 0, 0};
     for (size_t j = 0; j < m->table.n; j++)

@@ -2,24 +2,27 @@
 #include <math.h>
 #include <string.h>
 
+#include "fiv/decimal.h"
 #include "fiv/locus.h"
 
 static const double TWO_PI = 6.283185307179586476925286766559;
 
-static const char *status_name(fiv_root_status_t st)
+int fiv_locus_write_csv(FILE *out, const fiv_locus_t *l)
 {
-    return st == FIV_ROOT_OK ? "ok" : st == FIV_ROOT_CLUSTER ? "cluster" : "uncertified";
-}
-
-void fiv_locus_write_csv(FILE *out, const fiv_locus_t *l)
-{
-    fprintf(out, "%s,root,re,im,radius,status,freq_hz,growth\n", l->sweep.name);
+    fprintf(out, "%s,root,re,im,radius,status,freq_hz,growth,stability,freq_radius\n", l->sweep.name);
     for (long k = 0; k < l->steps; k++)
         for (long i = 0; i < l->n; i++) {
-            double complex z = l->z[k * l->n + i];
-            fprintf(out, "%.10g,%ld,%.15e,%.15e,%.3e,%s,%.10g,%.10g\n", l->value[k], i, creal(z), cimag(z),
-                    l->radius[k * l->n + i], status_name(l->status[k * l->n + i]), cimag(z) / TWO_PI, creal(z));
+            long q = k * l->n + i;
+            fiv_decimal_disc_t d;
+            fiv_root_status_t st;
+            int rc = fiv_decimal_row_d(&d, &st, l->z[q], l->radius[q], l->status[q], l->digits);
+            if (!rc)
+                fprintf(out, "%.10g,%ld,%s,%s,%s,%s,%s,%s,%s,%s\n", l->value[k], i, d.re, d.im, d.radius,
+                        fiv_root_status_name(st), d.freq, d.re, fiv_stability_name(d.stability), d.freq_radius);
+            fiv_decimal_disc_clear(&d);
+            if (rc) return rc;
         }
+    return FIV_OK;
 }
 
 void fiv_locus_write_paths(FILE *out, const fiv_locus_t *l)

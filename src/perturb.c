@@ -15,7 +15,9 @@
 #include "fiv/eval_modal.h"
 #include "fiv/eval_poly.h"
 #include "fiv/modal.h"
+#include "fiv/rootset.h"
 #include "fiv/sources.h"
+#include "fiv/stability.h"
 
 void fiv_perturb_opts_default(fiv_perturb_opts_t *o)
 {
@@ -55,9 +57,10 @@ int fiv_model_vary(fiv_model_t *dst, const fiv_model_t *src, const char *name, d
     return FIV_OK;
 }
 
-/* Solves src's polynomial from the start points; roots in start order into z (n of them). */
-static int solve_from(double complex *z, char *unc, const fiv_coef_source_t *src, const double complex *start,
-                      long n, long digits)
+/* Solves src's polynomial from the start points; roots in start order into z (n of them), their radii
+ * about those doubles into rad. */
+static int solve_from(double complex *z, double *rad, char *unc, const fiv_coef_source_t *src,
+                      const double complex *start, long n, long digits, int axis)
 {
     fiv_eval_poly_t *ep;
     fiv_eval_t ev;
@@ -74,11 +77,12 @@ static int solve_from(double complex *z, char *unc, const fiv_coef_source_t *src
     fiv_roots_t r;
     int rc = fiv_roots_solve(&r, &ev, &o, &err);
     if (!rc) {
+        if (axis) fiv_roots_prove_on_axis(&r, NULL, digits);
         for (long i = 0; i < n && i < r.n; i++) {
-            z[i] = mpc_get_dc(r.r[i].z, MPC_RNDNN);
+            rad[i] = fiv_root_to_double(&z[i], r.r[i].z, r.r[i].radius);
             unc[i] = r.r[i].status != FIV_ROOT_OK;
         }
-        for (long i = r.n; i < n; i++) z[i] = NAN, unc[i] = 1;
+        for (long i = r.n; i < n; i++) z[i] = NAN, rad[i] = INFINITY, unc[i] = 1;
         fiv_roots_clear(&r);
     }
     for (long i = 0; i < it; i++) mpc_clear(st[i]);
@@ -106,7 +110,7 @@ typedef struct {
     double value;
 } task_t;
 
-static int run_task(const task_t *tk, double complex *z, char *unc, const fiv_model_t *m, fiv_func_t f,
+static int run_task(const task_t *tk, double complex *z, double *rad, char *unc, const fiv_model_t *m, fiv_func_t f,
                     const fiv_cpoly_t *exact, const fiv_perturb_opts_t *o, const double complex *nominal, long n)
 {
     fiv_err_t err;
@@ -125,7 +129,8 @@ static int run_task(const task_t *tk, double complex *z, char *unc, const fiv_mo
         fiv_fixed_source_t fs;
         fiv_coef_source_t src;
         fiv_fixed_source_init(&fs, &src, &q, "perturbed coefficients");
-        rc = solve_from(z, unc, &src, nominal, n, o->digits);
+        /* each coefficient times (1 + delta): zero coefficients stay zero, and so does p's symmetry */
+        rc = solve_from(z, rad, unc, &src, nominal, n, o->digits, fiv_model_axis_symmetric(m, f));
         fiv_fixed_source_clear(&fs);
         fiv_cpoly_clear(&q);
         return rc;
@@ -146,7 +151,7 @@ static int run_task(const task_t *tk, double complex *z, char *unc, const fiv_mo
     fiv_model_source_t ms;
     fiv_coef_source_t src;
     rc = fiv_model_source_init(&ms, &src, &v, f, &err);
-    if (!rc) rc = solve_from(z, unc, &src, nominal, n, o->digits);
+    if (!rc) rc = solve_from(z, rad, unc, &src, nominal, n, o->digits, fiv_model_axis_symmetric(&v, f));
     fiv_model_clear(&v);
     return rc;
 }
@@ -272,9 +277,11 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
         fiv_eval_poly_free(ep);
         return rc;
     }
+    if (fiv_model_axis_symmetric(m, f)) fiv_roots_prove_on_axis(&nom, NULL, o->digits);
     fiv_eval_poly_free(ep);
     long n = nom.n;
     r->n = n;
+    r->digits = o->digits;
     r->nominal = malloc(sizeof(double complex) * (size_t)n);
     r->nominal_radius = malloc(sizeof(double) * (size_t)n);
     r->kappa = malloc(sizeof(double) * (size_t)n);
@@ -285,8 +292,7 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
     r->pred_numerical = calloc((size_t)n, sizeof(double));
     r->pred_physical = calloc((size_t)n, sizeof(double));
     for (long i = 0; i < n; i++) {
-        r->nominal[i] = mpc_get_dc(nom.r[i].z, MPC_RNDNN);
-        r->nominal_radius[i] = mpfr_get_d(nom.r[i].radius, MPFR_RNDU);
+        r->nominal_radius[i] = fiv_root_to_double(&r->nominal[i], nom.r[i].z, nom.r[i].radius);
         r->kappa[i] = nom.r[i].cond;
         r->pred_numerical[i] = r->kappa[i] * o->noise * cabs(r->nominal[i]);
         r->kappa_modal[i] = fiv_modal_cond_d(&md, r->nominal[i]);
@@ -327,8 +333,16 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
     for (int k = 0; k < FIV_CLOUDS; k++) {
         r->members[k] = counts[k];
         r->cloud[k] = malloc(sizeof(double complex) * (size_t)(counts[k] * n + 1));
+        r->cloud_radius[k] = malloc(sizeof(double) * (size_t)(counts[k] * n + 1));
         r->uncertified[k] = calloc((size_t)(counts[k] * n + 1), 1);
         r->spread[k] = calloc((size_t)n, sizeof(double));
+        if (!r->cloud[k] || !r->cloud_radius[k] || !r->uncertified[k] || !r->spread[k]) {
+            for (long t = 0; t < ntask; t++) free(tasks[t].delta);
+            free(tasks);
+            fiv_cpoly_clear(&exact);
+            fiv_perturb_clear(r);
+            return fiv_err_set(err, FIV_ENOMEM, "perturb: out of memory for %ld roots' clouds", n);
+        }
     }
     long failed = 0, done = 0;
     int progress = isatty(STDERR_FILENO);
@@ -341,7 +355,8 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
         for (long t = 0; t < ntask; t++) {
             int k = tasks[t].kind;
             long row = t - (k == FIV_CLOUD_NUMERICAL ? 0 : k == FIV_CLOUD_PHYSICAL ? o->trials : o->trials + nphys);
-            if (run_task(&tasks[t], r->cloud[k] + row * n, r->uncertified[k] + row * n, m, f, &exact, o,
+            if (run_task(&tasks[t], r->cloud[k] + row * n, r->cloud_radius[k] + row * n, r->uncertified[k] + row * n,
+                         m, f, &exact, o,
                          r->nominal, n))
                 failed++;
             if (progress) { /* only when stderr is a terminal */
@@ -394,6 +409,7 @@ void fiv_perturb_clear(fiv_perturb_t *r)
     free(r->digits_monomial_double);
     for (int k = 0; k < FIV_CLOUDS; k++) {
         free(r->cloud[k]);
+        free(r->cloud_radius[k]);
         free(r->uncertified[k]);
         free(r->spread[k]);
     }

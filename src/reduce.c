@@ -259,6 +259,7 @@ int fiv_reduce_compare(fiv_compare_t *c, const fiv_model_t *global, const fiv_mo
     memset(c, 0, sizeof *c);
     c->lo_hz = lo_hz;
     c->hi_hz = hi_hz;
+    c->digits = digits;
     int rc = fiv_rootset_solve(&c->local, local, f, digits, NULL, 0, err);
     if (rc) return rc;
     if ((rc = fiv_rootset_solve(&c->global, global, f, digits, NULL, 0, err))) {

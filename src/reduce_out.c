@@ -2,9 +2,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "fiv/decimal.h"
 #include "fiv/reduce.h"
-
-static const double TWO_PI = 6.283185307179586476925286766559;
 
 static void put_sig(FILE *out, double s)
 {
@@ -44,38 +43,49 @@ void fiv_selection_write_modes(FILE *out, const fiv_selection_t *s, const fiv_mo
     }
 }
 
-static const char *status_name(fiv_root_status_t st)
+static int compare_rows(FILE *out, const char *what, const fiv_compare_t *c, const fiv_rootset_t *a,
+                        const fiv_rootset_t *b, const long *near)
 {
-    return st == FIV_ROOT_OK ? "ok" : st == FIV_ROOT_CLUSTER ? "cluster" : "uncertified";
-}
-
-static void compare_rows(FILE *out, const char *what, const fiv_compare_t *c, const fiv_rootset_t *a,
-                         const fiv_rootset_t *b, const long *near)
-{
-    for (long i = 0; i < a->n; i++) {
+    int rc = FIV_OK;
+    for (long i = 0; i < a->n && !rc; i++) {
         double complex z = a->z[i];
         if (!fiv_compare_in_band(c, z)) continue;
-        fprintf(out, "%s,%.15e,%.15e,%.10g,%.10g,%.3e,%s", what, creal(z), cimag(z), cimag(z) / TWO_PI, creal(z),
-                a->radius[i], status_name(a->status[i]));
+        fiv_decimal_disc_t d, e;
+        fiv_root_status_t st, st_e;
         long j = near[i];
-        if (j < 0) {
-            fputs(",,,,,,,,none\n", out);
-            continue;
+        int have_e = 0;
+        rc = fiv_decimal_row_d(&d, &st, z, a->radius[i], a->status[i], c->digits);
+        if (!rc && j >= 0) {
+            rc = fiv_decimal_row_d(&e, &st_e, b->z[j], b->radius[j], b->status[j], c->digits);
+            have_e = 1;
         }
-        double complex w = b->z[j];
-        double d = cabs(z - w);
-        fprintf(out, ",%.15e,%.15e,%.10g,%.10g,%.3e,%.6e,%.3e,%s\n", creal(w), cimag(w), cimag(w) / TWO_PI,
-                creal(w), b->radius[j], d, d / cabs(z), (creal(z) > 0) == (creal(w) > 0) ? "yes" : "no");
+        if (!rc) {
+            fprintf(out, "%s,%s,%s,%s,%s,%s,%s", what, d.re, d.im, d.freq, d.re, d.radius, fiv_root_status_name(st));
+            if (j < 0) {
+                fprintf(out, ",,,,,,,,none,%s,,%s,\n", fiv_stability_name(d.stability), d.freq_radius);
+            } else {
+                double dist = cabs(z - b->z[j]);
+                int same = fiv_stability_same(d.stability, e.stability);
+                fprintf(out, ",%s,%s,%s,%s,%s,%.6e,%.3e,%s,%s,%s,%s,%s\n", e.re, e.im, e.freq, e.re, e.radius, dist,
+                        dist / cabs(z), same > 0 ? "yes" : same == 0 ? "no" : "unknown",
+                        fiv_stability_name(d.stability), fiv_stability_name(e.stability), d.freq_radius,
+                        e.freq_radius);
+            }
+        }
+        fiv_decimal_disc_clear(&d);
+        if (have_e) fiv_decimal_disc_clear(&e);
     }
+    return rc;
 }
 
-void fiv_compare_write(FILE *out, const fiv_compare_t *c)
+int fiv_compare_write(FILE *out, const fiv_compare_t *c)
 {
     fputs("model,re,im,freq_hz,growth,radius,status,nearest_re,nearest_im,nearest_freq_hz,nearest_growth,"
-          "nearest_radius,distance,rel_distance,same_stability\n",
+          "nearest_radius,distance,rel_distance,same_stability,stability,nearest_stability,freq_radius,"
+          "nearest_freq_radius\n",
           out);
-    compare_rows(out, "local", c, &c->local, &c->global, c->local_nearest);
-    compare_rows(out, "global", c, &c->global, &c->local, c->global_nearest);
+    int rc = compare_rows(out, "local", c, &c->local, &c->global, c->local_nearest);
+    return rc ? rc : compare_rows(out, "global", c, &c->global, &c->local, c->global_nearest);
 }
 
 void fiv_scan_write_csv(FILE *out, const fiv_scan_t *sc, const fiv_model_t *m)

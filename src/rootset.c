@@ -1,10 +1,13 @@
 /* Certified roots as doubles (rootset.h): one place that drives the solver for the study tools. */
+#include <complex.h> /* before mpc.h, for mpc_get_dc */
 #include <math.h>
 #include <stdlib.h>
 
+#include "fiv/ball.h"
 #include "fiv/eval_poly.h"
 #include "fiv/rootset.h"
 #include "fiv/sources.h"
+#include "fiv/stability.h"
 
 static int alloc_set(fiv_rootset_t *rs, long n)
 {
@@ -16,8 +19,27 @@ static int alloc_set(fiv_rootset_t *rs, long n)
     return rs->z && rs->radius && rs->status ? FIV_OK : FIV_ENOMEM;
 }
 
-int fiv_rootset_solve_source(fiv_rootset_t *rs, const fiv_coef_source_t *src, long digits,
-                             const double complex *start, long start_n, fiv_err_t *err)
+double fiv_root_to_double(double complex *zd, const mpc_t z, const mpfr_t r)
+{
+    *zd = mpc_get_dc(z, MPC_RNDNN);
+    if (!mpfr_number_p(r)) return INFINITY;
+    mpc_t c;
+    mpfr_t d;
+    mpc_init2(c, 53);
+    mpfr_init2(d, 64);
+    mpc_set_dc(c, *zd, MPC_RNDNN); /* exact */
+    fiv_dist_upper(d, z, c);
+    mpfr_add(d, d, r, MPFR_RNDU);
+    double out = mpfr_get_d(d, MPFR_RNDU);
+    mpc_clear(c);
+    mpfr_clear(d);
+    return out;
+}
+
+/* axis: the polynomial is known axis-symmetric (stability.h): roots on the imaginary axis are proven
+ * there. */
+static int solve_source(fiv_rootset_t *rs, const fiv_coef_source_t *src, long digits, const double complex *start,
+                        long start_n, int axis, fiv_err_t *err)
 {
     rs->n = 0;
     rs->z = NULL, rs->radius = NULL, rs->status = NULL;
@@ -48,6 +70,7 @@ int fiv_rootset_solve_source(fiv_rootset_t *rs, const fiv_coef_source_t *src, lo
     }
     fiv_roots_t r;
     rc = fiv_roots_solve(&r, &ev, &o, err);
+    if (!rc && axis) fiv_roots_prove_on_axis(&r, NULL, digits);
     if (st) {
         for (long i = 0; i < start_n; i++) mpc_clear(st[i]);
         free(st);
@@ -58,8 +81,7 @@ int fiv_rootset_solve_source(fiv_rootset_t *rs, const fiv_coef_source_t *src, lo
             rs->iterated = ev.degree;
             rs->prec_max = r.prec_max;
             for (long i = 0; i < r.n; i++) {
-                rs->z[i] = mpc_get_dc(r.r[i].z, MPC_RNDNN);
-                rs->radius[i] = mpfr_get_d(r.r[i].radius, MPFR_RNDU);
+                rs->radius[i] = fiv_root_to_double(&rs->z[i], r.r[i].z, r.r[i].radius);
                 rs->status[i] = r.r[i].status;
             }
         }
@@ -68,6 +90,12 @@ int fiv_rootset_solve_source(fiv_rootset_t *rs, const fiv_coef_source_t *src, lo
     fiv_eval_poly_free(ep);
     if (rc) fiv_rootset_clear(rs);
     return rc;
+}
+
+int fiv_rootset_solve_source(fiv_rootset_t *rs, const fiv_coef_source_t *src, long digits,
+                             const double complex *start, long start_n, fiv_err_t *err)
+{
+    return solve_source(rs, src, digits, start, start_n, 0, err);
 }
 
 int fiv_rootset_solve(fiv_rootset_t *rs, const fiv_model_t *m, fiv_func_t f, long digits,
@@ -79,7 +107,7 @@ int fiv_rootset_solve(fiv_rootset_t *rs, const fiv_model_t *m, fiv_func_t f, lon
     rs->z = NULL, rs->radius = NULL, rs->status = NULL;
     int rc = fiv_model_source_init(&ms, &src, m, f, err);
     if (rc) return rc;
-    return fiv_rootset_solve_source(rs, &src, digits, start, start_n, err);
+    return solve_source(rs, &src, digits, start, start_n, fiv_model_axis_symmetric(m, f), err);
 }
 
 void fiv_rootset_clear(fiv_rootset_t *rs)

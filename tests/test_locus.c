@@ -233,7 +233,7 @@ static void command_line(fiv_test_t *t)
     char cmd[512], *out = NULL, *er = NULL;
     snprintf(cmd, sizeof cmd, "%s locus --modes pin2,pin3,disc5 --mu -0.5 --sweep kn=1e4:1e8:9", FIV_BINARY);
     int rc = fiv_test_run(cmd, &out, &er);
-    FIV_CHECK(t, rc == 0 && out && strstr(out, "\nkn,root,re,im,radius,status,freq_hz,growth\n") &&
+    FIV_CHECK(t, rc == 0 && out && strstr(out, "\nkn,root,re,im,radius,status,freq_hz,growth,stability,freq_radius\n") &&
                      strstr(out, "# check: kn -> 0") && strstr(out, "# check: kn -> inf") && !strstr(out, "FAIL"),
               "fiv locus: exit %d: %s", rc, er ? er : "");
     free(out), free(er);

@@ -64,6 +64,7 @@ typedef struct {
     fiv_sweep_t sweep;
     fiv_func_t f;
     int tie_kt;
+    long digits;                /* digits each root is certified to */
     long steps, n;              /* sweep values; roots per value */
     double *value;              /* [steps] */
     double complex *z;          /* [steps * n]: z[k * n + i], root i continued along the sweep */
@@ -94,7 +95,9 @@ int fiv_locus_checks(fiv_locus_check_t *out, long *count, const fiv_model_t *m, 
 void fiv_locus_check_describe(char *buf, size_t size, const fiv_locus_check_t *c);
 
 /* Writers.
- * csv:    NAME,root,re,im,radius,status,freq_hz,growth   (NAME the swept parameter; rows by value, then root)
+ * csv:    NAME,root,re,im,radius,status,freq_hz,growth,stability,freq_radius   (NAME the swept parameter;
+ *         rows by value, then root; each disc as printed holds its root, fiv/decimal.h; stability read
+ *         from it, stability.h). Returns FIV_OK, or FIV_ENOMEM with the output incomplete.
  * paths:  freq_hz,growth,NAME,root   one block per root, blank line between (gnuplot draws each as a line);
  *         from the trace, so the substeps the continuation took smooth the curves
  * points: kind,freq_hz,growth        kind "pole" (uncoupled) or "final" (roots at the sweep's last value)
@@ -102,7 +105,7 @@ void fiv_locus_check_describe(char *buf, size_t size, const fiv_locus_check_t *c
  * gnuplot: DIR/BASE_paths.csv and DIR/BASE_points.csv into DIR/BASE.png and .svg (and DIR/BASE_zoom.png
  *          when the loci run far beyond the poles and end points), the loci in the
  *          (frequency, growth) plane, positive frequencies up to fmax_hz, the asymptote dashed. */
-void fiv_locus_write_csv(FILE *out, const fiv_locus_t *l);
+int fiv_locus_write_csv(FILE *out, const fiv_locus_t *l);
 void fiv_locus_write_paths(FILE *out, const fiv_locus_t *l);
 void fiv_locus_write_points(FILE *out, const fiv_locus_t *l);
 void fiv_locus_write_checks(FILE *out, const fiv_locus_t *l);

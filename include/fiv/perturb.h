@@ -35,12 +35,14 @@ enum { FIV_CLOUD_NUMERICAL = 0, FIV_CLOUD_PHYSICAL = 1, FIV_CLOUD_TABLE = 2, FIV
 
 typedef struct {
     long n;                    /* roots */
+    long digits;               /* digits every solve was certified to */
     double complex *nominal;   /* certified nominal roots (double rounding of them) */
-    double *nominal_radius;
+    double *nominal_radius;    /* about the double centre: covers its rounding (rootset.h) */
     double *kappa;             /* coefficient condition numbers */
     double *kappa_modal;       /* the modal form's structured condition numbers (modal.h) */
     long members[FIV_CLOUDS];  /* trials in each cloud */
     double complex *cloud[FIV_CLOUDS]; /* members x n, row-major: cloud[k][t * n + i] */
+    double *cloud_radius[FIV_CLOUDS];  /* members x n: the certified radius about each member's double */
     char *uncertified[FIV_CLOUDS];     /* members x n: the perturbed root's disc missed the digits */
     double *spread[FIV_CLOUDS];        /* largest |z - nominal| over the cloud, 1/s */
     int *ambiguous;            /* a trial root moved more than half-way to another nominal root */

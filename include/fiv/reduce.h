@@ -86,6 +86,7 @@ void fiv_scan_clear(fiv_scan_t *sc);
  * (positive frequencies: the conjugates carry nothing new). */
 typedef struct {
     double lo_hz, hi_hz;
+    long digits;            /* digits each root is certified to */
     fiv_rootset_t local, global;
     long *local_nearest;    /* [local.n]: index into global, -1 when global has no roots */
     long *global_nearest;   /* [global.n]: index into local */
@@ -100,13 +101,17 @@ int fiv_compare_in_band(const fiv_compare_t *c, double complex z);
  * ranking:  sample,sample_hz,rank,mode,mode_freq_hz,significance       (rank 1 = most significant)
  * modes:    mode,mode_freq_hz,selected,times_in_top,max_significance,significance_at_freq
  * compare:  model,re,im,freq_hz,growth,radius,status,nearest_re,nearest_im,nearest_freq_hz,
- *           nearest_growth,nearest_radius,distance,rel_distance,same_stability
- *           (model "local": a local root in the band and its nearest global root; "global" the reverse)
+ *           nearest_growth,nearest_radius,distance,rel_distance,same_stability,stability,
+ *           nearest_stability,freq_radius,nearest_freq_radius
+ *           (model "local": a local root in the band and its nearest global root; "global" the reverse;
+ *           each root's disc as printed holds it, fiv/decimal.h; distance between the double centres;
+ *           stability from the printed discs, same_stability yes, no or unknown (a marginal disc));
+ *           returns FIV_OK, or FIV_ENOMEM with the output incomplete
  * scan:     freq_hz,n_selected,selected       (selected: names joined by ';', frequency order)
  * marks:    freq_hz,mode_index,mode,mode_freq_hz   (one row per selected mode: the chart's data) */
 void fiv_selection_write_ranking(FILE *out, const fiv_selection_t *s, const fiv_model_t *m);
 void fiv_selection_write_modes(FILE *out, const fiv_selection_t *s, const fiv_model_t *m);
-void fiv_compare_write(FILE *out, const fiv_compare_t *c);
+int fiv_compare_write(FILE *out, const fiv_compare_t *c);
 void fiv_scan_write_csv(FILE *out, const fiv_scan_t *sc, const fiv_model_t *m);
 void fiv_scan_write_marks(FILE *out, const fiv_scan_t *sc, const fiv_model_t *m);
 /* gnuplot script drawing DIR/BASE_marks.csv into DIR/BASE.png and DIR/BASE.svg: frequency of interest

@@ -1,7 +1,8 @@
 /* The certified roots of a model (or of any coefficient source) as plain doubles with their radii:
  * what the study-level tools (reduce.h, locus.h) compare, match and plot. The roots themselves come
  * from the certified solver (roots.h) on the exact expansion (sources.h, eval_poly.h); only the final
- * copy is rounded to double, so |z_double - root| <= radius + one ulp of z. */
+ * copy is rounded to double, and the radius covers that rounding: |z_double - root| <= radius. From a
+ * model whose roots are symmetric about the imaginary axis, those on it are proven there (stability.h). */
 #ifndef FIV_ROOTSET_H
 #define FIV_ROOTSET_H
 
@@ -14,7 +15,7 @@ typedef struct {
     long n;                     /* all roots, with multiplicity */
     long iterated;              /* the first `iterated` come from the Aberth iteration (the rest are exact zeros) */
     double complex *z;
-    double *radius;             /* certified inclusion radius (absolute, rounded up); +inf when none */
+    double *radius;             /* certified inclusion radius about z (absolute, rounded up); +inf when none */
     fiv_root_status_t *status;
     mpfr_prec_t prec_max;       /* highest working precision the solve needed */
 } fiv_rootset_t;
@@ -29,6 +30,9 @@ int fiv_rootset_solve(fiv_rootset_t *rs, const fiv_model_t *m, fiv_func_t f, lon
 int fiv_rootset_solve_source(fiv_rootset_t *rs, const fiv_coef_source_t *src, long digits,
                              const double complex *start, long start_n, fiv_err_t *err);
 void fiv_rootset_clear(fiv_rootset_t *rs);
+/* A certified disc D(z, r) as a double centre *zd and the radius returned (rounded up), which covers
+ * r and the rounding of z to *zd; +inf when r is not finite. */
+double fiv_root_to_double(double complex *zd, const mpc_t z, const mpfr_t r);
 /* Roots not certified to the digits asked (status other than ok). */
 long fiv_rootset_uncertified(const fiv_rootset_t *rs);
 

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "fiv/decimal.h"
 #include "fiv/perturb.h"
 
 static const char *verdict(double num, double phys, int have_phys)
@@ -18,38 +19,46 @@ static const char *verdict(double num, double phys, int have_phys)
     return r < 0.1 ? "resolved" : r < 1 ? "marginal" : "numerically-limited";
 }
 
-/* Does every member of cloud k keep root i's growth sign? */
-static int sign_kept(const fiv_perturb_t *r, int k, long i)
+/* Does every member of cloud k keep root i's proven stability (each member's disc classified as the
+ * nominal root's, which is not marginal; fiv/stability.h)? */
+static int stability_kept(const fiv_perturb_t *r, int k, long i)
 {
-    double s0 = creal(r->nominal[i]);
+    fiv_stability_t s0 = fiv_stability_d(creal(r->nominal[i]), r->nominal_radius[i]);
+    if (s0 == FIV_MARGINAL) return 0;
     for (long t = 0; t < r->members[k]; t++) {
-        double s = creal(r->cloud[k][t * r->n + i]);
-        if (!isfinite(s) || (s > 0) != (s0 > 0)) return 0;
+        long q = t * r->n + i;
+        if (fiv_stability_d(creal(r->cloud[k][q]), r->cloud_radius[k][q]) != s0) return 0;
     }
     return 1;
 }
 
-static void write_table(FILE *out, const fiv_perturb_t *r, int have_phys)
+/* The per-root table; the nominal root's disc printed as certified (fiv/decimal.h). */
+static int write_table(FILE *out, const fiv_perturb_t *r, int have_phys)
 {
-    const double two_pi = 6.283185307179586476925286766559;
     fputs("freq_hz,growth,numerical_spread,physical_spread,table_spread,ratio,verdict,stable_certain,"
           "stable_numerical,stable_physical,stable_table,kappa,pred_numerical,pred_physical,ambiguous,"
-          "digits_modal_double,digits_monomial_double,kappa_modal,re,im,radius\n",
+          "digits_modal_double,digits_monomial_double,kappa_modal,re,im,radius,stability,freq_radius\n",
           out);
     for (long i = 0; i < r->n; i++) {
         double num = r->spread[FIV_CLOUD_NUMERICAL][i], phys = r->spread[FIV_CLOUD_PHYSICAL][i];
-        int sn = sign_kept(r, FIV_CLOUD_NUMERICAL, i), sp = sign_kept(r, FIV_CLOUD_PHYSICAL, i),
-            st = sign_kept(r, FIV_CLOUD_TABLE, i);
-        fprintf(out, "%.12g,%.12g,%.3e,%.3e,%.3e,%.3e,%s,%s,%s,%s,%s,%.3e,%.3e,%.3e,%s,%.1f,%.1f,%.3e,%.15e,%.15e,%.3e\n",
-                cimag(r->nominal[i]) / two_pi, creal(r->nominal[i]), num, phys,
-                r->spread[FIV_CLOUD_TABLE][i], phys > 0 ? num / phys : INFINITY, verdict(num, phys, have_phys),
-                sn && sp && st ? "yes" : "no", sn ? "yes" : "no",
-                r->members[FIV_CLOUD_PHYSICAL] ? (sp ? "yes" : "no") : "n/a",
-                r->members[FIV_CLOUD_TABLE] ? (st ? "yes" : "no") : "n/a", r->kappa[i], r->pred_numerical[i],
-                r->pred_physical[i], r->ambiguous[i] ? "yes" : "no", r->digits_modal_double[i],
-                r->digits_monomial_double[i], r->kappa_modal[i], creal(r->nominal[i]), cimag(r->nominal[i]),
-                r->nominal_radius[i]);
+        int sn = stability_kept(r, FIV_CLOUD_NUMERICAL, i), sp = stability_kept(r, FIV_CLOUD_PHYSICAL, i),
+            st = stability_kept(r, FIV_CLOUD_TABLE, i);
+        fiv_decimal_disc_t d;
+        fiv_root_status_t printed;
+        int rc = fiv_decimal_row_d(&d, &printed, r->nominal[i], r->nominal_radius[i], FIV_ROOT_OK, r->digits);
+        if (!rc)
+            fprintf(out, "%s,%s,%.3e,%.3e,%.3e,%.3e,%s,%s,%s,%s,%s,%.3e,%.3e,%.3e,%s,%.1f,%.1f,%.3e,%s,%s,%s,%s,%s\n",
+                    d.freq, d.re, num, phys, r->spread[FIV_CLOUD_TABLE][i], phys > 0 ? num / phys : INFINITY,
+                    verdict(num, phys, have_phys), sn && sp && st ? "yes" : "no", sn ? "yes" : "no",
+                    r->members[FIV_CLOUD_PHYSICAL] ? (sp ? "yes" : "no") : "n/a",
+                    r->members[FIV_CLOUD_TABLE] ? (st ? "yes" : "no") : "n/a", r->kappa[i], r->pred_numerical[i],
+                    r->pred_physical[i], r->ambiguous[i] ? "yes" : "no", r->digits_modal_double[i],
+                    r->digits_monomial_double[i], r->kappa_modal[i], d.re, d.im, d.radius,
+                    fiv_stability_name(d.stability), d.freq_radius);
+        fiv_decimal_disc_clear(&d);
+        if (rc) return rc;
     }
+    return FIV_OK;
 }
 
 static void write_clouds(FILE *out, const fiv_perturb_t *r)
@@ -212,16 +221,25 @@ int cmd_perturb(int argc, char **argv)
     }
     cli_out_t out;
     cli_out_open(&out);
-    write_table(out.f, &r, po.nvary > 0);
+    if (write_table(out.f, &r, po.nvary > 0)) {
+        cli_out_discard(&out);
+        fiv_err_set(&err, FIV_ENOMEM, "out of memory writing %ld roots", r.n);
+        fiv_perturb_clear(&r);
+        fiv_model_clear(&m);
+        goto bad;
+    }
     cli_out_commit(&out, stdout);
-    long limited = 0;
-    for (long i = 0; i < r.n; i++)
+    long limited = 0, cls[3] = {0, 0, 0};
+    for (long i = 0; i < r.n; i++) {
         limited += !strcmp(verdict(r.spread[0][i], r.spread[1][i], po.nvary > 0), "numerically-limited");
+        cls[fiv_stability_d(creal(r.nominal[i]), r.nominal_radius[i])]++;
+    }
     fprintf(stderr, "fiv perturb: %ld roots of p_%s; %ld noise trials (rel %.3g%s), %ld physical samples",
             r.n, fiv_func_name(mo.f), r.members[0], po.noise, po.gaussian ? ", gaussian" : "", r.members[1]);
     for (long k = 0; k < po.nvary; k++) fprintf(stderr, " %s=%g:%g", po.vary[k].name, po.vary[k].lo, po.vary[k].hi);
-    fprintf(stderr, ", %ld table-rounding samples; %ld roots numerically limited in double; %.2f s wall, %.2f s cpu\n",
-            r.members[2], limited, (double)(w1.tv_sec - w0.tv_sec) + 1e-9 * (double)(w1.tv_nsec - w0.tv_nsec),
+    fprintf(stderr, ", %ld table-rounding samples; nominal roots %ld unstable, %ld marginal, %ld stable (from their "
+                    "discs); %ld roots numerically limited in double; %.2f s wall, %.2f s cpu\n",
+            r.members[2], cls[FIV_UNSTABLE], cls[FIV_MARGINAL], cls[FIV_STABLE], limited, (double)(w1.tv_sec - w0.tv_sec) + 1e-9 * (double)(w1.tv_nsec - w0.tv_nsec),
             (double)(clock() - t0) / CLOCKS_PER_SEC);
     fiv_perturb_clear(&r);
     fiv_model_clear(&m);

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "fiv/decimal.h"
 #include "fiv/perturb.h"
 #include "plot.h"
 #include "study_util.h"
@@ -62,16 +63,17 @@ static void part_nominal(study_t *s)
         char f_cw[64], f_acw[64], f_poles[64], stem[64];
         for (int d = 0; d < 2; d++) {
             fiv_model_t m;
-            double complex *z;
+            fiv_rootset_t rs;
             if (study_model(&m, s, NULL, cases[c].fmax, dirs[d], cases[c].kn, cases[c].eps, "0.005", &err)) continue;
-            long un = 0, n = study_roots(&z, &m, cases[c].f, &un);
+            long un = 0, n = study_roots(&rs, &m, cases[c].f, &un);
             char name[64];
             snprintf(name, sizeof name, "fig02_%s_%s_roots.csv", cases[c].name, dn[d]);
-            study_write_points(s, name, z, n);
+            study_write_roots(s, name, &rs);
             double g, fq;
-            long k = study_unstable(z, n, &g, &fq);
-            fprintf(s->report, "- p_%s %s: %ld roots (%ld not certified), %ld unstable (largest growth %.4g 1/s at %.1f Hz)\n",
-                    cases[c].name, dn[d], n, un, k, g, fq);
+            long marg, k = study_unstable(&rs, &marg, &g, &fq);
+            fprintf(s->report, "- p_%s %s: %ld roots (%ld not certified), %ld unstable and %ld marginal by their discs "
+                               "(largest growth %.4g 1/s at %.1f Hz)\n",
+                    cases[c].name, dn[d], n, un, k, marg, g, fq);
             if (d == 0) {
                 double complex *p;
                 long np = study_poles(&p, &m);
@@ -79,7 +81,7 @@ static void part_nominal(study_t *s)
                 study_write_points(s, f_poles, p, np);
                 free(p);
             }
-            free(z);
+            fiv_rootset_clear(&rs);
             fiv_model_clear(&m);
         }
         snprintf(f_cw, sizeof f_cw, "fig02_%s_cw_roots.csv", cases[c].name);
@@ -266,7 +268,8 @@ static void part_fig17(study_t *s)
         if (fn && fp && fr) {
             fputs("freq_hz,growth\n", fn);
             fputs("freq_hz,growth\n", fp);
-            fputs("freq_hz,growth,numerical_spread,physical_spread,verdict,digits_monomial_double,digits_modal_double\n", fr);
+            fputs("freq_hz,growth,numerical_spread,physical_spread,verdict,digits_monomial_double,digits_modal_double,"
+                  "radius,stability\n", fr);
             for (int k = 0; k < 2; k++)
                 for (long t = 0; t < r.members[k]; t++)
                     for (long i = 0; i < r.n; i++) {
@@ -279,8 +282,13 @@ static void part_fig17(study_t *s)
                 limited += v[0] == 'n';
                 mono_bad += r.digits_monomial_double[i] < 6;
                 if (r.digits_modal_double[i] < modal_min) modal_min = r.digits_modal_double[i], modal_min_pos = i;
-                fprintf(fr, "%.10g,%.10g,%.3e,%.3e,%s,%.1f,%.1f\n", cimag(r.nominal[i]) / TWO_PI, creal(r.nominal[i]),
-                        num, phys, v, r.digits_monomial_double[i], r.digits_modal_double[i]);
+                fiv_decimal_disc_t dd; /* the nominal root's disc, printed certified */
+                fiv_root_status_t st;
+                if (fiv_decimal_row_d(&dd, &st, r.nominal[i], r.nominal_radius[i], FIV_ROOT_OK, r.digits) == FIV_OK)
+                    fprintf(fr, "%s,%s,%.3e,%.3e,%s,%.1f,%.1f,%s,%s\n", dd.freq, dd.re, num, phys, v,
+                            r.digits_monomial_double[i], r.digits_modal_double[i], dd.radius,
+                            fiv_stability_name(dd.stability));
+                fiv_decimal_disc_clear(&dd);
             }
         }
         if (fn) fclose(fn);
@@ -336,13 +344,13 @@ static void part_damping(study_t *s)
             if (study_model(&m, s, NULL, INFINITY, c % 2 ? "-0.5" : "0.5", c < 2 ? "inf" : "2e6", c < 2 ? "0" : "10",
                             zetas[k], &err))
                 continue;
-            double complex *z;
-            long n = study_roots(&z, &m, c < 2 ? FIV_FUNC_D : FIV_FUNC_E1, NULL);
+            fiv_rootset_t rs;
+            long n = study_roots(&rs, &m, c < 2 ? FIV_FUNC_D : FIV_FUNC_E1, NULL);
             double g, f;
             if (n >= 0) {
-                u[c] = study_unstable(z, n, &g, &f);
+                u[c] = study_unstable(&rs, NULL, &g, &f);
                 if (c == 1) gmax = g, fq = f;
-                free(z);
+                fiv_rootset_clear(&rs);
             }
             fiv_model_clear(&m);
         }
@@ -356,35 +364,35 @@ static void part_claims_checks(study_t *s)
     progress("claims");
     fiv_err_t err;
     fiv_model_t m;
-    double complex *z;
+    fiv_rootset_t rs;
     char found[400];
     /* three modes pin2, pin3, disc5, zeta 0, rigid, constant friction */
     for (int d = 0; d < 2; d++) {
         if (study_model(&m, s, "pin2,pin3,disc5", INFINITY, d ? "0.5" : "-0.5", "inf", "0", "0", &err)) continue;
-        long n = study_roots(&z, &m, FIV_FUNC_D, NULL);
+        long n = study_roots(&rs, &m, FIV_FUNC_D, NULL);
         double g, f;
-        long u = n >= 0 ? study_unstable(z, n, &g, &f) : -1;
+        long marg = 0, u = n >= 0 ? study_unstable(&rs, &marg, &g, &f) : -1;
         if (d == 0) {
             snprintf(found, sizeof found, "%ld unstable pair: f = %.2f Hz, growth = %+.2f 1/s", u, f, g);
             study_claim(s, "Three modes pin2, pin3, disc5 (zeta 0), anticlockwise", "one unstable pair near 3098 Hz, "
                         "growth about +213 1/s", found, u == 1 && fabs(f - 3098) < 5 && fabs(g - 213) < 5);
-        } else {
-            snprintf(found, sizeof found, "%ld unstable roots", u);
+        } else { /* undamped and symmetric: the roots lie on the imaginary axis, proven there */
+            snprintf(found, sizeof found, "%ld unstable roots, %ld pairs on the imaginary axis (marginal)", u, marg);
             study_claim(s, "The same three modes, clockwise", "stable", found, u == 0);
         }
-        if (n >= 0) free(z);
+        if (n >= 0) fiv_rootset_clear(&rs);
         fiv_model_clear(&m);
     }
     /* global D, stable at nominal, unstable near 3.2-3.3 kHz acw with pin 3 raised or |mu| = 0.6 */
     long u_cw = -1, u_acw = -1;
     for (int d = 0; d < 2; d++) {
         if (study_model(&m, s, NULL, INFINITY, d ? "-0.5" : "0.5", "inf", "0", "0.005", &err)) continue;
-        long n = study_roots(&z, &m, FIV_FUNC_D, NULL);
+        long n = study_roots(&rs, &m, FIV_FUNC_D, NULL);
         double g, f;
-        long u = n >= 0 ? study_unstable(z, n, &g, &f) : -1;
+        long u = n >= 0 ? study_unstable(&rs, NULL, &g, &f) : -1;
         if (d) u_acw = u;
         else u_cw = u;
-        if (n >= 0) free(z);
+        if (n >= 0) fiv_rootset_clear(&rs);
         fiv_model_clear(&m);
     }
     snprintf(found, sizeof found, "unstable roots: %ld clockwise, %ld anticlockwise", u_cw, u_acw);
@@ -397,14 +405,14 @@ static void part_claims_checks(study_t *s)
         fiv_model_t b, v;
         if (study_model(&b, s, NULL, INFINITY, "-0.5", "inf", "0", "0.005", &err)) continue;
         if (fiv_model_vary(&v, &b, var[k][0], atof(var[k][1]), &err) == 0) {
-            long n = study_roots(&z, &v, FIV_FUNC_D, NULL);
+            long n = study_roots(&rs, &v, FIV_FUNC_D, NULL);
             double g, f;
-            long u = n >= 0 ? study_unstable(z, n, &g, &f) : -1;
+            long u = n >= 0 ? study_unstable(&rs, NULL, &g, &f) : -1;
             size_t len = strlen(acc);
             snprintf(acc + len, sizeof acc - len, "%s%s = %s: %ld unstable (growth %+.3g at %.0f Hz)", k ? "; " : "",
                      var[k][0], var[k][1], u, g, f);
             hits += u > 0 && f > 3000 && f < 3500;
-            if (n >= 0) free(z);
+            if (n >= 0) fiv_rootset_clear(&rs);
             fiv_model_clear(&v);
         }
         fiv_model_clear(&b);
@@ -413,10 +421,10 @@ static void part_claims_checks(study_t *s)
                 "or abs(mu) = 0.6", acc, hits == 3);
     /* degrees */
     if (study_model(&m, s, NULL, INFINITY, "0.5", "2e6", "10", "0.005", &err) == 0) {
-        long n1 = study_roots(&z, &m, FIV_FUNC_E1, NULL);
-        if (n1 >= 0) free(z);
-        long n2 = study_roots(&z, &m, FIV_FUNC_E2, NULL);
-        if (n2 >= 0) free(z);
+        long n1 = study_roots(&rs, &m, FIV_FUNC_E1, NULL);
+        if (n1 >= 0) fiv_rootset_clear(&rs);
+        long n2 = study_roots(&rs, &m, FIV_FUNC_E2, NULL);
+        if (n2 >= 0) fiv_rootset_clear(&rs);
         snprintf(found, sizeof found, "E1: %ld roots, E2: %ld roots (N = 16)", n1, n2);
         study_claim(s, "Number of solutions with contact stiffness and velocity-dependent friction", "4N + 1 for E1, "
                     "2N + 1 for E2", found, n1 == 65 && n2 == 33);
@@ -424,10 +432,10 @@ static void part_claims_checks(study_t *s)
     }
     if (study_model(&m, s, "pin3", INFINITY, "0.5", "2e6", "10", "0.005", &err) == 0) {
         m.reduced_poles = 1;
-        long n1 = study_roots(&z, &m, FIV_FUNC_E1, NULL);
-        if (n1 >= 0) free(z);
-        long n2 = study_roots(&z, &m, FIV_FUNC_E2, NULL);
-        if (n2 >= 0) free(z);
+        long n1 = study_roots(&rs, &m, FIV_FUNC_E1, NULL);
+        if (n1 >= 0) fiv_rootset_clear(&rs);
+        long n2 = study_roots(&rs, &m, FIV_FUNC_E2, NULL);
+        if (n2 >= 0) fiv_rootset_clear(&rs);
         snprintf(found, sizeof found, "pin 3 alone: E1 %ld roots with its double pole kept (Table 1's pin 3 is rank one "
                  "only to rounding: 5.72 x 49.85 != 16.89^2), E2 %ld", n1, n2);
         study_claim(s, "Single-mode models", "E1 and E2 both of order three", found, n2 == 3 && n1 == 3);

@@ -6,6 +6,7 @@
 #include "cli_files.h"
 #include "fiv/locus.h"
 #include "fiv/reduce.h"
+#include "fiv/stability.h"
 #include "study_util.h"
 
 #define TWO_PI 6.283185307179586476925286766559
@@ -134,12 +135,14 @@ static void one_reduction(study_t *s, double f_hz, const char *mu, const char *p
             double worst = 0;
             for (long i = 0; i < c.local.n; i++) {
                 if (c.local_nearest[i] < 0 || cimag(c.local.z[i]) <= 0) continue;
-                double complex zg = c.global.z[c.local_nearest[i]];
-                in++;
-                same += (creal(c.local.z[i]) > 0) == (creal(zg) > 0);
+                long j = c.local_nearest[i];
+                double complex zg = c.global.z[j];
+                in++; /* the same stability, proven by both discs */
+                same += fiv_stability_same(fiv_stability_d(creal(c.local.z[i]), c.local.radius[i]),
+                                           fiv_stability_d(creal(zg), c.global.radius[j])) == 1;
                 worst = fmax(worst, cabs(c.local.z[i] - zg) / cabs(zg));
             }
-            fprintf(s->report, "; band of validity %.0f..%.0f Hz: %ld local roots there, %ld with the global root's "
+            fprintf(s->report, "; band of validity %.0f..%.0f Hz: %ld local roots there, %ld proven of the global root's "
                                "stability, worst relative distance to the nearest global root %.2e ([%s](%s))\n",
                     lo, hi, in, same, worst, name, name);
             fiv_compare_clear(&c);

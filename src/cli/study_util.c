@@ -4,8 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "fiv/eval_poly.h"
-#include "fiv/sources.h"
+#include "fiv/decimal.h"
 
 #define TWO_PI 6.283185307179586476925286766559
 
@@ -25,38 +24,33 @@ int study_model(fiv_model_t *m, const study_t *s, const char *modes, double fmax
     return rc;
 }
 
+typedef struct {
+    double complex z;
+    double radius;
+    fiv_root_status_t status;
+} disc_t;
+
 static int by_freq(const void *a, const void *b)
 {
-    double x = cimag(*(const double complex *)a), y = cimag(*(const double complex *)b);
+    double x = cimag(((const disc_t *)a)->z), y = cimag(((const disc_t *)b)->z);
     return x < y ? -1 : x > y;
 }
 
-long study_roots(double complex **z, const fiv_model_t *m, fiv_func_t f, long *uncertified)
+long study_roots(fiv_rootset_t *rs, const fiv_model_t *m, fiv_func_t f, long *uncertified)
 {
-    fiv_model_source_t ms;
-    fiv_coef_source_t src;
-    fiv_eval_poly_t *ep;
-    fiv_eval_t ev;
     fiv_err_t err;
-    if (fiv_model_source_init(&ms, &src, m, f, &err) || fiv_eval_poly_new(&ep, &ev, &src, &err)) return -1;
-    fiv_roots_opts_t o;
-    fiv_roots_opts_default(&o);
-    fiv_roots_t r;
-    long n = -1;
-    if (fiv_roots_solve(&r, &ev, &o, &err) == 0) {
-        n = r.n;
-        *z = malloc(sizeof(double complex) * (size_t)(n + 1));
-        long un = 0;
-        for (long i = 0; i < n; i++) {
-            (*z)[i] = mpc_get_dc(r.r[i].z, MPC_RNDNN);
-            un += r.r[i].status != FIV_ROOT_OK;
-        }
-        if (uncertified) *uncertified = un;
-        qsort(*z, (size_t)n, sizeof(double complex), by_freq);
-        fiv_roots_clear(&r);
+    if (fiv_rootset_solve(rs, m, f, 16, NULL, 0, &err)) return -1;
+    disc_t *d = malloc(sizeof *d * (size_t)(rs->n + 1));
+    if (!d) {
+        fiv_rootset_clear(rs);
+        return -1;
     }
-    fiv_eval_poly_free(ep);
-    return n;
+    for (long i = 0; i < rs->n; i++) d[i] = (disc_t){rs->z[i], rs->radius[i], rs->status[i]};
+    qsort(d, (size_t)rs->n, sizeof *d, by_freq);
+    for (long i = 0; i < rs->n; i++) rs->z[i] = d[i].z, rs->radius[i] = d[i].radius, rs->status[i] = d[i].status;
+    free(d);
+    if (uncertified) *uncertified = fiv_rootset_uncertified(rs);
+    return rs->n;
 }
 
 void study_write_points(const study_t *s, const char *name, const double complex *z, long n)
@@ -67,6 +61,24 @@ void study_write_points(const study_t *s, const char *name, const double complex
     if (!f) return;
     fputs("freq_hz,growth\n", f);
     for (long i = 0; i < n; i++) fprintf(f, "%.12g,%.12g\n", cimag(z[i]) / TWO_PI, creal(z[i]));
+    fclose(f);
+}
+
+void study_write_roots(const study_t *s, const char *name, const fiv_rootset_t *rs)
+{
+    char path[4096];
+    snprintf(path, sizeof path, "%s/%s", s->dir, name);
+    FILE *f = fopen(path, "w");
+    if (!f) return;
+    fputs("freq_hz,growth,radius,status,stability,freq_radius\n", f);
+    for (long i = 0; i < rs->n; i++) {
+        fiv_decimal_disc_t d;
+        fiv_root_status_t st;
+        if (fiv_decimal_row_d(&d, &st, rs->z[i], rs->radius[i], rs->status[i], 16) == FIV_OK)
+            fprintf(f, "%s,%s,%s,%s,%s,%s\n", d.freq, d.re, d.radius, fiv_root_status_name(st),
+                    fiv_stability_name(d.stability), d.freq_radius);
+        fiv_decimal_disc_clear(&d);
+    }
     fclose(f);
 }
 
@@ -90,15 +102,17 @@ void study_claim(study_t *s, const char *claim, const char *paper, const char *f
              reproduced ? "reproduced" : "**not reproduced**");
 }
 
-long study_unstable(const double complex *z, long n, double *max_growth, double *at_freq)
+long study_unstable(const fiv_rootset_t *rs, long *marginal, double *max_growth, double *at_freq)
 {
-    long k = 0;
+    long c[3] = {0, 0, 0};
     *max_growth = -INFINITY;
     *at_freq = NAN;
-    for (long i = 0; i < n; i++) {
-        if (cimag(z[i]) <= 0) continue;
-        if (creal(z[i]) > 0) k++;
-        if (creal(z[i]) > *max_growth) *max_growth = creal(z[i]), *at_freq = cimag(z[i]) / TWO_PI;
+    for (long i = 0; i < rs->n; i++) {
+        double complex z = rs->z[i];
+        if (cimag(z) <= 0) continue;
+        c[fiv_stability_d(creal(z), rs->radius[i])]++;
+        if (creal(z) > *max_growth) *max_growth = creal(z), *at_freq = cimag(z) / TWO_PI;
     }
-    return k;
+    if (marginal) *marginal = c[FIV_MARGINAL];
+    return c[FIV_UNSTABLE];
 }
