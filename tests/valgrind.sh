@@ -9,6 +9,7 @@ printf '7\n-3\n0\n2\n' > "$work/p.txt"
 printf '0.5 0.5\n0.5 -0.5\n-1.5 0\n' > "$work/r.txt"
 printf 're,im\n1,2\nnan,0\n' > "$work/r_bad.csv"
 printf '0\n0\n0\n-1\n3\n-3\n1\n' > "$work/zeros_mult3.txt" # s^3 (s - 1)^3
+printf '1\n1e700\n1\n' > "$work/gsl_range.txt" # beyond double's range for GSL even scaled
 "$fiv" roots --function E1 --modes pin2,pin3,disc5 --kn 2e6 --method gsl > "$work/gsl.csv" 2>/dev/null
 cases=(
   "roots --function E1 --modes pin2,pin3,disc5 --kn 2e6 --epsN0 10"
@@ -24,6 +25,9 @@ cases=(
   "certify --function E1 --modes pin2,pin3,disc5 --kn 2e6 --roots $work/gsl.csv"
   "certify --poly $work/p.txt --roots $work/r_bad.csv"
   "locus --modes pin2,pin3 --function E1 --kn 2e6 --sweep mu=0.4:0.6:3"
+  "roots --poly $work/gsl_range.txt --method gsl"
+  "roots --modes pin2,pin3,disc5 --zeta 0"
+  "reduce --freq 3000 --mu -0.5 --samples 5"
 )
 pass=0 fail=0
 for c in "${cases[@]}"; do
