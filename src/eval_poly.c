@@ -11,6 +11,7 @@
 
 #include "dd.h"
 #include "fiv/ball.h"
+#include "fiv/gsl_roots.h" /* fiv_balance_exponent */
 #include "fiv/sources.h"
 #include "roots_internal.h"
 #include "xd.h"
@@ -351,31 +352,15 @@ static void poly_free(void *ctx)
     free(ep);
 }
 
-/* The spread of the exponents e_k + k M of q_k 2^(k M) (convex in M). */
-static long spread(const fiv_eval_poly_t *ep, long M)
-{
-    long hi = LONG_MIN, lo = LONG_MAX;
-    for (long k = 0; k <= ep->n; k++) {
-        if (ep->mabs[k] == 0) continue;
-        long e = ep->ex[k] + k * M;
-        hi = e > hi ? e : hi;
-        lo = e < lo ? e : lo;
-    }
-    return hi - lo;
-}
-
-/* The fast path's M (the smallest spread, by ternary search on integers) and its coefficients. */
+/* The fast path's M (the smallest spread of the scaled coefficients' exponents, as GSL's bridge
+ * balances them) and its coefficients. */
 static int global_scaling(fiv_eval_poly_t *ep)
 {
-    long a = -(1L << 24), b = 1L << 24;
-    while (b - a > 2) {
-        long m1 = a + (b - a) / 3, m2 = b - (b - a) / 3;
-        if (spread(ep, m1) <= spread(ep, m2)) b = m2;
-        else a = m1;
-    }
-    long M = a;
-    for (long m = a + 1; m <= b; m++)
-        if (spread(ep, m) < spread(ep, M)) M = m;
+    long *e = malloc(sizeof(long) * (size_t)(ep->n + 1));
+    if (!e) return FIV_ENOMEM;
+    for (long k = 0; k <= ep->n; k++) e[k] = ep->mabs[k] != 0 ? ep->ex[k] : LONG_MIN;
+    long M = fiv_balance_exponent(e, ep->n);
+    free(e);
     ep->M = (int)M;
     size_t len = (size_t)(ep->n + 1);
     ep->gre = malloc(sizeof(double) * len);

@@ -16,7 +16,9 @@
 #include "fiv/eval_poly.h"
 #include "fiv/evaluator.h"
 #include "fiv/modal.h"
+#include "fiv/rootset.h"
 #include "fiv/sources.h"
+#include "fiv/stability.h"
 
 void fiv_perturb_opts_default(fiv_perturb_opts_t *o)
 {
@@ -58,9 +60,10 @@ int fiv_model_vary(fiv_model_t *dst, const fiv_model_t *src, const char *name, d
 
 /* Solves ev's polynomial from the nominal roots: root i < ev->degree of the result continues nominal[i]
  * (the engine keeps its start points' order); the rest (known or exact zero roots) take the nominal
- * indices left over, nearest first. z and unc receive n values in nominal order. */
-static int solve_from(double complex *z, char *unc, const fiv_eval_t *ev, const double complex *nominal, long n,
-                      long digits, const long *digits_each)
+ * indices left over, nearest first. z, rad (the radii about those doubles) and unc receive n values in
+ * nominal order. digits_each: the digits each root is asked, or NULL for digits. */
+static int solve_from(double complex *z, double *rad, char *unc, const fiv_eval_t *ev, const double complex *nominal,
+                      long n, long digits, const long *digits_each, int axis)
 {
     long it = ev->degree;
     if (it > n) return -1;
@@ -82,9 +85,10 @@ static int solve_from(double complex *z, char *unc, const fiv_eval_t *ev, const 
     fiv_roots_t r;
     int rc = fiv_roots_find(&r, ev, &o, &err);
     if (!rc) {
-        for (long i = 0; i < n; i++) z[i] = NAN, unc[i] = 1;
+        if (axis) fiv_roots_prove_on_axis(&r, NULL, digits);
+        for (long i = 0; i < n; i++) z[i] = NAN, rad[i] = INFINITY, unc[i] = 1;
         for (long i = 0; i < it && i < r.n; i++) {
-            z[i] = mpc_get_dc(r.r[i].z, MPC_RNDNN);
+            rad[i] = fiv_root_to_double(&z[i], r.r[i].z, r.r[i].radius);
             unc[i] = r.r[i].status != FIV_ROOT_OK;
             taken[i] = 1;
         }
@@ -95,7 +99,7 @@ static int solve_from(double complex *z, char *unc, const fiv_eval_t *ev, const 
                 if (!taken[j] && (best < 0 || cabs(nominal[j] - w) < cabs(nominal[best] - w))) best = j;
             if (best < 0) break;
             taken[best] = 1;
-            z[best] = w;
+            rad[best] = fiv_root_to_double(&z[best], r.r[i].z, r.r[i].radius);
             unc[best] = r.r[i].status != FIV_ROOT_OK && r.r[i].status != FIV_ROOT_CLUSTER;
         }
         fiv_roots_clear(&r);
@@ -125,7 +129,7 @@ typedef struct {
     double value;
 } task_t;
 
-static int run_task(const task_t *tk, double complex *z, char *unc, const fiv_model_t *m, fiv_func_t f,
+static int run_task(const task_t *tk, double complex *z, double *rad, char *unc, const fiv_model_t *m, fiv_func_t f,
                     const fiv_cpoly_t *exact, const fiv_perturb_opts_t *o, const double complex *nominal, long n,
                     const long *digits_noise)
 {
@@ -146,9 +150,12 @@ static int run_task(const task_t *tk, double complex *z, char *unc, const fiv_mo
         fiv_coef_source_t src;
         fiv_eval_t ev;
         fiv_fixed_source_init(&fs, &src, &q, "perturbed coefficients");
+        /* each coefficient times (1 + delta): zero coefficients stay zero, and so does p's symmetry */
         rc = fiv_eval_poly_init(&ev, &src, &err);
-        if (!rc) rc = solve_from(z, unc, &ev, nominal, n, o->digits, digits_noise);
-        if (!rc) fiv_eval_clear(&ev);
+        if (!rc) {
+            rc = solve_from(z, rad, unc, &ev, nominal, n, o->digits, digits_noise, fiv_model_axis_symmetric(m, f));
+            fiv_eval_clear(&ev);
+        }
         fiv_fixed_source_clear(&fs);
         fiv_cpoly_clear(&q);
         return rc;
@@ -169,7 +176,7 @@ static int run_task(const task_t *tk, double complex *z, char *unc, const fiv_mo
     fiv_eval_t ev;
     rc = fiv_eval_model_init(&ev, &v, f, FIV_EVAL_AUTO, NULL, NULL, &err);
     if (!rc) {
-        rc = solve_from(z, unc, &ev, nominal, n, o->digits, NULL);
+        rc = solve_from(z, rad, unc, &ev, nominal, n, o->digits, NULL, fiv_model_axis_symmetric(&v, f));
         fiv_eval_clear(&ev);
     }
     fiv_model_clear(&v);
@@ -309,8 +316,8 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
         if (fiv_model_vary(&t, m, o->vary[k].name, o->vary[k].lo, err)) return FIV_EINPUT;
         fiv_model_clear(&t);
     }
-    /* nominal roots of the exact model (the evaluator the library chooses), the coefficient condition
-     * numbers and the coefficients at 128 bits for the noise trials from its expansion */
+    /* nominal roots of the exact model (the evaluator the library chooses), and its expansion at 128
+     * bits for the noise trials and the coefficient condition numbers */
     fiv_model_source_t ms;
     fiv_coef_source_t src;
     int rc = fiv_model_source_init(&ms, &src, m, f, err);
@@ -320,6 +327,7 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
     ro.digits = o->digits;
     fiv_roots_t nom;
     if ((rc = fiv_roots_of_model(&nom, m, f, FIV_EVAL_AUTO, &ro, NULL, err))) return rc;
+    if (fiv_model_axis_symmetric(m, f)) fiv_roots_prove_on_axis(&nom, NULL, o->digits);
     fiv_cpoly_t exact;
     if ((rc = src.get(src.ctx, &exact, 128, err))) {
         fiv_roots_clear(&nom);
@@ -327,6 +335,7 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
     }
     long n = nom.n;
     r->n = n;
+    r->digits = o->digits;
     r->nominal = malloc(sizeof(double complex) * (size_t)n);
     r->nominal_radius = malloc(sizeof(double) * (size_t)n);
     r->kappa = malloc(sizeof(double) * (size_t)n);
@@ -337,8 +346,7 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
     r->pred_numerical = calloc((size_t)n, sizeof(double));
     r->pred_physical = calloc((size_t)n, sizeof(double));
     for (long i = 0; i < n; i++) {
-        r->nominal[i] = mpc_get_dc(nom.r[i].z, MPC_RNDNN);
-        r->nominal_radius[i] = mpfr_get_d(nom.r[i].radius, MPFR_RNDU);
+        r->nominal_radius[i] = fiv_root_to_double(&r->nominal[i], nom.r[i].z, nom.r[i].radius);
         r->kappa[i] = coef_cond(&exact, r->nominal[i]);
         r->pred_numerical[i] = r->kappa[i] * o->noise * cabs(r->nominal[i]);
         r->kappa_modal[i] = fiv_modal_cond_d(&md, r->nominal[i]);
@@ -389,8 +397,16 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
     for (int k = 0; k < FIV_CLOUDS; k++) {
         r->members[k] = counts[k];
         r->cloud[k] = malloc(sizeof(double complex) * (size_t)(counts[k] * n + 1));
+        r->cloud_radius[k] = malloc(sizeof(double) * (size_t)(counts[k] * n + 1));
         r->uncertified[k] = calloc((size_t)(counts[k] * n + 1), 1);
         r->spread[k] = calloc((size_t)n, sizeof(double));
+        if (!r->cloud[k] || !r->cloud_radius[k] || !r->uncertified[k] || !r->spread[k]) {
+            for (long t = 0; t < ntask; t++) free(tasks[t].delta);
+            free(tasks);
+            fiv_cpoly_clear(&exact);
+            fiv_perturb_clear(r);
+            return fiv_err_set(err, FIV_ENOMEM, "perturb: out of memory for %ld roots' clouds", n);
+        }
     }
     long failed = 0, done = 0;
     int progress = isatty(STDERR_FILENO);
@@ -403,8 +419,8 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
         for (long t = 0; t < ntask; t++) {
             int k = tasks[t].kind;
             long row = t - (k == FIV_CLOUD_NUMERICAL ? 0 : k == FIV_CLOUD_PHYSICAL ? o->trials : o->trials + nphys);
-            if (run_task(&tasks[t], r->cloud[k] + row * n, r->uncertified[k] + row * n, m, f, &exact, o,
-                         r->nominal, n, digits_noise))
+            if (run_task(&tasks[t], r->cloud[k] + row * n, r->cloud_radius[k] + row * n, r->uncertified[k] + row * n,
+                         m, f, &exact, o, r->nominal, n, digits_noise))
                 failed++;
             if (progress) { /* only when stderr is a terminal */
 #pragma omp critical
@@ -457,6 +473,7 @@ void fiv_perturb_clear(fiv_perturb_t *r)
     free(r->digits_monomial_double);
     for (int k = 0; k < FIV_CLOUDS; k++) {
         free(r->cloud[k]);
+        free(r->cloud_radius[k]);
         free(r->uncertified[k]);
         free(r->spread[k]);
     }

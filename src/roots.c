@@ -168,29 +168,6 @@ void fiv_state_follow_partner(fiv_state_t *s, long i, double complex *zd)
 
 /* ---- judging ---- */
 
-/* Certified significant digits of a disc D(z, r): -log10(r / (|z| - r)), 0 when the disc holds 0. */
-double fiv_disc_digits(const mpc_t z, const mpfr_t r)
-{
-    mpfr_t az, rel;
-    mpfr_inits2(64, az, rel, (mpfr_ptr)0);
-    mpc_abs(az, z, MPFR_RNDD);
-    mpfr_sub(az, az, r, MPFR_RNDD);
-    double out = 0;
-    if (mpfr_sgn(az) > 0 && mpfr_number_p(r)) {
-        if (mpfr_zero_p(r)) out = INFINITY;
-        else { /* rel = m 2^e, m in [1/2, 1): log10 in double (mpfr_log10 cost as much as a Horner step),
-                * understated by 1e-9 to cover its rounding */
-            mpfr_div(rel, r, az, MPFR_RNDU);
-            long e;
-            double m = mpfr_get_d_2exp(&e, rel, MPFR_RNDU);
-            out = -(log10(m) + (double)e * 0.30102999566398119521) - 1e-9;
-            if (out < 0) out = 0;
-        }
-    }
-    mpfr_clears(az, rel, (mpfr_ptr)0);
-    return out;
-}
-
 /* Enclosing disc of a component: centre = mean of its approximations, radius = max(|z_i - c| + r_i). */
 static void component_disc(mpc_t c, mpfr_t R, const fiv_state_t *s, const fiv_discs_t *d, long comp)
 {
@@ -358,6 +335,13 @@ static int results_init(fiv_roots_t *out, long total)
  * iterated ones, then the evaluator's known roots. */
 static int known_rows(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts_t *o, fiv_err_t *err)
 {
+    /* exact zero roots follow the iterated ones: radius 0, real (already so from results_init), all k
+     * of them in the one point disc D(0, 0), reported as any multiple root is: a cluster of size k (ok
+     * when simple); then the evaluator's known roots */
+    for (long i = 0; i < ev->zero_roots; i++) {
+        out->r[ev->degree + i].cluster_size = ev->zero_roots;
+        out->r[ev->degree + i].status = ev->zero_roots > 1 ? FIV_ROOT_CLUSTER : FIV_ROOT_OK;
+    }
     for (long i = 0; i < ev->known_roots; i++) {
         fiv_root_t *r = &out->r[ev->degree + ev->zero_roots + i];
         mpc_set_prec(r->z, (mpfr_prec_t)((double)o->digits * LOG2_10) + 64);

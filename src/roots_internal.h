@@ -11,6 +11,7 @@
 #include <complex.h> /* before mpc.h, which then declares mpc_get_dc */
 
 #include "fiv/ball.h"
+#include "fiv/decimal.h" /* fiv_disc_digits */
 #include "fiv/roots.h"
 
 /* Start points from the Newton polygon (upper convex hull of (k, log2|c_k|)): for each hull edge
@@ -113,7 +114,5 @@ void fiv_mp_release_stuck_reals(fiv_state_t *s);
 
 /* Judging (roots.c): marks final the roots that meet the goal; returns the number left. */
 long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o);
-/* Certified significant digits of a disc D(z, r). */
-double fiv_disc_digits(const mpc_t z, const mpfr_t r);
 
 #endif

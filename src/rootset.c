@@ -1,12 +1,15 @@
 /* Certified roots as doubles (rootset.h): one place that drives the solver for the study tools. */
+#include <complex.h> /* before mpc.h, for mpc_get_dc */
 #include <math.h>
 #include <stdlib.h>
 
+#include "fiv/ball.h"
 #include "fiv/charpoly.h"
 #include "fiv/eval_poly.h"
 #include "fiv/evaluator.h"
 #include "fiv/rootset.h"
 #include "fiv/sources.h"
+#include "fiv/stability.h"
 #include "modal_internal.h"
 
 static int alloc_set(fiv_rootset_t *rs, long n)
@@ -19,9 +22,27 @@ static int alloc_set(fiv_rootset_t *rs, long n)
     return rs->z && rs->radius && rs->status ? FIV_OK : FIV_ENOMEM;
 }
 
-/* The engine on ev, from start when it has one point per iterated root, into rs. */
+double fiv_root_to_double(double complex *zd, const mpc_t z, const mpfr_t r)
+{
+    *zd = mpc_get_dc(z, MPC_RNDNN);
+    if (!mpfr_number_p(r)) return INFINITY;
+    mpc_t c;
+    mpfr_t d;
+    mpc_init2(c, 53);
+    mpfr_init2(d, 64);
+    mpc_set_dc(c, *zd, MPC_RNDNN); /* exact */
+    fiv_dist_upper(d, z, c);
+    mpfr_add(d, d, r, MPFR_RNDU);
+    double out = mpfr_get_d(d, MPFR_RNDU);
+    mpc_clear(c);
+    mpfr_clear(d);
+    return out;
+}
+
+/* The engine on ev, from start when it has one point per iterated root, into rs; axis: the polynomial
+ * is known axis-symmetric (stability.h), so roots on the imaginary axis are proven there. */
 static int solve_ev(fiv_rootset_t *rs, const fiv_eval_t *ev, long digits, const double complex *start, long start_n,
-                    fiv_err_t *err)
+                    int axis, fiv_err_t *err)
 {
     fiv_roots_opts_t o;
     fiv_roots_opts_default(&o);
@@ -39,6 +60,7 @@ static int solve_ev(fiv_rootset_t *rs, const fiv_eval_t *ev, long digits, const 
     }
     fiv_roots_t r;
     int rc = fiv_roots_find(&r, ev, &o, err);
+    if (!rc && axis) fiv_roots_prove_on_axis(&r, NULL, digits);
     if (st) {
         for (long i = 0; i < start_n; i++) mpc_clear(st[i]);
         free(st);
@@ -49,8 +71,7 @@ static int solve_ev(fiv_rootset_t *rs, const fiv_eval_t *ev, long digits, const 
         rs->iterated = ev->degree;
         rs->prec_max = r.prec_max;
         for (long i = 0; i < r.n; i++) {
-            rs->z[i] = mpc_get_dc(r.r[i].z, MPC_RNDNN);
-            rs->radius[i] = mpfr_get_d(r.r[i].radius, MPFR_RNDU);
+            rs->radius[i] = fiv_root_to_double(&rs->z[i], r.r[i].z, r.r[i].radius);
             rs->status[i] = r.r[i].status;
         }
     }
@@ -75,7 +96,7 @@ int fiv_rootset_solve_source(fiv_rootset_t *rs, const fiv_coef_source_t *src, lo
     fiv_eval_t ev;
     int rc = fiv_eval_poly_init(&ev, src, err);
     if (rc) return rc;
-    rc = solve_ev(rs, &ev, digits, start, start_n, err);
+    rc = solve_ev(rs, &ev, digits, start, start_n, 0, err);
     fiv_eval_clear(&ev);
     if (rc) fiv_rootset_clear(rs);
     return rc;
@@ -90,7 +111,7 @@ int fiv_rootset_solve(fiv_rootset_t *rs, const fiv_model_t *m, fiv_func_t f, lon
     fiv_eval_t ev;
     int rc = fiv_eval_model_init(&ev, m, f, FIV_EVAL_AUTO, NULL, NULL, err);
     if (rc) return rc;
-    rc = solve_ev(rs, &ev, digits, start, start_n, err);
+    rc = solve_ev(rs, &ev, digits, start, start_n, fiv_model_axis_symmetric(m, f), err);
     fiv_eval_clear(&ev);
     if (rc) fiv_rootset_clear(rs);
     return rc;

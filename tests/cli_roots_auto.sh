@@ -31,9 +31,10 @@ check "degree 193: the same output as --method modal" 'cmp -s "$T/auto48.csv" "$
 check "both exit 0 with every root certified" 'grep -q "rc 0" "$T/auto47.err" && grep -q "rc 0" "$T/auto48.err"'
 # the modal form and the expansion agree: every root of the expansion's run lies in a disc of the modal one
 # (the printed centres differ by less than the sum of the printed radii)
-paste -d, "$T/modal47.csv" "$T/aberth47.csv" >"$T/both47.csv"
 check "degree 189: the expansion's roots are the modal form's" \
-    'awk -F, '"'"'NR > 1 { d = sqrt(($1 - $12)^2 + ($2 - $13)^2); if (d > $3 + $14 + 1e-9 * sqrt($1^2 + $2^2)) bad++ } END { exit bad > 0 }'"'"' "$T/both47.csv"'
+    'awk -F, '"'"'FNR == 1 { next } NR == FNR { re[FNR] = $1; im[FNR] = $2; r[FNR] = $3; next }
+        { d = sqrt(($1 - re[FNR])^2 + ($2 - im[FNR])^2); if (d > $3 + r[FNR] + 1e-9 * sqrt($1^2 + $2^2)) bad++ }
+        END { exit bad > 0 }'"'"' "$T/modal47.csv" "$T/aberth47.csv"'
 # a model whose p(0) = 0 (D(0) = 1/100^2 - 4/200^2 = 0 exactly, rigid contact): the modal form cannot
 # deflate the root at 0 and declines; auto takes the expansion and says why
 printf 'subsystem,mode,freq_hz,a11,a12,a22\npin,1,100,1,0,1\ndisc,1,200,0,-8,1\n' >"$T/zero.csv"
