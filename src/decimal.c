@@ -364,14 +364,20 @@ int fiv_decimal_roots(fiv_decimal_disc_t *out, char *claim_kept, const fiv_roots
         fiv_decimal_opts_t oi = *o;
         oi.keep_digits = w->status == FIV_ROOT_OK ? o->digits : 0;
         int kept = 1;
-        for (int more = 0; more <= MORE_GUARD_MAX; more++) {
-            oi.guard = o->guard + more;
-            oi.radius_digits = o->radius_digits + 2 * more;
+        /* roots closer than the digits asked (Mignotte's pair 1e-40 apart) need more digits to stay
+         * apart as printed: as many as the disc certifies, in doubling steps */
+        double have = fiv_disc_digits(w->z, w->radius);
+        long limit = isfinite(have) && have - (double)o->digits > MORE_GUARD_MAX ? (long)(have - (double)o->digits) + 2
+                                                                              : MORE_GUARD_MAX;
+        for (long more = 0;; more = more ? 2 * more : 1) {
+            if (more > limit) more = limit;
+            oi.guard = o->guard + (int)more;
+            oi.radius_digits = o->radius_digits + 2 * (int)(more < MORE_GUARD_MAX ? more : MORE_GUARD_MAX);
             if (more) fiv_decimal_disc_clear(&out[i]);
             if ((rc = fiv_decimal_disc(&out[i], w->z, w->radius, &oi))) break;
             kept = (!oi.keep_digits || out[i].digits >= (double)oi.keep_digits) &&
                    (!claims_count(w) || !fiv_roots_disc_meets_other(r, &scr, i, w->z, out[i].reach));
-            if (kept) break;
+            if (kept || more >= limit) break;
         }
         if (claim_kept) claim_kept[i] = (char)kept;
     }
