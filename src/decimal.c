@@ -112,12 +112,24 @@ const char *fiv_root_status_name(fiv_root_status_t s)
 
 double fiv_disc_digits(const mpc_t z, const mpfr_t r)
 {
-    mpfr_t a;
-    mpfr_init2(a, 64);
-    mpc_abs(a, z, MPFR_RNDD);
-    double d = digits_of(a, r, 0);
-    mpfr_clear(a);
-    return d;
+    if (!mpfr_number_p(r)) return 0;
+    if (mpfr_zero_p(r)) return INFINITY;
+    mpfr_t az, rel;
+    mpfr_inits2(64, az, rel, (mpfr_ptr)0);
+    mpc_abs(az, z, MPFR_RNDD);
+    mpfr_sub(az, az, r, MPFR_RNDD);
+    double out = 0;
+    if (mpfr_sgn(az) > 0) {
+        /* rel = m 2^e, m in [1/2, 1): log10 in double (mpfr_log10 costs as much as a Horner step, and
+         * the engine asks this of every root at every level), understated by 1e-9 to cover its rounding */
+        mpfr_div(rel, r, az, MPFR_RNDU);
+        long e;
+        double m = mpfr_get_d_2exp(&e, rel, MPFR_RNDU);
+        out = -(log10(m) + (double)e * 0.30102999566398119521) - 1e-9;
+        if (out < 0) out = 0;
+    }
+    mpfr_clears(az, rel, (mpfr_ptr)0);
+    return out;
 }
 
 /* Significant digits of each part: both parts to the absolute position of the larger part's last
@@ -352,14 +364,20 @@ int fiv_decimal_roots(fiv_decimal_disc_t *out, char *claim_kept, const fiv_roots
         fiv_decimal_opts_t oi = *o;
         oi.keep_digits = w->status == FIV_ROOT_OK ? o->digits : 0;
         int kept = 1;
-        for (int more = 0; more <= MORE_GUARD_MAX; more++) {
-            oi.guard = o->guard + more;
-            oi.radius_digits = o->radius_digits + 2 * more;
+        /* roots closer than the digits asked (Mignotte's pair 1e-40 apart) need more digits to stay
+         * apart as printed: as many as the disc certifies, in doubling steps */
+        double have = fiv_disc_digits(w->z, w->radius);
+        long limit = isfinite(have) && have - (double)o->digits > MORE_GUARD_MAX ? (long)(have - (double)o->digits) + 2
+                                                                              : MORE_GUARD_MAX;
+        for (long more = 0;; more = more ? 2 * more : 1) {
+            if (more > limit) more = limit;
+            oi.guard = o->guard + (int)more;
+            oi.radius_digits = o->radius_digits + 2 * (int)(more < MORE_GUARD_MAX ? more : MORE_GUARD_MAX);
             if (more) fiv_decimal_disc_clear(&out[i]);
             if ((rc = fiv_decimal_disc(&out[i], w->z, w->radius, &oi))) break;
             kept = (!oi.keep_digits || out[i].digits >= (double)oi.keep_digits) &&
                    (!claims_count(w) || !fiv_roots_disc_meets_other(r, &scr, i, w->z, out[i].reach));
-            if (kept) break;
+            if (kept || more >= limit) break;
         }
         if (claim_kept) claim_kept[i] = (char)kept;
     }

@@ -14,7 +14,7 @@
  *    unmatched are rows of their own, status missing. A duplicated value is thus matched to the root
  *    it left (and judged, usually wrong, against it), not reported beside a missing row.
  *  - disc: when there are exactly as many given values as roots, the engine's inclusion discs of the
- *    given set as it stands (fiv_roots_solve with no_iterate: Weierstrass radii, rounding bounded);
+ *    given set as it stands (fiv_roots_validate: Weierstrass radii, rounding bounded);
  *    otherwise, or when that disc is not isolated, D(z, |z - w| + rho), which holds w's disc whole and
  *    is isolated when it meets no other true root's disc. Both are rigorous.
  *  - correct_digits = floor(-log10(e)), e = (|z - w| + rho) / (|w| - rho) an upper bound on the relative
@@ -55,7 +55,8 @@ typedef struct {
 typedef struct {
     long max_digits;        /* correct_digits is at most this (default 17: all a double can hold) */
     long ok_digits;         /* correct digits (both questions) a value needs to be ok, 1..max_digits */
-    mpfr_prec_t start_prec; /* precision of the given set's inclusion discs (default 128) */
+    mpfr_prec_t start_prec; /* precision of the given set's inclusion discs; 0 (default): double-double
+                             * when the values fit, else 128 bits */
 } fiv_cert_opts_t;
 
 typedef struct {
