@@ -320,6 +320,39 @@ static int eval_mp(void *ctx, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err)
     return FIV_OK;
 }
 
+/* Taylor coefficients t_k = p^(k)(z) / k! and t_{k+1} at the prepared precision, by k + 2 synthetic
+ * divisions by (s - z): division d leaves t_d in b[d] and the next quotient in b[d + 1..n]. They only
+ * steer (the centre of a cluster is a root of t_{m-1}), so no error bound. */
+static int taylor_mp(void *ctx, const mpc_t z, long k, mpc_t tk, mpc_t tk1)
+{
+    const fiv_eval_poly_t *ep = ctx;
+    const fiv_cpoly_t *q = &ep->cur;
+    long n = q->degree;
+    mpc_set_ui(tk, 0, MPC_RNDNN);
+    mpc_set_ui(tk1, 0, MPC_RNDNN);
+    if (k > n) return FIV_OK;
+    mpc_t *b = malloc(sizeof(mpc_t) * (size_t)(n + 1));
+    if (!b) return FIV_ENOMEM;
+    mpfr_prec_t wp = mpc_get_prec(tk);
+    mpc_t t;
+    mpc_init2(t, wp);
+    for (long j = 0; j <= n; j++) {
+        mpc_init2(b[j], wp);
+        mpc_set(b[j], q->c[j], MPC_RNDNN);
+    }
+    for (long d = 0; d <= k + 1 && d <= n; d++)
+        for (long j = n - 1; j >= d; j--) {
+            mpc_mul(t, b[j + 1], z, MPC_RNDNN);
+            mpc_add(b[j], b[j], t, MPC_RNDNN);
+        }
+    mpc_set(tk, b[k], MPC_RNDNN);
+    if (k + 1 <= n) mpc_set(tk1, b[k + 1], MPC_RNDNN);
+    for (long j = 0; j <= n; j++) mpc_clear(b[j]);
+    mpc_clear(t);
+    free(b);
+    return FIV_OK;
+}
+
 static void lead_lower(void *ctx, mpfr_t out)
 {
     const fiv_eval_poly_t *ep = ctx;
@@ -462,6 +495,7 @@ int fiv_eval_poly_init(fiv_eval_t *ev, const fiv_coef_source_t *src, fiv_err_t *
     ev->newton_dd = newton_dd;
     ev->eval_dd = eval_dd;
     ev->eval_mp = eval_mp;
+    ev->taylor_mp = taylor_mp;
     ev->lead_lower = lead_lower;
     ev->abs_eval = abs_eval;
     ev->free = poly_free;

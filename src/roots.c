@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <stdio.h>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -62,11 +63,11 @@ int fiv_state_init(fiv_state_t *s, long n, mpfr_prec_t prec)
     s->final = calloc(k, 1);
     s->at_noise = calloc(k, 1);
     s->fresh = calloc(k, 1);
-    s->cluster_met = calloc(k, 1);
+    s->cluster = calloc(k, sizeof(long));
     s->partner = malloc(sizeof(long) * k);
     s->slave = calloc(k, 1);
-    if (!s->z || !s->ub || !s->dpabs || !s->final || !s->at_noise || !s->fresh || !s->cluster_met ||
-        !s->partner || !s->slave) {
+    if (!s->z || !s->ub || !s->dpabs || !s->final || !s->at_noise || !s->fresh || !s->cluster || !s->partner ||
+        !s->slave) {
         fiv_state_clear(s);
         return FIV_ENOMEM;
     }
@@ -95,7 +96,7 @@ void fiv_state_clear(fiv_state_t *s)
     free(s->final);
     free(s->at_noise);
     free(s->fresh);
-    free(s->cluster_met);
+    free(s->cluster);
     free(s->partner);
     free(s->slave);
     memset(s, 0, sizeof *s);
@@ -190,9 +191,10 @@ static void component_disc(mpc_t c, mpfr_t R, const fiv_state_t *s, const fiv_di
     mpfr_clears(t, dr, di, (mpfr_ptr)0);
 }
 
-/* Marks final the roots that meet the goal: an isolated disc with the digits asked, or a cluster whose
- * enclosing disc has had the digits asked for three precision levels (two more doublings let close but
- * distinct roots separate, as Mignotte's pair 1e-30 apart does; a multiple root never will). */
+/* Marks final the roots that meet the goal: an isolated disc with the digits asked, or an isolated
+ * cluster whose enclosing disc has them (its k roots each known to the digits asked: roots closer
+ * than that, multiple or merely close, need not be told apart, and iterating a multiple root to
+ * separate it would never end). */
 long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o)
 {
     long left = 0;
@@ -211,11 +213,8 @@ long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o)
             for (long j = i; j < s->n; j++)
                 if (d->comp[j] == i && fiv_want_digits(o, j) > want) want = fiv_want_digits(o, j);
             int met = fiv_disc_digits(c, R) >= want && !fiv_discs_meets_other(d, s->z, c, R, i);
-            for (long j = i; j < s->n; j++) {
-                if (d->comp[j] != i) continue;
-                s->cluster_met[j] = met ? s->cluster_met[j] + 1 : 0;
-                if (s->cluster_met[j] >= 3) s->final[j] = 1;
-            }
+            for (long j = i; j < s->n && met; j++)
+                if (d->comp[j] == i) s->final[j] = 1;
         }
     }
     for (long i = 0; i < s->n; i++) left += !s->final[i];
@@ -392,8 +391,50 @@ static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const
             break;
         }
         long left = fiv_judge(s, d, o);
+        /* clusters: placed on circles that would certify them, or that this precision resolves */
+        mpfr_prec_t want = 0;
+        if (left > 0 && iterate) {
+            long placed = 0;
+            /* then the simple roots beside the clusters, swept with the clusters' new approximations in place */
+            if ((rc = fiv_cluster_restart(s, d, ev, o, &want, &placed)) ||
+                (placed && ((rc = fiv_mp_sweeps(s, ev, sweeps)) || (rc = fiv_mp_evaluate_stale(s, ev))))) {
+                fiv_err_set(err, rc, "out of memory in a cluster restart");
+                break;
+            }
+            if (placed) {
+                if ((rc = fiv_discs_compute(d, s->z, s->ub, lead))) {
+                    fiv_err_set(err, rc, "out of memory computing discs");
+                    break;
+                }
+                left = fiv_judge(s, d, o);
+                if (getenv("FIV_DEBUG") && getenv("FIV_DEBUG")[0] == '2')
+                    for (long i = 0; i < s->n; i++)
+                        if (!s->final[i])
+                            fprintf(stderr, "   root %ld comp %ld size %ld cl %ld r %.3g z %.6g %.6g\n", i, d->comp[i], d->comp_size[i],
+                                    s->cluster[i], mpfr_get_d(d->radius[i], MPFR_RNDU), mpfr_get_d(mpc_realref(s->z[i]), MPFR_RNDN),
+                                    mpfr_get_d(mpc_imagref(s->z[i]), MPFR_RNDN));
+                /* a circle resolved at the goal's radius that did not certify holds distinct roots:
+                 * Aberth separates them from there, at this precision already */
+                long back = 0;
+                for (long i = 0; i < s->n; i++)
+                    if (s->cluster[i] && !s->final[i] && want == 0) s->cluster[i] = 0, back++;
+                if (back && ((rc = fiv_mp_sweeps(s, ev, sweeps)) || (rc = fiv_discs_compute(d, s->z, s->ub, lead)))) {
+                    fiv_err_set(err, rc, "out of memory in the multiprecision stage");
+                    break;
+                }
+                if (back) left = fiv_judge(s, d, o);
+            }
+        }
+        if (getenv("FIV_DEBUG")) { /* DEBUG */
+            long cl = 0;
+            for (long i = 0; i < s->n; i++) cl += s->cluster[i] && !s->final[i];
+            fprintf(stderr, "level %d prec %ld sweeps<=%ld left %ld (clusters %ld, want %ld) iters so far %ld\n", level,
+                    (long)prec, sweeps, left, cl, (long)want, s->iterations);
+        }
         if (left == 0 || !iterate || prec >= cap) break;
         mpfr_prec_t next = fiv_mp_next_prec(s, d, o);
+        if (want > next) next = want;
+        if (next <= prec) next = 2 * prec;
         prec = next > cap ? cap : next;
         fiv_mp_release_stuck_reals(s); /* moves approximations: only between levels, never after the last discs */
     }

@@ -50,7 +50,7 @@ typedef struct {
     char *final;       /* certified to the goal: no more work */
     char *at_noise;    /* |p(z_i)| within the evaluation error at the current precision */
     char *fresh;       /* ub[i] belongs to the current z[i] */
-    char *cluster_met; /* levels at which its cluster's disc already met the goal */
+    long *cluster;     /* placed by a cluster restart as one of an m-gon: m (not swept; roots_cluster.c), else 0 */
     long *partner;     /* real coefficients: the conjugate partner (i itself: kept real; -1: none) */
     char *slave;       /* the conjugate of its partner, never evaluated: p(conj z) = conj p(z) */
     mpfr_prec_t prec;
@@ -111,6 +111,14 @@ mpfr_prec_t fiv_mp_first_prec(fiv_state_t *s, const fiv_eval_t *ev, const fiv_ro
                               int *rc);
 mpfr_prec_t fiv_mp_next_prec(const fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o);
 void fiv_mp_release_stuck_reals(fiv_state_t *s);
+/* Evaluates every root not final whose bound does not describe it (fresh 0), masters only. */
+int fiv_mp_evaluate_stale(fiv_state_t *s, const fiv_eval_t *ev);
+
+/* Cluster restarts (roots_cluster.c): every component of k >= 2 discs not final has its roots placed
+ * on a circle around its centre (they are then in s->cluster, not evaluated yet: fresh 0); *want is
+ * the precision the clusters ask for next (0: none known), *placed the roots moved. */
+int fiv_cluster_restart(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
+                        mpfr_prec_t *want, long *placed);
 
 /* Judging (roots.c): marks final the roots that meet the goal; returns the number left. */
 long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o);

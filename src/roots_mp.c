@@ -7,6 +7,7 @@
 #include "roots_internal.h"
 
 #define LOG2_10 3.32192809488736234787
+#define CLUSTER_SWEEPS 6
 
 /* One evaluation of root i: sets at_noise, ub, dpabs; returns the Newton ratio in N (64-bit). */
 static int evaluate(fiv_state_t *s, long i, const fiv_eval_t *ev, mpc_t p, mpc_t dp, mpfr_t err, mpc_t N)
@@ -72,7 +73,9 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, long max_sweeps)
     for (long sweep = 0; sweep < max_sweeps && rc == FIV_OK; sweep++) {
         long active = 0;
         for (long i = 0; i < n; i++) {
-            if (s->final[i] || s->at_noise[i] || s->slave[i]) continue;
+            /* a restarted cluster's m-gon gets a few sweeps only: enough for an approximation of a simple
+             * root beside the cluster to leave it, not the hundreds a multiple root would take */
+            if (s->final[i] || s->at_noise[i] || s->slave[i] || (s->cluster[i] && sweep >= CLUSTER_SWEEPS)) continue;
             if ((rc = evaluate(s, i, ev, p, dp, err, N))) break;
             if (s->at_noise[i]) {
                 fiv_state_follow_partner(s, i, zd);
@@ -108,15 +111,39 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, long max_sweeps)
     return rc;
 }
 
+int fiv_mp_evaluate_stale(fiv_state_t *s, const fiv_eval_t *ev)
+{
+    mpc_t p, dp, N;
+    mpfr_t err;
+    mpc_init2(p, s->prec);
+    mpc_init2(dp, s->prec);
+    mpc_init2(N, 64);
+    mpfr_init2(err, 64);
+    int rc = FIV_OK;
+    for (long i = 0; i < s->n && rc == FIV_OK; i++)
+        if (!s->final[i] && !s->fresh[i] && !s->slave[i]) {
+            if ((rc = evaluate(s, i, ev, p, dp, err, N))) break;
+            fiv_state_follow_partner(s, i, NULL);
+        }
+    mpc_clear(p);
+    mpc_clear(dp);
+    mpc_clear(N);
+    mpfr_clear(err);
+    return rc;
+}
+
 mpfr_prec_t fiv_mp_next_prec(const fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o)
 {
     double need = 0;
+    long counted = 0;
     for (long i = 0; i < s->n; i++) {
-        if (s->final[i]) continue;
+        if (s->final[i] || s->cluster[i]) continue; /* a restarted cluster states its own precision */
+        counted++;
         double have = fiv_disc_digits(s->z[i], d->radius[i]);
         double want = (o->goal == FIV_GOAL_DIGITS ? fiv_want_digits(o, i) : 1) - have;
         if (want > need) need = want;
     }
+    if (!counted) return 0;
     mpfr_prec_t est = s->prec + (mpfr_prec_t)ceil(need * LOG2_10) + 32;
     mpfr_prec_t dbl = 2 * s->prec;
     return est > dbl ? est : dbl;

@@ -64,6 +64,11 @@ struct fiv_eval {
     /* At the prepared precision: p(z), p'(z), and err >= |computed p(z) - exact p(z)| (upward).
      * Returns 0 or an error code (FIV_ENOMEM ...). */
     int (*eval_mp)(void *ctx, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err);
+    /* At the prepared precision, the Taylor coefficients p^(k)(z) / k! and p^(k+1)(z) / (k+1)! into tk,
+     * tk1 (their precision): the centre of a cluster of k roots is a root of the first, found far
+     * better than any of the roots themselves. Steering only, no bound. NULL: not available (the
+     * cluster's centre is then its approximations' centroid). Returns 0 or an error code. */
+    int (*taylor_mp)(void *ctx, const mpc_t z, long k, mpc_t tk, mpc_t tk1);
     /* A lower bound on |c_n| (the exact leading coefficient), 64-bit. */
     void (*lead_lower)(void *ctx, mpfr_t out);
     /* An estimate of sum_k |c_k| r^k (the condition number's numerator) at r = |z|; NULL when the

@@ -1,0 +1,343 @@
+/* Cluster restarts (roots_internal.h): a component of k >= 2 discs whose roots are not yet certified
+ * is treated as what it looks like, k roots close together (a multiple root, or roots closer than
+ * the working precision resolves). Aberth converges only linearly there, so instead of sweeping:
+ *  - its centre c: the centroid of the k approximations (far better conditioned than any one of
+ *    them), refined by Schroeder's step c -= k p(c) / p'(c) while that helps;
+ *  - near the cluster p(z) ~ A |z - c|^m: m and A from probes inward from the component's radius
+ *    (the component may be an m-fold root with k - m simple roots beside it, as Kirrinnis' are);
+ *  - the m approximations nearest c placed on a circle around it at the radius that would certify the
+ *    digits asked, rho_goal = 10^-d |c| / (2 (1 + n/m)) (a regular m-gon's Weierstrass discs have
+ *    radius about (n/m) rho, so the cluster's disc is about (1 + n/m) rho), or, when this precision
+ *    cannot resolve p that close, at the radius it can resolve, rho_res = (4 err / A)^(1/m);
+ *  - the precision that would resolve rho_goal predicted from those two radii, for the next level.
+ * The certificate is untouched by all this: placed points are approximations like any other, every
+ * one is evaluated, and the discs decide. When the circle's values are resolved but its discs do not
+ * make one isolated component (roots close but distinct, further apart than rho), the cluster goes
+ * back to Aberth sweeps, which separate such roots from exactly this kind of start. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "roots_internal.h"
+
+#define LOG2_10 3.32192809488736234787
+
+typedef struct {
+    mpc_t c, p, dp, t;
+    mpfr_t err, a, b;
+} work_t;
+
+static void work_init(work_t *w, mpfr_prec_t prec)
+{
+    mpc_init2(w->c, prec);
+    mpc_init2(w->p, prec);
+    mpc_init2(w->dp, prec);
+    mpc_init2(w->t, prec);
+    mpfr_inits2(64, w->err, w->a, w->b, (mpfr_ptr)0);
+}
+
+static void work_clear(work_t *w)
+{
+    mpc_clear(w->c);
+    mpc_clear(w->p);
+    mpc_clear(w->dp);
+    mpc_clear(w->t);
+    mpfr_clears(w->err, w->a, w->b, (mpfr_ptr)0);
+}
+
+/* log2 |x| (x an MPFR number), -Inf at 0. */
+static double log2_abs(const mpfr_t x);
+
+/* The centre of an m-fold cluster as the root of t_{m-1} = p^(m-1) / (m-1)! near c, by Newton's step
+ * c -= t_{m-1} / (m t_m) (its derivative), a few while they shrink: a simple root, well conditioned,
+ * where p itself is flat to the noise level over a disc (err / A)^(1/m) wide. Returns 0 with *done 0
+ * when the evaluator has no Taylor coefficients. */
+static int centre_by_taylor(work_t *w, const fiv_eval_t *ev, long m, double log2R, int *done)
+{
+    *done = 0;
+    if (!ev->taylor_mp) return FIV_OK;
+    double last = INFINITY;
+    for (int it = 0; it < 10; it++) {
+        int rc = ev->taylor_mp(ev->ctx, w->c, m - 1, w->p, w->dp);
+        if (rc) return rc;
+        if (mpc_cmp_si_si(w->dp, 0, 0) == 0) break;
+        mpc_mul_ui(w->dp, w->dp, (unsigned long)m, MPC_RNDNN);
+        mpc_div(w->t, w->p, w->dp, MPC_RNDNN);
+        mpc_abs(w->a, w->t, MPFR_RNDN);
+        double step = log2_abs(w->a);
+        if (!(step < last) || step > log2R) break; /* no longer converging, or out of the cluster */
+        mpc_sub(w->c, w->c, w->t, MPC_RNDNN);
+        last = step;
+        mpc_abs(w->b, w->c, MPFR_RNDN);
+        if (step < log2_abs(w->b) - (double)mpc_get_prec(w->c) + 4) break; /* at the precision */
+    }
+    *done = 1;
+    return FIV_OK;
+}
+
+/* The centre for multiplicity m: by the Taylor coefficients when the evaluator has them, else by
+ * Schroeder's step. *exact 1 for the first (the centre is then far more accurate than p resolves). */
+static int refine_centre(work_t *w, const fiv_eval_t *ev, long k, double log2R);
+static int centre(work_t *w, const fiv_eval_t *ev, long m, double log2R, int *exact)
+{
+    int rc = centre_by_taylor(w, ev, m, log2R, exact);
+    if (!rc && !*exact) rc = refine_centre(w, ev, m, log2R);
+    return rc;
+}
+static double log2_abs(const mpfr_t x)
+{
+    if (mpfr_zero_p(x)) return -INFINITY;
+    long e;
+    double m = mpfr_get_d_2exp(&e, x, MPFR_RNDN);
+    return log2(fabs(m)) + (double)e;
+}
+
+/* Schroeder's step for a k-fold root from c: a few, while p(c) is resolved and the steps shrink and
+ * stay inside the cluster's radius R (log2). */
+static int refine_centre(work_t *w, const fiv_eval_t *ev, long k, double log2R)
+{
+    double last = INFINITY;
+    for (int it = 0; it < 8; it++) {
+        int rc = ev->eval_mp(ev->ctx, w->c, w->p, w->dp, w->err);
+        if (rc) return rc;
+        mpc_abs(w->a, w->p, MPFR_RNDN);
+        if (mpfr_cmp(w->a, w->err) <= 0 || mpc_cmp_si_si(w->dp, 0, 0) == 0) break; /* at the noise level */
+        mpc_div(w->t, w->p, w->dp, MPC_RNDNN);
+        mpc_mul_ui(w->t, w->t, (unsigned long)k, MPC_RNDNN);
+        mpc_abs(w->a, w->t, MPFR_RNDN);
+        double step = log2_abs(w->a);
+        if (!(step < last - 0.5) || step > log2R) break; /* not converging, or out of the cluster */
+        last = step;
+        mpc_sub(w->c, w->c, w->t, MPC_RNDNN);
+    }
+    return FIV_OK;
+}
+
+/* The cluster's local law p(z) ~ A |z - c|^m: probes at z = c + rho for rho = R, R/8 (R = 2^log2R);
+ * the slope of log |p| against log rho gives m (rounded, within 1..k: a k-component may be an m-fold
+ * root with k - m simple roots nearby) and the inner probe log2 A. The outermost probes inside the
+ * cluster's scale are the ones to ask: further in, an error in the centre flattens the slope.
+ * *log2err receives log2 of the evaluation error at the inner probe. Returns 0 when the two probes
+ * are not both resolved (|p| > 4 err: nothing learnt). */
+static int local_law(work_t *w, const fiv_eval_t *ev, long k, double log2R, long *m, double *log2A, double *log2err,
+                     double *log2probe, int *rc)
+{
+    double lr[2] = {0, 0}, lp[2] = {0, 0};
+    int got = 0;
+    *rc = FIV_OK;
+    for (int q = 0; q < 2; q++) {
+        double r = log2R - 3.0 * q;
+        mpfr_set_d(w->a, r, MPFR_RNDN);
+        mpfr_exp2(w->a, w->a, MPFR_RNDN);
+        mpc_set(w->t, w->c, MPC_RNDNN);
+        mpfr_add(mpc_realref(w->t), mpc_realref(w->t), w->a, MPFR_RNDN);
+        mpfr_mul_d(w->a, w->a, 0.3, MPFR_RNDN); /* off the axes */
+        mpfr_add(mpc_imagref(w->t), mpc_imagref(w->t), w->a, MPFR_RNDN);
+        if ((*rc = ev->eval_mp(ev->ctx, w->t, w->p, w->dp, w->err))) return 0;
+        mpc_abs(w->b, w->p, MPFR_RNDN);
+        double v = log2_abs(w->b), e = log2_abs(w->err);
+        if (!(v > e + 2)) break;
+        lr[0] = lr[1], lp[0] = lp[1];
+        lr[1] = r + log2(1.0440306508910550), lp[1] = v; /* |1 + 0.3 i| */
+        *log2err = e;
+        got++;
+    }
+    if (got < 2) return 0;
+    double slope = (lp[0] - lp[1]) / (lr[0] - lr[1]);
+    long mm = lround(slope);
+    *m = mm < 1 ? 1 : mm > k ? k : mm;
+    *log2A = lp[1] - (double)*m * lr[1];
+    *log2probe = lr[1];
+    return 1;
+}
+
+/* A at z = c + rho, rho = 2^*log2rho, or 8, 64 ... times that until p is resolved there (|p| > 4 err):
+ * log2 A = log2 |p(z)| - m log2 |z - c|; *log2rho becomes the radius used. Returns 0 when none. */
+static inline int probe_at(work_t *w, const fiv_eval_t *ev, long m, double *log2rho, double *log2A, double *log2err, int *rc)
+{
+    *rc = FIV_OK;
+    for (int q = 0; q < 6; q++) {
+        double r = *log2rho + 3.0 * q;
+        mpfr_set_d(w->a, r, MPFR_RNDN);
+        mpfr_exp2(w->a, w->a, MPFR_RNDN);
+        mpc_set(w->t, w->c, MPC_RNDNN);
+        mpfr_add(mpc_realref(w->t), mpc_realref(w->t), w->a, MPFR_RNDN);
+        mpfr_mul_d(w->a, w->a, 0.3, MPFR_RNDN); /* off the axes */
+        mpfr_add(mpc_imagref(w->t), mpc_imagref(w->t), w->a, MPFR_RNDN);
+        if ((*rc = ev->eval_mp(ev->ctx, w->t, w->p, w->dp, w->err))) return 0;
+        mpc_abs(w->b, w->p, MPFR_RNDN);
+        double v = log2_abs(w->b), e = log2_abs(w->err);
+        if (v > e + 2) {
+            *log2rho = r + log2(1.0440306508910550); /* |1 + 0.3 i| */
+            *log2A = v - (double)m * *log2rho;
+            *log2err = e;
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* The cluster of the k roots mem[]: centre, local law, placement of the m nearest to the centre; *want
+ * the precision the goal asks (0 when this one resolves it, or unknown), *placed 1 when roots moved. */
+static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
+                       long *mem, long k, mpfr_prec_t *want, int *placed)
+{
+    *want = 0;
+    *placed = 0;
+    long n = s->n;
+    work_t w;
+    work_init(&w, s->prec);
+    /* the members a restart placed before, with their multiplicity: the m-gon of the last level,
+     * whose centroid is that level's centre; else every member */
+    long m = 0, known = 0;
+    for (long j = 0; j < k && !m; j++) {
+        long mj = s->cluster[mem[j]], cnt = 0;
+        if (mj < 2) continue;
+        for (long q = 0; q < k; q++) cnt += s->cluster[mem[q]] == mj;
+        if (cnt == mj) m = mj;
+    }
+    mpc_set_ui(w.c, 0, MPC_RNDNN);
+    for (long j = 0; j < k; j++)
+        if (!m || s->cluster[mem[j]] == m) mpc_add(w.c, w.c, s->z[mem[j]], MPC_RNDNN), known++;
+    mpc_div_ui(w.c, w.c, (unsigned long)known, MPC_RNDNN);
+    /* the component's radius: the largest |z_i - c| + r_i; the last m-gon's radius */
+    double log2R = -INFINITY, log2gon = -INFINITY, digits = 0;
+    for (long j = 0; j < k; j++) {
+        fiv_dist_upper(w.a, s->z[mem[j]], w.c);
+        if (m && s->cluster[mem[j]] == m) log2gon = log2_abs(w.a);
+        mpfr_add(w.a, w.a, d->radius[mem[j]], MPFR_RNDU);
+        double l = log2_abs(w.a);
+        if (l > log2R) log2R = l;
+        if (fiv_want_digits(o, mem[j]) > digits) digits = fiv_want_digits(o, mem[j]);
+    }
+    int rc = FIV_OK;
+    double log2err = 0, log2A = 0, log2probe = 0;
+    /* a cluster is small against its distance from 0 (a component spanning a whole circle of roots,
+     * as Kirrinnis' four clusters are at first, is no cluster yet: sweeps split it) */
+    mpc_abs(w.b, w.c, MPFR_RNDN);
+    if (!isfinite(log2R) || log2R > log2_abs(w.b) - 2) {
+        if (getenv("FIV_DEBUG")) fprintf(stderr, "  k %ld: no cluster (R %.1f)\n", k, log2R);
+        goto done;
+    }
+    int exact = 0;
+    if (!m) { /* first sight: the multiplicity from the local law, the centre for it */
+        if ((rc = refine_centre(&w, ev, k, log2R))) goto done;
+        if (!local_law(&w, ev, k, log2R - 1, &m, &log2A, &log2err, &log2probe, &rc) || rc || m < 2) goto done;
+        if ((rc = centre(&w, ev, m, log2R, &exact))) goto done;
+    } else {        /* seen before: the centre refined at this precision, the law asked again just inside the
+                     * last m-gon (now resolved far deeper), where a simple root beside the cluster no longer
+                     * counts */
+        if ((rc = centre(&w, ev, m, log2R, &exact))) goto done;
+        long m0 = m;
+        if (!local_law(&w, ev, k, log2gon - 1, &m, &log2A, &log2err, &log2probe, &rc) || rc || m < 2) {
+            if (getenv("FIV_DEBUG")) fprintf(stderr, "  known m %ld: law failed at %.1f (R %.1f) m now %ld\n", m0, log2gon - 1, log2R, m);
+            goto done;
+        }
+        if (m != m0 && (rc = centre(&w, ev, m, log2R, &exact))) goto done;
+    }
+    /* the law asked once more halfway (in log) between the probes and the radius this precision
+     * resolves: a simple root at a distance like the probes' no longer bends the slope there */
+    {
+        long m2;
+        double A2, e2, p2, mid = (log2probe + (2 + log2err - log2A) / (double)m) / 2;
+        if (mid < log2probe - 6) {
+            /* the two scales must agree: a simple root between them, or a centre that is off, shows as
+             * a slope that changes; no restart then (sweeps first) */
+            if (!local_law(&w, ev, k, mid, &m2, &A2, &e2, &p2, &rc) || rc || m2 != m) goto done;
+            log2A = A2, log2err = e2, log2probe = p2;
+        }
+    }
+    mpc_abs(w.b, w.c, MPFR_RNDN);
+    double log2c = log2_abs(w.b);
+    if (!isfinite(log2c)) goto done; /* a cluster at 0 has no relative digits to aim at */
+    double log2_goal = log2c - digits * LOG2_10 - 1 - log2(1 + (double)n / (double)m);
+    /* the radius this precision resolves; from a centre found by p alone (no better than that radius)
+     * the m-gon must be m times wider to stay round */
+    double log2_res = (2 + log2err - log2A) / (double)m + (exact ? 1 : log2((double)m) + 1);
+    double log2rho = log2_goal > log2_res ? log2_goal : log2_res;
+    if (getenv("FIV_DEBUG")) fprintf(stderr, "  cluster k %ld m %ld log2R %.1f goal %.1f res %.1f log2A %.1f err %.1f\n", k, m, log2R, log2_goal, log2_res, log2A, log2err);
+    if (!(log2rho < log2R)) goto done; /* the circle would be no tighter than the cluster already is */
+    if (log2_res > log2_goal) { /* the bits that would resolve rho_goal, with room; at most 4 times these */
+        double bits = (double)m * (log2_res - log2_goal) + 32;
+        *want = s->prec + (mpfr_prec_t)(bits < 3.0 * (double)s->prec ? ceil(bits) : 3 * s->prec);
+    }
+    /* the m members nearest the centre on the m-gon, turned off the axes (a real polynomial's symmetric
+     * points would sit on them); the others (simple roots nearby) stay where they are */
+    for (long a = 0; a < k; a++) /* selection by distance to c: k is small */
+        for (long b = a + 1; b < k; b++) {
+            fiv_dist_upper(w.a, s->z[mem[a]], w.c);
+            fiv_dist_upper(w.b, s->z[mem[b]], w.c);
+            if (mpfr_cmp(w.b, w.a) < 0) {
+                long t = mem[a];
+                mem[a] = mem[b], mem[b] = t;
+            }
+        }
+    mpfr_set_d(w.a, log2rho, MPFR_RNDN);
+    mpfr_exp2(w.a, w.a, MPFR_RNDN);
+    const double two_pi = 6.283185307179586476925286766559;
+    for (long j = 0; j < k; j++) s->cluster[mem[j]] = 0;
+    /* the other k - m (simple roots beside it, whose approximations may sit anywhere in the cluster) on
+     * a circle of half the component's radius around it: from the centre of a regular m-gon Aberth
+     * would see no repulsion and fall into the multiple root; from outside, it finds them */
+    mpfr_set_d(w.b, log2R - 1, MPFR_RNDN);
+    mpfr_exp2(w.b, w.b, MPFR_RNDN);
+    for (long j = m; j < k; j++) {
+        long i = mem[j];
+        double th = two_pi * ((double)(j - m) + 0.7) / (double)(k - m);
+        mpfr_prec_t p = fiv_mpc_prec(s->z[i]) > s->prec ? fiv_mpc_prec(s->z[i]) : s->prec;
+        mpc_set_prec(s->z[i], p);
+        mpfr_mul_d(mpc_realref(s->z[i]), w.b, cos(th), MPFR_RNDN);
+        mpfr_mul_d(mpc_imagref(s->z[i]), w.b, sin(th), MPFR_RNDN);
+        mpc_add(s->z[i], s->z[i], w.c, MPC_RNDNN);
+        s->fresh[i] = 0;
+        s->at_noise[i] = 0;
+    }
+    for (long j = 0; j < m; j++) {
+        long i = mem[j];
+        double th = two_pi * ((double)j + 0.3) / (double)m;
+        mpfr_prec_t p = fiv_mpc_prec(s->z[i]) > s->prec ? fiv_mpc_prec(s->z[i]) : s->prec;
+        mpc_set_prec(s->z[i], p);
+        mpfr_mul_d(mpc_realref(s->z[i]), w.a, cos(th), MPFR_RNDN);
+        mpfr_mul_d(mpc_imagref(s->z[i]), w.a, sin(th), MPFR_RNDN);
+        mpc_add(s->z[i], s->z[i], w.c, MPC_RNDNN);
+        s->fresh[i] = 0;
+        s->cluster[i] = m;
+    }
+    *placed = (int)m;
+done:
+    work_clear(&w);
+    return rc;
+}
+
+int fiv_cluster_restart(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
+                        mpfr_prec_t *want, long *placed)
+{
+    long n = s->n;
+    *want = 0;
+    *placed = 0;
+    long *mem = malloc(sizeof(long) * (size_t)(n > 0 ? n : 1));
+    if (!mem) return FIV_ENOMEM;
+    int rc = FIV_OK;
+    for (long c = 0; c < n && rc == FIV_OK; c++) {
+        if (d->comp[c] != c || d->comp_size[c] < 2 || s->final[c]) continue;
+        long k = 0;
+        for (long i = c; i < n; i++)
+            if (d->comp[i] == c) mem[k++] = i;
+        /* each member on its own from here: the conjugate of a member is in the mirrored cluster (or in
+         * this one), and the k-gon is not symmetric */
+        for (long j = 0; j < k; j++) {
+            long i = mem[j], q = s->partner[i];
+            if (q >= 0 && q != i) s->partner[q] = -1, s->slave[q] = 0;
+            s->partner[i] = -1, s->slave[i] = 0;
+        }
+        mpfr_prec_t w;
+        int moved;
+        if ((rc = restart_one(s, d, ev, o, mem, k, &w, &moved))) break;
+        if (!moved) /* left to Aberth */
+            for (long j = 0; j < k; j++) s->cluster[mem[j]] = 0;
+        if (w > *want) *want = w;
+        *placed += moved;
+    }
+    free(mem);
+    return rc;
+}
