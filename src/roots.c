@@ -7,7 +7,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <stdio.h>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -64,10 +63,11 @@ int fiv_state_init(fiv_state_t *s, long n, mpfr_prec_t prec)
     s->at_noise = calloc(k, 1);
     s->fresh = calloc(k, 1);
     s->cluster = calloc(k, sizeof(long));
+    s->cluster_met = calloc(k, 1);
     s->partner = malloc(sizeof(long) * k);
     s->slave = calloc(k, 1);
-    if (!s->z || !s->ub || !s->dpabs || !s->final || !s->at_noise || !s->fresh || !s->cluster || !s->partner ||
-        !s->slave) {
+    if (!s->z || !s->ub || !s->dpabs || !s->final || !s->at_noise || !s->fresh || !s->cluster || !s->cluster_met ||
+        !s->partner || !s->slave) {
         fiv_state_clear(s);
         return FIV_ENOMEM;
     }
@@ -97,6 +97,7 @@ void fiv_state_clear(fiv_state_t *s)
     free(s->at_noise);
     free(s->fresh);
     free(s->cluster);
+    free(s->cluster_met);
     free(s->partner);
     free(s->slave);
     memset(s, 0, sizeof *s);
@@ -192,9 +193,10 @@ static void component_disc(mpc_t c, mpfr_t R, const fiv_state_t *s, const fiv_di
 }
 
 /* Marks final the roots that meet the goal: an isolated disc with the digits asked, or an isolated
- * cluster whose enclosing disc has them (its k roots each known to the digits asked: roots closer
- * than that, multiple or merely close, need not be told apart, and iterating a multiple root to
- * separate it would never end). */
+ * cluster whose enclosing disc has them (its k roots each known to the digits asked): at once when a
+ * restart found it m-fold (m >= 3) at two scales (a multiple root, which more precision would never
+ * separate), else once it has met them at two levels (one more doubling lets distinct roots closer
+ * than the digits asked separate, as the Mignotte pair 1e-20 apart does). */
 long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o)
 {
     long left = 0;
@@ -213,8 +215,14 @@ long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o)
             for (long j = i; j < s->n; j++)
                 if (d->comp[j] == i && fiv_want_digits(o, j) > want) want = fiv_want_digits(o, j);
             int met = fiv_disc_digits(c, R) >= want && !fiv_discs_meets_other(d, s->z, c, R, i);
-            for (long j = i; j < s->n && met; j++)
-                if (d->comp[j] == i) s->final[j] = 1;
+            int multiple = 0;
+            for (long j = i; j < s->n; j++)
+                if (d->comp[j] == i && s->cluster[j] >= 3) multiple = 1;
+            for (long j = i; j < s->n; j++) {
+                if (d->comp[j] != i) continue;
+                s->cluster_met[j] = met ? s->cluster_met[j] + 1 : 0;
+                if (s->cluster_met[j] >= 2 || (met && multiple)) s->final[j] = 1;
+            }
         }
     }
     for (long i = 0; i < s->n; i++) left += !s->final[i];
@@ -279,6 +287,7 @@ static void fill_results(fiv_roots_t *out, fiv_state_t *s, fiv_discs_t *d, const
         mpc_set(root->approx, s->z[i], MPC_RNDNN);
         mpfr_set(root->radius, d->radius[i], MPFR_RNDU);
         root->cluster_size = d->comp_size[i];
+        root->gon = s->cluster[i];
         root->is_real = 0;
         root->cond = o->want_cond ? cond_number(ev, s->z[i], s->dpabs[i]) : NAN;
     }
@@ -369,6 +378,31 @@ static int begin(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts_t 
 
 /* ---- the multiprecision levels ---- */
 
+/* The clusters left after a level's sweeps (roots_cluster.c): placed on m-gons that would certify them
+ * or that this precision resolves, the simple roots beside them swept with those in place, and the
+ * discs again; a circle resolved at the goal's radius that did not certify holds distinct roots, which
+ * Aberth separates from there, at this precision already. *want: the precision the clusters ask for. */
+static int cluster_step(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
+                        const mpfr_t lead, long sweeps, long *left, mpfr_prec_t *want, fiv_err_t *err)
+{
+    long placed = 0;
+    int rc = fiv_cluster_restart(s, d, ev, o, want, &placed);
+    if (!rc && placed) rc = fiv_mp_sweeps(s, ev, sweeps);
+    if (!rc && placed) rc = fiv_mp_evaluate_stale(s, ev);
+    if (!rc && placed) rc = fiv_discs_compute(d, s->z, s->ub, lead);
+    if (rc) return fiv_err_set(err, rc, "out of memory in a cluster restart");
+    if (!placed) return FIV_OK;
+    *left = fiv_judge(s, d, o);
+    long back = 0;
+    for (long i = 0; i < s->n; i++)
+        if (s->cluster[i] && !s->final[i] && *want == 0) s->cluster[i] = 0, back++;
+    if (!back) return FIV_OK;
+    if ((rc = fiv_mp_sweeps(s, ev, sweeps)) || (rc = fiv_discs_compute(d, s->z, s->ub, lead)))
+        return fiv_err_set(err, rc, "out of memory in the multiprecision stage");
+    *left = fiv_judge(s, d, o);
+    return FIV_OK;
+}
+
 /* Levels from prec up to the cap, each with its sweeps, discs and judgement; d holds the last discs. */
 static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
                      mpfr_prec_t prec, long sweeps_first, int iterate, fiv_err_t *err)
@@ -391,46 +425,8 @@ static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const
             break;
         }
         long left = fiv_judge(s, d, o);
-        /* clusters: placed on circles that would certify them, or that this precision resolves */
         mpfr_prec_t want = 0;
-        if (left > 0 && iterate) {
-            long placed = 0;
-            /* then the simple roots beside the clusters, swept with the clusters' new approximations in place */
-            if ((rc = fiv_cluster_restart(s, d, ev, o, &want, &placed)) ||
-                (placed && ((rc = fiv_mp_sweeps(s, ev, sweeps)) || (rc = fiv_mp_evaluate_stale(s, ev))))) {
-                fiv_err_set(err, rc, "out of memory in a cluster restart");
-                break;
-            }
-            if (placed) {
-                if ((rc = fiv_discs_compute(d, s->z, s->ub, lead))) {
-                    fiv_err_set(err, rc, "out of memory computing discs");
-                    break;
-                }
-                left = fiv_judge(s, d, o);
-                if (getenv("FIV_DEBUG") && getenv("FIV_DEBUG")[0] == '2')
-                    for (long i = 0; i < s->n; i++)
-                        if (!s->final[i])
-                            fprintf(stderr, "   root %ld comp %ld size %ld cl %ld r %.3g z %.6g %.6g\n", i, d->comp[i], d->comp_size[i],
-                                    s->cluster[i], mpfr_get_d(d->radius[i], MPFR_RNDU), mpfr_get_d(mpc_realref(s->z[i]), MPFR_RNDN),
-                                    mpfr_get_d(mpc_imagref(s->z[i]), MPFR_RNDN));
-                /* a circle resolved at the goal's radius that did not certify holds distinct roots:
-                 * Aberth separates them from there, at this precision already */
-                long back = 0;
-                for (long i = 0; i < s->n; i++)
-                    if (s->cluster[i] && !s->final[i] && want == 0) s->cluster[i] = 0, back++;
-                if (back && ((rc = fiv_mp_sweeps(s, ev, sweeps)) || (rc = fiv_discs_compute(d, s->z, s->ub, lead)))) {
-                    fiv_err_set(err, rc, "out of memory in the multiprecision stage");
-                    break;
-                }
-                if (back) left = fiv_judge(s, d, o);
-            }
-        }
-        if (getenv("FIV_DEBUG")) { /* DEBUG */
-            long cl = 0;
-            for (long i = 0; i < s->n; i++) cl += s->cluster[i] && !s->final[i];
-            fprintf(stderr, "level %d prec %ld sweeps<=%ld left %ld (clusters %ld, want %ld) iters so far %ld\n", level,
-                    (long)prec, sweeps, left, cl, (long)want, s->iterations);
-        }
+        if (left > 0 && iterate && (rc = cluster_step(s, d, ev, o, lead, sweeps, &left, &want, err))) break;
         if (left == 0 || !iterate || prec >= cap) break;
         mpfr_prec_t next = fiv_mp_next_prec(s, d, o);
         if (want > next) next = want;

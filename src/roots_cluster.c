@@ -15,7 +15,6 @@
  * make one isolated component (roots close but distinct, further apart than rho), the cluster goes
  * back to Aberth sweeps, which separate such roots from exactly this kind of start. */
 #include <math.h>
-#include <stdio.h>
 #include <stdlib.h>
 
 #include "roots_internal.h"
@@ -216,7 +215,6 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
      * as Kirrinnis' four clusters are at first, is no cluster yet: sweeps split it) */
     mpc_abs(w.b, w.c, MPFR_RNDN);
     if (!isfinite(log2R) || log2R > log2_abs(w.b) - 2) {
-        if (getenv("FIV_DEBUG")) fprintf(stderr, "  k %ld: no cluster (R %.1f)\n", k, log2R);
         goto done;
     }
     int exact = 0;
@@ -229,10 +227,7 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
                      * counts */
         if ((rc = centre(&w, ev, m, log2R, &exact))) goto done;
         long m0 = m;
-        if (!local_law(&w, ev, k, log2gon - 1, &m, &log2A, &log2err, &log2probe, &rc) || rc || m < 2) {
-            if (getenv("FIV_DEBUG")) fprintf(stderr, "  known m %ld: law failed at %.1f (R %.1f) m now %ld\n", m0, log2gon - 1, log2R, m);
-            goto done;
-        }
+        if (!local_law(&w, ev, k, log2gon - 1, &m, &log2A, &log2err, &log2probe, &rc) || rc || m < 2) goto done;
         if (m != m0 && (rc = centre(&w, ev, m, log2R, &exact))) goto done;
     }
     /* the law asked once more halfway (in log) between the probes and the radius this precision
@@ -255,7 +250,6 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
      * the m-gon must be m times wider to stay round */
     double log2_res = (2 + log2err - log2A) / (double)m + (exact ? 1 : log2((double)m) + 1);
     double log2rho = log2_goal > log2_res ? log2_goal : log2_res;
-    if (getenv("FIV_DEBUG")) fprintf(stderr, "  cluster k %ld m %ld log2R %.1f goal %.1f res %.1f log2A %.1f err %.1f\n", k, m, log2R, log2_goal, log2_res, log2A, log2err);
     if (!(log2rho < log2R)) goto done; /* the circle would be no tighter than the cluster already is */
     if (log2_res > log2_goal) { /* the bits that would resolve rho_goal, with room; at most 4 times these */
         double bits = (double)m * (log2_res - log2_goal) + 32;

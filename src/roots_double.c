@@ -58,16 +58,19 @@ int fiv_double_stage(double complex *z, long n, const fiv_eval_t *ev, long max_s
         free(noisy);
         return -1;
     }
-    long left = n;
+    long left = n, failed = 0;
     int rc = 0;
-    for (long sweep = 0; sweep < max_sweeps && left > 0 && rc == 0; sweep++) {
+    for (long sweep = 0; sweep < max_sweeps && left > 0; sweep++) {
         for (long i = 0; i < n; i++) {
             if (done[i]) continue;
             double complex ratio;
             int noise;
+            /* a point double cannot evaluate (an iterate gone far out, a pole) stops that root only:
+             * the multiprecision stage takes it from where it is */
             if (ev->newton_d(ev->ctx, z[i], &ratio, &noise)) {
-                rc = -1;
-                break;
+                done[i] = 1;
+                left--, failed++;
+                continue;
             }
             /* At the noise level a root is done once its Newton step is also small, or after a dozen sweeps
              * there: an approximation can reach the noise level anywhere inside the wide pseudo-zero set of
@@ -82,8 +85,9 @@ int fiv_double_stage(double complex *z, long n, const fiv_eval_t *ev, long max_s
             int ok;
             z[i] = aberth_step(z[i], ratio, aberth_sum_d(z, n, i), &ok);
             if (!ok) {
-                rc = -1;
-                break;
+                if (!done[i]) done[i] = 1, left--;
+                failed++;
+                continue;
             }
             (*iters)++;
             if (!done[i] && abs2(z[i] - before) <= 0x1p-102 * abs2(before)) { /* no further progress in double */
@@ -92,7 +96,8 @@ int fiv_double_stage(double complex *z, long n, const fiv_eval_t *ev, long max_s
             }
         }
     }
-    *converged_count = (int)(n - left);
+    *converged_count = (int)(n - left - failed);
+    if (failed == n) rc = -1; /* double cannot work here at all */
     if (rc == 0 && ev->newton_dd) polish_d(z, n, ev, iters);
     free(done);
     free(noisy);

@@ -51,6 +51,7 @@ typedef struct {
     char *at_noise;    /* |p(z_i)| within the evaluation error at the current precision */
     char *fresh;       /* ub[i] belongs to the current z[i] */
     long *cluster;     /* placed by a cluster restart as one of an m-gon: m (not swept; roots_cluster.c), else 0 */
+    char *cluster_met; /* levels at which its cluster's disc has met the goal */
     long *partner;     /* real coefficients: the conjugate partner (i itself: kept real; -1: none) */
     char *slave;       /* the conjugate of its partner, never evaluated: p(conj z) = conj p(z) */
     mpfr_prec_t prec;

@@ -90,7 +90,11 @@ typedef struct {
     double cond;        /* coefficient condition number sum|c_k||z|^k / (|z||p'(z)|); NaN if unknown or
                          * not asked for (want_cond) */
     fiv_root_status_t status;
-    long cluster_size;  /* roots in its connected component (1 when isolated) */
+    long cluster_size;  /* roots in its connected component (1 when isolated): always counted by the
+                         * component theorem of the discs (k discs meeting no other hold k roots) */
+    long gon;           /* how those discs' centres were found: m > 0 when a cluster restart placed this
+                         * approximation on an m-gon around the root of p^(m-1) (a multiple root), 0
+                         * when Aberth's iteration converged to it */
     int is_real;        /* certified real (its isolated disc is symmetric about the real axis) */
     double digits;      /* certified significant digits: -log10(radius / |z|) (capped), 0 if none */
 } fiv_root_t;

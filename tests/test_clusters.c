@@ -1,0 +1,229 @@
+/* Clusters and multiple roots (roots_cluster.c, the engine's judging): for polynomials built from
+ * exactly known roots (products taken exactly at a precision that holds them),
+ *  - every true root lies in a returned disc, each disc holding as many true roots as its
+ *    cluster_size says and, for an ok row, exactly one;
+ *  - a k-fold root (k = 2, 4, 5, 20) ends as one cluster of k roots certified to the digits asked,
+ *    with complex or real coefficients, beside simple roots, within a bounded precision (the restart
+ *    predicts the bits a k-fold root needs, about k d log2 10, instead of doubling to the cap);
+ *  - roots merely close (1e-12 and 1e-20 apart, 1e20 + {0, 1, 2}, Mignotte's pair) come out separated
+ *    as ok rows, on the real-coefficient path as on the complex one.
+ * A restart that placed its m-gon off the root's centre, a wrong multiplicity, or a cluster declared
+ * final too early breaks one of these. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "fiv/eval_poly.h"
+#include "fiv/roots.h"
+#include "fiv/sources.h"
+#include "testutil.h"
+
+#define EXACT_PREC 4096
+
+/* p = lead prod (s - r_i) exactly (EXACT_PREC holds every product of the roots used here). */
+static void poly_of(fiv_cpoly_t *p, mpc_t *r, long n)
+{
+    fiv_cpoly_init(p, n, EXACT_PREC);
+    mpc_t t;
+    mpc_init2(t, EXACT_PREC);
+    for (long k = 0; k <= n; k++) mpc_set_ui(p->c[k], k == 0, MPC_RNDNN);
+    for (long i = 0; i < n; i++) /* multiply by (s - r_i) */
+        for (long k = i + 1; k >= 0; k--) {
+            mpc_mul(t, p->c[k], r[i], MPC_RNDNN);
+            mpc_neg(t, t, MPC_RNDNN);
+            if (k > 0) mpc_add(t, t, p->c[k - 1], MPC_RNDNN);
+            mpc_set(p->c[k], t, MPC_RNDNN);
+        }
+    p->is_real = 1;
+    for (long k = 0; k <= n; k++) p->is_real &= mpfr_zero_p(mpc_imagref(p->c[k])) != 0;
+    p->coef_relerr = 0;
+    mpc_clear(t);
+}
+
+typedef struct {
+    long in_disc, bad_count, ok, cluster, uncertified, largest_cluster;
+} verdict_t;
+
+/* Every true root in a disc; each disc's count of true roots against its claim. */
+static verdict_t judge(const fiv_roots_t *res, mpc_t *r, long n)
+{
+    verdict_t v = {0, 0, 0, 0, 0, 0};
+    mpc_t d;
+    mpfr_t a;
+    mpc_init2(d, EXACT_PREC + 64);
+    mpfr_init2(a, 64);
+    char *seen = calloc((size_t)n, 1);
+    for (long j = 0; j < res->n; j++) {
+        const fiv_root_t *w = &res->r[j];
+        long inside = 0;
+        for (long i = 0; i < n; i++) {
+            mpc_sub(d, r[i], w->z, MPC_RNDNN);
+            mpc_abs(a, d, MPFR_RNDD);
+            if (mpfr_cmp(a, w->radius) <= 0) {
+                inside++;
+                if (!seen[i]) seen[i] = 1, v.in_disc++;
+            }
+        }
+        /* a disc holds exactly the roots of its component: as many as cluster_size (the rows of one
+         * cluster share the disc, so each sees them all) */
+        if (w->status != FIV_ROOT_UNCERTIFIED && inside != w->cluster_size) v.bad_count++;
+        v.ok += w->status == FIV_ROOT_OK;
+        v.cluster += w->status == FIV_ROOT_CLUSTER;
+        v.uncertified += w->status == FIV_ROOT_UNCERTIFIED;
+        if (w->status == FIV_ROOT_CLUSTER && w->cluster_size > v.largest_cluster) v.largest_cluster = w->cluster_size;
+    }
+    free(seen);
+    mpc_clear(d);
+    mpfr_clear(a);
+    return v;
+}
+
+static int solve(fiv_roots_t *res, const fiv_cpoly_t *p, long digits)
+{
+    fiv_fixed_source_t fs;
+    fiv_coef_source_t src;
+    fiv_fixed_source_init(&fs, &src, p, "cluster test");
+    fiv_eval_t ev;
+    fiv_err_t err;
+    fiv_roots_opts_t o;
+    fiv_roots_opts_default(&o);
+    o.digits = digits;
+    int rc = fiv_eval_poly_init(&ev, &src, &err);
+    if (!rc) {
+        rc = fiv_roots_find(res, &ev, &o, &err);
+        fiv_eval_clear(&ev);
+    }
+    if (rc) fprintf(stderr, "solve: %s\n", err.msg);
+    fiv_fixed_source_clear(&fs);
+    return rc;
+}
+
+static void set_root(mpc_t z, const char *re, const char *im)
+{
+    mpc_init2(z, EXACT_PREC);
+    mpfr_set_str(mpc_realref(z), re, 10, MPFR_RNDN);
+    mpfr_set_str(mpc_imagref(z), im, 10, MPFR_RNDN);
+}
+
+/* A k-fold root at c beside three simple roots; real or complex coefficients. */
+static void multiple_root(fiv_test_t *t, long k, int real)
+{
+    long n = k + 3;
+    mpc_t *r = malloc(sizeof(mpc_t) * (size_t)n);
+    for (long i = 0; i < k; i++) set_root(r[i], real ? "0.5" : "0.3", real ? "0" : "0.7");
+    set_root(r[k], "-2", "0");
+    set_root(r[k + 1], real ? "1.5" : "1.5", real ? "1" : "0.25");
+    set_root(r[k + 2], real ? "1.5" : "-0.75", real ? "-1" : "2");
+    fiv_cpoly_t p;
+    poly_of(&p, r, n);
+    fiv_roots_t res;
+    const long digits = 16;
+    if (solve(&res, &p, digits) == 0) {
+        verdict_t v = judge(&res, r, n);
+        FIV_CHECK(t, v.in_disc == n, "%ld-fold (%s): %ld of %ld true roots in a disc", k, real ? "real" : "complex",
+                  v.in_disc, n);
+        FIV_CHECK(t, v.bad_count == 0, "%ld-fold: %ld discs holding other than their count", k, v.bad_count);
+        FIV_CHECK(t, v.uncertified == 0 && v.ok == 3 && v.cluster == k && v.largest_cluster == k,
+                  "%ld-fold (%s): %ld ok, %ld cluster (largest %ld), %ld uncertified", k, real ? "real" : "complex",
+                  v.ok, v.cluster, v.largest_cluster, v.uncertified);
+        long cluster_digits_ok = 1;
+        for (long j = 0; j < res.n; j++)
+            if (res.r[j].status == FIV_ROOT_CLUSTER && res.r[j].digits < (double)digits) cluster_digits_ok = 0;
+        FIV_CHECK(t, cluster_digits_ok, "%ld-fold: the cluster's disc has the digits asked", k);
+        /* about k d log2 10 bits make a k-fold root's disc that small; the restart predicts them: at
+         * most a factor 3 above (doubling to the 4096-bit cap would exceed it for k = 20) */
+        double need = (double)k * (double)digits * 3.3219 + 128;
+        FIV_CHECK(t, (double)res.prec_max <= 3 * need, "%ld-fold: %ld bits used, about %.0f needed", k,
+                  (long)res.prec_max, need);
+        fiv_roots_clear(&res);
+    } else {
+        FIV_CHECK(t, 0, "%ld-fold: solve failed", k);
+    }
+    fiv_cpoly_clear(&p);
+    for (long i = 0; i < n; i++) mpc_clear(r[i]);
+    free(r);
+}
+
+/* Distinct roots closer than the digits asked: separated into ok rows. */
+static void close_roots(fiv_test_t *t, const char *what, const char *const *re, const char *const *im, long n)
+{
+    mpc_t *r = malloc(sizeof(mpc_t) * (size_t)n);
+    for (long i = 0; i < n; i++) set_root(r[i], re[i], im[i]);
+    fiv_cpoly_t p;
+    poly_of(&p, r, n);
+    fiv_roots_t res;
+    if (solve(&res, &p, 16) == 0) {
+        verdict_t v = judge(&res, r, n);
+        FIV_CHECK(t, v.in_disc == n && v.bad_count == 0, "%s: %ld of %ld in discs, %ld bad counts", what, v.in_disc, n,
+                  v.bad_count);
+        FIV_CHECK(t, v.ok == n, "%s: %ld ok rows of %ld (%ld cluster, %ld uncertified)", what, v.ok, n, v.cluster,
+                  v.uncertified);
+        fiv_roots_clear(&res);
+    } else {
+        FIV_CHECK(t, 0, "%s: solve failed", what);
+    }
+    fiv_cpoly_clear(&p);
+    for (long i = 0; i < n; i++) mpc_clear(r[i]);
+    free(r);
+}
+
+/* Mignotte's x^30 - 2 (100 x - 1)^2: two real roots within 1e-30 of each other near 0.01; the truth
+ * from a 120-digit solve of the same polynomial (separated there), every reference root in a disc of
+ * the 16-digit solve and every disc holding its count of them. */
+static void mignotte_pair(fiv_test_t *t)
+{
+    fiv_cpoly_t p;
+    fiv_cpoly_init(&p, 30, 256);
+    for (long k = 0; k <= 30; k++) mpc_set_ui(p.c[k], 0, MPC_RNDNN);
+    mpc_set_si(p.c[0], -2, MPC_RNDNN);
+    mpc_set_si(p.c[1], 400, MPC_RNDNN);
+    mpc_set_si(p.c[2], -20000, MPC_RNDNN);
+    mpc_set_si(p.c[30], 1, MPC_RNDNN);
+    p.is_real = 1;
+    p.coef_relerr = 0;
+    fiv_roots_t ref, res;
+    if (solve(&ref, &p, 120) == 0 && solve(&res, &p, 16) == 0) {
+        long separated = 0;
+        for (long j = 0; j < ref.n; j++) separated += ref.r[j].status == FIV_ROOT_OK;
+        FIV_CHECK(t, separated == 30, "Mignotte: the 120-digit reference separates every root (%ld ok)", separated);
+        mpc_t *r = malloc(sizeof(mpc_t) * 30);
+        for (long j = 0; j < 30; j++) {
+            mpc_init2(r[j], EXACT_PREC);
+            mpc_set(r[j], ref.r[j].z, MPC_RNDNN);
+        }
+        verdict_t v = judge(&res, r, 30);
+        /* the reference's own radius (1e-120 relative) is far below the 16-digit discs: their centres
+         * stand for the truth */
+        FIV_CHECK(t, v.in_disc == 30 && v.bad_count == 0, "Mignotte: %ld of 30 in discs, %ld bad counts", v.in_disc,
+                  v.bad_count);
+        FIV_CHECK(t, v.uncertified == 0, "Mignotte: %ld uncertified", v.uncertified);
+        for (long j = 0; j < 30; j++) mpc_clear(r[j]);
+        free(r);
+        fiv_roots_clear(&ref);
+        fiv_roots_clear(&res);
+    } else {
+        FIV_CHECK(t, 0, "Mignotte: solve failed");
+    }
+    fiv_cpoly_clear(&p);
+}
+
+int main(void)
+{
+    fiv_test_t t;
+    fiv_test_begin(&t, "test_clusters");
+    static const long ks[] = {2, 4, 5, 20};
+    for (size_t q = 0; q < sizeof ks / sizeof *ks; q++) {
+        multiple_root(&t, ks[q], 1);
+        multiple_root(&t, ks[q], 0);
+    }
+    static const char *const re12[] = {"1", "1.000000000001", "1.000000000002", "2"}, *im0[] = {"0", "0", "0", "0"};
+    close_roots(&t, "1, 1 + 1e-12, 1 + 2e-12, 2 (real)", re12, im0, 4);
+    static const char *const re20[] = {"1", "1.00000000000000000001", "3"};
+    close_roots(&t, "1 and 1 + 1e-20 (real)", re20, im0, 3);
+    static const char *const big[] = {"100000000000000000000", "100000000000000000001", "100000000000000000002"};
+    close_roots(&t, "1e20 + {0, 1, 2} (real)", big, im0, 3);
+    static const char *const cre[] = {"1", "1", "2"}, *cim[] = {"1", "1.000000000001", "0.5"};
+    close_roots(&t, "1 + i, 1 + (1 + 1e-12) i (complex)", cre, cim, 3);
+    mignotte_pair(&t);
+    mpfr_free_cache();
+    return fiv_test_end(&t);
+}
