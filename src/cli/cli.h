@@ -6,7 +6,8 @@
 #include "fiv/model.h"
 #include "fiv/roots.h"
 
-/* Exit statuses of CLI.md. */
+/* Exit statuses of CLI.md. 2 also when output could not be written (a full disk, a closed stdout, out
+ * of memory): nothing was, or a message says what; a signal ends a run with 128 + signal. */
 enum { EXIT_CERTIFIED = 0, EXIT_UNCERTIFIED = 1, EXIT_BAD_INPUT = 2 };
 
 /* Models larger than this are refused (E1's degree is 4N + 1; the solver's work grows as its square). */
@@ -61,18 +62,19 @@ typedef struct {
 int cli_print_roots(FILE *out, fiv_roots_t *r, const cli_print_opts_t *o, cli_root_counts_t *counts,
                     int *exit_status);
 
-/* Output held in memory until the command has succeeded, so that a failure leaves no partial output. */
+/* Standard output held in memory until the command has succeeded, so that a failure leaves no partial
+ * output (cli_files.c). Out of memory for it ends the run (interrupt.h). */
 typedef struct {
     char *buf;
     size_t len;
     FILE *f;
+    int error; /* set (an errno value) when what was written into f is not all there: commit refuses */
 } cli_out_t;
 void cli_out_open(cli_out_t *o);
-void cli_out_commit(cli_out_t *o, FILE *dest);  /* writes and frees */
+/* Writes it to standard output and frees it. A failed write is one message in err ("standard output:"
+ * and the OS error; FIV_EINPUT, exit 2), with a regular file cut back to where it ended before. */
+int cli_out_commit(cli_out_t *o, fiv_err_t *err);
 void cli_out_discard(cli_out_t *o);
-
-/* Installs the SIGINT/SIGTERM handler: one line on stderr, exit 128 + signal, nothing partial. */
-void cli_handle_interrupts(void);
 
 int cmd_poly(int argc, char **argv);
 int cmd_roots(int argc, char **argv);

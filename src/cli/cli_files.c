@@ -1,43 +1,81 @@
-/* --out DIR files and gnuplot charts (cli_files.h). */
+/* Standard output held in memory until the command has succeeded, then written with every write
+ * checked (cli.h, cli_files.h). */
 #include <errno.h>
+#include <fcntl.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include "cli.h"
 #include "cli_files.h"
+#include "interrupt.h"
 
-int cli_write_file(const char *dir, const char *name, void (*write)(FILE *f, const void *ctx), const void *ctx,
-                   fiv_err_t *err)
+int cli_write_all(int fd, const void *buf, size_t n)
 {
-    if (mkdir(dir, 0777) && errno != EEXIST)
-        return fiv_err_set(err, FIV_EINPUT, "--out %s: cannot create: %s", dir, strerror(errno));
-    char tmp[4096], fin[4096];
-    if ((size_t)snprintf(fin, sizeof fin, "%s/%s", dir, name) >= sizeof fin ||
-        (size_t)snprintf(tmp, sizeof tmp, "%s/.%s.tmp", dir, name) >= sizeof tmp)
-        return fiv_err_set(err, FIV_EINPUT, "--out %s: path too long", dir);
-    FILE *f = fopen(tmp, "w");
-    if (!f) return fiv_err_set(err, FIV_EINPUT, "--out %s: cannot write %s: %s", dir, name, strerror(errno));
-    write(f, ctx);
-    int bad = ferror(f);
-    if (fclose(f) || bad || rename(tmp, fin)) {
-        remove(tmp);
-        return fiv_err_set(err, FIV_EINPUT, "--out %s: cannot write %s", dir, name);
+    const char *p = buf;
+    while (n > 0) {
+        ssize_t w = write(fd, p, n);
+        if (w < 0 && errno == EINTR) continue;
+        if (w <= 0) return w < 0 ? errno : EIO;
+        p += w;
+        n -= (size_t)w;
     }
+    return 0;
+}
+
+void cli_out_open(cli_out_t *o)
+{
+    o->buf = NULL;
+    o->len = 0;
+    o->error = 0;
+    o->f = open_memstream(&o->buf, &o->len);
+    if (!o->f) cli_guard_fail("out of memory", EXIT_BAD_INPUT);
+}
+
+/* Where standard output ends before fiv writes, when it is a regular file written at its end (fiv
+ * poly > f, >> f): a failed write is undone by cutting the file back there. -1 otherwise. */
+static off_t undo_point(void)
+{
+    struct stat st;
+    if (fstat(STDOUT_FILENO, &st) || !S_ISREG(st.st_mode)) return -1;
+    int fl = fcntl(STDOUT_FILENO, F_GETFL);
+    off_t at = fl >= 0 && (fl & O_APPEND) ? st.st_size : lseek(STDOUT_FILENO, 0, SEEK_CUR);
+    return at == st.st_size ? at : -1; /* written in the middle of a file: nothing to undo safely */
+}
+
+int cli_out_commit(cli_out_t *o, fiv_err_t *err)
+{
+    int e = o->error ? o->error : ferror(o->f) ? ENOMEM : 0; /* a memory stream fails only for want of memory */
+    if (fclose(o->f) && !e) e = ENOMEM;
+    if (!e && fflush(stdout)) e = errno; /* anything stdio holds goes first */
+    if (!e) {
+        off_t start = undo_point();
+        cli_guard_stdout(CLI_STDOUT_WRITING);
+        e = cli_write_all(STDOUT_FILENO, o->buf, o->len);
+        if (e && start >= 0 && ftruncate(STDOUT_FILENO, start) == 0) cli_guard_stdout(CLI_STDOUT_NONE);
+        else cli_guard_stdout(e ? CLI_STDOUT_WRITING : CLI_STDOUT_WRITTEN);
+    }
+    free(o->buf);
+    if (e) return fiv_err_set(err, FIV_EINPUT, "standard output: %s", strerror(e));
     return FIV_OK;
 }
 
-int cli_gnuplot(const char *dir, const char *script, const char *who)
+void cli_out_discard(cli_out_t *o)
 {
-    /* the directory is quoted for the shell: refuse a quote in it rather than mis-quote */
-    if (strchr(dir, '\'') || strchr(script, '\'')) {
-        fprintf(stderr, "%s: --out path contains a quote: charts skipped\n", who);
-        return 0;
+    fclose(o->f);
+    free(o->buf);
+}
+
+int cli_finish(cli_out_t *out, cli_outdir_t *d, fiv_err_t *err)
+{
+    if (d && !cli_outdir_ok(d)) {
+        cli_out_discard(out);
+        return cli_outdir_commit(d, err); /* refuses, and says which file failed */
     }
-    char cmd[8400];
-    snprintf(cmd, sizeof cmd, "command -v gnuplot >/dev/null 2>&1 && gnuplot '%s/%s' 2>/dev/null", dir, script);
-    if (system(cmd) != 0) {
-        fprintf(stderr, "%s: gnuplot not available or failed: charts skipped (data and %s kept)\n", who, script);
-        return 0;
+    if (cli_out_commit(out, err)) {
+        if (d) cli_outdir_abort(d);
+        return FIV_EINPUT;
     }
-    return 1;
+    return d ? cli_outdir_commit(d, err) : FIV_OK;
 }

@@ -207,8 +207,7 @@ int cli_certify_given(const fiv_given_roots_t *gin, const char *poly_path, const
             if ((rc = print_rows(out.f, &c, &g, co->max_digits))) {
                 cli_out_discard(&out);
                 fiv_err_set(err, rc, "out of memory writing %ld rows", c.n_rows);
-            } else {
-                cli_out_commit(&out, stdout);
+            } else if (!(rc = cli_out_commit(&out, err))) {
                 summary(&c, g.n, p.ev_given.what, p.have_exact, co->ok_digits,
                         (double)(clock() - t0) / CLOCKS_PER_SEC);
                 status = c.ok == c.n_rows && c.truth_uncertified == 0 ? EXIT_CERTIFIED : EXIT_UNCERTIFIED;

@@ -1,5 +1,6 @@
 /* fiv locus: root loci as one contact parameter sweeps a range, by certified continuation, with the
  * paper's limits checked (section 3, Figs. 3-5). */
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,35 +11,28 @@
 
 typedef struct {
     const fiv_locus_t *l;
-    const char *dir;
     double fmax;
     char title[512];
 } locus_ctx_t;
 
-static void w_csv(FILE *f, const void *p) { fiv_locus_write_csv(f, ((const locus_ctx_t *)p)->l); }
-static void w_paths(FILE *f, const void *p) { fiv_locus_write_paths(f, ((const locus_ctx_t *)p)->l); }
-static void w_points(FILE *f, const void *p) { fiv_locus_write_points(f, ((const locus_ctx_t *)p)->l); }
-static void w_checks(FILE *f, const void *p) { fiv_locus_write_checks(f, ((const locus_ctx_t *)p)->l); }
-static void w_gp(FILE *f, const void *p)
+static int w_csv(FILE *f, const void *p) { return fiv_locus_write_csv(f, ((const locus_ctx_t *)p)->l); }
+static int w_paths(FILE *f, const void *p) { return fiv_locus_write_paths(f, ((const locus_ctx_t *)p)->l), 0; }
+static int w_points(FILE *f, const void *p) { return fiv_locus_write_points(f, ((const locus_ctx_t *)p)->l), 0; }
+static int w_checks(FILE *f, const void *p) { return fiv_locus_write_checks(f, ((const locus_ctx_t *)p)->l), 0; }
+static int w_gp(FILE *f, const void *p)
 {
     const locus_ctx_t *x = p;
-    fiv_locus_write_gnuplot(f, x->l, x->fmax, x->dir, "locus", x->title);
+    fiv_locus_write_gnuplot(f, x->l, x->fmax, ".", "locus", x->title); /* paths relative to the folder */
+    return 0;
 }
 
-static int write_dir(const locus_ctx_t *x, fiv_err_t *err, int *charts)
+/* The files and the chart; 1 when the chart was drawn. */
+static int write_dir(cli_outdir_t *d, const locus_ctx_t *x)
 {
     static const char *const names[] = {"locus.csv", "locus_paths.csv", "locus_points.csv", "locus_checks.csv", "locus.gp"};
-    void (*const writers[])(FILE *, const void *) = {w_csv, w_paths, w_points, w_checks, w_gp};
-    for (int k = 0; k < 5; k++) {
-        int rc = cli_write_file(x->dir, names[k], writers[k], x, err);
-        if (rc) return rc;
-    }
-    /* the zoom is drawn only when it differs from the full chart: no stale one from an earlier run */
-    char zoom[4096];
-    snprintf(zoom, sizeof zoom, "%s/locus_zoom.png", x->dir);
-    remove(zoom);
-    *charts = cli_gnuplot(x->dir, "locus.gp", "fiv locus");
-    return FIV_OK;
+    int (*const writers[])(FILE *, const void *) = {w_csv, w_paths, w_points, w_checks, w_gp};
+    for (int k = 0; k < 5; k++) cli_outdir_write(d, names[k], writers[k], x);
+    return cli_gnuplot(d, "locus.gp", "fiv locus");
 }
 
 static const char *unit(const char *name)
@@ -98,6 +92,8 @@ int cmd_locus(int argc, char **argv)
     }
     /* kt follows kn (CLI.md: kt defaults to kn) unless --kt fixes it */
     lo.tie_kt = !mo.kt_given;
+    cli_outdir_t od; /* taken first: a second run into the folder is refused before it computes */
+    if (out_dir && cli_outdir_begin(&od, out_dir, &err)) goto bad;
     if (cli_model_build(&m, &mo, &err)) goto bad;
     if (!(fmax_plot > 0)) {
         fmax_plot = 0;
@@ -120,16 +116,11 @@ int cmd_locus(int argc, char **argv)
     char tie[160] = "";
     if (!strcmp(name, "kn"))
         snprintf(tie, sizeof tie, "; %s", l.tie_kt ? "kt = kn at every value (no --kt given)" : "kt fixed by --kt");
-    locus_ctx_t ctx = {&l, out_dir, fmax_plot, ""};
+    locus_ctx_t ctx = {&l, fmax_plot, ""};
     snprintf(ctx.title, sizeof ctx.title, "Root loci of %s as %s goes %g to %g%s%s, %s (mu = %s)", fiv_func_name(mo.f),
              name, sw.lo, sw.hi, unit(name), l.tie_kt ? " (kt = kn)" : "", m.c.mu.d >= 0 ? "clockwise" : "anticlockwise",
              m.c.mu.text);
-    int charts = 0;
-    if (out_dir && write_dir(&ctx, &err, &charts)) {
-        fiv_locus_clear(&l);
-        fiv_model_clear(&m);
-        goto bad;
-    }
+    int charts = out_dir ? write_dir(&od, &ctx) : 0;
     cli_out_t out;
     cli_out_open(&out);
     fprintf(out.f, "# fiv locus: %s = %.10g..%.10g%s, %ld %s values%s\n", name, sw.lo, sw.hi, unit(name), sw.steps,
@@ -142,10 +133,17 @@ int cmd_locus(int argc, char **argv)
     for (long c = 0; c < l.nchecks; c++) {
         fiv_locus_check_describe(line, sizeof line, &l.checks[c]);
         fprintf(out.f, "# check: %s\n", line);
+    }
+    if (fiv_locus_write_csv(out.f, &l)) out.error = ENOMEM;
+    if (cli_finish(&out, out_dir ? &od : NULL, &err)) {
+        fiv_locus_clear(&l);
+        fiv_model_clear(&m);
+        goto bad;
+    }
+    for (long c = 0; c < l.nchecks; c++) { /* after the output: a failure to write it is one line */
+        fiv_locus_check_describe(line, sizeof line, &l.checks[c]);
         fprintf(stderr, "fiv locus: check: %s\n", line);
     }
-    fiv_locus_write_csv(out.f, &l);
-    cli_out_commit(&out, stdout);
     fprintf(stderr,
             "fiv locus: %ld values x %ld roots of p_%s, %ld solves, %ld ambiguous steps, %ld uncertified, "
             "%ld of %ld checks failed%s%s; %.2f s\n",

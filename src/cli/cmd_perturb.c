@@ -1,13 +1,11 @@
 /* fiv perturb: numerical against physical sensitivity, root by root (the paper's Fig. 17). */
-#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <time.h>
-#include <unistd.h>
 
 #include "cli.h"
+#include "cli_files.h"
 #include "fiv/decimal.h"
 #include "fiv/perturb.h"
 
@@ -116,27 +114,27 @@ static void write_plot_script(FILE *g, const fiv_perturb_t *r, const char *dir)
     }
 }
 
-static int write_out_dir(const char *dir, const fiv_perturb_t *r, int have_phys, fiv_err_t *err)
+typedef struct {
+    const fiv_perturb_t *r;
+    int have_phys;
+} table_ctx_t;
+
+static int w_table(FILE *f, const void *p)
 {
-    if (mkdir(dir, 0777) && errno != EEXIST)
-        return fiv_err_set(err, FIV_EINPUT, "--out %s: cannot create: %s", dir, strerror(errno));
-    const char *names[] = {"roots.csv", "clouds.csv", "clouds.gp"};
-    for (int k = 0; k < 3; k++) { /* each written to a temporary name, then renamed: no partial files */
-        char tmp[4096], fin[4096];
-        snprintf(fin, sizeof fin, "%s/%s", dir, names[k]);
-        snprintf(tmp, sizeof tmp, "%s/.%s.tmp", dir, names[k]);
-        FILE *f = fopen(tmp, "w");
-        if (!f) return fiv_err_set(err, FIV_EINPUT, "--out %s: cannot write %s: %s", dir, names[k], strerror(errno));
-        if (k == 0) write_table(f, r, have_phys);
-        else if (k == 1) write_clouds(f, r);
-        else write_plot_script(f, r, dir);
-        if (fclose(f) || rename(tmp, fin))
-            return fiv_err_set(err, FIV_EINPUT, "--out %s: cannot write %s", dir, names[k]);
-    }
-    char cmd[8400];
-    snprintf(cmd, sizeof cmd, "command -v gnuplot >/dev/null 2>&1 && gnuplot '%s/clouds.gp' 2>/dev/null", dir);
-    if (system(cmd) != 0) fprintf(stderr, "fiv perturb: gnuplot not available or failed: charts skipped\n");
-    return FIV_OK;
+    const table_ctx_t *x = p;
+    return write_table(f, x->r, x->have_phys);
+}
+static int w_clouds(FILE *f, const void *p) { return write_clouds(f, ((const table_ctx_t *)p)->r), 0; }
+static int w_script(FILE *f, const void *p) { return write_plot_script(f, ((const table_ctx_t *)p)->r, "."), 0; }
+
+/* roots.csv, clouds.csv and clouds.gp (its paths relative to the folder), and the charts. */
+static void write_out_dir(cli_outdir_t *d, const fiv_perturb_t *r, int have_phys)
+{
+    table_ctx_t x = {r, have_phys};
+    cli_outdir_write(d, "roots.csv", w_table, &x);
+    cli_outdir_write(d, "clouds.csv", w_clouds, &x);
+    cli_outdir_write(d, "clouds.gp", w_script, &x);
+    cli_gnuplot(d, "clouds.gp", "fiv perturb");
 }
 
 int cmd_perturb(int argc, char **argv)
@@ -195,6 +193,8 @@ int cmd_perturb(int argc, char **argv)
             goto bad;
         }
     }
+    cli_outdir_t od; /* taken first: a second run into the folder is refused before it computes */
+    if (out_dir && cli_outdir_begin(&od, out_dir, &err)) goto bad;
     fiv_model_t m;
     if (cli_model_build(&m, &mo, &err)) goto bad;
     if (po.nvary == 0 && !no_physical) { /* the paper's range: |mu| from 0.4 to 0.6 around 0.5 */
@@ -214,11 +214,7 @@ int cmd_perturb(int argc, char **argv)
         fiv_model_clear(&m);
         goto bad;
     }
-    if (out_dir && write_out_dir(out_dir, &r, po.nvary > 0, &err)) {
-        fiv_perturb_clear(&r);
-        fiv_model_clear(&m);
-        goto bad;
-    }
+    if (out_dir) write_out_dir(&od, &r, po.nvary > 0);
     cli_out_t out;
     cli_out_open(&out);
     if (write_table(out.f, &r, po.nvary > 0)) {
@@ -228,7 +224,11 @@ int cmd_perturb(int argc, char **argv)
         fiv_model_clear(&m);
         goto bad;
     }
-    cli_out_commit(&out, stdout);
+    if (cli_finish(&out, out_dir ? &od : NULL, &err)) {
+        fiv_perturb_clear(&r);
+        fiv_model_clear(&m);
+        goto bad;
+    }
     long limited = 0, cls[3] = {0, 0, 0};
     for (long i = 0; i < r.n; i++) {
         limited += !strcmp(verdict(r.spread[0][i], r.spread[1][i], po.nvary > 0), "numerically-limited");

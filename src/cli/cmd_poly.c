@@ -149,7 +149,7 @@ int cmd_poly(int argc, char **argv)
         cli_out_discard(&out);
         goto bad;
     }
-    cli_out_commit(&out, stdout);
+    if (cli_out_commit(&out, &err)) goto bad;
     return EXIT_CERTIFIED;
 bad:
     fprintf(stderr, "fiv poly: %s\n", err.msg);

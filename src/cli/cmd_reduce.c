@@ -1,5 +1,6 @@
 /* fiv reduce: automatic mode selection at a frequency of interest (the paper's section 7), the local
  * model it gives against the global one, and the selection scanned over frequency (Fig. 20). */
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -117,17 +118,19 @@ typedef struct {
     const fiv_compare_t *c;
 } freq_ctx_t;
 
-static void w_ranking(FILE *f, const void *p)
+static int w_ranking(FILE *f, const void *p)
 {
     const freq_ctx_t *x = p;
     fiv_selection_write_ranking(f, x->s, x->m);
+    return 0;
 }
-static void w_modes(FILE *f, const void *p)
+static int w_modes(FILE *f, const void *p)
 {
     const freq_ctx_t *x = p;
     fiv_selection_write_modes(f, x->s, x->m);
+    return 0;
 }
-static void w_compare(FILE *f, const void *p) { fiv_compare_write(f, ((const freq_ctx_t *)p)->c); }
+static int w_compare(FILE *f, const void *p) { return fiv_compare_write(f, ((const freq_ctx_t *)p)->c); }
 
 /* Largest distance from a root in the band to the nearest root of the other model. */
 static double worst_distance(const fiv_compare_t *c, long *in_local, long *in_global)
@@ -147,7 +150,7 @@ static double worst_distance(const fiv_compare_t *c, long *in_local, long *in_gl
     return worst;
 }
 
-static int run_freq(const reduce_args_t *a, const fiv_model_t *m, fiv_err_t *err)
+static int run_freq(const reduce_args_t *a, const fiv_model_t *m, cli_outdir_t *od, fiv_err_t *err)
 {
     double t0 = now();
     fiv_selection_t s;
@@ -169,11 +172,10 @@ static int run_freq(const reduce_args_t *a, const fiv_model_t *m, fiv_err_t *err
         if (rc) goto done_sel;
     }
     freq_ctx_t ctx = {&s, m, &c};
-    if (a->out_dir) {
-        if ((rc = cli_write_file(a->out_dir, "ranking.csv", w_ranking, &ctx, err)) ||
-            (rc = cli_write_file(a->out_dir, "modes.csv", w_modes, &ctx, err)) ||
-            (!a->no_roots && (rc = cli_write_file(a->out_dir, "compare.csv", w_compare, &ctx, err))))
-            goto done;
+    if (od) {
+        cli_outdir_write(od, "ranking.csv", w_ranking, &ctx);
+        cli_outdir_write(od, "modes.csv", w_modes, &ctx);
+        if (!a->no_roots) cli_outdir_write(od, "compare.csv", w_compare, &ctx);
     }
     cli_out_t out;
     cli_out_open(&out);
@@ -200,9 +202,9 @@ static int run_freq(const reduce_args_t *a, const fiv_model_t *m, fiv_err_t *err
                 a->validity_band ? "the band around the frequency of interest (--validity band)"
                                  : "the local model's lowest to highest mode frequency (the paper's, section 4.1)",
                 in_l, in_g, worst, unc);
-        fiv_compare_write(out.f, &c);
+        if (fiv_compare_write(out.f, &c)) out.error = ENOMEM;
     }
-    cli_out_commit(&out, stdout);
+    if ((rc = cli_finish(&out, od, err))) goto done;
     fprintf(stderr, "fiv reduce: %.10g Hz %s (mu = %s): selected %s (%ld of %zu modes)", a->freq, direction(m),
             m->c.mu.text, names, s.n_selected, m->table.n);
     if (!a->no_roots)
@@ -222,45 +224,44 @@ done_sel:
 typedef struct {
     const fiv_scan_t *sc;
     const fiv_model_t *m;
-    const char *dir;
     char title[512];
 } scan_ctx_t;
 
-static void w_scan(FILE *f, const void *p)
+static int w_scan(FILE *f, const void *p)
 {
     const scan_ctx_t *x = p;
     fiv_scan_write_csv(f, x->sc, x->m);
+    return 0;
 }
-static void w_marks(FILE *f, const void *p)
+static int w_marks(FILE *f, const void *p)
 {
     const scan_ctx_t *x = p;
     fiv_scan_write_marks(f, x->sc, x->m);
+    return 0;
 }
-static void w_gp(FILE *f, const void *p)
+static int w_gp(FILE *f, const void *p)
 {
     const scan_ctx_t *x = p;
-    fiv_scan_write_gnuplot(f, x->sc, x->m, x->dir, "scan", x->title);
+    fiv_scan_write_gnuplot(f, x->sc, x->m, ".", "scan", x->title); /* paths relative to the folder */
+    return 0;
 }
 
-static int run_scan(const reduce_args_t *a, const fiv_model_t *m, fiv_err_t *err)
+static int run_scan(const reduce_args_t *a, const fiv_model_t *m, cli_outdir_t *od, fiv_err_t *err)
 {
     double t0 = now();
     fiv_scan_t sc;
     int rc = fiv_reduce_scan(&sc, m, a->lo, a->hi, a->step, &a->ro, err);
     if (rc) return rc;
-    scan_ctx_t ctx = {&sc, m, a->out_dir, ""};
+    scan_ctx_t ctx = {&sc, m, ""};
     snprintf(ctx.title, sizeof ctx.title,
              "Selected modes against frequency of interest, %s (mu = %s): top %ld of S_%s at %ld samples over +-%g%%",
              direction(m), m->c.mu.text, a->ro.top, fiv_measure_name(a->ro.measure), a->ro.samples, 100 * a->ro.band);
     int charts = 0;
-    if (a->out_dir) {
-        if ((rc = cli_write_file(a->out_dir, "scan.csv", w_scan, &ctx, err)) ||
-            (rc = cli_write_file(a->out_dir, "scan_marks.csv", w_marks, &ctx, err)) ||
-            (rc = cli_write_file(a->out_dir, "scan.gp", w_gp, &ctx, err))) {
-            fiv_scan_clear(&sc);
-            return rc;
-        }
-        charts = cli_gnuplot(a->out_dir, "scan.gp", "fiv reduce");
+    if (od) {
+        cli_outdir_write(od, "scan.csv", w_scan, &ctx);
+        cli_outdir_write(od, "scan_marks.csv", w_marks, &ctx);
+        cli_outdir_write(od, "scan.gp", w_gp, &ctx);
+        charts = cli_gnuplot(od, "scan.gp", "fiv reduce");
     }
     cli_out_t out;
     cli_out_open(&out);
@@ -269,7 +270,10 @@ static int run_scan(const reduce_args_t *a, const fiv_model_t *m, fiv_err_t *err
     fprintf(out.f, "# significance %s S = %s; %ld samples over f (1 +- %g); top %ld at each; selected = union\n",
             fiv_measure_name(a->ro.measure), fiv_measure_formula(a->ro.measure), a->ro.samples, a->ro.band, a->ro.top);
     fiv_scan_write_csv(out.f, &sc, m);
-    cli_out_commit(&out, stdout);
+    if ((rc = cli_finish(&out, od, err))) {
+        fiv_scan_clear(&sc);
+        return rc;
+    }
     fprintf(stderr, "fiv reduce: scan of %ld frequencies, %s%s%s; %.3f s\n", sc.n_freq, direction(m),
             a->out_dir ? (charts ? "; chart " : "; data in ") : "", a->out_dir ? a->out_dir : "", now() - t0);
     if (a->out_dir && charts) fprintf(stderr, "fiv reduce: wrote %s/scan.png and %s/scan.svg\n", a->out_dir, a->out_dir);
@@ -282,8 +286,12 @@ int cmd_reduce(int argc, char **argv)
     reduce_args_t a;
     fiv_err_t err;
     fiv_model_t m;
-    if (parse_args(&a, argc, argv, &err) || cli_model_build(&m, &a.mo, &err)) goto bad;
-    int rc = a.have_scan ? run_scan(&a, &m, &err) : run_freq(&a, &m, &err);
+    cli_outdir_t od; /* taken first: a second run into the folder is refused before it computes */
+    if (parse_args(&a, argc, argv, &err) || (a.out_dir && cli_outdir_begin(&od, a.out_dir, &err)) ||
+        cli_model_build(&m, &a.mo, &err))
+        goto bad;
+    cli_outdir_t *d = a.out_dir ? &od : NULL;
+    int rc = a.have_scan ? run_scan(&a, &m, d, &err) : run_freq(&a, &m, d, &err);
     fiv_model_clear(&m);
     if (rc == -1) return EXIT_UNCERTIFIED;
     if (rc) goto bad;

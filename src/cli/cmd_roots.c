@@ -189,8 +189,7 @@ int cmd_roots(int argc, char **argv)
         if (rc) {
             cli_out_discard(&out);
             fiv_err_set(&err, rc, "out of memory writing %ld roots", res.n);
-        } else {
-            cli_out_commit(&out, stdout);
+        } else if (!(rc = cli_out_commit(&out, &err))) {
             fprintf(stderr, "fiv roots: %ld roots of %s (method %s); %ld ok, %ld cluster, %ld uncertified "
                             "at %ld digits; %ld unstable, %ld marginal, %ld stable (from the printed discs",
                     res.n, ev.what, method_label ? method_label : method_name[method], k.ok, k.cluster,

@@ -4,9 +4,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <time.h>
-#include <unistd.h>
 
 #include "cli.h"
 #include "fiv/decimal.h"
@@ -31,20 +29,11 @@ static void figure(study_t *s, const plot_t *p, const plot_series_t *ser, int ns
     if (s->charts && plot_chart(p, ser, nser)) {
         s->nfig++;
         fprintf(s->report, "\n![%s](%s.png)\n\n*%s* ([SVG](%s.svg); data:", caption, p->name, caption, p->name);
-        for (int k = 0; k < nser; k++) fprintf(s->report, " [%s](%s)", ser[k].csv + strlen(s->dir) + 1, ser[k].csv + strlen(s->dir) + 1);
+        for (int k = 0; k < nser; k++) fprintf(s->report, " [%s](%s)", ser[k].csv, ser[k].csv);
         fprintf(s->report, ")\n");
     } else {
         fprintf(s->report, "\n*%s*: chart skipped (gnuplot not available); the data are in the CSV files.\n", caption);
     }
-}
-
-static char *path(const study_t *s, const char *name)
-{
-    static _Thread_local char buf[8][4096]; /* a few paths alive at once within one call */
-    static _Thread_local int k;
-    k = (k + 1) % 8;
-    snprintf(buf[k], sizeof buf[k], "%s/%s", s->dir, name);
-    return buf[k];
 }
 
 /* ---- Fig. 2: nominal roots of the two modelling assumptions ---- */
@@ -87,21 +76,22 @@ static void part_nominal(study_t *s)
         snprintf(f_cw, sizeof f_cw, "fig02_%s_cw_roots.csv", cases[c].name);
         snprintf(f_acw, sizeof f_acw, "fig02_%s_acw_roots.csv", cases[c].name);
         snprintf(stem, sizeof stem, "fig02_%s", cases[c].name);
-        plot_t p = {s->dir, stem, "", "frequency (Hz)", "growth rate Re s (1/s)",
+        plot_t p = {s->out, stem, "", "frequency (Hz)", "growth rate Re s (1/s)",
                     cases[c].fmax < 1e9 ? "[0:5000]" : "[0:13000]", NULL, {0}, 0, NULL};
         char title[128];
         snprintf(title, sizeof title, "Roots of p_%s, clockwise and anticlockwise (certified)", cases[c].name);
         p.title = title;
-        plot_series_t ser[3] = {{path(s, f_poles), "1:2", "points pt 6 ps 1.6 lc rgb '#808080'", "uncoupled poles"},
-                                {path(s, f_cw), "1:2", "points pt 2 ps 1.2 lc rgb '#d02020'", "clockwise (mu = +0.5)"},
-                                {path(s, f_acw), "1:2", "points pt 1 ps 1.2 lc rgb '#3060c0'", "anticlockwise (mu = -0.5)"}};
+        plot_series_t ser[3] = {{f_poles, "1:2", "points pt 6 ps 1.6 lc rgb '#808080'", "uncoupled poles"},
+                                {f_cw, "1:2", "points pt 2 ps 1.2 lc rgb '#d02020'", "clockwise (mu = +0.5)"},
+                                {f_acw, "1:2", "points pt 1 ps 1.2 lc rgb '#3060c0'", "anticlockwise (mu = -0.5)"}};
         figure(s, &p, ser, 3, title);
     }
 }
 
-/* Clouds of a model under mu over |0.4, 0.6| and f.MODE over +-10%, written as freq,growth points. */
-static long clouds_csv(const study_t *s, const char *file, const fiv_model_t *m, fiv_func_t f, const char *fmode,
-                       double fmin, double fmax)
+/* Clouds of a model under mu over |0.4, 0.6| and f.MODE over +-10%, written as freq,growth points: to
+ * the new file `file` with its header, or appended to `into`. */
+static long clouds_csv(const study_t *s, const char *file, FILE *into, const fiv_model_t *m, fiv_func_t f,
+                       const char *fmode, double fmin, double fmax)
 {
     fiv_perturb_opts_t o;
     fiv_perturb_opts_default(&o);
@@ -121,10 +111,10 @@ static long clouds_csv(const study_t *s, const char *file, const fiv_model_t *m,
     fiv_perturb_t r;
     fiv_err_t err;
     if (fiv_perturb_run(&r, m, f, &o, &err)) return -1;
-    FILE *out = fopen(path(s, file), "w");
+    FILE *out = into ? into : cli_outdir_open(s->out, file);
     long k = 0;
     if (out) {
-        fputs("freq_hz,growth\n", out);
+        if (!into) fputs("freq_hz,growth\n", out);
         for (long t = 0; t < r.members[FIV_CLOUD_PHYSICAL]; t++)
             for (long i = 0; i < r.n; i++) {
                 double complex z = r.cloud[FIV_CLOUD_PHYSICAL][t * r.n + i];
@@ -133,7 +123,7 @@ static long clouds_csv(const study_t *s, const char *file, const fiv_model_t *m,
                 fprintf(out, "%.10g,%.10g\n", fq, creal(z));
                 k++;
             }
-        fclose(out);
+        if (!into) fclose(out);
     }
     fiv_perturb_clear(&r);
     return k;
@@ -156,7 +146,7 @@ static void part_local_global(study_t *s)
         if (study_model(&g, s, NULL, INFINITY, dirs[d], "inf", "0", "0.005", &err)) continue;
         char gfile[64];
         snprintf(gfile, sizeof gfile, "local_global_%s.csv", dn[d]);
-        clouds_csv(s, gfile, &g, FIV_FUNC_D, "pin3", 0, 20000);
+        clouds_csv(s, gfile, NULL, &g, FIV_FUNC_D, "pin3", 0, 20000);
         for (size_t l = 0; l < sizeof locals / sizeof *locals; l++) {
             fiv_model_t m;
             if (study_model(&m, s, locals[l], INFINITY, dirs[d], "inf", "0", "0.005", &err)) continue;
@@ -164,14 +154,14 @@ static void part_local_global(study_t *s)
             char lfile[96], stem[96], title[160], xr[64];
             snprintf(lfile, sizeof lfile, "local_%zu_%s.csv", l, dn[d]);
             snprintf(stem, sizeof stem, "fig_local_%zu_%s", l, dn[d]);
-            long k = clouds_csv(s, lfile, &m, FIV_FUNC_D, "pin3", 0, 20000);
+            long k = clouds_csv(s, lfile, NULL, &m, FIV_FUNC_D, "pin3", 0, 20000);
             snprintf(title, sizeof title, "Local model %s against the global model, %s", locals[l],
                      d ? "anticlockwise" : "clockwise");
             double w = hi - lo;
             snprintf(xr, sizeof xr, "[%.0f:%.0f]", fmax(0, lo - 0.4 * w - 300), hi + 0.4 * w + 300);
-            plot_t p = {s->dir, stem, title, "frequency (Hz)", "growth rate Re s (1/s)", xr, NULL, {lo, hi}, 2, NULL};
-            plot_series_t ser[2] = {{path(s, gfile), "1:2", "points pt 6 ps 0.9 lc rgb '#808080'", "global (16 modes)"},
-                                    {path(s, lfile), "1:2", "points pt 7 ps 0.5 lc rgb '#d02020'", "local"}};
+            plot_t p = {s->out, stem, title, "frequency (Hz)", "growth rate Re s (1/s)", xr, NULL, {lo, hi}, 2, NULL};
+            plot_series_t ser[2] = {{gfile, "1:2", "points pt 6 ps 0.9 lc rgb '#808080'", "global (16 modes)"},
+                                    {lfile, "1:2", "points pt 7 ps 0.5 lc rgb '#d02020'", "local"}};
             if (k >= 0) figure(s, &p, ser, 2, title);
             fiv_model_clear(&m);
         }
@@ -194,7 +184,7 @@ static void part_consecutive(study_t *s)
         char all[64], gfile[64];
         snprintf(all, sizeof all, "consecutive_%s.csv", dn[d]);
         snprintf(gfile, sizeof gfile, "local_global_%s.csv", dn[d]);
-        FILE *out = fopen(path(s, all), "w");
+        FILE *out = cli_outdir_open(s->out, all);
         if (!out) continue;
         fputs("freq_hz,growth\n", out);
         for (size_t j = 0; j + 2 < s->table.n; j++) {
@@ -206,17 +196,7 @@ static void part_consecutive(study_t *s)
                 if (tm[q].sub == FIV_DISC) { disc = tm[q].name; break; }
             fiv_model_t m;
             if (study_model(&m, s, modes, INFINITY, dirs[d], "inf", "0", "0.005", &err)) continue;
-            char tmp[64];
-            snprintf(tmp, sizeof tmp, ".consecutive_tmp.csv");
-            clouds_csv(s, tmp, &m, FIV_FUNC_D, disc, m.table.modes[0].f_hz.d, m.table.modes[2].f_hz.d);
-            FILE *in = fopen(path(s, tmp), "r");
-            char line[256];
-            if (in) {
-                if (fgets(line, sizeof line, in))
-                    while (fgets(line, sizeof line, in)) fputs(line, out);
-                fclose(in);
-            }
-            remove(path(s, tmp));
+            clouds_csv(s, NULL, out, &m, FIV_FUNC_D, disc, m.table.modes[0].f_hz.d, m.table.modes[2].f_hz.d);
             fiv_model_clear(&m);
         }
         fclose(out);
@@ -224,9 +204,9 @@ static void part_consecutive(study_t *s)
         snprintf(stem, sizeof stem, "fig15_consecutive_%s", dn[d]);
         snprintf(title, sizeof title, "Consecutive three-mode models against the global model, %s",
                  d ? "anticlockwise" : "clockwise");
-        plot_t p = {s->dir, stem, title, "frequency (Hz)", "growth rate Re s (1/s)", "[0:13000]", "[-1000:1000]", {0}, 0, NULL};
-        plot_series_t ser[2] = {{path(s, gfile), "1:2", "points pt 6 ps 0.9 lc rgb '#808080'", "global (16 modes)"},
-                                {path(s, all), "1:2", "points pt 7 ps 0.5 lc rgb '#d02020'", "consecutive three-mode models"}};
+        plot_t p = {s->out, stem, title, "frequency (Hz)", "growth rate Re s (1/s)", "[0:13000]", "[-1000:1000]", {0}, 0, NULL};
+        plot_series_t ser[2] = {{gfile, "1:2", "points pt 6 ps 0.9 lc rgb '#808080'", "global (16 modes)"},
+                                {all, "1:2", "points pt 7 ps 0.5 lc rgb '#d02020'", "consecutive three-mode models"}};
         figure(s, &p, ser, 2, title);
     }
 }
@@ -261,7 +241,7 @@ static void part_fig17(study_t *s)
         snprintf(nf, sizeof nf, "fig17_%s_numerical.csv", dn[d]);
         snprintf(pf, sizeof pf, "fig17_%s_physical.csv", dn[d]);
         snprintf(rf, sizeof rf, "fig17_%s_roots.csv", dn[d]);
-        FILE *fn = fopen(path(s, nf), "w"), *fp = fopen(path(s, pf), "w"), *fr = fopen(path(s, rf), "w");
+        FILE *fn = cli_outdir_open(s->out, nf), *fp = cli_outdir_open(s->out, pf), *fr = cli_outdir_open(s->out, rf);
         long limited = 0, mono_bad = 0, modal_min_pos = 0;
         double modal_min = INFINITY, kmax = 0, kmodal_max = 0;
         for (long i = 0; i < r.n; i++) kmax = fmax(kmax, r.kappa[i]), kmodal_max = fmax(kmodal_max, r.kappa_modal[i]);
@@ -288,6 +268,7 @@ static void part_fig17(study_t *s)
                     fprintf(fr, "%s,%s,%.3e,%.3e,%s,%.1f,%.1f,%s,%s\n", dd.freq, dd.re, num, phys, v,
                             r.digits_monomial_double[i], r.digits_modal_double[i], dd.radius,
                             fiv_stability_name(dd.stability));
+                else cli_outdir_fail(s->out, rf, ENOMEM); /* a row left out: the file is not all there */
                 fiv_decimal_disc_clear(&dd);
             }
         }
@@ -307,10 +288,10 @@ static void part_fig17(study_t *s)
         snprintf(stem, sizeof stem, "fig17_%s", dn[d]);
         snprintf(title, sizeof title, "p_E1 %s: coefficient noise at 2^-53 (red) against |mu| 0.4..0.6 (blue)",
                  d ? "anticlockwise" : "clockwise");
-        plot_t p = {s->dir, stem, title, "frequency (Hz)", "growth rate Re s (1/s)", "[0:13000]", "[-800:50]", {0}, 0, NULL};
-        plot_series_t ser[3] = {{path(s, pf), "1:2", "points pt 7 ps 0.4 lc rgb '#3060c0'", "physical (mu)"},
-                                {path(s, nf), "1:2", "points pt 7 ps 0.4 lc rgb '#d02020'", "numerical (coefficients x (1 + 2^-53))"},
-                                {path(s, rf), "1:2", "points pt 6 ps 1.3 lc rgb 'black'", "nominal (certified)"}};
+        plot_t p = {s->out, stem, title, "frequency (Hz)", "growth rate Re s (1/s)", "[0:13000]", "[-800:50]", {0}, 0, NULL};
+        plot_series_t ser[3] = {{pf, "1:2", "points pt 7 ps 0.4 lc rgb '#3060c0'", "physical (mu)"},
+                                {nf, "1:2", "points pt 7 ps 0.4 lc rgb '#d02020'", "numerical (coefficients x (1 + 2^-53))"},
+                                {rf, "1:2", "points pt 6 ps 1.3 lc rgb 'black'", "nominal (certified)"}};
         figure(s, &p, ser, 3, title);
         if (d == 0) {
             char found[400];
@@ -457,24 +438,18 @@ int cmd_study(int argc, char **argv)
             goto bad;
         }
     }
-    if (mkdir(dir, 0777) && errno != EEXIST) {
-        fiv_err_set(&err, FIV_EINPUT, "--out %s: cannot create: %s", dir, strerror(errno));
-        goto bad;
-    }
     study_t s;
     memset(&s, 0, sizeof s);
-    s.dir = dir;
     if (fiv_table_default(&s.table, &err)) goto bad;
-    s.charts = plot_available();
-    char tmp[4096], fin[4096];
-    snprintf(tmp, sizeof tmp, "%s/.report.md.tmp", dir);
-    snprintf(fin, sizeof fin, "%s/report.md", dir);
-    s.report = fopen(tmp, "w");
-    if (!s.report) {
-        fiv_err_set(&err, FIV_EINPUT, "--out %s: cannot write the report: %s", dir, strerror(errno));
+    cli_outdir_t od;
+    if (cli_outdir_begin(&od, dir, &err)) {
         fiv_table_clear(&s.table);
         goto bad;
     }
+    s.out = &od;
+    s.charts = plot_available();
+    s.report = cli_outdir_open(&od, "report.md");
+    if (!s.report) goto failed;
     fprintf(s.report, "# fiv study: Butlin & Woodhouse's pin-on-disc model, with certified roots\n\n"
                       "Model: Table 1 (16 modes, 20 Hz .. 12.4 kHz, compiled into fiv from "
                       "data/butlin_woodhouse_table1.csv), s = i omega, growth = Re s (> 0 unstable), frequency = Im s / 2 pi. "
@@ -489,7 +464,7 @@ int cmd_study(int argc, char **argv)
     double times[16];
     for (size_t k = 0; k < sizeof parts / sizeof *parts; k++) {
         double t0 = now();
-        parts[k].run(&s);
+        if (cli_outdir_ok(&od)) parts[k].run(&s); /* after a write failed, nothing more is computed */
         times[k] = now() - t0;
     }
     fprintf(s.report, "\n## The paper's claims\n\n| claim | the paper | fiv finds | |\n|---|---|---|---|\n");
@@ -497,13 +472,11 @@ int cmd_study(int argc, char **argv)
     fprintf(s.report, "\n## Time taken\n\n| part | seconds |\n|---|---|\n");
     for (size_t k = 0; k < sizeof parts / sizeof *parts; k++) fprintf(s.report, "| %s | %.1f |\n", parts[k].name, times[k]);
     fprintf(s.report, "\n%ld charts.\n", s.nfig);
-    fclose(s.report);
+    fclose(s.report); /* a failure is kept in od */
+failed:
     fiv_table_clear(&s.table);
-    if (rename(tmp, fin)) {
-        fiv_err_set(&err, FIV_EINPUT, "--out %s: cannot write report.md", dir);
-        goto bad;
-    }
-    fprintf(stderr, "fiv study: wrote %s with %ld charts\n", fin, s.nfig);
+    if (cli_outdir_commit(&od, &err)) goto bad;
+    fprintf(stderr, "fiv study: wrote %s/report.md with %ld charts\n", od.final, s.nfig);
     return EXIT_CERTIFIED;
 bad:
     fprintf(stderr, "fiv study: %s\n", err.msg);

@@ -1,9 +1,36 @@
 /* fiv: certified roots of the characteristic polynomials of friction-coupled systems. */
+#include <gmp.h>
 #include <mpfr.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
+#include "interrupt.h"
+
+/* GMP (and MPFR and MPC through it) aborts when an allocation fails; these end the run instead with one
+ * line, its temporary folder removed (interrupt.h). The program's, not the library's: a library must
+ * not decide how a process ends. */
+static void *mp_alloc(size_t n)
+{
+    void *p = malloc(n);
+    if (!p) cli_guard_fail("out of memory", EXIT_BAD_INPUT);
+    return p;
+}
+
+static void *mp_realloc(void *p, size_t old, size_t n)
+{
+    (void)old;
+    void *q = realloc(p, n);
+    if (!q) cli_guard_fail("out of memory", EXIT_BAD_INPUT);
+    return q;
+}
+
+static void mp_free(void *p, size_t n)
+{
+    (void)n;
+    free(p);
+}
 
 static void usage(FILE *out)
 {
@@ -39,10 +66,8 @@ static int refuse_repeated(int argc, char **argv)
     return 0;
 }
 
-int main(int argc, char **argv)
+static int run(int argc, char **argv)
 {
-    int rc;
-    cli_handle_interrupts();
     if (argc < 2) {
         fputs("fiv: no command given (expected poly or roots; fiv --help for usage)\n", stderr);
         return EXIT_BAD_INPUT;
@@ -52,17 +77,29 @@ int main(int argc, char **argv)
         {"reduce", cmd_reduce},   {"locus", cmd_locus}, {"study", cmd_study}};
     size_t k, count = sizeof commands / sizeof *commands;
     for (k = 0; k < count && strcmp(argv[1], commands[k].name); k++) continue;
-    if (k < count) rc = refuse_repeated(argc, argv) ? EXIT_BAD_INPUT : commands[k].run(argc - 1, argv + 1);
-    else if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
-        usage(stdout);
-        rc = 0;
-    } else {
-        fiv_err_t e; /* one line whatever argv[1] holds */
-        fiv_err_set(&e, FIV_EINPUT, "fiv: unknown command '%.40s' (expected poly, roots, certify, perturb, reduce, locus or study)",
-                    argv[1]);
-        fprintf(stderr, "%s\n", e.msg);
-        rc = EXIT_BAD_INPUT;
+    if (k < count) return refuse_repeated(argc, argv) ? EXIT_BAD_INPUT : commands[k].run(argc - 1, argv + 1);
+    fiv_err_t e;
+    if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
+        cli_out_t out;
+        cli_out_open(&out);
+        usage(out.f);
+        if (!cli_out_commit(&out, &e)) return 0;
+        fprintf(stderr, "fiv: %s\n", e.msg);
+        return EXIT_BAD_INPUT;
     }
+    /* one line whatever argv[1] holds */
+    fiv_err_set(&e, FIV_EINPUT, "fiv: unknown command '%.40s' (expected poly, roots, certify, perturb, reduce, locus or study)",
+                argv[1]);
+    fprintf(stderr, "%s\n", e.msg);
+    return EXIT_BAD_INPUT;
+}
+
+int main(int argc, char **argv)
+{
+    cli_guard_install();
+    mp_set_memory_functions(mp_alloc, mp_realloc, mp_free);
+    int rc = run(argc, argv);
+    cli_guard_cleanup(); /* whatever a failed command left registered: its temporary folder, its lock */
     mpfr_free_cache();
     return rc;
 }

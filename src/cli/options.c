@@ -122,24 +122,3 @@ void cli_model_describe(FILE *out, const char *prefix, const fiv_model_t *m, con
             m->c.kn.text, m->c.kt.text, m->c.epsN0.text, m->c.zeta.text,
             own_zeta ? "; the table's zeta column overrides it where given" : "");
 }
-
-void cli_out_open(cli_out_t *o)
-{
-    o->buf = NULL;
-    o->len = 0;
-    o->f = open_memstream(&o->buf, &o->len);
-}
-
-void cli_out_commit(cli_out_t *o, FILE *dest)
-{
-    fclose(o->f);
-    fwrite(o->buf, 1, o->len, dest);
-    fflush(dest);
-    free(o->buf);
-}
-
-void cli_out_discard(cli_out_t *o)
-{
-    fclose(o->f);
-    free(o->buf);
-}

@@ -1,17 +1,17 @@
 #include "plot.h"
 
 #include <stdio.h>
-#include <stdlib.h>
 #include <sys/stat.h>
 
-int plot_available(void) { return system("command -v gnuplot >/dev/null 2>&1") == 0; }
+#include "cli_files.h"
+
+int plot_available(void) { return cli_on_path("gnuplot"); }
 
 int plot_chart(const plot_t *p, const plot_series_t *series, int nseries)
 {
-    char gp[4096], png[4096], cmd[8300];
-    snprintf(gp, sizeof gp, "%s/%s.gp", p->dir, p->name);
-    snprintf(png, sizeof png, "%s/%s.png", p->dir, p->name);
-    FILE *g = fopen(gp, "w");
+    char gp[512], png[4096];
+    snprintf(gp, sizeof gp, "%s.gp", p->name);
+    FILE *g = cli_outdir_open(p->out, gp);
     if (!g) return 0;
     fprintf(g, "set datafile separator ','\nset key outside top center horizontal\nset grid\n");
     fprintf(g, "set title \"%s\"\nset xlabel \"%s\"\nset ylabel \"%s\"\n", p->title, p->xlabel, p->ylabel);
@@ -23,15 +23,15 @@ int plot_chart(const plot_t *p, const plot_series_t *series, int nseries)
     if (p->extra) fprintf(g, "%s\n", p->extra);
     const char *term[2][2] = {{"pngcairo size 1100,700", "png"}, {"svg size 1100,700", "svg"}};
     for (int t = 0; t < 2; t++) {
-        fprintf(g, "set terminal %s\nset output '%s/%s.%s'\nplot ", term[t][0], p->dir, p->name, term[t][1]);
+        fprintf(g, "set terminal %s\nset output '%s.%s'\nplot ", term[t][0], p->name, term[t][1]);
         for (int s = 0; s < nseries; s++)
             fprintf(g, "%s'%s' using %s with %s title \"%s\"", s ? ", \\\n     " : "", series[s].csv, series[s].using,
                     series[s].style, series[s].title);
         fputs("\n", g);
     }
-    fclose(g);
-    snprintf(cmd, sizeof cmd, "gnuplot '%s' >/dev/null 2>&1", gp);
-    if (system(cmd) != 0) return 0;
+    if (fclose(g) || !cli_gnuplot(p->out, gp, "fiv study")) return 0;
+    snprintf(png, sizeof png, "%s.png", p->name);
+    char path[4096];
     struct stat st;
-    return stat(png, &st) == 0 && st.st_size > 0;
+    return cli_outdir_path(path, sizeof path, p->out, png) == 0 && stat(path, &st) == 0 && st.st_size > 0;
 }

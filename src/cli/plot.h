@@ -2,15 +2,17 @@
 #ifndef FIV_CLI_PLOT_H
 #define FIV_CLI_PLOT_H
 
+#include "cli_outdir.h"
+
 typedef struct {
-    const char *csv;     /* data file (comma separated, with a header line) */
+    const char *csv;     /* data file in the folder (comma separated, with a header line) */
     const char *using;   /* gnuplot "using" clause, e.g. "1:2" or "($4>0?$4:1/0):5" */
     const char *style;   /* e.g. "points pt 7 ps 0.5 lc rgb '#d02020'" */
     const char *title;
 } plot_series_t;
 
 typedef struct {
-    const char *dir;     /* output folder */
+    cli_outdir_t *out;   /* output folder */
     const char *name;    /* file stem: NAME.png, NAME.svg, NAME.gp */
     const char *title;
     const char *xlabel, *ylabel;
@@ -20,7 +22,8 @@ typedef struct {
     const char *extra;   /* further gnuplot commands, or NULL */
 } plot_t;
 
-/* Writes NAME.gp and runs gnuplot for NAME.png and NAME.svg. Returns 1 when the PNG exists afterwards. */
+/* Writes NAME.gp (its paths relative to the folder) and runs gnuplot there for NAME.png and NAME.svg.
+ * Returns 1 when the PNG exists afterwards. */
 int plot_chart(const plot_t *p, const plot_series_t *series, int nseries);
 
 /* 1 when gnuplot can be run. */

@@ -1,4 +1,5 @@
 /* fiv study, second half: root loci (Figs. 3-5) and automatic mode reduction (Figs. 18-21). */
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,21 +12,19 @@
 
 #define TWO_PI 6.283185307179586476925286766559
 
-/* Writes DIR/NAME with one of the library's writers. */
-#define WRITE(dir, name, fn, obj)                                                                           \
+/* Writes NAME in the folder with one of the library's writers (a failure is kept in the folder). */
+#define WRITE(out, name, fn, obj)                                                                           \
     do {                                                                                                  \
-        FILE *f_ = fopen(study_path(dir, name), "w");                                                     \
+        FILE *f_ = cli_outdir_open(out, name);                                                            \
         if (f_) fn(f_, obj), fclose(f_);                                                                  \
     } while (0)
-
-static const char *study_path(const char *dir, const char *name)
-{
-    static _Thread_local char buf[4][4096];
-    static _Thread_local int k;
-    k = (k + 1) % 4;
-    snprintf(buf[k], sizeof buf[k], "%s/%s", dir, name);
-    return buf[k];
-}
+/* The same with a writer that can run out of memory (it returns non-zero: the file is not all there). */
+#define WRITE_CHECKED(out, name, fn, obj)                                                                   \
+    do {                                                                                                  \
+        FILE *f_ = cli_outdir_open(out, name);                                                            \
+        if (f_ && fn(f_, obj)) cli_outdir_fail(out, name, ENOMEM);                                        \
+        if (f_) fclose(f_);                                                                               \
+    } while (0)
 
 static void embed(study_t *s, const char *base, const char *caption, int drawn, const char *data)
 {
@@ -55,20 +54,19 @@ static void one_locus(study_t *s, const char *base, const char *title, const cha
     }
     char name[128], gp[128];
     snprintf(name, sizeof name, "%s.csv", base);
-    WRITE(s->dir, name, fiv_locus_write_csv, &l);
+    WRITE_CHECKED(s->out, name, fiv_locus_write_csv, &l);
     snprintf(name, sizeof name, "%s_paths.csv", base);
-    WRITE(s->dir, name, fiv_locus_write_paths, &l);
+    WRITE(s->out, name, fiv_locus_write_paths, &l);
     snprintf(name, sizeof name, "%s_points.csv", base);
-    WRITE(s->dir, name, fiv_locus_write_points, &l);
+    WRITE(s->out, name, fiv_locus_write_points, &l);
     snprintf(name, sizeof name, "%s_checks.csv", base);
-    WRITE(s->dir, name, fiv_locus_write_checks, &l);
+    WRITE(s->out, name, fiv_locus_write_checks, &l);
     snprintf(gp, sizeof gp, "%s.gp", base);
-    FILE *g = fopen(study_path(s->dir, gp), "w");
+    FILE *g = cli_outdir_open(s->out, gp);
     int drawn = 0;
-    if (g) {
-        fiv_locus_write_gnuplot(g, &l, fmax < 1e9 ? fmax : 13000, s->dir, base, title);
-        fclose(g);
-        drawn = s->charts && cli_gnuplot(s->dir, gp, "fiv study");
+    if (g) { /* paths relative to the folder */
+        fiv_locus_write_gnuplot(g, &l, fmax < 1e9 ? fmax : 13000, ".", base, title);
+        drawn = !fclose(g) && s->charts && cli_gnuplot(s->out, gp, "fiv study");
     }
     snprintf(name, sizeof name, "%s_paths.csv", base);
     embed(s, base, title, drawn, name);
@@ -130,7 +128,7 @@ static void one_reduction(study_t *s, double f_hz, const char *mu, const char *p
         if (fiv_reduce_compare(&c, &g, &local, FIV_FUNC_D, lo, hi, 16, &err) == 0) {
             char name[96];
             snprintf(name, sizeof name, "reduce_%.0f_%s.csv", f_hz, atof(mu) > 0 ? "cw" : "acw");
-            WRITE(s->dir, name, fiv_compare_write, &c);
+            WRITE_CHECKED(s->out, name, fiv_compare_write, &c);
             long same = 0, in = 0;
             double worst = 0;
             for (long i = 0; i < c.local.n; i++) {
@@ -164,18 +162,17 @@ static void scan_chart(study_t *s, const char *mu, const char *base, const char 
     if (fiv_reduce_scan(&sc, &g, 0, 15000, 25, &o, &err) == 0) {
         char name[128], gp[128];
         snprintf(name, sizeof name, "%s.csv", base);
-        FILE *f = fopen(study_path(s->dir, name), "w");
+        FILE *f = cli_outdir_open(s->out, name);
         if (f) fiv_scan_write_csv(f, &sc, &g), fclose(f);
         snprintf(name, sizeof name, "%s_marks.csv", base);
-        f = fopen(study_path(s->dir, name), "w");
+        f = cli_outdir_open(s->out, name);
         if (f) fiv_scan_write_marks(f, &sc, &g), fclose(f);
         snprintf(gp, sizeof gp, "%s.gp", base);
-        f = fopen(study_path(s->dir, gp), "w");
+        f = cli_outdir_open(s->out, gp);
         int drawn = 0;
-        if (f) {
-            fiv_scan_write_gnuplot(f, &sc, &g, s->dir, base, title);
-            fclose(f);
-            drawn = s->charts && cli_gnuplot(s->dir, gp, "fiv study");
+        if (f) { /* paths relative to the folder */
+            fiv_scan_write_gnuplot(f, &sc, &g, ".", base, title);
+            drawn = !fclose(f) && s->charts && cli_gnuplot(s->out, gp, "fiv study");
         }
         snprintf(name, sizeof name, "%s.csv", base);
         embed(s, base, title, drawn, name);

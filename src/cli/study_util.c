@@ -1,5 +1,6 @@
 #include "study_util.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -55,9 +56,7 @@ long study_roots(fiv_rootset_t *rs, const fiv_model_t *m, fiv_func_t f, long *un
 
 void study_write_points(const study_t *s, const char *name, const double complex *z, long n)
 {
-    char path[4096];
-    snprintf(path, sizeof path, "%s/%s", s->dir, name);
-    FILE *f = fopen(path, "w");
+    FILE *f = cli_outdir_open(s->out, name);
     if (!f) return;
     fputs("freq_hz,growth\n", f);
     for (long i = 0; i < n; i++) fprintf(f, "%.12g,%.12g\n", cimag(z[i]) / TWO_PI, creal(z[i]));
@@ -66,9 +65,7 @@ void study_write_points(const study_t *s, const char *name, const double complex
 
 void study_write_roots(const study_t *s, const char *name, const fiv_rootset_t *rs)
 {
-    char path[4096];
-    snprintf(path, sizeof path, "%s/%s", s->dir, name);
-    FILE *f = fopen(path, "w");
+    FILE *f = cli_outdir_open(s->out, name);
     if (!f) return;
     fputs("freq_hz,growth,radius,status,stability,freq_radius\n", f);
     for (long i = 0; i < rs->n; i++) {
@@ -77,6 +74,7 @@ void study_write_roots(const study_t *s, const char *name, const fiv_rootset_t *
         if (fiv_decimal_row_d(&d, &st, rs->z[i], rs->radius[i], rs->status[i], 16) == FIV_OK)
             fprintf(f, "%s,%s,%s,%s,%s,%s\n", d.freq, d.re, d.radius, fiv_root_status_name(st),
                     fiv_stability_name(d.stability), d.freq_radius);
+        else cli_outdir_fail(s->out, name, ENOMEM); /* a row left out: the file is not all there */
         fiv_decimal_disc_clear(&d);
     }
     fclose(f);

@@ -7,9 +7,10 @@
 #include "fiv/model.h"
 #include "fiv/roots.h"
 #include "fiv/rootset.h"
+#include "cli_outdir.h"
 
 typedef struct {
-    const char *dir;       /* output folder */
+    cli_outdir_t *out;     /* output folder, being built */
     FILE *report;          /* report.md being written */
     fiv_table_t table;     /* Table 1 */
     int charts;            /* gnuplot available */
