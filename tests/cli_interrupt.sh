@@ -4,40 +4,33 @@
 # temporary folder and lock removed, and the previous --out folder as it was.
 # Usage: cli_interrupt.sh FIV SHARED_DIR
 set -u
-fiv=$1
-case $fiv in /*) ;; *) fiv=$PWD/$fiv ;; esac
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-pass=0 fail=0
-check() { if eval "$2"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $1"; sed 's/^/     | /' "$work/err"; fi; }
-leftovers() { ls -A | grep -E "^\.$1\.fiv-" | tr '\n' ' '; }
-snapshot() { (cd "$1" && find . -type f -exec md5sum {} + | sort); }
+source "$(dirname "$0")/util/output_lib.sh"
+output_setup cli_interrupt "$@"
 
 # SIGINT while perturb computes (its OpenMP workers may take the signal: it is passed to the main thread)
-"$fiv" perturb --function E1 --kn 2e6 --epsN0 10 --trials 100000 --out o > out 2> err &
+"$FIV" perturb --function E1 --kn 2e6 --epsN0 10 --trials 100000 --out o > out 2> err &
 pid=$!
 sleep 2
 kill -INT $pid
 wait $pid
 rc=$?
-check "perturb: exit status 130 after SIGINT (got $rc)" '[ $rc -eq 130 ]'
-check "perturb: one line on stderr, saying nothing was written" \
+check_that "perturb: exit status 130 after SIGINT (got $rc)" '[ $rc -eq 130 ]'
+check_that "perturb: one line on stderr, saying nothing was written" \
     '[ $(wc -l < err) -eq 1 ] && grep -q "interrupted; no output was written" err'
-check "perturb: nothing on stdout" '[ ! -s out ]'
-check "perturb: no o, no temporary folder, no lock" '[ ! -e o ] && [ -z "$(leftovers o)" ]'
+check_that "perturb: nothing on stdout" '[ ! -s out ]'
+check_that "perturb: no o, no temporary folder, no lock" '[ ! -e o ] && [ -z "$(leftovers o)" ]'
 
 # A signal while gnuplot runs: a stand-in gnuplot that records its pid and waits; fiv must kill and
 # reap it and end at once (system() would have fiv wait it out, SIGINT ignored meanwhile).
 mkdir bin
-printf '#!/bin/sh\necho $$ > "%s/gnuplot.pid"\nexec sleep 60\n' "$work" > bin/gnuplot
+printf '#!/bin/sh\necho $$ > "%s/gnuplot.pid"\nexec sleep 60\n' "$T" > bin/gnuplot
 chmod +x bin/gnuplot
 LOCUS=(locus --modes pin2,pin3 --function E1 --kn 2e6 --sweep mu=0.4:0.6:3)
-"$fiv" "${LOCUS[@]}" --out D > /dev/null 2> err # the previous D, complete
+"$FIV" "${LOCUS[@]}" --out D > /dev/null 2> err # the previous D, complete
 snapshot D > before
 for sig in INT TERM HUP; do
     rm -f gnuplot.pid
-    PATH="$work/bin:$PATH" "$fiv" "${LOCUS[@]}" --out D > out 2> err &
+    PATH="$T/bin:$PATH" "$FIV" "${LOCUS[@]}" --out D > out 2> err &
     pid=$!
     for _ in $(seq 100); do [ -s gnuplot.pid ] && break; sleep 0.1; done
     gp=$(cat gnuplot.pid 2>/dev/null)
@@ -46,12 +39,12 @@ for sig in INT TERM HUP; do
     wait $pid
     rc=$?
     want=$((128 + $(kill -l $sig)))
-    check "gnuplot stand-in started (pid '$gp')" '[ -n "$gp" ]'
-    check "SIG$sig during gnuplot: exit $want (got $rc) within 5 s" '[ $rc -eq $want ] && [ $((SECONDS - t0)) -le 5 ]'
-    check "SIG$sig during gnuplot: the child is gone" '[ -n "$gp" ] && ! kill -0 "$gp" 2>/dev/null'
-    check "SIG$sig during gnuplot: one line, D unchanged" \
+    check_that "gnuplot stand-in started (pid '$gp')" '[ -n "$gp" ]'
+    check_that "SIG$sig during gnuplot: exit $want (got $rc) within 5 s" '[ $rc -eq $want ] && [ $((SECONDS - t0)) -le 5 ]'
+    check_that "SIG$sig during gnuplot: the child is gone" '[ -n "$gp" ] && ! kill -0 "$gp" 2>/dev/null'
+    check_that "SIG$sig during gnuplot: one line, D unchanged" \
         '[ $(wc -l < err) -eq 1 ] && grep -q "no output was written (D unchanged)" err'
-    check "SIG$sig during gnuplot: D as it was, no temporary folder, no lock" \
+    check_that "SIG$sig during gnuplot: D as it was, no temporary folder, no lock" \
         'snapshot D | cmp -s - before && [ -z "$(leftovers D)" ]'
     [ -n "$gp" ] && kill "$gp" 2>/dev/null
 done
@@ -60,29 +53,28 @@ done
 mkfifo pipe
 sleep 30 < pipe &
 reader=$!
-"$fiv" poly --function E1 --kn 2e6 --prec 20000 > pipe 2> err &
+"$FIV" poly --function E1 --kn 2e6 --prec 20000 > pipe 2> err &
 pid=$!
 sleep 3 # the pipe fills and fiv blocks in its write
 kill -INT $pid
 wait $pid
 rc=$?
 kill $reader 2>/dev/null
-check "SIGINT while writing stdout: exit 130 (got $rc)" '[ $rc -eq 130 ]'
-check "SIGINT while writing stdout: the line says standard output is incomplete" \
+check_that "SIGINT while writing stdout: exit 130 (got $rc)" '[ $rc -eq 130 ]'
+check_that "SIGINT while writing stdout: the line says standard output is incomplete" \
     '[ $(wc -l < err) -eq 1 ] && grep -q "interrupted; standard output is incomplete" err'
 
 # GMP's allocations failing (AddressSanitizer's soft RSS limit, in the sanitized build only): one line of
 # fiv's (AddressSanitizer adds its own), exit 2, nothing on stdout
-if ASAN_OPTIONS=help=1 "$fiv" --help 2>&1 | grep -q AddressSanitizer; then
+if ASAN_OPTIONS=help=1 "$FIV" --help 2>&1 | grep -q AddressSanitizer; then
     ASAN_OPTIONS=allocator_may_return_null=1:soft_rss_limit_mb=60 \
-        "$fiv" poly --prec 1048576 --function E1 > out 2> err
+        "$FIV" poly --prec 1048576 --function E1 > out 2> err
     rc=$?
-    check "out of memory in GMP: exit 2 (got $rc)" '[ $rc -eq 2 ]'
-    check "out of memory in GMP: one line of fiv's, true" \
+    check_that "out of memory in GMP: exit 2 (got $rc)" '[ $rc -eq 2 ]'
+    check_that "out of memory in GMP: one line of fiv's, true" \
         '[ $(grep -vc "^==" err) -eq 1 ] && grep -q "^fiv: out of memory; no output was written" err'
-    check "out of memory in GMP: nothing on stdout" '[ ! -s out ]'
+    check_that "out of memory in GMP: nothing on stdout" '[ ! -s out ]'
 else
     echo "skip out of memory: not the AddressSanitizer build"
 fi
-echo "$pass passed, $fail failed"
-[ $fail -eq 0 ]
+output_done

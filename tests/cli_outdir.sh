@@ -6,23 +6,10 @@
 #
 # Usage (ctest): bash tests/cli_outdir.sh PATH_TO_FIV SHARED_DIR   (exit 77: skipped)
 set -u
-FIV=${1:-}
-if [ -z "$FIV" ] || [ ! -x "$FIV" ]; then
-    echo "cli_outdir: fiv program '${FIV}' not given or not executable; skipping" >&2
-    exit 77
-fi
-case $FIV in /*) ;; *) FIV=$PWD/$FIV ;; esac
-T=$(mktemp -d "${TMPDIR:-/tmp}/fiv_outdir.XXXXXX") || exit 1
-trap 'rm -rf "$T"' EXIT
-cd "$T" || exit 1
-pass=0 fail=0
-check() {
-    if [ -z "$2" ]; then pass=$((pass + 1)); echo "ok   $1"
-    else fail=$((fail + 1)); echo "FAIL $1:$2"; sed 's/^/     | /' "$T/err" | head -5; fi
-}
+source "$(dirname "$0")/util/output_lib.sh"
+output_setup cli_outdir "$@"
 LOCUS=(locus --modes pin2,pin3 --function E1 --kn 2e6 --sweep mu=0.4:0.6:3)
 run() { "$FIV" "${LOCUS[@]}" --out "$1" >/dev/null 2>"$T/err"; }
-leftovers() { ls -A "${2:-.}" | grep -E "^\.$1\.fiv-" | tr '\n' ' '; }
 refused() { # refused NAME KEY: exit 2 with one line matching KEY (case-insensitive)
     local p=""
     [ "$RC" -eq 2 ] || p+=" exit $RC, expected 2;"
@@ -144,5 +131,4 @@ else
     echo "skip the lock: no flock(1) here"
 fi
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+output_done

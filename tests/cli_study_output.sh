@@ -6,15 +6,10 @@
 # sanitized build) leaves S as it was. The study runs twice in full (about 15 s each with ASan).
 # Usage: cli_study_output.sh FIV SHARED_DIR
 set -u
-fiv=$1
-case $fiv in /*) ;; *) fiv=$PWD/$fiv ;; esac
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work" || exit 1
-pass=0 fail=0
-check() { if eval "$2"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $1"; tail -n 3 "$work/err" | sed 's/^/     | /'; fi; }
-leftovers() { ls -A | grep -E "^\.$1\.fiv-" | tr '\n' ' '; }
-snapshot() { (cd "$1" && find . -type f ! -name report.md -exec md5sum {} + | sort); }
+source "$(dirname "$0")/util/output_lib.sh"
+output_setup cli_study_output "$@"
+# the folder's files but report.md (it holds timings)
+study_files() { snapshot "$1" ! -name report.md; }
 # processes working in a temporary folder of $1 (gnuplot runs there), by their working directory
 workers_in() { for p in /proc/[0-9]*; do readlink "$p/cwd" 2>/dev/null; done | grep -c "/\.$1\.fiv-"; }
 # waits until a temporary folder of $1 holds at least $2 files (the study is well under way)
@@ -30,67 +25,66 @@ wait_files() {
 
 # Two concurrent runs into C, the second started once the first holds the lock, and a clean run into S.
 # (The clean run goes alongside, into its own folder, to halve the wall time.)
-"$fiv" study --out C > /dev/null 2> errA &
+"$FIV" study --out C > /dev/null 2> errA &
 a=$!
 wait_files C 1
-"$fiv" study --out S > /dev/null 2> err &
+"$FIV" study --out S > /dev/null 2> err &
 s=$!
-"$fiv" study --out C > /dev/null 2> errB
+"$FIV" study --out C > /dev/null 2> errB
 rb=$?
 wait $a
 ra=$?
 wait $s
 rs=$?
 cp errB err
-check "concurrent studies: each ends complete (0) or is refused (2) with one line (got $ra, $rb)" \
+check_that "concurrent studies: each ends complete (0) or is refused (2) with one line (got $ra, $rb)" \
     '[ $ra -eq 0 ] && { [ $rb -eq 0 ] || { [ $rb -eq 2 ] && [ $(wc -l < errB) -eq 1 ] && grep -q "another fiv run" errB; }; }'
-check "a clean study: exit 0 (got $rs), report and CSVs there" '[ $rs -eq 0 ] && [ -s S/report.md ] && ls S/*.csv > /dev/null'
-check "C equals the clean run file by file (every CSV, chart script and chart; report.md has timings)" \
-    '[ "$(snapshot C)" = "$(snapshot S)" ] && [ -s C/report.md ]'
-check "nothing left beside C or S" '[ -z "$(leftovers C)$(leftovers S)" ]'
-snapshot S > before
+check_that "a clean study: exit 0 (got $rs), report and CSVs there" '[ $rs -eq 0 ] && [ -s S/report.md ] && ls S/*.csv > /dev/null'
+check_that "C equals the clean run file by file (every CSV, chart script and chart; report.md has timings)" \
+    '[ "$(study_files C)" = "$(study_files S)" ] && [ -s C/report.md ]'
+check_that "nothing left beside C or S" '[ -z "$(leftovers C)$(leftovers S)" ]'
+study_files S > before
 cp S/report.md report.before
 
 # SIGINT mid-study
-"$fiv" study --out S > out 2> err &
+"$FIV" study --out S > out 2> err &
 pid=$!
 wait_files S 30
 kill -INT $pid
 wait $pid
 rc=$?
-check "SIGINT mid-study: exit 130 (got $rc)" '[ $rc -eq 130 ]'
-check "SIGINT mid-study: the last line says no output was written" 'tail -n 1 err | grep -q "interrupted; no output was written (S unchanged)"'
-check "SIGINT mid-study: S is the previous complete S" 'snapshot S | cmp -s - before && cmp -s S/report.md report.before'
-check "SIGINT mid-study: no temporary folder, no lock" '[ -z "$(leftovers S)" ]'
-check "SIGINT mid-study: no gnuplot left working" '[ "$(workers_in S)" -eq 0 ]'
+check_that "SIGINT mid-study: exit 130 (got $rc)" '[ $rc -eq 130 ]'
+check_that "SIGINT mid-study: the last line says no output was written" 'tail -n 1 err | grep -q "interrupted; no output was written (S unchanged)"'
+check_that "SIGINT mid-study: S is the previous complete S" 'study_files S | cmp -s - before && cmp -s S/report.md report.before'
+check_that "SIGINT mid-study: no temporary folder, no lock" '[ -z "$(leftovers S)" ]'
+check_that "SIGINT mid-study: no gnuplot left working" '[ "$(workers_in S)" -eq 0 ]'
 
 # SIGKILL mid-study: cannot be caught; S is untouched, the private folder stays until the next run
-"$fiv" study --out S > out 2> err &
+"$FIV" study --out S > out 2> err &
 pid=$!
 wait_files S 30
 kill -KILL $pid
 wait $pid 2> /dev/null
-check "SIGKILL mid-study: S is the previous complete S" 'snapshot S | cmp -s - before && cmp -s S/report.md report.before'
+check_that "SIGKILL mid-study: S is the previous complete S" 'study_files S | cmp -s - before && cmp -s S/report.md report.before'
 for _ in $(seq 100); do [ "$(workers_in S)" -eq 0 ] && break; sleep 0.1; done # an orphan chart ends
-check "SIGKILL mid-study: an orphaned gnuplot writes only in the private folder, and ends" '[ "$(workers_in S)" -eq 0 ]'
-check "SIGKILL mid-study: its private folder is there (or the test is void)" 'ls -A | grep -q "^\.S\.fiv-.\{6\}$"'
-"$fiv" locus --modes pin2,pin3 --function E1 --kn 2e6 --sweep mu=0.4:0.6:3 --out S > /dev/null 2> err
+check_that "SIGKILL mid-study: an orphaned gnuplot writes only in the private folder, and ends" '[ "$(workers_in S)" -eq 0 ]'
+check_that "SIGKILL mid-study: its private folder is there (or the test is void)" 'ls -A | grep -q "^\.S\.fiv-.\{6\}$"'
+"$FIV" locus --modes pin2,pin3 --function E1 --kn 2e6 --sweep mu=0.4:0.6:3 --out S > /dev/null 2> err
 rc=$?
-check "the next run into S removes the dead run's folder (exit $rc)" \
+check_that "the next run into S removes the dead run's folder (exit $rc)" \
     '[ $rc -eq 0 ] && grep -q "removed 1 temporary folder" err && [ -z "$(leftovers S)" ] && [ -s S/locus.csv ]'
 
 # GMP out of memory mid-study (AddressSanitizer's soft RSS limit; the sanitized build only)
-if ASAN_OPTIONS=help=1 "$fiv" --help 2>&1 | grep -q AddressSanitizer; then
-    snapshot S > before
-    ASAN_OPTIONS=allocator_may_return_null=1:soft_rss_limit_mb=120 "$fiv" study --out S > /dev/null 2> err
+if ASAN_OPTIONS=help=1 "$FIV" --help 2>&1 | grep -q AddressSanitizer; then
+    study_files S > before
+    ASAN_OPTIONS=allocator_may_return_null=1:soft_rss_limit_mb=120 "$FIV" study --out S > /dev/null 2> err
     rc=$?
-    check "out of memory mid-study: exit 2 (got $rc)" '[ $rc -eq 2 ]'
-    check "out of memory mid-study: the last line says so, and that nothing was written" \
+    check_that "out of memory mid-study: exit 2 (got $rc)" '[ $rc -eq 2 ]'
+    check_that "out of memory mid-study: the last line says so, and that nothing was written" \
         'tail -n 1 err | grep -Eq "out of memory.*no output was written \(S unchanged\)|S/.*Cannot allocate memory"'
-    check "out of memory mid-study: S as it was, no temporary folder, no lock" \
-        'snapshot S | cmp -s - before && [ -z "$(leftovers S)" ]'
+    check_that "out of memory mid-study: S as it was, no temporary folder, no lock" \
+        'study_files S | cmp -s - before && [ -z "$(leftovers S)" ]'
 else
     echo "skip out of memory: not the AddressSanitizer build"
 fi
-echo "$pass passed, $fail failed"
-[ $fail -eq 0 ]
+output_done

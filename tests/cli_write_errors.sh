@@ -8,20 +8,8 @@
 #
 # Usage (ctest): bash tests/cli_write_errors.sh PATH_TO_FIV SHARED_DIR   (exit 77: skipped)
 set -u
-FIV=${1:-}
-if [ -z "$FIV" ] || [ ! -x "$FIV" ]; then
-    echo "cli_write_errors: fiv program '${FIV}' not given or not executable; skipping" >&2
-    exit 77
-fi
-case $FIV in /*) ;; *) FIV=$PWD/$FIV ;; esac
-T=$(mktemp -d "${TMPDIR:-/tmp}/fiv_write_errors.XXXXXX") || exit 1
-trap 'rm -rf "$T"' EXIT
-cd "$T" || exit 1
-pass=0 fail=0
-check() { # check NAME PROBLEMS
-    if [ -z "$2" ]; then pass=$((pass + 1)); echo "ok   $1"
-    else fail=$((fail + 1)); echo "FAIL $1:$2"; sed 's/^/     | /' "$T/err" | head -5; fi
-}
+source "$(dirname "$0")/util/output_lib.sh"
+output_setup cli_write_errors "$@"
 # one_line WHAT ERRNO_TEXT: stderr ($T/err) is one line naming WHAT and the error
 one_line() {
     local p=""
@@ -116,8 +104,6 @@ outs[perturb]="perturb ${M[*]} --trials 20"
 outs[locus]="locus ${M[*]} --sweep mu=0.4:0.6:3"
 outs[reduce]="reduce --modes pin2,pin3,disc4,disc5 --scan 0:5000"
 lim[perturb]=2 lim[locus]=1 lim[reduce]=2
-snapshot() { (cd "$1" && find . -type f -exec md5sum {} + | sort); }
-leftovers() { ls -A | grep -E "^\.$1\.fiv-" | tr '\n' ' '; }
 for c in "${!outs[@]}"; do
     rm -rf D
     # shellcheck disable=SC2086
@@ -197,5 +183,4 @@ else
     echo "skip a full tmpfs: cannot mount one in a private namespace here (the file size limit above stands in)"
 fi
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+output_done
