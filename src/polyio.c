@@ -9,6 +9,8 @@
 #include <string.h>
 #include <strings.h>
 
+#include "textfile.h"
+
 /* A file larger than this is refused rather than read (FIV_ENOMEM): FIV_DEGREE_MAX coefficients
  * of a few thousand digits each fit well below it. */
 #define FILE_MAX ((size_t)1 << 30)
@@ -49,40 +51,11 @@ static const char *quote(char out[48], const char *text)
 
 /* ---- whole-file helpers ------------------------------------------------------------------ */
 
-static int read_whole_file(const char *path, char **buf, size_t *len, fiv_err_t *err)
+static int read_text(fiv_text_t *t, const char *path, fiv_err_t *err)
 {
-    *buf = NULL;
-    *len = 0;
-    FILE *f = fopen(path, "rb");
-    if (!f) return fail_at(err, FIV_EINPUT, path, 1, "cannot open: %s", strerror(errno));
-    size_t cap = 0, n = 0;
-    char *b = NULL;
-    for (;;) {
-        if (n == cap) {
-            size_t ncap = cap ? 2 * cap : 65536;
-            char *nb = ncap <= FILE_MAX ? realloc(b, ncap) : NULL;
-            if (!nb) {
-                free(b);
-                fclose(f);
-                return fail_at(err, FIV_ENOMEM, path, 1, "file too large or out of memory");
-            }
-            b = nb;
-            cap = ncap;
-        }
-        size_t got = fread(b + n, 1, cap - n, f);
-        n += got;
-        if (got == 0) break;
-    }
-    int bad = ferror(f);
-    int saved = errno;
-    fclose(f);
-    if (bad) {
-        free(b);
-        return fail_at(err, FIV_EINPUT, path, 1, "cannot read: %s", strerror(saved));
-    }
-    *buf = b;
-    *len = n;
-    return FIV_OK;
+    char why[300];
+    int rc = fiv_text_read(t, path, FILE_MAX, why, sizeof why);
+    return rc ? fail_at(err, rc, t->name, 1, "%s", why) : FIV_OK;
 }
 
 static long line_of(const char *s, size_t pos)
@@ -521,22 +494,37 @@ static int read_newer(fiv_qpoly_t *p, const char *s, size_t len, const char *nam
 
 /* ---- fiv coef format --------------------------------------------------------------------- */
 
-/* "re" or "re im" / "re, im" on s[b..e) (already trimmed, non-empty): the fields' ranges. */
-static int coef_fields(const char *s, size_t b, size_t e, size_t f[4], int *has_im)
+/* The fields of coefficient line s[b..e) (trimmed, non-empty): "re" or "re im" (blank separated);
+ * under a header "re,im" (csv), exactly "re,im" (blanks allowed around the comma). 1 when the line has
+ * that shape, 0 when not, -1 when it has a comma and no header allows one. */
+static int coef_fields(const char *s, size_t b, size_t e, int csv, size_t f[4], int *has_im)
 {
+    if (!csv && memchr(s + b, ',', e - b)) return -1;
     size_t i = b;
     while (i < e && !isspace((unsigned char)s[i]) && s[i] != ',') i++;
     f[0] = b;
     f[1] = i;
     i = skip_blank(s, i, e);
-    int comma = i < e && s[i] == ',';
-    if (comma) i = skip_blank(s, i + 1, e);
+    if (csv) {
+        if (i >= e || s[i] != ',') return 0;
+        i = skip_blank(s, i + 1, e);
+    }
     *has_im = i < e;
-    if (!*has_im) return comma ? 0 : f[1] > f[0];
+    if (!*has_im) return !csv && f[1] > f[0];
     f[2] = i;
     while (i < e && !isspace((unsigned char)s[i]) && s[i] != ',') i++;
     f[3] = i;
     return f[1] > f[0] && f[3] > f[2] && skip_blank(s, i, e) == e;
+}
+
+/* Is s[b..e) (trimmed) the header "re,im" (any case, blanks around the comma)? */
+static int coef_header(const char *s, size_t b, size_t e)
+{
+    const char *comma = memchr(s + b, ',', e - b);
+    if (!comma) return 0;
+    size_t c = (size_t)(comma - s), re_e = c, im_b = skip_blank(s, c + 1, e);
+    while (re_e > b && isspace((unsigned char)s[re_e - 1])) re_e--;
+    return re_e - b == 2 && !strncasecmp(s + b, "re", 2) && e - im_b == 2 && !strncasecmp(s + im_b, "im", 2);
 }
 
 /* "# variable: t = s / 2^M" (blanks optional) sets *m; a remark in parentheses may follow, as in
@@ -571,6 +559,7 @@ typedef struct {
     int complex;
     long var_log2;
     int has_var;
+    long header_line; /* the line of the header "re,im" (0: none) */
     char *buf;
     size_t cap;
 } coef_t;
@@ -591,36 +580,60 @@ static int coef_number(coef_t *c, size_t b, size_t e, mpq_t v, long line)
     return rc ? fail_at(c->err, rc, c->name, line, "%s", inner.msg) : FIV_OK;
 }
 
+/* A comment line: the variable line is read (first pass), the rest skipped. */
+static int coef_comment(coef_t *c, size_t b, size_t e, long line)
+{
+    long m;
+    int v = c->p ? 0 : variable_line(c->s, b, e, &m);
+    if (v < 0 || (v > 0 && c->has_var && m != c->var_log2))
+        return fail_at(c->err, FIV_EINPUT, c->name, line, "malformed or conflicting '# variable: t = s / 2^M' line");
+    if (v > 0) {
+        c->var_log2 = m;
+        c->has_var = 1;
+    }
+    return FIV_OK;
+}
+
+/* The first pass's judgement of a line that is not a coefficient of the expected shape. */
+static int coef_refuse(coef_t *c, size_t b, size_t e, long line, int shape)
+{
+    char q[48], text[48];
+    snprintf(text, sizeof text, "%.*s", (int)(e - b < 47 ? e - b : 47), c->s + b);
+    if (shape < 0)
+        return fail_at(c->err, FIV_EINPUT, c->name, line,
+                       "'%s': a comma in a coefficient (a decimal comma is not read: write 2.5 for 2,5; "
+                       "a complex coefficient is 're im', or 're,im' under a header line 're,im')",
+                       quote(q, text));
+    if (c->header_line)
+        return fail_at(c->err, FIV_EINPUT, c->name, line, "expected 're,im' (as the header on line %ld says), found '%s'",
+                       c->header_line, quote(q, text));
+    return fail_at(c->err, FIV_EINPUT, c->name, line, "expected 're' or 're im' (blank separated), found '%s'",
+                   quote(q, text));
+}
+
 /* One line s[b..e) of a coef file. */
 static int coef_line(coef_t *c, size_t b, size_t e, long line)
 {
     b = skip_blank(c->s, b, e);
     while (e > b && isspace((unsigned char)c->s[e - 1])) e--;
     if (b == e) return FIV_OK;
-    if (c->s[b] == '#') {
-        long m;
-        int v = c->p ? 0 : variable_line(c->s, b, e, &m);
-        if (v < 0 || (v > 0 && c->has_var && m != c->var_log2))
-            return fail_at(c->err, FIV_EINPUT, c->name, line,
-                           "malformed or conflicting '# variable: t = s / 2^M' line");
-        if (v > 0) {
-            c->var_log2 = m;
-            c->has_var = 1;
-        }
+    if (c->s[b] == '#') return coef_comment(c, b, e, line);
+    if (line == c->header_line) return FIV_OK;
+    if (!c->p && c->count == 0 && !c->header_line && coef_header(c->s, b, e)) {
+        c->header_line = line;
         return FIV_OK;
     }
     size_t f[4];
     int has_im;
     if (!c->p) {
-        if (!coef_fields(c->s, b, e, f, &has_im))
-            return fail_at(c->err, FIV_EINPUT, c->name, line,
-                           "expected 're' or 're im' (blank or comma separated)");
+        int shape = coef_fields(c->s, b, e, c->header_line > 0, f, &has_im);
+        if (shape != 1) return coef_refuse(c, b, e, line, shape);
         if (c->count > FIV_DEGREE_MAX)
             return fail_at(c->err, FIV_EINPUT, c->name, line,
                            "more than FIV_DEGREE_MAX + 1 = %ld coefficients", FIV_DEGREE_MAX + 1);
         c->complex |= has_im;
     } else {
-        coef_fields(c->s, b, e, f, &has_im);
+        coef_fields(c->s, b, e, c->header_line > 0, f, &has_im);
         int rc = coef_number(c, f[0], f[1], c->p->re[c->count], line);
         if (!rc && has_im) rc = coef_number(c, f[2], f[3], c->p->im[c->count], line);
         if (rc) return rc;
@@ -644,8 +657,17 @@ static int coef_pass(coef_t *c)
     return FIV_OK;
 }
 
+/* Highest power first (numpy's order) to fiv's lowest first. */
+static void reverse_coefficients(fiv_qpoly_t *p)
+{
+    for (long i = 0, j = p->degree; i < j; i++, j--) {
+        mpq_swap(p->re[i], p->re[j]);
+        if (p->im) mpq_swap(p->im[i], p->im[j]);
+    }
+}
+
 /* Two passes: the first checks the layout and counts, the second converts the numbers. */
-static int read_coef_format(fiv_qpoly_t *p, const char *s, size_t len, const char *name,
+static int read_coef_format(fiv_qpoly_t *p, const char *s, size_t len, const char *name, int order,
                             fiv_err_t *err)
 {
     coef_t c = {.s = s, .len = len, .name = name, .err = err, .p = NULL, .last_line = 1};
@@ -653,11 +675,12 @@ static int read_coef_format(fiv_qpoly_t *p, const char *s, size_t len, const cha
     if (rc) return rc;
     if (c.count == 0)
         return fail_at(err, FIV_EINPUT, name, line_of(s, len - (s[len - 1] == '\n')),
-                       "no coefficients (only comments)");
+                       c.header_line ? "no coefficients (only a header)" : "no coefficients (only comments)");
     rc = fiv_qpoly_init(p, c.count - 1, c.complex);
     if (rc) return fail_at(err, rc, name, 1, "out of memory");
     c.p = p;
     rc = coef_pass(&c);
+    if (!rc && order == FIV_POLY_DESCENDING) reverse_coefficients(p);
     if (!rc) rc = finish(p, name, c.last_line, err);
     free(c.buf);
     if (rc) {
@@ -696,39 +719,58 @@ static int detect_format(const char *s, size_t len)
     return comments ? FMT_COEF : FMT_EMPTY;
 }
 
-int fiv_poly_parse(fiv_qpoly_t *p, const char *text, size_t len, const char *name, fiv_err_t *err)
+/* The text after a UTF-8 byte order mark (a UTF-16 or UTF-32 mark refused), NUL bytes refused. */
+static int text_start(const char **text, size_t *len, const char *name, fiv_err_t *err)
+{
+    size_t skip;
+    char why[160];
+    if (fiv_text_bom(*text, *len, &skip, why, sizeof why)) return fail_at(err, FIV_EINPUT, name, 1, "%s", why);
+    *text += skip;
+    *len -= skip;
+    return check_nul(*text, *len, name, err);
+}
+
+int fiv_poly_parse_order(fiv_qpoly_t *p, const char *text, size_t len, const char *name, int order,
+                         fiv_err_t *err)
 {
     *p = (fiv_qpoly_t){.degree = -1}; /* so that fiv_qpoly_clear is harmless after a failure */
-    if (len == 0) return fail_at(err, FIV_EINPUT, name, 1, "empty file");
-    int rc = check_nul(text, len, name, err);
+    int rc = text_start(&text, &len, name, err);
     if (rc) return rc;
-    switch (detect_format(text, len)) {
-    case FMT_EMPTY:
-        return fail_at(err, FIV_EINPUT, name, 1, "empty file");
-    case FMT_COEF:
-        return read_coef_format(p, text, len, name, err);
-    case FMT_NEWER:
-        return read_newer(p, text, len, name, err);
-    default: {
-        lexer_t lx;
-        lex_init(&lx, text, len, 0, 1, "!#", name, err);
-        rc = read_legacy(p, &lx);
-        lex_free(&lx);
-        return rc;
-    }
-    }
+    if (len == 0) return fail_at(err, FIV_EINPUT, name, 1, "empty file");
+    int fmt = detect_format(text, len);
+    if (fmt == FMT_EMPTY) return fail_at(err, FIV_EINPUT, name, 1, "empty file");
+    if (fmt == FMT_COEF) return read_coef_format(p, text, len, name, order, err);
+    if (order == FIV_POLY_DESCENDING)
+        return fail_at(err, FIV_EINPUT, name, 1,
+                       "an MPSolve .pol file lists its coefficients from degree 0 by definition: descending "
+                       "order applies to coef files only");
+    if (fmt == FMT_NEWER) return read_newer(p, text, len, name, err);
+    lexer_t lx;
+    lex_init(&lx, text, len, 0, 1, "!#", name, err);
+    rc = read_legacy(p, &lx);
+    lex_free(&lx);
+    return rc;
+}
+
+int fiv_poly_parse(fiv_qpoly_t *p, const char *text, size_t len, const char *name, fiv_err_t *err)
+{
+    return fiv_poly_parse_order(p, text, len, name, FIV_POLY_ASCENDING, err);
+}
+
+int fiv_poly_read_order(fiv_qpoly_t *p, const char *path, int order, fiv_err_t *err)
+{
+    fiv_text_t t;
+    *p = (fiv_qpoly_t){.degree = -1};
+    int rc = read_text(&t, path, err);
+    if (rc) return rc;
+    rc = fiv_poly_parse_order(p, t.buf, t.len, t.name, order, err);
+    fiv_text_free(&t);
+    return rc;
 }
 
 int fiv_poly_read(fiv_qpoly_t *p, const char *path, fiv_err_t *err)
 {
-    char *buf;
-    size_t len;
-    *p = (fiv_qpoly_t){.degree = -1};
-    int rc = read_whole_file(path, &buf, &len, err);
-    if (rc) return rc;
-    rc = fiv_poly_parse(p, buf, len, path, err);
-    free(buf);
-    return rc;
+    return fiv_poly_read_order(p, path, FIV_POLY_ASCENDING, err);
 }
 
 /* ---- MPSolve .res roots ------------------------------------------------------------------ */
@@ -747,24 +789,6 @@ static int res_number(mpfr_t x, const char *s, size_t b, size_t e, mpq_t tmp, ch
     if (rc) return fail_at(err, rc, name, line, "%s", inner.msg);
     mpfr_set_q(x, tmp, MPFR_RNDN);
     return FIV_OK;
-}
-
-/* "(re, im)" on s[b..e): the two fields' ranges, or 0 when the line has another shape. */
-static int res_fields(const char *s, size_t b, size_t e, size_t f[4])
-{
-    size_t i = skip_blank(s, b, e);
-    if (i >= e || s[i] != '(') return 0;
-    f[0] = i = skip_blank(s, i + 1, e);
-    while (i < e && !isspace((unsigned char)s[i]) && s[i] != ',') i++;
-    f[1] = i;
-    i = skip_blank(s, i, e);
-    if (i >= e || s[i] != ',') return 0;
-    f[2] = i = skip_blank(s, i + 1, e);
-    while (i < e && !isspace((unsigned char)s[i]) && s[i] != ')') i++;
-    f[3] = i;
-    i = skip_blank(s, i, e);
-    if (i >= e || s[i] != ')') return 0;
-    return f[1] > f[0] && f[3] > f[2] && skip_blank(s, i + 1, e) == e;
 }
 
 static int res_grow(mpc_t **roots, size_t n, size_t *cap)
@@ -786,13 +810,13 @@ static int res_parse(mpc_t **roots, size_t *n, const char *s, size_t len, const 
     char *buf = NULL;
     mpq_t tmp;
     mpq_init(tmp);
-    int rc = check_nul(s, len, name, err);
+    int rc = text_start(&s, &len, name, err);
     for (; !rc && pos < len; line++) {
         size_t e = line_end(s, len, pos), b = skip_blank(s, pos, e);
         size_t here = pos;
         pos = e + 1;
         if (b == e || s[b] == '!' || s[b] == '#') continue;
-        if (!res_fields(s, here, e, f)) {
+        if (!fiv_text_paren_pair(s, here, e, f)) {
             rc = fail_at(err, FIV_EINPUT, name, line, "expected a root '(re, im)'");
         } else if (res_grow(roots, *n, &cap)) {
             rc = fail_at(err, FIV_ENOMEM, name, line, "out of memory");
@@ -812,14 +836,13 @@ static int res_parse(mpc_t **roots, size_t *n, const char *s, size_t len, const 
 
 int fiv_res_read(mpc_t **roots, size_t *n, const char *path, mpfr_prec_t prec, fiv_err_t *err)
 {
-    char *buf;
-    size_t len;
+    fiv_text_t t;
     *roots = NULL;
     *n = 0;
-    int rc = read_whole_file(path, &buf, &len, err);
+    int rc = read_text(&t, path, err);
     if (rc) return rc;
-    rc = res_parse(roots, n, buf, len, path, prec, err);
-    free(buf);
+    rc = res_parse(roots, n, t.buf, t.len, t.name, prec, err);
+    fiv_text_free(&t);
     if (rc) {
         fiv_res_free(*roots, *n);
         *roots = NULL;

@@ -217,8 +217,13 @@ static void test_small_files(fiv_test_t *t)
         {"newer dense: further numbers ignored", "Degree=1;\nReal;\n1 2 3.5 1/2\n", 1, 0, 0,
          {{"1"}, {"2"}}},
         {"coef", "# c\n1\n-2.5\n", 1, 0, 0, {{"1"}, {"-5/2"}}},
-        {"coef complex mixed", "1, 2\n3 4\n5\n", 2, 0, 1, {{"1", "2"}, {"3", "4"}, {"5", "0"}}},
-        {"coef CRLF", "1\r\n\r\n2 , -1\r\n", 1, 0, 1, {{"1", "0"}, {"2", "-1"}}},
+        {"coef complex mixed", "1 2\n3\t4\n5\n", 2, 0, 1, {{"1", "2"}, {"3", "4"}, {"5", "0"}}},
+        {"coef CRLF", "1\r\n\r\n2 -1\r\n", 1, 0, 1, {{"1", "0"}, {"2", "-1"}}},
+        {"coef re,im under its header", "# c\n RE , im \n1,2\n3 ,\t-4\n", 1, 0, 1, {{"1", "2"}, {"3", "-4"}}},
+        {"coef header CRLF", "re,im\r\n2 , -1\r\n", 0, 0, 1, {{"2", "-1"}}},
+        {"coef UTF-8 byte order mark", "\xEF\xBB\xBF# c\n1\n-2.5\n", 1, 0, 0, {{"1"}, {"-5/2"}}},
+        {"coef byte order mark then a number", "\xEF\xBB\xBF" "1\n2\n", 1, 0, 0, {{"1"}, {"2"}}},
+        {"legacy .pol after a byte order mark", "\xEF\xBB\xBF" "dri 0 1\n1 2\n", 1, 0, 0, {{"1"}, {"2"}}},
         {"coef trimmed", "1\n0\n2\n0\n0 0\n", 2, 2, 1, {{"1", "0"}, {"0", "0"}, {"2", "0"}}},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
@@ -279,8 +284,22 @@ static void test_bad_inputs(fiv_test_t *t)
         {"1\n1e100001\n", 0, 2, "exponent"},
         {"1\n1/0\n", 0, 2, "zero denominator"},
         {"1 2 3\n", 0, 1, "expected 're' or 're im'"},
-        {"1,\n", 0, 1, "expected 're' or 're im'"},
-        {"1 ,, 2\n", 0, 1, "expected 're' or 're im'"},
+        {"1,\n", 0, 1, "a comma in a coefficient"},
+        {"1 ,, 2\n", 0, 1, "a comma in a coefficient"},
+        /* the decimal-comma trap: 2,5 is not read as 2 + 5i without the header that says so */
+        {"# p\n1\n2,5\n", 0, 3, "'2,5': a comma in a coefficient (a decimal comma is not read"},
+        {"1 2\n3, 4\n", 0, 2, "a comma in a coefficient"},
+        {"re,im\n1,2\n3\n", 0, 3, "expected 're,im' (as the header on line 1 says), found '3'"},
+        {"re,im\n1,2\n3 4\n", 0, 3, "expected 're,im'"},
+        {"re,im\n1,2,3\n", 0, 2, "expected 're,im'"},
+        {"1\nre,im\n2,3\n", 0, 2, "a comma in a coefficient"}, /* a header comes first or not at all */
+        {"# h\nre,im\n# nothing\n", 0, 3, "no coefficients (only a header)"},
+        /* byte order marks: UTF-8's skipped (above), the others named */
+        {"\xFF\xFE" "1\0\n\0", 6, 1, "UTF-16 (little-endian), as its byte order mark says"},
+        {"\xFE\xFF\0" "1\0\n", 6, 1, "UTF-16 (big-endian)"},
+        {"\xFF\xFE\0\0" "1\0\0\0", 8, 1, "UTF-32 (little-endian)"},
+        {"\xEF\xBB\xBF", 0, 1, "empty file"},
+        {"\xEF\xBB\xBF" "1\nx\n", 0, 2, "'x' is not a number"},
         {"0\n0.0\n0e5 -0\n", 0, 3, "zero polynomial"},
         {"# variable: t = s * 2^3\n1\n", 0, 1, "variable"},
         {"# variable: t = s / 2^x\n1\n", 0, 1, "variable"},
@@ -432,13 +451,15 @@ static void random_q(fiv_test_t *t, mpq_t x, int decimal_form)
 }
 
 /* Property: a polynomial written in coef format (comments anywhere, "# variable" line, bare or with
- * the "(w_ref = ...)" remark fiv poly adds, blank or comma separators, trailing zero coefficients)
- * reads back exactly, with var_log2 and the trimmed count, from text and from a file. */
+ * the "(w_ref = ...)" remark fiv poly adds, blank separators or commas under a "re,im" header, trailing
+ * zero coefficients) reads back exactly, with var_log2 and the trimmed count, from text and from a
+ * file; written highest power first, it reads back the same with FIV_POLY_DESCENDING. */
 static void test_coef_roundtrip(fiv_test_t *t)
 {
     for (int trial = 0; trial < 40; trial++) {
         long n = fiv_test_int(t, 0, 25), zeros = fiv_test_int(t, 0, 3), m = fiv_test_int(t, -60, 60);
-        int cplx = (int)fiv_test_int(t, 0, 1), crlf = trial % 5 == 0;
+        int cplx = (int)fiv_test_int(t, 0, 1), crlf = trial % 5 == 0, header = cplx && trial % 4 < 2;
+        int descending = trial % 3 == 1;
         const char *eol = crlf ? "\r\n" : "\n";
         fiv_qpoly_t want;
         fiv_qpoly_init(&want, n, cplx);
@@ -448,9 +469,10 @@ static void test_coef_roundtrip(fiv_test_t *t)
         char remark[64] = "";
         if (trial % 2)
             snprintf(remark, sizeof remark, " (w_ref = 2^%ld = %.17g 1/s)", m, ldexp(1, (int)m));
-        len += (size_t)snprintf(text, cap, "# fiv poly: test %d%s# variable: t = s / 2^%ld%s%s", trial,
-                                eol, m, remark, eol);
-        for (long k = 0; k <= n + zeros; k++) {
+        len += (size_t)snprintf(text, cap, "# fiv poly: test %d%s# variable: t = s / 2^%ld%s%s%s", trial,
+                                eol, m, remark, eol, header ? "re, im\n" : "");
+        for (long j = 0; j <= n + zeros; j++) {
+            long k = descending ? n + zeros - j : j; /* descending: the trailing zeros come first */
             char *re = NULL, *im = NULL;
             if (k <= n) {
                 random_q(t, want.re[k], trial % 2);
@@ -469,7 +491,7 @@ static void test_coef_roundtrip(fiv_test_t *t)
                 cap = 2 * (len + need);
                 text = realloc(text, cap);
             }
-            const char *sep = k % 3 == 0 ? ", " : k % 3 == 1 ? " " : "\t,";
+            const char *sep = header ? (k % 3 == 0 ? ", " : k % 3 == 1 ? "," : "\t,") : (k % 2 ? " " : "\t ");
             len += (size_t)snprintf(text + len, cap - len, "%s%s%s%s%s", re, im ? sep : "",
                                     im ? im : "", eol, k % 4 == 2 ? "# a comment\n\n" : "");
             free(re);
@@ -479,8 +501,9 @@ static void test_coef_roundtrip(fiv_test_t *t)
             fiv_qpoly_t got;
             fiv_err_t err = {""};
             char *path = from_file ? write_temp(text, len) : NULL;
-            int rc = from_file ? (path ? fiv_poly_read(&got, path, &err) : -1)
-                               : fiv_poly_parse(&got, text, len, "rt.txt", &err);
+            int order = descending ? FIV_POLY_DESCENDING : FIV_POLY_ASCENDING;
+            int rc = from_file ? (path ? fiv_poly_read_order(&got, path, order, &err) : -1)
+                               : fiv_poly_parse_order(&got, text, len, "rt.txt", order, &err);
             FIV_CHECK(t, rc == FIV_OK, "trial %d (file %d) parses: %s", trial, from_file, err.msg);
             if (path) {
                 remove(path);
@@ -499,6 +522,43 @@ static void test_coef_roundtrip(fiv_test_t *t)
         }
         fiv_qpoly_clear(&want);
         free(text);
+    }
+}
+
+/* ---- (5) standard input and the order of the lines ------------------------------------ */
+
+/* Property: "-" reads standard input, named "<stdin>" in messages; FIV_POLY_DESCENDING reads numpy's
+ * order (highest power first) as the same polynomial, and is refused for an MPSolve .pol, whose order
+ * is fixed. */
+static void test_stdin_and_order(fiv_test_t *t)
+{
+    static const char numpy_order[] = "1.0\n-3.0\n2.0\n"; /* np.poly([1, 2]): s^2 - 3 s + 2 */
+    char *path = write_temp(numpy_order, strlen(numpy_order));
+    FIV_CHECK(t, path && freopen(path, "rb", stdin), "standard input from %s", path ? path : "?");
+    fiv_qpoly_t p;
+    fiv_err_t err = {""};
+    int rc = fiv_poly_read_order(&p, "-", FIV_POLY_DESCENDING, &err);
+    FIV_CHECK(t, rc == FIV_OK, "numpy's order from standard input: %s", err.msg);
+    if (!rc) {
+        FIV_CHECK(t, p.degree == 2, "degree %ld", p.degree);
+        expect_coef(t, "descending", &p, 0, "2", NULL);
+        expect_coef(t, "descending", &p, 1, "-3", NULL);
+        expect_coef(t, "descending", &p, 2, "1", NULL);
+        fiv_qpoly_clear(&p);
+    }
+    rc = fiv_poly_read(&p, "-", &err); /* standard input is now at its end */
+    FIV_CHECK(t, rc == FIV_EINPUT && !strcmp(err.msg, "<stdin>:1: empty file"), "stdin named: '%s'", err.msg);
+    rc = fiv_poly_parse_order(&p, numpy_order, strlen(numpy_order), "np.txt", FIV_POLY_ASCENDING, &err);
+    FIV_CHECK(t, rc == FIV_OK && mpq_cmp_si(p.re[0], 1, 1) == 0 && mpq_cmp_si(p.re[2], 2, 1) == 0,
+              "ascending by default: the reciprocal polynomial's coefficients");
+    if (!rc) fiv_qpoly_clear(&p);
+    static const char pol[] = "dri 0 2\n2 -3 1\n";
+    rc = fiv_poly_parse_order(&p, pol, strlen(pol), "a.pol", FIV_POLY_DESCENDING, &err);
+    FIV_CHECK(t, rc == FIV_EINPUT && strstr(err.msg, "a.pol:1: an MPSolve .pol file lists its coefficients"),
+              ".pol refuses descending: '%s'", err.msg);
+    if (path) {
+        remove(path);
+        free(path);
     }
 }
 
@@ -725,6 +785,7 @@ int main(void)
     test_small_files(&t);
     test_bad_inputs(&t);
     test_coef_roundtrip(&t);
+    test_stdin_and_order(&t);
     test_peer_suite(&t);
     return fiv_test_end(&t);
 }

@@ -42,7 +42,7 @@ cmake -DIN="$root/data/butlin_woodhouse_table1.csv" -DOUT="$build/table1_data.c"
 
 # The readers and what they use (not src/*.c as a whole: the solver is not fuzzed here, and its
 # instrumentation would only dilute the coverage figures).
-lib=(model.c num.c error.c polyio.c qpoly.c rootsfile.c params.c)
+lib=(model.c num.c error.c polyio.c qpoly.c rootsfile.c params.c textfile.c)
 cflags=(-std=c11 -D_POSIX_C_SOURCE=200809L -g -O1 -fno-omit-frame-pointer
         -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
         -Wall -Wextra -I"$root/include" -I"$here")
@@ -108,7 +108,7 @@ line_coverage() {
     local read=(model.c num.c) # the sources each target reads through
     case $t in
     poly | res) read=(polyio.c qpoly.c) ;; num) read=(num.c) ;; modes) read=(model.c) ;;
-    roots) read=(rootsfile.c) ;; vary | sweep) read=(params.c) ;;
+    roots) read=(rootsfile.c textfile.c) ;; vary | sweep) read=(params.c) ;;
     esac
     llvm-cov report "$cov/fuzz_$t" -instr-profile="$cov/$t.profdata" \
         "${read[@]/#/$root/src/}" 2>/dev/null | cov_lines "$t"
@@ -131,7 +131,7 @@ all_coverage() {
     done
     [ ${#raws[@]} -gt 1 ] || return 0
     llvm-profdata merge -o "$cov/all.profdata" "${raws[@]}"
-    llvm-cov report "${objs[@]}" -instr-profile="$cov/all.profdata" "$root"/src/{model,num,polyio,qpoly,rootsfile,params}.c \
+    llvm-cov report "${objs[@]}" -instr-profile="$cov/all.profdata" "$root"/src/{model,num,polyio,qpoly,rootsfile,params,textfile}.c \
         2>/dev/null | cov_lines all
 }
 
