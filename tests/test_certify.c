@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "fiv/certify.h"
 #include "fiv/charpoly.h"
@@ -145,6 +146,110 @@ static void test_rootsfile(fiv_test_t *t)
     FIV_CHECK(t, rc == FIV_EINPUT && strstr(err.msg, "r.txt:2: NUL"), "NUL byte: %s", err.msg);
     rc = fiv_given_roots_read(&g, "/nonexistent/roots.txt", &err);
     FIV_CHECK(t, rc == FIV_EINPUT && strstr(err.msg, "/nonexistent/roots.txt:1: cannot open"), "%s", err.msg);
+}
+
+/* Property: each form other programs write is read as the roots it prints, each value exact to its
+ * digits, with the line it came from: MPSolve's default output and .res "(re, im)", its -Ob and -Og
+ * columns, Python's and numpy's complex repr, numpy's printed arrays and repr (padded, wrapped,
+ * real), Python's lists, Octave's and MATLAB's a + bi; a UTF-8 byte order mark is skipped. */
+static void test_rootsfile_forms(fiv_test_t *t)
+{
+    static const struct {
+        const char *what, *text;
+        long n;
+        double re[6], im[6];
+        long line[6];
+    } good[] = {
+        {"MPSolve default", "(0.1e1, 0.e-32)\n(-0.15e2, -0.48e1)\n", 2, {1, -15}, {0, -4.8}, {1, 2}},
+        {"MPSolve -Og", " 1.00000000000000e+000\t 0.59811973756280e-032\n-2.5e+000\t-1e+000\n", 2, {1, -2.5},
+         {0.59811973756280e-32, -1}, {1, 2}},
+        {"Python repr", "(1+2j)\n2j\n(-0-0j)\n(1e+20-1e-05j)\n-0j\n(1.5+0J)\n", 6, {1, 0, 0, 1e20, 0, 1.5},
+         {2, 2, 0, -1e-5, 0, 0}, {1, 2, 3, 4, 5, 6}},
+        {"numpy savetxt", " (1.000000000000000000e+00+2.000000000000000000e+00j)\n"
+                          " (-3.500000000000000000e+00-1.000000000000000000e+01j)\n",
+         2, {1, -3.5}, {2, -10}, {1, 2}},
+        {"numpy printed, wrapped", "[ 1.0e+00+2.e+00j -3.5e+00-1.e+01j  0.0e+00+2.e+00j\n  1.0e+20+1.e-05j]\n", 4,
+         {1, -3.5, 0, 1e20}, {2, -10, 2, 1e-5}, {1, 1, 1, 2}},
+        {"numpy printed, padded", "[-100. +0.j           50.+86.60254038j   50.-86.60254038j]\n", 3, {-100, 50, 50},
+         {0, 86.60254038, -86.60254038}, {1, 1, 1}},
+        {"numpy repr", "array([ 1.0e+00+2.e+00j, -3.5e+00-1.e+01j,\n       -0.0e+00+0.e+00j])\n", 3,
+         {1, -3.5, 0}, {2, -10, 0}, {1, 1, 2}},
+        {"numpy repr with dtype", "array([1.+0.j, 2.5-1.j], dtype=complex64)\n", 2, {1, 2.5}, {0, -1}, {1, 1}},
+        {"numpy real array", "[3. 2. -1.]\n", 3, {3, 2, -1}, {0, 0, 0}, {1, 1, 1}},
+        {"numpy real repr", "array([-2., -1.])\n", 2, {-2, -1}, {0, 0}, {1, 1}},
+        {"Python list", "[(1+2j), 2j,\n (-3-4j)]\n", 3, {1, 0, -3}, {2, 2, -4}, {1, 1, 2}},
+        {"Octave format long", "  -1.000000000000000 + 1.414213562373095i\n  -1.000000000000000 - 1.414213562373095i\n",
+         2, {-1, -1}, {1.414213562373095, -1.414213562373095}, {1, 2}},
+        {"Octave short and dlmwrite", "  -0 + 1i\n   2.5000e+00 - 1.0000e-03i\n3i\n-2+1i\n1.5+ 2I\n", 5,
+         {0, 2.5, 0, -2, 1.5}, {1, -1e-3, 3, 1, 2}, {1, 2, 3, 4, 5}},
+        {"byte order mark", "\xEF\xBB\xBF# r\n1 2\n", 1, {1}, {2}, {2}},
+        {"byte order mark, header", "\xEF\xBB\xBFre,im\n1,2\n", 1, {1}, {2}, {2}},
+        {"byte order mark, MPSolve", "\xEF\xBB\xBF(0.1e1, 0.2e1)\n", 1, {1}, {2}, {1}},
+    };
+    for (size_t k = 0; k < sizeof good / sizeof *good; k++) {
+        fiv_given_roots_t g;
+        fiv_err_t err = {""};
+        int rc = parse(&g, good[k].text, &err);
+        FIV_CHECK(t, rc == 0 && g.n == good[k].n, "%s: rc %d n %ld: %s", good[k].what, rc, rc ? 0L : g.n, err.msg);
+        if (rc) continue;
+        for (long i = 0; i < g.n && i < good[k].n; i++) {
+            /* each value is the decimal as written, correctly rounded: compare with the double as written */
+            int same = mpfr_get_d(mpc_realref(g.z[i]), MPFR_RNDN) == good[k].re[i] &&
+                       mpfr_get_d(mpc_imagref(g.z[i]), MPFR_RNDN) == good[k].im[i];
+            FIV_CHECK(t, same && g.line[i] == good[k].line[i], "%s: root %ld = %.17g%+.17gi on line %ld", good[k].what, i,
+                      mpfr_get_d(mpc_realref(g.z[i]), MPFR_RNDN), mpfr_get_d(mpc_imagref(g.z[i]), MPFR_RNDN), g.line[i]);
+        }
+        fiv_given_roots_clear(&g);
+    }
+
+    static const struct { const char *text, *msg; } bad[] = {
+        {"(1, 2)\n1 2\n", "r.txt:2: '1 2' is 're im' or 're,im', line 1 MPSolve's '(re, im)': one form per file"},
+        {"(1+2j)\n1 + 2i\n", "r.txt:2: '1 + 2i' is Octave's and MATLAB's form such as -1.5 - 2i, line 1 Python's"},
+        {"1 2\n(1+2j)\n", "r.txt:2: '(1+2j)' is Python's complex form such as (1.5-2j), line 1 're im'"},
+        {"1 2i\n", "r.txt:1: expected a complex number such as -1.5 - 2i or 3i, found '1 2i'"},
+        {"1+2j\n3 4 5j\n", "r.txt:2: expected a complex number such as (1.5-2j) or 2j"},
+        {"(nan+1j)\n", "r.txt:1: 'nan' is not a number"},
+        {"[1.+2.j\n", "r.txt:1: the array opened on line 1 has no closing ']'"},
+        {"[1.+0.j ... 5.+0.j]\n", "r.txt:1: numpy summarised the array ('...')"},
+        {"[1.+0.j]\n2 0\n", "r.txt:2: '2 0' after the array closed on line 1"},
+        {"[[1.+0.j]]\n", "r.txt:1: a nested array"},
+        {"[1.+0.j] x\n", "r.txt:1: ' x' after the array's ']'"},
+        {"array(1.+0.j)\n", "r.txt:1: expected '[' after 'array('"},
+        {"[1. +2.i]\n", "r.txt:1: '+2.i' is not a number"},
+        {"[(1+2j), 8-5.j)]\n", "r.txt:1: expected an array element such as 1.5-2.j or (1.5-2j), found '8-5.j)'"},
+        {"   1.0e+03 *\n  -1.0000 + 0.0000i\n", "r.txt:1: a common scale factor line"},
+        {"Root(0) = 0.1e1 + I * 0.e-32\n", "r.txt:1: MPSolve's verbose output (-Ov)"},
+        {"(0.1e1, 0.5e-32)\n 0.88839526013462x-015\nStatus: Approximated\n", "r.txt:2: MPSolve's full output (-Of)"},
+        {"# MPSolve output for GNUPLOT\nset pointsize 0.3\n", "r.txt:2: MPSolve's gnuplot script"},
+        {"ans =\n\n  -1 + 2i\n", "r.txt:1: Octave's or MATLAB's 'ans =' line"},
+        {"(1, 2) x\n", "r.txt:1: expected a root '(re, im)' as MPSolve writes it"},
+        {"\xFF\xFE" "1\0 \0" "2\0", "r.txt:1: the text is UTF-16 (little-endian)"},
+        {"\xEF\xBB\xBF", "r.txt:1: empty file"},
+    };
+    for (size_t k = 0; k < sizeof bad / sizeof *bad; k++) {
+        fiv_given_roots_t g;
+        fiv_err_t err = {""};
+        size_t len = k == sizeof bad / sizeof *bad - 2 ? 8 : strlen(bad[k].text);
+        int rc = fiv_given_roots_parse(&g, bad[k].text, len, "r.txt", &err);
+        FIV_CHECK(t, rc == FIV_EINPUT && !strncmp(err.msg, bad[k].msg, strlen(bad[k].msg)) && !strchr(err.msg, '\n'),
+                  "bad form %zu: got rc %d '%s', expected '%s'", k, rc, rc ? err.msg : "", bad[k].msg);
+        FIV_CHECK(t, g.n == 0 && !g.z && !g.line, "bad form %zu leaves nothing", k);
+    }
+
+    /* "-": standard input, named <stdin> */
+    char path[] = "/tmp/fiv_test_roots_XXXXXX";
+    int fd = mkstemp(path);
+    FIV_CHECK(t, fd >= 0 && write(fd, "(1+2j)\n", 7) == 7, "temp file");
+    if (fd >= 0) close(fd);
+    FIV_CHECK(t, freopen(path, "rb", stdin) != NULL, "standard input from %s", path);
+    fiv_given_roots_t g;
+    fiv_err_t err = {""};
+    int rc = fiv_given_roots_read(&g, "-", &err);
+    FIV_CHECK(t, rc == 0 && g.n == 1, "\"-\" reads standard input: %s", err.msg);
+    if (!rc) fiv_given_roots_clear(&g);
+    rc = fiv_given_roots_read(&g, "-", &err);
+    FIV_CHECK(t, rc == FIV_EINPUT && !strncmp(err.msg, "<stdin>:1: empty file", 21), "stdin: '%s'", err.msg);
+    remove(path);
 }
 
 /* ---- properties ---- */
@@ -436,6 +541,7 @@ int main(void)
     fiv_test_t t;
     fiv_test_begin(&t, "test_certify");
     test_rootsfile(&t);
+    test_rootsfile_forms(&t);
     test_exact(&t);
     test_perturbed(&t);
     test_defects(&t);

@@ -614,17 +614,19 @@ int fiv_fuzz_check_modes(const uint8_t *data, size_t size, char *why, size_t why
 
 /* ---- the roots file of fiv certify ------------------------------------------------------- */
 
-/* Success: at least one root, no more than lines, every root finite at a precision of 53 to
- * FIV_GIVEN_PREC_MAX bits (one precision for both parts), its line in 1..lines and not before the
- * previous root's. Failure: nothing left, and "fuzz.roots:LINE: problem". */
+/* Success: at least one root, no more than lines (or, for an array, which may hold several roots on
+ * a line, no more than bytes), every root finite at a precision of 53 to FIV_GIVEN_PREC_MAX bits (one
+ * precision for both parts), its line in 1..lines and after the previous root's (an array's: not
+ * before). Failure: nothing left, and "fuzz.roots:LINE: problem". */
 int fiv_fuzz_check_roots(const uint8_t *data, size_t size, char *why, size_t why_size)
 {
     fiv_given_roots_t g;
     fiv_err_t err = {""};
     size_t lines = count_lines(data, size);
     int rc = fiv_given_roots_parse(&g, (const char *)data, size, "fuzz.roots", &err), bad = 0;
+    int array = memchr(data, '[', size) != NULL; /* only an array puts several roots on a line */
     if (rc == FIV_OK) {
-        if (g.n < 1 || (size_t)g.n > lines || !g.z || !g.line)
+        if (g.n < 1 || (size_t)g.n > (array ? size : lines) || !g.z || !g.line)
             bad = broke(why, why_size, "success with %ld roots from %zu lines", g.n, lines);
         for (long i = 0; i < g.n && !bad; i++) {
             mpfr_srcptr re = mpc_realref(g.z[i]), im = mpc_imagref(g.z[i]);
@@ -633,7 +635,8 @@ int fiv_fuzz_check_roots(const uint8_t *data, size_t size, char *why, size_t why
                 bad = broke(why, why_size, "root %ld at precision %ld/%ld", i, (long)p, (long)mpfr_get_prec(im));
             else if (!mpfr_number_p(re) || !mpfr_number_p(im))
                 bad = broke(why, why_size, "root %ld is not finite", i);
-            else if (g.line[i] < 1 || (size_t)g.line[i] > lines || (i > 0 && g.line[i] <= g.line[i - 1]))
+            else if (g.line[i] < 1 || (size_t)g.line[i] > lines ||
+                     (i > 0 && (g.line[i] < g.line[i - 1] || (!array && g.line[i] == g.line[i - 1]))))
                 bad = broke(why, why_size, "root %ld on line %ld (previous %ld, %zu lines)", i, g.line[i],
                             i ? g.line[i - 1] : 0L, lines);
         }
