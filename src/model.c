@@ -16,7 +16,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
-#include <sys/stat.h>
+
+#include "textfile.h"
 
 #define LINE_MAX_CHARS 4096                  /* longer lines are refused, not silently cut */
 #define FILE_MAX_BYTES (16u * 1024u * 1024u) /* a modal table is a few kB; this is a typo guard */
@@ -275,6 +276,7 @@ static int push_mode(parser_t *p, const fiv_mode_t *m)
         p->cap = cap;
     }
     p->modes[p->n] = *m;
+    p->modes[p->n].line = p->line;
     p->lines[p->n] = p->line;
     p->n++;
     return FIV_OK;
@@ -395,7 +397,11 @@ int fiv_table_parse(fiv_table_t *t, const char *text, size_t len, const char *na
     for (int k = 0; k < NCOLS; k++) p.pos[k] = NO_FIELD;
     t->modes = NULL;
     t->n = 0;
-    int rc = parse_lines(&p, text, len);
+    size_t skip;
+    char why[160];
+    int rc = fiv_text_bom(text, len, &skip, why, sizeof why);
+    if (rc) rc = perr(&p, 1, "%s", why);
+    else rc = parse_lines(&p, text + skip, len - skip);
     if (rc == FIV_OK) rc = finish(&p);
     free(p.kind);
     free(p.lines);
@@ -411,71 +417,17 @@ int fiv_table_parse(fiv_table_t *t, const char *text, size_t len, const char *na
 /* ---------------------------------------------------------------------------------------------
  * Files */
 
-static int read_error(const char *path, int errnum, fiv_err_t *err)
-{
-    char why[128], name[256];
-    if (strerror_r(errnum, why, sizeof why) != 0) snprintf(why, sizeof why, "error %d", errnum);
-    return fiv_err_set(err, FIV_EINPUT, "%s: cannot read: %s", shown_name(name, path), why);
-}
-
-static int too_large(const char *path, fiv_err_t *err)
-{
-    char name[256];
-    return fiv_err_set(err, FIV_EINPUT, "%s: file larger than %u MiB, not a modal table",
-                       shown_name(name, path), FILE_MAX_BYTES / (1024u * 1024u));
-}
-
-/* Reads at most FILE_MAX_BYTES into a malloc'd buffer; the size check before reading spares
- * a pointless 16 MiB read of a huge regular file, the check while reading covers pipes. */
-static int slurp(const char *path, char **out, size_t *len, fiv_err_t *err)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return read_error(path, errno, err);
-    struct stat st;
-    if (fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > (off_t)FILE_MAX_BYTES) {
-        fclose(f);
-        return too_large(path, err);
-    }
-    size_t cap = 8192, n = 0;
-    char *buf = malloc(cap);
-    char name[256];
-    int rc = buf ? FIV_OK : fiv_err_set(err, FIV_ENOMEM, "%s: out of memory", shown_name(name, path));
-    while (rc == FIV_OK) {
-        if (n == cap) {
-            char *bigger = realloc(buf, 2 * cap); /* n > FILE_MAX_BYTES stops the loop first */
-            if (!bigger) {
-                rc = fiv_err_set(err, FIV_ENOMEM, "%s: out of memory", name);
-                break;
-            }
-            buf = bigger;
-            cap *= 2;
-        }
-        size_t got = fread(buf + n, 1, cap - n, f);
-        n += got;
-        if (n > FILE_MAX_BYTES) rc = too_large(path, err);
-        else if (got == 0 && ferror(f)) rc = read_error(path, errno, err);
-        else if (got == 0) break;
-    }
-    fclose(f);
-    if (rc) {
-        free(buf);
-        return rc;
-    }
-    *out = buf;
-    *len = n;
-    return FIV_OK;
-}
-
 int fiv_table_read(fiv_table_t *t, const char *path, fiv_err_t *err)
 {
-    char *text = NULL;
-    size_t len = 0;
     t->modes = NULL;
     t->n = 0;
-    int rc = slurp(path, &text, &len, err);
-    if (rc) return rc;
-    rc = fiv_table_parse(t, text, len, path, err);
-    free(text);
+    fiv_text_t text;
+    char why[300], name[256];
+    int rc = fiv_text_read(&text, path, FILE_MAX_BYTES, why, sizeof why);
+    if (rc) return fiv_err_set(err, rc, "%s: %s%s", shown_name(name, text.name), why,
+                               strncmp(why, "larger", 6) ? "" : " (a modal table is a few kB)");
+    rc = fiv_table_parse(t, text.buf, text.len, text.name, err);
+    fiv_text_free(&text);
     return rc;
 }
 
@@ -688,4 +640,37 @@ int fiv_func_parse(fiv_func_t *f, const char *text, fiv_err_t *err)
     char q[SHOWN_MAX];
     return fiv_err_set(err, FIV_EINPUT, "--function: unknown '%s' (expected D, E1 or E2)",
                        shown(q, text, 40));
+}
+
+/* ---------------------------------------------------------------------------------------------
+ * Physical plausibility */
+
+/* Half a unit in the last digit of a decimal such as "-14.37", "0.00", "1.5e-3" (0.005, 0.005, 5e-5). */
+static double half_unit(const char *text)
+{
+    const char *dot = strchr(text, '.'), *e = strpbrk(text, "eE");
+    long after = 0;
+    if (dot) for (const char *c = dot + 1; c < (e ? e : text + strlen(text)) && isdigit((unsigned char)*c); c++) after++;
+    long exp10 = e ? strtol(e + 1, NULL, 10) : 0;
+    return 0.5 * pow(10.0, (double)(exp10 - after));
+}
+
+int fiv_mode_impossible(const fiv_mode_t *m, char *why, size_t size)
+{
+    double a11 = m->a11.d, a12 = m->a12.d, a22 = m->a22.d;
+    double h11 = half_unit(m->a11.text), h12 = half_unit(m->a12.text), h22 = half_unit(m->a22.text);
+    if (a11 + h11 < 0 || a22 + h22 < 0) {
+        int first = a11 + h11 < 0;
+        snprintf(why, size, "%s = %s < 0 (a diagonal modal product is a square)", first ? "a11" : "a22",
+                 first ? m->a11.text : m->a22.text);
+        return 1;
+    }
+    double low12 = fabs(a12) - h12; /* the smallest |a12| and largest a11 a22 the printed digits allow */
+    if (low12 > 0 && low12 * low12 > (a11 + h11) * (a22 + h22)) {
+        snprintf(why, size, "a12^2 = %.4g > a11 a22 = %.4g beyond the rounding of the printed digits "
+                            "(the modal products must make a positive semidefinite matrix)",
+                 a12 * a12, a11 * a22);
+        return 1;
+    }
+    return 0;
 }

@@ -116,6 +116,77 @@ static void test_crlf(fiv_test_t *T)
     fiv_table_clear(&b);
 }
 
+/* Property: a UTF-8 byte order mark (what spreadsheets write) gives the same table, with the same line
+ * numbers; UTF-16 text is refused naming its mark, not as a NUL byte or a missing column. */
+static void test_byte_order_mark(fiv_test_t *T)
+{
+    fiv_table_t a, b;
+    fiv_err_t err;
+    fiv_table_default(&a, &err);
+    sbuf_t sb = {0};
+    sb_add(&sb, "\xEF\xBB\xBF%s", fiv_table1_csv);
+    int rc = fiv_table_parse(&b, sb.s, sb.n, "bom.csv", &err);
+    FIV_CHECK(T, rc == FIV_OK, "UTF-8 byte order mark: %s", err.msg);
+    FIV_CHECK(T, rc || b.n == a.n, "n %zu", b.n);
+    for (size_t i = 0; rc == FIV_OK && i < a.n; i++)
+        FIV_CHECK(T, same_mode(&a.modes[i], &b.modes[i]) && a.modes[i].line == b.modes[i].line, "mode %zu", i);
+    if (!rc) fiv_table_clear(&b);
+    free(sb.s);
+    FIV_CHECK(T, a.n > 0 && a.modes[0].line == 7 && a.modes[a.n - 1].line == 22,
+              "Table 1's modes on lines 7..22: %zu..%zu", a.modes[0].line, a.modes[a.n - 1].line);
+    fiv_table_clear(&a);
+    static const char bom_header[] = "\xEF\xBB\xBF" HDR "pin,1,20,1,2,3\n";
+    rc = fiv_table_parse(&b, bom_header, strlen(bom_header), "bom.csv", &err);
+    FIV_CHECK(T, rc == FIV_OK && b.n == 1, "a byte order mark before the header: %s", rc ? err.msg : "");
+    if (!rc) fiv_table_clear(&b);
+    static const char utf16[] = "\xFF\xFEs\0u\0b\0";
+    rc = fiv_table_parse(&b, utf16, sizeof utf16 - 1, "u16.csv", &err);
+    FIV_CHECK(T, rc == FIV_EINPUT && strstr(err.msg, "u16.csv:1:1: the text is UTF-16 (little-endian)"),
+              "UTF-16: '%s'", err.msg);
+}
+
+/* Property: rows no mode can have are told apart from rows the printed rounding allows: Table 1 (whose
+ * rank-one modes pin3 and pin4 have a12^2 a little above a11 a22 as printed) has none; a11 < 0,
+ * a22 < 0 and a12^2 > a11 a22 beyond half a unit of the last digit are each reported. */
+static void test_impossible_rows(fiv_test_t *T)
+{
+    fiv_table_t t;
+    fiv_err_t err;
+    char why[256];
+    fiv_table_default(&t, &err);
+    for (size_t i = 0; i < t.n; i++)
+        FIV_CHECK(T, !fiv_mode_impossible(&t.modes[i], why, sizeof why), "Table 1 %s: %s", t.modes[i].name, why);
+    fiv_table_clear(&t);
+    static const struct { const char *row; int bad; const char *says; } rows[] = {
+        {"pin,1,20,-0.5,0,1", 1, "a11 = -0.5 < 0"},
+        {"pin,1,20,1,0,-2e-3", 1, "a22 = -2e-3 < 0"},
+        {"pin,1,20,-0.00,0,1", 0, ""},           /* zero as printed */
+        {"pin,1,20,-0.004,0,1", 1, "a11 = -0.004 < 0"}, /* three digits: -0.004 +- 0.0005 */
+        {"pin,1,20,1,3,1", 1, "a12^2 = 9 > a11 a22 = 1"},
+        {"pin,1,20,1.00,1.02,1.00", 1, "a12^2"}, /* 1.015^2 > 1.005^2 */
+        {"pin,1,20,1.00,1.00,1.00", 0, ""},      /* rank one as printed */
+        {"pin,1,20,1.00,1.005,1.00", 0, ""},     /* 1.0045^2 < 1.005 1.005: within the rounding */
+        {"pin,1,20,1.00,1.006,1.00", 1, "a12^2"}, /* 1.0055^2 > 1.005 1.005 */
+        {"pin,1,20,0.05,-2.00,73.68", 0, ""},    /* Table 1's pin4 */
+        {"pin,1,20,1.0,1.50e1,2.00e2", 1, "a12^2 = 225 > a11 a22 = 200"}, /* 14.95^2 > 1.05 200.5 */
+        {"pin,1,20,1,1.5e1,2e2", 0, ""},           /* 14.5^2 < 1.5 250: one digit each */
+    };
+    for (size_t k = 0; k < sizeof rows / sizeof *rows; k++) {
+        sbuf_t sb = {0};
+        sb_add(&sb, HDR "%s\n", rows[k].row);
+        int rc = fiv_table_parse(&t, sb.s, sb.n, "r.csv", &err);
+        free(sb.s);
+        FIV_CHECK(T, rc == FIV_OK, "%s parses: %s", rows[k].row, err.msg);
+        if (rc) continue;
+        why[0] = '\0';
+        int bad = fiv_mode_impossible(&t.modes[0], why, sizeof why);
+        FIV_CHECK(T, bad == rows[k].bad && strstr(why, rows[k].says), "%s: %d '%s', expected %d '%s'", rows[k].row,
+                  bad, why, rows[k].bad, rows[k].says);
+        FIV_CHECK(T, t.modes[0].line == 2, "line %zu", t.modes[0].line);
+        fiv_table_clear(&t);
+    }
+}
+
 /* Property: a fixed table with columns in another order, blanks around fields, comments anywhere
  * and a zeta column (empty = uniform) parses to the same modes. */
 static void test_other_column_order(fiv_test_t *T)
@@ -367,10 +438,19 @@ static void test_read(fiv_test_t *T)
     remove(path);
 
     rc = fiv_table_read(&t, path, &err);
-    snprintf(want, sizeof want, "%s: cannot read: ", path);
+    snprintf(want, sizeof want, "%s: cannot open: ", path);
     FIV_CHECK(T, rc == FIV_EINPUT && strncmp(err.msg, want, strlen(want)) == 0 &&
                      strstr(err.msg, "No such file"),
               "missing file: %s", err.msg);
+    write_file(path, HDR "pin,1,20,1,2,3\n");
+    FIV_CHECK(T, freopen(path, "rb", stdin) != NULL, "standard input from %s", path);
+    rc = fiv_table_read(&t, "-", &err);
+    FIV_CHECK(T, rc == FIV_OK && t.n == 1, "\"-\" reads standard input: %s", rc ? err.msg : "");
+    if (!rc) fiv_table_clear(&t);
+    rc = fiv_table_read(&t, "-", &err); /* at its end now: named <stdin> */
+    FIV_CHECK(T, rc == FIV_EINPUT && !strncmp(err.msg, "<stdin>:1:1: empty table", 24), "stdin: '%s'", err.msg);
+    remove(path);
+
     rc = fiv_table_read(&t, "/tmp", &err);
     FIV_CHECK(T, rc == FIV_EINPUT && strncmp(err.msg, "/tmp: cannot read: ", 19) == 0,
               "directory: rc %d %s", rc, err.msg);
@@ -649,6 +729,8 @@ int main(void)
     fiv_test_begin(&T, "test_model");
     test_default_table(&T);
     test_crlf(&T);
+    test_byte_order_mark(&T);
+    test_impossible_rows(&T);
     test_other_column_order(&T);
     test_random_layouts(&T);
     test_line_limit_inclusive(&T);

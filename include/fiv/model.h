@@ -17,6 +17,7 @@ typedef struct {
     fiv_num_t a11, a12, a22; /* modal products at the contact, 1/kg */
     fiv_num_t zeta;      /* modal damping factor, >= 0 */
     int has_zeta;        /* zeta came from the table's own column (it overrides --zeta) */
+    size_t line;         /* the line of the table it was read from (0: not read from a table) */
 } fiv_mode_t;
 
 typedef struct {
@@ -46,15 +47,24 @@ extern const char fiv_table1_csv[];
 extern const char fiv_table1_name[]; /* name used in messages: "data/butlin_woodhouse_table1.csv" */
 
 /* Parses a modal CSV held in memory. `name` is used in messages ("NAME:LINE:COL: ...").
- * Format: '#' comment lines and blank lines ignored; a header line naming the columns in any order;
+ * Format: a UTF-8 byte order mark skipped (UTF-16 and UTF-32 text refused, naming its mark);
+ * '#' comment lines and blank lines ignored; a header line naming the columns in any order;
  * required columns subsystem, mode, freq_hz, a11, a12, a22; optional zeta; others ignored.
  * Errors (FIV_EINPUT, one line naming file, line and column): not a number, NaN, frequency <= 0,
  * negative zeta, duplicate mode, unknown subsystem, bad mode number, wrong field count,
  * missing column, duplicate column, empty table. */
 int fiv_table_parse(fiv_table_t *t, const char *text, size_t len, const char *name, fiv_err_t *err);
 
-/* Reads and parses a file. A file that cannot be read is FIV_EINPUT naming the file. */
+/* Reads and parses a file (path "-": standard input, named "<stdin>" in messages). A file that cannot
+ * be read is FIV_EINPUT naming the file. */
 int fiv_table_read(fiv_table_t *t, const char *path, fiv_err_t *err);
+
+/* Modal products no mode can have, beyond the rounding of the table's printed digits (each value
+ * taken within half a unit of its last digit): a11 < 0, a22 < 0, or a12^2 > a11 a22 (the products of
+ * one mode shape, or of degenerate modes summed, make a positive semidefinite matrix). 1 with what is
+ * wrong in why (e.g. "a12^2 = 4 > a11 a22 = 3.684"), 0 when the row is possible. A warning, not an
+ * error: the solver takes any numbers. */
+int fiv_mode_impossible(const fiv_mode_t *m, char *why, size_t size);
 
 /* The compiled-in Table 1. */
 int fiv_table_default(fiv_table_t *t, fiv_err_t *err);
