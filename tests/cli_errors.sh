@@ -287,6 +287,18 @@ bad poly_with_mu --poly - '--mu|model option|combin|together|both' -- roots --po
 bad mu_with_poly --poly - '--mu|model option|combin|together|both' -- roots --mu 0.3 --poly "$T/good.txt"
 bad poly_with_function --poly - '--function|model option|combin|together|both' -- roots --poly "$T/good.txt" --function E1
 
+printf '# p(s) = 1 + 2.5 s, with a decimal comma\n1\n2,5\n' >"$T/coef_comma.txt"
+printf 're,im\n1,0\n2\n' >"$T/coef_header_short.txt"
+printf '\377\376-\0006\000\n\000' >"$T/coef_utf16.txt"
+bad coef_decimal_comma "$T/coef_comma.txt" 3 "'2,5'" 'comma' -- roots --poly "$T/coef_comma.txt"
+bad coef_header_short_line "$T/coef_header_short.txt" 3 "re,im" -- roots --poly "$T/coef_header_short.txt"
+bad coef_utf16 "$T/coef_utf16.txt" 1 'UTF-16' -- roots --poly "$T/coef_utf16.txt"
+bad poly_stdin_empty "<stdin>" 1 'empty' -- roots --poly -
+bad descending_without_poly --descending - 'no --poly' -- roots --modes pin2 --descending
+bad descending_pol "$T/good.pol" 1 'MPSolve .pol' 'descending' -- roots --poly "$T/good.pol" --descending
+bad descending_given_twice --descending - 'twice' -- roots --poly "$T/good.txt" --descending --descending
+bad model_stdin_empty "<stdin>" 1 'empty table' -- poly --model -
+
 # ---- certify --roots FILE -----------------------------------------------------------------------
 
 printf '1 0\n2.0000000000000001 0\n3 -1e-30\n' >"$T/r_good.txt"
@@ -329,6 +341,14 @@ bad certify_directory "$T/r_directory" - 'directory|cannot' -- certify --poly "$
 bad certify_no_roots --roots - 'required' -- certify --poly "$T/good.txt"
 bad certify_bad_poly "$T/coef_nan_line.txt" 4 'abc' -- certify --poly "$T/coef_nan_line.txt" --roots "$T/r_good.txt"
 bad certify_model_error --kn - 'positive' -- certify --kn 0 --roots "$T/r_good.txt"
+printf '(1, 0)\n2 0\n' >"$T/r_mixed.txt"
+printf '[1.+0.j 2.+0.j\n' >"$T/r_open_array.txt"
+bad certify_mixed_forms "$T/r_mixed.txt" 2 'one form per file' -- certify --poly "$T/good.txt" --roots "$T/r_mixed.txt"
+bad certify_open_array "$T/r_open_array.txt" 1 "no closing" -- certify --poly "$T/good.txt" --roots "$T/r_open_array.txt"
+bad certify_stdin_twice --roots - 'standard input' -- certify --poly - --roots -
+bad certify_stdin_model_twice --roots - 'standard input' -- certify --model - --roots -
+bad certify_roots_stdin_empty "<stdin>" 1 'empty' -- certify --poly "$T/good.txt" --roots -
+bad certify_descending_model --descending - 'no --poly' -- certify --roots "$T/r_good.txt" --descending
 
 # ---- perturb, locus, reduce, study options ------------------------------------------------------
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every option of every subcommand given hostile values (empty, nan, inf, 1e999, 1e-400, -1, words,
-# hex, blanks, a newline, 5000 digits): fiv must exit 0, 1 or 2, never crash or hang, and on exit 2
-# write exactly one line on stderr, nothing on stdout, and no file in its working folder. The values
+# hex, blanks, a newline, 5000 digits, "-" for standard input, here empty): fiv must exit 0, 1 or 2,
+# never crash or hang, and on exit 2 write exactly one line on stderr, nothing on stdout, and no file
+# in its working folder. The values
 # are not all wrong for every option (a folder may be called "nan"): the property is the contract of
 # CLI.md's exit statuses, whatever the value. tests/cli_errors.sh checks the messages themselves.
 #
@@ -20,7 +21,7 @@ printf '1 0\n2 0\n' >"$T/roots.txt"
 printf '2\n-3\n1\n' >"$T/p.txt"
 
 long=$(head -c 5000 /dev/zero | tr '\0' '9')
-vals=("" "nan" "inf" "1e999" "1e-400" "-1" "abc" "0x10" " 5" $'1\n2' "$long")
+vals=("" "nan" "inf" "1e999" "1e-400" "-1" "abc" "0x10" " 5" $'1\n2' "$long" "-")
 # option lists per subcommand, and the arguments that make the rest of the command valid
 declare -A opts base
 opts[poly]="--model --modes --fmin --fmax --mu --kn --kt --epsN0 --zeta --function --prec --format"

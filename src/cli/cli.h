@@ -80,12 +80,17 @@ int cmd_poly(int argc, char **argv);
 int cmd_roots(int argc, char **argv);
 int cmd_certify(int argc, char **argv);
 
-/* fiv certify's work on values already read: prints the certify CSV and summary; returns the exit
- * status, with *rc the library status (non-zero: err says why, nothing printed). */
+/* fiv certify's work on values already read, against a file's polynomial q or the model m (p_f), one
+ * of them NULL: prints the certify CSV and summary; returns the exit status, with *rc the library
+ * status (non-zero: err says why, nothing printed). */
 #include "fiv/certify.h"
+#include "fiv/qpoly.h"
 #include "fiv/rootsfile.h"
-int cli_certify_given(const fiv_given_roots_t *g, const char *poly_path, const cli_model_opts_t *mo,
+int cli_certify_given(const fiv_given_roots_t *g, const fiv_qpoly_t *q, const fiv_model_t *m, fiv_func_t f,
                       const fiv_cert_opts_t *co, fiv_err_t *err, int *rc);
+/* One warning line on out when a file's variable is scaled (t = s / 2^M, M != 0) and the given values
+ * look like roots in t, not s: more of them lie near a root once multiplied by 2^M than as given. */
+void cli_certify_scaled_hint(FILE *out, const fiv_cert_t *c, const fiv_given_roots_t *g, long var_log2);
 int cmd_perturb(int argc, char **argv);
 int cmd_reduce(int argc, char **argv);
 int cmd_locus(int argc, char **argv);

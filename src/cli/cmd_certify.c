@@ -10,7 +10,9 @@
  * dominant_error (solver or representation), solver_error, representation_error (relative),
  * disc_from (given_set: the given values' own inclusion discs; true_root: reaching the true root),
  * line (of the roots file; 0 for a missing root). Rows: the given values in file order, then the
- * missing roots. Exit 0 when every row is ok, 1 otherwise, 2 for bad input. */
+ * missing roots. Exit 0 when every row is ok, 1 otherwise, 2 for bad input.
+ * --descending: the --poly coefficient file lists the highest power first (numpy's order). "-" for
+ * --poly, --model or --roots reads standard input (one of them only). */
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -135,38 +137,32 @@ static void summary(const fiv_cert_t *c, long n_given, const char *given_what, i
 }
 
 /* The polynomial as given and, from a model, the exact model; each evaluator refers into this struct,
- * which therefore stays where it is until closed. */
+ * which therefore stays where it is until closed. The file's polynomial or the model is the caller's. */
 typedef struct {
-    fiv_qpoly_t q;
-    fiv_model_t m;
     fiv_fixed_source_t fs;
-    int have_q, have_m, have_fs;
+    int have_fs;
     fiv_coef_source_t src_given;
     fiv_eval_t ev_given, ev_exact;   /* the exact model's: the library's choice (evaluator.h) */
     int have_exact;
     long var_log2;
 } polys_t;
 
-static int polys_open(polys_t *p, const char *poly_path, const cli_model_opts_t *mo, fiv_err_t *err)
+static int polys_open(polys_t *p, const fiv_qpoly_t *q, const fiv_model_t *m, fiv_func_t f, fiv_err_t *err)
 {
     memset(p, 0, sizeof *p);
     int rc;
-    if (poly_path) { /* a file's decimals are exact: the polynomial as given is the exact one */
-        if ((rc = fiv_poly_read(&p->q, poly_path, err))) return rc;
-        p->have_q = 1;
-        fiv_qpoly_source_init(&p->src_given, &p->q);
-        p->var_log2 = p->q.var_log2;
+    if (q) { /* a file's decimals are exact: the polynomial as given is the exact one */
+        fiv_qpoly_source_init(&p->src_given, q);
+        p->var_log2 = q->var_log2;
         return fiv_eval_poly_init(&p->ev_given, &p->src_given, err);
     }
-    if ((rc = cli_model_build(&p->m, mo, err))) return rc;
-    p->have_m = 1;
     fiv_cpoly_t dbl;
-    if ((rc = double_rounded(&dbl, &p->m, mo->f, err))) return rc;
+    if ((rc = double_rounded(&dbl, m, f, err))) return rc;
     fiv_fixed_source_init(&p->fs, &p->src_given, &dbl, "the model's coefficients rounded to double");
     p->have_fs = 1;
     fiv_cpoly_clear(&dbl);
     if ((rc = fiv_eval_poly_init(&p->ev_given, &p->src_given, err))) return rc;
-    if ((rc = fiv_eval_model_init(&p->ev_exact, &p->m, mo->f, FIV_EVAL_AUTO, NULL, NULL, err))) return rc;
+    if ((rc = fiv_eval_model_init(&p->ev_exact, m, f, FIV_EVAL_AUTO, NULL, NULL, err))) return rc;
     p->have_exact = 1;
     return FIV_OK;
 }
@@ -176,18 +172,16 @@ static void polys_close(polys_t *p)
     fiv_eval_clear(&p->ev_given);
     fiv_eval_clear(&p->ev_exact);
     if (p->have_fs) fiv_fixed_source_clear(&p->fs);
-    if (p->have_m) fiv_model_clear(&p->m);
-    if (p->have_q) fiv_qpoly_clear(&p->q);
 }
 
-int cli_certify_given(const fiv_given_roots_t *gin, const char *poly_path, const cli_model_opts_t *mo,
+int cli_certify_given(const fiv_given_roots_t *gin, const fiv_qpoly_t *q, const fiv_model_t *m, fiv_func_t f,
                       const fiv_cert_opts_t *co, fiv_err_t *err, int *rc_out)
 {
     clock_t t0 = clock();
     fiv_given_roots_t g = *gin; /* scaled in place and back: the values are the caller's */
     polys_t p;
     int status = EXIT_BAD_INPUT;
-    int rc = polys_open(&p, poly_path, mo, err);
+    int rc = polys_open(&p, q, m, f, err);
     if (!rc) {
         fiv_cert_t c;
         scale_given(&g, -p.var_log2);
@@ -203,6 +197,7 @@ int cli_certify_given(const fiv_given_roots_t *gin, const char *poly_path, const
             } else if (!(rc = cli_out_commit(&out, err))) {
                 summary(&c, g.n, p.ev_given.what, p.have_exact, co->ok_digits,
                         (double)(clock() - t0) / CLOCKS_PER_SEC);
+                cli_certify_scaled_hint(stderr, &c, &g, p.var_log2);
                 status = c.ok == c.n_rows && c.truth_uncertified == 0 ? EXIT_CERTIFIED : EXIT_UNCERTIFIED;
             }
             fiv_cert_clear(&c);
@@ -222,7 +217,7 @@ int cmd_certify(int argc, char **argv)
     const char *poly_path = NULL, *roots_path = NULL;
     fiv_cert_opts_t co;
     fiv_cert_opts_default(&co);
-    int model_opts = 0, ok_given = 0;
+    int model_opts = 0, ok_given = 0, order = FIV_POLY_ASCENDING;
     for (int i = 1; i < argc; i++) {
         int r = cli_model_opt(&mo, argc, argv, &i, &err);
         if (r < 0) goto bad;
@@ -232,6 +227,8 @@ int cmd_certify(int argc, char **argv)
             int is_poly = argv[i][2] == 'p';
             if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
             *(is_poly ? &poly_path : &roots_path) = v;
+        } else if (!strcmp(argv[i], "--descending")) {
+            order = FIV_POLY_DESCENDING;
         } else if (!strcmp(argv[i], "--digits")) {
             if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
             if (cli_parse_long(&co.max_digits, "--digits", v, 1, 100000, &err)) goto bad;
@@ -248,6 +245,10 @@ int cmd_certify(int argc, char **argv)
         fiv_err_set(&err, FIV_EINPUT, "--poly cannot be combined with model options");
         goto bad;
     }
+    if (order == FIV_POLY_DESCENDING && !poly_path) {
+        fiv_err_set(&err, FIV_EINPUT, "--descending gives the order of a --poly coefficient file: there is no --poly");
+        goto bad;
+    }
     if (co.ok_digits > co.max_digits) {
         if (ok_given) {
             fiv_err_set(&err, FIV_EINPUT, "--ok-digits: %ld is more than the %ld digits judged (--digits)",
@@ -260,10 +261,22 @@ int cmd_certify(int argc, char **argv)
         fiv_err_set(&err, FIV_EINPUT, "--roots FILE is required (the roots to certify)");
         goto bad;
     }
+    const char *in_name = poly_path ? "--poly" : "--model", *in_path = poly_path ? poly_path : mo.model_path;
+    if (!strcmp(roots_path, "-") && in_path && !strcmp(in_path, "-")) {
+        fiv_err_set(&err, FIV_EINPUT, "--roots - and %s -: standard input can be read by one of them only", in_name);
+        goto bad;
+    }
 
     fiv_given_roots_t g;
     if ((rc = fiv_given_roots_read(&g, roots_path, &err))) goto bad;
-    int status = cli_certify_given(&g, poly_path, &mo, &co, &err, &rc);
+    fiv_qpoly_t q;
+    fiv_model_t m;
+    int status = EXIT_BAD_INPUT;
+    if (!(rc = poly_path ? fiv_poly_read_order(&q, poly_path, order, &err) : cli_model_build(&m, &mo, &err))) {
+        status = cli_certify_given(&g, poly_path ? &q : NULL, poly_path ? NULL : &m, mo.f, &co, &err, &rc);
+        if (poly_path) fiv_qpoly_clear(&q);
+        else fiv_model_clear(&m);
+    }
     fiv_given_roots_clear(&g);
     if (rc) goto bad;
     return status;

@@ -1,4 +1,5 @@
-/* fiv roots: every root of a model's characteristic polynomial or of a polynomial file, certified. */
+/* fiv roots: every root of a model's characteristic polynomial or of a polynomial file, certified.
+ * --descending: the --poly coefficient file lists the highest power first (numpy's order). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -44,7 +45,7 @@ int cmd_roots(int argc, char **argv)
     method_t method = METHOD_AUTO;
     fiv_roots_opts_t ro;
     fiv_roots_opts_default(&ro);
-    int model_opts = 0, prec_double = 0, certify = 0;
+    int model_opts = 0, prec_double = 0, certify = 0, order = FIV_POLY_ASCENDING;
     for (int i = 1; i < argc; i++) {
         int r = cli_model_opt(&mo, argc, argv, &i, &err);
         if (r < 0) goto bad;
@@ -74,6 +75,8 @@ int cmd_roots(int argc, char **argv)
                 goto bad;
             }
             prec_double = 1;
+        } else if (!strcmp(argv[i], "--descending")) {
+            order = FIV_POLY_DESCENDING;
         } else if (!strcmp(argv[i], "--certify")) {
             certify = 1;
         } else if (!strcmp(argv[i], "--goal")) {
@@ -90,6 +93,10 @@ int cmd_roots(int argc, char **argv)
     }
     if (poly_path && model_opts) {
         fiv_err_set(&err, FIV_EINPUT, "--poly cannot be combined with model options");
+        goto bad;
+    }
+    if (order == FIV_POLY_DESCENDING && !poly_path) {
+        fiv_err_set(&err, FIV_EINPUT, "--descending gives the order of a --poly coefficient file: there is no --poly");
         goto bad;
     }
     if (poly_path && method == METHOD_MODAL) {
@@ -121,7 +128,7 @@ int cmd_roots(int argc, char **argv)
     fiv_eval_t ev;
     memset(&ev, 0, sizeof ev);
     if (poly_path) {
-        if (fiv_poly_read(&q, poly_path, &err)) goto bad;
+        if (fiv_poly_read_order(&q, poly_path, order, &err)) goto bad;
         fiv_qpoly_source_init(&src, &q);
         var_log2 = q.var_log2;
         rc = fiv_eval_poly_init(&ev, &src, &err);
@@ -166,7 +173,7 @@ int cmd_roots(int argc, char **argv)
         }
         fiv_cert_opts_t co;
         fiv_cert_opts_default(&co);
-        status = cli_certify_given(&g, poly_path, &mo, &co, &err, &rc);
+        status = cli_certify_given(&g, poly_path ? &q : NULL, poly_path ? NULL : &m, mo.f, &co, &err, &rc);
         fiv_given_roots_clear(&g);
         fiv_roots_clear(&res);
     } else if (!rc) {

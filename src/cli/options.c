@@ -85,17 +85,38 @@ int cli_model_opt(cli_model_opts_t *o, int argc, char **argv, int *i, fiv_err_t 
     return rc ? -1 : 1;
 }
 
+/* The table's name as messages give it. */
+static const char *table_name(const cli_model_opts_t *o)
+{
+    if (!o->model_path) return fiv_table1_name;
+    return strcmp(o->model_path, "-") ? o->model_path : "<stdin>";
+}
+
+/* One warning line for each row of the table that no mode can have (fiv_mode_impossible). */
+static void warn_impossible(const fiv_table_t *t, const cli_model_opts_t *o)
+{
+    char why[256];
+    for (size_t i = 0; i < t->n; i++)
+        if (fiv_mode_impossible(&t->modes[i], why, sizeof why)) {
+            fiv_err_t e; /* one line whatever the file's name holds */
+            fiv_err_set(&e, 0, "fiv: warning: %s:%zu: mode %s: physically impossible modal products: %s",
+                        table_name(o), t->modes[i].line, t->modes[i].name, why);
+            fprintf(stderr, "%s\n", e.msg);
+        }
+}
+
 int cli_model_build(fiv_model_t *m, const cli_model_opts_t *o, fiv_err_t *err)
 {
     fiv_table_t all, sel;
     int rc = o->model_path ? fiv_table_read(&all, o->model_path, err) : fiv_table_default(&all, err);
     if (rc) return rc;
+    warn_impossible(&all, o);
     rc = fiv_table_select(&sel, &all, o->modes, o->fmin, o->fmax, err);
     fiv_table_clear(&all);
     if (rc) return rc;
     if (sel.n > CLI_MODES_MAX) { /* E1 of N modes has degree 4N + 1: bounded, and said so */
         fiv_err_set(err, FIV_EINPUT, "%s: %zu modes selected; at most %d (use --modes, --fmin, --fmax)",
-                    o->model_path ? o->model_path : fiv_table1_name, sel.n, CLI_MODES_MAX);
+                    table_name(o), sel.n, CLI_MODES_MAX);
         fiv_table_clear(&sel);
         return FIV_EINPUT;
     }
@@ -109,8 +130,7 @@ int cli_model_build(fiv_model_t *m, const cli_model_opts_t *o, fiv_err_t *err)
 
 void cli_model_describe(FILE *out, const char *prefix, const fiv_model_t *m, const cli_model_opts_t *o)
 {
-    fprintf(out, "%smodel: %s, %zu modes:", prefix, o->model_path ? o->model_path : fiv_table1_name,
-            m->table.n);
+    fprintf(out, "%smodel: %s, %zu modes:", prefix, table_name(o), m->table.n);
     int own_zeta = 0;
     for (size_t j = 0; j < m->table.n; j++) {
         fprintf(out, "%s%s", j ? "," : " ", m->table.modes[j].name);
