@@ -1,10 +1,14 @@
 cmake_minimum_required(VERSION 3.25)
-project(fiv VERSION 0.1.0 LANGUAGES C)
+project(fiv VERSION 0.1.0
+        DESCRIPTION "Certified roots of the characteristic polynomials of friction-coupled systems"
+        LANGUAGES C)
 
+# Everything below is relative to this project (PROJECT_SOURCE_DIR, PROJECT_BINARY_DIR), so that fiv
+# builds alone or inside another project through add_subdirectory().
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE)
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
@@ -12,6 +16,9 @@ option(FIV_WERROR "Treat warnings as errors" OFF)
 option(FIV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FIV_BENCH "Build the benchmarks in bench/ (links the peers when installed)" OFF)
 option(FIV_STATIC_MP "Link the fiv program with the static GMP, MPFR and MPC when installed" ON)
+option(FIV_BUILD_TESTS "Build the tests (ctest); on by default only when fiv is the top-level project"
+       ${PROJECT_IS_TOP_LEVEL})
+option(FIV_INSTALL "Install rules for the headers, the libraries, the program, fiv.pc and the CMake package" ON)
 
 add_compile_options(-Wall -Wextra)
 if(FIV_WERROR)
@@ -32,52 +39,63 @@ endif()
 add_compile_options(-ffp-contract=off)
 # POSIX for getline, strdup, mkstemp, rename; the code itself is C11.
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
+include(GNUInstallDirs)
 
 # Dependencies: each must be found, or configuration stops naming the Debian package to install.
-find_package(PkgConfig QUIET)
-function(fiv_require var header lib package)
-  find_path(${var}_INCLUDE ${header})
-  find_library(${var}_LIBRARY ${lib})
-  if(NOT ${var}_INCLUDE OR NOT ${var}_LIBRARY)
-    message(FATAL_ERROR "fiv needs ${header} and lib${lib}: install the Debian package ${package} "
-                        "(apt-get install ${package})")
-  endif()
-  set(${var}_INCLUDE ${${var}_INCLUDE} PARENT_SCOPE)
-  set(${var}_LIBRARY ${${var}_LIBRARY} PARENT_SCOPE)
-endfunction()
-fiv_require(GMP gmp.h gmp libgmp-dev)
-fiv_require(MPFR mpfr.h mpfr libmpfr-dev)
-fiv_require(MPC mpc.h mpc libmpc-dev)
-fiv_require(GSL gsl/gsl_poly.h gsl libgsl-dev)
-find_library(GSLCBLAS_LIBRARY gslcblas)
-if(NOT GSLCBLAS_LIBRARY)
-  message(FATAL_ERROR "fiv needs libgslcblas: install the Debian package libgsl-dev")
+include(${PROJECT_SOURCE_DIR}/cmake/fivDependencies.cmake)
+fiv_find_dependencies(FIV_MISSING)
+if(FIV_MISSING)
+  message(FATAL_ERROR "fiv needs the Debian packages ${FIV_MISSING} (apt-get install ${FIV_MISSING})")
 endif()
-find_package(OpenMP COMPONENTS C)
+set(FIV_WITH_OPENMP ${OpenMP_C_FOUND})
 
-# Table 1 compiled into the binary, so fiv works from any folder.
-set(FIV_TABLE1 ${CMAKE_SOURCE_DIR}/data/butlin_woodhouse_table1.csv)
-set(FIV_TABLE1_C ${CMAKE_BINARY_DIR}/generated/table1_data.c)
+# The version macros, generated from project() above.
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in ${PROJECT_BINARY_DIR}/include/fiv/version.h @ONLY)
+
+# Table 1 compiled into the library, so fiv works from any folder.
+set(FIV_TABLE1 ${PROJECT_SOURCE_DIR}/data/butlin_woodhouse_table1.csv)
+set(FIV_TABLE1_C ${PROJECT_BINARY_DIR}/generated/table1_data.c)
 add_custom_command(
   OUTPUT ${FIV_TABLE1_C}
-  COMMAND ${CMAKE_COMMAND} -DIN=${FIV_TABLE1} -DOUT=${FIV_TABLE1_C} -P ${CMAKE_SOURCE_DIR}/cmake/embed.cmake
-  DEPENDS ${FIV_TABLE1} ${CMAKE_SOURCE_DIR}/cmake/embed.cmake
+  COMMAND ${CMAKE_COMMAND} -DIN=${FIV_TABLE1} -DOUT=${FIV_TABLE1_C} -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  DEPENDS ${FIV_TABLE1} ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   COMMENT "Embedding data/butlin_woodhouse_table1.csv")
 
-file(GLOB FIV_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.c)
-add_library(fivlib STATIC ${FIV_LIB_SOURCES} ${FIV_TABLE1_C})
-set_target_properties(fivlib PROPERTIES OUTPUT_NAME fiv)
-target_include_directories(fivlib PUBLIC ${CMAKE_SOURCE_DIR}/include
-                           ${GMP_INCLUDE} ${MPFR_INCLUDE} ${MPC_INCLUDE} ${GSL_INCLUDE})
-target_link_libraries(fivlib PUBLIC ${MPC_LIBRARY} ${MPFR_LIBRARY} ${GMP_LIBRARY}
-                      ${GSL_LIBRARY} ${GSLCBLAS_LIBRARY} m)
+# libfiv: the sources compiled once, position-independent, for both the static and the shared library
+# (-fno-semantic-interposition: calls inside the library stay direct, as in a static build).
+file(GLOB FIV_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.c)
+add_library(fiv_objects OBJECT ${FIV_LIB_SOURCES} ${FIV_TABLE1_C})
+set_target_properties(fiv_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(fiv_objects PRIVATE -fno-semantic-interposition)
+set(FIV_PUBLIC_INCLUDES $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)
+target_include_directories(fiv_objects PUBLIC ${FIV_PUBLIC_INCLUDES})
+# The public headers use GMP, MPFR and MPC types; GSL and OpenMP are the library's own business.
+set(FIV_PUBLIC_DEPS fiv::mpc fiv::mpfr fiv::gmp)
+set(FIV_PRIVATE_DEPS GSL::gsl m)
 if(OpenMP_C_FOUND)
-  target_link_libraries(fivlib PUBLIC OpenMP::OpenMP_C)
+  list(APPEND FIV_PRIVATE_DEPS OpenMP::OpenMP_C)
 endif()
+target_link_libraries(fiv_objects PUBLIC ${FIV_PUBLIC_DEPS} PRIVATE ${FIV_PRIVATE_DEPS})
 
-file(GLOB FIV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.c)
+# fivlib: libfiv.a (tests, bench and the program link it); fivshared: libfiv.so.MAJOR. A static
+# library's private dependencies are still linked by its users ($<LINK_ONLY:...>), -fopenmp included.
+add_library(fivlib STATIC $<TARGET_OBJECTS:fiv_objects>)
+add_library(fivshared SHARED $<TARGET_OBJECTS:fiv_objects>)
+set_target_properties(fivlib PROPERTIES OUTPUT_NAME fiv EXPORT_NAME fiv_static)
+set_target_properties(fivshared PROPERTIES OUTPUT_NAME fiv EXPORT_NAME fiv VERSION ${PROJECT_VERSION}
+                      SOVERSION ${PROJECT_VERSION_MAJOR})
+foreach(lib fivlib fivshared)
+  target_include_directories(${lib} PUBLIC ${FIV_PUBLIC_INCLUDES} $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${lib} PUBLIC ${FIV_PUBLIC_DEPS} PRIVATE ${FIV_PRIVATE_DEPS})
+endforeach()
+add_library(fiv::fiv ALIAS fivshared)
+add_library(fiv::fiv_static ALIAS fivlib)
+
+file(GLOB FIV_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.c)
 add_executable(fiv ${FIV_CLI_SOURCES})
 target_link_libraries(fiv PRIVATE fivlib)
+set_target_properties(fiv PROPERTIES EXPORT_NAME fiv_program)
 # The program links GMP, MPFR and MPC statically when their archives are there (Debian's -dev packages
 # ship them): the shared MPFR reaches its thread-local state through __tls_get_addr on every operation,
 # 9% of a solve's time; static, it is a plain TLS access (fiv double on E1: 12-17% faster). Placed
@@ -92,8 +110,13 @@ if(FIV_STATIC_MP)
   endif()
 endif()
 
-enable_testing()
-add_subdirectory(tests)
+if(FIV_INSTALL)
+  include(${PROJECT_SOURCE_DIR}/cmake/install.cmake)
+endif()
+if(FIV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
 if(FIV_BENCH)
   add_subdirectory(bench)
 endif()

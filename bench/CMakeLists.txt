@@ -16,7 +16,7 @@ list(REMOVE_ITEM FIV_BENCH_SOURCES ${FIV_BENCH_MPSOLVE_SOURCES})
 add_executable(fivbench ${FIV_BENCH_SOURCES})
 target_link_libraries(fivbench PRIVATE fivlib)
 target_compile_definitions(fivbench PRIVATE FIV_VERSION_STRING="${PROJECT_VERSION}"
-                           FIV_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FIV_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+                           FIV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FIV_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 if(MPSOLVE_INCLUDE AND MPSOLVE_LIBRARY)
   message(STATUS "fivbench: MPSolve found: ${MPSOLVE_LIBRARY}")
@@ -24,8 +24,8 @@ if(MPSOLVE_INCLUDE AND MPSOLVE_LIBRARY)
   add_executable(fivbench-mpsolve ${FIV_BENCH_MPSOLVE_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/runner_child.c
                  ${CMAKE_CURRENT_SOURCE_DIR}/roots_store.c ${CMAKE_CURRENT_SOURCE_DIR}/polytext.c)
   target_compile_definitions(fivbench-mpsolve PRIVATE BENCH_HAVE_MPSOLVE=1)
-  target_include_directories(fivbench-mpsolve PRIVATE ${MPSOLVE_INCLUDE} ${MPFR_INCLUDE} ${GMP_INCLUDE})
-  target_link_libraries(fivbench-mpsolve PRIVATE ${MPSOLVE_LIBRARY} ${MPFR_LIBRARY} ${GMP_LIBRARY} Threads::Threads m)
+  target_include_directories(fivbench-mpsolve PRIVATE ${MPSOLVE_INCLUDE})
+  target_link_libraries(fivbench-mpsolve PRIVATE ${MPSOLVE_LIBRARY} fiv::mpfr Threads::Threads m) # fiv::mpfr brings GMP
   add_dependencies(fivbench fivbench-mpsolve)
 else()
   message(STATUS "fivbench: MPSolve not found (Debian package libmps-dev): its rows are skipped")

@@ -1,12 +1,12 @@
 # One executable per test file; each registers as a ctest test of the same name.
 # Tests find the shared peer suite through FIV_SHARED_DIR (../shared beside the checkout).
-get_filename_component(FIV_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOLUTE)
+get_filename_component(FIV_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
 file(GLOB FIV_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
 add_library(fivtestutil STATIC ${CMAKE_CURRENT_SOURCE_DIR}/util/testutil.c)
 target_link_libraries(fivtestutil PUBLIC fivlib)
 target_include_directories(fivtestutil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/util)
 target_compile_definitions(fivtestutil PUBLIC FIV_SHARED_DIR="${FIV_SHARED_DIR}"
-                           FIV_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FIV_BINARY="$<TARGET_FILE:fiv>")
+                           FIV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FIV_BINARY="$<TARGET_FILE:fiv>")
 foreach(src ${FIV_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -23,3 +23,8 @@ foreach(script ${FIV_CLI_TESTS})
   add_test(NAME ${name} COMMAND bash ${script} $<TARGET_FILE:fiv> ${FIV_SHARED_DIR})
   set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+# libfiv installed and used by outside projects (pkg-config, find_package, add_subdirectory): its own
+# configure and build without sanitizers, on two cores.
+add_test(NAME install_consumers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumers.sh ${PROJECT_SOURCE_DIR} ${CMAKE_COMMAND} ${CMAKE_C_COMPILER})
+set_tests_properties(install_consumers PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2)

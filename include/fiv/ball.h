@@ -6,6 +6,10 @@
 
 #include <mpc.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     mpc_t c;
     mpfr_t r;
@@ -34,5 +38,9 @@ void fiv_dist_lower(mpfr_t out, const mpc_t a, const mpc_t b);
 void fiv_dist_upper(mpfr_t out, const mpc_t a, const mpc_t b);
 /* Upper bound on sum_k absc[k] |z|^k, k = 0..n (absc upper bounds on |c_k|), by Horner rounded up. */
 void fiv_abs_horner_upper(mpfr_t out, mpfr_t *absc, long n, const mpc_t z);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -32,6 +32,10 @@
 
 #include "fiv/roots.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum { FIV_CERT_OK = 0, FIV_CERT_CLUSTER, FIV_CERT_WRONG, FIV_CERT_MISSING } fiv_cert_status_t;
 typedef enum { FIV_DISC_GIVEN_SET = 0, FIV_DISC_TRUE_ROOT } fiv_cert_disc_t;
 typedef enum { FIV_DOMINANT_NONE = 0, FIV_DOMINANT_SOLVER, FIV_DOMINANT_REPRESENTATION } fiv_cert_dominant_t;
@@ -80,5 +84,9 @@ void fiv_cert_clear(fiv_cert_t *c);
 
 const char *fiv_cert_status_name(fiv_cert_status_t s);   /* "ok", "cluster", "wrong", "missing" */
 const char *fiv_cert_dominant_name(fiv_cert_dominant_t d); /* "none", "solver", "representation" */
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

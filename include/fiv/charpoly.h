@@ -15,6 +15,10 @@
 #include "fiv/model.h"
 #include "fiv/mpoly.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     long structural_degree; /* highest power whose terms do not all vanish (1/kn = 0, epsN0 = 0 ...) */
     long trimmed;           /* leading coefficients that cancel to zero and were removed */
@@ -58,5 +62,9 @@ void fiv_charpoly_lead(mpfr_t out, const fiv_model_t *m, fiv_func_t f);
 
 /* 1 when mode md keeps a double pole in E1 (a11 a22 != a12^2 exactly). */
 int fiv_charpoly_double_pole(const fiv_mode_t *md);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

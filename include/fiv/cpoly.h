@@ -8,6 +8,10 @@
 #include <mpc.h>
 #include "fiv/error.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     long degree;
     mpc_t *c;          /* c[0..degree], owned */
@@ -27,5 +31,9 @@ typedef struct {
     int (*get)(void *ctx, fiv_cpoly_t *out, mpfr_prec_t prec, fiv_err_t *err);
     const char *what;  /* "the exact model", "the polynomial as given" ...: said in output */
 } fiv_coef_source_t;
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -27,6 +27,12 @@
 #include "fiv/roots.h"
 #include "fiv/stability.h"
 
+#ifdef __cplusplus
+/* C++ (g++, clang++): "complex" as C's <complex.h> spells it, _Complex, for these declarations only */
+#define complex _Complex
+extern "C" {
+#endif
+
 #define FIV_DECIMAL_DIGITS_MAX 9999.0 /* the digits column of a disc of radius 0 */
 
 typedef struct {
@@ -102,5 +108,10 @@ int fiv_roots_disc_meets_other(const fiv_roots_t *r, const fiv_roots_screen_t *s
 /* x = the value of a decimal text ("1.5e+03", "0", "inf") rounded to nearest, at a precision set here
  * that tells apart any two texts of that length (for sorting rows by what they print). */
 void fiv_decimal_value(mpfr_t x, const char *text);
+
+#ifdef __cplusplus
+}
+#undef complex
+#endif
 
 #endif

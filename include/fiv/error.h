@@ -7,6 +7,10 @@
 
 #include <stdarg.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 enum {
     FIV_OK = 0,
     FIV_EINPUT = 2,   /* bad input or usage: the caller exits with status 2 */
@@ -21,5 +25,9 @@ typedef struct {
 /* printf-style: sets err->msg (when err is not NULL) and returns code. */
 int fiv_err_set(fiv_err_t *err, int code, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -5,6 +5,10 @@
 #ifndef FIV_FP_H
 #define FIV_FP_H
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     double hi, lo;
 } fiv_dd_t;
@@ -18,5 +22,9 @@ typedef struct {
     double m;
     long e;
 } fiv_xd_t;
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

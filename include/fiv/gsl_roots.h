@@ -10,6 +10,10 @@
 
 #include "fiv/cpoly.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     long n;            /* roots: the degree */
     long zero_roots;   /* exact zero roots: the last zero_roots entries of z */
@@ -29,5 +33,9 @@ long fiv_balance_exponent(const long *e, long n);
  * GSL reports another error, named), or when it returns values that are not finite; FIV_ENOMEM. */
 int fiv_gsl_roots(fiv_gsl_roots_t *out, const fiv_cpoly_t *p, fiv_err_t *err);
 void fiv_gsl_roots_clear(fiv_gsl_roots_t *g);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -31,6 +31,12 @@
 #include "fiv/params.h"
 #include "fiv/rootset.h"
 
+#ifdef __cplusplus
+/* C++ (g++, clang++): "complex" as C's <complex.h> spells it, _Complex, for these declarations only */
+#define complex _Complex
+extern "C" {
+#endif
+
 
 typedef struct {
     long digits;        /* certified digits of each root (default 16) */
@@ -111,5 +117,10 @@ void fiv_locus_write_points(FILE *out, const fiv_locus_t *l);
 void fiv_locus_write_checks(FILE *out, const fiv_locus_t *l);
 void fiv_locus_write_gnuplot(FILE *out, const fiv_locus_t *l, double fmax_hz, const char *dir, const char *base,
                              const char *title);
+
+#ifdef __cplusplus
+}
+#undef complex
+#endif
 
 #endif

@@ -14,6 +14,8 @@
 #include "fiv/model.h"
 
 #ifdef __cplusplus
+/* C++ (g++, clang++): "complex" as C's <complex.h> spells it, _Complex, for these declarations only */
+#define complex _Complex
 extern "C" {
 #endif
 
@@ -59,6 +61,7 @@ int *fiv_modal_multiplicities(const fiv_model_t *m, fiv_func_t f);
 
 #ifdef __cplusplus
 }
+#undef complex
 #endif
 
 #endif

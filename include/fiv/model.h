@@ -7,6 +7,10 @@
 #include "fiv/error.h"
 #include "fiv/num.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum { FIV_PIN = 0, FIV_DISC = 1 } fiv_subsystem_t;
 
 typedef struct {
@@ -88,5 +92,9 @@ void fiv_model_clear(fiv_model_t *m);
 
 const char *fiv_func_name(fiv_func_t f);
 int fiv_func_parse(fiv_func_t *f, const char *text, fiv_err_t *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

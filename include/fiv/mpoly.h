@@ -4,6 +4,10 @@
 
 #include <mpfr.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     long degree;      /* coefficients c[0..degree] */
     mpfr_t *c;        /* owned */
@@ -21,5 +25,9 @@ void fiv_mpoly_swap(fiv_mpoly_t *a, fiv_mpoly_t *b);
 void fiv_mpoly_mul(fiv_mpoly_t *r, const fiv_mpoly_t *a, const fiv_mpoly_t *b);
 /* r += x * s^shift * a */
 void fiv_mpoly_addmul_shift(fiv_mpoly_t *r, const fiv_mpoly_t *a, const mpfr_t x, long shift);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -6,6 +6,10 @@
 #include <mpfr.h>
 #include "fiv/error.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define FIV_NUM_TEXT_MAX 80
 
 typedef struct {
@@ -29,5 +33,9 @@ void fiv_num_from_double(fiv_num_t *x, double d);
 
 /* rop = x rounded to nearest at rop's precision, read from the text. Infinity gives +Inf. */
 void fiv_num_get_mpfr(mpfr_t rop, const fiv_num_t *x);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

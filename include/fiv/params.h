@@ -6,6 +6,10 @@
 
 #include "fiv/error.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* A physical range for the perturbation harness (perturb.h). */
 typedef struct {
     char name[40];       /* mu, kn, kt, epsN0, zeta, or f.MODE (a factor on that mode's frequency) */
@@ -31,5 +35,9 @@ typedef struct {
 int fiv_sweep_parse(fiv_sweep_t *s, const char *text, fiv_err_t *err);
 /* Value k of the sweep (k = 0 and steps - 1 give lo and hi exactly). */
 double fiv_sweep_value(const fiv_sweep_t *s, long k);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

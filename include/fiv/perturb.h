@@ -13,6 +13,12 @@
 #include "fiv/model.h"
 #include "fiv/params.h"
 
+#ifdef __cplusplus
+/* C++ (g++, clang++): "complex" as C's <complex.h> spells it, _Complex, for these declarations only */
+#define complex _Complex
+extern "C" {
+#endif
+
 
 typedef struct {
     double noise;        /* REL, default 2^-53 */
@@ -60,5 +66,10 @@ void fiv_perturb_clear(fiv_perturb_t *r);
 
 /* A copy of src with parameter v->name set to value (f.MODE: that mode's frequency times value). */
 int fiv_model_vary(fiv_model_t *dst, const fiv_model_t *src, const char *name, double value, fiv_err_t *err);
+
+#ifdef __cplusplus
+}
+#undef complex
+#endif
 
 #endif

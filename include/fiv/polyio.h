@@ -6,6 +6,10 @@
 #include <stddef.h>
 #include "fiv/qpoly.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Reads a polynomial, detecting the format:
  *  - coef (what `fiv poly --format coef` writes): '#' comment lines, then one coefficient per line in
  *    ascending powers (descending with FIV_POLY_DESCENDING: numpy's order; never guessed), "re" or
@@ -36,5 +40,9 @@ int fiv_poly_parse_order(fiv_qpoly_t *p, const char *text, size_t len, const cha
  * fiv_res_free. */
 int fiv_res_read(mpc_t **roots, size_t *n, const char *path, mpfr_prec_t prec, fiv_err_t *err);
 void fiv_res_free(mpc_t *roots, size_t n);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

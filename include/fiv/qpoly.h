@@ -9,6 +9,10 @@
 #include <mpc.h>
 #include "fiv/error.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct {
     long degree;      /* n >= 0 after trimming; coefficients 0..n */
     mpq_t *re;        /* n + 1 entries, owned */
@@ -32,5 +36,9 @@ void fiv_qpoly_get_mpc(mpc_t c, const fiv_qpoly_t *p, long k);
  * +-FIV_DECIMAL_EXP_MAX are refused (FIV_EINPUT), so hostile input cannot exhaust memory. */
 #define FIV_DECIMAL_EXP_MAX 100000L
 int fiv_q_set_decimal(mpq_t q, const char *text, fiv_err_t *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -18,6 +18,12 @@
 #include "fiv/model.h"
 #include "fiv/rootset.h"
 
+#ifdef __cplusplus
+/* C++ (g++, clang++): "complex" as C's <complex.h> spells it, _Complex, for these declarations only */
+#define complex _Complex
+extern "C" {
+#endif
+
 typedef enum { FIV_MEASURE_D = 0, FIV_MEASURE_DAMPED = 1, FIV_MEASURE_E2 = 2 } fiv_measure_t;
 
 const char *fiv_measure_name(fiv_measure_t m);            /* "D", "damped", "E2" */
@@ -119,5 +125,10 @@ void fiv_scan_write_marks(FILE *out, const fiv_scan_t *sc, const fiv_model_t *m)
  * circle at each mode's own frequency (the paper's Fig. 20). */
 void fiv_scan_write_gnuplot(FILE *out, const fiv_scan_t *sc, const fiv_model_t *m, const char *dir,
                             const char *base, const char *title);
+
+#ifdef __cplusplus
+}
+#undef complex
+#endif
 
 #endif

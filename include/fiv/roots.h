@@ -20,6 +20,8 @@
 #include "fiv/fp.h"
 
 #ifdef __cplusplus
+/* C++ (g++, clang++): "complex" as C's <complex.h> spells it, _Complex, for these declarations only */
+#define complex _Complex
 extern "C" {
 #endif
 
@@ -144,6 +146,7 @@ void fiv_roots_sort(fiv_roots_t *r);
 
 #ifdef __cplusplus
 }
+#undef complex
 #endif
 
 #endif

@@ -11,6 +11,12 @@
 #include "fiv/model.h"
 #include "fiv/roots.h"
 
+#ifdef __cplusplus
+/* C++ (g++, clang++): "complex" as C's <complex.h> spells it, _Complex, for these declarations only */
+#define complex _Complex
+extern "C" {
+#endif
+
 typedef struct {
     long n;                     /* all roots, with multiplicity */
     long iterated;              /* the first `iterated` come from the Aberth iteration (the rest are exact zeros) */
@@ -46,5 +52,10 @@ void fiv_uncoupled_poles(double complex *out, const fiv_model_t *m);
  * far closer than the points of either set are to each other. */
 void fiv_match_points(long *match, double *rel, const double complex *a, long na, const double complex *b,
                       long nb, double scale);
+
+#ifdef __cplusplus
+}
+#undef complex
+#endif
 
 #endif

@@ -27,6 +27,10 @@
 #include <stddef.h>
 #include "fiv/error.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define FIV_GIVEN_ROOTS_MAX 1000000L
 #define FIV_GIVEN_PREC_MAX 65536
 
@@ -40,5 +44,9 @@ int fiv_given_roots_read(fiv_given_roots_t *g, const char *path, fiv_err_t *err)
 int fiv_given_roots_parse(fiv_given_roots_t *g, const char *text, size_t len, const char *name,
                           fiv_err_t *err);
 void fiv_given_roots_clear(fiv_given_roots_t *g);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -7,6 +7,10 @@
 #include "fiv/cpoly.h"
 #include "fiv/qpoly.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* The model's characteristic polynomial; ctx must outlive the source. */
 typedef struct {
     const fiv_model_t *m;
@@ -22,5 +26,9 @@ void fiv_qpoly_source_init(fiv_coef_source_t *src, const fiv_qpoly_t *q);
 
 /* p(s) = sum c_k s^k with c_k given as MPFR values taken as exact (e.g. double-rounded coefficients). */
 void fiv_cpoly_from_mpoly(fiv_cpoly_t *out, const fiv_mpoly_t *p);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

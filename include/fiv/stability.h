@@ -17,6 +17,10 @@
 #include "fiv/qpoly.h"
 #include "fiv/roots.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum { FIV_STABLE = 0, FIV_MARGINAL = 1, FIV_UNSTABLE = 2 } fiv_stability_t;
 
 const char *fiv_stability_name(fiv_stability_t s); /* "stable", "marginal", "unstable" */
@@ -48,5 +52,9 @@ int fiv_model_axis_symmetric(const fiv_model_t *m, fiv_func_t f);
  * NULL). A root certified to goal_digits (status ok) is left as it is when the larger disc would no
  * longer carry them. Returns the number proven. */
 long fiv_roots_prove_on_axis(fiv_roots_t *r, char *on_axis, long goal_digits);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif
