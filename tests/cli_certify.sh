@@ -14,39 +14,9 @@ if [ -z "$FIV" ] || [ ! -x "$FIV" ]; then
     exit 77
 fi
 case $FIV in /*) ;; *) FIV=$PWD/$FIV ;; esac
+source "$(dirname "$0")/util/cli_lib.sh"
 
-T=$(mktemp -d "${TMPDIR:-/tmp}/fiv_cli_certify.XXXXXX") || { echo "cli_certify: mktemp -d failed" >&2; exit 1; }
-trap 'rm -rf "$T"' EXIT
-cd "$T" || exit 1
-if command -v timeout >/dev/null 2>&1; then TIMEOUT=(timeout 300); else TIMEOUT=(); fi
-
-pass=0
-fail=0
-ncase=0
-# run_fiv ARGS...: sets RC, OUT, ERR (files)
-run_fiv() {
-    ncase=$((ncase + 1))
-    OUT=$T/$ncase.stdout
-    ERR=$T/$ncase.stderr
-    "${TIMEOUT[@]}" "$FIV" "$@" </dev/null >"$OUT" 2>"$ERR"
-    RC=$?
-}
-report() { # report NAME PROBLEMS
-    if [ -z "$2" ]; then
-        pass=$((pass + 1))
-        echo "ok   $1"
-    else
-        fail=$((fail + 1))
-        echo "FAIL $1:$2"
-        echo "     exit status $RC; stderr:"
-        head -n 5 "$ERR" | sed 's/^/       | /'
-        head -n 5 "$OUT" | sed 's/^/       > /'
-    fi
-}
-# col NAME: the column's values of $OUT, one per row (by header name)
-col() {
-    awk -F, -v name="$1" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == name) c = i; next } { print $c }' "$OUT"
-}
+in_tempdir cli_certify
 header='re,im,radius,correct_digits,status'
 check_csv() { # appends to P: header, row count, statuses
     local rows=$1
@@ -188,13 +158,7 @@ fi
 bad() {
     local name=$1 where=$2
     shift 2
-    run_fiv "$@"
-    P=""
-    [ "$RC" -eq 2 ] || P+=" exit $RC, expected 2;"
-    [ -s "$OUT" ] && P+=" stdout not empty;"
-    [ "$(wc -l <"$ERR")" -eq 1 ] || P+=" stderr is not one line;"
-    grep -Fq -e "$where" "$ERR" || P+=" message does not contain '$where';"
-    report "$name" "$P"
+    refused "$name" "$where" /dev/null "$@"
 }
 printf '1 0\n2 0\nabc 0\n' >nan_line.txt
 printf '1 0\n2 0 7\n' >three.txt
@@ -220,5 +184,4 @@ bad unknown_option "--frobnicate" certify --poly p3.txt --roots exact.txt --frob
 bad digits_zero "--digits" certify --poly p3.txt --roots exact.txt --digits 0
 bad ok_digits_too_many "--ok-digits" certify --poly p3.txt --roots exact.txt --ok-digits 20
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -19,62 +19,19 @@ if [ -z "$FIV" ] || [ ! -x "$FIV" ]; then
 fi
 case $FIV in /*) ;; *) FIV=$PWD/$FIV ;; esac
 D=$(cd "$(dirname "$0")/data/readers" && pwd) || exit 1
+source "$(dirname "$0")/util/cli_lib.sh"
 
-T=$(mktemp -d "${TMPDIR:-/tmp}/fiv_cli_readers.XXXXXX") || { echo "cli_readers: mktemp -d failed" >&2; exit 1; }
-trap 'rm -rf "$T"' EXIT
-cd "$T" || exit 1
-if command -v timeout >/dev/null 2>&1; then TIMEOUT=(timeout 300); else TIMEOUT=(); fi
+in_tempdir cli_readers
 
-pass=0
-fail=0
-ncase=0
-# run_fiv STDIN ARGS...: runs fiv with STDIN (a file) as standard input; sets RC, OUT, ERR (files)
-run_fiv() {
-    local in=$1
-    shift
-    ncase=$((ncase + 1))
-    OUT=$T/$ncase.stdout
-    ERR=$T/$ncase.stderr
-    "${TIMEOUT[@]}" "$FIV" "$@" <"$in" >"$OUT" 2>"$ERR"
-    RC=$?
-}
-report() { # report NAME PROBLEMS
-    if [ -z "$2" ]; then
-        pass=$((pass + 1))
-        echo "ok   $1"
-    else
-        fail=$((fail + 1))
-        echo "FAIL $1:$2"
-        echo "     exit status $RC; stderr:"
-        head -n 5 "$ERR" | sed 's/^/       | /'
-        head -n 5 "$OUT" | sed 's/^/       > /'
-    fi
-}
-# col NAME: the column's values of $OUT, one per row (by header name)
-col() {
-    awk -F, -v name="$1" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == name) c = i; next } { print $c }' "$OUT"
-}
 # certified NAME ROWS STDIN ARGS...: fiv certify exits 0 with ROWS rows, every one ok
 certified() {
     local name=$1 rows=$2 in=$3
     shift 3
-    run_fiv "$in" certify "$@"
+    run_fiv_in "$in" certify "$@"
     P=""
     [ "$RC" -eq 0 ] || P+=" exit $RC, expected 0;"
     [ "$(tail -n +2 "$OUT" | grep -c .)" -eq "$rows" ] || P+=" $(tail -n +2 "$OUT" | grep -c .) rows, expected $rows;"
     [ "$(col status | sort -u)" = ok ] || P+=" statuses $(col status | sort | uniq -c | tr '\n' ' ');"
-    report "$name" "$P"
-}
-# refused NAME WHERE STDIN ARGS...: exit 2, one line on stderr containing WHERE, nothing on stdout
-refused() {
-    local name=$1 where=$2 in=$3
-    shift 3
-    run_fiv "$in" "$@"
-    P=""
-    [ "$RC" -eq 2 ] || P+=" exit $RC, expected 2;"
-    [ -s "$OUT" ] && P+=" stdout not empty;"
-    [ "$(wc -l <"$ERR")" -eq 1 ] || P+=" stderr is not one line;"
-    grep -Fq -e "$where" "$ERR" || P+=" message does not contain '$where';"
     report "$name" "$P"
 }
 N=/dev/null
@@ -87,13 +44,13 @@ for f in p8.mpsolve p8.mpsolve_Ob p8.mpsolve_Og p8_python_repr.txt p8_numpy_prin
 done
 certified mpsolve_input_and_output 8 $N --poly "$D/p8.pol" --roots "$D/p8.mpsolve"
 # the given values keep their lines: numpy's printed array holds three roots a line
-run_fiv $N certify --poly "$D/p8.coef" --roots "$D/p8_numpy_printed.txt"
+run_fiv_in $N certify --poly "$D/p8.coef" --roots "$D/p8_numpy_printed.txt"
 P=""
 [ "$(col line | tr '\n' ' ')" = "1 1 1 2 2 2 3 3 " ] || P+=" lines $(col line | tr '\n' ' ');"
 report numpy_printed_lines "$P"
 # a wrong root in MPSolve's form is judged wrong (the reader takes the values as written)
 sed 's/^(0.2e1, 0.e0)$/(0.21e1, 0.e0)/' "$D/p8.mpsolve" >p8_wrong.mpsolve
-run_fiv $N certify --poly "$D/p8.coef" --roots p8_wrong.mpsolve
+run_fiv_in $N certify --poly "$D/p8.coef" --roots p8_wrong.mpsolve
 P=""
 [ "$RC" -eq 1 ] || P+=" exit $RC, expected 1;"
 [ "$(col status | grep -c wrong)" -eq 1 ] || P+=" not one wrong root;"
@@ -111,20 +68,20 @@ fi
 # ---- standard input -----------------------------------------------------------------------------
 certified stdin_roots 8 "$D/p8_python_repr.txt" --poly "$D/p8.coef" --roots -
 certified stdin_poly 8 "$D/p8.coef" --poly - --roots "$D/p8.mpsolve"
-run_fiv "$D/p8.coef" roots --poly -
+run_fiv_in "$D/p8.coef" roots --poly -
 cp "$OUT" stdin_roots.csv
-run_fiv $N roots --poly "$D/p8.coef"
+run_fiv_in $N roots --poly "$D/p8.coef"
 P=""
 [ "$RC" -eq 0 ] || P+=" exit $RC;"
 cmp -s stdin_roots.csv "$OUT" || P+=" roots --poly - differs from roots --poly FILE;"
 report stdin_roots_poly "$P"
 printf 'subsystem,mode,freq_hz,a11,a12,a22\npin,2,896,8.29,-14.37,24.92\ndisc,5,3573,2.21,0,0.25\n' >table.csv
-run_fiv table.csv poly --model -
+run_fiv_in table.csv poly --model -
 P=""
 [ "$RC" -eq 0 ] || P+=" exit $RC;"
 grep -q '^# model: <stdin>, 2 modes: pin2,disc5' "$OUT" || P+=" the header does not name <stdin> and its modes;"
 report stdin_model "$P"
-run_fiv table.csv roots --model - --function E1 --kn 2e6 --epsN0 10 --method double --certify
+run_fiv_in table.csv roots --model - --function E1 --kn 2e6 --epsN0 10 --method double --certify
 P=""
 [ "$RC" -le 1 ] || P+=" exit $RC (the model from stdin is read once, certify included);"
 [ "$(tail -n +2 "$OUT" | grep -c .)" -ge 9 ] || P+=" $(tail -n +2 "$OUT" | grep -c .) rows;"
@@ -136,14 +93,14 @@ printf '(1+2j)\n(abc+0j)\n' >bad_roots.txt
 refused stdin_bad_line "<stdin>:2: 'abc' is not a number" bad_roots.txt certify --poly "$D/p8.coef" --roots -
 
 # ---- --descending -------------------------------------------------------------------------------
-run_fiv $N roots --poly "$D/p8.coef"
+run_fiv_in $N roots --poly "$D/p8.coef"
 cp "$OUT" ascending.csv
-run_fiv $N roots --poly "$D/p8_numpy_order.txt" --descending
+run_fiv_in $N roots --poly "$D/p8_numpy_order.txt" --descending
 P=""
 [ "$RC" -eq 0 ] || P+=" exit $RC;"
 cmp -s ascending.csv "$OUT" || P+=" numpy's order with --descending does not give p8's roots;"
 report descending_numpy_order "$P"
-run_fiv $N roots --poly "$D/p8_numpy_order.txt"
+run_fiv_in $N roots --poly "$D/p8_numpy_order.txt"
 P=""
 cmp -s ascending.csv "$OUT" && P+=" read ascending, numpy's order gives the same roots (the test has no teeth);"
 grep -q '^-2.000000000000000e-01,-4.000000000000000e-01,' "$OUT" ||
@@ -156,7 +113,7 @@ refused descending_twice "--descending given twice" $N roots --poly "$D/p8.coef"
 
 # ---- byte order marks ---------------------------------------------------------------------------
 bom "$D/p8.coef" bom.coef
-run_fiv $N roots --poly bom.coef
+run_fiv_in $N roots --poly bom.coef
 P=""
 cmp -s ascending.csv "$OUT" || P+=" a byte order mark changes the roots;"
 report bom_coef "$P"
@@ -169,7 +126,7 @@ certified bom_python_roots 8 $N --poly "$D/p8.coef" --roots bom_repr.txt
 bom ascending.csv bom_roots.csv
 certified bom_fiv_roots_csv 8 $N --poly "$D/p8.coef" --roots bom_roots.csv
 bom table.csv bom_table.csv
-run_fiv $N poly --model bom_table.csv
+run_fiv_in $N poly --model bom_table.csv
 P=""
 [ "$RC" -eq 0 ] || P+=" exit $RC, a byte order mark before the header;"
 report bom_model "$P"
@@ -180,7 +137,7 @@ refused utf16_named "utf16.coef:1: the text is UTF-16 (little-endian)" $N roots 
 printf '# a linear polynomial with a decimal comma\n1\n2,5\n' >comma.coef
 refused decimal_comma "comma.coef:3: '2,5': a comma in a coefficient" $N roots --poly comma.coef
 printf 're,im\n1,0\n2,5\n' >comma_header.coef
-run_fiv $N roots --poly comma_header.coef --digits 10
+run_fiv_in $N roots --poly comma_header.coef --digits 10
 P=""
 [ "$RC" -eq 0 ] || P+=" exit $RC;"
 # 1 + (2 + 5i) s = 0: s = -1 / (2 + 5i) = -2/29 + 5i/29
@@ -191,12 +148,12 @@ report comma_under_header "$P"
 printf '# variable: t = s / 2^4\n-1\n0\n1\n' >scaled.coef # t^2 - 1: t = +-1, s = +-16
 printf '1 0\n-1 0\n' >t_roots.txt
 printf '16 0\n-16 0\n' >s_roots.txt
-run_fiv $N certify --poly scaled.coef --roots t_roots.txt
+run_fiv_in $N certify --poly scaled.coef --roots t_roots.txt
 P=""
 [ "$RC" -eq 1 ] || P+=" exit $RC, expected 1;"
 grep -q "warning: 2 of the 2 given values .* t = s / 2^4" "$ERR" || P+=" no warning naming t = s / 2^4;"
 report scaled_variable_warning "$P"
-run_fiv $N certify --poly scaled.coef --roots s_roots.txt
+run_fiv_in $N certify --poly scaled.coef --roots s_roots.txt
 P=""
 [ "$RC" -eq 0 ] || P+=" exit $RC, expected 0;"
 grep -q warning "$ERR" && P+=" a warning for roots given in s;"
@@ -205,7 +162,7 @@ report scaled_variable_no_warning "$P"
 # ---- modal rows no mode can have ----------------------------------------------------------------
 printf 'subsystem,mode,freq_hz,a11,a12,a22\npin,2,896,8.29,-14.37,24.92\npin,3,2656,5.72,30.1,49.85\ndisc,5,3573,-2.21,0,0.25\n' \
     >impossible.csv
-run_fiv $N poly --model impossible.csv
+run_fiv_in $N poly --model impossible.csv
 P=""
 [ "$RC" -eq 0 ] || P+=" exit $RC, expected 0 (a warning, not a refusal);"
 grep -q "^fiv: warning: impossible.csv:3: mode pin3: physically impossible modal products: a12^2" "$ERR" ||
@@ -213,10 +170,9 @@ grep -q "^fiv: warning: impossible.csv:3: mode pin3: physically impossible modal
 grep -q "^fiv: warning: impossible.csv:4: mode disc5: .*a11 = -2.21 < 0" "$ERR" || P+=" no warning for disc5 (a11 < 0) on line 4;"
 [ "$(wc -l <"$ERR")" -eq 2 ] || P+=" $(wc -l <"$ERR") lines on stderr, expected the 2 warnings (pin2 is possible);"
 report impossible_rows_warned "$P"
-run_fiv $N poly
+run_fiv_in $N poly
 P=""
 [ -s "$ERR" ] && P+=" Table 1 (whose rows are possible within its rounding) is warned about;"
 report table1_not_warned "$P"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -26,17 +26,7 @@ export ASAN_OPTIONS= UBSAN_OPTIONS= # nothing built here is sanitized
 unset CFLAGS LDFLAGS
 JOBS=(-j2)
 
-pass=0
-fail=0
-check() { # check NAME PROBLEMS
-    if [ -z "$2" ]; then
-        pass=$((pass + 1))
-        echo "ok   $1"
-    else
-        fail=$((fail + 1))
-        echo "FAIL $1:$2"
-    fi
-}
+source "$(dirname "$0")/util/cli_lib.sh"
 # step NAME COMMAND...: runs COMMAND with its output in $T/NAME.log, shown when it fails
 step() {
     local name=$1
@@ -69,15 +59,15 @@ VERSION=$(sed -n 's/^project(fiv VERSION \([0-9.]*\).*/\1/p' "$SRC/CMakeLists.tx
 # the README quotes the example that is built here (the file after its opening comment)
 diff <(awk '/^## Using libfiv/ { u = 1 } u && /^```c$/ { c = 1; next } c && /^```$/ { exit } c' "$SRC/README.md") \
     <(sed '1,/\*\//d' "$SRC/examples/solve_model.c") >"$T/readme.diff"
-check readme_quotes_example "$([ -s "$T/readme.diff" ] && echo " README.md's example differs from examples/solve_model.c: $(head -c 300 "$T/readme.diff")")"
+report readme_quotes_example "$([ -s "$T/readme.diff" ] && echo " README.md's example differs from examples/solve_model.c: $(head -c 300 "$T/readme.diff")")"
 
 # ---- configure, build and install fiv alone -----------------------------------------------------
 B=$T/build
 step configure "$CMAKE" -S "$SRC" -B "$B" -DCMAKE_BUILD_TYPE=Release -DFIV_WERROR=ON -DFIV_BUILD_TESTS=OFF &&
     step build "$CMAKE" --build "$B" "${JOBS[@]}" &&
     step install "$CMAKE" --install "$B" --prefix "$T/first_prefix"
-check build_and_install "$([ -x "$T/first_prefix/bin/fiv" ] || echo " not installed (see above)")"
-[ -x "$T/first_prefix/bin/fiv" ] || { echo "$pass passed, $fail failed"; exit 1; }
+report build_and_install "$([ -x "$T/first_prefix/bin/fiv" ] || echo " not installed (see above)")"
+[ -x "$T/first_prefix/bin/fiv" ] || { finish; exit 1; }
 # a moved prefix still works: nothing installed names the build or the first prefix
 mv "$T/first_prefix" "$T/prefix"
 P=$T/prefix
@@ -99,9 +89,9 @@ readelf -d "$LIB/libfiv.so.0" 2>/dev/null | grep -q 'SONAME.*\[libfiv\.so\.0\]' 
 for f in pkgconfig/fiv.pc cmake/fiv/fivConfig.cmake cmake/fiv/fivConfigVersion.cmake cmake/fiv/fivTargets.cmake \
     cmake/fiv/fivDependencies.cmake; do [ -f "$LIB/$f" ] || p+=" $f not installed;"; done
 grep -rqs -e "$T/build" -e "$T/first_prefix" "$LIB/pkgconfig" "$LIB/cmake" && p+=" installed files name the build or the first prefix;"
-check installed_files "$p"
+report installed_files "$p"
 grep -q '#define FIV_VERSION_STRING "'"$VERSION"'"' "$P/include/fiv/version.h"
-check version_macros "$([ $? -eq 0 ] || echo " FIV_VERSION_STRING is not $VERSION")"
+report version_macros "$([ $? -eq 0 ] || echo " FIV_VERSION_STRING is not $VERSION")"
 
 # ---- pkg-config -------------------------------------------------------------------------------
 export PKG_CONFIG_PATH=$LIB/pkgconfig
@@ -111,7 +101,7 @@ step pc_build "$CC" -std=c11 -Wall -Wextra -Werror "$SRC/examples/solve_model.c"
 readelf -d "$T/solve_model_pc" 2>/dev/null | grep -q 'NEEDED.*libfiv\.so\.0' || p+=" not linked with libfiv.so.0;"
 LD_LIBRARY_PATH=$LIB "$T/solve_model_pc" >"$T/pc.out" 2>&1 || p+=" exit $? ($(head -c 200 "$T/pc.out"));"
 p+=$(example_ok "$T/pc.out")
-check pkg_config_example "$p"
+report pkg_config_example "$p"
 # static: libfiv.a and what `pkg-config --static` adds, OpenMP's flag included
 p=""
 static_libs=$(pkg-config --static --libs fiv | sed 's/-lfiv\b/-l:libfiv.a/')
@@ -119,7 +109,7 @@ step pc_static "$CC" -std=c11 -Wall -Wextra -Werror "$SRC/tests/install/openmp_u
     $static_libs -o "$T/openmp_user_pc" || p+=" does not link with pkg-config --static --libs fiv;"
 readelf -d "$T/openmp_user_pc" 2>/dev/null | grep -q 'NEEDED.*libfiv' && p+=" linked with the shared libfiv;"
 "$T/openmp_user_pc" >"$T/pcs.out" 2>&1 || p+=" exit $? ($(head -c 200 "$T/pcs.out"));"
-check pkg_config_static_openmp "$p"
+report pkg_config_static_openmp "$p"
 
 # ---- find_package(fiv) in an outside CMake project ---------------------------------------------
 p=""
@@ -128,11 +118,11 @@ step consumer_configure "$CMAKE" -S "$SRC/tests/install/consumer" -B "$C" -DCMAK
     -DCMAKE_BUILD_TYPE=Release && step consumer_build "$CMAKE" --build "$C" "${JOBS[@]}" || p+=" does not build;"
 "$C/solve_model" >"$T/cmake.out" 2>&1 || p+=" solve_model exit $? ($(head -c 200 "$T/cmake.out"));"
 p+=$(example_ok "$T/cmake.out")
-check find_package_example "$p"
+report find_package_example "$p"
 p=""
 readelf -d "$C/openmp_user_static" 2>/dev/null | grep -q 'NEEDED.*libfiv' && p+=" linked with the shared libfiv;"
 "$C/openmp_user_static" >"$T/cms.out" 2>&1 || p+=" exit $? ($(head -c 200 "$T/cms.out"));"
-check find_package_static_openmp "$p"
+report find_package_static_openmp "$p"
 
 # ---- C++ ----------------------------------------------------------------------------------------
 if command -v c++ >/dev/null; then
@@ -141,7 +131,7 @@ if command -v c++ >/dev/null; then
     step cxx c++ -std=c++11 -Wall -Wextra -Werror "$T/cxx.cpp" $(pkg-config --cflags --libs fiv) -o "$T/cxx" ||
         p+=" fiv.h does not compile or link as C++;"
     [ "$(LD_LIBRARY_PATH=$LIB "$T/cxx" 2>&1)" = "$VERSION 16" ] || p+=" the C++ program does not read Table 1;"
-    check cxx_umbrella_header "$p"
+    report cxx_umbrella_header "$p"
 else
     echo "note cxx_umbrella_header not run: no C++ compiler (tools/deps.sh installs g++)"
 fi
@@ -150,7 +140,7 @@ fi
 p=""
 printf -- '-6\n11\n-6\n1\n' | "$P/bin/fiv" roots --poly - >"$T/prog.out" 2>&1 || p+=" exit $?;"
 [ "$(grep -c ',ok,' "$T/prog.out")" -eq 3 ] || p+=" installed fiv does not find the 3 roots of (s-1)(s-2)(s-3);"
-check installed_program "$p"
+report installed_program "$p"
 
 # ---- add_subdirectory() -------------------------------------------------------------------------
 p=""
@@ -159,7 +149,6 @@ step parent_configure "$CMAKE" -S "$SRC/tests/install/parent" -B "$A" -DFIV_SOUR
     step parent_build "$CMAKE" --build "$A" --target solve_model "${JOBS[@]}" || p+=" does not build;"
 "$A/solve_model" >"$T/parent.out" 2>&1 || p+=" exit $? ($(head -c 200 "$T/parent.out"));"
 p+=$(example_ok "$T/parent.out")
-check add_subdirectory_example "$p"
+report add_subdirectory_example "$p"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish
