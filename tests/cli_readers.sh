@@ -34,6 +34,11 @@ certified() {
     [ "$(col status | sort -u)" = ok ] || P+=" statuses $(col status | sort | uniq -c | tr '\n' ' ');"
     report "$name" "$P"
 }
+# has_root RE IM: a row of the fiv roots CSV in $OUT is within 1e-9 (relative) of RE + IM i
+has_root() {
+    awk -F, -v re="$1" -v im="$2" 'NR > 1 && sqrt(($1 - re) ^ 2 + ($2 - im) ^ 2) <= 1e-9 * sqrt(re ^ 2 + im ^ 2) { f = 1 }
+        END { exit !f }' "$OUT"
+}
 N=/dev/null
 bom() { printf '\357\273\277' >"$2" && cat "$1" >>"$2"; }
 
@@ -103,8 +108,7 @@ report descending_numpy_order "$P"
 run_fiv_in $N roots --poly "$D/p8_numpy_order.txt"
 P=""
 cmp -s ascending.csv "$OUT" && P+=" read ascending, numpy's order gives the same roots (the test has no teeth);"
-grep -q '^-2.000000000000000e-01,-4.000000000000000e-01,' "$OUT" ||
-    P+=" read ascending, the roots are not the reciprocals (1/(-1+2i) = -0.2-0.4i missing);"
+has_root -0.2 -0.4 || P+=" read ascending, the roots are not the reciprocals (1/(-1+2i) = -0.2-0.4i missing);"
 report ascending_is_reciprocal "$P"
 certified descending_certify 8 $N --poly "$D/p8_numpy_order.txt" --descending --roots "$D/p8_python_repr.txt"
 refused descending_pol "p8.pol:1: an MPSolve .pol file" $N roots --poly "$D/p8.pol" --descending
@@ -141,7 +145,7 @@ run_fiv_in $N roots --poly comma_header.coef --digits 10
 P=""
 [ "$RC" -eq 0 ] || P+=" exit $RC;"
 # 1 + (2 + 5i) s = 0: s = -1 / (2 + 5i) = -2/29 + 5i/29
-grep -q '^-6.896551724e-02,1.724137931e-01,' "$OUT" || P+=" 're,im' under its header is not 2 + 5i;"
+has_root -0.06896551724137931 0.1724137931034483 || P+=" 're,im' under its header is not 2 + 5i;"
 report comma_under_header "$P"
 
 # ---- roots given in the scaled variable ---------------------------------------------------------
