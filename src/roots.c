@@ -468,7 +468,7 @@ static int start(fiv_state_t *s, fiv_roots_t *out, const fiv_eval_t *ev, const f
     if (in_range) {
         for (long i = 0; i < n; i++) zd[i] = CMPLX(exp2(lr[i]) * cos(ang[i]), exp2(lr[i]) * sin(ang[i]));
         long sweeps = o->max_iter ? o->max_iter : 200 + n;
-        *have_double = fiv_double_stage(zd, n, ev, sweeps, &out->iterations, &out->double_converged) == 0;
+        *have_double = fiv_double_stage(zd, n, ev, sweeps, o->threads, &out->iterations, &out->double_converged) == 0;
         if (*have_double)
             for (long i = 0; i < n; i++) mpc_set_dc(s->z[i], zd[i], MPC_RNDNN);
     }

@@ -71,7 +71,7 @@ void fiv_state_follow_partner(fiv_state_t *s, long i, double complex *zd);
 
 /* Aberth in double, Gauss-Seidel order, from z (n points) in place. Returns 0, or -1 when the evaluator
  * cannot work in double there. */
-int fiv_double_stage(double complex *z, long n, const fiv_eval_t *ev, long max_sweeps, long *iters,
+int fiv_double_stage(double complex *z, long n, const fiv_eval_t *ev, long max_sweeps, int threads, long *iters,
                      int *converged_count);
 
 /* Inclusion discs and their connected components. */
