@@ -62,10 +62,11 @@ int fiv_state_init(fiv_state_t *s, long n, mpfr_prec_t prec)
     s->final = calloc(k, 1);
     s->at_noise = calloc(k, 1);
     s->fresh = calloc(k, 1);
+    s->cluster = calloc(k, sizeof(long));
     s->cluster_met = calloc(k, 1);
     s->partner = malloc(sizeof(long) * k);
     s->slave = calloc(k, 1);
-    if (!s->z || !s->ub || !s->dpabs || !s->final || !s->at_noise || !s->fresh || !s->cluster_met ||
+    if (!s->z || !s->ub || !s->dpabs || !s->final || !s->at_noise || !s->fresh || !s->cluster || !s->cluster_met ||
         !s->partner || !s->slave) {
         fiv_state_clear(s);
         return FIV_ENOMEM;
@@ -95,6 +96,7 @@ void fiv_state_clear(fiv_state_t *s)
     free(s->final);
     free(s->at_noise);
     free(s->fresh);
+    free(s->cluster);
     free(s->cluster_met);
     free(s->partner);
     free(s->slave);
@@ -190,9 +192,11 @@ static void component_disc(mpc_t c, mpfr_t R, const fiv_state_t *s, const fiv_di
     mpfr_clears(t, dr, di, (mpfr_ptr)0);
 }
 
-/* Marks final the roots that meet the goal: an isolated disc with the digits asked, or a cluster whose
- * enclosing disc has had the digits asked for three precision levels (two more doublings let close but
- * distinct roots separate, as Mignotte's pair 1e-30 apart does; a multiple root never will). */
+/* Marks final the roots that meet the goal: an isolated disc with the digits asked, or an isolated
+ * cluster whose enclosing disc has them (its k roots each known to the digits asked): at once when a
+ * restart found it m-fold (m >= 3) at two scales (a multiple root, which more precision would never
+ * separate), else once it has met them at two levels (one more doubling lets distinct roots closer
+ * than the digits asked separate, as the Mignotte pair 1e-20 apart does). */
 long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o)
 {
     long left = 0;
@@ -211,10 +215,13 @@ long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o)
             for (long j = i; j < s->n; j++)
                 if (d->comp[j] == i && fiv_want_digits(o, j) > want) want = fiv_want_digits(o, j);
             int met = fiv_disc_digits(c, R) >= want && !fiv_discs_meets_other(d, s->z, c, R, i);
+            int multiple = 0;
+            for (long j = i; j < s->n; j++)
+                if (d->comp[j] == i && s->cluster[j] >= 3) multiple = 1;
             for (long j = i; j < s->n; j++) {
                 if (d->comp[j] != i) continue;
                 s->cluster_met[j] = met ? s->cluster_met[j] + 1 : 0;
-                if (s->cluster_met[j] >= 3) s->final[j] = 1;
+                if (s->cluster_met[j] >= 2 || (met && multiple)) s->final[j] = 1;
             }
         }
     }
@@ -280,6 +287,7 @@ static void fill_results(fiv_roots_t *out, fiv_state_t *s, fiv_discs_t *d, const
         mpc_set(root->approx, s->z[i], MPC_RNDNN);
         mpfr_set(root->radius, d->radius[i], MPFR_RNDU);
         root->cluster_size = d->comp_size[i];
+        root->gon = s->cluster[i];
         root->is_real = 0;
         root->cond = o->want_cond ? cond_number(ev, s->z[i], s->dpabs[i]) : NAN;
     }
@@ -370,6 +378,31 @@ static int begin(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts_t 
 
 /* ---- the multiprecision levels ---- */
 
+/* The clusters left after a level's sweeps (roots_cluster.c): placed on m-gons that would certify them
+ * or that this precision resolves, the simple roots beside them swept with those in place, and the
+ * discs again; a circle resolved at the goal's radius that did not certify holds distinct roots, which
+ * Aberth separates from there, at this precision already. *want: the precision the clusters ask for. */
+static int cluster_step(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
+                        const mpfr_t lead, long sweeps, long *left, mpfr_prec_t *want, fiv_err_t *err)
+{
+    long placed = 0;
+    int rc = fiv_cluster_restart(s, d, ev, o, want, &placed);
+    if (!rc && placed) rc = fiv_mp_sweeps(s, ev, sweeps);
+    if (!rc && placed) rc = fiv_mp_evaluate_stale(s, ev);
+    if (!rc && placed) rc = fiv_discs_compute(d, s->z, s->ub, lead);
+    if (rc) return fiv_err_set(err, rc, "out of memory in a cluster restart");
+    if (!placed) return FIV_OK;
+    *left = fiv_judge(s, d, o);
+    long back = 0;
+    for (long i = 0; i < s->n; i++)
+        if (s->cluster[i] && !s->final[i] && *want == 0) s->cluster[i] = 0, back++;
+    if (!back) return FIV_OK;
+    if ((rc = fiv_mp_sweeps(s, ev, sweeps)) || (rc = fiv_discs_compute(d, s->z, s->ub, lead)))
+        return fiv_err_set(err, rc, "out of memory in the multiprecision stage");
+    *left = fiv_judge(s, d, o);
+    return FIV_OK;
+}
+
 /* Levels from prec up to the cap, each with its sweeps, discs and judgement; d holds the last discs. */
 static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
                      mpfr_prec_t prec, long sweeps_first, int iterate, fiv_err_t *err)
@@ -392,8 +425,12 @@ static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const
             break;
         }
         long left = fiv_judge(s, d, o);
+        mpfr_prec_t want = 0;
+        if (left > 0 && iterate && (rc = cluster_step(s, d, ev, o, lead, sweeps, &left, &want, err))) break;
         if (left == 0 || !iterate || prec >= cap) break;
         mpfr_prec_t next = fiv_mp_next_prec(s, d, o);
+        if (want > next) next = want;
+        if (next <= prec) next = 2 * prec;
         prec = next > cap ? cap : next;
         fiv_mp_release_stuck_reals(s); /* moves approximations: only between levels, never after the last discs */
     }
@@ -431,7 +468,7 @@ static int start(fiv_state_t *s, fiv_roots_t *out, const fiv_eval_t *ev, const f
     if (in_range) {
         for (long i = 0; i < n; i++) zd[i] = CMPLX(exp2(lr[i]) * cos(ang[i]), exp2(lr[i]) * sin(ang[i]));
         long sweeps = o->max_iter ? o->max_iter : 200 + n;
-        *have_double = fiv_double_stage(zd, n, ev, sweeps, &out->iterations, &out->double_converged) == 0;
+        *have_double = fiv_double_stage(zd, n, ev, sweeps, o->threads, &out->iterations, &out->double_converged) == 0;
         if (*have_double)
             for (long i = 0; i < n; i++) mpc_set_dc(s->z[i], zd[i], MPC_RNDNN);
     }
