@@ -232,8 +232,8 @@ static void compare_double(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f,
 }
 
 /* dz/dtheta = -(dp/dtheta)(z) / p'(z) by a central difference of the modal form at 256 bits. */
-static double complex dz_dtheta(const fiv_model_t *m, fiv_func_t f, const fiv_vary_t *v, double theta0,
-                                double complex z)
+double complex fiv_root_dz_dtheta(const fiv_model_t *m, fiv_func_t f, const char *name, double theta0,
+                                  double complex z)
 {
     const mpfr_prec_t prec = 256;
     double h = fabs(theta0) * 1e-12 + 1e-300;
@@ -244,7 +244,7 @@ static double complex dz_dtheta(const fiv_model_t *m, fiv_func_t f, const fiv_va
     for (int sign = -1; sign <= 1; sign += 2) {
         fiv_model_t mv;
         fiv_err_t err;
-        if (fiv_model_vary(&mv, m, v->name, theta0 + sign * h, &err)) continue;
+        if (fiv_model_vary(&mv, m, name, theta0 + sign * h, &err)) continue;
         fiv_modal_mp_t e;
         fiv_modal_mp_init(&e, &mv, f, prec);
         fiv_modal_mp_eval(&e, s, F, NULL, P, NULL);
@@ -297,7 +297,7 @@ static double coef_cond(const fiv_cpoly_t *c, double complex z)
     return out;
 }
 
-static double param_value(const fiv_model_t *m, const char *name)
+double fiv_model_param(const fiv_model_t *m, const char *name)
 {
     if (!strcmp(name, "mu")) return m->c.mu.d;
     if (!strcmp(name, "kn")) return m->c.kn.d;
@@ -336,17 +336,27 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
     long n = nom.n;
     r->n = n;
     r->digits = o->digits;
-    r->nominal = malloc(sizeof(double complex) * (size_t)n);
-    r->nominal_radius = malloc(sizeof(double) * (size_t)n);
-    r->kappa = malloc(sizeof(double) * (size_t)n);
-    r->kappa_modal = malloc(sizeof(double) * (size_t)n);
+    r->nominal = malloc(sizeof(double complex) * (size_t)(n + 1));
+    r->nominal_radius = malloc(sizeof(double) * (size_t)(n + 1));
+    r->nominal_status = malloc(sizeof(fiv_root_status_t) * (size_t)(n + 1));
+    r->kappa = malloc(sizeof(double) * (size_t)(n + 1));
+    r->kappa_modal = malloc(sizeof(double) * (size_t)(n + 1));
     fiv_modal_d_t md;
     fiv_modal_d_init(&md, m, f);
-    r->ambiguous = calloc((size_t)n, sizeof(int));
-    r->pred_numerical = calloc((size_t)n, sizeof(double));
-    r->pred_physical = calloc((size_t)n, sizeof(double));
+    r->ambiguous = calloc((size_t)(n + 1), sizeof(int));
+    r->pred_numerical = calloc((size_t)(n + 1), sizeof(double));
+    r->pred_physical = calloc((size_t)(n + 1), sizeof(double));
+    if (!r->nominal || !r->nominal_radius || !r->nominal_status || !r->kappa || !r->kappa_modal || !r->ambiguous ||
+        !r->pred_numerical || !r->pred_physical) {
+        fiv_modal_d_clear(&md);
+        fiv_roots_clear(&nom);
+        fiv_cpoly_clear(&exact);
+        fiv_perturb_clear(r);
+        return fiv_err_set(err, FIV_ENOMEM, "perturb: out of memory for %ld roots", n);
+    }
     for (long i = 0; i < n; i++) {
         r->nominal_radius[i] = fiv_root_to_double(&r->nominal[i], nom.r[i].z, nom.r[i].radius);
+        r->nominal_status[i] = nom.r[i].status;
         r->kappa[i] = coef_cond(&exact, r->nominal[i]);
         r->pred_numerical[i] = r->kappa[i] * o->noise * cabs(r->nominal[i]);
         r->kappa_modal[i] = fiv_modal_cond_d(&md, r->nominal[i]);
@@ -409,7 +419,7 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
         }
     }
     long failed = 0, done = 0;
-    int progress = isatty(STDERR_FILENO);
+    int progress = !o->quiet && isatty(STDERR_FILENO);
 #ifdef _OPENMP
     if (o->threads > 0) omp_set_num_threads(o->threads);
 #endif
@@ -452,9 +462,9 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
                 if (dd > 0.5 * sep) r->ambiguous[i] = 1;
             }
         for (long k = 0; k < o->nvary; k++) {
-            double th = param_value(m, o->vary[k].name);
+            double th = fiv_model_param(m, o->vary[k].name);
             double dev = fmax(fabs(o->vary[k].hi - th), fabs(o->vary[k].lo - th));
-            r->pred_physical[i] += cabs(dz_dtheta(m, f, &o->vary[k], th, r->nominal[i])) * dev;
+            r->pred_physical[i] += cabs(fiv_root_dz_dtheta(m, f, o->vary[k].name, th, r->nominal[i])) * dev;
         }
     }
     return FIV_OK;
@@ -464,6 +474,7 @@ void fiv_perturb_clear(fiv_perturb_t *r)
 {
     free(r->nominal);
     free(r->nominal_radius);
+    free(r->nominal_status);
     free(r->kappa);
     free(r->kappa_modal);
     free(r->ambiguous);

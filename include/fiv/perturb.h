@@ -12,6 +12,7 @@
 #include <complex.h>
 #include "fiv/model.h"
 #include "fiv/params.h"
+#include "fiv/roots.h"
 
 #ifdef __cplusplus
 /* C++ (g++, clang++): "complex" as C's <complex.h> spells it, _Complex, for these declarations only */
@@ -33,6 +34,7 @@ typedef struct {
     long table_samples;  /* default = trials */
     long digits;         /* digits each perturbed solve is certified to, default 20 */
     int threads;         /* 0: OpenMP's default */
+    int quiet;           /* no progress line on stderr (a caller with its own, e.g. fiv sweep) */
 } fiv_perturb_opts_t;
 
 void fiv_perturb_opts_default(fiv_perturb_opts_t *o);
@@ -44,6 +46,7 @@ typedef struct {
     long digits;               /* digits every solve was certified to */
     double complex *nominal;   /* certified nominal roots (double rounding of them) */
     double *nominal_radius;    /* about the double centre: covers its rounding (rootset.h) */
+    fiv_root_status_t *nominal_status; /* the engine's status of each nominal root */
     double *kappa;             /* coefficient condition numbers */
     double *kappa_modal;       /* the modal form's structured condition numbers (modal.h) */
     long members[FIV_CLOUDS];  /* trials in each cloud */
@@ -66,6 +69,15 @@ void fiv_perturb_clear(fiv_perturb_t *r);
 
 /* A copy of src with parameter v->name set to value (f.MODE: that mode's frequency times value). */
 int fiv_model_vary(fiv_model_t *dst, const fiv_model_t *src, const char *name, double value, fiv_err_t *err);
+
+/* The value of parameter name in m, as fiv_model_vary sets it (f.MODE: 1, the factor of no change; zeta:
+ * the first mode's). */
+double fiv_model_param(const fiv_model_t *m, const char *name);
+
+/* dz/dtheta of a root z of m's polynomial for f, theta the parameter name at its value theta0 in m: a
+ * central difference of the modal form at 256 bits (an estimate, not a bound). */
+double complex fiv_root_dz_dtheta(const fiv_model_t *m, fiv_func_t f, const char *name, double theta0,
+                                  double complex z);
 
 #ifdef __cplusplus
 }

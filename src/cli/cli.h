@@ -95,5 +95,6 @@ int cmd_perturb(int argc, char **argv);
 int cmd_reduce(int argc, char **argv);
 int cmd_locus(int argc, char **argv);
 int cmd_study(int argc, char **argv);
+int cmd_sweep(int argc, char **argv);
 
 #endif

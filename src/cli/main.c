@@ -42,6 +42,7 @@ static void usage(FILE *out)
           "  certify judge another program's roots (--roots FILE): certified discs, correct digits\n"
           "  reduce  automatic mode selection at --freq HZ (local model against global), or --scan LO:HI\n"
           "  locus   root loci as --sweep kn|kt|epsN0|mu=LO:HI[:N] varies, with the limit checks\n"
+          "  sweep   a design study: --vary NAME=LO:HI... over --samples N, every sample certified (MPI-ready)\n"
           "Model options: --model FILE --modes LIST --fmin HZ --fmax HZ --mu X --kn X --kt X\n"
           "               --epsN0 X --zeta X --function D|E1|E2\n"
           "See CLI.md (shipped as docs in the README) for every option and output column.\n",
@@ -74,7 +75,7 @@ static int run(int argc, char **argv)
     }
     static const struct { const char *name; int (*run)(int, char **); } commands[] = {
         {"poly", cmd_poly},       {"roots", cmd_roots}, {"certify", cmd_certify}, {"perturb", cmd_perturb},
-        {"reduce", cmd_reduce},   {"locus", cmd_locus}, {"study", cmd_study}};
+        {"reduce", cmd_reduce},   {"locus", cmd_locus}, {"study", cmd_study},     {"sweep", cmd_sweep}};
     size_t k, count = sizeof commands / sizeof *commands;
     for (k = 0; k < count && strcmp(argv[1], commands[k].name); k++) continue;
     if (k < count) return refuse_repeated(argc, argv) ? EXIT_BAD_INPUT : commands[k].run(argc - 1, argv + 1);
@@ -88,7 +89,7 @@ static int run(int argc, char **argv)
         return EXIT_BAD_INPUT;
     }
     /* one line whatever argv[1] holds */
-    fiv_err_set(&e, FIV_EINPUT, "fiv: unknown command '%.40s' (expected poly, roots, certify, perturb, reduce, locus or study)",
+    fiv_err_set(&e, FIV_EINPUT, "fiv: unknown command '%.40s' (expected poly, roots, certify, perturb, reduce, locus, study or sweep)",
                 argv[1]);
     fprintf(stderr, "%s\n", e.msg);
     return EXIT_BAD_INPUT;

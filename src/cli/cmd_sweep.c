@@ -1,0 +1,536 @@
+/* fiv sweep: a design study over uncertain parameters, every sample's roots certified (fiv/sweep.h),
+ * on one process with OpenMP threads, or on MPI ranks (sweep_ranks.h) with the same bytes out. */
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "cli_files.h"
+#include "fiv/sweep.h"
+#include "plot.h"
+#include "sweep_ranks.h"
+
+/* The options of fiv sweep besides the model options: one table for parsing and for --help. */
+typedef struct {
+    const char *name, *arg, *help;
+} sweep_opt_t;
+
+static const sweep_opt_t sweep_opts[] = {
+    {"--vary", "NAME=LO:HI", "a parameter to sweep: mu, kn, kt, epsN0, zeta, or f.MODE (a factor on that mode's "
+                             "frequency); 1 to 8 of them, each once"},
+    {"--samples", "N", "number of samples (grid: n^d, n points per parameter); default 64"},
+    {"--design", "KIND", "grid, sobol, halton, niederreiter (GSL's quasi-random sequences) or random; default sobol"},
+    {"--seed", "S", "seed of the random design and of each sample's noise trials (S + sample); default 1"},
+    {"--trials", "T", "noise trials per sample (numerical against physical verdicts); default 0, none"},
+    {"--noise", "REL", "relative size of the coefficient noise; default 2^-53 (rounding to double)"},
+    {"--digits", "N", "significant digits each root is certified to; default 16"},
+    {"--threads", "T", "OpenMP threads per process; default OpenMP's (OMP_NUM_THREADS)"},
+    {"--out", "DIR", "sweep.csv, families.csv, samples.csv, charts and checkpoints in DIR; without it the "
+                     "rows go to stdout"},
+    {"--resume", NULL, "continue the sweep in --out DIR from its checkpoints (same options)"},
+    {"--help", NULL, "this help"},
+};
+enum { OPT_VARY, OPT_SAMPLES, OPT_DESIGN, OPT_SEED, OPT_TRIALS, OPT_NOISE, OPT_DIGITS, OPT_THREADS, OPT_OUT,
+       OPT_RESUME, OPT_HELP, OPT_COUNT };
+
+static void sweep_help(FILE *out)
+{
+    fputs("usage: fiv sweep [model options] --vary NAME=LO:HI... [--samples N] [--design KIND] [--seed S]\n"
+          "                 [--trials T] [--out DIR [--resume]]\n"
+          "Every sample's roots certified; one CSV row per (sample, root) with the sample's parameters and the\n"
+          "root's family (the centre model's root it continues); under --out also the summary per family.\n"
+          "Under mpirun (a build with -DFIV_MPI=ON) the samples are dealt to the ranks in blocks; the output is\n"
+          "the same bytes for any number of processes and threads.\n",
+          out);
+    for (int k = 0; k < OPT_COUNT; k++) {
+        char lhs[48];
+        snprintf(lhs, sizeof lhs, "%s%s%s", sweep_opts[k].name, sweep_opts[k].arg ? " " : "",
+                 sweep_opts[k].arg ? sweep_opts[k].arg : "");
+        fprintf(out, "  %-22s %s\n", lhs, sweep_opts[k].help);
+    }
+    fputs("Model options: --model FILE --modes LIST --fmin HZ --fmax HZ --mu X --kn X --kt X --epsN0 X --zeta X\n"
+          "               --function D|E1|E2 --reduced-poles\n",
+          out);
+}
+
+typedef struct {
+    cli_model_opts_t mo;
+    fiv_sweep_opts_t so;
+    const char *out_dir;
+    int resume, help, threads;
+} sweep_args_t;
+
+/* argv with every --opt=value split in two (the table's options and the model options alike). */
+static char **split_equals(int argc, char **argv, int *nargc)
+{
+    char **out = malloc(sizeof(char *) * (size_t)(2 * argc + 1));
+    if (!out) return NULL;
+    int n = 0;
+    for (int i = 0; i < argc; i++) {
+        char *eq = !strncmp(argv[i], "--", 2) ? strchr(argv[i], '=') : NULL;
+        if (eq && strncmp(argv[i], "--vary", 6) == 0 && eq != argv[i] + 6) eq = NULL;
+        if (eq) {
+            *eq = 0; /* argv is ours to change */
+            out[n++] = argv[i];
+            out[n++] = eq + 1;
+        } else {
+            out[n++] = argv[i];
+        }
+    }
+    out[n] = NULL;
+    *nargc = n;
+    return out;
+}
+
+static int parse_value(sweep_args_t *a, int k, const char *v, fiv_err_t *err)
+{
+    long x;
+    fiv_num_t num;
+    switch (k) {
+    case OPT_VARY:
+        if (a->so.nvary >= FIV_SWEEP_VARY_MAX)
+            return fiv_err_set(err, FIV_EINPUT, "--vary: at most %d parameters", FIV_SWEEP_VARY_MAX);
+        if (fiv_vary_parse(&a->so.vary[a->so.nvary], v, err)) return FIV_EINPUT;
+        a->so.nvary++;
+        return FIV_OK;
+    case OPT_SAMPLES:
+        if (cli_parse_long(&x, "--samples", v, 1, FIV_SWEEP_SAMPLES_MAX, err)) return FIV_EINPUT;
+        a->so.samples = x;
+        return FIV_OK;
+    case OPT_DESIGN: return fiv_design_parse(&a->so.design, v, err);
+    case OPT_SEED:
+        if (cli_parse_long(&x, "--seed", v, 0, 2147483647L, err)) return FIV_EINPUT;
+        a->so.seed = (unsigned long)x;
+        return FIV_OK;
+    case OPT_TRIALS:
+        if (cli_parse_long(&x, "--trials", v, 0, 100000, err)) return FIV_EINPUT;
+        a->so.trials = x;
+        return FIV_OK;
+    case OPT_NOISE:
+        if (fiv_num_parse(&num, v, err) || !(num.d >= 0 && num.d < 1))
+            return fiv_err_set(err, FIV_EINPUT, "--noise: '%.40s' is not a relative size in [0, 1)", v);
+        a->so.noise = num.d;
+        return FIV_OK;
+    case OPT_DIGITS:
+        if (cli_parse_long(&x, "--digits", v, 1, 1000, err)) return FIV_EINPUT;
+        a->so.digits = x;
+        return FIV_OK;
+    case OPT_THREADS:
+        if (cli_parse_long(&x, "--threads", v, 1, 256, err)) return FIV_EINPUT;
+        a->threads = (int)x;
+        return FIV_OK;
+    case OPT_OUT:
+        if (!*v) return fiv_err_set(err, FIV_EINPUT, "--out: empty folder name");
+        a->out_dir = v;
+        return FIV_OK;
+    }
+    return fiv_err_set(err, FIV_EINPUT, "sweep: internal error: option %d", k);
+}
+
+static int parse_args(sweep_args_t *a, int argc, char **argv, fiv_err_t *err)
+{
+    memset(a, 0, sizeof *a);
+    cli_model_opts_default(&a->mo);
+    fiv_sweep_opts_default(&a->so);
+    for (int i = 1; i < argc; i++) {
+        for (int j = 1; j < i; j++) /* each option once (also in its --opt=value form); --vary may repeat */
+            if (!strncmp(argv[i], "--", 2) && !strcmp(argv[i], argv[j]) && strcmp(argv[i], "--vary"))
+                return fiv_err_set(err, FIV_EINPUT, "fiv sweep: %.60s given twice (give each option once)", argv[i]);
+        int r = cli_model_opt(&a->mo, argc, argv, &i, err);
+        if (r < 0) return FIV_EINPUT;
+        if (r > 0) continue;
+        int k;
+        for (k = 0; k < OPT_COUNT && strcmp(argv[i], sweep_opts[k].name); k++) continue;
+        if (k == OPT_COUNT && !strcmp(argv[i], "-h")) k = OPT_HELP;
+        if (k == OPT_COUNT) return fiv_err_set(err, FIV_EINPUT, "sweep: unknown option '%.60s' (fiv sweep --help)", argv[i]);
+        if (k == OPT_HELP) a->help = 1;
+        else if (k == OPT_RESUME) a->resume = 1;
+        else {
+            const char *v = cli_value(argc, argv, &i, err);
+            if (!v || parse_value(a, k, v, err)) return FIV_EINPUT;
+        }
+    }
+    if (a->help) return FIV_OK;
+    if (a->so.nvary == 0) return fiv_err_set(err, FIV_EINPUT, "sweep: give at least one --vary NAME=LO:HI");
+    if (a->resume && !a->out_dir) return fiv_err_set(err, FIV_EINPUT, "--resume: needs --out DIR (the checkpoints)");
+    return FIV_OK;
+}
+
+/* Progress of rank 0's block, on a terminal only. */
+typedef struct {
+    const sweep_ranks_t *rk;
+    long total;
+    struct timespec t0;
+    double last;
+} progress_t;
+
+static double seconds_since(const struct timespec *t0)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)(t.tv_sec - t0->tv_sec) + 1e-9 * (double)(t.tv_nsec - t0->tv_nsec);
+}
+
+static void show_progress(void *ctx, long done, long todo)
+{
+    progress_t *p = ctx;
+    double t = seconds_since(&p->t0);
+    if (done < todo && t - p->last < 0.25) return;
+    p->last = t;
+    double rate = t > 0 ? (double)done / t : 0;
+    fprintf(stderr, "\rfiv sweep: %ld of %ld samples (rank 0 of %d, %ld in all), %.3g samples/s, ETA %.0f s   ", done,
+            todo, p->rk->size, p->total, rate * p->rk->size, rate > 0 ? (double)(todo - done) / rate : 0.0);
+    if (done == todo) fputc('\n', stderr);
+}
+
+/* What rank 0 learns while it assembles the output. */
+typedef struct {
+    long samples_unstable, samples_marginal, samples_stable, roots, uncertified, failed;
+} tally_t;
+
+/* One sample's rows, its samples.csv line and its part of the summary. */
+static void emit_sample(FILE *rows, FILE *samples, fiv_sweep_summary_t *sum, tally_t *t, const fiv_sweep_plan_t *p,
+                        const fiv_sweep_sample_t *s)
+{
+    long cls[3] = {0, 0, 0}, unc = 0;
+    for (long i = 0; i < s->n; i++) {
+        fprintf(rows, "%ld", s->sample);
+        fiv_sweep_write_params(rows, p, s->sample);
+        fprintf(rows, ",%s\n", s->roots[i].row);
+        cls[s->roots[i].stability]++;
+        unc += s->roots[i].uncertified;
+    }
+    fiv_stability_t st = cls[FIV_UNSTABLE] ? FIV_UNSTABLE : cls[FIV_MARGINAL] || s->failed ? FIV_MARGINAL : FIV_STABLE;
+    fprintf(samples, "%ld", s->sample);
+    fiv_sweep_write_params(samples, p, s->sample);
+    fprintf(samples, ",%ld,%ld,%ld,%ld,%ld,%s,%s\n", s->n, cls[FIV_UNSTABLE], cls[FIV_MARGINAL], cls[FIV_STABLE], unc,
+            s->failed ? "failed" : fiv_stability_name(st), s->failed ? "yes" : "no");
+    t->samples_unstable += !s->failed && st == FIV_UNSTABLE;
+    t->samples_marginal += !s->failed && st == FIV_MARGINAL;
+    t->samples_stable += !s->failed && st == FIV_STABLE;
+    t->roots += s->n;
+    t->uncertified += unc;
+    t->failed += s->failed;
+    fiv_sweep_summary_add(sum, s);
+}
+
+static void params_header(FILE *f, const fiv_sweep_plan_t *p)
+{
+    fputs("sample", f);
+    for (long q = 0; q < p->o.nvary; q++) fprintf(f, ",%s", p->o.vary[q].name);
+}
+
+typedef struct {
+    const fiv_sweep_summary_t *sum;
+    const fiv_sweep_plan_t *plan;
+    int rc;
+} families_ctx_t;
+
+static void write_families(FILE *f, const void *ctx)
+{
+    families_ctx_t *c = (families_ctx_t *)ctx;
+    c->rc = fiv_sweep_summary_write(f, c->sum, c->plan);
+    if (c->rc) fputs("(incomplete)", f); /* never committed: the caller fails */
+}
+
+typedef struct {
+    const char *buf;
+    size_t len;
+} bytes_t;
+
+static void write_bytes(FILE *f, const void *ctx)
+{
+    const bytes_t *b = ctx;
+    fwrite(b->buf, 1, b->len, f);
+}
+
+typedef struct {
+    long unstable, i;
+    double growth_hi;
+} rank_t;
+
+static int cmp_rank(const void *a, const void *b)
+{
+    const rank_t *x = a, *y = b;
+    if (x->unstable != y->unstable) return x->unstable > y->unstable ? -1 : 1;
+    if (x->growth_hi != y->growth_hi) return x->growth_hi > y->growth_hi ? -1 : 1;
+    return (x->i > y->i) - (x->i < y->i);
+}
+
+/* The (at most max) families of positive frequency most often unstable, then with the largest growth. */
+static long pick_families(long *pick, long max, const fiv_sweep_plan_t *p, const fiv_sweep_summary_t *sum)
+{
+    rank_t *r = malloc(sizeof(rank_t) * (size_t)(sum->nfam + 1));
+    if (!r) return 0;
+    long n = 0;
+    for (long i = 0; i < sum->nfam; i++)
+        if (cimag(p->fam_z[i]) > 0 && sum->fam[i].matched)
+            r[n++] = (rank_t){sum->fam[i].unstable, i, sum->fam[i].growth_hi};
+    qsort(r, (size_t)n, sizeof *r, cmp_rank);
+    long k;
+    for (k = 0; k < n && k < max; k++) pick[k] = r[k].i;
+    free(r);
+    return k;
+}
+
+/* The charts: the stability map over the first two parameters, growth against each parameter for the
+ * families most often unstable (at most 6). */
+static void draw_charts(const char *dir, const fiv_sweep_plan_t *p, const fiv_sweep_summary_t *sum)
+{
+    if (!plot_available()) {
+        fprintf(stderr, "fiv sweep: gnuplot not available: charts skipped (the CSV files are there)\n");
+        return;
+    }
+    char samples[4200], rows[4200], using[3][64];
+    snprintf(samples, sizeof samples, "%s/samples.csv", dir);
+    snprintf(rows, sizeof rows, "%s/sweep.csv", dir);
+    long d = p->o.nvary, col_stab = d + 7, col_fam = d + 2, col_growth = d + 8;
+    if (d >= 2) {
+        static const char *const cls[3] = {"stable", "marginal", "unstable"};
+        static const char *const colour[3] = {"#3060c0", "#e0a000", "#d02020"};
+        plot_series_t ser[3];
+        for (int c = 0; c < 3; c++) {
+            snprintf(using[c], sizeof using[c], "(strcol(%ld) eq '%s' ? $2 : 1/0):3", col_stab, cls[c]);
+            ser[c] = (plot_series_t){samples, using[c], NULL, cls[c]};
+        }
+        char style[3][64];
+        for (int c = 0; c < 3; c++) {
+            snprintf(style[c], sizeof style[c], "points pt 7 ps 0.8 lc rgb '%s'", colour[c]);
+            ser[c].style = style[c];
+        }
+        plot_t pl = {dir, "stability_map", "Stability of each sample (from the certified discs)", p->o.vary[0].name,
+                     p->o.vary[1].name, NULL, NULL, {0}, 0, NULL};
+        plot_chart(&pl, ser, 3);
+    }
+    long pick[6], npick = pick_families(pick, 6, p, sum);
+    for (long q = 0; q < d; q++) {
+        plot_series_t ser[6];
+        char us[6][96], title[6][64], name[64], xl[64];
+        for (long j = 0; j < npick; j++) {
+            snprintf(us[j], sizeof us[j], "($%ld == %ld ? $%ld : 1/0):%ld", col_fam, pick[j], q + 2, col_growth);
+            snprintf(title[j], sizeof title[j], "family %ld (%.0f Hz)", pick[j], cimag(p->fam_z[pick[j]]) / 6.283185307179586);
+            ser[j] = (plot_series_t){rows, us[j], "points pt 7 ps 0.6", title[j]};
+        }
+        snprintf(name, sizeof name, "growth_%s", p->o.vary[q].name);
+        snprintf(xl, sizeof xl, "%s", p->o.vary[q].name);
+        plot_t pl = {dir, name, "Growth rate of the families most often unstable", xl, "growth rate Re s (1/s)",
+                     NULL, NULL, {0}, 0, NULL};
+        if (npick) plot_chart(&pl, ser, (int)npick);
+    }
+}
+
+/* The folder of the checkpoints, DIR/checkpoints, made by rank 0 before the others look into it. */
+static int make_dirs(const char *dir, char *ck, size_t n, fiv_err_t *err)
+{
+    if ((size_t)snprintf(ck, n, "%s/checkpoints", dir) >= n) return fiv_err_set(err, FIV_EINPUT, "--out %s: path too long", dir);
+    if (mkdir(dir, 0777) && errno != EEXIST)
+        return fiv_err_set(err, FIV_EINPUT, "--out %s: cannot create: %s", dir, strerror(errno));
+    if (mkdir(ck, 0777) && errno != EEXIST)
+        return fiv_err_set(err, FIV_EINPUT, "--out %s: cannot create %s: %s", dir, ck, strerror(errno));
+    return FIV_OK;
+}
+
+/* Rank 0: every sample in order (its own block from slots, the others' as their ranks send them) into
+ * the rows, samples.csv and the summary. */
+static int assemble(FILE *rows, FILE *samples, fiv_sweep_summary_t *sum, tally_t *t, const fiv_sweep_plan_t *p,
+                    const sweep_ranks_t *rk, fiv_sweep_sample_t *slots, fiv_err_t *err)
+{
+    params_header(rows, p);
+    fputc(',', rows);
+    fiv_sweep_rows_header(rows, p);
+    fputc('\n', rows);
+    params_header(samples, p);
+    fputs(",roots,unstable,marginal,stable,uncertified,stability,failed\n", samples);
+    int rc = FIV_OK;
+    for (int r = 0; r < rk->size; r++) {
+        long lo, hi;
+        sweep_ranks_block(p->o.samples, r, rk->size, &lo, &hi);
+        for (long k = lo; k < hi; k++) {
+            if (r == 0) {
+                if (!rc) emit_sample(rows, samples, sum, t, p, &slots[k]);
+                continue;
+            }
+            char *line;
+            size_t len;
+            fiv_sweep_sample_t s;
+            if (sweep_ranks_recv(rk, r, &line, &len)) {
+                if (!rc) rc = fiv_err_set(err, FIV_ENOMEM, "sweep: sample %ld from rank %d not received", k, r);
+                continue; /* every message is taken, so that rank r can finish */
+            }
+            if (!rc && fiv_sweep_record_parse(&s, line, len, p->o.samples) == FIV_OK && s.sample == k) {
+                emit_sample(rows, samples, sum, t, p, &s);
+                fiv_sweep_sample_clear(&s);
+            } else if (!rc) {
+                rc = fiv_err_set(err, FIV_ENOMEM, "sweep: sample %ld from rank %d unreadable", k, r);
+            }
+            free(line);
+        }
+    }
+    return rc;
+}
+
+/* Ranks other than 0: their block's records, in order. */
+static int send_block(const sweep_ranks_t *rk, fiv_sweep_sample_t *slots, long lo, long hi, fiv_err_t *err)
+{
+    int rc = FIV_OK;
+    for (long k = lo; k < hi; k++) {
+        char *line = NULL;
+        size_t len = 0;
+        if (!rc) rc = fiv_sweep_record_format(&line, &len, &slots[k - lo], err);
+        if (rc) line = NULL, len = 0; /* an empty message keeps rank 0's count */
+        if (sweep_ranks_send(rk, line ? line : "", len) && !rc) rc = fiv_err_set(err, FIV_ENOMEM, "sweep: cannot send sample %ld", k);
+        free(line);
+    }
+    return rc;
+}
+
+static void summary_line(const fiv_sweep_plan_t *p, const sweep_args_t *a, const tally_t *t, const sweep_ranks_t *rk,
+                         double wall)
+{
+    fprintf(stderr, "fiv sweep: %ld sample%s (%s", p->o.samples, p->o.samples == 1 ? "" : "s", fiv_design_name(p->o.design));
+    for (long q = 0; q < p->o.nvary; q++) fprintf(stderr, " %s=%g:%g", p->o.vary[q].name, p->o.vary[q].lo, p->o.vary[q].hi);
+    fprintf(stderr, ") of p_%s, %ld root famil%s; samples with an unstable root %ld, marginal %ld, all stable %ld "
+                    "(from the discs); %ld of %ld roots not certified; %ld failed sample%s",
+            fiv_func_name(p->f), p->nfam, p->nfam == 1 ? "y" : "ies", t->samples_unstable, t->samples_marginal,
+            t->samples_stable, t->uncertified, t->roots, t->failed, t->failed == 1 ? "" : "s");
+    if (a->so.trials) fprintf(stderr, "; %ld noise trial%s per sample", a->so.trials, a->so.trials == 1 ? "" : "s");
+    fprintf(stderr, "; %d process%s; %.2f s wall, %.3g samples/s\n", rk->size, rk->size == 1 ? "" : "es", wall,
+            wall > 0 ? (double)p->o.samples / wall : 0.0);
+}
+
+/* Rank 0's files: the rows (stdout, or DIR/sweep.csv), DIR/samples.csv, DIR/families.csv, charts. */
+static int write_outputs(fiv_sweep_summary_t *sum, const sweep_args_t *a, const fiv_sweep_plan_t *p,
+                         const sweep_ranks_t *rk, fiv_sweep_sample_t *slots, tally_t *t, fiv_err_t *err)
+{
+    int rc = FIV_OK;
+    cli_out_t rows, samples;
+    cli_out_open(&rows);
+    cli_out_open(&samples);
+    if (!rows.f || !samples.f) rc = fiv_err_set(err, FIV_ENOMEM, "sweep: out of memory for the output");
+    else rc = assemble(rows.f, samples.f, sum, t, p, rk, slots, err);
+    if (!rc && (fflush(rows.f) || fflush(samples.f) || ferror(rows.f) || ferror(samples.f)))
+        rc = fiv_err_set(err, FIV_ENOMEM, "sweep: out of memory for the output");
+    if (!rc && a->out_dir) {
+        bytes_t rb = {rows.buf, rows.len}, sb = {samples.buf, samples.len};
+        families_ctx_t fc = {sum, p, FIV_OK};
+        rc = cli_write_file(a->out_dir, "sweep.csv", write_bytes, &rb, err);
+        if (!rc) rc = cli_write_file(a->out_dir, "samples.csv", write_bytes, &sb, err);
+        if (!rc) rc = cli_write_file(a->out_dir, "families.csv", write_families, &fc, err);
+        if (!rc && fc.rc) rc = fiv_err_set(err, FIV_ENOMEM, "sweep: out of memory writing families.csv");
+        cli_out_discard(&rows);
+    } else if (!rc) {
+        cli_out_commit(&rows, stdout);
+    } else {
+        cli_out_discard(&rows);
+    }
+    cli_out_discard(&samples);
+    return rc;
+}
+
+/* The whole sweep on this rank; returns the exit status. */
+static int sweep_main(const sweep_ranks_t *rk, int argc, char **argv)
+{
+    fiv_err_t err;
+    sweep_args_t a;
+    int r0 = rk->rank == 0;
+    if (parse_args(&a, argc, argv, &err)) {
+        if (r0) fprintf(stderr, "fiv sweep: %s\n", err.msg);
+        return EXIT_BAD_INPUT;
+    }
+    if (a.help) {
+        if (r0) sweep_help(stdout);
+        return 0;
+    }
+    struct timespec t0;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    fiv_model_t m;
+    fiv_sweep_plan_t plan;
+    int rc = cli_model_build(&m, &a.mo, &err);
+    if (!rc) {
+        rc = fiv_sweep_plan_init(&plan, &m, a.mo.f, &a.so, &err);
+        fiv_model_clear(&m);
+    }
+    if (rc) {
+        if (r0) fprintf(stderr, "fiv sweep: %s\n", err.msg);
+        return rc == FIV_EINPUT ? EXIT_BAD_INPUT : EXIT_UNCERTIFIED;
+    }
+    long lo, hi;
+    sweep_ranks_block(plan.o.samples, rk->rank, rk->size, &lo, &hi);
+    fiv_sweep_sample_t *slots = malloc(sizeof *slots * (size_t)(hi - lo + 1));
+    if (!slots) rc = fiv_err_set(&err, FIV_ENOMEM, "sweep: out of memory for %ld samples", hi - lo);
+    for (long k = lo; slots && k < hi; k++) slots[k - lo] = (fiv_sweep_sample_t){k, 0, -1, NULL};
+    /* the checkpoints: rank 0 makes the folder; every rank looks into it before any rank writes there */
+    char ckdir[4200];
+    fiv_sweep_ckpt_t ck = {-1, ""};
+    int local = rc, common = 0;
+    if (a.out_dir && r0 && !local) local = make_dirs(a.out_dir, ckdir, sizeof ckdir, &err);
+    if (a.out_dir && !(common = sweep_ranks_max(rk, local))) {
+        snprintf(ckdir, sizeof ckdir, "%s/checkpoints", a.out_dir);
+        long found = 0, files = fiv_sweep_ckpt_count(ckdir);
+        if (files < 0) local = fiv_err_set(&err, FIV_EINPUT, "%s: cannot read: %s", ckdir, strerror(errno));
+        else if (files > 0 && !a.resume)
+            local = fiv_err_set(&err, FIV_EINPUT, "--out %s holds the checkpoints of a sweep: add --resume to continue it, "
+                                "or choose another folder", a.out_dir);
+        else if (a.resume)
+            local = fiv_sweep_ckpt_load(slots, lo, hi, &found, ckdir, &plan, &err);
+        if (!(common = sweep_ranks_max(rk, local)))
+            common = sweep_ranks_max(rk, local = fiv_sweep_ckpt_open(&ck, ckdir, rk->rank, &plan, &err));
+    }
+    if (!a.out_dir) common = sweep_ranks_max(rk, local);
+    if (!common) {
+        progress_t pg = {rk, plan.o.samples, t0, -1};
+        int show = r0 && isatty(STDERR_FILENO);
+        local = fiv_sweep_run_block(slots, lo, hi, &plan, a.threads, ck.fd >= 0 ? &ck : NULL, show ? show_progress : NULL,
+                                    &pg, &err);
+        if (fiv_sweep_ckpt_close(&ck, &err) && !local) local = FIV_EINPUT;
+        common = sweep_ranks_max(rk, local);
+    }
+    tally_t t = {0, 0, 0, 0, 0, 0};
+    fiv_sweep_summary_t sum = {0, NULL, 0, 0, 0, 0};
+    if (!common) { /* gather: rank 0 writes, the others send */
+        if (!r0) local = send_block(rk, slots, lo, hi, &err);
+        else if (!(local = fiv_sweep_summary_init(&sum, &plan, &err)))
+            local = write_outputs(&sum, &a, &plan, rk, slots, &t, &err);
+        common = sweep_ranks_max(rk, local);
+    }
+    double wall = seconds_since(&t0); /* the charts are not the sweep's time */
+    int status = EXIT_CERTIFIED;
+    if (local) {
+        if (rk->size > 1) fprintf(stderr, "fiv sweep: rank %d: %s\n", rk->rank, err.msg);
+        else fprintf(stderr, "fiv sweep: %s\n", err.msg);
+    }
+    if (common) status = common == FIV_EINPUT ? EXIT_BAD_INPUT : EXIT_UNCERTIFIED;
+    else if (r0) {
+        summary_line(&plan, &a, &t, rk, wall);
+        if (a.out_dir) draw_charts(a.out_dir, &plan, &sum);
+        status = t.uncertified || t.failed ? EXIT_UNCERTIFIED : EXIT_CERTIFIED;
+    }
+    fiv_sweep_summary_clear(&sum);
+    status = sweep_ranks_max(rk, status);
+    for (long k = lo; slots && k < hi; k++) fiv_sweep_sample_clear(&slots[k - lo]);
+    free(slots);
+    fiv_sweep_plan_clear(&plan);
+    return status;
+}
+
+int cmd_sweep(int argc, char **argv)
+{
+    sweep_ranks_t rk;
+    sweep_ranks_init(&rk, &argc, &argv);
+    int n;
+    char **args = split_equals(argc, argv, &n);
+    int status;
+    if (!args) {
+        fputs("fiv sweep: out of memory\n", stderr);
+        status = EXIT_BAD_INPUT;
+    } else {
+        status = sweep_main(&rk, n, args);
+    }
+    free(args);
+    sweep_ranks_finalize(&rk);
+    return status;
+}
