@@ -19,6 +19,7 @@ option(FIV_STATIC_MP "Link the fiv program with the static GMP, MPFR and MPC whe
 option(FIV_BUILD_TESTS "Build the tests (ctest); on by default only when fiv is the top-level project"
        ${PROJECT_IS_TOP_LEVEL})
 option(FIV_INSTALL "Install rules for the headers, the libraries, the program, fiv.pc and the CMake package" ON)
+option(FIV_MPI "fiv sweep on MPI ranks (mpirun -n P fiv sweep ...): Debian's libopenmpi-dev" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(FIV_WERROR)
@@ -96,6 +97,11 @@ file(GLOB FIV_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.c)
 add_executable(fiv ${FIV_CLI_SOURCES})
 target_link_libraries(fiv PRIVATE fivlib)
 set_target_properties(fiv PROPERTIES EXPORT_NAME fiv_program)
+if(FIV_MPI) # only src/cli/sweep_ranks.c speaks MPI; the library never does
+  find_package(MPI REQUIRED COMPONENTS C)
+  target_link_libraries(fiv PRIVATE MPI::MPI_C)
+  target_compile_definitions(fiv PRIVATE FIV_MPI)
+endif()
 # The program links GMP, MPFR and MPC statically when their archives are there (Debian's -dev packages
 # ship them): the shared MPFR reaches its thread-local state through __tls_get_addr on every operation,
 # 9% of a solve's time; static, it is a plain TLS access (fiv double on E1: 12-17% faster). Placed

@@ -11,6 +11,11 @@ cmake --build "$build" -j"$(nproc)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 (cd "$build" && ctest --output-on-failure -j"$(nproc)" --timeout 900)
+# fiv sweep on MPI ranks (issue 19): a build of its own with -DFIV_MPI=ON and no sanitizers (OpenMPI and
+# ASan do not mix), mpirun -n 2 against one process, and a killed rank resumed
+cmake -S . -B build-mpi -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFIV_WERROR=ON -DFIV_SANITIZE=OFF -DFIV_MPI=ON >/dev/null
+cmake --build build-mpi -j"$(nproc)" --target fiv >/dev/null
+bash tests/mpi_sweep.sh build-mpi/fiv
 # valgrind memcheck over a representative subset, on a build without sanitizers
 cmake -S . -B build-valgrind -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFIV_WERROR=ON -DFIV_SANITIZE=OFF >/dev/null
 cmake --build build-valgrind -j"$(nproc)" --target fiv >/dev/null
