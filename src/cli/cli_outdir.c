@@ -251,6 +251,21 @@ int cli_outdir_begin(cli_outdir_t *d, const char *dir, fiv_err_t *err)
     return FIV_OK;
 }
 
+int cli_outdir_keep(const cli_outdir_t *d, fiv_err_t *err)
+{
+    char path[PATH_MAX];
+    if (mkdir(d->final, 0777) && errno != EEXIST)
+        return fiv_err_set(err, FIV_EINPUT, "--out %s: cannot create: %s", d->final, strerror(errno));
+    if ((size_t)snprintf(path, sizeof path, "%s/%s", d->final, marker) >= sizeof path)
+        return fiv_err_set(err, FIV_EINPUT, "--out %s: path too long", d->final);
+    int fd = open(path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0) return errno == EEXIST ? FIV_OK : fiv_err_set(err, FIV_EINPUT, "%s: %s", path, strerror(errno));
+    static const char text[] = "This folder was written by fiv. The next fiv run into it replaces it as a whole.\n";
+    int e = cli_write_all(fd, text, sizeof text - 1);
+    if (close(fd) && !e) e = errno;
+    return e ? fiv_err_set(err, FIV_EINPUT, "%s: %s", path, strerror(e)) : FIV_OK;
+}
+
 /* ---- commit ---- */
 
 static int fsync_path(const char *path)

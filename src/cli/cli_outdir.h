@@ -44,6 +44,10 @@ void cli_outdir_fail(cli_outdir_t *d, const char *name, int e);
 int cli_outdir_ok(const cli_outdir_t *d);
 /* The path of NAME as it is while the folder is built (for reading back, e.g. a chart gnuplot drew). */
 int cli_outdir_path(char *buf, size_t size, const cli_outdir_t *d, const char *name);
+/* Creates DIR itself when absent and marks it as fiv's (the marker commit writes), so that commit may
+ * later replace it: for a command that keeps files in DIR while it runs, beside the private folder
+ * (fiv sweep's checkpoints, which must outlive a run that dies). */
+int cli_outdir_keep(const cli_outdir_t *d, fiv_err_t *err);
 /* Renames the folder into place, replacing DIR; or, after a failure, removes it and says why. */
 int cli_outdir_commit(cli_outdir_t *d, fiv_err_t *err);
 /* Removes the folder and releases the lock (nothing written). */

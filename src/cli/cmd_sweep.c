@@ -1,6 +1,8 @@
 /* fiv sweep: a design study over uncertain parameters, every sample's roots certified (fiv/sweep.h),
  * on one process with OpenMP threads, or on MPI ranks (sweep_ranks.h) with the same bytes out. */
+#include <dirent.h>
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,6 +12,7 @@
 
 #include "cli.h"
 #include "cli_files.h"
+#include "cli_outdir.h"
 #include "fiv/sweep.h"
 #include "plot.h"
 #include "sweep_ranks.h"
@@ -227,14 +230,12 @@ static void params_header(FILE *f, const fiv_sweep_plan_t *p)
 typedef struct {
     const fiv_sweep_summary_t *sum;
     const fiv_sweep_plan_t *plan;
-    int rc;
 } families_ctx_t;
 
-static void write_families(FILE *f, const void *ctx)
+static int write_families(FILE *f, const void *ctx)
 {
-    families_ctx_t *c = (families_ctx_t *)ctx;
-    c->rc = fiv_sweep_summary_write(f, c->sum, c->plan);
-    if (c->rc) fputs("(incomplete)", f); /* never committed: the caller fails */
+    const families_ctx_t *c = ctx;
+    return fiv_sweep_summary_write(f, c->sum, c->plan);
 }
 
 typedef struct {
@@ -242,10 +243,11 @@ typedef struct {
     size_t len;
 } bytes_t;
 
-static void write_bytes(FILE *f, const void *ctx)
+static int write_bytes(FILE *f, const void *ctx)
 {
     const bytes_t *b = ctx;
     fwrite(b->buf, 1, b->len, f);
+    return 0; /* a failed write is the folder's to record */
 }
 
 typedef struct {
@@ -279,15 +281,14 @@ static long pick_families(long *pick, long max, const fiv_sweep_plan_t *p, const
 
 /* The charts: the stability map over the first two parameters, growth against each parameter for the
  * families most often unstable (at most 6). */
-static void draw_charts(const char *dir, const fiv_sweep_plan_t *p, const fiv_sweep_summary_t *sum)
+static void draw_charts(cli_outdir_t *dir, const fiv_sweep_plan_t *p, const fiv_sweep_summary_t *sum)
 {
     if (!plot_available()) {
         fprintf(stderr, "fiv sweep: gnuplot not available: charts skipped (the CSV files are there)\n");
         return;
     }
-    char samples[4200], rows[4200], using[3][64];
-    snprintf(samples, sizeof samples, "%s/samples.csv", dir);
-    snprintf(rows, sizeof rows, "%s/sweep.csv", dir);
+    const char *samples = "samples.csv", *rows = "sweep.csv";
+    char using[3][64];
     long d = p->o.nvary, col_stab = d + 7, col_fam = d + 2, col_growth = d + 8;
     if (d >= 2) {
         static const char *const cls[3] = {"stable", "marginal", "unstable"};
@@ -323,15 +324,36 @@ static void draw_charts(const char *dir, const fiv_sweep_plan_t *p, const fiv_sw
     }
 }
 
-/* The folder of the checkpoints, DIR/checkpoints, made by rank 0 before the others look into it. */
-static int make_dirs(const char *dir, char *ck, size_t n, fiv_err_t *err)
+/* DIR/checkpoints, kept in DIR itself (not in the private folder the outputs are built in, which a run
+ * that dies loses): rank 0 makes it, holding DIR's lock, before the others look into it. */
+static int make_ckpt_dir(const cli_outdir_t *od, char *ck, size_t n, fiv_err_t *err)
 {
-    if ((size_t)snprintf(ck, n, "%s/checkpoints", dir) >= n) return fiv_err_set(err, FIV_EINPUT, "--out %s: path too long", dir);
-    if (mkdir(dir, 0777) && errno != EEXIST)
-        return fiv_err_set(err, FIV_EINPUT, "--out %s: cannot create: %s", dir, strerror(errno));
-    if (mkdir(ck, 0777) && errno != EEXIST)
-        return fiv_err_set(err, FIV_EINPUT, "--out %s: cannot create %s: %s", dir, ck, strerror(errno));
+    if (cli_outdir_keep(od, err)) return FIV_EINPUT;
+    if ((size_t)snprintf(ck, n, "%s/checkpoints", od->final) >= n)
+        return fiv_err_set(err, FIV_EINPUT, "--out %s: path too long", od->final);
+    if (mkdir(ck, 0777) && errno != EEXIST) return fiv_err_set(err, FIV_EINPUT, "%s: cannot create: %s", ck, strerror(errno));
     return FIV_OK;
+}
+
+/* The checkpoints into the new folder too (hard links: if the commit fails, the originals are still in
+ * DIR; if it succeeds, the new DIR holds them). */
+static int link_checkpoints(cli_outdir_t *od, const char *ckdir, fiv_err_t *err)
+{
+    char to[PATH_MAX], from[PATH_MAX + 256], dest[PATH_MAX + 256];
+    if (cli_outdir_path(to, sizeof to, od, "checkpoints") || mkdir(to, 0777))
+        return fiv_err_set(err, FIV_EINPUT, "--out %s: cannot create checkpoints/ in %s", od->final, od->tmp);
+    DIR *d = opendir(ckdir);
+    if (!d) return fiv_err_set(err, FIV_EINPUT, "%s: cannot read: %s", ckdir, strerror(errno));
+    int rc = FIV_OK;
+    for (struct dirent *e; !rc && (e = readdir(d));) {
+        if (e->d_name[0] == '.') continue;
+        if ((size_t)snprintf(from, sizeof from, "%s/%s", ckdir, e->d_name) >= sizeof from ||
+            (size_t)snprintf(dest, sizeof dest, "%s/%s", to, e->d_name) >= sizeof dest)
+            rc = fiv_err_set(err, FIV_EINPUT, "%s: path too long", ckdir);
+        else if (link(from, dest)) rc = fiv_err_set(err, FIV_EINPUT, "%s: cannot link into %s: %s", from, to, strerror(errno));
+    }
+    closedir(d);
+    return rc;
 }
 
 /* Rank 0: every sample in order (its own block from slots, the others' as their ranks send them) into
@@ -402,28 +424,25 @@ static void summary_line(const fiv_sweep_plan_t *p, const sweep_args_t *a, const
             wall > 0 ? (double)p->o.samples / wall : 0.0);
 }
 
-/* Rank 0's files: the rows (stdout, or DIR/sweep.csv), DIR/samples.csv, DIR/families.csv, charts. */
-static int write_outputs(fiv_sweep_summary_t *sum, const sweep_args_t *a, const fiv_sweep_plan_t *p,
+/* Rank 0's files: the rows (stdout, or sweep.csv), samples.csv and families.csv in the --out folder. */
+static int write_outputs(fiv_sweep_summary_t *sum, cli_outdir_t *od, const fiv_sweep_plan_t *p,
                          const sweep_ranks_t *rk, fiv_sweep_sample_t *slots, tally_t *t, fiv_err_t *err)
 {
-    int rc = FIV_OK;
     cli_out_t rows, samples;
     cli_out_open(&rows);
     cli_out_open(&samples);
-    if (!rows.f || !samples.f) rc = fiv_err_set(err, FIV_ENOMEM, "sweep: out of memory for the output");
-    else rc = assemble(rows.f, samples.f, sum, t, p, rk, slots, err);
-    if (!rc && (fflush(rows.f) || fflush(samples.f) || ferror(rows.f) || ferror(samples.f)))
+    int rc = assemble(rows.f, samples.f, sum, t, p, rk, slots, err);
+    if (!rc && (fflush(rows.f) || fflush(samples.f) || rows.error || samples.error))
         rc = fiv_err_set(err, FIV_ENOMEM, "sweep: out of memory for the output");
-    if (!rc && a->out_dir) {
+    if (!rc && od) {
         bytes_t rb = {rows.buf, rows.len}, sb = {samples.buf, samples.len};
-        families_ctx_t fc = {sum, p, FIV_OK};
-        rc = cli_write_file(a->out_dir, "sweep.csv", write_bytes, &rb, err);
-        if (!rc) rc = cli_write_file(a->out_dir, "samples.csv", write_bytes, &sb, err);
-        if (!rc) rc = cli_write_file(a->out_dir, "families.csv", write_families, &fc, err);
-        if (!rc && fc.rc) rc = fiv_err_set(err, FIV_ENOMEM, "sweep: out of memory writing families.csv");
+        families_ctx_t fc = {sum, p};
+        cli_outdir_write(od, "sweep.csv", write_bytes, &rb);
+        cli_outdir_write(od, "samples.csv", write_bytes, &sb);
+        cli_outdir_write(od, "families.csv", write_families, &fc);
         cli_out_discard(&rows);
     } else if (!rc) {
-        cli_out_commit(&rows, stdout);
+        rc = cli_out_commit(&rows, err);
     } else {
         cli_out_discard(&rows);
     }
@@ -447,15 +466,20 @@ static int sweep_main(const sweep_ranks_t *rk, int argc, char **argv)
     }
     struct timespec t0;
     clock_gettime(CLOCK_MONOTONIC, &t0);
+    cli_outdir_t od; /* rank 0's: taken first, so that a second run into DIR is refused before it computes */
+    int use_od = r0 && a.out_dir, rc = FIV_OK;
+    if (use_od && (rc = cli_outdir_begin(&od, a.out_dir, &err))) fprintf(stderr, "fiv sweep: %s\n", err.msg);
+    if (sweep_ranks_max(rk, rc)) return EXIT_BAD_INPUT;
     fiv_model_t m;
     fiv_sweep_plan_t plan;
-    int rc = cli_model_build(&m, &a.mo, &err);
+    rc = cli_model_build(&m, &a.mo, &err);
     if (!rc) {
         rc = fiv_sweep_plan_init(&plan, &m, a.mo.f, &a.so, &err);
         fiv_model_clear(&m);
     }
     if (rc) {
         if (r0) fprintf(stderr, "fiv sweep: %s\n", err.msg);
+        if (use_od) cli_outdir_abort(&od);
         return rc == FIV_EINPUT ? EXIT_BAD_INPUT : EXIT_UNCERTIFIED;
     }
     long lo, hi;
@@ -463,11 +487,11 @@ static int sweep_main(const sweep_ranks_t *rk, int argc, char **argv)
     fiv_sweep_sample_t *slots = malloc(sizeof *slots * (size_t)(hi - lo + 1));
     if (!slots) rc = fiv_err_set(&err, FIV_ENOMEM, "sweep: out of memory for %ld samples", hi - lo);
     for (long k = lo; slots && k < hi; k++) slots[k - lo] = (fiv_sweep_sample_t){k, 0, -1, NULL};
-    /* the checkpoints: rank 0 makes the folder; every rank looks into it before any rank writes there */
-    char ckdir[4200];
+    /* the checkpoints: rank 0 makes their folder; every rank looks into it before any rank writes there */
+    char ckdir[PATH_MAX + 16];
     fiv_sweep_ckpt_t ck = {-1, ""};
     int local = rc, common = 0;
-    if (a.out_dir && r0 && !local) local = make_dirs(a.out_dir, ckdir, sizeof ckdir, &err);
+    if (use_od && !local) local = make_ckpt_dir(&od, ckdir, sizeof ckdir, &err);
     if (a.out_dir && !(common = sweep_ranks_max(rk, local))) {
         snprintf(ckdir, sizeof ckdir, "%s/checkpoints", a.out_dir);
         long found = 0, files = fiv_sweep_ckpt_count(ckdir);
@@ -494,10 +518,18 @@ static int sweep_main(const sweep_ranks_t *rk, int argc, char **argv)
     if (!common) { /* gather: rank 0 writes, the others send */
         if (!r0) local = send_block(rk, slots, lo, hi, &err);
         else if (!(local = fiv_sweep_summary_init(&sum, &plan, &err)))
-            local = write_outputs(&sum, &a, &plan, rk, slots, &t, &err);
+            local = write_outputs(&sum, use_od ? &od : NULL, &plan, rk, slots, &t, &err);
         common = sweep_ranks_max(rk, local);
     }
     double wall = seconds_since(&t0); /* the charts are not the sweep's time */
+    if (!common && use_od) { /* the charts, the checkpoints beside the files, and the folder into place */
+        draw_charts(&od, &plan, &sum);
+        local = link_checkpoints(&od, ckdir, &err);
+        if (!local) local = cli_outdir_commit(&od, &err);
+        use_od = 0;
+    }
+    if (use_od) cli_outdir_abort(&od);
+    common = sweep_ranks_max(rk, local);
     int status = EXIT_CERTIFIED;
     if (local) {
         if (rk->size > 1) fprintf(stderr, "fiv sweep: rank %d: %s\n", rk->rank, err.msg);
@@ -506,7 +538,6 @@ static int sweep_main(const sweep_ranks_t *rk, int argc, char **argv)
     if (common) status = common == FIV_EINPUT ? EXIT_BAD_INPUT : EXIT_UNCERTIFIED;
     else if (r0) {
         summary_line(&plan, &a, &t, rk, wall);
-        if (a.out_dir) draw_charts(a.out_dir, &plan, &sum);
         status = t.uncertified || t.failed ? EXIT_UNCERTIFIED : EXIT_CERTIFIED;
     }
     fiv_sweep_summary_clear(&sum);
