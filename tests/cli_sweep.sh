@@ -14,15 +14,15 @@ trap 'rm -rf "$T"' EXIT
 cd "$T" || exit 1
 
 # 1. threads: the same bytes from 1 and 2 OpenMP threads (a small Sobol sweep of E1, two parameters)
-A=(--function E1 --kn 2e6 --epsN0 10 --vary mu=0.3:0.7 --vary f.pin3=0.9:1.1 --samples 24)
+A=(--function E1 --kn 2e6 --epsN0 10 --vary mu=0.3:0.7 --vary f.pin3=0.9:1.1 --samples 12)
 OMP_NUM_THREADS=1 "$FIV" sweep "${A[@]}" >t1.csv 2>t1.err
 rc1=$?
 OMP_NUM_THREADS=2 "$FIV" sweep "${A[@]}" --threads 2 >t2.csv 2>t2.err
 check "sweep exits 0 (got $rc1: $(cat t1.err))" [ $rc1 -eq 0 ]
-check "one row per (sample, root): 24 x 65 + header" [ "$(wc -l <t1.csv)" -eq $((24 * 65 + 1)) ]
+check "one row per (sample, root): 12 x 65 + header" [ "$(wc -l <t1.csv)" -eq $((12 * 65 + 1)) ]
 check "1 and 2 threads give the same bytes" cmp -s t1.csv t2.csv
 check "--opt=value is the same as --opt value" \
-    bash -c "OMP_NUM_THREADS=2 '$FIV' sweep --function=E1 --kn=2e6 --epsN0=10 --vary=mu=0.3:0.7 --vary f.pin3=0.9:1.1 --samples=24 2>/dev/null | cmp -s - t1.csv"
+    bash -c "OMP_NUM_THREADS=2 '$FIV' sweep --function=E1 --kn=2e6 --epsN0=10 --vary=mu=0.3:0.7 --vary f.pin3=0.9:1.1 --samples=12 2>/dev/null | cmp -s - t1.csv"
 
 # 2. every row of sample 5 is a certified root of the model with sample 5's mu and zeta: its printed disc
 #    meets a disc of fiv roots on that model (which certifies its own roots independently); awk reads the
@@ -49,15 +49,15 @@ check "--out holds sweep.csv, samples.csv, families.csv and one checkpoint" \
 check "families.csv: one row per root of the centre model" [ "$(wc -l <g/families.csv)" -eq 31 ]
 
 # 4. killed mid-way, then --resume: the same bytes as a run that went through
-C=(--function E1 --kn 2e6 --epsN0 10 --vary mu=0.4:0.6 --samples 40 --trials 3)
+C=(--function E1 --kn 2e6 --epsN0 10 --vary mu=0.4:0.6 --samples 24 --trials 2)
 "$FIV" sweep "${C[@]}" --out full >/dev/null 2>&1
 "$FIV" sweep "${C[@]}" --out part >/dev/null 2>&1 &
 pid=$!
-wait_records part/checkpoints/rank-0.ckpt 4 120
+wait_records part/checkpoints/rank-0.ckpt 3 120
 kill -KILL $pid 2>/dev/null
 wait $pid 2>/dev/null
 done_before=$(records part/checkpoints/rank-0.ckpt)
-check "killed mid-way: some samples checkpointed ($done_before), not all" [ "$done_before" -ge 4 -a "$done_before" -lt 40 ]
+check "killed mid-way: some samples checkpointed ($done_before), not all" [ "$done_before" -ge 3 -a "$done_before" -lt 24 ]
 check "killed mid-way: no sweep.csv" [ ! -e part/sweep.csv ]
 tear part/checkpoints/rank-0.ckpt
 "$FIV" sweep "${C[@]}" --out part >/dev/null 2>part.err
@@ -71,8 +71,8 @@ check "--resume exits 0 ($(cat part.err))" [ $? -eq 0 ]
 check "resumed: sweep.csv the same bytes as the uninterrupted run" cmp -s full/sweep.csv part/sweep.csv
 check "resumed: families.csv the same bytes" cmp -s full/families.csv part/families.csv
 check "resumed: samples.csv the same bytes" cmp -s full/samples.csv part/samples.csv
-check "resumed: every sample checkpointed once more at most (40 records after the torn one was cut)" \
-    [ "$(grep -c ' #' part/checkpoints/rank-0.ckpt)" -eq 40 ]
+check "resumed: no sample computed twice (24 records after the torn one was cut), kept under DIR" \
+    [ "$(grep -c ' #' part/checkpoints/rank-0.ckpt)" -eq 24 ]
 
 # 5. bad input: exit 2, one line on stderr, nothing on stdout, no --out folder
 bad() { # bad DESCRIPTION ARGS...

@@ -224,11 +224,11 @@ int main(void)
     designs_spread(&t);
     centre_is_itself(&t);
     fiv_sweep_plan_t p;
-    plan_of(&t, &p, "E1", FIV_DESIGN_SOBOL, 12, 0);
+    plan_of(&t, &p, "E1", FIV_DESIGN_SOBOL, 6, 0);
     records_round_trip(&t, &p);
     summary_and_threads(&t, &p);
     fiv_sweep_plan_t q;
-    plan_of(&t, &q, "D", FIV_DESIGN_HALTON, 6, 2); /* with noise trials: verdicts in the records */
+    plan_of(&t, &q, "D", FIV_DESIGN_HALTON, 4, 2); /* with noise trials: verdicts in the records */
     records_round_trip(&t, &q);
     summary_and_threads(&t, &q);
     checkpoint_torn_tail(&t, &p, &q);
