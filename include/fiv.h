@@ -32,5 +32,6 @@
 #include "fiv/rootsfile.h"
 #include "fiv/sources.h"
 #include "fiv/stability.h"
+#include "fiv/sweep.h"
 
 #endif

@@ -27,6 +27,8 @@
 #include "fiv/stability.h"
 
 #ifdef __cplusplus
+/* C++ (g++, clang++): "complex" as C's <complex.h> spells it, _Complex, for these declarations only */
+#define complex _Complex
 extern "C" {
 #endif
 
@@ -186,6 +188,7 @@ void fiv_sweep_write_params(FILE *out, const fiv_sweep_plan_t *p, long k);
 
 #ifdef __cplusplus
 }
+#undef complex
 #endif
 
 #endif
