@@ -8,6 +8,7 @@
 #include "fiv/version.h"
 #include "fiv/ball.h"
 #include "fiv/certify.h"
+#include "fiv/constants.h"
 #include "fiv/charpoly.h"
 #include "fiv/cpoly.h"
 #include "fiv/decimal.h"

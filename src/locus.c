@@ -4,6 +4,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "fiv/constants.h"
 #include "fiv/locus.h"
 #include "fiv/perturb.h"
 
@@ -156,7 +157,7 @@ int fiv_locus_run(fiv_locus_t *l, const fiv_model_t *m, fiv_func_t f, const fiv_
     l->steps = sw->steps;
     stepper_t st = {m, sw, o, f, l->tie_kt, 0, 0, l, 0, 0};
     for (size_t j = 0; j < m->table.n; j++)
-        st.band = fmax(st.band, 1.5 * 6.283185307179586476925286766559 * m->table.modes[j].f_hz.d);
+        st.band = fmax(st.band, 1.5 * FIV_TWO_PI * m->table.modes[j].f_hz.d);
     fiv_rootset_t cur;
     double v0 = fiv_sweep_value(sw, 0);
     fiv_model_t m0;

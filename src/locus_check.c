@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fiv/constants.h"
 #include "fiv/charpoly.h"
 #include "fiv/locus.h"
 #include "fiv/perturb.h"
@@ -73,7 +74,7 @@ static int slope_get(void *ctx, fiv_cpoly_t *out, mpfr_prec_t prec, fiv_err_t *e
 static double w_min(const fiv_model_t *m)
 {
     double w = INFINITY;
-    for (size_t j = 0; j < m->table.n; j++) w = fmin(w, 6.283185307179586476925286766559 * m->table.modes[j].f_hz.d);
+    for (size_t j = 0; j < m->table.n; j++) w = fmin(w, FIV_TWO_PI * m->table.modes[j].f_hz.d);
     return w;
 }
 
@@ -215,7 +216,7 @@ static int check_stiff_inf(fiv_locus_check_t *c, const fiv_model_t *m, fiv_func_
         /* eq. 13 in the s-plane: Re s = (sum of poles - sum of zeros) / (P - Z); sum of poles = -sum 2 zeta w */
         double sp = 0, sz = 0;
         for (size_t j = 0; j < m->table.n; j++)
-            sp -= 2 * m->table.modes[j].zeta.d * 6.283185307179586476925286766559 * m->table.modes[j].f_hz.d;
+            sp -= 2 * m->table.modes[j].zeta.d * FIV_TWO_PI * m->table.modes[j].f_hz.d;
         for (long i = 0; i < nl; i++) sz += creal(lim[i]);
         c->has_asym = 1;
         c->asym = (sp - sz) / (double)(2 * (long)m->table.n - nl);

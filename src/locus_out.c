@@ -2,10 +2,10 @@
 #include <math.h>
 #include <string.h>
 
+#include "fiv/constants.h"
 #include "fiv/decimal.h"
 #include "fiv/locus.h"
 
-static const double TWO_PI = 6.283185307179586476925286766559;
 
 int fiv_locus_write_csv(FILE *out, const fiv_locus_t *l)
 {
@@ -31,7 +31,7 @@ void fiv_locus_write_paths(FILE *out, const fiv_locus_t *l)
     for (long i = 0; i < l->n; i++) {
         for (long k = 0; k < l->ntrace; k++) {
             double complex z = l->trace_z[k * l->n + i];
-            fprintf(out, "%.10g,%.10g,%.10g,%ld\n", cimag(z) / TWO_PI, creal(z), l->trace_value[k], i);
+            fprintf(out, "%.10g,%.10g,%.10g,%ld\n", cimag(z) / FIV_TWO_PI, creal(z), l->trace_value[k], i);
         }
         fputc('\n', out);
     }
@@ -41,10 +41,10 @@ void fiv_locus_write_points(FILE *out, const fiv_locus_t *l)
 {
     fputs("kind,freq_hz,growth\n", out);
     for (long i = 0; i < l->npoles; i++)
-        fprintf(out, "pole,%.10g,%.10g\n", cimag(l->poles[i]) / TWO_PI, creal(l->poles[i]));
+        fprintf(out, "pole,%.10g,%.10g\n", cimag(l->poles[i]) / FIV_TWO_PI, creal(l->poles[i]));
     for (long i = 0; i < l->n; i++) {
         double complex z = l->z[(l->steps - 1) * l->n + i];
-        fprintf(out, "final,%.10g,%.10g\n", cimag(z) / TWO_PI, creal(z));
+        fprintf(out, "final,%.10g,%.10g\n", cimag(z) / FIV_TWO_PI, creal(z));
     }
 }
 
@@ -72,7 +72,7 @@ static void growth_range(const fiv_locus_t *l, double fmax_hz, int zoom, double 
     double span = fmax(b - a, 1), wlo = a - 50 * span, whi = b + 50 * span;
 #define TAKE(z)                                                                       \
     do {                                                                              \
-        double f_ = cimag(z) / TWO_PI, g_ = creal(z);                                 \
+        double f_ = cimag(z) / FIV_TWO_PI, g_ = creal(z);                                 \
         if (f_ > 0 && f_ <= fmax_hz && g_ >= wlo && g_ <= whi) a = fmin(a, g_), b = fmax(b, g_); \
     } while (0)
     for (long i = 0; i < l->n; i++) {

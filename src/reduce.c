@@ -3,9 +3,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fiv/constants.h"
 #include "fiv/reduce.h"
 
-static const double TWO_PI = 6.283185307179586476925286766559;
 
 const char *fiv_measure_name(fiv_measure_t m)
 {
@@ -36,9 +36,9 @@ double fiv_significance(const fiv_mode_t *md, double mu, double f_c_hz, fiv_meas
     if (num == 0) return 0; /* the mode has no term in this function, on resonance or not */
     double fn = md->f_hz.d;
     /* (f_n - f_c)(f_n + f_c) is exactly 0 only when f_c = f_n, and loses no accuracy near it */
-    double diff = TWO_PI * TWO_PI * ((fn - f_c_hz) * (fn + f_c_hz));
+    double diff = FIV_TWO_PI * FIV_TWO_PI * ((fn - f_c_hz) * (fn + f_c_hz));
     if (meas == FIV_MEASURE_DAMPED) {
-        double im = 2 * md->zeta.d * (TWO_PI * fn) * (TWO_PI * f_c_hz);
+        double im = 2 * md->zeta.d * (FIV_TWO_PI * fn) * (FIV_TWO_PI * f_c_hz);
         double mag = hypot(diff, im);
         return mag == 0 ? INFINITY : fabs(num) / mag;
     }
@@ -235,7 +235,7 @@ void fiv_scan_clear(fiv_scan_t *sc)
 
 int fiv_compare_in_band(const fiv_compare_t *c, double complex z)
 {
-    double f = cimag(z) / TWO_PI;
+    double f = cimag(z) / FIV_TWO_PI;
     return f >= c->lo_hz && f <= c->hi_hz;
 }
 

@@ -1,6 +1,7 @@
 /* The roots files of rootsfile.h. The first line that is not blank or a comment decides the file's
  * form; every later line must be in the same form, so a file is read one way or refused, never
  * guessed line by line. */
+#include "fiv/constants.h"
 #include "fiv/rootsfile.h"
 
 #include <ctype.h>
@@ -126,7 +127,7 @@ static int parse_number(mpfr_t x, const char *s, size_t b, size_t e)
         ok = p > eb;
     }
     ok = ok && p == e;
-    double bits = ceil((double)sig * 3.32192809488736234787) + 2;
+    double bits = ceil((double)sig * FIV_LOG2_10) + 2;
     mpfr_init2(x, bits < 53 ? 53 : bits > FIV_GIVEN_PREC_MAX ? FIV_GIVEN_PREC_MAX : (mpfr_prec_t)bits);
     if (!ok) return 1;
     char *t = malloc(e - b + 1);

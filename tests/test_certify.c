@@ -71,9 +71,9 @@ static long true_digits(double complex z, double complex r)
 static void random_roots(fiv_test_t *t, double complex *r, long n, int real_coefs)
 {
     for (long i = 0; i < n;) {
-        double mod = fiv_test_loguniform(t, 0.1, 100), ang = fiv_test_uniform(t, 0, 2 * M_PI);
+        double mod = fiv_test_loguniform(t, 0.1, 100), ang = fiv_test_uniform(t, 0, FIV_TWO_PI);
         int pair = real_coefs && i + 1 < n, real = real_coefs && !pair;
-        double complex z = real ? (ang < M_PI ? mod : -mod) : mod * cexp(I * ang);
+        double complex z = real ? (ang < FIV_PI ? mod : -mod) : mod * cexp(I * ang);
         if (pair && fabs(cimag(z)) < 0.05 * mod) continue;
         int far = 1;
         for (long j = 0; j < i && far; j++) far = cabs(z - r[j]) > 0.05 * fmax(mod, cabs(r[j]));
@@ -264,7 +264,7 @@ static void test_perturbed(fiv_test_t *t)
         random_roots(t, r, n, trial % 2);
         for (long i = 0; i < n; i++) {
             double delta = pow(10, -fiv_test_uniform(t, 3, 15));
-            z[i] = r[i] * (1 + delta * cexp(I * fiv_test_uniform(t, 0, 2 * M_PI)));
+            z[i] = r[i] * (1 + delta * cexp(I * fiv_test_uniform(t, 0, FIV_TWO_PI)));
         }
         fiv_cert_t c;
         if (certify_roots(&c, r, n, z, n)) {

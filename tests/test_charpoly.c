@@ -64,7 +64,7 @@ static void expansion_equals_modal_form(fiv_test_t *t)
         mpc_init2(P, prec + 64); mpc_init2(w, prec + 64);
         mpfr_init2(mag, 64);
         for (int i = 0; i < 4; i++) {
-            double r = 2 * M_PI * fiv_test_loguniform(t, 10, 20000), th = fiv_test_uniform(t, 0, 2 * M_PI);
+            double r = FIV_TWO_PI * fiv_test_loguniform(t, 10, 20000), th = fiv_test_uniform(t, 0, FIV_TWO_PI);
             mpc_set_d_d(z, r * cos(th), r * sin(th), MPC_RNDNN);
             horner(v, mag, &p, z);
             fiv_modal_mp_eval(&ev, z, F, NULL, P, NULL);

@@ -96,7 +96,7 @@ static void check_points(fiv_test_t *t, tally_t *dd, tally_t *mp, const fiv_eval
                          const double complex *w, long nw, const double complex *poles, long np, double scale)
 {
     for (int q = 0; q < 24; q++) {
-        double th = fiv_test_uniform(t, 0, 2 * M_PI);
+        double th = fiv_test_uniform(t, 0, FIV_TWO_PI);
         double complex u = cos(th) + I * sin(th), z;
         int kind = q % 6;
         if (kind == 0) z = scale * fiv_test_loguniform(t, 0.05, 20) * u;         /* the roots' annulus */
@@ -161,7 +161,7 @@ static void modal_cases(fiv_test_t *t, tally_t *dd, tally_t *mp)
             fiv_uncoupled_poles(poles, &m);
             ev.prepare(ev.ctx, 128, &err);
             check_points(t, dd, mp, &ev, modal_ref, &R, w, roots.n, poles, 2 * (long)m.table.n,
-                         2 * M_PI * m.table.modes[0].f_hz.d);
+                         FIV_TWO_PI * m.table.modes[0].f_hz.d);
             free(w);
             free(poles);
             fiv_cball_clear(&R.s), fiv_cball_clear(&R.pb);
@@ -210,7 +210,7 @@ static void expanded_cases(fiv_test_t *t, tally_t *dd, tally_t *mp)
         double complex *w = malloc(sizeof(double complex) * (size_t)n);
         double scale = fiv_test_loguniform(t, 1e-3, 1e5);
         for (long i = 0; i < n; i++) { /* some close pairs and conjugates, like the models' roots */
-            double complex z = scale * fiv_test_loguniform(t, 0.1, 10) * cexp(I * fiv_test_uniform(t, 0, 2 * M_PI));
+            double complex z = scale * fiv_test_loguniform(t, 0.1, 10) * cexp(I * fiv_test_uniform(t, 0, FIV_TWO_PI));
             if (i > 0 && fiv_test_uniform(t, 0, 1) < 0.3) z = w[i - 1] * (1 + 1e-8 * fiv_test_uniform(t, -1, 1));
             if (i > 0 && trial % 2 && fiv_test_uniform(t, 0, 1) < 0.5) z = conj(w[i - 1]);
             w[i] = z;

@@ -21,7 +21,7 @@ static long unstable(const fiv_model_t *m, fiv_func_t f, double *freq, double *g
             *uncertified += r.r[i].status != FIV_ROOT_OK;
             if (im <= 0) continue;
             if (re - rad > 0) k++;
-            if (re > *growth) *growth = re, *freq = im / (2 * M_PI);
+            if (re > *growth) *growth = re, *freq = im / (FIV_TWO_PI);
         }
         fiv_roots_clear(&r);
     }

@@ -6,6 +6,7 @@
 
 #include "cli.h"
 #include "cli_files.h"
+#include "fiv/constants.h"
 #include "fiv/decimal.h"
 #include "fiv/perturb.h"
 
@@ -62,13 +63,12 @@ static int write_table(FILE *out, const fiv_perturb_t *r, int have_phys)
 static void write_clouds(FILE *out, const fiv_perturb_t *r)
 {
     static const char *const kind[] = {"numerical", "physical", "table"};
-    const double two_pi = 6.283185307179586476925286766559;
     fputs("kind,member,root,freq_hz,growth,certified\n", out);
     for (int k = 0; k < FIV_CLOUDS; k++)
         for (long t = 0; t < r->members[k]; t++)
             for (long i = 0; i < r->n; i++) {
                 double complex z = r->cloud[k][t * r->n + i];
-                fprintf(out, "%s,%ld,%ld,%.15g,%.15g,%s\n", kind[k], t, i, cimag(z) / two_pi, creal(z),
+                fprintf(out, "%s,%ld,%ld,%.15g,%.15g,%s\n", kind[k], t, i, cimag(z) / FIV_TWO_PI, creal(z),
                         r->uncertified[k][t * r->n + i] ? "no" : "yes");
             }
 }
@@ -76,7 +76,6 @@ static void write_clouds(FILE *out, const fiv_perturb_t *r)
 /* gnuplot script for the full band and a zoom on each numerically limited root (at most 8). */
 static void write_plot_script(FILE *g, const fiv_perturb_t *r, const char *dir)
 {
-    const double two_pi = 6.283185307179586476925286766559;
     fprintf(g, "set datafile separator ','\nset key outside top center horizontal\n"
                "set xlabel 'frequency (Hz)'\nset ylabel 'growth rate Re s (1/s)'\nset grid\n");
     /* the band of oscillating roots (positive frequencies), with their clouds: a far real root would
@@ -88,7 +87,7 @@ static void write_plot_script(FILE *g, const fiv_perturb_t *r, const char *dir)
         if (!isfinite(sp) || sp > 1e4) sp = 0;
         ylo = fmin(ylo, creal(r->nominal[i]) - sp);
         yhi = fmax(yhi, creal(r->nominal[i]) + sp);
-        fhi = fmax(fhi, cimag(r->nominal[i]) / two_pi);
+        fhi = fmax(fhi, cimag(r->nominal[i]) / FIV_TWO_PI);
     }
     double pad = 0.08 * (yhi - ylo) + 1;
     fprintf(g, "set xrange [0:%.6g]\nset yrange [%.6g:%.6g]\n", fhi * 1.05 + 1, ylo - pad, yhi + pad);
@@ -105,10 +104,10 @@ static void write_plot_script(FILE *g, const fiv_perturb_t *r, const char *dir)
     for (long i = 0; i < r->n && zooms < 8; i++) {
         double num = r->spread[FIV_CLOUD_NUMERICAL][i], phys = r->spread[FIV_CLOUD_PHYSICAL][i];
         if (cimag(r->nominal[i]) <= 0 || !(num >= 0.1 * phys) || !(num > 0)) continue;
-        double w = fmax(num, phys) * 1.3, fx = cimag(r->nominal[i]) / two_pi, gy = creal(r->nominal[i]);
+        double w = fmax(num, phys) * 1.3, fx = cimag(r->nominal[i]) / FIV_TWO_PI, gy = creal(r->nominal[i]);
         fprintf(g, "set terminal pngcairo size 800,600\nset output '%s/zoom_%ld.png'\n", dir, i);
         fprintf(g, "set title 'Root %ld near %.1f Hz: numerical spread %.2e, physical %.2e (1/s)'\n", i, fx, num, phys);
-        fprintf(g, "set xrange [%.10g:%.10g]\nset yrange [%.10g:%.10g]\n", fx - w / two_pi, fx + w / two_pi, gy - w, gy + w);
+        fprintf(g, "set xrange [%.10g:%.10g]\nset yrange [%.10g:%.10g]\n", fx - w / FIV_TWO_PI, fx + w / FIV_TWO_PI, gy - w, gy + w);
         fprintf(g, "replot\nunset xrange\nunset yrange\nset xrange [*:*]\nset yrange [*:*]\n");
         zooms++;
     }

@@ -6,6 +6,7 @@
 #include <time.h>
 
 #include "cli.h"
+#include "fiv/constants.h"
 #include "fiv/charpoly.h"
 #include "fiv/evaluator.h"
 #include "fiv/eval_poly.h"
@@ -116,10 +117,10 @@ int cmd_roots(int argc, char **argv)
     ro.want_cond = 1;
     if (method == METHOD_DOUBLE || prec_double) ro.double_only = 1;
 
-    if ((double)digits * 3.3219280948873623 + 64 > (double)fiv_roots_prec_cap(&ro, 1))
+    if ((double)digits * FIV_LOG2_10 + 64 > (double)fiv_roots_prec_cap(&ro, 1))
         fprintf(stderr, "fiv roots: --digits %ld needs more than the precision cap of %ld bits (about %ld digits): "
                         "roots that cannot reach it are reported uncertified\n",
-                digits, (long)fiv_roots_prec_cap(&ro, 1), (long)((double)fiv_roots_prec_cap(&ro, 1) / 3.3219280948873623));
+                digits, (long)fiv_roots_prec_cap(&ro, 1), (long)((double)fiv_roots_prec_cap(&ro, 1) / FIV_LOG2_10));
     clock_t t0 = clock();
     fiv_model_t m;
     fiv_qpoly_t q;

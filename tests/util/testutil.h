@@ -7,13 +7,10 @@
 #include <gsl/gsl_rng.h>
 #include <stdio.h>
 
+#include "fiv/constants.h"
 #include "fiv/cpoly.h"
 #include "fiv/model.h"
 #include "fiv/roots.h"
-
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 typedef struct {
     const char *name;
