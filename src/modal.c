@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "fiv/constants.h"
 #include "modal_internal.h"
 
 /* ---- double complex, by hand: C99's complex division calls a slow library routine ---- */
@@ -32,7 +33,7 @@ static inline int dc_inv(fiv_dc_t *z, fiv_dc_t x)
 #define PM_R_INIT(x) (*(x) = 0)
 #define PM_R_CLEAR(x) ((void)(x))
 #define PM_SET_NUM(x, num) (*(x) = (num)->d)
-#define PM_SET_PI(x) (*(x) = 3.141592653589793238462643383279502884)
+#define PM_SET_PI(x) (*(x) = FIV_PI)
 #define PM_SET_0(x) (*(x) = 0)
 #define PM_MUL(z, x, y) (*(z) = *(x) * *(y))
 #define PM_MUL_2(z, x) (*(z) = 2 * *(x))

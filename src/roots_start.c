@@ -1,4 +1,5 @@
 /* Start points from the Newton polygon of the coefficients' magnitudes (roots_internal.h). */
+#include "fiv/constants.h"
 #include "roots_internal.h"
 
 #include <math.h>
@@ -27,17 +28,16 @@ int fiv_start_points(double *log2r, double *angle, const double *log2c, long n)
     long *hull = malloc(sizeof(long) * (size_t)(n + 1));
     if (!hull) return FIV_ENOMEM;
     long h = upper_hull(hull, log2c, n);
-    const double two_pi = 6.283185307179586476925286766559;
     long idx = 0;
     for (long e = 0; e + 1 < h; e++) {
         long i = hull[e], j = hull[e + 1], m = j - i;
         double lr = (log2c[i] - log2c[j]) / (double)m;
         /* an offset per edge (and a small fixed twist) keeps the circles' points from lining up
          * with each other or with the real axis, where real coefficients would trap them */
-        double offset = two_pi * (double)e / (double)h + 0.4;
+        double offset = FIV_TWO_PI * (double)e / (double)h + 0.4;
         for (long q = 0; q < m; q++) {
             log2r[idx] = lr;
-            angle[idx] = two_pi * (double)q / (double)m + offset;
+            angle[idx] = FIV_TWO_PI * (double)q / (double)m + offset;
             idx++;
         }
     }
