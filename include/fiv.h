@@ -7,6 +7,7 @@
 
 #include "fiv/version.h"
 #include "fiv/ball.h"
+#include "fiv/bounds.h"
 #include "fiv/certify.h"
 #include "fiv/constants.h"
 #include "fiv/charpoly.h"
@@ -19,6 +20,7 @@
 #include "fiv/fp.h"
 #include "fiv/gsl_roots.h"
 #include "fiv/locus.h"
+#include "fiv/match.h"
 #include "fiv/modal.h"
 #include "fiv/model.h"
 #include "fiv/mpoly.h"

@@ -5,7 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "fiv/ball.h"
+#include "fiv/bounds.h"
 
 void fiv_cert_opts_default(fiv_cert_opts_t *o)
 {

@@ -19,3 +19,11 @@ void fiv_cpoly_clear(fiv_cpoly_t *p)
     p->c = NULL;
     p->degree = -1;
 }
+
+void fiv_cpoly_from_mpoly(fiv_cpoly_t *out, const fiv_mpoly_t *p)
+{
+    fiv_cpoly_init(out, p->degree, p->prec);
+    for (long k = 0; k <= p->degree; k++) mpc_set_fr(out->c[k], p->c[k], MPC_RNDNN);
+    out->is_real = 1;
+    out->coef_relerr = 0;
+}

@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "fiv/ball.h"
+#include "fiv/bounds.h"
 
 #define LOG10_2 0.30102999566398119521
 #define MORE_GUARD_MAX 8

@@ -6,7 +6,8 @@
 
 #include "fiv/constants.h"
 #include "fiv/locus.h"
-#include "fiv/perturb.h"
+#include "fiv/modal.h"
+#include "fiv/params.h"
 
 void fiv_locus_opts_default(fiv_locus_opts_t *o)
 {

@@ -6,7 +6,9 @@
 #include "fiv/constants.h"
 #include "fiv/charpoly.h"
 #include "fiv/locus.h"
-#include "fiv/perturb.h"
+#include "fiv/match.h"
+#include "fiv/modal.h"
+#include "fiv/params.h"
 #include "fiv/sources.h"
 
 /* ---- the slope polynomial B = dp/d(epsN0) ----

@@ -2,6 +2,7 @@
 #include <stdlib.h>
 
 #include "fiv/charpoly.h"
+#include "fiv/modal.h"
 #include "modal_internal.h"
 
 int *fiv_modal_multiplicities(const fiv_model_t *m, fiv_func_t f)
@@ -113,4 +114,12 @@ double complex fiv_modal_pole_d(const fiv_mode_t *md, int upper)
     mpc_clear(z);
     mpfr_clear(r);
     return out;
+}
+
+void fiv_uncoupled_poles(double complex *out, const fiv_model_t *m)
+{
+    for (size_t j = 0; j < m->table.n; j++) {
+        out[2 * j] = fiv_modal_pole_d(&m->table.modes[j], 1);
+        out[2 * j + 1] = fiv_modal_pole_d(&m->table.modes[j], 0);
+    }
 }

@@ -30,34 +30,6 @@ void fiv_perturb_opts_default(fiv_perturb_opts_t *o)
     o->digits = 20;
 }
 
-int fiv_model_vary(fiv_model_t *dst, const fiv_model_t *src, const char *name, double value, fiv_err_t *err)
-{
-    fiv_contact_t c = src->c;
-    int rc = fiv_model_init(dst, &src->table, &c, err);
-    if (rc) return rc;
-    dst->reduced_poles = src->reduced_poles;
-    if (!strcmp(name, "mu")) fiv_num_from_double(&dst->c.mu, value);
-    else if (!strcmp(name, "kn")) fiv_num_from_double(&dst->c.kn, value);
-    else if (!strcmp(name, "kt")) fiv_num_from_double(&dst->c.kt, value);
-    else if (!strcmp(name, "epsN0")) fiv_num_from_double(&dst->c.epsN0, value);
-    else if (!strcmp(name, "zeta")) {
-        for (size_t j = 0; j < dst->table.n; j++) fiv_num_from_double(&dst->table.modes[j].zeta, value);
-    } else if (!strncmp(name, "f.", 2)) {
-        size_t j;
-        for (j = 0; j < dst->table.n; j++)
-            if (!strcmp(dst->table.modes[j].name, name + 2)) break;
-        if (j == dst->table.n) {
-            fiv_model_clear(dst);
-            return fiv_err_set(err, FIV_EINPUT, "--vary: no mode '%s' in the model", name + 2);
-        }
-        fiv_num_from_double(&dst->table.modes[j].f_hz, dst->table.modes[j].f_hz.d * value);
-    } else {
-        fiv_model_clear(dst);
-        return fiv_err_set(err, FIV_EINPUT, "--vary: unknown parameter '%s'", name);
-    }
-    return FIV_OK;
-}
-
 /* Solves ev's polynomial from the nominal roots: root i < ev->degree of the result continues nominal[i]
  * (the engine keeps its start points' order); the rest (known or exact zero roots) take the nominal
  * indices left over, nearest first. z, rad (the radii about those doubles) and unc receive n values in

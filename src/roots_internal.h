@@ -10,7 +10,7 @@
 
 #include <complex.h> /* before mpc.h, which then declares mpc_get_dc */
 
-#include "fiv/ball.h"
+#include "fiv/bounds.h"
 #include "fiv/decimal.h" /* fiv_disc_digits */
 #include "fiv/roots.h"
 

@@ -3,14 +3,13 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "fiv/ball.h"
+#include "fiv/bounds.h"
 #include "fiv/charpoly.h"
 #include "fiv/eval_poly.h"
 #include "fiv/evaluator.h"
 #include "fiv/rootset.h"
 #include "fiv/sources.h"
 #include "fiv/stability.h"
-#include "modal_internal.h"
 
 static int alloc_set(fiv_rootset_t *rs, long n)
 {
@@ -131,53 +130,4 @@ long fiv_rootset_uncertified(const fiv_rootset_t *rs)
     long k = 0;
     for (long i = 0; i < rs->n; i++) k += rs->status[i] != FIV_ROOT_OK;
     return k;
-}
-
-void fiv_uncoupled_poles(double complex *out, const fiv_model_t *m)
-{
-    for (size_t j = 0; j < m->table.n; j++) {
-        out[2 * j] = fiv_modal_pole_d(&m->table.modes[j], 1);
-        out[2 * j + 1] = fiv_modal_pole_d(&m->table.modes[j], 0);
-    }
-}
-
-typedef struct {
-    double d;
-    long i, j;
-} pair_t;
-
-static int cmp_pair(const void *a, const void *b)
-{
-    const pair_t *x = a, *y = b;
-    if (x->d != y->d) return x->d < y->d ? -1 : 1;
-    if (x->i != y->i) return x->i < y->i ? -1 : 1;
-    return (x->j > y->j) - (x->j < y->j);
-}
-
-void fiv_match_points(long *match, double *rel, const double complex *a, long na, const double complex *b,
-                      long nb, double scale)
-{
-    for (long i = 0; i < na; i++) match[i] = -1, rel[i] = INFINITY;
-    if (na == 0 || nb == 0) return;
-    pair_t *p = malloc(sizeof(pair_t) * (size_t)na * (size_t)nb);
-    char *used = calloc((size_t)nb, 1);
-    if (!p || !used) {
-        free(p), free(used);
-        return;
-    }
-    long k = 0;
-    for (long i = 0; i < na; i++)
-        for (long j = 0; j < nb; j++) {
-            double d = cabs(a[i] - b[j]) / fmax(cabs(b[j]), scale);
-            p[k++] = (pair_t){isnan(d) ? INFINITY : d, i, j};
-        }
-    qsort(p, (size_t)k, sizeof *p, cmp_pair);
-    for (long q = 0; q < k; q++)
-        if (match[p[q].i] < 0 && !used[p[q].j]) {
-            match[p[q].i] = p[q].j;
-            rel[p[q].i] = p[q].d;
-            used[p[q].j] = 1;
-        }
-    free(p);
-    free(used);
 }

@@ -52,10 +52,32 @@ void fiv_qpoly_source_init(fiv_coef_source_t *src, const fiv_qpoly_t *q)
     src->what = "the polynomial as given (exact decimals)";
 }
 
-void fiv_cpoly_from_mpoly(fiv_cpoly_t *out, const fiv_mpoly_t *p)
+static int fixed_get(void *ctx, fiv_cpoly_t *out, mpfr_prec_t prec, fiv_err_t *err)
 {
-    fiv_cpoly_init(out, p->degree, p->prec);
-    for (long k = 0; k <= p->degree; k++) mpc_set_fr(out->c[k], p->c[k], MPC_RNDNN);
-    out->is_real = 1;
-    out->coef_relerr = 0;
+    (void)err;
+    const fiv_fixed_source_t *fs = ctx;
+    fiv_cpoly_init(out, fs->p.degree, prec);
+    int inexact = 0;
+    for (long k = 0; k <= fs->p.degree; k++)
+        inexact |= mpc_set(out->c[k], fs->p.c[k], MPC_RNDNN) != 0;
+    out->is_real = fs->p.is_real;
+    /* rounding to nearest: relative error of each part below 2^-prec, of the modulus below 2^(1/2-prec) */
+    out->coef_relerr = fs->p.coef_relerr + (inexact ? ldexp(1.5, -(int)prec) : 0.0);
+    return FIV_OK;
 }
+
+void fiv_fixed_source_init(fiv_fixed_source_t *fs, fiv_coef_source_t *src, const fiv_cpoly_t *p,
+                           const char *what)
+{
+    fiv_cpoly_init(&fs->p, p->degree, p->prec);
+    for (long k = 0; k <= p->degree; k++) mpc_set(fs->p.c[k], p->c[k], MPC_RNDNN);
+    fs->p.is_real = p->is_real;
+    fs->p.coef_relerr = p->coef_relerr;
+    src->ctx = fs;
+    src->degree = p->degree;
+    src->is_real = p->is_real;
+    src->get = fixed_get;
+    src->what = what;
+}
+
+void fiv_fixed_source_clear(fiv_fixed_source_t *fs) { fiv_cpoly_clear(&fs->p); }

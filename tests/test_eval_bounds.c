@@ -14,7 +14,9 @@
 #include "../src/xd.h"
 #include "fiv/eval_modal.h"
 #include "fiv/eval_poly.h"
+#include "fiv/sources.h"
 #include "fiv/evaluator.h"
+#include "fiv/modal.h"
 #include "fiv/rootset.h"
 #include "testutil.h"
 

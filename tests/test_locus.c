@@ -4,7 +4,9 @@
 #include <string.h>
 
 #include "fiv/locus.h"
-#include "fiv/perturb.h"
+#include "fiv/match.h"
+#include "fiv/modal.h"
+#include "fiv/params.h"
 #include "testutil.h"
 
 static void table_model(fiv_model_t *out, const char *modes, const char *mu, const char *kn, const char *eps)

@@ -31,14 +31,6 @@ void fiv_cball_mul_si(fiv_cball_t *z, const fiv_cball_t *x, long k);
 void fiv_cball_inv(fiv_cball_t *z, const fiv_cball_t *x);
 int fiv_cball_is_finite(const fiv_cball_t *x);
 
-/* Rigorous bounds at 64 bits, for radii and distances. */
-/* Lower and upper bounds on |a - b| (the exact difference of each part rounded toward or away from
- * zero, whatever the precisions, then the modulus rounded down or up). */
-void fiv_dist_lower(mpfr_t out, const mpc_t a, const mpc_t b);
-void fiv_dist_upper(mpfr_t out, const mpc_t a, const mpc_t b);
-/* Upper bound on sum_k absc[k] |z|^k, k = 0..n (absc upper bounds on |c_k|), by Horner rounded up. */
-void fiv_abs_horner_upper(mpfr_t out, mpfr_t *absc, long n, const mpc_t z);
-
 #ifdef __cplusplus
 }
 #endif

@@ -7,6 +7,7 @@
 #include <complex.h> /* before mpc.h, which then declares mpc_set_dc */
 #include <mpc.h>
 #include "fiv/error.h"
+#include "fiv/mpoly.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -22,6 +23,8 @@ typedef struct {
 
 void fiv_cpoly_init(fiv_cpoly_t *p, long degree, mpfr_prec_t prec);
 void fiv_cpoly_clear(fiv_cpoly_t *p);
+/* p(s) = sum c_k s^k with c_k given as MPFR values taken as exact (e.g. double-rounded coefficients). */
+void fiv_cpoly_from_mpoly(fiv_cpoly_t *out, const fiv_mpoly_t *p);
 
 /* Where coefficients come from. get() initialises out at precision prec. */
 typedef struct {

@@ -21,14 +21,6 @@ int fiv_eval_poly_init(fiv_eval_t *ev, const fiv_coef_source_t *src, fiv_err_t *
  * ev must come from fiv_eval_poly_init. */
 const fiv_cpoly_t *fiv_eval_poly_coeffs(const fiv_eval_t *ev);
 
-/* A source over a fixed cpoly, whose values are taken as exact (they are copied; p stays the caller's). */
-typedef struct {
-    fiv_cpoly_t p;
-} fiv_fixed_source_t;
-void fiv_fixed_source_init(fiv_fixed_source_t *fs, fiv_coef_source_t *src, const fiv_cpoly_t *p,
-                           const char *what);
-void fiv_fixed_source_clear(fiv_fixed_source_t *fs);
-
 #ifdef __cplusplus
 }
 #endif

@@ -56,6 +56,10 @@ void fiv_modal_mp_clear(fiv_modal_mp_t *e);
  * Returns 0, or -1 when s is on a pole. */
 int fiv_modal_mp_eval(const fiv_modal_mp_t *e, const mpc_t s, mpc_ptr F, mpc_ptr dF, mpc_ptr P, mpc_ptr dP);
 
+/* The uncoupled poles, roots of den_j = s^2 + 2 zeta_j w_j s + w_j^2, two per mode in table order
+ * (upper half-plane first); out holds 2 m->table.n values. */
+void fiv_uncoupled_poles(double complex *out, const fiv_model_t *m);
+
 /* m_j of each mode for f (an array of m->table.n ints, malloc'd; NULL when out of memory). */
 int *fiv_modal_multiplicities(const fiv_model_t *m, fiv_func_t f);
 

@@ -5,6 +5,7 @@
 #define FIV_PARAMS_H
 
 #include "fiv/error.h"
+#include "fiv/model.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -20,6 +21,9 @@ typedef struct {
  * f. factor > 0; epsN0 and zeta >= 0; mu any finite value). Whether mode MODE exists is the model's
  * business (fiv_model_vary). */
 int fiv_vary_parse(fiv_vary_t *v, const char *text, fiv_err_t *err);
+
+/* A copy of src with parameter v->name set to value (f.MODE: that mode's frequency times value). */
+int fiv_model_vary(fiv_model_t *dst, const fiv_model_t *src, const char *name, double value, fiv_err_t *err);
 
 /* A root-locus sweep (locus.h). */
 typedef struct {

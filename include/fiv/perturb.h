@@ -67,9 +67,6 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
                     fiv_err_t *err);
 void fiv_perturb_clear(fiv_perturb_t *r);
 
-/* A copy of src with parameter v->name set to value (f.MODE: that mode's frequency times value). */
-int fiv_model_vary(fiv_model_t *dst, const fiv_model_t *src, const char *name, double value, fiv_err_t *err);
-
 /* The value of parameter name in m, as fiv_model_vary sets it (f.MODE: 1, the factor of no change; zeta:
  * the first mode's). */
 double fiv_model_param(const fiv_model_t *m, const char *name);

@@ -42,17 +42,6 @@ double fiv_root_to_double(double complex *zd, const mpc_t z, const mpfr_t r);
 /* Roots not certified to the digits asked (status other than ok). */
 long fiv_rootset_uncertified(const fiv_rootset_t *rs);
 
-/* The uncoupled poles, roots of den_j = s^2 + 2 zeta_j w_j s + w_j^2, two per mode in table order
- * (upper half-plane first); out holds 2 m->table.n values. */
-void fiv_uncoupled_poles(double complex *out, const fiv_model_t *m);
-
-/* Greedy one-to-one matching of points a[0..na) to b[0..nb) by increasing distance (closest pairs
- * first), the distance measured relative to max(|b_j|, scale): match[i] = j or -1 (when nb < na),
- * rel[i] the relative distance of the pair. Good enough for limit checks, where the matched pairs are
- * far closer than the points of either set are to each other. */
-void fiv_match_points(long *match, double *rel, const double complex *a, long na, const double complex *b,
-                      long nb, double scale);
-
 #ifdef __cplusplus
 }
 #undef complex

@@ -1,5 +1,5 @@
 /* Coefficient sources for the solver: the exact model (expanded again, faithfully, at each precision
- * asked) and a file's exact rational polynomial. */
+ * asked), a file's exact rational polynomial, and fixed coefficients taken as exact. */
 #ifndef FIV_SOURCES_H
 #define FIV_SOURCES_H
 
@@ -24,8 +24,13 @@ int fiv_model_source_init(fiv_model_source_t *ms, fiv_coef_source_t *src, const 
 /* A rational polynomial (exact); q must outlive the source. */
 void fiv_qpoly_source_init(fiv_coef_source_t *src, const fiv_qpoly_t *q);
 
-/* p(s) = sum c_k s^k with c_k given as MPFR values taken as exact (e.g. double-rounded coefficients). */
-void fiv_cpoly_from_mpoly(fiv_cpoly_t *out, const fiv_mpoly_t *p);
+/* A source over a fixed cpoly, whose values are taken as exact (they are copied; p stays the caller's). */
+typedef struct {
+    fiv_cpoly_t p;
+} fiv_fixed_source_t;
+void fiv_fixed_source_init(fiv_fixed_source_t *fs, fiv_coef_source_t *src, const fiv_cpoly_t *p,
+                           const char *what);
+void fiv_fixed_source_clear(fiv_fixed_source_t *fs);
 
 #ifdef __cplusplus
 }
