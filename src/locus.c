@@ -18,15 +18,6 @@ void fiv_locus_opts_default(fiv_locus_opts_t *o)
     o->tol = 1e-6;
 }
 
-/* The model at one value of the swept parameter (kt following kn when tied). */
-static int model_at(fiv_model_t *out, const fiv_model_t *m, const char *name, int tie, double v, fiv_err_t *err)
-{
-    int rc = fiv_model_vary(out, m, name, v, err);
-    if (rc || !tie || strcmp(name, "kn")) return rc;
-    fiv_num_from_double(&out->c.kt, v);
-    return FIV_OK;
-}
-
 /* Root i kept its identity: it moved less than a third of the way to the nearest other old root.
  * Inside the modal band (|s| up to `band`, 1.5 times the highest pole) a root must also move less than
  * 1 % of the band, a chart's resolution, so that the loci drawn through every solve are smooth curves
@@ -86,7 +77,7 @@ static int solve_at(stepper_t *st, fiv_rootset_t *rs, double v, const double com
                     fiv_err_t *err)
 {
     fiv_model_t mv;
-    int rc = model_at(&mv, st->m, st->sw->name, st->tie, v, err);
+    int rc = fiv_model_vary_tied(&mv, st->m, st->sw->name, v, st->tie, err);
     if (rc) return rc;
     rc = fiv_rootset_solve(rs, &mv, st->f, st->o->digits, start, start_n, err);
     fiv_model_clear(&mv);
@@ -153,7 +144,7 @@ int fiv_locus_run(fiv_locus_t *l, const fiv_model_t *m, fiv_func_t f, const fiv_
     memset(l, 0, sizeof *l);
     l->sweep = *sw;
     l->f = f;
-    l->tie_kt = o->tie_kt && !strcmp(sw->name, "kn");
+    l->tie_kt = o->tie_kt && fiv_param_follower(sw->name);
     l->digits = o->digits;
     l->steps = sw->steps;
     stepper_t st = {m, sw, o, f, l->tie_kt, 0, 0, l, 0, 0};
@@ -162,7 +153,7 @@ int fiv_locus_run(fiv_locus_t *l, const fiv_model_t *m, fiv_func_t f, const fiv_
     fiv_rootset_t cur;
     double v0 = fiv_sweep_value(sw, 0);
     fiv_model_t m0;
-    int rc = model_at(&m0, m, sw->name, l->tie_kt, v0, err);
+    int rc = fiv_model_vary_tied(&m0, m, sw->name, v0, l->tie_kt, err);
     if (rc) return rc;
     rc = fiv_rootset_solve(&cur, &m0, f, o->digits, NULL, 0, err);
     fiv_model_clear(&m0);

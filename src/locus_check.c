@@ -126,13 +126,6 @@ static int limit_roots(double complex **lim, long *nl, long *unc, const fiv_mode
     return FIV_OK;
 }
 
-static int set_param(fiv_model_t *out, const fiv_model_t *m, const char *name, double v, int tie, fiv_err_t *err)
-{
-    int rc = fiv_model_vary(out, m, name, v, err);
-    if (!rc && tie) fiv_num_from_double(&out->c.kt, v);
-    return rc;
-}
-
 /* Poles as limit points, each den_j's pair `mult` times (mult from the function's pole factor). */
 static long pole_limits(double complex *out, const fiv_model_t *m, fiv_func_t f, int only_q)
 {
@@ -155,7 +148,7 @@ static int check_solve(fiv_rootset_t *rs, const fiv_model_t *m, fiv_func_t f, co
                        long digits, fiv_err_t *err)
 {
     fiv_model_t mv;
-    int rc = set_param(&mv, m, name, v, tie, err);
+    int rc = fiv_model_vary_tied(&mv, m, name, v, tie, err);
     if (rc) return rc;
     rc = fiv_rootset_solve(rs, &mv, f, digits, NULL, 0, err);
     fiv_model_clear(&mv);
@@ -200,7 +193,7 @@ static int check_stiff_inf(fiv_locus_check_t *c, const fiv_model_t *m, fiv_func_
              fiv_func_name(f), name, tie ? " (and 1/kt = 0)" : "");
     init_check(c, what, 1e14, o->tol);
     fiv_model_t rigid;
-    int rc = set_param(&rigid, m, name, INFINITY, tie, err);
+    int rc = fiv_model_vary_tied(&rigid, m, name, INFINITY, tie, err);
     if (rc) return rc;
     if (tie) fiv_num_from_double(&rigid.c.kt, INFINITY);
     double complex *lim = NULL;

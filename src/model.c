@@ -17,6 +17,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "fiv/params.h"
 #include "textfile.h"
 
 #define LINE_MAX_CHARS 4096                  /* longer lines are refused, not silently cut */
@@ -573,31 +574,22 @@ int fiv_table_select(fiv_table_t *out, const fiv_table_t *in, const char *list, 
 
 void fiv_contact_default(fiv_contact_t *c)
 {
-    /* Literal texts: cannot fail, and keep the exact decimals for the multiprecision code. */
-    fiv_num_parse(&c->mu, "0.5", NULL);
-    fiv_num_parse_or_inf(&c->kn, "inf", NULL);
-    fiv_num_parse_or_inf(&c->kt, "inf", NULL);
-    fiv_num_parse(&c->epsN0, "0", NULL);
-    fiv_num_parse(&c->zeta, "0.005", NULL);
+    /* The table's literal texts (params.h): cannot fail, and keep the exact decimals for the
+     * multiprecision code. */
+    memset(c, 0, sizeof *c);
+    for (size_t k = 0; k < fiv_param_count; k++) {
+        fiv_num_t *x = fiv_param_num(&fiv_param_table[k], c);
+        if (x) fiv_num_parse_or_inf(x, fiv_param_table[k].default_text, NULL);
+    }
 }
 
 static int check_contact(const fiv_contact_t *c, fiv_err_t *err)
 {
-    if (c->mu.is_inf || !isfinite(c->mu.d))
-        return fiv_err_set(err, FIV_EINPUT, "--mu: must be a finite number, got '%s'", c->mu.text);
-    /* d > 0 holds for +inf (rigid) and fails for NaN. */
-    if (!(c->kn.is_inf || c->kn.d > 0))
-        return fiv_err_set(err, FIV_EINPUT, "--kn: must be positive (or inf for rigid), got '%s'",
-                           c->kn.text);
-    if (!(c->kt.is_inf || c->kt.d > 0))
-        return fiv_err_set(err, FIV_EINPUT, "--kt: must be positive (or inf for rigid), got '%s'",
-                           c->kt.text);
-    if (c->epsN0.is_inf || !(isfinite(c->epsN0.d) && c->epsN0.d >= 0))
-        return fiv_err_set(err, FIV_EINPUT, "--epsN0: must be finite and >= 0, got '%s'",
-                           c->epsN0.text);
-    if (c->zeta.is_inf || !(isfinite(c->zeta.d) && c->zeta.d >= 0))
-        return fiv_err_set(err, FIV_EINPUT, "--zeta: must be finite and >= 0, got '%s'",
-                           c->zeta.text);
+    for (size_t k = 0; k < fiv_param_count; k++) {
+        const fiv_num_t *x = fiv_param_num_const(&fiv_param_table[k], c);
+        int rc = x ? fiv_param_check(&fiv_param_table[k], x, err) : FIV_OK;
+        if (rc) return rc;
+    }
     return FIV_OK;
 }
 

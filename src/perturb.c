@@ -269,16 +269,6 @@ static double coef_cond(const fiv_cpoly_t *c, double complex z)
     return out;
 }
 
-double fiv_model_param(const fiv_model_t *m, const char *name)
-{
-    if (!strcmp(name, "mu")) return m->c.mu.d;
-    if (!strcmp(name, "kn")) return m->c.kn.d;
-    if (!strcmp(name, "kt")) return m->c.kt.d;
-    if (!strcmp(name, "epsN0")) return m->c.epsN0.d;
-    if (!strcmp(name, "zeta")) return m->table.n ? m->table.modes[0].zeta.d : 0;
-    return 1; /* f.MODE: a factor */
-}
-
 int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const fiv_perturb_opts_t *o,
                     fiv_err_t *err)
 {

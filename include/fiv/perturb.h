@@ -67,10 +67,6 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
                     fiv_err_t *err);
 void fiv_perturb_clear(fiv_perturb_t *r);
 
-/* The value of parameter name in m, as fiv_model_vary sets it (f.MODE: 1, the factor of no change; zeta:
- * the first mode's). */
-double fiv_model_param(const fiv_model_t *m, const char *name);
-
 /* dz/dtheta of a root z of m's polynomial for f, theta the parameter name at its value theta0 in m: a
  * central difference of the modal form at 256 bits (an estimate, not a bound). */
 double complex fiv_root_dz_dtheta(const fiv_model_t *m, fiv_func_t f, const char *name, double theta0,

@@ -676,18 +676,15 @@ int fiv_fuzz_check_vary(const uint8_t *data, size_t size, char *why, size_t why_
     int rc = fiv_vary_parse(&v, text, &err), bad = 0;
     if (rc == FIV_OK) {
         const char *n = v.name;
-        int is_f = !strncmp(n, "f.", 2) && n[2], known = is_f;
-        static const char *const names[] = {"mu", "kn", "kt", "epsN0", "zeta"};
-        for (int k = 0; k < 5; k++) known |= !strcmp(n, names[k]);
-        if (!memchr(n, '\0', sizeof v.name) || !known) bad = broke(why, why_size, "name '%.40s' accepted", n);
+        const fiv_param_t *p = fiv_param_find(n);
+        double low = p && p->domain == FIV_DOMAIN_POSITIVE ? nextafter(0, 1) : 0;
+        if (!memchr(n, '\0', sizeof v.name) || !p) bad = broke(why, why_size, "name '%.40s' accepted", n);
         else if (strncmp(text, n, strlen(n)) || text[strlen(n)] != '=')
             bad = broke(why, why_size, "name '%s' is not the text's", n);
         else if (!isfinite(v.lo) || !isfinite(v.hi) || v.lo > v.hi)
             bad = broke(why, why_size, "range %g:%g accepted", v.lo, v.hi);
-        else if ((is_f || !strcmp(n, "kn") || !strcmp(n, "kt")) && !(v.lo > 0))
-            bad = broke(why, why_size, "%s from %g accepted", n, v.lo);
-        else if ((!strcmp(n, "epsN0") || !strcmp(n, "zeta")) && v.lo < 0)
-            bad = broke(why, why_size, "%s from %g accepted", n, v.lo);
+        else if (p->domain != FIV_DOMAIN_FINITE && v.lo < low)
+            bad = broke(why, why_size, "%s from %g accepted (%s)", n, v.lo, fiv_param_domain_text(p));
         if (!bad) {
             char again[128];
             fiv_err_t e2;
@@ -711,12 +708,12 @@ int fiv_fuzz_check_sweep(const uint8_t *data, size_t size, char *why, size_t why
     fiv_err_t err = {""};
     int rc = fiv_sweep_parse(&s, text, &err), bad = 0;
     if (rc == FIV_OK) {
-        static const char *const names[] = {"kn", "kt", "epsN0", "mu"};
-        int k = 0;
-        while (k < 4 && strcmp(s.name, names[k])) k++;
-        if (k == 4) bad = broke(why, why_size, "name '%.8s' accepted", s.name);
-        else if (s.log != (k < 3)) bad = broke(why, why_size, "%s with log = %d", s.name, s.log);
-        else if (!isfinite(s.lo) || !isfinite(s.hi) || s.lo == s.hi || (s.log && !(s.lo > 0 && s.hi > 0)))
+        const fiv_param_t *p = fiv_param_find(s.name);
+        double low = p && p->domain == FIV_DOMAIN_POSITIVE ? nextafter(0, 1) : 0;
+        if (!p) bad = broke(why, why_size, "name '%.40s' accepted", s.name);
+        else if (s.log != p->sweep_log) bad = broke(why, why_size, "%s with log = %d", s.name, s.log);
+        else if (!isfinite(s.lo) || !isfinite(s.hi) || s.lo == s.hi || (s.log && !(s.lo > 0 && s.hi > 0)) ||
+                 (p->domain != FIV_DOMAIN_FINITE && fmin(s.lo, s.hi) < low))
             bad = broke(why, why_size, "%s range %g:%g accepted", s.name, s.lo, s.hi);
         else if (s.steps < 2 || s.steps > 100000) bad = broke(why, why_size, "%ld steps", s.steps);
         else if (fiv_sweep_value(&s, 0) != s.lo || fiv_sweep_value(&s, s.steps - 1) != s.hi)
