@@ -67,11 +67,11 @@ static void in_clear(expand_in_t *in)
     params_clear(in);
 }
 
-/* p <- p * (s^2 + b s + w2), in place, degree grows by two. */
-static void mul_quadratic(fiv_mpoly_t *p, const mpfr_t w2, const mpfr_t b, mpfr_t t)
+/* p <- p * (s^2 + b s + w2), in place, degree grows by two. FIV_ENOMEM leaves p as it was. */
+static int mul_quadratic(fiv_mpoly_t *p, const mpfr_t w2, const mpfr_t b, mpfr_t t)
 {
     long n = p->degree;
-    fiv_mpoly_set_degree(p, n + 2);
+    if (fiv_mpoly_set_degree(p, n + 2)) return FIV_ENOMEM;
     for (long k = n + 2; k >= 0; k--) {
         /* new c_k = c_{k-2} + b c_{k-1} + w2 c_k, with the old coefficients */
         if (k <= n) mpfr_mul(p->c[k], p->c[k], w2, MPFR_RNDN);
@@ -82,6 +82,7 @@ static void mul_quadratic(fiv_mpoly_t *p, const mpfr_t w2, const mpfr_t b, mpfr_
         }
         if (k - 2 >= 0 && k - 2 <= n) mpfr_add(p->c[k], p->c[k], p->c[k - 2], MPFR_RNDN);
     }
+    return FIV_OK;
 }
 
 /* Expansion state after the first k modes, with PQ = prod den_j^(1 + dbl_j) (dbl_j = 1 for a mode
@@ -100,46 +101,50 @@ typedef struct {
 enum { W_D = 0, W_11 = 1, W_22 = 2, W_12 = 3 };
 
 /* r += x * a, with x = mpfr */
-static void axpy(fiv_mpoly_t *r, const mpfr_t x, const fiv_mpoly_t *a) { fiv_mpoly_addmul_shift(r, a, x, 0); }
+static int axpy(fiv_mpoly_t *r, const mpfr_t x, const fiv_mpoly_t *a) { return fiv_mpoly_addmul_shift(r, a, x, 0); }
 
-static void add_mode(expand_state_t *st, const expand_in_t *in, long j, int need_w, int need_h,
+/* Every step below that allocates leaves its polynomial as it was when it cannot (mpoly.h), so the
+ * expansion goes on safely and its failures are collected in `bad` (non-zero: out of memory). */
+static int add_mode(expand_state_t *st, const expand_in_t *in, long j, int need_w, int need_h,
                      int dbl, int magnitude, mpfr_t t, mpfr_t x)
 {
     const mpfr_t *a[4] = {&in->aD[j], &in->a11[j], &in->a22[j], &in->a12[j]};
     const mpfr_t *w2 = &in->w2[j], *b = &in->b[j];
+    int bad = 0;
     if (need_h) {
         fiv_mpoly_t X;
-        fiv_mpoly_init(&X, 0, st->PQ.prec);
-        axpy(&X, in->a11[j], &st->W[W_22]);
+        bad |= fiv_mpoly_init(&X, 0, st->PQ.prec);
+        bad |= axpy(&X, in->a11[j], &st->W[W_22]);
         mpfr_mul(x, in->a11[j], in->inv_kt, MPFR_RNDN);
-        axpy(&X, x, &st->PQ);
-        axpy(&X, in->a22[j], &st->W[W_11]);
+        bad |= axpy(&X, x, &st->PQ);
+        bad |= axpy(&X, in->a22[j], &st->W[W_11]);
         mpfr_mul(x, in->a22[j], in->inv_kn, MPFR_RNDN);
-        axpy(&X, x, &st->PQ);
+        bad |= axpy(&X, x, &st->PQ);
         mpfr_mul_si(x, in->a12[j], magnitude ? 2 : -2, MPFR_RNDN);
-        axpy(&X, x, &st->W[W_12]);
-        mul_quadratic(&st->H, *w2, *b, t);
+        bad |= axpy(&X, x, &st->W[W_12]);
+        bad |= mul_quadratic(&st->H, *w2, *b, t);
         mpfr_set_ui(x, 1, MPFR_RNDN);
-        axpy(&st->H, x, &X);
+        bad |= axpy(&st->H, x, &X);
         if (dbl) {
-            mul_quadratic(&st->H, *w2, *b, t);
+            bad |= mul_quadratic(&st->H, *w2, *b, t);
             /* delta = a11 a22 - a12^2 (magnitude: |a11 a22| + a12^2) */
             mpfr_mul(x, in->a11[j], in->a22[j], MPFR_RNDN);
             mpfr_sqr(t, in->a12[j], MPFR_RNDN);
             if (magnitude) mpfr_add(x, x, t, MPFR_RNDN);
             else mpfr_sub(x, x, t, MPFR_RNDN);
-            axpy(&st->H, x, &st->PQ);
+            bad |= axpy(&st->H, x, &st->PQ);
         }
         fiv_mpoly_clear(&X);
     }
     for (int q = 0; q < 4; q++) {
         if (!(need_w & (1 << q))) continue;
-        mul_quadratic(&st->W[q], *w2, *b, t);
-        axpy(&st->W[q], *a[q], &st->PQ);
-        if (dbl) mul_quadratic(&st->W[q], *w2, *b, t);
+        bad |= mul_quadratic(&st->W[q], *w2, *b, t);
+        bad |= axpy(&st->W[q], *a[q], &st->PQ);
+        if (dbl) bad |= mul_quadratic(&st->W[q], *w2, *b, t);
     }
-    mul_quadratic(&st->PQ, *w2, *b, t);
-    if (dbl) mul_quadratic(&st->PQ, *w2, *b, t);
+    bad |= mul_quadratic(&st->PQ, *w2, *b, t);
+    if (dbl) bad |= mul_quadratic(&st->PQ, *w2, *b, t);
+    return bad;
 }
 
 enum { NEED_D = 1 << W_D, NEED_11 = 1 << W_11, NEED_22 = 1 << W_22, NEED_12 = 1 << W_12 };
@@ -156,34 +161,34 @@ static int expand(fiv_mpoly_t *out, const fiv_model_t *m, fiv_func_t f, mpfr_pre
     expand_state_t st;
     mpfr_t t, x;
     mpfr_inits2(wp, t, x, (mpfr_ptr)0);
-    fiv_mpoly_init(&st.PQ, 0, wp);
-    mpfr_set_ui(st.PQ.c[0], 1, MPFR_RNDN);
-    for (int q = 0; q < 4; q++) fiv_mpoly_init(&st.W[q], 0, wp);
-    fiv_mpoly_init(&st.H, 0, wp);
-    mpfr_mul(st.H.c[0], in.inv_kn, in.inv_kt, MPFR_RNDN); /* G with no mode: 1/(kn kt) */
-    for (long j = 0; j < in.n; j++) {
-        int dbl = need_h && (!m->reduced_poles || fiv_charpoly_double_pole(&m->table.modes[j]));
-        add_mode(&st, &in, j, need_w, need_h, dbl, magnitude, t, x);
+    int bad = fiv_mpoly_init(&st.PQ, 0, wp) | fiv_mpoly_init(&st.H, 0, wp);
+    for (int q = 0; q < 4; q++) bad |= fiv_mpoly_init(&st.W[q], 0, wp);
+    if (!bad) {
+        mpfr_set_ui(st.PQ.c[0], 1, MPFR_RNDN);
+        mpfr_mul(st.H.c[0], in.inv_kn, in.inv_kt, MPFR_RNDN); /* G with no mode: 1/(kn kt) */
     }
-    fiv_mpoly_set_degree(out, 0);
-    mpfr_set_zero(out->c[0], 1);
-    if (f == FIV_FUNC_E2) { /* E2 P = P + s eps (W22 + P/kt) */
-        fiv_mpoly_set(out, &st.PQ);
+    for (long j = 0; j < in.n && !bad; j++) {
+        int dbl = need_h && (!m->reduced_poles || fiv_charpoly_double_pole(&m->table.modes[j]));
+        bad |= add_mode(&st, &in, j, need_w, need_h, dbl, magnitude, t, x);
+    }
+    if (!bad && !(bad = fiv_mpoly_set_degree(out, 0))) mpfr_set_zero(out->c[0], 1);
+    if (!bad && f == FIV_FUNC_E2) { /* E2 P = P + s eps (W22 + P/kt) */
+        bad |= fiv_mpoly_set(out, &st.PQ);
         if (has_eps) {
-            axpy(&st.W[W_22], in.inv_kt, &st.PQ);
-            fiv_mpoly_addmul_shift(out, &st.W[W_22], in.eps, 1);
+            bad |= axpy(&st.W[W_22], in.inv_kt, &st.PQ);
+            bad |= fiv_mpoly_addmul_shift(out, &st.W[W_22], in.eps, 1);
         }
-    } else { /* D P Q = W_D + PQ/kn, and for E1 + s eps H */
-        fiv_mpoly_set(out, &st.W[W_D]);
-        axpy(out, in.inv_kn, &st.PQ);
-        if (need_h) fiv_mpoly_addmul_shift(out, &st.H, in.eps, 1);
+    } else if (!bad) { /* D P Q = W_D + PQ/kn, and for E1 + s eps H */
+        bad |= fiv_mpoly_set(out, &st.W[W_D]);
+        bad |= axpy(out, in.inv_kn, &st.PQ);
+        if (need_h) bad |= fiv_mpoly_addmul_shift(out, &st.H, in.eps, 1);
     }
     mpfr_clears(t, x, (mpfr_ptr)0);
     fiv_mpoly_clear(&st.PQ);
     for (int q = 0; q < 4; q++) fiv_mpoly_clear(&st.W[q]);
     fiv_mpoly_clear(&st.H);
     in_clear(&in);
-    return FIV_OK;
+    return bad ? FIV_ENOMEM : FIV_OK;
 }
 
 void fiv_charpoly_lead(mpfr_t out, const fiv_model_t *m, fiv_func_t f)
@@ -290,9 +295,8 @@ int fiv_charpoly_mp(fiv_mpoly_t *p, const fiv_model_t *m, fiv_func_t f, mpfr_pre
     if (prec < 2 || prec > (1L << 24))
         return fiv_err_set(err, FIV_EINPUT, "precision %ld bits out of range", (long)prec);
     if (m->table.n == 0) return fiv_err_set(err, FIV_EINPUT, "the model has no modes");
-    fiv_mpoly_t mag, val;
-    fiv_mpoly_init(&mag, 0, 64);
-    if (expand(&mag, m, f, 64, 1)) {
+    fiv_mpoly_t mag, val = {-1, NULL, 0};
+    if (fiv_mpoly_init(&mag, 0, 64) || expand(&mag, m, f, 64, 1)) {
         fiv_mpoly_clear(&mag);
         return fiv_err_set(err, FIV_ENOMEM, "out of memory expanding the characteristic polynomial");
     }
@@ -305,13 +309,11 @@ int fiv_charpoly_mp(fiv_mpoly_t *p, const fiv_model_t *m, fiv_func_t f, mpfr_pre
     long n = (long)m->table.n;
     mpfr_prec_t cap = 16 * prec + 1024;
     mpfr_prec_t wp = prec + 32 + (mpfr_prec_t)ceil(log2((double)(16 * n + 64)));
-    fiv_mpoly_init(&val, 0, wp);
     double worst = 0;
     long zeroed = 0;
     for (;;) {
         fiv_mpoly_clear(&val);
-        fiv_mpoly_init(&val, 0, wp);
-        if (expand(&val, m, f, wp, 0)) {
+        if (fiv_mpoly_init(&val, 0, wp) || expand(&val, m, f, wp, 0)) {
             fiv_mpoly_clear(&mag);
             fiv_mpoly_clear(&val);
             return fiv_err_set(err, FIV_ENOMEM, "out of memory expanding the characteristic polynomial");
@@ -360,7 +362,11 @@ int fiv_charpoly_mp(fiv_mpoly_t *p, const fiv_model_t *m, fiv_func_t f, mpfr_pre
         fiv_mpoly_clear(&val);
         return fiv_err_set(err, FIV_EINPUT, "%s cancels to zero for this model", fiv_func_name(f));
     }
-    fiv_mpoly_init(p, deg, prec);
+    if (fiv_mpoly_init(p, deg, prec)) {
+        fiv_mpoly_clear(&mag);
+        fiv_mpoly_clear(&val);
+        return fiv_err_set(err, FIV_ENOMEM, "out of memory for %ld coefficients", deg + 1);
+    }
     for (long k = 0; k <= deg; k++) mpfr_set(p->c[k], val.c[k], MPFR_RNDN);
     if (info) {
         info->structural_degree = sdeg;
@@ -379,9 +385,8 @@ int fiv_charpoly_double(fiv_xpoly_t *p, const fiv_model_t *m, fiv_func_t f, fiv_
     fiv_mpoly_t ref, val, mag;
     int rc = fiv_charpoly_mp(&ref, m, f, 128, NULL, err); /* the degree, its trimming, the reference */
     if (rc) return rc;
-    fiv_mpoly_init(&val, 0, 53);
-    fiv_mpoly_init(&mag, 0, 64);
-    if (expand(&val, m, f, 53, 0) || expand(&mag, m, f, 64, 1)) {
+    int bad = fiv_mpoly_init(&val, 0, 53) | fiv_mpoly_init(&mag, 0, 64);
+    if (bad || expand(&val, m, f, 53, 0) || expand(&mag, m, f, 64, 1)) {
         fiv_mpoly_clear(&val);
         fiv_mpoly_clear(&mag);
         fiv_mpoly_clear(&ref);
@@ -394,6 +399,13 @@ int fiv_charpoly_double(fiv_xpoly_t *p, const fiv_model_t *m, fiv_func_t f, fiv_
     p->exp2 = malloc(sizeof(long) * len);
     p->relerr = malloc(sizeof(double) * len);
     p->relerr_bound = malloc(sizeof(double) * len);
+    if (!p->mant || !p->exp2 || !p->relerr || !p->relerr_bound) {
+        fiv_xpoly_clear(p);
+        fiv_mpoly_clear(&val);
+        fiv_mpoly_clear(&mag);
+        fiv_mpoly_clear(&ref);
+        return fiv_err_set(err, FIV_ENOMEM, "out of memory for %ld coefficients", p->degree + 1);
+    }
     mpfr_t d;
     mpfr_init2(d, 128);
     for (long k = 0; k <= p->degree; k++) {

@@ -36,7 +36,11 @@ static int slope_get(void *ctx, fiv_cpoly_t *out, mpfr_prec_t prec, fiv_err_t *e
             fiv_mpoly_clear(&p1);
             return rc;
         }
-        fiv_cpoly_init(out, sl->degree, prec);
+        if (fiv_cpoly_init(out, sl->degree, prec)) {
+            fiv_mpoly_clear(&p1);
+            fiv_mpoly_clear(&p2);
+            return fiv_err_set(err, FIV_ENOMEM, "out of memory for %ld coefficients", sl->degree + 1);
+        }
         out->is_real = 1;
         mpfr_t b, e, t;
         mpfr_inits2(64, e, t, (mpfr_ptr)0);

@@ -2,12 +2,19 @@
 
 #include <stdlib.h>
 
-void fiv_mpoly_init(fiv_mpoly_t *p, long degree, mpfr_prec_t prec)
+#include "fiv/error.h"
+
+int fiv_mpoly_init(fiv_mpoly_t *p, long degree, mpfr_prec_t prec)
 {
-    p->degree = degree;
     p->prec = prec;
     p->c = malloc(sizeof(mpfr_t) * (size_t)(degree + 1));
+    if (!p->c) {
+        p->degree = -1;
+        return FIV_ENOMEM;
+    }
+    p->degree = degree;
     for (long k = 0; k <= degree; k++) mpfr_init2(p->c[k], prec), mpfr_set_zero(p->c[k], 1);
+    return FIV_OK;
 }
 
 void fiv_mpoly_clear(fiv_mpoly_t *p)
@@ -18,18 +25,26 @@ void fiv_mpoly_clear(fiv_mpoly_t *p)
     p->degree = -1;
 }
 
-void fiv_mpoly_set_degree(fiv_mpoly_t *p, long degree)
+int fiv_mpoly_set_degree(fiv_mpoly_t *p, long degree)
 {
-    for (long k = degree + 1; k <= p->degree; k++) mpfr_clear(p->c[k]);
-    p->c = realloc(p->c, sizeof(mpfr_t) * (size_t)(degree + 1));
-    for (long k = p->degree + 1; k <= degree; k++) mpfr_init2(p->c[k], p->prec), mpfr_set_zero(p->c[k], 1);
+    if (degree > p->degree) {
+        mpfr_t *c = realloc(p->c, sizeof(mpfr_t) * (size_t)(degree + 1));
+        if (!c) return FIV_ENOMEM; /* p as it was */
+        p->c = c;
+        for (long k = p->degree + 1; k <= degree; k++) mpfr_init2(p->c[k], p->prec), mpfr_set_zero(p->c[k], 1);
+    } else {
+        for (long k = degree + 1; k <= p->degree; k++) mpfr_clear(p->c[k]);
+        /* the buffer keeps its size: shrinking needs no memory, so it cannot fail */
+    }
     p->degree = degree;
+    return FIV_OK;
 }
 
-void fiv_mpoly_set(fiv_mpoly_t *dst, const fiv_mpoly_t *src)
+int fiv_mpoly_set(fiv_mpoly_t *dst, const fiv_mpoly_t *src)
 {
-    fiv_mpoly_set_degree(dst, src->degree);
+    if (fiv_mpoly_set_degree(dst, src->degree)) return FIV_ENOMEM;
     for (long k = 0; k <= src->degree; k++) mpfr_set(dst->c[k], src->c[k], MPFR_RNDN);
+    return FIV_OK;
 }
 
 void fiv_mpoly_swap(fiv_mpoly_t *a, fiv_mpoly_t *b)
@@ -39,11 +54,11 @@ void fiv_mpoly_swap(fiv_mpoly_t *a, fiv_mpoly_t *b)
     *b = t;
 }
 
-void fiv_mpoly_mul(fiv_mpoly_t *r, const fiv_mpoly_t *a, const fiv_mpoly_t *b)
+int fiv_mpoly_mul(fiv_mpoly_t *r, const fiv_mpoly_t *a, const fiv_mpoly_t *b)
 {
+    if (fiv_mpoly_set_degree(r, a->degree + b->degree)) return FIV_ENOMEM;
     mpfr_t t;
     mpfr_init2(t, r->prec);
-    fiv_mpoly_set_degree(r, a->degree + b->degree);
     for (long k = 0; k <= r->degree; k++) mpfr_set_zero(r->c[k], 1);
     for (long i = 0; i <= a->degree; i++) {
         if (mpfr_zero_p(a->c[i])) continue;
@@ -53,16 +68,18 @@ void fiv_mpoly_mul(fiv_mpoly_t *r, const fiv_mpoly_t *a, const fiv_mpoly_t *b)
         }
     }
     mpfr_clear(t);
+    return FIV_OK;
 }
 
-void fiv_mpoly_addmul_shift(fiv_mpoly_t *r, const fiv_mpoly_t *a, const mpfr_t x, long shift)
+int fiv_mpoly_addmul_shift(fiv_mpoly_t *r, const fiv_mpoly_t *a, const mpfr_t x, long shift)
 {
+    if (r->degree < a->degree + shift && fiv_mpoly_set_degree(r, a->degree + shift)) return FIV_ENOMEM;
     mpfr_t t;
     mpfr_init2(t, r->prec);
-    if (r->degree < a->degree + shift) fiv_mpoly_set_degree(r, a->degree + shift);
     for (long k = 0; k <= a->degree; k++) {
         mpfr_mul(t, a->c[k], x, MPFR_RNDN);
         mpfr_add(r->c[k + shift], r->c[k + shift], t, MPFR_RNDN);
     }
     mpfr_clear(t);
+    return FIV_OK;
 }

@@ -8,9 +8,10 @@ static int model_get(void *ctx, fiv_cpoly_t *out, mpfr_prec_t prec, fiv_err_t *e
     fiv_mpoly_t p;
     int rc = fiv_charpoly_mp(&p, ms->m, ms->f, prec, NULL, err);
     if (rc) return rc;
-    fiv_cpoly_from_mpoly(out, &p);
-    out->coef_relerr = ldexp(1.0, 1 - (int)prec); /* faithful: within one ulp of the exact value */
+    rc = fiv_cpoly_from_mpoly(out, &p);
     fiv_mpoly_clear(&p);
+    if (rc) return fiv_err_set(err, rc, "out of memory for %ld coefficients", ms->degree + 1);
+    out->coef_relerr = ldexp(1.0, 1 - (int)prec); /* faithful: within one ulp of the exact value */
     return FIV_OK;
 }
 
@@ -34,9 +35,9 @@ int fiv_model_source_init(fiv_model_source_t *ms, fiv_coef_source_t *src, const 
 
 static int qpoly_get(void *ctx, fiv_cpoly_t *out, mpfr_prec_t prec, fiv_err_t *err)
 {
-    (void)err;
     const fiv_qpoly_t *q = ctx;
-    fiv_cpoly_init(out, q->degree, prec);
+    if (fiv_cpoly_init(out, q->degree, prec))
+        return fiv_err_set(err, FIV_ENOMEM, "out of memory for %ld coefficients", q->degree + 1);
     for (long k = 0; k <= q->degree; k++) fiv_qpoly_get_mpc(out->c[k], q, k);
     out->is_real = !q->is_complex;
     out->coef_relerr = ldexp(1.5, -(int)prec); /* each part rounded to nearest */
@@ -54,9 +55,9 @@ void fiv_qpoly_source_init(fiv_coef_source_t *src, const fiv_qpoly_t *q)
 
 static int fixed_get(void *ctx, fiv_cpoly_t *out, mpfr_prec_t prec, fiv_err_t *err)
 {
-    (void)err;
     const fiv_fixed_source_t *fs = ctx;
-    fiv_cpoly_init(out, fs->p.degree, prec);
+    if (fiv_cpoly_init(out, fs->p.degree, prec))
+        return fiv_err_set(err, FIV_ENOMEM, "out of memory for %ld coefficients", fs->p.degree + 1);
     int inexact = 0;
     for (long k = 0; k <= fs->p.degree; k++)
         inexact |= mpc_set(out->c[k], fs->p.c[k], MPC_RNDNN) != 0;
@@ -66,10 +67,10 @@ static int fixed_get(void *ctx, fiv_cpoly_t *out, mpfr_prec_t prec, fiv_err_t *e
     return FIV_OK;
 }
 
-void fiv_fixed_source_init(fiv_fixed_source_t *fs, fiv_coef_source_t *src, const fiv_cpoly_t *p,
-                           const char *what)
+int fiv_fixed_source_init(fiv_fixed_source_t *fs, fiv_coef_source_t *src, const fiv_cpoly_t *p,
+                          const char *what)
 {
-    fiv_cpoly_init(&fs->p, p->degree, p->prec);
+    if (fiv_cpoly_init(&fs->p, p->degree, p->prec)) return FIV_ENOMEM;
     for (long k = 0; k <= p->degree; k++) mpc_set(fs->p.c[k], p->c[k], MPC_RNDNN);
     fs->p.is_real = p->is_real;
     fs->p.coef_relerr = p->coef_relerr;
@@ -78,6 +79,7 @@ void fiv_fixed_source_init(fiv_fixed_source_t *fs, fiv_coef_source_t *src, const
     src->is_real = p->is_real;
     src->get = fixed_get;
     src->what = what;
+    return FIV_OK;
 }
 
 void fiv_fixed_source_clear(fiv_fixed_source_t *fs) { fiv_cpoly_clear(&fs->p); }

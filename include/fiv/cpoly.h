@@ -21,10 +21,11 @@ typedef struct {
     double coef_relerr; /* bound on |c_k - exact_k| / |exact_k| (0 when the values are exact) */
 } fiv_cpoly_t;
 
-void fiv_cpoly_init(fiv_cpoly_t *p, long degree, mpfr_prec_t prec);
+/* FIV_OK, or FIV_ENOMEM leaving p empty (degree -1, clearable). */
+int fiv_cpoly_init(fiv_cpoly_t *p, long degree, mpfr_prec_t prec);
 void fiv_cpoly_clear(fiv_cpoly_t *p);
 /* p(s) = sum c_k s^k with c_k given as MPFR values taken as exact (e.g. double-rounded coefficients). */
-void fiv_cpoly_from_mpoly(fiv_cpoly_t *out, const fiv_mpoly_t *p);
+int fiv_cpoly_from_mpoly(fiv_cpoly_t *out, const fiv_mpoly_t *p);
 
 /* Where coefficients come from. get() initialises out at precision prec. */
 typedef struct {

@@ -28,8 +28,8 @@ void fiv_qpoly_source_init(fiv_coef_source_t *src, const fiv_qpoly_t *q);
 typedef struct {
     fiv_cpoly_t p;
 } fiv_fixed_source_t;
-void fiv_fixed_source_init(fiv_fixed_source_t *fs, fiv_coef_source_t *src, const fiv_cpoly_t *p,
-                           const char *what);
+int fiv_fixed_source_init(fiv_fixed_source_t *fs, fiv_coef_source_t *src, const fiv_cpoly_t *p,
+                          const char *what); /* FIV_OK or FIV_ENOMEM (fs empty, clearable) */
 void fiv_fixed_source_clear(fiv_fixed_source_t *fs);
 
 #ifdef __cplusplus
