@@ -252,7 +252,11 @@ static int prepare(void *ctx, mpfr_prec_t prec, fiv_err_t *err)
     int rc = ep->src.get(ep->src.ctx, &full, prec, err);
     if (rc) return rc;
     if (ep->have_cur) fiv_cpoly_clear(&ep->cur);
-    fiv_cpoly_init(&ep->cur, ep->n, prec);
+    ep->have_cur = 0;
+    if (fiv_cpoly_init(&ep->cur, ep->n, prec)) {
+        fiv_cpoly_clear(&full);
+        return fiv_err_set(err, FIV_ENOMEM, "out of memory for %ld coefficients", ep->n + 1);
+    }
     for (long k = 0; k <= ep->n; k++) mpc_set(ep->cur.c[k], full.c[k + ep->shift], MPC_RNDNN);
     ep->cur.is_real = full.is_real;
     ep->cur.coef_relerr = full.coef_relerr;
