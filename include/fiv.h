@@ -33,6 +33,7 @@
 #include "fiv/roots.h"
 #include "fiv/rootset.h"
 #include "fiv/rootsfile.h"
+#include "fiv/solve.h"
 #include "fiv/sources.h"
 #include "fiv/stability.h"
 #include "fiv/sweep.h"

@@ -228,6 +228,12 @@ static int given_set_discs(mpfr_t *eng_r, char *eng_iso, const fiv_eval_t *ev, m
     *rc = FIV_OK;
     if (ev->degree < 1 || n != ev->degree + ev->zero_roots) return 0;
     long *idx = malloc(sizeof(long) * (size_t)n);
+    mpc_t *start = malloc(sizeof(mpc_t) * (size_t)ev->degree);
+    if (!idx || !start) {
+        free(idx), free(start);
+        *rc = fiv_err_set(err, FIV_ENOMEM, "certify: out of memory for %ld values", n);
+        return 0;
+    }
     for (long i = 0; i < n; i++) idx[i] = i;
     /* move the zero_roots smallest values to the end (selection: zero_roots is small) */
     mpfr_t a, b;
@@ -244,7 +250,6 @@ static int given_set_discs(mpfr_t *eng_r, char *eng_iso, const fiv_eval_t *ev, m
     }
     mpfr_clears(a, b, (mpfr_ptr)0);
     long m = ev->degree;
-    mpc_t *start = malloc(sizeof(mpc_t) * (size_t)m);
     for (long j = 0; j < m; j++) {
         mpc_init2(start[j], prec_of(z[idx[j]]));
         mpc_set(start[j], z[idx[j]], MPC_RNDNN);
@@ -379,6 +384,8 @@ int fiv_certify(fiv_cert_t *out, const fiv_eval_t *given, const fiv_eval_t *exac
     out->exact.r = NULL;
     out->ok = out->cluster = out->wrong = out->missing = out->truth_uncertified = 0;
     out->given_set_discs = 0;
+    out->given_what = given->what;
+    out->have_exact = exact != NULL;
     if (n < 0 || o->max_digits < 1 || o->ok_digits < 1 || o->ok_digits > o->max_digits)
         return fiv_err_set(err, FIV_EINPUT, "certify: bad arguments (ok_digits must lie in 1..max_digits)");
     if (given->degree + given->zero_roots < 1)
@@ -397,6 +404,12 @@ int fiv_certify(fiv_cert_t *out, const fiv_eval_t *given, const fiv_eval_t *exac
     long *truth = malloc(sizeof(long) * (size_t)sz), *missing = malloc(sizeof(long) * (size_t)(m > 0 ? m : 1));
     char *kept = malloc((size_t)sz), *eng_iso = calloc((size_t)sz, 1);
     mpfr_t *eng_r = malloc(sizeof(mpfr_t) * (size_t)sz);
+    if (!group || !truth || !missing || !kept || !eng_iso || !eng_r) {
+        free(eng_r), free(group), free(truth), free(missing), free(kept), free(eng_iso);
+        fiv_roots_clear(&out->truth);
+        if (out->exact.r) fiv_roots_clear(&out->exact);
+        return fiv_err_set(err, FIV_ENOMEM, "certify: out of memory for %ld values", n);
+    }
     for (long i = 0; i < n; i++) {
         mpfr_init2(eng_r[i], 64);
         mpfr_set_inf(eng_r[i], 1);
@@ -409,6 +422,12 @@ int fiv_certify(fiv_cert_t *out, const fiv_eval_t *given, const fiv_eval_t *exac
     if (rc == FIV_OK) {
         out->n_rows = n + nmiss;
         out->row = malloc(sizeof(fiv_cert_row_t) * (size_t)(out->n_rows > 0 ? out->n_rows : 1));
+        if (!out->row) {
+            out->n_rows = 0;
+            rc = fiv_err_set(err, FIV_ENOMEM, "certify: out of memory for %ld rows", n + nmiss);
+        }
+    }
+    if (rc == FIV_OK) {
         for (long i = 0; i < n; i++) {
             fiv_cert_row_t *r = &out->row[i];
             row_init(r, prec_of(z[i]));

@@ -16,6 +16,8 @@ void fiv_locus_opts_default(fiv_locus_opts_t *o)
     o->max_splits = 10;
     o->checks = 1;
     o->tol = 1e-6;
+    o->progress = NULL;
+    o->progress_ctx = NULL;
 }
 
 /* Root i kept its identity: it moved less than a third of the way to the nearest other old root.
@@ -172,6 +174,7 @@ int fiv_locus_run(fiv_locus_t *l, const fiv_model_t *m, fiv_func_t f, const fiv_
         l->value[k] = fiv_sweep_value(sw, k);
         rc = advance(&st, &cur, l->value[k - 1], l->value[k], &l->ambiguous, err);
         if (!rc) store(l, k, &cur);
+        if (!rc && o->progress) o->progress(o->progress_ctx, k + 1, l->steps);
     }
     fiv_rootset_clear(&cur);
     l->solves = st.solves;

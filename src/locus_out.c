@@ -1,5 +1,6 @@
 /* CSV and chart writers for root loci (locus.h). */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "fiv/constants.h"
@@ -7,27 +8,50 @@
 #include "fiv/locus.h"
 
 
+typedef struct {
+    double freq, growth;
+    long i;
+} row_t;
+
+static int by_freq(const void *a, const void *b)
+{
+    const row_t *x = a, *y = b;
+    if (x->freq != y->freq) return x->freq < y->freq ? -1 : 1;
+    if (x->growth != y->growth) return x->growth < y->growth ? -1 : 1;
+    return (x->i > y->i) - (x->i < y->i);
+}
+
 int fiv_locus_write_csv(FILE *out, const fiv_locus_t *l)
 {
     fprintf(out, "%s,root,re,im,radius,status,freq_hz,growth,stability,freq_radius\n", l->sweep.name);
-    for (long k = 0; k < l->steps; k++)
+    row_t *rows = malloc(sizeof *rows * (size_t)(l->n > 0 ? l->n : 1));
+    if (!rows) return FIV_ENOMEM;
+    int rc = FIV_OK;
+    for (long k = 0; k < l->steps && !rc; k++) {
+        /* each value's roots by frequency, then growth; the root column keeps each one's identity */
         for (long i = 0; i < l->n; i++) {
-            long q = k * l->n + i;
+            double complex z = l->z[k * l->n + i];
+            rows[i] = (row_t){cimag(z), creal(z), i};
+        }
+        qsort(rows, (size_t)l->n, sizeof *rows, by_freq);
+        for (long r = 0; r < l->n && !rc; r++) {
+            long i = rows[r].i, q = k * l->n + i;
             fiv_decimal_disc_t d;
             fiv_root_status_t st;
-            int rc = fiv_decimal_row_d(&d, &st, l->z[q], l->radius[q], l->status[q], l->digits);
+            rc = fiv_decimal_row_d(&d, &st, l->z[q], l->radius[q], l->status[q], l->digits);
             if (!rc)
                 fprintf(out, "%.10g,%ld,%s,%s,%s,%s,%s,%s,%s,%s\n", l->value[k], i, d.re, d.im, d.radius,
                         fiv_root_status_name(st), d.freq, d.re, fiv_stability_name(d.stability), d.freq_radius);
             fiv_decimal_disc_clear(&d);
-            if (rc) return rc;
         }
-    return FIV_OK;
+    }
+    free(rows);
+    return rc;
 }
 
 void fiv_locus_write_paths(FILE *out, const fiv_locus_t *l)
 {
-    fprintf(out, "# freq_hz,growth,%s,root: one block per root, in sweep order\n", l->sweep.name);
+    fprintf(out, "freq_hz,growth,%s,root\n", l->sweep.name); /* then one block per root, in sweep order */
     for (long i = 0; i < l->n; i++) {
         for (long k = 0; k < l->ntrace; k++) {
             double complex z = l->trace_z[k * l->n + i];
@@ -120,7 +144,7 @@ void fiv_locus_write_gnuplot(FILE *out, const fiv_locus_t *l, double fmax_hz, co
                 ylo, yhi, terms[t][0], dir, base, terms[t][2], terms[t][1], title,
                 t == 2 ? " (zoom on the poles and end points)" : "");
         fprintf(out,
-                "plot '%s/%s_paths.csv' using 1:2 with lines lw 1.2 lc rgb '#3060c0' title 'root loci', \\\n"
+                "plot '%s/%s_paths.csv' skip 1 using 1:2 with lines lw 1.2 lc rgb '#3060c0' title 'root loci', \\\n"
                 "     '%s/%s_points.csv' skip 1 using (strcol(1) eq 'pole' ? $2 : 1/0):3 with points pt 6 ps 1.6 lw 1.5 "
                 "lc rgb '#202020' title 'uncoupled poles', \\\n"
                 "     '%s/%s_points.csv' skip 1 using (strcol(1) eq 'final' ? $2 : 1/0):3 with points pt 2 ps 1.6 lw 2 "

@@ -600,6 +600,9 @@ int fiv_model_init(fiv_model_t *m, const fiv_table_t *t, const fiv_contact_t *c,
     int rc = check_contact(c, err);
     if (rc) return rc;
     if (t->n == 0) return fiv_err_set(err, FIV_EINPUT, "the model has no mode");
+    if (t->n > FIV_MODES_MAX)
+        return fiv_err_set(err, FIV_EINPUT, "%zu modes selected; at most %d (select fewer with --modes, --fmin, --fmax)",
+                           t->n, FIV_MODES_MAX);
     if (fiv_table_copy(&m->table, t) != FIV_OK)
         return fiv_err_set(err, FIV_ENOMEM, "out of memory building the model");
     m->c = *c;

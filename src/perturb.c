@@ -1,12 +1,12 @@
+/* The perturbation harness (perturb.h): the nominal roots, the tasks with their random numbers drawn
+ * serially, the perturbed solves in parallel, then the spreads and first-order predictions. */
 #include "fiv/perturb.h"
 
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 #include <math.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -30,6 +30,41 @@ void fiv_perturb_opts_default(fiv_perturb_opts_t *o)
     o->digits = 20;
 }
 
+void fiv_perturb_vary_default(fiv_perturb_opts_t *o, const fiv_model_t *m)
+{
+    strcpy(o->vary[0].name, "mu");
+    double a = 0.8 * m->c.mu.d, b = 1.2 * m->c.mu.d;
+    o->vary[0].lo = fmin(a, b);
+    o->vary[0].hi = fmax(a, b);
+    o->nvary = 1;
+}
+
+fiv_perturb_verdict_t fiv_perturb_verdict(const fiv_perturb_t *r, long i)
+{
+    if (!r->members[FIV_CLOUD_PHYSICAL]) return FIV_VERDICT_NO_PHYSICAL;
+    double num = r->spread[FIV_CLOUD_NUMERICAL][i], phys = r->spread[FIV_CLOUD_PHYSICAL][i];
+    if (!(phys > 0)) return FIV_VERDICT_LIMITED;
+    return num < FIV_PERTURB_RESOLVED * phys ? FIV_VERDICT_RESOLVED : num < phys ? FIV_VERDICT_MARGINAL
+                                                                                : FIV_VERDICT_LIMITED;
+}
+
+const char *fiv_perturb_verdict_name(fiv_perturb_verdict_t v)
+{
+    static const char *const names[] = {"resolved", "marginal", "numerically-limited", "no-physical-cloud"};
+    return names[v];
+}
+
+int fiv_perturb_stability_kept(const fiv_perturb_t *r, int k, long i)
+{
+    fiv_stability_t s0 = fiv_stability_d(creal(r->nominal[i]), r->nominal_radius[i]);
+    if (s0 == FIV_MARGINAL) return 0;
+    for (long t = 0; t < r->members[k]; t++) {
+        long q = t * r->n + i;
+        if (fiv_stability_d(creal(r->cloud[k][q]), r->cloud_radius[k][q]) != s0) return 0;
+    }
+    return 1;
+}
+
 /* Solves ev's polynomial from the nominal roots: root i < ev->degree of the result continues nominal[i]
  * (the engine keeps its start points' order); the rest (known or exact zero roots) take the nominal
  * indices left over, nearest first. z, rad (the radii about those doubles) and unc receive n values in
@@ -40,44 +75,32 @@ static int solve_from(double complex *z, double *rad, char *unc, const fiv_eval_
     long it = ev->degree;
     if (it > n) return -1;
     fiv_err_t err;
-    mpc_t *st = malloc(sizeof(mpc_t) * (size_t)(it > 0 ? it : 1));
     char *taken = calloc((size_t)(n > 0 ? n : 1), 1);
-    if (!st || !taken) {
-        free(st);
-        free(taken);
-        return -1;
-    }
-    for (long i = 0; i < it; i++) mpc_init2(st[i], 53), mpc_set_dc(st[i], nominal[i], MPC_RNDNN);
+    if (!taken) return FIV_ENOMEM;
     fiv_roots_opts_t o;
     fiv_roots_opts_default(&o);
     o.digits = digits;
-    o.start = st;
-    o.start_n = it;
     o.digits_each = digits_each;
-    fiv_roots_t r;
-    int rc = fiv_roots_find(&r, ev, &o, &err);
+    fiv_rootset_t rs;
+    int rc = fiv_rootset_solve_eval(&rs, ev, &o, nominal, it, axis, &err);
     if (!rc) {
-        if (axis) fiv_roots_prove_on_axis(&r, NULL, digits);
         for (long i = 0; i < n; i++) z[i] = NAN, rad[i] = INFINITY, unc[i] = 1;
-        for (long i = 0; i < it && i < r.n; i++) {
-            rad[i] = fiv_root_to_double(&z[i], r.r[i].z, r.r[i].radius);
-            unc[i] = r.r[i].status != FIV_ROOT_OK;
+        for (long i = 0; i < it && i < rs.n; i++) {
+            z[i] = rs.z[i], rad[i] = rs.radius[i];
+            unc[i] = rs.status[i] != FIV_ROOT_OK;
             taken[i] = 1;
         }
-        for (long i = it; i < r.n; i++) {
-            double complex w = mpc_get_dc(r.r[i].z, MPC_RNDNN);
+        for (long i = it; i < rs.n; i++) {
             long best = -1;
             for (long j = 0; j < n; j++)
-                if (!taken[j] && (best < 0 || cabs(nominal[j] - w) < cabs(nominal[best] - w))) best = j;
+                if (!taken[j] && (best < 0 || cabs(nominal[j] - rs.z[i]) < cabs(nominal[best] - rs.z[i]))) best = j;
             if (best < 0) break;
             taken[best] = 1;
-            rad[best] = fiv_root_to_double(&z[best], r.r[i].z, r.r[i].radius);
-            unc[best] = r.r[i].status != FIV_ROOT_OK && r.r[i].status != FIV_ROOT_CLUSTER;
+            z[best] = rs.z[i], rad[best] = rs.radius[i];
+            unc[best] = rs.status[i] != FIV_ROOT_OK && rs.status[i] != FIV_ROOT_CLUSTER;
         }
-        fiv_roots_clear(&r);
+        fiv_rootset_clear(&rs);
     }
-    for (long i = 0; i < it; i++) mpc_clear(st[i]);
-    free(st);
     free(taken);
     return rc;
 }
@@ -101,37 +124,43 @@ typedef struct {
     double value;
 } task_t;
 
+/* Each coefficient of exact times (1 + delta_k) (zero coefficients stay zero, and so does p's symmetry),
+ * solved from the nominal roots. */
+static int noise_task(const task_t *tk, double complex *z, double *rad, char *unc, int axis, const fiv_cpoly_t *exact,
+                      const fiv_perturb_opts_t *o, const double complex *nominal, long n, const long *digits_noise)
+{
+    fiv_err_t err;
+    fiv_cpoly_t q;
+    if (fiv_cpoly_init(&q, exact->degree, 128)) return FIV_ENOMEM;
+    mpfr_t one;
+    mpfr_init2(one, 128);
+    for (long k = 0; k <= exact->degree; k++) {
+        mpfr_set_d(one, tk->delta[k], MPFR_RNDN);
+        mpfr_add_ui(one, one, 1, MPFR_RNDN);
+        mpc_mul_fr(q.c[k], exact->c[k], one, MPFR_RNDN);
+    }
+    mpfr_clear(one);
+    fiv_fixed_source_t fs;
+    fiv_coef_source_t src;
+    int rc = fiv_fixed_source_init(&fs, &src, &q, "perturbed coefficients");
+    fiv_cpoly_clear(&q);
+    if (rc) return rc;
+    fiv_eval_t ev;
+    if (!(rc = fiv_eval_poly_init(&ev, &src, &err))) {
+        rc = solve_from(z, rad, unc, &ev, nominal, n, o->digits, digits_noise, axis);
+        fiv_eval_clear(&ev);
+    }
+    fiv_fixed_source_clear(&fs);
+    return rc;
+}
+
 static int run_task(const task_t *tk, double complex *z, double *rad, char *unc, const fiv_model_t *m, fiv_func_t f,
                     const fiv_cpoly_t *exact, const fiv_perturb_opts_t *o, const double complex *nominal, long n,
                     const long *digits_noise)
 {
+    if (tk->kind == FIV_CLOUD_NUMERICAL)
+        return noise_task(tk, z, rad, unc, fiv_model_axis_symmetric(m, f), exact, o, nominal, n, digits_noise);
     fiv_err_t err;
-    int rc;
-    if (tk->kind == FIV_CLOUD_NUMERICAL) {
-        fiv_cpoly_t q;
-        fiv_cpoly_init(&q, exact->degree, 128);
-        mpfr_t one;
-        mpfr_init2(one, 128);
-        for (long k = 0; k <= exact->degree; k++) {
-            mpfr_set_d(one, tk->delta[k], MPFR_RNDN);
-            mpfr_add_ui(one, one, 1, MPFR_RNDN);
-            mpc_mul_fr(q.c[k], exact->c[k], one, MPFR_RNDN);
-        }
-        mpfr_clear(one);
-        fiv_fixed_source_t fs;
-        fiv_coef_source_t src;
-        fiv_eval_t ev;
-        fiv_fixed_source_init(&fs, &src, &q, "perturbed coefficients");
-        /* each coefficient times (1 + delta): zero coefficients stay zero, and so does p's symmetry */
-        rc = fiv_eval_poly_init(&ev, &src, &err);
-        if (!rc) {
-            rc = solve_from(z, rad, unc, &ev, nominal, n, o->digits, digits_noise, fiv_model_axis_symmetric(m, f));
-            fiv_eval_clear(&ev);
-        }
-        fiv_fixed_source_clear(&fs);
-        fiv_cpoly_clear(&q);
-        return rc;
-    }
     fiv_model_t v;
     if (tk->kind == FIV_CLOUD_PHYSICAL) {
         if (fiv_model_vary(&v, m, o->vary[tk->param].name, tk->value, &err)) return -1;
@@ -146,7 +175,7 @@ static int run_task(const task_t *tk, double complex *z, double *rad, char *unc,
         }
     }
     fiv_eval_t ev;
-    rc = fiv_eval_model_init(&ev, &v, f, FIV_EVAL_AUTO, NULL, NULL, &err);
+    int rc = fiv_eval_model_init(&ev, &v, f, FIV_EVAL_AUTO, NULL, NULL, &err);
     if (!rc) {
         rc = solve_from(z, rad, unc, &ev, nominal, n, o->digits, NULL, fiv_model_axis_symmetric(&v, f));
         fiv_eval_clear(&ev);
@@ -174,36 +203,38 @@ static void double_digits(double *digits, const fiv_perturb_t *r, fiv_eval_t *ev
     fiv_roots_clear(&d);
 }
 
-/* The double results of the modal form and of the double-rounded monomial expansion. */
-static void compare_double(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const fiv_cpoly_t *exact)
+/* The double results of the modal form and of the double-rounded monomial expansion (NaN digits where
+ * a pipeline could not run). */
+static int compare_double(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const fiv_cpoly_t *exact)
 {
     r->digits_modal_double = malloc(sizeof(double) * (size_t)(r->n + 1));
     r->digits_monomial_double = malloc(sizeof(double) * (size_t)(r->n + 1));
+    if (!r->digits_modal_double || !r->digits_monomial_double) return FIV_ENOMEM;
+    for (long i = 0; i < r->n; i++) r->digits_modal_double[i] = r->digits_monomial_double[i] = NAN;
     fiv_err_t err;
     fiv_eval_t ev;
     if (fiv_eval_modal_init(&ev, m, f, &err) == 0) {
         double_digits(r->digits_modal_double, r, &ev);
         fiv_eval_clear(&ev);
-    } else {
-        for (long i = 0; i < r->n; i++) r->digits_modal_double[i] = NAN;
     }
     fiv_cpoly_t q;
-    fiv_cpoly_init(&q, exact->degree, 53);
+    if (fiv_cpoly_init(&q, exact->degree, 53)) return FIV_ENOMEM;
     for (long k = 0; k <= exact->degree; k++) mpc_set(q.c[k], exact->c[k], MPC_RNDNN); /* rounded to double */
     fiv_fixed_source_t fs;
     fiv_coef_source_t src;
-    fiv_fixed_source_init(&fs, &src, &q, "double-rounded coefficients");
+    int rc = fiv_fixed_source_init(&fs, &src, &q, "double-rounded coefficients");
+    fiv_cpoly_clear(&q);
+    if (rc) return rc;
     if (fiv_eval_poly_init(&ev, &src, &err) == 0) {
         double_digits(r->digits_monomial_double, r, &ev);
         fiv_eval_clear(&ev);
-    } else {
-        for (long i = 0; i < r->n; i++) r->digits_monomial_double[i] = NAN;
     }
     fiv_fixed_source_clear(&fs);
-    fiv_cpoly_clear(&q);
+    return FIV_OK;
 }
 
-/* dz/dtheta = -(dp/dtheta)(z) / p'(z) by a central difference of the modal form at 256 bits. */
+/* dz/dtheta = -(dp/dtheta)(z) / p'(z) by a central difference of the modal form at 256 bits (NaN when
+ * it cannot be evaluated). */
 double complex fiv_root_dz_dtheta(const fiv_model_t *m, fiv_func_t f, const char *name, double theta0,
                                   double complex z)
 {
@@ -213,27 +244,34 @@ double complex fiv_root_dz_dtheta(const fiv_model_t *m, fiv_func_t f, const char
     mpc_init2(s, prec); mpc_init2(F, prec); mpc_init2(dF, prec); mpc_init2(P, prec);
     mpc_init2(dP, prec); mpc_init2(pp, prec); mpc_init2(pm, prec); mpc_init2(d, prec);
     mpc_set_dc(s, z, MPC_RNDNN);
+    int failed = 0; /* out of memory, or z on a pole: no estimate (NaN) */
     for (int sign = -1; sign <= 1; sign += 2) {
         fiv_model_t mv;
         fiv_err_t err;
-        if (fiv_model_vary(&mv, m, name, theta0 + sign * h, &err)) continue;
         fiv_modal_mp_t e;
-        fiv_modal_mp_init(&e, &mv, f, prec);
-        fiv_modal_mp_eval(&e, s, F, NULL, P, NULL);
-        mpc_mul(sign > 0 ? pp : pm, F, P, MPC_RNDNN);
-        fiv_modal_mp_clear(&e);
-        fiv_model_clear(&mv);
+        if (fiv_model_vary(&mv, m, name, theta0 + sign * h, &err)) failed = 1;
+        else {
+            if (fiv_modal_mp_init(&e, &mv, f, prec)) failed = 1;
+            else {
+                failed |= fiv_modal_mp_eval(&e, s, F, NULL, P, NULL) != 0;
+                mpc_mul(sign > 0 ? pp : pm, F, P, MPC_RNDNN);
+                fiv_modal_mp_clear(&e);
+            }
+            fiv_model_clear(&mv);
+        }
     }
     fiv_modal_mp_t e;
-    fiv_modal_mp_init(&e, m, f, prec);
-    fiv_modal_mp_eval(&e, s, F, dF, P, dP);
-    fiv_modal_mp_clear(&e);
+    if (fiv_modal_mp_init(&e, m, f, prec)) failed = 1;
+    else {
+        failed |= fiv_modal_mp_eval(&e, s, F, dF, P, dP) != 0;
+        fiv_modal_mp_clear(&e);
+    }
     mpc_mul(dF, dF, P, MPC_RNDNN);   /* p' = F' P + F P' */
     mpc_mul(F, F, dP, MPC_RNDNN);
     mpc_add(dF, dF, F, MPC_RNDNN);
     mpc_sub(d, pp, pm, MPC_RNDNN);
     mpc_div(d, d, dF, MPC_RNDNN);
-    double complex out = -mpc_get_dc(d, MPC_RNDNN) / (2 * h);
+    double complex out = failed ? NAN : -mpc_get_dc(d, MPC_RNDNN) / (2 * h);
     mpc_clear(s); mpc_clear(F); mpc_clear(dF); mpc_clear(P);
     mpc_clear(dP); mpc_clear(pp); mpc_clear(pm); mpc_clear(d);
     return out;
@@ -269,89 +307,73 @@ static double coef_cond(const fiv_cpoly_t *c, double complex z)
     return out;
 }
 
-int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const fiv_perturb_opts_t *o,
-                    fiv_err_t *err)
+/* The nominal roots of the exact model (the evaluator the library chooses) as doubles with their radii,
+ * and the per-root numbers that need only them. exact: the expansion at 128 bits. */
+static int nominal_roots(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const fiv_cpoly_t *exact,
+                         const fiv_perturb_opts_t *o, fiv_err_t *err)
 {
-    memset(r, 0, sizeof *r);
-    for (long k = 0; k < o->nvary; k++) {
-        fiv_model_t t;
-        if (fiv_model_vary(&t, m, o->vary[k].name, o->vary[k].lo, err)) return FIV_EINPUT;
-        fiv_model_clear(&t);
-    }
-    /* nominal roots of the exact model (the evaluator the library chooses), and its expansion at 128
-     * bits for the noise trials and the coefficient condition numbers */
-    fiv_model_source_t ms;
-    fiv_coef_source_t src;
-    int rc = fiv_model_source_init(&ms, &src, m, f, err);
-    if (rc) return rc;
     fiv_roots_opts_t ro;
     fiv_roots_opts_default(&ro);
     ro.digits = o->digits;
     fiv_roots_t nom;
-    if ((rc = fiv_roots_of_model(&nom, m, f, FIV_EVAL_AUTO, &ro, NULL, err))) return rc;
+    int rc = fiv_roots_of_model(&nom, m, f, FIV_EVAL_AUTO, &ro, NULL, err);
+    if (rc) return rc;
     if (fiv_model_axis_symmetric(m, f)) fiv_roots_prove_on_axis(&nom, NULL, o->digits);
-    fiv_cpoly_t exact;
-    if ((rc = src.get(src.ctx, &exact, 128, err))) {
-        fiv_roots_clear(&nom);
-        return rc;
-    }
     long n = nom.n;
+    size_t sz = (size_t)(n + 1);
     r->n = n;
     r->digits = o->digits;
-    r->nominal = malloc(sizeof(double complex) * (size_t)(n + 1));
-    r->nominal_radius = malloc(sizeof(double) * (size_t)(n + 1));
-    r->nominal_status = malloc(sizeof(fiv_root_status_t) * (size_t)(n + 1));
-    r->kappa = malloc(sizeof(double) * (size_t)(n + 1));
-    r->kappa_modal = malloc(sizeof(double) * (size_t)(n + 1));
+    r->nominal = malloc(sizeof(double complex) * sz);
+    r->nominal_radius = malloc(sizeof(double) * sz);
+    r->nominal_status = malloc(sizeof(fiv_root_status_t) * sz);
+    r->kappa = malloc(sizeof(double) * sz);
+    r->kappa_modal = malloc(sizeof(double) * sz);
+    r->ambiguous = calloc(sz, sizeof(int));
+    r->pred_numerical = calloc(sz, sizeof(double));
+    r->pred_physical = calloc(sz, sizeof(double));
     fiv_modal_d_t md;
-    fiv_modal_d_init(&md, m, f);
-    r->ambiguous = calloc((size_t)(n + 1), sizeof(int));
-    r->pred_numerical = calloc((size_t)(n + 1), sizeof(double));
-    r->pred_physical = calloc((size_t)(n + 1), sizeof(double));
-    if (!r->nominal || !r->nominal_radius || !r->nominal_status || !r->kappa || !r->kappa_modal || !r->ambiguous ||
-        !r->pred_numerical || !r->pred_physical) {
+    rc = r->nominal && r->nominal_radius && r->nominal_status && r->kappa && r->kappa_modal && r->ambiguous && r->pred_numerical &&
+                 r->pred_physical
+             ? fiv_modal_d_init(&md, m, f)
+             : FIV_ENOMEM;
+    if (!rc) {
+        for (long i = 0; i < n; i++) {
+            r->nominal_radius[i] = fiv_root_to_double(&r->nominal[i], nom.r[i].z, nom.r[i].radius);
+            r->nominal_status[i] = nom.r[i].status;
+            r->kappa[i] = coef_cond(exact, r->nominal[i]);
+            r->pred_numerical[i] = r->kappa[i] * o->noise * cabs(r->nominal[i]);
+            r->kappa_modal[i] = fiv_modal_cond_d(&md, r->nominal[i]);
+        }
         fiv_modal_d_clear(&md);
-        fiv_roots_clear(&nom);
-        fiv_cpoly_clear(&exact);
-        fiv_perturb_clear(r);
-        return fiv_err_set(err, FIV_ENOMEM, "perturb: out of memory for %ld roots", n);
     }
-    for (long i = 0; i < n; i++) {
-        r->nominal_radius[i] = fiv_root_to_double(&r->nominal[i], nom.r[i].z, nom.r[i].radius);
-        r->nominal_status[i] = nom.r[i].status;
-        r->kappa[i] = coef_cond(&exact, r->nominal[i]);
-        r->pred_numerical[i] = r->kappa[i] * o->noise * cabs(r->nominal[i]);
-        r->kappa_modal[i] = fiv_modal_cond_d(&md, r->nominal[i]);
-    }
-    fiv_modal_d_clear(&md);
     fiv_roots_clear(&nom);
-    /* a noise trial's root moves by about kappa REL |z|: three digits of that move are all its cloud
-     * needs (the fewest bits), at least 4 digits, at most the digits asked */
-    long *digits_noise = malloc(sizeof(long) * (size_t)(n + 1));
-    if (!digits_noise) {
-        fiv_cpoly_clear(&exact);
-        fiv_perturb_clear(r);
-        return fiv_err_set(err, FIV_ENOMEM, "out of memory");
-    }
-    for (long i = 0; i < n; i++) {
-        double d = ceil(3 - log10(fmax(r->kappa[i], 1) * o->noise));
-        digits_noise[i] = !isfinite(d) || d > (double)o->digits ? o->digits : d < 4 ? 4 : (long)d;
-    }
+    return rc ? fiv_err_set(err, FIV_ENOMEM, "perturb: out of memory for %ld roots", n) : FIV_OK;
+}
 
-    /* the tasks, with every random number drawn here, serially */
-    long nphys = o->nvary * o->samples, ntab = o->table_rounding ? (o->table_samples ? o->table_samples : o->trials) : 0;
+static void tasks_free(task_t *tasks, long ntask)
+{
+    if (!tasks) return;
+    for (long t = 0; t < ntask; t++) free(tasks[t].delta);
+    free(tasks);
+}
+
+/* The tasks, with every random number drawn here, serially (the clouds do not depend on the threads);
+ * NULL when out of memory. */
+static task_t *make_tasks(const fiv_perturb_opts_t *o, const fiv_model_t *m, long degree, long nphys, long ntab)
+{
     long ntask = o->trials + nphys + ntab;
     task_t *tasks = calloc((size_t)(ntask > 0 ? ntask : 1), sizeof(task_t));
     gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
-    gsl_rng_set(rng, o->seed);
+    int ok = tasks && rng;
+    if (ok) gsl_rng_set(rng, o->seed);
     long q = 0;
-    for (long t = 0; t < o->trials; t++, q++) {
+    for (long t = 0; ok && t < o->trials; t++, q++) {
         tasks[q].kind = FIV_CLOUD_NUMERICAL;
-        tasks[q].delta = malloc(sizeof(double) * (size_t)(exact.degree + 1));
-        for (long k = 0; k <= exact.degree; k++)
+        if (!(tasks[q].delta = malloc(sizeof(double) * (size_t)(degree + 1)))) ok = 0;
+        for (long k = 0; ok && k <= degree; k++)
             tasks[q].delta[k] = o->gaussian ? gsl_ran_gaussian(rng, o->noise) : o->noise * (2 * gsl_rng_uniform(rng) - 1);
     }
-    for (long k = 0; k < o->nvary; k++)
+    for (long k = 0; ok && k < o->nvary; k++)
         for (long t = 0; t < o->samples; t++, q++) {
             const fiv_vary_t *v = &o->vary[k];
             double u = o->random_samples ? gsl_rng_uniform(rng) : (o->samples > 1 ? (double)t / (double)(o->samples - 1) : 0.5);
@@ -359,60 +381,21 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
             tasks[q].param = (int)k;
             tasks[q].value = v->lo + u * (v->hi - v->lo);
         }
-    for (long t = 0; t < ntab; t++, q++) {
+    for (long t = 0; ok && t < ntab; t++, q++) {
         tasks[q].kind = FIV_CLOUD_TABLE;
-        tasks[q].delta = malloc(sizeof(double) * 4 * (m->table.n > 0 ? m->table.n : 1));
-        for (size_t j = 0; j < 4 * m->table.n; j++) tasks[q].delta[j] = 2 * gsl_rng_uniform(rng) - 1;
+        if (!(tasks[q].delta = malloc(sizeof(double) * 4 * (m->table.n > 0 ? m->table.n : 1)))) ok = 0;
+        for (size_t j = 0; ok && j < 4 * m->table.n; j++) tasks[q].delta[j] = 2 * gsl_rng_uniform(rng) - 1;
     }
-    gsl_rng_free(rng);
-    long counts[FIV_CLOUDS] = {o->trials, nphys, ntab};
-    for (int k = 0; k < FIV_CLOUDS; k++) {
-        r->members[k] = counts[k];
-        r->cloud[k] = malloc(sizeof(double complex) * (size_t)(counts[k] * n + 1));
-        r->cloud_radius[k] = malloc(sizeof(double) * (size_t)(counts[k] * n + 1));
-        r->uncertified[k] = calloc((size_t)(counts[k] * n + 1), 1);
-        r->spread[k] = calloc((size_t)n, sizeof(double));
-        if (!r->cloud[k] || !r->cloud_radius[k] || !r->uncertified[k] || !r->spread[k]) {
-            for (long t = 0; t < ntask; t++) free(tasks[t].delta);
-            free(tasks);
-            fiv_cpoly_clear(&exact);
-            fiv_perturb_clear(r);
-            return fiv_err_set(err, FIV_ENOMEM, "perturb: out of memory for %ld roots' clouds", n);
-        }
-    }
-    long failed = 0, done = 0;
-    int progress = !o->quiet && isatty(STDERR_FILENO);
-#ifdef _OPENMP
-    if (o->threads > 0) omp_set_num_threads(o->threads);
-#endif
-#pragma omp parallel reduction(+ : failed)
-    {
-#pragma omp for schedule(dynamic, 1)
-        for (long t = 0; t < ntask; t++) {
-            int k = tasks[t].kind;
-            long row = t - (k == FIV_CLOUD_NUMERICAL ? 0 : k == FIV_CLOUD_PHYSICAL ? o->trials : o->trials + nphys);
-            if (run_task(&tasks[t], r->cloud[k] + row * n, r->cloud_radius[k] + row * n, r->uncertified[k] + row * n,
-                         m, f, &exact, o, r->nominal, n, digits_noise))
-                failed++;
-            if (progress) { /* only when stderr is a terminal */
-#pragma omp critical
-                fprintf(stderr, "\rfiv perturb: %ld of %ld solves", ++done, ntask);
-            }
-        }
-        mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);
-    }
-    if (progress) fputs("\n", stderr);
-    for (long t = 0; t < ntask; t++) free(tasks[t].delta);
-    free(tasks);
-    free(digits_noise);
-    compare_double(r, m, f, &exact);
-    fiv_cpoly_clear(&exact);
-    if (failed) {
-        fiv_perturb_clear(r);
-        return fiv_err_set(err, FIV_ENUM, "%ld perturbed polynomials could not be solved", failed);
-    }
+    if (rng) gsl_rng_free(rng);
+    if (ok) return tasks;
+    tasks_free(tasks, ntask);
+    return NULL;
+}
 
-    /* spreads, ambiguity, first-order physical prediction */
+/* Spreads, ambiguity, first-order physical prediction. */
+static void spreads(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const fiv_perturb_opts_t *o)
+{
+    long n = r->n;
     for (long i = 0; i < n; i++) {
         double sep = INFINITY;
         for (long j = 0; j < n; j++)
@@ -429,6 +412,87 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
             r->pred_physical[i] += cabs(fiv_root_dz_dtheta(m, f, o->vary[k].name, th, r->nominal[i])) * dev;
         }
     }
+}
+
+int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const fiv_perturb_opts_t *o,
+                    fiv_err_t *err)
+{
+    memset(r, 0, sizeof *r);
+    for (long k = 0; k < o->nvary; k++) {
+        fiv_model_t t;
+        if (fiv_model_vary(&t, m, o->vary[k].name, o->vary[k].lo, err)) return FIV_EINPUT;
+        fiv_model_clear(&t);
+    }
+    /* the expansion at 128 bits, for the noise trials and the coefficient condition numbers */
+    fiv_model_source_t ms;
+    fiv_coef_source_t src;
+    fiv_cpoly_t exact;
+    int rc = fiv_model_source_init(&ms, &src, m, f, err);
+    if (rc || (rc = src.get(src.ctx, &exact, 128, err))) return rc;
+    if ((rc = nominal_roots(r, m, f, &exact, o, err))) {
+        fiv_cpoly_clear(&exact);
+        fiv_perturb_clear(r);
+        return rc;
+    }
+    long n = r->n;
+    /* a noise trial's root moves by about kappa REL |z|: three digits of that move are all its cloud
+     * needs (the fewest bits), at least 4 digits, at most the digits asked */
+    long *digits_noise = malloc(sizeof(long) * (size_t)(n + 1));
+    long nphys = o->nvary * o->samples, ntab = o->table_rounding ? (o->table_samples ? o->table_samples : o->trials) : 0;
+    long ntask = o->trials + nphys + ntab;
+    task_t *tasks = make_tasks(o, m, exact.degree, nphys, ntab);
+    long counts[FIV_CLOUDS] = {o->trials, nphys, ntab};
+    int ok = digits_noise && tasks;
+    for (int k = 0; ok && k < FIV_CLOUDS; k++) {
+        r->members[k] = counts[k];
+        r->cloud[k] = malloc(sizeof(double complex) * (size_t)(counts[k] * n + 1));
+        r->cloud_radius[k] = malloc(sizeof(double) * (size_t)(counts[k] * n + 1));
+        r->uncertified[k] = calloc((size_t)(counts[k] * n + 1), 1);
+        r->spread[k] = calloc((size_t)(n + 1), sizeof(double));
+        ok = r->cloud[k] && r->cloud_radius[k] && r->uncertified[k] && r->spread[k];
+    }
+    if (!ok) {
+        free(digits_noise);
+        tasks_free(tasks, ntask);
+        fiv_cpoly_clear(&exact);
+        fiv_perturb_clear(r);
+        return fiv_err_set(err, FIV_ENOMEM, "perturb: out of memory for %ld roots' clouds", n);
+    }
+    for (long i = 0; i < n; i++) {
+        double d = ceil(3 - log10(fmax(r->kappa[i], 1) * o->noise));
+        digits_noise[i] = !isfinite(d) || d > (double)o->digits ? o->digits : d < 4 ? 4 : (long)d;
+    }
+    long failed = 0, done = 0;
+    /* the thread count is this call's (a clause, not omp_set_num_threads: no state left behind) */
+#ifdef _OPENMP
+    int threads = o->threads > 0 ? o->threads : omp_get_max_threads();
+#endif
+#pragma omp parallel num_threads(threads) reduction(+ : failed)
+    {
+#pragma omp for schedule(dynamic, 1)
+        for (long t = 0; t < ntask; t++) {
+            int k = tasks[t].kind;
+            long row = t - (k == FIV_CLOUD_NUMERICAL ? 0 : k == FIV_CLOUD_PHYSICAL ? o->trials : o->trials + nphys);
+            if (run_task(&tasks[t], r->cloud[k] + row * n, r->cloud_radius[k] + row * n, r->uncertified[k] + row * n,
+                         m, f, &exact, o, r->nominal, n, digits_noise))
+                failed++;
+            if (o->progress) {
+#pragma omp critical(fiv_perturb_progress)
+                o->progress(o->progress_ctx, ++done, ntask);
+            }
+        }
+        mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);
+    }
+    tasks_free(tasks, ntask);
+    free(digits_noise);
+    rc = compare_double(r, m, f, &exact);
+    fiv_cpoly_clear(&exact);
+    if (rc || failed) {
+        fiv_perturb_clear(r);
+        if (rc) return fiv_err_set(err, FIV_ENOMEM, "perturb: out of memory comparing the double pipelines");
+        return fiv_err_set(err, FIV_ENUM, "%ld perturbed polynomials could not be solved", failed);
+    }
+    spreads(r, m, f, o);
     return FIV_OK;
 }
 

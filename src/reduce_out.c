@@ -1,5 +1,6 @@
 /* CSV and chart writers for the mode selection (reduce.h). */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "fiv/decimal.h"
@@ -43,11 +44,30 @@ void fiv_selection_write_modes(FILE *out, const fiv_selection_t *s, const fiv_mo
     }
 }
 
+typedef struct {
+    double freq, growth;
+    long i;
+} order_t;
+
+static int by_freq(const void *x, const void *y)
+{
+    const order_t *a = x, *b = y;
+    if (a->freq != b->freq) return a->freq < b->freq ? -1 : 1;
+    if (a->growth != b->growth) return a->growth < b->growth ? -1 : 1;
+    return (a->i > b->i) - (a->i < b->i);
+}
+
+/* The rows of model a's roots in the band, by frequency, then growth. */
 static int compare_rows(FILE *out, const char *what, const fiv_compare_t *c, const fiv_rootset_t *a,
                         const fiv_rootset_t *b, const long *near)
 {
+    order_t *ord = malloc(sizeof *ord * (size_t)(a->n > 0 ? a->n : 1));
+    if (!ord) return FIV_ENOMEM;
+    for (long i = 0; i < a->n; i++) ord[i] = (order_t){cimag(a->z[i]), creal(a->z[i]), i};
+    qsort(ord, (size_t)a->n, sizeof *ord, by_freq);
     int rc = FIV_OK;
-    for (long i = 0; i < a->n && !rc; i++) {
+    for (long q = 0; q < a->n && !rc; q++) {
+        long i = ord[q].i;
         double complex z = a->z[i];
         if (!fiv_compare_in_band(c, z)) continue;
         fiv_decimal_disc_t d, e;
@@ -75,6 +95,7 @@ static int compare_rows(FILE *out, const char *what, const fiv_compare_t *c, con
         fiv_decimal_disc_clear(&d);
         if (have_e) fiv_decimal_disc_clear(&e);
     }
+    free(ord);
     return rc;
 }
 

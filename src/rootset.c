@@ -18,7 +18,9 @@ static int alloc_set(fiv_rootset_t *rs, long n)
     rs->z = malloc(sizeof(double complex) * k);
     rs->radius = malloc(sizeof(double) * k);
     rs->status = malloc(sizeof(fiv_root_status_t) * k);
-    return rs->z && rs->radius && rs->status ? FIV_OK : FIV_ENOMEM;
+    if (rs->z && rs->radius && rs->status) return FIV_OK;
+    fiv_rootset_clear(rs);
+    return FIV_ENOMEM;
 }
 
 double fiv_root_to_double(double complex *zd, const mpc_t z, const mpfr_t r)
@@ -38,14 +40,10 @@ double fiv_root_to_double(double complex *zd, const mpc_t z, const mpfr_t r)
     return out;
 }
 
-/* The engine on ev, from start when it has one point per iterated root, into rs; axis: the polynomial
- * is known axis-symmetric (stability.h), so roots on the imaginary axis are proven there. */
-static int solve_ev(fiv_rootset_t *rs, const fiv_eval_t *ev, long digits, const double complex *start, long start_n,
-                    int axis, fiv_err_t *err)
+int fiv_rootset_solve_eval(fiv_rootset_t *rs, const fiv_eval_t *ev, const fiv_roots_opts_t *opts,
+                           const double complex *start, long start_n, int axis, fiv_err_t *err)
 {
-    fiv_roots_opts_t o;
-    fiv_roots_opts_default(&o);
-    o.digits = digits;
+    fiv_roots_opts_t o = *opts;
     mpc_t *st = NULL;
     if (start && start_n == ev->degree && ev->degree > 0) {
         st = malloc(sizeof(mpc_t) * (size_t)start_n);
@@ -56,10 +54,12 @@ static int solve_ev(fiv_rootset_t *rs, const fiv_eval_t *ev, long digits, const 
         }
         o.start = st;
         o.start_n = start_n;
+    } else {
+        o.start = NULL, o.start_n = 0, o.digits_each = NULL; /* afresh: no root continues a start point */
     }
     fiv_roots_t r;
     int rc = fiv_roots_find(&r, ev, &o, err);
-    if (!rc && axis) fiv_roots_prove_on_axis(&r, NULL, digits);
+    if (!rc && axis) fiv_roots_prove_on_axis(&r, NULL, o.digits);
     if (st) {
         for (long i = 0; i < start_n; i++) mpc_clear(st[i]);
         free(st);
@@ -76,6 +76,16 @@ static int solve_ev(fiv_rootset_t *rs, const fiv_eval_t *ev, long digits, const 
     }
     fiv_roots_clear(&r);
     return rc;
+}
+
+/* The engine on ev for digits: fiv_rootset_solve_eval with the default options. */
+static int solve_ev(fiv_rootset_t *rs, const fiv_eval_t *ev, long digits, const double complex *start, long start_n,
+                    int axis, fiv_err_t *err)
+{
+    fiv_roots_opts_t o;
+    fiv_roots_opts_default(&o);
+    o.digits = digits;
+    return fiv_rootset_solve_eval(rs, ev, &o, start, start_n, axis, err);
 }
 
 static void rootset_empty(fiv_rootset_t *rs)

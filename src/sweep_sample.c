@@ -65,7 +65,6 @@ static int solve_sample(sample_roots_t *r, const fiv_sweep_plan_t *p, const fiv_
     po.digits = p->o.digits;
     po.samples = 0; /* no physical cloud: only the prediction over the ranges below */
     po.threads = 1;
-    po.quiet = 1;
     for (long q = 0; q < p->o.nvary; q++) po.vary[q] = p->o.vary[q];
     po.nvary = p->o.nvary;
     int rc = fiv_perturb_run(&r->pr, m, p->f, &po, err);

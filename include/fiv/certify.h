@@ -30,7 +30,9 @@
 #ifndef FIV_CERTIFY_H
 #define FIV_CERTIFY_H
 
-#include "fiv/roots.h"
+#include "fiv/roots.h" /* first: <complex.h> before <mpc.h> */
+#include "fiv/model.h"
+#include "fiv/qpoly.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -71,6 +73,8 @@ typedef struct {
     long ok, cluster, wrong, missing;
     long truth_uncertified; /* true roots the solver could not certify: their rows are not proofs */
     int given_set_discs;    /* the count matched the degree: the given set's own discs were computed */
+    const char *given_what; /* the polynomial as given, as output says it (fiv_certify_of_*; else NULL) */
+    int have_exact;         /* an exact model was judged against too */
 } fiv_cert_t;
 
 void fiv_cert_opts_default(fiv_cert_opts_t *o);
@@ -81,6 +85,17 @@ void fiv_cert_opts_default(fiv_cert_opts_t *o);
 int fiv_certify(fiv_cert_t *out, const fiv_eval_t *given, const fiv_eval_t *exact, mpc_t *z, long n,
                 const fiv_cert_opts_t *o, fiv_err_t *err);
 void fiv_cert_clear(fiv_cert_t *c);
+
+/* fiv certify's two questions set up from what a user has, the values z in s:
+ *  - of a model: the polynomial as given is the model's p_f expanded in double (IEEE rounding, exponent
+ *    unbounded: what `fiv poly --prec double` writes and a double-precision program is given), taken
+ *    as exact 53-bit values; the exact model is the library's evaluator (evaluator.h);
+ *  - of a file: its exact decimals are both the polynomial as given and the exact one; a file in the
+ *    scaled variable t = s / 2^M is judged in t, and every value, root and radius given back in s. */
+int fiv_certify_of_model(fiv_cert_t *out, const fiv_model_t *m, fiv_func_t f, mpc_t *z, long n,
+                         const fiv_cert_opts_t *o, fiv_err_t *err);
+int fiv_certify_of_qpoly(fiv_cert_t *out, const fiv_qpoly_t *q, mpc_t *z, long n, const fiv_cert_opts_t *o,
+                         fiv_err_t *err);
 
 const char *fiv_cert_status_name(fiv_cert_status_t s);   /* "ok", "cluster", "wrong", "missing" */
 const char *fiv_cert_dominant_name(fiv_cert_dominant_t d); /* "none", "solver", "representation" */

@@ -4,8 +4,16 @@
 #ifndef FIV_CONSTANTS_H
 #define FIV_CONSTANTS_H
 
+#ifdef __cplusplus
+extern "C" { /* macros only: nothing here has C linkage, but every header of fiv says it the same way */
+#endif
+
 #define FIV_PI 3.14159265358979323846264338327950288
 #define FIV_TWO_PI 6.28318530717958647692528676655900577
 #define FIV_LOG2_10 3.32192809488736234787031942948939018
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

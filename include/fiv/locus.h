@@ -44,6 +44,9 @@ typedef struct {
     int max_splits;     /* times a step may be halved for continuation (default 10: 1024 substeps) */
     int checks;         /* run the limit checks (default 1) */
     double tol;         /* relative tolerance of the limit checks (default 1e-6) */
+    /* Called after each value of the sweep is solved (done of total values); NULL (default): none. */
+    void (*progress)(void *ctx, long done, long total);
+    void *progress_ctx;
 } fiv_locus_opts_t;
 
 void fiv_locus_opts_default(fiv_locus_opts_t *o);
@@ -102,10 +105,11 @@ void fiv_locus_check_describe(char *buf, size_t size, const fiv_locus_check_t *c
 
 /* Writers.
  * csv:    NAME,root,re,im,radius,status,freq_hz,growth,stability,freq_radius   (NAME the swept parameter;
- *         rows by value, then root; each disc as printed holds its root, fiv/decimal.h; stability read
- *         from it, stability.h). Returns FIV_OK, or FIV_ENOMEM with the output incomplete.
- * paths:  freq_hz,growth,NAME,root   one block per root, blank line between (gnuplot draws each as a line);
- *         from the trace, so the substeps the continuation took smooth the curves
+ *         rows by value, then by frequency and growth, root the continued root's index; each disc as printed
+ *         holds its root, fiv/decimal.h; stability read from it, stability.h). Returns FIV_OK, or FIV_ENOMEM
+ *         with the output incomplete.
+ * paths:  freq_hz,growth,NAME,root   a header line, then one block per root, blank line between (gnuplot
+ *         draws each as a line); from the trace, so the substeps the continuation took smooth the curves
  * points: kind,freq_hz,growth        kind "pole" (uncoupled) or "final" (roots at the sweep's last value)
  * checks: check,at,roots,limits,matched,worst_rel,tol,left,asymptote,asymptote_err,pass
  * gnuplot: DIR/BASE_paths.csv and DIR/BASE_points.csv into DIR/BASE.png and .svg (and DIR/BASE_zoom.png

@@ -85,8 +85,13 @@ int fiv_table_select(fiv_table_t *out, const fiv_table_t *in, const char *list, 
 /* Default contact parameters of CLI.md: mu 0.5, kn = kt = inf, epsN0 0, zeta 0.005. */
 void fiv_contact_default(fiv_contact_t *c);
 
+/* The most modes a model may have: E1 of N modes has degree 4N + 1, and the solver's work grows as the
+ * square of the degree. */
+#define FIV_MODES_MAX 2500
+
 /* Builds a model: copies the table and gives every mode without its own zeta the uniform c->zeta.
- * Checks the contact parameters (kn, kt > 0, epsN0 >= 0, zeta >= 0, mu finite). */
+ * Checks the contact parameters against their domains (params.h: kn, kt > 0 or inf, epsN0 >= 0,
+ * zeta >= 0, mu finite) and the number of modes (1 to FIV_MODES_MAX). */
 int fiv_model_init(fiv_model_t *m, const fiv_table_t *t, const fiv_contact_t *c, fiv_err_t *err);
 void fiv_model_clear(fiv_model_t *m);
 

@@ -33,11 +33,16 @@ typedef struct {
     int table_rounding;
     long table_samples;  /* default = trials */
     long digits;         /* digits each perturbed solve is certified to, default 20 */
-    int threads;         /* 0: OpenMP's default */
-    int quiet;           /* no progress line on stderr (a caller with its own, e.g. fiv sweep) */
+    int threads;         /* threads for the trials (this call only); 0: OpenMP's default */
+    /* Called after each perturbed solve (done of total), from one thread at a time; NULL: none. */
+    void (*progress)(void *ctx, long done, long total);
+    void *progress_ctx;
 } fiv_perturb_opts_t;
 
 void fiv_perturb_opts_default(fiv_perturb_opts_t *o);
+/* The paper's physical range when none is given: |mu| from 0.4 to 0.6 around 0.5, i.e. mu over +-20 % of
+ * m's value (o->nvary 1). */
+void fiv_perturb_vary_default(fiv_perturb_opts_t *o, const fiv_model_t *m);
 
 enum { FIV_CLOUD_NUMERICAL = 0, FIV_CLOUD_PHYSICAL = 1, FIV_CLOUD_TABLE = 2, FIV_CLOUDS = 3 };
 
@@ -71,6 +76,24 @@ void fiv_perturb_clear(fiv_perturb_t *r);
  * central difference of the modal form at 256 bits (an estimate, not a bound). */
 double complex fiv_root_dz_dtheta(const fiv_model_t *m, fiv_func_t f, const char *name, double theta0,
                                   double complex z);
+/* What a root's two clouds say, numerical spread N (coefficient noise) against physical spread P
+ * (parameter variation):
+ *   resolved              N < FIV_PERTURB_RESOLVED P: the noise cloud is a small part of the physical one;
+ *   marginal              N < P: the noise is visible against the physics;
+ *   numerically-limited   N >= P, or no physical spread: double precision cannot tell numerics from physics;
+ *   no-physical-cloud     no parameter was varied. */
+#define FIV_PERTURB_RESOLVED 0.1
+typedef enum {
+    FIV_VERDICT_RESOLVED = 0,
+    FIV_VERDICT_MARGINAL = 1,
+    FIV_VERDICT_LIMITED = 2,
+    FIV_VERDICT_NO_PHYSICAL = 3
+} fiv_perturb_verdict_t;
+fiv_perturb_verdict_t fiv_perturb_verdict(const fiv_perturb_t *r, long i);
+const char *fiv_perturb_verdict_name(fiv_perturb_verdict_t v); /* "resolved", ... as above */
+/* Every member of cloud k (FIV_CLOUD_*) keeps root i's proven stability: each member's disc classified as
+ * the nominal root's, which is not marginal (stability.h). */
+int fiv_perturb_stability_kept(const fiv_perturb_t *r, int k, long i);
 
 #ifdef __cplusplus
 }

@@ -110,6 +110,7 @@ int fiv_compare_in_band(const fiv_compare_t *c, double complex z);
  *           nearest_growth,nearest_radius,distance,rel_distance,same_stability,stability,
  *           nearest_stability,freq_radius,nearest_freq_radius
  *           (model "local": a local root in the band and its nearest global root; "global" the reverse;
+ *           each model's rows by frequency, then growth;
  *           each root's disc as printed holds it, fiv/decimal.h; distance between the double centres;
  *           stability from the printed discs, same_stability yes, no or unknown (a marginal disc));
  *           returns FIV_OK, or FIV_ENOMEM with the output incomplete

@@ -35,6 +35,11 @@ int fiv_rootset_solve(fiv_rootset_t *rs, const fiv_model_t *m, fiv_func_t f, lon
 /* The same from a coefficient source. */
 int fiv_rootset_solve_source(fiv_rootset_t *rs, const fiv_coef_source_t *src, long digits,
                              const double complex *start, long start_n, fiv_err_t *err);
+/* The same on an evaluator, with the engine's options o (digits, digits_each ...; o's own start is
+ * replaced by start when start_n is ev's degree, else the solve starts afresh), the roots on the
+ * imaginary axis proven there when axis (the polynomial known axis-symmetric: stability.h). */
+int fiv_rootset_solve_eval(fiv_rootset_t *rs, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
+                           const double complex *start, long start_n, int axis, fiv_err_t *err);
 void fiv_rootset_clear(fiv_rootset_t *rs);
 /* A certified disc D(z, r) as a double centre *zd and the radius returned (rounded up), which covers
  * r and the rounding of z to *zd; +inf when r is not finite. */
