@@ -104,9 +104,9 @@ if(FIV_MPI) # only src/cli/sweep_ranks.c speaks MPI; the library never does
 endif()
 # The program links GMP, MPFR and MPC statically when their archives are there (Debian's -dev packages
 # ship them): the shared MPFR reaches its thread-local state through __tls_get_addr on every operation,
-# 9% of a solve's time; static, it is a plain TLS access (fiv double on E1: 12-17% faster). Placed
-# before fivlib's own -lmpc -lmpfr -lgmp, the archives resolve every reference. The library and the
-# tests keep the shared ones.
+# the static one by a plain TLS access (bench/ measures what that is worth). Placed before fivlib's own
+# -lmpc -lmpfr -lgmp, the archives resolve every reference. The library and the tests keep the shared
+# ones.
 if(FIV_STATIC_MP)
   find_library(GMP_STATIC libgmp.a)
   find_library(MPFR_STATIC libmpfr.a)
@@ -114,6 +114,27 @@ if(FIV_STATIC_MP)
   if(GMP_STATIC AND MPFR_STATIC AND MPC_STATIC)
     target_link_libraries(fiv PRIVATE ${MPC_STATIC} ${MPFR_STATIC} ${GMP_STATIC})
   endif()
+endif()
+
+find_package(Threads REQUIRED)
+target_link_libraries(fiv PRIVATE Threads::Threads) # the progress clock (src/cli/progress.c)
+
+# The man page fiv(1), made by help2man from the program's own --help-all (so from the option tables that
+# parse the options), into doc/fiv.1 of the build; the install hook (cmake/install.cmake) installs it.
+find_program(FIV_HELP2MAN help2man)
+if(FIV_HELP2MAN)
+  add_custom_command(
+    OUTPUT ${PROJECT_BINARY_DIR}/doc/fiv.1
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/doc
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 ${FIV_HELP2MAN} --no-info
+            --help-option=--help-all --version-option=--version
+            "--name=certified roots of the characteristic polynomials of friction-coupled systems"
+            --output=${PROJECT_BINARY_DIR}/doc/fiv.1 $<TARGET_FILE:fiv>
+    DEPENDS fiv
+    COMMENT "Writing the man page fiv(1) with help2man")
+  add_custom_target(fiv_man ALL DEPENDS ${PROJECT_BINARY_DIR}/doc/fiv.1)
+else()
+  message(STATUS "help2man not found: no man page fiv(1) (apt-get install help2man)")
 endif()
 
 if(FIV_INSTALL)

@@ -113,7 +113,7 @@ report ascending_is_reciprocal "$P"
 certified descending_certify 8 $N --poly "$D/p8_numpy_order.txt" --descending --roots "$D/p8_python_repr.txt"
 refused descending_pol "p8.pol:1: an MPSolve .pol file" $N roots --poly "$D/p8.pol" --descending
 refused descending_no_poly "--descending" $N roots --modes pin2 --descending
-refused descending_twice "--descending given twice" $N roots --poly "$D/p8.coef" --descending --descending
+refused descending_twice "--descending: given twice" $N roots --poly "$D/p8.coef" --descending --descending
 
 # ---- byte order marks ---------------------------------------------------------------------------
 bom "$D/p8.coef" bom.coef

@@ -229,14 +229,17 @@ static void sweep_parsing(fiv_test_t *t)
     }
 }
 
-/* The command: CSV header and the checks reported. */
+/* The command: one CSV on standard output (its header the first line, no comment lines), the checks
+ * reported on standard error, all passed. */
 static void command_line(fiv_test_t *t)
 {
     char cmd[512], *out = NULL, *er = NULL;
     snprintf(cmd, sizeof cmd, "%s locus --modes pin2,pin3,disc5 --mu -0.5 --sweep kn=1e4:1e8:9", FIV_BINARY);
     int rc = fiv_test_run(cmd, &out, &er);
-    FIV_CHECK(t, rc == 0 && out && strstr(out, "\nkn,root,re,im,radius,status,freq_hz,growth,stability,freq_radius\n") &&
-                     strstr(out, "# check: kn -> 0") && strstr(out, "# check: kn -> inf") && !strstr(out, "FAIL"),
+    const char *header = "kn,root,re,im,radius,status,freq_hz,growth,stability,freq_radius\n";
+    FIV_CHECK(t, rc == 0 && out && !strncmp(out, header, strlen(header)) &&
+                     !strchr(out, '#') && er && strstr(er, "fiv locus: check: kn -> 0") &&
+                     strstr(er, "fiv locus: check: kn -> inf") && !strstr(er, "FAIL"),
               "fiv locus: exit %d: %s", rc, er ? er : "");
     free(out), free(er);
 }

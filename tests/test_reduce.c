@@ -180,15 +180,28 @@ static void paper_selections(fiv_test_t *t)
     }
 }
 
-/* The command line: the selected line, and bad arguments (exit 2, one line on stderr, nothing on stdout). */
+/* The command line: one CSV on standard output, the modes, with exactly the paper's selection marked
+ * selected; the selection as --modes spells it on standard error; and bad arguments (exit 2, one line
+ * on stderr, nothing on stdout). */
 static void command_line(fiv_test_t *t)
 {
     char cmd[1024], *out = NULL, *err = NULL;
     snprintf(cmd, sizeof cmd, "%s reduce --mu -0.5 --freq 3000", FIV_BINARY);
     int rc = fiv_test_run(cmd, &out, &err);
-    FIV_CHECK(t, rc == 0 && out && strstr(out, "\nselected: pin2,pin3,disc4,disc5\n") &&
-                     strstr(out, "\nmodel,re,im,freq_hz,growth,radius,status"),
-              "fiv reduce: exit %d, stderr %s", rc, err ? err : "");
+    char selected[256] = "";
+    long rows = 0;
+    const char *header = "mode,mode_freq_hz,selected,times_in_top,max_significance,significance_at_freq\n";
+    int one_csv = out && !strncmp(out, header, strlen(header));
+    for (const char *line = out ? strchr(out, '\n') : NULL; line && line[1]; line = strchr(line + 1, '\n')) {
+        char name[32], sel[8];
+        rows++;
+        if (sscanf(line + 1, "%31[^,],%*[^,],%7[^,]", name, sel) != 2) one_csv = 0;
+        else if (!strcmp(sel, "yes")) snprintf(selected + strlen(selected), sizeof selected - strlen(selected), "%s%s",
+                                               *selected ? "," : "", name);
+    }
+    FIV_CHECK(t, rc == 0 && one_csv && rows == 16 && !strcmp(selected, "pin2,disc4,pin3,disc5") && err &&
+                     strstr(err, "selected: pin2,pin3,disc4,disc5 "),
+              "fiv reduce: exit %d, selected '%s' in %ld rows, stderr %s", rc, selected, rows, err ? err : "");
     free(out), free(err);
     static const char *const bad[] = {
         "reduce --freq -3000", "reduce --freq abc", "reduce", "reduce --freq 3000 --scan 0:15000",

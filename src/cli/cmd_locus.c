@@ -2,12 +2,14 @@
  * paper's limits checked (section 3, Figs. 3-5). */
 #include <errno.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
 #include "cli_files.h"
 #include "fiv/locus.h"
+#include "fiv/params.h"
 
 typedef struct {
     const fiv_locus_t *l;
@@ -35,120 +37,128 @@ static int write_dir(cli_outdir_t *d, const locus_ctx_t *x)
     return cli_gnuplot(d, "locus.gp", "fiv locus");
 }
 
-static const char *unit(const char *name)
-{
-    return !strcmp(name, "mu") ? "" : !strcmp(name, "epsN0") ? " N s/m" : " N/m";
-}
-
-int cmd_locus(int argc, char **argv)
-{
+typedef struct {
     cli_model_opts_t mo;
-    cli_model_opts_default(&mo);
+    const char *sweep, *out_dir;
+    long digits, max_splits;
+    double plot_fmax;
+    int no_checks;
+} locus_args_t;
+
+static void defaults(void *p)
+{
+    locus_args_t *a = p;
+    memset(a, 0, sizeof *a);
+    cli_model_opts_default(&a->mo);
     fiv_locus_opts_t lo;
     fiv_locus_opts_default(&lo);
+    a->digits = lo.digits;
+    a->max_splits = lo.max_splits;
+}
+
+#define A(field) offsetof(locus_args_t, field)
+static const cli_opt_t opts[] = {
+    {.name = "sweep", .metavar = "NAME=LO:HI[:N]", .kind = CLI_TEXT, .offset = A(sweep),
+     .domain = "required; NAME kn, kt, epsN0 (log-spaced), mu, zeta or f.MODE (evenly); N 2..100000",
+     .help = "the parameter swept and its range, N values with both ends (default 10 a decade + 1, or 21)"},
+    {.name = "digits", .metavar = "N", .kind = CLI_INT, .offset = A(digits), .lo = 1, .hi = 1000, .def = "16",
+     .help = "digits each root is certified to"},
+    {.name = "max-splits", .metavar = "K", .kind = CLI_INT, .offset = A(max_splits), .lo = 0, .hi = 30, .def = "10",
+     .help = "times a step may be halved so that every root keeps its identity (2^K substeps at most)"},
+    {.name = "no-checks", .kind = CLI_FLAG, .offset = A(no_checks),
+     .help = "skip the limit checks of the paper's section 3 (kn -> 0, kn -> inf, kt -> inf, epsN0 -> 0 and inf)"},
+    {.name = "plot-fmax", .metavar = "HZ", .kind = CLI_REAL, .offset = A(plot_fmax), .range = CLI_POSITIVE,
+     .def = "1.1 times the highest mode", .help = "the chart's highest frequency"},
+    {.name = "out", .metavar = "DIR", .kind = CLI_TEXT, .offset = A(out_dir), .domain = "a folder fiv may write",
+     .help = "also write locus.csv, locus_paths.csv, locus_points.csv, locus_checks.csv and the chart locus.png, .svg "
+             "(gnuplot)"},
+    {0}};
+
+static const char *unit(const char *name)
+{
+    const fiv_param_t *p = fiv_param_find(name);
+    return p ? p->unit : "";
+}
+
+static int run(void *p)
+{
+    locus_args_t *a = p;
+    fiv_locus_opts_t lo;
+    fiv_locus_opts_default(&lo);
+    lo.checks = !a->no_checks;
+    lo.digits = a->digits;
+    lo.max_splits = (int)a->max_splits;
     fiv_sweep_t sw;
-    int have_sweep = 0;
-    double fmax_plot = NAN;
-    const char *out_dir = NULL;
+    double fmax_plot = a->plot_fmax;
     fiv_err_t err;
     fiv_model_t m;
-    for (int i = 1; i < argc; i++) {
-        int r = cli_model_opt(&mo, argc, argv, &i, &err);
-        if (r < 0) goto bad;
-        if (r > 0) continue;
-        const char *opt = argv[i], *v;
-        long x;
-        if (!strcmp(opt, "--no-checks")) {
-            lo.checks = 0;
-            continue;
-        }
-        if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
-        if (!strcmp(opt, "--sweep")) { /* given twice: refused before this (main.c) */
-            if (fiv_sweep_parse(&sw, v, &err)) goto bad;
-            have_sweep = 1;
-        } else if (!strcmp(opt, "--digits")) {
-            if (cli_parse_long(&x, opt, v, 1, 1000, &err)) goto bad;
-            lo.digits = x;
-        } else if (!strcmp(opt, "--max-splits")) {
-            if (cli_parse_long(&x, opt, v, 0, 30, &err)) goto bad;
-            lo.max_splits = (int)x;
-        } else if (!strcmp(opt, "--plot-fmax")) {
-            fiv_num_t n;
-            fiv_err_t e;
-            if (fiv_num_parse(&n, v, &e) || !(n.d > 0)) {
-                fiv_err_set(&err, FIV_EINPUT, "--plot-fmax: '%s' is not a frequency > 0 (Hz)", v);
-                goto bad;
-            }
-            fmax_plot = n.d;
-        } else if (!strcmp(opt, "--out")) out_dir = v;
-        else {
-            fiv_err_set(&err, FIV_EINPUT, "unknown option '%s'", opt);
-            goto bad;
-        }
-    }
-    if (!have_sweep) {
-        fiv_err_set(&err, FIV_EINPUT, "--sweep NAME=LO:HI[:N] is required (NAME kn, kt, epsN0 or mu)");
+    if (!a->sweep) {
+        fiv_err_set(&err, FIV_EINPUT, "--sweep NAME=LO:HI[:N] is required (NAME kn, kt, epsN0, mu, zeta or f.MODE)");
         goto bad;
     }
+    if (fiv_sweep_parse(&sw, a->sweep, &err)) goto bad;
+    const char *name = sw.name;
+    const fiv_param_t *param = fiv_param_find(name);
     /* kt follows kn (CLI.md: kt defaults to kn) unless --kt fixes it */
-    lo.tie_kt = !mo.kt_given;
+    const fiv_param_t *follower = fiv_param_follower(name);
+    lo.tie_kt = follower && !(a->mo.given & (1u << (follower - fiv_param_table)));
     cli_outdir_t od; /* taken first: a second run into the folder is refused before it computes */
-    if (out_dir && cli_outdir_begin(&od, out_dir, &err)) goto bad;
-    if (cli_model_build(&m, &mo, &err)) goto bad;
+    if (a->out_dir && cli_outdir_begin(&od, a->out_dir, &err)) goto bad;
+    if (cli_model_build(&m, &a->mo, &err)) goto bad;
     if (!(fmax_plot > 0)) {
         fmax_plot = 0;
         for (size_t j = 0; j < m.table.n; j++) fmax_plot = fmax(fmax_plot, m.table.modes[j].f_hz.d);
         fmax_plot *= 1.1;
     }
-    const char *name = sw.name;
-    int depends = !((mo.f == FIV_FUNC_D && (!strcmp(name, "kt") || !strcmp(name, "epsN0"))) ||
-                    (mo.f == FIV_FUNC_E2 && (!strcmp(name, "mu") || (!strcmp(name, "kn") && !lo.tie_kt))));
-    if (!depends)
+    if (!fiv_param_affects(param, a->mo.f, lo.tie_kt))
         fprintf(stderr, "fiv locus: note: %s does not depend on %s: every value gives the same roots\n",
-                fiv_func_name(mo.f), name);
+                fiv_func_name(a->mo.f), name);
+    cli_progress_t pg;
+    cli_progress_counted(&pg, "fiv locus", "values", sw.steps);
+    lo.progress = cli_progress_callback;
+    lo.progress_ctx = &pg;
     fiv_locus_t l;
-    if (fiv_locus_run(&l, &m, mo.f, &sw, &lo, &err)) {
+    int rc = fiv_locus_run(&l, &m, a->mo.f, &sw, &lo, &err);
+    cli_progress_stop(&pg);
+    if (rc) {
         fiv_model_clear(&m);
         goto bad;
     }
     long failed = 0;
     for (long c = 0; c < l.nchecks; c++) failed += !l.checks[c].pass;
     char tie[160] = "";
-    if (!strcmp(name, "kn"))
+    if (follower)
         snprintf(tie, sizeof tie, "; %s", l.tie_kt ? "kt = kn at every value (no --kt given)" : "kt fixed by --kt");
     locus_ctx_t ctx = {&l, fmax_plot, ""};
-    snprintf(ctx.title, sizeof ctx.title, "Root loci of %s as %s goes %g to %g%s%s, %s (mu = %s)", fiv_func_name(mo.f),
-             name, sw.lo, sw.hi, unit(name), l.tie_kt ? " (kt = kn)" : "", m.c.mu.d >= 0 ? "clockwise" : "anticlockwise",
-             m.c.mu.text);
-    int charts = out_dir ? write_dir(&od, &ctx) : 0;
+    snprintf(ctx.title, sizeof ctx.title, "Root loci of %s as %s goes %g to %g%s%s%s, %s (mu = %s)",
+             fiv_func_name(a->mo.f), name, sw.lo, sw.hi, *unit(name) ? " " : "", unit(name), l.tie_kt ? " (kt = kn)" : "",
+             m.c.mu.d >= 0 ? "clockwise" : "anticlockwise", m.c.mu.text);
+    int charts = a->out_dir ? write_dir(&od, &ctx) : 0;
     cli_out_t out;
     cli_out_open(&out);
-    fprintf(out.f, "# fiv locus: %s = %.10g..%.10g%s, %ld %s values%s\n", name, sw.lo, sw.hi, unit(name), sw.steps,
-            sw.log ? "log-spaced" : "evenly spaced", tie);
-    cli_model_describe(out.f, "# ", &m, &mo);
-    fprintf(out.f, "# continuation: each value started from the previous roots; %ld certified solves (%ld extra "
-                   "substeps), %ld steps still ambiguous; %ld of %ld roots uncertified (%ld digits asked)\n",
-            l.solves, l.solves - l.steps, l.ambiguous, l.uncertified, l.steps * l.n, lo.digits);
-    char line[1024];
-    for (long c = 0; c < l.nchecks; c++) {
-        fiv_locus_check_describe(line, sizeof line, &l.checks[c]);
-        fprintf(out.f, "# check: %s\n", line);
-    }
     if (fiv_locus_write_csv(out.f, &l)) out.error = ENOMEM;
-    if (cli_finish(&out, out_dir ? &od : NULL, &err)) {
+    if (cli_finish(&out, a->out_dir ? &od : NULL, &err)) {
         fiv_locus_clear(&l);
         fiv_model_clear(&m);
         goto bad;
     }
-    for (long c = 0; c < l.nchecks; c++) { /* after the output: a failure to write it is one line */
+    /* after the output: a failure to write it is one line */
+    fprintf(stderr, "fiv locus: %s = %.10g..%.10g%s%s, %ld %s values%s\n", name, sw.lo, sw.hi, *unit(name) ? " " : "",
+            unit(name), sw.steps, sw.log ? "log-spaced" : "evenly spaced", tie);
+    cli_model_describe(stderr, "fiv locus: ", &m, &a->mo);
+    char line[1024];
+    for (long c = 0; c < l.nchecks; c++) {
         fiv_locus_check_describe(line, sizeof line, &l.checks[c]);
         fprintf(stderr, "fiv locus: check: %s\n", line);
     }
     fprintf(stderr,
-            "fiv locus: %ld values x %ld roots of p_%s, %ld solves, %ld ambiguous steps, %ld uncertified, "
-            "%ld of %ld checks failed%s%s; %.2f s\n",
-            l.steps, l.n, fiv_func_name(mo.f), l.solves, l.ambiguous, l.uncertified, failed, l.nchecks,
-            out_dir ? (charts ? "; chart in " : "; data in ") : "", out_dir ? out_dir : "", l.seconds);
+            "fiv locus: %ld values x %ld %s of p_%s, %ld certified %s from the previous value's roots (%ld extra "
+            "%s), %ld ambiguous %s, %ld of %ld roots uncertified (%ld digits asked), %ld of %ld %s failed%s%s; %.2f s\n",
+            l.steps, l.n, cli_plural(l.n, "root", "roots"), fiv_func_name(a->mo.f), l.solves,
+            cli_plural(l.solves, "solve", "solves"), l.solves - l.steps, cli_plural(l.solves - l.steps, "substep", "substeps"),
+            l.ambiguous, cli_plural(l.ambiguous, "step", "steps"), l.uncertified, l.steps * l.n, lo.digits, failed, l.nchecks,
+            cli_plural(l.nchecks, "check", "checks"), a->out_dir ? (charts ? "; chart in " : "; data in ") : "",
+            a->out_dir ? a->out_dir : "", l.seconds);
     /* ambiguous steps (branch points) are reported, not failures: the roots themselves are certified */
     int status = l.uncertified || failed ? EXIT_UNCERTIFIED : EXIT_CERTIFIED;
     fiv_locus_clear(&l);
@@ -158,3 +168,19 @@ bad:
     fprintf(stderr, "fiv locus: %s\n", err.msg);
     return EXIT_BAD_INPUT;
 }
+
+const cli_command_t cli_cmd_locus = {
+    .name = "locus",
+    .summary = "root loci as --sweep NAME=LO:HI[:N] varies a parameter, every step certified, with the paper's limit "
+               "checks",
+    .usage = "[model options] --sweep NAME=LO:HI[:N] [options]",
+    .about = "Root loci by continuation as one parameter sweeps a range, every step certified (a step is halved where a "
+             "root would lose its identity), with the limits of the paper's section 3 checked. CSV on standard output: "
+             "NAME,root,re,im,radius,status,freq_hz,growth,stability,freq_radius, rows by value, then frequency and "
+             "growth (root: the continued root's index); the sweep, the model and the checks on standard error.",
+    .opts = opts,
+    .model = 1,
+    .args_size = sizeof(locus_args_t),
+    .defaults = defaults,
+    .run = run,
+};

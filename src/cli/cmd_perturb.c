@@ -10,54 +10,70 @@
 #include "fiv/decimal.h"
 #include "fiv/perturb.h"
 
-static const char *verdict(double num, double phys, int have_phys)
+/* The nominal roots in the order of their printed rows: by frequency, then growth (the rows of the
+ * lower member of each proven conjugate pair left out when positive). */
+typedef struct {
+    double freq, growth;
+    long i;
+} order_t;
+
+static int by_freq(const void *a, const void *b)
 {
-    if (!have_phys) return "no-physical-cloud";
-    if (!(phys > 0)) return "numerically-limited";
-    double r = num / phys;
-    return r < 0.1 ? "resolved" : r < 1 ? "marginal" : "numerically-limited";
+    const order_t *x = a, *y = b;
+    if (x->freq != y->freq) return x->freq < y->freq ? -1 : 1;
+    if (x->growth != y->growth) return x->growth < y->growth ? -1 : 1;
+    return (x->i > y->i) - (x->i < y->i);
 }
 
-/* Does every member of cloud k keep root i's proven stability (each member's disc classified as the
- * nominal root's, which is not marginal; fiv/stability.h)? */
-static int stability_kept(const fiv_perturb_t *r, int k, long i)
+/* The rows to print, in order; NULL when out of memory. *count: how many. */
+static order_t *row_order(const fiv_perturb_t *r, int positive, long *count)
 {
-    fiv_stability_t s0 = fiv_stability_d(creal(r->nominal[i]), r->nominal_radius[i]);
-    if (s0 == FIV_MARGINAL) return 0;
-    for (long t = 0; t < r->members[k]; t++) {
-        long q = t * r->n + i;
-        if (fiv_stability_d(creal(r->cloud[k][q]), r->cloud_radius[k][q]) != s0) return 0;
+    order_t *o = malloc(sizeof *o * (size_t)(r->n + 1));
+    if (!o) return NULL;
+    long k = 0;
+    for (long i = 0; i < r->n; i++) {
+        double complex z = r->nominal[i];
+        if (positive && cimag(z) < 0 && fabs(cimag(z)) > r->nominal_radius[i]) continue; /* its conjugate is a row */
+        o[k++] = (order_t){cimag(z) / FIV_TWO_PI, creal(z), i};
     }
-    return 1;
+    qsort(o, (size_t)k, sizeof *o, by_freq);
+    *count = k;
+    return o;
 }
 
-/* The per-root table; the nominal root's disc printed as certified (fiv/decimal.h). */
-static int write_table(FILE *out, const fiv_perturb_t *r, int have_phys)
+/* The per-root table, rows by frequency then growth; the nominal root's disc printed as certified
+ * (fiv/decimal.h). */
+static int write_table(FILE *out, const fiv_perturb_t *r, int positive)
 {
+    long rows;
+    order_t *ord = row_order(r, positive, &rows);
+    if (!ord) return FIV_ENOMEM;
     fputs("freq_hz,growth,numerical_spread,physical_spread,table_spread,ratio,verdict,stable_certain,"
           "stable_numerical,stable_physical,stable_table,kappa,pred_numerical,pred_physical,ambiguous,"
           "digits_modal_double,digits_monomial_double,kappa_modal,re,im,radius,stability,freq_radius\n",
           out);
-    for (long i = 0; i < r->n; i++) {
+    int rc = FIV_OK;
+    for (long q = 0; q < rows && !rc; q++) {
+        long i = ord[q].i;
         double num = r->spread[FIV_CLOUD_NUMERICAL][i], phys = r->spread[FIV_CLOUD_PHYSICAL][i];
-        int sn = stability_kept(r, FIV_CLOUD_NUMERICAL, i), sp = stability_kept(r, FIV_CLOUD_PHYSICAL, i),
-            st = stability_kept(r, FIV_CLOUD_TABLE, i);
+        int sn = fiv_perturb_stability_kept(r, FIV_CLOUD_NUMERICAL, i), sp = fiv_perturb_stability_kept(r, FIV_CLOUD_PHYSICAL, i),
+            st = fiv_perturb_stability_kept(r, FIV_CLOUD_TABLE, i);
         fiv_decimal_disc_t d;
         fiv_root_status_t printed;
-        int rc = fiv_decimal_row_d(&d, &printed, r->nominal[i], r->nominal_radius[i], FIV_ROOT_OK, r->digits);
+        rc = fiv_decimal_row_d(&d, &printed, r->nominal[i], r->nominal_radius[i], FIV_ROOT_OK, r->digits);
         if (!rc)
             fprintf(out, "%s,%s,%.3e,%.3e,%.3e,%.3e,%s,%s,%s,%s,%s,%.3e,%.3e,%.3e,%s,%.1f,%.1f,%.3e,%s,%s,%s,%s,%s\n",
                     d.freq, d.re, num, phys, r->spread[FIV_CLOUD_TABLE][i], phys > 0 ? num / phys : INFINITY,
-                    verdict(num, phys, have_phys), sn && sp && st ? "yes" : "no", sn ? "yes" : "no",
+                    fiv_perturb_verdict_name(fiv_perturb_verdict(r, i)), sn && sp && st ? "yes" : "no", sn ? "yes" : "no",
                     r->members[FIV_CLOUD_PHYSICAL] ? (sp ? "yes" : "no") : "n/a",
                     r->members[FIV_CLOUD_TABLE] ? (st ? "yes" : "no") : "n/a", r->kappa[i], r->pred_numerical[i],
                     r->pred_physical[i], r->ambiguous[i] ? "yes" : "no", r->digits_modal_double[i],
                     r->digits_monomial_double[i], r->kappa_modal[i], d.re, d.im, d.radius,
                     fiv_stability_name(d.stability), d.freq_radius);
         fiv_decimal_disc_clear(&d);
-        if (rc) return rc;
     }
-    return FIV_OK;
+    free(ord);
+    return rc;
 }
 
 static void write_clouds(FILE *out, const fiv_perturb_t *r)
@@ -103,7 +119,7 @@ static void write_plot_script(FILE *g, const fiv_perturb_t *r, const char *dir)
     int zooms = 0;
     for (long i = 0; i < r->n && zooms < 8; i++) {
         double num = r->spread[FIV_CLOUD_NUMERICAL][i], phys = r->spread[FIV_CLOUD_PHYSICAL][i];
-        if (cimag(r->nominal[i]) <= 0 || !(num >= 0.1 * phys) || !(num > 0)) continue;
+        if (cimag(r->nominal[i]) <= 0 || fiv_perturb_verdict(r, i) == FIV_VERDICT_RESOLVED || !(num > 0)) continue;
         double w = fmax(num, phys) * 1.3, fx = cimag(r->nominal[i]) / FIV_TWO_PI, gy = creal(r->nominal[i]);
         fprintf(g, "set terminal pngcairo size 800,600\nset output '%s/zoom_%ld.png'\n", dir, i);
         fprintf(g, "set title 'Root %ld near %.1f Hz: numerical spread %.2e, physical %.2e (1/s)'\n", i, fx, num, phys);
@@ -115,130 +131,150 @@ static void write_plot_script(FILE *g, const fiv_perturb_t *r, const char *dir)
 
 typedef struct {
     const fiv_perturb_t *r;
-    int have_phys;
+    int positive;
 } table_ctx_t;
 
 static int w_table(FILE *f, const void *p)
 {
     const table_ctx_t *x = p;
-    return write_table(f, x->r, x->have_phys);
+    return write_table(f, x->r, x->positive);
 }
 static int w_clouds(FILE *f, const void *p) { return write_clouds(f, ((const table_ctx_t *)p)->r), 0; }
 static int w_script(FILE *f, const void *p) { return write_plot_script(f, ((const table_ctx_t *)p)->r, "."), 0; }
 
 /* roots.csv, clouds.csv and clouds.gp (its paths relative to the folder), and the charts. */
-static void write_out_dir(cli_outdir_t *d, const fiv_perturb_t *r, int have_phys)
+static void write_out_dir(cli_outdir_t *d, const fiv_perturb_t *r, int positive)
 {
-    table_ctx_t x = {r, have_phys};
+    table_ctx_t x = {r, positive};
     cli_outdir_write(d, "roots.csv", w_table, &x);
     cli_outdir_write(d, "clouds.csv", w_clouds, &x);
     cli_outdir_write(d, "clouds.gp", w_script, &x);
     cli_gnuplot(d, "clouds.gp", "fiv perturb");
 }
 
-int cmd_perturb(int argc, char **argv)
-{
+typedef struct {
     cli_model_opts_t mo;
-    cli_model_opts_default(&mo);
     fiv_perturb_opts_t po;
-    fiv_perturb_opts_default(&po);
+    const char *out_dir;
+    int no_physical, positive;
+    long trials, samples, seed, threads, digits;
+} perturb_args_t;
+
+static void defaults(void *p)
+{
+    perturb_args_t *a = p;
+    memset(a, 0, sizeof *a);
+    cli_model_opts_default(&a->mo);
+    fiv_perturb_opts_default(&a->po);
+    a->trials = a->po.trials, a->samples = a->po.samples, a->seed = (long)a->po.seed, a->digits = a->po.digits;
+}
+
+static int parse_vary(void *field, const char *v, fiv_err_t *err)
+{
+    fiv_perturb_opts_t *po = field;
+    if (po->nvary >= (long)(sizeof po->vary / sizeof *po->vary))
+        return fiv_err_set(err, FIV_EINPUT, "--vary: at most %zu parameters", sizeof po->vary / sizeof *po->vary);
+    if (fiv_vary_parse(&po->vary[po->nvary], v, err)) return FIV_EINPUT;
+    po->nvary++;
+    return FIV_OK;
+}
+
+static int parse_noise(void *field, const char *v, fiv_err_t *err)
+{
+    fiv_num_t n;
+    if (fiv_num_parse(&n, v, err) || !(n.d >= 0 && n.d < 1))
+        return fiv_err_set(err, FIV_EINPUT, "--noise: '%.40s' is not a relative size in [0, 1)", v);
+    *(double *)field = n.d;
+    return FIV_OK;
+}
+
+#define A(field) offsetof(perturb_args_t, field)
+static const cli_opt_t opts[] = {
+    {.name = "noise", .metavar = "REL", .kind = CLI_CUSTOM, .offset = A(po.noise), .parse = parse_noise,
+     .def = "2^-53", .domain = "in [0, 1)",
+     .help = "each coefficient of the exact p multiplied by (1 + delta), |delta| <= REL, in the noise trials"},
+    {.name = "trials", .metavar = "N", .kind = CLI_INT, .offset = A(trials), .lo = 0, .hi = 1000000, .def = "100",
+     .help = "noise trials"},
+    {.name = "gaussian", .kind = CLI_FLAG, .offset = A(po.gaussian), .help = "delta ~ N(0, REL) instead of uniform"},
+    {.name = "seed", .metavar = "S", .kind = CLI_INT, .offset = A(seed), .lo = 0, .hi = 2147483647L, .def = "1",
+     .help = "the random generator's seed (the clouds do not depend on the threads)"},
+    {.name = "vary", .metavar = "NAME=LO:HI", .kind = CLI_CUSTOM, .offset = A(po), .parse = parse_vary, .repeat = 1,
+     .def = "mu over +-20 %", .domain = "NAME mu, kn, kt, epsN0, zeta or f.MODE (a factor on that mode's frequency)",
+     .help = "a parameter varied over LO..HI, the physical cloud"},
+    {.name = "samples", .metavar = "N", .kind = CLI_INT, .offset = A(samples), .lo = 1, .hi = 100000, .def = "21",
+     .help = "values of each varied parameter"},
+    {.name = "random", .kind = CLI_FLAG, .offset = A(po.random_samples),
+     .help = "the values drawn at random in the range instead of a grid"},
+    {.name = "table-rounding", .kind = CLI_FLAG, .offset = A(po.table_rounding),
+     .help = "a third cloud: a11, a12, a22 and f of every mode moved within half a unit of its last printed digit"},
+    {.name = "no-physical", .kind = CLI_FLAG, .offset = A(no_physical), .help = "no physical cloud (no --vary default)"},
+    {.name = "digits", .metavar = "N", .kind = CLI_INT, .offset = A(digits), .lo = 1, .hi = 1000, .def = "20",
+     .help = "digits each perturbed solve is certified to"},
+    {.name = "threads", .metavar = "T", .kind = CLI_INT, .offset = A(threads), .lo = 1, .hi = 256,
+     .def = "OpenMP's default", .help = "threads for the perturbed solves"},
+    {.name = "positive", .kind = CLI_FLAG, .offset = A(positive),
+     .help = "one root of each conjugate pair: the rows of the lower half-plane roots whose conjugate is proven a root "
+             "of its own are left out"},
+    {.name = "out", .metavar = "DIR", .kind = CLI_TEXT, .offset = A(out_dir), .domain = "a folder fiv may write",
+     .help = "also write roots.csv, the raw clouds clouds.csv and their chart clouds.png, .svg (gnuplot)"},
+    {0}};
+
+static int run(void *p)
+{
+    perturb_args_t *a = p;
+    fiv_perturb_opts_t po = a->po;
+    po.trials = a->trials, po.samples = a->samples, po.seed = (unsigned long)a->seed, po.digits = a->digits;
+    po.threads = (int)a->threads;
     fiv_err_t err;
-    const char *out_dir = NULL;
-    int no_physical = 0;
-    for (int i = 1; i < argc; i++) {
-        int r = cli_model_opt(&mo, argc, argv, &i, &err);
-        if (r < 0) goto bad;
-        if (r > 0) continue;
-        const char *v;
-        long x;
-        if (!strcmp(argv[i], "--gaussian")) po.gaussian = 1;
-        else if (!strcmp(argv[i], "--table-rounding")) po.table_rounding = 1;
-        else if (!strcmp(argv[i], "--random")) po.random_samples = 1;
-        else if (!strcmp(argv[i], "--no-physical")) no_physical = 1;
-        else if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
-        else if (!strcmp(argv[i - 1], "--noise")) {
-            fiv_num_t n;
-            if (fiv_num_parse(&n, v, &err) || !(n.d >= 0 && n.d < 1)) {
-                fiv_err_set(&err, FIV_EINPUT, "--noise: '%s' is not a relative size in [0, 1)", v);
-                goto bad;
-            }
-            po.noise = n.d;
-        } else if (!strcmp(argv[i - 1], "--trials")) {
-            if (cli_parse_long(&x, "--trials", v, 0, 1000000, &err)) goto bad;
-            po.trials = x;
-        } else if (!strcmp(argv[i - 1], "--samples")) {
-            if (cli_parse_long(&x, "--samples", v, 1, 100000, &err)) goto bad;
-            po.samples = x;
-        } else if (!strcmp(argv[i - 1], "--seed")) {
-            if (cli_parse_long(&x, "--seed", v, 0, 2147483647L, &err)) goto bad;
-            po.seed = (unsigned long)x;
-        } else if (!strcmp(argv[i - 1], "--threads")) {
-            if (cli_parse_long(&x, "--threads", v, 1, 256, &err)) goto bad;
-            po.threads = (int)x;
-        } else if (!strcmp(argv[i - 1], "--digits")) {
-            if (cli_parse_long(&x, "--digits", v, 1, 1000, &err)) goto bad;
-            po.digits = x;
-        } else if (!strcmp(argv[i - 1], "--vary")) {
-            if (po.nvary >= 8) {
-                fiv_err_set(&err, FIV_EINPUT, "--vary: at most 8 parameters");
-                goto bad;
-            }
-            if (fiv_vary_parse(&po.vary[po.nvary], v, &err)) goto bad;
-            po.nvary++;
-        } else if (!strcmp(argv[i - 1], "--out")) {
-            out_dir = v;
-        } else {
-            fiv_err_set(&err, FIV_EINPUT, "perturb: unknown option '%s'", argv[i - 1]);
-            goto bad;
-        }
-    }
     cli_outdir_t od; /* taken first: a second run into the folder is refused before it computes */
-    if (out_dir && cli_outdir_begin(&od, out_dir, &err)) goto bad;
+    if (a->out_dir && cli_outdir_begin(&od, a->out_dir, &err)) goto bad;
     fiv_model_t m;
-    if (cli_model_build(&m, &mo, &err)) goto bad;
-    if (po.nvary == 0 && !no_physical) { /* the paper's range: |mu| from 0.4 to 0.6 around 0.5 */
-        strcpy(po.vary[0].name, "mu");
-        double a = 0.8 * m.c.mu.d, b = 1.2 * m.c.mu.d;
-        po.vary[0].lo = fmin(a, b);
-        po.vary[0].hi = fmax(a, b);
-        po.nvary = 1;
-    }
+    if (cli_model_build(&m, &a->mo, &err)) goto bad;
+    if (po.nvary == 0 && !a->no_physical) fiv_perturb_vary_default(&po, &m);
     clock_t t0 = clock();
     struct timespec w0, w1;
     clock_gettime(CLOCK_MONOTONIC, &w0);
+    cli_progress_t pg;
+    cli_progress_counted(&pg, "fiv perturb", "solves", 0);
+    po.progress = cli_progress_callback;
+    po.progress_ctx = &pg;
     fiv_perturb_t r;
-    int rc = fiv_perturb_run(&r, &m, mo.f, &po, &err);
+    int rc = fiv_perturb_run(&r, &m, a->mo.f, &po, &err);
+    cli_progress_stop(&pg);
     clock_gettime(CLOCK_MONOTONIC, &w1);
     if (rc) {
         fiv_model_clear(&m);
         goto bad;
     }
-    if (out_dir) write_out_dir(&od, &r, po.nvary > 0);
+    if (a->out_dir) write_out_dir(&od, &r, a->positive);
     cli_out_t out;
     cli_out_open(&out);
-    if (write_table(out.f, &r, po.nvary > 0)) {
+    if (write_table(out.f, &r, a->positive)) {
         cli_out_discard(&out);
         fiv_err_set(&err, FIV_ENOMEM, "out of memory writing %ld roots", r.n);
         fiv_perturb_clear(&r);
         fiv_model_clear(&m);
         goto bad;
     }
-    if (cli_finish(&out, out_dir ? &od : NULL, &err)) {
+    if (cli_finish(&out, a->out_dir ? &od : NULL, &err)) {
         fiv_perturb_clear(&r);
         fiv_model_clear(&m);
         goto bad;
     }
     long limited = 0, cls[3] = {0, 0, 0};
     for (long i = 0; i < r.n; i++) {
-        limited += !strcmp(verdict(r.spread[0][i], r.spread[1][i], po.nvary > 0), "numerically-limited");
+        limited += fiv_perturb_verdict(&r, i) == FIV_VERDICT_LIMITED;
         cls[fiv_stability_d(creal(r.nominal[i]), r.nominal_radius[i])]++;
     }
-    fprintf(stderr, "fiv perturb: %ld roots of p_%s; %ld noise trials (rel %.3g%s), %ld physical samples",
-            r.n, fiv_func_name(mo.f), r.members[0], po.noise, po.gaussian ? ", gaussian" : "", r.members[1]);
+    fprintf(stderr, "fiv perturb: %ld %s of p_%s; %ld noise %s (rel %.3g%s), %ld physical %s", r.n,
+            cli_plural(r.n, "root", "roots"), fiv_func_name(a->mo.f), r.members[0], cli_plural(r.members[0], "trial", "trials"),
+            po.noise, po.gaussian ? ", gaussian" : "", r.members[1], cli_plural(r.members[1], "sample", "samples"));
     for (long k = 0; k < po.nvary; k++) fprintf(stderr, " %s=%g:%g", po.vary[k].name, po.vary[k].lo, po.vary[k].hi);
-    fprintf(stderr, ", %ld table-rounding samples; nominal roots %ld unstable, %ld marginal, %ld stable (from their "
-                    "discs); %ld roots numerically limited in double; %.2f s wall, %.2f s cpu\n",
-            r.members[2], cls[FIV_UNSTABLE], cls[FIV_MARGINAL], cls[FIV_STABLE], limited, (double)(w1.tv_sec - w0.tv_sec) + 1e-9 * (double)(w1.tv_nsec - w0.tv_nsec),
+    fprintf(stderr, ", %ld table-rounding %s; nominal roots %ld unstable, %ld marginal, %ld stable (from their "
+                    "discs); %ld %s numerically limited in double; %.2f s wall, %.2f s cpu\n",
+            r.members[2], cli_plural(r.members[2], "sample", "samples"), cls[FIV_UNSTABLE], cls[FIV_MARGINAL],
+            cls[FIV_STABLE], limited, cli_plural(limited, "root", "roots"),
+            (double)(w1.tv_sec - w0.tv_sec) + 1e-9 * (double)(w1.tv_nsec - w0.tv_nsec),
             (double)(clock() - t0) / CLOCKS_PER_SEC);
     fiv_perturb_clear(&r);
     fiv_model_clear(&m);
@@ -247,3 +283,22 @@ bad:
     fprintf(stderr, "fiv perturb: %s\n", err.msg);
     return EXIT_BAD_INPUT;
 }
+
+const cli_command_t cli_cmd_perturb = {
+    .name = "perturb",
+    .summary = "clouds of every root under coefficient noise, parameter variation and table rounding: numerics or "
+               "physics?",
+    .usage = "[model options] [options]",
+    .about = "Clouds of every root under coefficient noise (default 2^-53, 100 trials), parameter variation (default "
+             "abs(mu) over +-20 %) and table rounding, every perturbed polynomial solved to certified accuracy: the paper's "
+             "Fig. 17. CSV on standard output, one row per root by frequency then growth: freq_hz,growth,"
+             "numerical_spread,physical_spread,table_spread,ratio,verdict,stable_certain,stable_numerical,"
+             "stable_physical,stable_table,kappa,pred_numerical,pred_physical,ambiguous,digits_modal_double,"
+             "digits_monomial_double,kappa_modal,re,im,radius,stability,freq_radius. verdict: resolved (noise spread "
+             "under a tenth of the physical), marginal (under it), numerically-limited (at least it).",
+    .opts = opts,
+    .model = 1,
+    .args_size = sizeof(perturb_args_t),
+    .defaults = defaults,
+    .run = run,
+};

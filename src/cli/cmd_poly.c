@@ -1,34 +1,27 @@
 /* fiv poly: the characteristic polynomial in coef or MPSolve format. */
 #include <limits.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
 #include "fiv/charpoly.h"
+#include "fiv/gsl_roots.h"
 
 /* The power-of-two scaling t = s / 2^M that makes the exponents of the nonzero coefficients
- * q_k = c_k 2^(M k) span the least range (a convex function of M, scanned). */
-static long best_scaling(const fiv_xpoly_t *x)
+ * q_k = c_k 2^(M k) span the least range (gsl_roots.h). -1 when out of memory. */
+static int best_scaling(long *M, const fiv_xpoly_t *x)
 {
-    long best = 0, best_spread = LONG_MAX;
-    for (long M = -4096; M <= 4096; M++) {
-        long hi = LONG_MIN, lo = LONG_MAX;
-        for (long k = 0; k <= x->degree; k++) {
-            if (x->mant[k] == 0) continue;
-            long e = x->exp2[k] + M * k;
-            if (e > hi) hi = e;
-            if (e < lo) lo = e;
-        }
-        if (hi - lo < best_spread || (hi - lo == best_spread && labs(M) < labs(best))) {
-            best_spread = hi - lo;
-            best = M;
-        }
-    }
-    return best;
+    long *e = malloc(sizeof(long) * (size_t)(x->degree + 1));
+    if (!e) return -1;
+    for (long k = 0; k <= x->degree; k++) e[k] = x->mant[k] == 0 ? LONG_MIN : x->exp2[k];
+    *M = fiv_balance_exponent(e, x->degree);
+    free(e);
+    return 0;
 }
 
-static void write_double(FILE *out, const fiv_xpoly_t *x, int mpsolve)
+static int write_double(FILE *out, const fiv_xpoly_t *x, int mpsolve)
 {
     const char *cm = mpsolve ? "!" : "#";
     int fits = 1;
@@ -43,7 +36,7 @@ static void write_double(FILE *out, const fiv_xpoly_t *x, int mpsolve)
                  "(a priori bound %.3e)\n", cm, worst, bound);
     long M = 0, F = 0, under = 0;
     if (!fits) {
-        M = best_scaling(x);
+        if (best_scaling(&M, x)) return FIV_ENOMEM;
         F = LONG_MIN;
         for (long k = 0; k <= x->degree; k++)
             if (x->mant[k] != 0 && x->exp2[k] + M * k > F) F = x->exp2[k] + M * k;
@@ -64,6 +57,7 @@ static void write_double(FILE *out, const fiv_xpoly_t *x, int mpsolve)
         double v = x->mant[k] == 0 ? 0.0 : ldexp(x->mant[k], (int)(x->exp2[k] + M * k - F));
         fprintf(out, "%.17g\n", v);
     }
+    return FIV_OK;
 }
 
 static void write_mp(FILE *out, const fiv_mpoly_t *p, const fiv_charpoly_info_t *info, int mpsolve)
@@ -82,34 +76,42 @@ static void write_mp(FILE *out, const fiv_mpoly_t *p, const fiv_charpoly_info_t 
     }
 }
 
-int cmd_poly(int argc, char **argv)
-{
+typedef struct {
     cli_model_opts_t mo;
-    cli_model_opts_default(&mo);
+    const char *prec; /* BITS or double */
+    int mpsolve;
+} poly_args_t;
+
+static void defaults(void *p)
+{
+    poly_args_t *a = p;
+    memset(a, 0, sizeof *a);
+    cli_model_opts_default(&a->mo);
+    a->prec = "256";
+}
+
+static const char *const formats[] = {"coef", "mpsolve", NULL};
+
+#define A(field) offsetof(poly_args_t, field)
+static const cli_opt_t opts[] = {
+    {.name = "prec", .metavar = "BITS", .kind = CLI_TEXT, .offset = A(prec), .def = "256",
+     .domain = "2..1048576, or double",
+     .help = "BITS: every coefficient faithful to BITS bits (the expansion redone with more guard bits until its error "
+             "bound says so); double: the same expansion in IEEE double rounding with an unbounded exponent, its "
+             "measured error stated, written in t = s / 2^M when the coefficients overflow a double"},
+    {.name = "format", .metavar = "F", .kind = CLI_CHOICE, .offset = A(mpsolve), .choices = formats, .def = "coef",
+     .help = "coef: '#' lines stating the model, then one coefficient per line, ascending powers; mpsolve: a dense "
+             "real MPSolve input file"},
+    {0}};
+
+static int run(void *args)
+{
+    poly_args_t *a = args;
+    cli_model_opts_t mo = a->mo;
     fiv_err_t err;
     long prec = 256;
-    int dbl = 0, mpsolve = 0;
-    for (int i = 1; i < argc; i++) {
-        int r = cli_model_opt(&mo, argc, argv, &i, &err);
-        if (r < 0) goto bad;
-        if (r > 0) continue;
-        const char *v;
-        if (!strcmp(argv[i], "--prec")) {
-            if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
-            if (!strcmp(v, "double")) dbl = 1;
-            else if (cli_parse_long(&prec, "--prec", v, 2, 1L << 20, &err)) goto bad;
-        } else if (!strcmp(argv[i], "--format")) {
-            if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
-            if (!strcmp(v, "mpsolve")) mpsolve = 1;
-            else if (strcmp(v, "coef")) {
-                fiv_err_set(&err, FIV_EINPUT, "--format: unknown '%s' (expected coef or mpsolve)", v);
-                goto bad;
-            }
-        } else {
-            fiv_err_set(&err, FIV_EINPUT, "poly: unknown option '%s'", argv[i]);
-            goto bad;
-        }
-    }
+    int dbl = !strcmp(a->prec, "double"), mpsolve = a->mpsolve;
+    if (!dbl && cli_parse_long(&prec, "--prec", a->prec, 2, 1L << 20, &err)) goto bad;
     fiv_model_t m;
     if (cli_model_build(&m, &mo, &err)) goto bad;
     cli_out_t out;
@@ -139,7 +141,10 @@ int cmd_poly(int argc, char **argv)
     if (dbl) {
         fiv_xpoly_t x;
         rc = fiv_charpoly_double(&x, &m, mo.f, &err);
-        if (!rc) write_double(out.f, &x, mpsolve), fiv_xpoly_clear(&x);
+        if (!rc) {
+            if (write_double(out.f, &x, mpsolve)) rc = fiv_err_set(&err, FIV_ENOMEM, "out of memory");
+            fiv_xpoly_clear(&x);
+        }
     } else {
         write_mp(out.f, &p, &info, mpsolve);
     }
@@ -155,3 +160,17 @@ bad:
     fprintf(stderr, "fiv poly: %s\n", err.msg);
     return EXIT_BAD_INPUT;
 }
+
+const cli_command_t cli_cmd_poly = {
+    .name = "poly",
+    .summary = "write the characteristic polynomial p_D, p_E1 or p_E2 of a model",
+    .usage = "[model options] [--prec BITS|double] [--format coef|mpsolve]",
+    .about = "Writes p_D = D P, p_E1 = E1 P^2 or p_E2 = E2 P (P the monic product of the modes' den_j) in ascending "
+             "powers of s = i omega, exactly: not rescaled or normalised (where double cannot hold them, in the "
+             "scaled variable t = s / 2^M, M stated).",
+    .opts = opts,
+    .model = 1,
+    .args_size = sizeof(poly_args_t),
+    .defaults = defaults,
+    .run = run,
+};

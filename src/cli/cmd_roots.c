@@ -1,212 +1,163 @@
-/* fiv roots: every root of a model's characteristic polynomial or of a polynomial file, certified.
- * --descending: the --poly coefficient file lists the highest power first (numpy's order). */
-#include <math.h>
+/* fiv roots ([model options] | --poly FILE): every root of a model's characteristic polynomial or of a
+ * polynomial file, certified (fiv/solve.h), printed as CSV (print.c). */
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
 #include "cli.h"
-#include "fiv/constants.h"
-#include "fiv/charpoly.h"
-#include "fiv/evaluator.h"
-#include "fiv/eval_poly.h"
-#include "fiv/gsl_roots.h"
 #include "fiv/polyio.h"
-#include "fiv/sources.h"
-#include "fiv/stability.h"
+#include "fiv/solve.h"
 
-typedef enum { METHOD_ABERTH, METHOD_DOUBLE, METHOD_GSL, METHOD_MODAL, METHOD_AUTO } method_t;
+typedef struct {
+    cli_model_opts_t mo;
+    const char *poly;
+    long digits;
+    int method;     /* fiv_method_t */
+    int prec;       /* 0 adaptive, 1 double */
+    int goal;       /* fiv_goal_t */
+    int descending, certify, positive;
+} roots_args_t;
 
-/* GSL's roots of the polynomial (fiv/gsl_roots.h), its coefficients taken at 128 bits. */
-static int gsl_roots(fiv_gsl_roots_t *g, const fiv_coef_source_t *src, fiv_err_t *err)
+static void defaults(void *p)
 {
-    fiv_cpoly_t c;
-    int rc = src->get(src->ctx, &c, 128, err);
-    if (rc) return rc;
-    rc = fiv_gsl_roots(g, &c, err);
-    fiv_cpoly_clear(&c);
-    if (rc) { /* the method named in the message */
-        char why[sizeof err->msg];
-        snprintf(why, sizeof why, "%s", err->msg);
-        fiv_err_set(err, rc, "--method gsl: %s", why);
+    roots_args_t *a = p;
+    memset(a, 0, sizeof *a);
+    cli_model_opts_default(&a->mo);
+    a->digits = 16;
+    a->method = FIV_METHOD_AUTO;
+}
+
+static const char *const precs[] = {"adaptive", "double", NULL};
+static const char *const goals[] = {"digits", "isolate", NULL};
+
+#define A(field) offsetof(roots_args_t, field)
+static const cli_opt_t opts[] = {
+    {.name = "poly", .metavar = "FILE", .kind = CLI_TEXT, .offset = A(poly), .domain = "instead of model options",
+     .help = "the polynomial: a coef file (fiv poly's format: one coefficient a line, ascending powers) or an MPSolve "
+             ".pol file, its decimals exact ('-': standard input)"},
+    {.name = "descending", .kind = CLI_FLAG, .offset = A(descending),
+     .help = "the --poly coefficient file lists the highest power first (numpy's order)"},
+    {.name = "digits", .metavar = "N", .kind = CLI_INT, .offset = A(digits), .lo = 1, .hi = 100000, .def = "16",
+     .help = "significant digits each root is certified to (status ok)"},
+    {.name = "method", .metavar = "M", .kind = CLI_CHOICE, .offset = A(method), .choices = fiv_method_names,
+     .def = "auto",
+     .help = "auto: the modal form for a model (the expansion where it declines), the exact coefficients for a file; "
+             "aberth: the expanded coefficients; modal: the modal form, never expanded; double: the double-precision "
+             "stage alone; gsl: GSL's companion-matrix roots; for double and gsl the discs are still certified"},
+    {.name = "prec", .metavar = "P", .kind = CLI_CHOICE, .offset = A(prec), .choices = precs, .def = "adaptive",
+     .help = "double: the double-precision stage only (as --method double), no escalation"},
+    {.name = "goal", .metavar = "G", .kind = CLI_CHOICE, .offset = A(goal), .choices = goals, .def = "digits",
+     .help = "digits: every root to N digits; isolate: stop once each root's disc is isolated"},
+    {.name = "certify", .kind = CLI_FLAG, .offset = A(certify),
+     .help = "with --method double or gsl: print fiv certify's judgement of those double results instead"},
+    {.name = "positive", .kind = CLI_FLAG, .offset = A(positive),
+     .help = "one root of each conjugate pair: the rows in the lower half-plane whose conjugate is proven a root of "
+             "its own are left out (real coefficients only)"},
+    {0}};
+
+static void summary(const fiv_solution_t *s, const roots_args_t *a, const cli_root_counts_t *k, double secs)
+{
+    long n = s->roots.n;
+    fprintf(stderr, "fiv roots: %ld %s of %s (method %s", n, cli_plural(n, "root", "roots"), s->what,
+            fiv_method_names[s->method]);
+    if (a->method == FIV_METHOD_AUTO) fprintf(stderr, ", %s", s->why);
+    fprintf(stderr, "); %ld ok, %ld cluster, %ld uncertified at %ld %s; %ld unstable, %ld marginal, %ld stable "
+                    "(from the printed discs",
+            k->ok, k->cluster, k->uncertified, a->digits, cli_plural(a->digits, "digit", "digits"), k->unstable, k->marginal,
+            k->stable);
+    if (s->axis_symmetric) fprintf(stderr, "; %ld proven on the imaginary axis, p(-s) = +-p(s)", s->on_axis_count);
+    if (s->gsl_underflowed)
+        fprintf(stderr, "; %ld of GSL's scaled coefficients underflowed to 0 in double", s->gsl_underflowed);
+    fprintf(stderr, ")");
+    if (k->left_out) fprintf(stderr, "; %ld printed (--positive: %ld conjugates left out)", n - k->left_out, k->left_out);
+    fprintf(stderr, "; precision up to %ld bits%s; %.3f s\n", (long)s->roots.prec_max,
+            s->method == FIV_METHOD_DOUBLE ? " (double-precision roots; their discs certified)" : "", secs);
+}
+
+/* fiv certify's judgement of the double results, as given and for the exact model. */
+static int judge(const fiv_solution_t *s, const fiv_qpoly_t *q, const fiv_model_t *m, fiv_func_t f, clock_t t0,
+                 fiv_err_t *err, int *status)
+{
+    fiv_given_roots_t g = {s->n_approx, s->approx, NULL};
+    long *lines = calloc((size_t)(s->n_approx > 0 ? s->n_approx : 1), sizeof(long));
+    if (!lines) return fiv_err_set(err, FIV_ENOMEM, "out of memory for %ld roots", s->n_approx);
+    g.line = lines; /* no file: every value's line is 0 */
+    fiv_cert_opts_t co;
+    fiv_cert_opts_default(&co);
+    fiv_cert_t c;
+    int rc = q ? fiv_certify_of_qpoly(&c, q, g.z, g.n, &co, err) : fiv_certify_of_model(&c, m, f, g.z, g.n, &co, err);
+    if (!rc) {
+        rc = cli_certify_print(&c, &g, q ? q->var_log2 : 0, &co, (double)(clock() - t0) / CLOCKS_PER_SEC, err, status);
+        fiv_cert_clear(&c);
     }
+    free(lines);
     return rc;
 }
 
-static const char *const method_name[] = {"aberth", "double", "gsl", "modal", "auto"};
-
-int cmd_roots(int argc, char **argv)
+static int run(void *p)
 {
-    cli_model_opts_t mo;
-    cli_model_opts_default(&mo);
+    roots_args_t *a = p;
     fiv_err_t err;
     int rc = FIV_EINPUT;
-    const char *poly_path = NULL;
-    long digits = 16;
-    method_t method = METHOD_AUTO;
+    fiv_method_t method = a->method;
+    if (a->prec && (method == FIV_METHOD_ABERTH || method == FIV_METHOD_AUTO)) method = FIV_METHOD_DOUBLE;
+    if (a->poly && a->mo.any) fiv_err_set(&err, FIV_EINPUT, "--poly cannot be combined with model options");
+    else if (a->descending && !a->poly)
+        fiv_err_set(&err, FIV_EINPUT, "--descending gives the order of a --poly coefficient file: there is no --poly");
+    else if (a->poly && method == FIV_METHOD_MODAL)
+        fiv_err_set(&err, FIV_EINPUT, "--method modal evaluates a model's modal form: it takes model options, not --poly");
+    else if (a->certify && method != FIV_METHOD_DOUBLE && method != FIV_METHOD_GSL)
+        fiv_err_set(&err, FIV_EINPUT, "--certify judges double-precision results: use it with --method double or gsl");
+    else if (a->certify && a->positive)
+        fiv_err_set(&err, FIV_EINPUT, "--positive chooses rows of the roots table: --certify prints another table");
+    else rc = FIV_OK;
+    if (rc) goto bad;
     fiv_roots_opts_t ro;
     fiv_roots_opts_default(&ro);
-    int model_opts = 0, prec_double = 0, certify = 0, order = FIV_POLY_ASCENDING;
-    for (int i = 1; i < argc; i++) {
-        int r = cli_model_opt(&mo, argc, argv, &i, &err);
-        if (r < 0) goto bad;
-        if (r > 0) { model_opts = 1; continue; }
-        const char *v;
-        if (!strcmp(argv[i], "--poly")) {
-            if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
-            poly_path = v;
-        } else if (!strcmp(argv[i], "--digits")) {
-            if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
-            if (cli_parse_long(&digits, "--digits", v, 1, 100000, &err)) goto bad;
-        } else if (!strcmp(argv[i], "--method")) {
-            if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
-            if (!strcmp(v, "aberth")) method = METHOD_ABERTH;
-            else if (!strcmp(v, "auto")) method = METHOD_AUTO;
-            else if (!strcmp(v, "double")) method = METHOD_DOUBLE;
-            else if (!strcmp(v, "gsl")) method = METHOD_GSL;
-            else if (!strcmp(v, "modal")) method = METHOD_MODAL;
-            else {
-                fiv_err_set(&err, FIV_EINPUT, "--method: unknown '%.40s' (expected auto, aberth, modal, double or gsl)", v);
-                goto bad;
-            }
-        } else if (!strcmp(argv[i], "--prec")) {
-            if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
-            if (strcmp(v, "double")) {
-                fiv_err_set(&err, FIV_EINPUT, "--prec: roots take 'double' (the precision is otherwise adaptive)");
-                goto bad;
-            }
-            prec_double = 1;
-        } else if (!strcmp(argv[i], "--descending")) {
-            order = FIV_POLY_DESCENDING;
-        } else if (!strcmp(argv[i], "--certify")) {
-            certify = 1;
-        } else if (!strcmp(argv[i], "--goal")) {
-            if (!(v = cli_value(argc, argv, &i, &err))) goto bad;
-            if (!strcmp(v, "isolate")) ro.goal = FIV_GOAL_ISOLATE;
-            else if (strcmp(v, "digits")) {
-                fiv_err_set(&err, FIV_EINPUT, "--goal: unknown '%s' (expected digits or isolate)", v);
-                goto bad;
-            }
-        } else {
-            fiv_err_set(&err, FIV_EINPUT, "unknown option '%.60s'", argv[i]);
-            goto bad;
-        }
-    }
-    if (poly_path && model_opts) {
-        fiv_err_set(&err, FIV_EINPUT, "--poly cannot be combined with model options");
-        goto bad;
-    }
-    if (order == FIV_POLY_DESCENDING && !poly_path) {
-        fiv_err_set(&err, FIV_EINPUT, "--descending gives the order of a --poly coefficient file: there is no --poly");
-        goto bad;
-    }
-    if (poly_path && method == METHOD_MODAL) {
-        fiv_err_set(&err, FIV_EINPUT, "--method modal evaluates a model's modal form: it takes model options, not --poly");
-        goto bad;
-    }
-    if (prec_double && (method == METHOD_ABERTH || method == METHOD_AUTO)) method = METHOD_DOUBLE;
-    if (poly_path && method == METHOD_AUTO) method = METHOD_ABERTH;
-    const char *method_label = NULL; /* the summary's name for the method: why, when auto chose it */
-    char label_buf[160];
-    fiv_model_source_t ms;
-    if (certify && method != METHOD_DOUBLE && method != METHOD_GSL) {
-        fiv_err_set(&err, FIV_EINPUT, "--certify judges double-precision results: use it with --method double or gsl");
-        goto bad;
-    }
-    ro.digits = digits;
+    ro.digits = a->digits;
+    ro.goal = a->goal;
     ro.want_cond = 1;
-    if (method == METHOD_DOUBLE || prec_double) ro.double_only = 1;
-
-    if ((double)digits * FIV_LOG2_10 + 64 > (double)fiv_roots_prec_cap(&ro, 1))
+    ro.double_only = method == FIV_METHOD_DOUBLE;
+    if (a->digits > fiv_roots_digits_within_cap(&ro))
         fprintf(stderr, "fiv roots: --digits %ld needs more than the precision cap of %ld bits (about %ld digits): "
                         "roots that cannot reach it are reported uncertified\n",
-                digits, (long)fiv_roots_prec_cap(&ro, 1), (long)((double)fiv_roots_prec_cap(&ro, 1) / FIV_LOG2_10));
+                a->digits, (long)fiv_roots_prec_cap(&ro, 1), fiv_roots_digits_within_cap(&ro));
+
     clock_t t0 = clock();
     fiv_model_t m;
     fiv_qpoly_t q;
-    fiv_coef_source_t src;
-    long var_log2 = 0;
-    fiv_eval_t ev;
-    memset(&ev, 0, sizeof ev);
-    if (poly_path) {
-        if (fiv_poly_read_order(&q, poly_path, order, &err)) goto bad;
-        fiv_qpoly_source_init(&src, &q);
-        var_log2 = q.var_log2;
-        rc = fiv_eval_poly_init(&ev, &src, &err);
-    } else {
-        if (cli_model_build(&m, &mo, &err)) goto bad;
-        /* the library chooses for auto; double and gsl judge double results on the expansion */
-        fiv_eval_kind_t kind = method == METHOD_AUTO ? FIV_EVAL_AUTO : method == METHOD_MODAL ? FIV_EVAL_MODAL
-                                                                                             : FIV_EVAL_EXPANDED, got;
-        const char *why = NULL;
-        rc = fiv_eval_model_init(&ev, &m, mo.f, kind, &got, &why, &err);
-        if (method == METHOD_AUTO) {
-            method = got == FIV_EVAL_MODAL ? METHOD_MODAL : METHOD_ABERTH;
-            snprintf(label_buf, sizeof label_buf, "%s, %s", fiv_eval_kind_name(got), why);
-            method_label = label_buf;
-        }
-        if (!rc && method == METHOD_GSL) rc = fiv_model_source_init(&ms, &src, &m, mo.f, &err);
+    fiv_solution_t s;
+    cli_progress_t pg;
+    if (a->poly) rc = fiv_poly_read_order(&q, a->poly, a->descending ? FIV_POLY_DESCENDING : FIV_POLY_ASCENDING, &err);
+    else rc = cli_model_build(&m, &a->mo, &err);
+    if (rc) goto bad;
+    if (a->positive && a->poly && q.is_complex) {
+        fiv_qpoly_clear(&q);
+        rc = fiv_err_set(&err, FIV_EINPUT, "--positive: %s has complex coefficients: its roots come in no conjugate pairs",
+                         a->poly);
+        goto bad;
     }
-    fiv_roots_t res;
-    fiv_gsl_roots_t gsl = {0};
-    if (!rc && method == METHOD_GSL) {
-        rc = gsl_roots(&gsl, &src, &err);
-        if (!rc && gsl.n - gsl.zero_roots != ev.degree)
-            rc = fiv_err_set(&err, FIV_ENUM, "--method gsl: GSL deflated %ld zero roots, the evaluator %ld",
-                             gsl.zero_roots, ev.zero_roots);
-    }
-    /* GSL's approximations judged as they are, against the exact polynomial; its nonzero roots come
-     * first, the exact zeros are the engine's */
-    if (!rc) rc = method == METHOD_GSL ? fiv_roots_validate(&res, &ev, gsl.z, gsl.n - gsl.zero_roots, 0, &ro, &err)
-                                       : fiv_roots_find(&res, &ev, &ro, &err);
+    cli_progress_start(&pg, "fiv roots", "solving");
+    rc = a->poly ? fiv_solve_qpoly(&s, &q, method, &ro, &err) : fiv_solve_model(&s, &m, a->mo.f, method, &ro, &err);
+    cli_progress_stop(&pg);
     int status = EXIT_BAD_INPUT;
-    if (!rc && certify) { /* the double results, judged by fiv certify: as given and for the exact model */
-        fiv_given_roots_t g;
-        g.n = res.n;
-        g.z = malloc(sizeof(mpc_t) * (size_t)(res.n + 1));
-        g.line = calloc((size_t)(res.n + 1), sizeof(long));
-        for (long i = 0; i < res.n; i++) {
-            /* GSL's values as it returned them; the double Aberth's as it computed them (approx: for a
-             * cluster member its own value, not the cluster's centre) */
-            mpc_init2(g.z[i], 53);
-            mpc_set(g.z[i], i < gsl.n ? gsl.z[i] : res.r[i].approx, MPC_RNDNN);
-            mpc_mul_2si(g.z[i], g.z[i], var_log2, MPC_RNDNN);
-        }
-        fiv_cert_opts_t co;
-        fiv_cert_opts_default(&co);
-        status = cli_certify_given(&g, poly_path ? &q : NULL, poly_path ? NULL : &m, mo.f, &co, &err, &rc);
-        fiv_given_roots_clear(&g);
-        fiv_roots_clear(&res);
-    } else if (!rc) {
-        cli_out_t out;
-        cli_out_open(&out);
-        fiv_modal_d_t md;
-        if (!poly_path) fiv_modal_d_init(&md, &m, mo.f);
-        cli_print_opts_t po = {digits, var_log2, poly_path ? NULL : &md, method == METHOD_DOUBLE || method == METHOD_GSL,
-                               poly_path ? fiv_qpoly_axis_symmetric(&q) : fiv_model_axis_symmetric(&m, mo.f)};
-        cli_root_counts_t k;
-        rc = cli_print_roots(out.f, &res, &po, &k, &status);
-        if (!poly_path) fiv_modal_d_clear(&md);
-        if (rc) {
-            cli_out_discard(&out);
-            fiv_err_set(&err, rc, "out of memory writing %ld roots", res.n);
-        } else if (!(rc = cli_out_commit(&out, &err))) {
-            fprintf(stderr, "fiv roots: %ld roots of %s (method %s); %ld ok, %ld cluster, %ld uncertified "
-                            "at %ld digits; %ld unstable, %ld marginal, %ld stable (from the printed discs",
-                    res.n, ev.what, method_label ? method_label : method_name[method], k.ok, k.cluster,
-                    k.uncertified, digits, k.unstable, k.marginal, k.stable);
-            if (po.axis_symmetric) fprintf(stderr, "; %ld proven on the imaginary axis, p(-s) = +-p(s)", k.on_axis);
-            if (gsl.underflowed)
-                fprintf(stderr, "; %ld of GSL's scaled coefficients underflowed to 0 in double", gsl.underflowed);
-            fprintf(stderr, "); precision up to %ld bits%s; %.3f s\n", (long)res.prec_max,
-                    ro.double_only ? " (double-precision roots; their discs certified)" : "",
-                    (double)(clock() - t0) / CLOCKS_PER_SEC);
-        }
-        fiv_roots_clear(&res);
+    if (rc && method == FIV_METHOD_GSL) { /* the method named in the message */
+        char why[sizeof err.msg];
+        snprintf(why, sizeof why, "%s", err.msg);
+        fiv_err_set(&err, rc, "--method gsl: %s", why);
     }
-    if (gsl.z) fiv_gsl_roots_clear(&gsl);
-    fiv_eval_clear(&ev);
-    if (poly_path) fiv_qpoly_clear(&q);
+    if (!rc && a->certify) {
+        rc = judge(&s, a->poly ? &q : NULL, a->poly ? NULL : &m, a->mo.f, t0, &err, &status);
+    } else if (!rc) {
+        cli_print_opts_t po = {a->digits, a->poly ? NULL : &m, a->mo.f,
+                               method == FIV_METHOD_DOUBLE || method == FIV_METHOD_GSL, a->positive, s.on_axis};
+        cli_root_counts_t k;
+        if (!(rc = cli_print_roots(&s.roots, &po, &k, &status, &err)))
+            summary(&s, a, &k, (double)(clock() - t0) / CLOCKS_PER_SEC);
+    }
+    fiv_solution_clear(&s); /* emptied already when the solve failed */
+    if (a->poly) fiv_qpoly_clear(&q);
     else fiv_model_clear(&m);
     if (rc) goto bad;
     return status;
@@ -214,3 +165,21 @@ bad:
     fprintf(stderr, "fiv roots: %s\n", err.msg);
     return rc == FIV_ENUM ? EXIT_UNCERTIFIED : EXIT_BAD_INPUT;
 }
+
+const cli_command_t cli_cmd_roots = {
+    .name = "roots",
+    .summary = "all roots, each with a certified inclusion radius (CSV), and how many are unstable",
+    .usage = "([model options] | --poly FILE) [options]",
+    .about = "Every root of the model's characteristic polynomial p_D, p_E1 or p_E2, or of a polynomial file, as CSV "
+             "on standard output: re,im,radius,cond,freq_hz,growth,status,digits,cluster_size,real (then cond_modal "
+             "from a model) and stability,on_axis,freq_radius, sorted by frequency, then growth. Each row is true as "
+             "printed: the disc centred on the decimal re, im with the decimal radius holds the root. status ok "
+             "(certified to N digits), cluster (isolated only as a group) or uncertified; stability unstable "
+             "(growth > radius), stable (growth < -radius) or marginal, read from the printed disc. A summary line on "
+             "standard error counts them.",
+    .opts = opts,
+    .model = 1,
+    .args_size = sizeof(roots_args_t),
+    .defaults = defaults,
+    .run = run,
+};

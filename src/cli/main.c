@@ -1,4 +1,6 @@
-/* fiv: certified roots of the characteristic polynomials of friction-coupled systems. */
+/* fiv: certified roots of the characteristic polynomials of friction-coupled systems. The subcommands
+ * and their options are tables (optable.h); this reads argv[1], then the subcommand's options into its
+ * arguments, and runs it. */
 #include <gmp.h>
 #include <mpfr.h>
 #include <stdio.h>
@@ -32,65 +34,101 @@ static void mp_free(void *p, size_t n)
     free(p);
 }
 
-static void usage(FILE *out)
+/* fiv study reads its own options (cmd_study.c); its table here gives its help. */
+static const cli_opt_t study_opts[] = {
+    {.name = "out", .metavar = "DIR", .kind = CLI_TEXT, .def = "out", .domain = "a folder fiv may write",
+     .help = "the report's folder: report.md, its charts and the CSV they were drawn from"},
+    {0}};
+static const cli_command_t cli_cmd_study = {
+    .name = "study",
+    .summary = "the paper's whole analysis of Table 1 as out/report.md with charts",
+    .usage = "[--out DIR]",
+    .about = "Redoes Butlin and Woodhouse's study of the compiled-in Table 1 with certified roots: nominal roots, local "
+             "against global models, consecutive three-mode models, numerical against physical sensitivity (Fig. 17), "
+             "the unknown damping, root loci and mode reduction, with the paper's claims checked, as report.md with its "
+             "charts and their CSV.",
+    .opts = study_opts,
+    .run_argv = cmd_study,
+};
+
+/* fiv sweep reads its own options for now (cmd_sweep.c; its --help is its own). */
+static const cli_opt_t sweep_opts[] = {{0}};
+static const cli_command_t cli_cmd_sweep = {
+    .name = "sweep",
+    .summary = "a design study: --vary NAME=LO:HI... over --samples N, every sample certified (MPI-ready)",
+    .usage = "[model options] --vary NAME=LO:HI... [options]",
+    .about = "fiv sweep --help lists its options.",
+    .opts = sweep_opts,
+    .run_argv = cmd_sweep,
+};
+
+const cli_command_t *const cli_commands[] = {&cli_cmd_poly,   &cli_cmd_roots, &cli_cmd_certify, &cli_cmd_perturb,
+                                             &cli_cmd_reduce, &cli_cmd_locus, &cli_cmd_study,   &cli_cmd_sweep};
+const size_t cli_command_count = sizeof cli_commands / sizeof *cli_commands;
+
+const cli_command_t *cli_command_find(const char *name)
 {
-    fputs("usage: fiv COMMAND [options]\n"
-          "  poly    write the characteristic polynomial p_D, p_E1 or p_E2 of a model\n"
-          "  roots   all roots, each with a certified inclusion radius\n"
-          "  study   the paper's whole analysis of Table 1 as out/report.md with charts\n"
-          "  perturb clouds of every root under coefficient noise, parameter variation, table rounding\n"
-          "  certify judge another program's roots (--roots FILE): certified discs, correct digits\n"
-          "  reduce  automatic mode selection at --freq HZ (local model against global), or --scan LO:HI\n"
-          "  locus   root loci as --sweep kn|kt|epsN0|mu=LO:HI[:N] varies, with the limit checks\n"
-          "  sweep   a design study: --vary NAME=LO:HI... over --samples N, every sample certified (MPI-ready)\n"
-          "Model options: --model FILE --modes LIST --fmin HZ --fmax HZ --mu X --kn X --kt X\n"
-          "               --epsN0 X --zeta X --function D|E1|E2\n"
-          "See CLI.md (shipped as docs in the README) for every option and output column.\n",
-          out);
+    for (size_t k = 0; k < cli_command_count; k++)
+        if (!strcmp(cli_commands[k]->name, name)) return cli_commands[k];
+    return NULL;
 }
 
-/* An option given twice is refused rather than resolved silently (the last --poly winning over the
- * first would certify the wrong file); only --vary is a list. A value that looks like an option
- * ("--modes --mu") is the subcommand's to refuse. Returns 0, or prints the message and returns 1. */
-static int refuse_repeated(int argc, char **argv)
+/* Help or version text written through the checked standard output: exit 0, or 2 when it could not be
+ * written. */
+static int print(void (*text)(FILE *), const cli_command_t *c)
 {
-    for (int i = 2; i < argc; i++) {
-        if (strncmp(argv[i], "--", 2) || !strcmp(argv[i], "--vary")) continue;
-        for (int j = 2; j < i; j++)
-            if (!strcmp(argv[i], argv[j])) {
-                fiv_err_t e;
-                fiv_err_set(&e, FIV_EINPUT, "fiv %s: %.60s given twice (give each option once)", argv[1], argv[i]);
-                fprintf(stderr, "%s\n", e.msg);
-                return 1;
-            }
+    cli_out_t out;
+    fiv_err_t e;
+    cli_out_open(&out);
+    if (c) cli_help_command(out.f, c);
+    else text(out.f);
+    if (!cli_out_commit(&out, &e)) return EXIT_CERTIFIED;
+    fprintf(stderr, "fiv: %s\n", e.msg);
+    return EXIT_BAD_INPUT;
+}
+
+static int run_command(const cli_command_t *c, int argc, char **argv)
+{
+    if (c->run_argv) {
+        for (int i = 1; i < argc && c->opts[0].name; i++)
+            if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) return print(NULL, c);
+        return c->run_argv(argc, argv);
     }
-    return 0;
+    void *args = calloc(1, c->args_size);
+    if (!args) cli_guard_fail("out of memory", EXIT_BAD_INPUT);
+    c->defaults(args);
+    fiv_err_t e;
+    int rc = cli_parse(c, argc, argv, args, &e);
+    if (rc == CLI_PARSE_HELP) rc = print(NULL, c);
+    else if (rc) {
+        fprintf(stderr, "fiv %s: %s\n", c->name, e.msg);
+        rc = EXIT_BAD_INPUT;
+    } else rc = c->run(args);
+    free(args);
+    return rc;
 }
 
 static int run(int argc, char **argv)
 {
-    if (argc < 2) {
-        fputs("fiv: no command given (expected poly or roots; fiv --help for usage)\n", stderr);
-        return EXIT_BAD_INPUT;
-    }
-    static const struct { const char *name; int (*run)(int, char **); } commands[] = {
-        {"poly", cmd_poly},       {"roots", cmd_roots}, {"certify", cmd_certify}, {"perturb", cmd_perturb},
-        {"reduce", cmd_reduce},   {"locus", cmd_locus}, {"study", cmd_study},     {"sweep", cmd_sweep}};
-    size_t k, count = sizeof commands / sizeof *commands;
-    for (k = 0; k < count && strcmp(argv[1], commands[k].name); k++) continue;
-    if (k < count) return refuse_repeated(argc, argv) ? EXIT_BAD_INPUT : commands[k].run(argc - 1, argv + 1);
     fiv_err_t e;
-    if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
-        cli_out_t out;
-        cli_out_open(&out);
-        usage(out.f);
-        if (!cli_out_commit(&out, &e)) return 0;
-        fprintf(stderr, "fiv: %s\n", e.msg);
+    if (argc < 2) {
+        fputs("fiv: no command given (fiv --help lists the commands: poly, roots, certify, perturb, reduce, locus, "
+              "study)\n", stderr);
         return EXIT_BAD_INPUT;
     }
+    const char *a = argv[1];
+    const cli_command_t *c = cli_command_find(a);
+    if (c) return run_command(c, argc - 1, argv + 1);
+    if (!strcmp(a, "--help") || !strcmp(a, "-h") || !strcmp(a, "help")) {
+        if (argc > 2 && (c = cli_command_find(argv[2]))) return print(NULL, c); /* fiv help roots */
+        return print(cli_help_program, NULL);
+    }
+    if (!strcmp(a, "--help-all")) return print(cli_help_all, NULL);
+    if (!strcmp(a, "--version")) return print(cli_version, NULL);
     /* one line whatever argv[1] holds */
-    fiv_err_set(&e, FIV_EINPUT, "fiv: unknown command '%.40s' (expected poly, roots, certify, perturb, reduce, locus, study or sweep)",
-                argv[1]);
+    if (!strncmp(a, "--", 2))
+        fiv_err_set(&e, FIV_EINPUT, "fiv: %.40s: unknown option (fiv --help lists the commands and options)", a);
+    else fiv_err_set(&e, FIV_EINPUT, "fiv: unknown command '%.40s' (fiv --help lists the commands)", a);
     fprintf(stderr, "%s\n", e.msg);
     return EXIT_BAD_INPUT;
 }

@@ -1,9 +1,12 @@
-#include <errno.h>
+/* The model options of CLI.md (every subcommand that builds a model): their table, the model they
+ * build, and the lines that describe it. The contact parameters come from the library's table
+ * (fiv/params.h), so a parameter added there is an option here, in the help and in the description. */
 #include <math.h>
-#include <stdlib.h>
+#include <stddef.h>
 #include <string.h>
 
 #include "cli.h"
+#include "fiv/params.h"
 
 void cli_model_opts_default(cli_model_opts_t *o)
 {
@@ -14,79 +17,36 @@ void cli_model_opts_default(cli_model_opts_t *o)
     o->f = FIV_FUNC_D;
 }
 
-const char *cli_value(int argc, char **argv, int *i, fiv_err_t *err)
+static int parse_modes(void *field, const char *v, fiv_err_t *err)
 {
-    if (*i + 1 >= argc) {
-        fiv_err_set(err, FIV_EINPUT, "%s: missing value", argv[*i]);
-        return NULL;
-    }
-    (*i)++;
-    return argv[*i];
-}
-
-int cli_parse_long(long *out, const char *opt, const char *text, long lo, long hi, fiv_err_t *err)
-{
-    char *end;
-    errno = 0;
-    /* strict like the numbers: an optional sign then digits, no blanks (strtol skips leading ones) */
-    const char *d = text + (text[0] == '-' || text[0] == '+');
-    if (*d < '0' || *d > '9') return fiv_err_set(err, FIV_EINPUT, "%s: '%.40s' is not an integer", opt, text);
-    long v = strtol(text, &end, 10);
-    if (*end) return fiv_err_set(err, FIV_EINPUT, "%s: '%.40s' is not an integer", opt, text);
-    if (errno == ERANGE) return fiv_err_set(err, FIV_EINPUT, "%s: %s is out of range [%ld, %ld]", opt, text, lo, hi);
-    if (v < lo || v > hi) return fiv_err_set(err, FIV_EINPUT, "%s: %ld is out of range [%ld, %ld]", opt, v, lo, hi);
-    *out = v;
+    if (!*v) return fiv_err_set(err, FIV_EINPUT, "empty list (name modes such as pin2,disc5, or omit --modes)");
+    *(const char **)field = v;
     return FIV_OK;
 }
 
-/* Parses a number option, naming the option in any message. */
-static int num_opt(fiv_num_t *x, const char *opt, const char *text, int allow_inf, fiv_err_t *err)
-{
-    fiv_err_t e;
-    int rc = allow_inf ? fiv_num_parse_or_inf(x, text, &e) : fiv_num_parse(x, text, &e);
-    if (rc) return fiv_err_set(err, FIV_EINPUT, "%s: %s", opt, e.msg);
-    return FIV_OK;
-}
+static int parse_function(void *field, const char *v, fiv_err_t *err) { return fiv_func_parse(field, v, err); }
 
-int cli_model_opt(cli_model_opts_t *o, int argc, char **argv, int *i, fiv_err_t *err)
-{
-    const char *opt = argv[*i];
-    if (!strcmp(opt, "--reduced-poles")) {
-        o->reduced_poles = 1;
-        return 1;
-    }
-    static const char *const names[] = {"--model", "--modes", "--fmin", "--fmax", "--mu", "--kn",
-                                        "--kt", "--epsN0", "--zeta", "--function"};
-    size_t k, count = sizeof names / sizeof *names;
-    for (k = 0; k < count; k++)
-        if (!strcmp(opt, names[k])) break;
-    if (k == count) return 0;
-    const char *v = cli_value(argc, argv, i, err);
-    if (!v) return -1;
-    fiv_num_t x;
-    int rc = FIV_OK;
-    switch (k) {
-    case 0: o->model_path = v; break;
-    case 1:
-        if (!*v) rc = fiv_err_set(err, FIV_EINPUT, "--modes: empty list (name modes such as pin2,disc5, or omit --modes)");
-        o->modes = v;
-        break;
-    case 2: case 3:
-        rc = num_opt(&x, opt, v, 0, err);
-        if (!rc) *(k == 2 ? &o->fmin : &o->fmax) = x.d;
-        break;
-    case 4: rc = num_opt(&o->c.mu, opt, v, 0, err); break;
-    case 5: rc = num_opt(&o->c.kn, opt, v, 1, err); break;
-    case 6: rc = num_opt(&o->c.kt, opt, v, 1, err), o->kt_given = 1; break;
-    case 7: rc = num_opt(&o->c.epsN0, opt, v, 0, err); break;
-    case 8: rc = num_opt(&o->c.zeta, opt, v, 0, err); break;
-    case 9: rc = fiv_func_parse(&o->f, v, err); break;
-    }
-    return rc ? -1 : 1;
-}
+#define MO(field) offsetof(cli_model_opts_t, field)
+const cli_opt_t cli_model_options[] = {
+    {.name = "model", .metavar = "FILE", .kind = CLI_TEXT, .offset = MO(model_path),
+     .help = "modal table, CSV as data/butlin_woodhouse_table1.csv (subsystem,mode,freq_hz,a11,a12,a22[,zeta]); "
+             "'-' reads standard input",
+     .def = "Table 1 of the paper, compiled in", .domain = "a file"},
+    {.name = "modes", .metavar = "LIST", .kind = CLI_CUSTOM, .offset = MO(modes), .parse = parse_modes,
+     .help = "keep only these modes, e.g. pin2,pin3,disc5", .def = "all", .domain = "mode names, comma separated"},
+    {.name = "fmin", .metavar = "HZ", .kind = CLI_REAL, .offset = MO(fmin), .help = "keep the modes at or above HZ",
+     .def = "none"},
+    {.name = "fmax", .metavar = "HZ", .kind = CLI_REAL, .offset = MO(fmax), .help = "keep the modes at or below HZ",
+     .def = "none"},
+    {.name = "function", .metavar = "F", .kind = CLI_CUSTOM, .offset = MO(f), .parse = parse_function,
+     .help = "the characteristic function: D (rigid contact, constant friction), E1 or E2 (contact stiffness and "
+             "velocity-dependent friction); p_D = D P, p_E1 = E1 P^2, p_E2 = E2 P",
+     .def = "D", .domain = "D, E1 or E2"},
+    {.name = "reduced-poles", .kind = CLI_FLAG, .offset = MO(reduced_poles),
+     .help = "p_E1 without the exact factors of rank-one modes (a11 a22 = a12^2): a single such mode gives degree 3"},
+    {0}};
 
-/* The table's name as messages give it. */
-static const char *table_name(const cli_model_opts_t *o)
+const char *cli_table_name(const cli_model_opts_t *o)
 {
     if (!o->model_path) return fiv_table1_name;
     return strcmp(o->model_path, "-") ? o->model_path : "<stdin>";
@@ -100,7 +60,7 @@ static void warn_impossible(const fiv_table_t *t, const cli_model_opts_t *o)
         if (fiv_mode_impossible(&t->modes[i], why, sizeof why)) {
             fiv_err_t e; /* one line whatever the file's name holds */
             fiv_err_set(&e, 0, "fiv: warning: %s:%zu: mode %s: physically impossible modal products: %s",
-                        table_name(o), t->modes[i].line, t->modes[i].name, why);
+                        cli_table_name(o), t->modes[i].line, t->modes[i].name, why);
             fprintf(stderr, "%s\n", e.msg);
         }
 }
@@ -114,15 +74,18 @@ int cli_model_build(fiv_model_t *m, const cli_model_opts_t *o, fiv_err_t *err)
     rc = fiv_table_select(&sel, &all, o->modes, o->fmin, o->fmax, err);
     fiv_table_clear(&all);
     if (rc) return rc;
-    if (sel.n > CLI_MODES_MAX) { /* E1 of N modes has degree 4N + 1: bounded, and said so */
-        fiv_err_set(err, FIV_EINPUT, "%s: %zu modes selected; at most %d (use --modes, --fmin, --fmax)",
-                    table_name(o), sel.n, CLI_MODES_MAX);
-        fiv_table_clear(&sel);
-        return FIV_EINPUT;
-    }
     fiv_contact_t c = o->c;
-    if (!o->kt_given) c.kt = c.kn; /* kt defaults to kn (CLI.md) */
+    for (size_t k = 0; k < fiv_param_count; k++) { /* kt defaults to kn (CLI.md) */
+        const fiv_param_t *p = &fiv_param_table[k];
+        if (p->follows && !(o->given & (1u << k)))
+            *fiv_param_num(p, &c) = *fiv_param_num(fiv_param_find(p->follows), &c);
+    }
     rc = fiv_model_init(m, &sel, &c, err);
+    if (rc && sel.n > FIV_MODES_MAX) { /* the file's name in the message */
+        char why[sizeof err->msg];
+        snprintf(why, sizeof why, "%s", err->msg);
+        fiv_err_set(err, rc, "%s: %s", cli_table_name(o), why);
+    }
     if (!rc) m->reduced_poles = o->reduced_poles;
     fiv_table_clear(&sel);
     return rc;
@@ -130,15 +93,21 @@ int cli_model_build(fiv_model_t *m, const cli_model_opts_t *o, fiv_err_t *err)
 
 void cli_model_describe(FILE *out, const char *prefix, const fiv_model_t *m, const cli_model_opts_t *o)
 {
-    fprintf(out, "%smodel: %s, %zu modes:", prefix, table_name(o), m->table.n);
+    fprintf(out, "%smodel: %s, %zu %s:", prefix, cli_table_name(o), m->table.n, cli_plural((long)m->table.n, "mode", "modes"));
     int own_zeta = 0;
     for (size_t j = 0; j < m->table.n; j++) {
         fprintf(out, "%s%s", j ? "," : " ", m->table.modes[j].name);
         own_zeta |= m->table.modes[j].has_zeta;
     }
-    fprintf(out, "\n%sfunction %s; mu = %s (%s); kn = %s N/m; kt = %s N/m; epsN0 = %s N s/m; "
-                 "zeta = %s (uniform%s)\n",
-            prefix, fiv_func_name(o->f), m->c.mu.text, m->c.mu.d >= 0 ? "clockwise" : "anticlockwise",
-            m->c.kn.text, m->c.kt.text, m->c.epsN0.text, m->c.zeta.text,
-            own_zeta ? "; the table's zeta column overrides it where given" : "");
+    fprintf(out, "\n%sfunction %s", prefix, fiv_func_name(o->f));
+    for (size_t k = 0; k < fiv_param_count; k++) {
+        const fiv_param_t *p = &fiv_param_table[k];
+        const fiv_num_t *x = fiv_param_num_const(p, &m->c);
+        if (!x) continue;
+        fprintf(out, "; %s = %s%s%s", p->name, x->text, *p->unit ? " " : "", p->unit);
+        if (!strcmp(p->name, "mu")) fprintf(out, " (%s)", x->d >= 0 ? "clockwise" : "anticlockwise");
+        if (!strcmp(p->name, "zeta"))
+            fprintf(out, " (uniform%s)", own_zeta ? "; the table's zeta column overrides it where given" : "");
+    }
+    fputc('\n', out);
 }

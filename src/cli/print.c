@@ -5,6 +5,8 @@
 
 #include "cli.h"
 #include "fiv/decimal.h"
+#include "fiv/modal.h"
+#include "fiv/stability.h"
 
 typedef struct {
     const fiv_root_t *root;
@@ -22,7 +24,7 @@ static int cmp_rows(const void *a, const void *b)
     return c ? c : (x->root > y->root) - (x->root < y->root);
 }
 
-static void print_row(FILE *out, const row_t *w, const cli_print_opts_t *o)
+static void print_row(FILE *out, const row_t *w, const fiv_modal_d_t *modal)
 {
     const fiv_root_t *r = w->root;
     const fiv_decimal_disc_t *d = w->d;
@@ -31,72 +33,82 @@ static void print_row(FILE *out, const row_t *w, const cli_print_opts_t *o)
     else fprintf(out, "%.3e", r->cond);
     fprintf(out, ",%s,%s,%s,%.1f,%ld,%s", d->freq, d->re, fiv_root_status_name(w->status), d->digits, r->cluster_size,
             r->is_real ? "yes" : d->off_real_axis ? "no" : "unknown");
-    if (o->modal) fprintf(out, ",%.3e", fiv_modal_cond_d(o->modal, mpc_get_dc(r->z, MPC_RNDNN)));
+    if (modal) fprintf(out, ",%.3e", fiv_modal_cond_d(modal, mpc_get_dc(r->z, MPC_RNDNN)));
     fprintf(out, ",%s,%s,%s\n", fiv_stability_name(d->stability), w->on_axis ? "yes" : "no", d->freq_radius);
 }
 
-int cli_print_roots(FILE *out, fiv_roots_t *res, const cli_print_opts_t *o, cli_root_counts_t *counts,
-                    int *exit_status)
+/* The root is one of a conjugate pair whose other member is a row of its own: its printed disc lies in
+ * the lower half-plane, clear of the real axis (with real coefficients the mirror disc, disjoint from it,
+ * holds the conjugate). */
+static int lower_conjugate(const row_t *w) { return w->d->off_real_axis && mpfr_sgn(w->freq) < 0; }
+
+static void write_rows(FILE *out, row_t *rows, long n, const cli_print_opts_t *o, const fiv_modal_d_t *modal,
+                       cli_root_counts_t *k, int *exit_status)
+{
+    fputs(modal ? "re,im,radius,cond,freq_hz,growth,status,digits,cluster_size,real,cond_modal,"
+                  "stability,on_axis,freq_radius\n"
+                : "re,im,radius,cond,freq_hz,growth,status,digits,cluster_size,real,"
+                  "stability,on_axis,freq_radius\n",
+          out);
+    for (long i = 0; i < n; i++) {
+        const row_t *w = &rows[i];
+        if (w->status == FIV_ROOT_UNCERTIFIED || (w->status == FIV_ROOT_CLUSTER && w->d->digits < (double)o->digits))
+            *exit_status = EXIT_UNCERTIFIED;
+        if (o->positive && lower_conjugate(w)) {
+            k->left_out++;
+            continue;
+        }
+        print_row(out, w, modal);
+        k->ok += w->status == FIV_ROOT_OK;
+        k->cluster += w->status == FIV_ROOT_CLUSTER;
+        k->uncertified += w->status == FIV_ROOT_UNCERTIFIED;
+        k->unstable += w->d->stability == FIV_UNSTABLE;
+        k->marginal += w->d->stability == FIV_MARGINAL;
+        k->stable += w->d->stability == FIV_STABLE;
+    }
+}
+
+int cli_print_roots(const fiv_roots_t *res, const cli_print_opts_t *o, cli_root_counts_t *counts, int *exit_status,
+                    fiv_err_t *err)
 {
     long n = res->n;
-    for (long i = 0; i < n; i++) {
-        fiv_root_t *r = &res->r[i];
-        if (o->var_log2) { /* roots of the file's variable t = s / 2^M: exact rescaling */
-            mpc_mul_2si(r->z, r->z, o->var_log2, MPC_RNDNN);
-            mpfr_mul_2si(r->radius, r->radius, o->var_log2, MPFR_RNDU);
-        }
-    }
     size_t sz = (size_t)(n > 0 ? n : 1);
     fiv_decimal_disc_t *discs = malloc(sizeof *discs * sz);
-    char *kept = calloc(sz, 1), *axis = calloc(sz, 1);
+    char *kept = calloc(sz, 1);
     row_t *rows = malloc(sizeof *rows * sz);
-    if (!discs || !kept || !axis || !rows) {
-        free(discs), free(kept), free(axis), free(rows);
-        return FIV_ENOMEM;
-    }
-    *counts = (cli_root_counts_t){0};
-    if (o->axis_symmetric) counts->on_axis = fiv_roots_prove_on_axis(res, axis, o->digits);
+    fiv_modal_d_t md;
+    int have_md = 0, rc = discs && kept && rows ? FIV_OK : FIV_ENOMEM;
+    if (!rc && o->model) rc = fiv_modal_d_init(&md, o->model, o->f), have_md = !rc;
     fiv_decimal_opts_t dopt;
     if (o->double_centres) fiv_decimal_opts_double(&dopt, o->digits);
     else fiv_decimal_opts_default(&dopt, o->digits);
-    int rc = fiv_decimal_roots(discs, kept, res, &dopt);
-    for (long i = 0; i < n; i++) {
+    int printed = !rc; /* the discs are made (all n to clear, whatever the result) */
+    if (printed) rc = fiv_decimal_roots(discs, kept, res, &dopt);
+    long made = rc ? 0 : n;
+    for (long i = 0; i < made; i++) {
         row_t *w = &rows[i];
         w->root = &res->r[i];
         w->d = &discs[i];
-        w->status = kept[i] || rc ? res->r[i].status : FIV_ROOT_UNCERTIFIED;
-        w->on_axis = axis[i];
+        w->status = kept[i] ? res->r[i].status : FIV_ROOT_UNCERTIFIED;
+        w->on_axis = o->on_axis && o->on_axis[i];
         mpfr_inits2(64, w->freq, w->growth, (mpfr_ptr)0);
-        if (rc) continue;
         fiv_decimal_value(w->freq, w->d->freq);
         fiv_decimal_value(w->growth, w->d->re);
     }
+    *counts = (cli_root_counts_t){0};
     *exit_status = EXIT_CERTIFIED;
     if (!rc) {
         qsort(rows, (size_t)n, sizeof *rows, cmp_rows);
-        fputs(o->modal ? "re,im,radius,cond,freq_hz,growth,status,digits,cluster_size,real,cond_modal,"
-                         "stability,on_axis,freq_radius\n"
-                       : "re,im,radius,cond,freq_hz,growth,status,digits,cluster_size,real,"
-                         "stability,on_axis,freq_radius\n",
-              out);
-        for (long i = 0; i < n; i++) {
-            const row_t *w = &rows[i];
-            print_row(out, w, o);
-            counts->ok += w->status == FIV_ROOT_OK;
-            counts->cluster += w->status == FIV_ROOT_CLUSTER;
-            counts->uncertified += w->status == FIV_ROOT_UNCERTIFIED;
-            counts->unstable += w->d->stability == FIV_UNSTABLE;
-            counts->marginal += w->d->stability == FIV_MARGINAL;
-            counts->stable += w->d->stability == FIV_STABLE;
-            if (w->status == FIV_ROOT_UNCERTIFIED ||
-                (w->status == FIV_ROOT_CLUSTER && w->d->digits < (double)o->digits))
-                *exit_status = EXIT_UNCERTIFIED;
-        }
+        cli_out_t out;
+        cli_out_open(&out);
+        write_rows(out.f, rows, n, o, have_md ? &md : NULL, counts, exit_status);
+        rc = cli_out_commit(&out, err);
+    } else {
+        fiv_err_set(err, rc, "out of memory writing %ld roots", n);
     }
-    for (long i = 0; i < n; i++) {
-        fiv_decimal_disc_clear(&discs[i]);
-        mpfr_clears(rows[i].freq, rows[i].growth, (mpfr_ptr)0);
-    }
-    free(discs), free(kept), free(axis), free(rows);
+    for (long i = 0; printed && i < n; i++) fiv_decimal_disc_clear(&discs[i]);
+    for (long i = 0; i < made; i++) mpfr_clears(rows[i].freq, rows[i].growth, (mpfr_ptr)0);
+    if (have_md) fiv_modal_d_clear(&md);
+    free(discs), free(kept), free(rows);
     return rc;
 }

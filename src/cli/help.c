@@ -1,0 +1,167 @@
+/* The help of the program and of each subcommand, from the option tables (optable.h); --help-all is
+ * the text help2man turns into the man page fiv(1). */
+#include <gmp.h>
+#include <gsl/gsl_version.h>
+#include <mpc.h>
+#include <mpfr.h>
+#include <string.h>
+
+#include "cli.h"
+#include "fiv/params.h"
+#include "fiv/version.h"
+
+enum { WIDTH = 100, COLUMN = 28 };
+
+/* text from column `at` on, words wrapped at WIDTH, continuation lines at column indent. */
+static void wrapped(FILE *out, const char *text, int at, int indent)
+{
+    int col = at;
+    const char *p = text;
+    while (*p) {
+        while (*p == ' ') p++;
+        size_t w = strcspn(p, " \n");
+        if (col > indent && col + 1 + (int)w > WIDTH) {
+            fprintf(out, "\n%*s", indent, "");
+            col = indent;
+        } else if (col > indent) {
+            fputc(' ', out);
+            col++;
+        }
+        fprintf(out, "%.*s", (int)w, p);
+        col += (int)w;
+        p += w;
+        if (*p == '\n') { /* a paragraph break */
+            fprintf(out, "\n%*s", indent, "");
+            col = indent;
+            p++;
+        }
+    }
+    fputc('\n', out);
+}
+
+/* "  -h, --help" or "      --NAME=VALUE" and the description from COLUMN on. */
+static void option_line(FILE *out, const char *shortname, const char *name, const char *metavar, const char *desc)
+{
+    char left[96];
+    int n = snprintf(left, sizeof left, "  %s%s--%s%s%s", shortname ? shortname : "    ", shortname ? ", " : "", name,
+                     metavar ? "=" : "", metavar ? metavar : "");
+    if (n >= COLUMN - 1) {
+        fprintf(out, "%s\n%*s", left, COLUMN, "");
+        wrapped(out, desc, COLUMN, COLUMN);
+    } else {
+        fprintf(out, "%-*s", COLUMN, left);
+        wrapped(out, desc, COLUMN, COLUMN);
+    }
+}
+
+/* "HELP (DOMAIN; default DEF)" for an option of a table. */
+static void describe_opt(char *buf, size_t size, const cli_opt_t *o)
+{
+    char domain[256] = "";
+    switch (o->kind) {
+    case CLI_FLAG: break;
+    case CLI_INT: snprintf(domain, sizeof domain, "%ld..%ld", o->lo, o->hi); break;
+    case CLI_REAL: snprintf(domain, sizeof domain, "%s", cli_range_name(o->range)); break;
+    case CLI_CHOICE:
+        for (int k = 0; o->choices[k]; k++) {
+            size_t len = strlen(domain);
+            snprintf(domain + len, sizeof domain - len, "%s%s", k == 0 ? "" : o->choices[k + 1] ? ", " : " or ",
+                     o->choices[k]);
+        }
+        break;
+    case CLI_TEXT:
+    case CLI_CUSTOM: snprintf(domain, sizeof domain, "%s", o->domain ? o->domain : ""); break;
+    }
+    const char *sep = *domain && o->def ? "; " : "";
+    if (*domain || o->def)
+        snprintf(buf, size, "%s (%s%s%s%s)%s", o->help, domain, sep, o->def ? "default " : "", o->def ? o->def : "",
+                 o->repeat ? "; may be given more than once" : "");
+    else snprintf(buf, size, "%s%s", o->help, o->repeat ? " (may be given more than once)" : "");
+}
+
+static void options_of(FILE *out, const cli_opt_t *t)
+{
+    char desc[1024];
+    for (size_t k = 0; t[k].name; k++) {
+        describe_opt(desc, sizeof desc, &t[k]);
+        option_line(out, NULL, t[k].name, t[k].metavar, desc);
+    }
+}
+
+static void model_options(FILE *out)
+{
+    fputs("\nModel options:\n", out);
+    options_of(out, cli_model_options);
+    char desc[1024];
+    for (size_t k = 0; k < fiv_param_count; k++) {
+        const fiv_param_t *p = &fiv_param_table[k];
+        if (p->offset < 0) continue; /* f.MODE: a name for --vary and --sweep, not an option */
+        char def[64];
+        if (p->follows) snprintf(def, sizeof def, "the value of --%s", p->follows);
+        else snprintf(def, sizeof def, "%s", p->default_text);
+        snprintf(desc, sizeof desc, "%s%s%s (%s; default %s)", p->meaning, *p->unit ? ", " : "", p->unit,
+                 fiv_param_domain_text(p), def);
+        option_line(out, NULL, p->name, "X", desc);
+    }
+}
+
+void cli_help_command(FILE *out, const cli_command_t *c)
+{
+    fprintf(out, "Usage: fiv %s %s\n", c->name, c->usage);
+    wrapped(out, c->about, 0, 0);
+    fputs("\nOptions:\n", out);
+    options_of(out, c->opts);
+    option_line(out, "-h", "help", NULL, "this help");
+    if (c->model) model_options(out);
+}
+
+static void commands_list(FILE *out)
+{
+    fputs("\nCommands:\n", out);
+    for (size_t k = 0; k < cli_command_count; k++) {
+        fprintf(out, "  %-10s", cli_commands[k]->name);
+        wrapped(out, cli_commands[k]->summary, 12, 12);
+    }
+}
+
+void cli_help_program(FILE *out)
+{
+    fputs("Usage: fiv COMMAND [options]\n"
+          "  or:  fiv COMMAND --help\n"
+          "  or:  fiv --help-all | --version\n",
+          out);
+    wrapped(out,
+            "Certified roots of the characteristic polynomials of friction-coupled systems (brake squeal, "
+            "pin-on-disc rigs; Butlin and Woodhouse's modal model): every printed root carries a certified "
+            "inclusion radius, and a root that cannot be certified says so. Results are CSV on standard output, "
+            "a summary on standard error; --out DIR folders hold the other tables and the charts.",
+            0, 0);
+    commands_list(out);
+    fputs("\nOptions:\n", out);
+    option_line(out, "-h", "help", NULL, "this help; fiv COMMAND --help lists a command's options");
+    option_line(out, NULL, "help-all", NULL, "this help and every command's (the text of the man page fiv(1))");
+    option_line(out, NULL, "version", NULL, "the version of fiv and of the libraries it was built with");
+    fputs("\nExit status:\n"
+          "  0         everything asked for was computed and certified\n"
+          "  1         computed, but some results are not certified (they are flagged in the output)\n"
+          "  2         bad input or usage (one line on stderr naming the file, line and problem; no partial\n"
+          "            output), or output that could not be written\n"
+          "  128+N     stopped by signal N (one line saying what was and was not written)\n",
+          out);
+}
+
+void cli_help_all(FILE *out)
+{
+    cli_help_program(out);
+    for (size_t k = 0; k < cli_command_count; k++) {
+        fprintf(out, "\nfiv %s:\n", cli_commands[k]->name);
+        cli_help_command(out, cli_commands[k]);
+    }
+}
+
+void cli_version(FILE *out)
+{
+    fprintf(out, "fiv %s (libfiv %s)\n", FIV_VERSION_STRING, fiv_version());
+    fprintf(out, "built with GMP %s, MPFR %s, MPC %s, GSL %s\n", gmp_version, mpfr_get_version(), mpc_get_version(),
+            GSL_VERSION);
+}
