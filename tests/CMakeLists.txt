@@ -14,6 +14,10 @@ foreach(src ${FIV_TEST_SOURCES})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+# test_perturb checks that the library leaves OpenMP's thread count as it was (omp.h).
+if(OpenMP_C_FOUND)
+  target_link_libraries(test_perturb PRIVATE OpenMP::OpenMP_C)
+endif()
 # The fuzz targets' invariants (tests/fuzz/checks.c), replayed on the corpus and regress inputs.
 target_sources(test_fuzz_regress PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/checks.c)
 # Command-line tests: shell scripts run against the built program.

@@ -5,6 +5,9 @@
 
 #include "fiv/perturb.h"
 #include "testutil.h"
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 /* Property: the numerical clouds agree with the first-order prediction kappa REL |z| within a factor of
  * 10 for every root whose cloud stays in the linear regime (prediction below 1e-3 |z|), on the paper's E1. */
@@ -39,10 +42,46 @@ static void derivative_matches_solves(fiv_test_t *t, const fiv_perturb_t *r)
     FIV_CHECK(t, bad == 0, "%ld roots where dz/dtheta disagrees with the exact solves", bad);
 }
 
+/* Property: the verdict is read from the two spreads with the thresholds perturb.h states, the ratio
+ * N/P against FIV_PERTURB_RESOLVED and 1, on both sides of each boundary; no physical cloud and a zero
+ * physical spread are said as such. */
+static void verdict_thresholds(fiv_test_t *t)
+{
+    double num[] = {0.0999, 0.1, 0.999, 1.0, 5.0, 1.0}, phys[] = {1, 1, 1, 1, 1, 0};
+    fiv_perturb_verdict_t want[] = {FIV_VERDICT_RESOLVED, FIV_VERDICT_MARGINAL, FIV_VERDICT_MARGINAL,
+                                    FIV_VERDICT_LIMITED,  FIV_VERDICT_LIMITED,  FIV_VERDICT_LIMITED};
+    fiv_perturb_t r;
+    memset(&r, 0, sizeof r);
+    r.n = 6;
+    r.spread[FIV_CLOUD_NUMERICAL] = num;
+    r.spread[FIV_CLOUD_PHYSICAL] = phys;
+    r.members[FIV_CLOUD_PHYSICAL] = 1;
+    for (long i = 0; i < r.n; i++)
+        FIV_CHECK(t, fiv_perturb_verdict(&r, i) == want[i], "spreads %g, %g: %s", num[i], phys[i],
+                  fiv_perturb_verdict_name(fiv_perturb_verdict(&r, i)));
+    r.members[FIV_CLOUD_PHYSICAL] = 0;
+    FIV_CHECK(t, fiv_perturb_verdict(&r, 0) == FIV_VERDICT_NO_PHYSICAL, "no physical cloud: %s",
+              fiv_perturb_verdict_name(fiv_perturb_verdict(&r, 0)));
+    FIV_CHECK(t, !strcmp(fiv_perturb_verdict_name(FIV_VERDICT_LIMITED), "numerically-limited"), "name %s",
+              fiv_perturb_verdict_name(FIV_VERDICT_LIMITED));
+}
+
+typedef struct {
+    long calls, last, total, backwards;
+} progress_seen_t;
+
+static void on_progress(void *ctx, long done, long total)
+{
+    progress_seen_t *p = ctx;
+    p->backwards += done < p->last;
+    p->calls++, p->last = done, p->total = total;
+}
+
 int main(void)
 {
     fiv_test_t t;
     fiv_test_begin(&t, "test_perturb");
+    verdict_thresholds(&t);
     fiv_model_t m;
     fiv_test_table1_model(&m, "0.5", "2e6", "10", "0.005");
     fiv_perturb_opts_t o;
@@ -54,7 +93,22 @@ int main(void)
     fiv_perturb_t r1, r2;
     fiv_err_t err;
     o.threads = 1;
+    progress_seen_t seen = {0, 0, 0, 0};
+    o.progress = on_progress;
+    o.progress_ctx = &seen;
+#ifdef _OPENMP
+    omp_set_num_threads(3);
+#endif
     int rc1 = fiv_perturb_run(&r1, &m, FIV_FUNC_E1, &o, &err);
+    /* Property: progress is the caller's callback, once per perturbed solve, counting up to all of them */
+    FIV_CHECK(&t, seen.calls == 27 && seen.last == 27 && seen.total == 27 && !seen.backwards,
+              "progress: %ld calls, last %ld of %ld, %ld backwards", seen.calls, seen.last, seen.total, seen.backwards);
+#ifdef _OPENMP
+    /* Property: threads are this call's option, not state left in the process */
+    FIV_CHECK(&t, omp_get_max_threads() == 3, "fiv_perturb_run with 1 thread left OpenMP at %d threads",
+              omp_get_max_threads());
+#endif
+    o.progress = NULL;
     o.threads = 2;
     int rc2 = fiv_perturb_run(&r2, &m, FIV_FUNC_E1, &o, &err);
     FIV_CHECK(&t, rc1 == 0 && rc2 == 0, "perturb failed: %s", err.msg);

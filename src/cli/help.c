@@ -88,9 +88,8 @@ static void options_of(FILE *out, const cli_opt_t *t)
     }
 }
 
-static void model_options(FILE *out)
+static void model_options_list(FILE *out)
 {
-    fputs("\nModel options:\n", out);
     options_of(out, cli_model_options);
     char desc[1024];
     for (size_t k = 0; k < fiv_param_count; k++) {
@@ -105,9 +104,15 @@ static void model_options(FILE *out)
     }
 }
 
+static void model_options(FILE *out)
+{
+    fputs("\nModel options:\n", out);
+    model_options_list(out);
+}
+
 void cli_help_command(FILE *out, const cli_command_t *c)
 {
-    fprintf(out, "Usage: fiv %s %s\n", c->name, c->usage);
+    fprintf(out, "Usage: fiv %s %s\n\n", c->name, c->usage);
     wrapped(out, c->about, 0, 0);
     fputs("\nOptions:\n", out);
     options_of(out, c->opts);
@@ -150,13 +155,24 @@ void cli_help_program(FILE *out)
           out);
 }
 
+/* Every subcommand under a heading of its own, its text indented (help2man makes each a section), the
+ * model options once at the end. */
 void cli_help_all(FILE *out)
 {
     cli_help_program(out);
+    char models[256] = "";
     for (size_t k = 0; k < cli_command_count; k++) {
-        fprintf(out, "\nfiv %s:\n", cli_commands[k]->name);
-        cli_help_command(out, cli_commands[k]);
+        const cli_command_t *c = cli_commands[k];
+        fprintf(out, "\nCommand fiv %s %s:\n  ", c->name, c->usage);
+        wrapped(out, c->about, 2, 2);
+        options_of(out, c->opts);
+        if (c->model) {
+            size_t len = strlen(models);
+            snprintf(models + len, sizeof models - len, "%s%s", len ? ", " : "", c->name);
+        }
     }
+    fprintf(out, "\nModel options (%s):\n", models);
+    model_options_list(out);
 }
 
 void cli_version(FILE *out)

@@ -1,0 +1,140 @@
+#!/usr/bin/env bash
+# The command line people can adopt (issue 17): fiv --version, fiv --help and every subcommand's --help
+# exit 0 on stdout; each help lists every option the subcommand takes (every --NAME of the help is
+# accepted, and every option the README documents for it is in the help); --opt=value is --opt value;
+# one message shape for an unknown option, a missing value, an option given twice and a flag given a
+# value; and the man page fiv(1), made from the same tables, shown by man -l.
+#
+# Usage (ctest): bash tests/cli_options.sh PATH_TO_FIV SHARED_DIR   (exit 77: skipped)
+set -u
+FIV=${1:-}
+if [ -z "$FIV" ] || [ ! -x "$FIV" ]; then
+    echo "cli_options: fiv program '${FIV}' not given or not executable; skipping" >&2
+    exit 77
+fi
+case $FIV in /*) ;; *) FIV=$PWD/$FIV ;; esac
+SRC=$(cd "$(dirname "$0")/.." && pwd)
+source "$SRC/tests/util/cli_lib.sh"
+in_tempdir cli_options
+
+COMMANDS="poly roots certify perturb reduce locus study"
+MODEL_COMMANDS="poly roots certify perturb reduce locus"
+
+# ---- version and the program's help ------------------------------------------------------------
+VERSION=$(sed -n 's/^project(fiv VERSION \([0-9.]*\).*/\1/p' "$SRC/CMakeLists.txt")
+run_fiv --version
+p=""
+[ "$RC" -eq 0 ] || p+=" exit $RC;"
+head -n 1 "$OUT" | grep -qx "fiv $VERSION (libfiv $VERSION)" || p+=" first line '$(head -n 1 "$OUT")', expected fiv $VERSION;"
+[ -s "$ERR" ] && p+=" stderr not empty;"
+report version "$p"
+
+for h in --help -h help; do
+    run_fiv $h
+    p=""
+    [ "$RC" -eq 0 ] || p+=" exit $RC;"
+    for c in $COMMANDS; do grep -Eq "^  $c " "$OUT" || p+=" command $c not listed;"; done
+    grep -q -- "--version" "$OUT" || p+=" --version not listed;"
+    [ -s "$ERR" ] && p+=" stderr not empty;"
+    report "program help ($h)" "$p"
+done
+run_fiv
+p=""
+[ "$RC" -eq 2 ] && [ ! -s "$OUT" ] && [ "$(wc -l <"$ERR")" -eq 1 ] && grep -q -- "--help" "$ERR" || p+=" plain fiv: exit $RC, stderr '$(head -c 200 "$ERR")';"
+report "no command: one line pointing to --help" "$p"
+
+# ---- each subcommand's help lists every option it takes -------------------------------------------
+# the options the README documents for COMMAND: the --NAME tokens of its bullet ("- `fiv COMMAND ...")
+readme_options() {
+    awk -v c="$1" '
+        /^- `fiv / { on = index($0, "- `fiv " c " ") == 1 }
+        /^[^ -]/ { on = 0 }
+        on' "$SRC/README.md" | grep -o -- '--[a-zA-Z][a-zA-Z0-9-]*' | sort -u
+}
+# the model options of the README's "Model options" paragraph
+MODEL_OPTS=$(awk '/^The program is/ { on = 1 } on && /^$/ { exit } on' "$SRC/README.md" | grep -o -- '--[a-zA-Z][a-zA-Z0-9-]*' | sort -u)
+for c in $COMMANDS; do
+    for h in --help -h; do
+        run_fiv "$c" $h
+        p=""
+        [ "$RC" -eq 0 ] || p+=" exit $RC;"
+        [ -s "$ERR" ] && p+=" stderr not empty;"
+        head -n 1 "$OUT" | grep -q "^Usage: fiv $c " || p+=" no usage line;"
+        report "$c $h" "$p"
+    done
+    cp "$OUT" "$c.help"
+    # every option of the help is one the parser knows (given without its value: never 'unknown option')
+    p=""
+    for o in $(grep -Eo -- '^  (-h, |    )--[a-zA-Z][a-zA-Z0-9-]*' "$c.help" | grep -o -- '--.*' | sort -u); do
+        [ "$o" = --help ] && continue
+        run_fiv "$c" "$o"
+        grep -q "unknown option" "$ERR" && p+=" $o listed but unknown;"
+    done
+    report "$c: every option of its help is accepted" "$p"
+    # every option the README documents for it is in its help, with a description
+    p=""
+    expected=$(readme_options "$c")
+    case " $MODEL_COMMANDS " in *" $c "*) expected+=$'\n'$MODEL_OPTS ;; esac
+    for o in $expected; do
+        grep -Eq -- "^ +$o(=[^ ]+)?( |$)" "$c.help" || p+=" $o not in the help;"
+    done
+    [ -n "$expected" ] || p+=" the README documents no option for $c (the awk above found none);"
+    report "$c: every option the README documents is in its help" "$p"
+done
+# the options issue 17 found undocumented
+p=""
+for co in "locus --no-checks" "locus --max-splits" "locus --plot-fmax" "reduce --no-roots" "reduce --validity" \
+    "roots --goal" "roots --positive" "perturb --positive"; do
+    set -- $co
+    grep -q -- "$2" "$1.help" || p+=" $co not in the help;"
+done
+grep -q "digits or isolate" roots.help || p+=" roots --goal's values not given;"
+report "the options once undocumented are in the help" "$p"
+# a default and a domain given for an option with a value
+p=""
+grep -q -- "--digits=N .*1\.\.100000; default 16" <(tr -s ' \n' ' ' <roots.help | sed 's/ --/\n--/g') || p+=" roots --digits: no domain or default;"
+grep -q -- "--kn=X .*> 0, or inf for rigid; default inf" <(tr -s ' \n' ' ' <roots.help | sed 's/ --/\n--/g') || p+=" --kn: no domain or default;"
+report "help gives each option's domain and default" "$p"
+
+# ---- --opt=value, and the message shape -----------------------------------------------------------
+M=(--modes pin2,pin3,disc5 --function E1)
+run_fiv roots "${M[@]}" --kn 2e6 --digits 20
+cp "$OUT" spaced.csv
+run_fiv roots --modes=pin2,pin3,disc5 --function=E1 --kn=2e6 --digits=20
+p=""
+[ "$RC" -eq 0 ] || p+=" exit $RC;"
+cmp -s spaced.csv "$OUT" || p+=" --opt=value gives other output than --opt value;"
+[ "$(wc -l <"$OUT")" -eq 7 ] || p+=" $(wc -l <"$OUT") lines, expected a header and 6 roots;"
+report "--opt=value is --opt value" "$p"
+
+for c in poly roots certify perturb reduce locus; do
+    refused "$c: unknown option" "fiv $c: --bogus: unknown option (fiv $c --help lists the options)" /dev/null "$c" --bogus 1
+    refused "$c: unknown option, = form" "fiv $c: --bogus: unknown option" /dev/null "$c" --bogus=1
+    refused "$c: missing value" "fiv $c: --mu: missing value (expected X)" /dev/null "$c" --mu
+    refused "$c: given twice" "fiv $c: --mu: given twice (give each option once)" /dev/null "$c" --mu 0.3 --mu=0.4
+done
+refused "roots: missing value of its own option" "fiv roots: --digits: missing value (expected N)" /dev/null roots --digits
+refused "roots: a flag given a value" "fiv roots: --positive: takes no value" /dev/null roots --positive=yes
+refused "perturb: --vary repeats, others not" "fiv perturb: --trials: given twice" /dev/null perturb --vary mu=0.4:0.6 \
+    --vary kn=1e6:2e6 --trials 3 --trials 4
+refused "an argument that is not an option" "fiv roots: 'pin2': not an option" /dev/null roots pin2
+refused "an unknown option of the program" "fiv: --bogus: unknown option" /dev/null --bogus
+
+# ---- the man page --------------------------------------------------------------------------------
+MAN=$(dirname "$FIV")/doc/fiv.1
+if [ ! -f "$MAN" ] && ! command -v help2man >/dev/null; then
+    echo "skip man page: help2man is not installed (tools/deps.sh installs it)"
+else
+    p=""
+    [ -f "$MAN" ] || p+=" $MAN not built;"
+    if [ -f "$MAN" ]; then
+        MANWIDTH=100 man -l "$MAN" >man.txt 2>man.err || p+=" man -l failed: $(head -c 200 man.err);"
+        grep -q "^NAME" man.txt || p+=" no NAME section;"
+        for c in $COMMANDS; do grep -q "Command fiv $c " man.txt || p+=" no section for $c;"; done
+        for o in --positive --sweep --no-checks --validity --kn --reduced-poles; do
+            grep -q -- "$o" man.txt || p+=" $o not in the page;"
+        done
+    fi
+    report "man -l shows fiv(1) with every command and option" "$p"
+fi
+finish
