@@ -375,7 +375,7 @@ static int solve_truth(fiv_roots_t *out, const fiv_eval_t *ev, long digits, fiv_
     return fiv_roots_find(out, ev, &ro, err);
 }
 
-int fiv_certify(fiv_cert_t *out, const fiv_eval_t *given, const fiv_eval_t *exact, mpc_t *z, long n,
+int _fiv_certify(fiv_cert_t *out, const fiv_eval_t *given, const fiv_eval_t *exact, mpc_t *z, long n,
                 const fiv_cert_opts_t *o, fiv_err_t *err)
 {
     out->n_rows = 0;

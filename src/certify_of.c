@@ -40,7 +40,7 @@ int fiv_certify_of_model(fiv_cert_t *out, const fiv_model_t *m, fiv_func_t f, mp
     fiv_eval_t given, exact;
     if (!(rc = fiv_eval_poly_init(&given, &src, err))) {
         if (!(rc = fiv_eval_model_init(&exact, m, f, FIV_EVAL_AUTO, NULL, NULL, err))) {
-            rc = fiv_certify(out, &given, &exact, z, n, o, err);
+            rc = _fiv_certify(out, &given, &exact, z, n, o, err);
             fiv_eval_clear(&exact);
         }
         fiv_eval_clear(&given);
@@ -73,7 +73,7 @@ int fiv_certify_of_qpoly(fiv_cert_t *out, const fiv_qpoly_t *q, mpc_t *z, long n
     if (rc) return rc;
     long e = q->var_log2;
     scale_all(z, n, -e); /* the values into t, and back after: the caller's, unchanged */
-    rc = fiv_certify(out, &given, NULL, z, n, o, err);
+    rc = _fiv_certify(out, &given, NULL, z, n, o, err);
     scale_all(z, n, e);
     fiv_eval_clear(&given);
     if (rc) return rc;

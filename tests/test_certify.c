@@ -31,7 +31,7 @@ static int certify_roots(fiv_cert_t *c, const double complex *r, long nr, const 
     for (long i = 0; i < n; i++) mpc_init2(g[i], 53), mpc_set_dc(g[i], z[i], MPC_RNDNN);
     fiv_cert_opts_t o;
     fiv_cert_opts_default(&o);
-    if (!rc) rc = fiv_certify(c, &ev, NULL, g, n, &o, &err);
+    if (!rc) rc = _fiv_certify(c, &ev, NULL, g, n, &o, &err);
     if (rc) fprintf(stderr, "fiv_certify: %s\n", err.msg);
     for (long i = 0; i < n; i++) mpc_clear(g[i]);
     free(g);
@@ -491,7 +491,7 @@ static void test_e1_gsl(fiv_test_t *t)
     fiv_cert_t c;
     fiv_cert_opts_t o;
     fiv_cert_opts_default(&o);
-    if (!rc) rc = fiv_certify(&c, &evg, &eve, z, n, &o, &err);
+    if (!rc) rc = _fiv_certify(&c, &evg, &eve, z, n, &o, &err);
     /* independent references at 40 digits: the exact model and the polynomial GSL saw */
     fiv_roots_t ref_e, ref_g;
     fiv_roots_opts_t ro;

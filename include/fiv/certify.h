@@ -79,10 +79,12 @@ typedef struct {
 
 void fiv_cert_opts_default(fiv_cert_opts_t *o);
 
-/* Judges the n values z (not changed; any precision >= 53 bits is kept as given) against the roots of
- * `given`, and, when exact is not NULL, of `exact` (both evaluators in the same variable). out is
- * initialised here; free with fiv_cert_clear. Errors only for bad arguments or evaluator failures. */
-int fiv_certify(fiv_cert_t *out, const fiv_eval_t *given, const fiv_eval_t *exact, mpc_t *z, long n,
+/* The raw form (FLINT's practice: the public functions below wrap it): judges the n values z (not
+ * changed; any precision >= 53 bits is kept as given) against the roots of the evaluator `given`, and,
+ * when exact is not NULL, of `exact` (both evaluators in the same variable). For any evaluators a caller
+ * builds; a model or a polynomial file goes through fiv_certify_of_model or fiv_certify_of_qpoly. out
+ * is initialised here; free with fiv_cert_clear. Errors only for bad arguments or evaluator failures. */
+int _fiv_certify(fiv_cert_t *out, const fiv_eval_t *given, const fiv_eval_t *exact, mpc_t *z, long n,
                 const fiv_cert_opts_t *o, fiv_err_t *err);
 void fiv_cert_clear(fiv_cert_t *c);
 
