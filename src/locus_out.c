@@ -8,34 +8,17 @@
 #include "fiv/locus.h"
 
 
-typedef struct {
-    double freq, growth;
-    long i;
-} row_t;
-
-static int by_freq(const void *a, const void *b)
-{
-    const row_t *x = a, *y = b;
-    if (x->freq != y->freq) return x->freq < y->freq ? -1 : 1;
-    if (x->growth != y->growth) return x->growth < y->growth ? -1 : 1;
-    return (x->i > y->i) - (x->i < y->i);
-}
-
 int fiv_locus_write_csv(FILE *out, const fiv_locus_t *l)
 {
     fprintf(out, "%s,root,re,im,radius,status,freq_hz,growth,stability,freq_radius\n", l->sweep.name);
-    row_t *rows = malloc(sizeof *rows * (size_t)(l->n > 0 ? l->n : 1));
-    if (!rows) return FIV_ENOMEM;
+    long *order = malloc(sizeof *order * (size_t)(l->n > 0 ? l->n : 1));
+    if (!order) return FIV_ENOMEM;
     int rc = FIV_OK;
     for (long k = 0; k < l->steps && !rc; k++) {
         /* each value's roots by frequency, then growth; the root column keeps each one's identity */
-        for (long i = 0; i < l->n; i++) {
-            double complex z = l->z[k * l->n + i];
-            rows[i] = (row_t){cimag(z), creal(z), i};
-        }
-        qsort(rows, (size_t)l->n, sizeof *rows, by_freq);
+        if ((rc = fiv_order_by_frequency(order, l->z + k * l->n, l->n))) break;
         for (long r = 0; r < l->n && !rc; r++) {
-            long i = rows[r].i, q = k * l->n + i;
+            long i = order[r], q = k * l->n + i;
             fiv_decimal_disc_t d;
             fiv_root_status_t st;
             rc = fiv_decimal_row_d(&d, &st, l->z[q], l->radius[q], l->status[q], l->digits);
@@ -45,7 +28,7 @@ int fiv_locus_write_csv(FILE *out, const fiv_locus_t *l)
             fiv_decimal_disc_clear(&d);
         }
     }
-    free(rows);
+    free(order);
     return rc;
 }
 

@@ -44,30 +44,18 @@ void fiv_selection_write_modes(FILE *out, const fiv_selection_t *s, const fiv_mo
     }
 }
 
-typedef struct {
-    double freq, growth;
-    long i;
-} order_t;
-
-static int by_freq(const void *x, const void *y)
-{
-    const order_t *a = x, *b = y;
-    if (a->freq != b->freq) return a->freq < b->freq ? -1 : 1;
-    if (a->growth != b->growth) return a->growth < b->growth ? -1 : 1;
-    return (a->i > b->i) - (a->i < b->i);
-}
-
 /* The rows of model a's roots in the band, by frequency, then growth. */
 static int compare_rows(FILE *out, const char *what, const fiv_compare_t *c, const fiv_rootset_t *a,
                         const fiv_rootset_t *b, const long *near)
 {
-    order_t *ord = malloc(sizeof *ord * (size_t)(a->n > 0 ? a->n : 1));
-    if (!ord) return FIV_ENOMEM;
-    for (long i = 0; i < a->n; i++) ord[i] = (order_t){cimag(a->z[i]), creal(a->z[i]), i};
-    qsort(ord, (size_t)a->n, sizeof *ord, by_freq);
+    long *ord = malloc(sizeof *ord * (size_t)(a->n > 0 ? a->n : 1));
+    if (!ord || fiv_order_by_frequency(ord, a->z, a->n)) {
+        free(ord);
+        return FIV_ENOMEM;
+    }
     int rc = FIV_OK;
     for (long q = 0; q < a->n && !rc; q++) {
-        long i = ord[q].i;
+        long i = ord[q];
         double complex z = a->z[i];
         if (!fiv_compare_in_band(c, z)) continue;
         fiv_decimal_disc_t d, e;

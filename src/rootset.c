@@ -141,3 +141,27 @@ long fiv_rootset_uncertified(const fiv_rootset_t *rs)
     for (long i = 0; i < rs->n; i++) k += rs->status[i] != FIV_ROOT_OK;
     return k;
 }
+
+typedef struct {
+    double freq, growth;
+    long i;
+} by_freq_t;
+
+static int cmp_by_freq(const void *a, const void *b)
+{
+    const by_freq_t *x = a, *y = b;
+    if (x->freq != y->freq) return x->freq < y->freq ? -1 : 1;
+    if (x->growth != y->growth) return x->growth < y->growth ? -1 : 1;
+    return (x->i > y->i) - (x->i < y->i);
+}
+
+int fiv_order_by_frequency(long *order, const double complex *z, long n)
+{
+    by_freq_t *k = malloc(sizeof *k * (size_t)(n > 0 ? n : 1));
+    if (!k) return FIV_ENOMEM;
+    for (long i = 0; i < n; i++) k[i] = (by_freq_t){cimag(z[i]), creal(z[i]), i};
+    qsort(k, (size_t)n, sizeof *k, cmp_by_freq);
+    for (long i = 0; i < n; i++) order[i] = k[i].i;
+    free(k);
+    return FIV_OK;
+}

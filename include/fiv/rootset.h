@@ -44,6 +44,9 @@ void fiv_rootset_clear(fiv_rootset_t *rs);
 /* A certified disc D(z, r) as a double centre *zd and the radius returned (rounded up), which covers
  * r and the rounding of z to *zd; +inf when r is not finite. */
 double fiv_root_to_double(double complex *zd, const mpc_t z, const mpfr_t r);
+/* The order every roots table prints: order[0..n) the indices of z by frequency (Im z), then growth
+ * (Re z), then index. FIV_OK, or FIV_ENOMEM. */
+int fiv_order_by_frequency(long *order, const double complex *z, long n);
 /* Roots not certified to the digits asked (status other than ok). */
 long fiv_rootset_uncertified(const fiv_rootset_t *rs);
 

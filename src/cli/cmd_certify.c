@@ -23,8 +23,6 @@ typedef struct {
 static void defaults(void *p)
 {
     certify_args_t *a = p;
-    memset(a, 0, sizeof *a);
-    cli_model_opts_default(&a->mo);
     fiv_cert_opts_t co;
     fiv_cert_opts_default(&co);
     a->digits = co.max_digits;

@@ -48,8 +48,6 @@ typedef struct {
 static void defaults(void *p)
 {
     locus_args_t *a = p;
-    memset(a, 0, sizeof *a);
-    cli_model_opts_default(&a->mo);
     fiv_locus_opts_t lo;
     fiv_locus_opts_default(&lo);
     a->digits = lo.digits;

@@ -9,34 +9,22 @@
 #include "fiv/constants.h"
 #include "fiv/decimal.h"
 #include "fiv/perturb.h"
+#include "fiv/rootset.h"
 
-/* The nominal roots in the order of their printed rows: by frequency, then growth (the rows of the
- * lower member of each proven conjugate pair left out when positive). */
-typedef struct {
-    double freq, growth;
-    long i;
-} order_t;
-
-static int by_freq(const void *a, const void *b)
+/* The rows to print, in order: by frequency, then growth, the lower member of each proven conjugate
+ * pair left out when positive; NULL when out of memory. *count: how many. */
+static long *row_order(const fiv_perturb_t *r, int positive, long *count)
 {
-    const order_t *x = a, *y = b;
-    if (x->freq != y->freq) return x->freq < y->freq ? -1 : 1;
-    if (x->growth != y->growth) return x->growth < y->growth ? -1 : 1;
-    return (x->i > y->i) - (x->i < y->i);
-}
-
-/* The rows to print, in order; NULL when out of memory. *count: how many. */
-static order_t *row_order(const fiv_perturb_t *r, int positive, long *count)
-{
-    order_t *o = malloc(sizeof *o * (size_t)(r->n + 1));
-    if (!o) return NULL;
-    long k = 0;
-    for (long i = 0; i < r->n; i++) {
-        double complex z = r->nominal[i];
-        if (positive && cimag(z) < 0 && fabs(cimag(z)) > r->nominal_radius[i]) continue; /* its conjugate is a row */
-        o[k++] = (order_t){cimag(z) / FIV_TWO_PI, creal(z), i};
+    long *o = malloc(sizeof *o * (size_t)(r->n + 1));
+    if (!o || fiv_order_by_frequency(o, r->nominal, r->n)) {
+        free(o);
+        return NULL;
     }
-    qsort(o, (size_t)k, sizeof *o, by_freq);
+    long k = 0;
+    for (long q = 0; q < r->n; q++) {
+        double complex z = r->nominal[o[q]];
+        if (!(positive && cimag(z) < 0 && fabs(cimag(z)) > r->nominal_radius[o[q]])) o[k++] = o[q]; /* else its conjugate is a row */
+    }
     *count = k;
     return o;
 }
@@ -46,7 +34,7 @@ static order_t *row_order(const fiv_perturb_t *r, int positive, long *count)
 static int write_table(FILE *out, const fiv_perturb_t *r, int positive)
 {
     long rows;
-    order_t *ord = row_order(r, positive, &rows);
+    long *ord = row_order(r, positive, &rows);
     if (!ord) return FIV_ENOMEM;
     fputs("freq_hz,growth,numerical_spread,physical_spread,table_spread,ratio,verdict,stable_certain,"
           "stable_numerical,stable_physical,stable_table,kappa,pred_numerical,pred_physical,ambiguous,"
@@ -54,7 +42,7 @@ static int write_table(FILE *out, const fiv_perturb_t *r, int positive)
           out);
     int rc = FIV_OK;
     for (long q = 0; q < rows && !rc; q++) {
-        long i = ord[q].i;
+        long i = ord[q];
         double num = r->spread[FIV_CLOUD_NUMERICAL][i], phys = r->spread[FIV_CLOUD_PHYSICAL][i];
         int sn = fiv_perturb_stability_kept(r, FIV_CLOUD_NUMERICAL, i), sp = fiv_perturb_stability_kept(r, FIV_CLOUD_PHYSICAL, i),
             st = fiv_perturb_stability_kept(r, FIV_CLOUD_TABLE, i);
@@ -163,8 +151,6 @@ typedef struct {
 static void defaults(void *p)
 {
     perturb_args_t *a = p;
-    memset(a, 0, sizeof *a);
-    cli_model_opts_default(&a->mo);
     fiv_perturb_opts_default(&a->po);
     a->trials = a->po.trials, a->samples = a->po.samples, a->seed = (long)a->po.seed, a->digits = a->po.digits;
 }

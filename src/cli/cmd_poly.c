@@ -85,8 +85,6 @@ typedef struct {
 static void defaults(void *p)
 {
     poly_args_t *a = p;
-    memset(a, 0, sizeof *a);
-    cli_model_opts_default(&a->mo);
     a->prec = "256";
 }
 

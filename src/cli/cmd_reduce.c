@@ -23,8 +23,6 @@ typedef struct {
 static void defaults(void *p)
 {
     reduce_args_t *a = p;
-    memset(a, 0, sizeof *a);
-    cli_model_opts_default(&a->mo);
     fiv_reduce_opts_default(&a->ro);
     a->freq = NAN;
     a->step = NAN;

@@ -22,8 +22,6 @@ typedef struct {
 static void defaults(void *p)
 {
     roots_args_t *a = p;
-    memset(a, 0, sizeof *a);
-    cli_model_opts_default(&a->mo);
     a->digits = 16;
     a->method = FIV_METHOD_AUTO;
 }

@@ -94,9 +94,10 @@ static int run_command(const cli_command_t *c, int argc, char **argv)
             if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) return print(NULL, c);
         return c->run_argv(argc, argv);
     }
-    void *args = calloc(1, c->args_size);
+    void *args = calloc(1, c->args_size); /* zero: every option not given, then the defaults */
     if (!args) cli_guard_fail("out of memory", EXIT_BAD_INPUT);
-    c->defaults(args);
+    if (c->model) cli_model_opts_default(args);
+    if (c->defaults) c->defaults(args);
     fiv_err_t e;
     int rc = cli_parse(c, argc, argv, args, &e);
     if (rc == CLI_PARSE_HELP) rc = print(NULL, c);

@@ -54,7 +54,7 @@ typedef struct {
     const cli_opt_t *opts;      /* its own options, ended by an entry whose name is NULL */
     int model;                  /* takes the model options */
     size_t args_size;
-    void (*defaults)(void *args);
+    void (*defaults)(void *args); /* the defaults besides zero and the model options'; NULL: none */
     int (*run)(void *args);     /* the exit status (CLI.md) */
     /* a subcommand whose options are read by its own code (given the options after its name) */
     int (*run_argv)(int argc, char **argv);
