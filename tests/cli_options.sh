@@ -52,7 +52,7 @@ readme_options() {
         on' "$SRC/README.md" | grep -o -- '--[a-zA-Z][a-zA-Z0-9-]*' | sort -u
 }
 # the model options of the README's "Model options" paragraph
-MODEL_OPTS=$(awk '/^The program is/ { on = 1 } on && /^$/ { exit } on' "$SRC/README.md" | grep -o -- '--[a-zA-Z][a-zA-Z0-9-]*' | sort -u)
+MODEL_OPTS=$(awk '/^Model options \(all subcommands/ { on = 1 } on && /^$/ { exit } on' "$SRC/README.md" | grep -o -- '--[a-zA-Z][a-zA-Z0-9-]*' | sort -u)
 for c in $COMMANDS; do
     for h in --help -h; do
         run_fiv "$c" $h
