@@ -191,39 +191,36 @@ static int expand(fiv_mpoly_t *out, const fiv_model_t *m, fiv_func_t f, mpfr_pre
     return bad ? FIV_ENOMEM : FIV_OK;
 }
 
-void fiv_charpoly_lead(mpfr_t out, const fiv_model_t *m, fiv_func_t f)
+int fiv_charpoly_lead(mpfr_t out, const fiv_model_t *m, fiv_func_t f)
 {
-    mpfr_prec_t p = mpfr_get_prec(out) + 64;
-    mpfr_t mu, eps, ikn, ikt, sD, s11, t;
-    mpfr_inits2(p, mu, eps, ikn, ikt, sD, s11, t, (mpfr_ptr)0);
-    fiv_num_get_mpfr(mu, &m->c.mu);
-    fiv_num_get_mpfr(eps, &m->c.epsN0);
-    fiv_num_get_mpfr(ikn, &m->c.kn);
-    fiv_num_get_mpfr(ikt, &m->c.kt);
-    mpfr_ui_div(ikn, 1, ikn, MPFR_RNDN);
-    mpfr_ui_div(ikt, 1, ikt, MPFR_RNDN);
+    /* the model's parameters as the expansion reads them (modal_params.h), 64 bits beyond out's */
+    expand_in_t in;
+    in.prec = mpfr_get_prec(out) + 64;
+    if (params_init(&in, m, FIV_FUNC_D, NULL, NULL)) return FIV_ENOMEM;
+    mpfr_t sD, s11, t;
+    mpfr_inits2(in.prec, sD, s11, t, (mpfr_ptr)0);
     mpfr_set_zero(sD, 1);
     mpfr_set_zero(s11, 1);
-    for (size_t j = 0; j < m->table.n; j++) {
-        fiv_num_get_mpfr(t, &m->table.modes[j].a11);
-        mpfr_add(s11, s11, t, MPFR_RNDN);
-        mpfr_add(sD, sD, t, MPFR_RNDN);
-        fiv_num_get_mpfr(t, &m->table.modes[j].a12);
-        mpfr_mul(t, t, mu, MPFR_RNDN);
+    for (long j = 0; j < in.n; j++) {
+        mpfr_add(s11, s11, in.a11[j], MPFR_RNDN);
+        mpfr_mul(t, in.mu, in.a12[j], MPFR_RNDN);
+        mpfr_add(t, t, in.a11[j], MPFR_RNDN);
         mpfr_add(sD, sD, t, MPFR_RNDN);
     }
-    int kn_fin = !m->c.kn.is_inf, kt_fin = !m->c.kt.is_inf, has_eps = !mpfr_zero_p(eps);
+    int kn_fin = !mpfr_zero_p(in.inv_kn), kt_fin = !mpfr_zero_p(in.inv_kt), has_eps = !mpfr_zero_p(in.eps);
     if (f == FIV_FUNC_E2) {
-        if (has_eps && kt_fin) mpfr_mul(out, eps, ikt, MPFR_RNDN);
+        if (has_eps && kt_fin) mpfr_mul(out, in.eps, in.inv_kt, MPFR_RNDN);
         else mpfr_set_ui(out, 1, MPFR_RNDN);
     } else if (f == FIV_FUNC_D || !has_eps || !kt_fin) {
         /* D, E1 = D, and E1 with rigid tangential contact: p_D P Q leads */
-        mpfr_set(out, kn_fin ? ikn : sD, MPFR_RNDN);
+        mpfr_set(out, kn_fin ? in.inv_kn : sD, MPFR_RNDN);
     } else {
-        mpfr_mul(t, eps, ikt, MPFR_RNDN);
-        mpfr_mul(out, t, kn_fin ? ikn : s11, MPFR_RNDN);
+        mpfr_mul(t, in.eps, in.inv_kt, MPFR_RNDN);
+        mpfr_mul(out, t, kn_fin ? in.inv_kn : s11, MPFR_RNDN);
     }
-    mpfr_clears(mu, eps, ikn, ikt, sD, s11, t, (mpfr_ptr)0);
+    mpfr_clears(sD, s11, t, (mpfr_ptr)0);
+    params_clear(&in);
+    return FIV_OK;
 }
 
 /* A number's exact rational value (decimal text, or the hexadecimal of a double). */
