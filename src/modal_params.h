@@ -39,13 +39,9 @@ static int PM_FN(PM_T *p, const fiv_model_t *m, fiv_func_t f, const int *pole, c
         PM_SET_NUM(&t, &md->zeta);
         PM_MUL(&t, &t, &w);
         PM_MUL_2(&p->b[j], &t);            /* b = 2 zeta w */
-        PM_SET_NUM(&t, &m->c.ascale); /* THROWAWAY */
         PM_SET_NUM(&p->a11[j], &md->a11);
-        PM_MUL(&p->a11[j], &p->a11[j], &t);
         PM_SET_NUM(&p->a12[j], &md->a12);
-        PM_MUL(&p->a12[j], &p->a12[j], &t);
         PM_SET_NUM(&p->a22[j], &md->a22);
-        PM_MUL(&p->a22[j], &p->a22[j], &t);
     }
     PM_R_INIT(&p->mu);
     PM_R_INIT(&p->eps);

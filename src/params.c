@@ -24,8 +24,6 @@ const fiv_param_t fiv_param_table[] = {
      (1u << FIV_FUNC_E1) | (1u << FIV_FUNC_E2), NULL, CONTACT(epsN0)},
     {"zeta", "uniform modal damping factor (a table's zeta column overrides it)", "", "0.005", FIV_DOMAIN_NONNEG, 0,
      0, ALL_FUNCS, NULL, CONTACT(zeta)},
-    {"ascale", "a factor on every mode's modal products (throwaway)", "", "1", FIV_DOMAIN_POSITIVE, 0, 0, ALL_FUNCS,
-     NULL, CONTACT(ascale)},
     {"f.MODE", "a factor on mode MODE's natural frequency", "", NULL, FIV_DOMAIN_POSITIVE, 0, 0, ALL_FUNCS, NULL, -1},
 };
 const size_t fiv_param_count = sizeof fiv_param_table / sizeof *fiv_param_table;

@@ -36,7 +36,6 @@ typedef struct {
     fiv_num_t kn, kt;    /* contact stiffness, N/m, > 0; is_inf means rigid (1/k = 0) */
     fiv_num_t epsN0;     /* velocity gradient of friction times preload, N s/m, >= 0 */
     fiv_num_t zeta;      /* uniform damping factor for modes without their own */
-    fiv_num_t ascale;    /* THROWAWAY: a factor on every mode's modal products a11, a12, a22 */
 } fiv_contact_t;
 
 typedef struct {
