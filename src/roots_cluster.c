@@ -17,9 +17,9 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "fiv/constants.h"
 #include "roots_internal.h"
 
-#define LOG2_10 3.32192809488736234787
 
 typedef struct {
     mpc_t c, p, dp, t;
@@ -245,7 +245,7 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
     mpc_abs(w.b, w.c, MPFR_RNDN);
     double log2c = log2_abs(w.b);
     if (!isfinite(log2c)) goto done; /* a cluster at 0 has no relative digits to aim at */
-    double log2_goal = log2c - digits * LOG2_10 - 1 - log2(1 + (double)n / (double)m);
+    double log2_goal = log2c - digits * FIV_LOG2_10 - 1 - log2(1 + (double)n / (double)m);
     /* the radius this precision resolves; from a centre found by p alone (no better than that radius)
      * the m-gon must be m times wider to stay round */
     double log2_res = (2 + log2err - log2A) / (double)m + (exact ? 1 : log2((double)m) + 1);
