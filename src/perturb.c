@@ -39,19 +39,24 @@ void fiv_perturb_vary_default(fiv_perturb_opts_t *o, const fiv_model_t *m)
     o->nvary = 1;
 }
 
-fiv_perturb_verdict_t fiv_perturb_verdict(const fiv_perturb_t *r, long i)
+fiv_verdict_t fiv_verdict_of(double numerical, double physical)
 {
-    if (!r->members[FIV_CLOUD_PHYSICAL]) return FIV_VERDICT_NO_PHYSICAL;
-    double num = r->spread[FIV_CLOUD_NUMERICAL][i], phys = r->spread[FIV_CLOUD_PHYSICAL][i];
-    if (!(phys > 0)) return FIV_VERDICT_LIMITED;
-    return num < FIV_PERTURB_RESOLVED * phys ? FIV_VERDICT_RESOLVED : num < phys ? FIV_VERDICT_MARGINAL
-                                                                                : FIV_VERDICT_LIMITED;
+    if (!(physical > 0)) return FIV_VERDICT_LIMITED;
+    return numerical < FIV_PERTURB_RESOLVED * physical ? FIV_VERDICT_RESOLVED
+           : numerical < physical                    ? FIV_VERDICT_MARGINAL
+                                                     : FIV_VERDICT_LIMITED;
 }
 
-const char *fiv_perturb_verdict_name(fiv_perturb_verdict_t v)
+fiv_verdict_t fiv_perturb_verdict(const fiv_perturb_t *r, long i)
 {
-    static const char *const names[] = {"resolved", "marginal", "numerically-limited", "no-physical-cloud"};
-    return names[v];
+    if (!r->members[FIV_CLOUD_PHYSICAL]) return FIV_VERDICT_NONE;
+    return fiv_verdict_of(r->spread[FIV_CLOUD_NUMERICAL][i], r->spread[FIV_CLOUD_PHYSICAL][i]);
+}
+
+const char *fiv_verdict_name(fiv_verdict_t v)
+{
+    static const char *const names[] = {"no-physical-cloud", "resolved", "marginal", "numerically-limited"};
+    return (unsigned)v < 4 ? names[v] : "?";
 }
 
 int fiv_perturb_stability_kept(const fiv_perturb_t *r, int k, long i)

@@ -8,14 +8,9 @@
 
 #include "fiv/decimal.h"
 #include "fiv/perturb.h"
+#include "fiv/match.h"
 #include "fiv/rootset.h"
 #include "sweep_internal.h"
-
-const char *fiv_verdict_name(fiv_verdict_t v)
-{
-    static const char *const names[] = {"", "resolved", "marginal", "numerically-limited"};
-    return (unsigned)v < 4 ? names[v] : "?";
-}
 
 /* The roots of one sample as the rows need them: double centres, their radii, statuses; with trials,
  * each root's numerical spread and physical scale. */
@@ -34,14 +29,6 @@ static void sample_roots_clear(sample_roots_t *r)
 {
     if (r->from_perturb) fiv_perturb_clear(&r->pr);
     else fiv_rootset_clear(&r->rs);
-}
-
-/* The verdict of perturb: how the spread under coefficient noise compares with the physical scale. */
-static fiv_verdict_t verdict_of(double spread, double scale)
-{
-    if (!(scale > 0)) return FIV_VERDICT_LIMITED;
-    double ratio = spread / scale;
-    return ratio < 0.1 ? FIV_VERDICT_RESOLVED : ratio < 1 ? FIV_VERDICT_MARGINAL : FIV_VERDICT_LIMITED;
 }
 
 /* The sample's roots: the certified solve alone, or through the perturbation harness (which solves
@@ -117,7 +104,7 @@ static int make_root(fiv_sweep_root_t *x, const sample_roots_t *r, long i, long 
     x->family = family;
     x->stability = d.stability;
     x->uncertified = printed == FIV_ROOT_UNCERTIFIED;
-    x->verdict = r->spread ? verdict_of(r->spread[i], r->scale[i]) : FIV_VERDICT_NONE;
+    x->verdict = r->spread ? fiv_verdict_of(r->spread[i], r->scale[i]) : FIV_VERDICT_NONE;
     disc_intervals(x, r->z[i], r->radius[i]);
     char *buf = NULL;
     size_t len = 0;

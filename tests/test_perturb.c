@@ -48,7 +48,7 @@ static void derivative_matches_solves(fiv_test_t *t, const fiv_perturb_t *r)
 static void verdict_thresholds(fiv_test_t *t)
 {
     double num[] = {0.0999, 0.1, 0.999, 1.0, 5.0, 1.0}, phys[] = {1, 1, 1, 1, 1, 0};
-    fiv_perturb_verdict_t want[] = {FIV_VERDICT_RESOLVED, FIV_VERDICT_MARGINAL, FIV_VERDICT_MARGINAL,
+    fiv_verdict_t want[] = {FIV_VERDICT_RESOLVED, FIV_VERDICT_MARGINAL, FIV_VERDICT_MARGINAL,
                                     FIV_VERDICT_LIMITED,  FIV_VERDICT_LIMITED,  FIV_VERDICT_LIMITED};
     fiv_perturb_t r;
     memset(&r, 0, sizeof r);
@@ -58,12 +58,12 @@ static void verdict_thresholds(fiv_test_t *t)
     r.members[FIV_CLOUD_PHYSICAL] = 1;
     for (long i = 0; i < r.n; i++)
         FIV_CHECK(t, fiv_perturb_verdict(&r, i) == want[i], "spreads %g, %g: %s", num[i], phys[i],
-                  fiv_perturb_verdict_name(fiv_perturb_verdict(&r, i)));
+                  fiv_verdict_name(fiv_perturb_verdict(&r, i)));
     r.members[FIV_CLOUD_PHYSICAL] = 0;
-    FIV_CHECK(t, fiv_perturb_verdict(&r, 0) == FIV_VERDICT_NO_PHYSICAL, "no physical cloud: %s",
-              fiv_perturb_verdict_name(fiv_perturb_verdict(&r, 0)));
-    FIV_CHECK(t, !strcmp(fiv_perturb_verdict_name(FIV_VERDICT_LIMITED), "numerically-limited"), "name %s",
-              fiv_perturb_verdict_name(FIV_VERDICT_LIMITED));
+    FIV_CHECK(t, fiv_perturb_verdict(&r, 0) == FIV_VERDICT_NONE, "no physical cloud: %s",
+              fiv_verdict_name(fiv_perturb_verdict(&r, 0)));
+    FIV_CHECK(t, !strcmp(fiv_verdict_name(FIV_VERDICT_LIMITED), "numerically-limited"), "name %s",
+              fiv_verdict_name(FIV_VERDICT_LIMITED));
 }
 
 typedef struct {

@@ -126,7 +126,7 @@ static void centre_is_itself(fiv_test_t *t)
         long f = s.roots[i].family;
         if (f < 0 || f >= p.nfam || seen[f]++ || strncmp(strchr(s.roots[i].row, ',') + 1, "0.000e+00,", 10) ||
             !(s.roots[i].growth_lo <= creal(p.fam_z[f]) && creal(p.fam_z[f]) <= s.roots[i].growth_hi) ||
-            !(s.roots[i].freq_lo <= cimag(p.fam_z[f]) / (2 * M_PI) && cimag(p.fam_z[f]) / (2 * M_PI) <= s.roots[i].freq_hi))
+            !(s.roots[i].freq_lo <= cimag(p.fam_z[f]) / (FIV_TWO_PI) && cimag(p.fam_z[f]) / (FIV_TWO_PI) <= s.roots[i].freq_hi))
             bad++;
     }
     FIV_CHECK(t, s.n == p.nfam && p.nfam == 65 && bad == 0, "%ld of %ld roots not their own family", bad, s.n);

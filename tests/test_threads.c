@@ -5,6 +5,7 @@
 
 #include "fiv/eval_poly.h"
 #include "fiv/evaluator.h"
+#include "fiv/sources.h"
 #include "testutil.h"
 
 static int same_roots(const fiv_roots_t *a, const fiv_roots_t *b)

@@ -77,20 +77,24 @@ void fiv_perturb_clear(fiv_perturb_t *r);
 double complex fiv_root_dz_dtheta(const fiv_model_t *m, fiv_func_t f, const char *name, double theta0,
                                   double complex z);
 /* What a root's two clouds say, numerical spread N (coefficient noise) against physical spread P
- * (parameter variation):
+ * (parameter variation), the verdict of fiv perturb and of fiv sweep:
  *   resolved              N < FIV_PERTURB_RESOLVED P: the noise cloud is a small part of the physical one;
  *   marginal              N < P: the noise is visible against the physics;
  *   numerically-limited   N >= P, or no physical spread: double precision cannot tell numerics from physics;
- *   no-physical-cloud     no parameter was varied. */
+ *   none                  no parameter was varied ("no-physical-cloud"). */
 #define FIV_PERTURB_RESOLVED 0.1
 typedef enum {
-    FIV_VERDICT_RESOLVED = 0,
-    FIV_VERDICT_MARGINAL = 1,
-    FIV_VERDICT_LIMITED = 2,
-    FIV_VERDICT_NO_PHYSICAL = 3
-} fiv_perturb_verdict_t;
-fiv_perturb_verdict_t fiv_perturb_verdict(const fiv_perturb_t *r, long i);
-const char *fiv_perturb_verdict_name(fiv_perturb_verdict_t v); /* "resolved", ... as above */
+    FIV_VERDICT_NONE = 0,
+    FIV_VERDICT_RESOLVED = 1,
+    FIV_VERDICT_MARGINAL = 2,
+    FIV_VERDICT_LIMITED = 3
+} fiv_verdict_t;
+/* The verdict of the spreads N and P (never FIV_VERDICT_NONE). */
+fiv_verdict_t fiv_verdict_of(double numerical, double physical);
+/* Root i's: FIV_VERDICT_NONE when r has no physical cloud. */
+fiv_verdict_t fiv_perturb_verdict(const fiv_perturb_t *r, long i);
+/* "no-physical-cloud", "resolved", "marginal", "numerically-limited". */
+const char *fiv_verdict_name(fiv_verdict_t v);
 /* Every member of cloud k (FIV_CLOUD_*) keeps root i's proven stability: each member's disc classified as
  * the nominal root's, which is not marginal (stability.h). */
 int fiv_perturb_stability_kept(const fiv_perturb_t *r, int k, long i);

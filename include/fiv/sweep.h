@@ -24,6 +24,7 @@
 #include <stdio.h>
 #include "fiv/model.h"
 #include "fiv/params.h"
+#include "fiv/perturb.h"
 #include "fiv/stability.h"
 
 #ifdef __cplusplus
@@ -96,10 +97,8 @@ int fiv_sweep_plan_init(fiv_sweep_plan_t *p, const fiv_model_t *m, fiv_func_t f,
                         fiv_err_t *err);
 void fiv_sweep_plan_clear(fiv_sweep_plan_t *p);
 
-typedef enum { FIV_VERDICT_NONE = 0, FIV_VERDICT_RESOLVED = 1, FIV_VERDICT_MARGINAL = 2, FIV_VERDICT_LIMITED = 3 }
-    fiv_verdict_t;
-/* "", "resolved" (numerical spread < 0.1 x the physical scale), "marginal" (< 1x), "numerically-limited" */
-const char *fiv_verdict_name(fiv_verdict_t v);
+/* A root's verdict: perturb's (fiv_verdict_t, fiv_verdict_of in perturb.h), its numerical spread against
+ * the physical scale of the sweep's ranges. */
 
 /* One root of a sample, as its record keeps it. */
 typedef struct {

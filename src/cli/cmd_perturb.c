@@ -52,7 +52,7 @@ static int write_table(FILE *out, const fiv_perturb_t *r, int positive)
         if (!rc)
             fprintf(out, "%s,%s,%.3e,%.3e,%.3e,%.3e,%s,%s,%s,%s,%s,%.3e,%.3e,%.3e,%s,%.1f,%.1f,%.3e,%s,%s,%s,%s,%s\n",
                     d.freq, d.re, num, phys, r->spread[FIV_CLOUD_TABLE][i], phys > 0 ? num / phys : INFINITY,
-                    fiv_perturb_verdict_name(fiv_perturb_verdict(r, i)), sn && sp && st ? "yes" : "no", sn ? "yes" : "no",
+                    fiv_verdict_name(fiv_perturb_verdict(r, i)), sn && sp && st ? "yes" : "no", sn ? "yes" : "no",
                     r->members[FIV_CLOUD_PHYSICAL] ? (sp ? "yes" : "no") : "n/a",
                     r->members[FIV_CLOUD_TABLE] ? (st ? "yes" : "no") : "n/a", r->kappa[i], r->pred_numerical[i],
                     r->pred_physical[i], r->ambiguous[i] ? "yes" : "no", r->digits_modal_double[i],

@@ -258,7 +258,7 @@ static void part_fig17(study_t *s)
                     }
             for (long i = 0; i < r.n; i++) {
                 double num = r.spread[0][i], phys = r.spread[1][i];
-                const char *v = fiv_perturb_verdict_name(fiv_perturb_verdict(&r, i));
+                const char *v = fiv_verdict_name(fiv_perturb_verdict(&r, i));
                 limited += v[0] == 'n';
                 mono_bad += r.digits_monomial_double[i] < 6;
                 if (r.digits_modal_double[i] < modal_min) modal_min = r.digits_modal_double[i], modal_min_pos = i;
