@@ -17,8 +17,8 @@ SRC=$(cd "$(dirname "$0")/.." && pwd)
 source "$SRC/tests/util/cli_lib.sh"
 in_tempdir cli_options
 
-COMMANDS="poly roots certify perturb reduce locus study"
-MODEL_COMMANDS="poly roots certify perturb reduce locus"
+COMMANDS="poly roots certify perturb reduce locus study sweep"
+MODEL_COMMANDS="poly roots certify perturb reduce locus sweep"
 
 # ---- version and the program's help ------------------------------------------------------------
 VERSION=$(sed -n 's/^project(fiv VERSION \([0-9.]*\).*/\1/p' "$SRC/CMakeLists.txt")
@@ -107,7 +107,7 @@ cmp -s spaced.csv "$OUT" || p+=" --opt=value gives other output than --opt value
 [ "$(wc -l <"$OUT")" -eq 7 ] || p+=" $(wc -l <"$OUT") lines, expected a header and 6 roots;"
 report "--opt=value is --opt value" "$p"
 
-for c in poly roots certify perturb reduce locus; do
+for c in poly roots certify perturb reduce locus sweep; do
     refused "$c: unknown option" "fiv $c: --bogus: unknown option (fiv $c --help lists the options)" /dev/null "$c" --bogus 1
     refused "$c: unknown option, = form" "fiv $c: --bogus: unknown option" /dev/null "$c" --bogus=1
     refused "$c: missing value" "fiv $c: --mu: missing value (expected X)" /dev/null "$c" --mu

@@ -42,6 +42,11 @@ int cli_parse_long(long *out, const char *opt, const char *text, long lo, long h
 #include "optable.h"
 int cli_parse_real(double *out, const char *opt, const char *text, cli_range_t range, fiv_err_t *err);
 const char *cli_range_name(cli_range_t r); /* "> 0", "in [0, 1)" */
+/* CLI_CUSTOM readers shared by subcommands: --noise REL (a double in [0, 1)), and one more --vary
+ * NAME=LO:HI into vary[*n] (at most max). */
+#include "fiv/params.h"
+int cli_parse_noise(void *field, const char *v, fiv_err_t *err);
+int cli_add_vary(fiv_vary_t *vary, long *n, long max, const char *v, fiv_err_t *err);
 
 /* Writes the CSV of roots to standard output (CLI.md columns first; from a model, also cond_modal, the
  * modal form's own condition number; then stability, on_axis, freq_radius), sorted by the printed
@@ -89,9 +94,12 @@ int cli_certify_print(const fiv_cert_t *c, const fiv_given_roots_t *g, long var_
 void cli_certify_scaled_hint(FILE *out, const fiv_cert_t *c, const fiv_given_roots_t *g, long var_log2);
 
 /* The subcommands (optable.h), each in its cmd_NAME.c. */
-extern const cli_command_t cli_cmd_poly, cli_cmd_roots, cli_cmd_certify, cli_cmd_perturb, cli_cmd_reduce, cli_cmd_locus;
-int cmd_study(int argc, char **argv); /* these two read their own options */
+extern const cli_command_t cli_cmd_poly, cli_cmd_roots, cli_cmd_certify, cli_cmd_perturb, cli_cmd_reduce, cli_cmd_locus,
+    cli_cmd_sweep;
+/* These two take argv: sweep reads it with its table (cli_parse) once MPI has started, study with its own
+ * parser (cmd_study.c). */
 int cmd_sweep(int argc, char **argv);
+int cmd_study(int argc, char **argv);
 
 #include "progress.h"
 

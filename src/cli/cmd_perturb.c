@@ -158,25 +158,12 @@ static void defaults(void *p)
 static int parse_vary(void *field, const char *v, fiv_err_t *err)
 {
     fiv_perturb_opts_t *po = field;
-    if (po->nvary >= (long)(sizeof po->vary / sizeof *po->vary))
-        return fiv_err_set(err, FIV_EINPUT, "--vary: at most %zu parameters", sizeof po->vary / sizeof *po->vary);
-    if (fiv_vary_parse(&po->vary[po->nvary], v, err)) return FIV_EINPUT;
-    po->nvary++;
-    return FIV_OK;
-}
-
-static int parse_noise(void *field, const char *v, fiv_err_t *err)
-{
-    fiv_num_t n;
-    if (fiv_num_parse(&n, v, err) || !(n.d >= 0 && n.d < 1))
-        return fiv_err_set(err, FIV_EINPUT, "--noise: '%.40s' is not a relative size in [0, 1)", v);
-    *(double *)field = n.d;
-    return FIV_OK;
+    return cli_add_vary(po->vary, &po->nvary, (long)(sizeof po->vary / sizeof *po->vary), v, err);
 }
 
 #define A(field) offsetof(perturb_args_t, field)
 static const cli_opt_t opts[] = {
-    {.name = "noise", .metavar = "REL", .kind = CLI_CUSTOM, .offset = A(po.noise), .parse = parse_noise,
+    {.name = "noise", .metavar = "REL", .kind = CLI_CUSTOM, .offset = A(po.noise), .parse = cli_parse_noise,
      .def = "2^-53", .domain = "in [0, 1)",
      .help = "each coefficient of the exact p multiplied by (1 + delta), |delta| <= REL, in the noise trials"},
     {.name = "trials", .metavar = "N", .kind = CLI_INT, .offset = A(trials), .lo = 0, .hi = 1000000, .def = "100",

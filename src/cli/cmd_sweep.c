@@ -4,6 +4,7 @@
 #include <errno.h>
 #include <limits.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -17,148 +18,82 @@
 #include "plot.h"
 #include "sweep_ranks.h"
 
-/* The options of fiv sweep besides the model options: one table for parsing and for --help. */
-typedef struct {
-    const char *name, *arg, *help;
-} sweep_opt_t;
-
-static const sweep_opt_t sweep_opts[] = {
-    {"--vary", "NAME=LO:HI", "a parameter to sweep: mu, kn, kt, epsN0, zeta, or f.MODE (a factor on that mode's "
-                             "frequency); 1 to 8 of them, each once"},
-    {"--samples", "N", "number of samples (grid: n^d, n points per parameter); default 64"},
-    {"--design", "KIND", "grid, sobol, halton, niederreiter (GSL's quasi-random sequences) or random; default sobol"},
-    {"--seed", "S", "seed of the random design and of each sample's noise trials (S + sample); default 1"},
-    {"--trials", "T", "noise trials per sample (numerical against physical verdicts); default 0, none"},
-    {"--noise", "REL", "relative size of the coefficient noise; default 2^-53 (rounding to double)"},
-    {"--digits", "N", "significant digits each root is certified to; default 16"},
-    {"--threads", "T", "OpenMP threads per process; default OpenMP's (OMP_NUM_THREADS)"},
-    {"--out", "DIR", "sweep.csv, families.csv, samples.csv, charts and checkpoints in DIR; without it the "
-                     "rows go to stdout"},
-    {"--resume", NULL, "continue the sweep in --out DIR from its checkpoints (same options)"},
-    {"--help", NULL, "this help"},
-};
-enum { OPT_VARY, OPT_SAMPLES, OPT_DESIGN, OPT_SEED, OPT_TRIALS, OPT_NOISE, OPT_DIGITS, OPT_THREADS, OPT_OUT,
-       OPT_RESUME, OPT_HELP, OPT_COUNT };
-
-static void sweep_help(FILE *out)
-{
-    fputs("usage: fiv sweep [model options] --vary NAME=LO:HI... [--samples N] [--design KIND] [--seed S]\n"
-          "                 [--trials T] [--out DIR [--resume]]\n"
-          "Every sample's roots certified; one CSV row per (sample, root) with the sample's parameters and the\n"
-          "root's family (the centre model's root it continues); under --out also the summary per family.\n"
-          "Under mpirun (a build with -DFIV_MPI=ON) the samples are dealt to the ranks in blocks; the output is\n"
-          "the same bytes for any number of processes and threads.\n",
-          out);
-    for (int k = 0; k < OPT_COUNT; k++) {
-        char lhs[48];
-        snprintf(lhs, sizeof lhs, "%s%s%s", sweep_opts[k].name, sweep_opts[k].arg ? " " : "",
-                 sweep_opts[k].arg ? sweep_opts[k].arg : "");
-        fprintf(out, "  %-22s %s\n", lhs, sweep_opts[k].help);
-    }
-    fputs("Model options: --model FILE --modes LIST --fmin HZ --fmax HZ --mu X --kn X --kt X --epsN0 X --zeta X\n"
-          "               --function D|E1|E2 --reduced-poles\n",
-          out);
-}
-
 typedef struct {
     cli_model_opts_t mo;
     fiv_sweep_opts_t so;
     const char *out_dir;
-    int resume, help, threads;
+    int resume;
+    long samples, seed, threads;
 } sweep_args_t;
 
-/* argv with every --opt=value split in two (the table's options and the model options alike). */
-static char **split_equals(int argc, char **argv, int *nargc)
+static void defaults(void *p)
 {
-    char **out = malloc(sizeof(char *) * (size_t)(2 * argc + 1));
-    if (!out) return NULL;
-    int n = 0;
-    for (int i = 0; i < argc; i++) {
-        char *eq = !strncmp(argv[i], "--", 2) ? strchr(argv[i], '=') : NULL;
-        if (eq && strncmp(argv[i], "--vary", 6) == 0 && eq != argv[i] + 6) eq = NULL;
-        if (eq) {
-            *eq = 0; /* argv is ours to change */
-            out[n++] = argv[i];
-            out[n++] = eq + 1;
-        } else {
-            out[n++] = argv[i];
-        }
-    }
-    out[n] = NULL;
-    *nargc = n;
-    return out;
+    sweep_args_t *a = p;
+    fiv_sweep_opts_default(&a->so);
+    a->samples = a->so.samples, a->seed = (long)a->so.seed;
 }
 
-static int parse_value(sweep_args_t *a, int k, const char *v, fiv_err_t *err)
+static int parse_vary(void *field, const char *v, fiv_err_t *err)
 {
-    long x;
-    fiv_num_t num;
-    switch (k) {
-    case OPT_VARY:
-        if (a->so.nvary >= FIV_SWEEP_VARY_MAX)
-            return fiv_err_set(err, FIV_EINPUT, "--vary: at most %d parameters", FIV_SWEEP_VARY_MAX);
-        if (fiv_vary_parse(&a->so.vary[a->so.nvary], v, err)) return FIV_EINPUT;
-        a->so.nvary++;
-        return FIV_OK;
-    case OPT_SAMPLES:
-        if (cli_parse_long(&x, "--samples", v, 1, FIV_SWEEP_SAMPLES_MAX, err)) return FIV_EINPUT;
-        a->so.samples = x;
-        return FIV_OK;
-    case OPT_DESIGN: return fiv_design_parse(&a->so.design, v, err);
-    case OPT_SEED:
-        if (cli_parse_long(&x, "--seed", v, 0, 2147483647L, err)) return FIV_EINPUT;
-        a->so.seed = (unsigned long)x;
-        return FIV_OK;
-    case OPT_TRIALS:
-        if (cli_parse_long(&x, "--trials", v, 0, 100000, err)) return FIV_EINPUT;
-        a->so.trials = x;
-        return FIV_OK;
-    case OPT_NOISE:
-        if (fiv_num_parse(&num, v, err) || !(num.d >= 0 && num.d < 1))
-            return fiv_err_set(err, FIV_EINPUT, "--noise: '%.40s' is not a relative size in [0, 1)", v);
-        a->so.noise = num.d;
-        return FIV_OK;
-    case OPT_DIGITS:
-        if (cli_parse_long(&x, "--digits", v, 1, 1000, err)) return FIV_EINPUT;
-        a->so.digits = x;
-        return FIV_OK;
-    case OPT_THREADS:
-        if (cli_parse_long(&x, "--threads", v, 1, 256, err)) return FIV_EINPUT;
-        a->threads = (int)x;
-        return FIV_OK;
-    case OPT_OUT:
-        if (!*v) return fiv_err_set(err, FIV_EINPUT, "--out: empty folder name");
-        a->out_dir = v;
-        return FIV_OK;
-    }
-    return fiv_err_set(err, FIV_EINPUT, "sweep: internal error: option %d", k);
+    fiv_sweep_opts_t *so = field;
+    return cli_add_vary(so->vary, &so->nvary, FIV_SWEEP_VARY_MAX, v, err);
 }
 
+static int parse_design(void *field, const char *v, fiv_err_t *err) { return fiv_design_parse(field, v, err); }
+
+#define A(field) offsetof(sweep_args_t, field)
+static const cli_opt_t opts[] = {
+    {.name = "vary", .metavar = "NAME=LO:HI", .kind = CLI_CUSTOM, .offset = A(so), .parse = parse_vary, .repeat = 1,
+     .domain = "required; NAME mu, kn, kt, epsN0, zeta or f.MODE (a factor on that mode's frequency), 1 to 8, each once",
+     .help = "a parameter to sweep"},
+    {.name = "samples", .metavar = "N", .kind = CLI_INT, .offset = A(samples), .lo = 1, .hi = FIV_SWEEP_SAMPLES_MAX,
+     .def = "64", .help = "number of samples (grid: n^d, n points per parameter)"},
+    {.name = "design", .metavar = "KIND", .kind = CLI_CUSTOM, .offset = A(so.design), .parse = parse_design,
+     .def = "sobol", .domain = "grid, sobol, halton, niederreiter (GSL's quasi-random sequences) or random",
+     .help = "how the samples cover the ranges"},
+    {.name = "seed", .metavar = "S", .kind = CLI_INT, .offset = A(seed), .lo = 0, .hi = 2147483647L, .def = "1",
+     .help = "seed of the random design and of each sample's noise trials (S + sample)"},
+    {.name = "trials", .metavar = "T", .kind = CLI_INT, .offset = A(so.trials), .lo = 0, .hi = 100000, .def = "0",
+     .help = "noise trials per sample (numerical against physical verdicts); 0: none"},
+    {.name = "noise", .metavar = "REL", .kind = CLI_CUSTOM, .offset = A(so.noise), .parse = cli_parse_noise,
+     .def = "2^-53", .domain = "in [0, 1)", .help = "relative size of the coefficient noise (2^-53: rounding to double)"},
+    {.name = "digits", .metavar = "N", .kind = CLI_INT, .offset = A(so.digits), .lo = 1, .hi = 1000, .def = "16",
+     .help = "significant digits each root is certified to"},
+    {.name = "threads", .metavar = "T", .kind = CLI_INT, .offset = A(threads), .lo = 1, .hi = 256,
+     .def = "OpenMP's (OMP_NUM_THREADS)", .help = "OpenMP threads per process"},
+    {.name = "out", .metavar = "DIR", .kind = CLI_TEXT, .offset = A(out_dir), .domain = "a folder fiv may write",
+     .help = "sweep.csv, families.csv, samples.csv, charts and checkpoints in DIR; without it the rows go to stdout"},
+    {.name = "resume", .kind = CLI_FLAG, .offset = A(resume),
+     .help = "continue the sweep in --out DIR from its checkpoints (same options)"},
+    {0}};
+
+const cli_command_t cli_cmd_sweep = {
+    .name = "sweep",
+    .summary = "a design study: --vary NAME=LO:HI... over --samples N, every sample certified (MPI-ready)",
+    .usage = "[model options] --vary NAME=LO:HI... [--samples N] [--design KIND] [--seed S] [--trials T] "
+             "[--out DIR [--resume]]",
+    .about = "Every sample's roots certified; one CSV row per (sample, root) with the sample's parameters and the root's "
+             "family (the centre model's root it continues); under --out also the summary per family. Under mpirun (a "
+             "build with -DFIV_MPI=ON) the samples are dealt to the ranks in blocks; the output is the same bytes for "
+             "any number of processes and threads.",
+    .opts = opts,
+    .model = 1,
+    .args_size = sizeof(sweep_args_t),
+    .defaults = defaults,
+    .run_argv = cmd_sweep,
+};
+
+/* The options (the table above, as every subcommand reads them), then what depends on several. */
 static int parse_args(sweep_args_t *a, int argc, char **argv, fiv_err_t *err)
 {
     memset(a, 0, sizeof *a);
     cli_model_opts_default(&a->mo);
-    fiv_sweep_opts_default(&a->so);
-    for (int i = 1; i < argc; i++) {
-        for (int j = 1; j < i; j++) /* each option once (also in its --opt=value form); --vary may repeat */
-            if (!strncmp(argv[i], "--", 2) && !strcmp(argv[i], argv[j]) && strcmp(argv[i], "--vary"))
-                return fiv_err_set(err, FIV_EINPUT, "fiv sweep: %.60s given twice (give each option once)", argv[i]);
-        int r = cli_model_opt(&a->mo, argc, argv, &i, err);
-        if (r < 0) return FIV_EINPUT;
-        if (r > 0) continue;
-        int k;
-        for (k = 0; k < OPT_COUNT && strcmp(argv[i], sweep_opts[k].name); k++) continue;
-        if (k == OPT_COUNT && !strcmp(argv[i], "-h")) k = OPT_HELP;
-        if (k == OPT_COUNT) return fiv_err_set(err, FIV_EINPUT, "sweep: unknown option '%.60s' (fiv sweep --help)", argv[i]);
-        if (k == OPT_HELP) a->help = 1;
-        else if (k == OPT_RESUME) a->resume = 1;
-        else {
-            const char *v = cli_value(argc, argv, &i, err);
-            if (!v || parse_value(a, k, v, err)) return FIV_EINPUT;
-        }
-    }
-    if (a->help) return FIV_OK;
-    if (a->so.nvary == 0) return fiv_err_set(err, FIV_EINPUT, "sweep: give at least one --vary NAME=LO:HI");
+    defaults(a);
+    int rc = cli_parse(&cli_cmd_sweep, argc, argv, a, err);
+    if (rc) return rc;
+    a->so.samples = a->samples, a->so.seed = (unsigned long)a->seed;
+    if (a->so.nvary == 0) return fiv_err_set(err, FIV_EINPUT, "--vary: give at least one --vary NAME=LO:HI");
+    if (a->out_dir && !*a->out_dir) return fiv_err_set(err, FIV_EINPUT, "--out: empty folder name");
     if (a->resume && !a->out_dir) return fiv_err_set(err, FIV_EINPUT, "--resume: needs --out DIR (the checkpoints)");
     return FIV_OK;
 }
@@ -456,13 +391,17 @@ static int sweep_main(const sweep_ranks_t *rk, int argc, char **argv)
     fiv_err_t err;
     sweep_args_t a;
     int r0 = rk->rank == 0;
-    if (parse_args(&a, argc, argv, &err)) {
+    int parsed = parse_args(&a, argc, argv, &err);
+    if (parsed == CLI_PARSE_HELP) { /* rank 0's, through the checked standard output */
+        if (!r0) return EXIT_CERTIFIED;
+        cli_out_t out;
+        cli_out_open(&out);
+        cli_help_command(out.f, &cli_cmd_sweep);
+        if (!cli_out_commit(&out, &err)) return EXIT_CERTIFIED;
+    }
+    if (parsed) {
         if (r0) fprintf(stderr, "fiv sweep: %s\n", err.msg);
         return EXIT_BAD_INPUT;
-    }
-    if (a.help) {
-        if (r0) sweep_help(stdout);
-        return 0;
     }
     struct timespec t0;
     clock_gettime(CLOCK_MONOTONIC, &t0);
@@ -508,7 +447,7 @@ static int sweep_main(const sweep_ranks_t *rk, int argc, char **argv)
     if (!common) {
         progress_t pg = {rk, plan.o.samples, t0, -1};
         int show = r0 && isatty(STDERR_FILENO);
-        local = fiv_sweep_run_block(slots, lo, hi, &plan, a.threads, ck.fd >= 0 ? &ck : NULL, show ? show_progress : NULL,
+        local = fiv_sweep_run_block(slots, lo, hi, &plan, (int)a.threads, ck.fd >= 0 ? &ck : NULL, show ? show_progress : NULL,
                                     &pg, &err);
         if (fiv_sweep_ckpt_close(&ck, &err) && !local) local = FIV_EINPUT;
         common = sweep_ranks_max(rk, local);
@@ -552,16 +491,7 @@ int cmd_sweep(int argc, char **argv)
 {
     sweep_ranks_t rk;
     sweep_ranks_init(&rk, &argc, &argv);
-    int n;
-    char **args = split_equals(argc, argv, &n);
-    int status;
-    if (!args) {
-        fputs("fiv sweep: out of memory\n", stderr);
-        status = EXIT_BAD_INPUT;
-    } else {
-        status = sweep_main(&rk, n, args);
-    }
-    free(args);
+    int status = sweep_main(&rk, argc, argv);
     sweep_ranks_finalize(&rk);
     return status;
 }

@@ -34,11 +34,21 @@ static void mp_free(void *p, size_t n)
     free(p);
 }
 
-/* fiv study reads its own options (cmd_study.c); its table here gives its help. */
+/* fiv study reads its own options (cmd_study.c); its table here gives its help, and --help is answered
+ * before the study's parser sees the options. */
 static const cli_opt_t study_opts[] = {
     {.name = "out", .metavar = "DIR", .kind = CLI_TEXT, .def = "out", .domain = "a folder fiv may write",
      .help = "the report's folder: report.md, its charts and the CSV they were drawn from"},
     {0}};
+static const cli_command_t cli_cmd_study;
+static int print(void (*text)(FILE *), const cli_command_t *c);
+static int run_study(int argc, char **argv)
+{
+    for (int i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) return print(NULL, &cli_cmd_study);
+    return cmd_study(argc, argv);
+}
+
 static const cli_command_t cli_cmd_study = {
     .name = "study",
     .summary = "the paper's whole analysis of Table 1 as out/report.md with charts",
@@ -48,18 +58,7 @@ static const cli_command_t cli_cmd_study = {
              "the unknown damping, root loci and mode reduction, with the paper's claims checked, as report.md with its "
              "charts and their CSV.",
     .opts = study_opts,
-    .run_argv = cmd_study,
-};
-
-/* fiv sweep reads its own options for now (cmd_sweep.c; its --help is its own). */
-static const cli_opt_t sweep_opts[] = {{0}};
-static const cli_command_t cli_cmd_sweep = {
-    .name = "sweep",
-    .summary = "a design study: --vary NAME=LO:HI... over --samples N, every sample certified (MPI-ready)",
-    .usage = "[model options] --vary NAME=LO:HI... [options]",
-    .about = "fiv sweep --help lists its options.",
-    .opts = sweep_opts,
-    .run_argv = cmd_sweep,
+    .run_argv = run_study,
 };
 
 const cli_command_t *const cli_commands[] = {&cli_cmd_poly,   &cli_cmd_roots, &cli_cmd_certify, &cli_cmd_perturb,
@@ -89,11 +88,7 @@ static int print(void (*text)(FILE *), const cli_command_t *c)
 
 static int run_command(const cli_command_t *c, int argc, char **argv)
 {
-    if (c->run_argv) {
-        for (int i = 1; i < argc && c->opts[0].name; i++)
-            if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) return print(NULL, c);
-        return c->run_argv(argc, argv);
-    }
+    if (c->run_argv) return c->run_argv(argc, argv); /* it reads its options itself */
     void *args = calloc(1, c->args_size); /* zero: every option not given, then the defaults */
     if (!args) cli_guard_fail("out of memory", EXIT_BAD_INPUT);
     if (c->model) cli_model_opts_default(args);

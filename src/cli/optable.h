@@ -56,7 +56,8 @@ typedef struct {
     size_t args_size;
     void (*defaults)(void *args); /* the defaults besides zero and the model options'; NULL: none */
     int (*run)(void *args);     /* the exit status (CLI.md) */
-    /* a subcommand whose options are read by its own code (given the options after its name) */
+    /* instead of run: a subcommand given the options after its name, which reads them itself (fiv sweep
+     * with cli_parse once MPI has started; fiv study with its own parser) */
     int (*run_argv)(int argc, char **argv);
 } cli_command_t;
 

@@ -111,3 +111,20 @@ void cli_model_describe(FILE *out, const char *prefix, const fiv_model_t *m, con
     }
     fputc('\n', out);
 }
+
+int cli_parse_noise(void *field, const char *v, fiv_err_t *err)
+{
+    fiv_num_t n;
+    if (fiv_num_parse(&n, v, err) || !(n.d >= 0 && n.d < 1))
+        return fiv_err_set(err, FIV_EINPUT, "--noise: '%.40s' is not a relative size in [0, 1)", v);
+    *(double *)field = n.d;
+    return FIV_OK;
+}
+
+int cli_add_vary(fiv_vary_t *vary, long *n, long max, const char *v, fiv_err_t *err)
+{
+    if (*n >= max) return fiv_err_set(err, FIV_EINPUT, "--vary: at most %ld parameters", max);
+    if (fiv_vary_parse(&vary[*n], v, err)) return FIV_EINPUT;
+    ++*n;
+    return FIV_OK;
+}
