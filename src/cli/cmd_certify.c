@@ -76,6 +76,8 @@ static int run(void *p)
     fiv_cert_t c;
     int status = EXIT_BAD_INPUT;
     long var_log2 = 0;
+    cli_progress_t pg;
+    cli_progress_start(&pg, "fiv certify", "certifying");
     if (a->poly) {
         if (!(rc = fiv_poly_read_order(&q, a->poly, a->descending ? FIV_POLY_DESCENDING : FIV_POLY_ASCENDING, &err))) {
             var_log2 = q.var_log2;
@@ -86,6 +88,7 @@ static int run(void *p)
         rc = fiv_certify_of_model(&c, &m, a->mo.f, g.z, g.n, &co, &err);
         fiv_model_clear(&m);
     }
+    cli_progress_stop(&pg);
     if (!rc) {
         rc = cli_certify_print(&c, &g, var_log2, &co, (double)(clock() - t0) / CLOCKS_PER_SEC, &err, &status);
         fiv_cert_clear(&c);
