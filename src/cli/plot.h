@@ -20,6 +20,7 @@ typedef struct {
     double vlines[4];    /* vertical dashed lines (band of validity), NaN-terminated or nvlines */
     int nvlines;
     const char *extra;   /* further gnuplot commands, or NULL */
+    const char *zoom_yrange; /* NULL, or a second panel under the first over this growth range */
 } plot_t;
 
 /* Writes NAME.gp (its paths relative to the folder) and runs gnuplot there for NAME.png and NAME.svg.

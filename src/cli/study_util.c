@@ -4,25 +4,43 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "fiv/decimal.h"
 
-#define TWO_PI 6.283185307179586476925286766559
+double study_now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
 
-int study_model(fiv_model_t *m, const study_t *s, const char *modes, double fmax, const char *mu,
-                const char *kn, const char *epsN0, const char *zeta, fiv_err_t *err)
+void study_progress(const char *what) { fprintf(stderr, "fiv study: %s\n", what); }
+
+int study_model(fiv_model_t *m, const study_t *s, const char *modes, double fmax, double mu, const char *kn,
+                const char *epsN0, fiv_err_t *err)
 {
     fiv_table_t sel;
     fiv_contact_t c;
     fiv_contact_default(&c);
     int rc = fiv_table_select(&sel, &s->table, modes, -INFINITY, fmax, err);
     if (rc) return rc;
-    if (!(rc = fiv_num_parse(&c.mu, mu, err)) && !(rc = fiv_num_parse_or_inf(&c.kn, kn, err)) &&
-        !(rc = fiv_num_parse_or_inf(&c.kt, kn, err)) && !(rc = fiv_num_parse(&c.epsN0, epsN0, err)) &&
-        !(rc = fiv_num_parse(&c.zeta, zeta, err)))
+    fiv_num_from_double(&c.mu, mu);
+    if (!(rc = fiv_num_parse_or_inf(&c.kn, kn, err)) && !(rc = fiv_num_parse_or_inf(&c.kt, kn, err)) &&
+        !(rc = fiv_num_parse(&c.epsN0, epsN0, err)) && !(rc = fiv_num_parse(&c.zeta, s->zeta, err)))
         rc = fiv_model_init(m, &sel, &c, err);
+    if (!rc) m->reduced_poles = s->reduced_poles;
     fiv_table_clear(&sel);
     return rc;
+}
+
+int study_has_modes(const study_t *s, const char *list)
+{
+    fiv_table_t sel;
+    fiv_err_t err;
+    if (fiv_table_select(&sel, &s->table, list, -INFINITY, INFINITY, &err)) return 0;
+    fiv_table_clear(&sel);
+    return 1;
 }
 
 typedef struct {
@@ -59,19 +77,21 @@ void study_write_points(const study_t *s, const char *name, const double complex
     FILE *f = cli_outdir_open(s->out, name);
     if (!f) return;
     fputs("freq_hz,growth\n", f);
-    for (long i = 0; i < n; i++) fprintf(f, "%.12g,%.12g\n", cimag(z[i]) / TWO_PI, creal(z[i]));
+    for (long i = 0; i < n; i++) fprintf(f, "%.12g,%.12g\n", cimag(z[i]) / STUDY_TWO_PI, creal(z[i]));
     fclose(f);
 }
 
-void study_write_roots(const study_t *s, const char *name, const fiv_rootset_t *rs)
+void study_write_discs(const study_t *s, const char *name, const double complex *z, const double *radius,
+                       const fiv_root_status_t *status, long n, int positive_only)
 {
     FILE *f = cli_outdir_open(s->out, name);
     if (!f) return;
     fputs("freq_hz,growth,radius,status,stability,freq_radius\n", f);
-    for (long i = 0; i < rs->n; i++) {
+    for (long i = 0; i < n; i++) {
+        if (positive_only && cimag(z[i]) < 0) continue;
         fiv_decimal_disc_t d;
         fiv_root_status_t st;
-        if (fiv_decimal_row_d(&d, &st, rs->z[i], rs->radius[i], rs->status[i], 16) == FIV_OK)
+        if (fiv_decimal_row_d(&d, &st, z[i], radius[i], status[i], 16) == FIV_OK)
             fprintf(f, "%s,%s,%s,%s,%s,%s\n", d.freq, d.re, d.radius, fiv_root_status_name(st),
                     fiv_stability_name(d.stability), d.freq_radius);
         else cli_outdir_fail(s->out, name, ENOMEM); /* a row left out: the file is not all there */
@@ -80,24 +100,33 @@ void study_write_roots(const study_t *s, const char *name, const fiv_rootset_t *
     fclose(f);
 }
 
+void study_write_roots(const study_t *s, const char *name, const fiv_rootset_t *rs)
+{
+    study_write_discs(s, name, rs->z, rs->radius, rs->status, rs->n, 0);
+}
+
 long study_poles(double complex **z, const fiv_model_t *m)
 {
     long n = (long)m->table.n;
     *z = malloc(sizeof(double complex) * (size_t)(2 * n + 1));
-    for (long j = 0; j < n; j++) {
-        double w = TWO_PI * m->table.modes[j].f_hz.d, ze = m->table.modes[j].zeta.d;
-        double complex d = ze < 1 ? I * w * sqrt(1 - ze * ze) : w * sqrt(ze * ze - 1);
-        (*z)[2 * j] = -ze * w + d;
-        (*z)[2 * j + 1] = -ze * w - d;
-    }
+    if (!*z) return -1;
+    fiv_uncoupled_poles(*z, m);
     return 2 * n;
 }
 
-void study_claim(study_t *s, const char *claim, const char *paper, const char *found, int reproduced)
+const char *study_verdict_name(study_verdict_t v)
 {
-    if (s->nclaims >= 32) return;
-    snprintf(s->claims[s->nclaims++], sizeof s->claims[0], "| %s | %s | %s | %s |", claim, paper, found,
-             reproduced ? "reproduced" : "**not reproduced**");
+    static const char *const names[] = {"reproduced", "**partly reproduced**", "**not reproduced**",
+                                        "not applicable"};
+    return v <= STUDY_NA ? names[v] : "?";
+}
+
+void study_claim(study_t *s, const char *claim, const char *paper, const char *found, study_verdict_t v)
+{
+    if (s->nclaims >= STUDY_CLAIMS_MAX) return;
+    study_claim_t *c = &s->claims[s->nclaims++];
+    snprintf(c->text, sizeof c->text, "| %s | %s | %s | %s |", claim, paper, found, study_verdict_name(v));
+    c->v = v;
 }
 
 long study_unstable(const fiv_rootset_t *rs, long *marginal, double *max_growth, double *at_freq)
@@ -107,10 +136,115 @@ long study_unstable(const fiv_rootset_t *rs, long *marginal, double *max_growth,
     *at_freq = NAN;
     for (long i = 0; i < rs->n; i++) {
         double complex z = rs->z[i];
-        if (cimag(z) <= 0) continue;
+        if (cimag(z) < 0) continue;
         c[fiv_stability_d(creal(z), rs->radius[i])]++;
-        if (creal(z) > *max_growth) *max_growth = creal(z), *at_freq = cimag(z) / TWO_PI;
+        if (creal(z) > *max_growth) *max_growth = creal(z), *at_freq = cimag(z) / STUDY_TWO_PI;
     }
     if (marginal) *marginal = c[FIV_MARGINAL];
     return c[FIV_UNSTABLE];
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+void study_range(study_range_t *r, const study_pts_t *sets, int nsets, double x_lo, double x_hi, int widen)
+{
+    memset(r, 0, sizeof *r);
+    long total = 0;
+    for (int k = 0; k < nsets; k++) total += sets[k].n;
+    double *g = malloc(sizeof(double) * (size_t)(total + 1));
+    if (widen)
+        for (int k = 0; k < nsets; k++)
+            for (long i = 0; i < sets[k].n; i++)
+                if (sets[k].g[i] > 0) x_lo = fmin(x_lo, sets[k].f[i]), x_hi = fmax(x_hi, sets[k].f[i]);
+    double pad = 0.03 * (x_hi - x_lo) + 1;
+    x_lo -= pad, x_hi += pad;
+    long m = 0;
+    double gmax = -INFINITY;
+    for (int k = 0; k < nsets; k++)
+        for (long i = 0; i < sets[k].n; i++) {
+            if (sets[k].f[i] < x_lo || sets[k].f[i] > x_hi) {
+                r->off_x++;
+                continue;
+            }
+            if (g) g[m] = sets[k].g[i];
+            m++;
+            gmax = fmax(gmax, sets[k].g[i]);
+        }
+    double lo = -1, hi = 1, p10 = -1, p90 = 1;
+    if (g && m > 0) {
+        qsort(g, (size_t)m, sizeof *g, cmp_double);
+        p10 = g[m / 10], p90 = g[(9 * m) / 10];
+        double bulk = fmax(fmax(fabs(p10), fabs(p90)), 1);
+        /* the lower cut: strongly damped outliers (a real root at -kt/epsN0) would flatten the rest */
+        r->y_cut = fmin(p10, 0) - 3 * bulk;
+        for (long i = 0; i < m; i++) r->off_below += g[i] < r->y_cut;
+        lo = r->off_below < m ? g[r->off_below] : r->y_cut; /* the lowest point kept */
+        hi = fmax(gmax, 0);
+        if (hi > 8 * bulk + fmax(p90, 0)) { /* a second panel on the bulk */
+            double ztop = fmax(p90, 0) + 2 * bulk;
+            snprintf(r->zoom, sizeof r->zoom, "[%.6g:%.6g]", lo - 0.05 * (ztop - lo), ztop);
+            for (long i = 0; i < m; i++) r->off_zoom += g[i] > ztop || g[i] < r->y_cut;
+        }
+    }
+    r->shown = m - r->off_below;
+    double ypad = 0.06 * (hi - lo) + 1e-9;
+    snprintf(r->xr, sizeof r->xr, "[%.6g:%.6g]", x_lo, x_hi);
+    snprintf(r->yr, sizeof r->yr, "[%.6g:%.6g]", lo - ypad, hi + ypad);
+    free(g);
+}
+
+void study_embed(study_t *s, const char *base, const char *caption, int drawn, const char *data)
+{
+    if (drawn) {
+        s->nfig++;
+        fprintf(s->report, "\n![%s](%s.png)\n\n*%s* ([SVG](%s.svg); data: [%s](%s))\n", caption, base, caption, base,
+                data, data);
+    } else {
+        fprintf(s->report, "\n*%s*: chart skipped (gnuplot not available); data: [%s](%s)\n", caption, data, data);
+    }
+}
+
+void study_figure(study_t *s, plot_t *p, const plot_series_t *ser, int nser, const char *caption,
+                  const study_range_t *r)
+{
+    char offs[300] = "";
+    if (r) {
+        p->xrange = r->xr, p->yrange = r->yr, p->zoom_yrange = r->zoom[0] ? r->zoom : NULL;
+        if (r->off_x || r->off_below)
+            snprintf(offs, sizeof offs, " Off the chart: %ld points outside the frequency range, %ld strongly damped "
+                     "below growth %.4g 1/s (all stable); every unstable root is on it.", r->off_x, r->off_below, r->y_cut);
+        else snprintf(offs, sizeof offs, " Every point is on the chart.");
+        if (r->zoom[0])
+            snprintf(offs + strlen(offs), sizeof offs - strlen(offs), " Lower panel: growth %s 1/s (%ld points above "
+                     "or below it, shown in the upper panel).", r->zoom, r->off_zoom);
+    }
+    if (s->charts && plot_chart(p, ser, nser)) {
+        s->nfig++;
+        fprintf(s->report, "\n![%s](%s.png)\n\n*%s*%s ([SVG](%s.svg); data:", caption, p->name, caption, offs, p->name);
+        for (int k = 0; k < nser; k++) {
+            int seen = 0; /* each file once */
+            for (int q = 0; q < k; q++) seen |= !strcmp(ser[q].csv, ser[k].csv);
+            if (!seen) fprintf(s->report, " [%s](%s)", ser[k].csv, ser[k].csv);
+        }
+        fprintf(s->report, ")\n");
+    } else {
+        fprintf(s->report, "\n*%s*: chart skipped (gnuplot not available); the data are in", caption);
+        for (int k = 0; k < nser; k++) fprintf(s->report, " [%s](%s)", ser[k].csv, ser[k].csv);
+        fprintf(s->report, ".\n");
+    }
+}
+
+long study_cloud_points(double **f, double **g, const fiv_cloud_t *c)
+{
+    long n = 0;
+    *f = malloc(sizeof(double) * (size_t)(c->points * c->n + 1));
+    *g = malloc(sizeof(double) * (size_t)(c->points * c->n + 1));
+    if (!*f || !*g) return 0;
+    for (long q = 0; q < c->points * c->n; q++)
+        if (cimag(c->z[q]) >= 0) (*f)[n] = cimag(c->z[q]) / STUDY_TWO_PI, (*g)[n++] = creal(c->z[q]);
+    return n;
 }

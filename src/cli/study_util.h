@@ -1,4 +1,5 @@
-/* Small pieces shared by the parts of fiv study: models by name, certified roots to CSV, poles. */
+/* Small pieces shared by the parts of fiv study: the study's settings, models by name, certified roots
+ * to CSV, charts embedded in the report with their captions, and the claims table. */
 #ifndef FIV_CLI_STUDY_UTIL_H
 #define FIV_CLI_STUDY_UTIL_H
 
@@ -7,41 +8,154 @@
 #include "fiv/model.h"
 #include "fiv/roots.h"
 #include "fiv/rootset.h"
+#include "fiv/study_cloud.h"
 #include "cli_outdir.h"
+#include "plot.h"
+
+#define STUDY_TWO_PI 6.283185307179586476925286766559
+#define STUDY_CLAIMS_MAX 80
+
+/* How a claim of the paper fares, computed from certified numbers. */
+typedef enum { STUDY_REPRODUCED = 0, STUDY_PARTLY, STUDY_NOT, STUDY_NA } study_verdict_t;
+
+typedef struct {
+    char text[1400];
+    study_verdict_t v;
+} study_claim_t;
 
 typedef struct {
     cli_outdir_t *out;     /* output folder, being built */
     FILE *report;          /* report.md being written */
-    fiv_table_t table;     /* Table 1 */
+    fiv_table_t table;     /* the global model's modes (Table 1, or --model after --modes, --fmin, --fmax) */
+    int paper_table;       /* the table is Table 1 as printed: the paper's mode-by-mode checks apply */
+    const char *source;    /* the table's file name, for the report */
+    char zeta[FIV_NUM_TEXT_MAX]; /* uniform damping, as text */
+    double mu;             /* nominal |mu| (0.5); clouds over mu (1 +- 0.2) */
+    char kn[FIV_NUM_TEXT_MAX], eps[FIV_NUM_TEXT_MAX]; /* the finite contact of the paper's section 4.2-5: kn = kt (2e6), epsN0 (10) */
+    int reduced_poles;
+    long samples;          /* values per axis of each parameter cloud */
     int charts;            /* gnuplot available */
     long nfig;             /* charts written */
     long nclaims;
-    char claims[32][512];  /* rows of the claims table */
+    study_claim_t claims[STUDY_CLAIMS_MAX];
+    struct study_cache *cache; /* global models' clouds, computed once (study_clouds.c) */
 } study_t;
 
-/* A model of the table's modes `modes` (NULL: all) with contact parameters; kn "inf" for rigid. */
-int study_model(fiv_model_t *m, const study_t *s, const char *modes, double fmax, const char *mu,
-                const char *kn, const char *epsN0, const char *zeta, fiv_err_t *err);
-/* Certified roots (16 digits, expanded evaluator; those on the imaginary axis proven there when the
- * model is symmetric, stability.h) as double discs, sorted by frequency; returns the count or -1 (rs
- * then empty). uncertified (may be NULL) counts roots not ok. */
+/* The study itself, from a built table (cmd_study.c parses the options into s). */
+int study_run(study_t *s, fiv_err_t *err);
+
+void study_progress(const char *what);
+double study_now(void);
+
+/* A model of the table's modes `modes` (NULL: all) below fmax with friction mu and kn = kt, epsN0 as
+ * text ("inf" for rigid), the study's damping. */
+int study_model(fiv_model_t *m, const study_t *s, const char *modes, double fmax, double mu, const char *kn,
+                const char *epsN0, fiv_err_t *err);
+/* 1 when the table has every mode named in the comma-separated list. */
+int study_has_modes(const study_t *s, const char *list);
+/* Certified roots (16 digits; those on the imaginary axis proven there when the model is symmetric)
+ * as double discs, sorted by frequency; returns the count or -1 (rs then empty). uncertified (may be
+ * NULL) counts roots not ok. */
 long study_roots(fiv_rootset_t *rs, const fiv_model_t *m, fiv_func_t f, long *uncertified);
-/* Writes freq_hz,growth rows of z to DIR/NAME (header "freq_hz,growth"): points without discs (poles). */
+/* Writes freq_hz,growth rows of z to NAME (header "freq_hz,growth"): points without discs (poles). */
 void study_write_points(const study_t *s, const char *name, const double complex *z, long n);
-/* Writes the roots' discs to DIR/NAME as printed certified (fiv/decimal.h): freq_hz,growth,radius,
- * status,stability,freq_radius. */
+/* Writes discs to NAME as printed certified (fiv/decimal.h): freq_hz,growth,radius,status,stability,
+ * freq_radius (then the cloud's parameter columns, when values is not NULL); only those of positive
+ * frequency when positive_only. */
+void study_write_discs(const study_t *s, const char *name, const double complex *z, const double *radius,
+                       const fiv_root_status_t *status, long n, int positive_only);
 void study_write_roots(const study_t *s, const char *name, const fiv_rootset_t *rs);
-/* The uncoupled poles of m (roots of every den_j). */
+/* The uncoupled poles of m (two per mode), malloc'd; returns the count, -1 out of memory. */
 long study_poles(double complex **z, const fiv_model_t *m);
-/* Appends a row to the claims table. */
-void study_claim(study_t *s, const char *claim, const char *paper, const char *found, int reproduced);
-/* Roots of positive frequency (one of each conjugate pair) proven unstable by their discs (growth >
- * radius), and in *marginal (may be NULL) those whose disc meets the axis; the largest growth (centre)
- * among the roots of positive frequency, and its frequency. */
+/* Appends a row to the claims table: the claim, the paper's own statement (with section / figure),
+ * what fiv finds (numbers), the verdict. */
+void study_claim(study_t *s, const char *claim, const char *paper, const char *found, study_verdict_t v);
+const char *study_verdict_name(study_verdict_t v);
+/* Roots of positive frequency proven unstable by their discs (growth > radius), and in *marginal (may
+ * be NULL) those whose disc meets the axis; the largest growth (centre) among them and its frequency. */
 long study_unstable(const fiv_rootset_t *rs, long *marginal, double *max_growth, double *at_freq);
 
-/* The parts written in study_paper2.c. */
-void study_part_loci(study_t *s);
-void study_part_reduction(study_t *s);
+/* Charts. A point set for the ranges: freq_hz and growth. */
+typedef struct {
+    const double *f, *g;
+    long n;
+} study_pts_t;
+/* Axis ranges from the data: x over [x_lo, x_hi] widened to hold every point with growth > 0 (every
+ * unstable root visible) when widen; y over every point in the x range with growth >= the lower cut
+ * (strongly damped outliers below it are counted off the chart) up to the largest growth. When the
+ * largest growth dwarfs the bulk, a second panel zooms on the bulk. The range texts go into p. */
+typedef struct {
+    char xr[64], yr[64], zoom[64];
+    long shown, off_x, off_below, off_zoom;  /* points on the chart, off it left/right, off below */
+    double y_cut;
+} study_range_t;
+void study_range(study_range_t *r, const study_pts_t *sets, int nsets, double x_lo, double x_hi, int widen);
+/* Draws the chart and embeds it with its caption (the image's alt text; naming the paper figure) and
+ * the off-chart counts of r (NULL: none); says when charts were skipped. */
+void study_figure(study_t *s, plot_t *p, const plot_series_t *ser, int nser, const char *caption,
+                  const study_range_t *r);
+/* Embeds a chart drawn elsewhere (a library's gnuplot script): base.png, its data file. */
+void study_embed(study_t *s, const char *base, const char *caption, int drawn, const char *data);
+/* A cloud's points as freq_hz and growth arrays (positive frequencies), malloc'd; returns the count. */
+long study_cloud_points(double **f, double **g, const fiv_cloud_t *c);
+
+/* Clouds (study_clouds.c). The grid of the paper's figures: mu over |mu| (1 +- 0.2) (0.4..0.6) with
+ * the sign of mu, and f.MODE over 0.9..1.1 when mode is not NULL (mode alone when mu_too is 0). */
+void study_grid(fiv_grid_t *g, const study_t *s, double mu, const char *mode, int mu_too);
+/* The global model's cloud (all modes) on grid g, computed once per study and kept in s->cache;
+ * NULL when it failed (said in the report). */
+const fiv_cloud_t *study_global_cloud(study_t *s, fiv_func_t f, double mu, const char *kn, const char *eps,
+                                      const fiv_grid_t *g);
+void study_cache_clear(study_t *s);
+
+/* A local model against the global one on the paper's grid: one chart and a verdict under it. */
+enum {
+    STUDY_EXPECT_ANY = 0,      /* nothing */
+    STUDY_EXPECT_CAPTURED = 1, /* the local model is unstable at some grid point where the global one is */
+    STUDY_EXPECT_MISSED = 2,   /* the global model is unstable in the band, the local one never there */
+    STUDY_EXPECT_OUTSIDE = 3,  /* the local model is unstable outside its band */
+    STUDY_EXPECT_NONE = 4      /* neither model is unstable in the band */
+};
+/* The grid as text: "mu -0.6..-0.4 x f.pin3 0.9..1.1 (11 x 11 points)". */
+void study_grid_text(char *buf, size_t size, const fiv_grid_t *g);
+
+typedef struct {
+    const char *fig;      /* "Fig. 6b" */
+    const char *stem;     /* file stem, "fig06b" */
+    const char *modes;    /* the local model */
+    double mu;            /* nominal, signed: > 0 clockwise */
+    fiv_func_t f;
+    const char *kn, *eps; /* "inf" rigid; epsN0 "0" constant friction */
+    const char *vary;     /* the mode varied with mu (NULL: mu alone) */
+    int mu_too;           /* mu varied too (the paper's Figs. 6-14, 18-21), else the mode alone */
+    const char *paper;    /* the paper's words, with section */
+    unsigned expect;      /* the verdicts (1 << fiv_local_verdict_t) that agree with the paper */
+    int expect_unstable;  /* what the paper says of instability in the band: STUDY_EXPECT_* */
+    int quiet;            /* numbers only: no chart, no text, no claims row */
+} study_local_case_t;
+
+typedef struct {
+    int ok;
+    double lo, hi;                    /* band of validity, Hz */
+    fiv_cloud_compare_t cmp;
+    fiv_cloud_band_t global, local, local_outside;
+    fiv_local_verdict_t verdict;
+    study_verdict_t claim;
+} study_local_result_t;
+
+#define STUDY_GOOD 0.02 /* relative distance of roots that agree (2 %) */
+/* Runs the case: the chart, 2-5 lines of verdict, a claims row (claim text given, or the case's fig). */
+void study_local_case(study_t *s, const study_local_case_t *c, study_local_result_t *res);
+/* The verdict sentence of a comparison into buf: numbers both ways and the instability per grid point. */
+void study_compare_text(char *buf, size_t size, const study_local_result_t *r);
+
+/* The parts, one file each. */
+void study_part_nominal(study_t *s);       /* Fig. 2 (study_fig02.c) */
+void study_part_loci(study_t *s);          /* Figs. 3-5 (study_loci.c) */
+void study_part_local(study_t *s);         /* Figs. 6-14 (study_local.c) */
+void study_part_consecutive(study_t *s);   /* Figs. 15-16 (study_consecutive.c) */
+void study_part_numerics(study_t *s);      /* Fig. 17 and the central question (study_numerics.c) */
+void study_part_reduction(study_t *s);     /* Figs. 18-21 (study_reduction.c) */
+void study_part_checks(study_t *s);        /* damping, degrees, single-mode models (study_checks.c) */
 
 #endif

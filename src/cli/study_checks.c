@@ -1,0 +1,189 @@
+/* fiv study: checks of the paper's statements that need no chart: the global model's stability and its
+ * anticlockwise instability near 3 kHz, the degrees of section 4.3, single-mode models, the three-mode
+ * model of Fig. 8a at zero damping, and how the unknown damping moves the conclusions. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "study_util.h"
+
+static void global_stability(study_t *s)
+{
+    long u[2] = {-1, -1}, marg[2] = {0, 0};
+    double g[2] = {NAN, NAN}, f[2] = {NAN, NAN};
+    for (int d = 0; d < 2; d++) {
+        fiv_model_t m;
+        fiv_err_t err;
+        fiv_rootset_t rs;
+        if (study_model(&m, s, NULL, INFINITY, d ? -s->mu : s->mu, "inf", "0", &err)) continue;
+        if (study_roots(&rs, &m, FIV_FUNC_D, NULL) >= 0) {
+            u[d] = study_unstable(&rs, &marg[d], &g[d], &f[d]);
+            fiv_rootset_clear(&rs);
+        }
+        fiv_model_clear(&m);
+    }
+    char found[400];
+    snprintf(found, sizeof found, "proven unstable roots: %ld clockwise, %ld anticlockwise (marginal %ld, %ld); least "
+             "damped: %+.3g 1/s at %.0f Hz, %+.3g 1/s at %.0f Hz", u[0], u[1], marg[0], marg[1], g[0], f[0], g[1], f[1]);
+    study_claim(s, "Global p_D (rigid, constant friction) at the nominal |mu| = 0.5", "section 4.1 / Figs. 6-8: the "
+                "nominal global predictions (circles) are stable; the instabilities appear as the parameters vary",
+                found, u[0] == 0 && u[1] == 0 ? STUDY_REPRODUCED : STUDY_NOT);
+    /* the joint cloud of Figs. 6-8 (cached): the anticlockwise instability near 3 kHz */
+    for (int d = 0; d < 2; d++) {
+        fiv_grid_t gr;
+        const char *mode = d ? "pin3" : "pin2";
+        if (!study_has_modes(s, mode)) continue;
+        study_grid(&gr, s, d ? -s->mu : s->mu, mode, 1);
+        const fiv_cloud_t *c = study_global_cloud(s, FIV_FUNC_D, d ? -s->mu : s->mu, "inf", "0", &gr);
+        if (!c) continue;
+        fiv_cloud_band_t b, all;
+        fiv_cloud_band(&b, c, d ? 2500 : 500, d ? 4000 : 1500);
+        fiv_cloud_band(&all, c, 0, INFINITY);
+        char grid[128];
+        study_grid_text(grid, sizeof grid, &gr);
+        snprintf(found, sizeof found, "over %s: proven unstable at %ld of %ld grid points in %s (largest growth %+.4g 1/s "
+                 "at %.0f Hz; %ld unstable points anywhere)", grid, b.points_unstable, c->points,
+                 d ? "2.5-4 kHz" : "0.5-1.5 kHz", b.points_unstable ? b.max_growth : NAN,
+                 b.points_unstable ? b.max_growth_hz : NAN, all.points_unstable);
+        study_claim(s, d ? "Global p_D anticlockwise: instability near 3 kHz as the parameters vary"
+                         : "Global p_D clockwise: instability near 1 kHz as the parameters vary",
+                    d ? "section 7: \"the instability predicted by the global model near 3 kHz with the disc rotating "
+                        "anticlockwise\"; section 4.1: \"the instability near 3.5 kHz in the anticlockwise direction\"; "
+                        "section 5: \"near 3.6 kHz\""
+                      : "section 7 / Fig. 18b: at 1 kHz clockwise \"the global model prediction of instability and "
+                        "sensitivity\"", found, b.points_unstable > 0 ? STUDY_REPRODUCED : STUDY_NOT);
+    }
+}
+
+static void degrees(study_t *s)
+{
+    fiv_model_t m;
+    fiv_err_t err;
+    fiv_rootset_t rs;
+    if (study_model(&m, s, NULL, INFINITY, s->mu, s->kn, s->eps, &err)) return;
+    long n1 = study_roots(&rs, &m, FIV_FUNC_E1, NULL);
+    if (n1 >= 0) fiv_rootset_clear(&rs);
+    long n2 = study_roots(&rs, &m, FIV_FUNC_E2, NULL);
+    if (n2 >= 0) fiv_rootset_clear(&rs);
+    long N = (long)m.table.n;
+    char found[200];
+    snprintf(found, sizeof found, "E1: %ld roots, E2: %ld roots (N = %ld)%s", n1, n2, N,
+             s->reduced_poles ? "; --reduced-poles drops exact factors" : "");
+    study_claim(s, "Number of solutions with contact stiffness and velocity-dependent friction", "section 4.3: \"4N + 1 "
+                "and 2N + 1 solutions for E1 and E2\"", found,
+                s->reduced_poles ? STUDY_NA : n1 == 4 * N + 1 && n2 == 2 * N + 1 ? STUDY_REPRODUCED : STUDY_NOT);
+    fiv_model_clear(&m);
+}
+
+/* Pin 3 alone with kn, kt and epsN0: E2 of degree 3; E1 of degree 3 only when pin 3 is rank one
+ * (a11 a22 = a12^2). Table 1 prints it rank one to its rounding: a double pole stays, and E1's two
+ * extra roots sit next to the pole (a near pole-zero cancellation). */
+static void single_mode(study_t *s)
+{
+    if (!study_has_modes(s, "pin3")) return;
+    fiv_model_t m;
+    fiv_err_t err;
+    fiv_rootset_t r1, r2;
+    if (study_model(&m, s, "pin3", INFINITY, s->mu, s->kn, s->eps, &err)) return;
+    m.reduced_poles = 1;
+    long n1 = study_roots(&r1, &m, FIV_FUNC_E1, NULL), n2 = study_roots(&r2, &m, FIV_FUNC_E2, NULL);
+    const fiv_mode_t *md = &m.table.modes[0];
+    double a11 = md->a11.d, a12 = md->a12.d, a22 = md->a22.d;
+    double defect = fabs(a11 * a22 - a12 * a12) / (a12 * a12);
+    /* Table 1's two decimals: is an exact rank one within half a unit of each printed value? */
+    double h = 0.005, plo = (a11 - h) * (a22 - h), phi = (a11 + h) * (a22 + h);
+    double qlo = (fabs(a12) - h) * (fabs(a12) - h), qhi = (fabs(a12) + h) * (fabs(a12) + h);
+    int within = plo <= qhi && qlo <= phi;
+    double complex pole = -md->zeta.d * STUDY_TWO_PI * md->f_hz.d +
+                          I * STUDY_TWO_PI * md->f_hz.d * sqrt(1 - md->zeta.d * md->zeta.d);
+    long near = 0;
+    double far = 0;
+    for (long i = 0; n1 > 0 && i < r1.n; i++)
+        if (cimag(r1.z[i]) > 0 && cabs(r1.z[i] - pole) < 1e-3 * cabs(pole)) near++, far = fmax(far, cabs(r1.z[i] - pole));
+    char found[600];
+    snprintf(found, sizeof found, "pin 3 alone: E2 %ld roots; E1 %ld roots, of which %ld (and conjugate) within %.3g Hz of "
+             "pin 3's pole (%.3f Hz): a near pole-zero cancellation, because Table 1's pin 3 is rank one only to its "
+             "printed digits (|a11 a22 - a12^2| / a12^2 = %.2g; an exact rank one %s within half a unit of the printed "
+             "a11, a12, a22); without that pair E1 has %ld roots", n2, n1, near, far / STUDY_TWO_PI, md->f_hz.d, defect,
+             within ? "lies" : "does not lie", n1 - 2 * near);
+    study_claim(s, "Single-mode models with contact stiffness and velocity-dependent friction", "section 4.3: \"the order "
+                "of the characteristic polynomial of each model is three for both E1 and E2\"", found,
+                n2 == 3 && n1 - 2 * near == 3 && within ? STUDY_REPRODUCED : n2 == 3 ? STUDY_PARTLY : STUDY_NOT);
+    if (n1 >= 0) fiv_rootset_clear(&r1);
+    if (n2 >= 0) fiv_rootset_clear(&r2);
+    fiv_model_clear(&m);
+}
+
+/* The three modes of Fig. 8a, undamped, nominal mu: PHYSICS.md's check, read from the discs. */
+static void three_modes(study_t *s)
+{
+    if (!study_has_modes(s, "pin2,pin3,disc5")) return;
+    long u[2] = {-1, -1}, marg[2] = {0, 0};
+    double g[2] = {NAN, NAN}, f[2] = {NAN, NAN};
+    char saved[FIV_NUM_TEXT_MAX];
+    snprintf(saved, sizeof saved, "%s", s->zeta);
+    snprintf(s->zeta, sizeof s->zeta, "0");
+    for (int d = 0; d < 2; d++) {
+        fiv_model_t m;
+        fiv_err_t err;
+        fiv_rootset_t rs;
+        if (study_model(&m, s, "pin2,pin3,disc5", INFINITY, d ? s->mu : -s->mu, "inf", "0", &err)) continue;
+        if (study_roots(&rs, &m, FIV_FUNC_D, NULL) >= 0) {
+            u[d] = study_unstable(&rs, &marg[d], &g[d], &f[d]);
+            fiv_rootset_clear(&rs);
+        }
+        fiv_model_clear(&m);
+    }
+    snprintf(s->zeta, sizeof s->zeta, "%s", saved);
+    char found[400];
+    snprintf(found, sizeof found, "zeta = 0: anticlockwise %ld proven unstable (growth %+.2f 1/s at %.2f Hz); clockwise %ld "
+             "unstable, %ld marginal (roots proven on the imaginary axis: undamped and symmetric, never counted "
+             "unstable)", u[0], g[0], f[0], u[1], marg[1]);
+    study_claim(s, "Fig. 8a's three modes (pin 2, pin 3, disc 5), undamped, nominal |mu| = 0.5",
+                "section 4.1: the minimal model for the anticlockwise instability; clockwise predictions are stable "
+                "(PHYSICS.md: f ~ 3098 Hz, growth ~ +213 1/s anticlockwise)", found,
+                u[0] == 1 && u[1] == 0 ? STUDY_REPRODUCED : STUDY_NOT);
+}
+
+static void damping(study_t *s)
+{
+    fprintf(s->report, "\n## 7. The unknown damping\n\nThe paper gives no damping. Proven-unstable roots (positive "
+                       "frequency) of the global models at nominal |mu| for uniform zeta:\n\n| zeta | D cw | D acw | E1 cw "
+                       "| E1 acw | least damped root, D acw (1/s at Hz) |\n|---|---|---|---|---|---|\n");
+    const char *zetas[] = {"0.001", "0.002", "0.005", "0.01", "0.02"};
+    char saved[FIV_NUM_TEXT_MAX];
+    snprintf(saved, sizeof saved, "%s", s->zeta);
+    for (size_t k = 0; k < 5; k++) {
+        snprintf(s->zeta, sizeof s->zeta, "%s", zetas[k]);
+        long u[4];
+        double gmax = NAN, fq = NAN;
+        for (int c = 0; c < 4; c++) {
+            fiv_model_t m;
+            fiv_err_t err;
+            u[c] = -1;
+            if (study_model(&m, s, NULL, INFINITY, c % 2 ? -s->mu : s->mu, c < 2 ? "inf" : s->kn, c < 2 ? "0" : s->eps,
+                            &err))
+                continue;
+            fiv_rootset_t rs;
+            double g, f;
+            if (study_roots(&rs, &m, c < 2 ? FIV_FUNC_D : FIV_FUNC_E1, NULL) >= 0) {
+                u[c] = study_unstable(&rs, NULL, &g, &f);
+                if (c == 1) gmax = g, fq = f;
+                fiv_rootset_clear(&rs);
+            }
+            fiv_model_clear(&m);
+        }
+        fprintf(s->report, "| %s | %ld | %ld | %ld | %ld | %+.4g at %.0f |\n", zetas[k], u[0], u[1], u[2], u[3], gmax, fq);
+    }
+    snprintf(s->zeta, sizeof s->zeta, "%s", saved);
+}
+
+void study_part_checks(study_t *s)
+{
+    study_progress("checks without charts");
+    global_stability(s);
+    degrees(s);
+    single_mode(s);
+    three_modes(s);
+    damping(s);
+}

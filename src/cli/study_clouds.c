@@ -1,0 +1,268 @@
+/* fiv study: parameter clouds of local and global models on the paper's joint grid (mu with one mode's
+ * frequency), the global ones computed once, and one local-against-global figure with its verdict. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "study_util.h"
+
+#define CACHE_MAX 160 /* the study needs about 90: 2 x 3 x 12 consecutive clouds and the figures' */
+
+struct study_cache {
+    long n;
+    struct {
+        char key[200];
+        char csv[128];
+        fiv_cloud_t c;
+    } e[CACHE_MAX];
+};
+
+void study_grid(fiv_grid_t *g, const study_t *s, double mu, const char *mode, int mu_too)
+{
+    memset(g, 0, sizeof *g);
+    g->samples = s->samples;
+    double a = fabs(mu) ? fabs(mu) : s->mu, sign = mu < 0 ? -1 : 1;
+    if (mu_too) {
+        strcpy(g->axis[g->naxes].name, "mu");
+        g->axis[g->naxes].lo = sign > 0 ? 0.8 * a : -1.2 * a; /* lo <= hi */
+        g->axis[g->naxes].hi = sign > 0 ? 1.2 * a : -0.8 * a;
+        g->naxes++;
+    }
+    if (mode) {
+        snprintf(g->axis[g->naxes].name, sizeof g->axis[0].name, "f.%s", mode);
+        g->axis[g->naxes].lo = 0.9, g->axis[g->naxes].hi = 1.1;
+        g->naxes++;
+    }
+}
+
+static void cache_key(char *key, size_t size, fiv_func_t f, double mu, const char *kn, const char *eps,
+                      const fiv_grid_t *g)
+{
+    snprintf(key, size, "%s_%s_%s_%s", fiv_func_name(f), strcmp(kn, "inf") ? kn : "rigid", eps, mu > 0 ? "cw" : "acw");
+    for (long a = 0; a < g->naxes; a++) {
+        size_t l = strlen(key);
+        snprintf(key + l, size - l, "_%s", strncmp(g->axis[a].name, "f.", 2) ? g->axis[a].name : g->axis[a].name + 2);
+    }
+    size_t l = strlen(key);
+    snprintf(key + l, size - l, "_%ld", g->samples);
+}
+
+const fiv_cloud_t *study_global_cloud(study_t *s, fiv_func_t f, double mu, const char *kn, const char *eps,
+                                      const fiv_grid_t *g)
+{
+    char key[200];
+    cache_key(key, sizeof key, f, mu, kn, eps, g);
+    if (!s->cache && !(s->cache = calloc(1, sizeof *s->cache))) return NULL;
+    struct study_cache *c = s->cache;
+    for (long k = 0; k < c->n; k++)
+        if (!strcmp(c->e[k].key, key)) return &c->e[k].c;
+    if (c->n == CACHE_MAX) {
+        fprintf(s->report, "\n*The global cloud %s was not computed: more than %d clouds.*\n", key, CACHE_MAX);
+        return NULL;
+    }
+    fiv_model_t m;
+    fiv_err_t err;
+    if (study_model(&m, s, NULL, INFINITY, mu, kn, eps, &err)) return NULL;
+    int rc = fiv_cloud_run(&c->e[c->n].c, &m, f, g, 10, &err);
+    fiv_model_clear(&m);
+    if (rc) {
+        fprintf(s->report, "\n*The global cloud %s failed: %s.*\n", key, err.msg);
+        return NULL;
+    }
+    strcpy(c->e[c->n].key, key);
+    snprintf(c->e[c->n].csv, sizeof c->e[0].csv, "global_%s.csv", key);
+    const fiv_cloud_t *cl = &c->e[c->n].c;
+    study_write_discs(s, c->e[c->n].csv, cl->z, cl->radius, cl->status, cl->points * cl->n, 1);
+    return &c->e[c->n++].c;
+}
+
+/* The CSV a cached cloud was written to. */
+static const char *global_csv(const study_t *s, const fiv_cloud_t *cl)
+{
+    for (long k = 0; k < s->cache->n; k++)
+        if (&s->cache->e[k].c == cl) return s->cache->e[k].csv;
+    return "";
+}
+
+void study_cache_clear(study_t *s)
+{
+    if (!s->cache) return;
+    for (long k = 0; k < s->cache->n; k++) fiv_cloud_clear(&s->cache->e[k].c);
+    free(s->cache);
+    s->cache = NULL;
+}
+
+static void pct(char *buf, size_t size, double rel)
+{
+    if (isnan(rel)) snprintf(buf, size, "none");
+    else if (isinf(rel)) snprintf(buf, size, "no partner");
+    else snprintf(buf, size, "%.2g %%", 100 * rel);
+}
+
+void study_compare_text(char *buf, size_t size, const study_local_result_t *r)
+{
+    const fiv_cloud_compare_t *c = &r->cmp;
+    char lm[32], lw[32], gm[32];
+    pct(lm, sizeof lm, c->local_median), pct(lw, sizeof lw, c->local_worst), pct(gm, sizeof gm, c->global_median);
+    size_t n = (size_t)snprintf(buf, size, "Band of validity %.0f-%.0f Hz, %ld grid points. Global: %ld roots in the band, "
+                                "proven unstable at %ld points", r->lo, r->hi, c->points, c->global_roots,
+                                r->global.points_unstable);
+    if (r->global.points_unstable && n < size)
+        n += (size_t)snprintf(buf + n, size - n, " (largest growth %+.4g 1/s at %.0f Hz)", r->global.max_growth,
+                              r->global.max_growth_hz);
+    if (n < size)
+        n += (size_t)snprintf(buf + n, size - n, ". Local: %ld roots in the band, proven unstable at %ld points",
+                              c->local_roots, r->local.points_unstable);
+    if (r->local.points_unstable && n < size)
+        n += (size_t)snprintf(buf + n, size - n, " (largest growth %+.4g 1/s at %.0f Hz)", r->local.max_growth,
+                              r->local.max_growth_hz);
+    if (r->local_outside.unstable && n < size)
+        n += (size_t)snprintf(buf + n, size - n, "; outside the band %ld unstable local roots (up to %+.4g 1/s at %.0f Hz)",
+                              r->local_outside.unstable, r->local_outside.max_growth, r->local_outside.max_growth_hz);
+    if (n < size)
+        n += (size_t)snprintf(buf + n, size - n, ". Local to nearest global root: median %s (worst %s), %ld of %ld beyond "
+                              "%.0f %%; global to nearest local root: median %s, %ld of %ld global roots of the band "
+                              "without a local partner within %.0f %%. Instability at the same grid points: %ld both, "
+                              "%ld global only, %ld local only.", lm, lw, c->local_unpartnered, c->local_roots,
+                              100 * c->tol, gm, c->global_unpartnered, c->global_roots, 100 * c->tol,
+                              c->points_both_unstable, c->points_global_only, c->points_local_only);
+}
+
+/* Band of validity: the local model's lowest to highest mode frequency, widened by the varied mode's
+ * +-10 %; a single mode's band (a line) is its +-10 %. */
+static void band_of(double *lo, double *hi, const fiv_model_t *m, const char *vary)
+{
+    *lo = INFINITY, *hi = -INFINITY;
+    for (size_t j = 0; j < m->table.n; j++) {
+        double f = m->table.modes[j].f_hz.d;
+        int varied = vary && !strcmp(vary, m->table.modes[j].name);
+        *lo = fmin(*lo, varied || m->table.n == 1 ? 0.9 * f : f);
+        *hi = fmax(*hi, varied || m->table.n == 1 ? 1.1 * f : f);
+    }
+}
+
+static void band_merge(fiv_cloud_band_t *a, const fiv_cloud_band_t *b)
+{
+    a->roots += b->roots, a->unstable += b->unstable, a->marginal += b->marginal, a->stable += b->stable;
+    a->points_unstable += b->points_unstable;
+    if (b->max_growth > a->max_growth)
+        a->max_growth = b->max_growth, a->max_growth_hz = b->max_growth_hz, a->max_growth_radius = b->max_growth_radius;
+}
+
+static const char *dir_name(double mu) { return mu > 0 ? "clockwise" : "anticlockwise"; }
+
+static const char *contact_name(fiv_func_t f, const char *kn, const char *eps, char *buf, size_t size)
+{
+    int finite = strcmp(kn, "inf") != 0, velocity = strcmp(eps, "0") != 0;
+    snprintf(buf, size, "p_%s, %s%s N/m, %s%s%s", fiv_func_name(f), finite ? "kn = kt = " : "rigid contact",
+             finite ? kn : "", velocity ? "epsN0 = " : "constant friction", velocity ? eps : "", velocity ? " N s/m" : "");
+    if (!finite) { /* "rigid contact N/m" reads wrong */
+        char *u = strstr(buf, " N/m");
+        if (u) memmove(u, u + 4, strlen(u + 4) + 1);
+    }
+    return buf;
+}
+
+void study_grid_text(char *buf, size_t size, const fiv_grid_t *g)
+{
+    size_t n = 0;
+    buf[0] = 0;
+    for (long a = 0; a < g->naxes && n < size; a++)
+        n += (size_t)snprintf(buf + n, size - n, "%s%s %.3g..%.3g", a ? " x " : "", g->axis[a].name, g->axis[a].lo,
+                              g->axis[a].hi);
+    if (n < size)
+        snprintf(buf + n, size - n, g->naxes == 2 ? " (%ld x %ld points)" : g->naxes ? " (%ld points)" : "nominal",
+                 g->samples, g->samples);
+}
+
+void study_local_case(study_t *s, const study_local_case_t *c, study_local_result_t *res)
+{
+    memset(res, 0, sizeof *res);
+    fiv_grid_t g;
+    study_grid(&g, s, c->mu, c->vary, c->mu_too);
+    const fiv_cloud_t *gc = study_global_cloud(s, c->f, c->mu, c->kn, c->eps, &g);
+    fiv_model_t m;
+    fiv_err_t err;
+    fiv_cloud_t lc;
+    if (!gc || study_model(&m, s, c->modes, INFINITY, c->mu, c->kn, c->eps, &err)) return;
+    band_of(&res->lo, &res->hi, &m, c->vary);
+    int rc = fiv_cloud_run(&lc, &m, c->f, &g, 10, &err);
+    fiv_model_clear(&m);
+    if (rc) {
+        fprintf(s->report, "\n*%s: the local cloud failed: %s.*\n", c->fig, err.msg);
+        return;
+    }
+    if (fiv_cloud_compare(&res->cmp, &lc, gc, res->lo, res->hi, STUDY_GOOD, &err)) {
+        fiv_cloud_clear(&lc);
+        return;
+    }
+    res->ok = 1;
+    fiv_cloud_band(&res->global, gc, res->lo, res->hi);
+    fiv_cloud_band(&res->local, &lc, res->lo, res->hi);
+    fiv_cloud_band_t above;
+    fiv_cloud_band(&res->local_outside, &lc, 0, res->lo * (1 - 1e-12));
+    fiv_cloud_band(&above, &lc, res->hi * (1 + 1e-12), INFINITY);
+    band_merge(&res->local_outside, &above);
+    res->verdict = fiv_cloud_verdict(&res->cmp, STUDY_GOOD);
+    int verdict_ok = (c->expect >> res->verdict) & 1;
+    int inst_ok = 1;
+    switch (c->expect_unstable) {
+    case STUDY_EXPECT_CAPTURED: inst_ok = res->cmp.points_both_unstable > 0; break;
+    case STUDY_EXPECT_MISSED: inst_ok = res->global.points_unstable > 0 && res->local.points_unstable == 0; break;
+    case STUDY_EXPECT_OUTSIDE: inst_ok = res->local_outside.unstable > 0; break;
+    case STUDY_EXPECT_NONE: inst_ok = res->global.points_unstable == 0 && res->local.points_unstable == 0; break;
+    default: break;
+    }
+    res->claim = verdict_ok && inst_ok ? STUDY_REPRODUCED : verdict_ok || inst_ok ? STUDY_PARTLY : STUDY_NOT;
+    if (c->quiet) {
+        fiv_cloud_clear(&lc);
+        return;
+    }
+
+    /* the chart: global circles, local dots, proven-unstable discs marked */
+    char lcsv[128], title[256], caption[400], cn[96];
+    snprintf(lcsv, sizeof lcsv, "%s_local.csv", c->stem);
+    study_write_discs(s, lcsv, lc.z, lc.radius, lc.status, lc.points * lc.n, 1);
+    const char *gcsv = global_csv(s, gc);
+    double *f[2] = {NULL, NULL}, *gr[2] = {NULL, NULL};
+    study_pts_t pts[2];
+    pts[0].n = study_cloud_points(&f[0], &gr[0], gc), pts[0].f = f[0], pts[0].g = gr[0];
+    pts[1].n = study_cloud_points(&f[1], &gr[1], &lc), pts[1].f = f[1], pts[1].g = gr[1];
+    study_range_t r;
+    double w = res->hi - res->lo + 0.1 * res->hi;
+    study_range(&r, pts, 2, fmax(0, res->lo - 0.5 * w), res->hi + 0.5 * w, 1);
+    for (int k = 0; k < 2; k++) free(f[k]), free(gr[k]);
+    contact_name(c->f, c->kn, c->eps, cn, sizeof cn);
+    snprintf(title, sizeof title, "%s: local %s against global, %s", c->fig, c->modes, dir_name(c->mu));
+    char gt[128];
+    study_grid_text(gt, sizeof gt, &g);
+    snprintf(caption, sizeof caption, "%s (%s, %s): local model %s (dots) against the global %zu-mode model "
+             "(circles) over %s; black triangles: roots proven unstable by their discs; dashed: band of validity",
+             c->fig, cn, dir_name(c->mu), c->modes, s->table.n, gt);
+    plot_t p = {.out = s->out, .name = c->stem, .title = title, .xlabel = "frequency Im s / 2 pi (Hz)",
+                .ylabel = "growth rate Re s (1/s)", .vlines = {res->lo, res->hi}, .nvlines = 2};
+    const char *unstable_using = "1:(strcol(5) eq \"unstable\" ? $2 : 1/0)";
+    plot_series_t ser[4] = {{gcsv, "1:2", "points pt 6 ps 1.1 lc rgb '#808080'", "global"},
+                            {lcsv, "1:2", "points pt 7 ps 0.5 lc rgb '#d02020'", "local"},
+                            {gcsv, unstable_using, "points pt 9 ps 1.2 lc rgb 'black'", "proven unstable (global)"},
+                            {lcsv, unstable_using, "points pt 8 ps 1.0 lc rgb 'black'", "proven unstable (local)"}};
+    fprintf(s->report, "\n### %s: %s, %s\n", c->fig, c->modes, dir_name(c->mu));
+    study_figure(s, &p, ser, 4, caption, &r);
+    char text[1400];
+    study_compare_text(text, sizeof text, res);
+    fprintf(s->report, "\n%s\n\n**Verdict: %s.** The paper: %s. Against the paper: %s.\n", text,
+            fiv_local_verdict_name(res->verdict), c->paper, study_verdict_name(res->claim));
+    char claim[200], found[600], lm[32];
+    pct(lm, sizeof lm, res->cmp.local_median);
+    snprintf(claim, sizeof claim, "%s: local %s, %s (%s)", c->fig, c->modes, dir_name(c->mu), cn);
+    char peak[96] = "";
+    if (res->global.points_unstable)
+        snprintf(peak, sizeof peak, " (up to %+.0f 1/s at %.0f Hz)", res->global.max_growth, res->global.max_growth_hz);
+    snprintf(found, sizeof found, "%s: local roots %s from the global ones (median), %ld of %ld global roots of the band "
+             "without a partner; unstable grid points: global %ld%s, local %ld, both %ld; local unstable roots outside "
+             "the band: %ld", fiv_local_verdict_name(res->verdict), lm, res->cmp.global_unpartnered,
+             res->cmp.global_roots, res->global.points_unstable, peak, res->local.points_unstable,
+             res->cmp.points_both_unstable, res->local_outside.unstable);
+    study_claim(s, claim, c->paper, found, res->claim);
+    fiv_cloud_clear(&lc);
+}
