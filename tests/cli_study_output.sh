@@ -3,7 +3,8 @@
 # no temporary folder, no lock, no gnuplot, status 130; SIGKILL leaves S as it was (its private folder
 # may stay, and the next run removes it); two concurrent studies into C each end complete or one is
 # refused, and C then equals a clean run's files byte for byte; GMP out of memory mid-study (in the
-# sanitized build) leaves S as it was. The study runs twice in full (about 15 s each with ASan).
+# sanitized build) leaves S as it was. The study runs twice in full, with coarse clouds (--samples 3:
+# about 20 s each with ASan).
 # Usage: cli_study_output.sh FIV SHARED_DIR
 set -u
 source "$(dirname "$0")/util/output_lib.sh"
@@ -25,12 +26,12 @@ wait_files() {
 
 # Two concurrent runs into C, the second started once the first holds the lock, and a clean run into S.
 # (The clean run goes alongside, into its own folder, to halve the wall time.)
-"$FIV" study --out C > /dev/null 2> errA &
+"$FIV" study --samples 3 --out C > /dev/null 2> errA &
 a=$!
 wait_files C 1
-"$FIV" study --out S > /dev/null 2> err &
+"$FIV" study --samples 3 --out S > /dev/null 2> err &
 s=$!
-"$FIV" study --out C > /dev/null 2> errB
+"$FIV" study --samples 3 --out C > /dev/null 2> errB
 rb=$?
 wait $a
 ra=$?
@@ -47,7 +48,7 @@ study_files S > before
 cp S/report.md report.before
 
 # SIGINT mid-study
-"$FIV" study --out S > out 2> err &
+"$FIV" study --samples 3 --out S > out 2> err &
 pid=$!
 wait_files S 30
 kill -INT $pid
@@ -60,7 +61,7 @@ check_that "SIGINT mid-study: no temporary folder, no lock" '[ -z "$(leftovers S
 check_that "SIGINT mid-study: no gnuplot left working" '[ "$(workers_in S)" -eq 0 ]'
 
 # SIGKILL mid-study: cannot be caught; S is untouched, the private folder stays until the next run
-"$FIV" study --out S > out 2> err &
+"$FIV" study --samples 3 --out S > out 2> err &
 pid=$!
 wait_files S 30
 kill -KILL $pid
@@ -80,8 +81,11 @@ if ASAN_OPTIONS=help=1 "$FIV" --help 2>&1 | grep -q AddressSanitizer; then
     ASAN_OPTIONS=allocator_may_return_null=1:soft_rss_limit_mb=120 "$FIV" study --out S > /dev/null 2> err
     rc=$?
     check_that "out of memory mid-study: exit 2 (got $rc)" '[ $rc -eq 2 ]'
+    # (GMP's allocator says out of memory; when OpenMP's runtime is the one refused it ends the run itself,
+    # after its own "Out of memory" line, and fiv's last line says a library ended it)
     check_that "out of memory mid-study: the last line says so, and that nothing was written" \
-        'tail -n 1 err | grep -Eq "out of memory.*no output was written \(S unchanged\)|S/.*Cannot allocate memory"'
+        'tail -n 1 err | grep -Eq "out of memory.*no output was written \(S unchanged\)|S/.*Cannot allocate memory" ||
+         { tail -n 1 err | grep -q "a library ended the run; no output was written (S unchanged)" && grep -q "Out of memory" err; }'
     check_that "out of memory mid-study: S as it was, no temporary folder, no lock" \
         'study_files S | cmp -s - before && [ -z "$(leftovers S)" ]'
 else

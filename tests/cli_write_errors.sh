@@ -146,7 +146,7 @@ ls E/*.png >/dev/null 2>&1 || p+=" the run without the limit drew no chart (no t
 [ -z "$(ls D | grep -E 'png|svg')" ] || p+=" a half-drawn chart was left: $(ls D | grep -E 'png|svg' | tr '\n' ' ');"
 check "locus --out D: charts past the file size limit are skipped, none half drawn" "$p"
 # The study: its report grows past 16 KB; stderr holds its progress lines, then the one error line.
-limited_study() { (trap '' XFSZ; ulimit -f 16; "$FIV" study --out S >/dev/null 2>err); }
+limited_study() { (trap '' XFSZ; ulimit -f 16; "$FIV" study --samples 3 --out S >/dev/null 2>err); }
 limited_study
 rc=$?
 p=""

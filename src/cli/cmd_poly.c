@@ -115,12 +115,16 @@ int cmd_poly(int argc, char **argv)
     cli_out_t out;
     cli_out_open(&out);
     const char *cm = mpsolve ? "!" : "#";
-    const char *factor = mo.f == FIV_FUNC_D ? "D(s) P(s)" : mo.f == FIV_FUNC_E2 ? "E2(s) P(s)"
+    /* epsN0 = 0: E1 = D, and the library writes p_D (E1 P^2 would only add the factor P) */
+    int e1_is_d = mo.f == FIV_FUNC_E1 && m.c.epsN0.d == 0;
+    const char *factor = mo.f == FIV_FUNC_D || e1_is_d ? "D(s) P(s)" : mo.f == FIV_FUNC_E2 ? "E2(s) P(s)"
                        : m.reduced_poles ? "E1(s) P(s) Q(s)" : "E1(s) P(s)^2";
-    fprintf(out.f, "%s fiv poly: p_%s(s) = %s, s = i omega (1/s); P = prod_j (s^2 + 2 zeta_j w_j s + w_j^2)%s\n",
-            cm, fiv_func_name(mo.f), factor,
-            mo.f == FIV_FUNC_E1 && m.reduced_poles
-                ? ", Q = prod of den_j over modes with a11 a22 != a12^2 (their double poles)" : "");
+    fprintf(out.f, "%s fiv poly: p_%s(s) = %s, s = i omega (1/s); P = prod_j (s^2 + 2 zeta_j w_j s + w_j^2)%s%s\n",
+            cm, e1_is_d ? "D" : fiv_func_name(mo.f), factor,
+            mo.f == FIV_FUNC_E1 && m.reduced_poles && !e1_is_d
+                ? ", Q = prod of den_j over modes with a11 a22 != a12^2 (their double poles)" : "",
+            e1_is_d ? "; --function E1 with epsN0 = 0: E1 = D, so p_D is written (E1 P^2 = p_D P adds only the "
+                      "uncoupled poles), degree 2N or 2N - 2 (rigid contact)" : "");
     char prefix[4];
     snprintf(prefix, sizeof prefix, "%s ", cm);
     cli_model_describe(out.f, prefix, &m, &mo);

@@ -37,7 +37,7 @@ static void usage(FILE *out)
     fputs("usage: fiv COMMAND [options]\n"
           "  poly    write the characteristic polynomial p_D, p_E1 or p_E2 of a model\n"
           "  roots   all roots, each with a certified inclusion radius\n"
-          "  study   the paper's whole analysis of Table 1 as out/report.md with charts\n"
+          "  study   the paper's study, figure by figure (Table 1, or --model) as out/report.md with charts\n"
           "  perturb clouds of every root under coefficient noise, parameter variation, table rounding\n"
           "  certify judge another program's roots (--roots FILE): certified discs, correct digits\n"
           "  reduce  automatic mode selection at --freq HZ (local model against global), or --scan LO:HI\n"

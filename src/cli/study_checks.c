@@ -25,7 +25,7 @@ static void global_stability(study_t *s)
     char found[400];
     snprintf(found, sizeof found, "proven unstable roots: %ld clockwise, %ld anticlockwise (marginal %ld, %ld); least "
              "damped: %+.3g 1/s at %.0f Hz, %+.3g 1/s at %.0f Hz", u[0], u[1], marg[0], marg[1], g[0], f[0], g[1], f[1]);
-    study_claim(s, "Global p_D (rigid, constant friction) at the nominal |mu| = 0.5", "section 4.1 / Figs. 6-8: the "
+    study_claim_table1(s, "Global p_D (rigid, constant friction) at the nominal |mu| = 0.5", "section 4.1 / Figs. 6-8: the "
                 "nominal global predictions (circles) are stable; the instabilities appear as the parameters vary",
                 found, u[0] == 0 && u[1] == 0 ? STUDY_REPRODUCED : STUDY_NOT);
     /* the joint cloud of Figs. 6-8 (cached): the anticlockwise instability near 3 kHz */
@@ -45,7 +45,7 @@ static void global_stability(study_t *s)
                  "at %.0f Hz; %ld unstable points anywhere)", grid, b.points_unstable, c->points,
                  d ? "2.5-4 kHz" : "0.5-1.5 kHz", b.points_unstable ? b.max_growth : NAN,
                  b.points_unstable ? b.max_growth_hz : NAN, all.points_unstable);
-        study_claim(s, d ? "Global p_D anticlockwise: instability near 3 kHz as the parameters vary"
+        study_claim_table1(s, d ? "Global p_D anticlockwise: instability near 3 kHz as the parameters vary"
                          : "Global p_D clockwise: instability near 1 kHz as the parameters vary",
                     d ? "section 7: \"the instability predicted by the global model near 3 kHz with the disc rotating "
                         "anticlockwise\"; section 4.1: \"the instability near 3.5 kHz in the anticlockwise direction\"; "
@@ -106,7 +106,7 @@ static void single_mode(study_t *s)
              "printed digits (|a11 a22 - a12^2| / a12^2 = %.2g; an exact rank one %s within half a unit of the printed "
              "a11, a12, a22); without that pair E1 has %ld roots", n2, n1, near, far / STUDY_TWO_PI, md->f_hz.d, defect,
              within ? "lies" : "does not lie", n1 - 2 * near);
-    study_claim(s, "Single-mode models with contact stiffness and velocity-dependent friction", "section 4.3: \"the order "
+    study_claim_table1(s, "Single-mode models with contact stiffness and velocity-dependent friction", "section 4.3: \"the order "
                 "of the characteristic polynomial of each model is three for both E1 and E2\"", found,
                 n2 == 3 && n1 - 2 * near == 3 && within ? STUDY_REPRODUCED : n2 == 3 ? STUDY_PARTLY : STUDY_NOT);
     if (n1 >= 0) fiv_rootset_clear(&r1);
@@ -139,7 +139,7 @@ static void three_modes(study_t *s)
     snprintf(found, sizeof found, "zeta = 0: anticlockwise %ld proven unstable (growth %+.2f 1/s at %.2f Hz); clockwise %ld "
              "unstable, %ld marginal (roots proven on the imaginary axis: undamped and symmetric, never counted "
              "unstable)", u[0], g[0], f[0], u[1], marg[1]);
-    study_claim(s, "Fig. 8a's three modes (pin 2, pin 3, disc 5), undamped, nominal |mu| = 0.5",
+    study_claim_table1(s, "Fig. 8a's three modes (pin 2, pin 3, disc 5), undamped, nominal |mu| = 0.5",
                 "section 4.1: the minimal model for the anticlockwise instability; clockwise predictions are stable "
                 "(PHYSICS.md: f ~ 3098 Hz, growth ~ +213 1/s anticlockwise)", found,
                 u[0] == 1 && u[1] == 0 ? STUDY_REPRODUCED : STUDY_NOT);

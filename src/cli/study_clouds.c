@@ -251,7 +251,8 @@ void study_local_case(study_t *s, const study_local_case_t *c, study_local_resul
     char text[1400];
     study_compare_text(text, sizeof text, res);
     fprintf(s->report, "\n%s\n\n**Verdict: %s.** The paper: %s. Against the paper: %s.\n", text,
-            fiv_local_verdict_name(res->verdict), c->paper, study_verdict_name(res->claim));
+            fiv_local_verdict_name(res->verdict), c->paper,
+            s->paper_table ? study_verdict_name(res->claim) : "not applicable (the model is not Table 1)");
     char claim[200], found[600], lm[32];
     pct(lm, sizeof lm, res->cmp.local_median);
     snprintf(claim, sizeof claim, "%s: local %s, %s (%s)", c->fig, c->modes, dir_name(c->mu), cn);
@@ -263,6 +264,6 @@ void study_local_case(study_t *s, const study_local_case_t *c, study_local_resul
              "the band: %ld", fiv_local_verdict_name(res->verdict), lm, res->cmp.global_unpartnered,
              res->cmp.global_roots, res->global.points_unstable, peak, res->local.points_unstable,
              res->cmp.points_both_unstable, res->local_outside.unstable);
-    study_claim(s, claim, c->paper, found, res->claim);
+    study_claim_table1(s, claim, c->paper, found, res->claim);
     fiv_cloud_clear(&lc);
 }

@@ -179,7 +179,7 @@ void study_part_consecutive(study_t *s)
                  r15[1].global_unstable_pts ? r15[1].g_gmax : 0, r15[1].global_unstable_pts ? r15[1].g_fmax : 0,
                  r15[1].local_unstable_pts, r15[1].both_pts, r15[1].local_unstable_pts ? r15[1].l_gmax : 0,
                  r15[1].local_unstable_pts ? r15[1].l_fmax : 0, r15[1].misses, r15[1].triples);
-        study_claim(s, "Fig. 15b: consecutive triples miss the anticlockwise instability", "section 5: \"the instability "
+        study_claim_table1(s, "Fig. 15b: consecutive triples miss the anticlockwise instability", "section 5: \"the instability "
                     "near 3.6 kHz in the anticlockwise direction is not predicted\"", found,
                     r15[1].misses > 0 ? STUDY_REPRODUCED : r15[1].global_unstable_pts == 0 ? STUDY_NOT : STUDY_PARTLY);
         fprintf(s->report, "\n**Verdict (Fig. 15b):** %s.\n", found);
@@ -191,7 +191,7 @@ void study_part_consecutive(study_t *s)
                  rk[0].global_unstable_pts, rk[1].global_unstable_pts);
         long good = rk[0].agree + rk[0].rough + rk[1].agree + rk[1].rough, all = rk[0].triples + rk[1].triples;
         int stable = rk[0].global_unstable_pts + rk[1].global_unstable_pts == 0;
-        study_claim(s, "Section 5: consecutive triples with contact stiffness (not shown in the paper)", "section 5: "
+        study_claim_table1(s, "Section 5: consecutive triples with contact stiffness (not shown in the paper)", "section 5: "
                     "\"remarkably good agreement across the bandwidth of the global model (not shown). In this case the "
                     "global model predictions are all stable\"", found,
                     4 * good >= 3 * all && stable ? STUDY_REPRODUCED : 2 * good >= all || stable ? STUDY_PARTLY : STUDY_NOT);
@@ -205,7 +205,7 @@ void study_part_consecutive(study_t *s)
                  r16[1].spread_local_above);
         long ok = r16[0].below_agree + r16[1].below_agree, all = r16[0].below + r16[1].below;
         int wider = r16[0].spread_global_above > 1.5 * r16[0].spread_local_above;
-        study_claim(s, "Fig. 16: consecutive triples with kn and epsN0", "section 5: \"similarly good agreement between "
+        study_claim_table1(s, "Fig. 16: consecutive triples with kn and epsN0", "section 5: \"similarly good agreement between "
                     "local and global predictions below 8 kHz ... Above this frequency ... significantly greater "
                     "sensitivity in the global predictions. This is largely a result of numerical sensitivity\"", found,
                     4 * ok >= 3 * all && !wider ? STUDY_REPRODUCED : 4 * ok >= 3 * all ? STUDY_PARTLY : STUDY_NOT);

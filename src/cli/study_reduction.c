@@ -148,7 +148,7 @@ static void leave_one_out(study_t *s, const char *sel, double mu, const char *va
              "%+.2g for a removal", removed_worse, removed, pin3_worse ? "worse" : "not worse", added_better, added,
              100 * -best_added, 100 * least_removed);
     fprintf(s->report, "\n**Verdict (Fig. 19's text):** %s.\n", found);
-    study_claim(s, "Fig. 19: pin 3 is essential at 11 kHz; removing a selected mode is worse than adding one helps",
+    study_claim_table1(s, "Fig. 19: pin 3 is essential at 11 kHz; removing a selected mode is worse than adding one helps",
                 "section 7: \"only upon inclusion of the third pin mode ... is reasonable agreement achieved ... inclusion "
                 "of any one of the neglected modes only improves the local model predictions slightly, but exclusion of "
                 "any one of the selected modes more significantly worsens agreement\"", found,
@@ -196,7 +196,7 @@ static void scan_chart(study_t *s, double mu, const char *base, const char *titl
             fprintf(s->report, "\n%s.\n", found);
             snprintf(claim, sizeof claim, "Fig. 20%s: %s persists across the frequency range, %s", mu > 0 ? "a" : "b",
                      persistent, mu > 0 ? "clockwise" : "anticlockwise");
-            study_claim(s, claim, "section 7: \"the importance of the third pin mode for clockwise predictions and the "
+            study_claim_table1(s, claim, "section 7: \"the importance of the third pin mode for clockwise predictions and the "
                         "second pin mode for anticlockwise predictions becomes very clear: their significance persists "
                         "across almost the whole frequency range considered\"", found,
                         10 * kept >= 8 * sc.n_freq ? STUDY_REPRODUCED : 2 * kept >= sc.n_freq ? STUDY_PARTLY : STUDY_NOT);
@@ -340,7 +340,7 @@ void study_part_reduction(study_t *s)
                                     "in this model."
                                   : "The certified global model is stable there at every grid point: the instability "
                                     "the paper saw near 11.5 kHz was numerical, as it suspected.");
-        study_claim(s, "Fig. 21b: the 11.5 kHz instability of the global E1 model is numerical", "section 7: \"further "
+        study_claim_table1(s, "Fig. 21b: the 11.5 kHz instability of the global E1 model is numerical", "section 7: \"further "
                     "tests indicate that this is numerical sensitivity\"", found,
                     b.points_unstable == 0 ? STUDY_REPRODUCED : STUDY_NOT);
     }

@@ -129,6 +129,11 @@ void study_claim(study_t *s, const char *claim, const char *paper, const char *f
     c->v = v;
 }
 
+void study_claim_table1(study_t *s, const char *claim, const char *paper, const char *found, study_verdict_t v)
+{
+    study_claim(s, claim, paper, found, s->paper_table ? v : STUDY_NA);
+}
+
 long study_unstable(const fiv_rootset_t *rs, long *marginal, double *max_growth, double *at_freq)
 {
     long c[3] = {0, 0, 0};

@@ -71,6 +71,8 @@ long study_poles(double complex **z, const fiv_model_t *m);
  * what fiv finds (numbers), the verdict. */
 void study_claim(study_t *s, const char *claim, const char *paper, const char *found, study_verdict_t v);
 const char *study_verdict_name(study_verdict_t v);
+/* The same for a claim about Table 1's own numbers: not applicable when the model is not Table 1. */
+void study_claim_table1(study_t *s, const char *claim, const char *paper, const char *found, study_verdict_t v);
 /* Roots of positive frequency proven unstable by their discs (growth > radius), and in *marginal (may
  * be NULL) those whose disc meets the axis; the largest growth (centre) among them and its frequency. */
 long study_unstable(const fiv_rootset_t *rs, long *marginal, double *max_growth, double *at_freq);

@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# fiv study (issue 16): the report has every figure of the paper the model can produce, each chart it
+# links exists, the claims table's verdict counts add up, the central question has one row per physical
+# root sorted by frequency, the joint cloud's anticlockwise instability near 3.2 kHz is found and the
+# undamped clockwise three-mode roots are marginal, not unstable; --model runs the generic parts and says
+# which checks do not apply; bad study options are refused with one line. Coarse clouds (--samples 3)
+# keep it quick. Also: fiv poly --function E1 --epsN0 0 says it writes p_D.
+# Usage (ctest): bash tests/cli_study.sh PATH_TO_FIV SHARED_DIR
+set -u
+FIV=${1:-}
+if [ -z "$FIV" ] || [ ! -x "$FIV" ]; then echo "cli_study: no fiv; skipping" >&2; exit 77; fi
+T=$(mktemp -d "${TMPDIR:-/tmp}/fiv_study.XXXXXX") || exit 1
+trap 'rm -rf "$T"' EXIT
+cd "$T" || exit 1
+pass=0 fail=0
+check() { if eval "$2"; then pass=$((pass + 1)); echo "ok   $1"; else fail=$((fail + 1)); echo "FAIL $1"; fi; }
+
+"$FIV" study --samples 3 --out S > out 2> err
+rc=$?
+R=S/report.md
+check "study exits 0 (got $rc), nothing on stdout" '[ $rc -eq 0 ] && [ ! -s out ] && [ -s $R ]'
+missing=""
+for f in 2a 2b 3a 3b 4a 4b 5a 5b 6a 6b 7a 7b 8a 8b 9a 9b 10a 10b 11a 11b 12a 12b 13a 13b 14a 14b 15a 15b 16a 16b \
+    17 18a 18b 19 20a 20b 21a 21b; do
+    grep -q "Fig\. $f[:( ]" $R || missing="$missing $f"
+done
+check "every figure 2-21 has its section or caption (missing:${missing:- none})" '[ -z "$missing" ]'
+# every image and data file the report links is in the folder
+absent=$(grep -o '](\([A-Za-z0-9_.]*\))' $R | sed 's/^](//; s/)$//' | sort -u | while read -r f; do [ -s "S/$f" ] || echo "$f"; done)
+check "every linked chart and CSV exists (absent: ${absent:-none})" '[ -z "$absent" ]'
+check "every chart caption names a paper figure or section" \
+    '! grep "^!\[" $R | grep -v "^!\[\(Fig\. [0-9]\|3 kHz\|Section 6\)" | grep -q .'
+check "no NaN or infinite number printed" '! grep -qiE "(^|[^a-z])nan([^a-z]|$)|[+-]inf " $R'
+# claims: the counts line adds up to the rows, and each row has a verdict
+rows=$(sed -n '/^## The paper.s claims/,/^## Time/p' $R | grep -c '^| [^c-][^|]* |.*| \(reproduced\|\*\*partly reproduced\*\*\|\*\*not reproduced\*\*\|not applicable\) |$')
+counts=$(grep -o '[0-9]* claims: [0-9]* reproduced, [0-9]* partly, [0-9]* not reproduced, [0-9]* not applicable' $R)
+sum=$(echo "$counts" | awk '{ print $3 + $5 + $7 + $10 }')
+total=$(echo "$counts" | awk '{ print $1 }')
+check "claims table: $rows rows with a verdict, counts '$counts'" '[ -n "$counts" ] && [ "$rows" -eq "$total" ] && [ "$sum" -eq "$total" ] && [ "$total" -ge 40 ]'
+for claim in "Fig. 6b" "Fig. 8b" "Section 4.2: single-mode" "Fig. 12b" "Fig. 13a" "Fig. 14:" "Fig. 15b" "Section 5: consecutive" \
+    "Fig. 16:" "larger coefficient noise" "first-order analysis" "Section 6" "Fig. 19: pin 3 is essential" "Fig. 20a" \
+    "Fig. 20b" "Fig. 21b: the 11.5 kHz" "two-mode models are unreliable" "Single-mode models"; do
+    check "claims row: $claim" 'grep -q "^| $claim" $R || grep -q "^| [^|]*$claim" $R'
+done
+# the joint cloud finds the anticlockwise instability near 3.2 kHz (proven unstable grid points)
+check "the joint cloud's anticlockwise instability near 3 kHz is found" \
+    'grep "^| Global p_D anticlockwise: instability near 3 kHz" $R | grep -q "proven unstable at [1-9][0-9]* of 9 grid points in 2.5-4 kHz.*| reproduced |$"'
+# undamped, symmetric: the clockwise three-mode roots are proven on the axis, marginal, never unstable
+check "three modes undamped clockwise: 0 unstable, marginal" \
+    'grep "^| Fig. 8a.s three modes" $R | grep -q "clockwise 0 unstable, 2 marginal"'
+# the central question: one row per physical root (33 for p_E1 of 16 modes), sorted by frequency
+cq=$(sed -n '/^| frequency (Hz) | growth/,/^$/p' $R | tail -n +3 | grep '^|')
+check "central question: 33 rows (got $(echo "$cq" | grep -c .))" '[ "$(echo "$cq" | grep -c .)" -eq 33 ]'
+check "central question: sorted by frequency" \
+    'echo "$cq" | awk -F"|" "{ f = \$2 + 0; if (NR > 1 && f < last) bad++; last = f } END { exit bad > 0 }"'
+check "central question: the 15 artefacts of the issue, 14 next to a pole" \
+    'grep -q "15 are numerical artefact of the expanded double polynomial (at 5380, 6327, 6329, 7468, 7475, 8698, 8698, 9806, 9811, 11154, 11170, 11571, 11571, 12365, 12369 Hz)" $R && grep -q "14 of the 15 artefacts lie next to an uncoupled pole" $R'
+check "Fig. 21b: the certified global roots near 11.5 kHz are stable" \
+    'grep "^| Fig. 21b: the 11.5 kHz" $R | grep -q "11561.7 Hz -366 1/s (stable) 11570.9 Hz -364 1/s (stable) | reproduced |"'
+
+# --model: the generic parts run, the paper's mode-by-mode checks are marked not applicable
+grep -v '^#' "$(dirname "$FIV")/../data/butlin_woodhouse_table1.csv" 2>/dev/null |
+    awk -F, 'NR == 1 || ($1 == "disc" && $2 >= 3 && $2 <= 6) || ($1 == "pin" && $2 == 3)' > mini.csv
+[ -s mini.csv ] && [ "$(wc -l < mini.csv)" -eq 6 ] || printf 'subsystem,mode,freq_hz,a11,a12,a22\ndisc,3,1002,2.17,0,0.01\ndisc,4,2083,2.20,0,0.14\npin,3,2656,5.72,16.89,49.85\ndisc,5,3573,2.21,0,0.25\ndisc,6,5380,2.14,0,0.37\n' > mini.csv
+"$FIV" study --model mini.csv --samples 3 --out M > out 2> err
+rc=$?
+check "--model: exit 0 (got $rc)" '[ $rc -eq 0 ] && [ -s M/report.md ]'
+check "--model: the report says it is not Table 1 and which checks do not apply" \
+    'grep -q "^\*\*Not Table 1.\*\*" M/report.md && grep -q "| not applicable |$" M/report.md'
+check "--model: the generic parts ran (Fig. 2, the loci, Fig. 17, Fig. 20)" \
+    'grep -q "Fig. 2a" M/report.md && grep -q "Fig. 3b" M/report.md && grep -q "^| Fig. 17: coefficient noise" M/report.md && grep -q "Fig. 20a" M/report.md'
+
+# bad study options: one line, exit 2, no folder
+for bad in "--kt 1e6" "--function E1" "--samples 1" "--samples x" "--mu 0" "--kn inf" "--epsN0 0" "--bogus"; do
+    # shellcheck disable=SC2086
+    "$FIV" study $bad --out B > out 2> err
+    rc=$?
+    check "study $bad: exit 2 with one line, no folder (got $rc)" '[ $rc -eq 2 ] && [ "$(wc -l < err)" -eq 1 ] && [ ! -e B ]'
+done
+
+# fiv poly --function E1 --epsN0 0 writes p_D and says so (degree 2N - 2 with rigid contact)
+"$FIV" poly --function E1 --epsN0 0 > p.coef 2> err
+check "poly E1 with epsN0 = 0: the header says p_D is written, degree 30" \
+    'head -1 p.coef | grep -q "^# fiv poly: p_D(s) = D(s) P(s),.*--function E1 with epsN0 = 0: E1 = D, so p_D is written" && grep -q "^# degree: 30 " p.coef'
+"$FIV" poly --function E1 --epsN0 10 --kn 2e6 --modes pin3 > p.coef 2> err
+check "poly E1 with epsN0 > 0: the header says E1 P^2" 'head -1 p.coef | grep -q "^# fiv poly: p_E1(s) = E1(s) P(s)^2, "'
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
