@@ -229,8 +229,8 @@ void study_local_case(study_t *s, const study_local_case_t *c, study_local_resul
     pts[0].n = study_cloud_points(&f[0], &gr[0], gc), pts[0].f = f[0], pts[0].g = gr[0];
     pts[1].n = study_cloud_points(&f[1], &gr[1], &lc), pts[1].f = f[1], pts[1].g = gr[1];
     study_range_t r;
-    double w = res->hi - res->lo + 0.1 * res->hi;
-    study_range(&r, pts, 2, fmax(0, res->lo - 0.5 * w), res->hi + 0.5 * w, 1);
+    double w = 0.1 * (res->hi - res->lo) + 0.1 * res->hi; /* around the band; unstable roots widen it */
+    study_range(&r, pts, 2, fmax(0, res->lo - w), res->hi + w, 1);
     for (int k = 0; k < 2; k++) free(f[k]), free(gr[k]);
     contact_name(c->f, c->kn, c->eps, cn, sizeof cn);
     snprintf(title, sizeof title, "%s: local %s against global, %s", c->fig, c->modes, dir_name(c->mu));

@@ -107,7 +107,7 @@ void study_part_nominal(study_t *s)
                 snprintf(lab[ns], sizeof lab[0], "p_%s %s", names[c], d ? "anticlockwise" : "clockwise");
                 static const char *styles[4] = {"points pt 2 ps 1.2 lc rgb '#d02020'", "points pt 1 ps 1.2 lc rgb '#3060c0'",
                                                 "points pt 4 ps 1.0 lc rgb '#e08000'", "points pt 12 ps 1.0 lc rgb '#20a040'"};
-                ser[ns] = (plot_series_t){csv[ns], "1:2", styles[ns], lab[ns]};
+                ser[ns] = (plot_series_t){csv[ns], "($1 >= 0 ? $1 : 1/0):2", styles[ns], lab[ns]}; /* upper half */
                 ns++;
             }
         if (np > 0) ser[ns++] = (plot_series_t){"fig02_poles.csv", "1:2", "points pt 6 ps 1.6 lc rgb '#808080'",

@@ -186,13 +186,14 @@ void study_range(study_range_t *r, const study_pts_t *sets, int nsets, double x_
         double bulk = fmax(fmax(fabs(p10), fabs(p90)), 1);
         /* the lower cut: strongly damped outliers (a real root at -kt/epsN0) would flatten the rest */
         r->y_cut = fmin(p10, 0) - 3 * bulk;
+        r->y_cut = fmin(r->y_cut, -1.1 * fmax(gmax, 0)); /* an unstable root's stable mirror stays on it */
         for (long i = 0; i < m; i++) r->off_below += g[i] < r->y_cut;
         lo = r->off_below < m ? g[r->off_below] : r->y_cut; /* the lowest point kept */
         hi = fmax(gmax, 0);
         if (hi > 8 * bulk + fmax(p90, 0)) { /* a second panel on the bulk */
-            double ztop = fmax(p90, 0) + 2 * bulk;
-            snprintf(r->zoom, sizeof r->zoom, "[%.6g:%.6g]", lo - 0.05 * (ztop - lo), ztop);
-            for (long i = 0; i < m; i++) r->off_zoom += g[i] > ztop || g[i] < r->y_cut;
+            double ztop = fmax(p90, 0) + 2 * bulk, zlo = fmax(lo, fmin(p10, 0) - 2 * bulk);
+            snprintf(r->zoom, sizeof r->zoom, "[%.6g:%.6g]", zlo - 0.05 * (ztop - zlo), ztop);
+            for (long i = 0; i < m; i++) r->off_zoom += g[i] > ztop || g[i] < zlo - 0.05 * (ztop - zlo);
         }
     }
     r->shown = m - r->off_below;
@@ -220,8 +221,8 @@ void study_figure(study_t *s, plot_t *p, const plot_series_t *ser, int nser, con
     if (r) {
         p->xrange = r->xr, p->yrange = r->yr, p->zoom_yrange = r->zoom[0] ? r->zoom : NULL;
         if (r->off_x || r->off_below)
-            snprintf(offs, sizeof offs, " Off the chart: %ld points outside the frequency range, %ld strongly damped "
-                     "below growth %.4g 1/s (all stable); every unstable root is on it.", r->off_x, r->off_below, r->y_cut);
+            snprintf(offs, sizeof offs, " Off the chart: %ld points at other frequencies (all with growth <= 0), %ld "
+                     "strongly damped below growth %.4g 1/s; every root with growth > 0 is on it.", r->off_x, r->off_below, r->y_cut);
         else snprintf(offs, sizeof offs, " Every point is on the chart.");
         if (r->zoom[0])
             snprintf(offs + strlen(offs), sizeof offs - strlen(offs), " Lower panel: growth %s 1/s (%ld points above "
