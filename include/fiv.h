@@ -32,6 +32,7 @@
 #include "fiv/rootsfile.h"
 #include "fiv/sources.h"
 #include "fiv/stability.h"
+#include "fiv/study_cloud.h"
 #include "fiv/sweep.h"
 
 #endif

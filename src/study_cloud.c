@@ -146,7 +146,7 @@ static int by_value(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
-static double median(double *v, long n)
+double fiv_median(double *v, long n)
 {
     if (n == 0) return NAN;
     qsort(v, (size_t)n, sizeof *v, by_value);
@@ -213,8 +213,8 @@ int fiv_cloud_compare(fiv_cloud_compare_t *r, const fiv_cloud_t *local, const fi
     }
     for (long i = 0; i < r->local_roots; i++) r->local_worst = fmax(r->local_worst, dl[i]);
     for (long i = 0; i < r->global_roots; i++) r->global_worst = fmax(r->global_worst, dg[i]);
-    r->local_median = median(dl, r->local_roots);
-    r->global_median = median(dg, r->global_roots);
+    r->local_median = fiv_median(dl, r->local_roots);
+    r->global_median = fiv_median(dg, r->global_roots);
     free(dl), free(dg);
     return FIV_OK;
 }

@@ -54,7 +54,7 @@ check "central question: 33 rows (got $(echo "$cq" | grep -c .))" '[ "$(echo "$c
 check "central question: sorted by frequency" \
     'echo "$cq" | awk -F"|" "{ f = \$2 + 0; if (NR > 1 && f < last) bad++; last = f } END { exit bad > 0 }"'
 check "central question: the 15 artefacts of the issue, 14 next to a pole" \
-    'grep -q "15 are numerical artefact of the expanded double polynomial (at 5380, 6327, 6329, 7468, 7475, 8698, 8698, 9806, 9811, 11154, 11170, 11571, 11571, 12365, 12369 Hz)" $R && grep -q "14 of the 15 artefacts lie next to an uncoupled pole" $R'
+    'grep -q "15 are numerical artefacts of the expanded double polynomial (at 5380, 6327, 6329, 7468, 7475, 8698, 8698, 9806, 9811, 11154, 11170, 11571, 11571, 12365, 12369 Hz)" $R && grep -q "14 of the 15 artefacts lie next to an uncoupled pole" $R'
 check "Fig. 21b: the certified global roots near 11.5 kHz are stable" \
     'grep "^| Fig. 21b: the 11.5 kHz" $R | grep -q "11561.7 Hz -366 1/s (stable) 11570.9 Hz -364 1/s (stable) | reproduced |"'
 

@@ -15,6 +15,12 @@
 #include "fiv/roots.h"
 #include "fiv/stability.h"
 
+#ifdef __cplusplus
+/* C++ (g++, clang++): "complex" as C's <complex.h> spells it, _Complex, for these declarations only */
+#define complex _Complex
+extern "C" {
+#endif
+
 typedef struct {
     long naxes;          /* 0 (the nominal model alone), 1 or 2 */
     fiv_vary_t axis[2];  /* lo..hi of each, both ends included */
@@ -54,6 +60,9 @@ void fiv_cloud_band(fiv_cloud_band_t *b, const fiv_cloud_t *c, double lo_hz, dou
  * a root of the band to the nearest positive-frequency root of grid point ref (the grid's middle point,
  * points / 2, is the nominal model when the samples are odd). 0 when the band holds no root. */
 double fiv_cloud_move(const fiv_cloud_t *c, long ref, double lo_hz, double hi_hz);
+
+/* The median of v[0..n) (NaN when n = 0); sorts v. */
+double fiv_median(double *v, long n);
 
 /* A local model's cloud against the global model's on the same grid, inside the band of validity.
  * Distances both ways, point by point: each local root of the band to its nearest global root of the
@@ -96,8 +105,14 @@ typedef enum {
 } fiv_local_verdict_t;
 
 fiv_local_verdict_t fiv_cloud_verdict(const fiv_cloud_compare_t *r, double good);
-/* "agrees", "agrees on its own roots (global roots of the band left without a partner)", "roughly agrees", "poor approximation", "misses the instability",
- * "predicts an instability the global model does not have", "no root in the band". */
+/* "agrees", "agrees on its own roots" (global roots of the band left without a partner), "roughly
+ * agrees", "poor approximation", "misses the instability", "predicts an instability the global model
+ * does not have", "no root in the band". */
 const char *fiv_local_verdict_name(fiv_local_verdict_t v);
+
+#ifdef __cplusplus
+}
+#undef complex
+#endif
 
 #endif

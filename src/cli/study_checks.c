@@ -94,8 +94,9 @@ static void single_mode(study_t *s)
     double h = 0.005, plo = (a11 - h) * (a22 - h), phi = (a11 + h) * (a22 + h);
     double qlo = (fabs(a12) - h) * (fabs(a12) - h), qhi = (fabs(a12) + h) * (fabs(a12) + h);
     int within = plo <= qhi && qlo <= phi;
-    double complex pole = -md->zeta.d * STUDY_TWO_PI * md->f_hz.d +
-                          I * STUDY_TWO_PI * md->f_hz.d * sqrt(1 - md->zeta.d * md->zeta.d);
+    double complex poles[2]; /* one mode: its pole and conjugate, upper first */
+    fiv_uncoupled_poles(poles, &m);
+    double complex pole = poles[0];
     long near = 0;
     double far = 0;
     for (long i = 0; n1 > 0 && i < r1.n; i++)

@@ -224,14 +224,13 @@ void study_local_case(study_t *s, const study_local_case_t *c, study_local_resul
     snprintf(lcsv, sizeof lcsv, "%s_local.csv", c->stem);
     study_write_discs(s, lcsv, lc.z, lc.radius, lc.status, lc.points * lc.n, 1);
     const char *gcsv = global_csv(s, gc);
-    double *f[2] = {NULL, NULL}, *gr[2] = {NULL, NULL};
     study_pts_t pts[2];
-    pts[0].n = study_cloud_points(&f[0], &gr[0], gc), pts[0].f = f[0], pts[0].g = gr[0];
-    pts[1].n = study_cloud_points(&f[1], &gr[1], &lc), pts[1].f = f[1], pts[1].g = gr[1];
+    study_pts_of(&pts[0], gc->z, gc->points * gc->n);
+    study_pts_of(&pts[1], lc.z, lc.points * lc.n);
     study_range_t r;
     double w = 0.1 * (res->hi - res->lo) + 0.1 * res->hi; /* around the band; unstable roots widen it */
     study_range(&r, pts, 2, fmax(0, res->lo - w), res->hi + w, 1);
-    for (int k = 0; k < 2; k++) free(f[k]), free(gr[k]);
+    study_pts_free(&pts[0]), study_pts_free(&pts[1]);
     contact_name(c->f, c->kn, c->eps, cn, sizeof cn);
     snprintf(title, sizeof title, "%s: local %s against global, %s", c->fig, c->modes, dir_name(c->mu));
     char gt[128];

@@ -113,19 +113,12 @@ static void one_variant(study_t *s, consecutive_t *out, const char *fig, const c
         snprintf(gcsv, sizeof gcsv, "%s_global.csv", stem);
         study_write_discs(s, lcsv, loc.z, loc.r, loc.st, loc.n, 1);
         study_write_discs(s, gcsv, glo.z, glo.r, glo.st, glo.n, 1);
-        double *pf[2], *pg[2];
         study_pts_t pts[2];
-        points_t *src[2] = {&glo, &loc};
-        for (int k = 0; k < 2; k++) {
-            pf[k] = malloc(sizeof(double) * (size_t)(src[k]->n + 1));
-            pg[k] = malloc(sizeof(double) * (size_t)(src[k]->n + 1));
-            pts[k].n = pf[k] && pg[k] ? src[k]->n : 0;
-            for (long i = 0; i < pts[k].n; i++) pf[k][i] = cimag(src[k]->z[i]) / STUDY_TWO_PI, pg[k][i] = creal(src[k]->z[i]);
-            pts[k].f = pf[k], pts[k].g = pg[k];
-        }
+        study_pts_of(&pts[0], glo.z, glo.n);
+        study_pts_of(&pts[1], loc.z, loc.n);
         study_range_t r;
         study_range(&r, pts, 2, 0, s->table.modes[s->table.n - 1].f_hz.d * 1.1, 1);
-        for (int k = 0; k < 2; k++) free(pf[k]), free(pg[k]);
+        study_pts_free(&pts[0]), study_pts_free(&pts[1]);
         snprintf(title, sizeof title, "%s: consecutive three-mode models against the global model, %s", fig,
                  mu > 0 ? "clockwise" : "anticlockwise");
         snprintf(caption, sizeof caption, "%s (p_%s, %s%s%s): each consecutive triple's roots inside its band (dots) over "

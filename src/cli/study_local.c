@@ -62,8 +62,7 @@ void study_part_local(study_t *s)
          "section 4.2: kn = 4e6, \"the clockwise prediction is still a good approximation\"", GOODISH, STUDY_EXPECT_ANY, 0},
         {"Fig. 10b", "fig10b", "pin3", -s->mu, FIV_FUNC_D, kn4, "0", "pin3", 1,
          "section 4.2: kn = 4e6, \"the anticlockwise predictions are beginning to diverge. This seems to be due to the "
-         "instability predicted in the global model\" (the global instability lies near disc 4, below pin 3's band: "
-         "see Fig. 11b)", NOT_CLOSE | (1u << FIV_LOCAL_PARTIAL), STUDY_EXPECT_ANY, 0},
+         "instability predicted in the global model\" (where the global instability lies: the section 4.2 row)", NOT_CLOSE | (1u << FIV_LOCAL_PARTIAL), STUDY_EXPECT_ANY, 0},
         {"Fig. 11a", "fig11a", "pin3,disc4", s->mu, FIV_FUNC_D, kn4, "0", "pin3", 1,
          "section 4.2: kn = 4e6, pin 3 and disc 4 (clockwise: not discussed)", ANY, STUDY_EXPECT_ANY, 0},
         {"Fig. 11b", "fig11b", "pin3,disc4", -s->mu, FIV_FUNC_D, kn4, "0", "pin3", 1,
@@ -99,17 +98,28 @@ void study_part_local(study_t *s)
     }
     /* section 4.2's threshold: single-mode agreement degrades as kn rises from 2e6 to 4e6 (anticlockwise) */
     if (res[7].ok && res[9].ok) {
-        char found[400];
-        snprintf(found, sizeof found, "pin 3 alone, anticlockwise: local median distance %.2g %% at kn = 2e6, %.2g %% at "
-                 "kn = 4e6; the global model unstable in the band at %ld of %ld grid points at 2e6, %ld at 4e6",
-                 100 * res[7].cmp.local_median, 100 * res[9].cmp.local_median, res[7].global.points_unstable,
-                 res[7].cmp.points, res[9].global.points_unstable);
-        int diverges = res[9].cmp.local_median > res[7].cmp.local_median || res[9].verdict != res[7].verdict;
+        long unstable[2] = {0, 0}; /* the global clouds' unstable grid points at any frequency */
+        double at_hz[2] = {NAN, NAN};
+        const char *kns[2] = {s->kn, kn4};
+        for (int q = 0; q < 2; q++) {
+            fiv_grid_t g;
+            study_grid(&g, s, -s->mu, "pin3", 1);
+            const fiv_cloud_t *c = study_global_cloud(s, FIV_FUNC_D, -s->mu, kns[q], "0", &g);
+            fiv_cloud_band_t b;
+            if (c) fiv_cloud_band(&b, c, 0, INFINITY), unstable[q] = b.points_unstable, at_hz[q] = b.max_growth_hz;
+        }
+        char found[500];
+        snprintf(found, sizeof found, "pin 3 alone, anticlockwise: local median distance %.2g %% at kn = %s, %.2g %% at "
+                 "kn = 4e6 (verdicts: %s, %s); the global model proven unstable at %ld of %ld grid points at %s, at %ld "
+                 "at 4e6 (largest growth at %.0f Hz; pin 3's band %.0f-%.0f Hz)", 100 * res[7].cmp.local_median, s->kn,
+                 100 * res[9].cmp.local_median, fiv_local_verdict_name(res[7].verdict),
+                 fiv_local_verdict_name(res[9].verdict), unstable[0], res[7].cmp.points, s->kn, unstable[1],
+                 unstable[1] ? at_hz[1] : NAN, res[9].lo, res[9].hi);
+        int diverges = res[9].cmp.local_median > res[7].cmp.local_median && res[9].verdict > res[7].verdict;
         study_claim(s, "Section 4.2: single-mode models diverge as kn rises to 4e6", "section 4.2 / Figs. 9-10: \"the "
-                    "predictions diverge for higher values of the contact stiffness\"; section 5: \"kn ~ 4e6 seemed to mark "
-                    "the threshold\"", found,
-                    diverges && res[9].global.points_unstable > res[7].global.points_unstable ? STUDY_REPRODUCED
-                    : diverges ? STUDY_PARTLY : STUDY_NOT);
+                    "predictions diverge for higher values of the contact stiffness ... This seems to be due to the "
+                    "instability predicted in the global model\"; section 5: \"kn ~ 4e6 seemed to mark the threshold\"",
+                    found, diverges && unstable[1] > unstable[0] ? STUDY_REPRODUCED : diverges ? STUDY_PARTLY : STUDY_NOT);
     }
     /* Fig. 14: a nearby third mode changes a two-mode model */
     if (res[16].ok && res[17].ok) {

@@ -46,16 +46,15 @@ static int perturb(fiv_perturb_t *r, const fiv_model_t *m, double noise, long tr
     return fiv_perturb_run(r, m, FIV_FUNC_E1, &o, err);
 }
 
-/* The uncoupled pole nearest z (upper half-plane): its mode's name and the distance in Hz. */
-static const char *nearest_pole(const fiv_model_t *m, double complex z, double *dist_hz)
+/* The uncoupled pole nearest z (poles as fiv_uncoupled_poles gives them, two per mode): its mode's name
+ * and the distance in Hz. */
+static const char *nearest_pole(const fiv_model_t *m, const double complex *poles, double complex z, double *dist_hz)
 {
     *dist_hz = INFINITY;
     const char *name = "";
-    for (size_t j = 0; j < m->table.n; j++) {
-        double w = STUDY_TWO_PI * m->table.modes[j].f_hz.d, ze = m->table.modes[j].zeta.d;
-        double complex p = -ze * w + I * w * sqrt(fmax(0, 1 - ze * ze));
-        double d = cabs(z - p) / STUDY_TWO_PI;
-        if (d < *dist_hz) *dist_hz = d, name = m->table.modes[j].name;
+    for (size_t j = 0; j < 2 * m->table.n; j++) {
+        double d = cabs(z - poles[j]) / STUDY_TWO_PI;
+        if (d < *dist_hz) *dist_hz = d, name = m->table.modes[j / 2].name;
     }
     return name;
 }
@@ -69,16 +68,6 @@ static int by_frequency(const void *a, const void *b)
 {
     double x = ((const order_t *)a)->f, y = ((const order_t *)b)->f;
     return x < y ? -1 : x > y;
-}
-
-static double median_of(double *v, long n)
-{
-    for (long i = 1; i < n; i++) /* insertion sort: a few dozen values */
-        for (long j = i; j > 0 && v[j] < v[j - 1]; j--) {
-            double t = v[j];
-            v[j] = v[j - 1], v[j - 1] = t;
-        }
-    return n ? (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2])) : NAN;
 }
 
 static int write_clouds(const study_t *s, const char *name, const fiv_perturb_t *r, int k)
@@ -117,6 +106,8 @@ void study_part_numerics(study_t *s)
         return;
     }
     int have_big = perturb(&big, &m, 0x1p-47, 30, NULL, s->mu, &err) == 0;
+    double complex *poles = NULL;
+    if (study_poles(&poles, &m) < 0) cli_outdir_fail(s->out, "central_question.csv", ENOMEM);
     double secs = study_now() - t0;
     write_clouds(s, "fig17_numerical.csv", &r, FIV_CLOUD_NUMERICAL);
     write_clouds(s, "fig17_physical.csv", &r, FIV_CLOUD_PHYSICAL);
@@ -146,7 +137,7 @@ void study_part_numerics(study_t *s)
     if (!ord || !fo_q || !grow) cli_outdir_fail(s->out, rf, ENOMEM);
     for (long i = 0; ord && i < r.n; i++) ord[i] = (order_t){cimag(r.nominal[i]), i};
     if (ord) qsort(ord, (size_t)r.n, sizeof *ord, by_frequency);
-    for (long q = 0; ord && fo_q && grow && q < r.n; q++) {
+    for (long q = 0; ord && fo_q && grow && poles && q < r.n; q++) {
         long i = ord[q].i;
         kmax = fmax(kmax, r.kappa[i]), kmodal_max = fmax(kmodal_max, r.kappa_modal[i]);
         modal_min = fmin(modal_min, r.digits_modal_double[i]);
@@ -158,7 +149,7 @@ void study_part_numerics(study_t *s)
         count[v]++;
         mono_bad += r.digits_monomial_double[i] < 6;
         double dist;
-        const char *pole = nearest_pole(&m, z, &dist);
+        const char *pole = nearest_pole(&m, poles, z, &dist);
         int near = dist < 1e-3 * cabs(z) / STUDY_TWO_PI;
         next_to_pole += near;
         if (v == ROOT_ARTEFACT) {
@@ -193,25 +184,17 @@ void study_part_numerics(study_t *s)
         fiv_decimal_disc_clear(&dd);
         fiv_decimal_disc_clear(&dr);
     }
-    double fo_median = fo_q ? median_of(fo_q, fo_n) : NAN, grow_median = grow ? median_of(grow, ngrow) : NAN;
+    double fo_median = fo_q ? fiv_median(fo_q, fo_n) : NAN, grow_median = grow ? fiv_median(grow, ngrow) : NAN;
     free(ord), free(fo_q), free(grow);
     if (fr) fclose(fr);
     fprintf(s->report, "\nData: [%s](%s) (%.1f s for the runs). A root is *next to* its pole when closer than 1e-3 |s|.\n",
             rf, rf, secs);
     /* Fig. 17's chart */
-    double *f[3] = {NULL, NULL, NULL}, *g[3] = {NULL, NULL, NULL};
-    study_pts_t pts[3];
-    for (int k = 0; k < 2; k++) {
-        long n = r.members[k] * r.n;
-        f[k] = malloc(sizeof(double) * (size_t)(n + 1)), g[k] = malloc(sizeof(double) * (size_t)(n + 1));
-        pts[k].n = 0;
-        for (long q = 0; q < n && f[k] && g[k]; q++)
-            if (cimag(r.cloud[k][q]) >= 0) f[k][pts[k].n] = cimag(r.cloud[k][q]) / STUDY_TWO_PI, g[k][pts[k].n++] = creal(r.cloud[k][q]);
-        pts[k].f = f[k], pts[k].g = g[k];
-    }
+    study_pts_t pts[2];
+    for (int k = 0; k < 2; k++) study_pts_of(&pts[k], r.cloud[k], r.members[k] * r.n);
     study_range_t rg;
     study_range(&rg, pts, 2, 0, s->table.modes[s->table.n - 1].f_hz.d * 1.1, 1);
-    for (int k = 0; k < 2; k++) free(f[k]), free(g[k]);
+    for (int k = 0; k < 2; k++) study_pts_free(&pts[k]);
     char caption[400];
     snprintf(caption, sizeof caption, "Fig. 17: p_E1 clockwise, coefficients x (1 + delta), |delta| <= 2^-53, 100 times "
              "(red) against |mu| 0.4..0.6%s (blue); circles: the certified nominal roots", mode[0] ? " and pin 3 +-10 %" : "");
@@ -223,15 +206,15 @@ void study_part_numerics(study_t *s)
     study_figure(s, &p, ser, 3, caption, &rg);
 
     fprintf(s->report, "\n**Verdict (Fig. 17 and the central question):** of %ld physical roots (conjugates once), %ld are "
-                       "%s (at %s Hz), %ld physically sensitive, %ld robust; %ld of the %ld artefacts lie next to an "
-                       "uncoupled pole (E1's extra roots, near pole-zero cancellations), %ld roots in all. The double-"
-                       "rounded monomial pipeline gets %ld of them wrong in the 6th digit or worse; the modal form in "
-                       "double gets every root to at least %.1f digits. The largest coefficient condition number is "
-                       "%.2e; the modal form's largest condition number against relative changes of every model "
-                       "parameter is %.3g: %s.\n",
-            phys, count[ROOT_ARTEFACT], root_verdict_name[0], artefacts[0] ? artefacts : "none", count[ROOT_PHYSICAL],
-            count[ROOT_ROBUST], artefact_next_to_pole, count[ROOT_ARTEFACT], next_to_pole, mono_bad, modal_min, kmax,
-            kmodal_max, kmodal_max < 1e3 && kmax > 1e10
+                       "numerical artefacts of the expanded double polynomial (at %s Hz), %ld physically sensitive, %ld "
+                       "robust; %ld of the %ld artefacts lie next to an uncoupled pole (E1's extra roots, near pole-zero "
+                       "cancellations; %ld of the %ld roots lie next to one). The double-rounded monomial pipeline gets "
+                       "%ld of them wrong in the 6th digit or worse; the modal form in double gets every root to at "
+                       "least %.1f digits. The largest coefficient condition number is %.2e; the modal form's largest "
+                       "condition number against relative changes of every model parameter is %.3g: %s.\n",
+            phys, count[ROOT_ARTEFACT], artefacts[0] ? artefacts : "none", count[ROOT_PHYSICAL], count[ROOT_ROBUST],
+            artefact_next_to_pole, count[ROOT_ARTEFACT], next_to_pole, phys, mono_bad, modal_min, kmax, kmodal_max,
+            kmodal_max < 1e3 && kmax > 1e10
                 ? "the model's data fix every root well, and the sensitivity the paper saw comes from expanding the "
                   "polynomial and rounding its coefficients to double"
                 : "the model's own conditioning does not separate numerics from physics here");
@@ -264,6 +247,7 @@ void study_part_numerics(study_t *s)
                 "first-order perturbation analysis ... also results in prediction uncertainties of a similar order of "
                 "magnitude for both perturbation types\"", found,
                 fo_n && 2 * fo_alike >= fo_n ? STUDY_REPRODUCED : fo_alike ? STUDY_PARTLY : STUDY_NOT);
+    free(poles);
     fiv_perturb_clear(&r);
     fiv_model_clear(&m);
 }

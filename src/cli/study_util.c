@@ -244,13 +244,17 @@ void study_figure(study_t *s, plot_t *p, const plot_series_t *ser, int nser, con
     }
 }
 
-long study_cloud_points(double **f, double **g, const fiv_cloud_t *c)
+void study_pts_of(study_pts_t *p, const double complex *z, long n)
 {
-    long n = 0;
-    *f = malloc(sizeof(double) * (size_t)(c->points * c->n + 1));
-    *g = malloc(sizeof(double) * (size_t)(c->points * c->n + 1));
-    if (!*f || !*g) return 0;
-    for (long q = 0; q < c->points * c->n; q++)
-        if (cimag(c->z[q]) >= 0) (*f)[n] = cimag(c->z[q]) / STUDY_TWO_PI, (*g)[n++] = creal(c->z[q]);
-    return n;
+    double *f = malloc(sizeof(double) * (size_t)(n + 1)), *g = malloc(sizeof(double) * (size_t)(n + 1));
+    p->n = 0;
+    for (long i = 0; f && g && i < n; i++)
+        if (cimag(z[i]) >= 0) f[p->n] = cimag(z[i]) / STUDY_TWO_PI, g[p->n++] = creal(z[i]);
+    p->f = f, p->g = g;
+}
+
+void study_pts_free(study_pts_t *p)
+{
+    free((void *)p->f), free((void *)p->g);
+    p->f = p->g = NULL, p->n = 0;
 }

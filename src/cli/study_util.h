@@ -98,8 +98,10 @@ void study_figure(study_t *s, plot_t *p, const plot_series_t *ser, int nser, con
                   const study_range_t *r);
 /* Embeds a chart drawn elsewhere (a library's gnuplot script): base.png, its data file. */
 void study_embed(study_t *s, const char *base, const char *caption, int drawn, const char *data);
-/* A cloud's points as freq_hz and growth arrays (positive frequencies), malloc'd; returns the count. */
-long study_cloud_points(double **f, double **g, const fiv_cloud_t *c);
+/* The points of z[0..n) in the upper half-plane as a point set (freq_hz, growth), its arrays malloc'd
+ * (free with study_pts_free; empty when out of memory). */
+void study_pts_of(study_pts_t *p, const double complex *z, long n);
+void study_pts_free(study_pts_t *p);
 
 /* Clouds (study_clouds.c). The grid of the paper's figures: mu over |mu| (1 +- 0.2) (0.4..0.6) with
  * the sign of mu, and f.MODE over 0.9..1.1 when mode is not NULL (mode alone when mu_too is 0). */
