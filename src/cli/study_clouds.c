@@ -110,6 +110,9 @@ void study_compare_text(char *buf, size_t size, const study_local_result_t *r)
     if (r->global.points_unstable && n < size)
         n += (size_t)snprintf(buf + n, size - n, " (largest growth %+.4g 1/s at %.0f Hz)", r->global.max_growth,
                               r->global.max_growth_hz);
+    if (r->global_outside.unstable && n < size)
+        n += (size_t)snprintf(buf + n, size - n, "; outside the band %ld unstable global roots (up to %+.4g 1/s at %.0f Hz)",
+                              r->global_outside.unstable, r->global_outside.max_growth, r->global_outside.max_growth_hz);
     if (n < size)
         n += (size_t)snprintf(buf + n, size - n, ". Local: %ld roots in the band, proven unstable at %ld points",
                               c->local_roots, r->local.points_unstable);
@@ -203,6 +206,9 @@ void study_local_case(study_t *s, const study_local_case_t *c, study_local_resul
     fiv_cloud_band(&res->local_outside, &lc, 0, res->lo * (1 - 1e-12));
     fiv_cloud_band(&above, &lc, res->hi * (1 + 1e-12), INFINITY);
     band_merge(&res->local_outside, &above);
+    fiv_cloud_band(&res->global_outside, gc, 0, res->lo * (1 - 1e-12));
+    fiv_cloud_band(&above, gc, res->hi * (1 + 1e-12), INFINITY);
+    band_merge(&res->global_outside, &above);
     res->verdict = fiv_cloud_verdict(&res->cmp, STUDY_GOOD);
     int verdict_ok = (c->expect >> res->verdict) & 1;
     int inst_ok = 1;

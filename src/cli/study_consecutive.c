@@ -167,8 +167,8 @@ void study_part_consecutive(study_t *s)
     char found[700];
     if (r15[1].ok) {
         snprintf(found, sizeof found, "anticlockwise: the global model proven unstable at %ld (triple, grid point) pairs "
-                 "(largest %+.4g 1/s at %.0f Hz); the triples at %ld, at the same points %ld (largest local %+.4g 1/s at "
-                 "%.0f Hz); %ld of %ld triples miss an instability of their band", r15[1].global_unstable_pts,
+                 "(largest %+.4g 1/s at %.0f Hz); the triples proven unstable at %ld pairs, at the same pairs as the "
+                 "global model %ld (largest local %+.4g 1/s at %.0f Hz); %ld of %ld triples miss an instability of their band", r15[1].global_unstable_pts,
                  r15[1].global_unstable_pts ? r15[1].g_gmax : 0, r15[1].global_unstable_pts ? r15[1].g_fmax : 0,
                  r15[1].local_unstable_pts, r15[1].both_pts, r15[1].local_unstable_pts ? r15[1].l_gmax : 0,
                  r15[1].local_unstable_pts ? r15[1].l_fmax : 0, r15[1].misses, r15[1].triples);

@@ -122,6 +122,8 @@ static void one_locus(study_t *s, const char *fig, const char *base, const char 
                 u.at_end ? " (still at the sweep's end)" : "", u.gmax, u.f_at, sw.name, u.v_at);
     else
         fprintf(s->report, "\nNo root is proven unstable anywhere along the sweep (%ld values).\n", l.steps);
+    fprintf(s->report, "\n**Verdict:** %ld of %ld limit checks pass; the paper (%s): %s.\n", pass, l.nchecks, paper,
+            pass == l.nchecks && l.nchecks ? "reproduced" : "**not reproduced**");
     char claim[200], found[1600];
     snprintf(claim, sizeof claim, "%s limits (%s, %s)", fig, what, mu > 0 ? "clockwise" : "anticlockwise");
     snprintf(found, sizeof found, "%ld of %ld checks pass: %s", pass, l.nchecks, checks);

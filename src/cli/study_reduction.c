@@ -50,6 +50,7 @@ static const char *nearest_mode(const study_t *s, const char *list, double f_hz)
 typedef struct {
     double f_hz, mu;
     const char *paper_sel;   /* the paper's selection, NULL when it names none */
+    const char *paper_sel_words; /* the paper's sentence naming it */
     fiv_func_t f;
     const char *eps;
     const char *fig, *stem, *vary, *paper;
@@ -69,8 +70,8 @@ static void one_reduction(study_t *s, const reduction_case_t *rc, study_local_re
         snprintf(claim, sizeof claim, "Automatic selection at %.0f Hz, %s (eq. 15, 21 samples over +-10 %%, top 3)",
                  rc->f_hz, dir);
         snprintf(found, sizeof found, "selected: %s", sel);
-        char paper[300];
-        snprintf(paper, sizeof paper, "section 7: %s", rc->paper_sel);
+        char paper[400];
+        snprintf(paper, sizeof paper, "section 7: \"%s\"", rc->paper_sel_words);
         study_claim(s, claim, paper, found, strcmp(found, rc->paper_sel) ? STUDY_NOT : STUDY_REPRODUCED);
     }
     const char *vary = rc->vary && study_has_modes(s, rc->vary) ? rc->vary : nearest_mode(s, sel, rc->f_hz);
@@ -276,22 +277,26 @@ void study_part_reduction(study_t *s)
                        "their union. Each local model against the global one as a cloud (mu with the mode named varied "
                        "together), as in section 3.\n");
     const reduction_case_t cases[] = {
-        {3000, -s->mu, "selected: pin2,pin3,disc4,disc5", FIV_FUNC_D, "0", "Fig. 18a", "fig18a", "pin3",
+        {3000, -s->mu, "selected: pin2,pin3,disc4,disc5",
+         "The automatically selected modes were pin modes 2 and 3, and disc modes 4 and 5", FIV_FUNC_D, "0", "Fig. 18a", "fig18a", "pin3",
          "section 7 / Fig. 18a: \"The mode selection procedure has identified the importance of the second pin mode and "
          "the agreement is very good, capturing both the instability and sensitivity\"", CLOSE, STUDY_EXPECT_CAPTURED},
-        {3000, s->mu, "selected: pin3,disc4,disc5", FIV_FUNC_D, "0", "3 kHz clockwise", "reduce_3000_cw", "pin3",
+        {3000, s->mu, "selected: pin3,disc4,disc5",
+         "For the disc rotating clockwise, the modes chosen are pin mode 3 and disc modes 4 and 5", FIV_FUNC_D, "0", "3 kHz clockwise", "reduce_3000_cw", "pin3",
          "section 7: \"For the disc rotating clockwise ... the agreement is similarly good (not shown)\"", CLOSE,
          STUDY_EXPECT_ANY},
-        {1000, s->mu, "selected: pin2,pin3,disc2,disc3", FIV_FUNC_D, "0", "Fig. 18b", "fig18b", "pin2",
+        {1000, s->mu, "selected: pin2,pin3,disc2,disc3",
+         "the reduced-order model identified consists of pin modes 2 and 3, and disc modes 2 and 3", FIV_FUNC_D, "0", "Fig. 18b", "fig18b", "pin2",
          "section 7 / Fig. 18b: \"The local model again captures the global model prediction of instability and "
          "sensitivity\"", GOODISH, STUDY_EXPECT_CAPTURED},
-        {11000, s->mu, "selected: pin3,pin4,disc8,disc10,disc11,disc12", FIV_FUNC_D, "0", "Fig. 19", "fig19", "pin4",
+        {11000, s->mu, "selected: pin3,pin4,disc8,disc10,disc11,disc12",
+         "pin modes 3 and 4 with disc modes 8, 10, 11 and 12 are identified", FIV_FUNC_D, "0", "Fig. 19", "fig19", "pin4",
          "section 7 / Fig. 19: \"only upon inclusion of the third pin mode ... is reasonable agreement achieved\"", GOODISH,
          STUDY_EXPECT_ANY},
-        {1000, s->mu, NULL, FIV_FUNC_E1, s->eps, "Fig. 21a", "fig21a", "pin2",
+        {1000, s->mu, NULL, NULL, FIV_FUNC_E1, s->eps, "Fig. 21a", "fig21a", "pin2",
          "section 7 / Fig. 21a (rigid contact, epsN0 = 10): \"The low frequency local model gives excellent agreement to "
          "the global predictions\"", CLOSE, STUDY_EXPECT_ANY},
-        {11000, -s->mu, NULL, FIV_FUNC_E1, s->eps, "Fig. 21b", "fig21b", "pin4",
+        {11000, -s->mu, NULL, NULL, FIV_FUNC_E1, s->eps, "Fig. 21b", "fig21b", "pin4",
          "section 7 / Fig. 21b: \"The high frequency local model represents the case where least agreement was seen ... "
          "the sensitivity and instability near 11.5 kHz is missed by the local model, but further tests indicate that "
          "this is numerical sensitivity\"", ANY, STUDY_EXPECT_ANY},

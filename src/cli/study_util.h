@@ -142,7 +142,7 @@ typedef struct {
     int ok;
     double lo, hi;                    /* band of validity, Hz */
     fiv_cloud_compare_t cmp;
-    fiv_cloud_band_t global, local, local_outside;
+    fiv_cloud_band_t global, local, local_outside, global_outside;
     fiv_local_verdict_t verdict;
     study_verdict_t claim;
 } study_local_result_t;
