@@ -226,6 +226,7 @@ fiv_local_verdict_t fiv_cloud_verdict(const fiv_cloud_compare_t *r, double good)
     if (g_unstable > 0 && l_unstable == 0) return FIV_LOCAL_MISSES;
     if (l_unstable > 0 && g_unstable == 0) return FIV_LOCAL_FALSE_ALARM;
     if (r->local_roots == 0) return FIV_LOCAL_EMPTY;
+    if (r->points_local_only > r->points_both_unstable) return FIV_LOCAL_OVERPREDICTS;
     if (r->local_median <= good) return r->global_unpartnered == 0 ? FIV_LOCAL_AGREES : FIV_LOCAL_PARTIAL;
     return r->local_median <= 5 * good ? FIV_LOCAL_ROUGH : FIV_LOCAL_POOR;
 }
@@ -234,6 +235,6 @@ const char *fiv_local_verdict_name(fiv_local_verdict_t v)
 {
     static const char *const names[] = {"agrees", "agrees on its own roots", "roughly agrees", "poor approximation", "misses the instability",
                                         "predicts an instability the global model does not have",
-                                        "no root in the band"};
-    return v >= FIV_LOCAL_AGREES && v <= FIV_LOCAL_EMPTY ? names[v] : "?";
+                                        "no root in the band", "over-predicts the instability"};
+    return v >= FIV_LOCAL_AGREES && v <= FIV_LOCAL_OVERPREDICTS ? names[v] : "?";
 }

@@ -55,6 +55,9 @@ check "central question: sorted by frequency" \
     'echo "$cq" | awk -F"|" "{ f = \$2 + 0; if (NR > 1 && f < last) bad++; last = f } END { exit bad > 0 }"'
 check "central question: the 15 artefacts of the issue, 14 next to a pole" \
     'grep -q "15 are numerical artefacts of the expanded double polynomial (at 5380, 6327, 6329, 7468, 7475, 8698, 8698, 9806, 9811, 11154, 11170, 11571, 11571, 12365, 12369 Hz)" $R && grep -q "14 of the 15 artefacts lie next to an uncoupled pole" $R'
+# the 11 kHz local model is unstable at the nominal point where the global model is stable: not "reproduced"
+check "Fig. 19: the nominal local instability at 11.5 kHz, absent from the global model, is counted" \
+    'grep "^| Fig. 19: local pin3,pin4" $R | grep -q "at the nominal point the two differ: global .*(stable), local +58[0-9.]* 1/s at 1152[0-9] Hz (unstable) | \*\*partly reproduced\*\* |$"'
 check "Fig. 21b: the certified global roots near 11.5 kHz are stable" \
     'grep "^| Fig. 21b: the 11.5 kHz" $R | grep -q "11561.7 Hz -366 1/s (stable) 11570.9 Hz -364 1/s (stable) | reproduced |"'
 

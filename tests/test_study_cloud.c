@@ -88,6 +88,13 @@ static void test_both_ways(fiv_test_t *t)
     FIV_CHECK(t, rc == 0 && cmp.points_local_only == 3 && fiv_cloud_verdict(&cmp, 0.02) == FIV_LOCAL_FALSE_ALARM,
               "local unstable, global stable: %ld local-only points, verdict %s", cmp.points_local_only,
               fiv_local_verdict_name(fiv_cloud_verdict(&cmp, 0.02)));
+    /* unstable at all three points where the global model is unstable at one: it over-predicts */
+    g.z[1 * 3 + 0] = at_hz(+50, 3000);
+    rc = fiv_cloud_compare(&cmp, &l, &g, 2500, 3500, 0.02, &err);
+    FIV_CHECK(t, rc == 0 && cmp.points_both_unstable == 1 && cmp.points_local_only == 2 &&
+                     fiv_cloud_verdict(&cmp, 0.02) == FIV_LOCAL_OVERPREDICTS,
+              "local unstable at 3 points, global at 1: %ld both, %ld local only, verdict %s", cmp.points_both_unstable,
+              cmp.points_local_only, fiv_local_verdict_name(fiv_cloud_verdict(&cmp, 0.02)));
     /* different grids are refused */
     fiv_cloud_t one;
     hand_cloud(&one, 1, zl, rl, 1);

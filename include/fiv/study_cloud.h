@@ -88,6 +88,8 @@ int fiv_cloud_compare(fiv_cloud_compare_t *r, const fiv_cloud_t *local, const fi
  *                           one at none of them;
  *   FIV_LOCAL_FALSE_ALARM   the local cloud is unstable in the band where the global one never is;
  *   FIV_LOCAL_EMPTY         the local model has no root in the band;
+ *   FIV_LOCAL_OVERPREDICTS  the local cloud is unstable at more grid points where the global one is
+ *                           stable than where both are (it has the instability, and too much of it);
  *   FIV_LOCAL_AGREES        the local roots' median distance within good (relative) and every global
  *                           root of the band partnered (within tol);
  *   FIV_LOCAL_PARTIAL       the local roots' median within good, but some global roots of the band
@@ -101,13 +103,14 @@ typedef enum {
     FIV_LOCAL_POOR,
     FIV_LOCAL_MISSES,
     FIV_LOCAL_FALSE_ALARM,
-    FIV_LOCAL_EMPTY
+    FIV_LOCAL_EMPTY,
+    FIV_LOCAL_OVERPREDICTS
 } fiv_local_verdict_t;
 
 fiv_local_verdict_t fiv_cloud_verdict(const fiv_cloud_compare_t *r, double good);
 /* "agrees", "agrees on its own roots" (global roots of the band left without a partner), "roughly
  * agrees", "poor approximation", "misses the instability", "predicts an instability the global model
- * does not have", "no root in the band". */
+ * does not have", "no root in the band", "over-predicts the instability". */
 const char *fiv_local_verdict_name(fiv_local_verdict_t v);
 
 #ifdef __cplusplus

@@ -99,6 +99,15 @@ static void pct(char *buf, size_t size, double rel)
     else snprintf(buf, size, "%.2g %%", 100 * rel);
 }
 
+/* "+586 1/s at 11525 Hz (unstable)", or "none" for a band without roots. */
+static void least_damped(char *buf, size_t size, const fiv_cloud_band_t *b)
+{
+    if (!b->roots) snprintf(buf, size, "none");
+    else
+        snprintf(buf, size, "%+.4g 1/s at %.0f Hz (%s)", b->max_growth, b->max_growth_hz,
+                 fiv_stability_name(fiv_stability_d(b->max_growth, b->max_growth_radius)));
+}
+
 void study_compare_text(char *buf, size_t size, const study_local_result_t *r)
 {
     const fiv_cloud_compare_t *c = &r->cmp;
@@ -122,6 +131,12 @@ void study_compare_text(char *buf, size_t size, const study_local_result_t *r)
     if (r->local_outside.unstable && n < size)
         n += (size_t)snprintf(buf + n, size - n, "; outside the band %ld unstable local roots (up to %+.4g 1/s at %.0f Hz)",
                               r->local_outside.unstable, r->local_outside.max_growth, r->local_outside.max_growth_hz);
+    if (r->has_nominal && n < size) {
+        char gs[96], ls[96];
+        least_damped(gs, sizeof gs, &r->global_nominal), least_damped(ls, sizeof ls, &r->local_nominal);
+        n += (size_t)snprintf(buf + n, size - n, ". At the nominal point the least damped root in the band: global %s, "
+                              "local %s", gs, ls);
+    }
     if (n < size)
         n += (size_t)snprintf(buf + n, size - n, ". Local to nearest global root: median %s (worst %s), %ld of %ld beyond "
                               "%.0f %%; global to nearest local root: median %s, %ld of %ld global roots of the band "
@@ -209,6 +224,17 @@ void study_local_case(study_t *s, const study_local_case_t *c, study_local_resul
     fiv_cloud_band(&res->global_outside, gc, 0, res->lo * (1 - 1e-12));
     fiv_cloud_band(&above, gc, res->hi * (1 + 1e-12), INFINITY);
     band_merge(&res->global_outside, &above);
+    res->has_nominal = g.samples % 2 == 1;
+    if (res->has_nominal) { /* the middle point alone, as a one-point cloud */
+        const fiv_cloud_t *both[2] = {gc, &lc};
+        fiv_cloud_band_t *out[2] = {&res->global_nominal, &res->local_nominal};
+        for (int q = 0; q < 2; q++) {
+            fiv_cloud_t one = *both[q];
+            long k = one.points / 2;
+            one.points = 1, one.z += k * one.n, one.radius += k * one.n, one.status += k * one.n;
+            fiv_cloud_band(out[q], &one, res->lo, res->hi);
+        }
+    }
     res->verdict = fiv_cloud_verdict(&res->cmp, STUDY_GOOD);
     int verdict_ok = (c->expect >> res->verdict) & 1;
     int inst_ok = 1;
@@ -220,6 +246,10 @@ void study_local_case(study_t *s, const study_local_case_t *c, study_local_resul
     default: break;
     }
     res->claim = verdict_ok && inst_ok ? STUDY_REPRODUCED : verdict_ok || inst_ok ? STUDY_PARTLY : STUDY_NOT;
+    /* the nominal model itself: a local instability the global model lacks there, or the reverse, is a
+     * disagreement however close the clouds are */
+    int nominal_differs = res->has_nominal && (res->global_nominal.unstable > 0) != (res->local_nominal.unstable > 0);
+    if (nominal_differs && res->claim == STUDY_REPRODUCED) res->claim = STUDY_PARTLY;
     if (c->quiet) {
         fiv_cloud_clear(&lc);
         return;
@@ -253,22 +283,28 @@ void study_local_case(study_t *s, const study_local_case_t *c, study_local_resul
                             {lcsv, unstable_using, "points pt 8 ps 1.0 lc rgb 'black'", "proven unstable (local)"}};
     fprintf(s->report, "\n### %s: %s, %s\n", c->fig, c->modes, dir_name(c->mu));
     study_figure(s, &p, ser, 4, caption, &r);
-    char text[1400];
+    char text[2000];
     study_compare_text(text, sizeof text, res);
     fprintf(s->report, "\n%s\n\n**Verdict: %s.** The paper: %s. Against the paper: %s.\n", text,
             fiv_local_verdict_name(res->verdict), c->paper,
             s->paper_table ? study_verdict_name(res->claim) : "not applicable (the model is not Table 1)");
-    char claim[200], found[600], lm[32];
+    char claim[200], found[900], lm[32];
     pct(lm, sizeof lm, res->cmp.local_median);
     snprintf(claim, sizeof claim, "%s: local %s, %s (%s)", c->fig, c->modes, dir_name(c->mu), cn);
     char peak[96] = "";
     if (res->global.points_unstable)
         snprintf(peak, sizeof peak, " (up to %+.0f 1/s at %.0f Hz)", res->global.max_growth, res->global.max_growth_hz);
+    char nominal[300] = "";
+    if (nominal_differs) {
+        char gs[96], ls[96];
+        least_damped(gs, sizeof gs, &res->global_nominal), least_damped(ls, sizeof ls, &res->local_nominal);
+        snprintf(nominal, sizeof nominal, "; at the nominal point the two differ: global %s, local %s", gs, ls);
+    }
     snprintf(found, sizeof found, "%s: local roots %s from the global ones (median), %ld of %ld global roots of the band "
              "without a partner; unstable grid points: global %ld%s, local %ld, both %ld; local unstable roots outside "
-             "the band: %ld", fiv_local_verdict_name(res->verdict), lm, res->cmp.global_unpartnered,
+             "the band: %ld%s", fiv_local_verdict_name(res->verdict), lm, res->cmp.global_unpartnered,
              res->cmp.global_roots, res->global.points_unstable, peak, res->local.points_unstable,
-             res->cmp.points_both_unstable, res->local_outside.unstable);
+             res->cmp.points_both_unstable, res->local_outside.unstable, nominal);
     study_claim_table1(s, claim, c->paper, found, res->claim);
     fiv_cloud_clear(&lc);
 }

@@ -86,7 +86,7 @@ static void one_variant(study_t *s, consecutive_t *out, const char *fig, const c
             out->rough += verdict == FIV_LOCAL_ROUGH;
             out->poor += verdict == FIV_LOCAL_POOR || verdict == FIV_LOCAL_EMPTY;
             out->misses += verdict == FIV_LOCAL_MISSES;
-            out->false_alarm += verdict == FIV_LOCAL_FALSE_ALARM;
+            out->false_alarm += verdict == FIV_LOCAL_FALSE_ALARM || verdict == FIV_LOCAL_OVERPREDICTS;
             if (hi < 8000) out->below++, out->below_agree += verdict <= FIV_LOCAL_ROUGH;
             fiv_cloud_band(&bg, gc, lo, hi);
             fiv_cloud_band(&bl, &lc, lo, hi);

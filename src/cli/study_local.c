@@ -8,7 +8,10 @@
 
 #define GOODISH ((1u << FIV_LOCAL_AGREES) | (1u << FIV_LOCAL_PARTIAL) | (1u << FIV_LOCAL_ROUGH))
 #define CLOSE ((1u << FIV_LOCAL_AGREES) | (1u << FIV_LOCAL_PARTIAL))
-#define BAD ((1u << FIV_LOCAL_POOR) | (1u << FIV_LOCAL_MISSES) | (1u << FIV_LOCAL_FALSE_ALARM) | (1u << FIV_LOCAL_EMPTY))
+#define BAD                                                                                                \
+    ((1u << FIV_LOCAL_POOR) | (1u << FIV_LOCAL_MISSES) | (1u << FIV_LOCAL_FALSE_ALARM) | (1u << FIV_LOCAL_EMPTY) | \
+     (1u << FIV_LOCAL_OVERPREDICTS))
+#define OVER (1u << FIV_LOCAL_OVERPREDICTS)
 #define NOT_CLOSE ((1u << FIV_LOCAL_ROUGH) | BAD)
 #define ANY (GOODISH | BAD)
 
@@ -49,7 +52,7 @@ void study_part_local(study_t *s)
         {"Fig. 8a", "fig08a", "pin2,pin3,disc5", -s->mu, FIV_FUNC_D, RIGID, "pin3", 1,
          "section 4.1: \"to make an approximate prediction of the instability near 3.5 kHz in the anticlockwise "
          "direction the minimal model requires the second and third pin modes with the fifth disc mode\"",
-         GOODISH | (1u << FIV_LOCAL_POOR), STUDY_EXPECT_CAPTURED, 0},
+         GOODISH | (1u << FIV_LOCAL_POOR) | OVER, STUDY_EXPECT_CAPTURED, 0},
         {"Fig. 8b", "fig08b", "pin3,disc5,disc6", -s->mu, FIV_FUNC_D, RIGID, "pin3", 1,
          "section 4.1: \"A model that includes the third pin mode with the fifth and sixth disc modes is a much "
          "poorer approximation\"", NOT_CLOSE, STUDY_EXPECT_MISSED, 0},
@@ -75,7 +78,7 @@ void study_part_local(study_t *s)
          STUDY_EXPECT_ANY, 0},
         {"Fig. 12b", "fig12b", "pin2,pin3,disc5", -s->mu, FIV_FUNC_E1, "inf", s->eps, "pin3", 1,
          "section 4.3: \"anticlockwise predictions only converging when the second pin mode is included ... similar to "
-         "... Fig. 8(a)\"", GOODISH | (1u << FIV_LOCAL_POOR), STUDY_EXPECT_CAPTURED, 0},
+         "... Fig. 8(a)\"", GOODISH | (1u << FIV_LOCAL_POOR) | OVER, STUDY_EXPECT_CAPTURED, 0},
         {"Fig. 13a", "fig13a", "pin3", s->mu, FIV_FUNC_E1, s->kn, s->eps, "pin3", 1,
          "section 4.3: kn = 2e6, epsN0 = 10, pin 3 alone: \"The single-mode approximation in this case is reasonable in "
          "both directions\"", GOODISH, STUDY_EXPECT_ANY, 0},

@@ -12,7 +12,7 @@
 
 #define CLOSE ((1u << FIV_LOCAL_AGREES) | (1u << FIV_LOCAL_PARTIAL))
 #define GOODISH (CLOSE | (1u << FIV_LOCAL_ROUGH))
-#define ANY 0x3fu
+#define ANY 0xffu /* every verdict */
 
 /* The selection of eq. 15 at f_hz for friction mu (top modes at each sample): names in the paper's order. */
 static int select_modes(char *names, size_t size, study_t *s, double f_hz, double mu, long top)

@@ -143,6 +143,8 @@ typedef struct {
     double lo, hi;                    /* band of validity, Hz */
     fiv_cloud_compare_t cmp;
     fiv_cloud_band_t global, local, local_outside, global_outside;
+    int has_nominal;                  /* the grid's middle point is the nominal model (odd samples) */
+    fiv_cloud_band_t global_nominal, local_nominal; /* the band at that point */
     fiv_local_verdict_t verdict;
     study_verdict_t claim;
 } study_local_result_t;
