@@ -23,8 +23,10 @@ static void global_stability(study_t *s)
         fiv_model_clear(&m);
     }
     char found[400];
+    char g0[64], g1[64];
     snprintf(found, sizeof found, "proven unstable roots: %ld clockwise, %ld anticlockwise (marginal %ld, %ld); least "
-             "damped: %+.3g 1/s at %.0f Hz, %+.3g 1/s at %.0f Hz", u[0], u[1], marg[0], marg[1], g[0], f[0], g[1], f[1]);
+             "damped: %s, %s", u[0], u[1], marg[0], marg[1], study_growth_at(g0, sizeof g0, g[0], f[0]),
+             study_growth_at(g1, sizeof g1, g[1], f[1]));
     study_claim_table1(s, "Global p_D (rigid, constant friction) at the nominal |mu| = 0.5", "section 4.1 / Figs. 6-8: the "
                 "nominal global predictions (circles) are stable; the instabilities appear as the parameters vary",
                 found, u[0] == 0 && u[1] == 0 ? STUDY_REPRODUCED : STUDY_NOT);
@@ -41,10 +43,12 @@ static void global_stability(study_t *s)
         fiv_cloud_band(&all, c, 0, INFINITY);
         char grid[128];
         study_grid_text(grid, sizeof grid, &gr);
-        snprintf(found, sizeof found, "over %s: proven unstable at %ld of %ld grid points in %s (largest growth %+.4g 1/s "
-                 "at %.0f Hz; %ld unstable points anywhere)", grid, b.points_unstable, c->points,
-                 d ? "2.5-4 kHz" : "0.5-1.5 kHz", b.points_unstable ? b.max_growth : NAN,
-                 b.points_unstable ? b.max_growth_hz : NAN, all.points_unstable);
+        char ga[64];
+        snprintf(found, sizeof found, "over %s: proven unstable at %ld of %ld grid points in %s (largest growth of an "
+                 "unstable root: %s; %ld unstable points anywhere)", grid, b.points_unstable, c->points,
+                 d ? "2.5-4 kHz" : "0.5-1.5 kHz",
+                 study_growth_at(ga, sizeof ga, b.points_unstable ? b.max_growth : -INFINITY, b.max_growth_hz),
+                 all.points_unstable);
         study_claim_table1(s, d ? "Global p_D anticlockwise: instability near 3 kHz as the parameters vary"
                          : "Global p_D clockwise: instability near 1 kHz as the parameters vary",
                     d ? "section 7: \"the instability predicted by the global model near 3 kHz with the disc rotating "
@@ -150,7 +154,7 @@ static void damping(study_t *s)
 {
     fprintf(s->report, "\n## 7. The unknown damping\n\nThe paper gives no damping. Proven-unstable roots (positive "
                        "frequency) of the global models at nominal |mu| for uniform zeta:\n\n| zeta | D cw | D acw | E1 cw "
-                       "| E1 acw | least damped root, D acw (1/s at Hz) |\n|---|---|---|---|---|---|\n");
+                       "| E1 acw | least damped root, D acw |\n|---|---|---|---|---|---|\n");
     const char *zetas[] = {"0.001", "0.002", "0.005", "0.01", "0.02"};
     char saved[FIV_NUM_TEXT_MAX];
     snprintf(saved, sizeof saved, "%s", s->zeta);
@@ -174,7 +178,9 @@ static void damping(study_t *s)
             }
             fiv_model_clear(&m);
         }
-        fprintf(s->report, "| %s | %ld | %ld | %ld | %ld | %+.4g at %.0f |\n", zetas[k], u[0], u[1], u[2], u[3], gmax, fq);
+        char ga[64];
+        fprintf(s->report, "| %s | %ld | %ld | %ld | %ld | %s |\n", zetas[k], u[0], u[1], u[2], u[3],
+                study_growth_at(ga, sizeof ga, gmax, fq));
     }
     snprintf(s->zeta, sizeof s->zeta, "%s", saved);
 }

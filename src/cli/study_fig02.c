@@ -56,9 +56,11 @@ void study_part_nominal(study_t *s)
         for (int d = 0; d < 2; d++) {
             solve_nominal(&r[c][d], s, fmax, d ? -s->mu : s->mu, c ? s->kn : "inf", c ? s->eps : "0", fs[c]);
             if (!r[c][d].ok) continue;
+            char ga[64];
             fprintf(s->report, "- p_%s %s: %ld roots (%ld not certified), %ld proven unstable, %ld marginal "
-                               "(largest growth %+.4g 1/s at %.1f Hz)\n", names[c], d ? "anticlockwise" : "clockwise",
-                    r[c][d].n, r[c][d].uncertified, r[c][d].unstable, r[c][d].marginal, r[c][d].gmax, r[c][d].fmax_g);
+                               "(largest growth: %s)\n", names[c], d ? "anticlockwise" : "clockwise", r[c][d].n,
+                    r[c][d].uncertified, r[c][d].unstable, r[c][d].marginal,
+                    study_growth_at(ga, sizeof ga, r[c][d].gmax, r[c][d].fmax_g));
             char name[64];
             snprintf(name, sizeof name, "fig02_%s_%s_roots.csv", names[c], d ? "acw" : "cw");
             study_write_roots(s, name, &r[c][d].rs);
@@ -109,7 +111,7 @@ void study_part_nominal(study_t *s)
     }
     free(poles);
     /* the paper: the extra ingredients have a significant effect */
-    if (r[0][0].ok && r[1][0].ok) {
+    if (r[0][0].ok && r[1][0].ok && r[0][0].n > 0) {
         double mv = median_move(&r[0][0].rs, &r[1][0].rs);
         char found[400];
         snprintf(found, sizeof found, "p_D's roots (clockwise) move by a median %.2g %% to the nearest root of p_E1 (a "

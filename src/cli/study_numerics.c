@@ -139,7 +139,7 @@ void study_part_numerics(study_t *s)
     if (ord) qsort(ord, (size_t)r.n, sizeof *ord, by_frequency);
     for (long q = 0; ord && fo_q && grow && poles && q < r.n; q++) {
         long i = ord[q].i;
-        kmax = fmax(kmax, r.kappa[i]), kmodal_max = fmax(kmodal_max, r.kappa_modal[i]);
+        kmax = fmax(kmax, r.kappa[i]), kmodal_max = fmax(kmodal_max, r.kappa_modal[i]); /* fmax skips NaN */
         modal_min = fmin(modal_min, r.digits_modal_double[i]);
         double complex z = r.nominal[i];
         if (cimag(z) < 0) continue;
@@ -177,8 +177,11 @@ void study_part_numerics(study_t *s)
                         dd.radius, fiv_stability_name(dd.stability), r.kappa[i], r.kappa_modal[i], num, ph,
                         ph > 0 ? num / ph : INFINITY, r.pred_numerical[i], r.pred_physical[i],
                         r.digits_monomial_double[i], r.digits_modal_double[i], pole, dist, root_verdict_name[v]);
-            fprintf(s->report, "| %s | %s | %s | %.2e | %.3g | %.3g | %.3g | %.1f | %s (%.3g)%s | %s |\n", dr.freq, dr.re,
-                    dr.radius, r.kappa[i], r.kappa_modal[i], num, ph, r.digits_monomial_double[i], pole, dist,
+            char km[32];
+            if (isfinite(r.kappa_modal[i])) snprintf(km, sizeof km, "%.3g", r.kappa_modal[i]);
+            else snprintf(km, sizeof km, "n/a"); /* a root on a pole of the modal form */
+            fprintf(s->report, "| %s | %s | %s | %.2e | %s | %.3g | %.3g | %.1f | %s (%.3g)%s | %s |\n", dr.freq, dr.re,
+                    dr.radius, r.kappa[i], km, num, ph, r.digits_monomial_double[i], pole, dist,
                     near ? " **next to it**" : "", root_verdict_name[v]);
         }
         fiv_decimal_disc_clear(&dd);

@@ -149,6 +149,13 @@ long study_unstable(const fiv_rootset_t *rs, long *marginal, double *max_growth,
     return c[FIV_UNSTABLE];
 }
 
+const char *study_growth_at(char *buf, size_t size, double growth, double f_hz)
+{
+    if (!isfinite(growth) || !isfinite(f_hz)) snprintf(buf, size, "no root");
+    else snprintf(buf, size, "%+.4g 1/s at %.1f Hz", growth, f_hz);
+    return buf;
+}
+
 static int cmp_double(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;

@@ -77,6 +77,9 @@ void study_claim_table1(study_t *s, const char *claim, const char *paper, const 
  * be NULL) those whose disc meets the axis; the largest growth (centre) among them and its frequency. */
 long study_unstable(const fiv_rootset_t *rs, long *marginal, double *max_growth, double *at_freq);
 
+/* "+1.234 1/s at 2656 Hz" (the growth and frequency of a root), or "no root" when growth is -inf. */
+const char *study_growth_at(char *buf, size_t size, double growth, double f_hz);
+
 /* Charts. A point set for the ranges: freq_hz and growth. */
 typedef struct {
     const double *f, *g;
