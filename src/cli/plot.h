@@ -20,12 +20,14 @@ typedef struct {
     double vlines[4];    /* vertical dashed lines (band of validity), NaN-terminated or nvlines */
     int nvlines;
     const char *extra;   /* further gnuplot commands, or NULL */
-    const char *zoom_yrange; /* NULL, or a second panel under the first over this growth range */
 } plot_t;
 
 /* Writes NAME.gp (its paths relative to the folder) and runs gnuplot there for NAME.png and NAME.svg.
  * Returns 1 when the PNG exists afterwards. */
 int plot_chart(const plot_t *p, const plot_series_t *series, int nseries);
+/* The same with a second panel under the first, over the y range zoom_yrange ("[-500:300]"; NULL: one
+ * panel), for data whose outliers would flatten the rest. */
+int plot_chart_panels(const plot_t *p, const plot_series_t *series, int nseries, const char *zoom_yrange);
 
 /* 1 when gnuplot can be run. */
 int plot_available(void);

@@ -226,7 +226,7 @@ void study_figure(study_t *s, plot_t *p, const plot_series_t *ser, int nser, con
 {
     char offs[300] = "";
     if (r) {
-        p->xrange = r->xr, p->yrange = r->yr, p->zoom_yrange = r->zoom[0] ? r->zoom : NULL;
+        p->xrange = r->xr, p->yrange = r->yr;
         if (r->off_x || r->off_below)
             snprintf(offs, sizeof offs, " Off the chart: %ld points at other frequencies (all with growth <= 0), %ld "
                      "strongly damped below growth %.4g 1/s; every root with growth > 0 is on it.", r->off_x, r->off_below, r->y_cut);
@@ -235,7 +235,7 @@ void study_figure(study_t *s, plot_t *p, const plot_series_t *ser, int nser, con
             snprintf(offs + strlen(offs), sizeof offs - strlen(offs), " Lower panel: growth %s 1/s (%ld points above "
                      "or below it, shown in the upper panel).", r->zoom, r->off_zoom);
     }
-    if (s->charts && plot_chart(p, ser, nser)) {
+    if (s->charts && plot_chart_panels(p, ser, nser, r && r->zoom[0] ? r->zoom : NULL)) {
         s->nfig++;
         fprintf(s->report, "\n![%s](%s.png)\n\n*%s*%s ([SVG](%s.svg); data:", caption, p->name, caption, offs, p->name);
         for (int k = 0; k < nser; k++) {
