@@ -63,6 +63,10 @@ int fiv_cloud_run(fiv_cloud_t *c, const fiv_model_t *m, fiv_func_t f, const fiv_
         if ((rc = model_at(&v, m, g, idx, err))) break;
         fiv_rootset_t rs;
         rc = fiv_rootset_solve(&rs, &v, f, digits, prev, prev_n, err);
+        if (!rc && prev && fiv_rootset_uncertified(&rs)) { /* continuation is a shortcut: never at the cost of a root */
+            fiv_rootset_clear(&rs);
+            rc = fiv_rootset_solve(&rs, &v, f, digits, NULL, 0, err);
+        }
         fiv_model_clear(&v);
         if (rc) break;
         if (step == 0 && cloud_alloc(c, points, rs.n, g->naxes)) rc = fiv_err_set(err, FIV_ENOMEM, "out of memory");

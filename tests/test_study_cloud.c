@@ -164,6 +164,40 @@ static void test_joint_cloud(fiv_test_t *t)
     fiv_model_clear(&m);
 }
 
+/* A grid whose edge nearly cancels the leading coefficient (pin 3, disc 4, disc 5 rigid: sum a11 + mu a12
+ * = 10.13 - 0.6 x 16.89 ~ 0 at mu = -0.6, two real roots near +-1e6): every point is certified all the
+ * same, and the nominal point holds the unstable pair at 2728 Hz (+5669 1/s) of a fresh solve. (A solve
+ * continued from that edge once came back as one 4-fold cluster; the cloud then solves afresh.) */
+static void test_edge_of_degree(fiv_test_t *t)
+{
+    fiv_table_t tab, sel;
+    fiv_err_t err;
+    fiv_contact_t c;
+    fiv_model_t m;
+    fiv_table_default(&tab, &err);
+    fiv_table_select(&sel, &tab, "pin3,disc4,disc5", -INFINITY, INFINITY, &err);
+    fiv_contact_default(&c);
+    fiv_num_from_double(&c.mu, -0.5);
+    int rc = fiv_model_init(&m, &sel, &c, &err);
+    fiv_table_clear(&tab), fiv_table_clear(&sel);
+    if (rc) {
+        FIV_CHECK(t, 0, "model: %s", err.msg);
+        return;
+    }
+    fiv_grid_t g = {2, {{"mu", -0.6, -0.4}, {"f.pin3", 0.9, 1.1}}, 11};
+    fiv_cloud_t cl;
+    rc = fiv_cloud_run(&cl, &m, FIV_FUNC_D, &g, 10, &err);
+    long found = 0, k = cl.points / 2;
+    for (long i = 0; !rc && i < cl.n; i++) {
+        double complex z = cl.z[k * cl.n + i];
+        found += fabs(cimag(z) / TWO_PI - 2728.09) < 0.1 && fabs(creal(z) - 5669.49) < 0.1 && cl.radius[k * cl.n + i] < 1e-6;
+    }
+    FIV_CHECK(t, rc == 0 && cl.uncertified == 0 && found == 1, "%ld uncertified cloud roots; nominal pair at 2728 Hz found %ld",
+              rc ? -1 : cl.uncertified, found);
+    if (!rc) fiv_cloud_clear(&cl);
+    fiv_model_clear(&m);
+}
+
 /* fiv_cloud_move: 0 for a grid whose points hold the same roots; the largest distance to the nominal
  * point's roots otherwise. */
 static void test_move(fiv_test_t *t)
@@ -186,6 +220,7 @@ int main(void)
     test_marginal(&t);
     test_both_ways(&t);
     test_joint_cloud(&t);
+    test_edge_of_degree(&t);
     test_move(&t);
     return fiv_test_end(&t);
 }

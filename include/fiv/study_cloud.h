@@ -39,7 +39,8 @@ typedef struct {
 } fiv_cloud_t;
 
 /* The certified roots of m at every grid point (digits each), each solve continued from the previous
- * point's roots. A name the model does not know (f.MODE of an absent mode) is FIV_EINPUT. */
+ * point's roots (and solved afresh when the continued solve leaves a root uncertified). A name the
+ * model does not know (f.MODE of an absent mode) is FIV_EINPUT. */
 int fiv_cloud_run(fiv_cloud_t *c, const fiv_model_t *m, fiv_func_t f, const fiv_grid_t *g, long digits,
                   fiv_err_t *err);
 void fiv_cloud_clear(fiv_cloud_t *c);

@@ -144,6 +144,9 @@ void study_compare_text(char *buf, size_t size, const study_local_result_t *r)
                               "%ld global only, %ld local only.", lm, lw, c->local_unpartnered, c->local_roots,
                               100 * c->tol, gm, c->global_unpartnered, c->global_roots, 100 * c->tol,
                               c->points_both_unstable, c->points_global_only, c->points_local_only);
+    if ((r->uncertified_global || r->uncertified_local) && n < size)
+        snprintf(buf + n, size - n, " Not certified to the digits asked: %ld global and %ld local cloud roots (their "
+                 "discs are wider; stability is still read from them).", r->uncertified_global, r->uncertified_local);
 }
 
 /* Band of validity: the local model's lowest to highest mode frequency, widened by the varied mode's
@@ -224,6 +227,7 @@ void study_local_case(study_t *s, const study_local_case_t *c, study_local_resul
     fiv_cloud_band(&res->global_outside, gc, 0, res->lo * (1 - 1e-12));
     fiv_cloud_band(&above, gc, res->hi * (1 + 1e-12), INFINITY);
     band_merge(&res->global_outside, &above);
+    res->uncertified_global = gc->uncertified, res->uncertified_local = lc.uncertified;
     res->has_nominal = g.samples % 2 == 1;
     if (res->has_nominal) { /* the middle point alone, as a one-point cloud */
         const fiv_cloud_t *both[2] = {gc, &lc};

@@ -146,6 +146,7 @@ typedef struct {
     double lo, hi;                    /* band of validity, Hz */
     fiv_cloud_compare_t cmp;
     fiv_cloud_band_t global, local, local_outside, global_outside;
+    long uncertified_global, uncertified_local; /* cloud roots not certified to the digits asked */
     int has_nominal;                  /* the grid's middle point is the nominal model (odd samples) */
     fiv_cloud_band_t global_nominal, local_nominal; /* the band at that point */
     fiv_local_verdict_t verdict;
