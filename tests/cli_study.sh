@@ -32,11 +32,14 @@ check "every chart caption names a paper figure or section" \
     '! grep "^!\[" $R | grep -v "^!\[\(Fig\. [0-9]\|3 kHz\|Section 6\)" | grep -q .'
 check "no NaN or infinite number printed" '! grep -qiE "(^|[^a-z])nan([^a-z]|$)|[+-]inf " $R'
 # claims: the counts line adds up to the rows, and each row has a verdict
-rows=$(sed -n '/^## The paper.s claims/,/^## Time/p' $R | grep -c '^| [^c-][^|]* |.*| \(reproduced\|\*\*partly reproduced\*\*\|\*\*not reproduced\*\*\|not applicable\) |$')
+rows=$(sed -n '/^## The paper.s claims/,/^## Time/p' $R | sed 's/\\|//g' | grep -c '^| [^c-][^|]* |.*| \(reproduced\|\*\*partly reproduced\*\*\|\*\*not reproduced\*\*\|not applicable\) |$')
 counts=$(grep -o '[0-9]* claims: [0-9]* reproduced, [0-9]* partly, [0-9]* not reproduced, [0-9]* not applicable' $R)
 sum=$(echo "$counts" | awk '{ print $3 + $5 + $7 + $10 }')
 total=$(echo "$counts" | awk '{ print $1 }')
 check "claims table: $rows rows with a verdict, counts '$counts'" '[ -n "$counts" ] && [ "$rows" -eq "$total" ] && [ "$sum" -eq "$total" ] && [ "$total" -ge 40 ]'
+# a cell's own bars are escaped: every row of the claims table has exactly four cells
+bad_rows=$(sed -n '/^## The paper.s claims/,/^## Time/p' $R | grep '^| ' | sed 's/\\|//g' | awk -F'|' 'NF != 6' | wc -l)
+check "claims table: every row has four cells ($bad_rows rows do not)" '[ "$bad_rows" -eq 0 ]'
 for claim in "Fig. 6b" "Fig. 8b" "Section 4.2: single-mode" "Fig. 12b" "Fig. 13a" "Fig. 14:" "Fig. 15b" "Section 5: consecutive" \
     "Fig. 16:" "larger coefficient noise" "first-order analysis" "Section 6" "Fig. 19: pin 3 is essential" "Fig. 20a" \
     "Fig. 20b" "Fig. 21b: the 11.5 kHz" "two-mode models are unreliable" "Single-mode models"; do

@@ -121,11 +121,29 @@ const char *study_verdict_name(study_verdict_t v)
     return v <= STUDY_NA ? names[v] : "?";
 }
 
+/* Appends text to buf (of size, holding len) with each '|' written as "\|": a table cell's own bars. */
+static size_t cell(char *buf, size_t size, size_t len, const char *text)
+{
+    for (const char *p = text; *p && len + 3 < size; p++) {
+        if (*p == '|') buf[len++] = '\\';
+        buf[len++] = *p;
+    }
+    buf[len] = 0;
+    return len;
+}
+
 void study_claim(study_t *s, const char *claim, const char *paper, const char *found, study_verdict_t v)
 {
     if (s->nclaims >= STUDY_CLAIMS_MAX) return;
     study_claim_t *c = &s->claims[s->nclaims++];
-    snprintf(c->text, sizeof c->text, "| %s | %s | %s | %s |", claim, paper, found, study_verdict_name(v));
+    size_t n = 0, size = sizeof c->text;
+    const char *cells[3] = {claim, paper, found};
+    for (int k = 0; k < 3 && n + 3 < size; k++) {
+        memcpy(c->text + n, "| ", 3); /* the separator itself, unescaped */
+        n = cell(c->text, size, n + 2, cells[k]);
+        if (n + 2 < size) c->text[n++] = ' ', c->text[n] = 0;
+    }
+    snprintf(c->text + n, size - n, "| %s |", study_verdict_name(v));
     c->v = v;
 }
 
