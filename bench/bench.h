@@ -56,6 +56,14 @@ typedef enum {
 
 #define BENCH_PERTURB_TRIALS 100
 
+/* Interleaved rounds on the model polynomials (fivbench.c). */
+#define BENCH_ROUNDS 3
+
+/* Degree up to which the expanded-coefficient iterations (fiv aberth, fiv model) and Arb run: above
+ * it their time passes the time limit (fiv aberth took 13 s at degree 513 and 130 s at 1025 on this
+ * machine; Arb did not finish 513 in 60 s). The reference above it is the modal form. */
+#define BENCH_EXPANDED_MAX_DEGREE 513
+
 typedef struct {
     bench_solver_t solver;
     const char *family;   /* "fiv", "mpsolve", "arb", "gsl" */
@@ -64,6 +72,8 @@ typedef struct {
     long digits;          /* digits asked (0 for runs that ask none: double, fixed, gsl) */
     long bits;            /* fixed precision (SOLVER_FIV_FIXED) */
     int certifying;       /* a run of this setting may claim certified digits */
+    int goal;             /* a goal reads its time: run it even when its growth predicts the time limit */
+    int want_cond;        /* condition numbers asked (the reference only) */
 } bench_setting_t;
 
 /* A solver returns FIV-style status: 0, or nonzero with a one-line message in msg (size 256). */

@@ -1,12 +1,14 @@
 /* fivbench: fiv's root finders against MPSolve, Arb and GSL, same polynomials, same run, same machine.
  *
- *   fivbench [--quick] [--out DIR] [--shared DIR] [--only NAME,...] [--budget S] [--timeout S] [--progress]
+ *   fivbench [--quick] [--out DIR] [--shared DIR] [--only NAME,...] [--pol FILE,...] [--budget S] [--timeout S] [--progress]
  *     --only: polynomial names or family names (paper, synthetic, classic, hostile, peer)
+ *     --pol: polynomial files (coef or MPSolve .pol) added to the hostile family (run.sh: D_inf_cw.pol)
  *     --progress: progress on stderr even when it is not a terminal
  *   fivbench --gen-modal N     prints the synthetic N-mode table (gen_modal.c) as CSV
  *
- * For every polynomial of the set (polyset.c; --quick: the paper's only) a certified reference is
- * computed first (fiv at 40+ digits, more when the settings ask for more), then every solver setting
+ * For every polynomial of the set (polyset.c; --quick: the paper's and the synthetic models, the latter
+ * with only the settings issue 14's goals read) a certified reference is computed first (fiv at 40+
+ * digits, more when the settings ask for more), then every solver setting
  * runs in a child process (runner.c): timed repeatedly in that process, its roots of the first run
  * compared with the reference (accuracy.c). The report (report.c) writes results.csv, RESULTS.md and
  * the charts. Progress goes to stderr when it is a terminal. */
@@ -53,36 +55,78 @@ static void setting(bench_setting_t *out, bench_solver_t solver, long digits, lo
     }
 }
 
-/* The settings run on a polynomial: digits levels and fixed precisions by family. */
-static long settings_for(bench_setting_t *out, const bench_poly_t *p, int have_mps, int have_arb)
+/* The settings run on a polynomial: digits levels and fixed precisions by family.
+ *  - paper: 16, 32, 64 digits, every method, fixed 64..1024 bits, fiv perturb on E1;
+ *  - synthetic: 16 and 32 digits up to degree 513 (fixed runs up to 257: at 513 they cost seconds each);
+ *    above 513 16 digits, without the expanded iterations and Arb (BENCH_EXPANDED_MAX_DEGREE);
+ *    in a quick run only what issue 14's goals read: fiv modal and MPSolve secsolve at 16 digits;
+ *  - peer (MPSolve's suite): 16 and 100 digits (issue 15: MPSolve's own two check levels), Arb at 16;
+ *  - classic, hostile: 16 digits. */
+static long settings_for(bench_setting_t *out, const bench_poly_t *p, int have_mps, int have_arb, int quick)
 {
-    static const long paper_digits[] = {16, 32, 64}, one_digit[] = {16};
+    static const long paper_digits[] = {16, 32, 64}, one_digit[] = {16}, peer_digits[] = {16, 100};
     static const long paper_bits[] = {64, 128, 256, 512, 1024}, synth_bits[] = {64, 128, 256};
     const long *dl = one_digit, *bl = NULL;
     long nd = 1, nb = 0;
+    int synth = !strcmp(p->family, "synthetic"), big = p->degree > BENCH_EXPANDED_MAX_DEGREE;
     if (!strcmp(p->family, "paper")) dl = paper_digits, nd = 3, bl = paper_bits, nb = 5;
-    else if (!strcmp(p->family, "synthetic")) /* fixed runs up to degree 257: at 513 they cost seconds each */
-        dl = paper_digits, nd = 2, bl = synth_bits, nb = p->degree <= 257 ? 3 : 0;
+    else if (!strcmp(p->family, "peer")) dl = peer_digits, nd = 2;
+    else if (synth && !big && !quick) dl = paper_digits, nd = 2, bl = synth_bits, nb = p->degree <= 257 ? 3 : 0;
+    int quick_synth = synth && quick, expanded = !big && !quick_synth;
     long k = 0;
     for (long i = 0; i < nd; i++) {
-        setting(&out[k++], SOLVER_FIV_ABERTH, dl[i], 0);
+        if (expanded) setting(&out[k++], SOLVER_FIV_ABERTH, dl[i], 0);
         if (p->model) {
-            setting(&out[k++], SOLVER_FIV_MODEL, dl[i], 0);
+            if (expanded) setting(&out[k++], SOLVER_FIV_MODEL, dl[i], 0);
             setting(&out[k++], SOLVER_FIV_MODAL, dl[i], 0);
         }
-        if (have_mps) {
+        if (have_mps && !(quick_synth && big)) { /* quick: MPSolve takes minutes above 513 */
             setting(&out[k++], SOLVER_MPS_SECULAR, dl[i], 0);
-            setting(&out[k++], SOLVER_MPS_STANDARD, dl[i], 0);
+            /* issue 14 puts MPSolve secsolve's time beside fiv's at degree 2001: run it, with its time limit */
+            out[k - 1].goal = synth && big;
+            if (!quick_synth) setting(&out[k++], SOLVER_MPS_STANDARD, dl[i], 0);
         }
-        if (have_arb) setting(&out[k++], SOLVER_ARB, dl[i], 0);
+        if (have_arb && expanded && dl[i] <= 64) setting(&out[k++], SOLVER_ARB, dl[i], 0);
     }
+    if (quick_synth) return k;
     setting(&out[k++], SOLVER_FIV_DOUBLE, 0, 0);
     for (long i = 0; i < nb; i++) setting(&out[k++], SOLVER_FIV_FIXED, 0, bl[i]);
     if (!p->is_complex) setting(&out[k++], SOLVER_GSL, 0, 0);
-    /* the perturbation experiment on the paper's E1 (issue: 100 trials in under 2 s) */
+    /* the perturbation experiment on the paper's E1 (issue 14: 100 trials and 21 samples in 0.1 s) */
     if (p->model && !strcmp(p->family, "paper") && !strncmp(p->name, "E1_", 3))
         setting(&out[k++], SOLVER_FIV_PERTURB, 0, 0);
     return k;
+}
+
+/* A setting not worth running, and why (in why, size 256): the same solver (at these digits or fewer)
+ * timed out on this polynomial, or, in the synthetic family (ascending degrees), on a smaller one, or
+ * its time there, grown as degree^3 to this degree, passes the time limit (not for a setting a goal
+ * reads: that one runs until its time limit). */
+static int skip_reason(char *why, const bench_results_t *res, const bench_set_t *set, long pi,
+                       const bench_setting_t *s, double timeout)
+{
+    const bench_poly_t *p = &set->p[pi];
+    int synth = !strcmp(p->family, "synthetic");
+    for (long i = 0; i < res->n; i++) {
+        const bench_row_t *r = &res->r[i];
+        if (r->s.solver != s->solver) continue;
+        const bench_poly_t *q = &set->p[r->poly];
+        int same = r->poly == pi && r->s.digits <= s->digits;
+        int smaller = synth && !strcmp(q->family, "synthetic") && q->degree < p->degree;
+        if (r->status == RUN_TIMEOUT && (same || smaller)) {
+            snprintf(why, 256, "not run: %s timed out on %s (degree %ld)", r->s.label, q->name, q->degree);
+            return 1;
+        }
+        if (s->goal || !smaller || r->status != RUN_OK || r->s.digits != s->digits || r->s.bits != s->bits) continue;
+        double t = r->t_med > 0 ? r->t_med : r->reps ? r->wall[0] : 0; /* medians come after the rounds */
+        double grown = t * pow((double)p->degree / (double)q->degree, 3);
+        if (grown > timeout) {
+            snprintf(why, 256, "not run: %.3g s on %s (degree %ld) grown as degree^3 gives %.0f s, over the %.0f s limit",
+                     t, q->name, q->degree, grown, timeout);
+            return 1;
+        }
+    }
+    return 0;
 }
 
 static bench_solve_fn solver_fn(bench_solver_t s)
@@ -122,20 +166,21 @@ static double wall(void)
 
 static void usage(void)
 {
-    fprintf(stderr, "usage: fivbench [--quick] [--out DIR] [--shared DIR] [--only NAME,...] [--budget S] [--timeout S] [--progress]\n"
+    fprintf(stderr, "usage: fivbench [--quick] [--out DIR] [--shared DIR] [--only NAME,...] [--pol FILE,...] [--budget S] [--timeout S] [--progress]\n"
                     "       fivbench --gen-modal N\n");
 }
 
 int main(int argc, char **argv)
 {
     int quick = 0;
-    const char *out_dir = ".", *shared = NULL, *only = NULL;
+    const char *out_dir = ".", *shared = NULL, *only = NULL, *pol_files = NULL;
     double budget = -1, timeout = -1;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--quick")) quick = 1;
         else if (!strcmp(argv[i], "--out") && i + 1 < argc) out_dir = argv[++i];
         else if (!strcmp(argv[i], "--shared") && i + 1 < argc) shared = argv[++i];
         else if (!strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
+        else if (!strcmp(argv[i], "--pol") && i + 1 < argc) pol_files = argv[++i];
         else if (!strcmp(argv[i], "--progress")) progress = 1;
         else if (!strcmp(argv[i], "--budget") && i + 1 < argc) budget = atof(argv[++i]);
         else if (!strcmp(argv[i], "--timeout") && i + 1 < argc) timeout = atof(argv[++i]);
@@ -164,7 +209,7 @@ int main(int argc, char **argv)
     if (!have_arb) fprintf(stderr, "fivbench: %s\n", why);
 
     bench_set_t set;
-    if (bench_set_build(&set, quick, shared, only)) {
+    if (bench_set_build(&set, quick, shared, only, pol_files)) {
         fprintf(stderr, "fivbench: no polynomial to run\n");
         return 2;
     }
@@ -172,15 +217,20 @@ int main(int argc, char **argv)
     memset(&res, 0, sizeof res);
     res.quick = quick;
     res.budget = budget;
+    res.timeout = timeout;
     stamp(res.started, sizeof res.started);
     loadavg(res.load_start);
     double t_start = wall();
-    bench_run_opts_t ro = {budget, timeout, 5, 25, 8192};
-    bench_run_opts_t ref_opts = {0, timeout * 5, 1, 1, 8192};
+    /* runs longer than the budget: repeated within long_budget s; the large synthetic models get five
+     * times the time limit (MPSolve's time at degree 2001 is a goal's figure) */
+    double long_budget = quick ? 6 : 20;
+    res.long_budget = long_budget;
+    bench_run_opts_t ro = {budget, timeout, 5, 25, 8192, long_budget};
+    bench_run_opts_t ref_opts = {0, timeout * 5, 1, 1, 8192, 0};
     bench_setting_t st[64];
     for (long pi = 0; pi < set.n && pi < 1024; pi++) {
         const bench_poly_t *p = &set.p[pi];
-        long ns = settings_for(st, p, have_mps, have_arb);
+        long ns = settings_for(st, p, have_mps, have_arb, quick);
         /* the reference: fiv at 16 digits beyond the most any setting asks or any fixed run can give */
         long ref_d = 40;
         for (long k = 0; k < ns; k++) {
@@ -189,8 +239,17 @@ int main(int argc, char **argv)
             if (d > ref_d) ref_d = d;
         }
         res.ref_digits[pi] = (double)ref_d;
+        /* the expanded evaluator (independent of the modal form) where fiv aberth runs, else the modal form */
+        bench_solver_t ref_solver = SOLVER_FIV_ABERTH;
+        if (p->model) {
+            ref_solver = SOLVER_FIV_MODAL;
+            for (long k = 0; k < ns; k++)
+                if (st[k].solver == SOLVER_FIV_ABERTH) ref_solver = SOLVER_FIV_ABERTH;
+        }
+        res.ref_solver[pi] = ref_solver;
         bench_setting_t rs;
-        setting(&rs, SOLVER_FIV_ABERTH, ref_d, 0);
+        setting(&rs, ref_solver, ref_d, 0);
+        rs.want_cond = 1;
         if (progress) fprintf(stderr, "[%ld/%ld] %s (degree %ld): reference at %ld digits...\n", pi + 1, set.n,
                               p->name, p->degree, ref_d);
         bench_run_t ref;
@@ -202,7 +261,8 @@ int main(int argc, char **argv)
             if (!unc) break;
             bench_setting_t rs2;
             long d2 = (long)(2.5 * (double)rs.digits);
-            setting(&rs2, SOLVER_FIV_ABERTH, d2, 0);
+            setting(&rs2, ref_solver, d2, 0);
+            rs2.want_cond = 1;
             if (progress) fprintf(stderr, "    %ld reference roots not certified: again at %ld digits...\n", unc, d2);
             bench_run_t ref2;
             bench_run(&ref2, bench_solve_fiv, p, &rs2, &ref_opts);
@@ -230,12 +290,16 @@ int main(int argc, char **argv)
                      "%s: %ld of %ld reference roots not certified to %ld digits (clusters or multiple roots); "
                      "errors there are measured against the reference's disc", p->name, unc, ref.roots.n, ref_d);
         /* rounds: every setting once per round, so that load drifting on a shared machine hits all alike;
-         * the roots (accuracy) come from the first round, the times from all of them */
-        int rounds = !strcmp(p->family, "paper") ? 3 : 1;
+         * the roots (accuracy) come from the first round, the times from all of them. On the models (the
+         * paper's and the synthetic ones, where the goals are); a setting whose single run takes longer
+         * than a round's share of long_budget runs in the first round only. */
+        int rounds = !strcmp(p->family, "paper") || !strcmp(p->family, "synthetic") ? BENCH_ROUNDS : 1;
         bench_run_opts_t rro = ro;
         rro.budget = ro.budget / rounds;
+        rro.long_budget = ro.long_budget / rounds;
         /* the model polynomials get the full time limit; the rest, where peers are known to hang, 30 s */
         if (strcmp(p->family, "paper") && strcmp(p->family, "synthetic") && rro.timeout > 30) rro.timeout = 30;
+        if (p->degree > BENCH_EXPANDED_MAX_DEGREE) rro.timeout = 5 * ro.timeout;
         rro.min_reps = rounds > 1 ? 3 : ro.min_reps;
         long row0 = res.n;
         for (int round = 0; round < rounds; round++) {
@@ -250,9 +314,17 @@ int main(int argc, char **argv)
                     memset(row, 0, sizeof *row);
                     row->poly = pi;
                     row->s = st[k];
+                    if (skip_reason(row->msg, &res, &set, pi, &st[k], rro.timeout)) {
+                        row->status = RUN_SKIPPED;
+                        row->acc.lmax = row->acc.lmed = INFINITY;
+                        row->acc.n_wrong = p->degree;
+                        if (progress) fprintf(stderr, "    %-18s %s\n", st[k].label, row->msg);
+                        continue;
+                    }
                 } else {
                     row = &res.r[row0 + k];
                     if (row->status != RUN_OK || row->msg[0]) continue; /* failed or cut short: once is enough */
+                    if (!(row->first_med < rro.long_budget)) continue;  /* long runs: the first round is enough */
                 }
                 bench_run_t run;
                 if (progress) fprintf(stderr, "    %-18s ", st[k].label);
@@ -269,7 +341,9 @@ int main(int argc, char **argv)
                         row->acc.n_wrong = p->degree;
                     }
                 }
+                if (round == 0) row->first_med = run.reps ? bench_quantile(run.wall, run.reps, 0.5) : NAN;
                 if (run.reps > 0) {
+                    row->rounds++;
                     row->wall = realloc(row->wall, sizeof(double) * (size_t)(row->reps + run.reps));
                     row->cpu = realloc(row->cpu, sizeof(double) * (size_t)(row->reps + run.reps));
                     memcpy(row->wall + row->reps, run.wall, sizeof(double) * (size_t)run.reps);
@@ -298,7 +372,6 @@ int main(int argc, char **argv)
             row->t_min = row->wall[0];
             row->t_max = row->wall[row->reps - 1];
             row->cpu_med = bench_quantile(row->cpu, row->reps, 0.5);
-            row->rounds = rounds;
         }
         bench_run_clear(&ref);
     }

@@ -1,7 +1,7 @@
 /* fivbench-mpsolve: the MPSolve side of fivbench, a program of its own because libmps exports its own
  * mpc_init2, mpc_clear, ... which collide with GNU MPC's in one process. fivbench's runner forks,
  * sets the limits and execs it:
- *   fivbench-mpsolve FD SOLVER DIGITS BUDGET TIMEOUT MIN_REPS MAX_REPS < polynomial (polytext.c)
+ *   fivbench-mpsolve FD SOLVER DIGITS BUDGET TIMEOUT MIN_REPS MAX_REPS LONG_BUDGET < polynomial (polytext.c)
  * and reads the run's results from FD (runner_child.c's protocol). --version prints MPSolve's version. */
 #include <stdlib.h>
 #include <string.h>
@@ -17,8 +17,8 @@ int main(int argc, char **argv)
         puts(bench_mpsolve_version());
         return 0;
     }
-    if (argc != 8) {
-        fprintf(stderr, "usage: fivbench-mpsolve FD SOLVER DIGITS BUDGET TIMEOUT MIN_REPS MAX_REPS < POLY\n");
+    if (argc != 9) {
+        fprintf(stderr, "usage: fivbench-mpsolve FD SOLVER DIGITS BUDGET TIMEOUT MIN_REPS MAX_REPS LONG_BUDGET < POLY\n");
         return 2;
     }
     int fd = atoi(argv[1]);
@@ -27,7 +27,7 @@ int main(int argc, char **argv)
     s.solver = (bench_solver_t)atoi(argv[2]);
     s.digits = atol(argv[3]);
     s.family = "mpsolve";
-    bench_run_opts_t o = {atof(argv[4]), atof(argv[5]), atoi(argv[6]), atoi(argv[7]), 0};
+    bench_run_opts_t o = {atof(argv[4]), atof(argv[5]), atoi(argv[6]), atoi(argv[7]), 0, atof(argv[8])};
     bench_poly_t p;
     if (bench_poly_read(&p, stdin)) {
         FILE *w = fdopen(fd, "w");

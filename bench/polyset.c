@@ -130,7 +130,9 @@ static void paper(bench_set_t *set, const char *only)
 
 static void synthetic(bench_set_t *set, const char *only)
 {
-    static const long sizes[] = {16, 32, 64, 128};
+    /* degrees 65 .. 2001: issue 14's slope runs over these; 128 modes (513) and 500 modes (2001) carry
+     * goals of their own */
+    static const long sizes[] = {16, 32, 64, 128, 256, 500};
     for (size_t i = 0; i < sizeof sizes / sizeof *sizes; i++) {
         char name[48], desc[200];
         snprintf(name, sizeof name, "synth%ld_E1", sizes[i]);
@@ -250,6 +252,48 @@ static void hostile(bench_set_t *set, const char *only)
 
 static int cmp_str(const void *a, const void *b) { return strcmp(*(char *const *)a, *(char *const *)b); }
 
+/* A polynomial file (fiv's coef format or MPSolve's .pol, its decimals exact) into the set; one that
+ * cannot be read is listed with why. */
+static void pol_file(bench_set_t *set, const char *path, const char *name, const char *family, const char *what)
+{
+    fiv_qpoly_t q;
+    fiv_err_t err;
+    if (fiv_poly_read(&q, path, &err)) {
+        if (set->n_skipped < 64)
+            snprintf(set->skipped[set->n_skipped++], sizeof set->skipped[0], "%.40s: %.150s", name, err.msg);
+        return;
+    }
+    if (q.var_log2 != 0) { /* not in these files, but be exact: s = 2^M t */
+        fiv_qpoly_clear(&q);
+        return;
+    }
+    bench_poly_t *p = add(set, name, family);
+    take_qpoly(p, &q);
+    snprintf(p->desc, sizeof p->desc, "%s: %s (degree %ld, %s)", what, name, p->degree, p->is_complex ? "complex" : "real");
+}
+
+/* The name of a file without its folder and its extension. */
+static void base_name(char *out, size_t n, const char *path)
+{
+    const char *b = strrchr(path, '/');
+    b = b ? b + 1 : path;
+    const char *dot = strrchr(b, '.');
+    snprintf(out, n, "%.*s", (int)(dot && dot > b ? dot - b : (long)strlen(b)), b);
+}
+
+/* Files given with --pol (comma-separated): MPSolve's failures written by fiv poly (run.sh: D_inf_cw.pol). */
+static void hostile_files(bench_set_t *set, const char *files, const char *only)
+{
+    for (const char *s = files; s && *s;) {
+        const char *e = strchr(s, ',');
+        char path[1024], name[64];
+        snprintf(path, sizeof path, "%.*s", (int)(e ? e - s : (long)strlen(s)), s);
+        base_name(name, sizeof name, path);
+        if (keep(only, name)) pol_file(set, path, name, "hostile", "written by `fiv poly --format mpsolve`");
+        s = e ? e + 1 : s + strlen(s);
+    }
+}
+
 static void peer(bench_set_t *set, const char *shared_dir, const char *only)
 {
     snprintf(set->peer_dir, sizeof set->peer_dir, "%s/peer-tests/mpsolve", shared_dir ? shared_dir : "../shared");
@@ -273,37 +317,23 @@ static void peer(bench_set_t *set, const char *shared_dir, const char *only)
         snprintf(name, sizeof name, "%.*s", (int)(strlen(names[i]) - 4), names[i]);
         snprintf(path, sizeof path, "%s/%s", set->peer_dir, names[i]);
         free(names[i]);
-        if (!keep(only, name)) continue;
-        fiv_qpoly_t q;
-        fiv_err_t err;
-        if (fiv_poly_read(&q, path, &err)) {
-            if (set->n_skipped < 64)
-                snprintf(set->skipped[set->n_skipped++], sizeof set->skipped[0], "%.40s: %.150s", name, err.msg);
-            continue;
-        }
-        if (q.var_log2 != 0) { /* not in MPSolve's files, but be exact: s = 2^M t */
-            fiv_qpoly_clear(&q);
-            continue;
-        }
-        bench_poly_t *p = add(set, name, "peer");
-        take_qpoly(p, &q);
-        snprintf(p->desc, sizeof p->desc, "MPSolve test suite: %s (degree %ld, %s)", name,
-                 p->degree, p->is_complex ? "complex" : "real");
+        if (keep(only, name)) pol_file(set, path, name, "peer", "MPSolve test suite");
     }
 }
 
-int bench_set_build(bench_set_t *set, int quick, const char *shared_dir, const char *only)
+int bench_set_build(bench_set_t *set, int quick, const char *shared_dir, const char *only, const char *pol_files)
 {
     memset(set, 0, sizeof *set);
     current_family = "paper";
     paper(set, only);
+    current_family = "synthetic";
+    synthetic(set, only);
     if (!quick) {
-        current_family = "synthetic";
-        synthetic(set, only);
         current_family = "classic";
         classic(set, only);
         current_family = "hostile";
         hostile(set, only);
+        hostile_files(set, pol_files, only);
         current_family = "peer";
         peer(set, shared_dir, only);
     }

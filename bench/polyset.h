@@ -14,9 +14,10 @@ typedef struct {
     int have_peer;
 } bench_set_t;
 
-/* quick: the paper's polynomials only. shared_dir: the ../shared folder (peer suite under
- * peer-tests/mpsolve), may be NULL. only: a comma-separated list of names to keep (NULL: all). */
-int bench_set_build(bench_set_t *set, int quick, const char *shared_dir, const char *only);
+/* quick: the paper's polynomials and the synthetic models only. shared_dir: the ../shared folder (peer suite under
+ * peer-tests/mpsolve), may be NULL. only: a comma-separated list of names to keep (NULL: all).
+ * pol_files: comma-separated polynomial files added to the hostile family (NULL: none). */
+int bench_set_build(bench_set_t *set, int quick, const char *shared_dir, const char *only, const char *pol_files);
 void bench_set_clear(bench_set_t *set);
 
 /* Contact parameters of the model-derived polynomials (the paper's E1, Table 1 of the issue). */

@@ -14,6 +14,7 @@ typedef struct {
     char info[128];             /* the solver's account of its work (precision reached, ...) */
     long reps;                  /* timed runs, all rounds */
     int rounds;                 /* rounds the setting ran in (interleaved with the others) */
+    double first_med;           /* median wall time of the first round's runs */
     double *wall, *cpu;         /* the timed runs, sorted */
     double t_med, t_min, t_max, t_q1, t_q3, cpu_med;
     bench_acc_t acc;
@@ -28,9 +29,12 @@ typedef struct {
     double load_start[3], load_end[3];
     double wall_total;
     double budget;              /* seconds of timed runs per setting */
+    double long_budget;         /* seconds within which a run longer than budget is repeated */
+    double timeout;             /* time limit of a setting on the model polynomials */
     char ref_note[64][400];     /* reference runs that did not certify every root */
     int n_ref_note;
     double ref_digits[1024];    /* per polynomial: digits of the reference */
+    bench_solver_t ref_solver[1024]; /* per polynomial: the fiv method of the reference */
 } bench_results_t;
 
 /* Writes out_dir/results.csv, out_dir/charts/ (data, gnuplot scripts, PNG and SVG when gnuplot is

@@ -37,4 +37,7 @@ fi
 cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DFIV_WERROR=OFF -DFIV_SANITIZE=OFF -DFIV_BENCH=ON >/dev/null
 cmake --build build-bench -j"$(nproc)" --target fivbench >/dev/null
 shared="$root/../shared"
-build-bench/bench/fivbench --out "$here" --shared "$shared" "$@"
+# MPSolve's failure issue 15 names: p_D of Table 1 as fiv poly writes it (the mpsolve program dies of SIGFPE on it)
+cmake --build build-bench -j"$(nproc)" --target fiv >/dev/null
+build-bench/fiv poly --function D --kn inf --mu 0.5 --format mpsolve >build-bench/D_inf_cw.pol
+build-bench/bench/fivbench --out "$here" --shared "$shared" --pol build-bench/D_inf_cw.pol "$@"

@@ -35,7 +35,7 @@ static void child(int fd, int poly_fd, bench_solve_fn fn, const bench_poly_t *p,
     }
     if (poly_fd < 0) bench_child_loop(fd, fn, p, s, o);
     dup2(poly_fd, 0);
-    char a_fd[16], a_solver[16], a_digits[32], a_budget[32], a_timeout[32], a_min[16], a_max[16];
+    char a_fd[16], a_solver[16], a_digits[32], a_budget[32], a_timeout[32], a_min[16], a_max[16], a_long[32];
     snprintf(a_fd, sizeof a_fd, "%d", fd);
     snprintf(a_solver, sizeof a_solver, "%d", (int)s->solver);
     snprintf(a_digits, sizeof a_digits, "%ld", s->digits);
@@ -43,8 +43,9 @@ static void child(int fd, int poly_fd, bench_solve_fn fn, const bench_poly_t *p,
     snprintf(a_timeout, sizeof a_timeout, "%.17g", o->timeout);
     snprintf(a_min, sizeof a_min, "%d", o->min_reps);
     snprintf(a_max, sizeof a_max, "%d", o->max_reps);
+    snprintf(a_long, sizeof a_long, "%.17g", o->long_budget);
     const char *helper = bench_mpsolve_helper();
-    char *args[] = {(char *)helper, a_fd, a_solver, a_digits, a_budget, a_timeout, a_min, a_max, NULL};
+    char *args[] = {(char *)helper, a_fd, a_solver, a_digits, a_budget, a_timeout, a_min, a_max, a_long, NULL};
     execv(helper, args);
     FILE *w = fdopen(fd, "w");
     fprintf(w, "E cannot run %s: %s\n", helper, strerror(errno));

@@ -22,6 +22,8 @@ typedef struct {
     double timeout;       /* seconds before the child is killed */
     int min_reps, max_reps;
     long mem_limit_mb;    /* address-space limit of the child */
+    double long_budget;   /* a run longer than budget is repeated only while the runs stay within this
+                           * many seconds (at least one run): MPSolve at degree 2001 runs once */
 } bench_run_opts_t;
 
 void bench_run(bench_run_t *r, bench_solve_fn fn, const bench_poly_t *p, const bench_setting_t *s,

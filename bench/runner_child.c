@@ -37,8 +37,10 @@ void bench_child_loop(int fd, bench_solve_fn fn, const bench_poly_t *p, const be
     /* a cheap first run is a warm-up (page faults, caches); a costly one is kept */
     int warm = tw < 0.05;
     long reps;
-    if (tw >= o->budget) reps = (long)fmin(o->min_reps, floor(0.7 * o->timeout / tw));
-    else reps = (long)fmax(o->min_reps, fmin(o->max_reps, floor(o->budget / tw)));
+    if (tw >= o->budget) {
+        reps = (long)fmin(o->min_reps, floor(0.7 * o->timeout / tw));
+        if (o->long_budget > 0) reps = (long)fmin((double)reps, floor(o->long_budget / tw));
+    } else reps = (long)fmax(o->min_reps, fmin(o->max_reps, floor(o->budget / tw)));
     if (reps < 1) reps = 1;
     if (!warm) {
         fprintf(w, "T %.9e %.9e\n", tw, tc);

@@ -43,9 +43,10 @@ int bench_solve_fiv(bench_roots_t *out, const bench_poly_t *p, const bench_setti
     long claim_digits = s->digits > 0 ? s->digits : 16;
     o.digits = claim_digits;
     if (s->solver == SOLVER_FIV_DOUBLE) o.double_only = 1;
-    /* condition numbers for the accuracy notes come from the reference, an expanded-coefficient run,
-     * where they cost a Horner on magnitudes per root; the modal form would need an expansion */
-    o.want_cond = s->solver == SOLVER_FIV_ABERTH;
+    /* condition numbers (for the accuracy notes) only in the reference, and only on the expansion,
+     * where they cost a Horner on magnitudes per root; the modal form would need an expansion of p.
+     * The timed settings do not ask for them. */
+    o.want_cond = s->want_cond && s->solver == SOLVER_FIV_ABERTH;
     if (s->solver == SOLVER_FIV_FIXED) { /* one stage at the cap: digits beyond reach, cap = bits */
         o.digits = 100000;
         o.max_prec = s->bits;
@@ -55,8 +56,8 @@ int bench_solve_fiv(bench_roots_t *out, const bench_poly_t *p, const bench_setti
     rc = fiv_roots_find(&res, &ev, &o, &err);
     if (rc) goto done;
     bench_roots_init(out, res.n, 64);
-    snprintf(out->info, sizeof out->info, "up to %ld bits; %ld Aberth steps; %d/%ld roots converged in the double stage",
-             (long)res.prec_max, res.iterations, res.double_converged, ev.degree);
+    snprintf(out->info, sizeof out->info, "up to %ld bits; %ld Aberth steps; %d/%ld roots converged in the double stage; %ld fp-certified",
+             (long)res.prec_max, res.iterations, res.double_converged, ev.degree, res.fp_certified);
     for (long i = 0; i < res.n; i++) {
         const fiv_root_t *r = &res.r[i];
         /* fiv double's approximations themselves: a cluster's row holds its disc's centre, which is
