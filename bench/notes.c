@@ -3,25 +3,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "results.h"
-
-static const bench_row_t *row(const bench_results_t *res, const bench_set_t *set, const char *poly, const char *label)
-{
-    for (long i = 0; i < res->n; i++)
-        if (!strcmp(set->p[res->r[i].poly].name, poly) && !strcmp(res->r[i].s.label, label)) return &res->r[i];
-    return NULL;
-}
-
-static const char *pow10s(char *b, double l)
-{
-    if (!isfinite(l)) snprintf(b, 32, l < 0 ? "0" : "∞");
-    else {
-        double e = floor(l), m = pow(10.0, l - e);
-        if (m >= 9.95) m = 1, e += 1;
-        snprintf(b, 32, "%.1fe%+03.0f", m, e);
-    }
-    return b;
-}
+#include "report.h"
 
 /* Orders of magnitude spanned by the coefficients after the best scaling s = 2^M t. */
 static double spread10(const bench_poly_t *p)
@@ -53,7 +35,7 @@ static long family_count(const bench_set_t *set, const char *family)
 void bench_report_notes(FILE *md, const bench_results_t *res, const bench_set_t *set)
 {
     char a[32];
-    const bench_row_t *g = row(res, set, "E1_cw", "gsl companion"), *d = row(res, set, "E1_cw", "fiv double");
+    const bench_row_t *g = bench_row_named(res, set, "E1_cw", "gsl companion"), *d = bench_row_named(res, set, "E1_cw", "fiv double");
     long e1 = -1;
     for (long i = 0; i < set->n; i++)
         if (!strcmp(set->p[i].name, "E1_cw")) e1 = i;
@@ -65,7 +47,7 @@ void bench_report_notes(FILE *md, const bench_results_t *res, const bench_set_t 
                     "coefficient by coefficient, and even after the best scaling s = 2^M t the coefficients of p_E1 span %.0f "
                     "orders of magnitude: the perturbation it commits is relative to the largest, which wipes out the "
                     "smallest. GSL gives no error estimate, so nothing in its output says which roots to distrust.",
-                g->acc.n_wrong, set->p[e1].degree, pow10s(a, g->acc.lmax), g->acc.max_err_ku, spread10(&set->p[e1]));
+                g->acc.n_wrong, set->p[e1].degree, bench_fmt_pow10(a, g->acc.lmax), g->acc.max_err_ku, spread10(&set->p[e1]));
         long bad = 0, tot = 0;
         for (long i = 0; i < res->n; i++) {
             const bench_row_t *r = &res->r[i];
@@ -86,21 +68,21 @@ void bench_report_notes(FILE *md, const bench_results_t *res, const bench_set_t 
             snprintf(tg, sizeof tg, "%.2f", g->t_med * 1e3);
             if (d->t_med > g->t_med)
                 snprintf(speed, sizeof speed, " It is slower than GSL here (%s ms against %s ms): its time includes the "
-                                              "128-bit discs that back what it claims%s.",
+                                              "certified discs that back what it claims%s.",
                          td, tg, conv >= 0 && conv < nn ? ", and its double stage ran its whole budget of sweeps for the "
                                                           "roots that never reached its noise test" : "");
             else
-                snprintf(speed, sizeof speed, " It is faster than GSL here (%s ms against %s ms), its 128-bit discs included.",
+                snprintf(speed, sizeof speed, " It is faster than GSL here (%s ms against %s ms), its certified discs included.",
                          td, tg);
         }
         fprintf(md, "**fiv's double Aberth.** It iterates on the coefficients rounded to double. On E1_cw its worst root is "
                     "within %.3g times kappa * 2^-53 of the truth — as accurate as double coefficients allow — and still %ld of "
                     "65 roots are wrong by more than 1e-10 (worst %s), which for an error within that factor takes a condition "
                     "number above %.1e: this is the paper's finding (rounding the coefficients moves the high-frequency "
-                    "roots), not a fault of the iteration. Its discs, computed at 128 bits inside the timed call, say so: it "
+                    "roots), not a fault of the iteration. Its discs, certified inside the timed call, say so: it "
                     "claimed %ld roots to 16 digits, and no reference root fell outside its discs (%ld).%s (Its own account: "
                     "%s.)",
-                d->acc.max_err_ku, d->acc.n_wrong, pow10s(a, d->acc.lmax),
+                d->acc.max_err_ku, d->acc.n_wrong, bench_fmt_pow10(a, d->acc.lmax),
                 1e-10 / (fmax(d->acc.max_err_ku, 1.0) * 0x1p-53), d->acc.claimed, d->acc.outside, speed, d->info);
         int first = 1;
         for (long i = 0; i < res->n; i++) {
@@ -110,7 +92,7 @@ void bench_report_notes(FILE *md, const bench_results_t *res, const bench_set_t 
             if (first) fprintf(md, " It **fails outright** — median relative error near 1, errors far beyond kappa * 2^-53 even "
                                    "for the well-conditioned roots — on");
             fprintf(md, "%s %s (n = %ld: median error %s, up to %.2g kappa u; condition numbers up to %.1e; %s)",
-                    first ? "" : ";", set->p[r->poly].name, set->p[r->poly].degree, pow10s(a, r->acc.lmed),
+                    first ? "" : ";", set->p[r->poly].name, set->p[r->poly].degree, bench_fmt_pow10(a, r->acc.lmed),
                     r->acc.max_err_ku, r->acc.max_cond, r->info);
             first = 0;
         }
@@ -120,7 +102,7 @@ void bench_report_notes(FILE *md, const bench_results_t *res, const bench_set_t 
                                 "root); the adaptive methods, which go on in MPC from the same start, are unaffected.");
         fprintf(md, "\n\n");
     }
-    const bench_row_t *f64 = row(res, set, "E1_cw", "fiv fixed 64b");
+    const bench_row_t *f64 = bench_row_named(res, set, "E1_cw", "fiv fixed 64b");
     if (f64 && f64->status == RUN_OK && f64->acc.n_wrong) {
         long bad128 = 0, n128 = 0;
         for (long i = 0; i < res->n; i++) {
@@ -182,7 +164,7 @@ void bench_report_notes(FILE *md, const bench_results_t *res, const bench_set_t 
             if (r->status == RUN_OK)
                 snprintf(st, sizeof st, "finished, %ld of %ld roots wrong by more than 1e-10 (worst %s), %ld claimed, "
                                         "%ld outside its own discs",
-                         r->acc.n_wrong, set->p[r->poly].degree, pow10s(a, r->acc.lmax), r->acc.claimed, r->acc.outside);
+                         r->acc.n_wrong, set->p[r->poly].degree, bench_fmt_pow10(a, r->acc.lmax), r->acc.claimed, r->acc.outside);
             else
                 snprintf(st, sizeof st, "%s", r->msg);
             fprintf(md, " %s on %s: %s.", r->s.label, set->p[r->poly].name, st);
