@@ -254,13 +254,16 @@ int main(int argc, char **argv)
                               p->name, p->degree, ref_d);
         bench_run_t ref;
         bench_run(&ref, bench_solve_fiv, p, &rs, &ref_opts);
-        /* a reference with roots it could not certify (clusters) is retried at more digits, twice */
+        /* a reference with roots it could not certify (clusters) is retried at 2.5 times the digits, twice,
+         * up to 250 digits or 2.5 times its first digits (a multiple root never separates: 725 digits on
+         * MPSolve's clustered polynomials cost minutes and certified nothing more) */
+        long ref_d_max = (long)fmax(250, 2.5 * (double)ref_d);
         for (int retry = 0; retry < 2 && ref.status == RUN_OK; retry++) {
             long unc = 0;
             for (long i = 0; i < ref.roots.n; i++) unc += !ref.roots.claimed[i];
-            if (!unc) break;
-            bench_setting_t rs2;
             long d2 = (long)(2.5 * (double)rs.digits);
+            if (!unc || d2 > ref_d_max) break;
+            bench_setting_t rs2;
             setting(&rs2, ref_solver, d2, 0);
             rs2.want_cond = 1;
             if (progress) fprintf(stderr, "    %ld reference roots not certified: again at %ld digits...\n", unc, d2);

@@ -431,7 +431,7 @@ int bench_report(const bench_results_t *res, const bench_set_t *set, const char 
             "10^-d; GSL claims nothing. *Outside own disc*: reference roots that lie outside the disc the solver gave for them "
             "(a broken certificate: should be 0 wherever a solver gives radii). *Unresolved*: roots whose reference root could "
             "only be placed in a cluster disc wider than 1e-10 (the reference is retried at 2.5 times the digits, twice, "
-            "before that is accepted); they are not counted as wrong.\n\n",
+            "up to 250 digits or 2.5 times its first digits, before that is accepted); they are not counted as wrong.\n\n",
             BENCH_EXPANDED_MAX_DEGREE, res->budget, res->long_budget, BENCH_ROUNDS, res->long_budget / BENCH_ROUNDS, res->timeout,
             5 * res->timeout, BENCH_EXPANDED_MAX_DEGREE,
             "40 digits at least; 116 on MPSolve's suite; 325 on the polynomials with 1024-bit fixed runs",
