@@ -61,20 +61,25 @@ int bench_chart_frontier(const bench_results_t *res, const bench_set_t *set, lon
     snprintf(path, sizeof path, "%s/%s.dat", dir, name);
     FILE *f = fopen(path, "w");
     if (!f) return -1;
-    int npts = 0, count[N_GROUPS] = {0};
+    /* one data block per group that ran (gnuplot numbers the blocks it sees: an empty one would not
+     * count), block[g] its index, -1 for a group with no point; the frontier is the last block */
+    int npts = 0, block[N_GROUPS], nblocks = 0;
     for (int g = 0; g < N_GROUPS; g++) {
-        fprintf(f, "# %s: correct_digits time_ms label\n", groups[g].title);
+        block[g] = -1;
         for (long i = 0; i < res->n; i++) {
             const bench_row_t *r = &res->r[i];
             if (r->poly != pi || r->status != RUN_OK || group_of(&r->s) != g) continue;
+            if (block[g] < 0) {
+                block[g] = nblocks++;
+                fprintf(f, "# %s: correct_digits time_ms label\n", groups[g].title);
+            }
             fprintf(f, "%.3f %.6g \"%s\"\n", row_digits(r), r->t_med * 1e3, r->s.label);
             npts++;
-            count[g]++;
         }
-        if (g < N_GROUPS - 1) fprintf(f, "\n\n");
+        if (block[g] >= 0) fprintf(f, "\n\n");
     }
     /* frontier: no other point is both faster and more accurate */
-    fprintf(f, "\n\n# frontier\n");
+    fprintf(f, "# frontier\n");
     long *idx = malloc(sizeof(long) * (size_t)(res->n + 1));
     if (!idx) {
         fclose(f);
@@ -112,17 +117,17 @@ int bench_chart_frontier(const bench_results_t *res, const bench_set_t *set, lon
                    "set xlabel 'correct significant digits of the worst root: -log10(max relative error against the certified "
                    "reference)'\n"
                    "set ylabel 'median wall time per solve (ms, log scale)'\n"
-                   "set logscale y\nset grid\nset key bottom right box opaque\nset xrange [-5:*]\nset offsets 0, 45, 0, 0\n"
+                   "set logscale y\nset grid\nset key bottom right box opaque\nset xrange [-5:*]\nset offsets 0, 45, graph 0.05, graph 0.05\n"
                    "plot '%s.dat' index %d using 1:2 with fsteps lw 2 lc rgb '#bbbbbb' title 'frontier (no setting faster and "
                    "more accurate)'",
-                p->name, p->degree, name, N_GROUPS);
+                p->name, p->degree, name, nblocks);
         for (int g = 0; g < N_GROUPS; g++)
-            if (count[g]) /* a group that did not run gets no legend entry */
-                fprintf(f, ", \\\n     '' index %d using 1:2 with points pt %d ps %.1f lc rgb '%s' title '%s'", g, groups[g].pt,
+            if (block[g] >= 0) /* a group that did not run gets no legend entry */
+                fprintf(f, ", \\\n     '' index %d using 1:2 with points pt %d ps %.1f lc rgb '%s' title '%s'", block[g], groups[g].pt,
                     groups[g].ps, groups[g].color, groups[g].title);
         for (int g = 0; g < N_GROUPS; g++)
-            if (count[g])
-                fprintf(f, ", \\\n     '' index %d using 1:2:3 with labels offset 0.8,%s left font 'Sans,8' tc rgb '%s' notitle", g,
+            if (block[g] >= 0)
+                fprintf(f, ", \\\n     '' index %d using 1:2:3 with labels offset 0.8,%s left font 'Sans,8' tc rgb '%s' notitle", block[g],
                     g == G_MPS_S || g == G_MPS_U ? "-0.6" : "0.6", groups[g].color);
         fprintf(f, "\n");
     }

@@ -142,7 +142,7 @@ static void issue14(FILE *md, const bench_results_t *res, const bench_set_t *set
     const bench_series_t *m = bench_series_of(S, ns, "fiv modal 16d");
     if (m && m->n >= 2) {
         g.measured = 1;
-        size_t k = (size_t)snprintf(s, sizeof s, "slope **%.2f** over degrees ", m->slope);
+        size_t k = (size_t)snprintf(s, sizeof s, "slope **%.3f** over degrees ", m->slope);
         for (long j = 0; j < m->n && k < sizeof s - 16; j++)
             k += (size_t)snprintf(s + k, sizeof s - k, "%s%.0f", j ? ", " : "", m->x[j]);
         double lo = m->x[0], hi = m->x[m->n - 1];

@@ -371,12 +371,13 @@ int bench_report(const bench_results_t *res, const bench_set_t *set, const char 
     /* machine */
     fprintf(md, "## Machine, versions, method\n\n"
                 "- Machine: %s, %ld cores, shared with other jobs during the run: load average %.2f %.2f %.2f at the start, "
-                "%.2f %.2f %.2f at the end. Times are wall-clock medians; read them with that load in mind (the spreads show it).\n"
+                "%.2f %.2f %.2f at the end. Times are wall-clock medians; read them with that load in mind (the spreads show it). "
+                "OMP_NUM_THREADS: %s (fiv's threads from degree 256).\n"
                 "- fiv %s (%s), built %s; MPSolve %s (run in its own process, `fivbench-mpsolve`, since libmps exports "
                 "functions named like GNU MPC's; MPSolve runs a thread pool of its own, so its CPU time can exceed its wall "
                 "time); %s; GSL %s; MPFR %s, GMP %s, MPC %s.\n",
             cpu, sysconf(_SC_NPROCESSORS_ONLN), res->load_start[0], res->load_start[1], res->load_start[2], res->load_end[0],
-            res->load_end[1], res->load_end[2], FIV_VERSION_STRING, rev, FIV_BUILD_TYPE, bench_mpsolve_version(),
+            res->load_end[1], res->load_end[2], getenv("OMP_NUM_THREADS") ? getenv("OMP_NUM_THREADS") : "unset (OpenMP's default: one per core)", FIV_VERSION_STRING, rev, FIV_BUILD_TYPE, bench_mpsolve_version(),
             bench_arb_available(&why) ? bench_arb_version() : why, GSL_VERSION, mpfr_get_version(), gmp_version,
             mpc_get_version());
     fprintf(md,
