@@ -8,6 +8,7 @@
 #include <mpfr.h>
 
 #define BENCH_LOG2_10 3.32192809488736234787
+#define BENCH_INFO_LEN 192 /* a solver's account of its work, one line */
 
 /* Roots as a solver gave them: approximations and the solver's own absolute error radius
  * (+Inf when it claims none), and whether it claims the root correct to the digits asked. */
@@ -17,7 +18,7 @@ typedef struct {
     mpfr_t *rad;
     char *claimed;
     double *cond;     /* condition number per root, when the solver gives one (fiv); else NaN */
-    char info[128];   /* what the solver reports of its work: precision reached, iterations ... */
+    char info[BENCH_INFO_LEN]; /* what the solver reports of its work: precision reached, iterations ... */
 } bench_roots_t;
 
 void bench_roots_init(bench_roots_t *r, long n, mpfr_prec_t prec);

@@ -78,7 +78,7 @@ static void write_csv(const bench_results_t *res, const bench_set_t *set, const 
         const bench_row_t *r = &res->r[i];
         const bench_poly_t *p = &set->p[r->poly];
         static const char *const st[] = {"ok", "error", "timeout", "crash", "skipped"};
-        char msg[300], info[128];
+        char msg[300], info[BENCH_INFO_LEN];
         snprintf(msg, sizeof msg, "%s", r->msg);
         snprintf(info, sizeof info, "%s", r->info);
         for (char *c = msg; *c; c++)
@@ -395,7 +395,9 @@ int bench_report(const bench_results_t *res, const bench_set_t *set, const char 
             "point (rigorous bounds on each evaluation's rounding and on the data's own error, radii rounded outward: the "
             "floating-point tier), and MPFR/MPC balls at adaptive precision only for the roots that still need them. The info "
             "column says how far each run went: the highest precision (53: double, 106: double-double, more: MPFR) and how many "
-            "roots were certified in floating point (*fp-certified*). `fiv modal Nd`: the modal form, never expanded "
+            "roots were certified in floating point (*fp-certified*); where roots end in clusters, how many (a cluster's count "
+            "is always that of its discs' connected component) and how many of them a cluster restart placed (on a polygon "
+            "around a root of a derivative of p: a multiple root). `fiv modal Nd`: the modal form, never expanded "
             "(`fiv_eval_model_init` with `FIV_EVAL_MODAL`), N digits asked. `fiv aberth Nd`: the exact polynomial's expanded "
             "coefficients (`fiv_eval_poly_init`). `fiv model Nd`: the model's faithful expansion, expanded again at each "
             "precision (`FIV_EVAL_EXPANDED`). `fiv double`: `opts.double_only`, `fiv roots --method double`: the double "

@@ -11,7 +11,7 @@ typedef struct {
     bench_setting_t s;
     bench_run_status_t status;
     char msg[256];
-    char info[128];             /* the solver's account of its work (precision reached, ...) */
+    char info[BENCH_INFO_LEN];  /* the solver's account of its work (precision reached, ...) */
     long reps;                  /* timed runs, all rounds */
     int rounds;                 /* rounds the setting ran in (interleaved with the others) */
     double first_med;           /* median wall time of the first round's runs */

@@ -84,7 +84,7 @@ const char *bench_fmt_err(char *b, const bench_acc_t *a, double l)
 const char *bench_status_text(char *b, const bench_row_t *r)
 {
     switch (r->status) {
-    case RUN_OK: snprintf(b, 300, "%.160s%s%.127s", r->msg, r->msg[0] && r->info[0] ? "; " : "", r->info); break;
+    case RUN_OK: snprintf(b, 300, "%.100s%s%.191s", r->msg, r->msg[0] && r->info[0] ? "; " : "", r->info); break;
     case RUN_ERROR: snprintf(b, 300, "failed: %s", r->msg); break;
     case RUN_TIMEOUT: snprintf(b, 300, "timeout: %s", r->msg); break;
     case RUN_CRASH: snprintf(b, 300, "crashed: %s", r->msg); break;

@@ -141,7 +141,7 @@ void bench_run(bench_run_t *r, bench_solve_fn fn, const bench_poly_t *p, const b
     size_t lcap = 0;
     long tcap = 0;
     int done = 0, err = 0;
-    char info[128] = "";
+    char info[BENCH_INFO_LEN] = "";
     while (f && getline(&line, &lcap, f) > 0) {
         if (line[0] == 'I') {
             line[strcspn(line, "\n")] = 0;

@@ -56,8 +56,13 @@ int bench_solve_fiv(bench_roots_t *out, const bench_poly_t *p, const bench_setti
     rc = fiv_roots_find(&res, &ev, &o, &err);
     if (rc) goto done;
     bench_roots_init(out, res.n, 64);
-    snprintf(out->info, sizeof out->info, "up to %ld bits; %ld Aberth steps; %d/%ld roots converged in the double stage; %ld fp-certified",
-             (long)res.prec_max, res.iterations, res.double_converged, ev.degree, res.fp_certified);
+    long restarted = 0, clustered = 0; /* how the counts were established: issue 15 */
+    for (long i = 0; i < res.n; i++) restarted += res.r[i].gon > 0, clustered += res.r[i].status == FIV_ROOT_CLUSTER;
+    int k = snprintf(out->info, sizeof out->info, "up to %ld bits; %ld Aberth steps; %d/%ld roots converged in the double stage; %ld fp-certified",
+                     (long)res.prec_max, res.iterations, res.double_converged, ev.degree, res.fp_certified);
+    if (clustered && k > 0 && (size_t)k < sizeof out->info)
+        snprintf(out->info + k, sizeof out->info - (size_t)k, "; %ld in clusters (counted by the discs' components), %ld placed by a cluster restart",
+                 clustered, restarted);
     for (long i = 0; i < res.n; i++) {
         const fiv_root_t *r = &res.r[i];
         /* fiv double's approximations themselves: a cluster's row holds its disc's centre, which is
