@@ -82,8 +82,8 @@ static long settings_for(bench_setting_t *out, const bench_poly_t *p, int have_m
         }
         if (have_mps && !(quick_synth && big)) { /* quick: MPSolve takes minutes above 513 */
             setting(&out[k++], SOLVER_MPS_SECULAR, dl[i], 0);
-            /* issue 14 puts MPSolve secsolve's time beside fiv's at degree 2001: run it, with its time limit */
-            out[k - 1].goal = synth && big;
+            /* issue 14 reads MPSolve secsolve's time at degrees 513 and 2001: run it, with its time limit */
+            out[k - 1].goal = synth && p->degree >= 513;
             if (!quick_synth) setting(&out[k++], SOLVER_MPS_STANDARD, dl[i], 0);
         }
         if (have_arb && expanded && dl[i] <= 64) setting(&out[k++], SOLVER_ARB, dl[i], 0);
@@ -107,6 +107,7 @@ static int skip_reason(char *why, const bench_results_t *res, const bench_set_t 
 {
     const bench_poly_t *p = &set->p[pi];
     int synth = !strcmp(p->family, "synthetic");
+    const bench_row_t *prev = NULL; /* this setting on the largest smaller synthetic model it ran on */
     for (long i = 0; i < res->n; i++) {
         const bench_row_t *r = &res->r[i];
         if (r->s.solver != s->solver) continue;
@@ -117,16 +118,18 @@ static int skip_reason(char *why, const bench_results_t *res, const bench_set_t 
             snprintf(why, 256, "not run: %s timed out on %s (degree %ld)", r->s.label, q->name, q->degree);
             return 1;
         }
-        if (s->goal || !smaller || r->status != RUN_OK || r->s.digits != s->digits || r->s.bits != s->bits) continue;
-        double t = r->t_med > 0 ? r->t_med : r->reps ? r->wall[0] : 0; /* medians come after the rounds */
-        double grown = t * pow((double)p->degree / (double)q->degree, 3);
-        if (grown > timeout) {
-            snprintf(why, 256, "not run: %.3g s on %s (degree %ld) grown as degree^3 gives %.0f s, over the %.0f s limit",
-                     t, q->name, q->degree, grown, timeout);
-            return 1;
-        }
+        if (smaller && r->status == RUN_OK && r->s.digits == s->digits && r->s.bits == s->bits &&
+            (!prev || q->degree > set->p[prev->poly].degree))
+            prev = r;
     }
-    return 0;
+    if (!prev || s->goal) return 0;
+    const bench_poly_t *q = &set->p[prev->poly];
+    double t = prev->t_med > 0 ? prev->t_med : prev->first_med; /* medians come after the rounds */
+    double grown = t * pow((double)p->degree / (double)q->degree, 3);
+    if (!(grown > timeout)) return 0;
+    snprintf(why, 256, "not run: %.3g s on %s (degree %ld) grown as degree^3 gives %.3g s, over the %.3g s limit", t,
+             q->name, q->degree, grown, timeout);
+    return 1;
 }
 
 static bench_solve_fn solver_fn(bench_solver_t s)
@@ -317,6 +320,7 @@ int main(int argc, char **argv)
                     memset(row, 0, sizeof *row);
                     row->poly = pi;
                     row->s = st[k];
+                    row->limit = rro.timeout;
                     if (skip_reason(row->msg, &res, &set, pi, &st[k], rro.timeout)) {
                         row->status = RUN_SKIPPED;
                         row->acc.lmax = row->acc.lmed = INFINITY;

@@ -43,9 +43,15 @@ static void ratio_goal(goal_t *g, const bench_set_t *set, long pi, const bench_r
     if (num->status != RUN_OK) {
         snprintf(s, sizeof s, "%s: %s did not finish (%.100s)", set->p[pi].name, num->s.label, bench_status_text(st, num));
         g->ok = 0;
+    } else if (den && den->status == RUN_TIMEOUT) { /* the ratio is below fiv's time over the peer's limit */
+        double bound = num->t_med / den->limit;
+        snprintf(s, sizeof s, "%s: **< %s** (%s %s ms; %s gave no result within its %.0f s limit)", set->p[pi].name,
+                 bench_fmt_ratio(a, bound), num->s.label, bench_fmt_ms(b, num->t_med), den->s.label, den->limit);
+        if (!(bound <= goal)) g->ok = 0;
     } else if (!den || den->status != RUN_OK) {
-        snprintf(s, sizeof s, "%s: %s %s ms, %s did not finish (%.100s)", set->p[pi].name, num->s.label,
-                 bench_fmt_ms(a, num->t_med), den ? den->s.label : "the peer", den ? bench_status_text(st, den) : "not run");
+        snprintf(s, sizeof s, "%s: %s %s ms; %s: %.200s", set->p[pi].name, num->s.label, bench_fmt_ms(a, num->t_med),
+                 den ? den->s.label : "the peer", den ? bench_status_text(st, den) : "not run");
+        g->ok = 0; /* no ratio: not shown to be met */
     } else {
         double x = num->t_med / den->t_med;
         snprintf(s, sizeof s, "%s: **%s** (%s–%s; %s %s ms / %s %s ms)%s", set->p[pi].name, bench_fmt_ratio(a, x),

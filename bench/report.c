@@ -421,7 +421,7 @@ int bench_report(const bench_results_t *res, const bench_set_t *set, const char 
             "setting on the model polynomials, 30 s on the others, %.0f s on the synthetic models above degree %d. A setting "
             "is not run (its row says why) when it timed out on the same polynomial at fewer digits or on a smaller synthetic "
             "model, or when its time on the next smaller synthetic model, grown as degree^3, passes its time limit (MPSolve "
-            "secsolve at degree 2001, whose time a goal reads, always runs). Reported: the median, min–max and interquartile "
+            "secsolve at degrees 513 and 2001, whose times goals read, always runs). Reported: the median, min–max and interquartile "
             "range of the wall-clock time of one complete solve (input conversion, solve, roots out), and the median CPU time.\n"
             "- **Accuracy.** Against a certified reference computed first in the same run, every root in a certified disc, at 16 "
             "digits beyond the most any setting on that polynomial asks (%s): `fiv aberth` on the expanded coefficients with "

@@ -15,6 +15,7 @@ typedef struct {
     long reps;                  /* timed runs, all rounds */
     int rounds;                 /* rounds the setting ran in (interleaved with the others) */
     double first_med;           /* median wall time of the first round's runs */
+    double limit;               /* its time limit, s */
     double *wall, *cpu;         /* the timed runs, sorted */
     double t_med, t_min, t_max, t_q1, t_q3, cpu_med;
     bench_acc_t acc;

@@ -88,7 +88,7 @@ const char *bench_status_text(char *b, const bench_row_t *r)
     case RUN_ERROR: snprintf(b, 300, "failed: %s", r->msg); break;
     case RUN_TIMEOUT: snprintf(b, 300, "timeout: %s", r->msg); break;
     case RUN_CRASH: snprintf(b, 300, "crashed: %s", r->msg); break;
-    default: snprintf(b, 300, "skipped: %s", r->msg);
+    default: snprintf(b, 300, "%s", r->msg); /* "not run: why" */
     }
     for (char *c = b; *c; c++)
         if (*c == '|') *c = '/';
