@@ -1,38 +1,54 @@
-set terminal pngcairo noenhanced size 1100,720 font 'Sans,10'
+set terminal pngcairo noenhanced size 1200,780 font 'Sans,10'
 set output 'frontier_E1_cw.png'
-set title "Speed against accuracy: E1_cw (degree 65), every solver setting, one run"
+set title "Speed against accuracy: E1_cw (degree 65), every solver setting, one run (further right: more correct digits; lower: faster)"
 set xlabel 'correct significant digits of the worst root: -log10(max relative error against the certified reference)'
-set ylabel 'median time per solve (ms, log scale)'
+set ylabel 'median wall time per solve (ms, log scale)'
 set logscale y
 set grid
 set key bottom right box opaque
 set xrange [-5:*]
-set offsets 0, 45, 0, 0
-plot 'frontier_E1_cw.dat' index 4 using 1:2 with fsteps lw 2 lc rgb '#bbbbbb' title 'frontier (no setting faster and more accurate)', \
-     '' index 0 using 1:2 with points pt 7 ps 1.3 lc rgb '#1f77b4' title 'fiv', \
-     '' index 1 using 1:2 with points pt 5 ps 1.3 lc rgb '#d62728' title 'MPSolve', \
-     '' index 2 using 1:2 with points pt 9 ps 1.5 lc rgb '#2ca02c' title 'Arb', \
-     '' index 3 using 1:2 with points pt 11 ps 1.5 lc rgb '#9467bd' title 'GSL', \
-     '' index 0 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#1f77b4' notitle, \
-     '' index 1 using 1:2:3 with labels offset 0.8,-0.6 left font 'Sans,8' tc rgb '#d62728' notitle, \
-     '' index 2 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#2ca02c' notitle, \
-     '' index 3 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#9467bd' notitle
-set terminal svg noenhanced size 1100,720 font 'Sans,10'
+set offsets 0, 45, graph 0.05, graph 0.05
+plot 'frontier_E1_cw.dat' index 8 using 1:2 with fsteps lw 2 lc rgb '#bbbbbb' title 'frontier (no setting faster and more accurate)', \
+     '' index 0 using 1:2 with points pt 7 ps 1.6 lc rgb '#08306b' title 'fiv modal (modal form of the model)', \
+     '' index 1 using 1:2 with points pt 7 ps 1.3 lc rgb '#1f77b4' title 'fiv aberth (expanded coefficients)', \
+     '' index 2 using 1:2 with points pt 13 ps 1.6 lc rgb '#17becf' title 'fiv double (double Aberth, certified discs)', \
+     '' index 3 using 1:2 with points pt 6 ps 1.3 lc rgb '#9ecae1' title 'fiv model, fixed, perturb', \
+     '' index 4 using 1:2 with points pt 5 ps 1.3 lc rgb '#d62728' title 'MPSolve secsolve (s)', \
+     '' index 5 using 1:2 with points pt 4 ps 1.3 lc rgb '#ff7f0e' title 'MPSolve unisolve (u)', \
+     '' index 6 using 1:2 with points pt 9 ps 1.5 lc rgb '#2ca02c' title 'Arb find+validate', \
+     '' index 7 using 1:2 with points pt 11 ps 1.5 lc rgb '#9467bd' title 'GSL companion', \
+     '' index 0 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#08306b' notitle, \
+     '' index 1 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#1f77b4' notitle, \
+     '' index 2 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#17becf' notitle, \
+     '' index 3 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#9ecae1' notitle, \
+     '' index 4 using 1:2:3 with labels offset 0.8,-0.6 left font 'Sans,8' tc rgb '#d62728' notitle, \
+     '' index 5 using 1:2:3 with labels offset 0.8,-0.6 left font 'Sans,8' tc rgb '#ff7f0e' notitle, \
+     '' index 6 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#2ca02c' notitle, \
+     '' index 7 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#9467bd' notitle
+set terminal svg noenhanced size 1200,780 font 'Sans,10'
 set output 'frontier_E1_cw.svg'
-set title "Speed against accuracy: E1_cw (degree 65), every solver setting, one run"
+set title "Speed against accuracy: E1_cw (degree 65), every solver setting, one run (further right: more correct digits; lower: faster)"
 set xlabel 'correct significant digits of the worst root: -log10(max relative error against the certified reference)'
-set ylabel 'median time per solve (ms, log scale)'
+set ylabel 'median wall time per solve (ms, log scale)'
 set logscale y
 set grid
 set key bottom right box opaque
 set xrange [-5:*]
-set offsets 0, 45, 0, 0
-plot 'frontier_E1_cw.dat' index 4 using 1:2 with fsteps lw 2 lc rgb '#bbbbbb' title 'frontier (no setting faster and more accurate)', \
-     '' index 0 using 1:2 with points pt 7 ps 1.3 lc rgb '#1f77b4' title 'fiv', \
-     '' index 1 using 1:2 with points pt 5 ps 1.3 lc rgb '#d62728' title 'MPSolve', \
-     '' index 2 using 1:2 with points pt 9 ps 1.5 lc rgb '#2ca02c' title 'Arb', \
-     '' index 3 using 1:2 with points pt 11 ps 1.5 lc rgb '#9467bd' title 'GSL', \
-     '' index 0 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#1f77b4' notitle, \
-     '' index 1 using 1:2:3 with labels offset 0.8,-0.6 left font 'Sans,8' tc rgb '#d62728' notitle, \
-     '' index 2 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#2ca02c' notitle, \
-     '' index 3 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#9467bd' notitle
+set offsets 0, 45, graph 0.05, graph 0.05
+plot 'frontier_E1_cw.dat' index 8 using 1:2 with fsteps lw 2 lc rgb '#bbbbbb' title 'frontier (no setting faster and more accurate)', \
+     '' index 0 using 1:2 with points pt 7 ps 1.6 lc rgb '#08306b' title 'fiv modal (modal form of the model)', \
+     '' index 1 using 1:2 with points pt 7 ps 1.3 lc rgb '#1f77b4' title 'fiv aberth (expanded coefficients)', \
+     '' index 2 using 1:2 with points pt 13 ps 1.6 lc rgb '#17becf' title 'fiv double (double Aberth, certified discs)', \
+     '' index 3 using 1:2 with points pt 6 ps 1.3 lc rgb '#9ecae1' title 'fiv model, fixed, perturb', \
+     '' index 4 using 1:2 with points pt 5 ps 1.3 lc rgb '#d62728' title 'MPSolve secsolve (s)', \
+     '' index 5 using 1:2 with points pt 4 ps 1.3 lc rgb '#ff7f0e' title 'MPSolve unisolve (u)', \
+     '' index 6 using 1:2 with points pt 9 ps 1.5 lc rgb '#2ca02c' title 'Arb find+validate', \
+     '' index 7 using 1:2 with points pt 11 ps 1.5 lc rgb '#9467bd' title 'GSL companion', \
+     '' index 0 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#08306b' notitle, \
+     '' index 1 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#1f77b4' notitle, \
+     '' index 2 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#17becf' notitle, \
+     '' index 3 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#9ecae1' notitle, \
+     '' index 4 using 1:2:3 with labels offset 0.8,-0.6 left font 'Sans,8' tc rgb '#d62728' notitle, \
+     '' index 5 using 1:2:3 with labels offset 0.8,-0.6 left font 'Sans,8' tc rgb '#ff7f0e' notitle, \
+     '' index 6 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#2ca02c' notitle, \
+     '' index 7 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#9467bd' notitle
