@@ -77,8 +77,9 @@ static double w_min(const fiv_model_t *m)
     return w;
 }
 
-/* Matches the roots rs to the limit points lim, fills c's counts. */
-static void judge(fiv_locus_check_t *c, const fiv_rootset_t *rs, const double complex *lim, long nl, double scale)
+/* Matches the roots rs to the limit points lim, fills c's counts. FIV_OK or FIV_ENOMEM (err set). */
+static int judge(fiv_locus_check_t *c, const fiv_rootset_t *rs, const double complex *lim, long nl, double scale,
+                 fiv_err_t *err)
 {
     long *match = malloc(sizeof(long) * (size_t)(rs->n + 1));
     double *rel = malloc(sizeof(double) * (size_t)(rs->n + 1));
@@ -88,12 +89,11 @@ static void judge(fiv_locus_check_t *c, const fiv_rootset_t *rs, const double co
     c->worst = 0;
     c->left = 0;
     c->uncertified += fiv_rootset_uncertified(rs);
-    if (!match || !rel) {
+    c->pass = 0;
+    if (!match || !rel || fiv_match_points(match, rel, rs->z, rs->n, lim, nl, scale)) {
         free(match), free(rel);
-        c->pass = 0;
-        return;
+        return fiv_err_set(err, FIV_ENOMEM, "locus: out of memory matching %ld roots to %ld limits", rs->n, nl);
     }
-    fiv_match_points(match, rel, rs->z, rs->n, lim, nl, scale);
     for (long i = 0; i < rs->n; i++) {
         if (match[i] < 0) {
             if (c->left < 8) c->left_z[c->left] = rs->z[i];
@@ -106,6 +106,7 @@ static void judge(fiv_locus_check_t *c, const fiv_rootset_t *rs, const double co
     c->pass = c->matched == nl;
     free(match);
     free(rel);
+    return FIV_OK;
 }
 
 /* Roots of m (model at the limit) as limit points. */
@@ -182,10 +183,10 @@ static int check_kn_zero(fiv_locus_check_t *c, const fiv_model_t *m, fiv_func_t 
         return fiv_err_set(err, FIV_ENOMEM, "out of memory");
     }
     long nl = pole_limits(lim, m, f, 0);
-    judge(c, &rs, lim, nl, w_min(m));
+    rc = judge(c, &rs, lim, nl, w_min(m), err);
     free(lim);
     fiv_rootset_clear(&rs);
-    return FIV_OK;
+    return rc;
 }
 
 /* kn -> inf (or kt -> inf): the roots of the rigid model; for D the vanishing pair on the asymptote. */
@@ -210,8 +211,8 @@ static int check_stiff_inf(fiv_locus_check_t *c, const fiv_model_t *m, fiv_func_
         free(lim);
         return rc;
     }
-    judge(c, &rs, lim, nl, w_min(m));
-    if (f == FIV_FUNC_D && !strcmp(name, "kn") && c->left > 0) {
+    rc = judge(c, &rs, lim, nl, w_min(m), err);
+    if (!rc && f == FIV_FUNC_D && !strcmp(name, "kn") && c->left > 0) {
         /* eq. 13 in the s-plane: Re s = (sum of poles - sum of zeros) / (P - Z); sum of poles = -sum 2 zeta w */
         double sp = 0, sz = 0;
         for (size_t j = 0; j < m->table.n; j++)
@@ -225,7 +226,7 @@ static int check_stiff_inf(fiv_locus_check_t *c, const fiv_model_t *m, fiv_func_
     }
     free(lim);
     fiv_rootset_clear(&rs);
-    return FIV_OK;
+    return rc;
 }
 
 /* epsN0 -> 0: the roots of p_D, and the poles of Q (E1) or P (E2); one root runs off. */
@@ -258,10 +259,10 @@ static int check_eps_zero(fiv_locus_check_t *c, const fiv_model_t *m, fiv_func_t
         free(lim);
         return rc;
     }
-    judge(c, &rs, lim, nl, w_min(m));
+    rc = judge(c, &rs, lim, nl, w_min(m), err);
     free(lim);
     fiv_rootset_clear(&rs);
-    return FIV_OK;
+    return rc;
 }
 
 /* epsN0 -> inf: the zeros of the slope polynomial B. */
@@ -296,10 +297,10 @@ static int check_eps_inf(fiv_locus_check_t *c, const fiv_model_t *m, fiv_func_t 
         fiv_rootset_clear(&lim);
         return rc;
     }
-    judge(c, &rs, lim.z, lim.n, w_min(m));
+    rc = judge(c, &rs, lim.z, lim.n, w_min(m), err);
     fiv_rootset_clear(&lim);
     fiv_rootset_clear(&rs);
-    return FIV_OK;
+    return rc;
 }
 
 int fiv_locus_checks(fiv_locus_check_t *out, long *count, const fiv_model_t *m, fiv_func_t f,

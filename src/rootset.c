@@ -154,16 +154,16 @@ static int cmp_pair(const void *a, const void *b)
     return (x->j > y->j) - (x->j < y->j);
 }
 
-void fiv_match_points(long *match, double *rel, const double complex *a, long na, const double complex *b,
-                      long nb, double scale)
+int fiv_match_points(long *match, double *rel, const double complex *a, long na, const double complex *b,
+                     long nb, double scale)
 {
     for (long i = 0; i < na; i++) match[i] = -1, rel[i] = INFINITY;
-    if (na == 0 || nb == 0) return;
-    pair_t *p = malloc(sizeof(pair_t) * (size_t)na * (size_t)nb);
-    char *used = calloc((size_t)nb, 1);
+    if (na == 0 || nb == 0) return FIV_OK;
+    pair_t *p = (size_t)na > SIZE_MAX / sizeof(pair_t) / (size_t)nb ? NULL : malloc(sizeof(pair_t) * (size_t)na * (size_t)nb);
+    char *used = p ? calloc((size_t)nb, 1) : NULL;
     if (!p || !used) {
         free(p), free(used);
-        return;
+        return FIV_ENOMEM;
     }
     long k = 0;
     for (long i = 0; i < na; i++)
@@ -180,4 +180,5 @@ void fiv_match_points(long *match, double *rel, const double complex *a, long na
         }
     free(p);
     free(used);
+    return FIV_OK;
 }

@@ -154,9 +154,9 @@ static int match_families(long *family, double *distance, const sample_roots_t *
         pred[j] = p->fam_z[j];
         for (long q = 0; q < d; q++) pred[j] += p->fam_dz[j * d + q] * fiv_sweep_offset(p, q, values[q]);
     }
-    fiv_match_points(family, distance, r->z, r->n, pred, nf, 1.0);
+    int rc = fiv_match_points(family, distance, r->z, r->n, pred, nf, 1.0);
     free(pred);
-    return FIV_OK;
+    return rc;
 }
 
 int fiv_sweep_sample_run(fiv_sweep_sample_t *s, const fiv_sweep_plan_t *p, long k, fiv_err_t *err)

@@ -1,8 +1,10 @@
 /* Properties of the sweep module (sweep.h): designs, records, families, the summary, the block runner. */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "fiv/rootset.h"
 #include "fiv/sweep.h"
 #include "testutil.h"
 
@@ -79,6 +81,21 @@ static void plan_of(fiv_test_t *t, fiv_sweep_plan_t *p, const char *func, fiv_de
     int rc = fiv_sweep_plan_init(p, &m, f, &o, &err);
     FIV_CHECK(t, rc == FIV_OK, "plan: %s", err.msg);
     fiv_model_clear(&m);
+}
+
+/* Property: fiv_match_points says when it cannot hold its na x nb pairs (FIV_ENOMEM, every match -1),
+ * instead of returning no matches as if there were none; and matches a small case exactly. */
+static void match_out_of_memory(fiv_test_t *t)
+{
+    double complex a[3] = {1, 2 * I, -3}, b[3] = {-3.001, 1.001, 2.001 * I};
+    long match[3];
+    double rel[3];
+    FIV_CHECK(t, fiv_match_points(match, rel, a, 3, b, 3, 1) == FIV_OK && match[0] == 1 && match[1] == 2 &&
+                     match[2] == 0, "3 points: matched %ld %ld %ld", match[0], match[1], match[2]);
+    /* more pairs than memory can address: b is never read (the pairs cannot be held) */
+    long nb = (long)(SIZE_MAX / 16 / 2);
+    FIV_CHECK(t, fiv_match_points(match, rel, a, 3, b, nb, 1) == FIV_ENOMEM && match[0] == -1 && match[1] == -1 &&
+                     match[2] == -1, "an impossible pair count not refused");
 }
 
 /* Property: a record reads back to the same sample (formatting the parsed sample gives the same bytes),
@@ -227,6 +244,7 @@ int main(void)
     plan_of(&t, &p, "E1", FIV_DESIGN_SOBOL, 6, 0);
     records_round_trip(&t, &p);
     summary_and_threads(&t, &p);
+    match_out_of_memory(&t);
     fiv_sweep_plan_t q;
     plan_of(&t, &q, "D", FIV_DESIGN_HALTON, 4, 2); /* with noise trials: verdicts in the records */
     records_round_trip(&t, &q);

@@ -49,9 +49,10 @@ void fiv_uncoupled_poles(double complex *out, const fiv_model_t *m);
 /* Greedy one-to-one matching of points a[0..na) to b[0..nb) by increasing distance (closest pairs
  * first), the distance measured relative to max(|b_j|, scale): match[i] = j or -1 (when nb < na),
  * rel[i] the relative distance of the pair. Good enough for limit checks, where the matched pairs are
- * far closer than the points of either set are to each other. */
-void fiv_match_points(long *match, double *rel, const double complex *a, long na, const double complex *b,
-                      long nb, double scale);
+ * far closer than the points of either set are to each other. FIV_OK, or FIV_ENOMEM (it needs na x nb
+ * pairs in memory) with every match[i] = -1. */
+int fiv_match_points(long *match, double *rel, const double complex *a, long na, const double complex *b,
+                     long nb, double scale);
 
 #ifdef __cplusplus
 }
