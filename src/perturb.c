@@ -232,39 +232,64 @@ static void compare_double(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f,
 }
 
 /* dz/dtheta = -(dp/dtheta)(z) / p'(z) by a central difference of the modal form at 256 bits. */
-double complex fiv_root_dz_dtheta(const fiv_model_t *m, fiv_func_t f, const char *name, double theta0,
-                                  double complex z)
+/* p = F P (p may be NULL) and p' = F' P + F P' (dp may be NULL) of evaluator e at s; F, dF, P, dP scratch. */
+static void eval_p(const fiv_modal_mp_t *e, const mpc_t s, mpc_ptr p, mpc_ptr dp, mpc_ptr F, mpc_ptr dF, mpc_ptr P,
+                   mpc_ptr dP)
+{
+    fiv_modal_mp_eval(e, s, F, dp ? dF : NULL, P, dp ? dP : NULL);
+    if (dp) {
+        mpc_mul(dF, dF, P, MPC_RNDNN);
+        mpc_mul(dP, F, dP, MPC_RNDNN);
+        mpc_add(dp, dF, dP, MPC_RNDNN);
+    }
+    if (p) mpc_mul(p, F, P, MPC_RNDNN);
+}
+
+int fiv_roots_dz_dtheta(double complex *out, const fiv_model_t *m, fiv_func_t f, const char *name, double theta0,
+                        const double complex *z, long n, fiv_err_t *err)
 {
     const mpfr_prec_t prec = 256;
     double h = fabs(theta0) * 1e-12 + 1e-300;
-    mpc_t s, F, dF, P, dP, pp, pm, d;
-    mpc_init2(s, prec); mpc_init2(F, prec); mpc_init2(dF, prec); mpc_init2(P, prec);
-    mpc_init2(dP, prec); mpc_init2(pp, prec); mpc_init2(pm, prec); mpc_init2(d, prec);
-    mpc_set_dc(s, z, MPC_RNDNN);
-    for (int sign = -1; sign <= 1; sign += 2) {
-        fiv_model_t mv;
-        fiv_err_t err;
-        if (fiv_model_vary(&mv, m, name, theta0 + sign * h, &err)) continue;
-        fiv_modal_mp_t e;
-        fiv_modal_mp_init(&e, &mv, f, prec);
-        fiv_modal_mp_eval(&e, s, F, NULL, P, NULL);
-        mpc_mul(sign > 0 ? pp : pm, F, P, MPC_RNDNN);
-        fiv_modal_mp_clear(&e);
-        fiv_model_clear(&mv);
+    /* the evaluators of m at theta0 - h, theta0 + h and theta0, built once for all n roots */
+    fiv_model_t mv[2];
+    fiv_modal_mp_t e[3] = {{NULL}, {NULL}, {NULL}};
+    int rc = fiv_model_vary(&mv[0], m, name, theta0 - h, err);
+    if (rc) return rc;
+    if ((rc = fiv_model_vary(&mv[1], m, name, theta0 + h, err))) {
+        fiv_model_clear(&mv[0]);
+        return rc;
     }
-    fiv_modal_mp_t e;
-    fiv_modal_mp_init(&e, m, f, prec);
-    fiv_modal_mp_eval(&e, s, F, dF, P, dP);
-    fiv_modal_mp_clear(&e);
-    mpc_mul(dF, dF, P, MPC_RNDNN);   /* p' = F' P + F P' */
-    mpc_mul(F, F, dP, MPC_RNDNN);
-    mpc_add(dF, dF, F, MPC_RNDNN);
-    mpc_sub(d, pp, pm, MPC_RNDNN);
-    mpc_div(d, d, dF, MPC_RNDNN);
-    double complex out = -mpc_get_dc(d, MPC_RNDNN) / (2 * h);
+    for (int k = 0; k < 3 && !rc; k++) rc = fiv_modal_mp_init(&e[k], k < 2 ? &mv[k] : m, f, prec);
+    fiv_model_clear(&mv[0]);
+    fiv_model_clear(&mv[1]);
+    if (rc) {
+        for (int k = 0; k < 3; k++) fiv_modal_mp_clear(&e[k]);
+        return fiv_err_set(err, FIV_ENOMEM, "out of memory for the modal form at 256 bits");
+    }
+    mpc_t s, F, dF, P, dP, pm, pp, dp;
+    mpc_init2(s, prec); mpc_init2(F, prec); mpc_init2(dF, prec); mpc_init2(P, prec);
+    mpc_init2(dP, prec); mpc_init2(pm, prec); mpc_init2(pp, prec); mpc_init2(dp, prec);
+    for (long i = 0; i < n; i++) { /* dz/dtheta = -(dp/dtheta) / p' */
+        mpc_set_dc(s, z[i], MPC_RNDNN);
+        eval_p(&e[0], s, pm, NULL, F, dF, P, dP);
+        eval_p(&e[1], s, pp, NULL, F, dF, P, dP);
+        eval_p(&e[2], s, NULL, dp, F, dF, P, dP);
+        mpc_sub(pp, pp, pm, MPC_RNDNN);
+        mpc_div(pp, pp, dp, MPC_RNDNN);
+        out[i] = -mpc_get_dc(pp, MPC_RNDNN) / (2 * h);
+    }
     mpc_clear(s); mpc_clear(F); mpc_clear(dF); mpc_clear(P);
-    mpc_clear(dP); mpc_clear(pp); mpc_clear(pm); mpc_clear(d);
-    return out;
+    mpc_clear(dP); mpc_clear(pm); mpc_clear(pp); mpc_clear(dp);
+    for (int k = 0; k < 3; k++) fiv_modal_mp_clear(&e[k]);
+    return FIV_OK;
+}
+
+double complex fiv_root_dz_dtheta(const fiv_model_t *m, fiv_func_t f, const char *name, double theta0,
+                                  double complex z)
+{
+    double complex out;
+    fiv_err_t err;
+    return fiv_roots_dz_dtheta(&out, m, f, name, theta0, &z, 1, &err) ? NAN : out;
 }
 
 /* The coefficient condition number sum |c_k||z|^k / (|z||p'(z)|) of the full expanded polynomial c
@@ -461,12 +486,21 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
                 if (!(dd <= r->spread[k][i])) r->spread[k][i] = dd; /* NaN propagates as the spread */
                 if (dd > 0.5 * sep) r->ambiguous[i] = 1;
             }
-        for (long k = 0; k < o->nvary; k++) {
-            double th = fiv_model_param(m, o->vary[k].name);
-            double dev = fmax(fabs(o->vary[k].hi - th), fabs(o->vary[k].lo - th));
-            r->pred_physical[i] += cabs(fiv_root_dz_dtheta(m, f, o->vary[k].name, th, r->nominal[i])) * dev;
-        }
     }
+    double complex *dz = malloc(sizeof(double complex) * (size_t)(n + 1));
+    for (long k = 0; k < o->nvary; k++) { /* each root's sum in the order of the parameters */
+        double th = fiv_model_param(m, o->vary[k].name);
+        double dev = fmax(fabs(o->vary[k].hi - th), fabs(o->vary[k].lo - th));
+        int rc = dz ? fiv_roots_dz_dtheta(dz, m, f, o->vary[k].name, th, r->nominal, n, err)
+                    : fiv_err_set(err, FIV_ENOMEM, "perturb: out of memory for %ld roots", n);
+        if (rc) {
+            free(dz);
+            fiv_perturb_clear(r);
+            return rc;
+        }
+        for (long i = 0; i < n; i++) r->pred_physical[i] += cabs(dz[i]) * dev;
+    }
+    free(dz);
     return FIV_OK;
 }
 

@@ -3,9 +3,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 #include "fiv/perturb.h"
 #include "fiv/rootset.h"
@@ -94,8 +91,7 @@ int fiv_sweep_order(long *perm, const double complex *z, long n)
     return FIV_OK;
 }
 
-/* The centre model's roots (the families, in order of frequency, then growth) and their first-order
- * moves. */
+/* The centre model's roots: the families, in order of frequency, then growth (their moves: plan_dz). */
 static int centre_roots(fiv_sweep_plan_t *p, fiv_err_t *err)
 {
     fiv_rootset_t rs;
@@ -106,7 +102,7 @@ static int centre_roots(fiv_sweep_plan_t *p, fiv_err_t *err)
     p->fam_z = malloc(sizeof(double complex) * (size_t)(n + 1));
     p->fam_radius = malloc(sizeof(double) * (size_t)(n + 1));
     p->fam_status = malloc(sizeof(fiv_root_status_t) * (size_t)(n + 1));
-    p->fam_dz = malloc(sizeof(double complex) * (size_t)(n * d + 1));
+    p->fam_dz = calloc((size_t)(n * d + 1), sizeof(double complex));
     long *ord = malloc(sizeof(long) * (size_t)(n + 1));
     if (!p->fam_z || !p->fam_radius || !p->fam_status || !p->fam_dz || !ord || fiv_sweep_order(ord, rs.z, n)) {
         free(ord);
@@ -120,23 +116,54 @@ static int centre_roots(fiv_sweep_plan_t *p, fiv_err_t *err)
     }
     free(ord);
     fiv_rootset_clear(&rs);
-#pragma omp parallel
-    {
-#pragma omp for schedule(dynamic, 4)
-        for (long i = 0; i < n; i++)
-            for (long q = 0; q < d; q++) {
-                const char *name = p->o.vary[q].name;
-                double complex g = fiv_root_dz_dtheta(&p->centre_model, p->f, name,
-                                                      fiv_model_param(&p->centre_model, name), p->fam_z[i]);
-                p->fam_dz[i * d + q] = isfinite(creal(g)) && isfinite(cimag(g)) ? g : 0;
-            }
-        mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);
-    }
     return FIV_OK;
 }
 
-int fiv_sweep_plan_init(fiv_sweep_plan_t *p, const fiv_model_t *m, fiv_func_t f, const fiv_sweep_opts_t *o,
-                        fiv_err_t *err)
+/* dz/dtheta of families [lo, hi) for parameter q, into column q of fam_dz (0 where not finite). */
+static int families_dz(fiv_sweep_plan_t *p, long lo, long hi, long q, fiv_err_t *err)
+{
+    long d = p->o.nvary;
+    const char *name = p->o.vary[q].name;
+    double complex *g = malloc(sizeof(double complex) * (size_t)(hi - lo + 1));
+    if (!g) return fiv_err_set(err, FIV_ENOMEM, "sweep: out of memory for %ld roots", hi - lo);
+    int rc = fiv_roots_dz_dtheta(g, &p->centre_model, p->f, name, fiv_model_param(&p->centre_model, name),
+                                 p->fam_z + lo, hi - lo, err);
+    for (long i = lo; !rc && i < hi; i++) {
+        double complex x = g[i - lo];
+        p->fam_dz[i * d + q] = isfinite(creal(x)) && isfinite(cimag(x)) ? x : 0;
+    }
+    free(g);
+    return rc;
+}
+
+int fiv_sweep_plan_dz(fiv_sweep_plan_t *p, long lo, long hi, int threads, fiv_err_t *err)
+{
+    if (lo < 0 || hi > p->nfam || lo > hi)
+        return fiv_err_set(err, FIV_EINPUT, "sweep: families %ld to %ld of %ld", lo, hi, p->nfam);
+    /* a few pieces per thread, each with its own modal forms (built once per piece and parameter) */
+    int nt = fiv_sweep_threads(threads);
+    long pieces = hi - lo < 4L * nt ? hi - lo : 4L * nt, d = p->o.nvary;
+    int rc = FIV_OK;
+#pragma omp parallel num_threads(nt)
+    {
+#pragma omp for schedule(dynamic, 1)
+        for (long t = 0; t < pieces * d; t++) {
+            long c = t / d, q = t % d;
+            fiv_err_t e;
+            int r = families_dz(p, lo + (hi - lo) * c / pieces, lo + (hi - lo) * (c + 1) / pieces, q, &e);
+#pragma omp critical(fiv_sweep_plan_dz)
+            if (r && !rc) {
+                rc = r;
+                *err = e;
+            }
+        }
+        mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);
+    }
+    return rc;
+}
+
+int fiv_sweep_plan_begin(fiv_sweep_plan_t *p, const fiv_model_t *m, fiv_func_t f, const fiv_sweep_opts_t *o,
+                         fiv_err_t *err)
 {
     memset(p, 0, sizeof *p);
     p->f = f;
@@ -160,13 +187,21 @@ int fiv_sweep_plan_init(fiv_sweep_plan_t *p, const fiv_model_t *m, fiv_func_t f,
         return rc;
     }
     for (long q = 0; q < o->nvary; q++) p->centre[q] = 0.5 * (o->vary[q].lo + o->vary[q].hi);
-    /* the centre model (a mode named by f.MODE must exist), its roots and their sensitivities */
+    /* the centre model (a mode named by f.MODE must exist) and its roots */
     if ((rc = fiv_sweep_model_at(&p->centre_model, p, p->centre, err)) || (rc = centre_roots(p, err))) {
         fiv_sweep_plan_clear(p);
         return rc;
     }
     p->fingerprint = fingerprint(p);
     return FIV_OK;
+}
+
+int fiv_sweep_plan_init(fiv_sweep_plan_t *p, const fiv_model_t *m, fiv_func_t f, const fiv_sweep_opts_t *o,
+                        fiv_err_t *err)
+{
+    int rc = fiv_sweep_plan_begin(p, m, f, o, err);
+    if (!rc && (rc = fiv_sweep_plan_dz(p, 0, p->nfam, 0, err))) fiv_sweep_plan_clear(p);
+    return rc;
 }
 
 void fiv_sweep_plan_clear(fiv_sweep_plan_t *p)

@@ -7,18 +7,23 @@
 
 #include "sweep_internal.h"
 
+int fiv_sweep_threads(int threads)
+{
+#ifdef _OPENMP
+    return threads > 0 ? threads : omp_get_max_threads();
+#else
+    (void)threads;
+    return 1;
+#endif
+}
+
 int fiv_sweep_run_block(fiv_sweep_sample_t *slots, long lo, long hi, const fiv_sweep_plan_t *p, int threads,
                         fiv_sweep_ckpt_t *ck, fiv_sweep_progress_t progress, void *ctx, fiv_err_t *err)
 {
     long todo = 0, done = 0;
     for (long k = lo; k < hi; k++) todo += slots[k - lo].n < 0;
     int rc = FIV_OK; /* the first failure, kept under the critical section */
-#ifdef _OPENMP
-    int nt = threads > 0 ? threads : omp_get_max_threads();
-#else
-    int nt = 1;
-    (void)threads;
-#endif
+    int nt = fiv_sweep_threads(threads);
 #pragma omp parallel num_threads(nt)
     {
 #pragma omp for schedule(dynamic, 1)

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fiv/perturb.h"
 #include "fiv/rootset.h"
 #include "fiv/sweep.h"
 #include "testutil.h"
@@ -54,10 +55,10 @@ static void designs_spread(fiv_test_t *t)
               "grid of 15 over 2: %s", err.msg);
 }
 
-static void plan_of(fiv_test_t *t, fiv_sweep_plan_t *p, const char *func, fiv_design_kind_t kind, long samples,
-                    long trials)
+/* E1's Table 1 model (kn = 2e6, epsN0 = 10) and sweep options over mu and f.pin3. */
+static void inputs_of(fiv_model_t *m, fiv_sweep_opts_t *o, fiv_func_t *f, const char *func, fiv_design_kind_t kind,
+                      long samples, long trials)
 {
-    fiv_model_t m;
     fiv_err_t err;
     fiv_table_t tab;
     fiv_table_default(&tab, &err);
@@ -66,21 +67,69 @@ static void plan_of(fiv_test_t *t, fiv_sweep_plan_t *p, const char *func, fiv_de
     fiv_num_parse(&c.kn, "2e6", &err);
     c.kt = c.kn;
     fiv_num_parse(&c.epsN0, "10", &err);
-    fiv_model_init(&m, &tab, &c, &err);
+    fiv_model_init(m, &tab, &c, &err);
     fiv_table_clear(&tab);
+    fiv_sweep_opts_default(o);
+    fiv_vary_parse(&o->vary[0], "mu=0.4:0.6", &err);
+    fiv_vary_parse(&o->vary[1], "f.pin3=0.95:1.05", &err);
+    o->nvary = 2;
+    o->design = kind;
+    o->samples = samples;
+    o->trials = trials;
+    fiv_func_parse(f, func, &err);
+}
+
+static void plan_of(fiv_test_t *t, fiv_sweep_plan_t *p, const char *func, fiv_design_kind_t kind, long samples,
+                    long trials)
+{
+    fiv_model_t m;
     fiv_sweep_opts_t o;
-    fiv_sweep_opts_default(&o);
-    fiv_vary_parse(&o.vary[0], "mu=0.4:0.6", &err);
-    fiv_vary_parse(&o.vary[1], "f.pin3=0.95:1.05", &err);
-    o.nvary = 2;
-    o.design = kind;
-    o.samples = samples;
-    o.trials = trials;
     fiv_func_t f;
-    fiv_func_parse(&f, func, &err);
+    fiv_err_t err;
+    inputs_of(&m, &o, &f, func, kind, samples, trials);
     int rc = fiv_sweep_plan_init(p, &m, f, &o, &err);
     FIV_CHECK(t, rc == FIV_OK, "plan: %s", err.msg);
     fiv_model_clear(&m);
+}
+
+/* Property: the plan's sensitivities computed in blocks, as MPI ranks share them (rows [0, k) on one
+ * thread in one plan, [k, n) on two threads in another, merged), are the very bits of the plan made in
+ * one go, each row also the bits of fiv_root_dz_dtheta for that root alone; plan_dz writes only its
+ * own rows; and the rows are real sensitivities (finite, not all zero). */
+static void plan_in_blocks(fiv_test_t *t, const fiv_sweep_plan_t *whole)
+{
+    fiv_model_t m;
+    fiv_sweep_opts_t o;
+    fiv_func_t f;
+    fiv_err_t err;
+    inputs_of(&m, &o, &f, "E1", whole->o.design, whole->o.samples, whole->o.trials);
+    fiv_sweep_plan_t a, b;
+    int rc = fiv_sweep_plan_begin(&a, &m, f, &o, &err) || fiv_sweep_plan_begin(&b, &m, f, &o, &err);
+    FIV_CHECK(t, rc == FIV_OK, "plan_begin: %s", err.msg);
+    fiv_model_clear(&m);
+    if (rc) return;
+    long n = a.nfam, d = a.o.nvary, k = n / 3;
+    FIV_CHECK(t, fiv_sweep_plan_dz(&a, 0, k, 1, &err) == FIV_OK && fiv_sweep_plan_dz(&b, k, n, 2, &err) == FIV_OK,
+              "plan_dz: %s", err.msg);
+    long outside = 0, nonzero = 0, alone = 0;
+    for (long i = k * d; i < n * d; i++) outside += a.fam_dz[i] != 0; /* a's rows past its block untouched */
+    for (long i = 0; i < k * d; i++) outside += b.fam_dz[i] != 0;
+    memcpy(b.fam_dz, a.fam_dz, sizeof(double complex) * (size_t)(k * d)); /* the exchange */
+    for (long i = 0; i < n * d; i++) nonzero += b.fam_dz[i] != 0 && isfinite(creal(b.fam_dz[i]));
+    for (long i = 0; i < n; i += 7)
+        for (long q = 0; q < d; q++) {
+            const char *name = a.o.vary[q].name;
+            double complex g = fiv_root_dz_dtheta(&a.centre_model, f, name, fiv_model_param(&a.centre_model, name),
+                                                  a.fam_z[i]);
+            alone += memcmp(&g, &b.fam_dz[i * d + q], sizeof g) != 0;
+        }
+    FIV_CHECK(t, n == whole->nfam && !memcmp(b.fam_dz, whole->fam_dz, sizeof(double complex) * (size_t)(n * d)),
+              "sensitivities in blocks differ from the plan's in one go");
+    FIV_CHECK(t, outside == 0 && alone == 0 && nonzero >= n * d - 2,
+              "%ld rows written outside the block, %ld differ from one root alone, %ld of %ld nonzero", outside,
+              alone, nonzero, n * d);
+    fiv_sweep_plan_clear(&a);
+    fiv_sweep_plan_clear(&b);
 }
 
 /* Property: fiv_match_points says when it cannot hold its na x nb pairs (FIV_ENOMEM, every match -1),
@@ -244,6 +293,7 @@ int main(void)
     plan_of(&t, &p, "E1", FIV_DESIGN_SOBOL, 6, 0);
     records_round_trip(&t, &p);
     summary_and_threads(&t, &p);
+    plan_in_blocks(&t, &p);
     match_out_of_memory(&t);
     fiv_sweep_plan_t q;
     plan_of(&t, &q, "D", FIV_DESIGN_HALTON, 4, 2); /* with noise trials: verdicts in the records */

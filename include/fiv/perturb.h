@@ -75,9 +75,15 @@ int fiv_model_vary(fiv_model_t *dst, const fiv_model_t *src, const char *name, d
 double fiv_model_param(const fiv_model_t *m, const char *name);
 
 /* dz/dtheta of a root z of m's polynomial for f, theta the parameter name at its value theta0 in m: a
- * central difference of the modal form at 256 bits (an estimate, not a bound). */
+ * central difference of the modal form at 256 bits (an estimate, not a bound); NaN when it cannot be
+ * computed (no such parameter, out of memory). */
 double complex fiv_root_dz_dtheta(const fiv_model_t *m, fiv_func_t f, const char *name, double theta0,
                                   double complex z);
+/* The same for the n roots z[0..n) into out[0..n), the three modal forms (theta0 - h, theta0 + h,
+ * theta0) built once for all of them: each out[i] is the bits fiv_root_dz_dtheta gives for z[i].
+ * FIV_OK; FIV_EINPUT (name not a parameter of m) or FIV_ENOMEM with err set and out undefined. */
+int fiv_roots_dz_dtheta(double complex *out, const fiv_model_t *m, fiv_func_t f, const char *name, double theta0,
+                        const double complex *z, long n, fiv_err_t *err);
 
 #ifdef __cplusplus
 }

@@ -91,9 +91,16 @@ typedef struct {
 } fiv_sweep_plan_t;
 
 /* Checks the varied parameters against the model (FIV_EINPUT naming the problem), builds the design,
- * solves the centre model and its sensitivities. */
+ * solves the centre model and its sensitivities (OpenMP's default number of threads). */
 int fiv_sweep_plan_init(fiv_sweep_plan_t *p, const fiv_model_t *m, fiv_func_t f, const fiv_sweep_opts_t *o,
                         fiv_err_t *err);
+/* The same in two steps, for callers that share the sensitivities' work between processes (fiv sweep
+ * on MPI ranks): begin does everything but fam_dz (allocated, zero); plan_dz computes fam_dz's rows
+ * [lo, hi) on `threads` threads (0: OpenMP's default). A row is the same bits whichever process or
+ * thread computes it. On failure plan_dz leaves the plan to fiv_sweep_plan_clear. */
+int fiv_sweep_plan_begin(fiv_sweep_plan_t *p, const fiv_model_t *m, fiv_func_t f, const fiv_sweep_opts_t *o,
+                         fiv_err_t *err);
+int fiv_sweep_plan_dz(fiv_sweep_plan_t *p, long lo, long hi, int threads, fiv_err_t *err);
 void fiv_sweep_plan_clear(fiv_sweep_plan_t *p);
 
 typedef enum { FIV_VERDICT_NONE = 0, FIV_VERDICT_RESOLVED = 1, FIV_VERDICT_MARGINAL = 2, FIV_VERDICT_LIMITED = 3 }
@@ -158,6 +165,8 @@ int fiv_sweep_ckpt_load(fiv_sweep_sample_t *slots, long lo, long hi, long *found
 /* Samples [lo, hi) of a block: those with slots[k - lo].n < 0 are computed (OpenMP threads over
  * samples, threads 0: OpenMP's default), each appended to ck (may be NULL) as it completes; progress
  * (may be NULL) is called from one thread at a time after each. */
+/* The number of threads a block runs on for `threads` (0: OpenMP's default; 1 without OpenMP). */
+int fiv_sweep_threads(int threads);
 typedef void (*fiv_sweep_progress_t)(void *ctx, long done, long todo);
 int fiv_sweep_run_block(fiv_sweep_sample_t *slots, long lo, long hi, const fiv_sweep_plan_t *p, int threads,
                         fiv_sweep_ckpt_t *ck, fiv_sweep_progress_t progress, void *ctx, fiv_err_t *err);
