@@ -61,8 +61,8 @@ check "killed mid-way: some samples checkpointed ($done_before), not all" [ "$do
 check "killed mid-way: no sweep.csv" [ ! -e part/sweep.csv ]
 tear part/checkpoints/rank-0.ckpt
 "$FIV" sweep "${C[@]}" --out part >/dev/null 2>part.err
-check "without --resume a folder of checkpoints is refused, exit 2, saying --resume (besides the note on the dead run's folder)" \
-    [ $? -eq 2 -a -n "$(tail -1 part.err | grep -e --resume)" ]
+check "without --resume a folder of checkpoints is refused, exit 2, one line saying --resume (the dead run's folder removed quietly)" \
+    [ $? -eq 2 -a "$(wc -l <part.err)" -eq 1 -a -n "$(grep -e --resume part.err)" -a -z "$(ls -A | grep '^\.part\.fiv-.\{6\}$')" ]
 "$FIV" sweep "${C[@]}" --seed 7 --out part --resume >/dev/null 2>part.err
 check "--resume with other options is refused, exit 2, naming the checkpoint" \
     [ $? -eq 2 -a "$(wc -l <part.err)" -eq 1 -a -n "$(grep -l 'rank-0.ckpt' part.err)" ]

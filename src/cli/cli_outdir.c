@@ -202,8 +202,9 @@ static int replaceable(const cli_outdir_t *d, fiv_err_t *err)
     return FIV_OK;
 }
 
-/* PARENT/.NAME.fiv-XXXXXX folders of ours. Called with the lock held: each is a dead run's. */
-static void remove_stale(const cli_outdir_t *d)
+/* PARENT/.NAME.fiv-XXXXXX folders of ours. Called with the lock held: each is a dead run's. Counted in
+ * d->stale, said by commit: a run that fails says one line, its failure. */
+static void remove_stale(cli_outdir_t *d)
 {
     char prefix[NAME_MAX + 1];
     if ((size_t)snprintf(prefix, sizeof prefix, ".%s.fiv-", d->base) >= sizeof prefix) return;
@@ -221,9 +222,7 @@ static void remove_stale(const cli_outdir_t *d)
         removed += cli_remove_tree(path) == 0;
     }
     closedir(dp);
-    if (removed)
-        fprintf(stderr, "fiv: removed %ld temporary folder%s of %s left by a run that did not finish\n", removed,
-                removed > 1 ? "s" : "", d->final);
+    d->stale = removed;
 }
 
 int cli_outdir_begin(cli_outdir_t *d, const char *dir, fiv_err_t *err)
@@ -348,6 +347,9 @@ int cli_outdir_commit(cli_outdir_t *d, fiv_err_t *err)
         return rc;
     }
     cli_guard_folder_done();
+    if (d->stale)
+        fprintf(stderr, "fiv: removed %ld temporary folder%s of %s left by a run that did not finish\n", d->stale,
+                d->stale > 1 ? "s" : "", d->final);
     if (old[0] && cli_remove_tree(old))
         fprintf(stderr, "fiv: note: the previous %s, now %s, could not be removed: %s\n", d->final, old, strerror(errno));
     fsync_path(d->parent);

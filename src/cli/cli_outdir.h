@@ -28,9 +28,11 @@ typedef struct {
     int error;                /* first write error (an errno value), 0 if none */
     char failed[NAME_MAX + 1];/* the file it happened in */
     int open_files;
+    long stale;               /* temporary folders of dead runs removed by begin (commit says so) */
 } cli_outdir_t;
 
-/* Takes the lock, removes stale temporary folders of dead runs, creates the private folder. */
+/* Takes the lock, removes stale temporary folders of dead runs (said on stderr by a commit that
+ * succeeds, so that a run that fails prints its one line alone), creates the private folder. */
 int cli_outdir_begin(cli_outdir_t *d, const char *dir, fiv_err_t *err);
 /* A new file NAME in the folder: write to it, then fclose() it (which writes it out and records any
  * failure here). NULL when it cannot be created (recorded here). */
