@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # fiv sweep on MPI (issue 19), run by ./test.sh on a build with -DFIV_MPI=ON (no sanitizers: OpenMPI and
 # ASan do not mix): `mpirun -n 2` gives the same bytes as one process, and a run with one rank killed
-# mid-way, then --resume, gives them too.
+# mid-way, then --resume, gives them too; each rank's OpenMP threads are its share of the cores.
 # Usage: bash tests/mpi_sweep.sh PATH_TO_MPI_FIV
 set -u
 FIV=$1
@@ -24,6 +24,19 @@ for f in sweep.csv samples.csv families.csv; do
 done
 OMP_NUM_THREADS=2 "${MPI[@]}" "$FIV" sweep "${A[@]}" >stdout2.csv 2>/dev/null
 check "mpirun -n 2 with 2 threads each, rows on stdout: the same bytes" cmp -s one/sweep.csv stdout2.csv
+
+# threads per rank: without OMP_NUM_THREADS or --threads, each of 2 unbound ranks takes its share of the
+# cores (1 on a 2-core machine; OpenMP's own default would give each rank all of them); --threads wins.
+# The per-rank timing (FIV_SWEEP_TIMING=1) says the threads and times every phase; it is off by default.
+B=(--function E1 --kn 2e6 --epsN0 10 --vary mu=0.3:0.7 --samples 4)
+share=$(($(nproc) / 2))
+[ $share -ge 1 ] || share=1
+env -u OMP_NUM_THREADS FIV_SWEEP_TIMING=1 "${MPI[@]}" --bind-to none "$FIV" sweep "${B[@]}" >/dev/null 2>thr.err
+check "2 unbound ranks, no OMP_NUM_THREADS: $share thread(s) each ($(grep timing thr.err))" \
+    [ "$(grep -c "rank [01] of 2 ($share thread.*plan [0-9.]*/[0-9.]* dz .* samples .* gather .* write" thr.err)" -eq 2 ]
+env -u OMP_NUM_THREADS FIV_SWEEP_TIMING=1 "${MPI[@]}" --bind-to none "$FIV" sweep "${B[@]}" --threads 2 >/dev/null 2>thr.err
+check "2 ranks with --threads 2: 2 threads each" [ "$(grep -c "rank [01] of 2 (2 threads)" thr.err)" -eq 2 ]
+check "no timing lines unless FIV_SWEEP_TIMING is set" [ -z "$(grep timing two.err)" ]
 
 # rank 1 killed once it has checkpointed a few samples: mpirun stops the job, nothing final is written
 OMP_NUM_THREADS=1 "${MPI[@]}" "$FIV" sweep "${A[@]}" --out part >/dev/null 2>part.err &

@@ -16,6 +16,7 @@
 #include "fiv/sweep.h"
 #include "plot.h"
 #include "sweep_ranks.h"
+#include "sweep_timing.h"
 
 /* The options of fiv sweep besides the model options: one table for parsing and for --help. */
 typedef struct {
@@ -31,7 +32,8 @@ static const sweep_opt_t sweep_opts[] = {
     {"--trials", "T", "noise trials per sample (numerical against physical verdicts); default 0, none"},
     {"--noise", "REL", "relative size of the coefficient noise; default 2^-53 (rounding to double)"},
     {"--digits", "N", "significant digits each root is certified to; default 16"},
-    {"--threads", "T", "OpenMP threads per process; default OpenMP's (OMP_NUM_THREADS)"},
+    {"--threads", "T", "OpenMP threads per process; default OMP_NUM_THREADS if set, else every core for one "
+                       "process, each rank's share of the cores under mpirun"},
     {"--out", "DIR", "sweep.csv, families.csv, samples.csv, charts and checkpoints in DIR; without it the "
                      "rows go to stdout"},
     {"--resume", NULL, "continue the sweep in --out DIR from its checkpoints (same options)"},
@@ -356,8 +358,8 @@ static int link_checkpoints(cli_outdir_t *od, const char *ckdir, fiv_err_t *err)
     return rc;
 }
 
-/* Rank 0: every sample in order (its own block from slots, the others' as their ranks send them) into
- * the rows, samples.csv and the summary. */
+/* Rank 0: every sample in order (its own block from slots, each other rank's block as the one buffer
+ * of records it sends) into the rows, samples.csv and the summary. */
 static int assemble(FILE *rows, FILE *samples, fiv_sweep_summary_t *sum, tally_t *t, const fiv_sweep_plan_t *p,
                     const sweep_ranks_t *rk, fiv_sweep_sample_t *slots, fiv_err_t *err)
 {
@@ -371,42 +373,57 @@ static int assemble(FILE *rows, FILE *samples, fiv_sweep_summary_t *sum, tally_t
     for (int r = 0; r < rk->size; r++) {
         long lo, hi;
         sweep_ranks_block(p->o.samples, r, rk->size, &lo, &hi);
-        for (long k = lo; k < hi; k++) {
-            if (r == 0) {
-                if (!rc) emit_sample(rows, samples, sum, t, p, &slots[k]);
-                continue;
-            }
-            char *line;
-            size_t len;
+        if (r == 0) {
+            for (long k = lo; k < hi; k++) emit_sample(rows, samples, sum, t, p, &slots[k]);
+            continue;
+        }
+        char *buf;
+        size_t len;
+        if (sweep_ranks_recv(rk, r, &buf, &len)) { /* every rank's buffer is taken, so that each can finish */
+            if (!rc) rc = fiv_err_set(err, FIV_ENOMEM, "sweep: the samples of rank %d not received", r);
+            continue;
+        }
+        const char *line = buf, *end = buf + len;
+        for (long k = lo; !rc && k < hi; k++) {
+            const char *nl = line < end ? memchr(line, '\n', (size_t)(end - line)) : NULL;
             fiv_sweep_sample_t s;
-            if (sweep_ranks_recv(rk, r, &line, &len)) {
-                if (!rc) rc = fiv_err_set(err, FIV_ENOMEM, "sweep: sample %ld from rank %d not received", k, r);
-                continue; /* every message is taken, so that rank r can finish */
-            }
-            if (!rc && fiv_sweep_record_parse(&s, line, len, p->o.samples) == FIV_OK && s.sample == k) {
+            if (nl && fiv_sweep_record_parse(&s, line, (size_t)(nl + 1 - line), p->o.samples) == FIV_OK && s.sample == k) {
                 emit_sample(rows, samples, sum, t, p, &s);
                 fiv_sweep_sample_clear(&s);
-            } else if (!rc) {
-                rc = fiv_err_set(err, FIV_ENOMEM, "sweep: sample %ld from rank %d unreadable", k, r);
+                line = nl + 1;
+            } else {
+                rc = fiv_err_set(err, FIV_ENOMEM, "sweep: sample %ld from rank %d missing or unreadable", k, r);
             }
-            free(line);
         }
+        free(buf);
     }
     return rc;
 }
 
-/* Ranks other than 0: their block's records, in order. */
+/* Ranks other than 0: their block's records, in order, as one buffer (empty when it cannot be made:
+ * rank 0 still receives one buffer from every rank). */
 static int send_block(const sweep_ranks_t *rk, fiv_sweep_sample_t *slots, long lo, long hi, fiv_err_t *err)
 {
-    int rc = FIV_OK;
-    for (long k = lo; k < hi; k++) {
-        char *line = NULL;
-        size_t len = 0;
-        if (!rc) rc = fiv_sweep_record_format(&line, &len, &slots[k - lo], err);
-        if (rc) line = NULL, len = 0; /* an empty message keeps rank 0's count */
-        if (sweep_ranks_send(rk, line ? line : "", len) && !rc) rc = fiv_err_set(err, FIV_ENOMEM, "sweep: cannot send sample %ld", k);
-        free(line);
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&buf, &len);
+    int rc = f ? FIV_OK : fiv_err_set(err, FIV_ENOMEM, "sweep: out of memory for the records of %ld samples", hi - lo);
+    for (long k = lo; !rc && k < hi; k++) {
+        char *line;
+        size_t n;
+        if (!(rc = fiv_sweep_record_format(&line, &n, &slots[k - lo], err))) {
+            fwrite(line, 1, n, f);
+            free(line);
+        }
     }
+    int bad = f && ferror(f);
+    if (f && fclose(f)) bad = 1;
+    if (bad && !rc)
+        rc = fiv_err_set(err, FIV_ENOMEM, "sweep: out of memory for the records of %ld samples", hi - lo);
+    if (rc) len = 0;
+    if (sweep_ranks_send(rk, buf ? buf : "", len) && !rc)
+        rc = fiv_err_set(err, FIV_ENOMEM, "sweep: cannot send the records of samples %ld to %ld", lo, hi - 1);
+    free(buf);
     return rc;
 }
 
@@ -426,7 +443,8 @@ static void summary_line(const fiv_sweep_plan_t *p, const sweep_args_t *a, const
 
 /* Rank 0's files: the rows (stdout, or sweep.csv), samples.csv and families.csv in the --out folder. */
 static int write_outputs(fiv_sweep_summary_t *sum, cli_outdir_t *od, const fiv_sweep_plan_t *p,
-                         const sweep_ranks_t *rk, fiv_sweep_sample_t *slots, tally_t *t, fiv_err_t *err)
+                         const sweep_ranks_t *rk, fiv_sweep_sample_t *slots, tally_t *t, sweep_timing_t *tm,
+                         fiv_err_t *err)
 {
     cli_out_t rows, samples;
     cli_out_open(&rows);
@@ -434,6 +452,7 @@ static int write_outputs(fiv_sweep_summary_t *sum, cli_outdir_t *od, const fiv_s
     int rc = assemble(rows.f, samples.f, sum, t, p, rk, slots, err);
     if (!rc && (fflush(rows.f) || fflush(samples.f) || rows.error || samples.error))
         rc = fiv_err_set(err, FIV_ENOMEM, "sweep: out of memory for the output");
+    sweep_timing_lap(tm, SWEEP_PHASE_GATHER);
     if (!rc && od) {
         bytes_t rb = {rows.buf, rows.len}, sb = {samples.buf, samples.len};
         families_ctx_t fc = {sum, p};
@@ -450,8 +469,64 @@ static int write_outputs(fiv_sweep_summary_t *sum, cli_outdir_t *od, const fiv_s
     return rc;
 }
 
+/* The exit status of a failure: the numerical limit (the centre model or a sample could not be solved)
+ * is 1; bad input, out of memory, a failed write or transfer 2. */
+static int exit_status(int rc) { return rc == FIV_ENUM ? EXIT_UNCERTIFIED : EXIT_BAD_INPUT; }
+
+/* This rank's failure rc, one line: bad input once (rank 0; every rank sees the same), anything else
+ * from the rank it happened on, naming it when there are several. */
+static void report_error(const sweep_ranks_t *rk, int rc, const fiv_err_t *err)
+{
+    if (!rc || (rc == FIV_EINPUT && rk->rank != 0)) return;
+    if (rk->size > 1 && rc != FIV_EINPUT) fprintf(stderr, "fiv sweep: rank %d: %s\n", rk->rank, err->msg);
+    else fprintf(stderr, "fiv sweep: %s\n", err->msg);
+}
+
+/* OpenMP threads per rank: --threads; else OMP_NUM_THREADS when set; else, on one process, OpenMP's
+ * default (every processor it may run on); on several, this machine's processors divided by the ranks
+ * on it, at most the processors this rank may run on (mpirun binds each rank to one core by default,
+ * and OpenMP's default would otherwise give every rank all the cores), and at least 1. */
+static int rank_threads(const sweep_ranks_t *rk, int given)
+{
+    const char *env = getenv("OMP_NUM_THREADS");
+    if (given > 0) return given;
+    int mine = fiv_sweep_threads(0);
+    if ((env && *env) || rk->size == 1) return mine;
+    long share = sysconf(_SC_NPROCESSORS_ONLN) / (rk->local_size > 0 ? rk->local_size : 1);
+    return share < 1 ? 1 : share < mine ? (int)share : mine;
+}
+
+/* The plan on every rank: each solves the centre model (one sample's work) and computes the
+ * sensitivities of its block of the families, the costly part (3 modal forms at 256 bits per family and
+ * parameter); the blocks are then exchanged, so that every rank holds the same bits as one process
+ * alone would. Returns this rank's status; *common is the ranks' (not 0: the plan is cleared). */
+static int make_plan(fiv_sweep_plan_t *plan, const sweep_args_t *a, const sweep_ranks_t *rk, int threads,
+                     sweep_timing_t *tm, int *common, fiv_err_t *err)
+{
+    fiv_model_t m;
+    int rc = cli_model_build(&m, &a->mo, err);
+    if (!rc) {
+        rc = fiv_sweep_plan_begin(plan, &m, a->mo.f, &a->so, err);
+        fiv_model_clear(&m);
+    }
+    sweep_timing_lap(tm, SWEEP_PHASE_PLAN);
+    if ((*common = sweep_ranks_max(rk, rc))) {
+        if (!rc) fiv_sweep_plan_clear(plan);
+        return rc;
+    }
+    long lo, hi;
+    sweep_ranks_block(plan->nfam, rk->rank, rk->size, &lo, &hi);
+    rc = fiv_sweep_plan_dz(plan, lo, hi, threads, err);
+    if (!(*common = sweep_ranks_max(rk, rc)) &&
+        sweep_ranks_allgather(rk, plan->fam_dz, sizeof(double complex) * (size_t)plan->o.nvary, plan->nfam))
+        *common = rc = fiv_err_set(err, FIV_ENOMEM, "sweep: the centre roots' sensitivities not exchanged");
+    if (*common) fiv_sweep_plan_clear(plan);
+    sweep_timing_lap(tm, SWEEP_PHASE_DZ);
+    return rc;
+}
+
 /* The whole sweep on this rank; returns the exit status. */
-static int sweep_main(const sweep_ranks_t *rk, int argc, char **argv)
+static int sweep_main(const sweep_ranks_t *rk, int argc, char **argv, sweep_timing_t *tm)
 {
     fiv_err_t err;
     sweep_args_t a;
@@ -470,17 +545,16 @@ static int sweep_main(const sweep_ranks_t *rk, int argc, char **argv)
     int use_od = r0 && a.out_dir, rc = FIV_OK;
     if (use_od && (rc = cli_outdir_begin(&od, a.out_dir, &err))) fprintf(stderr, "fiv sweep: %s\n", err.msg);
     if (sweep_ranks_max(rk, rc)) return EXIT_BAD_INPUT;
-    fiv_model_t m;
+    int threads = rank_threads(rk, a.threads);
+    tm->threads = threads;
+    sweep_timing_lap(tm, SWEEP_PHASE_START);
     fiv_sweep_plan_t plan;
-    rc = cli_model_build(&m, &a.mo, &err);
-    if (!rc) {
-        rc = fiv_sweep_plan_init(&plan, &m, a.mo.f, &a.so, &err);
-        fiv_model_clear(&m);
-    }
-    if (rc) {
-        if (r0) fprintf(stderr, "fiv sweep: %s\n", err.msg);
+    int common;
+    rc = make_plan(&plan, &a, rk, threads, tm, &common, &err);
+    if (common) {
+        report_error(rk, rc, &err);
         if (use_od) cli_outdir_abort(&od);
-        return rc == FIV_EINPUT ? EXIT_BAD_INPUT : EXIT_UNCERTIFIED;
+        return exit_status(common);
     }
     long lo, hi;
     sweep_ranks_block(plan.o.samples, rk->rank, rk->size, &lo, &hi);
@@ -490,7 +564,7 @@ static int sweep_main(const sweep_ranks_t *rk, int argc, char **argv)
     /* the checkpoints: rank 0 makes their folder; every rank looks into it before any rank writes there */
     char ckdir[PATH_MAX + 16];
     fiv_sweep_ckpt_t ck = {-1, ""};
-    int local = rc, common = 0;
+    int local = rc;
     if (use_od && !local) local = make_ckpt_dir(&od, ckdir, sizeof ckdir, &err);
     if (a.out_dir && !(common = sweep_ranks_max(rk, local))) {
         snprintf(ckdir, sizeof ckdir, "%s/checkpoints", a.out_dir);
@@ -505,21 +579,26 @@ static int sweep_main(const sweep_ranks_t *rk, int argc, char **argv)
             common = sweep_ranks_max(rk, local = fiv_sweep_ckpt_open(&ck, ckdir, rk->rank, &plan, &err));
     }
     if (!a.out_dir) common = sweep_ranks_max(rk, local);
+    sweep_timing_lap(tm, SWEEP_PHASE_CKPT);
     if (!common) {
         progress_t pg = {rk, plan.o.samples, t0, -1};
         int show = r0 && isatty(STDERR_FILENO);
-        local = fiv_sweep_run_block(slots, lo, hi, &plan, a.threads, ck.fd >= 0 ? &ck : NULL, show ? show_progress : NULL,
+        local = fiv_sweep_run_block(slots, lo, hi, &plan, threads, ck.fd >= 0 ? &ck : NULL, show ? show_progress : NULL,
                                     &pg, &err);
         if (fiv_sweep_ckpt_close(&ck, &err) && !local) local = FIV_EINPUT;
+        sweep_timing_lap(tm, SWEEP_PHASE_SAMPLES);
         common = sweep_ranks_max(rk, local);
+        sweep_timing_lap(tm, SWEEP_PHASE_WAIT);
     }
     tally_t t = {0, 0, 0, 0, 0, 0};
     fiv_sweep_summary_t sum = {0, NULL, 0, 0, 0, 0};
     if (!common) { /* gather: rank 0 writes, the others send */
         if (!r0) local = send_block(rk, slots, lo, hi, &err);
         else if (!(local = fiv_sweep_summary_init(&sum, &plan, &err)))
-            local = write_outputs(&sum, use_od ? &od : NULL, &plan, rk, slots, &t, &err);
+            local = write_outputs(&sum, use_od ? &od : NULL, &plan, rk, slots, &t, tm, &err);
+        sweep_timing_lap(tm, r0 ? SWEEP_PHASE_WRITE : SWEEP_PHASE_GATHER);
         common = sweep_ranks_max(rk, local);
+        sweep_timing_lap(tm, SWEEP_PHASE_WAIT);
     }
     double wall = seconds_since(&t0); /* the charts are not the sweep's time */
     if (!common && use_od) { /* the charts, the checkpoints beside the files, and the folder into place */
@@ -527,15 +606,13 @@ static int sweep_main(const sweep_ranks_t *rk, int argc, char **argv)
         local = link_checkpoints(&od, ckdir, &err);
         if (!local) local = cli_outdir_commit(&od, &err);
         use_od = 0;
+        sweep_timing_lap(tm, SWEEP_PHASE_WRITE);
     }
     if (use_od) cli_outdir_abort(&od);
     common = sweep_ranks_max(rk, local);
     int status = EXIT_CERTIFIED;
-    if (local) {
-        if (rk->size > 1) fprintf(stderr, "fiv sweep: rank %d: %s\n", rk->rank, err.msg);
-        else fprintf(stderr, "fiv sweep: %s\n", err.msg);
-    }
-    if (common) status = common == FIV_EINPUT ? EXIT_BAD_INPUT : EXIT_UNCERTIFIED;
+    report_error(rk, local, &err);
+    if (common) status = exit_status(common);
     else if (r0) {
         summary_line(&plan, &a, &t, rk, wall);
         status = t.uncertified || t.failed ? EXIT_UNCERTIFIED : EXIT_CERTIFIED;
@@ -550,6 +627,8 @@ static int sweep_main(const sweep_ranks_t *rk, int argc, char **argv)
 
 int cmd_sweep(int argc, char **argv)
 {
+    sweep_timing_t tm;
+    sweep_timing_start(&tm);
     sweep_ranks_t rk;
     sweep_ranks_init(&rk, &argc, &argv);
     int n;
@@ -559,9 +638,11 @@ int cmd_sweep(int argc, char **argv)
         fputs("fiv sweep: out of memory\n", stderr);
         status = EXIT_BAD_INPUT;
     } else {
-        status = sweep_main(&rk, n, args);
+        status = sweep_main(&rk, n, args, &tm);
     }
     free(args);
     sweep_ranks_finalize(&rk);
+    sweep_timing_lap(&tm, SWEEP_PHASE_END);
+    sweep_timing_report(&tm, rk.rank, rk.size);
     return status;
 }
