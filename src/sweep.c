@@ -216,17 +216,26 @@ void fiv_sweep_plan_clear(fiv_sweep_plan_t *p)
     memset(p, 0, sizeof *p);
 }
 
-void fiv_sweep_write_params(FILE *out, const fiv_sweep_plan_t *p, long k)
+void fiv_sweep_params_text(char *text, const fiv_sweep_plan_t *p, long k)
 {
+    size_t n = 0;
+    text[0] = 0;
     for (long q = 0; q < p->o.nvary; q++) {
         double v = fiv_design_value(&p->design, &p->o.vary[q], k, q);
-        char buf[40];
+        char buf[40]; /* %.17g of a double: at most 24 characters */
         for (int prec = 15; prec <= 17; prec++) { /* the shortest that reads back to v */
             snprintf(buf, sizeof buf, "%.*g", prec, v);
             if (strtod(buf, NULL) == v) break;
         }
-        fprintf(out, ",%s", buf);
+        n += (size_t)snprintf(text + n, FIV_SWEEP_PARAMS_MAX - n, ",%s", buf);
     }
+}
+
+void fiv_sweep_write_params(FILE *out, const fiv_sweep_plan_t *p, long k)
+{
+    char text[FIV_SWEEP_PARAMS_MAX];
+    fiv_sweep_params_text(text, p, k);
+    fputs(text, out);
 }
 
 void fiv_sweep_rows_header(FILE *out, const fiv_sweep_plan_t *p)

@@ -192,8 +192,10 @@ int fiv_sweep_summary_write(FILE *out, const fiv_sweep_summary_t *s, const fiv_s
 void fiv_sweep_summary_clear(fiv_sweep_summary_t *s);
 
 /* The sample's parameters as CSV fields ",v1,v2..." (each the shortest decimal that reads back to the
- * exact double used). */
+ * exact double used), written to out or into text (FIV_SWEEP_PARAMS_MAX bytes, NUL-terminated). */
 void fiv_sweep_write_params(FILE *out, const fiv_sweep_plan_t *p, long k);
+#define FIV_SWEEP_PARAMS_MAX (FIV_SWEEP_VARY_MAX * 26 + 1)
+void fiv_sweep_params_text(char *text, const fiv_sweep_plan_t *p, long k);
 
 #ifdef __cplusplus
 }

@@ -202,16 +202,15 @@ static void emit_sample(FILE *rows, FILE *samples, fiv_sweep_summary_t *sum, tal
                         const fiv_sweep_sample_t *s)
 {
     long cls[3] = {0, 0, 0}, unc = 0;
+    char params[FIV_SWEEP_PARAMS_MAX]; /* once per sample: the same in each of its rows */
+    fiv_sweep_params_text(params, p, s->sample);
     for (long i = 0; i < s->n; i++) {
-        fprintf(rows, "%ld", s->sample);
-        fiv_sweep_write_params(rows, p, s->sample);
-        fprintf(rows, ",%s\n", s->roots[i].row);
+        fprintf(rows, "%ld%s,%s\n", s->sample, params, s->roots[i].row);
         cls[s->roots[i].stability]++;
         unc += s->roots[i].uncertified;
     }
     fiv_stability_t st = cls[FIV_UNSTABLE] ? FIV_UNSTABLE : cls[FIV_MARGINAL] || s->failed ? FIV_MARGINAL : FIV_STABLE;
-    fprintf(samples, "%ld", s->sample);
-    fiv_sweep_write_params(samples, p, s->sample);
+    fprintf(samples, "%ld%s", s->sample, params);
     fprintf(samples, ",%ld,%ld,%ld,%ld,%ld,%s,%s\n", s->n, cls[FIV_UNSTABLE], cls[FIV_MARGINAL], cls[FIV_STABLE], unc,
             s->failed ? "failed" : fiv_stability_name(st), s->failed ? "yes" : "no");
     t->samples_unstable += !s->failed && st == FIV_UNSTABLE;
