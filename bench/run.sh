@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The benchmarks: fiv against MPSolve, Arb and GSL on the same polynomials in the same run.
-#   ./bench/run.sh           the whole set (paper, synthetic 16..128 modes, classic, issue 3, MPSolve's suite)
+#   ./bench/run.sh           the whole set (paper, synthetic 16..128 modes, classic, issue 3, MPSolve's suite),
+#                            then fiv sweep's throughput on MPI ranks (bench/sweep_throughput.sh)
 #   ./bench/run.sh --quick   the paper's polynomials only (a few minutes)
 # Further options go to fivbench (--only NAME,..., --budget S, --timeout S). Installs what is missing
 # (apt-get: the build, and the peers libmps-dev, libflint-arb-dev, libgsl-dev, gnuplot-nox; a peer
@@ -38,3 +39,6 @@ cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DFIV_WERROR=OFF -DFIV_SANI
 cmake --build build-bench -j"$(nproc)" --target fivbench >/dev/null
 shared="$root/../shared"
 build-bench/bench/fivbench --out "$here" --shared "$shared" "$@"
+# the whole set also measures fiv sweep's throughput (bench/sweep_throughput.sh, a few minutes): its
+# section goes at the end of the RESULTS.md that fivbench has just written
+if [ $# -eq 0 ]; then bash "$here/sweep_throughput.sh"; fi
