@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The benchmarks: fiv against MPSolve, Arb and GSL on the same polynomials in the same run.
-#   ./bench/run.sh           the whole set (paper, synthetic 16..128 modes, classic, issue 3, MPSolve's suite)
+#   ./bench/run.sh           the whole set (paper, synthetic 16..128 modes, classic, issue 3, MPSolve's suite),
+#                            then fiv sweep's throughput on MPI ranks (bench/sweep_throughput.sh)
 #   ./bench/run.sh --quick   the paper's polynomials only (a few minutes)
 # Further options go to fivbench (--only NAME,..., --budget S, --timeout S). Installs what is missing
 # (apt-get: the build, and the peers libmps-dev, libflint-arb-dev, libgsl-dev, gnuplot-nox; a peer
@@ -41,3 +42,6 @@ shared="$root/../shared"
 cmake --build build-bench -j"$(nproc)" --target fiv >/dev/null
 build-bench/fiv poly --function D --kn inf --mu 0.5 --format mpsolve >build-bench/D_inf_cw.pol
 build-bench/bench/fivbench --out "$here" --shared "$shared" --pol build-bench/D_inf_cw.pol "$@"
+# the whole set also measures fiv sweep's throughput (bench/sweep_throughput.sh, a few minutes): its
+# section goes at the end of the RESULTS.md that fivbench has just written
+if [ $# -eq 0 ]; then bash "$here/sweep_throughput.sh"; fi
