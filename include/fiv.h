@@ -36,6 +36,7 @@
 #include "fiv/solve.h"
 #include "fiv/sources.h"
 #include "fiv/stability.h"
+#include "fiv/study_cloud.h"
 #include "fiv/sweep.h"
 
 #endif

@@ -73,9 +73,15 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
 void fiv_perturb_clear(fiv_perturb_t *r);
 
 /* dz/dtheta of a root z of m's polynomial for f, theta the parameter name at its value theta0 in m: a
- * central difference of the modal form at 256 bits (an estimate, not a bound). */
+ * central difference of the modal form at 256 bits (an estimate, not a bound); NaN when it cannot be
+ * computed (no such parameter, out of memory). */
 double complex fiv_root_dz_dtheta(const fiv_model_t *m, fiv_func_t f, const char *name, double theta0,
                                   double complex z);
+/* The same for the n roots z[0..n) into out[0..n), the three modal forms (theta0 - h, theta0 + h,
+ * theta0) built once for all of them: each out[i] is the bits fiv_root_dz_dtheta gives for z[i].
+ * FIV_OK; FIV_EINPUT (name not a parameter of m) or FIV_ENOMEM with err set and out undefined. */
+int fiv_roots_dz_dtheta(double complex *out, const fiv_model_t *m, fiv_func_t f, const char *name, double theta0,
+                        const double complex *z, long n, fiv_err_t *err);
 /* What a root's two clouds say, numerical spread N (coefficient noise) against physical spread P
  * (parameter variation), the verdict of fiv perturb and of fiv sweep:
  *   resolved              N < FIV_PERTURB_RESOLVED P: the noise cloud is a small part of the physical one;

@@ -25,6 +25,9 @@ typedef struct {
 /* Writes NAME.gp (its paths relative to the folder) and runs gnuplot there for NAME.png and NAME.svg.
  * Returns 1 when the PNG exists afterwards. */
 int plot_chart(const plot_t *p, const plot_series_t *series, int nseries);
+/* The same with a second panel under the first, over the y range zoom_yrange ("[-500:300]"; NULL: one
+ * panel), for data whose outliers would flatten the rest. */
+int plot_chart_panels(const plot_t *p, const plot_series_t *series, int nseries, const char *zoom_yrange);
 
 /* 1 when gnuplot can be run. */
 int plot_available(void);
