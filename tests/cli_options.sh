@@ -18,7 +18,7 @@ source "$SRC/tests/util/cli_lib.sh"
 in_tempdir cli_options
 
 COMMANDS="poly roots certify perturb reduce locus study sweep"
-MODEL_COMMANDS="poly roots certify perturb reduce locus sweep"
+MODEL_COMMANDS="poly roots certify perturb reduce locus study sweep"
 
 # ---- version and the program's help ------------------------------------------------------------
 VERSION=$(sed -n 's/^project(fiv VERSION \([0-9.]*\).*/\1/p' "$SRC/CMakeLists.txt")
@@ -44,12 +44,13 @@ p=""
 report "no command: one line pointing to --help" "$p"
 
 # ---- each subcommand's help lists every option it takes -------------------------------------------
-# the options the README documents for COMMAND: the --NAME tokens of its bullet ("- `fiv COMMAND ...")
+# the options the README documents for COMMAND: the --NAME tokens of its bullet ("- `fiv COMMAND ..."),
+# mpirun's own options (`mpirun --bind-to none`) left out
 readme_options() {
     awk -v c="$1" '
         /^- `fiv / { on = index($0, "- `fiv " c " ") == 1 }
         /^[^ -]/ { on = 0 }
-        on' "$SRC/README.md" | grep -o -- '--[a-zA-Z][a-zA-Z0-9-]*' | sort -u
+        on' "$SRC/README.md" | sed 's/`mpirun [^`]*`//g' | grep -o -- '--[a-zA-Z][a-zA-Z0-9-]*' | sort -u
 }
 # the model options of the README's "Model options" paragraph
 MODEL_OPTS=$(awk '/^Model options \(all subcommands/ { on = 1 } on && /^$/ { exit } on' "$SRC/README.md" | grep -o -- '--[a-zA-Z][a-zA-Z0-9-]*' | sort -u)
@@ -75,8 +76,14 @@ for c in $COMMANDS; do
     p=""
     expected=$(readme_options "$c")
     case " $MODEL_COMMANDS " in *" $c "*) expected+=$'\n'$MODEL_OPTS ;; esac
-    for o in $expected; do
-        grep -Eq -- "^ +$o(=[^ ]+)?( |$)" "$c.help" || p+=" $o not in the help;"
+    # (or, for a model option the subcommand does not take, named on the help's "Not taken:" line and
+    # refused by the parser as not one of its options)
+    for o in $(sort -u <<<"$expected"); do
+        grep -Eq -- "^ +$o(=[^ ]+)?( |$)" "$c.help" && continue
+        if grep -Eq -- "^ +Not taken:.* $o(,| )" "$c.help"; then
+            run_fiv "$c" "$o" 1
+            grep -q "^fiv $c: $o: not a fiv $c option" "$ERR" || p+=" $o said not taken but not refused;"
+        else p+=" $o not in the help;"; fi
     done
     [ -n "$expected" ] || p+=" the README documents no option for $c (the awk above found none);"
     report "$c: every option the README documents is in its help" "$p"
@@ -130,7 +137,7 @@ else
     if [ -f "$MAN" ]; then
         MANWIDTH=100 man -l "$MAN" >man.txt 2>man.err || p+=" man -l failed: $(head -c 200 man.err);"
         grep -q "^NAME" man.txt || p+=" no NAME section;"
-        for c in $COMMANDS; do grep -q "Command fiv $c " man.txt || p+=" no section for $c;"; done
+        for c in $COMMANDS; do grep -Eq "Command +fiv +$c " man.txt || p+=" no section for $c;"; done
         for o in --positive --sweep --no-checks --validity --kn --reduced-poles; do
             grep -q -- "$o" man.txt || p+=" $o not in the page;"
         done

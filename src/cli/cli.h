@@ -31,12 +31,6 @@ void cli_model_describe(FILE *out, const char *prefix, const fiv_model_t *m, con
 /* The name of the model's table as messages give it. */
 const char *cli_table_name(const cli_model_opts_t *o);
 
-/* For a subcommand that reads its own options (cmd_study.c): the model option at argv[*i] read, with
- * its value (1), not a model option (0), or a bad one (-1, the message in err); and the value of
- * option argv[*i] (argv[*i + 1]), or NULL with a message when missing. */
-int cli_model_opt(cli_model_opts_t *o, int argc, char **argv, int *i, fiv_err_t *err);
-const char *cli_value(int argc, char **argv, int *i, fiv_err_t *err);
-
 /* Strict readers of option values, naming the option (opt) in any message. */
 int cli_parse_long(long *out, const char *opt, const char *text, long lo, long hi, fiv_err_t *err);
 #include "optable.h"
@@ -95,11 +89,9 @@ void cli_certify_scaled_hint(FILE *out, const fiv_cert_t *c, const fiv_given_roo
 
 /* The subcommands (optable.h), each in its cmd_NAME.c. */
 extern const cli_command_t cli_cmd_poly, cli_cmd_roots, cli_cmd_certify, cli_cmd_perturb, cli_cmd_reduce, cli_cmd_locus,
-    cli_cmd_sweep;
-/* These two take argv: sweep reads it with its table (cli_parse) once MPI has started, study with its own
- * parser (cmd_study.c). */
+    cli_cmd_study, cli_cmd_sweep;
+/* fiv sweep takes argv: it reads it with its table (cli_parse) once MPI has started. */
 int cmd_sweep(int argc, char **argv);
-int cmd_study(int argc, char **argv);
 
 #include "progress.h"
 

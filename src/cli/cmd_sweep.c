@@ -72,8 +72,7 @@ static const cli_opt_t opts[] = {
 const cli_command_t cli_cmd_sweep = {
     .name = "sweep",
     .summary = "a design study: --vary NAME=LO:HI... over --samples N, every sample certified (MPI-ready)",
-    .usage = "[model options] --vary NAME=LO:HI... [--samples N] [--design KIND] [--seed S] [--trials T] "
-             "[--out DIR [--resume]]",
+    .usage = "[model options] --vary NAME=LO:HI... [options]",
     .about = "Every sample's roots certified; one CSV row per (sample, root) with the sample's parameters and the root's "
              "family (the centre model's root it continues); under --out also the summary per family. Under mpirun (a "
              "build with -DFIV_MPI=ON) the samples are dealt to the ranks in blocks; the output is the same bytes for "

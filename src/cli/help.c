@@ -88,15 +88,32 @@ static void options_of(FILE *out, const cli_opt_t *t)
     }
 }
 
-static void model_options_list(FILE *out)
+/* c's own default of model option name, or NULL (the option's). */
+static const char *own_default(const cli_command_t *c, const char *name)
 {
-    options_of(out, cli_model_options);
+    for (size_t k = 0; c && c->model_defaults && c->model_defaults[k].name; k++)
+        if (!strcmp(c->model_defaults[k].name, name)) return c->model_defaults[k].def;
+    return NULL;
+}
+
+/* The model options c takes, with c's defaults (c NULL: every model option, with its own). */
+static void model_options_list(FILE *out, const cli_command_t *c)
+{
     char desc[1024];
+    for (size_t k = 0; cli_model_options[k].name; k++) {
+        cli_opt_t o = cli_model_options[k];
+        if (c && !cli_model_option_taken(c, o.name, strlen(o.name))) continue;
+        if (own_default(c, o.name)) o.def = own_default(c, o.name);
+        describe_opt(desc, sizeof desc, &o);
+        option_line(out, NULL, o.name, o.metavar, desc);
+    }
     for (size_t k = 0; k < fiv_param_count; k++) {
         const fiv_param_t *p = &fiv_param_table[k];
         if (p->offset < 0) continue; /* f.MODE: a name for --vary and --sweep, not an option */
-        char def[64];
-        if (p->follows) snprintf(def, sizeof def, "the value of --%s", p->follows);
+        if (c && !cli_model_option_taken(c, p->name, strlen(p->name))) continue;
+        char def[128];
+        if (own_default(c, p->name)) snprintf(def, sizeof def, "%s", own_default(c, p->name));
+        else if (p->follows) snprintf(def, sizeof def, "the value of --%s", p->follows);
         else snprintf(def, sizeof def, "%s", p->default_text);
         snprintf(desc, sizeof desc, "%s%s%s (%s; default %s)", p->meaning, *p->unit ? ", " : "", p->unit,
                  fiv_param_domain_text(p), def);
@@ -104,10 +121,26 @@ static void model_options_list(FILE *out)
     }
 }
 
-static void model_options(FILE *out)
+/* "  Not taken: --kt, --function (why)" for a subcommand that refuses some model options. */
+static void model_refused(FILE *out, const cli_command_t *c)
+{
+    if (!c->model_refused) return;
+    char line[512] = "Not taken:";
+    for (size_t k = 0; c->model_refused[k]; k++) {
+        size_t len = strlen(line);
+        snprintf(line + len, sizeof line - len, "%s --%s", k ? "," : "", c->model_refused[k]);
+    }
+    size_t len = strlen(line);
+    snprintf(line + len, sizeof line - len, " (%s)", c->model_refused_why);
+    fputs("  ", out);
+    wrapped(out, line, 2, 4);
+}
+
+static void model_options(FILE *out, const cli_command_t *c)
 {
     fputs("\nModel options:\n", out);
-    model_options_list(out);
+    model_options_list(out, c);
+    model_refused(out, c);
 }
 
 void cli_help_command(FILE *out, const cli_command_t *c)
@@ -117,7 +150,7 @@ void cli_help_command(FILE *out, const cli_command_t *c)
     fputs("\nOptions:\n", out);
     options_of(out, c->opts);
     option_line(out, "-h", "help", NULL, "this help");
-    if (c->model) model_options(out);
+    if (c->model) model_options(out, c);
 }
 
 static void commands_list(FILE *out)
@@ -166,13 +199,14 @@ void cli_help_all(FILE *out)
         fprintf(out, "\nCommand fiv %s %s:\n  ", c->name, c->usage);
         wrapped(out, c->about, 2, 2);
         options_of(out, c->opts);
+        if (c->model) model_refused(out, c);
         if (c->model) {
             size_t len = strlen(models);
             snprintf(models + len, sizeof models - len, "%s%s", len ? ", " : "", c->name);
         }
     }
     fprintf(out, "\nModel options (%s):\n", models);
-    model_options_list(out);
+    model_options_list(out, NULL);
 }
 
 void cli_version(FILE *out)

@@ -34,33 +34,6 @@ static void mp_free(void *p, size_t n)
     free(p);
 }
 
-/* fiv study reads its own options (cmd_study.c); its table here gives its help, and --help is answered
- * before the study's parser sees the options. */
-static const cli_opt_t study_opts[] = {
-    {.name = "out", .metavar = "DIR", .kind = CLI_TEXT, .def = "out", .domain = "a folder fiv may write",
-     .help = "the report's folder: report.md, its charts and the CSV they were drawn from"},
-    {0}};
-static const cli_command_t cli_cmd_study;
-static int print(void (*text)(FILE *), const cli_command_t *c);
-static int run_study(int argc, char **argv)
-{
-    for (int i = 1; i < argc; i++)
-        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) return print(NULL, &cli_cmd_study);
-    return cmd_study(argc, argv);
-}
-
-static const cli_command_t cli_cmd_study = {
-    .name = "study",
-    .summary = "the paper's whole analysis of Table 1 as out/report.md with charts",
-    .usage = "[--out DIR]",
-    .about = "Redoes Butlin and Woodhouse's study of the compiled-in Table 1 with certified roots: nominal roots, local "
-             "against global models, consecutive three-mode models, numerical against physical sensitivity (Fig. 17), "
-             "the unknown damping, root loci and mode reduction, with the paper's claims checked, as report.md with its "
-             "charts and their CSV.",
-    .opts = study_opts,
-    .run_argv = run_study,
-};
-
 const cli_command_t *const cli_commands[] = {&cli_cmd_poly,   &cli_cmd_roots, &cli_cmd_certify, &cli_cmd_perturb,
                                              &cli_cmd_reduce, &cli_cmd_locus, &cli_cmd_study,   &cli_cmd_sweep};
 const size_t cli_command_count = sizeof cli_commands / sizeof *cli_commands;
@@ -108,8 +81,9 @@ static int run(int argc, char **argv)
 {
     fiv_err_t e;
     if (argc < 2) {
-        fputs("fiv: no command given (fiv --help lists the commands: poly, roots, certify, perturb, reduce, locus, "
-              "study)\n", stderr);
+        fputs("fiv: no command given (fiv --help lists the commands:", stderr);
+        for (size_t k = 0; k < cli_command_count; k++) fprintf(stderr, "%s %s", k ? "," : "", cli_commands[k]->name);
+        fputs(")\n", stderr);
         return EXIT_BAD_INPUT;
     }
     const char *a = argv[1];

@@ -91,6 +91,15 @@ static size_t table_len(const cli_opt_t *t)
     return n;
 }
 
+int cli_model_option_taken(const cli_command_t *c, const char *name, size_t len)
+{
+    for (size_t k = 0; c->model_refused && c->model_refused[k]; k++)
+        if (strlen(c->model_refused[k]) == len && !strncmp(c->model_refused[k], name, len)) return 0;
+    return 1;
+}
+
+/* 1 when found, 0 when not an option, REFUSED when a model option c does not take. */
+enum { REFUSED = 2 };
 static int find(found_t *f, const cli_command_t *c, const char *name, size_t len)
 {
     size_t own = table_len(c->opts), model = table_len(cli_model_options);
@@ -100,6 +109,7 @@ static int find(found_t *f, const cli_command_t *c, const char *name, size_t len
             return 1;
         }
     if (!c->model) return 0;
+    if (!cli_model_option_taken(c, name, len)) return REFUSED;
     for (size_t k = 0; k < model; k++)
         if (strlen(cli_model_options[k].name) == len && !strncmp(cli_model_options[k].name, name, len)) {
             *f = (found_t){&cli_model_options[k], NULL, own + k};
@@ -127,10 +137,10 @@ static int set_param(cli_model_opts_t *mo, const fiv_param_t *p, const char *opt
     return FIV_OK;
 }
 
-enum { MAX_SLOTS = 128, NOT_FOUND = 1 };
+enum { MAX_SLOTS = 128 };
 
-/* Reads the option at argv[*i] (and its value) for c: FIV_OK, NOT_FOUND (err says so), or FIV_EINPUT.
- * count: how often each option was seen (NULL: not counted). */
+/* Reads the option at argv[*i] (and its value) for c: FIV_OK or FIV_EINPUT (err says why).
+ * count: how often each option was seen. */
 static int parse_one(const cli_command_t *c, int argc, char **argv, int *i, void *args, unsigned char *count,
                      fiv_err_t *err)
 {
@@ -143,12 +153,12 @@ static int parse_one(const cli_command_t *c, int argc, char **argv, int *i, void
     char opt[72];
     snprintf(opt, sizeof opt, "--%.*s", (int)(len < 60 ? len : 60), name);
     found_t f;
-    if (!find(&f, c, name, len)) {
-        fiv_err_set(err, FIV_EINPUT, "%s: unknown option (fiv %s --help lists the options)", opt, c->name);
-        return NOT_FOUND;
-    }
+    int found = find(&f, c, name, len);
+    if (found == REFUSED)
+        return fiv_err_set(err, FIV_EINPUT, "%s: not a fiv %s option (%s)", opt, c->name, c->model_refused_why);
+    if (!found) return fiv_err_set(err, FIV_EINPUT, "%s: unknown option (fiv %s --help lists the options)", opt, c->name);
     int flag = f.opt && f.opt->kind == CLI_FLAG, repeat = f.opt && f.opt->repeat;
-    if (count && f.slot < MAX_SLOTS && count[f.slot]++ && !repeat)
+    if (f.slot < MAX_SLOTS && count[f.slot]++ && !repeat)
         return fiv_err_set(err, FIV_EINPUT, "%s: given twice (give each option once)", opt);
     const char *v = NULL;
     if (flag && eq) return fiv_err_set(err, FIV_EINPUT, "%s: takes no value", opt);
@@ -174,22 +184,4 @@ int cli_parse(const cli_command_t *c, int argc, char **argv, void *args, fiv_err
         if (rc) return FIV_EINPUT;
     }
     return FIV_OK;
-}
-
-/* The model options alone, for a subcommand that reads its own options (cmd_study.c). */
-int cli_model_opt(cli_model_opts_t *o, int argc, char **argv, int *i, fiv_err_t *err)
-{
-    static const cli_opt_t none[] = {{0}};
-    const cli_command_t models = {.name = "", .opts = none, .model = 1};
-    int rc = parse_one(&models, argc, argv, i, o, NULL, err);
-    return rc == NOT_FOUND ? 0 : rc ? -1 : 1;
-}
-
-const char *cli_value(int argc, char **argv, int *i, fiv_err_t *err)
-{
-    if (*i + 1 >= argc) {
-        fiv_err_set(err, FIV_EINPUT, "%.60s: missing value", argv[*i]);
-        return NULL;
-    }
-    return argv[++*i];
 }

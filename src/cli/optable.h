@@ -44,6 +44,11 @@ typedef struct {
     int repeat;                 /* may be given more than once */
 } cli_opt_t;
 
+/* A model option's default as one subcommand has it (fiv study's finite contact), for its help. */
+typedef struct {
+    const char *name, *def;
+} cli_model_default_t;
+
 /* A subcommand. Its arguments are a struct of args_size bytes; when it takes the model options (model),
  * that struct begins with a cli_model_opts_t (cli.h). */
 typedef struct {
@@ -53,11 +58,14 @@ typedef struct {
     const char *about;          /* paragraphs of the subcommand's help ('\n' between them) */
     const cli_opt_t *opts;      /* its own options, ended by an entry whose name is NULL */
     int model;                  /* takes the model options */
+    const char *const *model_refused; /* NULL, or the model options it does not take (NULL-terminated): */
+    const char *model_refused_why;    /* refused with this reason, and left out of its help */
+    const cli_model_default_t *model_defaults; /* NULL, or its own defaults of model options (name NULL ends) */
     size_t args_size;
     void (*defaults)(void *args); /* the defaults besides zero and the model options'; NULL: none */
     int (*run)(void *args);     /* the exit status (CLI.md) */
-    /* instead of run: a subcommand given the options after its name, which reads them itself (fiv sweep
-     * with cli_parse once MPI has started; fiv study with its own parser) */
+    /* instead of run: a subcommand given the options after its name, which reads them itself (fiv sweep,
+     * with cli_parse once MPI has started) */
     int (*run_argv)(int argc, char **argv);
 } cli_command_t;
 
@@ -69,6 +77,9 @@ const cli_command_t *cli_command_find(const char *name);
 /* The model options (every subcommand that builds a model): their table, and the contact parameters
  * of the library's table (fiv/params.h) after it. */
 extern const cli_opt_t cli_model_options[];
+
+/* Whether c takes the model option NAME (the first len characters of name): not one it refuses. */
+int cli_model_option_taken(const cli_command_t *c, const char *name, size_t len);
 
 /* Reads argv[1..argc) into args (already given its defaults). Returns FIV_OK, CLI_PARSE_HELP when
  * -h or --help was given (nothing else is checked then), or FIV_EINPUT with the message in err. */
