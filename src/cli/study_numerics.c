@@ -10,8 +10,9 @@
 #include "fiv/perturb.h"
 #include "study_util.h"
 
-/* Verdict thresholds (stated in the report). */
-#define NUMERICAL_SHARE 0.1 /* the 2^-53 cloud at least this fraction of the parameter cloud: alike on a chart */
+/* Verdict thresholds (stated in the report): the noise cloud against the parameter cloud is perturb's
+ * verdict (perturb.h: an artefact unless resolved, N < FIV_PERTURB_RESOLVED P); the study's own, of a
+ * resolved root: */
 #define PHYSICAL_REL 0.01   /* the parameter cloud at least 1 % of |s|: physically sensitive */
 
 typedef enum { ROOT_ARTEFACT = 0, ROOT_PHYSICAL, ROOT_ROBUST } root_verdict_t;
@@ -20,7 +21,7 @@ static const char *const root_verdict_name[] = {"numerical artefact of the expan
 
 static root_verdict_t root_verdict(double numerical, double physical, double modulus)
 {
-    if (!(physical > 0) || numerical >= NUMERICAL_SHARE * physical) return ROOT_ARTEFACT;
+    if (fiv_verdict_of(numerical, physical) != FIV_VERDICT_RESOLVED) return ROOT_ARTEFACT;
     return physical >= PHYSICAL_REL * modulus ? ROOT_PHYSICAL : ROOT_ROBUST;
 }
 
@@ -130,7 +131,7 @@ void study_part_numerics(study_t *s)
                        "nominal root (1/s).\n\n| frequency (Hz) | growth (1/s) | radius | cond (monomial) | cond (modal) "
                        "| numerical spread | physical spread | digits of the double monomial pipeline | nearest pole "
                        "(Hz away) | verdict |\n|---|---|---|---|---|---|---|---|---|---|\n",
-            root_verdict_name[0], 100 * NUMERICAL_SHARE, 100 * PHYSICAL_REL);
+            root_verdict_name[0], 100 * FIV_PERTURB_RESOLVED, 100 * PHYSICAL_REL);
     order_t *ord = malloc(sizeof *ord * (size_t)(r.n + 1));
     double *fo_q = malloc(sizeof(double) * (size_t)(r.n + 1)), *grow = malloc(sizeof(double) * (size_t)(r.n + 1));
     long ngrow = 0;
@@ -224,7 +225,7 @@ void study_part_numerics(study_t *s)
     char found[1000];
     snprintf(found, sizeof found, "%ld of %ld physical roots have a 2^-53 cloud at least %.0f %% of the parameter cloud "
              "(%s Hz); certified, the model fixes them (modal condition number <= %.3g, against %.2e for the "
-             "coefficients)", count[ROOT_ARTEFACT], phys, 100 * NUMERICAL_SHARE, artefacts[0] ? artefacts : "none",
+             "coefficients)", count[ROOT_ARTEFACT], phys, 100 * FIV_PERTURB_RESOLVED, artefacts[0] ? artefacts : "none",
              kmodal_max, kmax);
     study_claim(s, "Fig. 17: coefficient noise at double precision moves the high-frequency roots as much as parameter "
                 "changes; the paper suspects numerics", "section 5: \"the very small polynomial perturbations should have "
