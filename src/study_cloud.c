@@ -3,11 +3,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fiv/constants.h"
 #include "fiv/perturb.h"
 #include "fiv/rootset.h"
 #include "fiv/study_cloud.h"
-
-#define TWO_PI 6.283185307179586476925286766559
 
 static double grid_value(const fiv_vary_t *a, long k, long samples)
 {
@@ -102,7 +101,7 @@ void fiv_cloud_clear(fiv_cloud_t *c)
 
 static int in_band(double complex z, double lo_hz, double hi_hz)
 {
-    double f = cimag(z) / TWO_PI;
+    double f = cimag(z) / FIV_TWO_PI;
     return cimag(z) >= 0 && f >= lo_hz && f <= hi_hz;
 }
 
@@ -122,7 +121,7 @@ void fiv_cloud_band(fiv_cloud_band_t *b, const fiv_cloud_t *c, double lo_hz, dou
             b->unstable += s == FIV_UNSTABLE, b->marginal += s == FIV_MARGINAL, b->stable += s == FIV_STABLE;
             unstable |= s == FIV_UNSTABLE;
             if (creal(z) > b->max_growth)
-                b->max_growth = creal(z), b->max_growth_hz = cimag(z) / TWO_PI, b->max_growth_radius = r;
+                b->max_growth = creal(z), b->max_growth_hz = cimag(z) / FIV_TWO_PI, b->max_growth_radius = r;
         }
         b->points_unstable += unstable;
     }

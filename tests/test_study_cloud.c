@@ -5,12 +5,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fiv/constants.h"
 #include "fiv/perturb.h"
 #include "fiv/rootset.h"
 #include "fiv/study_cloud.h"
 #include "testutil.h"
-
-#define TWO_PI 6.283185307179586476925286766559
 
 /* A cloud of `points` grid points (one axis, values 0..points-1) holding the given roots at each. */
 static void hand_cloud(fiv_cloud_t *c, long points, const double complex *z, const double *r, long n)
@@ -27,7 +26,7 @@ static void hand_cloud(fiv_cloud_t *c, long points, const double complex *z, con
     }
 }
 
-static double complex at_hz(double growth, double hz) { return growth + I * TWO_PI * hz; }
+static double complex at_hz(double growth, double hz) { return growth + I * FIV_TWO_PI * hz; }
 
 /* A root with growth 0 +- r is marginal, never unstable; growth just above its radius is unstable,
  * just below minus its radius stable (the midpoint's sign alone would call the first unstable). */
@@ -127,7 +126,7 @@ static void test_joint_cloud(fiv_test_t *t)
     long k = 0 * 11 + 7, found = 0;
     for (long i = 0; i < c.n; i++) {
         double complex z = c.z[k * c.n + i];
-        if (fabs(cimag(z) / TWO_PI - 3199) < 10 && fabs(creal(z) - 607) < 10 && creal(z) > c.radius[k * c.n + i]) found++;
+        if (fabs(cimag(z) / FIV_TWO_PI - 3199) < 10 && fabs(creal(z) - 607) < 10 && creal(z) > c.radius[k * c.n + i]) found++;
     }
     FIV_CHECK(t, c.naxes == 2 && c.value[2 * k] == -0.6 && fabs(c.value[2 * k + 1] - 1.04) < 1e-12 && found == 1,
               "mu = %g, f.pin3 x %g: %ld unstable root near 3199 Hz, +607 1/s", c.value[2 * k], c.value[2 * k + 1], found);
@@ -190,7 +189,7 @@ static void test_edge_of_degree(fiv_test_t *t)
     long found = 0, k = cl.points / 2;
     for (long i = 0; !rc && i < cl.n; i++) {
         double complex z = cl.z[k * cl.n + i];
-        found += fabs(cimag(z) / TWO_PI - 2728.09) < 0.1 && fabs(creal(z) - 5669.49) < 0.1 && cl.radius[k * cl.n + i] < 1e-6;
+        found += fabs(cimag(z) / FIV_TWO_PI - 2728.09) < 0.1 && fabs(creal(z) - 5669.49) < 0.1 && cl.radius[k * cl.n + i] < 1e-6;
     }
     FIV_CHECK(t, rc == 0 && cl.uncertified == 0 && found == 1, "%ld uncertified cloud roots; nominal pair at 2728 Hz found %ld",
               rc ? -1 : cl.uncertified, found);
@@ -209,7 +208,7 @@ static void test_move(fiv_test_t *t)
     double still = fiv_cloud_move(&c, 1, 0, 2000);
     c.z[2] = at_hz(-10, 1001);
     double moved = fiv_cloud_move(&c, 1, 0, 2000);
-    FIV_CHECK(t, still == 0 && fabs(moved - TWO_PI) < 1e-9, "move %g (expected 0), %g (expected 2 pi)", still, moved);
+    FIV_CHECK(t, still == 0 && fabs(moved - FIV_TWO_PI) < 1e-9, "move %g (expected 0), %g (expected 2 pi)", still, moved);
     fiv_cloud_clear(&c);
 }
 

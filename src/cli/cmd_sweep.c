@@ -14,6 +14,7 @@
 #include "cli.h"
 #include "cli_files.h"
 #include "cli_outdir.h"
+#include "fiv/constants.h"
 #include "fiv/sweep.h"
 #include "plot.h"
 #include "sweep_ranks.h"
@@ -248,7 +249,7 @@ static void draw_charts(cli_outdir_t *dir, const fiv_sweep_plan_t *p, const fiv_
         char us[6][96], title[6][64], name[64], xl[64];
         for (long j = 0; j < npick; j++) {
             snprintf(us[j], sizeof us[j], "($%ld == %ld ? $%ld : 1/0):%ld", col_fam, pick[j], q + 2, col_growth);
-            snprintf(title[j], sizeof title[j], "family %ld (%.0f Hz)", pick[j], cimag(p->fam_z[pick[j]]) / 6.283185307179586);
+            snprintf(title[j], sizeof title[j], "family %ld (%.0f Hz)", pick[j], cimag(p->fam_z[pick[j]]) / FIV_TWO_PI);
             ser[j] = (plot_series_t){rows, us[j], "points pt 7 ps 0.6", title[j]};
         }
         snprintf(name, sizeof name, "growth_%s", p->o.vary[q].name);

@@ -110,7 +110,7 @@ static void single_mode(study_t *s)
     snprintf(found, sizeof found, "pin 3 alone: E2 %ld roots; E1 %ld roots, of which %ld (and conjugate) within %.3g Hz of "
              "pin 3's pole (%.3f Hz): a near pole-zero cancellation, because Table 1's pin 3 is rank one only to its "
              "printed digits (|a11 a22 - a12^2| / a12^2 = %.2g; an exact rank one %s within half a unit of the printed "
-             "a11, a12, a22); without that pair E1 has %ld roots", n2, n1, near, far / STUDY_TWO_PI, md->f_hz.d, defect,
+             "a11, a12, a22); without that pair E1 has %ld roots", n2, n1, near, far / FIV_TWO_PI, md->f_hz.d, defect,
              within ? "lies" : "does not lie", n1 - 2 * near);
     study_claim_table1(s, "Single-mode models with contact stiffness and velocity-dependent friction", "section 4.3: \"the order "
                 "of the characteristic polynomial of each model is three for both E1 and E2\"", found,

@@ -18,7 +18,7 @@ typedef struct {
 static int collect(points_t *p, const fiv_cloud_t *c, double lo, double hi)
 {
     for (long q = 0; q < c->points * c->n; q++) {
-        double f = cimag(c->z[q]) / STUDY_TWO_PI;
+        double f = cimag(c->z[q]) / FIV_TWO_PI;
         if (cimag(c->z[q]) < 0 || f < lo || f > hi) continue;
         if (p->n == p->cap) {
             long cap = p->cap ? 2 * p->cap : 1024;
@@ -91,8 +91,8 @@ static void one_variant(study_t *s, consecutive_t *out, const char *fig, const c
             fiv_cloud_band(&bg, gc, lo, hi);
             fiv_cloud_band(&bl, &lc, lo, hi);
             if (lo >= 8000) /* how far the roots move over the grid, Hz */
-                above_g += fiv_cloud_move(gc, gc->points / 2, lo, hi) / STUDY_TWO_PI,
-                    above_l += fiv_cloud_move(&lc, lc.points / 2, lo, hi) / STUDY_TWO_PI, above_n++;
+                above_g += fiv_cloud_move(gc, gc->points / 2, lo, hi) / FIV_TWO_PI,
+                    above_l += fiv_cloud_move(&lc, lc.points / 2, lo, hi) / FIV_TWO_PI, above_n++;
             out->global_unstable_pts += bg.points_unstable, out->local_unstable_pts += bl.points_unstable;
             out->both_pts += c.points_both_unstable;
             if (bg.points_unstable && bg.max_growth > out->g_gmax) out->g_gmax = bg.max_growth, out->g_fmax = bg.max_growth_hz;

@@ -42,7 +42,7 @@ static void unstable_span(unstable_span_t *u, const fiv_locus_t *l)
             double complex z = l->z[k * l->n + i];
             if (cimag(z) < 0 || fiv_stability_d(creal(z), l->radius[k * l->n + i]) != FIV_UNSTABLE) continue;
             any = 1;
-            if (creal(z) > u->gmax) u->gmax = creal(z), u->f_at = cimag(z) / STUDY_TWO_PI, u->v_at = l->value[k];
+            if (creal(z) > u->gmax) u->gmax = creal(z), u->f_at = cimag(z) / FIV_TWO_PI, u->v_at = l->value[k];
         }
         if (any) {
             u->steps++;

@@ -54,7 +54,7 @@ static const char *nearest_pole(const fiv_model_t *m, const double complex *pole
     *dist_hz = INFINITY;
     const char *name = "";
     for (size_t j = 0; j < 2 * m->table.n; j++) {
-        double d = cabs(z - poles[j]) / STUDY_TWO_PI;
+        double d = cabs(z - poles[j]) / FIV_TWO_PI;
         if (d < *dist_hz) *dist_hz = d, name = m->table.modes[j / 2].name;
     }
     return name;
@@ -79,7 +79,7 @@ static int write_clouds(const study_t *s, const char *name, const fiv_perturb_t 
     for (long t = 0; t < r->members[k]; t++)
         for (long i = 0; i < r->n; i++) {
             double complex z = r->cloud[k][t * r->n + i];
-            if (cimag(z) >= 0) fprintf(f, "%.10g,%.10g\n", cimag(z) / STUDY_TWO_PI, creal(z));
+            if (cimag(z) >= 0) fprintf(f, "%.10g,%.10g\n", cimag(z) / FIV_TWO_PI, creal(z));
         }
     return fclose(f);
 }
@@ -151,12 +151,12 @@ void study_part_numerics(study_t *s)
         mono_bad += r.digits_monomial_double[i] < 6;
         double dist;
         const char *pole = nearest_pole(&m, poles, z, &dist);
-        int near = dist < 1e-3 * cabs(z) / STUDY_TWO_PI;
+        int near = dist < 1e-3 * cabs(z) / FIV_TWO_PI;
         next_to_pole += near;
         if (v == ROOT_ARTEFACT) {
             artefact_next_to_pole += near;
             size_t l = strlen(artefacts);
-            snprintf(artefacts + l, sizeof artefacts - l, "%s%.0f", l ? ", " : "", cimag(z) / STUDY_TWO_PI);
+            snprintf(artefacts + l, sizeof artefacts - l, "%s%.0f", l ? ", " : "", cimag(z) / FIV_TWO_PI);
             if (r.pred_physical[i] > 0) {
                 double qq = r.pred_numerical[i] / r.pred_physical[i];
                 fo_q[fo_n++] = qq, fo_alike += qq >= 0.1 && qq <= 10;

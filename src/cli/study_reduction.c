@@ -330,7 +330,7 @@ void study_part_reduction(study_t *s)
                 size_t l = strlen(found);
                 snprintf(found + l, sizeof found - l, "; nominal roots in 11.4-11.7 kHz:");
                 for (long i = 0; i < rs.n; i++) {
-                    double f = cimag(rs.z[i]) / STUDY_TWO_PI;
+                    double f = cimag(rs.z[i]) / FIV_TWO_PI;
                     if (f < 11400 || f > 11700) continue;
                     l = strlen(found);
                     snprintf(found + l, sizeof found - l, " %.1f Hz %+.0f 1/s (%s)", f, creal(rs.z[i]),

@@ -78,7 +78,7 @@ void study_write_points(const study_t *s, const char *name, const double complex
     FILE *f = cli_outdir_open(s->out, name);
     if (!f) return;
     fputs("freq_hz,growth\n", f);
-    for (long i = 0; i < n; i++) fprintf(f, "%.12g,%.12g\n", cimag(z[i]) / STUDY_TWO_PI, creal(z[i]));
+    for (long i = 0; i < n; i++) fprintf(f, "%.12g,%.12g\n", cimag(z[i]) / FIV_TWO_PI, creal(z[i]));
     fclose(f);
 }
 
@@ -162,7 +162,7 @@ long study_unstable(const fiv_rootset_t *rs, long *marginal, double *max_growth,
         double complex z = rs->z[i];
         if (cimag(z) < 0) continue;
         c[fiv_stability_d(creal(z), rs->radius[i])]++;
-        if (creal(z) > *max_growth) *max_growth = creal(z), *at_freq = cimag(z) / STUDY_TWO_PI;
+        if (creal(z) > *max_growth) *max_growth = creal(z), *at_freq = cimag(z) / FIV_TWO_PI;
     }
     if (marginal) *marginal = c[FIV_MARGINAL];
     return c[FIV_UNSTABLE];
@@ -275,7 +275,7 @@ void study_pts_of(study_pts_t *p, const double complex *z, long n)
     double *f = malloc(sizeof(double) * (size_t)(n + 1)), *g = malloc(sizeof(double) * (size_t)(n + 1));
     p->n = 0;
     for (long i = 0; f && g && i < n; i++)
-        if (cimag(z[i]) >= 0) f[p->n] = cimag(z[i]) / STUDY_TWO_PI, g[p->n++] = creal(z[i]);
+        if (cimag(z[i]) >= 0) f[p->n] = cimag(z[i]) / FIV_TWO_PI, g[p->n++] = creal(z[i]);
     p->f = f, p->g = g;
 }
 

@@ -5,6 +5,7 @@
 
 #include <complex.h>
 #include <stdio.h>
+#include "fiv/constants.h"
 #include "fiv/model.h"
 #include "fiv/roots.h"
 #include "fiv/rootset.h"
@@ -12,7 +13,6 @@
 #include "cli_outdir.h"
 #include "plot.h"
 
-#define STUDY_TWO_PI 6.283185307179586476925286766559
 #define STUDY_CLAIMS_MAX 80
 
 /* How a claim of the paper fares, computed from certified numbers. */
