@@ -216,9 +216,9 @@ static int eval_dd(void *ctx, const fiv_ddc_t *z, fiv_eval_dd_t *out)
         fiv_ddc_t b = fiv_ddc_d(0, 0);
         double ab = 0, dropped = 0;
         if (ep->mabs[k] != 0 && sh >= -900) {
-            b = fiv_ddc_make(fiv_dd_ldexp((fiv_dd_t){ep->mre[k], ep->lre[k]}, (int)sh),
-                             fiv_dd_ldexp((fiv_dd_t){ep->mim[k], ep->lim[k]}, (int)sh));
-            ab = fiv_ddc_abs_up(b);
+            double sc = fiv_pow2((int)sh); /* exact scaling: sh >= -900 keeps the parts normal */
+            b = fiv_ddc_make((fiv_dd_t){ep->mre[k] * sc, ep->lre[k] * sc}, (fiv_dd_t){ep->mim[k] * sc, ep->lim[k] * sc});
+            ab = ep->mabs[k] * sc * (1 + 0x1p-50); /* |b| <= |b_hi| (1 + 2^-52), mabs within an ulp of |b_hi| */
         } else if (ep->mabs[k] != 0) { /* |b_k| < 2^(sh + 1): left out of the value, into the bound */
             dropped = sh > -1000 ? ldexp(2.0, (int)sh) : 0x1p-999;
         }

@@ -74,9 +74,17 @@ void fiv_state_follow_partner(fiv_state_t *s, long i, double complex *zd);
 int fiv_double_stage(double complex *z, long n, const fiv_eval_t *ev, long max_sweeps, int threads, long *iters,
                      int *converged_count);
 
+/* A point rounded to double for the fast distance bounds: parts to nearest, and whether they are
+ * comfortably in double's normal range (else the exact path is taken). */
+typedef struct {
+    double re, im;
+    int ok;
+} fiv_point_d_t;
+
 /* Inclusion discs and their connected components. */
 typedef struct {
     long n;
+    fiv_point_d_t *pts; /* the centres as fiv_discs_compute* saw them, rounded to double */
     mpfr_t *radius;   /* 64-bit, rounded up; +Inf when p' vanished or no bound */
     double *radius_d; /* the same rounded up to double (+Inf beyond double's range), for fast tests */
     long *comp;       /* component id (the smallest root index in it) */

@@ -7,6 +7,8 @@
 #include "roots_internal.h"
 #include "xd.h"
 
+typedef fiv_point_d_t point_d;
+
 int fiv_discs_init(fiv_discs_t *d, long n)
 {
     size_t k = (size_t)(n > 0 ? n : 1);
@@ -15,7 +17,8 @@ int fiv_discs_init(fiv_discs_t *d, long n)
     d->comp = malloc(sizeof(long) * k);
     d->comp_size = malloc(sizeof(long) * k);
     d->radius_d = malloc(sizeof(double) * k);
-    if (!d->radius || !d->comp || !d->comp_size || !d->radius_d) {
+    d->pts = malloc(sizeof(point_d) * k);
+    if (!d->radius || !d->comp || !d->comp_size || !d->radius_d || !d->pts) {
         fiv_discs_clear(d);
         return FIV_ENOMEM;
     }
@@ -37,16 +40,11 @@ void fiv_discs_clear(fiv_discs_t *d)
     free(d->comp);
     free(d->comp_size);
     free(d->radius_d);
-    d->radius = NULL, d->comp = d->comp_size = NULL, d->radius_d = NULL;
+    free(d->pts);
+    d->radius = NULL, d->comp = d->comp_size = NULL, d->radius_d = NULL, d->pts = NULL;
     d->n = 0;
 }
 
-/* A point rounded to double for the fast distance bounds: parts to nearest, and whether they are
- * comfortably in double's normal range (else the exact path is taken). */
-typedef struct {
-    double re, im;
-    int ok;
-} point_d;
 
 static point_d make_point_d(double re, double im, int exact_zero)
 {
@@ -140,8 +138,7 @@ static long find(long *parent, long i)
 int fiv_discs_compute(fiv_discs_t *d, mpc_t *z, mpfr_t *ub, const mpfr_t lead_lo)
 {
     long n = d->n;
-    point_d *zd = malloc(sizeof(point_d) * (size_t)(n > 0 ? n : 1));
-    if (!zd) return FIV_ENOMEM;
+    point_d *zd = d->pts;
     mpfr_t prod, dist, sum;
     mpfr_inits2(64, prod, dist, sum, (mpfr_ptr)0);
     for (long i = 0; i < n; i++) zd[i] = to_point_d(z[i]);
@@ -176,7 +173,6 @@ int fiv_discs_compute(fiv_discs_t *d, mpc_t *z, mpfr_t *ub, const mpfr_t lead_lo
     for (long i = 0; i < n; i++) rad[i] = mpfr_get_d(d->radius[i], MPFR_RNDU);
     COMPONENTS(d, discs_meet(z[i], &zd[i], d->radius[i], rad[i], z[j], &zd[j], d->radius[j], rad[j], dist, sum));
     mpfr_clears(prod, dist, sum, (mpfr_ptr)0);
-    free(zd);
     return FIV_OK;
 }
 
@@ -194,8 +190,7 @@ int fiv_discs_compute_dd(fiv_discs_t *d, fiv_xd_t *rad, const fiv_ddc_t *z, cons
                          int threads)
 {
     long n = d->n;
-    point_d *zd = malloc(sizeof(point_d) * (size_t)(n > 0 ? n : 1));
-    if (!zd) return FIV_ENOMEM;
+    point_d *zd = d->pts;
     for (long i = 0; i < n; i++) zd[i] = dd_point_d(&z[i]);
     if (threads <= 0) threads = fiv_default_threads();
     /* each radius is its own product: threads change nothing in it */
@@ -224,7 +219,6 @@ int fiv_discs_compute_dd(fiv_discs_t *d, fiv_xd_t *rad, const fiv_ddc_t *z, cons
         fiv_xd_get_mpfr(d->radius[i], rad[i]);
     }
     COMPONENTS(d, discs_meet_dd(&z[i], &zd[i], rad[i], d->radius_d[i], &z[j], &zd[j], rad[j], d->radius_d[j]));
-    free(zd);
     return FIV_OK;
 }
 
@@ -237,8 +231,7 @@ int fiv_discs_meets_other(const fiv_discs_t *d, mpc_t *z, const mpc_t c, const m
     int meets = 0;
     for (long j = 0; j < d->n && !meets; j++) {
         if (d->comp[j] == comp) continue;
-        point_d zj = to_point_d(z[j]);
-        meets = discs_meet(c, &cd, r, r_d, z[j], &zj, d->radius[j], d->radius_d[j], dist, sum);
+        meets = discs_meet(c, &cd, r, r_d, z[j], &d->pts[j], d->radius[j], d->radius_d[j], dist, sum);
     }
     mpfr_clears(dist, sum, (mpfr_ptr)0);
     return meets;
