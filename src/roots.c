@@ -64,9 +64,10 @@ int fiv_state_init(fiv_state_t *s, long n, mpfr_prec_t prec)
     s->fresh = calloc(k, 1);
     s->cluster = calloc(k, sizeof(long));
     s->cluster_met = calloc(k, 1);
+    s->gon_want = calloc(k, sizeof *s->gon_want);
     s->partner = malloc(sizeof(long) * k);
     s->slave = calloc(k, 1);
-    if (!s->z || !s->ub || !s->dpabs || !s->final || !s->at_noise || !s->fresh || !s->cluster || !s->cluster_met ||
+    if (!s->z || !s->ub || !s->dpabs || !s->final || !s->at_noise || !s->fresh || !s->cluster || !s->cluster_met || !s->gon_want ||
         !s->partner || !s->slave) {
         fiv_state_clear(s);
         return FIV_ENOMEM;
@@ -98,6 +99,7 @@ void fiv_state_clear(fiv_state_t *s)
     free(s->fresh);
     free(s->cluster);
     free(s->cluster_met);
+    free(s->gon_want);
     free(s->partner);
     free(s->slave);
     memset(s, 0, sizeof *s);
@@ -287,7 +289,7 @@ static void fill_results(fiv_roots_t *out, fiv_state_t *s, fiv_discs_t *d, const
         mpc_set(root->approx, s->z[i], MPC_RNDNN);
         mpfr_set(root->radius, d->radius[i], MPFR_RNDU);
         root->cluster_size = d->comp_size[i];
-        root->gon = s->cluster[i];
+        root->gon = s->cluster[i] > 0 ? s->cluster[i] : 0;
         root->is_real = 0;
         root->cond = o->want_cond ? cond_number(ev, s->z[i], s->dpabs[i]) : NAN;
     }
@@ -378,25 +380,46 @@ static int begin(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts_t 
 
 /* ---- the multiprecision levels ---- */
 
-/* The clusters left after a level's sweeps (roots_cluster.c): placed on m-gons that would certify them
- * or that this precision resolves, the simple roots beside them swept with those in place, and the
- * discs again; a circle resolved at the goal's radius that did not certify holds distinct roots, which
- * Aberth separates from there, at this precision already. *want: the precision the clusters ask for. */
+/* The clusters left after a level's sweeps (roots_cluster.c), in rounds: each places its
+ * components on m-gons that would certify them or that this precision resolves, or, where a
+ * component has structure this precision resolves (a root at 1e-6 from a cluster at 1e-9, as
+ * spiral20's nest), just outside that structure; a few sweeps, the discs, the judgement; until a
+ * round changes nothing (a nest of depth k takes k rounds, each one scale). *want: the precision
+ * the clusters ask for. */
+static long count_components(const fiv_discs_t *d, long n)
+{
+    long c = 0;
+    for (long i = 0; i < n; i++) c += d->comp[i] == i;
+    return c;
+}
+
 static int cluster_step(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
                         const mpfr_t lead, long sweeps, long *left, mpfr_prec_t *want, fiv_err_t *err)
 {
-    long placed = 0;
-    int rc = fiv_cluster_restart(s, d, ev, o, want, &placed);
-    if (!rc && placed) rc = fiv_mp_sweeps(s, ev, sweeps);
-    if (!rc && placed) rc = fiv_mp_evaluate_stale(s, ev);
-    if (!rc && placed) rc = fiv_discs_compute(d, s->z, s->ub, lead);
-    if (rc) return fiv_err_set(err, rc, "out of memory in a cluster restart");
-    if (!placed) return FIV_OK;
-    *left = fiv_judge(s, d, o);
+    long comps = count_components(d, s->n);
+    for (long round = 0; round <= 2 * s->n && *left > 0; round++) {
+        long placed = 0;
+        mpfr_prec_t w = 0;
+        int rc = fiv_cluster_restart(s, d, ev, o, round > 0, &w, &placed);
+        if (w > *want) *want = w;
+        if (!rc && placed) rc = fiv_mp_sweeps(s, ev, sweeps);
+        if (!rc && placed) rc = fiv_mp_evaluate_stale(s, ev);
+        if (!rc && placed) rc = fiv_discs_compute(d, s->z, s->ub, lead);
+        if (rc) return fiv_err_set(err, rc, "out of memory in a cluster restart");
+        if (!placed) break;
+        long was_left = *left, was_comps = comps;
+        *left = fiv_judge(s, d, o);
+        comps = count_components(d, s->n);
+        if (*left == was_left && comps == was_comps) break;
+    }
+    /* m-gons resolved at the goal's radius that did not certify hold roots close but distinct:
+     * Aberth separates them from there, at this precision (structure that stopped yielding to
+     * restarts waits for the next precision, where it is looked at afresh) */
     long back = 0;
     for (long i = 0; i < s->n; i++)
-        if (s->cluster[i] && !s->final[i] && *want == 0) s->cluster[i] = 0, back++;
+        if (s->cluster[i] > 0 && !s->final[i] && s->gon_want[i] <= s->prec) s->cluster[i] = 0, back++;
     if (!back) return FIV_OK;
+    int rc;
     if ((rc = fiv_mp_sweeps(s, ev, sweeps)) || (rc = fiv_discs_compute(d, s->z, s->ub, lead)))
         return fiv_err_set(err, rc, "out of memory in the multiprecision stage");
     *left = fiv_judge(s, d, o);

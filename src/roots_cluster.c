@@ -9,7 +9,11 @@
  *    digits asked, rho_goal = 10^-d |c| / (2 (1 + n/m)) (a regular m-gon's Weierstrass discs have
  *    radius about (n/m) rho, so the cluster's disc is about (1 + n/m) rho), or, when this precision
  *    cannot resolve p that close, at the radius it can resolve, rho_res = (4 err / A)^(1/m);
- *  - the precision that would resolve rho_goal predicted from those two radii, for the next level.
+ *  - the precision that would resolve rho_goal predicted from those two radii, for the next level;
+ *  - but only where the law holds all the way in to that circle: probes every few bits find where
+ *    it breaks (roots close but distinct look m-fold from outside); there the structure is what
+ *    this precision resolves, and the m-gon goes just outside it, for a few sweeps and another look
+ *    (a nest of clusters is taken one scale per round, roots.c).
  * The certificate is untouched by all this: placed points are approximations like any other, every
  * one is evaluated, and the discs decide. When the circle's values are resolved but its discs do not
  * make one isolated component (roots close but distinct, further apart than rho), the cluster goes
@@ -22,7 +26,7 @@
 #define LOG2_10 3.32192809488736234787
 
 typedef struct {
-    mpc_t c, p, dp, t;
+    mpc_t c, p, dp, t, c0;
     mpfr_t err, a, b;
 } work_t;
 
@@ -32,6 +36,7 @@ static void work_init(work_t *w, mpfr_prec_t prec)
     mpc_init2(w->p, prec);
     mpc_init2(w->dp, prec);
     mpc_init2(w->t, prec);
+    mpc_init2(w->c0, prec);
     mpfr_inits2(64, w->err, w->a, w->b, (mpfr_ptr)0);
 }
 
@@ -41,6 +46,7 @@ static void work_clear(work_t *w)
     mpc_clear(w->p);
     mpc_clear(w->dp);
     mpc_clear(w->t);
+    mpc_clear(w->c0);
     mpfr_clears(w->err, w->a, w->b, (mpfr_ptr)0);
 }
 
@@ -112,6 +118,24 @@ static int refine_centre(work_t *w, const fiv_eval_t *ev, long k, double log2R)
     return FIV_OK;
 }
 
+/* One probe at z = c + r (1 + 0.3 i), r = 2^log2r (off the axes: a real polynomial's symmetric
+ * points sit on them): *log2p = log2 |p(z)|, *log2err = log2 of its evaluation error; returns log2
+ * |z - c|. */
+static double probe(work_t *w, const fiv_eval_t *ev, double log2r, double *log2p, double *log2err, int *rc)
+{
+    mpfr_set_d(w->a, log2r, MPFR_RNDN);
+    mpfr_exp2(w->a, w->a, MPFR_RNDN);
+    mpc_set(w->t, w->c, MPC_RNDNN);
+    mpfr_add(mpc_realref(w->t), mpc_realref(w->t), w->a, MPFR_RNDN);
+    mpfr_mul_d(w->a, w->a, 0.3, MPFR_RNDN);
+    mpfr_add(mpc_imagref(w->t), mpc_imagref(w->t), w->a, MPFR_RNDN);
+    *rc = ev->eval_mp(ev->ctx, w->t, w->p, w->dp, w->err);
+    mpc_abs(w->b, w->p, MPFR_RNDN);
+    *log2p = log2_abs(w->b);
+    *log2err = log2_abs(w->err);
+    return log2r + log2(1.0440306508910550); /* |1 + 0.3 i| */
+}
+
 /* The cluster's local law p(z) ~ A |z - c|^m: probes at z = c + rho for rho = R, R/8 (R = 2^log2R);
  * the slope of log |p| against log rho gives m (rounded, within 1..k: a k-component may be an m-fold
  * root with k - m simple roots nearby) and the inner probe log2 A. The outermost probes inside the
@@ -123,21 +147,12 @@ static int local_law(work_t *w, const fiv_eval_t *ev, long k, double log2R, long
 {
     double lr[2] = {0, 0}, lp[2] = {0, 0};
     int got = 0;
-    *rc = FIV_OK;
     for (int q = 0; q < 2; q++) {
-        double r = log2R - 3.0 * q;
-        mpfr_set_d(w->a, r, MPFR_RNDN);
-        mpfr_exp2(w->a, w->a, MPFR_RNDN);
-        mpc_set(w->t, w->c, MPC_RNDNN);
-        mpfr_add(mpc_realref(w->t), mpc_realref(w->t), w->a, MPFR_RNDN);
-        mpfr_mul_d(w->a, w->a, 0.3, MPFR_RNDN); /* off the axes */
-        mpfr_add(mpc_imagref(w->t), mpc_imagref(w->t), w->a, MPFR_RNDN);
-        if ((*rc = ev->eval_mp(ev->ctx, w->t, w->p, w->dp, w->err))) return 0;
-        mpc_abs(w->b, w->p, MPFR_RNDN);
-        double v = log2_abs(w->b), e = log2_abs(w->err);
+        double v, e, r = probe(w, ev, log2R - 3.0 * q, &v, &e, rc);
+        if (*rc) return 0;
         if (!(v > e + 2)) break;
         lr[0] = lr[1], lp[0] = lp[1];
-        lr[1] = r + log2(1.0440306508910550), lp[1] = v; /* |1 + 0.3 i| */
+        lr[1] = r, lp[1] = v;
         *log2err = e;
         got++;
     }
@@ -150,30 +165,62 @@ static int local_law(work_t *w, const fiv_eval_t *ev, long k, double log2R, long
     return 1;
 }
 
-/* A at z = c + rho, rho = 2^*log2rho, or 8, 64 ... times that until p is resolved there (|p| > 4 err):
- * log2 A = log2 |p(z)| - m log2 |z - c|; *log2rho becomes the radius used. Returns 0 when none. */
-static inline int probe_at(work_t *w, const fiv_eval_t *ev, long m, double *log2rho, double *log2A, double *log2err, int *rc)
+/* How far in from the probe radius `from` (log2) the law A |z - c|^m holds, towards `to`: probes
+ * every 6 bits, each one's A against the last one's (a root at distance delta from c bends |p| by
+ * about a bit at r ~ delta), the break then narrowed to a bit by bisection. Returns the innermost
+ * radius where it held; *broke 1 when it failed at a resolved probe (p unresolved is the
+ * precision's limit, not a break). */
+static double law_depth(work_t *w, const fiv_eval_t *ev, long m, double from, double to, double log2A, int *broke,
+                        int *rc)
 {
+    *broke = 0;
     *rc = FIV_OK;
-    for (int q = 0; q < 6; q++) {
-        double r = *log2rho + 3.0 * q;
-        mpfr_set_d(w->a, r, MPFR_RNDN);
-        mpfr_exp2(w->a, w->a, MPFR_RNDN);
-        mpc_set(w->t, w->c, MPC_RNDNN);
-        mpfr_add(mpc_realref(w->t), mpc_realref(w->t), w->a, MPFR_RNDN);
-        mpfr_mul_d(w->a, w->a, 0.3, MPFR_RNDN); /* off the axes */
-        mpfr_add(mpc_imagref(w->t), mpc_imagref(w->t), w->a, MPFR_RNDN);
-        if ((*rc = ev->eval_mp(ev->ctx, w->t, w->p, w->dp, w->err))) return 0;
-        mpc_abs(w->b, w->p, MPFR_RNDN);
-        double v = log2_abs(w->b), e = log2_abs(w->err);
-        if (v > e + 2) {
-            *log2rho = r + log2(1.0440306508910550); /* |1 + 0.3 i| */
-            *log2A = v - (double)m * *log2rho;
-            *log2err = e;
-            return 1;
+    double held = from, v, e;
+    for (double r = from - 6; r > to; r -= 6) {
+        double rr = probe(w, ev, r, &v, &e, rc);
+        if (*rc || !(v > e + 2)) return held;
+        double A = v - (double)m * rr;
+        if (fabs(A - log2A) > 1) {
+            *broke = 1;
+            break;
         }
+        log2A = A;
+        held = rr;
     }
-    return 0;
+    if (!*broke) return held;
+    for (double lo = held - 6, hi = held, step = 0; step < 3; step++) {
+        double mid = (lo + hi) / 2, rr = probe(w, ev, mid, &v, &e, rc);
+        if (*rc) return held;
+        if (v > e + 2 && fabs(v - (double)m * rr - log2A) > 1) lo = mid;
+        else hi = held = mid;
+    }
+    return held;
+}
+
+/* The centroid of the members (of those on the last m-gon when m > 0): far better conditioned
+ * than any one of them. Returns how many it took. */
+static long centroid(work_t *w, const fiv_state_t *s, const long *mem, long k, long m)
+{
+    long known = 0;
+    mpc_set_ui(w->c, 0, MPC_RNDNN);
+    for (long j = 0; j < k; j++)
+        if (!m || s->cluster[mem[j]] == m) mpc_add(w->c, w->c, s->z[mem[j]], MPC_RNDNN), known++;
+    mpc_div_ui(w->c, w->c, (unsigned long)known, MPC_RNDNN);
+    return known;
+}
+
+/* log2 of the circle's radius that certifies the digits asked, rho_goal = 10^-d |c| / (2 (1 + n/m))
+ * (a regular m-gon's Weierstrass discs have radius about (n/m) rho). */
+static double goal_radius(double log2c, double digits, long n, long m)
+{
+    return log2c - digits * LOG2_10 - 1 - log2(1 + (double)n / (double)m);
+}
+
+/* log2 of the radius this precision resolves, (4 err / A)^(1/m), doubled; from a centre found by p
+ * alone (no better than that radius) the m-gon must be m times wider to stay round. */
+static double resolved_radius(double log2err, double log2A, long m, int exact)
+{
+    return (2 + log2err - log2A) / (double)m + (exact ? 1 : log2((double)m) + 1);
 }
 
 /* The cluster of the k roots mem[]: centre, local law, placement of the m nearest to the centre; *want
@@ -188,17 +235,14 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
     work_init(&w, s->prec);
     /* the members a restart placed before, with their multiplicity: the m-gon of the last level,
      * whose centroid is that level's centre; else every member */
-    long m = 0, known = 0;
+    long m = 0;
     for (long j = 0; j < k && !m; j++) {
         long mj = s->cluster[mem[j]], cnt = 0;
         if (mj < 2) continue;
         for (long q = 0; q < k; q++) cnt += s->cluster[mem[q]] == mj;
         if (cnt == mj) m = mj;
     }
-    mpc_set_ui(w.c, 0, MPC_RNDNN);
-    for (long j = 0; j < k; j++)
-        if (!m || s->cluster[mem[j]] == m) mpc_add(w.c, w.c, s->z[mem[j]], MPC_RNDNN), known++;
-    mpc_div_ui(w.c, w.c, (unsigned long)known, MPC_RNDNN);
+    centroid(&w, s, mem, k, m);
     /* the component's radius: the largest |z_i - c| + r_i; the last m-gon's radius */
     double log2R = -INFINITY, log2gon = -INFINITY, digits = 0;
     for (long j = 0; j < k; j++) {
@@ -218,40 +262,73 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
         goto done;
     }
     int exact = 0;
+    if (m) { /* seen before: the centre refined at this precision, the law asked again just inside the
+              * last m-gon (now resolved far deeper), where a simple root beside the cluster no longer
+              * counts; when it fails there the cluster has structure inside that m-gon: afresh */
+        if ((rc = centre(&w, ev, m, log2R, &exact))) goto done;
+        long m0 = m;
+        int law = local_law(&w, ev, k, log2gon - 1, &m, &log2A, &log2err, &log2probe, &rc);
+        if (rc) goto done;
+        if (law && m >= 2 && m != m0 && (rc = centre(&w, ev, m, log2R, &exact))) goto done;
+        if (!law || m < 2) m = 0, centroid(&w, s, mem, k, 0);
+    }
     if (!m) { /* first sight: the multiplicity from the local law, the centre for it */
         if ((rc = refine_centre(&w, ev, k, log2R))) goto done;
         if (!local_law(&w, ev, k, log2R - 1, &m, &log2A, &log2err, &log2probe, &rc) || rc || m < 2) goto done;
         if ((rc = centre(&w, ev, m, log2R, &exact))) goto done;
-    } else {        /* seen before: the centre refined at this precision, the law asked again just inside the
-                     * last m-gon (now resolved far deeper), where a simple root beside the cluster no longer
-                     * counts */
-        if ((rc = centre(&w, ev, m, log2R, &exact))) goto done;
-        long m0 = m;
-        if (!local_law(&w, ev, k, log2gon - 1, &m, &log2A, &log2err, &log2probe, &rc) || rc || m < 2) goto done;
-        if (m != m0 && (rc = centre(&w, ev, m, log2R, &exact))) goto done;
-    }
-    /* the law asked once more halfway (in log) between the probes and the radius this precision
-     * resolves: a simple root at a distance like the probes' no longer bends the slope there */
-    {
-        long m2;
-        double A2, e2, p2, mid = (log2probe + (2 + log2err - log2A) / (double)m) / 2;
-        if (mid < log2probe - 6) {
-            /* the two scales must agree: a simple root between them, or a centre that is off, shows as
-             * a slope that changes; no restart then (sweeps first) */
-            if (!local_law(&w, ev, k, mid, &m2, &A2, &e2, &p2, &rc) || rc || m2 != m) goto done;
-            log2A = A2, log2err = e2, log2probe = p2;
-        }
     }
     mpc_abs(w.b, w.c, MPFR_RNDN);
     double log2c = log2_abs(w.b);
     if (!isfinite(log2c)) goto done; /* a cluster at 0 has no relative digits to aim at */
-    double log2_goal = log2c - digits * LOG2_10 - 1 - log2(1 + (double)n / (double)m);
-    /* the radius this precision resolves; from a centre found by p alone (no better than that radius)
-     * the m-gon must be m times wider to stay round */
-    double log2_res = (2 + log2err - log2A) / (double)m + (exact ? 1 : log2((double)m) + 1);
+    double log2_goal = goal_radius(log2c, digits, n, m);
+    double log2_res = resolved_radius(log2err, log2A, m, exact);
     double log2rho = log2_goal > log2_res ? log2_goal : log2_res;
+    /* the law must hold all the way in to the circle: roots close but distinct (demi20's nineteen,
+     * 1e-21 apart at 1000) look m-fold from outside, and an m-gon inside their spread converges to
+     * nothing */
+    int broke = 0;
+    double held = law_depth(&w, ev, m, log2probe, log2rho, log2A, &broke, &rc);
+    if (rc) goto done;
+    if (broke) {
+        /* an m'-fold root inside with k - m' roots at the break's distance (Kirrinnis' 20-fold roots
+         * have a simple root each beside them). Candidates m': the slope just below the break, then
+         * m - 1, m - 2, m - 3; for each, the centre for m', the law below the break must give m'
+         * and hold from there in to its own circle */
+        mpc_set(w.c0, w.c, MPC_RNDNN);
+        long cand[4], below = 0;
+        double Ab, eb, pb;
+        if (!local_law(&w, ev, k, held - 4, &below, &Ab, &eb, &pb, &rc)) below = 0;
+        if (rc) goto done;
+        cand[0] = below, cand[1] = m - 1, cand[2] = m - 2, cand[3] = m - 3;
+        for (int q = 0; q < 4 && broke; q++) {
+            long m2 = cand[q], m3 = 0;
+            if (m2 < 2 || m2 >= k || (q > 0 && m2 == below)) continue;
+            int ex2 = 0, broke2 = 1;
+            double A2, e2, p2;
+            mpc_set(w.c, w.c0, MPC_RNDNN);
+            /* Schroeder's step for m' first: from c0, between the m'-fold root and its neighbours,
+             * it heads for the former, where Newton on t_{m'-1} (which also vanishes between them)
+             * then converges to it */
+            if ((rc = refine_centre(&w, ev, m2, held)) || (rc = centre(&w, ev, m2, held, &ex2))) goto done;
+            if (!local_law(&w, ev, k, held - 4, &m3, &A2, &e2, &p2, &rc) || rc || m3 != m2) {
+                if (rc) goto done;
+                continue;
+            }
+            double g2 = goal_radius(log2c, digits, n, m2), r2 = resolved_radius(e2, A2, m2, ex2);
+            double rho2 = g2 > r2 ? g2 : r2;
+            law_depth(&w, ev, m2, p2, rho2, A2, &broke2, &rc);
+            if (rc) goto done;
+            if (broke2) continue;
+            m = m2, exact = ex2, log2A = A2, log2err = e2, log2probe = p2;
+            log2_goal = g2, log2_res = r2, log2rho = rho2, broke = 0;
+        }
+        if (broke) { /* structure: the m-gon just outside it, and Aberth takes it from there */
+            mpc_set(w.c, w.c0, MPC_RNDNN);
+            log2rho = held + 1;
+        }
+    }
     if (!(log2rho < log2R)) goto done; /* the circle would be no tighter than the cluster already is */
-    if (log2_res > log2_goal) { /* the bits that would resolve rho_goal, with room; at most 4 times these */
+    if (log2_res > log2_goal && !broke) { /* the bits that would resolve rho_goal, with room; at most 4 times these */
         double bits = (double)m * (log2_res - log2_goal) + 32;
         *want = s->prec + (mpfr_prec_t)(bits < 3.0 * (double)s->prec ? ceil(bits) : 3 * s->prec);
     }
@@ -295,7 +372,8 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
         mpfr_mul_d(mpc_imagref(s->z[i]), w.a, sin(th), MPFR_RNDN);
         mpc_add(s->z[i], s->z[i], w.c, MPC_RNDNN);
         s->fresh[i] = 0;
-        s->cluster[i] = m;
+        s->cluster[i] = broke ? -1 : m; /* a cluster with structure: swept, then looked at afresh */
+        s->gon_want[i] = *want;
     }
     *placed = (int)m;
 done:
@@ -304,7 +382,7 @@ done:
 }
 
 int fiv_cluster_restart(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
-                        mpfr_prec_t *want, long *placed)
+                        int keep_waiting, mpfr_prec_t *want, long *placed)
 {
     long n = s->n;
     *want = 0;
@@ -314,9 +392,10 @@ int fiv_cluster_restart(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *
     int rc = FIV_OK;
     for (long c = 0; c < n && rc == FIV_OK; c++) {
         if (d->comp[c] != c || d->comp_size[c] < 2 || s->final[c]) continue;
-        long k = 0;
+        long k = 0, waiting = 0;
         for (long i = c; i < n; i++)
-            if (d->comp[i] == c) mem[k++] = i;
+            if (d->comp[i] == c) mem[k++] = i, waiting += s->cluster[i] > 0 && s->gon_want[i] > s->prec;
+        if (keep_waiting && waiting == k) continue; /* an m-gon placed for the next precision */
         /* each member on its own from here: the conjugate of a member is in the mirrored cluster (or in
          * this one), and the k-gon is not symmetric */
         for (long j = 0; j < k; j++) {

@@ -75,7 +75,7 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, long max_sweeps)
         for (long i = 0; i < n; i++) {
             /* a restarted cluster's m-gon gets a few sweeps only: enough for an approximation of a simple
              * root beside the cluster to leave it, not the hundreds a multiple root would take */
-            if (s->final[i] || s->at_noise[i] || s->slave[i] || (s->cluster[i] && sweep >= CLUSTER_SWEEPS)) continue;
+            if (s->final[i] || s->at_noise[i] || s->slave[i] || (s->cluster[i] > 0 && sweep >= CLUSTER_SWEEPS)) continue;
             if ((rc = evaluate(s, i, ev, p, dp, err, N))) break;
             if (s->at_noise[i]) {
                 fiv_state_follow_partner(s, i, zd);
@@ -137,7 +137,7 @@ mpfr_prec_t fiv_mp_next_prec(const fiv_state_t *s, const fiv_discs_t *d, const f
     double need = 0;
     long counted = 0;
     for (long i = 0; i < s->n; i++) {
-        if (s->final[i] || s->cluster[i]) continue; /* a restarted cluster states its own precision */
+        if (s->final[i] || s->cluster[i] > 0) continue; /* a restarted cluster states its own precision */
         counted++;
         double have = fiv_disc_digits(s->z[i], d->radius[i]);
         double want = (o->goal == FIV_GOAL_DIGITS ? fiv_want_digits(o, i) : 1) - have;

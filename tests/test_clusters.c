@@ -6,7 +6,9 @@
  *    with complex or real coefficients, beside simple roots, within a bounded precision (the restart
  *    predicts the bits a k-fold root needs, about k d log2 10, instead of doubling to the cap);
  *  - roots merely close (1e-12 and 1e-20 apart, 1e20 + {0, 1, 2}, Mignotte's pair) come out separated
- *    as ok rows, on the real-coefficient path as on the complex one.
+ *    as ok rows, on the real-coefficient path as on the complex one;
+ *  - k distinct roots on a ring 1e-25 wide (k = 2, 4, 20) are one k-cluster at 16 digits and k ok
+ *    rows at 40; a nest of roots 1 + 10^-4j all ok at 30 digits.
  * A restart that placed its m-gon off the root's centre, a wrong multiplicity, or a cluster declared
  * final too early breaks one of these. */
 #include <math.h>
@@ -166,6 +168,87 @@ static void close_roots(fiv_test_t *t, const char *what, const char *const *re, 
     free(r);
 }
 
+/* The verdict on n known roots solved to `digits`: every root in a disc with its count right, none
+ * uncertified, `ok` ok rows (-1: any number, the rest in clusters), cluster discs with the digits
+ * asked. */
+static void expect(fiv_test_t *t, const char *what, mpc_t *r, long n, long digits, long ok)
+{
+    fiv_cpoly_t p;
+    poly_of(&p, r, n);
+    fiv_roots_t res;
+    if (solve(&res, &p, digits) == 0) {
+        verdict_t v = judge(&res, r, n);
+        FIV_CHECK(t, v.in_disc == n && v.bad_count == 0, "%s at %ld digits: %ld of %ld in discs, %ld bad counts", what,
+                  digits, v.in_disc, n, v.bad_count);
+        FIV_CHECK(t, v.uncertified == 0 && (ok < 0 || v.ok == ok),
+                  "%s at %ld digits: %ld ok (want %ld), %ld in clusters, %ld uncertified", what, digits, v.ok, ok,
+                  v.cluster, v.uncertified);
+        long short_cluster = 0;
+        for (long j = 0; j < res.n; j++)
+            short_cluster += res.r[j].status == FIV_ROOT_CLUSTER && res.r[j].digits < (double)digits;
+        FIV_CHECK(t, short_cluster == 0, "%s at %ld digits: %ld cluster rows short of the digits", what, digits,
+                  short_cluster);
+        fiv_roots_clear(&res);
+    } else {
+        FIV_CHECK(t, 0, "%s: solve failed", what);
+    }
+    fiv_cpoly_clear(&p);
+}
+
+/* k distinct roots on a ring of radius 1e-25 around c, beside three simple roots: at 16 digits
+ * certified, as a k-cluster (they agree to 25 digits) or separated; at 40 digits k ok rows, which
+ * takes a restart that sees the ring's structure (from outside it looks k-fold; an m-gon inside the
+ * ring converges to nothing).
+ * Real coefficients: the ring symmetric about the real axis. */
+static void ring(fiv_test_t *t, long k, int real)
+{
+    long n = k + 3;
+    mpc_t *r = malloc(sizeof(mpc_t) * (size_t)n);
+    mpfr_t eps, th;
+    mpfr_inits2(EXACT_PREC, eps, th, (mpfr_ptr)0);
+    mpfr_set_str(eps, "1e-25", 10, MPFR_RNDN);
+    for (long j = 0; j < k; j++) {
+        set_root(r[j], real ? "0.5" : "0.3", real ? "0" : "0.7");
+        long q = real && j >= k / 2 ? k - 1 - j : j; /* the mirror image of the first half */
+        mpfr_const_pi(th, MPFR_RNDN);
+        mpfr_mul_d(th, th, 2.0 * ((double)q + 0.5) / (double)k + (real ? 0 : 0.03), MPFR_RNDN);
+        mpfr_t c, sn;
+        mpfr_inits2(EXACT_PREC, c, sn, (mpfr_ptr)0);
+        mpfr_sin_cos(sn, c, th, MPFR_RNDN);
+        mpfr_mul(c, c, eps, MPFR_RNDN);
+        mpfr_mul(sn, sn, eps, MPFR_RNDN);
+        if (real && j >= k / 2) mpfr_neg(sn, sn, MPFR_RNDN);
+        mpfr_add(mpc_realref(r[j]), mpc_realref(r[j]), c, MPFR_RNDN);
+        mpfr_add(mpc_imagref(r[j]), mpc_imagref(r[j]), sn, MPFR_RNDN);
+        mpfr_clears(c, sn, (mpfr_ptr)0);
+    }
+    set_root(r[k], "-2", "0");
+    set_root(r[k + 1], "1.5", real ? "1" : "0.25");
+    set_root(r[k + 2], real ? "1.5" : "-0.75", real ? "-1" : "2");
+    char what[64];
+    snprintf(what, sizeof what, "ring of %ld (%s)", k, real ? "real" : "complex");
+    expect(t, what, r, n, 16, -1);
+    expect(t, what, r, n, 40, n);
+    mpfr_clears(eps, th, (mpfr_ptr)0);
+    for (long i = 0; i < n; i++) mpc_clear(r[i]);
+    free(r);
+}
+
+/* A nest: real roots 1 + 10^-4j (j = 1..6) beside 2 and -1, each scale inside the last (spiral20's
+ * shape): at 30 digits every one ok, one restart per scale; at 16 digits certified (1 + 1e-20 and
+ * 1 + 1e-24 as a 2-cluster or apart). */
+static void nest(fiv_test_t *t)
+{
+    static const char *const re[] = {"1.0001", "1.00000001", "1.000000000001", "1.0000000000000001",
+                                     "1.00000000000000000001", "1.000000000000000000000001", "2", "-1"};
+    long n = 8;
+    mpc_t r[8];
+    for (long i = 0; i < n; i++) set_root(r[i], re[i], "0");
+    expect(t, "nest 1 + 10^-4j", r, n, 30, n);
+    expect(t, "nest 1 + 10^-4j", r, n, 16, -1);
+    for (long i = 0; i < n; i++) mpc_clear(r[i]);
+}
+
 /* Mignotte's x^30 - 2 (100 x - 1)^2: two real roots within 1e-30 of each other near 0.01; the truth
  * from a 120-digit solve of the same polynomial (separated there), every reference root in a disc of
  * the 16-digit solve and every disc holding its count of them. */
@@ -224,6 +307,12 @@ int main(void)
     static const char *const cre[] = {"1", "1", "2"}, *cim[] = {"1", "1.000000000001", "0.5"};
     close_roots(&t, "1 + i, 1 + (1 + 1e-12) i (complex)", cre, cim, 3);
     mignotte_pair(&t);
+    static const long rings[] = {2, 4, 20};
+    for (size_t q = 0; q < sizeof rings / sizeof *rings; q++) {
+        ring(&t, rings[q], 0);
+        ring(&t, rings[q], 1);
+    }
+    nest(&t);
     mpfr_free_cache();
     return fiv_test_end(&t);
 }
