@@ -323,33 +323,36 @@ static int eval_mp(void *ctx, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err)
 /* Taylor coefficients t_k = p^(k)(z) / k! and t_{k+1} at the prepared precision, by k + 2 synthetic
  * divisions by (s - z): division d leaves t_d in b[d] and the next quotient in b[d + 1..n]. They only
  * steer (the centre of a cluster is a root of t_{m-1}), so no error bound. */
+/* t_k(z) = sum_{j >= k} C(j, k) c_j z^(j-k) by one Horner pass (the binomials exact, in GMP
+ * integers); the Taylor coefficients only steer a cluster's centre, so no error bound is kept. */
+static void taylor_one(const fiv_cpoly_t *q, const mpc_t z, long k, mpc_t out, mpc_t term, mpz_t bin)
+{
+    long n = q->degree;
+    mpc_set_ui(out, 0, MPC_RNDNN);
+    for (long j = n; j >= k; j--) {
+        mpz_bin_uiui(bin, (unsigned long)j, (unsigned long)k);
+        mpfr_mul_z(mpc_realref(term), mpc_realref(q->c[j]), bin, MPFR_RNDN);
+        mpfr_mul_z(mpc_imagref(term), mpc_imagref(q->c[j]), bin, MPFR_RNDN);
+        mpc_mul(out, out, z, MPC_RNDNN);
+        mpc_add(out, out, term, MPC_RNDNN);
+    }
+}
+
 static int taylor_mp(void *ctx, const mpc_t z, long k, mpc_t tk, mpc_t tk1)
 {
     const fiv_eval_poly_t *ep = ctx;
     const fiv_cpoly_t *q = &ep->cur;
-    long n = q->degree;
     mpc_set_ui(tk, 0, MPC_RNDNN);
     mpc_set_ui(tk1, 0, MPC_RNDNN);
-    if (k > n) return FIV_OK;
-    mpc_t *b = malloc(sizeof(mpc_t) * (size_t)(n + 1));
-    if (!b) return FIV_ENOMEM;
-    mpfr_prec_t wp = mpc_get_prec(tk);
-    mpc_t t;
-    mpc_init2(t, wp);
-    for (long j = 0; j <= n; j++) {
-        mpc_init2(b[j], wp);
-        mpc_set(b[j], q->c[j], MPC_RNDNN);
-    }
-    for (long d = 0; d <= k + 1 && d <= n; d++)
-        for (long j = n - 1; j >= d; j--) {
-            mpc_mul(t, b[j + 1], z, MPC_RNDNN);
-            mpc_add(b[j], b[j], t, MPC_RNDNN);
-        }
-    mpc_set(tk, b[k], MPC_RNDNN);
-    if (k + 1 <= n) mpc_set(tk1, b[k + 1], MPC_RNDNN);
-    for (long j = 0; j <= n; j++) mpc_clear(b[j]);
-    mpc_clear(t);
-    free(b);
+    if (k > q->degree) return FIV_OK;
+    mpc_t term;
+    mpz_t bin;
+    mpc_init2(term, mpc_get_prec(tk));
+    mpz_init(bin);
+    taylor_one(q, z, k, tk, term, bin);
+    if (k + 1 <= q->degree) taylor_one(q, z, k + 1, tk1, term, bin);
+    mpc_clear(term);
+    mpz_clear(bin);
     return FIV_OK;
 }
 
