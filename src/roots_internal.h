@@ -49,6 +49,7 @@ typedef struct {
     mpfr_t *dpabs;     /* |p'(z_i)| at the last evaluation (for cond) */
     char *final;       /* certified to the goal: no more work */
     char *at_noise;    /* |p(z_i)| within the evaluation error at the current precision */
+    char *settled;     /* its last Aberth step was far below the digits asked: no more sweeps this level */
     char *fresh;       /* ub[i] belongs to the current z[i] */
     long *cluster;     /* placed by a cluster restart: m as one of an m-gon (a few sweeps only), -1 just outside
                         * a cluster's structure (swept, looked at afresh), else 0 (roots_cluster.c) */
@@ -113,11 +114,13 @@ long fiv_fp_stage(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fi
                   fiv_err_t *err, int *rc);
 
 /* The multiprecision stages (roots_mp.c): Aberth sweeps at s->prec over the roots not final, until
- * each is at its noise level or max_sweeps is reached (ub then describes every approximation); the
+ * each is at its noise level, or settled (its step far below the digits o asks: more precision than
+ * the goal needs is not spent converging), or max_sweeps is reached (ub then describes every
+ * approximation); the
  * first level's precision, from one 64-bit evaluation of each root left (what 64 bits leave of its
  * relative radius, and the digits asked); the next level's, from the worst disc left; and the release
  * of roots kept on the real axis that did not converge there (half of a close complex pair). */
-int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, long max_sweeps);
+int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, long max_sweeps);
 mpfr_prec_t fiv_mp_first_prec(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, fiv_err_t *err,
                               int *rc);
 mpfr_prec_t fiv_mp_next_prec(const fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o);

@@ -7,7 +7,6 @@
 #include "roots_internal.h"
 
 #define LOG2_10 3.32192809488736234787
-#define CLUSTER_SWEEPS 6
 
 /* One evaluation of root i: sets at_noise, ub, dpabs; returns the Newton ratio in N (64-bit). */
 static int evaluate(fiv_state_t *s, long i, const fiv_eval_t *ev, mpc_t p, mpc_t dp, mpfr_t err, mpc_t N)
@@ -53,7 +52,23 @@ static void aberth_sum(mpc_t A, const fiv_state_t *s, long i, const double compl
     mpfr_add_d(mpc_imagref(A), mpc_imagref(A), ai, MPFR_RNDN);
 }
 
-int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, long max_sweeps)
+/* log2 of the Aberth step that settles root i: far below its digits asked (a step that small leaves
+ * an error of about its square for a simple root; the discs judge in any case). */
+static double settle_log2(const fiv_roots_opts_t *o, long i, long n)
+{
+    return -(fiv_want_digits(o, i) * LOG2_10 + log2((double)n + 1) + 8);
+}
+
+static double log2_abs_c(const mpc_t z, mpfr_t tmp)
+{
+    mpc_abs(tmp, z, MPFR_RNDN);
+    if (mpfr_zero_p(tmp)) return -INFINITY;
+    long e;
+    double m = mpfr_get_d_2exp(&e, tmp, MPFR_RNDN);
+    return log2(m) + (double)e;
+}
+
+int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, long max_sweeps)
 {
     long n = s->n;
     double complex *zd = malloc(sizeof(double complex) * (size_t)(n > 0 ? n : 1));
@@ -68,14 +83,16 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, long max_sweeps)
     mpc_init2(t, 64);
     mpfr_init2(err, 64);
     int rc = FIV_OK;
-    for (long i = 0; i < n; i++) s->at_noise[i] = 0, s->fresh[i] = 0;
+    mpfr_t tmp;
+    mpfr_init2(tmp, 64);
+    for (long i = 0; i < n; i++) s->at_noise[i] = 0, s->fresh[i] = 0, s->settled[i] = 0;
     for (long i = 0; i < n; i++) zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
     for (long sweep = 0; sweep < max_sweeps && rc == FIV_OK; sweep++) {
         long active = 0;
         for (long i = 0; i < n; i++) {
-            /* a restarted cluster's m-gon gets a few sweeps only: enough for an approximation of a simple
-             * root beside the cluster to leave it, not the hundreds a multiple root would take */
-            if (s->final[i] || s->at_noise[i] || s->slave[i] || (s->cluster[i] > 0 && sweep >= CLUSTER_SWEEPS)) continue;
+            /* a restarted cluster's m-gon is not swept: the law held all the way in to its circle, so
+             * it holds the m-fold root and nothing else, and Aberth would only move it */
+            if (s->final[i] || s->at_noise[i] || s->settled[i] || s->slave[i] || s->cluster[i] > 0) continue;
             if ((rc = evaluate(s, i, ev, p, dp, err, N))) break;
             if (s->at_noise[i]) {
                 fiv_state_follow_partner(s, i, zd);
@@ -87,6 +104,7 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, long max_sweeps)
             mpc_ui_sub(t, 1, t, MPC_RNDNN);
             if (mpc_cmp_si_si(t, 0, 0) != 0) mpc_div(N, N, t, MPC_RNDNN);
             mpc_sub(s->z[i], s->z[i], N, MPC_RNDNN);
+            if (log2_abs_c(N, tmp) < log2_abs_c(s->z[i], tmp) + settle_log2(o, i, n)) s->settled[i] = 1;
             zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
             s->fresh[i] = 0;
             fiv_state_follow_partner(s, i, zd);
@@ -101,6 +119,7 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, long max_sweeps)
             fiv_state_follow_partner(s, i, NULL);
         }
     free(zd);
+    mpfr_clear(tmp);
     mpc_clear(p);
     mpc_clear(dp);
     mpc_clear(N);
@@ -189,7 +208,7 @@ void fiv_mp_release_stuck_reals(fiv_state_t *s)
     mpfr_t a;
     mpfr_init2(a, 64);
     for (long i = 0; i < s->n; i++) {
-        if (s->partner[i] != i || s->at_noise[i] || s->final[i]) continue;
+        if (s->partner[i] != i || s->at_noise[i] || s->settled[i] || s->final[i]) continue;
         s->partner[i] = -1;
         mpc_abs(a, s->z[i], MPFR_RNDN);
         mpfr_mul_2si(a, a, -40, MPFR_RNDN);
