@@ -16,6 +16,8 @@
 #include "xd.h"
 
 #define LOG2_10 3.32192809488736234787
+/* the most precision the engine takes unasked: a cluster's predicted need may raise the cap to it */
+#define FIV_PREC_HARD_CAP 65536
 
 int fiv_default_threads(void)
 {
@@ -42,10 +44,11 @@ void fiv_roots_opts_default(fiv_roots_opts_t *o)
 mpfr_prec_t fiv_roots_prec_cap(const fiv_roots_opts_t *o, long degree)
 {
     if (o->max_prec) return o->max_prec;
-    /* enough for a root of multiplicity 8 to the digits asked, and never less than 4096 bits */
+    /* enough for a root of multiplicity 8 to the digits asked, and never less than 4096 bits (a
+     * cluster restart that measures a higher multiplicity raises it, mp_levels) */
     double bits = 8.0 * (double)o->digits * LOG2_10 + 64.0 * log2((double)degree + 2.0);
     if (bits < 4096) bits = 4096;
-    if (bits > 65536) bits = 65536;
+    if (bits > FIV_PREC_HARD_CAP) bits = FIV_PREC_HARD_CAP;
     return (mpfr_prec_t)bits;
 }
 
@@ -65,9 +68,10 @@ int fiv_state_init(fiv_state_t *s, long n, mpfr_prec_t prec)
     s->cluster = calloc(k, sizeof(long));
     s->cluster_met = calloc(k, 1);
     s->gon_want = calloc(k, sizeof *s->gon_want);
+    s->settled = calloc(k, 1);
     s->partner = malloc(sizeof(long) * k);
     s->slave = calloc(k, 1);
-    if (!s->z || !s->ub || !s->dpabs || !s->final || !s->at_noise || !s->fresh || !s->cluster || !s->cluster_met || !s->gon_want ||
+    if (!s->z || !s->ub || !s->dpabs || !s->final || !s->at_noise || !s->fresh || !s->cluster || !s->cluster_met || !s->gon_want || !s->settled ||
         !s->partner || !s->slave) {
         fiv_state_clear(s);
         return FIV_ENOMEM;
@@ -100,6 +104,7 @@ void fiv_state_clear(fiv_state_t *s)
     free(s->cluster);
     free(s->cluster_met);
     free(s->gon_want);
+    free(s->settled);
     free(s->partner);
     free(s->slave);
     memset(s, 0, sizeof *s);
@@ -402,7 +407,7 @@ static int cluster_step(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, co
         mpfr_prec_t w = 0;
         int rc = fiv_cluster_restart(s, d, ev, o, round > 0, &w, &placed);
         if (w > *want) *want = w;
-        if (!rc && placed) rc = fiv_mp_sweeps(s, ev, sweeps);
+        if (!rc && placed) rc = fiv_mp_sweeps(s, ev, o, sweeps);
         if (!rc && placed) rc = fiv_mp_evaluate_stale(s, ev);
         if (!rc && placed) rc = fiv_discs_compute(d, s->z, s->ub, lead);
         if (rc) return fiv_err_set(err, rc, "out of memory in a cluster restart");
@@ -420,7 +425,7 @@ static int cluster_step(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, co
         if (s->cluster[i] > 0 && !s->final[i] && s->gon_want[i] <= s->prec) s->cluster[i] = 0, back++;
     if (!back) return FIV_OK;
     int rc;
-    if ((rc = fiv_mp_sweeps(s, ev, sweeps)) || (rc = fiv_discs_compute(d, s->z, s->ub, lead)))
+    if ((rc = fiv_mp_sweeps(s, ev, o, sweeps)) || (rc = fiv_discs_compute(d, s->z, s->ub, lead)))
         return fiv_err_set(err, rc, "out of memory in the multiprecision stage");
     *left = fiv_judge(s, d, o);
     return FIV_OK;
@@ -430,7 +435,7 @@ static int cluster_step(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, co
 static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
                      mpfr_prec_t prec, long sweeps_first, int iterate, fiv_err_t *err)
 {
-    mpfr_prec_t cap = fiv_roots_prec_cap(o, s->n);
+    mpfr_prec_t cap = fiv_roots_prec_cap(o, s->n), hard = o->max_prec ? o->max_prec : FIV_PREC_HARD_CAP;
     mpfr_t lead;
     mpfr_init2(lead, 64);
     int rc = FIV_OK;
@@ -438,7 +443,7 @@ static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const
         fiv_state_raise_prec(s, prec);
         if ((rc = ev->prepare(ev->ctx, prec, err))) break;
         long sweeps = !iterate ? 0 : o->max_iter ? o->max_iter : level == 0 ? sweeps_first : 60;
-        if ((rc = fiv_mp_sweeps(s, ev, sweeps))) {
+        if ((rc = fiv_mp_sweeps(s, ev, o, sweeps))) {
             fiv_err_set(err, rc, "out of memory in the multiprecision stage");
             break;
         }
@@ -450,6 +455,9 @@ static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const
         long left = fiv_judge(s, d, o);
         mpfr_prec_t want = 0;
         if (left > 0 && iterate && (rc = cluster_step(s, d, ev, o, lead, sweeps, &left, &want, err))) break;
+        /* a cluster's law predicts the bits its goal circle needs (a 40-fold root to 100 digits: about
+         * 13300): the cap gives way to that, up to the hard limit */
+        if (want > cap) cap = want < hard ? want : hard;
         if (left == 0 || !iterate || prec >= cap) break;
         mpfr_prec_t next = fiv_mp_next_prec(s, d, o);
         if (want > next) next = want;

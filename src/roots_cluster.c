@@ -166,32 +166,36 @@ static int local_law(work_t *w, const fiv_eval_t *ev, long k, double log2R, long
 }
 
 /* How far in from the probe radius `from` (log2) the law A |z - c|^m holds, towards `to`: probes
- * every 6 bits, each one's A against the last one's (a root at distance delta from c bends |p| by
- * about a bit at r ~ delta), the break then narrowed to a bit by bisection. Returns the innermost
- * radius where it held; *broke 1 when it failed at a resolved probe (p unresolved is the
- * precision's limit, not a break). */
+ * every 3 bits and at `to`, each one's A against the last one's (a root at distance delta from c
+ * bends |p| by about a bit at r ~ delta / 2: Kirrinnis' simple root 2^-12 from a 40-fold one), the
+ * break then narrowed to half a bit by bisection. Returns the innermost radius where it held;
+ * *broke 1 when it failed at a resolved probe (p unresolved is the precision's limit, not a
+ * break). */
+#define LAW_STEP 3.0
+#define LAW_TOL 0.75
 static double law_depth(work_t *w, const fiv_eval_t *ev, long m, double from, double to, double log2A, int *broke,
                         int *rc)
 {
     *broke = 0;
     *rc = FIV_OK;
     double held = from, v, e;
-    for (double r = from - 6; r > to; r -= 6) {
+    for (double r = from - LAW_STEP;; r -= LAW_STEP) {
+        if (r < to) r = to;
         double rr = probe(w, ev, r, &v, &e, rc);
         if (*rc || !(v > e + 2)) return held;
         double A = v - (double)m * rr;
-        if (fabs(A - log2A) > 1) {
+        if (fabs(A - log2A) > LAW_TOL) {
             *broke = 1;
             break;
         }
         log2A = A;
         held = rr;
+        if (r <= to) return held;
     }
-    if (!*broke) return held;
-    for (double lo = held - 6, hi = held, step = 0; step < 3; step++) {
+    for (double lo = held - LAW_STEP, hi = held, step = 0; step < 3; step++) {
         double mid = (lo + hi) / 2, rr = probe(w, ev, mid, &v, &e, rc);
         if (*rc) return held;
-        if (v > e + 2 && fabs(v - (double)m * rr - log2A) > 1) lo = mid;
+        if (v > e + 2 && fabs(v - (double)m * rr - log2A) > LAW_TOL) lo = mid;
         else hi = held = mid;
     }
     return held;
@@ -269,7 +273,11 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
         long m0 = m;
         int law = local_law(&w, ev, k, log2gon - 1, &m, &log2A, &log2err, &log2probe, &rc);
         if (rc) goto done;
-        if (law && m >= 2 && m != m0 && (rc = centre(&w, ev, m, log2R, &exact))) goto done;
+        /* a new multiplicity (a simple root beside the cluster left the probes' range): Schroeder's
+         * step for it first, as the centre for m0 sits between the roots of t_{m-1} */
+        if (law && m >= 2 && m != m0 &&
+            ((rc = refine_centre(&w, ev, m, log2R)) || (rc = centre(&w, ev, m, log2R, &exact))))
+            goto done;
         if (!law || m < 2) m = 0, centroid(&w, s, mem, k, 0);
     }
     if (!m) { /* first sight: the multiplicity from the local law, the centre for it */
@@ -292,17 +300,19 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
     if (broke) {
         /* an m'-fold root inside with k - m' roots at the break's distance (Kirrinnis' 20-fold roots
          * have a simple root each beside them). Candidates m': the slope just below the break, then
-         * m - 1, m - 2, m - 3; for each, the centre for m', the law below the break must give m'
+         * k - 1 (one simple root beside), m - 1, k - 2, m - 2, m - 3; for each, the centre for m', the law below the break must give m'
          * and hold from there in to its own circle */
         mpc_set(w.c0, w.c, MPC_RNDNN);
-        long cand[4], below = 0;
+        long below = 0;
         double Ab, eb, pb;
-        if (!local_law(&w, ev, k, held - 4, &below, &Ab, &eb, &pb, &rc)) below = 0;
+        if (!local_law(&w, ev, k, held - 1.5, &below, &Ab, &eb, &pb, &rc)) below = 0;
         if (rc) goto done;
-        cand[0] = below, cand[1] = m - 1, cand[2] = m - 2, cand[3] = m - 3;
-        for (int q = 0; q < 4 && broke; q++) {
-            long m2 = cand[q], m3 = 0;
-            if (m2 < 2 || m2 >= k || (q > 0 && m2 == below)) continue;
+        const long cand[] = {below, k - 1, m - 1, k - 2, m - 2, m - 3};
+        const int ncand = (int)(sizeof cand / sizeof *cand);
+        for (int q = 0; q < ncand && broke; q++) {
+            long m2 = cand[q], m3 = 0, seen = 0;
+            for (int u = 0; u < q; u++) seen |= cand[u] == m2;
+            if (m2 < 2 || m2 >= k || seen) continue;
             int ex2 = 0, broke2 = 1;
             double A2, e2, p2;
             mpc_set(w.c, w.c0, MPC_RNDNN);
@@ -310,7 +320,7 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
              * it heads for the former, where Newton on t_{m'-1} (which also vanishes between them)
              * then converges to it */
             if ((rc = refine_centre(&w, ev, m2, held)) || (rc = centre(&w, ev, m2, held, &ex2))) goto done;
-            if (!local_law(&w, ev, k, held - 4, &m3, &A2, &e2, &p2, &rc) || rc || m3 != m2) {
+            if (!local_law(&w, ev, k, held - 1.5, &m3, &A2, &e2, &p2, &rc) || rc || m3 != m2) {
                 if (rc) goto done;
                 continue;
             }
@@ -328,9 +338,15 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
         }
     }
     if (!(log2rho < log2R)) goto done; /* the circle would be no tighter than the cluster already is */
-    if (log2_res > log2_goal && !broke) { /* the bits that would resolve rho_goal, with room; at most 4 times these */
-        double bits = (double)m * (log2_res - log2_goal) + 32;
-        *want = s->prec + (mpfr_prec_t)(bits < 3.0 * (double)s->prec ? ceil(bits) : 3 * s->prec);
+    if (log2_res > log2_goal && !broke) {
+        /* the bits that would resolve rho_goal, with room; but the law is only known down to the
+         * radius this precision resolves, and roots close but distinct may sit further in (mig1_500_1's
+         * ring of 31 at 2^-112 looks 31-fold down to 2^-62 at 1792 bits): the prediction reaches at
+         * most twice as deep beyond that radius as the law was seen to hold (law_depth); the
+         * precision at least doubles and at most quadruples */
+        double depth = log2_res - log2_goal, seen = 2 * (log2probe - held);
+        double bits = (double)m * (depth < seen ? depth : seen) + 32, p = (double)s->prec;
+        *want = s->prec + (mpfr_prec_t)ceil(bits < p ? p : bits < 3 * p ? bits : 3 * p);
     }
     /* the m members nearest the centre on the m-gon, turned off the axes (a real polynomial's symmetric
      * points would sit on them); the others (simple roots nearby) stay where they are */
