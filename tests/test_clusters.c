@@ -145,25 +145,17 @@ static void multiple_root(fiv_test_t *t, long k, int real)
     free(r);
 }
 
-/* Distinct roots closer than the digits asked: separated into ok rows. */
-static void close_roots(fiv_test_t *t, const char *what, const char *const *re, const char *const *im, long n)
+/* Distinct roots apart by less than the digits asked (1e-20 relative at 16 digits) may come back
+ * as a cluster whose disc has the digits asked, or separated; asked for more digits than their
+ * separation (24), every one is an ok row. Roots apart by more than the digits (1e-12) are ok rows. */
+static void expect(fiv_test_t *t, const char *what, mpc_t *r, long n, long digits, long ok);
+static void close_roots(fiv_test_t *t, const char *what, const char *const *re, const char *const *im, long n,
+                        long apart_digits)
 {
     mpc_t *r = malloc(sizeof(mpc_t) * (size_t)n);
     for (long i = 0; i < n; i++) set_root(r[i], re[i], im[i]);
-    fiv_cpoly_t p;
-    poly_of(&p, r, n);
-    fiv_roots_t res;
-    if (solve(&res, &p, 16) == 0) {
-        verdict_t v = judge(&res, r, n);
-        FIV_CHECK(t, v.in_disc == n && v.bad_count == 0, "%s: %ld of %ld in discs, %ld bad counts", what, v.in_disc, n,
-                  v.bad_count);
-        FIV_CHECK(t, v.ok == n, "%s: %ld ok rows of %ld (%ld cluster, %ld uncertified)", what, v.ok, n, v.cluster,
-                  v.uncertified);
-        fiv_roots_clear(&res);
-    } else {
-        FIV_CHECK(t, 0, "%s: solve failed", what);
-    }
-    fiv_cpoly_clear(&p);
+    expect(t, what, r, n, 16, apart_digits < 16 ? n : -1);
+    if (apart_digits >= 16) expect(t, what, r, n, apart_digits + 4, n);
     for (long i = 0; i < n; i++) mpc_clear(r[i]);
     free(r);
 }
@@ -299,13 +291,13 @@ int main(void)
         multiple_root(&t, ks[q], 0);
     }
     static const char *const re12[] = {"1", "1.000000000001", "1.000000000002", "2"}, *im0[] = {"0", "0", "0", "0"};
-    close_roots(&t, "1, 1 + 1e-12, 1 + 2e-12, 2 (real)", re12, im0, 4);
+    close_roots(&t, "1, 1 + 1e-12, 1 + 2e-12, 2 (real)", re12, im0, 4, 12);
     static const char *const re20[] = {"1", "1.00000000000000000001", "3"};
-    close_roots(&t, "1 and 1 + 1e-20 (real)", re20, im0, 3);
+    close_roots(&t, "1 and 1 + 1e-20 (real)", re20, im0, 3, 20);
     static const char *const big[] = {"100000000000000000000", "100000000000000000001", "100000000000000000002"};
-    close_roots(&t, "1e20 + {0, 1, 2} (real)", big, im0, 3);
+    close_roots(&t, "1e20 + {0, 1, 2} (real)", big, im0, 3, 20);
     static const char *const cre[] = {"1", "1", "2"}, *cim[] = {"1", "1.000000000001", "0.5"};
-    close_roots(&t, "1 + i, 1 + (1 + 1e-12) i (complex)", cre, cim, 3);
+    close_roots(&t, "1 + i, 1 + (1 + 1e-12) i (complex)", cre, cim, 3, 12);
     mignotte_pair(&t);
     static const long rings[] = {2, 4, 20};
     for (size_t q = 0; q < sizeof rings / sizeof *rings; q++) {

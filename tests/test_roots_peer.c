@@ -8,7 +8,8 @@
  *    disc, which every root of the cluster reports): |ref - z| <= radius(z);
  *  - the computed root agrees with the reference to the digits asked, with a factor 10 of slack:
  *    |ref - z| <= 10 * 10^-digits * |ref|, unless its status is cluster (a multiple or very close
- *    root, for which only the containment is asked).
+ *    root, for which only the containment is asked);
+ *  - no root is uncertified, and every cluster disc has the digits asked (roots that agree to them).
  * A reference root is only as good as MPSolve made it, and the digits a file prints are no guide:
  * wilk*, kir1_*, test and spiral* print 1 to 54 digits of exact roots; kam4 prints 1000 digits of six
  * roots that are wrong after the 19th; the lar* files print ~50 digits of which ~42-50 are right. So
@@ -570,6 +571,11 @@ static double solve_and_check(fiv_test_t *t, const peer_file_t *pf, long digits)
               "certified disc", pf->name, digits, bad_disc, n);
     FIV_CHECK(t, bad_digits == 0, "%s @%ld digits: %ld of %ld computed roots (not cluster) differ from their "
               "reference by more than 10 * 10^-%ld relative", pf->name, digits, bad_digits, n, digits);
+    /* the goal met everywhere: no root left uncertified, and a cluster only where its disc has the
+     * digits asked (a cluster row with fewer is a correct statement but not the answer asked for) */
+    FIV_CHECK(t, counts[2] == 0, "%s @%ld digits: %ld roots uncertified", pf->name, digits, counts[2]);
+    FIV_CHECK(t, counts[1] == 0 || cl_digits >= (double)digits, "%s @%ld digits: a cluster disc has only %.1f digits",
+              pf->name, digits, cl_digits);
 
     char refinfo[160];
     if (pf->n_exact == (long)pf->nref) snprintf(refinfo, sizeof refinfo, "ref exact");
