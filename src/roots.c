@@ -471,6 +471,48 @@ static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const
 
 /* ---- find ---- */
 
+/* The caller's approximations (continuation from a neighbouring model, say) into s. Coincident ones are
+ * moved apart first: Aberth's correction is singular where two points meet, and a previous result's
+ * cluster rows share one centre. They then go through the double stage like the evaluator's own start
+ * points (a few sweeps from close approximations) when every one is within double's range. */
+static int caller_start(fiv_state_t *s, fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
+                        int *have_double, fiv_err_t *err)
+{
+    long n = s->n;
+    for (long i = 0; i < n; i++) {
+        mpc_set_prec(s->z[i], fiv_mpc_prec(o->start[i]));
+        mpc_set(s->z[i], o->start[i], MPC_RNDNN);
+    }
+    double complex *zd = malloc(sizeof(double complex) * (size_t)n);
+    if (!zd) return fiv_err_set(err, FIV_ENOMEM, "out of memory (%ld roots)", n);
+    int in_range = 1;
+    for (long i = 0; i < n && in_range; i++) {
+        zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
+        double a = cabs(zd[i]);
+        in_range = isfinite(a) && a < 0x1p900 && (a == 0 || a > 0x1p-900);
+    }
+    long moved = 0;
+    for (long i = 0; i < n && in_range; i++)
+        for (long j = 0; j < i; j++) {
+            double scale = fmax(cabs(zd[j]), 0x1p-900);
+            if (cabs(zd[i] - zd[j]) > 0x1p-30 * scale) continue;
+            /* onto a small circle about the shared point, each at its own angle */
+            double th = 0.7 + 2.39996 * (double)++moved;
+            zd[i] = zd[j] + 0x1p-20 * scale * CMPLX(cos(th), sin(th));
+            mpc_set_dc(s->z[i], zd[i], MPC_RNDNN);
+            j = -1; /* look again from the first: the new point may meet another */
+        }
+    *have_double = 0;
+    if (in_range) {
+        long sweeps = o->max_iter ? o->max_iter : 200 + n;
+        *have_double = fiv_double_stage(zd, n, ev, sweeps, o->threads, &out->iterations, &out->double_converged) == 0;
+        if (*have_double)
+            for (long i = 0; i < n; i++) mpc_set_dc(s->z[i], zd[i], MPC_RNDNN);
+    }
+    free(zd);
+    return FIV_OK;
+}
+
 /* Start points (the evaluator's, or the caller's) into s, through the double stage where it can run. */
 static int start(fiv_state_t *s, fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts_t *o, int *have_double,
                  fiv_err_t *err)
@@ -479,12 +521,7 @@ static int start(fiv_state_t *s, fiv_roots_t *out, const fiv_eval_t *ev, const f
     *have_double = 0;
     if (o->start) {
         if (o->start_n != n) return fiv_err_set(err, FIV_EINPUT, "%ld approximations given for %ld roots", o->start_n, n);
-        for (long i = 0; i < n; i++) {
-            mpc_set_prec(s->z[i], fiv_mpc_prec(o->start[i]));
-            mpc_set(s->z[i], o->start[i], MPC_RNDNN);
-        }
-        *have_double = 1;
-        return FIV_OK;
+        return caller_start(s, out, ev, o, have_double, err);
     }
     double *lr = malloc(sizeof(double) * (size_t)n), *ang = malloc(sizeof(double) * (size_t)n);
     double complex *zd = malloc(sizeof(double complex) * (size_t)n);

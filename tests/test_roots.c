@@ -365,6 +365,60 @@ static void double_as_accurate_as_double_data(fiv_test_t *t)
     }
 }
 
+/* Property: from the caller's approximations (continuation) the engine finds every root whatever they
+ * are: close to the roots (root i then continues start i), with pairs of them coincident (a previous
+ * result's cluster rows share one centre), or all at one point (Aberth's correction is singular where
+ * start points meet: seen failing with every root uncertified before they were moved apart). */
+static void caller_start_points(fiv_test_t *t)
+{
+    for (int trial = 0; trial < 12; trial++) {
+        long n = 2 * fiv_test_int(t, 4, 15);
+        double complex *r = malloc(sizeof(double complex) * (size_t)n);
+        for (long i = 0; i < n; i += 2) {
+            double mod = fiv_test_loguniform(t, 1e-3, 1e3), th = fiv_test_uniform(t, 0.1, 3.0);
+            r[i] = mod * (cos(th) + I * sin(th));
+            r[i + 1] = conj(r[i]);
+        }
+        fiv_cpoly_t p; /* exact: n double roots make products of at most 53 n bits */
+        fiv_test_poly_from_roots(&p, r, n, 53 * n + 64);
+        mpc_t *st = malloc(sizeof(mpc_t) * (size_t)n);
+        for (long i = 0; i < n; i++) mpc_init2(st[i], 53);
+        for (int kind = 0; kind < 3; kind++) {
+            for (long i = 0; i < n; i++) {
+                double complex z = kind == 0 ? r[i] * (1 + 1e-6 * (double)(i % 3 + 1))
+                                 : kind == 1 ? r[i & ~1L]
+                                             : 0.5;
+                mpc_set_dc(st[i], z, MPC_RNDNN);
+            }
+            fiv_roots_opts_t o;
+            fiv_roots_opts_default(&o);
+            o.digits = 16;
+            o.start = st;
+            o.start_n = n;
+            fiv_roots_t res;
+            static const char *const what[] = {"near the roots", "in coincident pairs", "all at 0.5"};
+            if (solve_opts(&res, &p, &o) != 0) {
+                FIV_CHECK(t, 0, "start %s: solve failed", what[kind]);
+                continue;
+            }
+            check_t c = check_roots(&res, r, n);
+            FIV_CHECK(t, c.found_in_disc == n && c.ok == n, "start %s (n %ld): %ld of %ld in discs, %ld ok",
+                      what[kind], n, c.found_in_disc, n, c.ok);
+            if (kind == 0) {
+                long kept = 0;
+                for (long i = 0; i < n; i++)
+                    kept += cabs(mpc_get_dc(res.r[i].z, MPC_RNDNN) - r[i]) <= 1e-4 * cabs(r[i]);
+                FIV_CHECK(t, kept == n, "start near the roots: %ld of %ld roots continue their start point", kept, n);
+            }
+            fiv_roots_clear(&res);
+        }
+        for (long i = 0; i < n; i++) mpc_clear(st[i]);
+        free(st);
+        fiv_cpoly_clear(&p);
+        free(r);
+    }
+}
+
 int main(void)
 {
     fiv_test_t t;
@@ -375,6 +429,7 @@ int main(void)
     zero_roots_and_low_degree(&t);
     caps_end_uncertified(&t);
     double_as_accurate_as_double_data(&t);
+    caller_start_points(&t);
     mpfr_free_cache();
     return fiv_test_end(&t);
 }
