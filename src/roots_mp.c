@@ -26,13 +26,23 @@ static int evaluate(fiv_state_t *s, long i, const fiv_eval_t *ev, mpc_t p, mpc_t
     return FIV_OK;
 }
 
+static double log2_abs_c(const mpc_t z, mpfr_t tmp)
+{
+    mpc_abs(tmp, z, MPFR_RNDN);
+    if (mpfr_zero_p(tmp)) return -INFINITY;
+    long e;
+    double m = mpfr_get_d_2exp(&e, tmp, MPFR_RNDN);
+    return log2(m) + (double)e;
+}
+
 /* A = sum_{j != i} 1 / (z_i - z_j). The sum only steers the iteration (the certificate does not use
  * it), so it is formed in double from double copies zd of the approximations, except for pairs that
  * double cannot tell apart (closer than 2^-30 relative: their double difference is rounding noise)
- * or represent, which take the exact difference rounded to 64 bits. */
-static void aberth_sum(mpc_t A, const fiv_state_t *s, long i, const double complex *zd, mpc_t d)
+ * or represent, which take the exact difference rounded to 64 bits. Returns log2 of the distance to
+ * the nearest other approximation. */
+static double aberth_sum(mpc_t A, const fiv_state_t *s, long i, const double complex *zd, mpc_t d, mpfr_t tmp)
 {
-    double ar = 0, ai = 0, zr = creal(zd[i]), zi = cimag(zd[i]);
+    double ar = 0, ai = 0, zr = creal(zd[i]), zi = cimag(zd[i]), qmin = INFINITY, near_log2 = INFINITY;
     int zi_ok = isfinite(zr) && isfinite(zi) && (zr != 0 || zi != 0);
     mpc_set_ui(A, 0, MPC_RNDNN);
     for (long j = 0; j < s->n; j++) {
@@ -41,15 +51,19 @@ static void aberth_sum(mpc_t A, const fiv_state_t *s, long i, const double compl
         if (zi_ok && q > 0x1p-60 * (zr * zr + zi * zi) && isfinite(q)) {
             ar += dr / q;
             ai -= di / q;
+            if (q < qmin) qmin = q;
             continue;
         }
         mpc_sub(d, s->z[i], s->z[j], MPC_RNDNN); /* correctly rounded from the exact difference */
+        double l = log2_abs_c(d, tmp);
+        if (l < near_log2) near_log2 = l;
         if (mpc_cmp_si_si(d, 0, 0) == 0) continue;
         mpc_ui_div(d, 1, d, MPC_RNDNN);
         mpc_add(A, A, d, MPC_RNDNN);
     }
     mpfr_add_d(mpc_realref(A), mpc_realref(A), ar, MPFR_RNDN);
     mpfr_add_d(mpc_imagref(A), mpc_imagref(A), ai, MPFR_RNDN);
+    return fmin(near_log2, 0.5 * log2(qmin));
 }
 
 /* log2 of the Aberth step that settles root i: far below its digits asked (a step that small leaves
@@ -57,15 +71,6 @@ static void aberth_sum(mpc_t A, const fiv_state_t *s, long i, const double compl
 static double settle_log2(const fiv_roots_opts_t *o, long i, long n)
 {
     return -(fiv_want_digits(o, i) * LOG2_10 + log2((double)n + 1) + 8);
-}
-
-static double log2_abs_c(const mpc_t z, mpfr_t tmp)
-{
-    mpc_abs(tmp, z, MPFR_RNDN);
-    if (mpfr_zero_p(tmp)) return -INFINITY;
-    long e;
-    double m = mpfr_get_d_2exp(&e, tmp, MPFR_RNDN);
-    return log2(m) + (double)e;
 }
 
 int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, long max_sweeps)
@@ -99,12 +104,16 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *
                 continue;
             }
             active++;
-            aberth_sum(A, s, i, zd, d);
+            double near_log2 = aberth_sum(A, s, i, zd, d, tmp);
             mpc_mul(t, N, A, MPC_RNDNN);
             mpc_ui_sub(t, 1, t, MPC_RNDNN);
             if (mpc_cmp_si_si(t, 0, 0) != 0) mpc_div(N, N, t, MPC_RNDNN);
             mpc_sub(s->z[i], s->z[i], N, MPC_RNDNN);
-            if (log2_abs_c(N, tmp) < log2_abs_c(s->z[i], tmp) + settle_log2(o, i, n)) s->settled[i] = 1;
+            /* settled: the step far below the digits asked and below the distance to the nearest other
+             * approximation (roots closer than the digits then still come apart into their own discs) */
+            double step_log2 = log2_abs_c(N, tmp);
+            if (step_log2 < log2_abs_c(s->z[i], tmp) + settle_log2(o, i, n) && step_log2 < near_log2 - 8)
+                s->settled[i] = 1;
             zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
             s->fresh[i] = 0;
             fiv_state_follow_partner(s, i, zd);

@@ -145,16 +145,16 @@ static void multiple_root(fiv_test_t *t, long k, int real)
     free(r);
 }
 
-/* Distinct roots apart by less than the digits asked (1e-20 relative at 16 digits) may come back
- * as a cluster whose disc has the digits asked, or separated; asked for more digits than their
- * separation (24), every one is an ok row. Roots apart by more than the digits (1e-12) are ok rows. */
+/* Distinct roots apart by less than the digits asked (1e-20 relative at 16 digits) or by more (1e-12)
+ * are separated into ok rows, real coefficients or not (issue 15: the real path separates what the
+ * complex path can); also at 4 more digits than their separation. */
 static void expect(fiv_test_t *t, const char *what, mpc_t *r, long n, long digits, long ok);
 static void close_roots(fiv_test_t *t, const char *what, const char *const *re, const char *const *im, long n,
                         long apart_digits)
 {
     mpc_t *r = malloc(sizeof(mpc_t) * (size_t)n);
     for (long i = 0; i < n; i++) set_root(r[i], re[i], im[i]);
-    expect(t, what, r, n, 16, apart_digits < 16 ? n : -1);
+    expect(t, what, r, n, 16, n);
     if (apart_digits >= 16) expect(t, what, r, n, apart_digits + 4, n);
     for (long i = 0; i < n; i++) mpc_clear(r[i]);
     free(r);
