@@ -16,6 +16,8 @@
 #include "xd.h"
 
 #define LOG2_10 3.32192809488736234787
+/* the most precision the engine takes unasked: a cluster's predicted need may raise the cap to it */
+#define FIV_PREC_HARD_CAP 65536
 
 int fiv_default_threads(void)
 {
@@ -42,10 +44,11 @@ void fiv_roots_opts_default(fiv_roots_opts_t *o)
 mpfr_prec_t fiv_roots_prec_cap(const fiv_roots_opts_t *o, long degree)
 {
     if (o->max_prec) return o->max_prec;
-    /* enough for a root of multiplicity 8 to the digits asked, and never less than 4096 bits */
+    /* enough for a root of multiplicity 8 to the digits asked, and never less than 4096 bits (a
+     * cluster restart that measures a higher multiplicity raises it, mp_levels) */
     double bits = 8.0 * (double)o->digits * LOG2_10 + 64.0 * log2((double)degree + 2.0);
     if (bits < 4096) bits = 4096;
-    if (bits > 65536) bits = 65536;
+    if (bits > FIV_PREC_HARD_CAP) bits = FIV_PREC_HARD_CAP;
     return (mpfr_prec_t)bits;
 }
 
@@ -64,9 +67,11 @@ int fiv_state_init(fiv_state_t *s, long n, mpfr_prec_t prec)
     s->fresh = calloc(k, 1);
     s->cluster = calloc(k, sizeof(long));
     s->cluster_met = calloc(k, 1);
+    s->gon_want = calloc(k, sizeof *s->gon_want);
+    s->settled = calloc(k, 1);
     s->partner = malloc(sizeof(long) * k);
     s->slave = calloc(k, 1);
-    if (!s->z || !s->ub || !s->dpabs || !s->final || !s->at_noise || !s->fresh || !s->cluster || !s->cluster_met ||
+    if (!s->z || !s->ub || !s->dpabs || !s->final || !s->at_noise || !s->fresh || !s->cluster || !s->cluster_met || !s->gon_want || !s->settled ||
         !s->partner || !s->slave) {
         fiv_state_clear(s);
         return FIV_ENOMEM;
@@ -98,6 +103,8 @@ void fiv_state_clear(fiv_state_t *s)
     free(s->fresh);
     free(s->cluster);
     free(s->cluster_met);
+    free(s->gon_want);
+    free(s->settled);
     free(s->partner);
     free(s->slave);
     memset(s, 0, sizeof *s);
@@ -287,7 +294,7 @@ static void fill_results(fiv_roots_t *out, fiv_state_t *s, fiv_discs_t *d, const
         mpc_set(root->approx, s->z[i], MPC_RNDNN);
         mpfr_set(root->radius, d->radius[i], MPFR_RNDU);
         root->cluster_size = d->comp_size[i];
-        root->gon = s->cluster[i];
+        root->gon = s->cluster[i] > 0 ? s->cluster[i] : 0;
         root->is_real = 0;
         root->cond = o->want_cond ? cond_number(ev, s->z[i], s->dpabs[i]) : NAN;
     }
@@ -378,26 +385,47 @@ static int begin(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts_t 
 
 /* ---- the multiprecision levels ---- */
 
-/* The clusters left after a level's sweeps (roots_cluster.c): placed on m-gons that would certify them
- * or that this precision resolves, the simple roots beside them swept with those in place, and the
- * discs again; a circle resolved at the goal's radius that did not certify holds distinct roots, which
- * Aberth separates from there, at this precision already. *want: the precision the clusters ask for. */
+/* The clusters left after a level's sweeps (roots_cluster.c), in rounds: each places its
+ * components on m-gons that would certify them or that this precision resolves, or, where a
+ * component has structure this precision resolves (a root at 1e-6 from a cluster at 1e-9, as
+ * spiral20's nest), just outside that structure; a few sweeps, the discs, the judgement; until a
+ * round changes nothing (a nest of depth k takes k rounds, each one scale). *want: the precision
+ * the clusters ask for. */
+static long count_components(const fiv_discs_t *d, long n)
+{
+    long c = 0;
+    for (long i = 0; i < n; i++) c += d->comp[i] == i;
+    return c;
+}
+
 static int cluster_step(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
                         const mpfr_t lead, long sweeps, long *left, mpfr_prec_t *want, fiv_err_t *err)
 {
-    long placed = 0;
-    int rc = fiv_cluster_restart(s, d, ev, o, want, &placed);
-    if (!rc && placed) rc = fiv_mp_sweeps(s, ev, sweeps);
-    if (!rc && placed) rc = fiv_mp_evaluate_stale(s, ev);
-    if (!rc && placed) rc = fiv_discs_compute(d, s->z, s->ub, lead);
-    if (rc) return fiv_err_set(err, rc, "out of memory in a cluster restart");
-    if (!placed) return FIV_OK;
-    *left = fiv_judge(s, d, o);
+    long comps = count_components(d, s->n);
+    for (long round = 0; round <= 2 * s->n && *left > 0; round++) {
+        long placed = 0;
+        mpfr_prec_t w = 0;
+        int rc = fiv_cluster_restart(s, d, ev, o, round > 0, &w, &placed);
+        if (w > *want) *want = w;
+        if (!rc && placed) rc = fiv_mp_sweeps(s, ev, o, sweeps);
+        if (!rc && placed) rc = fiv_mp_evaluate_stale(s, ev);
+        if (!rc && placed) rc = fiv_discs_compute(d, s->z, s->ub, lead);
+        if (rc) return fiv_err_set(err, rc, "out of memory in a cluster restart");
+        if (!placed) break;
+        long was_left = *left, was_comps = comps;
+        *left = fiv_judge(s, d, o);
+        comps = count_components(d, s->n);
+        if (*left == was_left && comps == was_comps) break;
+    }
+    /* m-gons resolved at the goal's radius that did not certify hold roots close but distinct:
+     * Aberth separates them from there, at this precision (structure that stopped yielding to
+     * restarts waits for the next precision, where it is looked at afresh) */
     long back = 0;
     for (long i = 0; i < s->n; i++)
-        if (s->cluster[i] && !s->final[i] && *want == 0) s->cluster[i] = 0, back++;
+        if (s->cluster[i] > 0 && !s->final[i] && s->gon_want[i] <= s->prec) s->cluster[i] = 0, back++;
     if (!back) return FIV_OK;
-    if ((rc = fiv_mp_sweeps(s, ev, sweeps)) || (rc = fiv_discs_compute(d, s->z, s->ub, lead)))
+    int rc;
+    if ((rc = fiv_mp_sweeps(s, ev, o, sweeps)) || (rc = fiv_discs_compute(d, s->z, s->ub, lead)))
         return fiv_err_set(err, rc, "out of memory in the multiprecision stage");
     *left = fiv_judge(s, d, o);
     return FIV_OK;
@@ -407,7 +435,7 @@ static int cluster_step(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, co
 static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
                      mpfr_prec_t prec, long sweeps_first, int iterate, fiv_err_t *err)
 {
-    mpfr_prec_t cap = fiv_roots_prec_cap(o, s->n);
+    mpfr_prec_t cap = fiv_roots_prec_cap(o, s->n), hard = o->max_prec ? o->max_prec : FIV_PREC_HARD_CAP;
     mpfr_t lead;
     mpfr_init2(lead, 64);
     int rc = FIV_OK;
@@ -415,7 +443,7 @@ static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const
         fiv_state_raise_prec(s, prec);
         if ((rc = ev->prepare(ev->ctx, prec, err))) break;
         long sweeps = !iterate ? 0 : o->max_iter ? o->max_iter : level == 0 ? sweeps_first : 60;
-        if ((rc = fiv_mp_sweeps(s, ev, sweeps))) {
+        if ((rc = fiv_mp_sweeps(s, ev, o, sweeps))) {
             fiv_err_set(err, rc, "out of memory in the multiprecision stage");
             break;
         }
@@ -427,6 +455,9 @@ static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const
         long left = fiv_judge(s, d, o);
         mpfr_prec_t want = 0;
         if (left > 0 && iterate && (rc = cluster_step(s, d, ev, o, lead, sweeps, &left, &want, err))) break;
+        /* a cluster's law predicts the bits its goal circle needs (a 40-fold root to 100 digits: about
+         * 13300): the cap gives way to that, up to the hard limit */
+        if (want > cap) cap = want < hard ? want : hard;
         if (left == 0 || !iterate || prec >= cap) break;
         mpfr_prec_t next = fiv_mp_next_prec(s, d, o);
         if (want > next) next = want;
@@ -440,6 +471,48 @@ static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const
 
 /* ---- find ---- */
 
+/* The caller's approximations (continuation from a neighbouring model, say) into s. Coincident ones are
+ * moved apart first: Aberth's correction is singular where two points meet, and a previous result's
+ * cluster rows share one centre. They then go through the double stage like the evaluator's own start
+ * points (a few sweeps from close approximations) when every one is within double's range. */
+static int caller_start(fiv_state_t *s, fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
+                        int *have_double, fiv_err_t *err)
+{
+    long n = s->n;
+    for (long i = 0; i < n; i++) {
+        mpc_set_prec(s->z[i], fiv_mpc_prec(o->start[i]));
+        mpc_set(s->z[i], o->start[i], MPC_RNDNN);
+    }
+    double complex *zd = malloc(sizeof(double complex) * (size_t)n);
+    if (!zd) return fiv_err_set(err, FIV_ENOMEM, "out of memory (%ld roots)", n);
+    int in_range = 1;
+    for (long i = 0; i < n && in_range; i++) {
+        zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
+        double a = cabs(zd[i]);
+        in_range = isfinite(a) && a < 0x1p900 && (a == 0 || a > 0x1p-900);
+    }
+    long moved = 0;
+    for (long i = 0; i < n && in_range; i++)
+        for (long j = 0; j < i; j++) {
+            double scale = fmax(cabs(zd[j]), 0x1p-900);
+            if (cabs(zd[i] - zd[j]) > 0x1p-30 * scale) continue;
+            /* onto a small circle about the shared point, each at its own angle */
+            double th = 0.7 + 2.39996 * (double)++moved;
+            zd[i] = zd[j] + 0x1p-20 * scale * CMPLX(cos(th), sin(th));
+            mpc_set_dc(s->z[i], zd[i], MPC_RNDNN);
+            j = -1; /* look again from the first: the new point may meet another */
+        }
+    *have_double = 0;
+    if (in_range) {
+        long sweeps = o->max_iter ? o->max_iter : 200 + n;
+        *have_double = fiv_double_stage(zd, n, ev, sweeps, o->threads, &out->iterations, &out->double_converged) == 0;
+        if (*have_double)
+            for (long i = 0; i < n; i++) mpc_set_dc(s->z[i], zd[i], MPC_RNDNN);
+    }
+    free(zd);
+    return FIV_OK;
+}
+
 /* Start points (the evaluator's, or the caller's) into s, through the double stage where it can run. */
 static int start(fiv_state_t *s, fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts_t *o, int *have_double,
                  fiv_err_t *err)
@@ -448,12 +521,7 @@ static int start(fiv_state_t *s, fiv_roots_t *out, const fiv_eval_t *ev, const f
     *have_double = 0;
     if (o->start) {
         if (o->start_n != n) return fiv_err_set(err, FIV_EINPUT, "%ld approximations given for %ld roots", o->start_n, n);
-        for (long i = 0; i < n; i++) {
-            mpc_set_prec(s->z[i], fiv_mpc_prec(o->start[i]));
-            mpc_set(s->z[i], o->start[i], MPC_RNDNN);
-        }
-        *have_double = 1;
-        return FIV_OK;
+        return caller_start(s, out, ev, o, have_double, err);
     }
     double *lr = malloc(sizeof(double) * (size_t)n), *ang = malloc(sizeof(double) * (size_t)n);
     double complex *zd = malloc(sizeof(double complex) * (size_t)n);

@@ -49,8 +49,11 @@ typedef struct {
     mpfr_t *dpabs;     /* |p'(z_i)| at the last evaluation (for cond) */
     char *final;       /* certified to the goal: no more work */
     char *at_noise;    /* |p(z_i)| within the evaluation error at the current precision */
+    char *settled;     /* its last Aberth step was far below the digits asked: no more sweeps this level */
     char *fresh;       /* ub[i] belongs to the current z[i] */
-    long *cluster;     /* placed by a cluster restart as one of an m-gon: m (not swept; roots_cluster.c), else 0 */
+    long *cluster;     /* placed by a cluster restart: m as one of an m-gon (a few sweeps only), -1 just outside
+                        * a cluster's structure (swept, looked at afresh), else 0 (roots_cluster.c) */
+    mpfr_prec_t *gon_want; /* an m-gon's: the precision that resolves its goal circle (0: this one does) */
     char *cluster_met; /* levels at which its cluster's disc has met the goal */
     long *partner;     /* real coefficients: the conjugate partner (i itself: kept real; -1: none) */
     char *slave;       /* the conjugate of its partner, never evaluated: p(conj z) = conj p(z) */
@@ -74,9 +77,17 @@ void fiv_state_follow_partner(fiv_state_t *s, long i, double complex *zd);
 int fiv_double_stage(double complex *z, long n, const fiv_eval_t *ev, long max_sweeps, int threads, long *iters,
                      int *converged_count);
 
+/* A point rounded to double for the fast distance bounds: parts to nearest, and whether they are
+ * comfortably in double's normal range (else the exact path is taken). */
+typedef struct {
+    double re, im;
+    int ok;
+} fiv_point_d_t;
+
 /* Inclusion discs and their connected components. */
 typedef struct {
     long n;
+    fiv_point_d_t *pts; /* the centres as fiv_discs_compute* saw them, rounded to double */
     mpfr_t *radius;   /* 64-bit, rounded up; +Inf when p' vanished or no bound */
     double *radius_d; /* the same rounded up to double (+Inf beyond double's range), for fast tests */
     long *comp;       /* component id (the smallest root index in it) */
@@ -103,11 +114,13 @@ long fiv_fp_stage(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fi
                   fiv_err_t *err, int *rc);
 
 /* The multiprecision stages (roots_mp.c): Aberth sweeps at s->prec over the roots not final, until
- * each is at its noise level or max_sweeps is reached (ub then describes every approximation); the
+ * each is at its noise level, or settled (its step far below the digits o asks: more precision than
+ * the goal needs is not spent converging), or max_sweeps is reached (ub then describes every
+ * approximation); the
  * first level's precision, from one 64-bit evaluation of each root left (what 64 bits leave of its
  * relative radius, and the digits asked); the next level's, from the worst disc left; and the release
  * of roots kept on the real axis that did not converge there (half of a close complex pair). */
-int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, long max_sweeps);
+int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, long max_sweeps);
 mpfr_prec_t fiv_mp_first_prec(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, fiv_err_t *err,
                               int *rc);
 mpfr_prec_t fiv_mp_next_prec(const fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o);
@@ -116,10 +129,11 @@ void fiv_mp_release_stuck_reals(fiv_state_t *s);
 int fiv_mp_evaluate_stale(fiv_state_t *s, const fiv_eval_t *ev);
 
 /* Cluster restarts (roots_cluster.c): every component of k >= 2 discs not final has its roots placed
- * on a circle around its centre (they are then in s->cluster, not evaluated yet: fresh 0); *want is
- * the precision the clusters ask for next (0: none known), *placed the roots moved. */
+ * on a circle around its centre (they are then in s->cluster, not evaluated yet: fresh 0), except,
+ * with keep_waiting, m-gons already placed for a higher precision; *want is the precision the
+ * clusters ask for next (0: none known), *placed the roots moved. */
 int fiv_cluster_restart(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
-                        mpfr_prec_t *want, long *placed);
+                        int keep_waiting, mpfr_prec_t *want, long *placed);
 
 /* Judging (roots.c): marks final the roots that meet the goal; returns the number left. */
 long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o);
