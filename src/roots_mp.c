@@ -4,10 +4,9 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "fiv/constants.h"
 #include "roots_internal.h"
 
-#define CLUSTER_SWEEPS 6
+#define LOG2_10 3.32192809488736234787
 
 /* One evaluation of root i: sets at_noise, ub, dpabs; returns the Newton ratio in N (64-bit). */
 static int evaluate(fiv_state_t *s, long i, const fiv_eval_t *ev, mpc_t p, mpc_t dp, mpfr_t err, mpc_t N)
@@ -27,13 +26,23 @@ static int evaluate(fiv_state_t *s, long i, const fiv_eval_t *ev, mpc_t p, mpc_t
     return FIV_OK;
 }
 
+static double log2_abs_c(const mpc_t z, mpfr_t tmp)
+{
+    mpc_abs(tmp, z, MPFR_RNDN);
+    if (mpfr_zero_p(tmp)) return -INFINITY;
+    long e;
+    double m = mpfr_get_d_2exp(&e, tmp, MPFR_RNDN);
+    return log2(m) + (double)e;
+}
+
 /* A = sum_{j != i} 1 / (z_i - z_j). The sum only steers the iteration (the certificate does not use
  * it), so it is formed in double from double copies zd of the approximations, except for pairs that
  * double cannot tell apart (closer than 2^-30 relative: their double difference is rounding noise)
- * or represent, which take the exact difference rounded to 64 bits. */
-static void aberth_sum(mpc_t A, const fiv_state_t *s, long i, const double complex *zd, mpc_t d)
+ * or represent, which take the exact difference rounded to 64 bits. Returns log2 of the distance to
+ * the nearest other approximation. */
+static double aberth_sum(mpc_t A, const fiv_state_t *s, long i, const double complex *zd, mpc_t d, mpfr_t tmp)
 {
-    double ar = 0, ai = 0, zr = creal(zd[i]), zi = cimag(zd[i]);
+    double ar = 0, ai = 0, zr = creal(zd[i]), zi = cimag(zd[i]), qmin = INFINITY, near_log2 = INFINITY;
     int zi_ok = isfinite(zr) && isfinite(zi) && (zr != 0 || zi != 0);
     mpc_set_ui(A, 0, MPC_RNDNN);
     for (long j = 0; j < s->n; j++) {
@@ -42,18 +51,29 @@ static void aberth_sum(mpc_t A, const fiv_state_t *s, long i, const double compl
         if (zi_ok && q > 0x1p-60 * (zr * zr + zi * zi) && isfinite(q)) {
             ar += dr / q;
             ai -= di / q;
+            if (q < qmin) qmin = q;
             continue;
         }
         mpc_sub(d, s->z[i], s->z[j], MPC_RNDNN); /* correctly rounded from the exact difference */
+        double l = log2_abs_c(d, tmp);
+        if (l < near_log2) near_log2 = l;
         if (mpc_cmp_si_si(d, 0, 0) == 0) continue;
         mpc_ui_div(d, 1, d, MPC_RNDNN);
         mpc_add(A, A, d, MPC_RNDNN);
     }
     mpfr_add_d(mpc_realref(A), mpc_realref(A), ar, MPFR_RNDN);
     mpfr_add_d(mpc_imagref(A), mpc_imagref(A), ai, MPFR_RNDN);
+    return fmin(near_log2, 0.5 * log2(qmin));
 }
 
-int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, long max_sweeps)
+/* log2 of the Aberth step that settles root i: far below its digits asked (a step that small leaves
+ * an error of about its square for a simple root; the discs judge in any case). */
+static double settle_log2(const fiv_roots_opts_t *o, long i, long n)
+{
+    return -(fiv_want_digits(o, i) * LOG2_10 + log2((double)n + 1) + 8);
+}
+
+int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, long max_sweeps)
 {
     long n = s->n;
     double complex *zd = malloc(sizeof(double complex) * (size_t)(n > 0 ? n : 1));
@@ -68,25 +88,32 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, long max_sweeps)
     mpc_init2(t, 64);
     mpfr_init2(err, 64);
     int rc = FIV_OK;
-    for (long i = 0; i < n; i++) s->at_noise[i] = 0, s->fresh[i] = 0;
+    mpfr_t tmp;
+    mpfr_init2(tmp, 64);
+    for (long i = 0; i < n; i++) s->at_noise[i] = 0, s->fresh[i] = 0, s->settled[i] = 0;
     for (long i = 0; i < n; i++) zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
     for (long sweep = 0; sweep < max_sweeps && rc == FIV_OK; sweep++) {
         long active = 0;
         for (long i = 0; i < n; i++) {
-            /* a restarted cluster's m-gon gets a few sweeps only: enough for an approximation of a simple
-             * root beside the cluster to leave it, not the hundreds a multiple root would take */
-            if (s->final[i] || s->at_noise[i] || s->slave[i] || (s->cluster[i] && sweep >= CLUSTER_SWEEPS)) continue;
+            /* a restarted cluster's m-gon is not swept: the law held all the way in to its circle, so
+             * it holds the m-fold root and nothing else, and Aberth would only move it */
+            if (s->final[i] || s->at_noise[i] || s->settled[i] || s->slave[i] || s->cluster[i] > 0) continue;
             if ((rc = evaluate(s, i, ev, p, dp, err, N))) break;
             if (s->at_noise[i]) {
                 fiv_state_follow_partner(s, i, zd);
                 continue;
             }
             active++;
-            aberth_sum(A, s, i, zd, d);
+            double near_log2 = aberth_sum(A, s, i, zd, d, tmp);
             mpc_mul(t, N, A, MPC_RNDNN);
             mpc_ui_sub(t, 1, t, MPC_RNDNN);
             if (mpc_cmp_si_si(t, 0, 0) != 0) mpc_div(N, N, t, MPC_RNDNN);
             mpc_sub(s->z[i], s->z[i], N, MPC_RNDNN);
+            /* settled: the step far below the digits asked and below the distance to the nearest other
+             * approximation (roots closer than the digits then still come apart into their own discs) */
+            double step_log2 = log2_abs_c(N, tmp);
+            if (step_log2 < log2_abs_c(s->z[i], tmp) + settle_log2(o, i, n) && step_log2 < near_log2 - 8)
+                s->settled[i] = 1;
             zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
             s->fresh[i] = 0;
             fiv_state_follow_partner(s, i, zd);
@@ -101,6 +128,7 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, long max_sweeps)
             fiv_state_follow_partner(s, i, NULL);
         }
     free(zd);
+    mpfr_clear(tmp);
     mpc_clear(p);
     mpc_clear(dp);
     mpc_clear(N);
@@ -137,14 +165,14 @@ mpfr_prec_t fiv_mp_next_prec(const fiv_state_t *s, const fiv_discs_t *d, const f
     double need = 0;
     long counted = 0;
     for (long i = 0; i < s->n; i++) {
-        if (s->final[i] || s->cluster[i]) continue; /* a restarted cluster states its own precision */
+        if (s->final[i] || s->cluster[i] > 0) continue; /* a restarted cluster states its own precision */
         counted++;
         double have = fiv_disc_digits(s->z[i], d->radius[i]);
         double want = (o->goal == FIV_GOAL_DIGITS ? fiv_want_digits(o, i) : 1) - have;
         if (want > need) need = want;
     }
     if (!counted) return 0;
-    mpfr_prec_t est = s->prec + (mpfr_prec_t)ceil(need * FIV_LOG2_10) + 32;
+    mpfr_prec_t est = s->prec + (mpfr_prec_t)ceil(need * LOG2_10) + 32;
     mpfr_prec_t dbl = 2 * s->prec;
     return est > dbl ? est : dbl;
 }
@@ -178,7 +206,7 @@ mpfr_prec_t fiv_mp_first_prec(fiv_state_t *s, const fiv_eval_t *ev, const fiv_ro
     mpc_clear(dp);
     mpfr_clears(e, a, (mpfr_ptr)0);
     double digits = o->goal == FIV_GOAL_DIGITS ? most : 4;
-    double bits = 64 + worst + log2((double)s->n) + digits * FIV_LOG2_10 + 16;
+    double bits = 64 + worst + log2((double)s->n) + digits * LOG2_10 + 16;
     mpfr_prec_t prec = (mpfr_prec_t)(ceil(bits / 32) * 32);
     return prec < 64 ? 64 : prec;
 }
@@ -189,7 +217,7 @@ void fiv_mp_release_stuck_reals(fiv_state_t *s)
     mpfr_t a;
     mpfr_init2(a, 64);
     for (long i = 0; i < s->n; i++) {
-        if (s->partner[i] != i || s->at_noise[i] || s->final[i]) continue;
+        if (s->partner[i] != i || s->at_noise[i] || s->settled[i] || s->final[i]) continue;
         s->partner[i] = -1;
         mpc_abs(a, s->z[i], MPFR_RNDN);
         mpfr_mul_2si(a, a, -40, MPFR_RNDN);
