@@ -12,10 +12,10 @@
 #include <omp.h>
 #endif
 
+#include "fiv/constants.h"
 #include "roots_internal.h"
 #include "xd.h"
 
-#define LOG2_10 3.32192809488736234787
 /* the most precision the engine takes unasked: a cluster's predicted need may raise the cap to it */
 #define FIV_PREC_HARD_CAP 65536
 
@@ -46,7 +46,7 @@ mpfr_prec_t fiv_roots_prec_cap(const fiv_roots_opts_t *o, long degree)
     if (o->max_prec) return o->max_prec;
     /* enough for a root of multiplicity 8 to the digits asked, and never less than 4096 bits (a
      * cluster restart that measures a higher multiplicity raises it, mp_levels) */
-    double bits = 8.0 * (double)o->digits * LOG2_10 + 64.0 * log2((double)degree + 2.0);
+    double bits = 8.0 * (double)o->digits * FIV_LOG2_10 + 64.0 * log2((double)degree + 2.0);
     if (bits < 4096) bits = 4096;
     if (bits > FIV_PREC_HARD_CAP) bits = FIV_PREC_HARD_CAP;
     return (mpfr_prec_t)bits;
@@ -359,7 +359,7 @@ static int known_rows(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_op
     }
     for (long i = 0; i < ev->known_roots; i++) {
         fiv_root_t *r = &out->r[ev->degree + ev->zero_roots + i];
-        mpc_set_prec(r->z, (mpfr_prec_t)((double)o->digits * LOG2_10) + 64);
+        mpc_set_prec(r->z, (mpfr_prec_t)((double)o->digits * FIV_LOG2_10) + 64);
         int rc = ev->known_root(ev->ctx, i, r->z, r->radius, &r->cluster_size);
         if (rc) return fiv_err_set(err, rc, "out of memory computing a known root");
         mpc_set_prec(r->approx, fiv_mpc_prec(r->z));

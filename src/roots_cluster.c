@@ -21,9 +21,8 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "fiv/constants.h"
 #include "roots_internal.h"
-
-#define LOG2_10 3.32192809488736234787
 
 typedef struct {
     mpc_t c, p, dp, t, c0;
@@ -217,7 +216,7 @@ static long centroid(work_t *w, const fiv_state_t *s, const long *mem, long k, l
  * (a regular m-gon's Weierstrass discs have radius about (n/m) rho). */
 static double goal_radius(double log2c, double digits, long n, long m)
 {
-    return log2c - digits * LOG2_10 - 1 - log2(1 + (double)n / (double)m);
+    return log2c - digits * FIV_LOG2_10 - 1 - log2(1 + (double)n / (double)m);
 }
 
 /* log2 of the radius this precision resolves, (4 err / A)^(1/m), doubled; from a centre found by p
@@ -361,7 +360,6 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
         }
     mpfr_set_d(w.a, log2rho, MPFR_RNDN);
     mpfr_exp2(w.a, w.a, MPFR_RNDN);
-    const double two_pi = 6.283185307179586476925286766559;
     for (long j = 0; j < k; j++) s->cluster[mem[j]] = 0;
     /* the other k - m (simple roots beside it, whose approximations may sit anywhere in the cluster) on
      * a circle of half the component's radius around it: from the centre of a regular m-gon Aberth
@@ -370,7 +368,7 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
     mpfr_exp2(w.b, w.b, MPFR_RNDN);
     for (long j = m; j < k; j++) {
         long i = mem[j];
-        double th = two_pi * ((double)(j - m) + 0.7) / (double)(k - m);
+        double th = FIV_TWO_PI * ((double)(j - m) + 0.7) / (double)(k - m);
         mpfr_prec_t p = fiv_mpc_prec(s->z[i]) > s->prec ? fiv_mpc_prec(s->z[i]) : s->prec;
         mpc_set_prec(s->z[i], p);
         mpfr_mul_d(mpc_realref(s->z[i]), w.b, cos(th), MPFR_RNDN);
@@ -381,7 +379,7 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
     }
     for (long j = 0; j < m; j++) {
         long i = mem[j];
-        double th = two_pi * ((double)j + 0.3) / (double)m;
+        double th = FIV_TWO_PI * ((double)j + 0.3) / (double)m;
         mpfr_prec_t p = fiv_mpc_prec(s->z[i]) > s->prec ? fiv_mpc_prec(s->z[i]) : s->prec;
         mpc_set_prec(s->z[i], p);
         mpfr_mul_d(mpc_realref(s->z[i]), w.a, cos(th), MPFR_RNDN);

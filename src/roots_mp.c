@@ -4,9 +4,8 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "fiv/constants.h"
 #include "roots_internal.h"
-
-#define LOG2_10 3.32192809488736234787
 
 /* One evaluation of root i: sets at_noise, ub, dpabs; returns the Newton ratio in N (64-bit). */
 static int evaluate(fiv_state_t *s, long i, const fiv_eval_t *ev, mpc_t p, mpc_t dp, mpfr_t err, mpc_t N)
@@ -70,7 +69,7 @@ static double aberth_sum(mpc_t A, const fiv_state_t *s, long i, const double com
  * an error of about its square for a simple root; the discs judge in any case). */
 static double settle_log2(const fiv_roots_opts_t *o, long i, long n)
 {
-    return -(fiv_want_digits(o, i) * LOG2_10 + log2((double)n + 1) + 8);
+    return -(fiv_want_digits(o, i) * FIV_LOG2_10 + log2((double)n + 1) + 8);
 }
 
 int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, long max_sweeps)
@@ -172,7 +171,7 @@ mpfr_prec_t fiv_mp_next_prec(const fiv_state_t *s, const fiv_discs_t *d, const f
         if (want > need) need = want;
     }
     if (!counted) return 0;
-    mpfr_prec_t est = s->prec + (mpfr_prec_t)ceil(need * LOG2_10) + 32;
+    mpfr_prec_t est = s->prec + (mpfr_prec_t)ceil(need * FIV_LOG2_10) + 32;
     mpfr_prec_t dbl = 2 * s->prec;
     return est > dbl ? est : dbl;
 }
@@ -206,7 +205,7 @@ mpfr_prec_t fiv_mp_first_prec(fiv_state_t *s, const fiv_eval_t *ev, const fiv_ro
     mpc_clear(dp);
     mpfr_clears(e, a, (mpfr_ptr)0);
     double digits = o->goal == FIV_GOAL_DIGITS ? most : 4;
-    double bits = 64 + worst + log2((double)s->n) + digits * LOG2_10 + 16;
+    double bits = 64 + worst + log2((double)s->n) + digits * FIV_LOG2_10 + 16;
     mpfr_prec_t prec = (mpfr_prec_t)(ceil(bits / 32) * 32);
     return prec < 64 ? 64 : prec;
 }
