@@ -3,7 +3,8 @@
 # exit 0 on stdout; each help lists every option the subcommand takes (every --NAME of the help is
 # accepted, and every option the README documents for it is in the help); --opt=value is --opt value;
 # one message shape for an unknown option, a missing value, an option given twice and a flag given a
-# value; and the man page fiv(1), made from the same tables, shown by man -l.
+# value; the man page fiv(1), made from the same tables, shown by man -l; and the README's layout section
+# naming every file of include/fiv/, src/ and src/cli/.
 #
 # Usage (ctest): bash tests/cli_options.sh PATH_TO_FIV SHARED_DIR   (exit 77: skipped)
 set -u
@@ -102,6 +103,34 @@ p=""
 grep -q -- "--digits=N .*1\.\.100000; default 16" <(tr -s ' \n' ' ' <roots.help | sed 's/ --/\n--/g') || p+=" roots --digits: no domain or default;"
 grep -q -- "--kn=X .*> 0, or inf for rigid; default inf" <(tr -s ' \n' ' ' <roots.help | sed 's/ --/\n--/g') || p+=" --kn: no domain or default;"
 report "help gives each option's domain and default" "$p"
+
+# ---- the README's layout section names every file of the tree -------------------------------------
+# every header of include/fiv/ and file of src/ and src/cli/ is named in it (as itself, as NAME.[ch], by a
+# pattern such as `sweep_*.c` or `cmd_NAME.c`, or, in src/, as the src/NAME.c or src/NAME_*.c of a header
+# it names)
+LAYOUT=$(awk '/^## Layout/ { on = 1; next } on && /^## / { exit } on' "$SRC/README.md" | tr '\n' ' ' | grep -o '`[^`]*`' | tr -d '`' |
+    sed -E 's|.*/||; s/NAME/*/g; s/^(.*)\.\[ch\]$/\1.c \1.h/' | tr ' ' '\n' | grep -v '^$' | grep -v '^\*' | sort -u) # not the intro's src/NAME.c (any file)
+named() { # named FILE: the layout names it
+    local f=$1 t
+    for t in $LAYOUT; do
+        # shellcheck disable=SC2053
+        [[ $f == $t ]] && return 0
+    done
+    return 1
+}
+p=""
+for path in "$SRC"/include/fiv/*.h "$SRC"/src/*.[ch] "$SRC"/src/cli/*.[ch]; do
+    f=${path##*/}
+    named "$f" && continue
+    case $path in "$SRC"/src/cli/*) ;; "$SRC"/src/*.c)
+        stem=${f%.c}
+        named "$stem.h" && continue
+        named "${stem%%_*}.h" && continue ;;
+    esac
+    p+=" ${path#"$SRC"/} not in the README's layout section;"
+done
+[ -n "$LAYOUT" ] || p+=" no layout section found;"
+report "the README's layout section names every file of the tree" "$p"
 
 # ---- --opt=value, and the message shape -----------------------------------------------------------
 M=(--modes pin2,pin3,disc5 --function E1)
