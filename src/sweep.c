@@ -66,31 +66,6 @@ static unsigned long long fingerprint(const fiv_sweep_plan_t *p)
     return h;
 }
 
-/* Frequency, then growth, then index: the order of every sweep table. */
-typedef struct {
-    double im, re;
-    long i;
-} order_t;
-
-static int cmp_order(const void *a, const void *b)
-{
-    const order_t *x = a, *y = b;
-    if (x->im != y->im) return x->im < y->im ? -1 : 1;
-    if (x->re != y->re) return x->re < y->re ? -1 : 1;
-    return (x->i > y->i) - (x->i < y->i);
-}
-
-int fiv_sweep_order(long *perm, const double complex *z, long n)
-{
-    order_t *ord = malloc(sizeof(order_t) * (size_t)(n + 1));
-    if (!ord) return FIV_ENOMEM;
-    for (long i = 0; i < n; i++) ord[i] = (order_t){cimag(z[i]), creal(z[i]), i};
-    qsort(ord, (size_t)n, sizeof *ord, cmp_order);
-    for (long i = 0; i < n; i++) perm[i] = ord[i].i;
-    free(ord);
-    return FIV_OK;
-}
-
 /* The centre model's roots: the families, in order of frequency, then growth (their moves: plan_dz). */
 static int centre_roots(fiv_sweep_plan_t *p, fiv_err_t *err)
 {
@@ -104,7 +79,7 @@ static int centre_roots(fiv_sweep_plan_t *p, fiv_err_t *err)
     p->fam_status = malloc(sizeof(fiv_root_status_t) * (size_t)(n + 1));
     p->fam_dz = calloc((size_t)(n * d + 1), sizeof(double complex));
     long *ord = malloc(sizeof(long) * (size_t)(n + 1));
-    if (!p->fam_z || !p->fam_radius || !p->fam_status || !p->fam_dz || !ord || fiv_sweep_order(ord, rs.z, n)) {
+    if (!p->fam_z || !p->fam_radius || !p->fam_status || !p->fam_dz || !ord || fiv_order_by_frequency(ord, rs.z, n)) {
         free(ord);
         fiv_rootset_clear(&rs);
         return fiv_err_set(err, FIV_ENOMEM, "sweep: out of memory for %ld roots", n);

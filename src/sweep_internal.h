@@ -17,7 +17,4 @@ int fiv_sweep_model_at(fiv_model_t *out, const fiv_sweep_plan_t *p, const double
  * f.MODE, a factor relative to the centre's frequency). */
 double fiv_sweep_offset(const fiv_sweep_plan_t *p, long q, double v);
 
-/* perm: the indices of z[0..n) by imaginary part, then real part (frequency, then growth). FIV_ENOMEM. */
-int fiv_sweep_order(long *perm, const double complex *z, long n);
-
 #endif

@@ -168,7 +168,7 @@ int fiv_sweep_sample_run(fiv_sweep_sample_t *s, const fiv_sweep_plan_t *p, long 
     long *ord = malloc(sizeof(long) * (size_t)(n + 1));
     s->roots = calloc((size_t)(n + 1), sizeof(fiv_sweep_root_t));
     rc = family && distance && ord && s->roots ? match_families(family, distance, &r, p, values) : FIV_ENOMEM;
-    if (!rc) rc = fiv_sweep_order(ord, r.z, n);
+    if (!rc) rc = fiv_order_by_frequency(ord, r.z, n);
     for (long i = 0; i < n && !rc; i++, s->n++) rc = make_root(&s->roots[i], &r, ord[i], family[ord[i]], distance[ord[i]], p);
     free(family);
     free(distance);
