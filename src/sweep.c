@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fiv/params.h"
 #include "fiv/perturb.h"
 #include "fiv/rootset.h"
 #include "sweep_internal.h"
@@ -57,8 +58,13 @@ static unsigned long long fingerprint(const fiv_sweep_plan_t *p)
         const fiv_mode_t *md = &p->base.table.modes[j];
         HASH_TEXT("%s %s %s %s %s %s", md->name, md->f_hz.text, md->a11.text, md->a12.text, md->a22.text, md->zeta.text);
     }
-    const fiv_contact_t *c = &p->base.c;
-    HASH_TEXT("%s %s %s %s %s", c->mu.text, c->kn.text, c->kt.text, c->epsN0.text, c->zeta.text);
+    char contact[512] = ""; /* every contact parameter of the table (params.h), as given, in its order */
+    for (size_t k = 0, n = 0; k < fiv_param_count; k++) {
+        const fiv_num_t *x = fiv_param_num_const(&fiv_param_table[k], &p->base.c);
+        size_t len = strlen(contact);
+        if (x) snprintf(contact + len, sizeof contact - len, "%s%s", n++ ? " " : "", x->text);
+    }
+    HASH_TEXT("%s", contact);
     for (long q = 0; q < p->o.nvary; q++) HASH_TEXT("%s %a %a", p->o.vary[q].name, p->o.vary[q].lo, p->o.vary[q].hi);
     HASH_TEXT("%s %ld %lu %ld %a %ld", fiv_design_name(p->o.design), p->o.samples, p->o.seed, p->o.trials, p->o.noise,
               p->o.digits);

@@ -66,6 +66,14 @@ check "without --resume a folder of checkpoints is refused, exit 2, one line say
 "$FIV" sweep "${C[@]}" --seed 7 --out part --resume >/dev/null 2>part.err
 check "--resume with other options is refused, exit 2, naming the checkpoint" \
     [ $? -eq 2 -a "$(wc -l <part.err)" -eq 1 -a -n "$(grep -l 'rank-0.ckpt' part.err)" ]
+# every contact parameter of the table is in the checkpoints' fingerprint, those not varied too
+for other in "--kt 3e6 --epsN0 10" "--epsN0 11" "--epsN0 10 --zeta 0.006"; do
+    # shellcheck disable=SC2086
+    "$FIV" sweep --function E1 --kn 2e6 $other --vary mu=0.4:0.6 --samples 24 --trials 2 --out part --resume \
+        >/dev/null 2>part.err
+    check "--resume with $other is refused, exit 2, naming the checkpoint" \
+        [ $? -eq 2 -a "$(wc -l <part.err)" -eq 1 -a -n "$(grep -l 'rank-0.ckpt' part.err)" ]
+done
 "$FIV" sweep "${C[@]}" --out part --resume >/dev/null 2>part.err
 check "--resume exits 0 ($(cat part.err))" [ $? -eq 0 ]
 check "resumed: sweep.csv the same bytes as the uninterrupted run" cmp -s full/sweep.csv part/sweep.csv
