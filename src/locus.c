@@ -4,8 +4,10 @@
 #include <string.h>
 #include <time.h>
 
+#include "fiv/constants.h"
 #include "fiv/locus.h"
-#include "fiv/perturb.h"
+#include "fiv/modal.h"
+#include "fiv/params.h"
 
 void fiv_locus_opts_default(fiv_locus_opts_t *o)
 {
@@ -14,15 +16,8 @@ void fiv_locus_opts_default(fiv_locus_opts_t *o)
     o->max_splits = 10;
     o->checks = 1;
     o->tol = 1e-6;
-}
-
-/* The model at one value of the swept parameter (kt following kn when tied). */
-static int model_at(fiv_model_t *out, const fiv_model_t *m, const char *name, int tie, double v, fiv_err_t *err)
-{
-    int rc = fiv_model_vary(out, m, name, v, err);
-    if (rc || !tie || strcmp(name, "kn")) return rc;
-    fiv_num_from_double(&out->c.kt, v);
-    return FIV_OK;
+    o->progress = NULL;
+    o->progress_ctx = NULL;
 }
 
 /* Root i kept its identity: it moved less than a third of the way to the nearest other old root.
@@ -84,7 +79,7 @@ static int solve_at(stepper_t *st, fiv_rootset_t *rs, double v, const double com
                     fiv_err_t *err)
 {
     fiv_model_t mv;
-    int rc = model_at(&mv, st->m, st->sw->name, st->tie, v, err);
+    int rc = fiv_model_vary_tied(&mv, st->m, st->sw->name, v, st->tie, err);
     if (rc) return rc;
     rc = fiv_rootset_solve(rs, &mv, st->f, st->o->digits, start, start_n, err);
     fiv_model_clear(&mv);
@@ -151,16 +146,16 @@ int fiv_locus_run(fiv_locus_t *l, const fiv_model_t *m, fiv_func_t f, const fiv_
     memset(l, 0, sizeof *l);
     l->sweep = *sw;
     l->f = f;
-    l->tie_kt = o->tie_kt && !strcmp(sw->name, "kn");
+    l->tie_kt = o->tie_kt && fiv_param_follower(sw->name);
     l->digits = o->digits;
     l->steps = sw->steps;
     stepper_t st = {m, sw, o, f, l->tie_kt, 0, 0, l, 0, 0};
     for (size_t j = 0; j < m->table.n; j++)
-        st.band = fmax(st.band, 1.5 * 6.283185307179586476925286766559 * m->table.modes[j].f_hz.d);
+        st.band = fmax(st.band, 1.5 * FIV_TWO_PI * m->table.modes[j].f_hz.d);
     fiv_rootset_t cur;
     double v0 = fiv_sweep_value(sw, 0);
     fiv_model_t m0;
-    int rc = model_at(&m0, m, sw->name, l->tie_kt, v0, err);
+    int rc = fiv_model_vary_tied(&m0, m, sw->name, v0, l->tie_kt, err);
     if (rc) return rc;
     rc = fiv_rootset_solve(&cur, &m0, f, o->digits, NULL, 0, err);
     fiv_model_clear(&m0);
@@ -179,6 +174,7 @@ int fiv_locus_run(fiv_locus_t *l, const fiv_model_t *m, fiv_func_t f, const fiv_
         l->value[k] = fiv_sweep_value(sw, k);
         rc = advance(&st, &cur, l->value[k - 1], l->value[k], &l->ambiguous, err);
         if (!rc) store(l, k, &cur);
+        if (!rc && o->progress) o->progress(o->progress_ctx, k + 1, l->steps);
     }
     fiv_rootset_clear(&cur);
     l->solves = st.solves;

@@ -3,9 +3,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fiv/constants.h"
 #include "fiv/charpoly.h"
 #include "fiv/locus.h"
-#include "fiv/perturb.h"
+#include "fiv/match.h"
+#include "fiv/modal.h"
+#include "fiv/params.h"
 #include "fiv/sources.h"
 
 /* ---- the slope polynomial B = dp/d(epsN0) ----
@@ -33,7 +36,11 @@ static int slope_get(void *ctx, fiv_cpoly_t *out, mpfr_prec_t prec, fiv_err_t *e
             fiv_mpoly_clear(&p1);
             return rc;
         }
-        fiv_cpoly_init(out, sl->degree, prec);
+        if (fiv_cpoly_init(out, sl->degree, prec)) {
+            fiv_mpoly_clear(&p1);
+            fiv_mpoly_clear(&p2);
+            return fiv_err_set(err, FIV_ENOMEM, "out of memory for %ld coefficients", sl->degree + 1);
+        }
         out->is_real = 1;
         mpfr_t b, e, t;
         mpfr_inits2(64, e, t, (mpfr_ptr)0);
@@ -73,7 +80,7 @@ static int slope_get(void *ctx, fiv_cpoly_t *out, mpfr_prec_t prec, fiv_err_t *e
 static double w_min(const fiv_model_t *m)
 {
     double w = INFINITY;
-    for (size_t j = 0; j < m->table.n; j++) w = fmin(w, 6.283185307179586476925286766559 * m->table.modes[j].f_hz.d);
+    for (size_t j = 0; j < m->table.n; j++) w = fmin(w, FIV_TWO_PI * m->table.modes[j].f_hz.d);
     return w;
 }
 
@@ -124,13 +131,6 @@ static int limit_roots(double complex **lim, long *nl, long *unc, const fiv_mode
     return FIV_OK;
 }
 
-static int set_param(fiv_model_t *out, const fiv_model_t *m, const char *name, double v, int tie, fiv_err_t *err)
-{
-    int rc = fiv_model_vary(out, m, name, v, err);
-    if (!rc && tie) fiv_num_from_double(&out->c.kt, v);
-    return rc;
-}
-
 /* Poles as limit points, each den_j's pair `mult` times (mult from the function's pole factor). */
 static long pole_limits(double complex *out, const fiv_model_t *m, fiv_func_t f, int only_q)
 {
@@ -153,7 +153,7 @@ static int check_solve(fiv_rootset_t *rs, const fiv_model_t *m, fiv_func_t f, co
                        long digits, fiv_err_t *err)
 {
     fiv_model_t mv;
-    int rc = set_param(&mv, m, name, v, tie, err);
+    int rc = fiv_model_vary_tied(&mv, m, name, v, tie, err);
     if (rc) return rc;
     rc = fiv_rootset_solve(rs, &mv, f, digits, NULL, 0, err);
     fiv_model_clear(&mv);
@@ -198,7 +198,7 @@ static int check_stiff_inf(fiv_locus_check_t *c, const fiv_model_t *m, fiv_func_
              fiv_func_name(f), name, tie ? " (and 1/kt = 0)" : "");
     init_check(c, what, 1e14, o->tol);
     fiv_model_t rigid;
-    int rc = set_param(&rigid, m, name, INFINITY, tie, err);
+    int rc = fiv_model_vary_tied(&rigid, m, name, INFINITY, tie, err);
     if (rc) return rc;
     if (tie) fiv_num_from_double(&rigid.c.kt, INFINITY);
     double complex *lim = NULL;
@@ -216,7 +216,7 @@ static int check_stiff_inf(fiv_locus_check_t *c, const fiv_model_t *m, fiv_func_
         /* eq. 13 in the s-plane: Re s = (sum of poles - sum of zeros) / (P - Z); sum of poles = -sum 2 zeta w */
         double sp = 0, sz = 0;
         for (size_t j = 0; j < m->table.n; j++)
-            sp -= 2 * m->table.modes[j].zeta.d * 6.283185307179586476925286766559 * m->table.modes[j].f_hz.d;
+            sp -= 2 * m->table.modes[j].zeta.d * FIV_TWO_PI * m->table.modes[j].f_hz.d;
         for (long i = 0; i < nl; i++) sz += creal(lim[i]);
         c->has_asym = 1;
         c->asym = (sp - sz) / (double)(2 * (long)m->table.n - nl);

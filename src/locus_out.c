@@ -1,37 +1,44 @@
 /* CSV and chart writers for root loci (locus.h). */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "fiv/constants.h"
 #include "fiv/decimal.h"
 #include "fiv/locus.h"
 
-static const double TWO_PI = 6.283185307179586476925286766559;
 
 int fiv_locus_write_csv(FILE *out, const fiv_locus_t *l)
 {
     fprintf(out, "%s,root,re,im,radius,status,freq_hz,growth,stability,freq_radius\n", l->sweep.name);
-    for (long k = 0; k < l->steps; k++)
-        for (long i = 0; i < l->n; i++) {
-            long q = k * l->n + i;
+    long *order = malloc(sizeof *order * (size_t)(l->n > 0 ? l->n : 1));
+    if (!order) return FIV_ENOMEM;
+    int rc = FIV_OK;
+    for (long k = 0; k < l->steps && !rc; k++) {
+        /* each value's roots by frequency, then growth; the root column keeps each one's identity */
+        if ((rc = fiv_order_by_frequency(order, l->z + k * l->n, l->n))) break;
+        for (long r = 0; r < l->n && !rc; r++) {
+            long i = order[r], q = k * l->n + i;
             fiv_decimal_disc_t d;
             fiv_root_status_t st;
-            int rc = fiv_decimal_row_d(&d, &st, l->z[q], l->radius[q], l->status[q], l->digits);
+            rc = fiv_decimal_row_d(&d, &st, l->z[q], l->radius[q], l->status[q], l->digits);
             if (!rc)
                 fprintf(out, "%.10g,%ld,%s,%s,%s,%s,%s,%s,%s,%s\n", l->value[k], i, d.re, d.im, d.radius,
                         fiv_root_status_name(st), d.freq, d.re, fiv_stability_name(d.stability), d.freq_radius);
             fiv_decimal_disc_clear(&d);
-            if (rc) return rc;
         }
-    return FIV_OK;
+    }
+    free(order);
+    return rc;
 }
 
 void fiv_locus_write_paths(FILE *out, const fiv_locus_t *l)
 {
-    fprintf(out, "# freq_hz,growth,%s,root: one block per root, in sweep order\n", l->sweep.name);
+    fprintf(out, "freq_hz,growth,%s,root\n", l->sweep.name); /* then one block per root, in sweep order */
     for (long i = 0; i < l->n; i++) {
         for (long k = 0; k < l->ntrace; k++) {
             double complex z = l->trace_z[k * l->n + i];
-            fprintf(out, "%.10g,%.10g,%.10g,%ld\n", cimag(z) / TWO_PI, creal(z), l->trace_value[k], i);
+            fprintf(out, "%.10g,%.10g,%.10g,%ld\n", cimag(z) / FIV_TWO_PI, creal(z), l->trace_value[k], i);
         }
         fputc('\n', out);
     }
@@ -41,10 +48,10 @@ void fiv_locus_write_points(FILE *out, const fiv_locus_t *l)
 {
     fputs("kind,freq_hz,growth\n", out);
     for (long i = 0; i < l->npoles; i++)
-        fprintf(out, "pole,%.10g,%.10g\n", cimag(l->poles[i]) / TWO_PI, creal(l->poles[i]));
+        fprintf(out, "pole,%.10g,%.10g\n", cimag(l->poles[i]) / FIV_TWO_PI, creal(l->poles[i]));
     for (long i = 0; i < l->n; i++) {
         double complex z = l->z[(l->steps - 1) * l->n + i];
-        fprintf(out, "final,%.10g,%.10g\n", cimag(z) / TWO_PI, creal(z));
+        fprintf(out, "final,%.10g,%.10g\n", cimag(z) / FIV_TWO_PI, creal(z));
     }
 }
 
@@ -72,7 +79,7 @@ static void growth_range(const fiv_locus_t *l, double fmax_hz, int zoom, double 
     double span = fmax(b - a, 1), wlo = a - 50 * span, whi = b + 50 * span;
 #define TAKE(z)                                                                       \
     do {                                                                              \
-        double f_ = cimag(z) / TWO_PI, g_ = creal(z);                                 \
+        double f_ = cimag(z) / FIV_TWO_PI, g_ = creal(z);                                 \
         if (f_ > 0 && f_ <= fmax_hz && g_ >= wlo && g_ <= whi) a = fmin(a, g_), b = fmax(b, g_); \
     } while (0)
     for (long i = 0; i < l->n; i++) {
@@ -120,7 +127,7 @@ void fiv_locus_write_gnuplot(FILE *out, const fiv_locus_t *l, double fmax_hz, co
                 ylo, yhi, terms[t][0], dir, base, terms[t][2], terms[t][1], title,
                 t == 2 ? " (zoom on the poles and end points)" : "");
         fprintf(out,
-                "plot '%s/%s_paths.csv' using 1:2 with lines lw 1.2 lc rgb '#3060c0' title 'root loci', \\\n"
+                "plot '%s/%s_paths.csv' skip 1 using 1:2 with lines lw 1.2 lc rgb '#3060c0' title 'root loci', \\\n"
                 "     '%s/%s_points.csv' skip 1 using (strcol(1) eq 'pole' ? $2 : 1/0):3 with points pt 6 ps 1.6 lw 1.5 "
                 "lc rgb '#202020' title 'uncoupled poles', \\\n"
                 "     '%s/%s_points.csv' skip 1 using (strcol(1) eq 'final' ? $2 : 1/0):3 with points pt 2 ps 1.6 lw 2 "

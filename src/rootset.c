@@ -3,14 +3,13 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "fiv/ball.h"
+#include "fiv/bounds.h"
 #include "fiv/charpoly.h"
 #include "fiv/eval_poly.h"
 #include "fiv/evaluator.h"
 #include "fiv/rootset.h"
 #include "fiv/sources.h"
 #include "fiv/stability.h"
-#include "modal_internal.h"
 
 static int alloc_set(fiv_rootset_t *rs, long n)
 {
@@ -19,7 +18,9 @@ static int alloc_set(fiv_rootset_t *rs, long n)
     rs->z = malloc(sizeof(double complex) * k);
     rs->radius = malloc(sizeof(double) * k);
     rs->status = malloc(sizeof(fiv_root_status_t) * k);
-    return rs->z && rs->radius && rs->status ? FIV_OK : FIV_ENOMEM;
+    if (rs->z && rs->radius && rs->status) return FIV_OK;
+    fiv_rootset_clear(rs);
+    return FIV_ENOMEM;
 }
 
 double fiv_root_to_double(double complex *zd, const mpc_t z, const mpfr_t r)
@@ -39,14 +40,10 @@ double fiv_root_to_double(double complex *zd, const mpc_t z, const mpfr_t r)
     return out;
 }
 
-/* The engine on ev, from start when it has one point per iterated root, into rs; axis: the polynomial
- * is known axis-symmetric (stability.h), so roots on the imaginary axis are proven there. */
-static int solve_ev(fiv_rootset_t *rs, const fiv_eval_t *ev, long digits, const double complex *start, long start_n,
-                    int axis, fiv_err_t *err)
+int fiv_rootset_solve_eval(fiv_rootset_t *rs, const fiv_eval_t *ev, const fiv_roots_opts_t *opts,
+                           const double complex *start, long start_n, int axis, fiv_err_t *err)
 {
-    fiv_roots_opts_t o;
-    fiv_roots_opts_default(&o);
-    o.digits = digits;
+    fiv_roots_opts_t o = *opts;
     mpc_t *st = NULL;
     if (start && start_n == ev->degree && ev->degree > 0) {
         st = malloc(sizeof(mpc_t) * (size_t)start_n);
@@ -57,10 +54,12 @@ static int solve_ev(fiv_rootset_t *rs, const fiv_eval_t *ev, long digits, const 
         }
         o.start = st;
         o.start_n = start_n;
+    } else {
+        o.start = NULL, o.start_n = 0, o.digits_each = NULL; /* afresh: no root continues a start point */
     }
     fiv_roots_t r;
     int rc = fiv_roots_find(&r, ev, &o, err);
-    if (!rc && axis) fiv_roots_prove_on_axis(&r, NULL, digits);
+    if (!rc && axis) fiv_roots_prove_on_axis(&r, NULL, o.digits);
     if (st) {
         for (long i = 0; i < start_n; i++) mpc_clear(st[i]);
         free(st);
@@ -77,6 +76,16 @@ static int solve_ev(fiv_rootset_t *rs, const fiv_eval_t *ev, long digits, const 
     }
     fiv_roots_clear(&r);
     return rc;
+}
+
+/* The engine on ev for digits: fiv_rootset_solve_eval with the default options. */
+static int solve_ev(fiv_rootset_t *rs, const fiv_eval_t *ev, long digits, const double complex *start, long start_n,
+                    int axis, fiv_err_t *err)
+{
+    fiv_roots_opts_t o;
+    fiv_roots_opts_default(&o);
+    o.digits = digits;
+    return fiv_rootset_solve_eval(rs, ev, &o, start, start_n, axis, err);
 }
 
 static void rootset_empty(fiv_rootset_t *rs)
@@ -133,52 +142,26 @@ long fiv_rootset_uncertified(const fiv_rootset_t *rs)
     return k;
 }
 
-void fiv_uncoupled_poles(double complex *out, const fiv_model_t *m)
-{
-    for (size_t j = 0; j < m->table.n; j++) {
-        out[2 * j] = fiv_modal_pole_d(&m->table.modes[j], 1);
-        out[2 * j + 1] = fiv_modal_pole_d(&m->table.modes[j], 0);
-    }
-}
-
 typedef struct {
-    double d;
-    long i, j;
-} pair_t;
+    double freq, growth;
+    long i;
+} by_freq_t;
 
-static int cmp_pair(const void *a, const void *b)
+static int cmp_by_freq(const void *a, const void *b)
 {
-    const pair_t *x = a, *y = b;
-    if (x->d != y->d) return x->d < y->d ? -1 : 1;
-    if (x->i != y->i) return x->i < y->i ? -1 : 1;
-    return (x->j > y->j) - (x->j < y->j);
+    const by_freq_t *x = a, *y = b;
+    if (x->freq != y->freq) return x->freq < y->freq ? -1 : 1;
+    if (x->growth != y->growth) return x->growth < y->growth ? -1 : 1;
+    return (x->i > y->i) - (x->i < y->i);
 }
 
-int fiv_match_points(long *match, double *rel, const double complex *a, long na, const double complex *b,
-                     long nb, double scale)
+int fiv_order_by_frequency(long *order, const double complex *z, long n)
 {
-    for (long i = 0; i < na; i++) match[i] = -1, rel[i] = INFINITY;
-    if (na == 0 || nb == 0) return FIV_OK;
-    pair_t *p = (size_t)na > SIZE_MAX / sizeof(pair_t) / (size_t)nb ? NULL : malloc(sizeof(pair_t) * (size_t)na * (size_t)nb);
-    char *used = p ? calloc((size_t)nb, 1) : NULL;
-    if (!p || !used) {
-        free(p), free(used);
-        return FIV_ENOMEM;
-    }
-    long k = 0;
-    for (long i = 0; i < na; i++)
-        for (long j = 0; j < nb; j++) {
-            double d = cabs(a[i] - b[j]) / fmax(cabs(b[j]), scale);
-            p[k++] = (pair_t){isnan(d) ? INFINITY : d, i, j};
-        }
-    qsort(p, (size_t)k, sizeof *p, cmp_pair);
-    for (long q = 0; q < k; q++)
-        if (match[p[q].i] < 0 && !used[p[q].j]) {
-            match[p[q].i] = p[q].j;
-            rel[p[q].i] = p[q].d;
-            used[p[q].j] = 1;
-        }
-    free(p);
-    free(used);
+    by_freq_t *k = malloc(sizeof *k * (size_t)(n > 0 ? n : 1));
+    if (!k) return FIV_ENOMEM;
+    for (long i = 0; i < n; i++) k[i] = (by_freq_t){cimag(z[i]), creal(z[i]), i};
+    qsort(k, (size_t)n, sizeof *k, cmp_by_freq);
+    for (long i = 0; i < n; i++) order[i] = k[i].i;
+    free(k);
     return FIV_OK;
 }

@@ -8,9 +8,10 @@ static int model_get(void *ctx, fiv_cpoly_t *out, mpfr_prec_t prec, fiv_err_t *e
     fiv_mpoly_t p;
     int rc = fiv_charpoly_mp(&p, ms->m, ms->f, prec, NULL, err);
     if (rc) return rc;
-    fiv_cpoly_from_mpoly(out, &p);
-    out->coef_relerr = ldexp(1.0, 1 - (int)prec); /* faithful: within one ulp of the exact value */
+    rc = fiv_cpoly_from_mpoly(out, &p);
     fiv_mpoly_clear(&p);
+    if (rc) return fiv_err_set(err, rc, "out of memory for %ld coefficients", ms->degree + 1);
+    out->coef_relerr = ldexp(1.0, 1 - (int)prec); /* faithful: within one ulp of the exact value */
     return FIV_OK;
 }
 
@@ -34,9 +35,9 @@ int fiv_model_source_init(fiv_model_source_t *ms, fiv_coef_source_t *src, const 
 
 static int qpoly_get(void *ctx, fiv_cpoly_t *out, mpfr_prec_t prec, fiv_err_t *err)
 {
-    (void)err;
     const fiv_qpoly_t *q = ctx;
-    fiv_cpoly_init(out, q->degree, prec);
+    if (fiv_cpoly_init(out, q->degree, prec))
+        return fiv_err_set(err, FIV_ENOMEM, "out of memory for %ld coefficients", q->degree + 1);
     for (long k = 0; k <= q->degree; k++) fiv_qpoly_get_mpc(out->c[k], q, k);
     out->is_real = !q->is_complex;
     out->coef_relerr = ldexp(1.5, -(int)prec); /* each part rounded to nearest */
@@ -52,10 +53,33 @@ void fiv_qpoly_source_init(fiv_coef_source_t *src, const fiv_qpoly_t *q)
     src->what = "the polynomial as given (exact decimals)";
 }
 
-void fiv_cpoly_from_mpoly(fiv_cpoly_t *out, const fiv_mpoly_t *p)
+static int fixed_get(void *ctx, fiv_cpoly_t *out, mpfr_prec_t prec, fiv_err_t *err)
 {
-    fiv_cpoly_init(out, p->degree, p->prec);
-    for (long k = 0; k <= p->degree; k++) mpc_set_fr(out->c[k], p->c[k], MPC_RNDNN);
-    out->is_real = 1;
-    out->coef_relerr = 0;
+    const fiv_fixed_source_t *fs = ctx;
+    if (fiv_cpoly_init(out, fs->p.degree, prec))
+        return fiv_err_set(err, FIV_ENOMEM, "out of memory for %ld coefficients", fs->p.degree + 1);
+    int inexact = 0;
+    for (long k = 0; k <= fs->p.degree; k++)
+        inexact |= mpc_set(out->c[k], fs->p.c[k], MPC_RNDNN) != 0;
+    out->is_real = fs->p.is_real;
+    /* rounding to nearest: relative error of each part below 2^-prec, of the modulus below 2^(1/2-prec) */
+    out->coef_relerr = fs->p.coef_relerr + (inexact ? ldexp(1.5, -(int)prec) : 0.0);
+    return FIV_OK;
 }
+
+int fiv_fixed_source_init(fiv_fixed_source_t *fs, fiv_coef_source_t *src, const fiv_cpoly_t *p,
+                          const char *what)
+{
+    if (fiv_cpoly_init(&fs->p, p->degree, p->prec)) return FIV_ENOMEM;
+    for (long k = 0; k <= p->degree; k++) mpc_set(fs->p.c[k], p->c[k], MPC_RNDNN);
+    fs->p.is_real = p->is_real;
+    fs->p.coef_relerr = p->coef_relerr;
+    src->ctx = fs;
+    src->degree = p->degree;
+    src->is_real = p->is_real;
+    src->get = fixed_get;
+    src->what = what;
+    return FIV_OK;
+}
+
+void fiv_fixed_source_clear(fiv_fixed_source_t *fs) { fiv_cpoly_clear(&fs->p); }

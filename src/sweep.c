@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fiv/params.h"
 #include "fiv/perturb.h"
 #include "fiv/rootset.h"
 #include "sweep_internal.h"
@@ -57,38 +58,18 @@ static unsigned long long fingerprint(const fiv_sweep_plan_t *p)
         const fiv_mode_t *md = &p->base.table.modes[j];
         HASH_TEXT("%s %s %s %s %s %s", md->name, md->f_hz.text, md->a11.text, md->a12.text, md->a22.text, md->zeta.text);
     }
-    const fiv_contact_t *c = &p->base.c;
-    HASH_TEXT("%s %s %s %s %s", c->mu.text, c->kn.text, c->kt.text, c->epsN0.text, c->zeta.text);
+    char contact[512] = ""; /* every contact parameter of the table (params.h), as given, in its order */
+    for (size_t k = 0, n = 0; k < fiv_param_count; k++) {
+        const fiv_num_t *x = fiv_param_num_const(&fiv_param_table[k], &p->base.c);
+        size_t len = strlen(contact);
+        if (x) snprintf(contact + len, sizeof contact - len, "%s%s", n++ ? " " : "", x->text);
+    }
+    HASH_TEXT("%s", contact);
     for (long q = 0; q < p->o.nvary; q++) HASH_TEXT("%s %a %a", p->o.vary[q].name, p->o.vary[q].lo, p->o.vary[q].hi);
     HASH_TEXT("%s %ld %lu %ld %a %ld", fiv_design_name(p->o.design), p->o.samples, p->o.seed, p->o.trials, p->o.noise,
               p->o.digits);
 #undef HASH_TEXT
     return h;
-}
-
-/* Frequency, then growth, then index: the order of every sweep table. */
-typedef struct {
-    double im, re;
-    long i;
-} order_t;
-
-static int cmp_order(const void *a, const void *b)
-{
-    const order_t *x = a, *y = b;
-    if (x->im != y->im) return x->im < y->im ? -1 : 1;
-    if (x->re != y->re) return x->re < y->re ? -1 : 1;
-    return (x->i > y->i) - (x->i < y->i);
-}
-
-int fiv_sweep_order(long *perm, const double complex *z, long n)
-{
-    order_t *ord = malloc(sizeof(order_t) * (size_t)(n + 1));
-    if (!ord) return FIV_ENOMEM;
-    for (long i = 0; i < n; i++) ord[i] = (order_t){cimag(z[i]), creal(z[i]), i};
-    qsort(ord, (size_t)n, sizeof *ord, cmp_order);
-    for (long i = 0; i < n; i++) perm[i] = ord[i].i;
-    free(ord);
-    return FIV_OK;
 }
 
 /* The centre model's roots: the families, in order of frequency, then growth (their moves: plan_dz). */
@@ -104,7 +85,7 @@ static int centre_roots(fiv_sweep_plan_t *p, fiv_err_t *err)
     p->fam_status = malloc(sizeof(fiv_root_status_t) * (size_t)(n + 1));
     p->fam_dz = calloc((size_t)(n * d + 1), sizeof(double complex));
     long *ord = malloc(sizeof(long) * (size_t)(n + 1));
-    if (!p->fam_z || !p->fam_radius || !p->fam_status || !p->fam_dz || !ord || fiv_sweep_order(ord, rs.z, n)) {
+    if (!p->fam_z || !p->fam_radius || !p->fam_status || !p->fam_dz || !ord || fiv_order_by_frequency(ord, rs.z, n)) {
         free(ord);
         fiv_rootset_clear(&rs);
         return fiv_err_set(err, FIV_ENOMEM, "sweep: out of memory for %ld roots", n);

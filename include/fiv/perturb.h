@@ -33,11 +33,16 @@ typedef struct {
     int table_rounding;
     long table_samples;  /* default = trials */
     long digits;         /* digits each perturbed solve is certified to, default 20 */
-    int threads;         /* 0: OpenMP's default */
-    int quiet;           /* no progress line on stderr (a caller with its own, e.g. fiv sweep) */
+    int threads;         /* threads for the trials (this call only); 0: OpenMP's default */
+    /* Called after each perturbed solve (done of total), from one thread at a time; NULL: none. */
+    void (*progress)(void *ctx, long done, long total);
+    void *progress_ctx;
 } fiv_perturb_opts_t;
 
 void fiv_perturb_opts_default(fiv_perturb_opts_t *o);
+/* The paper's physical range when none is given: |mu| from 0.4 to 0.6 around 0.5, i.e. mu over +-20 % of
+ * m's value (o->nvary 1). */
+void fiv_perturb_vary_default(fiv_perturb_opts_t *o, const fiv_model_t *m);
 
 enum { FIV_CLOUD_NUMERICAL = 0, FIV_CLOUD_PHYSICAL = 1, FIV_CLOUD_TABLE = 2, FIV_CLOUDS = 3 };
 
@@ -67,13 +72,6 @@ int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const 
                     fiv_err_t *err);
 void fiv_perturb_clear(fiv_perturb_t *r);
 
-/* A copy of src with parameter v->name set to value (f.MODE: that mode's frequency times value). */
-int fiv_model_vary(fiv_model_t *dst, const fiv_model_t *src, const char *name, double value, fiv_err_t *err);
-
-/* The value of parameter name in m, as fiv_model_vary sets it (f.MODE: 1, the factor of no change; zeta:
- * the first mode's). */
-double fiv_model_param(const fiv_model_t *m, const char *name);
-
 /* dz/dtheta of a root z of m's polynomial for f, theta the parameter name at its value theta0 in m: a
  * central difference of the modal form at 256 bits (an estimate, not a bound); NaN when it cannot be
  * computed (no such parameter, out of memory). */
@@ -84,6 +82,28 @@ double complex fiv_root_dz_dtheta(const fiv_model_t *m, fiv_func_t f, const char
  * FIV_OK; FIV_EINPUT (name not a parameter of m) or FIV_ENOMEM with err set and out undefined. */
 int fiv_roots_dz_dtheta(double complex *out, const fiv_model_t *m, fiv_func_t f, const char *name, double theta0,
                         const double complex *z, long n, fiv_err_t *err);
+/* What a root's two clouds say, numerical spread N (coefficient noise) against physical spread P
+ * (parameter variation), the verdict of fiv perturb and of fiv sweep:
+ *   resolved              N < FIV_PERTURB_RESOLVED P: the noise cloud is a small part of the physical one;
+ *   marginal              N < P: the noise is visible against the physics;
+ *   numerically-limited   N >= P, or no physical spread: double precision cannot tell numerics from physics;
+ *   none                  no parameter was varied ("no-physical-cloud"). */
+#define FIV_PERTURB_RESOLVED 0.1
+typedef enum {
+    FIV_VERDICT_NONE = 0,
+    FIV_VERDICT_RESOLVED = 1,
+    FIV_VERDICT_MARGINAL = 2,
+    FIV_VERDICT_LIMITED = 3
+} fiv_verdict_t;
+/* The verdict of the spreads N and P (never FIV_VERDICT_NONE). */
+fiv_verdict_t fiv_verdict_of(double numerical, double physical);
+/* Root i's: FIV_VERDICT_NONE when r has no physical cloud. */
+fiv_verdict_t fiv_perturb_verdict(const fiv_perturb_t *r, long i);
+/* "no-physical-cloud", "resolved", "marginal", "numerically-limited". */
+const char *fiv_verdict_name(fiv_verdict_t v);
+/* Every member of cloud k (FIV_CLOUD_*) keeps root i's proven stability: each member's disc classified as
+ * the nominal root's, which is not marginal (stability.h). */
+int fiv_perturb_stability_kept(const fiv_perturb_t *r, int k, long i);
 
 #ifdef __cplusplus
 }

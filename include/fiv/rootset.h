@@ -35,24 +35,20 @@ int fiv_rootset_solve(fiv_rootset_t *rs, const fiv_model_t *m, fiv_func_t f, lon
 /* The same from a coefficient source. */
 int fiv_rootset_solve_source(fiv_rootset_t *rs, const fiv_coef_source_t *src, long digits,
                              const double complex *start, long start_n, fiv_err_t *err);
+/* The same on an evaluator, with the engine's options o (digits, digits_each ...; o's own start is
+ * replaced by start when start_n is ev's degree, else the solve starts afresh), the roots on the
+ * imaginary axis proven there when axis (the polynomial known axis-symmetric: stability.h). */
+int fiv_rootset_solve_eval(fiv_rootset_t *rs, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
+                           const double complex *start, long start_n, int axis, fiv_err_t *err);
 void fiv_rootset_clear(fiv_rootset_t *rs);
 /* A certified disc D(z, r) as a double centre *zd and the radius returned (rounded up), which covers
  * r and the rounding of z to *zd; +inf when r is not finite. */
 double fiv_root_to_double(double complex *zd, const mpc_t z, const mpfr_t r);
+/* The order every roots table prints: order[0..n) the indices of z by frequency (Im z), then growth
+ * (Re z), then index. FIV_OK, or FIV_ENOMEM. */
+int fiv_order_by_frequency(long *order, const double complex *z, long n);
 /* Roots not certified to the digits asked (status other than ok). */
 long fiv_rootset_uncertified(const fiv_rootset_t *rs);
-
-/* The uncoupled poles, roots of den_j = s^2 + 2 zeta_j w_j s + w_j^2, two per mode in table order
- * (upper half-plane first); out holds 2 m->table.n values. */
-void fiv_uncoupled_poles(double complex *out, const fiv_model_t *m);
-
-/* Greedy one-to-one matching of points a[0..na) to b[0..nb) by increasing distance (closest pairs
- * first), the distance measured relative to max(|b_j|, scale): match[i] = j or -1 (when nb < na),
- * rel[i] the relative distance of the pair. Good enough for limit checks, where the matched pairs are
- * far closer than the points of either set are to each other. FIV_OK, or FIV_ENOMEM (it needs na x nb
- * pairs in memory) with every match[i] = -1. */
-int fiv_match_points(long *match, double *rel, const double complex *a, long na, const double complex *b,
-                     long nb, double scale);
 
 #ifdef __cplusplus
 }
