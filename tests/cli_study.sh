@@ -19,6 +19,8 @@ check() { if eval "$2"; then pass=$((pass + 1)); echo "ok   $1"; else fail=$((fa
 rc=$?
 R=S/report.md
 check "study exits 0 (got $rc), nothing on stdout" '[ $rc -eq 0 ] && [ ! -s out ] && [ -s $R ]'
+# progress lines are for a terminal; redirected, stderr keeps the one summary line
+check "no progress lines on a redirected stderr ($(wc -l < err) lines)" '[ "$(wc -l < err)" -le 1 ] && ! grep -q "nominal roots" err'
 missing=""
 for f in 2a 2b 3a 3b 4a 4b 5a 5b 6a 6b 7a 7b 8a 8b 9a 9b 10a 10b 11a 11b 12a 12b 13a 13b 14a 14b 15a 15b 16a 16b \
     17 18a 18b 19 20a 20b 21a 21b; do

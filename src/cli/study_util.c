@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "fiv/decimal.h"
 #include "fiv/modal.h"
@@ -16,7 +17,11 @@ double study_now(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-void study_progress(const char *what) { fprintf(stderr, "fiv study: %s\n", what); }
+/* Progress only on a terminal (as every subcommand's): a redirected stderr holds messages, not chatter. */
+void study_progress(const char *what)
+{
+    if (isatty(STDERR_FILENO)) fprintf(stderr, "fiv study: %s\n", what);
+}
 
 int study_model(fiv_model_t *m, const study_t *s, const char *modes, double fmax, double mu, const char *kn,
                 const char *epsN0, fiv_err_t *err)
