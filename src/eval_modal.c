@@ -12,6 +12,7 @@
 
 #include "ddball.h"
 #include "fiv/charpoly.h"
+#include "fiv/constants.h"
 #include "fiv/eval_poly.h"
 #include "fiv/sources.h"
 #include "modal_internal.h"
@@ -166,18 +167,22 @@ static fiv_xd_t abs_eval(void *ctx, fiv_xd_t r)
 
 /* ---- multiprecision ---- */
 
-static int prepare(void *ctx, mpfr_prec_t prec, fiv_err_t *err)
+/* The multiprecision form and its scratch, at em->prec (then 0). */
+static void mp_clear(modal_t *em)
 {
-    modal_t *em = ctx;
-    if (em->prec == prec) return FIV_OK;
-    if (em->prec) {
         fiv_modal_pmp_clear(&em->pmp);
         fiv_modal_work_mp_clear(&em->w);
         fiv_cball_clear(&em->s);
         fiv_cball_clear(&em->pb);
         fiv_cball_clear(&em->t);
-        em->prec = 0;
-    }
+    em->prec = 0;
+}
+
+static int prepare(void *ctx, mpfr_prec_t prec, fiv_err_t *err)
+{
+    modal_t *em = ctx;
+    if (em->prec == prec) return FIV_OK;
+    if (em->prec) mp_clear(em);
     if (fiv_modal_pmp_init(&em->pmp, em->m, em->f, em->sh.pole, em->sh.inert, prec))
         return fiv_err_set(err, FIV_ENOMEM, "out of memory (modal form at %ld bits)", (long)prec);
     fiv_modal_work_mp_init(&em->w, prec);
@@ -266,7 +271,7 @@ static int start_points(void *ctx, double *log2r, double *angle)
     }
     for (long extra = 0; k < n; k++, extra++) {
         log2r[k] = log2(2 * rmax) + (double)extra;
-        angle[k] = 3.141592653589793 - 0.01 * (double)(extra + 1);
+        angle[k] = FIV_PI - 0.01 * (double)(extra + 1);
     }
     return FIV_OK;
 }
@@ -277,13 +282,7 @@ static void modal_free(void *ctx)
 {
     modal_t *em = ctx;
     if (!em) return;
-    if (em->prec) {
-        fiv_modal_pmp_clear(&em->pmp);
-        fiv_modal_work_mp_clear(&em->w);
-        fiv_cball_clear(&em->s);
-        fiv_cball_clear(&em->pb);
-        fiv_cball_clear(&em->t);
-    }
+    if (em->prec) mp_clear(em);
     if (em->have_fb) fiv_eval_clear(&em->fb);
     if (em->have_reduced) fiv_model_clear(&em->reduced);
     fiv_modal_pd_clear(&em->pd);

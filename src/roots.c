@@ -555,6 +555,21 @@ static int start(fiv_state_t *s, fiv_roots_t *out, const fiv_eval_t *ev, const f
     return FIV_OK;
 }
 
+/* The iteration's state and its discs for n roots; on failure out is cleared and the error set. */
+static int state_and_discs(fiv_state_t *s, fiv_discs_t *d, long n, fiv_roots_t *out, fiv_err_t *err)
+{
+    if (fiv_state_init(s, n, 64)) {
+        fiv_roots_clear(out);
+        return fiv_err_set(err, FIV_ENOMEM, "out of memory (%ld roots)", n);
+    }
+    if (fiv_discs_init(d, n)) {
+        fiv_state_clear(s);
+        fiv_roots_clear(out);
+        return fiv_err_set(err, FIV_ENOMEM, "out of memory (%ld roots)", n);
+    }
+    return FIV_OK;
+}
+
 int fiv_roots_find(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts_t *o, fiv_err_t *err)
 {
     int rc = begin(out, ev, o, err);
@@ -562,15 +577,7 @@ int fiv_roots_find(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts_
     if (rc || n == 0) return rc;
     fiv_state_t s;
     fiv_discs_t d;
-    if (fiv_state_init(&s, n, 64)) {
-        fiv_roots_clear(out);
-        return fiv_err_set(err, FIV_ENOMEM, "out of memory (%ld roots)", n);
-    }
-    if (fiv_discs_init(&d, n)) {
-        fiv_state_clear(&s);
-        fiv_roots_clear(out);
-        return fiv_err_set(err, FIV_ENOMEM, "out of memory (%ld roots)", n);
-    }
+    if ((rc = state_and_discs(&s, &d, n, out, err))) return rc;
     int have_double = 0;
     rc = start(&s, out, ev, o, &have_double, err);
     /* conjugate pairs, iterated once each; not for double_only, whose approximations are the result */
@@ -616,15 +623,7 @@ int fiv_roots_validate(fiv_roots_t *out, const fiv_eval_t *ev, mpc_t *z, long n,
     if (rc || n == 0) return rc;
     fiv_state_t s;
     fiv_discs_t d;
-    if (fiv_state_init(&s, n, 64)) {
-        fiv_roots_clear(out);
-        return fiv_err_set(err, FIV_ENOMEM, "out of memory (%ld roots)", n);
-    }
-    if (fiv_discs_init(&d, n)) {
-        fiv_state_clear(&s);
-        fiv_roots_clear(out);
-        return fiv_err_set(err, FIV_ENOMEM, "out of memory (%ld roots)", n);
-    }
+    if ((rc = state_and_discs(&s, &d, n, out, err))) return rc;
     for (long i = 0; i < n; i++) {
         mpc_set_prec(s.z[i], fiv_mpc_prec(z[i]));
         mpc_set(s.z[i], z[i], MPC_RNDNN);

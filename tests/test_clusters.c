@@ -14,6 +14,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "fiv/constants.h"
 #include "fiv/eval_poly.h"
 #include "fiv/roots.h"
 #include "fiv/sources.h"
@@ -133,7 +134,7 @@ static void multiple_root(fiv_test_t *t, long k, int real)
         FIV_CHECK(t, cluster_digits_ok, "%ld-fold: the cluster's disc has the digits asked", k);
         /* about k d log2 10 bits make a k-fold root's disc that small; the restart predicts them: at
          * most a factor 3 above (doubling to the 4096-bit cap would exceed it for k = 20) */
-        double need = (double)k * (double)digits * 3.3219 + 128;
+        double need = (double)k * (double)digits * FIV_LOG2_10 + 128;
         FIV_CHECK(t, (double)res.prec_max <= 3 * need, "%ld-fold: %ld bits used, about %.0f needed", k,
                   (long)res.prec_max, need);
         fiv_roots_clear(&res);
