@@ -27,6 +27,8 @@
 typedef struct {
     mpc_t c, p, dp, t, c0;
     mpfr_t err, a, b;
+    int outward_ok; /* local_law may take its probes one step outward (first sight only) */
+    int outward;    /* ... and the last call did */
 } work_t;
 
 static void work_init(work_t *w, mpfr_prec_t prec)
@@ -37,6 +39,7 @@ static void work_init(work_t *w, mpfr_prec_t prec)
     mpc_init2(w->t, prec);
     mpc_init2(w->c0, prec);
     mpfr_inits2(64, w->err, w->a, w->b, (mpfr_ptr)0);
+    w->outward_ok = w->outward = 0;
 }
 
 static void work_clear(work_t *w)
@@ -139,8 +142,8 @@ static double probe(work_t *w, const fiv_eval_t *ev, double log2r, double *log2p
  * the slope of log |p| against log rho gives m (rounded, within 1..k: a k-component may be an m-fold
  * root with k - m simple roots nearby) and the inner probe log2 A. The outermost probes inside the
  * cluster's scale are the ones to ask: further in, an error in the centre flattens the slope.
- * *log2err receives log2 of the evaluation error at the inner probe. Returns 0 when the two probes
- * are not both resolved (|p| > 4 err: nothing learnt). */
+ * *log2err receives log2 of the evaluation error at the inner probe. When R/8 is below the noise the
+ * pair is 8R and R instead. Returns 0 when two probes are not resolved (|p| > 4 err: nothing learnt). */
 static int local_law(work_t *w, const fiv_eval_t *ev, long k, double log2R, long *m, double *log2A, double *log2err,
                      double *log2probe, int *rc)
 {
@@ -154,6 +157,19 @@ static int local_law(work_t *w, const fiv_eval_t *ev, long k, double log2R, long
         lr[1] = r, lp[1] = v;
         *log2err = e;
         got++;
+    }
+    w->outward = 0;
+    if (got == 1 && w->outward_ok) {
+        /* the inner probe at the noise (a cluster whose discs are still about its noise radius, as a
+         * multiple root's are at first sight): the pair one step further out, while that stays small
+         * against the centre's modulus (far from the other roots, as the component's guard asks) */
+        mpc_abs(w->b, w->c, MPFR_RNDN);
+        double e, v, r = log2R + 3.0 < log2_abs(w->b) - 3 ? probe(w, ev, log2R + 3.0, &v, &e, rc) : 0;
+        if (*rc) return 0;
+        if (r == 0 || !(v > e + 2)) return 0;
+        lr[0] = r, lp[0] = v;
+        got = 2;
+        w->outward = 1;
     }
     if (got < 2) return 0;
     double slope = (lp[0] - lp[1]) / (lr[0] - lr[1]);
@@ -264,7 +280,7 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
     if (!isfinite(log2R) || log2R > log2_abs(w.b) - 2) {
         goto done;
     }
-    int exact = 0;
+    int exact = 0, outward = 0;
     if (m) { /* seen before: the centre refined at this precision, the law asked again just inside the
               * last m-gon (now resolved far deeper), where a simple root beside the cluster no longer
               * counts; when it fails there the cluster has structure inside that m-gon: afresh */
@@ -281,7 +297,11 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
     }
     if (!m) { /* first sight: the multiplicity from the local law, the centre for it */
         if ((rc = refine_centre(&w, ev, k, log2R))) goto done;
-        if (!local_law(&w, ev, k, log2R - 1, &m, &log2A, &log2err, &log2probe, &rc) || rc || m < 2) goto done;
+        w.outward_ok = 1;
+        int law = local_law(&w, ev, k, log2R - 1, &m, &log2A, &log2err, &log2probe, &rc);
+        w.outward_ok = 0;
+        outward = w.outward;
+        if (!law || rc || m < 2) goto done;
         if ((rc = centre(&w, ev, m, log2R, &exact))) goto done;
     }
     mpc_abs(w.b, w.c, MPFR_RNDN);
@@ -289,12 +309,20 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
     if (!isfinite(log2c)) goto done; /* a cluster at 0 has no relative digits to aim at */
     double log2_goal = goal_radius(log2c, digits, n, m);
     double log2_res = resolved_radius(log2err, log2A, m, exact);
+    /* a law seen only from outward probes (its discs at the noise) is a multiple root's or that of
+     * roots closer than this precision resolves (1e20 + {0, 1, 2} at 160 bits): it only predicts the
+     * precision, never certifies a cluster here, so that the next precision can still separate them */
+    if (outward && !(log2_res > log2_goal + 4)) goto done;
     double log2rho = log2_goal > log2_res ? log2_goal : log2_res;
     /* the law must hold all the way in to the circle: roots close but distinct (demi20's nineteen,
      * 1e-21 apart at 1000) look m-fold from outside, and an m-gon inside their spread converges to
      * nothing */
     int broke = 0;
-    double held = law_depth(&w, ev, m, log2probe, log2rho, log2A, &broke, &rc);
+    /* and on below the goal as far as this precision resolves: roots closer than the goal but
+     * apart by more than the precision's reach (1e20 + {0, 1, 2} at 320 bits) are structure that
+     * Aberth separates, not an m-fold root */
+    double depth_to = log2_res + 1 < log2rho ? log2_res + 1 : log2rho;
+    double held = law_depth(&w, ev, m, log2probe, depth_to, log2A, &broke, &rc);
     if (rc) goto done;
     if (broke) {
         /* an m'-fold root inside with k - m' roots at the break's distance (Kirrinnis' 20-fold roots
