@@ -170,10 +170,12 @@ const cli_command_t cli_cmd_roots = {
     .usage = "([model options] | --poly FILE) [options]",
     .about = "Every root of the model's characteristic polynomial p_D, p_E1 or p_E2, or of a polynomial file, as CSV "
              "on standard output: re,im,radius,cond,freq_hz,growth,status,digits,cluster_size,real (then cond_modal "
-             "from a model) and stability,on_axis,freq_radius, sorted by frequency, then growth. Each row is true as "
+             "from a model) and stability,on_axis,freq_radius,count_by, sorted by frequency, then growth. Each row is true as "
              "printed: the disc centred on the decimal re, im with the decimal radius holds the root. status ok "
              "(certified to N digits), cluster (isolated only as a group) or uncertified; stability unstable "
-             "(growth > radius), stable (growth < -radius) or marginal, read from the printed disc. A summary line on "
+             "(growth > radius), stable (growth < -radius) or marginal, read from the printed disc; count_by how cluster_size "
+             "was established: isolated (one disc, one root), component (a cluster's count: its discs' connected "
+             "component), component_after_restart (its discs' centres placed by a cluster restart) or none. A summary line on "
              "standard error counts them.",
     .opts = opts,
     .model = 1,

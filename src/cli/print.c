@@ -24,6 +24,17 @@ static int cmp_rows(const void *a, const void *b)
     return c ? c : (x->root > y->root) - (x->root < y->root);
 }
 
+/* How the row's count (cluster_size) was established: an isolated disc holds exactly one root; a
+ * cluster's count is always that of its discs' connected component (their union holds exactly that
+ * many), and a cluster restart may have placed those discs' centres on an m-gon about a root of
+ * p^(m-1); none when the disc is not certified. */
+static const char *count_by(const row_t *w)
+{
+    if (w->status == FIV_ROOT_UNCERTIFIED) return "none";
+    if (w->status == FIV_ROOT_OK) return "isolated";
+    return w->root->gon > 0 ? "component_after_restart" : "component";
+}
+
 static void print_row(FILE *out, const row_t *w, const fiv_modal_d_t *modal)
 {
     const fiv_root_t *r = w->root;
@@ -34,7 +45,8 @@ static void print_row(FILE *out, const row_t *w, const fiv_modal_d_t *modal)
     fprintf(out, ",%s,%s,%s,%.1f,%ld,%s", d->freq, d->re, fiv_root_status_name(w->status), d->digits, r->cluster_size,
             r->is_real ? "yes" : d->off_real_axis ? "no" : "unknown");
     if (modal) fprintf(out, ",%.3e", fiv_modal_cond_d(modal, mpc_get_dc(r->z, MPC_RNDNN)));
-    fprintf(out, ",%s,%s,%s\n", fiv_stability_name(d->stability), w->on_axis ? "yes" : "no", d->freq_radius);
+    fprintf(out, ",%s,%s,%s,%s\n", fiv_stability_name(d->stability), w->on_axis ? "yes" : "no", d->freq_radius,
+            count_by(w));
 }
 
 /* The root is one of a conjugate pair whose other member is a row of its own: its printed disc lies in
@@ -46,9 +58,9 @@ static void write_rows(FILE *out, row_t *rows, long n, const cli_print_opts_t *o
                        cli_root_counts_t *k, int *exit_status)
 {
     fputs(modal ? "re,im,radius,cond,freq_hz,growth,status,digits,cluster_size,real,cond_modal,"
-                  "stability,on_axis,freq_radius\n"
+                  "stability,on_axis,freq_radius,count_by\n"
                 : "re,im,radius,cond,freq_hz,growth,status,digits,cluster_size,real,"
-                  "stability,on_axis,freq_radius\n",
+                  "stability,on_axis,freq_radius,count_by\n",
           out);
     for (long i = 0; i < n; i++) {
         const row_t *w = &rows[i];
