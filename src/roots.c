@@ -68,10 +68,11 @@ int fiv_state_init(fiv_state_t *s, long n, mpfr_prec_t prec)
     s->cluster = calloc(k, sizeof(long));
     s->cluster_met = calloc(k, 1);
     s->gon_want = calloc(k, sizeof *s->gon_want);
+    s->law_held = calloc(k, sizeof *s->law_held);
     s->settled = calloc(k, 1);
     s->partner = malloc(sizeof(long) * k);
     s->slave = calloc(k, 1);
-    if (!s->z || !s->ub || !s->dpabs || !s->final || !s->at_noise || !s->fresh || !s->cluster || !s->cluster_met || !s->gon_want || !s->settled ||
+    if (!s->z || !s->ub || !s->dpabs || !s->final || !s->at_noise || !s->fresh || !s->cluster || !s->cluster_met || !s->gon_want || !s->law_held || !s->settled ||
         !s->partner || !s->slave) {
         fiv_state_clear(s);
         return FIV_ENOMEM;
@@ -104,6 +105,7 @@ void fiv_state_clear(fiv_state_t *s)
     free(s->cluster);
     free(s->cluster_met);
     free(s->gon_want);
+    free(s->law_held);
     free(s->settled);
     free(s->partner);
     free(s->slave);
@@ -405,7 +407,7 @@ static int cluster_step(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, co
     for (long round = 0; round <= 2 * s->n && *left > 0; round++) {
         long placed = 0;
         mpfr_prec_t w = 0;
-        int rc = fiv_cluster_restart(s, d, ev, o, round > 0, &w, &placed);
+        int rc = fiv_cluster_restart(s, d, ev, o, round > 0, 0, &w, &placed);
         if (w > *want) *want = w;
         if (!rc && placed) rc = fiv_mp_sweeps(s, ev, o, sweeps);
         if (!rc && placed) rc = fiv_mp_evaluate_stale(s, ev);
@@ -443,6 +445,19 @@ static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const
         fiv_state_raise_prec(s, prec);
         if ((rc = ev->prepare(ev->ctx, prec, err))) break;
         long sweeps = !iterate ? 0 : o->max_iter ? o->max_iter : level == 0 ? sweeps_first : 60;
+        /* a cluster whose disc met the goal at the last precision is looked at again at this one by a
+         * restart first (its centre by the Taylor coefficients, the law checked as deep as this
+         * precision resolves), not by sweeps, which converge only linearly on a multiple root; roots
+         * the law shows apart are handed back to the sweeps */
+        if (level > 0 && iterate) {
+            mpfr_prec_t w = 0;
+            long placed = 0;
+            if ((rc = fiv_cluster_restart(s, d, ev, o, 0, 1, &w, &placed))) {
+                fiv_err_set(err, rc, "out of memory in a cluster restart");
+                break;
+            }
+            if (w > cap) cap = w < hard ? w : hard;
+        }
         if ((rc = fiv_mp_sweeps(s, ev, o, sweeps))) {
             fiv_err_set(err, rc, "out of memory in the multiprecision stage");
             break;

@@ -364,7 +364,14 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
             log2rho = held + 1;
         }
     }
-    if (!(log2rho < log2R)) goto done; /* the circle would be no tighter than the cluster already is */
+    if (!(log2rho < log2R)) {
+        /* the circle would be no tighter than the cluster already is; when the law held as deep as
+         * this precision resolves and the cluster is the m-fold root alone, sweeps would only move its
+         * members about that root, linearly: they are left as they are at this precision */
+        if (!broke && m == k && held <= depth_to + LAW_STEP)
+            for (long j = 0; j < k; j++) s->law_held[mem[j]] = s->prec;
+        goto done;
+    }
     if (log2_res > log2_goal && !broke) {
         /* the bits that would resolve rho_goal, with room; but the law is only known down to the
          * radius this precision resolves, and roots close but distinct may sit further in (mig1_500_1's
@@ -424,7 +431,7 @@ done:
 }
 
 int fiv_cluster_restart(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
-                        int keep_waiting, mpfr_prec_t *want, long *placed)
+                        int keep_waiting, int only_met, mpfr_prec_t *want, long *placed)
 {
     long n = s->n;
     *want = 0;
@@ -434,10 +441,12 @@ int fiv_cluster_restart(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *
     int rc = FIV_OK;
     for (long c = 0; c < n && rc == FIV_OK; c++) {
         if (d->comp[c] != c || d->comp_size[c] < 2 || s->final[c]) continue;
-        long k = 0, waiting = 0;
+        long k = 0, waiting = 0, met = 0;
         for (long i = c; i < n; i++)
-            if (d->comp[i] == c) mem[k++] = i, waiting += s->cluster[i] > 0 && s->gon_want[i] > s->prec;
+            if (d->comp[i] == c)
+                mem[k++] = i, waiting += s->cluster[i] > 0 && s->gon_want[i] > s->prec, met += s->cluster_met[i] > 0;
         if (keep_waiting && waiting == k) continue; /* an m-gon placed for the next precision */
+        if (only_met && met < k) continue;
         /* each member on its own from here: the conjugate of a member is in the mirrored cluster (or in
          * this one), and the k-gon is not symmetric */
         for (long j = 0; j < k; j++) {

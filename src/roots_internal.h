@@ -54,6 +54,8 @@ typedef struct {
     long *cluster;     /* placed by a cluster restart: m as one of an m-gon (a few sweeps only), -1 just outside
                         * a cluster's structure (swept, looked at afresh), else 0 (roots_cluster.c) */
     mpfr_prec_t *gon_want; /* an m-gon's: the precision that resolves its goal circle (0: this one does) */
+    mpfr_prec_t *law_held; /* the precision at which a restart found its cluster already inside the goal
+                            * circle and m-fold as deep as that precision resolves: not swept at it */
     char *cluster_met; /* levels at which its cluster's disc has met the goal */
     long *partner;     /* real coefficients: the conjugate partner (i itself: kept real; -1: none) */
     char *slave;       /* the conjugate of its partner, never evaluated: p(conj z) = conj p(z) */
@@ -130,10 +132,11 @@ int fiv_mp_evaluate_stale(fiv_state_t *s, const fiv_eval_t *ev);
 
 /* Cluster restarts (roots_cluster.c): every component of k >= 2 discs not final has its roots placed
  * on a circle around its centre (they are then in s->cluster, not evaluated yet: fresh 0), except,
- * with keep_waiting, m-gons already placed for a higher precision; *want is the precision the
- * clusters ask for next (0: none known), *placed the roots moved. */
+ * with keep_waiting, m-gons already placed for a higher precision, and, with only_met, components
+ * whose disc did not meet the goal at the last judgement; *want is the precision the clusters ask for
+ * next (0: none known), *placed the roots moved. */
 int fiv_cluster_restart(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
-                        int keep_waiting, mpfr_prec_t *want, long *placed);
+                        int keep_waiting, int only_met, mpfr_prec_t *want, long *placed);
 
 /* Judging (roots.c): marks final the roots that meet the goal; returns the number left. */
 long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o);

@@ -96,7 +96,9 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *
         for (long i = 0; i < n; i++) {
             /* a restarted cluster's m-gon is not swept: the law held all the way in to its circle, so
              * it holds the m-fold root and nothing else, and Aberth would only move it */
-            if (s->final[i] || s->at_noise[i] || s->settled[i] || s->slave[i] || s->cluster[i] > 0) continue;
+            if (s->final[i] || s->at_noise[i] || s->settled[i] || s->slave[i] || s->cluster[i] > 0 ||
+                s->law_held[i] == s->prec)
+                continue;
             if ((rc = evaluate(s, i, ev, p, dp, err, N))) break;
             if (s->at_noise[i]) {
                 fiv_state_follow_partner(s, i, zd);
