@@ -324,11 +324,9 @@ static int eval_mp(void *ctx, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err)
     return FIV_OK;
 }
 
-/* Taylor coefficients t_k = p^(k)(z) / k! and t_{k+1} at the prepared precision, by k + 2 synthetic
- * divisions by (s - z): division d leaves t_d in b[d] and the next quotient in b[d + 1..n]. They only
- * steer (the centre of a cluster is a root of t_{m-1}), so no error bound. */
-/* t_k(z) = sum_{j >= k} C(j, k) c_j z^(j-k) by one Horner pass (the binomials exact, in GMP
- * integers); the Taylor coefficients only steer a cluster's centre, so no error bound is kept. */
+/* The Taylor coefficient t_k(z) = p^(k)(z) / k! = sum_{j >= k} C(j, k) c_j z^(j-k) by one Horner pass
+ * (the binomials exact, in GMP integers). Taylor coefficients only steer a cluster's centre (a root
+ * of t_{m-1}), so no error bound is kept. */
 static void taylor_one(const fiv_cpoly_t *q, const mpc_t z, long k, mpc_t out, mpc_t term, mpz_t bin)
 {
     long n = q->degree;

@@ -433,6 +433,13 @@ static int cluster_step(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, co
     return FIV_OK;
 }
 
+/* The cap raised to a cluster's predicted need (a 40-fold root to 100 digits: about 13300 bits),
+ * up to the hard limit. */
+static mpfr_prec_t raised_cap(mpfr_prec_t cap, mpfr_prec_t want, mpfr_prec_t hard)
+{
+    return want <= cap ? cap : want < hard ? want : hard;
+}
+
 /* Levels from prec up to the cap, each with its sweeps, discs and judgement; d holds the last discs. */
 static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
                      mpfr_prec_t prec, long sweeps_first, int iterate, fiv_err_t *err)
@@ -456,7 +463,7 @@ static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const
                 fiv_err_set(err, rc, "out of memory in a cluster restart");
                 break;
             }
-            if (w > cap) cap = w < hard ? w : hard;
+            cap = raised_cap(cap, w, hard);
         }
         if ((rc = fiv_mp_sweeps(s, ev, o, sweeps))) {
             fiv_err_set(err, rc, "out of memory in the multiprecision stage");
@@ -470,9 +477,7 @@ static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const
         long left = fiv_judge(s, d, o);
         mpfr_prec_t want = 0;
         if (left > 0 && iterate && (rc = cluster_step(s, d, ev, o, lead, sweeps, &left, &want, err))) break;
-        /* a cluster's law predicts the bits its goal circle needs (a 40-fold root to 100 digits: about
-         * 13300): the cap gives way to that, up to the hard limit */
-        if (want > cap) cap = want < hard ? want : hard;
+        cap = raised_cap(cap, want, hard);
         if (left == 0 || !iterate || prec >= cap) break;
         mpfr_prec_t next = fiv_mp_next_prec(s, d, o);
         if (want > next) next = want;
@@ -485,6 +490,16 @@ static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const
 }
 
 /* ---- find ---- */
+
+/* The double stage from zd (n points in double's range); on success its approximations into s. */
+static void double_stage_into(fiv_state_t *s, double complex *zd, fiv_roots_t *out, const fiv_eval_t *ev,
+                              const fiv_roots_opts_t *o, int *have_double)
+{
+    long n = s->n, sweeps = o->max_iter ? o->max_iter : 200 + n;
+    *have_double = fiv_double_stage(zd, n, ev, sweeps, o->threads, &out->iterations, &out->double_converged) == 0;
+    if (*have_double)
+        for (long i = 0; i < n; i++) mpc_set_dc(s->z[i], zd[i], MPC_RNDNN);
+}
 
 /* The caller's approximations (continuation from a neighbouring model, say) into s. Coincident ones are
  * moved apart first: Aberth's correction is singular where two points meet, and a previous result's
@@ -518,12 +533,7 @@ static int caller_start(fiv_state_t *s, fiv_roots_t *out, const fiv_eval_t *ev, 
             j = -1; /* look again from the first: the new point may meet another */
         }
     *have_double = 0;
-    if (in_range) {
-        long sweeps = o->max_iter ? o->max_iter : 200 + n;
-        *have_double = fiv_double_stage(zd, n, ev, sweeps, o->threads, &out->iterations, &out->double_converged) == 0;
-        if (*have_double)
-            for (long i = 0; i < n; i++) mpc_set_dc(s->z[i], zd[i], MPC_RNDNN);
-    }
+    if (in_range) double_stage_into(s, zd, out, ev, o, have_double);
     free(zd);
     return FIV_OK;
 }
@@ -550,10 +560,7 @@ static int start(fiv_state_t *s, fiv_roots_t *out, const fiv_eval_t *ev, const f
         if (fabs(lr[i]) > 1000) in_range = 0;
     if (in_range) {
         for (long i = 0; i < n; i++) zd[i] = CMPLX(exp2(lr[i]) * cos(ang[i]), exp2(lr[i]) * sin(ang[i]));
-        long sweeps = o->max_iter ? o->max_iter : 200 + n;
-        *have_double = fiv_double_stage(zd, n, ev, sweeps, o->threads, &out->iterations, &out->double_converged) == 0;
-        if (*have_double)
-            for (long i = 0; i < n; i++) mpc_set_dc(s->z[i], zd[i], MPC_RNDNN);
+        double_stage_into(s, zd, out, ev, o, have_double);
     }
     if (!*have_double) { /* start points straight into MPFR: their moduli may be far beyond double */
         mpfr_t m;

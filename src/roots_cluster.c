@@ -53,7 +53,6 @@ static void work_clear(work_t *w)
 }
 
 /* log2 |x| (x an MPFR number), -Inf at 0. */
-static double log2_abs(const mpfr_t x);
 
 /* The centre of an m-fold cluster as the root of t_{m-1} = p^(m-1) / (m-1)! near c, by Newton's step
  * c -= t_{m-1} / (m t_m) (its derivative), a few while they shrink: a simple root, well conditioned,
@@ -71,12 +70,12 @@ static int centre_by_taylor(work_t *w, const fiv_eval_t *ev, long m, double log2
         mpc_mul_ui(w->dp, w->dp, (unsigned long)m, MPC_RNDNN);
         mpc_div(w->t, w->p, w->dp, MPC_RNDNN);
         mpc_abs(w->a, w->t, MPFR_RNDN);
-        double step = log2_abs(w->a);
+        double step = fiv_log2_abs(w->a);
         if (!(step < last) || step > log2R) break; /* no longer converging, or out of the cluster */
         mpc_sub(w->c, w->c, w->t, MPC_RNDNN);
         last = step;
         mpc_abs(w->b, w->c, MPFR_RNDN);
-        if (step < log2_abs(w->b) - (double)mpc_get_prec(w->c) + 4) break; /* at the precision */
+        if (step < fiv_log2_abs(w->b) - (double)mpc_get_prec(w->c) + 4) break; /* at the precision */
     }
     *done = 1;
     return FIV_OK;
@@ -90,13 +89,6 @@ static int centre(work_t *w, const fiv_eval_t *ev, long m, double log2R, int *ex
     int rc = centre_by_taylor(w, ev, m, log2R, exact);
     if (!rc && !*exact) rc = refine_centre(w, ev, m, log2R);
     return rc;
-}
-static double log2_abs(const mpfr_t x)
-{
-    if (mpfr_zero_p(x)) return -INFINITY;
-    long e;
-    double m = mpfr_get_d_2exp(&e, x, MPFR_RNDN);
-    return log2(fabs(m)) + (double)e;
 }
 
 /* Schroeder's step for a k-fold root from c: a few, while p(c) is resolved and the steps shrink and
@@ -112,7 +104,7 @@ static int refine_centre(work_t *w, const fiv_eval_t *ev, long k, double log2R)
         mpc_div(w->t, w->p, w->dp, MPC_RNDNN);
         mpc_mul_ui(w->t, w->t, (unsigned long)k, MPC_RNDNN);
         mpc_abs(w->a, w->t, MPFR_RNDN);
-        double step = log2_abs(w->a);
+        double step = fiv_log2_abs(w->a);
         if (!(step < last - 0.5) || step > log2R) break; /* not converging, or out of the cluster */
         last = step;
         mpc_sub(w->c, w->c, w->t, MPC_RNDNN);
@@ -133,8 +125,8 @@ static double probe(work_t *w, const fiv_eval_t *ev, double log2r, double *log2p
     mpfr_add(mpc_imagref(w->t), mpc_imagref(w->t), w->a, MPFR_RNDN);
     *rc = ev->eval_mp(ev->ctx, w->t, w->p, w->dp, w->err);
     mpc_abs(w->b, w->p, MPFR_RNDN);
-    *log2p = log2_abs(w->b);
-    *log2err = log2_abs(w->err);
+    *log2p = fiv_log2_abs(w->b);
+    *log2err = fiv_log2_abs(w->err);
     return log2r + log2(1.0440306508910550); /* |1 + 0.3 i| */
 }
 
@@ -164,9 +156,9 @@ static int local_law(work_t *w, const fiv_eval_t *ev, long k, double log2R, long
          * multiple root's are at first sight): the pair one step further out, while that stays small
          * against the centre's modulus (far from the other roots, as the component's guard asks) */
         mpc_abs(w->b, w->c, MPFR_RNDN);
-        double e, v, r = log2R + 3.0 < log2_abs(w->b) - 3 ? probe(w, ev, log2R + 3.0, &v, &e, rc) : 0;
-        if (*rc) return 0;
-        if (r == 0 || !(v > e + 2)) return 0;
+        if (!(log2R + 3.0 < fiv_log2_abs(w->b) - 3)) return 0;
+        double e, v, r = probe(w, ev, log2R + 3.0, &v, &e, rc);
+        if (*rc || !(v > e + 2)) return 0;
         lr[0] = r, lp[0] = v;
         got = 2;
         w->outward = 1;
@@ -266,9 +258,9 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
     double log2R = -INFINITY, log2gon = -INFINITY, digits = 0;
     for (long j = 0; j < k; j++) {
         fiv_dist_upper(w.a, s->z[mem[j]], w.c);
-        if (m && s->cluster[mem[j]] == m) log2gon = log2_abs(w.a);
+        if (m && s->cluster[mem[j]] == m) log2gon = fiv_log2_abs(w.a);
         mpfr_add(w.a, w.a, d->radius[mem[j]], MPFR_RNDU);
-        double l = log2_abs(w.a);
+        double l = fiv_log2_abs(w.a);
         if (l > log2R) log2R = l;
         if (fiv_want_digits(o, mem[j]) > digits) digits = fiv_want_digits(o, mem[j]);
     }
@@ -277,7 +269,7 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
     /* a cluster is small against its distance from 0 (a component spanning a whole circle of roots,
      * as Kirrinnis' four clusters are at first, is no cluster yet: sweeps split it) */
     mpc_abs(w.b, w.c, MPFR_RNDN);
-    if (!isfinite(log2R) || log2R > log2_abs(w.b) - 2) {
+    if (!isfinite(log2R) || log2R > fiv_log2_abs(w.b) - 2) {
         goto done;
     }
     int exact = 0, outward = 0;
@@ -305,7 +297,7 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
         if ((rc = centre(&w, ev, m, log2R, &exact))) goto done;
     }
     mpc_abs(w.b, w.c, MPFR_RNDN);
-    double log2c = log2_abs(w.b);
+    double log2c = fiv_log2_abs(w.b);
     if (!isfinite(log2c)) goto done; /* a cluster at 0 has no relative digits to aim at */
     double log2_goal = goal_radius(log2c, digits, n, m);
     double log2_res = resolved_radius(log2err, log2A, m, exact);
@@ -316,11 +308,10 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
     double log2rho = log2_goal > log2_res ? log2_goal : log2_res;
     /* the law must hold all the way in to the circle: roots close but distinct (demi20's nineteen,
      * 1e-21 apart at 1000) look m-fold from outside, and an m-gon inside their spread converges to
-     * nothing */
+     * nothing; and on below the goal as far as this precision resolves: roots closer than the goal
+     * but apart by more than the precision's reach (1e20 + {0, 1, 2} at 320 bits) are structure
+     * that Aberth separates, not an m-fold root */
     int broke = 0;
-    /* and on below the goal as far as this precision resolves: roots closer than the goal but
-     * apart by more than the precision's reach (1e20 + {0, 1, 2} at 320 bits) are structure that
-     * Aberth separates, not an m-fold root */
     double depth_to = log2_res + 1 < log2rho ? log2_res + 1 : log2rho;
     double held = law_depth(&w, ev, m, log2probe, depth_to, log2A, &broke, &rc);
     if (rc) goto done;

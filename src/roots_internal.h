@@ -9,6 +9,7 @@
 #define FIV_ROOTS_INTERNAL_H
 
 #include <complex.h> /* before mpc.h, which then declares mpc_get_dc */
+#include <math.h>
 
 #include "fiv/bounds.h"
 #include "fiv/decimal.h" /* fiv_disc_digits */
@@ -85,6 +86,15 @@ typedef struct {
     double re, im;
     int ok;
 } fiv_point_d_t;
+
+/* log2 |x| in double (-inf for 0), for the engine's scale decisions: a rounded value, no bound. */
+static inline double fiv_log2_abs(const mpfr_t x)
+{
+    if (mpfr_zero_p(x)) return -INFINITY;
+    long e;
+    double m = mpfr_get_d_2exp(&e, x, MPFR_RNDN);
+    return log2(fabs(m)) + (double)e;
+}
 
 /* Inclusion discs and their connected components. */
 typedef struct {

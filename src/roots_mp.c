@@ -28,10 +28,7 @@ static int evaluate(fiv_state_t *s, long i, const fiv_eval_t *ev, mpc_t p, mpc_t
 static double log2_abs_c(const mpc_t z, mpfr_t tmp)
 {
     mpc_abs(tmp, z, MPFR_RNDN);
-    if (mpfr_zero_p(tmp)) return -INFINITY;
-    long e;
-    double m = mpfr_get_d_2exp(&e, tmp, MPFR_RNDN);
-    return log2(m) + (double)e;
+    return fiv_log2_abs(tmp);
 }
 
 /* A = sum_{j != i} 1 / (z_i - z_j). The sum only steers the iteration (the certificate does not use
