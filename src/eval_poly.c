@@ -109,22 +109,39 @@ static int fast_point(const fiv_eval_poly_t *ep, double complex z, double *tr, d
     return 1;
 }
 
+/* The fast path at L points side by side (L a constant where it is inlined): Horner for q(t) and
+ * q'(t) and the magnitude sum, one chain per point. A Horner step waits on the one before, so a
+ * single chain leaves the multipliers idle; L independent chains fill them, each lane's arithmetic
+ * exactly that of a single chain. */
+static inline void fast_horner(const fiv_eval_poly_t *ep, int L, const double *ur, const double *ui,
+                               const double *au, double complex *ratio, int *at_noise, int *rc)
+{
+    double vr[4] = {0}, vi[4] = {0}, dr[4] = {0}, di[4] = {0}, mag[4] = {0};
+    for (long k = ep->n; k >= 0; k--) {
+        double br = ep->gre[k], bi = ep->gim[k], ba = ep->gabs[k];
+        for (int l = 0; l < L; l++) {
+            double tr = dr[l] * ur[l] - di[l] * ui[l] + vr[l], ti = dr[l] * ui[l] + di[l] * ur[l] + vi[l];
+            dr[l] = tr, di[l] = ti;
+            tr = vr[l] * ur[l] - vi[l] * ui[l] + br, ti = vr[l] * ui[l] + vi[l] * ur[l] + bi;
+            vr[l] = tr, vi[l] = ti;
+            mag[l] = mag[l] * au[l] + ba;
+        }
+    }
+    for (int l = 0; l < L; l++) {
+        double lim = 4.0 * (double)(ep->n + 2) * 0x1p-53 * mag[l];
+        at_noise[l] = vr[l] * vr[l] + vi[l] * vi[l] <= lim * lim;
+        rc[l] = unscaled_ratio(vr[l], vi[l], dr[l], di[l], ep->M, &ratio[l]);
+    }
+}
+
 static int newton_d(void *ctx, double complex z, double complex *ratio, int *at_noise)
 {
     const fiv_eval_poly_t *ep = ctx;
     double ur, ui, au;
-    if (fast_point(ep, z, &ur, &ui, &au)) { /* Horner for q(t) and q'(t), and the magnitude sum */
-        double vr = 0, vi = 0, dr = 0, di = 0, mag = 0;
-        for (long k = ep->n; k >= 0; k--) {
-            double tr = dr * ur - di * ui + vr, ti = dr * ui + di * ur + vi;
-            dr = tr, di = ti;
-            tr = vr * ur - vi * ui + ep->gre[k], ti = vr * ui + vi * ur + ep->gim[k];
-            vr = tr, vi = ti;
-            mag = mag * au + ep->gabs[k];
-        }
-        double lim = 4.0 * (double)(ep->n + 2) * 0x1p-53 * mag;
-        *at_noise = vr * vr + vi * vi <= lim * lim;
-        return unscaled_ratio(vr, vi, dr, di, ep->M, ratio);
+    if (fast_point(ep, z, &ur, &ui, &au)) {
+        int rc;
+        fast_horner(ep, 1, &ur, &ui, &au, ratio, at_noise, &rc);
+        return rc;
     }
     scaled_point s;
     if (scale_point(ep, z, &s)) return -1;
@@ -144,41 +161,112 @@ static int newton_d(void *ctx, double complex z, double complex *ratio, int *at_
     return unscaled_ratio(vr, vi, dr, di, s.rho, ratio);
 }
 
+/* newton_d at count points: the fast ones four at a time, the rest (and a last group of fewer than
+ * four) one by one. Each point's result is what newton_d gives it. */
+static void newton_d_many(void *ctx, const double complex *z, long count, double complex *ratio, int *at_noise,
+                          int *rc)
+{
+    const fiv_eval_poly_t *ep = ctx;
+    long lane[4];
+    double ur[4], ui[4], au[4];
+    int m = 0;
+    for (long i = 0; i < count; i++) {
+        if (!fast_point(ep, z[i], &ur[m], &ui[m], &au[m])) {
+            rc[i] = newton_d(ctx, z[i], &ratio[i], &at_noise[i]);
+            continue;
+        }
+        lane[m++] = i;
+        if (m < 4) continue;
+        double complex r4[4];
+        int n4[4], c4[4];
+        fast_horner(ep, 4, ur, ui, au, r4, n4, c4);
+        for (int l = 0; l < 4; l++) ratio[lane[l]] = r4[l], at_noise[lane[l]] = n4[l], rc[lane[l]] = c4[l];
+        m = 0;
+    }
+    for (int l = 0; l < m; l++) fast_horner(ep, 1, &ur[l], &ui[l], &au[l], &ratio[lane[l]], &at_noise[lane[l]], &rc[lane[l]]);
+}
+
 /* The Newton ratio with q(u) by compensated Horner (Graillat and Menissier-Morain's complex form):
  * each step's rounding errors, exact by the transformations above, are summed by a second Horner, so
  * q comes out as if evaluated in twice the precision, on the same double coefficients. q' in plain
  * double (it only scales the step). */
+/* One step of that Horner: v <- v u + b with its rounding error, exact by the transformations, into
+ * the second Horner w; d <- d u + v (q' in plain double). */
+typedef struct {
+    double vr, vi, wr, wi, dr, di;
+} comp_t;
+
+static inline void comp_step(comp_t *c, double ur, double ui, double br, double bi)
+{
+    double tr = c->dr * ur - c->di * ui + c->vr, ti = c->dr * ui + c->di * ur + c->vi;
+    c->dr = tr, c->di = ti;
+    double p1, e1, p2, e2, p3, e3, p4, e4, re, er, im, ei, nr, enr, ni, eni;
+    fiv_two_prod(c->vr, ur, &p1, &e1);
+    fiv_two_prod(c->vi, ui, &p2, &e2);
+    fiv_two_prod(c->vr, ui, &p3, &e3);
+    fiv_two_prod(c->vi, ur, &p4, &e4);
+    fiv_two_sum(p1, -p2, &re, &er);
+    fiv_two_sum(p3, p4, &im, &ei);
+    fiv_two_sum(re, br, &nr, &enr);
+    fiv_two_sum(im, bi, &ni, &eni);
+    double cr = e1 - e2 + er + enr, ci = e3 + e4 + ei + eni; /* this step's error, exactly */
+    tr = c->wr * ur - c->wi * ui + cr, ti = c->wr * ui + c->wi * ur + ci;
+    c->wr = tr, c->wi = ti;
+    c->vr = nr, c->vi = ni;
+}
+
+/* On the fast path's coefficients, at L points side by side (as fast_horner). */
+static inline void comp_horner_fast(const fiv_eval_poly_t *ep, int L, const double *ur, const double *ui,
+                                    double complex *ratio, int *rc)
+{
+    comp_t c[4] = {{0}};
+    for (long k = ep->n; k >= 0; k--)
+        for (int l = 0; l < L; l++) comp_step(&c[l], ur[l], ui[l], ep->gre[k], ep->gim[k]);
+    for (int l = 0; l < L; l++)
+        rc[l] = unscaled_ratio(c[l].vr + c[l].wr, c[l].vi + c[l].wi, c[l].dr, c[l].di, ep->M, &ratio[l]);
+}
+
 static int newton_dd(void *ctx, double complex z, double complex *ratio)
 {
     const fiv_eval_poly_t *ep = ctx;
-    scaled_point s;
     double ur, ui, au;
-    int fast = fast_point(ep, z, &ur, &ui, &au);
-    if (!fast) {
-        if (scale_point(ep, z, &s)) return -1;
-        ur = s.ur, ui = s.ui;
+    int rc;
+    if (fast_point(ep, z, &ur, &ui, &au)) {
+        comp_horner_fast(ep, 1, &ur, &ui, ratio, &rc);
+        return rc;
     }
-    double vr = 0, vi = 0, wr = 0, wi = 0, dr = 0, di = 0;
+    scaled_point s;
+    if (scale_point(ep, z, &s)) return -1;
+    comp_t c = {0};
     for (long k = ep->n; k >= 0; k--) {
-        double tr = dr * ur - di * ui + vr, ti = dr * ui + di * ur + vi;
-        dr = tr, di = ti;
-        double br, bi, ba, p1, e1, p2, e2, p3, e3, p4, e4, re, er, im, ei, nr, enr, ni, eni;
-        if (fast) br = ep->gre[k], bi = ep->gim[k];
-        else scaled_coef(ep, k, &s, &br, &bi, &ba);
-        fiv_two_prod(vr, ur, &p1, &e1);
-        fiv_two_prod(vi, ui, &p2, &e2);
-        fiv_two_prod(vr, ui, &p3, &e3);
-        fiv_two_prod(vi, ur, &p4, &e4);
-        fiv_two_sum(p1, -p2, &re, &er);
-        fiv_two_sum(p3, p4, &im, &ei);
-        fiv_two_sum(re, br, &nr, &enr);
-        fiv_two_sum(im, bi, &ni, &eni);
-        double cr = e1 - e2 + er + enr, ci = e3 + e4 + ei + eni; /* this step's error, exactly */
-        tr = wr * ur - wi * ui + cr, ti = wr * ui + wi * ur + ci;
-        wr = tr, wi = ti;
-        vr = nr, vi = ni;
+        double br, bi, ba;
+        scaled_coef(ep, k, &s, &br, &bi, &ba);
+        comp_step(&c, s.ur, s.ui, br, bi);
     }
-    return unscaled_ratio(vr + wr, vi + wi, dr, di, fast ? ep->M : s.rho, ratio);
+    return unscaled_ratio(c.vr + c.wr, c.vi + c.wi, c.dr, c.di, s.rho, ratio);
+}
+
+/* newton_dd at count points, the fast ones four at a time; each point's result is newton_dd's. */
+static void newton_dd_many(void *ctx, const double complex *z, long count, double complex *ratio, int *rc)
+{
+    const fiv_eval_poly_t *ep = ctx;
+    long lane[4];
+    double ur[4], ui[4], au;
+    int m = 0;
+    for (long i = 0; i < count; i++) {
+        if (!fast_point(ep, z[i], &ur[m], &ui[m], &au)) {
+            rc[i] = newton_dd(ctx, z[i], &ratio[i]);
+            continue;
+        }
+        lane[m++] = i;
+        if (m < 4) continue;
+        double complex r4[4];
+        int c4[4];
+        comp_horner_fast(ep, 4, ur, ui, r4, c4);
+        for (int l = 0; l < 4; l++) ratio[lane[l]] = r4[l], rc[lane[l]] = c4[l];
+        m = 0;
+    }
+    for (int l = 0; l < m; l++) comp_horner_fast(ep, 1, &ur[l], &ui[l], &ratio[lane[l]], &rc[lane[l]]);
 }
 
 /* Start points from the Newton polygon of the coefficients' magnitudes. */
@@ -198,48 +286,104 @@ static int start_points(void *ctx, double *log2r, double *angle)
  * largest) bounded by their magnitudes. Each bound is summed in double rounding to nearest and
  * enlarged at the end by 1 + 5 (n + 2) 2^-53, which covers its roundings (four per step), plus
  * 2^-1000 per step for underflow. p' in plain double (it only steers). */
+/* One point of the double-double Horner: z = u 2^rho. */
+typedef struct {
+    scaled_point sp;
+    fiv_ddc_t u;
+    double au;
+} dd_lane_t;
+
+static int dd_lane(const fiv_eval_poly_t *ep, const fiv_ddc_t *z, dd_lane_t *ln)
+{
+    if (scale_point(ep, CMPLX(z->re.hi, z->im.hi), &ln->sp)) return -1;
+    ln->u = fiv_ddc_ldexp(*z, -ln->sp.rho);
+    ln->au = fiv_ddc_abs_up(ln->u);
+    return 0;
+}
+
+/* The Horner above at L points side by side (L a constant where it is inlined; as in fast_horner, a
+ * chain of double-double steps is latency-bound, and independent chains overlap), each lane's
+ * arithmetic exactly that of one point. */
+static inline void dd_horner(const fiv_eval_poly_t *ep, int L, const dd_lane_t *ln, fiv_eval_dd_t *out, int *rc)
+{
+    const double eps_add = FIV_DDC_ADD_EPS * (1 + 0x1p-90);
+    fiv_ddc_t v[4];
+    double e[4] = {0}, S[4] = {0}, drop[4] = {0}, dr[4] = {0}, di[4] = {0}, av_prev[4] = {0};
+    for (int l = 0; l < L; l++) v[l] = fiv_ddc_d(0, 0);
+    for (long k = ep->n; k >= 0; k--) {
+        for (int l = 0; l < L; l++) {
+            double ur = ln[l].u.re.hi, ui = ln[l].u.im.hi, au = ln[l].au;
+            double tr = dr[l] * ur - di[l] * ui + v[l].re.hi, ti = dr[l] * ui + di[l] * ur + v[l].im.hi; /* q' in double */
+            dr[l] = tr, di[l] = ti;
+            long sh = ep->ex[k] + k * (long)ln[l].sp.rho - ln[l].sp.top; /* <= 0 */
+            fiv_ddc_t b = fiv_ddc_d(0, 0);
+            double ab = 0, dropped = 0;
+            if (ep->mabs[k] != 0 && sh >= -900) {
+                double sc = fiv_pow2((int)sh); /* exact scaling: sh >= -900 keeps the parts normal */
+                b = fiv_ddc_make((fiv_dd_t){ep->mre[k] * sc, ep->lre[k] * sc}, (fiv_dd_t){ep->mim[k] * sc, ep->lim[k] * sc});
+                ab = ep->mabs[k] * sc * (1 + 0x1p-50); /* |b| <= |b_hi| (1 + 2^-52), mabs within an ulp of |b_hi| */
+            } else if (ep->mabs[k] != 0) { /* |b_k| < 2^(sh + 1): left out of the value, into the bound */
+                dropped = sh > -1000 ? ldexp(2.0, (int)sh) : 0x1p-999;
+            }
+            v[l] = fiv_ddc_add(fiv_ddc_mul(v[l], ln[l].u), b);
+            double av = fiv_ddc_abs_up(v[l]);
+            e[l] = e[l] * au + FIV_DDC_MUL_EPS * av_prev[l] * au + eps_add * av + 0x1p-1000;
+            S[l] = S[l] * au + ab;
+            drop[l] = drop[l] * au + dropped;
+            av_prev[l] = av;
+        }
+    }
+    double grow = 1 + 5.0 * (double)(ep->n + 2) * 0x1p-53;
+    for (int l = 0; l < L; l++) {
+        const scaled_point *sp = &ln[l].sp;
+        double err = (e[l] + ep->dd_relerr * S[l] * (1 + 0x1p-40) + drop[l]) * grow * (1 + 0x1p-50);
+        double av = fiv_ddc_abs_up(v[l]);
+        if (!isfinite(err) || !isfinite(av) || !isfinite(dr[l]) || !isfinite(di[l])) {
+            rc[l] = -1;
+            continue;
+        }
+        fiv_eval_dd_t *o = &out[l];
+        o->p = v[l];
+        o->p_exp = sp->top;
+        o->err = fiv_xd_mul_up(fiv_xd_d(err), fiv_xd_norm(0.5, sp->top + 1));
+        o->ub = fiv_xd_mul_up(fiv_xd_d((av + err) * (1 + 0x1p-50)), fiv_xd_norm(0.5, sp->top + 1));
+        o->at_noise = av <= err;
+        o->dp = fiv_xd_mul_up(fiv_xd_d(hypot(dr[l], di[l])), fiv_xd_norm(0.5, sp->top - sp->rho + 1));
+        rc[l] = unscaled_ratio(v[l].re.hi + v[l].re.lo, v[l].im.hi + v[l].im.lo, dr[l], di[l], sp->rho, &o->ratio);
+    }
+}
+
 static int eval_dd(void *ctx, const fiv_ddc_t *z, fiv_eval_dd_t *out)
 {
     const fiv_eval_poly_t *ep = ctx;
-    double complex zh = CMPLX(z->re.hi, z->im.hi);
-    scaled_point sp;
-    if (scale_point(ep, zh, &sp)) return -1;
-    fiv_ddc_t u = fiv_ddc_ldexp(*z, -sp.rho);
-    double au = fiv_ddc_abs_up(u), ur = u.re.hi, ui = u.im.hi;
-    const double eps_add = FIV_DDC_ADD_EPS * (1 + 0x1p-90);
-    fiv_ddc_t v = fiv_ddc_d(0, 0);
-    double e = 0, S = 0, drop = 0, dr = 0, di = 0, av_prev = 0;
-    for (long k = ep->n; k >= 0; k--) {
-        double tr = dr * ur - di * ui + v.re.hi, ti = dr * ui + di * ur + v.im.hi; /* q' in double */
-        dr = tr, di = ti;
-        long sh = ep->ex[k] + k * (long)sp.rho - sp.top; /* <= 0 */
-        fiv_ddc_t b = fiv_ddc_d(0, 0);
-        double ab = 0, dropped = 0;
-        if (ep->mabs[k] != 0 && sh >= -900) {
-            double sc = fiv_pow2((int)sh); /* exact scaling: sh >= -900 keeps the parts normal */
-            b = fiv_ddc_make((fiv_dd_t){ep->mre[k] * sc, ep->lre[k] * sc}, (fiv_dd_t){ep->mim[k] * sc, ep->lim[k] * sc});
-            ab = ep->mabs[k] * sc * (1 + 0x1p-50); /* |b| <= |b_hi| (1 + 2^-52), mabs within an ulp of |b_hi| */
-        } else if (ep->mabs[k] != 0) { /* |b_k| < 2^(sh + 1): left out of the value, into the bound */
-            dropped = sh > -1000 ? ldexp(2.0, (int)sh) : 0x1p-999;
+    dd_lane_t ln;
+    if (dd_lane(ep, z, &ln)) return -1;
+    int rc;
+    dd_horner(ep, 1, &ln, out, &rc);
+    return rc;
+}
+
+/* eval_dd at count points, four at a time; each point's result is what eval_dd gives it. */
+static void eval_dd_many(void *ctx, const fiv_ddc_t *z, long count, fiv_eval_dd_t *out, int *rc)
+{
+    const fiv_eval_poly_t *ep = ctx;
+    dd_lane_t ln[4];
+    long lane[4];
+    int m = 0;
+    for (long i = 0; i < count; i++) {
+        if (dd_lane(ep, &z[i], &ln[m])) {
+            rc[i] = -1;
+            continue;
         }
-        v = fiv_ddc_add(fiv_ddc_mul(v, u), b);
-        double av = fiv_ddc_abs_up(v);
-        e = e * au + FIV_DDC_MUL_EPS * av_prev * au + eps_add * av + 0x1p-1000;
-        S = S * au + ab;
-        drop = drop * au + dropped;
-        av_prev = av;
+        lane[m++] = i;
+        if (m < 4) continue;
+        fiv_eval_dd_t o4[4];
+        int c4[4];
+        dd_horner(ep, 4, ln, o4, c4);
+        for (int l = 0; l < 4; l++) out[lane[l]] = o4[l], rc[lane[l]] = c4[l];
+        m = 0;
     }
-    double grow = 1 + 5.0 * (double)(ep->n + 2) * 0x1p-53;
-    double err = (e + ep->dd_relerr * S * (1 + 0x1p-40) + drop) * grow * (1 + 0x1p-50);
-    double av = fiv_ddc_abs_up(v);
-    if (!isfinite(err) || !isfinite(av) || !isfinite(dr) || !isfinite(di)) return -1;
-    out->p = v;
-    out->p_exp = sp.top;
-    out->err = fiv_xd_mul_up(fiv_xd_d(err), fiv_xd_norm(0.5, sp.top + 1));
-    out->ub = fiv_xd_mul_up(fiv_xd_d((av + err) * (1 + 0x1p-50)), fiv_xd_norm(0.5, sp.top + 1));
-    out->at_noise = av <= err;
-    out->dp = fiv_xd_mul_up(fiv_xd_d(hypot(dr, di)), fiv_xd_norm(0.5, sp.top - sp.rho + 1));
-    return unscaled_ratio(v.re.hi + v.re.lo, v.im.hi + v.im.lo, dr, di, sp.rho, &out->ratio);
+    for (int l = 0; l < m; l++) dd_horner(ep, 1, &ln[l], &out[lane[l]], &rc[lane[l]]);
 }
 
 /* ---- multiprecision ---- */
@@ -497,8 +641,11 @@ int fiv_eval_poly_init(fiv_eval_t *ev, const fiv_coef_source_t *src, fiv_err_t *
     ev->prepare = prepare;
     ev->start_points = start_points;
     ev->newton_d = newton_d;
+    ev->newton_d_many = newton_d_many;
     ev->newton_dd = newton_dd;
+    ev->newton_dd_many = newton_dd_many;
     ev->eval_dd = eval_dd;
+    ev->eval_dd_many = eval_dd_many;
     ev->eval_mp = eval_mp;
     ev->taylor_mp = taylor_mp;
     ev->lead_lower = lead_lower;

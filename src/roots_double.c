@@ -9,16 +9,27 @@
 /* |z|^2 without hypot's care (the stopping tests compare squares, in range for any root double holds). */
 static inline double abs2(double complex z) { return creal(z) * creal(z) + cimag(z) * cimag(z); }
 
-/* A = sum_{j != i} 1 / (z_i - z_j) in double, by hand (C99's complex division is slow). */
-static double complex aberth_sum_d(const double complex *z, long n, long i)
+/* sum_{lo <= j < hi} 1 / (z_i - z_j) in double, by hand (C99's complex division is slow); as a SIMD
+ * reduction, so that the divisions, the loop's cost, run several at a time. */
+static inline void inverse_sum(const double complex *z, long lo, long hi, double zr, double zi, double *sr, double *si)
 {
-    double ar = 0, ai = 0, zr = creal(z[i]), zi = cimag(z[i]);
-    for (long j = 0; j < n; j++) {
-        if (j == i) continue;
-        double dr = zr - creal(z[j]), di = zi - cimag(z[j]), q = 1 / (dr * dr + di * di);
+    const double *zp = (const double *)z; /* C11 6.2.5: a complex is an array of two reals */
+    double ar = 0, ai = 0;
+#pragma omp simd reduction(+ : ar, ai)
+    for (long j = lo; j < hi; j++) {
+        double dr = zr - zp[2 * j], di = zi - zp[2 * j + 1], q = 1 / (dr * dr + di * di);
         ar += dr * q;
         ai -= di * q;
     }
+    *sr += ar, *si += ai;
+}
+
+/* A = sum_{j != i} 1 / (z_i - z_j). */
+static double complex aberth_sum_d(const double complex *z, long n, long i)
+{
+    double ar = 0, ai = 0, zr = creal(z[i]), zi = cimag(z[i]);
+    inverse_sum(z, 0, i, zr, zi, &ar, &ai);
+    inverse_sum(z, i + 1, n, zr, zi, &ar, &ai);
     return CMPLX(ar, ai);
 }
 
@@ -37,34 +48,38 @@ static double complex aberth_step(double complex zi, double complex ratio, doubl
  * anywhere in a root's pseudo-zero set, up to about 4 (n + 2) kappa 2^-53 away; with p evaluated as in
  * twice the precision the approximations move to the roots of the double data themselves, which the
  * coefficients' own rounding places within about kappa 2^-53 of the exact ones. */
-static void polish_d(double complex *z, long n, const fiv_eval_t *ev, long *iters)
+static void polish_d(double complex *z, long n, const fiv_eval_t *ev, long *iters, double complex *ratio, int *erc)
 {
-    for (int sweep = 0; sweep < 2; sweep++)
+    for (int sweep = 0; sweep < 2; sweep++) {
+        /* every ratio at the sweep's start: z[i] does not move before its own step */
+        if (ev->newton_dd_many) ev->newton_dd_many(ev->ctx, z, n, ratio, erc);
+        else
+            for (long i = 0; i < n; i++) erc[i] = ev->newton_dd(ev->ctx, z[i], &ratio[i]);
         for (long i = 0; i < n; i++) {
-            double complex ratio;
             int ok;
-            if (ev->newton_dd(ev->ctx, z[i], &ratio)) continue;
-            z[i] = aberth_step(z[i], ratio, aberth_sum_d(z, n, i), &ok);
+            if (erc[i]) continue;
+            z[i] = aberth_step(z[i], ratio[i], aberth_sum_d(z, n, i), &ok);
             *iters += ok;
         }
+    }
 }
 
-/* One root's step: its new value, and whether it is done (1), or failed (2: double cannot evaluate it
- * there, or the step is not finite; it stays where it is) or goes on (0). z is read, not written. */
+/* One root's step from its Newton ratio (erc: the evaluation's return, noise its at_noise): its new
+ * value, and whether it is done (1), or failed (2: double cannot evaluate it there, or the step is
+ * not finite; it stays where it is) or goes on (0). z is read, not written. */
 typedef struct {
     double complex z;
     int status;
     int stepped;
 } step_t;
 
-static step_t step_root(const fiv_eval_t *ev, const double complex *z, long n, long i, unsigned char *noisy)
+static step_t step_root(const double complex *z, long n, long i, double complex ratio, int erc, int noise,
+                        unsigned char *noisy)
 {
     step_t out = {z[i], 0, 0};
-    double complex ratio;
-    int noise;
     /* a point double cannot evaluate (an iterate gone far out, a pole) stops that root only: the
      * multiprecision stage takes it from where it is */
-    if (ev->newton_d(ev->ctx, z[i], &ratio, &noise)) {
+    if (erc) {
         out.status = 2;
         return out;
     }
@@ -85,44 +100,97 @@ static step_t step_root(const fiv_eval_t *ev, const double complex *z, long n, l
     return out;
 }
 
+/* The Newton ratios at the open roots' points pt[0..count): by the evaluator's batch where it has
+ * one, in fixed blocks (so that threads change nothing), else point by point; in threads only
+ * when asked (the Jacobi sweeps of a large degree). */
+enum { EVAL_BLOCK = 64 };
+
+static void evaluate_open(const fiv_eval_t *ev, const double complex *pt, long count, double complex *ratio,
+                          int *noise, int *erc, int threads)
+{
+    long blocks = (count + EVAL_BLOCK - 1) / EVAL_BLOCK;
+    if (threads == 1 && ev->newton_d_many) { /* no parallel region: its set-up is not free */
+        ev->newton_d_many(ev->ctx, pt, count, ratio, noise, erc);
+        return;
+    }
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads != 1)
+    for (long b = 0; b < blocks; b++) {
+        long lo = b * EVAL_BLOCK, m = count - lo < EVAL_BLOCK ? count - lo : EVAL_BLOCK;
+        if (ev->newton_d_many) ev->newton_d_many(ev->ctx, pt + lo, m, ratio + lo, noise + lo, erc + lo);
+        else
+            for (long j = lo; j < lo + m; j++) erc[j] = ev->newton_d(ev->ctx, pt[j], &ratio[j], &noise[j]);
+    }
+}
+
 /* Gauss-Seidel order (each step sees the roots already moved this sweep) up to JACOBI_DEGREE; from
  * there Jacobi order (every step from the sweep's start), so that the roots' steps, independent, run
  * in threads with a result that does not depend on how many. */
 #define JACOBI_DEGREE 512
 
+typedef struct {
+    char *done;
+    unsigned char *noisy; /* sweeps spent at the noise level */
+    long *open;           /* the open roots' indices this sweep */
+    double complex *pt, *ratio, *old;
+    int *noise, *erc;
+    step_t *st;
+} stage_mem_t;
+
+static void stage_mem_free(stage_mem_t *m)
+{
+    free(m->done), free(m->noisy), free(m->open), free(m->pt), free(m->ratio), free(m->old);
+    free(m->noise), free(m->erc), free(m->st);
+}
+
+static int stage_mem_alloc(stage_mem_t *m, long n, int jacobi)
+{
+    size_t k = (size_t)(n > 0 ? n : 1);
+    m->done = calloc(k, 1);
+    m->noisy = calloc(k, 1);
+    m->open = malloc(sizeof(long) * k);
+    m->pt = malloc(sizeof(double complex) * k);
+    m->ratio = malloc(sizeof(double complex) * k);
+    m->noise = malloc(sizeof(int) * k);
+    m->erc = malloc(sizeof(int) * k);
+    m->old = jacobi ? malloc(sizeof(double complex) * k) : NULL;
+    m->st = jacobi ? malloc(sizeof(step_t) * k) : NULL;
+    if (m->done && m->noisy && m->open && m->pt && m->ratio && m->noise && m->erc && (!jacobi || (m->old && m->st)))
+        return 0;
+    stage_mem_free(m);
+    return -1;
+}
+
 int fiv_double_stage(double complex *z, long n, const fiv_eval_t *ev, long max_sweeps, int threads, long *iters,
                      int *converged_count)
 {
     if (threads <= 0) threads = fiv_default_threads();
-    char *done = calloc((size_t)n, 1);
-    unsigned char *noisy = calloc((size_t)n, 1); /* sweeps spent at the noise level */
     int jacobi = n >= JACOBI_DEGREE;
-    double complex *old = jacobi ? malloc(sizeof(double complex) * (size_t)n) : NULL;
-    step_t *st = jacobi ? malloc(sizeof(step_t) * (size_t)n) : NULL;
-    if (!done || !noisy || (jacobi && (!old || !st))) {
-        free(done), free(noisy), free(old), free(st);
-        return -1;
-    }
+    stage_mem_t m;
+    if (stage_mem_alloc(&m, n, jacobi)) return -1;
     long left = n, failed = 0;
     for (long sweep = 0; sweep < max_sweeps && left > 0; sweep++) {
+        long cnt = 0;
+        for (long i = 0; i < n; i++)
+            if (!m.done[i]) m.open[cnt] = i, m.pt[cnt++] = z[i];
+        evaluate_open(ev, m.pt, cnt, m.ratio, m.noise, m.erc, jacobi ? threads : 1);
         if (jacobi) {
-            memcpy(old, z, sizeof(double complex) * (size_t)n);
+            memcpy(m.old, z, sizeof(double complex) * (size_t)n);
 #pragma omp parallel for schedule(dynamic, 32) num_threads(threads) if (threads != 1)
-            for (long i = 0; i < n; i++)
-                if (!done[i]) st[i] = step_root(ev, old, n, i, noisy);
+            for (long j = 0; j < cnt; j++)
+                m.st[j] = step_root(m.old, n, m.open[j], m.ratio[j], m.erc[j], m.noise[j], m.noisy);
         }
-        for (long i = 0; i < n; i++) {
-            if (done[i]) continue;
-            step_t r = jacobi ? st[i] : step_root(ev, z, n, i, noisy);
+        for (long j = 0; j < cnt; j++) {
+            long i = m.open[j];
+            step_t r = jacobi ? m.st[j] : step_root(z, n, i, m.ratio[j], m.erc[j], m.noise[j], m.noisy);
             z[i] = r.z;
             *iters += r.stepped;
-            if (r.status) done[i] = 1, left--;
+            if (r.status) m.done[i] = 1, left--;
             failed += r.status == 2;
         }
     }
     *converged_count = (int)(n - left - failed);
     int rc = failed == n ? -1 : 0; /* double cannot work here at all */
-    if (rc == 0 && ev->newton_dd) polish_d(z, n, ev, iters);
-    free(done), free(noisy), free(old), free(st);
+    if (rc == 0 && ev->newton_dd) polish_d(z, n, ev, iters, m.ratio, m.erc);
+    stage_mem_free(&m);
     return rc;
 }

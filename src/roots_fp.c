@@ -101,32 +101,64 @@ static double digits_dd(const fiv_ddc_t *z, fiv_xd_t r)
     return d > 0 ? d : 0;
 }
 
-/* One evaluation of every root not final (or of those marked in only, when not NULL; masters only; a slave copies its master's bound, since
- * |p(conj z)| = |p(z)| for real p). ratio receives the Newton ratios. */
-static void evaluate_all(fp_t *f, fiv_state_t *s, const fiv_eval_t *ev, double complex *ratio, const char *only,
-                         int threads)
+/* The evaluations of the points pt[0..count) into o, rc: by the evaluator's batch where it has one,
+ * in fixed blocks (so that threads change nothing: each result is the point's own). */
+enum { EVAL_BLOCK = 64 };
+
+static void evaluate_points(const fiv_eval_t *ev, const fiv_ddc_t *pt, long count, fiv_eval_dd_t *o, int *rc,
+                            int threads)
 {
-    /* each root's evaluation is its own (the evaluators keep no state between double-double calls),
-     * so threads change nothing in the result */
-    long n = f->n;
-#pragma omp parallel for schedule(dynamic, 16) num_threads(threads) if (n >= FIV_THREADS_MIN_DEGREE && threads != 1)
-    for (long i = 0; i < n; i++) {
-        if (s->final[i] || s->slave[i] || !f->usable[i] || (only && !only[i])) continue;
-        fiv_eval_dd_t o;
-        if (ev->eval_dd(ev->ctx, &f->z[i], &o)) {
+    if (threads == 1 && ev->eval_dd_many) { /* no parallel region: its set-up is not free */
+        ev->eval_dd_many(ev->ctx, pt, count, o, rc);
+        return;
+    }
+    long blocks = (count + EVAL_BLOCK - 1) / EVAL_BLOCK;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads != 1)
+    for (long b = 0; b < blocks; b++) {
+        long lo = b * EVAL_BLOCK, m = count - lo < EVAL_BLOCK ? count - lo : EVAL_BLOCK;
+        if (ev->eval_dd_many) ev->eval_dd_many(ev->ctx, pt + lo, m, o + lo, rc + lo);
+        else
+            for (long j = lo; j < lo + m; j++) rc[j] = ev->eval_dd(ev->ctx, &pt[j], &o[j]);
+    }
+}
+
+/* One evaluation of every root not final (or of those marked in only, when not NULL; masters only; a
+ * slave copies its master's bound, since |p(conj z)| = |p(z)| for real p). ratio receives the Newton
+ * ratios. Returns 0, or -1 out of memory. */
+static int evaluate_all(fp_t *f, fiv_state_t *s, const fiv_eval_t *ev, double complex *ratio, const char *only,
+                        int threads)
+{
+    long n = f->n, cnt = 0;
+    size_t k = (size_t)(n > 0 ? n : 1);
+    long *idx = malloc(sizeof(long) * k);
+    fiv_ddc_t *pt = malloc(sizeof(fiv_ddc_t) * k);
+    fiv_eval_dd_t *o = malloc(sizeof(fiv_eval_dd_t) * k);
+    int *rc = malloc(sizeof(int) * k);
+    if (!idx || !pt || !o || !rc) {
+        free(idx), free(pt), free(o), free(rc);
+        return -1;
+    }
+    for (long i = 0; i < n; i++)
+        if (!(s->final[i] || s->slave[i] || !f->usable[i] || (only && !only[i]))) idx[cnt] = i, pt[cnt++] = f->z[i];
+    evaluate_points(ev, pt, cnt, o, rc, n >= FIV_THREADS_MIN_DEGREE ? threads : 1);
+    for (long c = 0; c < cnt; c++) {
+        long i = idx[c];
+        if (rc[c]) {
             f->usable[i] = 0;
             f->ub[i] = fiv_xd_norm(INFINITY, 0);
         } else {
-            f->ub[i] = o.ub;
-            f->dp[i] = fiv_xd_get_d_up(o.dp);
-            f->noise[i] = o.at_noise;
-            ratio[i] = o.ratio;
+            f->ub[i] = o[c].ub;
+            f->dp[i] = fiv_xd_get_d_up(o[c].dp);
+            f->noise[i] = o[c].at_noise;
+            ratio[i] = o[c].ratio;
         }
         long j = s->partner[i];
         if (j >= 0 && j != i) {
             f->ub[j] = f->ub[i], f->dp[j] = f->dp[i], f->noise[j] = f->noise[i], f->usable[j] = f->usable[i];
         }
     }
+    free(idx), free(pt), free(o), free(rc);
+    return 0;
 }
 
 /* Final: isolated with the digits asked (or merely isolated, for goal isolate). Returns those left. */
@@ -229,7 +261,7 @@ long fiv_fp_stage(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fi
     mpfr_clear(lead);
     /* the approximations as they stand; then, for the roots left, double-double Aberth sweeps until each
      * has converged (every bound then describes its root as it stands), and the discs again */
-    evaluate_all(&f, s, ev, ratio, NULL, threads);
+    if (evaluate_all(&f, s, ev, ratio, NULL, threads)) goto oom;
     /* a double approximation has at best about 15 digits: asked for more, its discs would be computed
      * for nothing (the rule only saves time; the discs after refinement decide) */
     int hopeless = refine && o->goal == FIV_GOAL_DIGITS;
@@ -239,11 +271,14 @@ long fiv_fp_stage(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fi
         for (int sweep = 0; sweep < SWEEPS_MAX; sweep++) {
             memset(stale, 0, k);
             if (correct_all(&f, s, ratio, converged, stale) == 0) break;
-            evaluate_all(&f, s, ev, ratio, stale, threads);
+            if (evaluate_all(&f, s, ev, ratio, stale, threads)) goto oom;
         }
         if ((*rc = discs_and_judge(s, &f, d, o, lead_lo, &left, err))) goto done;
     }
     for (long i = 0; i < n; i++) to_state(s, &f, i);
+    goto done;
+oom:
+    *rc = fiv_err_set(err, FIV_ENOMEM, "out of memory (%ld roots)", n);
 done:
     fp_clear(&f);
     free(ratio), free(converged), free(stale);

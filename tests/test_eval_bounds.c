@@ -6,9 +6,13 @@
  * for the double-double tier (eval_dd: both the modal form and the expansion) and the MPFR tier
  * (eval_mp at 128 bits). Near a root the computed value is all rounding, so there the claim is the
  * error bound itself; a bound made optimistic (a rounding constant too small, a dropped input
- * radius) fails here. The evaluators may decline a point (a pole): that is counted, not failed. */
+ * radius) fails here. The evaluators may decline a point (a pole): that is counted, not failed.
+ * An evaluator's batch forms (eval_dd_many, newton_d_many, newton_dd_many) must give every point exactly what the
+ * single-point form gives it, so the bounds checked here are the batch's too. */
+#include <complex.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "../src/modal_internal.h"
 #include "../src/xd.h"
@@ -24,6 +28,7 @@
 
 typedef struct {
     long points, declined, bad;
+    long batched, batch_differs; /* points also run through the batch forms; those not identical */
     double worst;  /* log2 of the largest |computed - exact| / claimed error */
 } tally_t;
 
@@ -93,10 +98,53 @@ static fiv_ddc_t dd_point(fiv_test_t *t, double complex z)
     return p;
 }
 
+static int same_dd(const fiv_eval_dd_t *a, const fiv_eval_dd_t *b)
+{
+    return memcmp(&a->p, &b->p, sizeof a->p) == 0 && a->p_exp == b->p_exp && memcmp(&a->err, &b->err, sizeof a->err) == 0 &&
+           memcmp(&a->ub, &b->ub, sizeof a->ub) == 0 && a->at_noise == b->at_noise &&
+           memcmp(&a->ratio, &b->ratio, sizeof a->ratio) == 0;
+}
+
+/* The batch forms against the single-point ones on the same points (in one batch, so that they run
+ * in groups of the batch's width and in the remainder's path). */
+static void check_batch(tally_t *dd, const fiv_eval_t *ev, const fiv_ddc_t *pts, long np)
+{
+    fiv_eval_dd_t one, many[24];
+    double complex z[24], r1, rm[24];
+    int rc[24], n1, nm[24];
+    if (ev->eval_dd_many) {
+        ev->eval_dd_many(ev->ctx, pts, np, many, rc);
+        for (long q = 0; q < np; q++) {
+            int rc1 = ev->eval_dd(ev->ctx, &pts[q], &one);
+            dd->batched++;
+            dd->batch_differs += rc1 != rc[q] || (rc1 == 0 && !same_dd(&one, &many[q]));
+        }
+    }
+    if (ev->newton_d_many) {
+        for (long q = 0; q < np; q++) z[q] = CMPLX(pts[q].re.hi, pts[q].im.hi);
+        ev->newton_d_many(ev->ctx, z, np, rm, nm, rc);
+        for (long q = 0; q < np; q++) {
+            int rc1 = ev->newton_d(ev->ctx, z[q], &r1, &n1);
+            dd->batched++;
+            dd->batch_differs += rc1 != rc[q] || (rc1 == 0 && (memcmp(&r1, &rm[q], sizeof r1) != 0 || n1 != nm[q]));
+        }
+    }
+    if (ev->newton_dd_many) {
+        for (long q = 0; q < np; q++) z[q] = CMPLX(pts[q].re.hi, pts[q].im.hi);
+        ev->newton_dd_many(ev->ctx, z, np, rm, rc);
+        for (long q = 0; q < np; q++) {
+            int rc1 = ev->newton_dd(ev->ctx, z[q], &r1);
+            dd->batched++;
+            dd->batch_differs += rc1 != rc[q] || (rc1 == 0 && memcmp(&r1, &rm[q], sizeof r1) != 0);
+        }
+    }
+}
+
 /* Points of every kind around the roots w[0..nw) (certified beforehand) and the poles. */
 static void check_points(fiv_test_t *t, tally_t *dd, tally_t *mp, const fiv_eval_t *ev, reference_fn ref, void *rctx,
                          const double complex *w, long nw, const double complex *poles, long np, double scale)
 {
+    fiv_ddc_t pts[24];
     for (int q = 0; q < 24; q++) {
         double th = fiv_test_uniform(t, 0, FIV_TWO_PI);
         double complex u = cos(th) + I * sin(th), z;
@@ -107,8 +155,10 @@ static void check_points(fiv_test_t *t, tally_t *dd, tally_t *mp, const fiv_eval
             z = w[fiv_test_int(t, 0, nw - 1)] * (1 + pow(10, -fiv_test_int(t, 6, 31)) * u);
         else if (kind == 4) z = scale * fiv_test_loguniform(t, 1e4, 1e12) * u;   /* huge */
         else z = scale * fiv_test_loguniform(t, 1e-12, 1e-4) * u;               /* tiny */
-        check_point(dd, mp, ev, ref, rctx, dd_point(t, z));
+        pts[q] = dd_point(t, z);
+        check_point(dd, mp, ev, ref, rctx, pts[q]);
     }
+    check_batch(dd, ev, pts, 24);
 }
 
 /* ---- the modal form: the reference is the 424-bit MPC-ball evaluation of the same F Pf ---- */
@@ -237,24 +287,28 @@ static void expanded_cases(fiv_test_t *t, tally_t *dd, tally_t *mp)
 
 static void report(fiv_test_t *t, const char *what, const tally_t *tl)
 {
-    printf("%s: %ld points, %ld declined, %ld with an error above its bound; worst error/bound 2^%.1f\n", what,
-           tl->points, tl->declined, tl->bad, tl->worst);
+    printf("%s: %ld points, %ld declined, %ld with an error above its bound; worst error/bound 2^%.1f; %ld through the batch forms\n", what,
+           tl->points, tl->declined, tl->bad, tl->worst, tl->batched);
     FIV_CHECK(t, tl->bad == 0, "%s: %ld points where the computed value is farther from the exact one than claimed",
               what, tl->bad);
     FIV_CHECK(t, tl->points > 100, "%s: only %ld points judged", what, tl->points);
+    FIV_CHECK(t, tl->batch_differs == 0, "%s: %ld of %ld points where a batch form differs from the single-point one",
+              what, tl->batch_differs, tl->batched);
 }
 
 int main(void)
 {
     fiv_test_t t;
     fiv_test_begin(&t, "test_eval_bounds");
-    tally_t mdd = {0, 0, 0, -INFINITY}, mmp = mdd, edd = mdd, emp = mdd;
+    tally_t mdd = {0, 0, 0, 0, 0, -INFINITY}, mmp = mdd, edd = mdd, emp = mdd;
     modal_cases(&t, &mdd, &mmp);
     expanded_cases(&t, &edd, &emp);
     report(&t, "modal form, double-double", &mdd);
     report(&t, "modal form, MPFR at 128 bits", &mmp);
     report(&t, "expanded, double-double", &edd);
     report(&t, "expanded, MPFR at 128 bits", &emp);
+    /* the expansion has both batch forms: they must have been exercised */
+    FIV_CHECK(&t, edd.batched > 100, "expanded: only %ld points through the batch forms", edd.batched);
     mpfr_free_cache();
     return fiv_test_end(&t);
 }

@@ -54,13 +54,25 @@ struct fiv_eval {
      * of its evaluation (iterating further at this precision is pointless). Returns 0, or -1 when z
      * cannot be evaluated in double (outside the range the evaluator handles). */
     int (*newton_d)(void *ctx, double complex z, double complex *ratio, int *at_noise);
+    /* newton_d at count points at once, rc[i] its return for z[i]: the double stage evaluates every
+     * open root at the start of a sweep (a root does not move before its own step, so Gauss-Seidel
+     * order is kept), which lets an evaluator run independent chains side by side instead of one
+     * latency-bound chain. NULL: newton_d point by point. */
+    void (*newton_d_many)(void *ctx, const double complex *z, long count, double complex *ratio, int *at_noise,
+                          int *rc);
     /* The same ratio with p(z) evaluated in compensated double arithmetic (as if in twice the
      * precision, on the same double data), for polishing after the double stage; NULL when the
      * evaluator has none. Returns 0 or -1 as newton_d. */
     int (*newton_dd)(void *ctx, double complex z, double complex *ratio);
+    /* newton_dd at count points at once (rc[i] its return for z[i]), each result exactly newton_dd's.
+     * NULL: newton_dd point by point. */
+    void (*newton_dd_many)(void *ctx, const double complex *z, long count, double complex *ratio, int *rc);
     /* The floating-point certified tier: p at a double-double point with a rigorous bound. Returns 0,
      * or -1 when it cannot here (out of range, on a pole): that root then goes to MPFR. NULL: no tier. */
     int (*eval_dd)(void *ctx, const fiv_ddc_t *z, fiv_eval_dd_t *out);
+    /* eval_dd at count points at once (rc[i] its return for z[i]), each result exactly eval_dd's:
+     * independent chains side by side, as newton_d_many. NULL: eval_dd point by point. */
+    void (*eval_dd_many)(void *ctx, const fiv_ddc_t *z, long count, fiv_eval_dd_t *out, int *rc);
     /* Prepares evaluation at precision prec (the coefficients are rounded again at prec). */
     int (*prepare)(void *ctx, mpfr_prec_t prec, fiv_err_t *err);
     /* At the prepared precision: p(z), p'(z), and err >= |computed p(z) - exact p(z)| (upward).
