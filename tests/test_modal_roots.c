@@ -127,7 +127,7 @@ static void closed_form_lead(fiv_test_t *t)
  * cancellation). */
 static void degenerate_modes(fiv_test_t *t)
 {
-    for (int kind = 0; kind < 3; kind++)
+    for (int kind = 0; kind < 5; kind++)
         for (int fi = 0; fi < 3; fi++) {
             fiv_model_t m;
             fiv_test_random_model(t, &m, 4, 0, 0, 0);
@@ -137,6 +137,11 @@ static void degenerate_modes(fiv_test_t *t)
                 fiv_num_parse(&md->a11, "0", NULL);
                 fiv_num_parse(&md->a12, "0", NULL);
                 fiv_num_parse(&md->a22, "0", NULL);
+            }
+            if (kind == 3) fiv_num_parse(&md->a22, "0", NULL); /* inert for E2 only */
+            if (kind == 4) {                                    /* inert for D only */
+                fiv_num_parse(&md->a11, "0", NULL);
+                fiv_num_parse(&md->a12, "0", NULL);
             }
             if (kind == 2) {
                 fiv_num_parse(&md->a11, "4", NULL);
@@ -174,6 +179,27 @@ static void paper_e1_double(fiv_test_t *t)
         fiv_roots_clear(&x);
     } else {
         FIV_CHECK(t, 0, "paper E1: a solve %s", "failed");
+    }
+    fiv_model_clear(&m);
+}
+
+/* Table 1's global model: D, E1 and E2 all certified to 16 digits in the floating-point tier (no
+ * precision above 106 bits), E2 included, whose pin mode 1 (a22 = 0) is a known factor: evaluating at
+ * its poles would fail. */
+static void paper_fp_tier(fiv_test_t *t)
+{
+    fiv_model_t m;
+    fiv_test_table1_model(&m, "0.5", "2e6", "10", "0.005");
+    for (int fi = 0; fi < 3; fi++) {
+        fiv_roots_t r;
+        if (solve_modal(&r, &m, (fiv_func_t)fi, 16, 0) == 0) {
+            long ok = count_status(&r, FIV_ROOT_OK);
+            FIV_CHECK(t, r.prec_max <= 106 && ok == r.n, "Table 1 %s: %ld of %ld ok, up to %ld bits",
+                      fiv_func_name((fiv_func_t)fi), ok, r.n, (long)r.prec_max);
+            fiv_roots_clear(&r);
+        } else {
+            FIV_CHECK(t, 0, "Table 1 %s: the modal solve failed", fiv_func_name((fiv_func_t)fi));
+        }
     }
     fiv_model_clear(&m);
 }
@@ -235,6 +261,7 @@ int main(void)
     closed_form_lead(&t);
     degenerate_modes(&t);
     paper_e1_double(&t);
+    paper_fp_tier(&t);
     modal_condition_bounds(&t);
     modal_equals_expanded(&t);
     mpfr_free_cache();
