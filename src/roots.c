@@ -204,8 +204,9 @@ static void component_disc(mpc_t c, mpfr_t R, const fiv_state_t *s, const fiv_di
 /* Marks final the roots that meet the goal: an isolated disc with the digits asked, or an isolated
  * cluster whose enclosing disc has them (its k roots each known to the digits asked): at once when a
  * restart found it m-fold (m >= 3) at two scales (a multiple root, which more precision would never
- * separate), else once it has met them at two levels (one more doubling lets distinct roots closer
- * than the digits asked separate, as the Mignotte pair 1e-20 apart does). */
+ * separate), else once it has met them at two judgements in a row (after a level's sweeps, after a
+ * restart round, or at the next level: the sweeps or a doubling between them let distinct roots
+ * closer than the digits asked separate, as the Mignotte pair 1e-20 apart does). */
 long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o)
 {
     long left = 0;
@@ -409,7 +410,7 @@ static int cluster_step(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, co
         mpfr_prec_t w = 0;
         int rc = fiv_cluster_restart(s, d, ev, o, round > 0, 0, &w, &placed);
         if (w > *want) *want = w;
-        if (!rc && placed) rc = fiv_mp_sweeps(s, ev, o, sweeps);
+        if (!rc && placed) rc = fiv_mp_sweeps(s, ev, o, sweeps, 0, NULL);
         if (!rc && placed) rc = fiv_mp_evaluate_stale(s, ev);
         if (!rc && placed) rc = fiv_discs_compute(d, s->z, s->ub, lead);
         if (rc) return fiv_err_set(err, rc, "out of memory in a cluster restart");
@@ -427,7 +428,7 @@ static int cluster_step(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, co
         if (s->cluster[i] > 0 && !s->final[i] && s->gon_want[i] <= s->prec) s->cluster[i] = 0, back++;
     if (!back) return FIV_OK;
     int rc;
-    if ((rc = fiv_mp_sweeps(s, ev, o, sweeps)) || (rc = fiv_discs_compute(d, s->z, s->ub, lead)))
+    if ((rc = fiv_mp_sweeps(s, ev, o, sweeps, 0, NULL)) || (rc = fiv_discs_compute(d, s->z, s->ub, lead)))
         return fiv_err_set(err, rc, "out of memory in the multiprecision stage");
     *left = fiv_judge(s, d, o);
     return FIV_OK;
@@ -438,6 +439,17 @@ static int cluster_step(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, co
 static mpfr_prec_t raised_cap(mpfr_prec_t cap, mpfr_prec_t want, mpfr_prec_t hard)
 {
     return want <= cap ? cap : want < hard ? want : hard;
+}
+
+/* Sweeps without fewer roots moving before a level's sweeps are cut (fiv_mp_sweeps). */
+#define STALL_SWEEPS 8
+
+/* A root not final that no restart placed and that the law does not hold still: sweeps owe it. */
+static int left_unplaced(const fiv_state_t *s)
+{
+    for (long i = 0; i < s->n; i++)
+        if (!s->final[i] && !s->slave[i] && s->cluster[i] <= 0 && s->law_held[i] != s->prec) return 1;
+    return 0;
 }
 
 /* Levels from prec up to the cap, each with its sweeps, discs and judgement; d holds the last discs. */
@@ -465,18 +477,27 @@ static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const
             }
             cap = raised_cap(cap, w, hard);
         }
-        if ((rc = fiv_mp_sweeps(s, ev, o, sweeps))) {
-            fiv_err_set(err, rc, "out of memory in the multiprecision stage");
-            break;
-        }
-        ev->lead_lower(ev->ctx, lead);
-        if ((rc = fiv_discs_compute(d, s->z, s->ub, lead))) {
-            fiv_err_set(err, rc, "out of memory computing discs");
-            break;
-        }
-        long left = fiv_judge(s, d, o);
+        /* sweeps cut where they stall, and the clusters restarted; roots that no restart took (a ring of
+         * distinct roots this precision resolves takes some twenty sweeps before Aberth separates
+         * it) are swept on to the end, and looked at again */
+        long left = 0;
         mpfr_prec_t want = 0;
-        if (left > 0 && iterate && (rc = cluster_step(s, d, ev, o, lead, sweeps, &left, &want, err))) break;
+        int stalled = 0;
+        for (int pass = 0; pass < 2; pass++) {
+            if ((rc = fiv_mp_sweeps(s, ev, o, sweeps, pass == 0 && !o->max_iter ? STALL_SWEEPS : 0, &stalled))) {
+                fiv_err_set(err, rc, "out of memory in the multiprecision stage");
+                break;
+            }
+            ev->lead_lower(ev->ctx, lead);
+            if ((rc = fiv_discs_compute(d, s->z, s->ub, lead))) {
+                fiv_err_set(err, rc, "out of memory computing discs");
+                break;
+            }
+            left = fiv_judge(s, d, o);
+            if (left > 0 && iterate && (rc = cluster_step(s, d, ev, o, lead, sweeps, &left, &want, err))) break;
+            if (!stalled || !left_unplaced(s)) break;
+        }
+        if (rc) break;
         cap = raised_cap(cap, want, hard);
         if (left == 0 || !iterate || prec >= cap) break;
         mpfr_prec_t next = fiv_mp_next_prec(s, d, o);

@@ -128,11 +128,14 @@ long fiv_fp_stage(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fi
 /* The multiprecision stages (roots_mp.c): Aberth sweeps at s->prec over the roots not final, until
  * each is at its noise level, or settled (its step far below the digits o asks: more precision than
  * the goal needs is not spent converging), or max_sweeps is reached (ub then describes every
- * approximation); the
- * first level's precision, from one 64-bit evaluation of each root left (what 64 bits leave of its
+ * approximation), or, with stall > 0, the number of roots still moving has not fallen for stall
+ * sweeps (*stalled = 1: the approximations of a cluster this precision does not resolve only drift,
+ * converging linearly, and a restart places them at once); the first level's precision, from one
+ * 64-bit evaluation of each root left (what 64 bits leave of its
  * relative radius, and the digits asked); the next level's, from the worst disc left; and the release
  * of roots kept on the real axis that did not converge there (half of a close complex pair). */
-int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, long max_sweeps);
+int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, long max_sweeps, long stall,
+                  int *stalled);
 mpfr_prec_t fiv_mp_first_prec(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, fiv_err_t *err,
                               int *rc);
 mpfr_prec_t fiv_mp_next_prec(const fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o);

@@ -69,8 +69,10 @@ static double settle_log2(const fiv_roots_opts_t *o, long i, long n)
     return -(fiv_want_digits(o, i) * FIV_LOG2_10 + log2((double)n + 1) + 8);
 }
 
-int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, long max_sweeps)
+int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, long max_sweeps, long stall,
+                  int *stalled)
 {
+    if (stalled) *stalled = 0;
     long n = s->n;
     double complex *zd = malloc(sizeof(double complex) * (size_t)(n > 0 ? n : 1));
     if (!zd) return FIV_ENOMEM;
@@ -88,8 +90,11 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *
     mpfr_init2(tmp, 64);
     for (long i = 0; i < n; i++) s->at_noise[i] = 0, s->fresh[i] = 0, s->settled[i] = 0;
     for (long i = 0; i < n; i++) zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
+    /* the active counts of the last stall sweeps, a ring */
+    long *seen = stall > 0 ? malloc(sizeof(long) * (size_t)stall) : NULL;
+    if (stall > 0 && !seen) rc = FIV_ENOMEM;
     for (long sweep = 0; sweep < max_sweeps && rc == FIV_OK; sweep++) {
-        long active = 0;
+        long active = 0, axis = 0;
         for (long i = 0; i < n; i++) {
             /* a restarted cluster's m-gon is not swept: the law held all the way in to its circle, so
              * it holds the m-fold root and nothing else, and Aberth would only move it */
@@ -102,6 +107,7 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *
                 continue;
             }
             active++;
+            axis += s->partner[i] == i;
             double near_log2 = aberth_sum(A, s, i, zd, d, tmp);
             mpc_mul(t, N, A, MPC_RNDNN);
             mpc_ui_sub(t, 1, t, MPC_RNDNN);
@@ -118,7 +124,18 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *
             s->iterations++;
         }
         if (active == 0) break;
+        if (seen) {
+            /* a cluster of three or more off the axis: one or two roots still moving, or roots kept on
+             * the real axis, are roots converging slowly towards a near-double root (1 and 1 + 1e-20
+             * at 128 bits), which the sweeps separate and a restart would leave a cluster */
+            if (sweep >= stall && active >= seen[sweep % stall] && active >= 3 && axis == 0) {
+                *stalled = 1;
+                break;
+            }
+            seen[sweep % stall] = active;
+        }
     }
+    free(seen);
     /* ub must describe the approximations as they now stand */
     for (long i = 0; i < n && rc == FIV_OK; i++)
         if (!s->final[i] && !s->fresh[i] && !s->slave[i]) {
