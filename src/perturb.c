@@ -238,7 +238,6 @@ static int compare_double(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, 
     return FIV_OK;
 }
 
-/* dz/dtheta = -(dp/dtheta)(z) / p'(z) by a central difference of the modal form at 256 bits. */
 /* p = F P (p may be NULL) and p' = F' P + F P' (dp may be NULL) of evaluator e at s; F, dF, P, dP scratch.
  * Nonzero when e cannot be evaluated at s (s on a pole). */
 static int eval_p(const fiv_modal_mp_t *e, const mpc_t s, mpc_ptr p, mpc_ptr dp, mpc_ptr F, mpc_ptr dF, mpc_ptr P,
@@ -254,8 +253,9 @@ static int eval_p(const fiv_modal_mp_t *e, const mpc_t s, mpc_ptr p, mpc_ptr dp,
     return 0;
 }
 
-int fiv_roots_dz_dtheta(double complex *out, const fiv_model_t *m, fiv_func_t f, const char *name, double theta0,
-                        const double complex *z, long n, fiv_err_t *err)
+/* The same at 256 bits with a step of 1e-12 |theta|, for the roots marked in redo (out[i] set there). */
+static int dz_dtheta_mp(double complex *out, const fiv_model_t *m, fiv_func_t f, const char *name, double theta0,
+                        const double complex *z, long n, const char *redo, fiv_err_t *err)
 {
     const mpfr_prec_t prec = 256;
     double h = fabs(theta0) * 1e-12 + 1e-300;
@@ -279,6 +279,7 @@ int fiv_roots_dz_dtheta(double complex *out, const fiv_model_t *m, fiv_func_t f,
     mpc_init2(s, prec); mpc_init2(F, prec); mpc_init2(dF, prec); mpc_init2(P, prec);
     mpc_init2(dP, prec); mpc_init2(pm, prec); mpc_init2(pp, prec); mpc_init2(dp, prec);
     for (long i = 0; i < n; i++) { /* dz/dtheta = -(dp/dtheta) / p' */
+        if (!redo[i]) continue;
         mpc_set_dc(s, z[i], MPC_RNDNN);
         int pole = eval_p(&e[0], s, pm, NULL, F, dF, P, dP) | eval_p(&e[1], s, pp, NULL, F, dF, P, dP) |
                    eval_p(&e[2], s, NULL, dp, F, dF, P, dP);
@@ -292,10 +293,58 @@ int fiv_roots_dz_dtheta(double complex *out, const fiv_model_t *m, fiv_func_t f,
     return FIV_OK;
 }
 
+/* dz/dtheta = -(dp/dtheta)(z) / p'(z) by central differences of the modal form in double, p = F P,
+ * with steps h = 1e-6 |theta| and 10 h: the modal form is well conditioned (kappa_modal of a few
+ * units on Table 1's roots), so where theta moves a root at all the two agree to about ten digits
+ * (truncation about h^2); where they do not agree to six (a root that theta barely moves: the
+ * difference is then rounding), that root is done again at 256 bits (dz_dtheta_mp). P (which varies
+ * with zeta and the frequencies) is taken relative to the nominal P, mantissas and exponents apart. */
+int fiv_roots_dz_dtheta(double complex *out, const fiv_model_t *m, fiv_func_t f, const char *name, double theta0,
+                        const double complex *z, long n, fiv_err_t *err)
+{
+    double h = theta0 != 0 ? fabs(theta0) * 1e-6 : 1e-6;
+    const double step[4] = {-h, h, -10 * h, 10 * h};
+    /* the evaluators of m at theta0 + step[k] and at theta0 (e[4]), built once for all n roots */
+    fiv_modal_d_t e[5];
+    int made = 0, rc = FIV_OK;
+    for (; made < 5 && !rc; made++) {
+        fiv_model_t mv;
+        if (made == 4) {
+            rc = fiv_modal_d_init(&e[made], m, f) ? fiv_err_set(err, FIV_ENOMEM, "out of memory for the modal form") : 0;
+            continue;
+        }
+        if ((rc = fiv_model_vary(&mv, m, name, theta0 + step[made], err))) continue;
+        if (fiv_modal_d_init(&e[made], &mv, f)) rc = fiv_err_set(err, FIV_ENOMEM, "out of memory for the modal form");
+        fiv_model_clear(&mv);
+    }
+    if (rc) made--;
+    char *redo = rc ? NULL : calloc((size_t)(n > 0 ? n : 1), 1);
+    if (!rc && !redo) rc = fiv_err_set(err, FIV_ENOMEM, "out of memory for %ld roots", n);
+    long redone = 0;
+    for (long i = 0; i < n && !rc; i++) {
+        double complex F[5], dF, Pm[5], L, g[2];
+        long Pe[5];
+        for (int k = 0; k < 5; k++) fiv_modal_d_eval(&e[k], z[i], &F[k], k == 4 ? &dF : NULL, &Pm[k], &Pe[k], k == 4 ? &L : NULL);
+        double complex dp = dF + F[4] * L; /* p' over the nominal P */
+        for (int q = 0; q < 2; q++) {
+            double complex r0 = Pm[2 * q] / Pm[4] * ldexp(1.0, (int)(Pe[2 * q] - Pe[4]));
+            double complex r1 = Pm[2 * q + 1] / Pm[4] * ldexp(1.0, (int)(Pe[2 * q + 1] - Pe[4]));
+            g[q] = -(F[2 * q + 1] * r1 - F[2 * q] * r0) / (step[2 * q + 1] - step[2 * q]) / dp;
+        }
+        int finite = isfinite(creal(g[0])) && isfinite(cimag(g[0])) && isfinite(creal(g[1])) && isfinite(cimag(g[1]));
+        out[i] = g[0];
+        if (!finite || !(cabs(g[0] - g[1]) <= 1e-6 * cabs(g[0]))) redo[i] = 1, redone++;
+    }
+    for (int k = 0; k < made; k++) fiv_modal_d_clear(&e[k]);
+    if (!rc && redone) rc = dz_dtheta_mp(out, m, f, name, theta0, z, n, redo, err);
+    free(redo);
+    return rc;
+}
+
 double complex fiv_root_dz_dtheta(const fiv_model_t *m, fiv_func_t f, const char *name, double theta0,
                                   double complex z)
 {
-    double complex out;
+    double complex out = NAN;
     fiv_err_t err;
     return fiv_roots_dz_dtheta(&out, m, f, name, theta0, &z, 1, &err) ? NAN : out;
 }
