@@ -14,6 +14,10 @@ set(FIV_BENCH_MPSOLVE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/mpsolve_main.c ${CMAKE
 file(GLOB FIV_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
 list(REMOVE_ITEM FIV_BENCH_SOURCES ${FIV_BENCH_MPSOLVE_SOURCES})
 add_executable(fivbench ${FIV_BENCH_SOURCES})
+# fivloop: one polynomial solved REPS times in one process, for A/B timing (tools/ab_suite.sh)
+add_executable(fivloop ${CMAKE_CURRENT_SOURCE_DIR}/tools/solve_loop.c)
+target_link_libraries(fivloop PRIVATE fivlib)
+add_dependencies(fivbench fivloop)
 target_link_libraries(fivbench PRIVATE fivlib)
 target_compile_definitions(fivbench PRIVATE FIV_VERSION_STRING="${PROJECT_VERSION}"
                            FIV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FIV_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
