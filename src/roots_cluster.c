@@ -52,8 +52,6 @@ static void work_clear(work_t *w)
     mpfr_clears(w->err, w->a, w->b, (mpfr_ptr)0);
 }
 
-/* log2 |x| (x an MPFR number), -Inf at 0. */
-
 /* The centre of an m-fold cluster as the root of t_{m-1} = p^(m-1) / (m-1)! near c, by Newton's step
  * c -= t_{m-1} / (m t_m) (its derivative), a few while they shrink: a simple root, well conditioned,
  * where p itself is flat to the noise level over a disc (err / A)^(1/m) wide. Returns 0 with *done 0

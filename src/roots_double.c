@@ -103,19 +103,17 @@ static step_t step_root(const double complex *z, long n, long i, double complex 
 /* The Newton ratios at the open roots' points pt[0..count): by the evaluator's batch where it has
  * one, in fixed blocks (so that threads change nothing), else point by point; in threads only
  * when asked (the Jacobi sweeps of a large degree). */
-enum { EVAL_BLOCK = 64 };
-
 static void evaluate_open(const fiv_eval_t *ev, const double complex *pt, long count, double complex *ratio,
                           int *noise, int *erc, int threads)
 {
-    long blocks = (count + EVAL_BLOCK - 1) / EVAL_BLOCK;
     if (threads == 1 && ev->newton_d_many) { /* no parallel region: its set-up is not free */
         ev->newton_d_many(ev->ctx, pt, count, ratio, noise, erc);
         return;
     }
+    long blocks = (count + FIV_EVAL_BLOCK - 1) / FIV_EVAL_BLOCK;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads != 1)
     for (long b = 0; b < blocks; b++) {
-        long lo = b * EVAL_BLOCK, m = count - lo < EVAL_BLOCK ? count - lo : EVAL_BLOCK;
+        long lo = b * FIV_EVAL_BLOCK, m = count - lo < FIV_EVAL_BLOCK ? count - lo : FIV_EVAL_BLOCK;
         if (ev->newton_d_many) ev->newton_d_many(ev->ctx, pt + lo, m, ratio + lo, noise + lo, erc + lo);
         else
             for (long j = lo; j < lo + m; j++) erc[j] = ev->newton_d(ev->ctx, pt[j], &ratio[j], &noise[j]);

@@ -23,6 +23,11 @@ typedef struct {
     double *dp;
     char *usable;   /* the evaluator works here (else the root goes to MPFR) */
     char *noise;    /* its value is at the noise level of double-double */
+    /* evaluate_all's scratch, made once: the roots it evaluates, their points and results */
+    long *idx;
+    fiv_ddc_t *pt;
+    fiv_eval_dd_t *out;
+    int *rc;
 } fp_t;
 
 static int fp_init(fp_t *f, long n)
@@ -35,7 +40,13 @@ static int fp_init(fp_t *f, long n)
     f->dp = malloc(sizeof(double) * k);
     f->usable = malloc(k);
     f->noise = calloc(k, 1);
-    return f->z && f->ub && f->rad && f->dp && f->usable && f->noise ? FIV_OK : FIV_ENOMEM;
+    f->idx = malloc(sizeof(long) * k);
+    f->pt = malloc(sizeof(fiv_ddc_t) * k);
+    f->out = malloc(sizeof(fiv_eval_dd_t) * k);
+    f->rc = malloc(sizeof(int) * k);
+    return f->z && f->ub && f->rad && f->dp && f->usable && f->noise && f->idx && f->pt && f->out && f->rc
+               ? FIV_OK
+               : FIV_ENOMEM;
 }
 
 static void fp_clear(fp_t *f)
@@ -46,6 +57,10 @@ static void fp_clear(fp_t *f)
     free(f->dp);
     free(f->usable);
     free(f->noise);
+    free(f->idx);
+    free(f->pt);
+    free(f->out);
+    free(f->rc);
 }
 
 /* x as hi + lo exactly, or 0 when it does not fit (more than a double-double holds). */
@@ -103,8 +118,6 @@ static double digits_dd(const fiv_ddc_t *z, fiv_xd_t r)
 
 /* The evaluations of the points pt[0..count) into o, rc: by the evaluator's batch where it has one,
  * in fixed blocks (so that threads change nothing: each result is the point's own). */
-enum { EVAL_BLOCK = 64 };
-
 static void evaluate_points(const fiv_eval_t *ev, const fiv_ddc_t *pt, long count, fiv_eval_dd_t *o, int *rc,
                             int threads)
 {
@@ -112,10 +125,10 @@ static void evaluate_points(const fiv_eval_t *ev, const fiv_ddc_t *pt, long coun
         ev->eval_dd_many(ev->ctx, pt, count, o, rc);
         return;
     }
-    long blocks = (count + EVAL_BLOCK - 1) / EVAL_BLOCK;
+    long blocks = (count + FIV_EVAL_BLOCK - 1) / FIV_EVAL_BLOCK;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads != 1)
     for (long b = 0; b < blocks; b++) {
-        long lo = b * EVAL_BLOCK, m = count - lo < EVAL_BLOCK ? count - lo : EVAL_BLOCK;
+        long lo = b * FIV_EVAL_BLOCK, m = count - lo < FIV_EVAL_BLOCK ? count - lo : FIV_EVAL_BLOCK;
         if (ev->eval_dd_many) ev->eval_dd_many(ev->ctx, pt + lo, m, o + lo, rc + lo);
         else
             for (long j = lo; j < lo + m; j++) rc[j] = ev->eval_dd(ev->ctx, &pt[j], &o[j]);
@@ -124,41 +137,31 @@ static void evaluate_points(const fiv_eval_t *ev, const fiv_ddc_t *pt, long coun
 
 /* One evaluation of every root not final (or of those marked in only, when not NULL; masters only; a
  * slave copies its master's bound, since |p(conj z)| = |p(z)| for real p). ratio receives the Newton
- * ratios. Returns 0, or -1 out of memory. */
-static int evaluate_all(fp_t *f, fiv_state_t *s, const fiv_eval_t *ev, double complex *ratio, const char *only,
-                        int threads)
+ * ratios. */
+static void evaluate_all(fp_t *f, fiv_state_t *s, const fiv_eval_t *ev, double complex *ratio, const char *only,
+                         int threads)
 {
     long n = f->n, cnt = 0;
-    size_t k = (size_t)(n > 0 ? n : 1);
-    long *idx = malloc(sizeof(long) * k);
-    fiv_ddc_t *pt = malloc(sizeof(fiv_ddc_t) * k);
-    fiv_eval_dd_t *o = malloc(sizeof(fiv_eval_dd_t) * k);
-    int *rc = malloc(sizeof(int) * k);
-    if (!idx || !pt || !o || !rc) {
-        free(idx), free(pt), free(o), free(rc);
-        return -1;
-    }
     for (long i = 0; i < n; i++)
-        if (!(s->final[i] || s->slave[i] || !f->usable[i] || (only && !only[i]))) idx[cnt] = i, pt[cnt++] = f->z[i];
-    evaluate_points(ev, pt, cnt, o, rc, n >= FIV_THREADS_MIN_DEGREE ? threads : 1);
+        if (!(s->final[i] || s->slave[i] || !f->usable[i] || (only && !only[i]))) f->idx[cnt] = i, f->pt[cnt++] = f->z[i];
+    evaluate_points(ev, f->pt, cnt, f->out, f->rc, n >= FIV_THREADS_MIN_DEGREE ? threads : 1);
     for (long c = 0; c < cnt; c++) {
-        long i = idx[c];
-        if (rc[c]) {
+        long i = f->idx[c];
+        const fiv_eval_dd_t *o = &f->out[c];
+        if (f->rc[c]) {
             f->usable[i] = 0;
             f->ub[i] = fiv_xd_norm(INFINITY, 0);
         } else {
-            f->ub[i] = o[c].ub;
-            f->dp[i] = fiv_xd_get_d_up(o[c].dp);
-            f->noise[i] = o[c].at_noise;
-            ratio[i] = o[c].ratio;
+            f->ub[i] = o->ub;
+            f->dp[i] = fiv_xd_get_d_up(o->dp);
+            f->noise[i] = o->at_noise;
+            ratio[i] = o->ratio;
         }
         long j = s->partner[i];
         if (j >= 0 && j != i) {
             f->ub[j] = f->ub[i], f->dp[j] = f->dp[i], f->noise[j] = f->noise[i], f->usable[j] = f->usable[i];
         }
     }
-    free(idx), free(pt), free(o), free(rc);
-    return 0;
 }
 
 /* Final: isolated with the digits asked (or merely isolated, for goal isolate). Returns those left. */
@@ -261,7 +264,7 @@ long fiv_fp_stage(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fi
     mpfr_clear(lead);
     /* the approximations as they stand; then, for the roots left, double-double Aberth sweeps until each
      * has converged (every bound then describes its root as it stands), and the discs again */
-    if (evaluate_all(&f, s, ev, ratio, NULL, threads)) goto oom;
+    evaluate_all(&f, s, ev, ratio, NULL, threads);
     /* a double approximation has at best about 15 digits: asked for more, its discs would be computed
      * for nothing (the rule only saves time; the discs after refinement decide) */
     int hopeless = refine && o->goal == FIV_GOAL_DIGITS;
@@ -271,14 +274,11 @@ long fiv_fp_stage(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fi
         for (int sweep = 0; sweep < SWEEPS_MAX; sweep++) {
             memset(stale, 0, k);
             if (correct_all(&f, s, ratio, converged, stale) == 0) break;
-            if (evaluate_all(&f, s, ev, ratio, stale, threads)) goto oom;
+            evaluate_all(&f, s, ev, ratio, stale, threads);
         }
         if ((*rc = discs_and_judge(s, &f, d, o, lead_lo, &left, err))) goto done;
     }
     for (long i = 0; i < n; i++) to_state(s, &f, i);
-    goto done;
-oom:
-    *rc = fiv_err_set(err, FIV_ENOMEM, "out of memory (%ld roots)", n);
 done:
     fp_clear(&f);
     free(ratio), free(converged), free(stale);

@@ -30,6 +30,9 @@ static inline mpfr_prec_t fiv_mpc_prec(const mpc_t z)
 
 /* Threads pay for one polynomial from this degree (each root's evaluation is then long enough). */
 #define FIV_THREADS_MIN_DEGREE 256
+/* Points per call of an evaluator's batch form where the stages evaluate in threads: fixed, so that
+ * the results do not depend on the number of threads. */
+#define FIV_EVAL_BLOCK 64
 
 /* OpenMP's default team size, or 1 without OpenMP. */
 int fiv_default_threads(void);
@@ -57,7 +60,7 @@ typedef struct {
     mpfr_prec_t *gon_want; /* an m-gon's: the precision that resolves its goal circle (0: this one does) */
     mpfr_prec_t *law_held; /* the precision at which a restart found its cluster already inside the goal
                             * circle and m-fold as deep as that precision resolves: not swept at it */
-    char *cluster_met; /* levels at which its cluster's disc has met the goal */
+    char *cluster_met; /* judgements in a row at which its cluster's disc has met the goal (fiv_judge) */
     long *partner;     /* real coefficients: the conjugate partner (i itself: kept real; -1: none) */
     char *slave;       /* the conjugate of its partner, never evaluated: p(conj z) = conj p(z) */
     mpfr_prec_t prec;
