@@ -109,9 +109,8 @@ int fiv_modal_d_init(fiv_modal_d_t *e, const fiv_model_t *m, fiv_func_t f)
         return FIV_ENOMEM;
     }
     for (long j = 0; j < n; j++) {
-        const fiv_mode_t *md = &m->table.modes[j];
         own[j] = mult[j];
-        own[n + j] = md->a11.d == 0 && md->a12.d == 0 && md->a22.d == 0;
+        own[n + j] = fiv_modal_mode_inert(&m->table.modes[j], f);
     }
     free(mult);
     int rc = params_init(e, m, f, own, own + n);

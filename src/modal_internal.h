@@ -28,6 +28,8 @@ typedef struct {
     long degree;        /* degree of F Pf: the roots the engine iterates */
 } fiv_modal_shape_t;
 
+/* A mode that adds nothing to f's sums (modal_shape.c): the one place that says which. */
+int fiv_modal_mode_inert(const fiv_mode_t *md, fiv_func_t f);
 int fiv_modal_shape_init(fiv_modal_shape_t *sh, const fiv_model_t *m, fiv_func_t f, fiv_err_t *err);
 void fiv_modal_shape_clear(fiv_modal_shape_t *sh);
 

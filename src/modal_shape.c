@@ -19,7 +19,7 @@ int *fiv_modal_multiplicities(const fiv_model_t *m, fiv_func_t f)
  * that reads as 0.0): D = S11 + mu S12 + 1/kn reads a11 and a12, E2 = 1 + s eps (S22 + 1/kt) only
  * a22, E1 all three. Its den_j then divides p exactly: its two poles are known roots (the pin's first
  * mode in Table 1, a22 = 0, for E2), which no evaluation at a pole could reach. */
-static int mode_inert(const fiv_mode_t *md, fiv_func_t f)
+int fiv_modal_mode_inert(const fiv_mode_t *md, fiv_func_t f)
 {
     if (f == FIV_FUNC_E2) return md->a22.d == 0;
     if (f == FIV_FUNC_D) return md->a11.d == 0 && md->a12.d == 0;
@@ -43,7 +43,7 @@ int fiv_modal_shape_init(fiv_modal_shape_t *sh, const fiv_model_t *m, fiv_func_t
     sh->known_roots = 0;
     for (long j = 0; j < n; j++) {
         const fiv_mode_t *md = &m->table.modes[j];
-        sh->inert[j] = mode_inert(md, f);
+        sh->inert[j] = fiv_modal_mode_inert(md, f);
         /* the order of F's pole at den_j: none for an inert mode, one for a rank-one mode in E1 */
         int pole = sh->inert[j] ? 0 : (sh->mult[j] == 2 && !fiv_charpoly_double_pole(md)) ? 1 : sh->mult[j];
         sh->pole[j] = pole;

@@ -24,7 +24,7 @@ typedef struct {
     long n;
     fiv_func_t f;
     const int *pole;     /* order of den_j in P (m_j above; the modal evaluator's own set-up may lower it) */
-    const int *inert;    /* 1 for a mode with a11 = a12 = a22 = 0 (no term in the sums) */
+    const int *inert;    /* 1 for a mode with no term in f's sums (a11 = a12 = 0 for D, a22 = 0 for E2, all three for E1) */
     double *w2, *b, *a11, *a12, *a22;  /* w_j^2, 2 zeta_j w_j, the modal products */
     double mu, inv_kn, inv_kt, eps;
     int *own;            /* the arrays pole and inert point into (owned), or NULL */
