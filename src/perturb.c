@@ -304,20 +304,19 @@ int fiv_roots_dz_dtheta(double complex *out, const fiv_model_t *m, fiv_func_t f,
 {
     double h = theta0 != 0 ? fabs(theta0) * 1e-6 : 1e-6;
     const double step[4] = {-h, h, -10 * h, 10 * h};
-    /* the evaluators of m at theta0 + step[k] and at theta0 (e[4]), built once for all n roots */
+    /* the evaluators of m at theta0 + step[k] and at theta0 (e[4]), built once for all n roots; made:
+     * how many were */
     fiv_modal_d_t e[5];
     int made = 0, rc = FIV_OK;
-    for (; made < 5 && !rc; made++) {
+    while (made < 5 && !rc) {
         fiv_model_t mv;
-        if (made == 4) {
-            rc = fiv_modal_d_init(&e[made], m, f) ? fiv_err_set(err, FIV_ENOMEM, "out of memory for the modal form") : 0;
-            continue;
-        }
-        if ((rc = fiv_model_vary(&mv, m, name, theta0 + step[made], err))) continue;
-        if (fiv_modal_d_init(&e[made], &mv, f)) rc = fiv_err_set(err, FIV_ENOMEM, "out of memory for the modal form");
-        fiv_model_clear(&mv);
+        const fiv_model_t *at = m;
+        if (made < 4 && (rc = fiv_model_vary(&mv, m, name, theta0 + step[made], err))) break;
+        if (made < 4) at = &mv;
+        if (fiv_modal_d_init(&e[made], at, f)) rc = fiv_err_set(err, FIV_ENOMEM, "out of memory for the modal form");
+        else made++;
+        if (at == &mv) fiv_model_clear(&mv);
     }
-    if (rc) made--;
     char *redo = rc ? NULL : calloc((size_t)(n > 0 ? n : 1), 1);
     if (!rc && !redo) rc = fiv_err_set(err, FIV_ENOMEM, "out of memory for %ld roots", n);
     long redone = 0;
