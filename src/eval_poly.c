@@ -189,9 +189,8 @@ static void newton_d_many(void *ctx, const double complex *z, long count, double
 /* The Newton ratio with q(u) by compensated Horner (Graillat and Menissier-Morain's complex form):
  * each step's rounding errors, exact by the transformations above, are summed by a second Horner, so
  * q comes out as if evaluated in twice the precision, on the same double coefficients. q' in plain
- * double (it only scales the step). */
-/* One step of that Horner: v <- v u + b with its rounding error, exact by the transformations, into
- * the second Horner w; d <- d u + v (q' in plain double). */
+ * double (it only scales the step). One step: v <- v u + b with its rounding error into the second
+ * Horner w; d <- d u + v. */
 typedef struct {
     double vr, vi, wr, wi, dr, di;
 } comp_t;
@@ -285,8 +284,7 @@ static int start_points(void *ctx, double *log2r, double *angle)
  * coefficients' own error dd_relerr sum |b_k||u|^k, and terms too small to scale (below 2^-900 of the
  * largest) bounded by their magnitudes. Each bound is summed in double rounding to nearest and
  * enlarged at the end by 1 + 5 (n + 2) 2^-53, which covers its roundings (four per step), plus
- * 2^-1000 per step for underflow. p' in plain double (it only steers). */
-/* One point of the double-double Horner: z = u 2^rho. */
+ * 2^-1000 per step for underflow. p' in plain double (it only steers). One point of it: z = u 2^rho. */
 typedef struct {
     scaled_point sp;
     fiv_ddc_t u;

@@ -7,8 +7,8 @@
  * (eval_mp at 128 bits). Near a root the computed value is all rounding, so there the claim is the
  * error bound itself; a bound made optimistic (a rounding constant too small, a dropped input
  * radius) fails here. The evaluators may decline a point (a pole): that is counted, not failed.
- * An evaluator's batch forms (eval_dd_many, newton_d_many, newton_dd_many) must give every point exactly what the
- * single-point form gives it, so the bounds checked here are the batch's too. */
+ * An evaluator's batch forms (eval_dd_many, newton_d_many, newton_dd_many) must give every point
+ * exactly what the single-point form gives it, so the bounds checked here are the batch's too. */
 #include <complex.h>
 #include <math.h>
 #include <stdlib.h>
@@ -25,6 +25,7 @@
 #include "testutil.h"
 
 #define REF_PREC 424
+#define POINTS 24 /* per evaluator and case, in one batch */
 
 typedef struct {
     long points, declined, bad;
@@ -101,7 +102,8 @@ static fiv_ddc_t dd_point(fiv_test_t *t, double complex z)
 static int same_dd(const fiv_eval_dd_t *a, const fiv_eval_dd_t *b)
 {
     return memcmp(&a->p, &b->p, sizeof a->p) == 0 && a->p_exp == b->p_exp && memcmp(&a->err, &b->err, sizeof a->err) == 0 &&
-           memcmp(&a->ub, &b->ub, sizeof a->ub) == 0 && a->at_noise == b->at_noise &&
+           memcmp(&a->ub, &b->ub, sizeof a->ub) == 0 && memcmp(&a->dp, &b->dp, sizeof a->dp) == 0 &&
+           a->at_noise == b->at_noise &&
            memcmp(&a->ratio, &b->ratio, sizeof a->ratio) == 0;
 }
 
@@ -109,9 +111,9 @@ static int same_dd(const fiv_eval_dd_t *a, const fiv_eval_dd_t *b)
  * in groups of the batch's width and in the remainder's path). */
 static void check_batch(tally_t *dd, const fiv_eval_t *ev, const fiv_ddc_t *pts, long np)
 {
-    fiv_eval_dd_t one, many[24];
-    double complex z[24], r1, rm[24];
-    int rc[24], n1, nm[24];
+    fiv_eval_dd_t one, many[POINTS];
+    double complex z[POINTS], r1, rm[POINTS];
+    int rc[POINTS], n1, nm[POINTS];
     if (ev->eval_dd_many) {
         ev->eval_dd_many(ev->ctx, pts, np, many, rc);
         for (long q = 0; q < np; q++) {
@@ -144,8 +146,8 @@ static void check_batch(tally_t *dd, const fiv_eval_t *ev, const fiv_ddc_t *pts,
 static void check_points(fiv_test_t *t, tally_t *dd, tally_t *mp, const fiv_eval_t *ev, reference_fn ref, void *rctx,
                          const double complex *w, long nw, const double complex *poles, long np, double scale)
 {
-    fiv_ddc_t pts[24];
-    for (int q = 0; q < 24; q++) {
+    fiv_ddc_t pts[POINTS];
+    for (int q = 0; q < POINTS; q++) {
         double th = fiv_test_uniform(t, 0, FIV_TWO_PI);
         double complex u = cos(th) + I * sin(th), z;
         int kind = q % 6;
@@ -158,7 +160,7 @@ static void check_points(fiv_test_t *t, tally_t *dd, tally_t *mp, const fiv_eval
         pts[q] = dd_point(t, z);
         check_point(dd, mp, ev, ref, rctx, pts[q]);
     }
-    check_batch(dd, ev, pts, 24);
+    check_batch(dd, ev, pts, POINTS);
 }
 
 /* ---- the modal form: the reference is the 424-bit MPC-ball evaluation of the same F Pf ---- */
