@@ -469,16 +469,19 @@ static int eval_mp(void *ctx, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err)
 /* The Taylor coefficient t_k(z) = p^(k)(z) / k! = sum_{j >= k} C(j, k) c_j z^(j-k) by one Horner pass
  * (the binomials exact, in GMP integers). Taylor coefficients only steer a cluster's centre (a root
  * of t_{m-1}), so no error bound is kept. */
-static void taylor_one(const fiv_cpoly_t *q, const mpc_t z, long k, mpc_t out, mpc_t term, mpz_t bin)
+static void taylor_one(const fiv_cpoly_t *q, const mpc_t z, long k, mpc_t out, mpc_t term, mpz_t bin, mpfr_t *t)
 {
     long n = q->degree;
     mpc_set_ui(out, 0, MPC_RNDNN);
+    mpz_bin_uiui(bin, (unsigned long)n, (unsigned long)k);
     for (long j = n; j >= k; j--) {
-        mpz_bin_uiui(bin, (unsigned long)j, (unsigned long)k);
         mpfr_mul_z(mpc_realref(term), mpc_realref(q->c[j]), bin, MPFR_RNDN);
         mpfr_mul_z(mpc_imagref(term), mpc_imagref(q->c[j]), bin, MPFR_RNDN);
-        mpc_mul(out, out, z, MPC_RNDNN);
-        mpc_add(out, out, term, MPC_RNDNN);
+        mul_add(out, z, term, 0, t[0], t[1], t[2]);
+        if (j > k) { /* C(j - 1, k) = C(j, k) (j - k) / j, exactly */
+            mpz_mul_ui(bin, bin, (unsigned long)(j - k));
+            mpz_divexact_ui(bin, bin, (unsigned long)j);
+        }
     }
 }
 
@@ -489,14 +492,18 @@ static int taylor_mp(void *ctx, const mpc_t z, long k, mpc_t tk, mpc_t tk1)
     mpc_set_ui(tk, 0, MPC_RNDNN);
     mpc_set_ui(tk1, 0, MPC_RNDNN);
     if (k > q->degree) return FIV_OK;
+    mpfr_prec_t wp = mpc_get_prec(tk);
     mpc_t term;
     mpz_t bin;
-    mpc_init2(term, mpc_get_prec(tk));
+    mpfr_t t[3];
+    mpc_init2(term, wp);
     mpz_init(bin);
-    taylor_one(q, z, k, tk, term, bin);
-    if (k + 1 <= q->degree) taylor_one(q, z, k + 1, tk1, term, bin);
+    for (int i = 0; i < 3; i++) mpfr_init2(t[i], wp);
+    taylor_one(q, z, k, tk, term, bin, t);
+    if (k + 1 <= q->degree) taylor_one(q, z, k + 1, tk1, term, bin, t);
     mpc_clear(term);
     mpz_clear(bin);
+    for (int i = 0; i < 3; i++) mpfr_clear(t[i]);
     return FIV_OK;
 }
 
