@@ -207,11 +207,17 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *
             else mpc_set(Nq, w.N, MPC_RNDNN);
             one_minus_product(t, Nq, A, w.u);
             if (mpc_cmp_si_si(t, 0, 0) != 0) quotient(Nq, Nq, t, w.t);
-            mpc_sub(s->z[i], s->z[i], Nq, MPC_RNDNN);
             /* settled: the step far below the digits asked and below the distance to the nearest other
-             * approximation (roots closer than the digits then still come apart into their own discs) */
+             * approximation (roots closer than the digits then still come apart into their own discs).
+             * The step is then not taken: the disc of z as it stands (about n times the step) already
+             * has the digits, and its bound is fresh, where a moved z would need one more evaluation */
             double step_log2 = log2_abs_c(Nq);
-            if (step_log2 < z_log2 + settle_log2(o, i, n) && step_log2 < near_log2 - 8) s->settled[i] = 1;
+            if (step_log2 < z_log2 + settle_log2(o, i, n) && step_log2 < near_log2 - 8) {
+                s->settled[i] = 1;
+                fiv_state_follow_partner(s, i, zd);
+                continue;
+            }
+            mpc_sub(s->z[i], s->z[i], Nq, MPC_RNDNN);
             zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
             s->fresh[i] = 0;
             fiv_state_follow_partner(s, i, zd);
