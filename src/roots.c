@@ -203,10 +203,12 @@ static void component_disc(mpc_t c, mpfr_t R, const fiv_state_t *s, const fiv_di
 
 /* Marks final the roots that meet the goal: an isolated disc with the digits asked, or an isolated
  * cluster whose enclosing disc has them (its k roots each known to the digits asked): at once when a
- * restart found it m-fold (m >= 3) at two scales (a multiple root, which more precision would never
- * separate), else once it has met them at two judgements in a row (after a level's sweeps, after a
- * restart round, or at the next level: the sweeps or a doubling between them let distinct roots
- * closer than the digits asked separate, as the Mignotte pair 1e-20 apart does). */
+ * restart placed it as an m-gon (m >= 2: the m-fold law held from outside the cluster in to the
+ * radius this precision resolves, so no sweep at this precision could separate its roots, and a
+ * double root is as final as a 20-fold one), else once it has met them at two judgements in a row
+ * (after a level's sweeps, after a restart round, or at the next level: the sweeps or a doubling
+ * between them let distinct roots closer than the digits asked separate, as the Mignotte pair
+ * 1e-20 apart does: there the law breaks at the pair's distance, and no m-gon is placed). */
 long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o)
 {
     long left = 0;
@@ -227,7 +229,7 @@ long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o)
             int met = fiv_disc_digits(c, R) >= want && !fiv_discs_meets_other(d, s->z, c, R, i);
             int multiple = 0;
             for (long j = i; j < s->n; j++)
-                if (d->comp[j] == i && s->cluster[j] >= 3) multiple = 1;
+                if (d->comp[j] == i && s->cluster[j] >= 2) multiple = 1;
             for (long j = i; j < s->n; j++) {
                 if (d->comp[j] != i) continue;
                 s->cluster_met[j] = met ? s->cluster_met[j] + 1 : 0;
