@@ -227,8 +227,9 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *
         if (seen) {
             /* a cluster of three or more off the axis: one or two roots still moving, or roots kept on
              * the real axis, are roots converging slowly towards a near-double root (1 and 1 + 1e-20
-             * at 128 bits), which the sweeps separate and a restart would leave a cluster */
-            if (sweep >= stall && active >= seen[sweep % stall] && active >= 3 && axis == 0) {
+             * at 128 bits), which the sweeps separate and a restart would leave a cluster; on the axis
+             * for three times as long, they are a multiple root's (trv_m's two real double roots) */
+            if (sweep >= stall && active >= seen[sweep % stall] && active >= 3 && (axis == 0 || sweep >= 3 * stall)) {
                 *stalled = 1;
                 break;
             }
