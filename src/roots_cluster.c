@@ -67,13 +67,11 @@ static int centre_by_taylor(work_t *w, const fiv_eval_t *ev, long m, double log2
         if (mpc_cmp_si_si(w->dp, 0, 0) == 0) break;
         mpc_mul_ui(w->dp, w->dp, (unsigned long)m, MPC_RNDNN);
         mpc_div(w->t, w->p, w->dp, MPC_RNDNN);
-        mpc_abs(w->a, w->t, MPFR_RNDN);
-        double step = fiv_log2_abs(w->a);
+        double step = fiv_log2_abs_c(w->t);
         if (!(step < last) || step > log2R) break; /* no longer converging, or out of the cluster */
         mpc_sub(w->c, w->c, w->t, MPC_RNDNN);
         last = step;
-        mpc_abs(w->b, w->c, MPFR_RNDN);
-        if (step < fiv_log2_abs(w->b) - (double)mpc_get_prec(w->c) + 4) break; /* at the precision */
+        if (step < fiv_log2_abs_c(w->c) - (double)mpc_get_prec(w->c) + 4) break; /* at the precision */
     }
     *done = 1;
     return FIV_OK;
@@ -101,8 +99,7 @@ static int refine_centre(work_t *w, const fiv_eval_t *ev, long k, double log2R)
         if (mpfr_cmp(w->a, w->err) <= 0 || mpc_cmp_si_si(w->dp, 0, 0) == 0) break; /* at the noise level */
         mpc_div(w->t, w->p, w->dp, MPC_RNDNN);
         mpc_mul_ui(w->t, w->t, (unsigned long)k, MPC_RNDNN);
-        mpc_abs(w->a, w->t, MPFR_RNDN);
-        double step = fiv_log2_abs(w->a);
+        double step = fiv_log2_abs_c(w->t);
         if (!(step < last - 0.5) || step > log2R) break; /* not converging, or out of the cluster */
         last = step;
         mpc_sub(w->c, w->c, w->t, MPC_RNDNN);
@@ -115,15 +112,15 @@ static int refine_centre(work_t *w, const fiv_eval_t *ev, long k, double log2R)
  * |z - c|. */
 static double probe(work_t *w, const fiv_eval_t *ev, double log2r, double *log2p, double *log2err, int *rc)
 {
-    mpfr_set_d(w->a, log2r, MPFR_RNDN);
-    mpfr_exp2(w->a, w->a, MPFR_RNDN);
+    double whole = floor(log2r); /* 2^log2r as 2^whole 2^frac: MPFR's exp2 costs far more */
+    mpfr_set_d(w->a, exp2(log2r - whole), MPFR_RNDN);
+    mpfr_mul_2si(w->a, w->a, (long)whole, MPFR_RNDN);
     mpc_set(w->t, w->c, MPC_RNDNN);
     mpfr_add(mpc_realref(w->t), mpc_realref(w->t), w->a, MPFR_RNDN);
     mpfr_mul_d(w->a, w->a, 0.3, MPFR_RNDN);
     mpfr_add(mpc_imagref(w->t), mpc_imagref(w->t), w->a, MPFR_RNDN);
     *rc = ev->eval_mp(ev->ctx, w->t, w->p, w->dp, w->err);
-    mpc_abs(w->b, w->p, MPFR_RNDN);
-    *log2p = fiv_log2_abs(w->b);
+    *log2p = fiv_log2_abs_c(w->p);
     *log2err = fiv_log2_abs(w->err);
     return log2r + log2(1.0440306508910550); /* |1 + 0.3 i| */
 }

@@ -99,6 +99,19 @@ static inline double fiv_log2_abs(const mpfr_t x)
     return log2(fabs(m)) + (double)e;
 }
 
+/* log2 |z| in double from the parts' leading bits (no MPFR modulus): a rounded value for the engine's
+ * scale decisions, -inf for 0. */
+static inline double fiv_log2_abs_c(const mpc_t z)
+{
+    long er = 0, ei = 0;
+    double mr = mpfr_zero_p(mpc_realref(z)) ? 0 : mpfr_get_d_2exp(&er, mpc_realref(z), MPFR_RNDN);
+    double mi = mpfr_zero_p(mpc_imagref(z)) ? 0 : mpfr_get_d_2exp(&ei, mpc_imagref(z), MPFR_RNDN);
+    if (mr == 0 && mi == 0) return -INFINITY;
+    long e = mr == 0 ? ei : mi == 0 ? er : er > ei ? er : ei;
+    long dr = er - e < -2000 ? -2000 : er - e, di = ei - e < -2000 ? -2000 : ei - e;
+    return log2(hypot(ldexp(mr, (int)dr), ldexp(mi, (int)di))) + (double)e;
+}
+
 /* Inclusion discs and their connected components. */
 typedef struct {
     long n;

@@ -110,18 +110,6 @@ static int evaluate(fiv_state_t *s, long i, const fiv_eval_t *ev, eval_scratch_t
     return FIV_OK;
 }
 
-/* log2 |z| in double, a rounded value for scale decisions (-inf for 0). */
-static double log2_abs_c(const mpc_t z)
-{
-    long er = 0, ei = 0;
-    double mr = mpfr_zero_p(mpc_realref(z)) ? 0 : mpfr_get_d_2exp(&er, mpc_realref(z), MPFR_RNDN);
-    double mi = mpfr_zero_p(mpc_imagref(z)) ? 0 : mpfr_get_d_2exp(&ei, mpc_imagref(z), MPFR_RNDN);
-    if (mr == 0 && mi == 0) return -INFINITY;
-    long e = mr == 0 ? ei : mi == 0 ? er : er > ei ? er : ei;
-    double h = hypot(ldexp(mr, (int)(er - e > -2000 ? er - e : -2000)), ldexp(mi, (int)(ei - e > -2000 ? ei - e : -2000)));
-    return log2(h) + (double)e;
-}
-
 /* A = sum_{j != i} 1 / (z_i - z_j). The sum only steers the iteration (the certificate does not use
  * it), so it is formed in double from double copies zd of the approximations, except for pairs that
  * double cannot tell apart (closer than 2^-30 relative: their double difference is rounding noise)
@@ -142,7 +130,7 @@ static double aberth_sum(mpc_t A, const fiv_state_t *s, long i, const double com
             continue;
         }
         mpc_sub(d, s->z[i], s->z[j], MPC_RNDNN); /* correctly rounded from the exact difference */
-        double l = log2_abs_c(d);
+        double l = fiv_log2_abs_c(d);
         if (l < near_log2) near_log2 = l;
         if (mpc_cmp_si_si(d, 0, 0) == 0) continue;
         mpc_ui_div(d, 1, d, MPC_RNDNN);
@@ -199,7 +187,7 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *
             /* the correction to 32 bits more than the approximation already has: rounded to 64 bits it
              * would leave an error of 2^-64 times itself, and the iteration would gain 64 bits a sweep
              * instead of doubling its digits (A may stay at 64 bits: its error enters as N^2 A 2^-64) */
-            double z_log2 = log2_abs_c(s->z[i]), have = z_log2 - log2_abs_c(w.N);
+            double z_log2 = fiv_log2_abs_c(s->z[i]), have = z_log2 - fiv_log2_abs_c(w.N);
             mpfr_prec_t q = !(have > 32) ? 64 : have + 32 < (double)s->prec ? (mpfr_prec_t)have + 32 : s->prec;
             mpc_set_prec(Nq, q);
             mpc_set_prec(t, q);
@@ -211,7 +199,7 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *
              * approximation (roots closer than the digits then still come apart into their own discs).
              * The step is then not taken: the disc of z as it stands (about n times the step) already
              * has the digits, and its bound is fresh, where a moved z would need one more evaluation */
-            double step_log2 = log2_abs_c(Nq);
+            double step_log2 = fiv_log2_abs_c(Nq);
             if (step_log2 < z_log2 + settle_log2(o, i, n) && step_log2 < near_log2 - 8) {
                 s->settled[i] = 1;
                 fiv_state_follow_partner(s, i, zd);
