@@ -652,6 +652,7 @@ int fiv_eval_poly_init(fiv_eval_t *ev, const fiv_coef_source_t *src, fiv_err_t *
     ev->eval_dd = eval_dd;
     ev->eval_dd_many = eval_dd_many;
     ev->eval_mp = eval_mp;
+    ev->mp_threadsafe = 1; /* eval_mp reads only the prepared coefficients */
     ev->taylor_mp = taylor_mp;
     ev->lead_lower = lead_lower;
     ev->abs_eval = abs_eval;

@@ -413,7 +413,7 @@ static int cluster_step(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, co
         int rc = fiv_cluster_restart(s, d, ev, o, round > 0, 0, &w, &placed);
         if (w > *want) *want = w;
         if (!rc && placed) rc = fiv_mp_sweeps(s, ev, o, sweeps, 0, NULL);
-        if (!rc && placed) rc = fiv_mp_evaluate_stale(s, ev);
+        if (!rc && placed) rc = fiv_mp_evaluate_stale(s, ev, o);
         if (!rc && placed) rc = fiv_discs_compute(d, s->z, s->ub, lead);
         if (rc) return fiv_err_set(err, rc, "out of memory in a cluster restart");
         if (!placed) break;

@@ -3,6 +3,7 @@
  *   roots_double.c  the double-precision stage
  *   roots_fp.c      the double-double tier: refinement and rigorous floating-point discs
  *   roots_mp.c      the multiprecision stages
+ *   roots_mp_eval.c their evaluations (in threads where the evaluator allows)
  *   roots_radii.c   inclusion discs and their components, from MPFR or double-double data
  *   roots_start.c   start points from a Newton polygon (for evaluators on coefficients) */
 #ifndef FIV_ROOTS_INTERNAL_H
@@ -157,7 +158,38 @@ mpfr_prec_t fiv_mp_first_prec(fiv_state_t *s, const fiv_eval_t *ev, const fiv_ro
 mpfr_prec_t fiv_mp_next_prec(const fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o);
 void fiv_mp_release_stuck_reals(fiv_state_t *s);
 /* Evaluates every root not final whose bound does not describe it (fresh 0), masters only. */
-int fiv_mp_evaluate_stale(fiv_state_t *s, const fiv_eval_t *ev);
+int fiv_mp_evaluate_stale(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o);
+
+/* The multiprecision evaluations (roots_mp_eval.c). One root's: p, p' at the working precision, the
+ * error bound, and the Newton ratio p/p' at 64 bits. */
+typedef struct {
+    mpc_t p, dp, N;
+    mpfr_t err;
+} fiv_mp_result_t;
+/* An evaluation's temporaries: t, u at the working precision, the rest at 64 bits. */
+typedef struct {
+    mpfr_t a, b, ap, t[4], u[2];
+} fiv_mp_temps_t;
+void fiv_mp_result_init(fiv_mp_result_t *r, mpfr_prec_t prec);
+void fiv_mp_result_clear(fiv_mp_result_t *r);
+void fiv_mp_temps_init(fiv_mp_temps_t *w, mpfr_prec_t prec);
+void fiv_mp_temps_clear(fiv_mp_temps_t *w);
+/* Evaluates root i into r, and sets its at_noise, ub, dpabs and fresh. */
+int fiv_mp_evaluate(fiv_state_t *s, long i, const fiv_eval_t *ev, fiv_mp_result_t *r, fiv_mp_temps_t *w);
+/* The roots idx[0..cnt) each into r[idx[c]], in `threads` threads (the evaluator's eval_mp must allow
+ * it: mp_threadsafe); the results are what fiv_mp_evaluate gives each. */
+int fiv_mp_evaluate_many(fiv_state_t *s, const long *idx, long cnt, const fiv_eval_t *ev, fiv_mp_result_t *r,
+                         int threads);
+/* N = p / dp at N's precision, as p conj(dp) / |dp|^2 (0 when dp is 0): it only steers, so a few
+ * roundings are fine, where MPC's correctly rounded quotient costs several times more. t: four
+ * temporaries of at least N's precision (N may be p). */
+void fiv_mp_quotient(mpc_t N, const mpc_t p, const mpc_t dp, mpfr_t *t);
+/* x <- 1 - N A at x's precision by four plain products (it only steers); u: two temporaries of at
+ * least that precision. */
+void fiv_mp_one_minus_product(mpc_t x, const mpc_t N, const mpc_t A, mpfr_t *u);
+/* Open roots times degree from which a sweep's MPFR evaluations run in threads (each is some
+ * microseconds: far more than the parallel region's set-up). */
+#define FIV_MP_THREADS_MIN_WORK 256
 
 /* Cluster restarts (roots_cluster.c): every component of k >= 2 discs not final has its roots placed
  * on a circle around its centre (they are then in s->cluster, not evaluated yet: fresh 0), except,

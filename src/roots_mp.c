@@ -7,109 +7,6 @@
 #include "fiv/constants.h"
 #include "roots_internal.h"
 
-/* |z| rounded up (RNDU) or to nearest, at 64 bits: each part rounded to 64 bits away from zero first,
- * then squares, sum and root rounded up (MPFR's correctly rounded hypot costs several times more). */
-static void abs64(mpfr_t out, const mpc_t z, mpfr_rnd_t rnd, mpfr_t x, mpfr_t y)
-{
-    mpfr_set(x, mpc_realref(z), MPFR_RNDA);
-    mpfr_set(y, mpc_imagref(z), MPFR_RNDA);
-    mpfr_sqr(x, x, rnd);
-    mpfr_sqr(y, y, rnd);
-    mpfr_add(x, x, y, rnd);
-    mpfr_sqrt(out, x, rnd);
-}
-
-/* N = p / dp at N's precision, as p conj(dp) / |dp|^2 (0 when dp is 0): it only steers, so a few
- * roundings are fine, and MPC's correctly rounded quotient costs several times more. t: four
- * temporaries of at least N's precision. */
-static void quotient(mpc_t N, const mpc_t p, const mpc_t dp, mpfr_t *t)
-{
-    mpfr_srcptr a = mpc_realref(p), b = mpc_imagref(p), c = mpc_realref(dp), d = mpc_imagref(dp);
-    if (mpfr_zero_p(c) && mpfr_zero_p(d)) {
-        mpc_set_ui(N, 0, MPC_RNDNN);
-        return;
-    }
-    if (mpfr_zero_p(d)) { /* a real divisor (a root kept on the real axis): two quotients */
-        mpfr_div(mpc_realref(N), a, c, MPFR_RNDN);
-        mpfr_div(mpc_imagref(N), b, c, MPFR_RNDN);
-        return;
-    }
-    mpfr_prec_t q = mpfr_get_prec(mpc_realref(N));
-    for (int k = 0; k < 4; k++) mpfr_set_prec(t[k], q);
-    mpfr_sqr(t[0], c, MPFR_RNDN);
-    mpfr_sqr(t[1], d, MPFR_RNDN);
-    mpfr_add(t[0], t[0], t[1], MPFR_RNDN);
-    mpfr_ui_div(t[0], 1, t[0], MPFR_RNDN); /* 1 / |dp|^2 */
-    mpfr_mul(t[1], a, c, MPFR_RNDN);
-    mpfr_mul(t[2], b, d, MPFR_RNDN);
-    mpfr_add(t[1], t[1], t[2], MPFR_RNDN);
-    mpfr_mul(t[2], b, c, MPFR_RNDN);
-    mpfr_mul(t[3], a, d, MPFR_RNDN);
-    mpfr_sub(t[2], t[2], t[3], MPFR_RNDN);
-    mpfr_mul(mpc_realref(N), t[1], t[0], MPFR_RNDN);
-    mpfr_mul(mpc_imagref(N), t[2], t[0], MPFR_RNDN);
-}
-
-/* One evaluation's scratch: p, p' at the working precision, the error bound, the Newton ratio at 64
- * bits, and temporaries (t: the working precision; a, b: 64 bits). */
-typedef struct {
-    mpc_t p, dp, N;
-    mpfr_t err, a, b, t[4], u[2];
-} eval_scratch_t;
-
-static void scratch_init(eval_scratch_t *w, mpfr_prec_t prec)
-{
-    mpc_init2(w->p, prec);
-    mpc_init2(w->dp, prec);
-    mpc_init2(w->N, 64);
-    mpfr_inits2(64, w->err, w->a, w->b, (mpfr_ptr)0);
-    for (int k = 0; k < 4; k++) mpfr_init2(w->t[k], prec);
-    for (int k = 0; k < 2; k++) mpfr_init2(w->u[k], prec);
-}
-
-static void scratch_clear(eval_scratch_t *w)
-{
-    mpc_clear(w->p);
-    mpc_clear(w->dp);
-    mpc_clear(w->N);
-    mpfr_clears(w->err, w->a, w->b, (mpfr_ptr)0);
-    for (int k = 0; k < 4; k++) mpfr_clear(w->t[k]);
-    for (int k = 0; k < 2; k++) mpfr_clear(w->u[k]);
-}
-
-/* x <- 1 - N A at x's precision, by four plain products (it only steers). u: two temporaries. */
-static void one_minus_product(mpc_t x, const mpc_t N, const mpc_t A, mpfr_t *u)
-{
-    mpfr_prec_t q = mpfr_get_prec(mpc_realref(x));
-    mpfr_set_prec(u[0], q);
-    mpfr_set_prec(u[1], q);
-    mpfr_mul(u[0], mpc_realref(N), mpc_realref(A), MPFR_RNDN);
-    mpfr_mul(u[1], mpc_imagref(N), mpc_imagref(A), MPFR_RNDN);
-    mpfr_sub(u[0], u[0], u[1], MPFR_RNDN);
-    mpfr_ui_sub(mpc_realref(x), 1, u[0], MPFR_RNDN);
-    mpfr_mul(u[0], mpc_realref(N), mpc_imagref(A), MPFR_RNDN);
-    mpfr_mul(u[1], mpc_imagref(N), mpc_realref(A), MPFR_RNDN);
-    mpfr_add(u[0], u[0], u[1], MPFR_RNDN);
-    mpfr_neg(mpc_imagref(x), u[0], MPFR_RNDN);
-}
-
-/* One evaluation of root i: sets at_noise, ub, dpabs; the Newton ratio into w->N (64-bit). */
-static int evaluate(fiv_state_t *s, long i, const fiv_eval_t *ev, eval_scratch_t *w)
-{
-    int rc = ev->eval_mp(ev->ctx, s->z[i], w->p, w->dp, w->err);
-    if (rc) return rc;
-    mpfr_t ap;
-    mpfr_init2(ap, 64);
-    abs64(ap, w->p, MPFR_RNDU, w->a, w->b);
-    s->at_noise[i] = mpfr_cmp(ap, w->err) <= 0;
-    mpfr_add(s->ub[i], ap, w->err, MPFR_RNDU);
-    abs64(s->dpabs[i], w->dp, MPFR_RNDN, w->a, w->b);
-    s->fresh[i] = 1;
-    quotient(w->N, w->p, w->dp, w->t);
-    mpfr_clear(ap);
-    return FIV_OK;
-}
-
 /* A = sum_{j != i} 1 / (z_i - z_j). The sum only steers the iteration (the certificate does not use
  * it), so it is formed in double from double copies zd of the approximations, except for pairs that
  * double cannot tell apart (closer than 2^-30 relative: their double difference is rounding noise)
@@ -148,35 +45,118 @@ static double settle_log2(const fiv_roots_opts_t *o, long i, long n)
     return -(fiv_want_digits(o, i) * FIV_LOG2_10 + log2((double)n + 1) + 8);
 }
 
+/* A sweep's evaluations: every root in idx[0..cnt) at once, in threads, when the evaluator allows it and
+ * the work pays for them (par); else none here, and fiv_mp_evaluate takes each at its turn. */
+typedef struct {
+    fiv_mp_result_t *slot; /* n results (par), else NULL */
+    fiv_mp_result_t one;   /* the one result of the sequential order */
+    fiv_mp_temps_t w;
+    long *idx;
+    int threads;
+} sweep_eval_t;
+
+static int sweep_eval_init(sweep_eval_t *e, const fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o)
+{
+    long n = s->n;
+    e->threads = o->threads > 0 ? o->threads : fiv_default_threads();
+    e->slot = NULL;
+    e->idx = malloc(sizeof(long) * (size_t)(n > 0 ? n : 1));
+    if (!e->idx) return FIV_ENOMEM;
+    fiv_mp_result_init(&e->one, s->prec);
+    fiv_mp_temps_init(&e->w, s->prec);
+    if (e->threads > 1 && ev->mp_threadsafe && n * n >= FIV_MP_THREADS_MIN_WORK) {
+        e->slot = malloc(sizeof(fiv_mp_result_t) * (size_t)n);
+        if (!e->slot) return FIV_ENOMEM;
+        for (long i = 0; i < n; i++) fiv_mp_result_init(&e->slot[i], s->prec);
+    }
+    return FIV_OK;
+}
+
+static void sweep_eval_clear(sweep_eval_t *e, long n)
+{
+    if (e->slot)
+        for (long i = 0; i < n; i++) fiv_mp_result_clear(&e->slot[i]);
+    free(e->slot);
+    free(e->idx);
+    fiv_mp_result_clear(&e->one);
+    fiv_mp_temps_clear(&e->w);
+}
+
+/* Evaluates idx[0..cnt) at once when that pays; returns 1 if it did (results in slot), 0 if each is
+ * to be evaluated at its turn, or -rc. */
+static int sweep_eval_all(sweep_eval_t *e, fiv_state_t *s, const fiv_eval_t *ev, long cnt)
+{
+    if (!e->slot || cnt < 2 || cnt * s->n < FIV_MP_THREADS_MIN_WORK) return 0;
+    int rc = fiv_mp_evaluate_many(s, e->idx, cnt, ev, e->slot, e->threads);
+    return rc ? -rc : 1;
+}
+
+/* Root i's evaluation: from the batch, or now. */
+static int sweep_eval_one(sweep_eval_t *e, fiv_state_t *s, long i, const fiv_eval_t *ev, int batch,
+                          fiv_mp_result_t **r)
+{
+    if (batch) {
+        *r = &e->slot[i];
+        return FIV_OK;
+    }
+    *r = &e->one;
+    return fiv_mp_evaluate(s, i, ev, &e->one, &e->w);
+}
+
+/* Every root not final whose bound does not describe it (fresh 0), masters only. */
+static int evaluate_stale(sweep_eval_t *e, fiv_state_t *s, const fiv_eval_t *ev)
+{
+    long cnt = 0;
+    for (long i = 0; i < s->n; i++)
+        if (!s->final[i] && !s->fresh[i] && !s->slave[i]) e->idx[cnt++] = i;
+    int batch = sweep_eval_all(e, s, ev, cnt);
+    if (batch < 0) return -batch;
+    for (long c = 0; c < cnt; c++) {
+        fiv_mp_result_t *r;
+        int rc = sweep_eval_one(e, s, e->idx[c], ev, batch, &r);
+        if (rc) return rc;
+        fiv_state_follow_partner(s, e->idx[c], NULL);
+    }
+    return FIV_OK;
+}
+
 int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, long max_sweeps, long stall,
                   int *stalled)
 {
     if (stalled) *stalled = 0;
     long n = s->n;
     double complex *zd = malloc(sizeof(double complex) * (size_t)(n > 0 ? n : 1));
-    if (!zd) return FIV_ENOMEM;
-    eval_scratch_t w;
-    scratch_init(&w, s->prec);
+    /* the active counts of the last stall sweeps, a ring */
+    long *seen = stall > 0 ? malloc(sizeof(long) * (size_t)stall) : NULL;
+    sweep_eval_t e;
+    int rc = sweep_eval_init(&e, s, ev, o);
+    if (!zd || (stall > 0 && !seen)) rc = FIV_ENOMEM;
     mpc_t Nq, A, d, t;
     mpc_init2(Nq, s->prec);
     mpc_init2(A, 64);
     mpc_init2(d, 64);
     mpc_init2(t, s->prec);
-    int rc = FIV_OK;
     for (long i = 0; i < n; i++) s->at_noise[i] = 0, s->fresh[i] = 0, s->settled[i] = 0;
-    for (long i = 0; i < n; i++) zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
-    /* the active counts of the last stall sweeps, a ring */
-    long *seen = stall > 0 ? malloc(sizeof(long) * (size_t)stall) : NULL;
-    if (stall > 0 && !seen) rc = FIV_ENOMEM;
+    for (long i = 0; i < n && zd; i++) zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
     for (long sweep = 0; sweep < max_sweeps && rc == FIV_OK; sweep++) {
-        long active = 0, axis = 0;
-        for (long i = 0; i < n; i++) {
-            /* a restarted cluster's m-gon is not swept: the law held all the way in to its circle, so
-             * it holds the m-fold root and nothing else, and Aberth would only move it */
-            if (s->final[i] || s->at_noise[i] || s->settled[i] || s->slave[i] || s->cluster[i] > 0 ||
-                s->law_held[i] == s->prec)
-                continue;
-            if ((rc = evaluate(s, i, ev, &w))) break;
+        long active = 0, axis = 0, cnt = 0;
+        /* the roots this sweep evaluates: a root's own step is the only one that changes what decides
+         * this, and p(z_i) depends on z_i alone, so evaluating them all first keeps the Gauss-Seidel
+         * order. A restarted cluster's m-gon is not swept: the law held all the way in to its circle,
+         * so it holds the m-fold root and nothing else, and Aberth would only move it */
+        for (long i = 0; i < n; i++)
+            if (!(s->final[i] || s->at_noise[i] || s->settled[i] || s->slave[i] || s->cluster[i] > 0 ||
+                  s->law_held[i] == s->prec))
+                e.idx[cnt++] = i;
+        int batch = sweep_eval_all(&e, s, ev, cnt);
+        if (batch < 0) {
+            rc = -batch;
+            break;
+        }
+        for (long c = 0; c < cnt; c++) {
+            long i = e.idx[c];
+            fiv_mp_result_t *r;
+            if ((rc = sweep_eval_one(&e, s, i, ev, batch, &r))) break;
             if (s->at_noise[i]) {
                 fiv_state_follow_partner(s, i, zd);
                 continue;
@@ -187,14 +167,14 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *
             /* the correction to 32 bits more than the approximation already has: rounded to 64 bits it
              * would leave an error of 2^-64 times itself, and the iteration would gain 64 bits a sweep
              * instead of doubling its digits (A may stay at 64 bits: its error enters as N^2 A 2^-64) */
-            double z_log2 = fiv_log2_abs_c(s->z[i]), have = z_log2 - fiv_log2_abs_c(w.N);
+            double z_log2 = fiv_log2_abs_c(s->z[i]), have = z_log2 - fiv_log2_abs_c(r->N);
             mpfr_prec_t q = !(have > 32) ? 64 : have + 32 < (double)s->prec ? (mpfr_prec_t)have + 32 : s->prec;
             mpc_set_prec(Nq, q);
             mpc_set_prec(t, q);
-            if (q > 64) quotient(Nq, w.p, w.dp, w.t);
-            else mpc_set(Nq, w.N, MPC_RNDNN);
-            one_minus_product(t, Nq, A, w.u);
-            if (mpc_cmp_si_si(t, 0, 0) != 0) quotient(Nq, Nq, t, w.t);
+            if (q > 64) fiv_mp_quotient(Nq, r->p, r->dp, e.w.t);
+            else mpc_set(Nq, r->N, MPC_RNDNN);
+            fiv_mp_one_minus_product(t, Nq, A, e.w.u);
+            if (mpc_cmp_si_si(t, 0, 0) != 0) fiv_mp_quotient(Nq, Nq, t, e.w.t);
             /* settled: the step far below the digits asked and below the distance to the nearest other
              * approximation (roots closer than the digits then still come apart into their own discs).
              * The step is then not taken: the disc of z as it stands (about n times the step) already
@@ -211,7 +191,7 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *
             fiv_state_follow_partner(s, i, zd);
             s->iterations++;
         }
-        if (active == 0) break;
+        if (rc || active == 0) break;
         if (seen) {
             /* a cluster of three or more off the axis: one or two roots still moving, or roots kept on
              * the real axis, are roots converging slowly towards a near-double root (1 and 1 + 1e-20
@@ -224,15 +204,11 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *
             seen[sweep % stall] = active;
         }
     }
-    free(seen);
     /* ub must describe the approximations as they now stand */
-    for (long i = 0; i < n && rc == FIV_OK; i++)
-        if (!s->final[i] && !s->fresh[i] && !s->slave[i]) {
-            if ((rc = evaluate(s, i, ev, &w))) break;
-            fiv_state_follow_partner(s, i, NULL);
-        }
+    if (rc == FIV_OK) rc = evaluate_stale(&e, s, ev);
+    free(seen);
     free(zd);
-    scratch_clear(&w);
+    sweep_eval_clear(&e, n);
     mpc_clear(Nq);
     mpc_clear(A);
     mpc_clear(d);
@@ -240,17 +216,12 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *
     return rc;
 }
 
-int fiv_mp_evaluate_stale(fiv_state_t *s, const fiv_eval_t *ev)
+int fiv_mp_evaluate_stale(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o)
 {
-    eval_scratch_t w;
-    scratch_init(&w, s->prec);
-    int rc = FIV_OK;
-    for (long i = 0; i < s->n && rc == FIV_OK; i++)
-        if (!s->final[i] && !s->fresh[i] && !s->slave[i]) {
-            if ((rc = evaluate(s, i, ev, &w))) break;
-            fiv_state_follow_partner(s, i, NULL);
-        }
-    scratch_clear(&w);
+    sweep_eval_t e;
+    int rc = sweep_eval_init(&e, s, ev, o);
+    if (!rc) rc = evaluate_stale(&e, s, ev);
+    sweep_eval_clear(&e, s->n);
     return rc;
 }
 

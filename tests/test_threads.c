@@ -1,6 +1,7 @@
-/* One large polynomial in threads (roots_double.c's Jacobi sweeps, roots_fp.c's evaluations and
- * radii from degree 256): the certified roots are the same to the last bit whatever the number of
- * threads, for the modal form and for the expanded coefficients. */
+/* One polynomial in threads (roots_double.c's Jacobi sweeps, roots_fp.c's evaluations and radii from
+ * degree 256; the MPFR stages' evaluations of a sweep from degree 16): the certified roots are the
+ * same to the last bit whatever the number of threads, for the modal form and for the expanded
+ * coefficients, with simple roots and with clusters. */
 #include <stdlib.h>
 
 #include "fiv/eval_poly.h"
@@ -16,6 +17,68 @@ static int same_roots(const fiv_roots_t *a, const fiv_roots_t *b)
             a->r[i].status != b->r[i].status || a->r[i].cluster_size != b->r[i].cluster_size)
             return 0;
     return 1;
+}
+
+/* p's roots with 1, 2 and 3 threads at `digits`: the same bits, and the MPFR stages reached (the
+ * precision above double-double's 106 bits). */
+static void same_in_threads(fiv_test_t *t, const char *what, const fiv_cpoly_t *p, long digits)
+{
+    fiv_fixed_source_t fs;
+    fiv_coef_source_t src;
+    fiv_fixed_source_init(&fs, &src, p, what);
+    fiv_roots_t r[3];
+    int rc[3];
+    for (int k = 0; k < 3; k++) {
+        fiv_roots_opts_t o;
+        fiv_roots_opts_default(&o);
+        o.digits = digits;
+        o.threads = k + 1;
+        fiv_err_t err;
+        rc[k] = fiv_roots_of_source(&r[k], &src, &o, &err);
+    }
+    FIV_CHECK(t, !rc[0] && !rc[1] && !rc[2], "%s: solves", what);
+    if (!rc[0] && !rc[1] && !rc[2]) {
+        FIV_CHECK(t, r[0].prec_max > 106, "%s at %ld digits: the MPFR stages ran (up to %ld bits)", what, digits,
+                  (long)r[0].prec_max);
+        FIV_CHECK(t, same_roots(&r[0], &r[1]) && same_roots(&r[0], &r[2]),
+                  "%s at %ld digits: 1, 2 and 3 threads give the same roots, radii and statuses", what, digits);
+    }
+    for (int k = 0; k < 3; k++)
+        if (!rc[k]) fiv_roots_clear(&r[k]);
+    fiv_fixed_source_clear(&fs);
+}
+
+/* The MPFR stages in threads: (s - 1)(s - 2)...(s - 30) at 16 digits (its roots need about 160 bits),
+ * s^40 + s + 1 at 100 digits, and (s - 1)^5 (s^20 - 2) (a 5-fold cluster restarted) at 30 digits. */
+static void mp_stages(fiv_test_t *t)
+{
+    fiv_cpoly_t p;
+    fiv_cpoly_init(&p, 30, 256);
+    for (long k = 0; k <= 30; k++) mpc_set_ui(p.c[k], k == 0, MPC_RNDNN);
+    for (long r = 1; r <= 30; r++) /* p <- p (s - r), exactly in 256 bits */
+        for (long k = 30; k >= 0; k--) {
+            mpc_mul_si(p.c[k], p.c[k], -r, MPC_RNDNN);
+            if (k > 0) mpc_add(p.c[k], p.c[k], p.c[k - 1], MPC_RNDNN);
+        }
+    p.is_real = 1;
+    same_in_threads(t, "(s - 1)...(s - 30)", &p, 16);
+    fiv_cpoly_clear(&p);
+    fiv_cpoly_init(&p, 40, 64);
+    for (long k = 0; k <= 40; k++) mpc_set_ui(p.c[k], k == 0 || k == 1 || k == 40, MPC_RNDNN);
+    p.is_real = 1;
+    same_in_threads(t, "s^40 + s + 1", &p, 100);
+    fiv_cpoly_clear(&p);
+    /* (s - 1)^5 (s^20 - 2): (s - 1)^5's binomial coefficients times s^20 - 2 */
+    fiv_cpoly_init(&p, 25, 64);
+    static const long b5[] = {-1, 5, -10, 10, -5, 1};
+    for (long k = 0; k <= 25; k++) mpc_set_ui(p.c[k], 0, MPC_RNDNN);
+    for (long j = 0; j <= 5; j++) {
+        mpc_set_si(p.c[j + 20], b5[j], MPC_RNDNN);
+        mpc_set_si(p.c[j], -2 * b5[j], MPC_RNDNN);
+    }
+    p.is_real = 1;
+    same_in_threads(t, "(s - 1)^5 (s^20 - 2)", &p, 30);
+    fiv_cpoly_clear(&p);
 }
 
 int main(void)
@@ -68,6 +131,7 @@ int main(void)
     }
     fiv_fixed_source_clear(&fs);
     fiv_cpoly_clear(&p);
+    mp_stages(&t);
     mpfr_free_cache();
     return fiv_test_end(&t);
 }

@@ -78,6 +78,9 @@ struct fiv_eval {
     /* At the prepared precision: p(z), p'(z), and err >= |computed p(z) - exact p(z)| (upward).
      * Returns 0 or an error code (FIV_ENOMEM ...). */
     int (*eval_mp)(void *ctx, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err);
+    /* 1 when eval_mp only reads ctx, so that several threads may call it at once (the MPFR stages then
+     * evaluate a sweep's roots side by side); 0 (the default) when it writes scratch in ctx. */
+    int mp_threadsafe;
     /* At the prepared precision, the Taylor coefficients p^(k)(z) / k! and p^(k+1)(z) / (k+1)! into tk,
      * tk1 (their precision): the centre of a cluster of k roots is a root of the first, found far
      * better than any of the roots themselves. Steering only, no bound. NULL: not available (the
@@ -133,8 +136,10 @@ typedef struct {
     int no_fp_tier;         /* skip the double-double tier (tests and benchmarks of the MPFR path) */
     int keep_centres;       /* every disc around its approximation (no move onto the real axis) */
     int want_cond;          /* fill fiv_root_t.cond (for the modal form this costs an expansion of p) */
-    int threads;            /* OpenMP threads for one large polynomial (degree >= 256); 0: OpenMP's
-                             * default, 1: none. The result does not depend on it. */
+    int threads;            /* OpenMP threads for one polynomial: the double and double-double tiers
+                             * from degree 256, the MPFR stages' evaluations from degree 16 (with an
+                             * evaluator that allows it, mp_threadsafe); 0: OpenMP's default, 1: none.
+                             * The result does not depend on it. */
     /* Approximations to start from instead of the evaluator's start points (continuation), start_n of
      * them (= the evaluator's degree), any precision. */
     mpc_t *start;
