@@ -187,9 +187,10 @@ void fiv_mp_quotient(mpc_t N, const mpc_t p, const mpc_t dp, mpfr_t *t);
 /* x <- 1 - N A at x's precision by four plain products (it only steers); u: two temporaries of at
  * least that precision. */
 void fiv_mp_one_minus_product(mpc_t x, const mpc_t N, const mpc_t A, mpfr_t *u);
-/* Open roots times degree from which a sweep's MPFR evaluations run in threads (each is some
- * microseconds: far more than the parallel region's set-up). */
-#define FIV_MP_THREADS_MIN_WORK 256
+/* A sweep's MPFR evaluations run in threads from this work: open roots x degree x limbs of the
+ * precision (about half a millisecond: on a loaded machine waking the other threads costs tens of
+ * microseconds, and a parallel region below that loses more than it gains). */
+#define FIV_MP_THREADS_MIN_WORK 8192
 
 /* Cluster restarts (roots_cluster.c): every component of k >= 2 discs not final has its roots placed
  * on a circle around its centre (they are then in s->cluster, not evaluated yet: fresh 0), except,

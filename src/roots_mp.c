@@ -45,6 +45,8 @@ static double settle_log2(const fiv_roots_opts_t *o, long i, long n)
     return -(fiv_want_digits(o, i) * FIV_LOG2_10 + log2((double)n + 1) + 8);
 }
 
+static long limbs(mpfr_prec_t prec) { return (long)((prec + 63) / 64); }
+
 /* A sweep's evaluations: every root in idx[0..cnt) at once, in threads, when the evaluator allows it and
  * the work pays for them (par); else none here, and fiv_mp_evaluate takes each at its turn. */
 typedef struct {
@@ -64,7 +66,7 @@ static int sweep_eval_init(sweep_eval_t *e, const fiv_state_t *s, const fiv_eval
     if (!e->idx) return FIV_ENOMEM;
     fiv_mp_result_init(&e->one, s->prec);
     fiv_mp_temps_init(&e->w, s->prec);
-    if (e->threads > 1 && ev->mp_threadsafe && n * n >= FIV_MP_THREADS_MIN_WORK) {
+    if (e->threads > 1 && ev->mp_threadsafe && n * n * limbs(s->prec) >= FIV_MP_THREADS_MIN_WORK) {
         e->slot = malloc(sizeof(fiv_mp_result_t) * (size_t)n);
         if (!e->slot) return FIV_ENOMEM;
         for (long i = 0; i < n; i++) fiv_mp_result_init(&e->slot[i], s->prec);
@@ -86,7 +88,7 @@ static void sweep_eval_clear(sweep_eval_t *e, long n)
  * to be evaluated at its turn, or -rc. */
 static int sweep_eval_all(sweep_eval_t *e, fiv_state_t *s, const fiv_eval_t *ev, long cnt)
 {
-    if (!e->slot || cnt < 2 || cnt * s->n < FIV_MP_THREADS_MIN_WORK) return 0;
+    if (!e->slot || cnt < 2 || cnt * s->n * limbs(s->prec) < FIV_MP_THREADS_MIN_WORK) return 0;
     int rc = fiv_mp_evaluate_many(s, e->idx, cnt, ev, e->slot, e->threads);
     return rc ? -rc : 1;
 }

@@ -1,5 +1,5 @@
 /* One polynomial in threads (roots_double.c's Jacobi sweeps, roots_fp.c's evaluations and radii from
- * degree 256; the MPFR stages' evaluations of a sweep from degree 16): the certified roots are the
+ * degree 256; the MPFR stages' evaluations of a sweep when they are long enough): the certified roots are the
  * same to the last bit whatever the number of threads, for the modal form and for the expanded
  * coefficients, with simple roots and with clusters. */
 #include <stdlib.h>
@@ -48,36 +48,37 @@ static void same_in_threads(fiv_test_t *t, const char *what, const fiv_cpoly_t *
     fiv_fixed_source_clear(&fs);
 }
 
-/* The MPFR stages in threads: (s - 1)(s - 2)...(s - 30) at 16 digits (its roots need about 160 bits),
- * s^40 + s + 1 at 100 digits, and (s - 1)^5 (s^20 - 2) (a 5-fold cluster restarted) at 30 digits. */
+/* The MPFR stages in threads (sweeps long enough to take them): (s - 1)(s - 2)...(s - 60) at 16
+ * digits (its roots need some 300 bits), s^80 + s + 1 at 100 digits, and (s - 1)^5 (s^60 - 2) (a
+ * 5-fold cluster restarted) at 30 digits. */
 static void mp_stages(fiv_test_t *t)
 {
     fiv_cpoly_t p;
-    fiv_cpoly_init(&p, 30, 256);
-    for (long k = 0; k <= 30; k++) mpc_set_ui(p.c[k], k == 0, MPC_RNDNN);
-    for (long r = 1; r <= 30; r++) /* p <- p (s - r), exactly in 256 bits */
-        for (long k = 30; k >= 0; k--) {
+    fiv_cpoly_init(&p, 60, 512);
+    for (long k = 0; k <= 60; k++) mpc_set_ui(p.c[k], k == 0, MPC_RNDNN);
+    for (long r = 1; r <= 60; r++) /* p <- p (s - r), exactly in 512 bits */
+        for (long k = 60; k >= 0; k--) {
             mpc_mul_si(p.c[k], p.c[k], -r, MPC_RNDNN);
             if (k > 0) mpc_add(p.c[k], p.c[k], p.c[k - 1], MPC_RNDNN);
         }
     p.is_real = 1;
-    same_in_threads(t, "(s - 1)...(s - 30)", &p, 16);
+    same_in_threads(t, "(s - 1)...(s - 60)", &p, 16);
     fiv_cpoly_clear(&p);
-    fiv_cpoly_init(&p, 40, 64);
-    for (long k = 0; k <= 40; k++) mpc_set_ui(p.c[k], k == 0 || k == 1 || k == 40, MPC_RNDNN);
+    fiv_cpoly_init(&p, 80, 64);
+    for (long k = 0; k <= 80; k++) mpc_set_ui(p.c[k], k == 0 || k == 1 || k == 80, MPC_RNDNN);
     p.is_real = 1;
-    same_in_threads(t, "s^40 + s + 1", &p, 100);
+    same_in_threads(t, "s^80 + s + 1", &p, 100);
     fiv_cpoly_clear(&p);
-    /* (s - 1)^5 (s^20 - 2): (s - 1)^5's binomial coefficients times s^20 - 2 */
-    fiv_cpoly_init(&p, 25, 64);
+    /* (s - 1)^5 (s^60 - 2): (s - 1)^5's binomial coefficients times s^60 - 2 */
+    fiv_cpoly_init(&p, 65, 64);
     static const long b5[] = {-1, 5, -10, 10, -5, 1};
-    for (long k = 0; k <= 25; k++) mpc_set_ui(p.c[k], 0, MPC_RNDNN);
+    for (long k = 0; k <= 65; k++) mpc_set_ui(p.c[k], 0, MPC_RNDNN);
     for (long j = 0; j <= 5; j++) {
-        mpc_set_si(p.c[j + 20], b5[j], MPC_RNDNN);
+        mpc_set_si(p.c[j + 60], b5[j], MPC_RNDNN);
         mpc_set_si(p.c[j], -2 * b5[j], MPC_RNDNN);
     }
     p.is_real = 1;
-    same_in_threads(t, "(s - 1)^5 (s^20 - 2)", &p, 30);
+    same_in_threads(t, "(s - 1)^5 (s^60 - 2)", &p, 30);
     fiv_cpoly_clear(&p);
 }
 

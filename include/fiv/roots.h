@@ -137,9 +137,10 @@ typedef struct {
     int keep_centres;       /* every disc around its approximation (no move onto the real axis) */
     int want_cond;          /* fill fiv_root_t.cond (for the modal form this costs an expansion of p) */
     int threads;            /* OpenMP threads for one polynomial: the double and double-double tiers
-                             * from degree 256, the MPFR stages' evaluations from degree 16 (with an
-                             * evaluator that allows it, mp_threadsafe); 0: OpenMP's default, 1: none.
-                             * The result does not depend on it. */
+                             * from degree 256, the MPFR stages' evaluations of a sweep when they are
+                             * long enough (about half a millisecond; with an evaluator that allows it,
+                             * mp_threadsafe); 0: OpenMP's default, 1: none. The result does not
+                             * depend on it. */
     /* Approximations to start from instead of the evaluator's start points (continuation), start_n of
      * them (= the evaluator's degree), any precision. */
     mpc_t *start;
