@@ -244,34 +244,60 @@ mpfr_prec_t fiv_mp_next_prec(const fiv_state_t *s, const fiv_discs_t *d, const f
     return est > dbl ? est : dbl;
 }
 
-mpfr_prec_t fiv_mp_first_prec(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, fiv_err_t *err,
-                              int *rc)
+/* *l = log2 of err / (|p'| |z|) for root i at the prepared 64 bits (0 when not a number); returns
+ * eval_mp's code. */
+static int noise_log2(const fiv_state_t *s, long i, const fiv_eval_t *ev, double *l)
 {
-    *rc = ev->prepare(ev->ctx, 64, err);
-    if (*rc) return 64;
     mpc_t p, dp;
     mpfr_t e, a;
     mpc_init2(p, 64);
     mpc_init2(dp, 64);
     mpfr_inits2(64, e, a, (mpfr_ptr)0);
-    double worst = -64, most = 0;
-    for (long i = 0; i < s->n && *rc == FIV_OK; i++) {
-        if (s->final[i] || s->slave[i]) continue;
-        if (fiv_want_digits(o, i) > most) most = fiv_want_digits(o, i);
-        if ((*rc = ev->eval_mp(ev->ctx, s->z[i], p, dp, e))) {
-            fiv_err_set(err, *rc, "out of memory evaluating p");
-            break;
-        }
+    int rc = ev->eval_mp(ev->ctx, s->z[i], p, dp, e);
+    if (!rc) {
         mpc_abs(a, dp, MPFR_RNDD);
         mpfr_div(e, e, a, MPFR_RNDU);
         mpc_abs(a, s->z[i], MPFR_RNDD);
-        mpfr_div(e, e, a, MPFR_RNDU);          /* err / (|p'| |z|) at 64 bits */
-        double l = mpfr_number_p(e) && !mpfr_zero_p(e) ? log2(mpfr_get_d(e, MPFR_RNDU)) : 0;
-        if (l > worst) worst = l;
+        mpfr_div(e, e, a, MPFR_RNDU);
+        *l = mpfr_number_p(e) && !mpfr_zero_p(e) ? log2(mpfr_get_d(e, MPFR_RNDU)) : 0;
     }
     mpc_clear(p);
     mpc_clear(dp);
     mpfr_clears(e, a, (mpfr_ptr)0);
+    return rc;
+}
+
+mpfr_prec_t fiv_mp_first_prec(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, fiv_err_t *err,
+                              int *rc)
+{
+    *rc = ev->prepare(ev->ctx, 64, err);
+    if (*rc) return 64;
+    double worst = -64, most = 0;
+    long open = 0;
+    for (long i = 0; i < s->n; i++)
+        if (!s->final[i] && !s->slave[i]) {
+            open++;
+            if (fiv_want_digits(o, i) > most) most = fiv_want_digits(o, i);
+        }
+    /* one evaluation of each open root, side by side in threads where the sweeps would take them (the
+     * largest value is the same in any order) */
+    int threads = o->threads > 0 ? o->threads : fiv_default_threads(), e = FIV_OK;
+    int par = threads > 1 && ev->mp_threadsafe && open * s->n >= FIV_MP_THREADS_MIN_WORK;
+#pragma omp parallel for schedule(dynamic, 8) num_threads(threads) if (par) reduction(max : worst)
+    for (long i = 0; i < s->n; i++) {
+        if (s->final[i] || s->slave[i]) continue;
+        double l = 0;
+        int r = noise_log2(s, i, ev, &l);
+        if (r) {
+#pragma omp critical(fiv_mp_first_prec_rc)
+            e = r;
+        }
+        if (l > worst) worst = l;
+    }
+    if (e) {
+        *rc = fiv_err_set(err, e, "out of memory evaluating p");
+        return 64;
+    }
     double digits = o->goal == FIV_GOAL_DIGITS ? most : 4;
     double bits = 64 + worst + log2((double)s->n) + digits * FIV_LOG2_10 + 16;
     mpfr_prec_t prec = (mpfr_prec_t)(ceil(bits / 32) * 32);
