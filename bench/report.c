@@ -362,7 +362,7 @@ int bench_report(const bench_results_t *res, const bench_set_t *set, const char 
                     "lies in %.3f–%.3f (fiv's fastest run over MPSolve's slowest, and the reverse).\n\n",
                 q.fiv->s.label, bench_fmt_ms(b, q.fiv->t_med), q.mps->s.label, bench_fmt_ms(c, q.mps->t_med), q.lo_mps, q.hi_mps);
     if (q.fiv && q.mps && q.mps->cpu_med > 0)
-        fprintf(md, "In CPU time (all threads: MPSolve runs a thread pool, fiv threads from degree 256) the same pair gives %.3f "
+        fprintf(md, "In CPU time (all threads: MPSolve runs a thread pool; fiv threads its floating-point tiers from degree 256 and an MPFR sweep's evaluations where they are long enough) the same pair gives %.3f "
                     "(%.1f ms against %.1f ms).\n\n",
                 q.fiv->cpu_med / q.mps->cpu_med, q.fiv->cpu_med * 1e3, q.mps->cpu_med * 1e3);
 
@@ -372,7 +372,7 @@ int bench_report(const bench_results_t *res, const bench_set_t *set, const char 
     fprintf(md, "## Machine, versions, method\n\n"
                 "- Machine: %s, %ld cores, shared with other jobs during the run: load average %.2f %.2f %.2f at the start, "
                 "%.2f %.2f %.2f at the end. Times are wall-clock medians; read them with that load in mind (the spreads show it). "
-                "OMP_NUM_THREADS: %s (fiv's threads from degree 256).\n"
+                "OMP_NUM_THREADS: %s (fiv's threads: the floating-point tiers from degree 256, an MPFR sweep's evaluations where they take about half a millisecond or more).\n"
                 "- fiv %s (%s), built %s; MPSolve %s (run in its own process, `fivbench-mpsolve`, since libmps exports "
                 "functions named like GNU MPC's; MPSolve runs a thread pool of its own, so its CPU time can exceed its wall "
                 "time); %s; GSL %s; MPFR %s, GMP %s, MPC %s.\n",
@@ -407,9 +407,10 @@ int bench_report(const bench_results_t *res, const bench_set_t *set, const char 
             "2^-53 and 21 samples of mu over 0.4..0.6, each perturbed polynomial's roots certified to the digits its cloud "
             "can show (`opts.digits_each`). Timed: the evaluator's construction, the solve and the release, roots out. "
             "Condition numbers are not asked (`opts.want_cond` off: on the modal form they would cost an expansion of p); only "
-            "the reference computes them. From degree 256 fiv runs one polynomial's evaluations and radii on OpenMP's "
-            "default threads (2 here), so its CPU time can exceed its wall time; its results do not depend on the thread "
-            "count. Not run: fiv aberth, fiv model and Arb above degree %d (fiv aberth took 13 s at degree 513 and 130 s at "
+            "the reference computes them. From degree 256 fiv runs one polynomial's floating-point evaluations and radii on "
+            "OpenMP's default threads (2 here), and an MPFR sweep's evaluations wherever they take about half a millisecond "
+            "or more (open roots x degree x limbs >= 8192), so its CPU time can exceed its wall time; its results do not "
+            "depend on the thread count. Not run: fiv aberth, fiv model and Arb above degree %d (fiv aberth took 13 s at degree 513 and 130 s at "
             "1025 on this machine; Arb did not finish 513 within a minute).\n"
             "- **Time.** Each setting runs in a child process (a time limit, an address-space limit of 8 GiB, so a hang or a crash "
             "costs one row): repeated in that one process (about %.1f s of runs, 5 to 25 of them; a run longer than that is "
