@@ -9,6 +9,7 @@
 
 #include "fiv/constants.h"
 #include "fiv/eval_poly.h"
+#include "fiv/evaluator.h"
 #include "fiv/roots.h"
 #include "fiv/sources.h"
 #include "testutil.h"
@@ -18,16 +19,11 @@ static int solve(fiv_roots_t *res, const fiv_cpoly_t *p, long digits)
     fiv_fixed_source_t fs;
     fiv_coef_source_t src;
     fiv_fixed_source_init(&fs, &src, p, "convergence test");
-    fiv_eval_t ev;
-    fiv_err_t err;
     fiv_roots_opts_t o;
     fiv_roots_opts_default(&o);
     o.digits = digits;
-    int rc = fiv_eval_poly_init(&ev, &src, &err);
-    if (!rc) {
-        rc = fiv_roots_find(res, &ev, &o, &err);
-        fiv_eval_clear(&ev);
-    }
+    fiv_err_t err;
+    int rc = fiv_roots_of_source(res, &src, &o, &err);
     if (rc) fprintf(stderr, "solve: %s\n", err.msg);
     fiv_fixed_source_clear(&fs);
     return rc;
