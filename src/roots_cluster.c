@@ -169,11 +169,11 @@ static int local_law(work_t *w, const fiv_eval_t *ev, long k, double log2R, long
 
 /* How far in from the probe radius `from` (log2) the law A |z - c|^m holds, towards `to`: probes
  * every 6 bits and at `to`, each one's A against the last one's (a root at distance delta from c
- * bends |p| by about a bit at r ~ delta / 2, and by more the further in: Kirrinnis' simple root 2^-12
- * from a 40-fold one; every 3 bits cost twice the evaluations for the same breaks on the 36 MPSolve
- * polynomials), the break then narrowed to under half a bit by bisection. Returns the innermost radius where it held;
- * *broke 1 when it failed at a resolved probe (p unresolved is the precision's limit, not a
- * break). */
+ * bends |p| by about a bit at r ~ delta / 2, and by more the further in: Kirrinnis' simple root
+ * 2^-12 from a 40-fold one; every 3 bits cost twice the evaluations for the same breaks on the 36
+ * MPSolve polynomials), the break then narrowed to under half a bit by bisection. Returns the
+ * innermost radius where it held; *broke 1 when it failed at a resolved probe (p unresolved is the
+ * precision's limit, not a break). */
 #define LAW_STEP 6.0
 #define LAW_TOL 0.75
 static double law_depth(work_t *w, const fiv_eval_t *ev, long m, double from, double to, double log2A, int *broke,

@@ -250,7 +250,7 @@ long fiv_fp_stage(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fi
         return -1;
     }
     long left = -1;
-    int threads = o->threads > 0 ? o->threads : fiv_default_threads();
+    int threads = fiv_opts_threads(o);
     for (long i = 0; i < n; i++) {
         f.usable[i] = dd_from_mpfr(&f.z[i].re, mpc_realref(s->z[i])) && dd_from_mpfr(&f.z[i].im, mpc_imagref(s->z[i]));
         if (!f.usable[i] && !s->final[i]) goto done; /* an approximation beyond double-double: MPFR judges them all */

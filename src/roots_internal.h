@@ -37,6 +37,11 @@ static inline mpfr_prec_t fiv_mpc_prec(const mpc_t z)
 
 /* OpenMP's default team size, or 1 without OpenMP. */
 int fiv_default_threads(void);
+/* The threads the options ask for (o->threads, 0: OpenMP's default). */
+static inline int fiv_opts_threads(const fiv_roots_opts_t *o)
+{
+    return o->threads > 0 ? o->threads : fiv_default_threads();
+}
 
 /* The digits root i must reach (goal digits). */
 static inline double fiv_want_digits(const fiv_roots_opts_t *o, long i)
@@ -108,8 +113,8 @@ static inline double fiv_log2_abs_c(const mpc_t z)
     double mr = mpfr_zero_p(mpc_realref(z)) ? 0 : mpfr_get_d_2exp(&er, mpc_realref(z), MPFR_RNDN);
     double mi = mpfr_zero_p(mpc_imagref(z)) ? 0 : mpfr_get_d_2exp(&ei, mpc_imagref(z), MPFR_RNDN);
     if (mr == 0 && mi == 0) return -INFINITY;
-    long e = mr == 0 ? ei : mi == 0 ? er : er > ei ? er : ei;
-    long dr = er - e < -2000 ? -2000 : er - e, di = ei - e < -2000 ? -2000 : ei - e;
+    if (mr == 0 || mi == 0) return log2(fabs(mr + mi)) + (double)(mr == 0 ? ei : er);
+    long e = er > ei ? er : ei, dr = er - e < -2000 ? -2000 : er - e, di = ei - e < -2000 ? -2000 : ei - e;
     return log2(hypot(ldexp(mr, (int)dr), ldexp(mi, (int)di))) + (double)e;
 }
 

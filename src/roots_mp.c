@@ -48,9 +48,9 @@ static double settle_log2(const fiv_roots_opts_t *o, long i, long n)
 static long limbs(mpfr_prec_t prec) { return (long)((prec + 63) / 64); }
 
 /* A sweep's evaluations: every root in idx[0..cnt) at once, in threads, when the evaluator allows it and
- * the work pays for them (par); else none here, and fiv_mp_evaluate takes each at its turn. */
+ * the work pays for them (into slot); else none here, and fiv_mp_evaluate takes each at its turn. */
 typedef struct {
-    fiv_mp_result_t *slot; /* n results (par), else NULL */
+    fiv_mp_result_t *slot; /* n results when threads may pay in this call, else NULL */
     fiv_mp_result_t one;   /* the one result of the sequential order */
     fiv_mp_temps_t w;
     long *idx;
@@ -60,12 +60,12 @@ typedef struct {
 static int sweep_eval_init(sweep_eval_t *e, const fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o)
 {
     long n = s->n;
-    e->threads = o->threads > 0 ? o->threads : fiv_default_threads();
+    e->threads = fiv_opts_threads(o);
     e->slot = NULL;
+    fiv_mp_result_init(&e->one, s->prec); /* first: sweep_eval_clear clears them whatever fails below */
+    fiv_mp_temps_init(&e->w, s->prec);
     e->idx = malloc(sizeof(long) * (size_t)(n > 0 ? n : 1));
     if (!e->idx) return FIV_ENOMEM;
-    fiv_mp_result_init(&e->one, s->prec);
-    fiv_mp_temps_init(&e->w, s->prec);
     if (e->threads > 1 && ev->mp_threadsafe && n * n * limbs(s->prec) >= FIV_MP_THREADS_MIN_WORK) {
         e->slot = malloc(sizeof(fiv_mp_result_t) * (size_t)n);
         if (!e->slot) return FIV_ENOMEM;
@@ -281,7 +281,7 @@ mpfr_prec_t fiv_mp_first_prec(fiv_state_t *s, const fiv_eval_t *ev, const fiv_ro
         }
     /* one evaluation of each open root, side by side in threads where the sweeps would take them (the
      * largest value is the same in any order) */
-    int threads = o->threads > 0 ? o->threads : fiv_default_threads(), e = FIV_OK;
+    int threads = fiv_opts_threads(o), e = FIV_OK;
     int par = threads > 1 && ev->mp_threadsafe && open * s->n >= FIV_MP_THREADS_MIN_WORK;
 #pragma omp parallel for schedule(dynamic, 8) num_threads(threads) if (par) reduction(max : worst)
     for (long i = 0; i < s->n; i++) {
