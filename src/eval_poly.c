@@ -513,6 +513,14 @@ static void lead_lower(void *ctx, mpfr_t out)
     mpfr_set(out, ep->lead_lo, MPFR_RNDD);
 }
 
+static int lead_d(void *ctx, double complex *m, long *e)
+{
+    const fiv_eval_poly_t *ep = ctx;
+    *m = CMPLX(ep->mre[ep->n], ep->mim[ep->n]);
+    *e = ep->ex[ep->n];
+    return 0;
+}
+
 /* ---- set-up ---- */
 
 static void poly_free(void *ctx)
@@ -655,6 +663,7 @@ int fiv_eval_poly_init(fiv_eval_t *ev, const fiv_coef_source_t *src, fiv_err_t *
     ev->mp_threadsafe = 1; /* eval_mp reads only the prepared coefficients */
     ev->taylor_mp = taylor_mp;
     ev->lead_lower = lead_lower;
+    ev->lead_d = lead_d;
     ev->abs_eval = abs_eval;
     ev->free = poly_free;
     ev->what = src->what;

@@ -600,6 +600,63 @@ static int start(fiv_state_t *s, fiv_roots_t *out, const fiv_eval_t *ev, const f
     return FIV_OK;
 }
 
+/* Whether root i may take the secular restarts' value zd[i]: one kept on the real axis only when that
+ * value is real to double's resolution (else the half of a pair double cannot part would meet its
+ * other half on the axis), and no value within 2^-50 of another approximation (Aberth's correction is
+ * singular where two meet). */
+static int secular_value_usable(const fiv_state_t *s, const double complex *zd, long n, long i)
+{
+    double a = cabs(zd[i]);
+    int kept_real = s->partner[i] == i, paired = s->partner[i] >= 0 && !kept_real;
+    if (kept_real && !(fabs(cimag(zd[i])) <= 0x1p-45 * a)) return 0;
+    double complex v = kept_real ? creal(zd[i]) : zd[i];
+    if (paired && fabs(cimag(v)) <= 0x1p-50 * a) return 0; /* it would meet its conjugate */
+    for (long j = 0; j < n; j++) {
+        double complex w = s->partner[j] == j ? creal(zd[j]) : zd[j];
+        if (j != i && cabs(v - w) <= 0x1p-50 * a) return 0;
+    }
+    return 1;
+}
+
+/* Roots the floating-point tier left with discs wider than double's resolution (the double stage's
+ * noise on ill-conditioned roots) are placed afresh by secular restarts, every root a node; the rest
+ * keep their exact values. Adds the restarts' Aberth steps to *iters. */
+static int secular_refine(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
+                          long *iters, fiv_err_t *err)
+{
+    long n = s->n, need = 0;
+    if (!ev->lead_d) return FIV_OK;
+    double complex *zd = malloc(sizeof(double complex) * (size_t)n);
+    char *mark = calloc((size_t)n, 1);
+    long *mirror = malloc(sizeof(long) * (size_t)n);
+    if (!zd || !mark || !mirror) {
+        free(zd), free(mark), free(mirror);
+        return fiv_err_set(err, FIV_ENOMEM, "out of memory (%ld roots)", n);
+    }
+    int in_range = 1;
+    for (long i = 0; i < n && in_range; i++) {
+        zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
+        mirror[i] = s->slave[i] ? s->partner[i] : -1;
+        double a = cabs(zd[i]);
+        in_range = isfinite(a) && a < 0x1p900 && (a == 0 || a > 0x1p-900);
+        if (!s->final[i] && !s->slave[i] && !(d->radius_d[i] <= 0x1p-45 * a)) mark[i] = 1, need++;
+    }
+    for (long i = 0; i < n; i++)
+        if (s->slave[i] && s->partner[i] >= 0) mark[i] = mark[s->partner[i]];
+    long restarts = 0;
+    int rc = FIV_OK;
+    if (in_range && need > 0) rc = fiv_secular_restarts(zd, n, mirror, mark, ev, fiv_roots_prec_cap(o, n), iters, &restarts, err);
+    if (!rc && restarts > 0)
+        for (long i = 0; i < n; i++) {
+            if (!mark[i] || s->slave[i] || !secular_value_usable(s, zd, n, i)) continue;
+            mpc_set_dc(s->z[i], zd[i], MPC_RNDNN);
+            s->fresh[i] = 0, s->at_noise[i] = 0, s->settled[i] = 0;
+            fiv_state_follow_partner(s, i, NULL);
+        }
+    free(zd), free(mark), free(mirror);
+    return rc;
+}
+
 /* The iteration's state and its discs for n roots; on failure out is cleared and the error set. */
 static int state_and_discs(fiv_state_t *s, fiv_discs_t *d, long n, fiv_roots_t *out, fiv_err_t *err)
 {
@@ -639,7 +696,8 @@ int fiv_roots_find(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts_
     if (!rc && (!fp_done || (left > 0 && !o->double_only))) {
         /* double only without the tier: the double approximations as they stand, discs at 128 bits */
         mpfr_prec_t prec = o->double_only ? 128 : 64;
-        if (!o->double_only && have_double) {
+        if (!o->double_only && have_double && fp_done) rc = secular_refine(&s, &d, ev, o, &out->iterations, err);
+        if (!rc && !o->double_only && have_double) {
             prec = fiv_mp_first_prec(&s, ev, o, err, &rc);
             mpfr_prec_t cap = fiv_roots_prec_cap(o, n);
             if (prec > cap) prec = cap;

@@ -5,6 +5,8 @@
  *   roots_mp.c      the multiprecision stages
  *   roots_mp_eval.c their evaluations (in threads where the evaluator allows)
  *   roots_radii.c   inclusion discs and their components, from MPFR or double-double data
+ *   roots_secular.c secular restarts: ill-conditioned roots' noise approximations placed afresh
+ *   eval_secular.c  the secular form as an evaluator for the double stage
  *   roots_start.c   start points from a Newton polygon (for evaluators on coefficients) */
 #ifndef FIV_ROOTS_INTERNAL_H
 #define FIV_ROOTS_INTERNAL_H
@@ -138,6 +140,24 @@ int fiv_discs_compute_dd(fiv_discs_t *d, fiv_xd_t *rad, const fiv_ddc_t *z, cons
                          int threads);
 /* Does D(c, r) meet any disc other than those of component `comp`? */
 int fiv_discs_meets_other(const fiv_discs_t *d, mpc_t *z, const mpc_t c, const mpfr_t r, long comp);
+
+/* The secular form on n nodes b with weights L (eval_secular.c): an evaluator with a double Newton
+ * ratio only, for the double stage; sc must outlive ev. */
+typedef struct {
+    long n;
+    double complex *b, *L;
+    const char *open; /* the nodes to be moved (the others' weights need fewer bits) */
+} fiv_secular_t;
+void fiv_eval_secular_init(fiv_eval_t *ev, fiv_secular_t *sc);
+
+/* Secular restarts (roots_secular.c): z[0..n) (in double's range) improved in place by restarts of
+ * the double stage on p's secular form with z as nodes, where the evaluator gives its leading
+ * coefficient (lead_d); p at the nodes at up to cap bits; z[i] with mirror[i] = j >= 0 is held at
+ * conj(z[j]) (real coefficients: p there is conj p(z[j]), not evaluated), -1 for the others; open[i]
+ * marks the roots the caller will take (a slave's mark is its master's). *restarts counts them (0: none ran).
+ * Returns FIV_OK or an evaluator's error. */
+int fiv_secular_restarts(double complex *z, long n, const long *mirror, const char *open, const fiv_eval_t *ev,
+                         mpfr_prec_t cap, long *iters, long *restarts, fiv_err_t *err);
 
 /* The floating-point tier (roots_fp.c): from the double stage's approximations in s (z at 53 bits),
  * refines them in double-double and certifies in floating point; on return s->z, s->ub, s->dpabs hold

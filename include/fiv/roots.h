@@ -88,6 +88,9 @@ struct fiv_eval {
     int (*taylor_mp)(void *ctx, const mpc_t z, long k, mpc_t tk, mpc_t tk1);
     /* A lower bound on |c_n| (the exact leading coefficient), 64-bit. */
     void (*lead_lower)(void *ctx, mpfr_t out);
+    /* The leading coefficient c_n as m 2^e in double (to about 2^-53 of it): for the secular form
+     * (roots_secular.c). Returns 0; NULL (or -1) when the evaluator cannot say. */
+    int (*lead_d)(void *ctx, double complex *m, long *e);
     /* An estimate of sum_k |c_k| r^k (the condition number's numerator) at r = |z|; NULL when the
      * evaluator has none (the condition number is then NaN). */
     fiv_xd_t (*abs_eval)(void *ctx, fiv_xd_t r);

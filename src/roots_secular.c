@@ -1,0 +1,272 @@
+/* Secular restarts (Bini and Robol 2014, MPSolve's secsolve): where the double stage's approximations
+ * of ill-conditioned roots are noise (Wilkinson's polynomials: condition numbers of 1e59), MPFR
+ * sweeps on the coefficients spend dozens of sweeps in Aberth's global phase. Instead the current
+ * approximations become the nodes of p's secular form (eval_secular.c), whose weights need one
+ * accurate evaluation of p per node, and the same double stage iterates on that form: its roots are
+ * far better conditioned there than in the coefficients, so each restart gains about what double
+ * holds of the distance to the nodes. A few restarts leave approximations to about double's
+ * resolution, from which the MPFR stage converges at once. Steering only: nothing here is certified. */
+#include <limits.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "roots_internal.h"
+#include "xd.h"
+
+#define SECULAR_MAX_RESTARTS 8
+#define SECULAR_VALUE_BITS 50  /* p at each node to this relative accuracy: the weights' */
+#define SECULAR_MOVED_LOG2 -44 /* a restart that moves no root by more than this (relative) is the last */
+
+/* v as m 2^e with m's larger part in [0.5, 1) (m = 0 for v = 0). */
+static void mpc_to_scaled(const mpc_t v, double complex *m, long *e)
+{
+    long er = LONG_MIN, ei = LONG_MIN;
+    double mr = 0, mi = 0;
+    if (!mpfr_zero_p(mpc_realref(v))) mr = mpfr_get_d_2exp(&er, mpc_realref(v), MPFR_RNDN);
+    if (!mpfr_zero_p(mpc_imagref(v))) mi = mpfr_get_d_2exp(&ei, mpc_imagref(v), MPFR_RNDN);
+    *e = er > ei ? er : ei;
+    if (*e == LONG_MIN) {
+        *m = 0, *e = 0;
+        return;
+    }
+    long dr = er - *e < -1100 ? -1100 : er - *e, di = ei - *e < -1100 ? -1100 : ei - *e;
+    *m = CMPLX(mr == 0 ? 0 : ldexp(mr, (int)dr), mi == 0 ? 0 : ldexp(mi, (int)di));
+}
+
+/* m <- m with its larger part scaled into [0.5, 1), the scale added to *e. */
+static void renormalise(double complex *m, long *e)
+{
+    int k;
+    double a = fmax(fabs(creal(*m)), fabs(cimag(*m)));
+    if (a == 0 || !isfinite(a)) return;
+    frexp(a, &k);
+    *m = CMPLX(ldexp(creal(*m), -k), ldexp(cimag(*m), -k));
+    *e += k;
+}
+
+/* The weights' denominators c_n prod_{j != i} (b_i - b_j) as dm 2^de. Returns 0, or 1 when one is 0
+ * or beyond double (two nodes coincide). */
+static int denominators(const double complex *b, long n, double complex lm, long le, double complex *dm, long *de)
+{
+    for (long i = 0; i < n; i++) {
+        dm[i] = lm, de[i] = le;
+        for (long j = 0; j < n; j++) {
+            if (j == i) continue;
+            dm[i] *= b[i] - b[j];
+            renormalise(&dm[i], &de[i]);
+        }
+        if (dm[i] == 0 || !isfinite(creal(dm[i])) || !isfinite(cimag(dm[i]))) return 1;
+    }
+    return 0;
+}
+
+/* log2 |m 2^e| */
+static double log2_scaled(double complex m, long e) { return log2(cabs(m)) + (double)e; }
+
+/* Takes p(b_i) = pm 2^pe, known to within 2^le, as node i's weight when the bound gives it to
+ * SECULAR_VALUE_BITS, or the weight to within 2^-60 |b_i| (a node on a root to that resolution: its
+ * weight is as good as 0). Returns 1 when taken, 0 when more bits are needed, -1 when the weight is
+ * beyond double; *lack is then the bits missing. */
+static int take_value(fiv_secular_t *sc, long i, double complex pm, long pe, double le, const double complex *dm,
+                      const long *de, double *lack)
+{
+    double lp = pm == 0 ? -INFINITY : log2_scaled(pm, pe);
+    double lden = log2_scaled(dm[i], de[i]), lb = fmax(log2(cabs(sc->b[i])), -1000);
+    /* a node not to be moved (open 0) shapes the others' roots only through its weight: 30 bits of
+     * it, or 2^-50 |b_i|, are plenty */
+    double vbits = sc->open[i] ? SECULAR_VALUE_BITS : 30, wbits = sc->open[i] ? 60 : 50;
+    if (!(le <= lp - vbits || le - lden <= lb - wbits)) {
+        *lack = fmin(le - lp + vbits, le - lden - lb + wbits);
+        return 0;
+    }
+    double complex q = pm / dm[i];
+    long qe = pe - de[i];
+    renormalise(&q, &qe);
+    if (pm != 0 && qe > 1000) return -1;
+    sc->L[i] = pm == 0 || qe < -1070 ? 0 : CMPLX(ldexp(creal(q), (int)qe), ldexp(cimag(q), (int)qe));
+    return 1;
+}
+
+/* p at each node as the last restart found it, pm 2^pe within 2^le (have: for the node as it is: a
+ * node that did not move keeps its value, and the restarts evaluate only the nodes that moved). */
+typedef struct {
+    double complex *pm;
+    long *pe;
+    double *le;
+    char *have;
+} node_values_t;
+
+/* Node i's value from the cache, else by double-double where the evaluator has one (enough for the
+ * nodes p's coefficients condition well); else *bits raised to what double-double says is missing. */
+static void weights_known(const fiv_eval_t *ev, fiv_secular_t *sc, const long *mirror, char *done,
+                          const double complex *dm, const long *de, node_values_t *cache, mpfr_prec_t *bits)
+{
+    for (long i = 0; i < sc->n; i++) {
+        if (mirror[i] >= 0) continue;
+        double lack;
+        if (cache->have[i] && take_value(sc, i, cache->pm[i], cache->pe[i], cache->le[i], dm, de, &lack) == 1) {
+            done[i] = 1;
+            continue;
+        }
+        fiv_ddc_t z = {{creal(sc->b[i]), 0}, {cimag(sc->b[i]), 0}};
+        fiv_eval_dd_t out;
+        if (!ev->eval_dd || ev->eval_dd(ev->ctx, &z, &out) || !fiv_xd_is_finite(out.err)) continue;
+        double complex pm = CMPLX(out.p.re.hi, out.p.im.hi);
+        double le = fiv_xd_log2(out.err);
+        int t = take_value(sc, i, pm, out.p_exp, le, dm, de, &lack);
+        if (t == 1) {
+            done[i] = 1;
+            cache->pm[i] = pm, cache->pe[i] = out.p_exp, cache->le[i] = le, cache->have[i] = 1;
+        } else if (t == 0 && isfinite(lack)) {
+            /* MPFR at P bits errs about 2^(106 - P) times what double-double does */
+            mpfr_prec_t want = (mpfr_prec_t)(ceil((106 + lack + 16) / 64) * 64);
+            if (want > bits[i]) bits[i] = want;
+        }
+    }
+}
+
+/* The weights L_i = p(b_i) / denominator_i, each to what double holds, into sc->L (take_value): p
+ * at node i by double-double, then at bits[i], raised where eval_mp's bound says it must be; node i
+ * with mirror[i] = j >= 0 is conj(b_j) and takes conj(p(b_j)) (real coefficients). Returns FIV_OK, 1
+ * when a node needs more than cap bits or a weight is beyond double (the restarts then stop), or
+ * eval_mp's error. */
+static int weights(const fiv_eval_t *ev, fiv_secular_t *sc, const long *mirror, mpfr_prec_t *bits, mpfr_prec_t cap,
+                   char *done, const double complex *dm, const long *de, node_values_t *cache, fiv_err_t *err)
+{
+    long n = sc->n;
+    memset(done, 0, (size_t)n);
+    weights_known(ev, sc, mirror, done, dm, de, cache, bits);
+    mpc_t z, p, dp;
+    mpfr_t e;
+    mpc_init2(z, 53);
+    mpc_init2(p, 64);
+    mpc_init2(dp, 64);
+    mpfr_init2(e, 64);
+    int rc = FIV_OK;
+    for (;;) {
+        mpfr_prec_t P = 0;
+        for (long i = 0; i < n; i++)
+            if (!done[i] && mirror[i] < 0 && (P == 0 || bits[i] < P)) P = bits[i];
+        if (P == 0) break;
+        if (P > cap) {
+            rc = 1;
+            break;
+        }
+        if ((rc = ev->prepare(ev->ctx, P, err))) break;
+        mpc_set_prec(p, P);
+        mpc_set_prec(dp, P);
+        for (long i = 0; i < n && rc == FIV_OK; i++) {
+            if (done[i] || mirror[i] >= 0 || bits[i] != P) continue;
+            mpc_set_dc(z, sc->b[i], MPC_RNDNN);
+            if ((rc = ev->eval_mp(ev->ctx, z, p, dp, e))) break;
+            double complex pm;
+            long pe;
+            mpc_to_scaled(p, &pm, &pe);
+            double lack = 0, le = mpfr_zero_p(e) ? -INFINITY : fiv_log2_abs(e);
+            int t = take_value(sc, i, pm, pe, le, dm, de, &lack);
+            if (t < 0) rc = 1;
+            if (t) {
+                done[i] = 1;
+                cache->pm[i] = pm, cache->pe[i] = pe, cache->le[i] = le, cache->have[i] = 1;
+                continue;
+            }
+            /* the bits the value lacks, and a margin */
+            if (!isfinite(lack)) lack = (double)P;
+            mpfr_prec_t want = P + (mpfr_prec_t)(ceil((lack + 16) / 64) * 64);
+            bits[i] = want < 2 * P ? want : 2 * P;
+        }
+        if (rc) break;
+    }
+    mpc_clear(z), mpc_clear(p), mpc_clear(dp);
+    mpfr_clear(e);
+    /* a mirror's weight: p(conj b) / conj(d) = conj(p(b) / d) when its denominator is the conjugate */
+    for (long i = 0; i < n && rc == FIV_OK; i++)
+        if (mirror[i] >= 0) {
+            double complex pm = 0;
+            long pe = 0;
+            double lack;
+            /* p(b_i) = conj(p(b_j)) = conj(L_j d_j); taken against b_i's own denominator */
+            double complex q = conj(sc->L[mirror[i]]);
+            if (q != 0) {
+                int k;
+                frexp(fmax(fabs(creal(q)), fabs(cimag(q))), &k);
+                pm = conj(dm[mirror[i]]) * CMPLX(ldexp(creal(q), -k), ldexp(cimag(q), -k));
+                pe = de[mirror[i]] + k;
+            }
+            if (take_value(sc, i, pm, pe, -INFINITY, dm, de, &lack) < 0) rc = 1;
+        }
+    return rc;
+}
+
+typedef struct {
+    double complex *b, *L, *dm, *zs;
+    long *de;
+    mpfr_prec_t *bits;
+    char *done;
+    node_values_t cache;
+} secular_mem_t;
+
+static void secular_mem_free(secular_mem_t *m)
+{
+    free(m->b), free(m->L), free(m->dm), free(m->zs), free(m->de), free(m->bits), free(m->done);
+    free(m->cache.pm), free(m->cache.pe), free(m->cache.le), free(m->cache.have);
+}
+
+static int secular_mem_alloc(secular_mem_t *m, long n)
+{
+    size_t k = (size_t)n, c = sizeof(double complex) * k;
+    *m = (secular_mem_t){malloc(c), malloc(c), malloc(c), malloc(c), malloc(sizeof(long) * k),
+                         malloc(sizeof(mpfr_prec_t) * k), malloc(k),
+                         {malloc(c), malloc(sizeof(long) * k), malloc(sizeof(double) * k), calloc(k, 1)}};
+    if (m->b && m->L && m->dm && m->zs && m->de && m->bits && m->done && m->cache.pm && m->cache.pe && m->cache.le &&
+        m->cache.have)
+        return 0;
+    secular_mem_free(m);
+    return -1;
+}
+
+int fiv_secular_restarts(double complex *z, long n, const long *mirror, const char *open, const fiv_eval_t *ev,
+                         mpfr_prec_t cap, long *iters, long *restarts, fiv_err_t *err)
+{
+    *restarts = 0;
+    double complex lm;
+    long le;
+    if (!ev->lead_d || ev->lead_d(ev->ctx, &lm, &le) || lm == 0) return FIV_OK;
+    secular_mem_t m;
+    if (secular_mem_alloc(&m, n)) return fiv_err_set(err, FIV_ENOMEM, "out of memory (%ld roots)", n);
+    for (long i = 0; i < n; i++) m.bits[i] = 64;
+    fiv_secular_t sc = {n, m.b, m.L, open};
+    fiv_eval_t sev;
+    fiv_eval_secular_init(&sev, &sc);
+    int rc = FIV_OK;
+    long last_moved = n + 1;
+    for (int r = 0; r < SECULAR_MAX_RESTARTS; r++) {
+        memcpy(m.b, z, sizeof(double complex) * (size_t)n);
+        if (denominators(m.b, n, lm, le, m.dm, m.de)) break;
+        int v = weights(ev, &sc, mirror, m.bits, cap, m.done, m.dm, m.de, &m.cache, err);
+        if (v == 1) break;
+        if ((rc = v)) break;
+        memcpy(m.zs, m.b, sizeof(double complex) * (size_t)n);
+        int conv;
+        if (fiv_double_stage(m.zs, n, &sev, 200 + n, 1, iters, &conv)) break;
+        long moved = 0;
+        for (long i = 0; i < n; i++) {
+            double step = cabs(m.zs[i] - m.b[i]), a = cabs(m.b[i]);
+            moved += !(step <= ldexp(a, SECULAR_MOVED_LOG2));
+            /* a step at double's resolution leaves the node (and its value) as it is */
+            if (step <= 0x1p-50 * a) m.zs[i] = m.b[i];
+            else m.cache.have[i] = 0;
+        }
+        memcpy(z, m.zs, sizeof(double complex) * (size_t)n);
+        for (long i = 0; i < n; i++)
+            if (mirror[i] >= 0) z[i] = conj(z[mirror[i]]); /* the nodes stay conjugate pairs */
+        ++*restarts;
+        /* done when nothing moved; given up when fewer do not move (what double cannot resolve, a
+         * cluster, only wanders) */
+        if (moved == 0 || (r >= 2 && moved >= last_moved)) break;
+        last_moved = moved;
+    }
+    secular_mem_free(&m);
+    return rc;
+}

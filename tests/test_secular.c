@@ -1,0 +1,131 @@
+/* The secular form and its restarts (eval_secular.c, roots_secular.c).
+ * 1. The secular evaluator's Newton ratio is p / p': for p = prod (s - k), k = 1..8, with weights
+ *    from the known roots at nodes off the roots, at points between them and at a node itself (the
+ *    pole the evaluator takes apart).
+ * 2. Restarts from noise: Wilkinson's polynomial of degree 40 from its exact integer coefficients
+ *    (condition numbers up to about 1e27, beyond double), started 1e-3 away from every root, ends
+ *    with every approximation within 1e-12 of its root, in at most the restarts allowed; so does
+ *    prod ((s - k)^2 + 1), k = 1..20, with nodes held in conjugate pairs (p there not evaluated but
+ *    conjugated). A wrong weight or ratio leaves the roots where the noise put them. */
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+
+#include "../src/roots_internal.h"
+#include "fiv/eval_poly.h"
+#include "fiv/sources.h"
+#include "testutil.h"
+
+static double complex ratio_direct(double complex x, long n)
+{
+    double complex sum = 0;
+    for (long k = 1; k <= n; k++) sum += 1 / (x - (double)k);
+    return 1 / sum;
+}
+
+static void check_ratio(fiv_test_t *t)
+{
+    enum { N = 8 };
+    double complex b[N], L[N];
+    for (long j = 0; j < N; j++) b[j] = (double)(j + 1) + 0.05 * cexp(I * (0.3 + (double)j));
+    for (long j = 0; j < N; j++) {
+        double complex num = 1, den = 1;
+        for (long k = 0; k < N; k++) {
+            num *= b[j] - (double)(k + 1);
+            if (k != j) den *= b[j] - b[k];
+        }
+        L[j] = num / den;
+    }
+    fiv_secular_t sc = {N, b, L, NULL};
+    fiv_eval_t ev;
+    fiv_eval_secular_init(&ev, &sc);
+    double worst = 0;
+    double complex pts[] = {0.5 + 0.2 * I, 2.7 - 0.4 * I, 4.1, 6.6 + 1.5 * I, 9.3 - 0.1 * I, b[3], b[6]};
+    for (size_t i = 0; i < sizeof pts / sizeof pts[0]; i++) {
+        double complex r;
+        int noise;
+        int rc = ev.newton_d(ev.ctx, pts[i], &r, &noise);
+        double complex want = ratio_direct(pts[i], N);
+        double e = rc ? INFINITY : cabs(r - want) / cabs(want);
+        if (e > worst) worst = e;
+    }
+    FIV_CHECK(t, worst <= 1e-12, "secular Newton ratio against p/p' from the roots: worst relative error %.2e", worst);
+}
+
+/* p = prod (s - r_k) with exact integer coefficients for Gaussian-integer roots r (conjugate pairs
+ * given side by side when mirrored), from z started 1e-3 away from every root. */
+static void check_restarts(fiv_test_t *t, const char *what, const double complex *r, long n, int mirrored)
+{
+    fiv_cpoly_t p;
+    fiv_cpoly_init(&p, n, 512); /* exact: the coefficients stay below 2^300 */
+    mpc_set_ui(p.c[0], 1, MPC_RNDNN);
+    mpc_t root, tmp;
+    mpc_init2(root, 64);
+    mpc_init2(tmp, 512);
+    for (long d = 1; d <= n; d++) { /* times (s - r): c_k <- c_(k-1) - r c_k, ascending powers */
+        mpc_set_dc(root, r[d - 1], MPC_RNDNN);
+        mpc_set_ui(p.c[d], 0, MPC_RNDNN);
+        for (long k = d; k >= 1; k--) {
+            mpc_mul(tmp, p.c[k], root, MPC_RNDNN);
+            mpc_sub(p.c[k], p.c[k - 1], tmp, MPC_RNDNN);
+        }
+        mpc_mul(p.c[0], p.c[0], root, MPC_RNDNN);
+        mpc_neg(p.c[0], p.c[0], MPC_RNDNN);
+    }
+    mpc_clear(root);
+    mpc_clear(tmp);
+    p.is_real = 1;
+    fiv_fixed_source_t fs;
+    fiv_coef_source_t src;
+    fiv_eval_t ev;
+    fiv_err_t err;
+    fiv_fixed_source_init(&fs, &src, &p, what);
+    if (fiv_eval_poly_init(&ev, &src, &err)) {
+        FIV_CHECK(t, 0, "evaluator: %s", err.msg);
+        return;
+    }
+    double complex *z = malloc(sizeof(double complex) * (size_t)n);
+    long *mirror = malloc(sizeof(long) * (size_t)n);
+    char *open = malloc((size_t)n), *used = calloc((size_t)n, 1);
+    for (long k = 0; k < n; k++) {
+        z[k] = r[k] * (1 + 1e-3 * cexp(I * (0.7 + 2.4 * (double)k)));
+        mirror[k] = mirrored && k % 2 ? k - 1 : -1;
+        if (mirror[k] >= 0) z[k] = conj(z[k - 1]);
+        open[k] = 1;
+    }
+    long iters = 0, restarts = 0;
+    int rc = fiv_secular_restarts(z, n, mirror, open, &ev, 4096, &iters, &restarts, &err);
+    FIV_CHECK(t, rc == FIV_OK, "%s: restarts ran (%s)", what, rc ? err.msg : "ok");
+    /* each root has an approximation within 1e-12 of it (relative), each approximation used once */
+    long found = 0;
+    double worst = 0;
+    for (long k = 0; k < n; k++) {
+        long best = -1;
+        for (long i = 0; i < n; i++)
+            if (!used[i] && (best < 0 || cabs(z[i] - r[k]) < cabs(z[best] - r[k]))) best = i;
+        double e = cabs(z[best] - r[k]) / cabs(r[k]);
+        used[best] = 1;
+        if (e > worst) worst = e;
+        found += e <= 1e-12;
+    }
+    FIV_CHECK(t, found == n, "%s from 1e-3 noise: %ld of %ld roots within 1e-12 after %ld restarts (worst %.1e)",
+              what, found, n, restarts, worst);
+    FIV_CHECK(t, restarts >= 1 && restarts <= 8, "%s: %ld restarts", what, restarts);
+    free(z), free(mirror), free(open), free(used);
+    fiv_eval_clear(&ev);
+    fiv_fixed_source_clear(&fs);
+    fiv_cpoly_clear(&p);
+}
+
+int main(void)
+{
+    fiv_test_t t;
+    fiv_test_begin(&t, "test_secular");
+    check_ratio(&t);
+    double complex r[40];
+    for (long k = 0; k < 40; k++) r[k] = (double)(k + 1);
+    check_restarts(&t, "Wilkinson 40", r, 40, 0);
+    for (long k = 0; k < 40; k++) r[k] = (double)(k / 2 + 1) + (k % 2 ? -I : I);
+    check_restarts(&t, "roots k +- i, k = 1..20, mirrored nodes", r, 40, 1);
+    return fiv_test_end(&t);
+}
