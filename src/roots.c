@@ -645,7 +645,9 @@ static int secular_refine(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t
         if (s->slave[i] && s->partner[i] >= 0) mark[i] = mark[s->partner[i]];
     long restarts = 0;
     int rc = FIV_OK;
-    if (in_range && need > 0) rc = fiv_secular_restarts(zd, n, mirror, mark, ev, fiv_roots_prec_cap(o, n), iters, &restarts, err);
+    if (in_range && need > 0)
+        rc = fiv_secular_restarts(zd, n, mirror, mark, ev, fiv_roots_prec_cap(o, n), fiv_opts_threads(o), iters,
+                                  &restarts, err);
     if (!rc && restarts > 0)
         for (long i = 0; i < n; i++) {
             if (!mark[i] || s->slave[i] || !secular_value_usable(s, zd, n, i)) continue;

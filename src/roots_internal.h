@@ -154,10 +154,11 @@ void fiv_eval_secular_init(fiv_eval_t *ev, fiv_secular_t *sc);
  * the double stage on p's secular form with z as nodes, where the evaluator gives its leading
  * coefficient (lead_d); p at the nodes at up to cap bits; z[i] with mirror[i] = j >= 0 is held at
  * conj(z[j]) (real coefficients: p there is conj p(z[j]), not evaluated), -1 for the others; open[i]
- * marks the roots the caller will take (a slave's mark is its master's). *restarts counts them (0: none ran).
+ * marks the roots the caller will take (a slave's mark is its master's). MPFR evaluations in up to
+ * `threads` threads (the result does not depend on it). *restarts counts them (0: none ran).
  * Returns FIV_OK or an evaluator's error. */
 int fiv_secular_restarts(double complex *z, long n, const long *mirror, const char *open, const fiv_eval_t *ev,
-                         mpfr_prec_t cap, long *iters, long *restarts, fiv_err_t *err);
+                         mpfr_prec_t cap, int threads, long *iters, long *restarts, fiv_err_t *err);
 
 /* The floating-point tier (roots_fp.c): from the double stage's approximations in s (z at 53 bits),
  * refines them in double-double and certifies in floating point; on return s->z, s->ub, s->dpabs hold

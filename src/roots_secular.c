@@ -126,23 +126,54 @@ static void weights_known(const fiv_eval_t *ev, fiv_secular_t *sc, const long *m
     }
 }
 
+/* Node i by MPFR at the prepared P bits (its own temporaries, so that nodes run side by side): its
+ * weight taken (done), or bits[i] raised. Returns FIV_OK, 1 (a weight beyond double) or eval_mp's
+ * error. */
+static int weight_mp(const fiv_eval_t *ev, fiv_secular_t *sc, long i, mpfr_prec_t P, mpfr_prec_t *bits, char *done,
+                     const double complex *dm, const long *de, node_values_t *cache)
+{
+    mpc_t z, p, dp;
+    mpfr_t e;
+    mpc_init2(z, 53);
+    mpc_init2(p, P);
+    mpc_init2(dp, P);
+    mpfr_init2(e, 64);
+    mpc_set_dc(z, sc->b[i], MPC_RNDNN);
+    int rc = ev->eval_mp(ev->ctx, z, p, dp, e);
+    if (!rc) {
+        double complex pm;
+        long pe;
+        mpc_to_scaled(p, &pm, &pe);
+        double lack = 0, le = mpfr_zero_p(e) ? -INFINITY : fiv_log2_abs(e);
+        int t = take_value(sc, i, pm, pe, le, dm, de, &lack);
+        if (t < 0) rc = 1;
+        if (t > 0) {
+            done[i] = 1;
+            cache->pm[i] = pm, cache->pe[i] = pe, cache->le[i] = le, cache->have[i] = 1;
+        } else if (t == 0) { /* the bits the value lacks, and a margin */
+            if (!isfinite(lack)) lack = (double)P;
+            mpfr_prec_t want = P + (mpfr_prec_t)(ceil((lack + 16) / 64) * 64);
+            bits[i] = want < 2 * P ? want : 2 * P;
+        }
+    }
+    mpc_clear(z), mpc_clear(p), mpc_clear(dp);
+    mpfr_clear(e);
+    return rc;
+}
+
 /* The weights L_i = p(b_i) / denominator_i, each to what double holds, into sc->L (take_value): p
- * at node i by double-double, then at bits[i], raised where eval_mp's bound says it must be; node i
- * with mirror[i] = j >= 0 is conj(b_j) and takes conj(p(b_j)) (real coefficients). Returns FIV_OK, 1
- * when a node needs more than cap bits or a weight is beyond double (the restarts then stop), or
- * eval_mp's error. */
+ * at node i from the cache or by double-double, else at bits[i], raised where eval_mp's bound says
+ * it must be (the nodes of one precision in `threads` threads where the evaluator allows it and the
+ * work pays, as the MPFR sweeps); node i with mirror[i] = j >= 0 is conj(b_j) and takes conj(p(b_j))
+ * (real coefficients). idx: n slots. Returns FIV_OK, 1 when a node needs more than cap bits or a
+ * weight is beyond double (the restarts then stop), or eval_mp's error. */
 static int weights(const fiv_eval_t *ev, fiv_secular_t *sc, const long *mirror, mpfr_prec_t *bits, mpfr_prec_t cap,
-                   char *done, const double complex *dm, const long *de, node_values_t *cache, fiv_err_t *err)
+                   char *done, const double complex *dm, const long *de, node_values_t *cache, long *idx,
+                   int threads, fiv_err_t *err)
 {
     long n = sc->n;
     memset(done, 0, (size_t)n);
     weights_known(ev, sc, mirror, done, dm, de, cache, bits);
-    mpc_t z, p, dp;
-    mpfr_t e;
-    mpc_init2(z, 53);
-    mpc_init2(p, 64);
-    mpc_init2(dp, 64);
-    mpfr_init2(e, 64);
     int rc = FIV_OK;
     for (;;) {
         mpfr_prec_t P = 0;
@@ -154,54 +185,35 @@ static int weights(const fiv_eval_t *ev, fiv_secular_t *sc, const long *mirror, 
             break;
         }
         if ((rc = ev->prepare(ev->ctx, P, err))) break;
-        mpc_set_prec(p, P);
-        mpc_set_prec(dp, P);
-        for (long i = 0; i < n && rc == FIV_OK; i++) {
-            if (done[i] || mirror[i] >= 0 || bits[i] != P) continue;
-            mpc_set_dc(z, sc->b[i], MPC_RNDNN);
-            if ((rc = ev->eval_mp(ev->ctx, z, p, dp, e))) break;
-            double complex pm;
-            long pe;
-            mpc_to_scaled(p, &pm, &pe);
-            double lack = 0, le = mpfr_zero_p(e) ? -INFINITY : fiv_log2_abs(e);
-            int t = take_value(sc, i, pm, pe, le, dm, de, &lack);
-            if (t < 0) rc = 1;
-            if (t) {
-                done[i] = 1;
-                cache->pm[i] = pm, cache->pe[i] = pe, cache->le[i] = le, cache->have[i] = 1;
-                continue;
+        long cnt = 0;
+        for (long i = 0; i < n; i++)
+            if (!done[i] && mirror[i] < 0 && bits[i] == P) idx[cnt++] = i;
+        long limbs = (P + 63) / 64;
+        int par = threads > 1 && ev->mp_threadsafe && cnt * n * limbs >= FIV_MP_THREADS_MIN_WORK;
+#pragma omp parallel for schedule(dynamic, 4) num_threads(threads) if (par)
+        for (long c = 0; c < cnt; c++) {
+            int r = weight_mp(ev, sc, idx[c], P, bits, done, dm, de, cache);
+            if (r) {
+#pragma omp critical(fiv_secular_weights_rc)
+                if (rc == FIV_OK || r != 1) rc = r;
             }
-            /* the bits the value lacks, and a margin */
-            if (!isfinite(lack)) lack = (double)P;
-            mpfr_prec_t want = P + (mpfr_prec_t)(ceil((lack + 16) / 64) * 64);
-            bits[i] = want < 2 * P ? want : 2 * P;
         }
         if (rc) break;
     }
-    mpc_clear(z), mpc_clear(p), mpc_clear(dp);
-    mpfr_clear(e);
-    /* a mirror's weight: p(conj b) / conj(d) = conj(p(b) / d) when its denominator is the conjugate */
+    /* a mirror's value is its master's, conjugated: p(conj b) = conj p(b) */
     for (long i = 0; i < n && rc == FIV_OK; i++)
         if (mirror[i] >= 0) {
-            double complex pm = 0;
-            long pe = 0;
+            long j = mirror[i];
             double lack;
-            /* p(b_i) = conj(p(b_j)) = conj(L_j d_j); taken against b_i's own denominator */
-            double complex q = conj(sc->L[mirror[i]]);
-            if (q != 0) {
-                int k;
-                frexp(fmax(fabs(creal(q)), fabs(cimag(q))), &k);
-                pm = conj(dm[mirror[i]]) * CMPLX(ldexp(creal(q), -k), ldexp(cimag(q), -k));
-                pe = de[mirror[i]] + k;
-            }
-            if (take_value(sc, i, pm, pe, -INFINITY, dm, de, &lack) < 0) rc = 1;
+            if (!cache->have[j] || take_value(sc, i, conj(cache->pm[j]), cache->pe[j], -INFINITY, dm, de, &lack) < 0)
+                rc = 1;
         }
     return rc;
 }
 
 typedef struct {
     double complex *b, *L, *dm, *zs;
-    long *de;
+    long *de, *idx;
     mpfr_prec_t *bits;
     char *done;
     node_values_t cache;
@@ -209,7 +221,7 @@ typedef struct {
 
 static void secular_mem_free(secular_mem_t *m)
 {
-    free(m->b), free(m->L), free(m->dm), free(m->zs), free(m->de), free(m->bits), free(m->done);
+    free(m->b), free(m->L), free(m->dm), free(m->zs), free(m->de), free(m->idx), free(m->bits), free(m->done);
     free(m->cache.pm), free(m->cache.pe), free(m->cache.le), free(m->cache.have);
 }
 
@@ -217,9 +229,9 @@ static int secular_mem_alloc(secular_mem_t *m, long n)
 {
     size_t k = (size_t)n, c = sizeof(double complex) * k;
     *m = (secular_mem_t){malloc(c), malloc(c), malloc(c), malloc(c), malloc(sizeof(long) * k),
-                         malloc(sizeof(mpfr_prec_t) * k), malloc(k),
+                         malloc(sizeof(long) * k), malloc(sizeof(mpfr_prec_t) * k), malloc(k),
                          {malloc(c), malloc(sizeof(long) * k), malloc(sizeof(double) * k), calloc(k, 1)}};
-    if (m->b && m->L && m->dm && m->zs && m->de && m->bits && m->done && m->cache.pm && m->cache.pe && m->cache.le &&
+    if (m->b && m->L && m->dm && m->zs && m->de && m->idx && m->bits && m->done && m->cache.pm && m->cache.pe && m->cache.le &&
         m->cache.have)
         return 0;
     secular_mem_free(m);
@@ -227,7 +239,7 @@ static int secular_mem_alloc(secular_mem_t *m, long n)
 }
 
 int fiv_secular_restarts(double complex *z, long n, const long *mirror, const char *open, const fiv_eval_t *ev,
-                         mpfr_prec_t cap, long *iters, long *restarts, fiv_err_t *err)
+                         mpfr_prec_t cap, int threads, long *iters, long *restarts, fiv_err_t *err)
 {
     *restarts = 0;
     double complex lm;
@@ -244,7 +256,7 @@ int fiv_secular_restarts(double complex *z, long n, const long *mirror, const ch
     for (int r = 0; r < SECULAR_MAX_RESTARTS; r++) {
         memcpy(m.b, z, sizeof(double complex) * (size_t)n);
         if (denominators(m.b, n, lm, le, m.dm, m.de)) break;
-        int v = weights(ev, &sc, mirror, m.bits, cap, m.done, m.dm, m.de, &m.cache, err);
+        int v = weights(ev, &sc, mirror, m.bits, cap, m.done, m.dm, m.de, &m.cache, m.idx, threads, err);
         if (v == 1) break;
         if ((rc = v)) break;
         memcpy(m.zs, m.b, sizeof(double complex) * (size_t)n);

@@ -6,7 +6,8 @@
  *    (condition numbers up to about 1e27, beyond double), started 1e-3 away from every root, ends
  *    with every approximation within 1e-12 of its root, in at most the restarts allowed; so does
  *    prod ((s - k)^2 + 1), k = 1..20, with nodes held in conjugate pairs (p there not evaluated but
- *    conjugated). A wrong weight or ratio leaves the roots where the noise put them. */
+ *    conjugated). A wrong weight or ratio leaves the roots where the noise put them.
+ * 3. The same restarts in 1 and in 2 threads give bit-identical approximations (degree 64). */
 #include <complex.h>
 #include <math.h>
 #include <stdlib.h>
@@ -54,14 +55,15 @@ static void check_ratio(fiv_test_t *t)
 
 /* p = prod (s - r_k) with exact integer coefficients for Gaussian-integer roots r (conjugate pairs
  * given side by side when mirrored), from z started 1e-3 away from every root. */
-static void check_restarts(fiv_test_t *t, const char *what, const double complex *r, long n, int mirrored)
+static void check_restarts(fiv_test_t *t, const char *what, const double complex *r, long n, int mirrored, int threads,
+                           double complex *out)
 {
     fiv_cpoly_t p;
-    fiv_cpoly_init(&p, n, 512); /* exact: the coefficients stay below 2^300 */
+    fiv_cpoly_init(&p, n, 768); /* exact: the coefficients stay below 2^500 */
     mpc_set_ui(p.c[0], 1, MPC_RNDNN);
     mpc_t root, tmp;
     mpc_init2(root, 64);
-    mpc_init2(tmp, 512);
+    mpc_init2(tmp, 768);
     for (long d = 1; d <= n; d++) { /* times (s - r): c_k <- c_(k-1) - r c_k, ascending powers */
         mpc_set_dc(root, r[d - 1], MPC_RNDNN);
         mpc_set_ui(p.c[d], 0, MPC_RNDNN);
@@ -94,7 +96,7 @@ static void check_restarts(fiv_test_t *t, const char *what, const double complex
         open[k] = 1;
     }
     long iters = 0, restarts = 0;
-    int rc = fiv_secular_restarts(z, n, mirror, open, &ev, 4096, &iters, &restarts, &err);
+    int rc = fiv_secular_restarts(z, n, mirror, open, &ev, 4096, threads, &iters, &restarts, &err);
     FIV_CHECK(t, rc == FIV_OK, "%s: restarts ran (%s)", what, rc ? err.msg : "ok");
     /* each root has an approximation within 1e-12 of it (relative), each approximation used once */
     long found = 0;
@@ -111,6 +113,7 @@ static void check_restarts(fiv_test_t *t, const char *what, const double complex
     FIV_CHECK(t, found == n, "%s from 1e-3 noise: %ld of %ld roots within 1e-12 after %ld restarts (worst %.1e)",
               what, found, n, restarts, worst);
     FIV_CHECK(t, restarts >= 1 && restarts <= 8, "%s: %ld restarts", what, restarts);
+    for (long k = 0; k < n; k++) out[k] = z[k];
     free(z), free(mirror), free(open), free(used);
     fiv_eval_clear(&ev);
     fiv_fixed_source_clear(&fs);
@@ -122,10 +125,17 @@ int main(void)
     fiv_test_t t;
     fiv_test_begin(&t, "test_secular");
     check_ratio(&t);
-    double complex r[40];
+    double complex r[64], z1[64], z2[64];
     for (long k = 0; k < 40; k++) r[k] = (double)(k + 1);
-    check_restarts(&t, "Wilkinson 40", r, 40, 0);
+    check_restarts(&t, "Wilkinson 40", r, 40, 0, 1, z1);
     for (long k = 0; k < 40; k++) r[k] = (double)(k / 2 + 1) + (k % 2 ? -I : I);
-    check_restarts(&t, "roots k +- i, k = 1..20, mirrored nodes", r, 40, 1);
+    check_restarts(&t, "roots k +- i, k = 1..20, mirrored nodes", r, 40, 1, 1, z1);
+    /* degree 64: the nodes' MPFR evaluations run in threads; the result is the same bits */
+    for (long k = 0; k < 64; k++) r[k] = (double)(k + 1);
+    check_restarts(&t, "Wilkinson 64, 1 thread", r, 64, 0, 1, z1);
+    check_restarts(&t, "Wilkinson 64, 2 threads", r, 64, 0, 2, z2);
+    long same = 0;
+    for (long k = 0; k < 64; k++) same += creal(z1[k]) == creal(z2[k]) && cimag(z1[k]) == cimag(z2[k]);
+    FIV_CHECK(&t, same == 64, "1 and 2 threads: %ld of 64 approximations bit-identical", same);
     return fiv_test_end(&t);
 }
