@@ -618,9 +618,12 @@ static int secular_value_usable(const fiv_state_t *s, const double complex *zd, 
     return 1;
 }
 
+#define SECULAR_MIN_ROOTS 8
+
 /* Roots the floating-point tier left with discs wider than double's resolution (the double stage's
  * noise on ill-conditioned roots) are placed afresh by secular restarts, every root a node; the rest
- * keep their exact values. Adds the restarts' Aberth steps to *iters. */
+ * keep their exact values, and so do all when fewer than SECULAR_MIN_ROOTS need it. Adds the restarts'
+ * Aberth steps to *iters. */
 static int secular_refine(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
                           long *iters, fiv_err_t *err)
 {
@@ -645,7 +648,10 @@ static int secular_refine(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t
         if (s->slave[i] && s->partner[i] >= 0) mark[i] = mark[s->partner[i]];
     long restarts = 0;
     int rc = FIV_OK;
-    if (in_range && need > 0)
+    /* a few such roots (a double root's halves, a Mignotte pair) are clusters, which double cannot
+     * part and the MPFR cluster restarts take; the restarts, a few evaluations of every node, pay
+     * where many roots are noise (Wilkinson's, Kirrinnis', the spirals) */
+    if (in_range && need >= SECULAR_MIN_ROOTS)
         rc = fiv_secular_restarts(zd, n, mirror, mark, ev, fiv_roots_prec_cap(o, n), fiv_opts_threads(o), iters,
                                   &restarts, err);
     if (!rc && restarts > 0)
