@@ -7,10 +7,13 @@
  *    with every approximation within 1e-12 of its root, in at most the restarts allowed; so does
  *    prod ((s - k)^2 + 1), k = 1..20, with nodes held in conjugate pairs (p there not evaluated but
  *    conjugated). A wrong weight or ratio leaves the roots where the noise put them.
- * 3. The same restarts in 1 and in 2 threads give bit-identical approximations (degree 64). */
+ * 3. The same restarts in 1 and in 2 threads give bit-identical approximations (degree 64).
+ * 4. Each polynomial solved by the engine from its own start points: every root ok to 16 digits and
+ *    every true root inside its disc. */
 #include <complex.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "../src/roots_internal.h"
 #include "fiv/eval_poly.h"
@@ -113,6 +116,42 @@ static void check_restarts(fiv_test_t *t, const char *what, const double complex
     FIV_CHECK(t, found == n, "%s from 1e-3 noise: %ld of %ld roots within 1e-12 after %ld restarts (worst %.1e)",
               what, found, n, restarts, worst);
     FIV_CHECK(t, restarts >= 1 && restarts <= 8, "%s: %ld restarts", what, restarts);
+    /* the whole engine from its own start (the secular restarts run on the noise roots): every root
+     * certified to 16 digits, each true root inside its root's disc */
+    fiv_roots_t res;
+    fiv_roots_opts_t o;
+    fiv_roots_opts_default(&o);
+    o.threads = threads;
+    if (fiv_roots_find(&res, &ev, &o, &err) == FIV_OK) {
+        long inside = 0, ok = 0;
+        mpc_t d;
+        mpfr_t a;
+        mpc_init2(d, 128);
+        mpfr_init2(a, 64);
+        memset(used, 0, (size_t)n);
+        for (long k = 0; k < n; k++) {
+            long best = -1;
+            double bd = INFINITY;
+            for (long i = 0; i < res.n; i++) {
+                double dist = cabs(mpc_get_dc(res.r[i].z, MPC_RNDNN) - r[k]);
+                if (!used[i] && dist < bd) bd = dist, best = i;
+            }
+            if (best < 0) continue;
+            used[best] = 1;
+            mpc_set_dc(d, r[k], MPC_RNDNN);
+            mpc_sub(d, res.r[best].z, d, MPC_RNDNN);
+            mpc_abs(a, d, MPFR_RNDU);
+            inside += mpfr_cmp(a, res.r[best].radius) <= 0;
+            ok += res.r[best].status == FIV_ROOT_OK && res.r[best].digits >= 16;
+        }
+        mpc_clear(d);
+        mpfr_clear(a);
+        FIV_CHECK(t, inside == n && ok == n, "%s solved: %ld of %ld true roots inside their discs, %ld ok to 16 digits",
+                  what, inside, n, ok);
+        fiv_roots_clear(&res);
+    } else {
+        FIV_CHECK(t, 0, "%s: solve failed: %s", what, err.msg);
+    }
     for (long k = 0; k < n; k++) out[k] = z[k];
     free(z), free(mirror), free(open), free(used);
     fiv_eval_clear(&ev);

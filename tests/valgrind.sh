@@ -3,6 +3,7 @@
 # not mix). Usage: tests/valgrind.sh PATH_TO_FIV. Fails on any memcheck error or a definite leak.
 set -u
 fiv=$1
+here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 printf '7\n-3\n0\n2\n' > "$work/p.txt"
@@ -28,6 +29,7 @@ cases=(
   "roots --poly $work/gsl_range.txt --method gsl"
   "roots --modes pin2,pin3,disc5 --zeta 0"
   "reduce --freq 3000 --mu -0.5 --samples 5"
+  "roots --poly $here/data/wilkinson40.txt --digits 16" # the secular restarts (34 noise roots)
 )
 pass=0 fail=0
 for c in "${cases[@]}"; do
