@@ -168,12 +168,13 @@ static int local_law(work_t *w, const fiv_eval_t *ev, long k, double log2R, long
 }
 
 /* How far in from the probe radius `from` (log2) the law A |z - c|^m holds, towards `to`: probes
- * every 6 bits and at `to`, each one's A against the last one's (a root at distance delta from c
- * bends |p| by about a bit at r ~ delta / 2, and by more the further in: Kirrinnis' simple root
- * 2^-12 from a 40-fold one; every 3 bits cost twice the evaluations for the same breaks on the 36
- * MPSolve polynomials), the break then narrowed to under half a bit by bisection. Returns the
- * innermost radius where it held; *broke 1 when it failed at a resolved probe (p unresolved is the
- * precision's limit, not a break). */
+ * 6 bits in, then at steps that double while the law holds (a root at distance delta from c bends
+ * |p| by about a bit at r ~ delta / 2, and by more the further in, so a long step past it still sees
+ * the break: Kirrinnis' simple root 2^-12 from a 40-fold one), and at `to`, each one's A against the
+ * last one's; the break then narrowed to under half a bit by bisection. A law that holds all the way
+ * (a multiple root) costs a few probes, not one every 6 bits. Returns the innermost radius where it
+ * held; *broke 1 when it failed at a resolved probe (p unresolved is the precision's limit, not a
+ * break). */
 #define LAW_STEP 6.0
 #define LAW_TOL 0.75
 static double law_depth(work_t *w, const fiv_eval_t *ev, long m, double from, double to, double log2A, int *broke,
@@ -181,8 +182,8 @@ static double law_depth(work_t *w, const fiv_eval_t *ev, long m, double from, do
 {
     *broke = 0;
     *rc = FIV_OK;
-    double held = from, v, e;
-    for (double r = from - LAW_STEP;; r -= LAW_STEP) {
+    double held = from, v, e, step = LAW_STEP;
+    for (double r = from - step;; step *= 2, r = held - step) {
         if (r < to) r = to;
         double rr = probe(w, ev, r, &v, &e, rc);
         if (*rc || !(v > e + 2)) return held;
@@ -195,7 +196,7 @@ static double law_depth(work_t *w, const fiv_eval_t *ev, long m, double from, do
         held = rr;
         if (r <= to) return held;
     }
-    for (double lo = held - LAW_STEP, hi = held, step = 0; step < 4; step++) {
+    for (double lo = held - step, hi = held; hi - lo > LAW_STEP / 16;) {
         double mid = (lo + hi) / 2, rr = probe(w, ev, mid, &v, &e, rc);
         if (*rc) return held;
         if (v > e + 2 && fabs(v - (double)m * rr - log2A) > LAW_TOL) lo = mid;
