@@ -524,6 +524,13 @@ static void double_stage_into(fiv_state_t *s, double complex *zd, fiv_roots_t *o
         for (long i = 0; i < n; i++) mpc_set_dc(s->z[i], zd[i], MPC_RNDNN);
 }
 
+/* A point the double stage can take: finite, and of a modulus comfortably inside double's range. */
+static int in_double_range(double complex z)
+{
+    double a = cabs(z);
+    return isfinite(a) && a < 0x1p900 && (a == 0 || a > 0x1p-900);
+}
+
 /* The caller's approximations (continuation from a neighbouring model, say) into s. Coincident ones are
  * moved apart first: Aberth's correction is singular where two points meet, and a previous result's
  * cluster rows share one centre. They then go through the double stage like the evaluator's own start
@@ -541,8 +548,7 @@ static int caller_start(fiv_state_t *s, fiv_roots_t *out, const fiv_eval_t *ev, 
     int in_range = 1;
     for (long i = 0; i < n && in_range; i++) {
         zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
-        double a = cabs(zd[i]);
-        in_range = isfinite(a) && a < 0x1p900 && (a == 0 || a > 0x1p-900);
+        in_range = in_double_range(zd[i]);
     }
     long moved = 0;
     for (long i = 0; i < n && in_range; i++)
@@ -640,9 +646,8 @@ static int secular_refine(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t
     for (long i = 0; i < n && in_range; i++) {
         zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
         mirror[i] = s->slave[i] ? s->partner[i] : -1;
-        double a = cabs(zd[i]);
-        in_range = isfinite(a) && a < 0x1p900 && (a == 0 || a > 0x1p-900);
-        if (!s->final[i] && !s->slave[i] && !(d->radius_d[i] <= 0x1p-45 * a)) mark[i] = 1, need++;
+        in_range = in_double_range(zd[i]);
+        if (!s->final[i] && !s->slave[i] && !(d->radius_d[i] <= 0x1p-45 * cabs(zd[i]))) mark[i] = 1, need++;
     }
     for (long i = 0; i < n; i++)
         if (s->slave[i] && s->partner[i] >= 0) mark[i] = mark[s->partner[i]];

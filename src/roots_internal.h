@@ -217,6 +217,12 @@ void fiv_mp_one_minus_product(mpc_t x, const mpc_t N, const mpc_t A, mpfr_t *u);
  * precision (about half a millisecond: on a loaded machine waking the other threads costs tens of
  * microseconds, and a parallel region below that loses more than it gains). */
 #define FIV_MP_THREADS_MIN_WORK 8192
+/* Whether evaluating `points` points of a degree-`degree` polynomial at prec bits pays for threads:
+ * the evaluator allows it and the work reaches FIV_MP_THREADS_MIN_WORK. */
+static inline int fiv_mp_threads_pay(const fiv_eval_t *ev, int threads, long points, long degree, mpfr_prec_t prec)
+{
+    return threads > 1 && ev->mp_threadsafe && points * degree * (long)((prec + 63) / 64) >= FIV_MP_THREADS_MIN_WORK;
+}
 
 /* Cluster restarts (roots_cluster.c): every component of k >= 2 discs not final has its roots placed
  * on a circle around its centre (they are then in s->cluster, not evaluated yet: fresh 0), except,

@@ -45,8 +45,6 @@ static double settle_log2(const fiv_roots_opts_t *o, long i, long n)
     return -(fiv_want_digits(o, i) * FIV_LOG2_10 + log2((double)n + 1) + 8);
 }
 
-static long limbs(mpfr_prec_t prec) { return (long)((prec + 63) / 64); }
-
 /* A sweep's evaluations: every root in idx[0..cnt) at once, in threads, when the evaluator allows it and
  * the work pays for them (into slot); else none here, and fiv_mp_evaluate takes each at its turn. */
 typedef struct {
@@ -66,7 +64,7 @@ static int sweep_eval_init(sweep_eval_t *e, const fiv_state_t *s, const fiv_eval
     fiv_mp_temps_init(&e->w, s->prec);
     e->idx = malloc(sizeof(long) * (size_t)(n > 0 ? n : 1));
     if (!e->idx) return FIV_ENOMEM;
-    if (e->threads > 1 && ev->mp_threadsafe && n * n * limbs(s->prec) >= FIV_MP_THREADS_MIN_WORK) {
+    if (fiv_mp_threads_pay(ev, e->threads, n, n, s->prec)) {
         e->slot = malloc(sizeof(fiv_mp_result_t) * (size_t)n);
         if (!e->slot) return FIV_ENOMEM;
         for (long i = 0; i < n; i++) fiv_mp_result_init(&e->slot[i], s->prec);
@@ -88,7 +86,7 @@ static void sweep_eval_clear(sweep_eval_t *e, long n)
  * to be evaluated at its turn, or -rc. */
 static int sweep_eval_all(sweep_eval_t *e, fiv_state_t *s, const fiv_eval_t *ev, long cnt)
 {
-    if (!e->slot || cnt < 2 || cnt * s->n * limbs(s->prec) < FIV_MP_THREADS_MIN_WORK) return 0;
+    if (!e->slot || cnt < 2 || !fiv_mp_threads_pay(ev, e->threads, cnt, s->n, s->prec)) return 0;
     int rc = fiv_mp_evaluate_many(s, e->idx, cnt, ev, e->slot, e->threads);
     return rc ? -rc : 1;
 }
@@ -282,7 +280,7 @@ mpfr_prec_t fiv_mp_first_prec(fiv_state_t *s, const fiv_eval_t *ev, const fiv_ro
     /* one evaluation of each open root, side by side in threads where the sweeps would take them (the
      * largest value is the same in any order) */
     int threads = fiv_opts_threads(o), e = FIV_OK;
-    int par = threads > 1 && ev->mp_threadsafe && open * s->n >= FIV_MP_THREADS_MIN_WORK;
+    int par = fiv_mp_threads_pay(ev, threads, open, s->n, 64);
 #pragma omp parallel for schedule(dynamic, 8) num_threads(threads) if (par) reduction(max : worst)
     for (long i = 0; i < s->n; i++) {
         if (s->final[i] || s->slave[i]) continue;

@@ -97,6 +97,15 @@ typedef struct {
     char *have;
 } node_values_t;
 
+/* take_value, and the value remembered for node i when taken. */
+static int take_and_remember(fiv_secular_t *sc, long i, double complex pm, long pe, double le,
+                             const double complex *dm, const long *de, node_values_t *cache, double *lack)
+{
+    int t = take_value(sc, i, pm, pe, le, dm, de, lack);
+    if (t == 1) cache->pm[i] = pm, cache->pe[i] = pe, cache->le[i] = le, cache->have[i] = 1;
+    return t;
+}
+
 /* Node i's value from the cache, else by double-double where the evaluator has one (enough for the
  * nodes p's coefficients condition well); else *bits raised to what double-double says is missing. */
 static void weights_known(const fiv_eval_t *ev, fiv_secular_t *sc, const long *mirror, char *done,
@@ -114,10 +123,9 @@ static void weights_known(const fiv_eval_t *ev, fiv_secular_t *sc, const long *m
         if (!ev->eval_dd || ev->eval_dd(ev->ctx, &z, &out) || !fiv_xd_is_finite(out.err)) continue;
         double complex pm = CMPLX(out.p.re.hi, out.p.im.hi);
         double le = fiv_xd_log2(out.err);
-        int t = take_value(sc, i, pm, out.p_exp, le, dm, de, &lack);
+        int t = take_and_remember(sc, i, pm, out.p_exp, le, dm, de, cache, &lack);
         if (t == 1) {
             done[i] = 1;
-            cache->pm[i] = pm, cache->pe[i] = out.p_exp, cache->le[i] = le, cache->have[i] = 1;
         } else if (t == 0 && isfinite(lack)) {
             /* MPFR at P bits errs about 2^(106 - P) times what double-double does */
             mpfr_prec_t want = (mpfr_prec_t)(ceil((106 + lack + 16) / 64) * 64);
@@ -145,11 +153,10 @@ static int weight_mp(const fiv_eval_t *ev, fiv_secular_t *sc, long i, mpfr_prec_
         long pe;
         mpc_to_scaled(p, &pm, &pe);
         double lack = 0, le = mpfr_zero_p(e) ? -INFINITY : fiv_log2_abs(e);
-        int t = take_value(sc, i, pm, pe, le, dm, de, &lack);
+        int t = take_and_remember(sc, i, pm, pe, le, dm, de, cache, &lack);
         if (t < 0) rc = 1;
         if (t > 0) {
             done[i] = 1;
-            cache->pm[i] = pm, cache->pe[i] = pe, cache->le[i] = le, cache->have[i] = 1;
         } else if (t == 0) { /* the bits the value lacks, and a margin */
             if (!isfinite(lack)) lack = (double)P;
             mpfr_prec_t want = P + (mpfr_prec_t)(ceil((lack + 16) / 64) * 64);
@@ -188,8 +195,7 @@ static int weights(const fiv_eval_t *ev, fiv_secular_t *sc, const long *mirror, 
         long cnt = 0;
         for (long i = 0; i < n; i++)
             if (!done[i] && mirror[i] < 0 && bits[i] == P) idx[cnt++] = i;
-        long limbs = (P + 63) / 64;
-        int par = threads > 1 && ev->mp_threadsafe && cnt * n * limbs >= FIV_MP_THREADS_MIN_WORK;
+        int par = fiv_mp_threads_pay(ev, threads, cnt, n, P);
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads) if (par)
         for (long c = 0; c < cnt; c++) {
             int r = weight_mp(ev, sc, idx[c], P, bits, done, dm, de, cache);
