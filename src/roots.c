@@ -393,9 +393,10 @@ static int begin(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts_t 
 /* The clusters left after a level's sweeps (roots_cluster.c), in rounds: each places its
  * components on m-gons that would certify them or that this precision resolves, or, where a
  * component has structure this precision resolves (a root at 1e-6 from a cluster at 1e-9, as
- * spiral20's nest), just outside that structure; a few sweeps, the discs, the judgement; until a
- * round changes nothing (a nest of depth k takes k rounds, each one scale). *want: the precision
- * the clusters ask for. */
+ * spiral20's nest), just outside that structure or on rings at each of its scales; the roots so
+ * placed through the secular restarts (fiv_secular_clusters), then a few sweeps, the discs, the
+ * judgement; until a round changes nothing (a nest deeper than this precision shows takes a round
+ * per scale it then shows). *want: the precision the clusters ask for. */
 static long count_components(const fiv_discs_t *d, long n)
 {
     long c = 0;
@@ -412,6 +413,7 @@ static int cluster_step(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, co
         mpfr_prec_t w = 0;
         int rc = fiv_cluster_restart(s, d, ev, o, round > 0, 0, &w, &placed);
         if (w > *want) *want = w;
+        if (!rc && placed) rc = fiv_secular_clusters(s, d, ev, o, err);
         if (!rc && placed) rc = fiv_mp_sweeps(s, ev, o, sweeps, 0, NULL);
         if (!rc && placed) rc = fiv_mp_evaluate_stale(s, ev, o);
         if (!rc && placed) rc = fiv_discs_compute(d, s->z, s->ub, lead);
@@ -427,9 +429,10 @@ static int cluster_step(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, co
      * restarts waits for the next precision, where it is looked at afresh) */
     long back = 0;
     for (long i = 0; i < s->n; i++)
-        if (s->cluster[i] > 0 && !s->final[i] && s->gon_want[i] <= s->prec) s->cluster[i] = 0, back++;
+        if (s->cluster[i] > 0 && !s->final[i] && s->gon_want[i] <= s->prec) s->cluster[i] = -1, back++;
     if (!back) return FIV_OK;
-    int rc;
+    int rc = fiv_secular_clusters(s, d, ev, o, err);
+    if (rc) return rc;
     if ((rc = fiv_mp_sweeps(s, ev, o, sweeps, 0, NULL)) || (rc = fiv_discs_compute(d, s->z, s->ub, lead)))
         return fiv_err_set(err, rc, "out of memory in the multiprecision stage");
     *left = fiv_judge(s, d, o);
@@ -524,13 +527,6 @@ static void double_stage_into(fiv_state_t *s, double complex *zd, fiv_roots_t *o
         for (long i = 0; i < n; i++) mpc_set_dc(s->z[i], zd[i], MPC_RNDNN);
 }
 
-/* A point the double stage can take: finite, and of a modulus comfortably inside double's range. */
-static int in_double_range(double complex z)
-{
-    double a = cabs(z);
-    return isfinite(a) && a < 0x1p900 && (a == 0 || a > 0x1p-900);
-}
-
 /* The caller's approximations (continuation from a neighbouring model, say) into s. Coincident ones are
  * moved apart first: Aberth's correction is singular where two points meet, and a previous result's
  * cluster rows share one centre. They then go through the double stage like the evaluator's own start
@@ -548,7 +544,7 @@ static int caller_start(fiv_state_t *s, fiv_roots_t *out, const fiv_eval_t *ev, 
     int in_range = 1;
     for (long i = 0; i < n && in_range; i++) {
         zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
-        in_range = in_double_range(zd[i]);
+        in_range = fiv_in_double_range(zd[i]);
     }
     long moved = 0;
     for (long i = 0; i < n && in_range; i++)
@@ -606,70 +602,6 @@ static int start(fiv_state_t *s, fiv_roots_t *out, const fiv_eval_t *ev, const f
     return FIV_OK;
 }
 
-/* Whether root i may take the secular restarts' value zd[i]: one kept on the real axis only when that
- * value is real to double's resolution (else the half of a pair double cannot part would meet its
- * other half on the axis), and no value within 2^-50 of another approximation (Aberth's correction is
- * singular where two meet). */
-static int secular_value_usable(const fiv_state_t *s, const double complex *zd, long n, long i)
-{
-    double a = cabs(zd[i]);
-    int kept_real = s->partner[i] == i, paired = s->partner[i] >= 0 && !kept_real;
-    if (kept_real && !(fabs(cimag(zd[i])) <= 0x1p-45 * a)) return 0;
-    double complex v = kept_real ? creal(zd[i]) : zd[i];
-    if (paired && fabs(cimag(v)) <= 0x1p-50 * a) return 0; /* it would meet its conjugate */
-    for (long j = 0; j < n; j++) {
-        double complex w = s->partner[j] == j ? creal(zd[j]) : zd[j];
-        if (j != i && cabs(v - w) <= 0x1p-50 * a) return 0;
-    }
-    return 1;
-}
-
-#define SECULAR_MIN_ROOTS 8
-
-/* Roots the floating-point tier left with discs wider than double's resolution (the double stage's
- * noise on ill-conditioned roots) are placed afresh by secular restarts, every root a node; the rest
- * keep their exact values, and so do all when fewer than SECULAR_MIN_ROOTS need it. Adds the restarts'
- * Aberth steps to *iters. */
-static int secular_refine(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
-                          long *iters, fiv_err_t *err)
-{
-    long n = s->n, need = 0;
-    if (!ev->lead_d) return FIV_OK;
-    double complex *zd = malloc(sizeof(double complex) * (size_t)n);
-    char *mark = calloc((size_t)n, 1);
-    long *mirror = malloc(sizeof(long) * (size_t)n);
-    if (!zd || !mark || !mirror) {
-        free(zd), free(mark), free(mirror);
-        return fiv_err_set(err, FIV_ENOMEM, "out of memory (%ld roots)", n);
-    }
-    int in_range = 1;
-    for (long i = 0; i < n && in_range; i++) {
-        zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
-        mirror[i] = s->slave[i] ? s->partner[i] : -1;
-        in_range = in_double_range(zd[i]);
-        if (!s->final[i] && !s->slave[i] && !(d->radius_d[i] <= 0x1p-45 * cabs(zd[i]))) mark[i] = 1, need++;
-    }
-    for (long i = 0; i < n; i++)
-        if (s->slave[i] && s->partner[i] >= 0) mark[i] = mark[s->partner[i]];
-    long restarts = 0;
-    int rc = FIV_OK;
-    /* a few such roots (a double root's halves, a Mignotte pair) are clusters, which double cannot
-     * part and the MPFR cluster restarts take; the restarts, a few evaluations of every node, pay
-     * where many roots are noise (Wilkinson's, Kirrinnis', the spirals) */
-    if (in_range && need >= SECULAR_MIN_ROOTS)
-        rc = fiv_secular_restarts(zd, n, mirror, mark, ev, fiv_roots_prec_cap(o, n), fiv_opts_threads(o), iters,
-                                  &restarts, err);
-    if (!rc && restarts > 0)
-        for (long i = 0; i < n; i++) {
-            if (!mark[i] || s->slave[i] || !secular_value_usable(s, zd, n, i)) continue;
-            mpc_set_dc(s->z[i], zd[i], MPC_RNDNN);
-            s->fresh[i] = 0, s->at_noise[i] = 0, s->settled[i] = 0;
-            fiv_state_follow_partner(s, i, NULL);
-        }
-    free(zd), free(mark), free(mirror);
-    return rc;
-}
-
 /* The iteration's state and its discs for n roots; on failure out is cleared and the error set. */
 static int state_and_discs(fiv_state_t *s, fiv_discs_t *d, long n, fiv_roots_t *out, fiv_err_t *err)
 {
@@ -709,7 +641,7 @@ int fiv_roots_find(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts_
     if (!rc && (!fp_done || (left > 0 && !o->double_only))) {
         /* double only without the tier: the double approximations as they stand, discs at 128 bits */
         mpfr_prec_t prec = o->double_only ? 128 : 64;
-        if (!o->double_only && have_double && fp_done) rc = secular_refine(&s, &d, ev, o, &out->iterations, err);
+        if (!o->double_only && have_double && fp_done) rc = fiv_secular_refine(&s, &d, ev, o, &out->iterations, err);
         if (!rc && !o->double_only && have_double) {
             prec = fiv_mp_first_prec(&s, ev, o, err, &rc);
             mpfr_prec_t cap = fiv_roots_prec_cap(o, n);

@@ -64,7 +64,8 @@ typedef struct {
     char *settled;     /* its last Aberth step was far below the digits asked: no more sweeps this level */
     char *fresh;       /* ub[i] belongs to the current z[i] */
     long *cluster;     /* placed by a cluster restart: m as one of an m-gon (a few sweeps only), -1 just outside
-                        * a cluster's structure (swept, looked at afresh), else 0 (roots_cluster.c) */
+                        * a cluster's structure or on a nest's ring (for the secular restarts, then swept
+                        * and looked at afresh), else 0 (roots_cluster.c) */
     mpfr_prec_t *gon_want; /* an m-gon's: the precision that resolves its goal circle (0: this one does) */
     mpfr_prec_t *law_held; /* the precision at which a restart found its cluster already inside the goal
                             * circle and m-fold as deep as that precision resolves: not swept at it */
@@ -151,14 +152,35 @@ typedef struct {
 void fiv_eval_secular_init(fiv_eval_t *ev, fiv_secular_t *sc);
 
 /* Secular restarts (roots_secular.c): z[0..n) (in double's range) improved in place by restarts of
- * the double stage on p's secular form with z as nodes, where the evaluator gives its leading
- * coefficient (lead_d); p at the nodes at up to cap bits; z[i] with mirror[i] = j >= 0 is held at
- * conj(z[j]) (real coefficients: p there is conj p(z[j]), not evaluated), -1 for the others; open[i]
- * marks the roots the caller will take (a slave's mark is its master's). MPFR evaluations in up to
- * `threads` threads (the result does not depend on it). *restarts counts them (0: none ran).
- * Returns FIV_OK or an evaluator's error. */
-int fiv_secular_restarts(double complex *z, long n, const long *mirror, const char *open, const fiv_eval_t *ev,
-                         mpfr_prec_t cap, int threads, long *iters, long *restarts, fiv_err_t *err);
+ * the double stage on p's secular form with the nodes shift + z (shift NULL: z itself), where the
+ * evaluator gives its leading coefficient (lead_d); p at the nodes from bits0 bits (64: double-double
+ * first, where the nodes are in double) up to cap; z[i] with mirror[i] = j >= 0 is held at conj(z[j])
+ * (real coefficients, and a real shift: p there is conj p(z[j]), not evaluated), -1 for the others;
+ * open[i] marks the roots the caller will take (a slave's mark is its master's): the others stay
+ * where they are, nodes only. MPFR evaluations in up to `threads` threads (the result does not depend
+ * on it). *restarts counts them (0: none ran). Returns FIV_OK or an evaluator's error. */
+int fiv_secular_restarts(double complex *z, long n, const long *mirror, const char *open, mpc_srcptr shift,
+                         mpfr_prec_t bits0, const fiv_eval_t *ev, mpfr_prec_t cap, int threads, long *iters,
+                         long *restarts, fiv_err_t *err);
+
+/* A point the double stage can take: finite, and of a modulus comfortably inside double's range. */
+static inline int fiv_in_double_range(double complex z)
+{
+    double a = cabs(z);
+    return isfinite(a) && a < 0x1p900 && (a == 0 || a > 0x1p-900);
+}
+
+/* The secular restarts applied to the engine's state (roots_secular_state.c). After the
+ * floating-point tier: the roots it left with discs wider than double's resolution placed afresh
+ * (d: the tier's discs; the restarts' Aberth steps added to *iters). */
+int fiv_secular_refine(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
+                       long *iters, fiv_err_t *err);
+/* In the multiprecision stages: the roots a cluster restart left to the sweeps (cluster -1: placed
+ * just outside a cluster's structure, or on the rings of a nest) placed afresh first, each component
+ * of d in coordinates centred on it, and a nest that double does not resolve there in coordinates of
+ * its own; their cluster marks are then 0 (the sweeps' from here). */
+int fiv_secular_clusters(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
+                         fiv_err_t *err);
 
 /* The floating-point tier (roots_fp.c): from the double stage's approximations in s (z at 53 bits),
  * refines them in double-double and certifies in floating point; on return s->z, s->ub, s->dpabs hold

@@ -5,7 +5,9 @@
  * accurate evaluation of p per node, and the same double stage iterates on that form: its roots are
  * far better conditioned there than in the coefficients, so each restart gains about what double
  * holds of the distance to the nodes. A few restarts leave approximations to about double's
- * resolution, from which the MPFR stage converges at once. Steering only: nothing here is certified. */
+ * resolution, from which the MPFR stage converges at once. With a shift the nodes are shift + z, z in
+ * double: a cluster's own frame (roots_secular_state.c), where double resolves the nodes to 2^-53 of
+ * the cluster's size rather than of |z|. Steering only: nothing here is certified. */
 #include <limits.h>
 #include <math.h>
 #include <stdlib.h>
@@ -106,10 +108,12 @@ static int take_and_remember(fiv_secular_t *sc, long i, double complex pm, long 
     return t;
 }
 
-/* Node i's value from the cache, else by double-double where the evaluator has one (enough for the
- * nodes p's coefficients condition well); else *bits raised to what double-double says is missing. */
-static void weights_known(const fiv_eval_t *ev, fiv_secular_t *sc, const long *mirror, char *done,
-                          const double complex *dm, const long *de, node_values_t *cache, mpfr_prec_t *bits)
+/* Node i's value from the cache, else by double-double where the evaluator has one and the nodes are
+ * in double (enough for the nodes p's coefficients condition well); else *bits raised to what
+ * double-double says is missing. */
+static void weights_known(const fiv_eval_t *ev, fiv_secular_t *sc, const long *mirror, mpc_srcptr shift,
+                          char *done, const double complex *dm, const long *de, node_values_t *cache,
+                          mpfr_prec_t *bits)
 {
     for (long i = 0; i < sc->n; i++) {
         if (mirror[i] >= 0) continue;
@@ -120,7 +124,7 @@ static void weights_known(const fiv_eval_t *ev, fiv_secular_t *sc, const long *m
         }
         fiv_ddc_t z = {{creal(sc->b[i]), 0}, {cimag(sc->b[i]), 0}};
         fiv_eval_dd_t out;
-        if (!ev->eval_dd || ev->eval_dd(ev->ctx, &z, &out) || !fiv_xd_is_finite(out.err)) continue;
+        if (shift || !ev->eval_dd || ev->eval_dd(ev->ctx, &z, &out) || !fiv_xd_is_finite(out.err)) continue;
         double complex pm = CMPLX(out.p.re.hi, out.p.im.hi);
         double le = fiv_xd_log2(out.err);
         int t = take_and_remember(sc, i, pm, out.p_exp, le, dm, de, cache, &lack);
@@ -134,19 +138,44 @@ static void weights_known(const fiv_eval_t *ev, fiv_secular_t *sc, const long *m
     }
 }
 
+/* The precision that holds c + b exactly (53 for c = 0). */
+static mpfr_prec_t exact_sum_prec(mpfr_srcptr c, double b)
+{
+    if (mpfr_zero_p(c)) return 53;
+    mpfr_exp_t ec = mpfr_get_exp(c);
+    mpfr_prec_t pc = mpfr_get_prec(c);
+    if (b == 0) return pc;
+    int eb;
+    frexp(b, &eb);
+    long hi = ec > eb ? ec : eb, lo = ec - pc < eb - 53 ? ec - pc : eb - 53;
+    return (mpfr_prec_t)(hi - lo + 1);
+}
+
+/* z <- the node shift + b exactly (b alone without a shift), z initialised here. */
+static void node_point(mpc_t z, mpc_srcptr shift, double complex b)
+{
+    if (!shift) {
+        mpc_init2(z, 53);
+        mpc_set_dc(z, b, MPC_RNDNN);
+        return;
+    }
+    mpc_init3(z, exact_sum_prec(mpc_realref(shift), creal(b)), exact_sum_prec(mpc_imagref(shift), cimag(b)));
+    mpfr_add_d(mpc_realref(z), mpc_realref(shift), creal(b), MPFR_RNDN);
+    mpfr_add_d(mpc_imagref(z), mpc_imagref(shift), cimag(b), MPFR_RNDN);
+}
+
 /* Node i by MPFR at the prepared P bits (its own temporaries, so that nodes run side by side): its
  * weight taken (done), or bits[i] raised. Returns FIV_OK, 1 (a weight beyond double) or eval_mp's
  * error. */
-static int weight_mp(const fiv_eval_t *ev, fiv_secular_t *sc, long i, mpfr_prec_t P, mpfr_prec_t *bits, char *done,
-                     const double complex *dm, const long *de, node_values_t *cache)
+static int weight_mp(const fiv_eval_t *ev, fiv_secular_t *sc, mpc_srcptr shift, long i, mpfr_prec_t P,
+                     mpfr_prec_t *bits, char *done, const double complex *dm, const long *de, node_values_t *cache)
 {
     mpc_t z, p, dp;
     mpfr_t e;
-    mpc_init2(z, 53);
+    node_point(z, shift, sc->b[i]);
     mpc_init2(p, P);
     mpc_init2(dp, P);
     mpfr_init2(e, 64);
-    mpc_set_dc(z, sc->b[i], MPC_RNDNN);
     int rc = ev->eval_mp(ev->ctx, z, p, dp, e);
     if (!rc) {
         double complex pm;
@@ -174,13 +203,13 @@ static int weight_mp(const fiv_eval_t *ev, fiv_secular_t *sc, long i, mpfr_prec_
  * work pays, as the MPFR sweeps); node i with mirror[i] = j >= 0 is conj(b_j) and takes conj(p(b_j))
  * (real coefficients). idx: n slots. Returns FIV_OK, 1 when a node needs more than cap bits or a
  * weight is beyond double (the restarts then stop), or eval_mp's error. */
-static int weights(const fiv_eval_t *ev, fiv_secular_t *sc, const long *mirror, mpfr_prec_t *bits, mpfr_prec_t cap,
-                   char *done, const double complex *dm, const long *de, node_values_t *cache, long *idx,
-                   int threads, fiv_err_t *err)
+static int weights(const fiv_eval_t *ev, fiv_secular_t *sc, const long *mirror, mpc_srcptr shift, mpfr_prec_t *bits,
+                   mpfr_prec_t cap, char *done, const double complex *dm, const long *de, node_values_t *cache,
+                   long *idx, int threads, fiv_err_t *err)
 {
     long n = sc->n;
     memset(done, 0, (size_t)n);
-    weights_known(ev, sc, mirror, done, dm, de, cache, bits);
+    weights_known(ev, sc, mirror, shift, done, dm, de, cache, bits);
     int rc = FIV_OK;
     for (;;) {
         mpfr_prec_t P = 0;
@@ -198,7 +227,7 @@ static int weights(const fiv_eval_t *ev, fiv_secular_t *sc, const long *mirror, 
         int par = fiv_mp_threads_pay(ev, threads, cnt, n, P);
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads) if (par)
         for (long c = 0; c < cnt; c++) {
-            int r = weight_mp(ev, sc, idx[c], P, bits, done, dm, de, cache);
+            int r = weight_mp(ev, sc, shift, idx[c], P, bits, done, dm, de, cache);
             if (r) {
 #pragma omp critical(fiv_secular_weights_rc)
                 if (rc == FIV_OK || r != 1) rc = r;
@@ -244,8 +273,9 @@ static int secular_mem_alloc(secular_mem_t *m, long n)
     return -1;
 }
 
-int fiv_secular_restarts(double complex *z, long n, const long *mirror, const char *open, const fiv_eval_t *ev,
-                         mpfr_prec_t cap, int threads, long *iters, long *restarts, fiv_err_t *err)
+int fiv_secular_restarts(double complex *z, long n, const long *mirror, const char *open, mpc_srcptr shift,
+                         mpfr_prec_t bits0, const fiv_eval_t *ev, mpfr_prec_t cap, int threads, long *iters,
+                         long *restarts, fiv_err_t *err)
 {
     *restarts = 0;
     double complex lm;
@@ -253,7 +283,7 @@ int fiv_secular_restarts(double complex *z, long n, const long *mirror, const ch
     if (!ev->lead_d || ev->lead_d(ev->ctx, &lm, &le) || lm == 0) return FIV_OK;
     secular_mem_t m;
     if (secular_mem_alloc(&m, n)) return fiv_err_set(err, FIV_ENOMEM, "out of memory (%ld roots)", n);
-    for (long i = 0; i < n; i++) m.bits[i] = 64;
+    for (long i = 0; i < n; i++) m.bits[i] = bits0;
     fiv_secular_t sc = {n, m.b, m.L, open};
     fiv_eval_t sev;
     fiv_eval_secular_init(&sev, &sc);
@@ -262,7 +292,7 @@ int fiv_secular_restarts(double complex *z, long n, const long *mirror, const ch
     for (int r = 0; r < SECULAR_MAX_RESTARTS; r++) {
         memcpy(m.b, z, sizeof(double complex) * (size_t)n);
         if (denominators(m.b, n, lm, le, m.dm, m.de)) break;
-        int v = weights(ev, &sc, mirror, m.bits, cap, m.done, m.dm, m.de, &m.cache, m.idx, threads, err);
+        int v = weights(ev, &sc, mirror, shift, m.bits, cap, m.done, m.dm, m.de, &m.cache, m.idx, threads, err);
         if (v == 1) break;
         if ((rc = v)) break;
         memcpy(m.zs, m.b, sizeof(double complex) * (size_t)n);
@@ -271,10 +301,11 @@ int fiv_secular_restarts(double complex *z, long n, const long *mirror, const ch
         long moved = 0;
         for (long i = 0; i < n; i++) {
             double step = cabs(m.zs[i] - m.b[i]), a = cabs(m.b[i]);
-            moved += !(step <= ldexp(a, SECULAR_MOVED_LOG2));
-            /* a step at double's resolution leaves the node (and its value) as it is */
-            if (step <= 0x1p-50 * a) m.zs[i] = m.b[i];
+            /* a node not to be taken stays, and keeps its value; so does one whose step is at
+             * double's resolution */
+            if (!open[i] || step <= 0x1p-50 * a) m.zs[i] = m.b[i];
             else m.cache.have[i] = 0;
+            moved += open[i] && !(step <= ldexp(a, SECULAR_MOVED_LOG2));
         }
         memcpy(z, m.zs, sizeof(double complex) * (size_t)n);
         for (long i = 0; i < n; i++)

@@ -9,7 +9,8 @@
  *    conjugated). A wrong weight or ratio leaves the roots where the noise put them.
  * 3. The same restarts in 1 and in 2 threads give bit-identical approximations (degree 64).
  * 4. Each polynomial solved by the engine from its own start points: every root ok to 16 digits and
- *    every true root inside its disc. */
+ *    every true root inside its disc.
+ * 5. The restarts in a cluster's own frame (below). */
 #include <complex.h>
 #include <math.h>
 #include <stdlib.h>
@@ -99,7 +100,7 @@ static void check_restarts(fiv_test_t *t, const char *what, const double complex
         open[k] = 1;
     }
     long iters = 0, restarts = 0;
-    int rc = fiv_secular_restarts(z, n, mirror, open, &ev, 4096, threads, &iters, &restarts, &err);
+    int rc = fiv_secular_restarts(z, n, mirror, open, NULL, 64, &ev, 4096, threads, &iters, &restarts, &err);
     FIV_CHECK(t, rc == FIV_OK, "%s: restarts ran (%s)", what, rc ? err.msg : "ok");
     /* each root has an approximation within 1e-12 of it (relative), each approximation used once */
     long found = 0;
@@ -159,6 +160,81 @@ static void check_restarts(fiv_test_t *t, const char *what, const double complex
     fiv_cpoly_clear(&p);
 }
 
+/* 5. In a cluster's frame: eight roots 1 + 1e-20 (k + i k^2 / 8), k = 1..8, beside -1 and 2, closer
+ *    together than double resolves at 1 (2^-53 ~ 1e-16). With the nodes held as c + z (c near the
+ *    cluster, z in double, p at the exact sums), restarts from noise of 1e-3 of their spacing bring
+ *    each to within 1e-12 of its spacing; without the shift double could not even tell them apart. */
+static void check_frame(fiv_test_t *t)
+{
+    enum { N = 10, K = 8, PREC = 4096 };
+    mpc_t r[N], c, tmp;
+    for (long k = 0; k < N; k++) mpc_init2(r[k], 256);
+    mpc_init2(c, 256);
+    mpc_init2(tmp, PREC);
+    mpfr_t eps;
+    mpfr_init2(eps, 256);
+    mpfr_set_str(eps, "1e-20", 10, MPFR_RNDN);
+    for (long k = 1; k <= K; k++) {
+        mpfr_mul_si(mpc_realref(r[k - 1]), eps, k, MPFR_RNDN);
+        mpfr_add_ui(mpc_realref(r[k - 1]), mpc_realref(r[k - 1]), 1, MPFR_RNDN);
+        mpfr_mul_d(mpc_imagref(r[k - 1]), eps, (double)(k * k) / 8, MPFR_RNDN);
+    }
+    mpc_set_si(r[8], -1, MPC_RNDNN);
+    mpc_set_si(r[9], 2, MPC_RNDNN);
+    mpfr_mul_d(mpc_realref(c), eps, 4.5, MPFR_RNDN); /* the frame's centre: 1 + 4.5e-20 + 3e-20 i */
+    mpfr_add_ui(mpc_realref(c), mpc_realref(c), 1, MPFR_RNDN);
+    mpfr_mul_d(mpc_imagref(c), eps, 3, MPFR_RNDN);
+    fiv_cpoly_t p; /* prod (s - r_k) exactly: 4096 bits hold every product of ten 256-bit roots */
+    fiv_cpoly_init(&p, N, PREC);
+    mpc_set_ui(p.c[0], 1, MPC_RNDNN);
+    for (long d = 1; d <= N; d++) {
+        mpc_set_ui(p.c[d], 0, MPC_RNDNN);
+        for (long k = d; k >= 1; k--) {
+            mpc_mul(tmp, p.c[k], r[d - 1], MPC_RNDNN);
+            mpc_sub(p.c[k], p.c[k - 1], tmp, MPC_RNDNN);
+        }
+        mpc_mul(p.c[0], p.c[0], r[d - 1], MPC_RNDNN);
+        mpc_neg(p.c[0], p.c[0], MPC_RNDNN);
+    }
+    p.is_real = 0;
+    fiv_fixed_source_t fs;
+    fiv_coef_source_t src;
+    fiv_eval_t ev;
+    fiv_err_t err;
+    fiv_fixed_source_init(&fs, &src, &p, "cluster frame");
+    if (fiv_eval_poly_init(&ev, &src, &err)) {
+        FIV_CHECK(t, 0, "evaluator: %s", err.msg);
+        return;
+    }
+    double complex z[N], truth[N];
+    long mirror[N];
+    char open[N];
+    for (long k = 0; k < N; k++) { /* the roots in the frame, the cluster's with noise */
+        mpc_sub(tmp, r[k], c, MPC_RNDNN);
+        truth[k] = mpc_get_dc(tmp, MPC_RNDNN);
+        open[k] = k < K, mirror[k] = -1;
+        z[k] = truth[k] + (k < K ? 1e-23 * cexp(I * (0.7 + 2.4 * (double)k)) : 0);
+    }
+    long iters = 0, restarts = 0;
+    int rc = fiv_secular_restarts(z, N, mirror, open, c, 256, &ev, PREC, 1, &iters, &restarts, &err);
+    FIV_CHECK(t, rc == FIV_OK, "frame: restarts ran (%s)", rc ? err.msg : "ok");
+    long found = 0;
+    double worst = 0;
+    for (long k = 0; k < K; k++) {
+        double e = cabs(z[k] - truth[k]) / 1e-20;
+        if (e > worst) worst = e;
+        found += e <= 1e-12;
+    }
+    FIV_CHECK(t, found == K, "frame: %ld of %d roots 1e-20 apart within 1e-12 of their spacing after %ld restarts "
+              "(worst %.1e)", found, K, restarts, worst);
+    fiv_eval_clear(&ev);
+    fiv_fixed_source_clear(&fs);
+    fiv_cpoly_clear(&p);
+    for (long k = 0; k < N; k++) mpc_clear(r[k]);
+    mpc_clear(c), mpc_clear(tmp);
+    mpfr_clear(eps);
+}
+
 int main(void)
 {
     fiv_test_t t;
@@ -176,5 +252,6 @@ int main(void)
     long same = 0;
     for (long k = 0; k < 64; k++) same += creal(z1[k]) == creal(z2[k]) && cimag(z1[k]) == cimag(z2[k]);
     FIV_CHECK(&t, same == 64, "1 and 2 threads: %ld of 64 approximations bit-identical", same);
+    check_frame(&t);
     return fiv_test_end(&t);
 }
