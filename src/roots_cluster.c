@@ -12,8 +12,11 @@
  *  - the precision that would resolve rho_goal predicted from those two radii, for the next level;
  *  - but only where the law holds all the way in to that circle: probes every few bits find where
  *    it breaks (roots close but distinct look m-fold from outside); there the structure is what
- *    this precision resolves, and the m-gon goes just outside it, for a few sweeps and another look
- *    (a nest of clusters is taken one scale per round, roots.c).
+ *    this precision resolves, and the m-gon goes just outside it, for a few sweeps and another look;
+ *    where the law for fewer roots holds again below the break and breaks further in, the cluster is
+ *    a nest (spiral20's), and each level's outer roots go on a ring at its own break, down to the
+ *    innermost, so that every scale starts at its own radius (the secular restarts then take the
+ *    rings, roots_secular_state.c).
  * The certificate is untouched by all this: placed points are approximations like any other, every
  * one is evaluated, and the discs decide. When the circle's values are resolved but its discs do not
  * make one isolated component (roots close but distinct, further apart than rho), the cluster goes
@@ -24,8 +27,14 @@
 #include "fiv/constants.h"
 #include "roots_internal.h"
 
+/* the most rings of a nest placed at once */
+#define NEST_RINGS 16
+
 typedef struct {
-    mpc_t c, p, dp, t, c0;
+    mpc_t c, p, dp, t, c0, cn; /* cn: the next level's centre while a nest's candidates are tried */
+    mpc_t ring_c[NEST_RINGS]; /* a nest's rings (restart_one): centre, roots, log2 radius */
+    long ring_k[NEST_RINGS];
+    double ring_r[NEST_RINGS];
     mpfr_t err, a, b;
     int outward_ok; /* local_law may take its probes one step outward (first sight only) */
     int outward;    /* ... and the last call did */
@@ -38,6 +47,8 @@ static void work_init(work_t *w, mpfr_prec_t prec)
     mpc_init2(w->dp, prec);
     mpc_init2(w->t, prec);
     mpc_init2(w->c0, prec);
+    mpc_init2(w->cn, prec);
+    for (int q = 0; q < NEST_RINGS; q++) mpc_init2(w->ring_c[q], prec);
     mpfr_inits2(64, w->err, w->a, w->b, (mpfr_ptr)0);
     w->outward_ok = w->outward = 0;
 }
@@ -49,6 +60,8 @@ static void work_clear(work_t *w)
     mpc_clear(w->dp);
     mpc_clear(w->t);
     mpc_clear(w->c0);
+    mpc_clear(w->cn);
+    for (int q = 0; q < NEST_RINGS; q++) mpc_clear(w->ring_c[q]);
     mpfr_clears(w->err, w->a, w->b, (mpfr_ptr)0);
 }
 
@@ -182,7 +195,10 @@ static double law_depth(work_t *w, const fiv_eval_t *ev, long m, double from, do
 {
     *broke = 0;
     *rc = FIV_OK;
-    double held = from, v, e, step = LAW_STEP;
+    double held = from, v, e, step = LAW_STEP, at = from;
+    /* the probe radius already at or inside `to` (the radius this precision resolves lies outside
+     * it): nothing between to look at, and a probe out at `to` would sit at the noise */
+    if (!(from > to)) return from;
     for (double r = from - step;; step *= 2, r = held - step) {
         if (r < to) r = to;
         double rr = probe(w, ev, r, &v, &e, rc);
@@ -190,13 +206,16 @@ static double law_depth(work_t *w, const fiv_eval_t *ev, long m, double from, do
         double A = v - (double)m * rr;
         if (fabs(A - log2A) > LAW_TOL) {
             *broke = 1;
+            at = r;
             break;
         }
         log2A = A;
         held = rr;
         if (r <= to) return held;
     }
-    for (double lo = held - step, hi = held; hi - lo > LAW_STEP / 16;) {
+    /* the break between the last probe that held and the one that did not (never below it: inside,
+     * p may be unresolved, which bisection would read as the law holding) */
+    for (double lo = at, hi = held; hi - lo > LAW_STEP / 16;) {
         double mid = (lo + hi) / 2, rr = probe(w, ev, mid, &v, &e, rc);
         if (*rc) return held;
         if (v > e + 2 && fabs(v - (double)m * rr - log2A) > LAW_TOL) lo = mid;
@@ -229,6 +248,25 @@ static double goal_radius(double log2c, double digits, long n, long m)
 static double resolved_radius(double log2err, double log2A, long m, int exact)
 {
     return (2 + log2err - log2A) / (double)m + (exact ? 1 : log2((double)m) + 1);
+}
+
+/* The roots idx[0..cnt) on a circle of radius 2^log2r around c, the first at angle 2 pi phase / cnt
+ * (not evaluated yet). */
+static void place_ring(fiv_state_t *s, const long *idx, long cnt, double log2r, const mpc_t c, double phase, mpfr_t r)
+{
+    mpfr_set_d(r, log2r, MPFR_RNDN);
+    mpfr_exp2(r, r, MPFR_RNDN);
+    for (long j = 0; j < cnt; j++) {
+        long i = idx[j];
+        double th = FIV_TWO_PI * ((double)j + phase) / (double)cnt;
+        mpfr_prec_t p = fiv_mpc_prec(s->z[i]) > s->prec ? fiv_mpc_prec(s->z[i]) : s->prec;
+        mpc_set_prec(s->z[i], p);
+        mpfr_mul_d(mpc_realref(s->z[i]), r, cos(th), MPFR_RNDN);
+        mpfr_mul_d(mpc_imagref(s->z[i]), r, sin(th), MPFR_RNDN);
+        mpc_add(s->z[i], s->z[i], c, MPC_RNDNN);
+        s->fresh[i] = 0;
+        s->at_noise[i] = 0;
+    }
 }
 
 /* The cluster of the k roots mem[]: centre, local law, placement of the m nearest to the centre; *want
@@ -312,44 +350,80 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
     double depth_to = log2_res + 1 < log2rho ? log2_res + 1 : log2rho;
     double held = law_depth(&w, ev, m, log2probe, depth_to, log2A, &broke, &rc);
     if (rc) goto done;
+    /* rings of a nest of clusters, outermost first: the roots between one level and the next */
+    long nrings = 0;
     if (broke) {
-        /* an m'-fold root inside with k - m' roots at the break's distance (Kirrinnis' 20-fold roots
-         * have a simple root each beside them). Candidates m': the slope just below the break, then
-         * k - 1 (one simple root beside), m - 1, k - 2, m - 2, m - 3; for each, the centre for m', the law below the break must give m'
-         * and hold from there in to its own circle */
-        mpc_set(w.c0, w.c, MPC_RNDNN);
-        long below = 0;
-        double Ab, eb, pb;
-        if (!local_law(&w, ev, k, held - 1.5, &below, &Ab, &eb, &pb, &rc)) below = 0;
-        if (rc) goto done;
-        const long cand[] = {below, k - 1, m - 1, k - 2, m - 2, m - 3};
-        const int ncand = (int)(sizeof cand / sizeof *cand);
-        for (int q = 0; q < ncand && broke; q++) {
-            long m2 = cand[q], m3 = 0, seen = 0;
-            for (int u = 0; u < q; u++) seen |= cand[u] == m2;
-            if (m2 < 2 || m2 >= k || seen) continue;
-            int ex2 = 0, broke2 = 1;
-            double A2, e2, p2;
-            mpc_set(w.c, w.c0, MPC_RNDNN);
-            /* Schroeder's step for m' first: from c0, between the m'-fold root and its neighbours,
-             * it heads for the former, where Newton on t_{m'-1} (which also vanishes between them)
-             * then converges to it */
-            if ((rc = refine_centre(&w, ev, m2, held)) || (rc = centre(&w, ev, m2, held, &ex2))) goto done;
-            if (!local_law(&w, ev, k, held - 1.5, &m3, &A2, &e2, &p2, &rc) || rc || m3 != m2) {
-                if (rc) goto done;
-                continue;
-            }
-            double g2 = goal_radius(log2c, digits, n, m2), r2 = resolved_radius(e2, A2, m2, ex2);
-            double rho2 = g2 > r2 ? g2 : r2;
-            law_depth(&w, ev, m2, p2, rho2, A2, &broke2, &rc);
+        /* an m'-fold root inside with the other roots at the break's distance (Kirrinnis' 20-fold roots
+         * have a simple root each beside them). Candidates m': k - 1 (one simple root beside), m - 1,
+         * k - 2, m - 2, m - 3, then the slope just below the break (last: from an off-centre point it
+         * can mislead, as for Kirrinnis' roots at 640 bits); for each, the centre for m', the law
+         * below the break must give m' and hold from there in to its own circle. Where it holds
+         * over a stretch and breaks again (spiral20's nine scales, each 1e-6 inside the last), that is
+         * the next level of a nest: its outer roots go on a ring at the break, and the same question
+         * is asked inside, so that every level starts at its own scale */
+        long mcur = m;
+        double hcur = held;
+        for (;;) {
+            mpc_set(w.c0, w.c, MPC_RNDNN);
+            long below = 0;
+            double Ab, eb, pb;
+            if (!local_law(&w, ev, k, hcur - 1.5, &below, &Ab, &eb, &pb, &rc)) below = 0;
             if (rc) goto done;
-            if (broke2) continue;
-            m = m2, exact = ex2, log2A = A2, log2err = e2, log2probe = p2;
-            log2_goal = g2, log2_res = r2, log2rho = rho2, broke = 0;
-        }
-        if (broke) { /* structure: the m-gon just outside it, and Aberth takes it from there */
-            mpc_set(w.c, w.c0, MPC_RNDNN);
-            log2rho = held + 1;
+            const long cand[] = {k - 1, mcur - 1, k - 2, mcur - 2, mcur - 3, below};
+            const int ncand = (int)(sizeof cand / sizeof *cand);
+            int inner = 0; /* 1: a nest level found, 2: the innermost m'-gon */
+            long mi = 0;
+            double hi = 0;
+            for (int q = 0; q < ncand && !inner; q++) {
+                long m2 = cand[q], m3 = 0, seen = 0;
+                for (int u = 0; u < q; u++) seen |= cand[u] == m2;
+                if (m2 < 2 || m2 >= k || (nrings > 0 && m2 >= mcur) || seen) continue;
+                int ex2 = 0, broke2 = 1;
+                double A2, e2, p2;
+                mpc_set(w.c, w.c0, MPC_RNDNN);
+                /* Schroeder's step for m' first: from c0, between the m'-fold root and its neighbours,
+                 * it heads for the former, where Newton on t_{m'-1} (which also vanishes between them)
+                 * then converges to it */
+                if ((rc = refine_centre(&w, ev, m2, hcur)) || (rc = centre(&w, ev, m2, hcur, &ex2))) goto done;
+                if (!local_law(&w, ev, k, hcur - 1.5, &m3, &A2, &e2, &p2, &rc) || rc) {
+                    if (rc) goto done;
+                    continue;
+                }
+                if (m3 != m2) {
+                    /* the law from this centre names another multiplicity: from a centre for m' it
+                     * may see the m'+1 that the centre for m'+1 missed (spiral20 at 896 bits), or the
+                     * whole component k-fold where the first law, off centre, said fewer (Kirrinnis'
+                     * 40-fold root with its simple root 2^-12 away, at 448 bits); that one from here,
+                     * not yet certain (its centre was for m') */
+                    if (m3 < 2 || m3 > k || m3 == mcur || (nrings > 0 && m3 > mcur)) continue;
+                    m2 = m3, ex2 = 0;
+                }
+                double g2 = goal_radius(log2c, digits, n, m2), r2 = resolved_radius(e2, A2, m2, ex2);
+                double rho2 = g2 > r2 ? g2 : r2;
+                double h2 = law_depth(&w, ev, m2, p2, rho2, A2, &broke2, &rc);
+                if (rc) goto done;
+                if (!broke2) {
+                    m = m2, exact = ex2, log2A = A2, log2err = e2, log2probe = p2;
+                    log2_goal = g2, log2_res = r2, log2rho = rho2, broke = 0, held = hcur;
+                    inner = 2;
+                } else if (h2 < hcur - LAW_STEP / 2 && nrings < NEST_RINGS) {
+                    mpc_set(w.cn, w.c, MPC_RNDNN), mi = m2, hi = h2, inner = 1;
+                }
+            }
+            if (inner == 2) break;
+            if (inner == 0) { /* structure: the m-gon just outside it, and Aberth takes it from there */
+                mpc_set(w.c, w.c0, MPC_RNDNN);
+                m = mcur;
+                log2rho = hcur + 1;
+                break;
+            }
+            /* this level's outer roots on a ring at its break, and inside at the next */
+            mpc_set_prec(w.ring_c[nrings], fiv_mpc_prec(w.c0));
+            mpc_set(w.ring_c[nrings], w.c0, MPC_RNDNN);
+            w.ring_k[nrings] = mcur - mi, w.ring_r[nrings] = hcur + 1;
+            nrings++;
+            mpc_set(w.c, w.cn, MPC_RNDNN);
+            mcur = mi, hcur = hi;
         }
     }
     if (!(log2rho < log2R)) {
@@ -381,36 +455,22 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
                 mem[a] = mem[b], mem[b] = t;
             }
         }
-    mpfr_set_d(w.a, log2rho, MPFR_RNDN);
-    mpfr_exp2(w.a, w.a, MPFR_RNDN);
     for (long j = 0; j < k; j++) s->cluster[mem[j]] = 0;
-    /* the other k - m (simple roots beside it, whose approximations may sit anywhere in the cluster) on
-     * a circle of half the component's radius around it: from the centre of a regular m-gon Aberth
-     * would see no repulsion and fall into the multiple root; from outside, it finds them */
-    mpfr_set_d(w.b, log2R - 1, MPFR_RNDN);
-    mpfr_exp2(w.b, w.b, MPFR_RNDN);
-    for (long j = m; j < k; j++) {
-        long i = mem[j];
-        double th = FIV_TWO_PI * ((double)(j - m) + 0.7) / (double)(k - m);
-        mpfr_prec_t p = fiv_mpc_prec(s->z[i]) > s->prec ? fiv_mpc_prec(s->z[i]) : s->prec;
-        mpc_set_prec(s->z[i], p);
-        mpfr_mul_d(mpc_realref(s->z[i]), w.b, cos(th), MPFR_RNDN);
-        mpfr_mul_d(mpc_imagref(s->z[i]), w.b, sin(th), MPFR_RNDN);
-        mpc_add(s->z[i], s->z[i], w.c, MPC_RNDNN);
-        s->fresh[i] = 0;
-        s->at_noise[i] = 0;
+    /* a nest's rings next (swept), and the other k - m (simple roots beside it, whose approximations
+     * may sit anywhere in the cluster) on a circle of half the component's radius around it: from the
+     * centre of a regular m-gon Aberth would see no repulsion and fall into the multiple root; from
+     * outside, it finds them */
+    long at = m;
+    for (long r = nrings - 1; r >= 0; r--) { /* a nest's rings, innermost first */
+        place_ring(s, mem + at, w.ring_k[r], w.ring_r[r], w.ring_c[r], 0.5 + 0.37 * (double)r, w.b);
+        for (long j = at; j < at + w.ring_k[r]; j++) s->cluster[mem[j]] = -1;
+        at += w.ring_k[r];
     }
+    place_ring(s, mem + at, k - at, log2R - 1, nrings ? w.ring_c[0] : w.c, 0.7, w.b);
+    place_ring(s, mem, m, log2rho, w.c, 0.3, w.a);
     for (long j = 0; j < m; j++) {
-        long i = mem[j];
-        double th = FIV_TWO_PI * ((double)j + 0.3) / (double)m;
-        mpfr_prec_t p = fiv_mpc_prec(s->z[i]) > s->prec ? fiv_mpc_prec(s->z[i]) : s->prec;
-        mpc_set_prec(s->z[i], p);
-        mpfr_mul_d(mpc_realref(s->z[i]), w.a, cos(th), MPFR_RNDN);
-        mpfr_mul_d(mpc_imagref(s->z[i]), w.a, sin(th), MPFR_RNDN);
-        mpc_add(s->z[i], s->z[i], w.c, MPC_RNDNN);
-        s->fresh[i] = 0;
-        s->cluster[i] = broke ? -1 : m; /* a cluster with structure: swept, then looked at afresh */
-        s->gon_want[i] = *want;
+        s->cluster[mem[j]] = broke ? -1 : m; /* a cluster with structure: swept, then looked at afresh */
+        s->gon_want[mem[j]] = *want;
     }
     *placed = (int)m;
 done:

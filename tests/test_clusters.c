@@ -8,7 +8,8 @@
  *  - roots merely close (1e-12 and 1e-20 apart, 1e20 + {0, 1, 2}, Mignotte's pair) come out separated
  *    as ok rows, on the real-coefficient path as on the complex one;
  *  - k distinct roots on a ring 1e-25 wide (k = 2, 4, 20) are one k-cluster at 16 digits and k ok
- *    rows at 40; a nest of roots 1 + 10^-4j all ok at 30 digits.
+ *    rows at 40; a nest of roots 1 + 10^-4j all ok at 30 digits, and a spiral of pairs nested eight
+ *    deep all ok at 60 within a bounded number of Aberth steps.
  * A restart that placed its m-gon off the root's centre, a wrong multiplicity, or a cluster declared
  * final too early breaks one of these. */
 #include <math.h>
@@ -242,6 +243,57 @@ static void nest(fiv_test_t *t)
     for (long i = 0; i < n; i++) mpc_clear(r[i]);
 }
 
+/* spiral20's shape, complex: pairs 2 10^-(6l+3) apart, each pair's centre 10^-6l inside the last
+ * (l = 1..8), beside 2 and -1 + i. From outside it looks 16-fold; each scale breaks the law in turn.
+ * At 60 digits every root ok, within a bounded number of Aberth steps: a restart that places the
+ * whole nest at once, a ring at each scale, took 2784 (all stages, double ones included), where one
+ * m-gon just outside the structure, the sweeps left to find each scale, took 3980. */
+static void spiral_nest(fiv_test_t *t)
+{
+    long n = 18;
+    mpc_t r[18], c, u;
+    mpc_init2(c, EXACT_PREC);
+    mpc_init2(u, EXACT_PREC);
+    mpc_set_d_d(c, 0.5, 0.25, MPC_RNDNN);
+    for (long l = 1; l <= 8; l++) {
+        mpc_set_ui_ui(u, 1, 1, MPC_RNDNN); /* the centre moves by (1 + i) 10^-5l */
+        mpfr_t e;
+        mpfr_init2(e, EXACT_PREC);
+        mpfr_ui_pow_ui(e, 10, (unsigned long)(6 * l), MPFR_RNDN);
+        mpc_div_fr(u, u, e, MPC_RNDNN);
+        mpc_add(c, c, u, MPC_RNDNN);
+        mpfr_ui_pow_ui(e, 10, (unsigned long)(6 * l + 3), MPFR_RNDN);
+        for (int sgn = 0; sgn < 2; sgn++) { /* the pair: c +- 10^-(5l+2) e^(i l) */
+            mpc_t *z = &r[2 * (l - 1) + sgn];
+            mpc_init2(*z, EXACT_PREC);
+            mpc_set_d_d(*z, cos((double)l), sin((double)l), MPC_RNDNN);
+            mpc_div_fr(*z, *z, e, MPC_RNDNN);
+            if (sgn) mpc_neg(*z, *z, MPC_RNDNN);
+            mpc_add(*z, *z, c, MPC_RNDNN);
+        }
+        mpfr_clear(e);
+    }
+    set_root(r[16], "2", "0");
+    set_root(r[17], "-1", "1");
+    fiv_cpoly_t p;
+    poly_of(&p, r, n);
+    fiv_roots_t res;
+    if (solve(&res, &p, 60) == 0) {
+        verdict_t v = judge(&res, r, n);
+        FIV_CHECK(t, v.in_disc == n && v.bad_count == 0 && v.ok == n,
+                  "spiral nest at 60 digits: %ld of %ld in discs, %ld bad counts, %ld ok", v.in_disc, n, v.bad_count,
+                  v.ok);
+        FIV_CHECK(t, res.iterations < 3400, "spiral nest at 60 digits: %ld Aberth steps (want < 3400)", res.iterations);
+        fiv_roots_clear(&res);
+    } else {
+        FIV_CHECK(t, 0, "spiral nest: solve failed");
+    }
+    fiv_cpoly_clear(&p);
+    for (long i = 0; i < n; i++) mpc_clear(r[i]);
+    mpc_clear(c);
+    mpc_clear(u);
+}
+
 /* Mignotte's x^30 - 2 (100 x - 1)^2: two real roots within 1e-30 of each other near 0.01; the truth
  * from a 120-digit solve of the same polynomial (separated there), every reference root in a disc of
  * the 16-digit solve and every disc holding its count of them. */
@@ -306,6 +358,7 @@ int main(void)
         ring(&t, rings[q], 1);
     }
     nest(&t);
+    spiral_nest(&t);
     mpfr_free_cache();
     return fiv_test_end(&t);
 }
