@@ -246,7 +246,7 @@ static void nest(fiv_test_t *t)
 /* spiral20's shape, complex: pairs 2 10^-(6l+3) apart, each pair's centre 10^-6l inside the last
  * (l = 1..8), beside 2 and -1 + i. From outside it looks 16-fold; each scale breaks the law in turn.
  * At 60 digits every root ok, within a bounded number of Aberth steps: a restart that places the
- * whole nest at once, a ring at each scale, took 2784 (all stages, double ones included), where one
+ * whole nest at once, a ring at each scale, took 2642 (all stages, double ones included), where one
  * m-gon just outside the structure, the sweeps left to find each scale, took 3980. */
 static void spiral_nest(fiv_test_t *t)
 {
