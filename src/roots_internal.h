@@ -6,6 +6,7 @@
  *   roots_mp_eval.c their evaluations (in threads where the evaluator allows)
  *   roots_radii.c   inclusion discs and their components, from MPFR or double-double data
  *   roots_secular.c secular restarts: ill-conditioned roots' noise approximations placed afresh
+ *   roots_secular_state.c  which roots they place, in which frame, and what a root may take
  *   eval_secular.c  the secular form as an evaluator for the double stage
  *   roots_start.c   start points from a Newton polygon (for evaluators on coefficients) */
 #ifndef FIV_ROOTS_INTERNAL_H
