@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "chart_labels.h"
 #include "report.h"
 
 int bench_have_gnuplot(void) { return system("command -v gnuplot >/dev/null 2>&1") == 0; }
@@ -52,6 +53,15 @@ static int group_of(const bench_setting_t *s)
 /* Correct digits of a row's worst root (0 when it has none right). */
 static double row_digits(const bench_row_t *r) { return isfinite(r->acc.lmax) ? fmax(0, -r->acc.lmax) : 0; }
 
+/* The frontier chart's plot area, fixed so that the labels can be placed in its pixels: margins as
+ * fractions of the 1200 x 780 canvas. */
+#define FRONTIER_L 0.075
+#define FRONTIER_R 0.985
+#define FRONTIER_B 0.085
+#define FRONTIER_T 0.94
+#define FRONTIER_PLOT_W ((FRONTIER_R - FRONTIER_L) * 1200)
+#define FRONTIER_PLOT_H ((FRONTIER_T - FRONTIER_B) * 780)
+
 /* Time against achieved accuracy on one polynomial: a point per setting, the Pareto frontier drawn. */
 int bench_chart_frontier(const bench_results_t *res, const bench_set_t *set, long pi, const char *dir, int draw)
 {
@@ -61,23 +71,50 @@ int bench_chart_frontier(const bench_results_t *res, const bench_set_t *set, lon
     snprintf(path, sizeof path, "%s/%s.dat", dir, name);
     FILE *f = fopen(path, "w");
     if (!f) return -1;
+    /* the points in the order of their groups, and each label's place beside its point (clear of the
+     * others: chart_labels.c) in a frame whose ranges the script then states */
+    long cap = res->n > 0 ? res->n : 1, m = 0;
+    long *row = malloc(sizeof(long) * (size_t)cap);
+    double *px = malloc(sizeof(double) * (size_t)cap * 4), *py = px ? px + cap : NULL;
+    double *lx = px ? px + 2 * cap : NULL, *ly = px ? px + 3 * cap : NULL;
+    const char **text = malloc(sizeof(char *) * (size_t)cap);
+    if (!row || !px || !text) {
+        free(row), free(px), free(text);
+        fclose(f);
+        return -1;
+    }
+    chart_frame_t fr = {-5, 0, INFINITY, -INFINITY, FRONTIER_PLOT_W, FRONTIER_PLOT_H, 5.6, 11};
+    for (int g = 0; g < N_GROUPS; g++)
+        for (long i = 0; i < res->n; i++) {
+            const bench_row_t *r = &res->r[i];
+            if (r->poly != pi || r->status != RUN_OK || group_of(&r->s) != g || !(r->t_med > 0)) continue;
+            row[m] = i, px[m] = row_digits(r), py[m] = r->t_med * 1e3, text[m] = r->s.label;
+            fr.x1 = fmax(fr.x1, px[m]);
+            fr.ly0 = fmin(fr.ly0, log10(py[m])), fr.ly1 = fmax(fr.ly1, log10(py[m]));
+            m++;
+        }
+    /* room on the right for the last labels; whole decades with a margin */
+    fr.x1 = 50 * ceil((fr.x1 + 45) / 50);
+    fr.ly0 = m ? floor(fr.ly0 - 0.1) : 0, fr.ly1 = m ? ceil(fr.ly1 + 0.1) : 1;
+    chart_place_labels(&fr, px, py, text, m, lx, ly);
     /* one data block per group that ran (gnuplot numbers the blocks it sees: an empty one would not
      * count), block[g] its index, -1 for a group with no point; the frontier is the last block */
     int npts = 0, block[N_GROUPS], nblocks = 0;
     for (int g = 0; g < N_GROUPS; g++) {
         block[g] = -1;
-        for (long i = 0; i < res->n; i++) {
-            const bench_row_t *r = &res->r[i];
-            if (r->poly != pi || r->status != RUN_OK || group_of(&r->s) != g) continue;
+        for (long q = 0; q < m; q++) {
+            const bench_row_t *r = &res->r[row[q]];
+            if (group_of(&r->s) != g) continue;
             if (block[g] < 0) {
                 block[g] = nblocks++;
-                fprintf(f, "# %s: correct_digits time_ms label\n", groups[g].title);
+                fprintf(f, "# %s: correct_digits time_ms label label_x label_y\n", groups[g].title);
             }
-            fprintf(f, "%.3f %.6g \"%s\"\n", row_digits(r), r->t_med * 1e3, r->s.label);
+            fprintf(f, "%.3f %.6g \"%s\" %.4f %.6g\n", px[q], py[q], r->s.label, lx[q], ly[q]);
             npts++;
         }
         if (block[g] >= 0) fprintf(f, "\n\n");
     }
+    free(row), free(px), free(text);
     /* frontier: no other point is both faster and more accurate */
     fprintf(f, "# frontier\n");
     long *idx = malloc(sizeof(long) * (size_t)(res->n + 1));
@@ -117,18 +154,21 @@ int bench_chart_frontier(const bench_results_t *res, const bench_set_t *set, lon
                    "set xlabel 'correct significant digits of the worst root: -log10(max relative error against the certified "
                    "reference)'\n"
                    "set ylabel 'median wall time per solve (ms, log scale)'\n"
-                   "set logscale y\nset grid\nset key bottom right box opaque\nset xrange [-5:*]\nset offsets 0, 45, graph 0.05, graph 0.05\n"
+                   "set logscale y\nset grid\nset key bottom right box opaque\n"
+                   "set lmargin at screen %.4f\nset rmargin at screen %.4f\nset bmargin at screen %.4f\nset tmargin at screen %.4f\n"
+                   "set xrange [%g:%g]\nset yrange [1e%g:1e%g]\n"
                    "plot '%s.dat' index %d using 1:2 with fsteps lw 2 lc rgb '#bbbbbb' title 'frontier (no setting faster and "
                    "more accurate)'",
-                p->name, p->degree, name, nblocks);
+                p->name, p->degree, FRONTIER_L, FRONTIER_R, FRONTIER_B, FRONTIER_T, fr.x0, fr.x1, fr.ly0, fr.ly1, name,
+                nblocks);
         for (int g = 0; g < N_GROUPS; g++)
             if (block[g] >= 0) /* a group that did not run gets no legend entry */
                 fprintf(f, ", \\\n     '' index %d using 1:2 with points pt %d ps %.1f lc rgb '%s' title '%s'", block[g], groups[g].pt,
                     groups[g].ps, groups[g].color, groups[g].title);
         for (int g = 0; g < N_GROUPS; g++)
             if (block[g] >= 0)
-                fprintf(f, ", \\\n     '' index %d using 1:2:3 with labels offset 0.8,%s left font 'Sans,8' tc rgb '%s' notitle", block[g],
-                    g == G_MPS_S || g == G_MPS_U ? "-0.6" : "0.6", groups[g].color);
+                fprintf(f, ", \\\n     '' index %d using 4:5:3 with labels left font 'Sans,8' tc rgb '%s' notitle", block[g],
+                        groups[g].color);
         fprintf(f, "\n");
     }
     fclose(f);

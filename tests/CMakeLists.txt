@@ -18,6 +18,8 @@ endforeach()
 if(OpenMP_C_FOUND)
   target_link_libraries(test_perturb PRIVATE OpenMP::OpenMP_C)
 endif()
+# The frontier charts' label placement lives with the bench (bench/chart_labels.c).
+target_sources(test_chart_labels PRIVATE ${PROJECT_SOURCE_DIR}/bench/chart_labels.c)
 # The fuzz targets' invariants (tests/fuzz/checks.c), replayed on the corpus and regress inputs.
 target_sources(test_fuzz_regress PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/checks.c)
 # Command-line tests: shell scripts run against the built program.
