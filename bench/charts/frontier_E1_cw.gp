@@ -6,8 +6,12 @@ set ylabel 'median wall time per solve (ms, log scale)'
 set logscale y
 set grid
 set key bottom right box opaque
-set xrange [-5:*]
-set offsets 0, 45, graph 0.05, graph 0.05
+set lmargin at screen 0.0750
+set rmargin at screen 0.9850
+set bmargin at screen 0.0850
+set tmargin at screen 0.9400
+set xrange [-5:350]
+set yrange [1e-1:1e2]
 plot 'frontier_E1_cw.dat' index 8 using 1:2 with fsteps lw 2 lc rgb '#bbbbbb' title 'frontier (no setting faster and more accurate)', \
      '' index 0 using 1:2 with points pt 7 ps 1.6 lc rgb '#08306b' title 'fiv modal (modal form of the model)', \
      '' index 1 using 1:2 with points pt 7 ps 1.3 lc rgb '#1f77b4' title 'fiv aberth (expanded coefficients)', \
@@ -17,14 +21,14 @@ plot 'frontier_E1_cw.dat' index 8 using 1:2 with fsteps lw 2 lc rgb '#bbbbbb' ti
      '' index 5 using 1:2 with points pt 4 ps 1.3 lc rgb '#ff7f0e' title 'MPSolve unisolve (u)', \
      '' index 6 using 1:2 with points pt 9 ps 1.5 lc rgb '#2ca02c' title 'Arb find+validate', \
      '' index 7 using 1:2 with points pt 11 ps 1.5 lc rgb '#9467bd' title 'GSL companion', \
-     '' index 0 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#08306b' notitle, \
-     '' index 1 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#1f77b4' notitle, \
-     '' index 2 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#17becf' notitle, \
-     '' index 3 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#9ecae1' notitle, \
-     '' index 4 using 1:2:3 with labels offset 0.8,-0.6 left font 'Sans,8' tc rgb '#d62728' notitle, \
-     '' index 5 using 1:2:3 with labels offset 0.8,-0.6 left font 'Sans,8' tc rgb '#ff7f0e' notitle, \
-     '' index 6 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#2ca02c' notitle, \
-     '' index 7 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#9467bd' notitle
+     '' index 0 using 4:5:3 with labels left font 'Sans,8' tc rgb '#08306b' notitle, \
+     '' index 1 using 4:5:3 with labels left font 'Sans,8' tc rgb '#1f77b4' notitle, \
+     '' index 2 using 4:5:3 with labels left font 'Sans,8' tc rgb '#17becf' notitle, \
+     '' index 3 using 4:5:3 with labels left font 'Sans,8' tc rgb '#9ecae1' notitle, \
+     '' index 4 using 4:5:3 with labels left font 'Sans,8' tc rgb '#d62728' notitle, \
+     '' index 5 using 4:5:3 with labels left font 'Sans,8' tc rgb '#ff7f0e' notitle, \
+     '' index 6 using 4:5:3 with labels left font 'Sans,8' tc rgb '#2ca02c' notitle, \
+     '' index 7 using 4:5:3 with labels left font 'Sans,8' tc rgb '#9467bd' notitle
 set terminal svg noenhanced size 1200,780 font 'Sans,10'
 set output 'frontier_E1_cw.svg'
 set title "Speed against accuracy: E1_cw (degree 65), every solver setting, one run (further right: more correct digits; lower: faster)"
@@ -33,8 +37,12 @@ set ylabel 'median wall time per solve (ms, log scale)'
 set logscale y
 set grid
 set key bottom right box opaque
-set xrange [-5:*]
-set offsets 0, 45, graph 0.05, graph 0.05
+set lmargin at screen 0.0750
+set rmargin at screen 0.9850
+set bmargin at screen 0.0850
+set tmargin at screen 0.9400
+set xrange [-5:350]
+set yrange [1e-1:1e2]
 plot 'frontier_E1_cw.dat' index 8 using 1:2 with fsteps lw 2 lc rgb '#bbbbbb' title 'frontier (no setting faster and more accurate)', \
      '' index 0 using 1:2 with points pt 7 ps 1.6 lc rgb '#08306b' title 'fiv modal (modal form of the model)', \
      '' index 1 using 1:2 with points pt 7 ps 1.3 lc rgb '#1f77b4' title 'fiv aberth (expanded coefficients)', \
@@ -44,11 +52,11 @@ plot 'frontier_E1_cw.dat' index 8 using 1:2 with fsteps lw 2 lc rgb '#bbbbbb' ti
      '' index 5 using 1:2 with points pt 4 ps 1.3 lc rgb '#ff7f0e' title 'MPSolve unisolve (u)', \
      '' index 6 using 1:2 with points pt 9 ps 1.5 lc rgb '#2ca02c' title 'Arb find+validate', \
      '' index 7 using 1:2 with points pt 11 ps 1.5 lc rgb '#9467bd' title 'GSL companion', \
-     '' index 0 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#08306b' notitle, \
-     '' index 1 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#1f77b4' notitle, \
-     '' index 2 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#17becf' notitle, \
-     '' index 3 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#9ecae1' notitle, \
-     '' index 4 using 1:2:3 with labels offset 0.8,-0.6 left font 'Sans,8' tc rgb '#d62728' notitle, \
-     '' index 5 using 1:2:3 with labels offset 0.8,-0.6 left font 'Sans,8' tc rgb '#ff7f0e' notitle, \
-     '' index 6 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#2ca02c' notitle, \
-     '' index 7 using 1:2:3 with labels offset 0.8,0.6 left font 'Sans,8' tc rgb '#9467bd' notitle
+     '' index 0 using 4:5:3 with labels left font 'Sans,8' tc rgb '#08306b' notitle, \
+     '' index 1 using 4:5:3 with labels left font 'Sans,8' tc rgb '#1f77b4' notitle, \
+     '' index 2 using 4:5:3 with labels left font 'Sans,8' tc rgb '#17becf' notitle, \
+     '' index 3 using 4:5:3 with labels left font 'Sans,8' tc rgb '#9ecae1' notitle, \
+     '' index 4 using 4:5:3 with labels left font 'Sans,8' tc rgb '#d62728' notitle, \
+     '' index 5 using 4:5:3 with labels left font 'Sans,8' tc rgb '#ff7f0e' notitle, \
+     '' index 6 using 4:5:3 with labels left font 'Sans,8' tc rgb '#2ca02c' notitle, \
+     '' index 7 using 4:5:3 with labels left font 'Sans,8' tc rgb '#9467bd' notitle
