@@ -15,11 +15,25 @@ static void dist_rounded(mpfr_t out, const mpc_t a, const mpc_t b, mpfr_rnd_t pa
 void fiv_dist_lower(mpfr_t out, const mpc_t a, const mpc_t b) { dist_rounded(out, a, b, MPFR_RNDZ, MPFR_RNDD); }
 void fiv_dist_upper(mpfr_t out, const mpc_t a, const mpc_t b) { dist_rounded(out, a, b, MPFR_RNDA, MPFR_RNDU); }
 
+void fiv_abs_bound64(mpfr_t out, const mpc_t z, int up)
+{
+    mpfr_rnd_t part = up ? MPFR_RNDA : MPFR_RNDZ, r = up ? MPFR_RNDU : MPFR_RNDD;
+    mpfr_t x, y;
+    mpfr_inits2(64, x, y, (mpfr_ptr)0);
+    mpfr_set(x, mpc_realref(z), part);
+    mpfr_set(y, mpc_imagref(z), part);
+    mpfr_sqr(x, x, r);
+    mpfr_sqr(y, y, r);
+    mpfr_add(x, x, y, r);
+    mpfr_sqrt(out, x, r);
+    mpfr_clears(x, y, (mpfr_ptr)0);
+}
+
 void fiv_abs_horner_upper(mpfr_t out, mpfr_t *absc, long n, const mpc_t z)
 {
     mpfr_t az;
     mpfr_init2(az, 64);
-    mpc_abs(az, z, MPFR_RNDU);
+    fiv_abs_bound64(az, z, 1);
     mpfr_set_zero(out, 1);
     for (long k = n; k >= 0; k--) {
         mpfr_mul(out, out, az, MPFR_RNDU);

@@ -116,7 +116,7 @@ double fiv_disc_digits(const mpc_t z, const mpfr_t r)
     if (mpfr_zero_p(r)) return INFINITY;
     mpfr_t az, rel;
     mpfr_inits2(64, az, rel, (mpfr_ptr)0);
-    mpc_abs(az, z, MPFR_RNDD);
+    fiv_abs_bound64(az, z, 0);
     mpfr_sub(az, az, r, MPFR_RNDD);
     double out = 0;
     if (mpfr_sgn(az) > 0) {

@@ -11,8 +11,8 @@
  * it), so it is formed in double from double copies zd of the approximations, except for pairs that
  * double cannot tell apart (closer than 2^-30 relative: their double difference is rounding noise)
  * or represent, which take the exact difference rounded to 64 bits. Returns log2 of the distance to
- * the nearest other approximation. */
-static double aberth_sum(mpc_t A, const fiv_state_t *s, long i, const double complex *zd, mpc_t d)
+ * the nearest other approximation. d, nd: 64-bit temporaries. */
+static double aberth_sum(mpc_t A, const fiv_state_t *s, long i, const double complex *zd, mpc_t d, mpfr_t nd)
 {
     double ar = 0, ai = 0, zr = creal(zd[i]), zi = cimag(zd[i]), qmin = INFINITY, near_log2 = INFINITY;
     int zi_ok = isfinite(zr) && isfinite(zi) && (zr != 0 || zi != 0);
@@ -30,7 +30,13 @@ static double aberth_sum(mpc_t A, const fiv_state_t *s, long i, const double com
         double l = fiv_log2_abs_c(d);
         if (l < near_log2) near_log2 = l;
         if (mpc_cmp_si_si(d, 0, 0) == 0) continue;
-        mpc_ui_div(d, 1, d, MPC_RNDNN);
+        /* 1 / d as conj(d) / |d|^2 in plain roundings: it only steers (MPC's correctly rounded
+         * quotient costs several times more, on every pair with a root beyond double's range) */
+        mpfr_sqr(nd, mpc_realref(d), MPFR_RNDN);
+        mpfr_fma(nd, mpc_imagref(d), mpc_imagref(d), nd, MPFR_RNDN);
+        mpfr_div(mpc_realref(d), mpc_realref(d), nd, MPFR_RNDN);
+        mpfr_div(mpc_imagref(d), mpc_imagref(d), nd, MPFR_RNDN);
+        mpfr_neg(mpc_imagref(d), mpc_imagref(d), MPFR_RNDN);
         mpc_add(A, A, d, MPC_RNDNN);
     }
     mpfr_add_d(mpc_realref(A), mpc_realref(A), ar, MPFR_RNDN);
@@ -136,6 +142,8 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *
     mpc_init2(A, 64);
     mpc_init2(d, 64);
     mpc_init2(t, s->prec);
+    mpfr_t q64;
+    mpfr_init2(q64, 64);
     for (long i = 0; i < n; i++) s->at_noise[i] = 0, s->fresh[i] = 0, s->settled[i] = 0;
     for (long i = 0; i < n && zd; i++) zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
     for (long sweep = 0; sweep < max_sweeps && rc == FIV_OK; sweep++) {
@@ -163,7 +171,7 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *
             }
             active++;
             axis += s->partner[i] == i;
-            double near_log2 = aberth_sum(A, s, i, zd, d);
+            double near_log2 = aberth_sum(A, s, i, zd, d, q64);
             /* the correction to 32 bits more than the approximation already has: rounded to 64 bits it
              * would leave an error of 2^-64 times itself, and the iteration would gain 64 bits a sweep
              * instead of doubling its digits (A may stay at 64 bits: its error enters as N^2 A 2^-64) */
@@ -213,6 +221,7 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *
     mpc_clear(A);
     mpc_clear(d);
     mpc_clear(t);
+    mpfr_clear(q64);
     return rc;
 }
 

@@ -6,19 +6,6 @@
 
 #include "roots_internal.h"
 
-/* |z| rounded up (RNDU) or to nearest, at 64 bits: each part rounded to 64 bits away from zero first,
- * then squares, sum and root in that direction (MPFR's correctly rounded hypot costs several times
- * more). */
-static void abs64(mpfr_t out, const mpc_t z, mpfr_rnd_t rnd, mpfr_t x, mpfr_t y)
-{
-    mpfr_set(x, mpc_realref(z), MPFR_RNDA);
-    mpfr_set(y, mpc_imagref(z), MPFR_RNDA);
-    mpfr_sqr(x, x, rnd);
-    mpfr_sqr(y, y, rnd);
-    mpfr_add(x, x, y, rnd);
-    mpfr_sqrt(out, x, rnd);
-}
-
 void fiv_mp_quotient(mpc_t N, const mpc_t p, const mpc_t dp, mpfr_t *t)
 {
     mpfr_srcptr a = mpc_realref(p), b = mpc_imagref(p), c = mpc_realref(dp), d = mpc_imagref(dp);
@@ -96,10 +83,10 @@ int fiv_mp_evaluate(fiv_state_t *s, long i, const fiv_eval_t *ev, fiv_mp_result_
 {
     int rc = ev->eval_mp(ev->ctx, s->z[i], r->p, r->dp, r->err);
     if (rc) return rc;
-    abs64(w->ap, r->p, MPFR_RNDU, w->a, w->b);
+    fiv_abs_bound64(w->ap, r->p, 1);
     s->at_noise[i] = mpfr_cmp(w->ap, r->err) <= 0;
     mpfr_add(s->ub[i], w->ap, r->err, MPFR_RNDU);
-    abs64(s->dpabs[i], r->dp, MPFR_RNDN, w->a, w->b);
+    fiv_abs_bound64(s->dpabs[i], r->dp, 1); /* for cond: a rounded value, 2^-62 over at most */
     s->fresh[i] = 1;
     fiv_mp_quotient(r->N, r->p, r->dp, w->t);
     return FIV_OK;

@@ -14,6 +14,10 @@ extern "C" {
  * zero, whatever the precisions, then the modulus rounded down or up). */
 void fiv_dist_lower(mpfr_t out, const mpc_t a, const mpc_t b);
 void fiv_dist_upper(mpfr_t out, const mpc_t a, const mpc_t b);
+/* A bound on |z| (up: above, else below): each part rounded to 64 bits away from (towards) zero,
+ * then squares, sum and root rounded the same way; several times cheaper than MPC's correctly rounded
+ * modulus of parts held at a high precision. */
+void fiv_abs_bound64(mpfr_t out, const mpc_t z, int up);
 /* Upper bound on sum_k absc[k] |z|^k, k = 0..n (absc upper bounds on |c_k|), by Horner rounded up. */
 void fiv_abs_horner_upper(mpfr_t out, mpfr_t *absc, long n, const mpc_t z);
 
