@@ -11,7 +11,7 @@ set rmargin at screen 0.9850
 set bmargin at screen 0.0850
 set tmargin at screen 0.9400
 set xrange [-5:100]
-set yrange [1e1:1e4]
+set yrange [1e1:1e5]
 plot 'frontier_synth128_E1.dat' index 7 using 1:2 with fsteps lw 2 lc rgb '#bbbbbb' title 'frontier (no setting faster and more accurate)', \
      '' index 0 using 1:2 with points pt 7 ps 1.6 lc rgb '#08306b' title 'fiv modal (modal form of the model)', \
      '' index 1 using 1:2 with points pt 7 ps 1.3 lc rgb '#1f77b4' title 'fiv aberth (expanded coefficients)', \
@@ -40,7 +40,7 @@ set rmargin at screen 0.9850
 set bmargin at screen 0.0850
 set tmargin at screen 0.9400
 set xrange [-5:100]
-set yrange [1e1:1e4]
+set yrange [1e1:1e5]
 plot 'frontier_synth128_E1.dat' index 7 using 1:2 with fsteps lw 2 lc rgb '#bbbbbb' title 'frontier (no setting faster and more accurate)', \
      '' index 0 using 1:2 with points pt 7 ps 1.6 lc rgb '#08306b' title 'fiv modal (modal form of the model)', \
      '' index 1 using 1:2 with points pt 7 ps 1.3 lc rgb '#1f77b4' title 'fiv aberth (expanded coefficients)', \
