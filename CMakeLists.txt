@@ -64,8 +64,19 @@ add_custom_command(
 
 # libfiv: the sources compiled once, position-independent, for both the static and the shared library
 # (-fno-semantic-interposition: calls inside the library stay direct, as in a static build).
-file(GLOB FIV_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.c)
+# src/ has one folder per layer, bottom-up as the data flow: core, model, poly, eval, engine, certify,
+# solve, experiments, sweep (the library); output, study, cli (the program). Internal headers are found
+# by bare name inside the library and by the tests that check internals (FIV_INTERNAL_INCLUDES).
+set(FIV_LIB_LAYERS core model poly eval engine certify solve experiments sweep)
+set(FIV_LIB_SOURCES "")
+set(FIV_INTERNAL_INCLUDES "")
+foreach(layer ${FIV_LIB_LAYERS})
+  file(GLOB layer_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${layer}/*.c)
+  list(APPEND FIV_LIB_SOURCES ${layer_sources})
+  list(APPEND FIV_INTERNAL_INCLUDES ${PROJECT_SOURCE_DIR}/src/${layer})
+endforeach()
 add_library(fiv_objects OBJECT ${FIV_LIB_SOURCES} ${FIV_TABLE1_C})
+target_include_directories(fiv_objects PRIVATE ${FIV_INTERNAL_INCLUDES})
 set_target_properties(fiv_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(fiv_objects PRIVATE -fno-semantic-interposition)
 set(FIV_PUBLIC_INCLUDES $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -93,8 +104,16 @@ endforeach()
 add_library(fiv::fiv ALIAS fivshared)
 add_library(fiv::fiv_static ALIAS fivlib)
 
-file(GLOB FIV_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.c)
+set(FIV_PROGRAM_LAYERS output study cli)
+set(FIV_CLI_SOURCES "")
+foreach(layer ${FIV_PROGRAM_LAYERS})
+  file(GLOB layer_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${layer}/*.c)
+  list(APPEND FIV_CLI_SOURCES ${layer_sources})
+endforeach()
 add_executable(fiv ${FIV_CLI_SOURCES})
+foreach(layer ${FIV_PROGRAM_LAYERS})
+  target_include_directories(fiv PRIVATE ${PROJECT_SOURCE_DIR}/src/${layer})
+endforeach()
 target_link_libraries(fiv PRIVATE fivlib)
 set_target_properties(fiv PROPERTIES EXPORT_NAME fiv_program)
 if(FIV_MPI) # only src/cli/sweep_ranks.c speaks MPI; the library never does

@@ -5,6 +5,8 @@ file(GLOB FIV_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.
 add_library(fivtestutil STATIC ${CMAKE_CURRENT_SOURCE_DIR}/util/testutil.c)
 target_link_libraries(fivtestutil PUBLIC fivlib)
 target_include_directories(fivtestutil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/util)
+# the tests of internals include the library's internal headers by bare name (src/<layer>/)
+target_include_directories(fivtestutil PUBLIC ${FIV_INTERNAL_INCLUDES})
 target_compile_definitions(fivtestutil PUBLIC FIV_SHARED_DIR="${FIV_SHARED_DIR}"
                            FIV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FIV_BINARY="$<TARGET_FILE:fiv>")
 foreach(src ${FIV_TEST_SOURCES})

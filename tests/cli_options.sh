@@ -105,8 +105,8 @@ grep -q -- "--kn=X .*> 0, or inf for rigid; default inf" <(tr -s ' \n' ' ' <root
 report "help gives each option's domain and default" "$p"
 
 # ---- the README's layout section names every file of the tree -------------------------------------
-# every header of include/fiv/ and file of src/ and src/cli/ is named in it (as itself, as NAME.[ch], by a
-# pattern such as `sweep_*.c` or `cmd_NAME.c`, or, in src/, as the src/NAME.c or src/NAME_*.c of a header
+# every header of include/fiv/ and file of src/'s layer folders is named in it (as itself, as NAME.[ch], by a
+# pattern such as `sweep_*.c` or `cmd_NAME.c`, or, in the library's folders, as the NAME.c or src/NAME_*.c of a header
 # it names)
 LAYOUT=$(awk '/^## Layout/ { on = 1; next } on && /^## / { exit } on' "$SRC/README.md" | tr '\n' ' ' | grep -o '`[^`]*`' | tr -d '`' |
     sed -E 's|.*/||; s/NAME/*/g; s/^(.*)\.\[ch\]$/\1.c \1.h/' | tr ' ' '\n' | grep -v '^$' | grep -v '^\*' | sort -u) # not the intro's src/NAME.c (any file)
@@ -119,10 +119,10 @@ named() { # named FILE: the layout names it
     return 1
 }
 p=""
-for path in "$SRC"/include/fiv/*.h "$SRC"/src/*.[ch] "$SRC"/src/cli/*.[ch]; do
+for path in "$SRC"/include/fiv/*.h "$SRC"/src/*/*.[ch]; do
     f=${path##*/}
     named "$f" && continue
-    case $path in "$SRC"/src/cli/*) ;; "$SRC"/src/*.c)
+    case $path in "$SRC"/src/cli/* | "$SRC"/src/output/* | "$SRC"/src/study/*) ;; "$SRC"/src/*.c)
         stem=${f%.c}
         named "$stem.h" && continue
         named "${stem%%_*}.h" && continue ;;

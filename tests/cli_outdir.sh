@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# --out DIR appears complete or not at all (src/cli/cli_outdir.h): built in a private folder beside
+# --out DIR appears complete or not at all (src/output/cli_outdir.h): built in a private folder beside
 # DIR and renamed into place, replacing a previous fiv DIR as a whole (nothing of it mixed in), never a
 # folder of the user's; refused while another run holds its lock; stale temporary folders of dead runs
 # removed, and nothing else. fiv locus is the cheap command that writes a folder.

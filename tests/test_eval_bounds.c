@@ -14,8 +14,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../src/modal_internal.h"
-#include "../src/xd.h"
+#include "modal_internal.h"
+#include "xd.h"
 #include "fiv/eval_modal.h"
 #include "fiv/eval_poly.h"
 #include "fiv/sources.h"

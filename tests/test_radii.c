@@ -10,8 +10,8 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "../src/roots_internal.h"
-#include "../src/xd.h"
+#include "roots_internal.h"
+#include "xd.h"
 #include "testutil.h"
 
 #define PREC 512

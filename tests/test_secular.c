@@ -16,7 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../src/roots_internal.h"
+#include "roots_internal.h"
 #include "fiv/eval_poly.h"
 #include "fiv/sources.h"
 #include "testutil.h"

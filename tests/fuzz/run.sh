@@ -42,10 +42,10 @@ cmake -DIN="$root/data/butlin_woodhouse_table1.csv" -DOUT="$build/table1_data.c"
 
 # The readers and what they use (not src/*.c as a whole: the solver is not fuzzed here, and its
 # instrumentation would only dilute the coverage figures).
-lib=(model.c num.c error.c polyio.c qpoly.c rootsfile.c params.c textfile.c)
+lib=(model/model.c core/num.c core/error.c poly/polyio.c poly/qpoly.c certify/rootsfile.c model/params.c core/textfile.c)
 cflags=(-std=c11 -D_POSIX_C_SOURCE=200809L -g -O1 -fno-omit-frame-pointer
         -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-        -Wall -Wextra -I"$root/include" -I"$here")
+        -Wall -Wextra -I"$root/include" -I"$root/src/core" -I"$here")
 libs=(-lmpc -lmpfr -lgmp -lm)
 for t in "${targets[@]}"; do
     [ -d "$here/corpus/$t" ] || { echo "$0: unknown target '$t'" >&2; exit 2; }
@@ -91,7 +91,7 @@ run_one() {
 }
 
 # Line coverage of the readers reached by a target's corpus (seeds, found inputs, regressions),
-# from a build with clang's source-based coverage: "src/polyio.c 93.1% of 512 lines" and so on.
+# from a build with clang's source-based coverage: "src/poly/polyio.c 93.1% of 512 lines" and so on.
 line_coverage() {
     local t=$1 cov=$build/cov
     command -v llvm-profdata >/dev/null && command -v llvm-cov >/dev/null || return 0
@@ -99,16 +99,16 @@ line_coverage() {
     local srcs=("$here/fuzz_target.c" "$here/checks.c" "$build/table1_data.c")
     for f in "${lib[@]}"; do srcs+=("$root/src/$f"); done
     "$cc" -std=c11 -D_POSIX_C_SOURCE=200809L -DFIV_FUZZ_TARGET="\"$t\"" -O0 -fsanitize=fuzzer -fprofile-instr-generate \
-        -fcoverage-mapping -I"$root/include" -I"$here" "${srcs[@]}" "${libs[@]}" -o "$cov/fuzz_$t"
+        -fcoverage-mapping -I"$root/include" -I"$root/src/core" -I"$here" "${srcs[@]}" "${libs[@]}" -o "$cov/fuzz_$t"
     local dirs=("$build/corpus/$t" "$here/corpus/$t")
     [ -d "$here/regress/$t" ] && dirs+=("$here/regress/$t")
     LLVM_PROFILE_FILE="$cov/$t.profraw" TMPDIR=/tmp "$cov/fuzz_$t" -runs=0 "${dirs[@]}" \
         >"$cov/$t.log" 2>&1 || true
     llvm-profdata merge -o "$cov/$t.profdata" "$cov/$t.profraw"
-    local read=(model.c num.c) # the sources each target reads through
+    local read=(model/model.c core/num.c) # the sources each target reads through
     case $t in
-    poly | res) read=(polyio.c qpoly.c) ;; num) read=(num.c) ;; modes) read=(model.c) ;;
-    roots) read=(rootsfile.c textfile.c) ;; vary | sweep) read=(params.c) ;;
+    poly | res) read=(poly/polyio.c poly/qpoly.c) ;; num) read=(core/num.c) ;; modes) read=(model/model.c) ;;
+    roots) read=(certify/rootsfile.c core/textfile.c) ;; vary | sweep) read=(model/params.c) ;;
     esac
     llvm-cov report "$cov/fuzz_$t" -instr-profile="$cov/$t.profdata" \
         "${read[@]/#/$root/src/}" 2>/dev/null | cov_lines "$t"
@@ -131,7 +131,7 @@ all_coverage() {
     done
     [ ${#raws[@]} -gt 1 ] || return 0
     llvm-profdata merge -o "$cov/all.profdata" "${raws[@]}"
-    llvm-cov report "${objs[@]}" -instr-profile="$cov/all.profdata" "$root"/src/{model,num,polyio,qpoly,rootsfile,params,textfile}.c \
+    llvm-cov report "${objs[@]}" -instr-profile="$cov/all.profdata" "${lib[@]/#/$root/src/}" \
         2>/dev/null | cov_lines all
 }
 
