@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The main job: the paper's whole study of the embedded Table 1 model with certified roots, written to
 # out/ (out/report.md with its charts and the CSV they were drawn from). Installs what is missing first.
 set -euo pipefail

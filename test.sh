@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Builds fiv with -Werror, AddressSanitizer and UndefinedBehaviorSanitizer, and runs the test suite.
 # Installs missing Debian packages first (apt-get), so it works on a fresh machine.
 set -euo pipefail

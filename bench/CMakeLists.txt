@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # fivbench: fiv against MPSolve, Arb and GSL (configure with -DFIV_BENCH=ON; ./bench/run.sh does it).
 # Not part of ./test.sh. Each peer is optional: found here with find_path/find_library and compiled
 # in through a macro; a missing one is skipped with a message, at configure time and in the run.

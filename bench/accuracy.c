@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* accuracy.h. Relative error |z - r| / |r| (absolute for a reference root at 0), computed in MPFR
  * at the roots' own precision; the matching itself uses long double, whose exponent range covers
  * every root in the set (issue 3's roots near 1e480 and 1e-567 included). */

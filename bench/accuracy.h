@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Accuracy of a solver's roots against the certified reference (fiv at high digits). */
 #ifndef FIV_BENCH_ACCURACY_H
 #define FIV_BENCH_ACCURACY_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fivbench: shared types. This header includes only GMP and MPFR (no GNU MPC), because MPSolve's
  * headers define their own mpc_t: peers_mpsolve.c can include it next to <mps/mps.h>. */
 #ifndef FIV_BENCH_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Label placement for the frontier charts (chart_labels.h). Greedy, in the order of the points: each
  * label tries a few positions around its point (right, above or below it first, then left, then
  * further out) and takes the first clear of the points and of the labels already placed, else the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Label placement for the frontier charts (chart_labels.c): each point's label beside it, clear of the
  * other labels and points where a few nearby positions allow. */
 #ifndef BENCH_CHART_LABELS_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The charts (report.h): gnuplot scripts and their data under charts/, drawn when gnuplot is
  * installed: speed against accuracy on one polynomial, time against degree over a family. */
 #include <math.h>

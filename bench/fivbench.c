@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fivbench: fiv's root finders against MPSolve, Arb and GSL, same polynomials, same run, same machine.
  *
  *   fivbench [--quick] [--out DIR] [--shared DIR] [--only NAME,...] [--pol FILE,...] [--budget S] [--timeout S] [--progress]

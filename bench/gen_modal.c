@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The synthetic modal models of the benchmark: tables shaped like the paper's Table 1, with any
  * number of modes, so that p_E1 = E1 P^2 runs through degrees 4N + 1 = 65, 129, 257, 513.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Synthetic modal models for the degree sweep (see gen_modal.c for how they are made). */
 #ifndef FIV_BENCH_GEN_MODAL_H
 #define FIV_BENCH_GEN_MODAL_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The goals tables of RESULTS.md (report.h): issue 14's (certified at floating-point speed), issue 15's
  * (MPSolve's own suite) and the earlier goals still measured. Each row: the figure this run measured,
  * the goal, and whether it was met; a goal whose rows did not run says "not measured". */

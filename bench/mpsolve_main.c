@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fivbench-mpsolve: the MPSolve side of fivbench, a program of its own because libmps exports its own
  * mpc_init2, mpc_clear, ... which collide with GNU MPC's in one process. fivbench's runner forks,
  * sets the limits and execs it:

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* MPSolve as fivbench sees it: a helper program beside it (mpsolve_main.c), present when MPSolve was
  * found at configure time. */
 #include <limits.h>

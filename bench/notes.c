@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The closing notes of RESULTS.md (results.h): what the failures listed above mean, each paragraph
  * written from this run's rows (a paragraph whose rows are missing is left out). */
 #include <math.h>

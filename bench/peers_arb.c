@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Arb's root finder as its documentation and examples/poly_roots.c use it: the exact coefficients
  * rounded into balls at prec bits, acb_poly_find_roots (Durand-Kerner, the previous level's roots as
  * start points), acb_poly_validate_roots (rigorous balls, isolated roots first), precision doubled

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* GSL's companion-matrix roots through the library's bridge (fiv/gsl_roots.h: zero roots deflated,
  * s = 2^M t, coefficients divided by a power of two and rounded to double), as `fiv roots --method gsl`
  * does. GSL gives no error estimate: it claims nothing. Real coefficients only. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* MPSolve 3 through its C API: the exact rational coefficients (mps_monomial_poly_set_coefficient_q),
  * goal MPS_OUTPUT_GOAL_APPROXIMATE at the digits asked (output precision in bits), either algorithm,
  * then the multiprecision roots and their inclusion radii (mps_context_get_roots_m). MPSolve's own

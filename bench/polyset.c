@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The benchmark's polynomial set (polyset.h). Model-derived polynomials are given to every solver as
  * the same exact polynomial: the faithful 2048-bit expansion of the model (each coefficient within
  * 2^-2047 relative of the exact model's, taken as an exact dyadic rational). The methods that start

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The benchmark's polynomial set: the paper's, synthetic modal models, classic hard cases, issue 3's
  * hostile inputs and MPSolve's own test suite. */
 #ifndef FIV_BENCH_POLYSET_H

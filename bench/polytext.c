@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A polynomial as text (bench.h), for handing it to the MPSolve helper process exactly. */
 #include <stdlib.h>
 #include <string.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The report (results.h): results.csv (every row), the charts (gnuplot scripts and their data under
  * charts/, drawn when gnuplot is installed, skipped with a message otherwise) and RESULTS.md, every
  * figure in it taken from this run. The ratio lines go to stdout. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* What the parts of the report share (report.c, rows.c, charts.c, goals.c, suite.c, notes.c): lookups
  * over the run's rows, the figures' formats, the best-against-best ratios, the degree series. */
 #ifndef FIV_BENCH_REPORT_H

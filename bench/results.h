@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* One measured row (solver setting x polynomial), and the report written from all of them. */
 #ifndef FIV_BENCH_RESULTS_H
 #define FIV_BENCH_RESULTS_H

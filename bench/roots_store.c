@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Roots as a solver gave them (bench_roots_t), and their text form on the pipe from a child run. */
 #include <math.h>
 #include <stdlib.h>

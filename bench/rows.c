@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Finding rows of the run and writing their figures (report.h): the lookups and formats every part of
  * the report shares. */
 #include <math.h>

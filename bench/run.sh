@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The benchmarks: fiv against MPSolve, Arb and GSL on the same polynomials in the same run.
 #   ./bench/run.sh           the whole set (paper, synthetic 16..128 modes, classic, issue 3, MPSolve's suite),
 #                            then fiv sweep's throughput on MPI ranks (bench/sweep_throughput.sh)

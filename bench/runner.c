@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The child-process runner (runner.h). Protocol on the pipe, one line each: "R n" and the roots
  * (roots_store.c), "T wall cpu" per timed run, "E message" for a solver error, "D" when done. */
 #include "runner.h"

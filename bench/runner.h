@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Runs one solver setting on one polynomial in a child process: repeated runs timed in that one
  * process (wall clock and process CPU time), the roots of the first run sent back; a time limit and
  * an address-space limit, so a solver that hangs, exhausts memory or dies costs one row, not the run. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The child side of a run (runner.h): the solver called repeatedly in this one process, each call
  * timed (wall clock and process CPU time, which counts every thread), the roots of the first call
  * and each time written to fd as they come, so a run killed later still leaves its first results.

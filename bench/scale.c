@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Trivial preprocessing the double and ball solvers are given: exact zero roots deflated, and the
  * variable rescaled by a power of two (s = 2^M t, exact) so that the coefficients' binary exponents
  * have the smallest spread, which puts the roots t near the unit circle where GSL's balancing and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv's own methods, driven as `fiv roots` drives them (src/cli/cmd_roots.c): one engine
  * (fiv_roots_find) behind an evaluator on expanded coefficients (the exact polynomial as given, or
  * the model expanded again at each precision) or on the modal form. */

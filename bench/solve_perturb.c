@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv perturb as a bench setting: the issue's experiment on a model polynomial (100 coefficient-noise
  * trials at 2^-53 and 21 samples of mu over the paper's 0.4..0.6 in magnitude, every perturbed polynomial
  * certified to 20 digits, OpenMP's default threads), as `fiv perturb --trials 100` runs it. The roots

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv against MPSolve over MPSolve's own test suite (report.h; issue 15's goals): per polynomial, fiv's
  * certified time over MPSolve's fastest at 16 and at 100 digits, whether fiv certified every root and
  * whether a reference root fell outside a disc of fiv's; over the suite, the geometric mean of the

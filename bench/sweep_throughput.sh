@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # fiv sweep throughput (issue 19): samples per second on 1 and 2 MPI processes (one OpenMP thread each)
 # and on 1 process with 2 threads, for the paper's E1 (Table 1, kn = 2e6, epsN0 = 10) and the synthetic
 # 100-mode model of the benchmark (fivbench --gen-modal 100, p_E1 of degree 401). Every configuration runs

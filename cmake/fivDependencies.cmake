@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The libraries libfiv links, found as imported targets: fiv::gmp, fiv::mpfr, fiv::mpc (Debian ships no
 # CMake package for them), GSL::gsl (CMake's FindGSL) and, when the compiler has it, OpenMP::OpenMP_C.
 # Used by fiv's own build and, installed beside fivConfig.cmake, by find_package(fiv).

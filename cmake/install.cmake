@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Install rules (included by the top-level CMakeLists.txt when FIV_INSTALL is on):
 #   bin/fiv, lib/libfiv.a, lib/libfiv.so.MAJOR, include/fiv.h and include/fiv/*.h (the public headers;
 #   the internal ones live in src/), lib/pkgconfig/fiv.pc, lib/cmake/fiv/ (find_package(fiv): fiv::fiv,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Certified roots of p_E1 for three modes of the paper's Table 1 through libfiv's one-call solver.
  * Each root is a centre and a radius: the disc they describe, as printed, holds the root.
  * Build: cc solve_model.c $(pkg-config --cflags --libs fiv) -lm   (README.md, "Using libfiv") */

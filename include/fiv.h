@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv: certified roots of the characteristic polynomials of friction-coupled systems.
  * The umbrella header: every public header of libfiv, and the version (FIV_VERSION_MAJOR, _MINOR,
  * _PATCH, _STRING; fiv_version()). Link with `pkg-config --cflags --libs fiv`, or in CMake

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # One executable per test file; each registers as a ctest test of the same name.
 # Tests find the shared peer suite through FIV_SHARED_DIR (../shared beside the checkout).
 get_filename_component(FIV_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared ABSOLUTE)
@@ -36,3 +37,6 @@ endforeach()
 add_test(NAME install_consumers
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumers.sh ${PROJECT_SOURCE_DIR} ${CMAKE_COMMAND} ${CMAKE_C_COMPILER})
 set_tests_properties(install_consumers PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2)
+# The licence: LICENSE and an SPDX line in every tracked source file.
+add_test(NAME licence COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/licence.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(licence PROPERTIES SKIP_RETURN_CODE 77)

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # fiv certify from the command line: exact, dropped, duplicated and sign-swapped roots of a cubic;
 # a `fiv roots` CSV read back; the paper's E1 (degree 65) with GSL's companion-matrix roots of its
 # double-rounded coefficients, where the roots wrong by more than 1e-6 (against the exact model's

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # fiv roots' count_by column: how each row's cluster_size was established, and that it agrees with
 # the row's status: isolated for ok rows (one disc, one root), component / component_after_restart
 # for cluster rows (the union of connected discs holds cluster_size roots), none for uncertified rows.

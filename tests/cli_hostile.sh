@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Every option of every subcommand given hostile values (empty, nan, inf, 1e999, 1e-400, -1, words,
 # hex, blanks, a newline, 5000 digits, "-" for standard input, here empty): fiv must exit 0, 1 or 2,
 # never crash or hang, and on exit 2 write exactly one line on stderr, nothing on stdout, and no file

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A run stopped before it completes (SIGINT, SIGTERM, SIGHUP; GMP out of memory) ends with one true line
 # on stderr, status 128 + signal (2 out of memory), its child process (gnuplot) killed and reaped, its
 # temporary folder and lock removed, and the previous --out folder as it was.

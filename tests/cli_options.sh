@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The command line people can adopt (issue 17): fiv --version, fiv --help and every subcommand's --help
 # exit 0 on stdout; each help lists every option the subcommand takes (every --NAME of the help is
 # accepted, and every option the README documents for it is in the help); --opt=value is --opt value;

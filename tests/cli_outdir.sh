@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # --out DIR appears complete or not at all (src/output/cli_outdir.h): built in a private folder beside
 # DIR and renamed into place, replacing a previous fiv DIR as a whole (nothing of it mixed in), never a
 # folder of the user's; refused while another run holds its lock; stale temporary folders of dead runs

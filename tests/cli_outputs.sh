@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Outputs people can read with any CSV reader (issue 17): one CSV per stdout (a header, then rows of as
 # many fields, no comment lines) for roots, perturb, reduce --freq, reduce --scan and locus; the other
 # tables under --out with plain headers; rows by frequency, then growth; --positive keeps one root of

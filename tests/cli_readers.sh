@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The files people have, read by fiv: roots as MPSolve (default, -Ob, -Og, .res), Python and numpy
 # (repr, printed arrays, savetxt) and Octave (a + bi) write them, certified against their polynomial;
 # "-" for standard input (one input per command); --descending for numpy's coefficient order; a UTF-8

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # fiv roots --method auto (the default) on a model: the library's choice (evaluator.h), the modal form
 # unless it declines the model (p(0) = 0), and exactly the output of the method it names. Synthetic
 # tables of 47 and 48 modes give p_E1 of degree 189 and 193 (the old expansion/modal threshold of 192).

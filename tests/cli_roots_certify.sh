@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # fiv roots --method double|gsl --certify: the double results judged like fiv certify does.
 # Usage: cli_roots_certify.sh FIV SHARED_DIR
 set -u

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The solver under fault, through the command line (issue: hostile input). Each case states what must
 # happen and checks the roots themselves where there are any:
 #   coefficients beyond double's range  certified roots at 1e-200 and 1e+150 (exit 0)

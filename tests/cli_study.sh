@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # fiv study (issue 16): the report has every figure of the paper the model can produce, each chart it
 # links exists, the claims table's verdict counts add up, the central question has one row per physical
 # root sorted by frequency, the joint cloud's anticlockwise instability near 3.2 kHz is found and the

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # fiv study --out S is complete or absent (issue 13): SIGINT mid-study leaves the previous complete S,
 # no temporary folder, no lock, no gnuplot, status 130; SIGKILL leaves S as it was (its private folder
 # may stay, and the next run removes it); two concurrent studies into C each end complete or one is

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # fiv sweep on one process (issue 19): the output does not depend on the number of threads; a sweep
 # killed mid-way and resumed gives the same bytes as one that ran through (also after a torn record);
 # each sample's rows are the certified roots of the model with that sample's parameters; a grid has

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Output that cannot be written is never a silent success (CLI.md, "Exit status"): with standard output
 # on /dev/full or closed, every subcommand that writes it exits 2 with exactly one line on stderr that
 # names standard output and the OS error. On a full file system (simulated with RLIMIT_FSIZE, `ulimit

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # libfiv as other projects use it: fiv configured on its own (no sanitizers, no tests) and installed
 # with `cmake --install` into a temporary prefix, which is then moved (the installed files must not
 # name where they were built or installed); examples/solve_model.c (the README's example) built

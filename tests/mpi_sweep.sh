@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # fiv sweep on MPI (issue 19), run by ./test.sh on a build with -DFIV_MPI=ON (no sanitizers: OpenMPI and
 # ASan do not mix): `mpirun -n 2` gives the same bytes as one process, and a run with one rank killed
 # mid-way, then --resume, gives them too; each rank's OpenMP threads are its share of the cores.

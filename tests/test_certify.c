@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Properties of certifying given roots (certify.h) and of reading them (rootsfile.h): known roots
  * perturbed by known relative amounts, dropped, duplicated, sign-swapped and extra values, clusters,
  * zero roots, and the paper's E1 with GSL's companion-matrix roots of its double-rounded coefficients. */

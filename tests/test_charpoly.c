@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Properties of the characteristic-polynomial expansion (charpoly.h) against the modal form (modal.h). */
 #include <math.h>
 #include <stdlib.h>

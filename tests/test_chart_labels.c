@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The frontier charts' label placement (bench/chart_labels.c): for points as crowded as E1_cw's
  * frontier chart (two settings within a pixel of each other, rows of neighbours, one in a corner),
  *  - every label is placed clear of every other label and of every point (the boxes recomputed here

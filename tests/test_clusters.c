@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Clusters and multiple roots (roots_cluster.c, the engine's judging): for polynomials built from
  * exactly known roots (products taken exactly at a precision that holds them),
  *  - every true root lies in a returned disc, each disc holding as many true roots as its

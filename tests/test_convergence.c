@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The multiprecision stage converges quadratically on simple roots: from the floating-point tier's
  * 106 bits to d digits, each root takes about log2(d log2(10) / 106) Aberth corrections, not
  * (d log2(10) - 106) / 64 (what a correction rounded to 64 bits allows: each step then gains 64

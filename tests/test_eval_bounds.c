@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Every evaluator's error bounds against a reference four times as precise (MPFR's tgeneric idea):
  * at random points — in an annulus of the roots, near poles, near roots, huge and tiny |s| — the
  * value an evaluator computes and the bound it claims for its error are compared with the exact

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Replays the fuzzing inputs through the invariants of the fuzz targets (tests/fuzz/checks.c):
  * every file of tests/fuzz/regress/TARGET/ (inputs that once broke a reader, kept after the fix)
  * and of the seed corpus tests/fuzz/corpus/TARGET/. Runs with the normal build, any compiler;

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Root loci (locus.h): properties of the continuation first, then the paper's limits on Table 1. */
 #include <math.h>
 #include <stdlib.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Roots on the modal form (eval_modal.h) against roots of the expanded polynomial (eval_poly.h). */
 #include <math.h>
 #include <stdlib.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tests of model.h: the modal CSV parser, its error messages, mode selection and model building.
  * Error messages have the form "NAME:LINE:COL: problem" (COL = 1-based field number). */
 #include "fiv/model.h"

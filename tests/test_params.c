@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Properties of the model's parameter table (params.h): every row can be set, read back, varied, swept
  * and checked by its name alone; the defaults are CLI.md's; which functions depend on each parameter
  * is what PHYSICS.md's formulas say, checked against the expansion itself. */

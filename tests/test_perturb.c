@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Properties of the perturbation harness (perturb.h). */
 #include <math.h>
 #include <stdlib.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Polynomial readers: exact decimals, fiv's coef format, MPSolve's .pol inputs and .res roots.
  * The peer part reads MPSolve's own test suite from FIV_SHARED_DIR (never copied here) and checks
  * each reading against MPSolve's reference roots. */

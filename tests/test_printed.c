@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* What fiv prints is true as printed: the CSV *text* of `fiv roots` (and of fiv certify's discs) read
  * back with exact rational arithmetic (GMP, a decimal parser of this file's own) against polynomials
  * whose roots are known exactly (rational and Gaussian rational roots with multiplicities, close pairs,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The inclusion-disc bounds of the engine (roots_radii.c), from MPFR approximations and from the
  * floating-point tier's double-double ones, against the same quantities computed exactly enough to
  * judge them (MPFR at 512 bits from the exact differences):

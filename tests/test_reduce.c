@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Automatic mode selection (reduce.h): properties first, then the paper's four selections. */
 #include <math.h>
 #include <stdlib.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Properties of the Aberth engine with the coefficient evaluator (roots.h, eval_poly.h). */
 #include <math.h>
 #include <stdlib.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The peer suite for the root finder: every polynomial of MPSolve's own test suite (read from
  * FIV_SHARED_DIR/peer-tests/mpsolve, never copied here) solved at 15 and at 100 digits, the
  * computed roots checked against MPSolve's reference roots as MPSolve's own check does:

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The secular form and its restarts (eval_secular.c, roots_secular.c).
  * 1. The secular evaluator's Newton ratio is p / p': for p = prod (s - k), k = 1..8, with weights
  *    from the known roots at nodes off the roots, at points between them and at a node itself (the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Stability read from discs (stability.h): the classification, the symmetry that proves roots on the
  * imaginary axis, and the counts the study and fiv roots report from them. */
 #include <math.h>

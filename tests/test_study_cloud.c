@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The study's verdict logic (study_cloud.h): stability of a cloud read from discs, the comparison of a
  * local cloud with a global one both ways, the verdict's order of precedence, and the joint grid that
  * finds the paper's anticlockwise instability near 3.2 kHz which one-at-a-time variation misses. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Properties of the sweep module (sweep.h): designs, records, families, the summary, the block runner. */
 #include <math.h>
 #include <stdint.h>

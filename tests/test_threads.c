@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* One polynomial in threads (roots_double.c's Jacobi sweeps, roots_fp.c's evaluations and radii from
  * degree 256; the MPFR stages' evaluations of a sweep when they are long enough): the certified roots are the
  * same to the last bit whatever the number of threads, for the modal form and for the expanded

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Memcheck over a representative subset of fiv runs (a build without sanitizers: ASan and valgrind do
 # not mix). Usage: tests/valgrind.sh PATH_TO_FIV. Fails on any memcheck error or a definite leak.
 set -u

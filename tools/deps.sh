@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installs the Debian packages fiv needs that are missing (build, test, charts). Sourced by run.sh and
 # test.sh; a no-op when everything is there.
 fiv_install_deps() {

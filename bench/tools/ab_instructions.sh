@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A/B of two fiv builds on MPSolve's test suite by instructions executed (valgrind's callgrind), one
 # solve per polynomial and build: deterministic, so it tells a 3% change apart on a machine whose
 # timings wander by 25% (but it counts work, not time: threads and cache effects do not show).

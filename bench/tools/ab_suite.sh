@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A/B timing of two fiv builds on MPSolve's test suite, each polynomial in one process (fivloop), the
 # two builds interleaved so that the machine's load falls on both alike:
 #     bench/tools/ab_suite.sh FIVLOOP_A FIVLOOP_B [DIGITS [RUNS [NAME...]]]

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fivloop: one polynomial file solved REPS times in one process, for A/B timing of engine changes
  * (bench/tools/ab_suite.sh); the process start and the file's parse are left out of the time.
  *     fivloop FILE REPS [DIGITS [double]]

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Complex balls: an MPC centre and a 64-bit radius rounded upward, so that every operation returns a
  * ball that contains the exact result for every input inside the input balls. Enough of Arb's idea for
  * the modal-form evaluator to carry a rigorous error bound. */

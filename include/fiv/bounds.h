@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Rigorous bounds at 64 bits, for inclusion radii: distances between two MPC points rounded toward or
  * away from zero, and an upper bound on the modulus sum |c_k| |z|^k a polynomial's rounding errors are
  * measured against. Whatever the precisions of the inputs, the exact quantity lies on the stated side. */

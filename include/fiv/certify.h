@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Certifying approximate roots from any program (MATLAB's roots, numpy.roots, GSL, a double Aberth):
  * for each given value a certified disc around it, the true root it belongs to, how many of its
  * significant digits are right, and whether it is a sound answer; true roots no given value

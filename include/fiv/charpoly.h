@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The characteristic polynomials of PHYSICS.md, expanded in ascending powers of s = i omega:
  *   p_D = D P,  p_E1 = E1 P Q,  p_E2 = E2 P,  P = prod_j den_j,  den_j = s^2 + 2 zeta_j w_j s + w_j^2.
  * By default Q = P (p_E1 = E1 P^2, degree 4N + 1, as PHYSICS.md and the paper count). E1 has a pole of

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The numbers fiv writes in more than one place, written once: pi and 2 pi (a root s has frequency
  * Im s / 2 pi Hz; a mode of f Hz the pole pair of w = 2 pi f rad/s) and log2(10), the bits one decimal
  * digit takes. Each to more digits than a long double holds, so every conversion rounds them once. */

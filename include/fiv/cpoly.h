@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A polynomial with MPC coefficients (real or complex) at one precision, and the sources that
  * produce one at any precision: the coefficients are rounded again from their exact origin (a file's
  * rationals, the model's algebra) whenever the solver raises its precision. */

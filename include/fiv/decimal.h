@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Certified decimal output: a root known as a disc D(z, r) (binary centre z, any precision; r an
  * absolute upper bound) printed as decimal texts re, im and radius such that the disc centred on the
  * *decimal* re + i im, with the *decimal* radius, contains all of D(z, r):

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Error reporting shared by every fiv module.
  * Functions that can fail return an int status (FIV_OK or one of the codes below) and, on failure,
  * fill a caller-owned fiv_err_t with one line: "FILE:LINE:COL: what is wrong" where a location exists.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The evaluator on the modal form: p(z) = F(z) Pf(z) (F = D, E1 or E2 from the modal sums, Pf the pole
  * factor, modal.h), never expanded. Double stage: the Newton ratio 1 / (F'/F + Pf'/Pf), O(N) per point.
  * Floating-point certified tier: the same sums in double-double balls; multiprecision: in MPC balls.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The evaluator on expanded coefficients: Horner's rule with a rigorous error bound in MPC and in
  * double-double (the floating-point certified tier), and a scaled Horner in double (each evaluation
  * rescales the variable by a power of two near |z| and the coefficients by their largest term, so it

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Which evaluator a model's polynomial gets, decided once, in the library, for every caller (roots,
  * certify, perturb, locus, reduce, the study), and the one convenience call that solves a model or a
  * polynomial from start to finish. */

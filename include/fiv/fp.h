@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The plain floating-point types of the engine's floating-point certified tier, as an evaluator
  * sees them (roots.h): a double-double number (hi + lo, about 106 bits) and a nonnegative magnitude
  * with an unbounded exponent (m 2^e), for bounds that leave double's range. The arithmetic on them

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* GSL's companion-matrix roots (gsl_poly_complex_solve: balanced Hessenberg QR) of a real polynomial,
  * the peer that `fiv roots --method gsl` and the benchmarks compare with. The preprocessing is trivial
  * and exact: zero roots deflated, the variable rescaled by a power of two, s = 2^M t, with M chosen so

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Root loci: the certified roots of a model as one contact parameter sweeps a range (the paper's
  * section 3, Figs. 3-5), followed by continuation, and the limits the paper derives checked.
  *

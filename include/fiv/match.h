@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Matching one set of points to another, for the limit checks of root loci (locus.h) and the
  * comparison of two models' roots: each point of one set paired with a distinct point of the other,
  * closest pairs first. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The characteristic functions evaluated straight from the modal sums at a complex point s,
  * never expanded (PHYSICS.md):
  *   S_pq = sum_j a_pq^(j) / den_j,  den_j = s^2 + 2 zeta_j w_j s + w_j^2,

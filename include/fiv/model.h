@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The modal model of PHYSICS.md: uncoupled pin and disc modes at the contact point (Table 1),
  * a selection of them, and the contact parameters. */
 #ifndef FIV_MODEL_H

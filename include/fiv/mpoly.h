@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A real polynomial with MPFR coefficients in ascending powers. */
 #ifndef FIV_MPOLY_H
 #define FIV_MPOLY_H

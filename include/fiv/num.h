@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A real number as the user wrote it: its double value and its exact decimal text.
  * Multiprecision code reads the text again at the precision it needs (no detour through double). */
 #ifndef FIV_NUM_H

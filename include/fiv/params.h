@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The model's named parameters, in one table: the contact parameters of fiv_contact_t (mu, kn, kt,
  * epsN0, zeta) and f.MODE, a factor on one mode's natural frequency. Whatever reads, sets, checks,
  * varies or sweeps a parameter by name goes through the table: fiv_contact_default and fiv_model_init's

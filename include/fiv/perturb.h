@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The perturbation harness (the paper's Fig. 17, done with certified roots): clouds of every root under
  *  - numerical noise: each coefficient of the exact p multiplied by (1 + delta), |delta| <= REL;
  *  - physical variation: a model parameter swept over a range (mu, kn, kt, epsN0, zeta, f.MODE as a factor);

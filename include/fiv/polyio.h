@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Readers for polynomial files: fiv's coef format, MPSolve's .pol inputs, MPSolve's .res roots. */
 #ifndef FIV_POLYIO_H
 #define FIV_POLYIO_H

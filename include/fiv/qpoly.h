@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A polynomial with exact rational coefficients, as read from a file: the decimals in a file are
  * exact values (as MPSolve takes its input), so the solver can round them again at whatever
  * precision a root needs. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Automatic mode selection (the paper's section 7) and the local model it gives, compared with the
  * global one.
  *

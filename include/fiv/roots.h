@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* All roots of a polynomial, each with a certified inclusion disc: one Aberth engine (Gauss-Seidel
  * order, start points from the evaluator, per-root stopping at the rounding-error level, tiers of
  * arithmetic raised per root: double, then double-double with rigorous bounds, then MPFR/MPC at

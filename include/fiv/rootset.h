@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The certified roots of a model (or of any coefficient source) as plain doubles with their radii:
  * what the study-level tools (reduce.h, locus.h) compare, match and plot. The roots themselves come
  * from the certified solver (roots.h) on the exact expansion (sources.h, eval_poly.h); only the final

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Every root of a model's or a polynomial file's characteristic polynomial by a chosen method, each with
  * its certified disc, in the variable s whatever the file's (a file in t = s / 2^M, as `fiv poly --prec
  * double` writes one when double would overflow, is solved in t and its roots rescaled exactly), the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Coefficient sources for the solver: the exact model (expanded again, faithfully, at each precision
  * asked), a file's exact rational polynomial, and fixed coefficients taken as exact. */
 #ifndef FIV_SOURCES_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Stability read from a root's disc, never from its midpoint: a root s = growth + i omega is proven
  * unstable when its whole disc lies in Re s > 0 (growth > radius), proven stable when it lies in
  * Re s < 0 (growth < -radius), and marginal otherwise (the disc meets the imaginary axis: a root on

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Parameter clouds on a joint grid, and what the study reads from them (the paper's Figs. 6-16 and
  * 18-21: "the natural frequency of the third pin mode is varied by +-10 percent and the coefficient of
  * friction between 0.4 and 0.6", together). A cloud is a model's certified roots at every point of a

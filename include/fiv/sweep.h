@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Design studies: a model solved, certified, at every sample of a design over its uncertain parameters.
  *
  *  - A design: N points of the unit cube [0, 1]^d, one coordinate per varied parameter (a full grid;

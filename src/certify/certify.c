@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Certifying given approximate roots (certify.h): the true roots from the engine, a one-to-one
  * matching by nearness, rigorous discs around each given value, digits and verdicts. */
 #include "fiv/certify.h"

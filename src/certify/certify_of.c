@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The polynomials fiv certify judges against, set up from a model or a file (certify.h). */
 #include "fiv/certify.h"
 

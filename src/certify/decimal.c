@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Certified decimal output (decimal.h): the digits chosen, the printed texts read back with directed
  * rounding, and the radius, digits, stability and frequency of the disc as printed. */
 #include "fiv/decimal.h"

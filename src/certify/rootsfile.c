@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The roots files of rootsfile.h. The first line that is not blank or a comment decides the file's
  * form; every later line must be in the same form, so a file is read one way or refused, never
  * guessed line by line. */

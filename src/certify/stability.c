@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Stability from discs, and roots proven on the imaginary axis (stability.h). */
 #include "fiv/stability.h"
 

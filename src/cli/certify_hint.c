@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv certify's hint for roots given in a file's scaled variable. A `fiv poly --prec double` file whose
  * coefficients would overflow a double is written in t = s / 2^M (its '# variable' line says M); a
  * program that solves those coefficients finds roots in t, and given back as they are, every one of

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* What fiv certify prints, for fiv certify and fiv roots --certify: the CSV of its judgement on standard
  * output, a summary line and the scaled-variable hint on stderr. */
 #include <stdlib.h>

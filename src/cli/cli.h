@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Shared pieces of the fiv program: the model options of CLI.md, the roots CSV, checked output. */
 #ifndef FIV_CLI_H
 #define FIV_CLI_H

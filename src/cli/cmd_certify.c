@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv certify (--poly FILE | [model options]) --roots FILE: another program's roots judged against
  * certified roots (certify.h), both of the polynomial as that program saw it and of the exact model.
  * CSV columns: re,im (the value as given; for a missing root, the root), radius (certified disc around

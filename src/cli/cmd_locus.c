@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv locus: root loci as one contact parameter sweeps a range, by certified continuation, with the
  * paper's limits checked (section 3, Figs. 3-5). */
 #include <errno.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv perturb: numerical against physical sensitivity, root by root (the paper's Fig. 17). */
 #include <math.h>
 #include <stdlib.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv poly: the characteristic polynomial in coef or MPSolve format. */
 #include <limits.h>
 #include <math.h>

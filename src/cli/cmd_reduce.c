@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv reduce: automatic mode selection at a frequency of interest (the paper's section 7), the local
  * model it gives against the global one, and the selection scanned over frequency (Fig. 20). */
 #include <math.h>

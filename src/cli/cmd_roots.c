@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv roots ([model options] | --poly FILE): every root of a model's characteristic polynomial or of a
  * polynomial file, certified (fiv/solve.h), printed as CSV (print.c). */
 #include <stddef.h>

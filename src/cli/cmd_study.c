@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv study [model options] [--samples N] [--out DIR]: the paper's study of a modal table (Table 1 by
  * default) with certified roots, as DIR/report.md with its charts and the CSV they were drawn from.
  * This file is its options (their table) and what it hands to the study itself, study_run (study_report.c). */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv sweep: a design study over uncertain parameters, every sample's roots certified (fiv/sweep.h),
  * on one process with OpenMP threads, or on MPI ranks (sweep_ranks.h) with the same bytes out. */
 #include <dirent.h>

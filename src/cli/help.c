@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The help of the program and of each subcommand, from the option tables (optable.h); --help-all is
  * the text help2man turns into the man page fiv(1). */
 #include <gmp.h>

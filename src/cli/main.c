@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv: certified roots of the characteristic polynomials of friction-coupled systems. The subcommands
  * and their options are tables (optable.h); this reads argv[1], then the subcommand's options into its
  * arguments, and runs it. */

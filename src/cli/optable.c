@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The option parser of every subcommand (optable.h): its own table, then the model options, then the
  * contact parameters of the library's table (fiv/params.h). */
 #include <errno.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The program's options, one table per subcommand: the parser (--opt value and --opt=value, each option
  * once unless it repeats, one message shape for every refusal), and the help of the program and of each
  * subcommand, generated from the same tables (and the man page fiv(1) from that help, by help2man).

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The model options of CLI.md (every subcommand that builds a model): their table, the model they
  * build, and the lines that describe it. The contact parameters come from the library's table
  * (fiv/params.h), so a parameter added there is an option here, in the help and in the description. */

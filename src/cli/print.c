@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The roots CSV of fiv roots: every row the certified disc as printed (decimal.h), sorted by the printed
  * frequency, then growth; its stability, realness and digits read from that printed disc. */
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Progress lines on a terminal's standard error (progress.h). */
 #include "progress.h"
 

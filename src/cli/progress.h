@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Progress on standard error while a command works, only when standard error is a terminal (quiet in
  * pipes, files and tests): a count ("fiv perturb: 12 of 100 solves, 3 s") where the work is counted, a
  * clock ("fiv roots: solving, 3 s") where it is one long call, each line redrawn in place and erased

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* sweep_ranks.h: the only file that speaks MPI. */
 #include "sweep_ranks.h"
 

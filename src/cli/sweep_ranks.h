@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The processes of fiv sweep: MPI ranks when built with FIV_MPI (started by mpirun), else one process.
  * Samples are dealt in blocks; rank 0 gathers every other rank's records in sample order.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* sweep_timing.h: per-phase wall (CLOCK_MONOTONIC) and CPU (getrusage) seconds of a rank. */
 #include "sweep_timing.h"
 

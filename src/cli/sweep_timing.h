@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Where a rank of fiv sweep spends its time (FIV_SWEEP_TIMING=1 in the environment; off by default):
  * wall and CPU seconds (getrusage: every thread of the process) per phase, one stderr line per rank at
  * the end. CPU beside wall because the machine may be shared: a phase whose wall grows while its CPU

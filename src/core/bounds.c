@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Distances and modulus bounds rounded the safe way (bounds.h). */
 #include "fiv/bounds.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Double-double arithmetic (a value is hi + lo, |lo| <= ulp(hi) / 2), real and complex, for the
  * engine's floating-point certified tier: about 106 bits from plain IEEE doubles and fma.
  *

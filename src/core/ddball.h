@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Balls in double-double: a complex double-double centre and a double radius, an upper bound on the
  * distance to the exact value; real balls likewise. Every operation returns a ball that holds the
  * exact result for every choice of operands inside the operand balls (midpoint-radius arithmetic in

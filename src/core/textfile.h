@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Internal (not installed): the text of an input file as every reader of the library takes it, and
  * the line shapes more than one reader shares.
  *  - a path, or "-" for standard input (named "<stdin>" in messages), read whole into memory;

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Nonnegative magnitudes with an unbounded exponent, m 2^e (m in [1/2, 1), or m = 0, or m = +Inf), for
  * the bounds of the floating-point certified tier: |p(z)| of a degree-2000 polynomial, or a product of
  * 2000 distances, leaves double's range long before it leaves this one.

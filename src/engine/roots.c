@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The Aberth engine's driver: start points, the double stage, the floating-point certified tier, then
  * multiprecision stages that raise the precision only for the roots not yet certified (approximations
  * reused), with inclusion discs, clusters and real roots decided after each stage. Finding and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Cluster restarts (roots_internal.h): a component of k >= 2 discs whose roots are not yet certified
  * is treated as what it looks like, k roots close together (a multiple root, or roots closer than
  * the working precision resolves). Aberth converges only linearly there, so instead of sweeping:

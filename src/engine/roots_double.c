@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The engine's double-precision stage: Aberth's iteration in Gauss-Seidel order with the evaluator's
  * double Newton ratio, then a compensated polish where the evaluator has one. */
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The engine's floating-point certified tier: the double stage's approximations refined in
  * double-double (Aberth corrections from the evaluator's rigorous double-double evaluation) and
  * certified with floating-point discs (roots_radii.c), so that well-conditioned roots reach their

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Pieces of the Aberth engine shared by its source files: internal, so under src/, not include/.
  *   roots.c         the driver (find, validate), judging and results
  *   roots_double.c  the double-precision stage

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The engine's multiprecision stages (MPFR/MPC): Aberth sweeps at a working precision over the roots
  * not yet final, with the evaluator's rigorous bound at every evaluation, and the choice of the next
  * precision. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The multiprecision stages' evaluations (roots_internal.h): one root's p, p', error bound and
  * Newton ratio, its bound and flags into the engine's state; the open roots of a sweep side by side
  * in threads when the evaluator allows it (each result is the root's own, so the thread count

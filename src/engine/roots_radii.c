@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Inclusion discs (roots_internal.h): Weierstrass radii from MPFR approximations or from the
  * floating-point tier's double-double ones, and the connected components of the discs. */
 #include <math.h>

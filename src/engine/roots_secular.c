@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Secular restarts (Bini and Robol 2014, MPSolve's secsolve): where the double stage's approximations
  * of ill-conditioned roots are noise (Wilkinson's polynomials: condition numbers of 1e59), MPFR
  * sweeps on the coefficients spend dozens of sweeps in Aberth's global phase. Instead the current

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The secular restarts (roots_secular.c) applied to the engine's state: which roots they place,
  * in which coordinates, and which of their values a root may take (roots_internal.h). */
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Start points from the Newton polygon of the coefficients' magnitudes (roots_internal.h). */
 #include "fiv/constants.h"
 #include "roots_internal.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The evaluator on the modal form (eval_modal.h): p = F Pf from the modal sums (modal_sums.h), in
  * plain double for the double stage, in double-double balls for the floating-point certified tier and
  * in MPC balls for the multiprecision stages, every ball built around the model's exact decimal

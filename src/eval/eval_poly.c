@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The evaluator on expanded coefficients (eval_poly.h): a scaled Horner in double for the double
  * stage, a compensated one for its polish, a double-double Horner with a running error bound for the
  * floating-point certified tier, and Horner in MPC with an a priori bound for the multiprecision stages. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The secular evaluator: p's Newton ratio in double from its secular form on n nodes b_j,
  *     p(x) = c_n prod_j (x - b_j) S(x),   S(x) = 1 + sum_j L_j / (x - b_j),
  *     L_j = p(b_j) / (c_n prod_{k != j} (b_j - b_k))        (Lagrange interpolation at the nodes).

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The evaluator factory and the convenience solves (evaluator.h). */
 #include "fiv/evaluator.h"
 

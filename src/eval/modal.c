@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The modal form in plain double (modal.h): the parameters and the sums of the templates
  * modal_params.h and modal_sums.h over IEEE double arithmetic, and the structured condition number. */
 #include "fiv/modal.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The modal form in double-double balls (modal_internal.h): the templates modal_params.h and
  * modal_sums.h over ddball.h, for the engine's floating-point certified tier. The model's decimal
  * numbers are read at 256 bits and rounded to double-double; each ball's radius covers both roundings,

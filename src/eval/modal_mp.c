@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The modal form in MPC balls (modal_internal.h): the templates modal_params.h and modal_sums.h over
  * ball.h, for the multiprecision stages; the balls' centres serve the plain multiprecision values of
  * modal.h (fiv_modal_mp_eval). */

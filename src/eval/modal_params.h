@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The modal form's parameters, derived once for every arithmetic (included by modal_params_*.c):
  *   w = 2 pi f, w2 = w^2, b = 2 zeta w, a11, a12, a22 as read, mu, epsN0, 1/kn and 1/kt (0 when rigid).
  * The including file defines the parameter struct PM_T (fiv_modal_p*_t) and, over its real number type

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The modal form, written once for every arithmetic (included by modal_sums_*.c):
  *   S_pq = sum_j a_pq^(j) / den_j,  den_j = s^2 + b_j s + w2_j,  (1/den_j)' = -den_j' / den_j^2,
  *   D  = S11 + mu S12 + 1/kn,              D'  = S11' + mu S12',

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Root loci by continuation (locus.h): the stepping, the result arrays. */
 #include <math.h>
 #include <stdlib.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The limits of the root loci (locus.h), checked on certified roots. */
 #include <math.h>
 #include <stdlib.h>

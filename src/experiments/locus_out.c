@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* CSV and chart writers for root loci (locus.h). */
 #include <math.h>
 #include <stdlib.h>

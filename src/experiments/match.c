@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* One-to-one matching of two point sets, closest pairs first (match.h). */
 #include "fiv/match.h"
 

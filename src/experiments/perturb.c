@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The perturbation harness (perturb.h): the nominal roots, the tasks with their random numbers drawn
  * serially, the perturbed solves in parallel, then the spreads and first-order predictions. */
 #include "fiv/perturb.h"

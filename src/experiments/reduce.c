@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Automatic mode selection (reduce.h): significance, ranking, union, the scan over frequency. */
 #include <math.h>
 #include <stdlib.h>

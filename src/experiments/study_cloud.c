@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Parameter clouds on a joint grid and the verdicts read from their discs (study_cloud.h). */
 #include <math.h>
 #include <stdlib.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The modal form's pieces shared inside the library: the arithmetic-independent shape of a model's
  * characteristic polynomial (which modes carry which pole order, which are inert, which factors are
  * known in closed form), the poles themselves, and the parameter and sum templates' instances

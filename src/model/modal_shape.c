@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The modal form's shape and its poles (modal_internal.h). */
 #include <stdlib.h>
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The modal table (CSV), the selection of modes and the contact parameters of model.h.
  *
  * Every parse error is one line "NAME:LINE:COL: problem", LINE and COL 1-based, COL the number of

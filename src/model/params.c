@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The model's named parameters (params.h): the table, setting and reading them by name, and the
  * --vary and --sweep strings. */
 #include "fiv/params.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Standard output held in memory until the command has succeeded, then written with every write
  * checked (cli.h, cli_files.h). */
 #include <errno.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Writing output in full or saying why not: standard output held until a command has succeeded, and
  * the child processes (gnuplot) that draw the charts of an --out folder. */
 #ifndef FIV_CLI_FILES_H

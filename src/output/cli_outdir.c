@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* --out DIR built beside itself and renamed into place when complete (cli_outdir.h). */
 #define _GNU_SOURCE /* fopencookie, renameat2 */
 #include "cli_outdir.h"

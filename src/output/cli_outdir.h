@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* An --out DIR that appears complete or not at all.
  *
  * The files are written into a fresh private folder beside DIR (PARENT/.NAME.fiv-XXXXXX, mode 0700)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Child processes through posix_spawn and waitpid, registered so that a signal to fiv kills and reaps
  * them (cli_files.h). */
 #define _GNU_SOURCE /* posix_spawn_file_actions_addchdir_np (glibc 2.29) */

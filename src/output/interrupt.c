@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Signals, allocation failure and the end of a run (interrupt.h).
  *
  * This is the program's one piece of mutable state outside the commands' stacks: a signal handler can

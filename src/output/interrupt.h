@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* What a run must undo when it is stopped before it completes, and the one true line it then prints.
  * A run registers here, as it goes, the --out folder it is building (a private temporary folder
  * beside the final one), the lock it holds on that folder, the child process it waits for (gnuplot),

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Charts by gnuplot from CSV files the program wrote: one call, one chart, PNG and SVG. */
 #ifndef FIV_CLI_PLOT_H
 #define FIV_CLI_PLOT_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* GSL's companion-matrix roots behind fiv's exact preprocessing (gsl_roots.h). */
 #include "fiv/gsl_roots.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Certified roots as doubles (rootset.h): one place that drives the solver for the study tools. */
 #include <complex.h> /* before mpc.h, for mpc_get_dc */
 #include <math.h>

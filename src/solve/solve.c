@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The roots of a model or a file by a method (solve.h): the evaluator chosen, the engine run (or GSL's
  * roots validated), the roots brought into s and the axis roots proven. */
 #include "fiv/solve.h"

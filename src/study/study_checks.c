@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv study: checks of the paper's statements that need no chart: the global model's stability and its
  * anticlockwise instability near 3 kHz, the degrees of section 4.3, single-mode models, the three-mode
  * model of Fig. 8a at zero damping, and how the unknown damping moves the conclusions. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv study: parameter clouds of local and global models on the paper's joint grid (mu with one mode's
  * frequency), the global ones computed once, and one local-against-global figure with its verdict. */
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv study, the paper's section 5: every consecutive three-mode model against the global model
  * (Fig. 15 rigid and constant friction; the finite-kn case "not shown"; Fig. 16 with kn and epsN0), the
  * first disc mode of each triple varied by +-10 % in both models, each local model kept to its band. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv study, the paper's Fig. 2: the nominal roots of the two modelling assumptions, certified. */
 #include <math.h>
 #include <stdlib.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv study, sections 4.1-4.3 of the paper: local models chosen by hand against the global model
  * (Figs. 6-14), each as a cloud over the paper's joint grid, with a verdict computed from the discs. */
 #include <math.h>

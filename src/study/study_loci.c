@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv study, the paper's section 3: root loci in kn and epsN0 (Figs. 3-5), both directions, every step
  * certified, the limits checked, and where along the sweep a root is proven unstable. */
 #include <errno.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv study, the paper's Fig. 17 and its central question, root by root: the global p_E1's coefficients
  * perturbed at the limit of double precision against the paper's parameter perturbations, every
  * perturbed polynomial solved to certified accuracy, so numerical and physical sensitivity come apart. */

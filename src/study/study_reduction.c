@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv study, the paper's sections 6 and 7: automatic mode reduction (Figs. 18-21), the selection against
  * frequency (Fig. 20), the 11 kHz model with each mode removed or added (Fig. 19's text), two-mode
  * selections (the conclusion) and models kept by amplitude (section 6), all as clouds against the

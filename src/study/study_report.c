@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv study: the report around the parts: its header (which model, which settings, which of the paper's
  * checks apply), the parts in order, the claims table with its verdict counts, and the time taken. */
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Small pieces shared by the parts of fiv study: the study's settings, models by name, certified roots
  * to CSV, charts embedded in the report with their captions, and the claims table. */
 #ifndef FIV_CLI_STUDY_UTIL_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The plan of a sweep (sweep.h): options, the design, the centre model whose roots name the families,
  * the fingerprint that ties checkpoints to the plan. */
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A block of samples computed by threads (sweep.h): each sample alone, in any order, checkpointed as
  * it completes; the slots keep sample order. */
 #include <stdlib.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Checkpoints of a sweep (sweep.h): DIR/rank-R.ckpt, append-only, each record one write() followed by
  * fsync(), so that a killed process loses at most the sample it was writing, and a crashed machine
  * none that was reported written. The first line ties the file to its plan:

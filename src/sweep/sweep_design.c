@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Designs of a sweep (sweep.h): the N points of the unit cube, drawn once, serially, so that sample k
  * is the same point whoever computes it. */
 #include <gsl/gsl_errno.h>

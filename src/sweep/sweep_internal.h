@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Pieces of the sweep module shared by its files (sweep.h), not part of the public API. */
 #ifndef FIV_SWEEP_INTERNAL_H
 #define FIV_SWEEP_INTERNAL_H

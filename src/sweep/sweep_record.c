@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A sample as one line of text (sweep.h): what the final CSV files are assembled from, and what a
  * checkpoint keeps. Numbers in C99 hexadecimal (exact), each row's printed CSV text as it will appear:
  *     K FAILED N {FAMILY STABILITY UNCERTIFIED VERDICT GLO GHI FLO FHI ROW}*N #CHECKSUM\n

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* One sample of a sweep (sweep.h): its model, its certified roots (and noise trials), their families,
  * their rows as printed. */
 #include <math.h>

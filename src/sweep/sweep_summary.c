@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The per-family summary of a sweep (sweep.h): counts and ranges accumulated sample by sample. */
 #include <math.h>
 #include <mpfr.h>

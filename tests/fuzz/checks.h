@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The invariants of the fuzzed readers, shared by the libFuzzer targets (tests/fuzz/fuzz_target.c,
  * built by tests/fuzz/run.sh with clang) and the regression replay (tests/test_fuzz_regress.c,
  * built by CMake with any compiler).

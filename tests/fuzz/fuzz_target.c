@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The libFuzzer entry point of every fuzz target: tests/fuzz/run.sh compiles this file once per target
  * with -DFIV_FUZZ_TARGET='"NAME"' (table, poly, res, num, modes, roots, vary, sweep). The invariants
  * are in checks.c (shared with tests/test_fuzz_regress.c); a broken one aborts, which libFuzzer

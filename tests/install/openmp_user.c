@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A program that links fiv_perturb_run (the part of libfiv that runs OpenMP threads): statically
  * linked, it needs OpenMP's flags, which fiv.pc (Libs.private) and fiv::fiv_static carry. */
 #include <fiv.h>

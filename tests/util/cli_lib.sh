@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The helpers the command-line test scripts share (sourced, after `set -u`):
 #   in_tempdir NAME        a fresh temporary folder $T (removed at exit) as the working folder;
 #   run_fiv ARGS...        runs $FIV ARGS (at most 300 s), standard input /dev/null; sets RC, and OUT

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Shared by the tests of output that is complete or absent (cli_write_errors.sh, cli_outdir.sh,
 # cli_interrupt.sh, cli_study_output.sh). Source it, then call: output_setup NAME "$@"
 #   FIV   the program (absolute), or exit 77 (skipped) when $1 is not one

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Shared by tests/cli_sweep.sh and tests/mpi_sweep.sh (sourced): checks, and the kill-then-resume steps.
 pass=0
 fail=0

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* A small property-test harness: checks counted per test, failures printed with their context,
  * a seeded random generator (seed from FIV_TEST_SEED, else fixed) so failures reproduce. */
 #ifndef FIV_TESTUTIL_H

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A project outside fiv that finds the installed package (tests/install_consumers.sh):
 #   cmake -S tests/install/consumer -B B -DCMAKE_PREFIX_PATH=PREFIX -DFIV_SOURCE=fiv's source folder
 cmake_minimum_required(VERSION 3.25)

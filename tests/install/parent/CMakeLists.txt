@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A project that builds fiv inside its own build with add_subdirectory() (tests/install_consumers.sh):
 #   cmake -S tests/install/parent -B B -DFIV_SOURCE=fiv's source folder
 cmake_minimum_required(VERSION 3.25)
