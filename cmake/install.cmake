@@ -2,9 +2,26 @@
 # Install rules (included by the top-level CMakeLists.txt when FIV_INSTALL is on):
 #   bin/fiv, lib/libfiv.a, lib/libfiv.so.MAJOR, include/fiv.h and include/fiv/*.h (the public headers;
 #   the internal ones live in src/), lib/pkgconfig/fiv.pc, lib/cmake/fiv/ (find_package(fiv): fiv::fiv,
-#   fiv::fiv_static, fiv::fiv_program) and, when there is one, the man page fiv(1).
+#   fiv::fiv_static, fiv::fiv_program) and, when there is one, the man page fiv(1). RPATH for a prefix
+#   outside the system folders.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+
+# RPATH: the installed program and libfiv.so find the libraries installed beside them, wherever the
+# prefix is and wherever it is moved ($ORIGIN-relative, and the folders of dependencies outside the
+# system's), unless the library folder is one the loader searches by itself. The system's folders: the
+# loader's and the compiler's (with symbolic links resolved, as fiv_pc.cmake compares them).
+set(FIV_SYSTEM_LIBDIRS "")
+foreach(dir ${CMAKE_PLATFORM_IMPLICIT_LINK_DIRECTORIES} ${CMAKE_C_IMPLICIT_LINK_DIRECTORIES})
+  get_filename_component(dir "${dir}" REALPATH)
+  list(APPEND FIV_SYSTEM_LIBDIRS "${dir}")
+endforeach()
+get_filename_component(_fiv_libdir "${CMAKE_INSTALL_FULL_LIBDIR}" REALPATH)
+if(NOT _fiv_libdir IN_LIST FIV_SYSTEM_LIBDIRS)
+  file(RELATIVE_PATH _fiv_bin_to_lib ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+  set_target_properties(fiv PROPERTIES INSTALL_RPATH "$ORIGIN/${_fiv_bin_to_lib}" INSTALL_RPATH_USE_LINK_PATH ON)
+  set_target_properties(fivshared PROPERTIES INSTALL_RPATH "$ORIGIN" INSTALL_RPATH_USE_LINK_PATH ON)
+endif()
 
 install(TARGETS fivlib fivshared fiv EXPORT fivTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -60,7 +77,15 @@ else()
   set(FIV_PC_LIBDIR "\${prefix}/${CMAKE_INSTALL_LIBDIR}")
   set(FIV_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
 endif()
-configure_file(${PROJECT_SOURCE_DIR}/cmake/fiv.pc.in ${PROJECT_BINARY_DIR}/fiv.pc @ONLY)
+# Libs' -Wl,-rpath is decided at install time, for the prefix installed to (cmake/fiv_pc.cmake):
+# @FIV_PC_RPATH@ is kept for it here.
+set(FIV_PC_RPATH "@FIV_PC_RPATH@")
+configure_file(${PROJECT_SOURCE_DIR}/cmake/fiv.pc.in ${PROJECT_BINARY_DIR}/fiv.pc.in @ONLY)
+install(CODE "set(FIV_PC_IN \"${PROJECT_BINARY_DIR}/fiv.pc.in\")
+  set(FIV_PC_OUT \"${PROJECT_BINARY_DIR}/fiv.pc\")
+  set(FIV_PC_LIBDIR \"${CMAKE_INSTALL_LIBDIR}\")
+  set(FIV_SYSTEM_LIBDIRS \"${FIV_SYSTEM_LIBDIRS}\")
+  include(\"${PROJECT_SOURCE_DIR}/cmake/fiv_pc.cmake\")")
 install(FILES ${PROJECT_BINARY_DIR}/fiv.pc DESTINATION ${FIV_PC_DIR})
 
 # The man page fiv(1): doc/fiv.1 when it is in the tree, else FIV_MAN_PAGE (a generator, such as

@@ -6,7 +6,9 @@
 # against the moved prefix with `pkg-config --cflags --libs fiv` and with find_package(fiv) in an
 # outside CMake project, and run; a program using fiv_perturb_run (OpenMP) linked statically both
 # ways; the umbrella header compiled as C++ (extern "C"); fiv built inside a parent project through
-# add_subdirectory(), its tests not forced on the parent.
+# add_subdirectory(), its tests not forced on the parent. The installed program and the pkg-config
+# consumers run with LD_LIBRARY_PATH unset: the RPATHs (cmake/install.cmake, -Wl,-rpath in fiv.pc's Libs)
+# find the moved prefix's libfiv.so.0.
 #
 # Usage (ctest): bash tests/install_consumers.sh FIV_SOURCE_DIR CMAKE C_COMPILER   (exit 77: skipped)
 set -u
@@ -100,7 +102,10 @@ p=""
 step pc_build "$CC" -std=c11 -Wall -Wextra -Werror "$SRC/examples/solve_model.c" $(pkg-config --cflags --libs fiv) -lm \
     -o "$T/solve_model_pc" || p+=" does not build;"
 readelf -d "$T/solve_model_pc" 2>/dev/null | grep -q 'NEEDED.*libfiv\.so\.0' || p+=" not linked with libfiv.so.0;"
-LD_LIBRARY_PATH=$LIB "$T/solve_model_pc" >"$T/pc.out" 2>&1 || p+=" exit $? ($(head -c 200 "$T/pc.out"));"
+rpath=$(pkg-config --libs fiv | tr ' ' '\n' | sed -n 's/^-Wl,-rpath,//p')
+[ -n "$rpath" ] && [ "$(realpath "$rpath")" = "$(realpath "$LIB")" ] ||
+    p+=" pkg-config --libs fiv gives no -Wl,-rpath to $LIB ($(pkg-config --libs fiv));"
+env -u LD_LIBRARY_PATH "$T/solve_model_pc" >"$T/pc.out" 2>&1 || p+=" exit $? without LD_LIBRARY_PATH ($(head -c 200 "$T/pc.out"));"
 p+=$(example_ok "$T/pc.out")
 report pkg_config_example "$p"
 # static: libfiv.a and what `pkg-config --static` adds, OpenMP's flag included
@@ -131,7 +136,7 @@ if command -v c++ >/dev/null; then
     p=""
     step cxx c++ -std=c++11 -Wall -Wextra -Werror "$T/cxx.cpp" $(pkg-config --cflags --libs fiv) -o "$T/cxx" ||
         p+=" fiv.h does not compile or link as C++;"
-    [ "$(LD_LIBRARY_PATH=$LIB "$T/cxx" 2>&1)" = "$VERSION 16" ] || p+=" the C++ program does not read Table 1;"
+    [ "$(env -u LD_LIBRARY_PATH "$T/cxx" 2>&1)" = "$VERSION 16" ] || p+=" the C++ program does not read Table 1;"
     report cxx_umbrella_header "$p"
 else
     echo "note cxx_umbrella_header not run: no C++ compiler (tools/deps.sh installs g++)"
@@ -139,8 +144,11 @@ fi
 
 # ---- the installed program ----------------------------------------------------------------------
 p=""
-printf -- '-6\n11\n-6\n1\n' | "$P/bin/fiv" roots --poly - >"$T/prog.out" 2>&1 || p+=" exit $?;"
+printf -- '-6\n11\n-6\n1\n' | env -u LD_LIBRARY_PATH "$P/bin/fiv" roots --poly - >"$T/prog.out" 2>&1 || p+=" exit $?;"
 [ "$(grep -c ',ok,' "$T/prog.out")" -eq 3 ] || p+=" installed fiv does not find the 3 roots of (s-1)(s-2)(s-3);"
+# RUNPATH $ORIGIN-relative (the moved prefix still works): the program's to lib/, the library's to itself
+readelf -d "$P/bin/fiv" | grep -Eq 'R(UN)?PATH.*\[\$ORIGIN/\.\./lib' || p+=" bin/fiv has no RUNPATH \$ORIGIN/../lib;"
+readelf -d "$LIB/libfiv.so.0" | grep -Eq 'R(UN)?PATH.*\[\$ORIGIN' || p+=" libfiv.so.0 has no RUNPATH \$ORIGIN;"
 report installed_program "$p"
 
 # ---- add_subdirectory() -------------------------------------------------------------------------
