@@ -140,17 +140,18 @@ find_package(Threads REQUIRED)
 target_link_libraries(fiv PRIVATE Threads::Threads) # the progress clock (src/cli/progress.c)
 
 # The man page fiv(1), made by help2man from the program's own --help-all (so from the option tables that
-# parse the options), into doc/fiv.1 of the build; the install hook (cmake/install.cmake) installs it.
+# parse the options) and doc/fiv.h2m (EXAMPLES, FILES, ENVIRONMENT, SEE ALSO), into doc/fiv.1 of the
+# build (cmake/man_page.cmake); the install hook (cmake/install.cmake) installs it.
 find_program(FIV_HELP2MAN help2man)
 if(FIV_HELP2MAN)
   add_custom_command(
     OUTPUT ${PROJECT_BINARY_DIR}/doc/fiv.1
     COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/doc
-    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 ${FIV_HELP2MAN} --no-info
-            --help-option=--help-all --version-option=--version
-            "--name=certified roots of the characteristic polynomials of friction-coupled systems"
-            --output=${PROJECT_BINARY_DIR}/doc/fiv.1 $<TARGET_FILE:fiv>
-    DEPENDS fiv
+    COMMAND ${CMAKE_COMMAND} -DHELP2MAN=${FIV_HELP2MAN} -DFIV=$<TARGET_FILE:fiv>
+            -DINCLUDE=${PROJECT_SOURCE_DIR}/doc/fiv.h2m -DVERSION=${PROJECT_VERSION}
+            "-DNAME=certified roots of the characteristic polynomials of friction-coupled systems"
+            -DOUT=${PROJECT_BINARY_DIR}/doc/fiv.1 -P ${PROJECT_SOURCE_DIR}/cmake/man_page.cmake
+    DEPENDS fiv ${PROJECT_SOURCE_DIR}/doc/fiv.h2m ${PROJECT_SOURCE_DIR}/cmake/man_page.cmake
     COMMENT "Writing the man page fiv(1) with help2man")
   add_custom_target(fiv_man ALL DEPENDS ${PROJECT_BINARY_DIR}/doc/fiv.1)
 else()
@@ -166,4 +167,16 @@ if(FIV_BUILD_TESTS)
 endif()
 if(FIV_BENCH)
   add_subdirectory(bench)
+endif()
+
+# fiv --version lists the optional parts built in (src/cli/help.c): OpenMP in libfiv, MPI in the program
+# (FIV_MPI), the Python module (FIV_WITH_PYTHON, set true where CMake builds it; so this stays last).
+if(OpenMP_C_FOUND)
+  target_compile_definitions(fiv PRIVATE FIV_PART_OPENMP="${OpenMP_C_VERSION}")
+endif()
+if(FIV_MPI)
+  target_compile_definitions(fiv PRIVATE FIV_PART_MPI="${MPI_C_VERSION}")
+endif()
+if(FIV_WITH_PYTHON)
+  target_compile_definitions(fiv PRIVATE FIV_PART_PYTHON)
 endif()

@@ -30,6 +30,24 @@ p=""
 head -n 1 "$OUT" | grep -qx "fiv $VERSION (libfiv $VERSION)" || p+=" first line '$(head -n 1 "$OUT")', expected fiv $VERSION;"
 [ -s "$ERR" ] && p+=" stderr not empty;"
 report version "$p"
+# the optional parts it lists are those the program was linked with: OpenMP with libgomp, MPI with libmpi;
+# the Python module when the build made one (build/python/fiv*.so beside the program)
+p=""
+parts=$(grep '^optional parts: ' "$OUT")
+part() { # part NAME: yes or no, as --version says
+    sed -n "s/.*[:,] $1 \(yes\|no\).*/\1/p" <<<"$parts"
+}
+linked() { readelf -d "$FIV" 2>/dev/null | grep -q "NEEDED.*\[$1"; }
+for name in OpenMP MPI "Python module"; do
+    case $name in
+    OpenMP) linked libgomp && want=yes || want=no ;;
+    MPI) linked libmpi && want=yes || want=no ;;
+    *) compgen -G "$(dirname "$FIV")/python/fiv*.so" >/dev/null && want=yes || want=no ;;
+    esac
+    [ "$(part "$name")" = "$want" ] || p+=" $name: --version says '$(part "$name")', the build says $want;"
+done
+[ -n "$parts" ] || p+=" no 'optional parts:' line;"
+report "--version lists the optional parts built in" "$p"
 
 for h in --help -h help; do
     run_fiv $h
@@ -167,11 +185,46 @@ else
     if [ -f "$MAN" ]; then
         MANWIDTH=100 man -l "$MAN" >man.txt 2>man.err || p+=" man -l failed: $(head -c 200 man.err);"
         grep -q "^NAME" man.txt || p+=" no NAME section;"
+        for sec in SYNOPSIS DESCRIPTION OPTIONS "EXIT STATUS" ENVIRONMENT FILES EXAMPLES "SEE ALSO"; do
+            grep -qx "$sec" man.txt || p+=" no $sec section;"
+        done
+        awk '/^EXIT STATUS$/ { on = 1; next } /^[A-Z]/ { on = 0 } on' man.txt | grep -Eq '^ +2 +bad +input' ||
+            p+=" EXIT STATUS does not give status 2;"
         for c in $COMMANDS; do grep -Eq "Command +fiv +$c " man.txt || p+=" no section for $c;"; done
         for o in --positive --sweep --no-checks --validity --kn --reduced-poles; do
             grep -q -- "$o" man.txt || p+=" $o not in the page;"
         done
     fi
     report "man -l shows fiv(1) with every command and option" "$p"
+    # no troff warnings ("cannot adjust line" and the like) at the usual widths, nor from groff -ww
+    p=""
+    for w in 80 100; do
+        MANWIDTH=$w man --warnings -l "$MAN" >/dev/null 2>man.err
+        [ -s man.err ] && p+=" MANWIDTH=$w: $(head -n 2 man.err | tr '\n' ' ');"
+    done
+    if command -v groff >/dev/null; then
+        groff -man -Tutf8 -ww -z "$MAN" 2>man.err
+        [ -s man.err ] && p+=" groff -ww: $(head -n 2 man.err | tr '\n' ' ');"
+    fi
+    report "the man page has no troff warnings" "$p"
+    # every example of EXAMPLES runs, in order, in one empty folder (fiv study's excepted: the whole study;
+    # mpirun's and mpsolve's when they are not installed): exit 0 or 1, no error message
+    p=""
+    mkdir -p examples/bin && ln -sf "$FIV" examples/bin/fiv
+    awk '/^EXAMPLES$/ { on = 1; next } /^[A-Z]/ { on = 0 } on && /^ +(fiv|mpsolve|mpirun) /' man.txt | sed 's/^ *//' >examples.txt
+    [ "$(grep -c '^fiv ' examples.txt)" -ge 8 ] || p+=" only $(grep -c '^fiv ' examples.txt) fiv examples found;"
+    while IFS= read -r cmd; do
+        case $cmd in "fiv study"*) continue ;; esac
+        tool=${cmd%% *}
+        if ! command -v "$tool" >/dev/null && [ "$tool" != fiv ]; then
+            echo "note example not run ($tool not installed): $cmd"
+            continue
+        fi
+        case $cmd in mpirun*) continue ;; esac # the MPI build's own test runs mpirun (tests/mpi_sweep.sh)
+        (cd examples && PATH=$PWD/bin:$PATH bash -c "$cmd" >example.out 2>example.err)
+        rc=$?
+        [ $rc -le 1 ] || p+=" '$cmd': exit $rc ($(head -c 200 examples/example.err));"
+    done <examples.txt
+    report "the man page's examples run" "$p"
 fi
 finish

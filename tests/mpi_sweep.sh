@@ -14,6 +14,7 @@ T=$(mktemp -d "${TMPDIR:-/tmp}/fiv_mpi_sweep.XXXXXX") || exit 1
 trap 'rm -rf "$T"' EXIT
 cd "$T" || exit 1
 
+check "fiv --version of the MPI build says MPI yes" grep -q '^optional parts: .*MPI yes' <("$FIV" --version)
 A=(--function E1 --kn 2e6 --epsN0 10 --vary mu=0.3:0.7 --vary f.pin3=0.9:1.1 --samples 30 --trials 2)
 OMP_NUM_THREADS=1 "$FIV" sweep "${A[@]}" --out one >/dev/null 2>one.err
 check "one process: exit 0 ($(cat one.err))" [ $? -eq 0 ]

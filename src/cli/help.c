@@ -163,7 +163,8 @@ static void commands_list(FILE *out)
     }
 }
 
-void cli_help_program(FILE *out)
+/* The program's usage, description, commands and options. */
+static void program_head(FILE *out)
 {
     fputs("Usage: fiv COMMAND [options]\n"
           "  or:  fiv COMMAND --help\n"
@@ -179,7 +180,12 @@ void cli_help_program(FILE *out)
     fputs("\nOptions:\n", out);
     option_line(out, "-h", "help", NULL, "this help; fiv COMMAND --help lists a command's options");
     option_line(out, NULL, "help-all", NULL, "this help and every command's (the text of the man page fiv(1))");
-    option_line(out, NULL, "version", NULL, "the version of fiv and of the libraries it was built with");
+    option_line(out, NULL, "version", NULL,
+                "the versions of fiv and of the libraries it was built with, and the optional parts built in");
+}
+
+static void exit_statuses(FILE *out)
+{
     fputs("\nExit status:\n"
           "  0         everything asked for was computed and certified\n"
           "  1         computed, but some results are not certified (they are flagged in the output)\n"
@@ -189,11 +195,17 @@ void cli_help_program(FILE *out)
           out);
 }
 
+void cli_help_program(FILE *out)
+{
+    program_head(out);
+    exit_statuses(out);
+}
+
 /* Every subcommand under a heading of its own, its text indented (help2man makes each a section), the
- * model options once at the end. */
+ * model options once, then the exit statuses last (the man page's EXIT STATUS section: cmake/man_page.cmake). */
 void cli_help_all(FILE *out)
 {
-    cli_help_program(out);
+    program_head(out);
     char models[256] = "";
     for (size_t k = 0; k < cli_command_count; k++) {
         const cli_command_t *c = cli_commands[k];
@@ -208,6 +220,7 @@ void cli_help_all(FILE *out)
     }
     fprintf(out, "\nModel options (%s):\n", models);
     model_options_list(out, NULL);
+    exit_statuses(out);
 }
 
 void cli_version(FILE *out)
@@ -215,4 +228,21 @@ void cli_version(FILE *out)
     fprintf(out, "fiv %s (libfiv %s)\n", FIV_VERSION_STRING, fiv_version());
     fprintf(out, "built with GMP %s, MPFR %s, MPC %s, GSL %s\n", gmp_version, mpfr_get_version(), mpc_get_version(),
             GSL_VERSION);
+    /* the optional parts, as CMake found and built them (CMakeLists.txt's FIV_PART_*) */
+    fprintf(out, "optional parts: OpenMP %s, MPI %s, Python module %s\n",
+#ifdef FIV_PART_OPENMP
+            "yes (" FIV_PART_OPENMP ")",
+#else
+            "no",
+#endif
+#ifdef FIV_PART_MPI
+            "yes (" FIV_PART_MPI ", mpirun -n P fiv sweep)",
+#else
+            "no (cmake -DFIV_MPI=ON)",
+#endif
+#ifdef FIV_PART_PYTHON
+            "yes");
+#else
+            "no");
+#endif
 }
