@@ -40,3 +40,6 @@ set_tests_properties(install_consumers PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS
 # The licence: LICENSE and an SPDX line in every tracked source file.
 add_test(NAME licence COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/licence.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(licence PROPERTIES SKIP_RETURN_CODE 77)
+# The C API reference: doxygen doc/Doxyfile documents every public function of include/fiv/.
+add_test(NAME api_doc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/api_doc.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(api_doc PROPERTIES SKIP_RETURN_CODE 77)

@@ -16,6 +16,7 @@ typedef struct {
     mpfr_t r;
 } fiv_cball_t;
 
+/* A ball of centre x->c and radius x->r: init (centre 0, radius 0, at prec bits) and clear; set copies y. */
 void fiv_cball_init(fiv_cball_t *x, mpfr_prec_t prec);
 void fiv_cball_clear(fiv_cball_t *x);
 void fiv_cball_set(fiv_cball_t *x, const fiv_cball_t *y);

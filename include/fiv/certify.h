@@ -78,6 +78,7 @@ typedef struct {
     int have_exact;         /* an exact model was judged against too */
 } fiv_cert_t;
 
+/* The defaults: max_digits 17, ok_digits 6, start_prec 0. */
 void fiv_cert_opts_default(fiv_cert_opts_t *o);
 
 /* The raw form (FLINT's practice: the public functions below wrap it): judges the n values z (not

@@ -48,6 +48,7 @@ typedef struct {
     double *relerr;       /* measured: |c_double - c_exact| / |c_exact| against a faithful 128-bit expansion */
     double *relerr_bound; /* a priori: the rounding bound of the double expansion, from the term magnitudes */
 } fiv_xpoly_t;
+/* The double expansion described above, into p (then fiv_xpoly_clear); clear frees its arrays. */
 int fiv_charpoly_double(fiv_xpoly_t *p, const fiv_model_t *m, fiv_func_t f, fiv_err_t *err);
 void fiv_xpoly_clear(fiv_xpoly_t *p);
 

@@ -50,6 +50,7 @@ typedef struct {
     void *progress_ctx;
 } fiv_locus_opts_t;
 
+/* The defaults given beside each field of fiv_locus_opts_t. */
 void fiv_locus_opts_default(fiv_locus_opts_t *o);
 
 typedef struct {

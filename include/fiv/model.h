@@ -74,6 +74,7 @@ int fiv_mode_impossible(const fiv_mode_t *m, char *why, size_t size);
 /* The compiled-in Table 1. */
 int fiv_table_default(fiv_table_t *t, fiv_err_t *err);
 
+/* Frees a table (from parse, read, default, select or copy); copy makes dst an independent copy of src. */
 void fiv_table_clear(fiv_table_t *t);
 int fiv_table_copy(fiv_table_t *dst, const fiv_table_t *src);
 
@@ -96,6 +97,7 @@ void fiv_contact_default(fiv_contact_t *c);
 int fiv_model_init(fiv_model_t *m, const fiv_table_t *t, const fiv_contact_t *c, fiv_err_t *err);
 void fiv_model_clear(fiv_model_t *m);
 
+/* "D", "E1", "E2": a characteristic function's name, and its parsing (FIV_EINPUT for any other text). */
 const char *fiv_func_name(fiv_func_t f);
 int fiv_func_parse(fiv_func_t *f, const char *text, fiv_err_t *err);
 

@@ -40,6 +40,7 @@ typedef struct {
     void *progress_ctx;
 } fiv_perturb_opts_t;
 
+/* The defaults given beside each field (noise 2^-53, 100 trials, 21 samples, seed 1); nothing varied. */
 void fiv_perturb_opts_default(fiv_perturb_opts_t *o);
 /* The paper's physical range when none is given: |mu| from 0.4 to 0.6 around 0.5, i.e. mu over +-20 % of
  * m's value (o->nvary 1). */
@@ -69,6 +70,8 @@ typedef struct {
     double *digits_monomial_double;
 } fiv_perturb_t;
 
+/* The clouds of fiv_perturb_t for m's function f: the nominal roots certified, then every noise trial,
+ * parameter sample and table rounding solved to o->digits; clear frees r. */
 int fiv_perturb_run(fiv_perturb_t *r, const fiv_model_t *m, fiv_func_t f, const fiv_perturb_opts_t *o,
                     fiv_err_t *err);
 void fiv_perturb_clear(fiv_perturb_t *r);

@@ -29,6 +29,7 @@ typedef enum { FIV_MEASURE_D = 0, FIV_MEASURE_DAMPED = 1, FIV_MEASURE_E2 = 2 } f
 
 const char *fiv_measure_name(fiv_measure_t m);            /* "D", "damped", "E2" */
 const char *fiv_measure_formula(fiv_measure_t m);         /* the formula above, for headers */
+/* "D", "damped" or "E2" (--measure); FIV_EINPUT naming the choices otherwise. */
 int fiv_measure_parse(fiv_measure_t *m, const char *text, fiv_err_t *err);
 
 /* S of one mode at f_c_hz (Hz) with friction coefficient mu. */
@@ -41,6 +42,7 @@ typedef struct {
     fiv_measure_t measure;  /* default D */
 } fiv_reduce_opts_t;
 
+/* The defaults: band 0.1, top 3, 21 samples, measure D. */
 void fiv_reduce_opts_default(fiv_reduce_opts_t *o);
 /* band in [0, 1), top >= 1, samples >= 1: FIV_EINPUT otherwise. */
 int fiv_reduce_opts_check(const fiv_reduce_opts_t *o, fiv_err_t *err);
@@ -99,6 +101,8 @@ typedef struct {
     long *global_nearest;   /* [global.n]: index into local */
 } fiv_compare_t;
 
+/* Fills c as described above, each root certified to digits; clear frees it; in_band says whether z lies
+ * in c's band. */
 int fiv_reduce_compare(fiv_compare_t *c, const fiv_model_t *global, const fiv_model_t *local, fiv_func_t f,
                        double lo_hz, double hi_hz, long digits, fiv_err_t *err);
 void fiv_compare_clear(fiv_compare_t *c);

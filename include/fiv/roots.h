@@ -155,6 +155,7 @@ typedef struct {
     const long *digits_each;
 } fiv_roots_opts_t;
 
+/* The defaults: goal FIV_GOAL_DIGITS, 16 digits, every other field 0 (or NULL). */
 void fiv_roots_opts_default(fiv_roots_opts_t *o);
 /* Precision cap the engine uses for these options (stated in output). */
 mpfr_prec_t fiv_roots_prec_cap(const fiv_roots_opts_t *o, long degree);
@@ -170,6 +171,7 @@ int fiv_roots_find(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts_
 int fiv_roots_validate(fiv_roots_t *out, const fiv_eval_t *ev, mpc_t *z, long n, mpfr_prec_t prec,
                        const fiv_roots_opts_t *o, fiv_err_t *err);
 
+/* Frees the roots and their MPFR/MPC values. */
 void fiv_roots_clear(fiv_roots_t *r);
 
 /* Sort by frequency (imaginary part), then growth (real part). */

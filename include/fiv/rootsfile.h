@@ -41,6 +41,8 @@ typedef struct {
     long *line;    /* the line of the file each value came from */
 } fiv_given_roots_t;
 
+/* Reads the file at path (or text of len bytes, called name in messages) in one of the forms above;
+ * clear frees g. */
 int fiv_given_roots_read(fiv_given_roots_t *g, const char *path, fiv_err_t *err);
 int fiv_given_roots_parse(fiv_given_roots_t *g, const char *text, size_t len, const char *name,
                           fiv_err_t *err);

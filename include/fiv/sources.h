@@ -19,6 +19,7 @@ typedef struct {
     long degree;
     fiv_charpoly_info_t info; /* from the first expansion */
 } fiv_model_source_t;
+/* Makes src the model m's polynomial of function f, with ms as its context (degree and info filled). */
 int fiv_model_source_init(fiv_model_source_t *ms, fiv_coef_source_t *src, const fiv_model_t *m,
                           fiv_func_t f, fiv_err_t *err);
 

@@ -56,6 +56,7 @@ typedef struct {
     double max_growth_radius;   /* its radius */
 } fiv_cloud_band_t;
 
+/* The cloud's roots with lo_hz <= frequency <= hi_hz, counted by their stability read from their discs. */
 void fiv_cloud_band(fiv_cloud_band_t *b, const fiv_cloud_t *c, double lo_hz, double hi_hz);
 
 /* How far the cloud's roots in the band move from the nominal point's: the largest distance (1/s) of
@@ -109,6 +110,7 @@ typedef enum {
     FIV_LOCAL_OVERPREDICTS
 } fiv_local_verdict_t;
 
+/* The verdict above for comparison r, good the relative distance of "agrees". */
 fiv_local_verdict_t fiv_cloud_verdict(const fiv_cloud_compare_t *r, double good);
 /* "agrees", "agrees on its own roots" (global roots of the band left without a partner), "roughly
  * agrees", "poor approximation", "misses the instability", "predicts an instability the global model

@@ -46,6 +46,7 @@ typedef enum {
 } fiv_design_kind_t;
 
 const char *fiv_design_name(fiv_design_kind_t k); /* "grid", "sobol", "halton", "niederreiter", "random" */
+/* The design named text (fiv_design_name's names); FIV_EINPUT naming the choices otherwise. */
 int fiv_design_parse(fiv_design_kind_t *k, const char *text, fiv_err_t *err);
 
 typedef struct {
@@ -74,6 +75,7 @@ typedef struct {
     long digits;          /* digits each root is certified to, default 16 */
 } fiv_sweep_opts_t;
 
+/* The defaults: a Sobol design of 64 samples, seed 1, noise 2^-53, 16 digits, every other field 0. */
 void fiv_sweep_opts_default(fiv_sweep_opts_t *o);
 
 /* What every sample needs, computed once (read only afterwards: shared by threads). */
@@ -183,6 +185,7 @@ typedef struct {
     long samples, failed, unmatched_roots, uncertified_roots;
 } fiv_sweep_summary_t;
 
+/* A summary of p's families with no sample yet (FIV_ENOMEM); add counts sample x into it. */
 int fiv_sweep_summary_init(fiv_sweep_summary_t *s, const fiv_sweep_plan_t *p, fiv_err_t *err);
 void fiv_sweep_summary_add(fiv_sweep_summary_t *s, const fiv_sweep_sample_t *x);
 /* CSV, one row per family: the centre root's disc as printed, then the counts, growth and frequency
