@@ -30,7 +30,7 @@ if(FIV_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
-# The floating-point tier's error-free products want the processor's fused multiply-add (src/dd.h):
+# The floating-point tier's error-free products want the processor's fused multiply-add (src/core/dd.h):
 # added when this machine has one, since the build runs where fiv runs. No contraction of a*b+c
 # anywhere else: the error-free transformations and the error bounds count every rounding.
 include(CheckCSourceRuns)

@@ -2,8 +2,8 @@
 # Install rules (included by the top-level CMakeLists.txt when FIV_INSTALL is on):
 #   bin/fiv, lib/libfiv.a, lib/libfiv.so.MAJOR, include/fiv.h and include/fiv/*.h (the public headers;
 #   the internal ones live in src/), lib/pkgconfig/fiv.pc, lib/cmake/fiv/ (find_package(fiv): fiv::fiv,
-#   fiv::fiv_static, fiv::fiv_program) and, when there is one, the man page fiv(1). RPATH for a prefix
-#   outside the system folders.
+#   fiv::fiv_static, fiv::fiv_program), share/doc/fiv/*.md and, when there is one, the man page fiv(1).
+#   RPATH for a prefix outside the system folders.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -95,3 +95,6 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/doc/fiv.1)
   set(FIV_MAN_PAGE ${PROJECT_SOURCE_DIR}/doc/fiv.1)
 endif()
 install(FILES ${FIV_MAN_PAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 OPTIONAL)
+# The documentation, doc/*.md, in share/doc/fiv (fiv(1)'s SEE ALSO points there).
+file(GLOB FIV_DOC_PAGES ${PROJECT_SOURCE_DIR}/doc/*.md)
+install(FILES ${FIV_DOC_PAGES} DESTINATION ${CMAKE_INSTALL_DOCDIR})

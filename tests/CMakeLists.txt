@@ -43,3 +43,6 @@ set_tests_properties(licence PROPERTIES SKIP_RETURN_CODE 77)
 # The C API reference: doxygen doc/Doxyfile documents every public function of include/fiv/.
 add_test(NAME api_doc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/api_doc.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(api_doc PROPERTIES SKIP_RETURN_CODE 77)
+# The documentation names only files the repository has, and its links resolve.
+add_test(NAME docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs PROPERTIES SKIP_RETURN_CODE 77)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Bad input to the fiv command line (CLI.md, "Exit status"): every case must exit with status
+# Bad input to the fiv command line (doc/output.md, "Exit status"): every case must exit with status
 # exactly 2, write exactly one line on stderr that names the file and line (or the option) and
 # says what is wrong, and write nothing at all on stdout (no partial output).
 # Positive controls run the same kind of command on good input, so that the checks have teeth.

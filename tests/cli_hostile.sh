@@ -5,7 +5,7 @@
 # never crash or hang, and on exit 2 write exactly one line on stderr, nothing on stdout, and no file
 # in its working folder. The values
 # are not all wrong for every option (a folder may be called "nan"): the property is the contract of
-# CLI.md's exit statuses, whatever the value. tests/cli_errors.sh checks the messages themselves.
+# doc/output.md's exit statuses, whatever the value. tests/cli_errors.sh checks the messages themselves.
 #
 # Usage (ctest): bash tests/cli_hostile.sh PATH_TO_FIV SHARED_DIR   (exit 77: skipped)
 set -u
@@ -55,7 +55,7 @@ for cmd in poly roots certify perturb locus reduce; do
             (cd "$T/run" && "${TIMEOUT[@]}" "$FIV" "${args[@]}" >"$T/out" 2>"$T/err" </dev/null)
             rc=$?
             p=""
-            [ $rc -le 2 ] || p+=" exit $rc (crash, hang or a status CLI.md does not have);"
+            [ $rc -le 2 ] || p+=" exit $rc (crash, hang or a status doc/output.md does not have);"
             if [ $rc -eq 2 ]; then
                 [ "$(wc -l <"$T/err")" -eq 1 ] || p+=" stderr has $(wc -l <"$T/err") lines;"
                 [ -s "$T/out" ] && p+=" stdout not empty;"

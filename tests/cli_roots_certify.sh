@@ -13,7 +13,7 @@ printf '2\n-3\n1\n' > "$work/q.txt"
 check "exact roots of (s-1)(s-2) from GSL are certified ok, exit 0" '[ $rc -eq 0 ] && [ $(grep -c ",ok," "$work/o1") -eq 2 ]'
 check "the certify columns come first" 'head -1 "$work/o1" | grep -q "^re,im,radius,correct_digits,status"'
 # The paper's E1: GSL on the double-rounded coefficients; the rows reported with fewer than 6 correct
-# digits are the rows marked wrong, and there are some (PHYSICS.md: 28 of 65 wrong by > 1e-6).
+# digits are the rows marked wrong, and there are some (doc/model.md: 28 of 65 wrong by > 1e-6).
 "$fiv" roots --function E1 --mu 0.5 --kn 2e6 --epsN0 10 --method gsl --certify > "$work/o2" 2> "$work/e2"; rc=$?
 low=$(awk -F, 'NR > 1 && $4 < 6' "$work/o2" | wc -l)
 wrong=$(awk -F, 'NR > 1 && $5 == "wrong"' "$work/o2" | wc -l)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Output that cannot be written is never a silent success (CLI.md, "Exit status"): with standard output
+# Output that cannot be written is never a silent success (doc/output.md, "Exit status"): with standard output
 # on /dev/full or closed, every subcommand that writes it exits 2 with exactly one line on stderr that
 # names standard output and the OS error. On a full file system (simulated with RLIMIT_FSIZE, `ulimit
 # -f`: writes past the limit fail with EFBIG; and, where a tmpfs can be mounted in a private mount

@@ -84,7 +84,7 @@ for h in "$SRC"/include/fiv/*.h; do
     grep -q "^#include \"fiv/$(basename "$h")\"" "$SRC/include/fiv.h" || p+=" fiv.h does not include fiv/$(basename "$h");"
     grep -q 'extern "C"' "$h" || p+=" $(basename "$h") has no extern \"C\";"
 done
-for f in include/fiv.h include/fiv/version.h; do [ -f "$P/$f" ] || p+=" $f not installed;"; done
+for f in include/fiv.h include/fiv/version.h share/doc/fiv/README.md share/doc/fiv/model.md; do [ -f "$P/$f" ] || p+=" $f not installed;"; done
 for h in "$SRC"/src/*/*.h; do [ -e "$P/include/fiv/$(basename "$h")" ] && p+=" internal $(basename "$h") installed;"; done
 [ -f "$LIB/libfiv.a" ] || p+=" no libfiv.a;"
 [ -L "$LIB/libfiv.so" ] && [ -L "$LIB/libfiv.so.0" ] || p+=" no libfiv.so -> libfiv.so.0 links;"

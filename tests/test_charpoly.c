@@ -112,7 +112,7 @@ static void faithful_to_precision(fiv_test_t *t)
     fiv_model_clear(&m);
 }
 
-/* Property: degrees follow PHYSICS.md in every contact case: D 2N (2N-2 rigid), E2 2N+1 (2N when
+/* Property: degrees follow doc/model.md in every contact case: D 2N (2N-2 rigid), E2 2N+1 (2N when
  * rigid tangentially or epsN0 = 0), E1 4N+1 with finite k and epsN0 > 0 (random modes are not rank
  * one, so every double pole survives), 4N-1 / 4N / 4N-2 when kn / kt / both are rigid, p_D when epsN0 = 0. */
 static void degrees(fiv_test_t *t)

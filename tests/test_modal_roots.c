@@ -165,7 +165,7 @@ static void degenerate_modes(fiv_test_t *t)
 
 /* The paper's global E1 (Table 1, kn = kt = 2e6, epsN0 = 10): the modal form in double alone gives
  * every root isolated with at least 12 certified digits, and those discs meet the exact roots', while
- * the monomial double pipeline cannot certify most of them (PHYSICS.md: 28 of 65 wrong by > 1e-6). */
+ * the monomial double pipeline cannot certify most of them (doc/model.md: 28 of 65 wrong by > 1e-6). */
 static void paper_e1_double(fiv_test_t *t)
 {
     fiv_model_t m;

@@ -570,7 +570,7 @@ static void test_select_errors(fiv_test_t *T)
 /* ---------------------------------------------------------------------------------------------
  * Contact parameters and the model */
 
-/* Property: the defaults are those of CLI.md, with exact texts. */
+/* Property: the defaults are those of doc/model.md, with exact texts. */
 static void test_contact_default(fiv_test_t *T)
 {
     fiv_contact_t c;

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The paper's stability statements that PHYSICS.md lists as checks the data passed, from certified roots. */
+/* The paper's stability statements that doc/model.md lists as checks the data passed, from certified roots. */
 #include <math.h>
 #include <stdlib.h>
 

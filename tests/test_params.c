@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Properties of the model's parameter table (params.h): every row can be set, read back, varied, swept
- * and checked by its name alone; the defaults are CLI.md's; which functions depend on each parameter
- * is what PHYSICS.md's formulas say, checked against the expansion itself. */
+ * and checked by its name alone; the defaults are doc/model.md's; which functions depend on each parameter
+ * is what doc/model.md's formulas say, checked against the expansion itself. */
 #include <math.h>
 #include <string.h>
 
@@ -55,7 +55,7 @@ static void vary_reads_back(fiv_test_t *t, const fiv_model_t *m)
     fiv_model_clear(&b);
 }
 
-/* Property: the defaults are CLI.md's (mu 0.5, kn inf, kt inf, epsN0 0, zeta 0.005), and each domain
+/* Property: the defaults are doc/model.md's (mu 0.5, kn inf, kt inf, epsN0 0, zeta 0.005), and each domain
  * refuses exactly its boundary's wrong side, naming the option. */
 static void defaults_and_domains(fiv_test_t *t)
 {

@@ -154,7 +154,7 @@ static void full_selection_is_global(fiv_test_t *t)
     fiv_model_clear(&m);
 }
 
-/* The paper's selections (section 7; PHYSICS.md): 1/kn = 0, epsN0 = 0, 21 samples over +-10 %, top 3. */
+/* The paper's selections (section 7; doc/model.md): 1/kn = 0, epsN0 = 0, 21 samples over +-10 %, top 3. */
 static void paper_selections(fiv_test_t *t)
 {
     static const struct {

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The characteristic polynomials of PHYSICS.md, expanded in ascending powers of s = i omega:
+/* The characteristic polynomials of doc/model.md, expanded in ascending powers of s = i omega:
  *   p_D = D P,  p_E1 = E1 P Q,  p_E2 = E2 P,  P = prod_j den_j,  den_j = s^2 + 2 zeta_j w_j s + w_j^2.
- * By default Q = P (p_E1 = E1 P^2, degree 4N + 1, as PHYSICS.md and the paper count). E1 has a pole of
+ * By default Q = P (p_E1 = E1 P^2, degree 4N + 1, as doc/model.md and the paper count). E1 has a pole of
  * order two at den_j only when epsN0 != 0 and a11 a22 != a12^2 for that mode; for a rank-one mode
  * (one mode shape: a11 a22 = a12^2 exactly, decided on the decimals) E1 P^2 carries the exact factor
  * den_j, whose two roots are the pole itself, not a root of E1. With m->reduced_poles, Q keeps only the
@@ -60,7 +60,7 @@ long fiv_charpoly_degree(const fiv_model_t *m, fiv_func_t f);
  * fiv_charpoly_degree gives: D 1/kn (rigid: sum(a11 + mu a12)); E2 epsN0/kt (rigid or epsN0 = 0: 1);
  * E1 epsN0/(kn kt), epsN0 sum(a11)/kt when kn is rigid, 1/kn when kt is rigid, sum(a11 + mu a12) when
  * both are, and D's when epsN0 = 0. Zero when the sums cancel (the expansion then trims). The model's
- * numbers are read as the expansion reads them (one place: src/modal_params.h). FIV_OK or FIV_ENOMEM. */
+ * numbers are read as the expansion reads them (one place: src/eval/modal_params.h). FIV_OK or FIV_ENOMEM. */
 int fiv_charpoly_lead(mpfr_t out, const fiv_model_t *m, fiv_func_t f);
 
 /* 1 when mode md keeps a double pole in E1 (a11 a22 != a12^2 exactly). */

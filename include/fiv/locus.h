@@ -41,7 +41,7 @@ extern "C" {
 
 typedef struct {
     long digits;        /* certified digits of each root (default 16) */
-    int tie_kt;         /* a kn sweep sets kt = kn at every value (default 1: CLI.md's "kt same as kn") */
+    int tie_kt;         /* a kn sweep sets kt = kn at every value (default 1: kt defaults to kn, doc/model.md) */
     int max_splits;     /* times a step may be halved for continuation (default 10: 1024 substeps) */
     int checks;         /* run the limit checks (default 1) */
     double tol;         /* relative tolerance of the limit checks (default 1e-6) */

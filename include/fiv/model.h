@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The modal model of PHYSICS.md: uncoupled pin and disc modes at the contact point (Table 1),
+/* The modal model of doc/model.md: uncoupled pin and disc modes at the contact point (Table 1),
  * a selection of them, and the contact parameters. */
 #ifndef FIV_MODEL_H
 #define FIV_MODEL_H
@@ -42,7 +42,7 @@ typedef struct {
 typedef struct {
     fiv_table_t table;   /* the selected modes, each with its zeta resolved */
     fiv_contact_t c;
-    /* p_E1 as PHYSICS.md writes it, E1 P^2 (0, the default), or reduced (1): E1 P Q with Q the product
+    /* p_E1 as doc/model.md writes it, E1 P^2 (0, the default), or reduced (1): E1 P Q with Q the product
      * over the modes that keep a double pole in E1 (a11 a22 != a12^2 exactly); see charpoly.h. */
     int reduced_poles;
 } fiv_model_t;
@@ -84,7 +84,7 @@ int fiv_table_copy(fiv_table_t *dst, const fiv_table_t *src);
 int fiv_table_select(fiv_table_t *out, const fiv_table_t *in, const char *list, double fmin,
                      double fmax, fiv_err_t *err);
 
-/* Default contact parameters of CLI.md: mu 0.5, kn = kt = inf, epsN0 0, zeta 0.005. */
+/* Default contact parameters of doc/model.md: mu 0.5, kn = kt = inf, epsN0 0, zeta 0.005. */
 void fiv_contact_default(fiv_contact_t *c);
 
 /* The most modes a model may have: E1 of N modes has degree 4N + 1, and the solver's work grows as the

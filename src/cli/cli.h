@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Shared pieces of the fiv program: the model options of CLI.md, the roots CSV, checked output. */
+/* Shared pieces of the fiv program: the model options (doc/model.md), the roots CSV, checked output. */
 #ifndef FIV_CLI_H
 #define FIV_CLI_H
 
@@ -7,7 +7,7 @@
 #include "fiv/model.h"
 #include "fiv/roots.h"
 
-/* Exit statuses of CLI.md. 2 also when output could not be written (a full disk, a closed stdout, out
+/* Exit statuses (doc/output.md). 2 also when output could not be written (a full disk, a closed stdout, out
  * of memory): nothing was, or a message says what; a signal ends a run with 128 + signal. */
 enum { EXIT_CERTIFIED = 0, EXIT_UNCERTIFIED = 1, EXIT_BAD_INPUT = 2 };
 
@@ -43,7 +43,7 @@ const char *cli_range_name(cli_range_t r); /* "> 0", "in [0, 1)" */
 int cli_parse_noise(void *field, const char *v, fiv_err_t *err);
 int cli_add_vary(fiv_vary_t *vary, long *n, long max, const char *v, fiv_err_t *err);
 
-/* Writes the CSV of roots to standard output (CLI.md columns first; from a model, also cond_modal, the
+/* Writes the CSV of roots to standard output (doc/output.md's columns; from a model, also cond_modal, the
  * modal form's own condition number; then stability, on_axis, freq_radius), sorted by the printed
  * frequency, then growth: every row's disc as printed holds its roots (fiv/decimal.h). Returns FIV_OK,
  * or the failure in err (nothing written); *exit_status the status the results call for, counts what

@@ -98,7 +98,7 @@ static int run(void *p)
     if (fiv_sweep_parse(&sw, a->sweep, &err)) goto bad;
     const char *name = sw.name;
     const fiv_param_t *param = fiv_param_find(name);
-    /* kt follows kn (CLI.md: kt defaults to kn) unless --kt fixes it */
+    /* kt follows kn (doc/model.md: kt defaults to kn) unless --kt fixes it */
     const fiv_param_t *follower = fiv_param_follower(name);
     lo.tie_kt = follower && !(a->mo.given & (1u << (follower - fiv_param_table)));
     cli_outdir_t od; /* taken first: a second run into the folder is refused before it computes */

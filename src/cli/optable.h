@@ -64,7 +64,7 @@ typedef struct {
     const cli_model_default_t *model_defaults; /* NULL, or its own defaults of model options (name NULL ends) */
     size_t args_size;
     void (*defaults)(void *args); /* the defaults besides zero and the model options'; NULL: none */
-    int (*run)(void *args);     /* the exit status (CLI.md) */
+    int (*run)(void *args);     /* the exit status (doc/output.md) */
     /* instead of run: a subcommand given the options after its name, which reads them itself (fiv sweep,
      * with cli_parse once MPI has started) */
     int (*run_argv)(int argc, char **argv);

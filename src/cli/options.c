@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The model options of CLI.md (every subcommand that builds a model): their table, the model they
+/* The model options of doc/model.md (every subcommand that builds a model): their table, the model they
  * build, and the lines that describe it. The contact parameters come from the library's table
  * (fiv/params.h), so a parameter added there is an option here, in the help and in the description. */
 #include <math.h>
@@ -76,7 +76,7 @@ int cli_model_build(fiv_model_t *m, const cli_model_opts_t *o, fiv_err_t *err)
     fiv_table_clear(&all);
     if (rc) return rc;
     fiv_contact_t c = o->c;
-    for (size_t k = 0; k < fiv_param_count; k++) { /* kt defaults to kn (CLI.md) */
+    for (size_t k = 0; k < fiv_param_count; k++) { /* kt defaults to kn (doc/model.md) */
         const fiv_param_t *p = &fiv_param_table[k];
         if (p->follows && !(o->given & (1u << k)))
             *fiv_param_num(p, &c) = *fiv_param_num(fiv_param_find(p->follows), &c);

@@ -5,7 +5,7 @@
  *   E1 = D + s eps G,  G = (S11 + 1/kn)(S22 + 1/kt) - S12^2,
  *   E1' = D' + eps G + s eps G',  G' = S11'(S22 + 1/kt) + (S11 + 1/kn) S22' - 2 S12 S12',
  *   E2 = 1 + s eps (S22 + 1/kt),           E2' = eps (S22 + 1/kt) + s eps S22',
- * and the pole factor Pf = prod_j den_j^pole_j with Pf'/Pf = sum_j pole_j den_j' / den_j (PHYSICS.md;
+ * and the pole factor Pf = prod_j den_j^pole_j with Pf'/Pf = sum_j pole_j den_j' / den_j (doc/model.md;
  * p = F Pf). Modes with pole_j = 0 that are inert contribute nothing and are skipped.
  *
  * The including file defines MS_FN (the function's name), MS_PARAMS (its parameter struct), MS_T (the

@@ -13,7 +13,7 @@
 #define CONTACT(field) ((long)offsetof(fiv_contact_t, field))
 
 /* D = S11 + mu S12 + 1/kn; E1 = D + s epsN0 [(S11 + 1/kn)(S22 + 1/kt) - S12^2]; E2 = 1 + s epsN0 (S22 + 1/kt)
- * (PHYSICS.md): which function each parameter enters. zeta and the mode frequencies enter every den_j. */
+ * (doc/model.md): which function each parameter enters. zeta and the mode frequencies enter every den_j. */
 const fiv_param_t fiv_param_table[] = {
     {"mu", "friction coefficient: > 0 clockwise, < 0 anticlockwise", "", "0.5", FIV_DOMAIN_FINITE, 0, 0,
      (1u << FIV_FUNC_D) | (1u << FIV_FUNC_E1), NULL, CONTACT(mu)},

@@ -121,7 +121,7 @@ static void single_mode(study_t *s)
     fiv_model_clear(&m);
 }
 
-/* The three modes of Fig. 8a, undamped, nominal mu: PHYSICS.md's check, read from the discs. */
+/* The three modes of Fig. 8a, undamped, nominal mu: doc/model.md's check, read from the discs. */
 static void three_modes(study_t *s)
 {
     if (!study_has_modes(s, "pin2,pin3,disc5")) return;
@@ -148,7 +148,7 @@ static void three_modes(study_t *s)
              "unstable)", u[0], g[0], f[0], u[1], marg[1]);
     study_claim_table1(s, "Fig. 8a's three modes (pin 2, pin 3, disc 5), undamped, nominal |mu| = 0.5",
                 "section 4.1: the minimal model for the anticlockwise instability; clockwise predictions are stable "
-                "(PHYSICS.md: f ~ 3098 Hz, growth ~ +213 1/s anticlockwise)", found,
+                "(doc/model.md: f ~ 3098 Hz, growth ~ +213 1/s anticlockwise)", found,
                 u[0] == 1 && u[1] == 0 ? STUDY_REPRODUCED : STUDY_NOT);
 }
 
