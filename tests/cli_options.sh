@@ -31,7 +31,7 @@ head -n 1 "$OUT" | grep -qx "fiv $VERSION (libfiv $VERSION)" || p+=" first line 
 [ -s "$ERR" ] && p+=" stderr not empty;"
 report version "$p"
 # the optional parts it lists are those the program was linked with: OpenMP with libgomp, MPI with libmpi;
-# the Python module when the build made one (build/python/fiv*.so beside the program)
+# the Python module when the build made one (build/python/fiv*: the extension or its package, beside the program)
 p=""
 parts=$(grep '^optional parts: ' "$OUT")
 part() { # part NAME: yes or no, as --version says
@@ -42,7 +42,7 @@ for name in OpenMP MPI "Python module"; do
     case $name in
     OpenMP) linked libgomp && want=yes || want=no ;;
     MPI) linked libmpi && want=yes || want=no ;;
-    *) compgen -G "$(dirname "$FIV")/python/fiv*.so" >/dev/null && want=yes || want=no ;;
+    *) compgen -G "$(dirname "$FIV")/python/fiv*" >/dev/null && want=yes || want=no ;;
     esac
     [ "$(part "$name")" = "$want" ] || p+=" $name: --version says '$(part "$name")', the build says $want;"
 done
