@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The modal model of PHYSICS.md: uncoupled pin and disc modes at the contact point (Table 1),
+/* The modal model of doc/model.md: uncoupled pin and disc modes at the contact point (Table 1),
  * a selection of them, and the contact parameters. */
 #ifndef FIV_MODEL_H
 #define FIV_MODEL_H
@@ -42,7 +42,7 @@ typedef struct {
 typedef struct {
     fiv_table_t table;   /* the selected modes, each with its zeta resolved */
     fiv_contact_t c;
-    /* p_E1 as PHYSICS.md writes it, E1 P^2 (0, the default), or reduced (1): E1 P Q with Q the product
+    /* p_E1 as doc/model.md writes it, E1 P^2 (0, the default), or reduced (1): E1 P Q with Q the product
      * over the modes that keep a double pole in E1 (a11 a22 != a12^2 exactly); see charpoly.h. */
     int reduced_poles;
 } fiv_model_t;
@@ -74,6 +74,7 @@ int fiv_mode_impossible(const fiv_mode_t *m, char *why, size_t size);
 /* The compiled-in Table 1. */
 int fiv_table_default(fiv_table_t *t, fiv_err_t *err);
 
+/* Frees a table (from parse, read, default, select or copy); copy makes dst an independent copy of src. */
 void fiv_table_clear(fiv_table_t *t);
 int fiv_table_copy(fiv_table_t *dst, const fiv_table_t *src);
 
@@ -83,7 +84,7 @@ int fiv_table_copy(fiv_table_t *dst, const fiv_table_t *src);
 int fiv_table_select(fiv_table_t *out, const fiv_table_t *in, const char *list, double fmin,
                      double fmax, fiv_err_t *err);
 
-/* Default contact parameters of CLI.md: mu 0.5, kn = kt = inf, epsN0 0, zeta 0.005. */
+/* Default contact parameters of doc/model.md: mu 0.5, kn = kt = inf, epsN0 0, zeta 0.005. */
 void fiv_contact_default(fiv_contact_t *c);
 
 /* The most modes a model may have: E1 of N modes has degree 4N + 1, and the solver's work grows as the
@@ -96,6 +97,7 @@ void fiv_contact_default(fiv_contact_t *c);
 int fiv_model_init(fiv_model_t *m, const fiv_table_t *t, const fiv_contact_t *c, fiv_err_t *err);
 void fiv_model_clear(fiv_model_t *m);
 
+/* "D", "E1", "E2": a characteristic function's name, and its parsing (FIV_EINPUT for any other text). */
 const char *fiv_func_name(fiv_func_t f);
 int fiv_func_parse(fiv_func_t *f, const char *text, fiv_err_t *err);
 
