@@ -8,6 +8,7 @@
 
 #include "fiv/version.h"
 #include "fiv/ball.h"
+#include "fiv/boundary.h"
 #include "fiv/bounds.h"
 #include "fiv/certify.h"
 #include "fiv/constants.h"
