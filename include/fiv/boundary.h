@@ -11,20 +11,26 @@
  *
  * A root's verdict at a value x is certified when its disc is clear of the imaginary axis (stable or
  * unstable), or the root is proven on it (marginal). A disc that merely meets the axis is not a
- * verdict: a solve with such a root is done again at twice the digits, and when it still meets the
- * axis the value is not used. At LO and HI such a root (a pole on the axis at zeta = 0, say) is
- * narrowed: the end moves inward, by bisection, to the value nearest it at which every root is
- * certified, within tol max(|LO|, |HI|); those roots are counted (marginal_lo, marginal_hi), not
- * reported as crossings.
+ * verdict: a solve with such a root (or any root not certified) is done again afresh, then at twice
+ * the digits, and when it still has one the value is not used (counted in uncertified). The value
+ * solved is the shortest decimal that reads back to the double x, set as the parameter's exact text
+ * (so the printed lo, hi are what was solved; for f.MODE the frequency is the double product).
+ *
+ * Ends. A root marginal at LO (its disc meets the axis, or it is proven on it: every root of an
+ * undamped axis-symmetric model at zeta = 0) but not at the next certified value inward is narrowed:
+ * the end moves inward, by bisection, to the value nearest LO at which no more roots are marginal than
+ * there, within tol max(|LO|, |HI|); those roots are counted (marginal_lo, marginal_hi), not reported
+ * as crossings. Likewise at HI. A root marginal all along (proven on the axis) stays marginal.
  *
  * The scan. Values x_0 = LO < x_1 < ... < x_{scan-1} = HI (evenly, or geometrically for the table's
- * log-scale parameters kn, kt, epsN0 when LO > 0) are solved, each from its neighbour's roots, with
- * each root's velocity dz/dx (fiv_roots_dz_dtheta, perturb.h); roots are followed from one value to
- * the next by matching (match.h) each root's prediction z + (dz/dx) h to the roots there. A step is
- * split at its midpoint (in the scan's coordinate) while
+ * log-scale parameters kn, kt, epsN0 when LO > 0) are solved afresh (in parallel), each with each
+ * root's velocity dz/dx (fiv_roots_dz_dtheta, perturb.h; none at x = 0 of zeta or epsN0, where the
+ * chord stands in); roots are followed from one value to the next by matching (match.h) each root's
+ * prediction z + (dz/dx) h to the roots there. A step is split at its midpoint (in the scan's
+ * coordinate; a midpoint solved from the left end's roots) while
  *  - a root's match lies more than a third of the way to its nearest other root (identity unsure), or
- *  - some root's verdicts differ at its two ends and the step is wider than the bracket asked
- *    (this is the bisection: the halves are judged by the same rules), or
+ *  - some root's verdicts differ at its two ends and the bracket is not yet narrow enough (this is
+ *    the bisection: the halves are judged by the same rules), or
  *  - some root's growth g = Re z has the same certified sign at both ends, but a curvature bound
  *    cannot exclude a zero of g in between: with h the step, g0, g1, g0', g1' the growths and their
  *    x-derivatives at its ends and K = 2 max(|g1' - g0'| / h, 2 |(g1 - g0) / h - g0'| / h,
@@ -33,18 +39,22 @@
  *    the whole step.
  * Guarantee, and what can still be missed: if on every step |g''| <= K (the growth curves at most
  * twice as sharply as its end values and slopes imply) and roots keep their identities, no crossing
- * is missed, however close two crossings are. A root whose growth varies faster inside a step than
- * its ends suggest (a loop of the locus entirely within one step of the finest scan), two on-axis roots
- * of an axis-symmetric model that leave the axis and return within one step, or a crossing and
- * recrossing closer than the finest step (tol max(|x_0|, |x_1|): a root that only touches the axis)
- * can be missed; the last is counted, never silent (unresolved, and the program exits 1).
+ * is missed, however close two crossings are, down to the finest step tol max(|LO|, |HI|). What can
+ * be missed: a root whose growth varies faster inside a step than its ends suggest (a loop of the
+ * locus within one step); two on-axis roots of an axis-symmetric model that leave the axis and return
+ * within one step (and a mirror pair w, -conj w is followed as a pair: it parts only through the
+ * axis); a crossing and recrossing closer than the finest step (a root that only touches the axis).
+ * A finest step where the curvature bound still fails, or where two roots of different verdicts at
+ * both ends cannot be told apart, is counted (unresolved), never silent; the program exits 1.
  *
  * Brackets. A step with a crossing is split until hi - lo <= tol min(|lo|, |hi|) (so that
- * hi - lo <= tol |hi| as asked, whichever end is the larger); a threshold at 0 itself (possible only
- * for mu) is bracketed to tol max(|LO|, |HI|) instead. When a midpoint cannot be certified the
- * bracket stays wider (narrowed = 0, counted in unnarrowed). Each crossing row is one root (by default
- * only roots whose disc at lo meets the closed upper half-plane: with real coefficients the conjugate
- * crosses in the same bracket), and lo, hi are exactly the doubles at which the model was solved. */
+ * hi - lo <= tol |hi| as asked, whichever end is the larger); a bracket with an end at 0 or across it
+ * (LO = 0 of zeta, or mu through 0) is narrowed to tol max(|LO|, |HI|) instead. When no midpoint can
+ * be certified the bracket stays wider (narrowed = 0, counted in unnarrowed). Each crossing row is
+ * one root, by default only a root whose disc meets the closed upper half-plane at lo or hi (with
+ * real coefficients its conjugate crosses in the same bracket); a collision of two on-axis roots of an
+ * axis-symmetric model (the onset of flutter) is two rows, marginal to unstable and marginal to
+ * stable. */
 #ifndef FIV_BOUNDARY_H
 #define FIV_BOUNDARY_H
 
@@ -62,7 +72,7 @@ extern "C" {
 
 typedef struct {
     double tol;          /* relative width of each bracket (default 1e-6), > 0 and < 1 */
-    long digits;         /* digits each root is certified to (default 16); twice that where a disc meets the axis */
+    long digits;         /* digits each root is certified to (default 16); twice that where a root is not certified */
     fiv_func_t f;        /* the characteristic function (default FIV_FUNC_D, as the program's --function) */
     int threads;         /* threads for the initial scan's solves: 0 (default) OpenMP's default, 1 none */
     long scan;           /* values of the initial scan, both ends included (default 33), >= 2 */
@@ -92,8 +102,9 @@ typedef struct {
     char param[40];
     double lo, hi;                  /* the range asked */
     double lo_used, hi_used;        /* the ends after narrowing marginal discs (= lo, hi when none) */
-    long marginal_lo, marginal_hi;  /* roots whose disc met the imaginary axis at LO, at HI (narrowed) */
-    long on_axis;                   /* roots proven on the imaginary axis (or exact zeros) at lo_used */
+    long marginal_lo, marginal_hi;  /* roots marginal at LO, at HI (not certified, or proven on the axis)
+                                     * and not at lo_used, hi_used: the ends narrowed for them */
+    long on_axis;                   /* roots marginal at lo_used: proven on the imaginary axis, exact zeros */
     long roots;                     /* roots per solve */
     long n;                         /* crossings */
     fiv_crossing_t *crossing;       /* [n], sorted by lo, then freq_hz, then growth_lo */

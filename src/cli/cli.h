@@ -90,7 +90,7 @@ void cli_certify_scaled_hint(FILE *out, const fiv_cert_t *c, const fiv_given_roo
 
 /* The subcommands (optable.h), each in its cmd_NAME.c. */
 extern const cli_command_t cli_cmd_poly, cli_cmd_roots, cli_cmd_certify, cli_cmd_perturb, cli_cmd_reduce, cli_cmd_locus,
-    cli_cmd_study, cli_cmd_sweep;
+    cli_cmd_study, cli_cmd_sweep, cli_cmd_boundary;
 /* fiv sweep takes argv: it reads it with its table (cli_parse) once MPI has started. */
 int cmd_sweep(int argc, char **argv);
 

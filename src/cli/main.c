@@ -36,7 +36,8 @@ static void mp_free(void *p, size_t n)
 }
 
 const cli_command_t *const cli_commands[] = {&cli_cmd_poly,   &cli_cmd_roots, &cli_cmd_certify, &cli_cmd_perturb,
-                                             &cli_cmd_reduce, &cli_cmd_locus, &cli_cmd_study,   &cli_cmd_sweep};
+                                             &cli_cmd_reduce, &cli_cmd_locus, &cli_cmd_boundary, &cli_cmd_study,
+                                             &cli_cmd_sweep};
 const size_t cli_command_count = sizeof cli_commands / sizeof *cli_commands;
 
 const cli_command_t *cli_command_find(const char *name)
