@@ -30,6 +30,7 @@ cmds[roots]="roots ${M[*]}"
 cmds[certify]="certify --poly p.txt --roots roots.txt"
 cmds[perturb]="perturb ${M[*]} --trials 3"
 cmds[locus]="locus ${M[*]} --sweep mu=0.4:0.6:3"
+cmds[boundary]="boundary ${M[*]} --vary mu=0.4:0.6"
 cmds[reduce]="reduce --modes pin2,pin3,disc4,disc5 --freq 3000"
 cmds[reduce_scan]="reduce --modes pin2,pin3,disc4,disc5 --scan 0:5000"
 

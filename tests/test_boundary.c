@@ -53,7 +53,8 @@ static long unstable_at(const fiv_model_t *m, fiv_func_t f, const char *param, d
         n = 0;
         for (long i = 0; i < rs.n && n >= 0; i++) {
             fiv_stability_t s = fiv_stability_d(creal(rs.z[i]), rs.radius[i]);
-            if (s == FIV_MARGINAL || rs.status[i] != FIV_ROOT_OK) n = -1;
+            int on_axis = creal(rs.z[i]) == 0 && fiv_model_axis_symmetric(&mv, f); /* proven there */
+            if ((s == FIV_MARGINAL && !on_axis) || rs.status[i] != FIV_ROOT_OK) n = -1;
             else n += s == FIV_UNSTABLE;
         }
         fiv_rootset_clear(&rs);
@@ -174,23 +175,29 @@ static void closed_form(fiv_test_t *t)
     fiv_model_clear(&m);
 }
 
-/* Table 1: mu over [-1, 1] (D), and the issue's case, zeta over [0, 0.02] of the global p_E1 with
- * rigid contact, epsN0 = 10, anticlockwise: brackets against an independent bisection. */
+/* Table 1: mu over [-1, 1] (D); the issue's case, zeta over [0, 0.02] of the global p_E1 with rigid
+ * contact, epsN0 = 10, anticlockwise; and undamped mu over [0, 1] with only its ends scanned (every
+ * root on the axis at mu = 0, four leaving it in pairs further in: the marginal end is not narrowed
+ * past them): brackets against an independent bisection. */
 static void table1(fiv_test_t *t)
 {
     struct {
-        const char *mu, *eps, *param;
+        const char *mu, *eps, *zeta, *param;
         fiv_func_t f;
         double lo, hi;
         int lg;
-    } cases[] = {{"0.5", "0", "mu", FIV_FUNC_D, -1, 1, 0}, {"-0.5", "10", "zeta", FIV_FUNC_E1, 1e-7, 0.02, 1}};
-    for (int c = 0; c < 2; c++) {
+        long scan;
+    } cases[] = {{"0.5", "0", "0.005", "mu", FIV_FUNC_D, -1, 1, 0, 33},
+                 {"-0.5", "10", "0.005", "zeta", FIV_FUNC_E1, 1e-7, 0.02, 1, 33},
+                 {"0.5", "0", "0", "mu", FIV_FUNC_D, 0, 1, 0, 2}};
+    for (int c = 0; c < 3; c++) {
         fiv_model_t m;
-        fiv_test_table1_model(&m, cases[c].mu, "inf", cases[c].eps, "0.005");
+        fiv_test_table1_model(&m, cases[c].mu, "inf", cases[c].eps, cases[c].zeta);
         fiv_boundary_opts_t o;
         fiv_boundary_opts_default(&o);
         o.f = cases[c].f;
         o.conjugates = 1;
+        o.scan = cases[c].scan;
         fiv_boundary_t r;
         double lo = cases[c].param[0] == 'z' ? 0 : cases[c].lo;
         if (!find(t, &r, &m, cases[c].param, lo, cases[c].hi, &o)) {

@@ -18,9 +18,11 @@
  *
  * Ends. A root marginal at LO (its disc meets the axis, or it is proven on it: every root of an
  * undamped axis-symmetric model at zeta = 0) but not at the next certified value inward is narrowed:
- * the end moves inward, by bisection, to the value nearest LO at which no more roots are marginal than
- * there, within tol max(|LO|, |HI|); those roots are counted (marginal_lo, marginal_hi), not reported
- * as crossings. Likewise at HI. A root marginal all along (proven on the axis) stays marginal.
+ * when at tol max(|LO|, |HI|) from LO every root is certified and no more are marginal than further
+ * in, that value is the end (lo_used) and those roots are counted (marginal_lo), not reported as
+ * crossings. Otherwise a certified LO stays the end (its marginal roots leave the axis further in:
+ * crossings, found as any other), and an uncertified one moves, by bisection, to the nearest value
+ * at which every root is certified. Likewise at HI. A root marginal all along stays marginal.
  *
  * The scan. Values x_0 = LO < x_1 < ... < x_{scan-1} = HI (evenly, or geometrically for the table's
  * log-scale parameters kn, kt, epsN0 when LO > 0) are solved afresh (in parallel), each with each

@@ -99,14 +99,13 @@ static long marginals(const bnd_point_t *p)
     return k;
 }
 
-/* The end t_bad (some root marginal there, not at the certified value good) moved toward good, by
- * bisection of the scan coordinate, to within c->finest of t_bad: into *out when some value nearer
- * than good was certified with no more marginal roots than good (*found). */
+/* The end t_bad (not certified there) moved toward the certified value good, by bisection of the scan
+ * coordinate, to within c->finest of t_bad: into *out when some value nearer than good was certified
+ * (*found). */
 static int narrow(bnd_ctx_t *c, double t_bad, const bnd_point_t *good, bnd_point_t *out, int *found)
 {
     double tb = t_bad, tg = good->t;
     const bnd_point_t *from = good;
-    long want = marginals(good);
     bnd_point_t cur;
     *found = 0;
     while (fabs(bnd_x_of_t(c, tg) - bnd_x_of_t(c, tb)) > c->finest) {
@@ -124,7 +123,7 @@ static int narrow(bnd_ctx_t *c, double t_bad, const bnd_point_t *good, bnd_point
             *found = 0;
             return rc;
         }
-        if (mid.unsure || marginals(&mid) > want) {
+        if (mid.unsure) {
             bnd_point_clear(&mid);
             tb = t;
             continue;
@@ -136,15 +135,44 @@ static int narrow(bnd_ctx_t *c, double t_bad, const bnd_point_t *good, bnd_point
     return FIV_OK;
 }
 
-/* The end e (pt[e], the next certified value inward pt[g]) narrowed when some root is marginal there
- * and not at pt[g]: *count those roots, *found whether a nearer value than pt[g] was found (*out). */
+/* The scan coordinate of the value c->finest from the end t_end (0 or 1), inward. */
+static double t_near(const bnd_ctx_t *c, double t_end)
+{
+    double a = t_end, b = 0.5, xe = bnd_x_of_t(c, t_end); /* |x(a) - xe| <= finest < |x(b) - xe| */
+    if (fabs(bnd_x_of_t(c, b) - xe) <= c->finest) return b;
+    for (int k = 0; k < 80; k++) {
+        double m = (a + b) / 2;
+        if (fabs(bnd_x_of_t(c, m) - xe) <= c->finest) a = m;
+        else b = m;
+    }
+    return a;
+}
+
+/* The end (the next certified value inward: good) narrowed when some root is marginal there and not
+ * at good, and when the end is not certified: *count those roots, *found whether a value was found
+ * (*out). A root marginal at the end alone (zeta = 0) is gone within the finest step: the value
+ * there is the narrowed end. Otherwise a certified end stays (its marginal roots part from the axis
+ * further in: crossings), and an uncertified one moves to the nearest certified value. */
 static int narrow_end(bnd_ctx_t *c, const bnd_point_t *end, const bnd_point_t *good, long *count, bnd_point_t *out,
                       int *found)
 {
     long extra = marginals(end) - marginals(good); /* the uncertified roots among them */
     *found = 0, *count = 0;
     if (!end->unsure && extra <= 0) return FIV_OK; /* the end as it is */
-    *count = extra > end->unsure ? extra : end->unsure;
+    double t = t_near(c, end->t), x = bnd_x_of_t(c, t);
+    int rc = FIV_OK;
+    if (x != end->x && x != good->x) {
+        rc = bnd_solve(c, out, x, t, good, c->err);
+        if (rc) return rc;
+        bnd_count(c, out);
+        if (out->n == good->n && !out->unsure && marginals(out) <= marginals(good)) {
+            *found = 1, *count = extra > end->unsure ? extra : end->unsure;
+            return FIV_OK;
+        }
+        bnd_point_clear(out);
+    }
+    if (!end->unsure) return FIV_OK;
+    *count = end->unsure;
     return narrow(c, end->t, good, out, found);
 }
 
@@ -154,18 +182,16 @@ static int narrow_end(bnd_ctx_t *c, const bnd_point_t *end, const bnd_point_t *g
 static int certified_values(bnd_ctx_t *c, bnd_point_t *pt, long ns, const bnd_point_t **use, long *nu,
                             bnd_point_t *end_lo, bnd_point_t *end_hi)
 {
-    long first = 1, last = ns - 2; /* the certified values nearest each end, inside it */
-    while (first < ns - 1 && pt[first].unsure) first++;
-    while (last > 0 && pt[last].unsure) last--;
-    if (first > last) /* no interior value: the ends alone */
-        first = pt[ns - 1].unsure ? -1 : ns - 1, last = pt[0].unsure ? -1 : 0;
-    if (first < 0 || last < 0)
+    long first = 1, last = ns - 2; /* the certified values nearest each end, inward of it (maybe the other end) */
+    while (first < ns && pt[first].unsure) first++;
+    while (last >= 0 && pt[last].unsure) last--;
+    if (first == ns && last < 0)
         return fiv_err_set(c->err, FIV_ENUM,
                            "%s: no value of the %ld scanned in %.17g..%.17g at which every root is certified", c->param,
                            ns, c->lo, c->hi);
     int found_lo = 0, found_hi = 0, keep_lo = !pt[0].unsure, keep_hi = !pt[ns - 1].unsure;
-    int rc = first > 0 ? narrow_end(c, &pt[0], &pt[first], &c->r->marginal_lo, end_lo, &found_lo) : FIV_OK;
-    if (!rc && last < ns - 1) rc = narrow_end(c, &pt[ns - 1], &pt[last], &c->r->marginal_hi, end_hi, &found_hi);
+    int rc = first < ns ? narrow_end(c, &pt[0], &pt[first], &c->r->marginal_lo, end_lo, &found_lo) : FIV_OK;
+    if (!rc && last >= 0) rc = narrow_end(c, &pt[ns - 1], &pt[last], &c->r->marginal_hi, end_hi, &found_hi);
     if (rc) {
         if (found_lo) bnd_point_clear(end_lo);
         return rc;
