@@ -133,7 +133,8 @@ static void check_rows(fiv_test_t *t, const fiv_boundary_t *r, const fiv_model_t
 /* Every independent threshold lies in a reported bracket (to the independent bisection's width). */
 static void check_thresholds(fiv_test_t *t, const fiv_boundary_t *r, const double *th, long nth, const char *what)
 {
-    FIV_CHECK(t, nth > 0, "%s: the independent scan found no threshold (the test would prove nothing)", what);
+    FIV_CHECK(t, nth > 0 || what[0] == '~', "%s: the independent scan found no threshold (the test would prove nothing)",
+              what);
     for (long j = 0; j < nth; j++) {
         int in = 0;
         for (long k = 0; k < r->n && !in; k++) {
@@ -218,6 +219,32 @@ static void table1(fiv_test_t *t)
         fiv_boundary_clear(&r);
         fiv_model_clear(&m);
     }
+}
+
+/* Other tables: random models (2 to 5 modes, finite contact stiffness, D and E1 with epsN0 > 0), mu
+ * over [-1, 1]: every threshold the independent bisection finds is bracketed, every row re-solved. */
+static void random_tables(fiv_test_t *t)
+{
+    long found = 0;
+    for (int trial = 0; trial < 6; trial++) {
+        fiv_model_t m;
+        fiv_test_random_model(t, &m, fiv_test_int(t, 2, 5), 0, 0, trial % 2 == 0);
+        fiv_boundary_opts_t o;
+        fiv_boundary_opts_default(&o);
+        o.f = trial % 2 ? FIV_FUNC_E1 : FIV_FUNC_D;
+        o.conjugates = 1;
+        fiv_boundary_t r;
+        if (!find(t, &r, &m, "mu", -1, 1, &o)) {
+            double th[64];
+            long nth = independent(th, 64, &m, o.f, "mu", -1, 1, 201, 0);
+            found += nth;
+            check_thresholds(t, &r, th, nth, "~random mu");
+            check_rows(t, &r, &m, o.f, o.tol);
+        }
+        fiv_boundary_clear(&r);
+        fiv_model_clear(&m);
+    }
+    FIV_CHECK(t, found > 0, "no random model had a threshold: the check proved nothing");
 }
 
 /* Two crossings of one root inside one scan step: with scan = 3 only kn = 5e7, 1.58e8 and 5e8 are
@@ -360,6 +387,7 @@ int main(void)
     fiv_test_begin(&t, "test_boundary");
     closed_form(&t);
     table1(&t);
+    random_tables(&t);
     recrossing_in_one_step(&t);
     marginal_end(&t);
     bad_input(&t);
