@@ -34,9 +34,9 @@ static const cli_opt_t opts[] = {
      .domain = "required; PARAM mu, kn, kt, epsN0, zeta or f.MODE; LO < HI, both in its domain",
      .help = "the parameter varied and its range"},
     {.name = "tol", .metavar = "REL", .kind = CLI_REAL, .offset = A(tol), .range = CLI_FRACTION, .def = "1e-06",
-     .help = "each bracket's width: hi - lo <= REL min(|lo|, |hi|) (> 0)"},
+     .help = "each bracket's width: hi - lo <= REL min(|lo|, |hi|), REL not 0"},
     {.name = "digits", .metavar = "N", .kind = CLI_INT, .offset = A(digits), .lo = 1, .hi = 1000, .def = "16",
-     .help = "digits each root is certified to (twice that where a disc meets the imaginary axis)"},
+     .help = "digits each root is certified to (twice that where a root is not certified)"},
     {.name = "scan", .metavar = "N", .kind = CLI_INT, .offset = A(scan), .lo = 2, .hi = 100000, .def = "33",
      .help = "values of the initial scan, both ends included (refined where a root may cross)"},
     {.name = "threads", .metavar = "T", .kind = CLI_INT, .offset = A(threads), .lo = 0, .hi = 4096,
@@ -128,8 +128,10 @@ const cli_command_t cli_cmd_boundary = {
              "critical friction coefficient, the damping a design needs): an adaptive scan, refined where a root's "
              "growth may reach zero between two values, then bisection of certified verdicts. Each answer is a "
              "bracket [lo, hi]: at lo and at hi every root is certified, the root's verdicts differ, and hi - lo <= "
-             "REL min(|lo|, |hi|). A disc that meets the imaginary axis at LO or HI is narrowed (the end moves "
-             "inward), not reported as a crossing; a root proven on the axis is marginal.\n"
+             "REL min(|lo|, |hi|). A root marginal at LO or HI (its disc meets the imaginary axis, or it is proven on "
+             "it, as every root of an undamped model at zeta = 0) that is no longer marginal REL max(|LO|, |HI|) from it is "
+             "narrowed (the end moves inward), not reported as a crossing; a root proven on the axis is marginal, so "
+             "the onset of flutter in an undamped model reads marginal,unstable.\n"
              "CSV on standard output: param,lo,hi,freq_hz,growth_lo,growth_hi,stability_lo,stability_hi, one row per "
              "root that crosses (of a conjugate pair the member with Im s >= 0), sorted by lo. lo and hi are the "
              "shortest decimals of the values solved (the solve used exactly those decimals; for f.MODE the "
