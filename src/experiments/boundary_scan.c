@@ -296,9 +296,12 @@ static int midpoint(bnd_ctx_t *c, bnd_point_t *mid, int *got, const bnd_point_t 
         int rc = bnd_solve(c, mid, x, t, a, c->err);
         if (rc) return rc;
         bnd_count(c, mid);
-        if (mid->n != a->n || mid->iterated != a->iterated)
-            return fiv_err_set(c->err, FIV_ENUM, "%s = %.17g: %ld roots where there are %ld at %.17g (the degree changes)",
-                               c->param, x, mid->n, a->n, a->x);
+        if (mid->n != a->n || mid->iterated != a->iterated) {
+            rc = fiv_err_set(c->err, FIV_ENUM, "%s = %.17g: %ld roots where there are %ld at %.17g (the degree changes)",
+                             c->param, x, mid->n, a->n, a->x);
+            bnd_point_clear(mid);
+            return rc;
+        }
         if (!mid->unsure) {
             *got = 1;
             c->r->points++;
