@@ -301,6 +301,27 @@ static void marginal_end(fiv_test_t *t)
     fiv_model_clear(&tab);
 }
 
+/* An end where the degree differs: p_E1 at epsN0 = 0 is p_D's degree (E1 = D), above it 4N + 1; the
+ * end is narrowed to within the finest step, the search goes on above it. */
+static void degree_end(fiv_test_t *t)
+{
+    fiv_model_t m;
+    csv_model(&m, "subsystem,mode,freq_hz,a11,a12,a22\npin,2,1000,0.2,0.5,0.3\ndisc,5,1200,0.3,0.1,0.2\n", "0.5", "1e7",
+              "0.005");
+    fiv_boundary_opts_t o;
+    fiv_boundary_opts_default(&o);
+    o.f = FIV_FUNC_E1;
+    fiv_boundary_t r;
+    if (!find(t, &r, &m, "epsN0", 0, 30, &o)) {
+        FIV_CHECK(t, r.lo_used > 0 && r.lo_used <= o.tol * 30 && r.hi_used == 30, "epsN0 0..30 searched %g..%g", r.lo_used,
+                  r.hi_used);
+        FIV_CHECK(t, r.roots == 9 && r.marginal_lo == 0, "%ld roots (4N + 1 = 9 expected), %ld counted marginal", r.roots,
+                  r.marginal_lo);
+    }
+    fiv_boundary_clear(&r);
+    fiv_model_clear(&m);
+}
+
 /* Refused with one line: zero width, LO > HI, outside the domain, unknown names, bad options. */
 static void bad_input(fiv_test_t *t)
 {
@@ -390,6 +411,7 @@ int main(void)
     random_tables(&t);
     recrossing_in_one_step(&t);
     marginal_end(&t);
+    degree_end(&t);
     bad_input(&t);
     csv_read_back(&t);
     return fiv_test_end(&t);

@@ -22,7 +22,9 @@
  * in, that value is the end (lo_used) and those roots are counted (marginal_lo), not reported as
  * crossings. Otherwise a certified LO stays the end (its marginal roots leave the axis further in:
  * crossings, found as any other), and an uncertified one moves, by bisection, to the nearest value
- * at which every root is certified. Likewise at HI. A root marginal all along stays marginal.
+ * at which every root is certified. Likewise at HI. A root marginal all along stays marginal. An end
+ * where the number of roots differs from the rest (epsN0 = 0 of E1, where E1 = D) is not used either:
+ * it moves, by bisection, to the nearest value with the others' number (lo_used; no root counted).
  *
  * The scan. Values x_0 = LO < x_1 < ... < x_{scan-1} = HI (evenly, or geometrically for the table's
  * log-scale parameters kn, kt, epsN0 when LO > 0) are solved afresh (in parallel), each with each
@@ -129,8 +131,8 @@ void fiv_boundary_clear(fiv_boundary_t *r);
  * initialised here (and may be cleared after any return). FIV_EINPUT, with one line, for an unknown
  * parameter or mode, lo >= hi (zero width or reversed), a bound outside the parameter's domain (or
  * not finite), tol outside (0, 1), digits < 1 or scan < 2; FIV_ENUM when the roots cannot be
- * certified at either end even after narrowing, or the number of roots changes within the range
- * (a cancelling leading coefficient); FIV_ENOMEM. Crossings found are reported even when some
+ * certified at either end even after narrowing, or the number of roots changes inside the range
+ * (a cancelling leading coefficient; at an end it is narrowed, above); FIV_ENOMEM. Crossings found are reported even when some
  * values were uncertified or some steps unresolved (the counts say so). */
 int fiv_boundary_find(fiv_boundary_t *r, const fiv_model_t *m, const char *param, double lo, double hi,
                       const fiv_boundary_opts_t *o, fiv_err_t *err);

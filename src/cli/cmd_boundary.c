@@ -57,6 +57,9 @@ static void summary(const fiv_boundary_t *r, const fiv_model_t *m, const cli_mod
                 "%.17g (searched from %.17g), %ld at %.17g (searched to %.17g); not crossings\n",
                 r->marginal_lo, cli_plural(r->marginal_lo, "root", "roots"), r->lo, r->lo_used, r->marginal_hi, r->hi,
                 r->hi_used);
+    else if (r->lo_used != r->lo || r->hi_used != r->hi)
+        fprintf(stderr, "fiv boundary: searched %.17g..%.17g: the number of roots at an end differs from the rest\n",
+                r->lo_used, r->hi_used);
     fprintf(stderr,
             "fiv boundary: %ld %s of %ld roots (%ld on the imaginary axis at %.17g), %ld %s wider than tol, %ld "
             "unresolved %s (a crossing and recrossing within the finest step not excluded), %ld uncertified %s "

@@ -84,10 +84,15 @@ static int scan(bnd_ctx_t *c, bnd_point_t *pt, long ns)
     }
     int rc = FIV_OK;
     if (failed >= 0) *c->err = errs[failed], rc = rcs[failed];
-    for (long k = 1; k < ns && !rc; k++)
-        if (pt[k].n != pt[0].n || pt[k].iterated != pt[0].iterated)
-            rc = fiv_err_set(c->err, FIV_ENUM, "%s = %.17g: %ld roots where there are %ld at %.17g (the degree changes)",
-                             c->param, pt[k].x, pt[k].n, pt[0].n, pt[0].x);
+    /* the degree is the interior's; an end where it differs (epsN0 = 0 of E1, where E1 = D) is not used,
+     * as an end not certified: narrowed */
+    const bnd_point_t *ref = &pt[ns > 2 ? ns / 2 : 0];
+    for (long k = 0; k < ns && !rc; k++) {
+        if (pt[k].n == ref->n && pt[k].iterated == ref->iterated) continue;
+        if (k == 0 || k == ns - 1) pt[k].unsure = pt[k].n + 1, pt[k].degree = 1;
+        else rc = fiv_err_set(c->err, FIV_ENUM, "%s = %.17g: %ld roots where there are %ld at %.17g (the degree changes)",
+                              c->param, pt[k].x, pt[k].n, ref->n, ref->x);
+    }
     free(errs), free(rcs);
     return rc;
 }
@@ -114,16 +119,12 @@ static int narrow(bnd_ctx_t *c, double t_bad, const bnd_point_t *good, bnd_point
         bnd_point_t mid;
         int rc = bnd_solve(c, &mid, x, t, from, c->err);
         if (!rc) bnd_count(c, &mid);
-        if (!rc && mid.n != good->n) {
-            bnd_point_clear(&mid);
-            rc = fiv_err_set(c->err, FIV_ENUM, "%s = %.17g: the number of roots changes", c->param, x);
-        }
         if (rc) {
             if (*found) bnd_point_clear(&cur);
             *found = 0;
             return rc;
         }
-        if (mid.unsure) {
+        if (mid.unsure || mid.n != good->n || mid.iterated != good->iterated) { /* an end's degree goes on */
             bnd_point_clear(&mid);
             tb = t;
             continue;
@@ -159,6 +160,7 @@ static int narrow_end(bnd_ctx_t *c, const bnd_point_t *end, const bnd_point_t *g
     long extra = marginals(end) - marginals(good); /* the uncertified roots among them */
     *found = 0, *count = 0;
     if (!end->unsure && extra <= 0) return FIV_OK; /* the end as it is */
+    if (end->degree) return narrow(c, end->t, good, out, found); /* not a root's business: none counted */
     double t = t_near(c, end->t), x = bnd_x_of_t(c, t);
     int rc = FIV_OK;
     if (x != end->x && x != good->x) {

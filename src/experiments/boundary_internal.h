@@ -19,6 +19,7 @@ typedef struct {
     long unsure;                /* roots whose verdict is not certified (their disc meets the axis) */
     long solves;                /* certified solves this value took */
     int axis;                   /* the model there is axis-symmetric (stability.h) */
+    int degree;                 /* an end whose number of roots differs from the interior's (not used) */
 } bnd_point_t;
 
 typedef struct {
