@@ -87,6 +87,7 @@ typedef struct {
     void *progress_ctx;
 } fiv_boundary_opts_t;
 
+/* Sets every option to its default (tol 1e-6, 16 digits, p_D, OpenMP's threads, a scan of 33 values). */
 void fiv_boundary_opts_default(fiv_boundary_opts_t *o);
 
 /* One root's certified change of stability. */
