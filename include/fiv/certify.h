@@ -64,6 +64,7 @@ typedef struct {
     long ok_digits;         /* correct digits (both questions) a value needs to be ok, 1..max_digits */
     mpfr_prec_t start_prec; /* precision of the given set's inclusion discs; 0 (default): double-double
                              * when the values fit, else 128 bits */
+    const volatile int *cancel; /* NULL, or a flag that stops the true roots' solves (FIV_ECANCEL): roots.h */
 } fiv_cert_opts_t;
 
 typedef struct {

@@ -16,7 +16,8 @@ enum {
     FIV_OK = 0,
     FIV_EINPUT = 2,   /* bad input or usage: the caller exits with status 2 */
     FIV_ENOMEM = 3,   /* allocation failed or a stated size limit was exceeded */
-    FIV_ENUM = 4      /* a numerical limit was reached (reported, never silent) */
+    FIV_ENUM = 4,     /* a numerical limit was reached (reported, never silent) */
+    FIV_ECANCEL = 5   /* the caller asked the work to stop (fiv_roots_opts_t.cancel): nothing returned */
 };
 
 typedef struct {
@@ -26,6 +27,10 @@ typedef struct {
 /* printf-style: sets err->msg (when err is not NULL) and returns code. */
 int fiv_err_set(fiv_err_t *err, int code, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
+
+/* What a status code means, one short phrase ("bad input or usage", ...); "unknown error code" for a
+ * code not listed above. The details of a failure are in the fiv_err_t the call filled. */
+const char *fiv_strerror(int rc);
 
 #ifdef __cplusplus
 }

@@ -153,6 +153,10 @@ typedef struct {
      * sets the precision cap and the known roots' digits); NULL: digits for all. The fewest bits
      * each root needs: the perturbation harness asks a root only what its cloud can show. */
     const long *digits_each;
+    /* NULL, or a flag another thread (a binding's interrupt handler) may set while the solve runs: the
+     * multiprecision stages look at it before every sweep and stop with FIV_ECANCEL, returning nothing.
+     * The double and double-double stages, bounded in sweeps, are not interrupted. */
+    const volatile int *cancel;
 } fiv_roots_opts_t;
 
 void fiv_roots_opts_default(fiv_roots_opts_t *o);

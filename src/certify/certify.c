@@ -13,6 +13,7 @@ void fiv_cert_opts_default(fiv_cert_opts_t *o)
     o->max_digits = 17;
     o->ok_digits = 6;
     o->start_prec = 0; /* the engine's choice: double-double when the values fit, else 128 bits */
+    o->cancel = NULL;
 }
 
 const char *fiv_cert_status_name(fiv_cert_status_t s)
@@ -368,11 +369,12 @@ static void missing_row(fiv_cert_row_t *r, const fiv_cert_t *c, long k)
     r->status = FIV_CERT_MISSING;
 }
 
-static int solve_truth(fiv_roots_t *out, const fiv_eval_t *ev, long digits, fiv_err_t *err)
+static int solve_truth(fiv_roots_t *out, const fiv_eval_t *ev, long digits, const volatile int *cancel, fiv_err_t *err)
 {
     fiv_roots_opts_t ro;
     fiv_roots_opts_default(&ro);
     ro.digits = digits;
+    ro.cancel = cancel;
     return fiv_roots_find(out, ev, &ro, err);
 }
 
@@ -392,9 +394,9 @@ int _fiv_certify(fiv_cert_t *out, const fiv_eval_t *given, const fiv_eval_t *exa
     if (given->degree + given->zero_roots < 1)
         return fiv_err_set(err, FIV_EINPUT, "certify: the polynomial has no roots to compare with");
     /* digits beyond those judged, so the true roots' own error cannot move a count */
-    int rc = solve_truth(&out->truth, given, o->max_digits + 5, err);
+    int rc = solve_truth(&out->truth, given, o->max_digits + 5, o->cancel, err);
     if (rc) return rc;
-    if (exact && (rc = solve_truth(&out->exact, exact, o->max_digits + 5, err))) {
+    if (exact && (rc = solve_truth(&out->exact, exact, o->max_digits + 5, o->cancel, err))) {
         fiv_roots_clear(&out->truth);
         return rc;
     }

@@ -6,6 +6,7 @@
 
 #include "cli.h"
 #include "fiv/decimal.h"
+#include "fiv/printed.h"
 #include "fiv/modal.h"
 #include "fiv/stability.h"
 
@@ -14,27 +15,8 @@ typedef struct {
     fiv_decimal_disc_t *d;
     fiv_root_status_t status; /* as printed: uncertified when the printed disc cannot keep the claim */
     int on_axis;
-    mpfr_t freq, growth;      /* the printed values, for sorting */
+    const char *count_by;     /* how cluster_size was established (fiv_printed_count_by) */
 } row_t;
-
-static int cmp_rows(const void *a, const void *b)
-{
-    const row_t *x = a, *y = b;
-    int c = mpfr_cmp(x->freq, y->freq);
-    if (!c) c = mpfr_cmp(x->growth, y->growth);
-    return c ? c : (x->root > y->root) - (x->root < y->root);
-}
-
-/* How the row's count (cluster_size) was established: an isolated disc holds exactly one root; a
- * cluster's count is always that of its discs' connected component (their union holds exactly that
- * many), and a cluster restart may have placed those discs' centres on an m-gon about a root of
- * p^(m-1); none when the disc is not certified. */
-static const char *count_by(const row_t *w)
-{
-    if (w->status == FIV_ROOT_UNCERTIFIED) return "none";
-    if (w->status == FIV_ROOT_OK) return "isolated";
-    return w->root->gon > 0 ? "component_after_restart" : "component";
-}
 
 static void print_row(FILE *out, const row_t *w, const fiv_modal_d_t *modal)
 {
@@ -47,13 +29,22 @@ static void print_row(FILE *out, const row_t *w, const fiv_modal_d_t *modal)
             r->is_real ? "yes" : d->off_real_axis ? "no" : "unknown");
     if (modal) fprintf(out, ",%.3e", fiv_modal_cond_d(modal, mpc_get_dc(r->z, MPC_RNDNN)));
     fprintf(out, ",%s,%s,%s,%s\n", fiv_stability_name(d->stability), w->on_axis ? "yes" : "no", d->freq_radius,
-            count_by(w));
+            w->count_by);
 }
 
 /* The root is one of a conjugate pair whose other member is a row of its own: its printed disc lies in
  * the lower half-plane, clear of the real axis (with real coefficients the mirror disc, disjoint from it,
  * holds the conjugate). */
-static int lower_conjugate(const row_t *w) { return w->d->off_real_axis && mpfr_sgn(w->freq) < 0; }
+static int lower_conjugate(const row_t *w)
+{
+    if (!w->d->off_real_axis) return 0;
+    mpfr_t freq;
+    mpfr_init2(freq, 64);
+    fiv_decimal_value(freq, w->d->freq);
+    int lower = mpfr_sgn(freq) < 0;
+    mpfr_clear(freq);
+    return lower;
+}
 
 static void write_rows(FILE *out, row_t *rows, long n, const cli_print_opts_t *o, const fiv_modal_d_t *modal,
                        cli_root_counts_t *k, int *exit_status)
@@ -85,33 +76,20 @@ int cli_print_roots(const fiv_roots_t *res, const cli_print_opts_t *o, cli_root_
                     fiv_err_t *err)
 {
     long n = res->n;
-    size_t sz = (size_t)(n > 0 ? n : 1);
-    fiv_decimal_disc_t *discs = malloc(sizeof *discs * sz);
-    char *kept = calloc(sz, 1);
-    row_t *rows = malloc(sizeof *rows * sz);
+    row_t *rows = malloc(sizeof *rows * (size_t)(n > 0 ? n : 1));
+    fiv_printed_t t = {0};
     fiv_modal_d_t md;
-    int have_md = 0, rc = discs && kept && rows ? FIV_OK : FIV_ENOMEM;
+    int have_md = 0, rc = rows ? FIV_OK : FIV_ENOMEM;
     if (!rc && o->model) rc = fiv_modal_d_init(&md, o->model, o->f), have_md = !rc;
-    fiv_decimal_opts_t dopt;
-    if (o->double_centres) fiv_decimal_opts_double(&dopt, o->digits);
-    else fiv_decimal_opts_default(&dopt, o->digits);
-    int printed = !rc; /* the discs are made (all n to clear, whatever the result) */
-    if (printed) rc = fiv_decimal_roots(discs, kept, res, &dopt);
-    long made = rc ? 0 : n;
-    for (long i = 0; i < made; i++) {
-        row_t *w = &rows[i];
-        w->root = &res->r[i];
-        w->d = &discs[i];
-        w->status = kept[i] ? res->r[i].status : FIV_ROOT_UNCERTIFIED;
-        w->on_axis = o->on_axis && o->on_axis[i];
-        mpfr_inits2(64, w->freq, w->growth, (mpfr_ptr)0);
-        fiv_decimal_value(w->freq, w->d->freq);
-        fiv_decimal_value(w->growth, w->d->re);
-    }
+    if (!rc) rc = fiv_printed_init(&t, res, o->digits, o->double_centres);
     *counts = (cli_root_counts_t){0};
     *exit_status = EXIT_CERTIFIED;
     if (!rc) {
-        qsort(rows, (size_t)n, sizeof *rows, cmp_rows);
+        for (long k = 0; k < n; k++) {
+            long i = t.order[k];
+            rows[k] = (row_t){&res->r[i], &t.disc[i], t.status[i], o->on_axis && o->on_axis[i],
+                              fiv_printed_count_by(&t, res, i)};
+        }
         cli_out_t out;
         cli_out_open(&out);
         write_rows(out.f, rows, n, o, have_md ? &md : NULL, counts, exit_status);
@@ -119,9 +97,8 @@ int cli_print_roots(const fiv_roots_t *res, const cli_print_opts_t *o, cli_root_
     } else {
         fiv_err_set(err, rc, "out of memory writing %ld roots", n);
     }
-    for (long i = 0; printed && i < n; i++) fiv_decimal_disc_clear(&discs[i]);
-    for (long i = 0; i < made; i++) mpfr_clears(rows[i].freq, rows[i].growth, (mpfr_ptr)0);
+    fiv_printed_clear(&t);
     if (have_md) fiv_modal_d_clear(&md);
-    free(discs), free(kept), free(rows);
+    free(rows);
     return rc;
 }

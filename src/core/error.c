@@ -17,3 +17,15 @@ int fiv_err_set(fiv_err_t *err, int code, const char *fmt, ...)
     }
     return code;
 }
+
+const char *fiv_strerror(int rc)
+{
+    switch (rc) {
+    case FIV_OK: return "success";
+    case FIV_EINPUT: return "bad input or usage";
+    case FIV_ENOMEM: return "out of memory or a stated size limit exceeded";
+    case FIV_ENUM: return "a numerical limit was reached";
+    case FIV_ECANCEL: return "cancelled by the caller";
+    default: return "unknown error code";
+    }
+}

@@ -418,7 +418,7 @@ static int cluster_step(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, co
         if (!rc && placed) rc = fiv_mp_sweeps(s, ev, o, sweeps, 0, NULL);
         if (!rc && placed) rc = fiv_mp_evaluate_stale(s, ev, o);
         if (!rc && placed) rc = fiv_discs_compute(d, s->z, s->ub, lead);
-        if (rc) return fiv_err_set(err, rc, "out of memory in a cluster restart");
+        if (rc) return fiv_err_set(err, rc, rc == FIV_ECANCEL ? "cancelled" : "out of memory in a cluster restart");
         if (!placed) break;
         long was_left = *left, was_comps = comps;
         *left = fiv_judge(s, d, o);
@@ -435,7 +435,7 @@ static int cluster_step(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, co
     int rc = fiv_secular_clusters(s, d, ev, o, err);
     if (rc) return rc;
     if ((rc = fiv_mp_sweeps(s, ev, o, sweeps, 0, NULL)) || (rc = fiv_discs_compute(d, s->z, s->ub, lead)))
-        return fiv_err_set(err, rc, "out of memory in the multiprecision stage");
+        return fiv_err_set(err, rc, rc == FIV_ECANCEL ? "cancelled" : "out of memory in the multiprecision stage");
     *left = fiv_judge(s, d, o);
     return FIV_OK;
 }
@@ -491,7 +491,7 @@ static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const
         int stalled = 0;
         for (int pass = 0; pass < 2; pass++) {
             if ((rc = fiv_mp_sweeps(s, ev, o, sweeps, pass == 0 && !o->max_iter ? STALL_SWEEPS : 0, &stalled))) {
-                fiv_err_set(err, rc, "out of memory in the multiprecision stage");
+                fiv_err_set(err, rc, rc == FIV_ECANCEL ? "cancelled" : "out of memory in the multiprecision stage");
                 break;
             }
             ev->lead_lower(ev->ctx, lead);

@@ -148,6 +148,10 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *
     for (long i = 0; i < n; i++) s->at_noise[i] = 0, s->fresh[i] = 0, s->settled[i] = 0;
     for (long i = 0; i < n && zd; i++) zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
     for (long sweep = 0; sweep < max_sweeps && rc == FIV_OK; sweep++) {
+        if (o->cancel && *o->cancel) {
+            rc = FIV_ECANCEL;
+            break;
+        }
         long active = 0, axis = 0, cnt = 0;
         /* the roots this sweep evaluates: a root's own step is the only one that changes what decides
          * this, and p(z_i) depends on z_i alone, so evaluating them all first keeps the Gauss-Seidel
