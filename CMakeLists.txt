@@ -66,9 +66,9 @@ add_custom_command(
 # libfiv: the sources compiled once, position-independent, for both the static and the shared library
 # (-fno-semantic-interposition: calls inside the library stay direct, as in a static build).
 # src/ has one folder per layer, bottom-up as the data flow: core, model, poly, eval, engine, certify,
-# solve, experiments, sweep (the library); output, study, cli (the program). Internal headers are found
+# solve, experiments, sweep, plain (the library); output, study, cli (the program). Internal headers are found
 # by bare name inside the library and by the tests that check internals (FIV_INTERNAL_INCLUDES).
-set(FIV_LIB_LAYERS core model poly eval engine certify solve experiments sweep)
+set(FIV_LIB_LAYERS core model poly eval engine certify solve experiments sweep plain)
 set(FIV_LIB_SOURCES "")
 set(FIV_INTERNAL_INCLUDES "")
 foreach(layer ${FIV_LIB_LAYERS})

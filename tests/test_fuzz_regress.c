@@ -87,7 +87,7 @@ int main(void)
 {
     fiv_test_t t;
     fiv_test_begin(&t, "test_fuzz_regress");
-    static const char *const targets[] = {"table", "poly", "res", "num", "modes", "roots", "vary", "sweep"};
+    static const char *const targets[] = {"table", "poly", "res", "num", "modes", "roots", "vary", "sweep", "plain"};
     long seeds = 0, regress = 0;
     for (size_t i = 0; i < sizeof targets / sizeof targets[0]; i++) {
         long s = replay(&t, "corpus", targets[i]), r = replay(&t, "regress", targets[i]);

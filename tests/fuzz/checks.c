@@ -15,9 +15,11 @@
 #include "fiv/model.h"
 #include "fiv/num.h"
 #include "fiv/params.h"
+#include "fiv/plain.h"
 #include "fiv/polyio.h"
 #include "fiv/qpoly.h"
 #include "fiv/rootsfile.h"
+#include "plain_internal.h"
 
 /* ---- reporting --------------------------------------------------------------------------- */
 
@@ -732,13 +734,115 @@ int fiv_fuzz_check_sweep(const uint8_t *data, size_t size, char *why, size_t why
     return bad;
 }
 
+/* ---- the plain-data entry point's coefficients ------------------------------------------------ */
+
+/* The texts path: the input's lines (at most 4096), each "RE" or "RE|IM", descending when the first byte is
+ * odd; p from fiv_plain_poly_new. On success p is a sane polynomial (check_poly_ok) whose coefficient at each
+ * power is the line's exact value, zero above its degree; on failure nothing is returned and the message is
+ * one line. */
+static int check_plain_texts(const uint8_t *data, size_t size, char *why, size_t why_size)
+{
+    char *buf = malloc(size + 1);
+    const char **re = calloc(4096, sizeof *re), **im = calloc(4096, sizeof *im);
+    if (!buf || !re || !im) {
+        free(buf), free(re), free(im);
+        return 0;
+    }
+    memcpy(buf, data, size);
+    buf[size] = '\0';
+    long n = 0;
+    int any_im = 0;
+    for (char *line = buf; line && n < 4096; n++) {
+        char *nl = strchr(line, '\n');
+        if (nl) *nl = '\0';
+        char *bar = strchr(line, '|');
+        if (bar) *bar = '\0', any_im = 1;
+        re[n] = line, im[n] = bar ? bar + 1 : NULL;
+        line = nl ? nl + 1 : NULL;
+    }
+    int descending = size > 0 && (data[0] & 1);
+    fiv_plain_poly_t *p = (fiv_plain_poly_t *)1;
+    fiv_err_t err;
+    memset(err.msg, 'x', sizeof err.msg);
+    int rc = fiv_plain_poly_new(&p, re, any_im ? im : NULL, n, descending, &err), bad = 0;
+    if (rc) {
+        if (p) bad = broke(why, why_size, "failed (%d) but returned a polynomial", rc);
+        else if (rc != FIV_EINPUT && rc != FIV_ENOMEM) bad = broke(why, why_size, "status %d", rc);
+        else bad = check_message(&err, NULL, 0, NULL, why, why_size);
+    } else if (!(bad = check_poly_ok(&p->q, why, why_size))) {
+        if (p->q.degree > n - 1) bad = broke(why, why_size, "degree %ld from %ld coefficients", p->q.degree, n);
+        mpq_t q;
+        mpq_init(q);
+        for (long k = 0; k < n && !bad; k++) {
+            long power = descending ? n - 1 - k : k;
+            for (int part = 0; part < 1 + any_im && !bad; part++) {
+                const char *t = part ? im[k] : re[k];
+                if (!t) mpq_set_ui(q, 0, 1);
+                else if (fiv_q_set_decimal(q, t, &err)) bad = broke(why, why_size, "line %ld refused alone, read here", k + 1);
+                if (bad) break;
+                const mpq_t *have = power > p->q.degree ? NULL : part ? &p->q.im[power] : &p->q.re[power];
+                if (have ? !mpq_equal(q, *have) : mpq_sgn(q) != 0)
+                    bad = broke(why, why_size, "coefficient of power %ld (%s) is not line %ld's value", power,
+                                part ? "im" : "re", k + 1);
+            }
+        }
+        mpq_clear(q);
+    }
+    if (!rc) fiv_plain_poly_free(p);
+    free(buf), free(re), free(im);
+    return bad;
+}
+
+/* The doubles path: the input as doubles (8 bytes each), the second half the imaginary parts when the last
+ * byte is odd. Success exactly when every double is finite and one is nonzero; then each coefficient is its
+ * double's exact value. */
+static int check_plain_doubles(const uint8_t *data, size_t size, char *why, size_t why_size)
+{
+    long n = (long)(size / 8);
+    double *d = calloc((size_t)(n > 0 ? n : 1), sizeof(double));
+    if (!d) return 0;
+    if (n) memcpy(d, data, sizeof(double) * (size_t)n);
+    int cplx = size > 0 && (data[size - 1] & 1) && n >= 2;
+    long m = cplx ? n / 2 : n;
+    const double *im = cplx ? d + m : NULL;
+    int finite = 1, nonzero = 0;
+    for (long k = 0; k < m; k++) {
+        finite &= isfinite(d[k]) && (!im || isfinite(im[k]));
+        nonzero |= d[k] != 0 || (im && im[k] != 0);
+    }
+    fiv_plain_poly_t *p = NULL;
+    fiv_err_t err;
+    int rc = fiv_plain_poly_new_d(&p, d, im, m, 0, &err), bad = 0;
+    if ((rc == FIV_OK) != (m > 0 && finite && nonzero))
+        bad = broke(why, why_size, "status %d for %ld doubles (finite %d, nonzero %d)", rc, m, finite, nonzero);
+    else if (rc) bad = check_message(&err, NULL, 0, NULL, why, why_size);
+    else if (!(bad = check_poly_ok(&p->q, why, why_size))) {
+        mpq_t q;
+        mpq_init(q);
+        for (long k = 0; k <= p->q.degree && !bad; k++) {
+            mpq_set_d(q, d[k]);
+            if (!mpq_equal(q, p->q.re[k])) bad = broke(why, why_size, "coefficient %ld is not its double", k);
+        }
+        mpq_clear(q);
+    }
+    fiv_plain_poly_free(p);
+    free(d);
+    return bad;
+}
+
+int fiv_fuzz_check_plain(const uint8_t *data, size_t size, char *why, size_t why_size)
+{
+    return check_plain_texts(data, size, why, why_size) || check_plain_doubles(data, size, why, why_size);
+}
+
 fiv_fuzz_check_fn fiv_fuzz_check_by_name(const char *target)
 {
     static const struct { const char *name; fiv_fuzz_check_fn fn; } all[] = {
         {"table", fiv_fuzz_check_table}, {"poly", fiv_fuzz_check_poly},
         {"res", fiv_fuzz_check_res},     {"num", fiv_fuzz_check_num},
         {"modes", fiv_fuzz_check_modes}, {"roots", fiv_fuzz_check_roots},
-        {"vary", fiv_fuzz_check_vary},   {"sweep", fiv_fuzz_check_sweep}};
+        {"vary", fiv_fuzz_check_vary},   {"sweep", fiv_fuzz_check_sweep},
+        {"plain", fiv_fuzz_check_plain}};
     for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
         if (strcmp(all[i].name, target) == 0) return all[i].fn;
     return NULL;

@@ -27,8 +27,11 @@ int fiv_fuzz_check_modes(const uint8_t *data, size_t size, char *why, size_t why
 int fiv_fuzz_check_roots(const uint8_t *data, size_t size, char *why, size_t why_size);
 int fiv_fuzz_check_vary(const uint8_t *data, size_t size, char *why, size_t why_size);
 int fiv_fuzz_check_sweep(const uint8_t *data, size_t size, char *why, size_t why_size);
+/* plain: the plain-data entry point's coefficients (fiv/plain.h): the input's lines as texts, and its bytes
+ * as doubles, each polynomial exactly the values given or refused in one line. */
+int fiv_fuzz_check_plain(const uint8_t *data, size_t size, char *why, size_t why_size);
 
-/* The targets by name ("table", "poly", "res", "num", "modes", "roots", "vary", "sweep": the folder names under
+/* The targets by name ("table", "poly", "res", "num", "modes", "roots", "vary", "sweep", "plain": the folder names under
  * tests/fuzz/corpus and tests/fuzz/regress); NULL for an unknown name. */
 typedef int (*fiv_fuzz_check_fn)(const uint8_t *data, size_t size, char *why, size_t why_size);
 fiv_fuzz_check_fn fiv_fuzz_check_by_name(const char *target);

@@ -3,7 +3,7 @@
 # Builds the libFuzzer targets of tests/fuzz with clang (-fsanitize=fuzzer,address,undefined) and
 # runs each for SECONDS, printing its executions and coverage.
 #
-#   tests/fuzz/run.sh SECONDS [TARGET...]     targets: table poly res num modes roots vary sweep (default: all)
+#   tests/fuzz/run.sh SECONDS [TARGET...]     targets: table poly res num modes roots vary sweep plain (default: all)
 #   FUZZ_JOBS=2 tests/fuzz/run.sh 600         run two targets at a time (default 1)
 #   FUZZ_BUILD_ONLY=1 tests/fuzz/run.sh 0     only build
 #   tests/fuzz/run.sh 0                       no fuzzing: the line coverage of the corpora only
@@ -21,13 +21,13 @@ root=$(cd "$here/../.." && pwd)
 build=$here/build
 
 if [ $# -lt 1 ] || ! [[ $1 =~ ^[0-9]+$ ]]; then
-    echo "usage: $0 SECONDS [table|poly|res|num|modes|roots|vary|sweep ...]" >&2
+    echo "usage: $0 SECONDS [table|poly|res|num|modes|roots|vary|sweep|plain ...]" >&2
     exit 2
 fi
 seconds=$1
 shift
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(table poly res num modes roots vary sweep)
+[ ${#targets[@]} -gt 0 ] || targets=(table poly res num modes roots vary sweep plain)
 jobs=${FUZZ_JOBS:-1}
 
 cc=${CC_FUZZ:-clang}
@@ -43,10 +43,11 @@ cmake -DIN="$root/data/butlin_woodhouse_table1.csv" -DOUT="$build/table1_data.c"
 
 # The readers and what they use (not src/*.c as a whole: the solver is not fuzzed here, and its
 # instrumentation would only dilute the coverage figures).
-lib=(model/model.c core/num.c core/error.c poly/polyio.c poly/qpoly.c certify/rootsfile.c model/params.c core/textfile.c)
+lib=(model/model.c core/num.c core/error.c poly/polyio.c poly/qpoly.c certify/rootsfile.c model/params.c core/textfile.c
+     plain/plain_poly.c)
 cflags=(-std=c11 -D_POSIX_C_SOURCE=200809L -g -O1 -fno-omit-frame-pointer
         -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-        -Wall -Wextra -I"$root/include" -I"$root/src/core" -I"$here")
+        -Wall -Wextra -I"$root/include" -I"$root/src/core" -I"$root/src/plain" -I"$here")
 libs=(-lmpc -lmpfr -lgmp -lm)
 for t in "${targets[@]}"; do
     [ -d "$here/corpus/$t" ] || { echo "$0: unknown target '$t'" >&2; exit 2; }
@@ -100,7 +101,7 @@ line_coverage() {
     local srcs=("$here/fuzz_target.c" "$here/checks.c" "$build/table1_data.c")
     for f in "${lib[@]}"; do srcs+=("$root/src/$f"); done
     "$cc" -std=c11 -D_POSIX_C_SOURCE=200809L -DFIV_FUZZ_TARGET="\"$t\"" -O0 -fsanitize=fuzzer -fprofile-instr-generate \
-        -fcoverage-mapping -I"$root/include" -I"$root/src/core" -I"$here" "${srcs[@]}" "${libs[@]}" -o "$cov/fuzz_$t"
+        -fcoverage-mapping -I"$root/include" -I"$root/src/core" -I"$root/src/plain" -I"$here" "${srcs[@]}" "${libs[@]}" -o "$cov/fuzz_$t"
     local dirs=("$build/corpus/$t" "$here/corpus/$t")
     [ -d "$here/regress/$t" ] && dirs+=("$here/regress/$t")
     LLVM_PROFILE_FILE="$cov/$t.profraw" TMPDIR=/tmp "$cov/fuzz_$t" -runs=0 "${dirs[@]}" \
@@ -110,6 +111,7 @@ line_coverage() {
     case $t in
     poly | res) read=(poly/polyio.c poly/qpoly.c) ;; num) read=(core/num.c) ;; modes) read=(model/model.c) ;;
     roots) read=(certify/rootsfile.c core/textfile.c) ;; vary | sweep) read=(model/params.c) ;;
+    plain) read=(plain/plain_poly.c poly/qpoly.c) ;;
     esac
     llvm-cov report "$cov/fuzz_$t" -instr-profile="$cov/$t.profdata" \
         "${read[@]/#/$root/src/}" 2>/dev/null | cov_lines "$t"
