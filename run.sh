@@ -7,7 +7,7 @@ cd "$(dirname "$0")"
 source tools/deps.sh
 fiv_install_deps
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DFIV_WERROR=OFF -DFIV_SANITIZE=OFF >/dev/null
-cmake --build build -j"$(nproc)" --target fiv >/dev/null
+cmake --build build -j"$(nproc)" --target fiv fiv_python >/dev/null # the program, and the Python module into build/python
 mkdir -p out
 build/fiv study --out out
 echo "fiv: wrote out/report.md (the study), its charts (out/*.png, out/*.svg) and their data (out/*.csv)"

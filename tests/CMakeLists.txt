@@ -40,3 +40,9 @@ set_tests_properties(install_consumers PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS
 # The licence: LICENSE and an SPDX line in every tracked source file.
 add_test(NAME licence COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/licence.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(licence PROPERTIES SKIP_RETURN_CODE 77)
+# The Python module (python/): its pytest tests against the built module and the program.
+if(FIV_WITH_PYTHON)
+  add_test(NAME python COMMAND bash ${PROJECT_SOURCE_DIR}/python/tests/run.sh ${FIV_PYTHON_EXECUTABLE}
+           ${PROJECT_BINARY_DIR}/python $<TARGET_FILE:fiv> ${FIV_SANITIZE} ${CMAKE_C_COMPILER})
+  set_tests_properties(python PROPERTIES SKIP_RETURN_CODE 77)
+endif()

@@ -76,6 +76,21 @@ LIB=$(cd "$P" && ls -d lib*/ | head -n 1)
 LIB=$P/${LIB%/}
 "$P/bin/fiv" roots --modes pin2,pin3,disc5 --function E1 --kn 2e6 --epsN0 10 --digits 30 >"$T/reference.csv" 2>/dev/null
 
+# the Python module, when the build made one, under the prefix's site-packages, importable from there
+PY=$(sed -n 's/^Python3_EXECUTABLE:FILEPATH=//p' "$B/CMakeCache.txt")
+if [ -f "$B/python/Makefile" ] && [ -n "$PY" ]; then
+    p=""
+    MOD=$(find "$P" -name 'fiv.cpython-*.so' | head -n 1)
+    if [ -z "$MOD" ]; then
+        p+=" the Python module is not installed;"
+    else
+        case ${MOD#"$P"/} in lib*/python3*/site-packages/*) ;; *) p+=" the Python module is at ${MOD#"$P"/}, not in site-packages;" ;; esac
+        got=$(cd "$T" && PYTHONPATH=$(dirname "$MOD") "$PY" -c 'import fiv; print(fiv.__file__); r = fiv.roots([2, -3, 1]); print(r.re_text)' 2>&1)
+        case $got in "$MOD"*"['1.0000000000000000e+00', '2.0000000000000000e+00']") ;; *) p+=" import fiv from the prefix: $got;" ;; esac
+    fi
+    report python_module_installed "$p"
+fi
+
 p=""
 for h in "$SRC"/include/fiv/*.h; do
     [ -f "$P/include/fiv/$(basename "$h")" ] || p+=" $(basename "$h") not installed;"

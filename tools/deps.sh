@@ -3,7 +3,7 @@
 # Installs the Debian packages fiv needs that are missing (build, test, charts). Sourced by run.sh and
 # test.sh; a no-op when everything is there.
 fiv_install_deps() {
-    local pkgs=(cmake make gcc g++ pkg-config libgmp-dev libmpfr-dev libmpc-dev libgsl-dev gnuplot-nox valgrind openmpi-bin libopenmpi-dev help2man man-db "$@")
+    local pkgs=(cmake make gcc g++ pkg-config libgmp-dev libmpfr-dev libmpc-dev libgsl-dev gnuplot-nox valgrind openmpi-bin libopenmpi-dev help2man man-db python3-dev python3-numpy python3-pytest "$@")
     local missing=()
     for p in "${pkgs[@]}"; do
         dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,180 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The Python module fiv: certified roots of polynomials and of the friction models of Butlin & Woodhouse,
+ * through the library's plain-data entry points (fiv/plain.h). fiv.roots and fiv.certify here, the Model
+ * type in fiv_model.c, the result types in fiv_results.c. */
+#include "fivpy.h"
+
+#define PY_ARRAY_UNIQUE_SYMBOL fivpy_ARRAY_API
+#define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
+#include <numpy/arrayobject.h>
+
+#include "fiv/version.h"
+
+/* ---- fiv.roots ---- */
+
+typedef struct {
+    const fiv_plain_poly_t *p;
+    fiv_plain_opts_t o;
+    fiv_plain_roots_t *out;
+    fiv_err_t err;
+    int rc;
+} roots_job_t;
+
+static void roots_work(void *arg)
+{
+    roots_job_t *j = arg;
+    j->rc = fiv_plain_roots(&j->out, j->p, &j->o, &j->err);
+}
+
+/* The result of a job: the Python object, or the library's error, or the interrupt (freeing out). */
+PyObject *fivpy_roots_finish(int interrupted, int rc, fiv_plain_roots_t *out, const fiv_err_t *err)
+{
+    PyObject *res = NULL;
+    if (!interrupted && rc) fivpy_raise(rc, err);
+    else if (!interrupted) res = fivpy_roots_result(out);
+    fiv_plain_roots_free(out);
+    return res;
+}
+
+PyDoc_STRVAR(roots_doc,
+"roots(coeffs, digits=16, method='auto', descending=False, region=None)\n"
+"--\n\n"
+"Every root of the polynomial with these coefficients, each with a certified disc.\n\n"
+"coeffs: a sequence or 1-D numpy array, ascending powers (descending=True: highest power first, numpy's\n"
+"order as np.poly and np.polyfit give it). Each coefficient is read exactly: int, fractions.Fraction,\n"
+"decimal.Decimal, a decimal or 'p/q' str ('1.25e-3', '1/3'), float at its exact binary value, or complex\n"
+"(its parts as floats); the polynomial is complex when some imaginary part is nonzero.\n"
+"digits: significant digits each root is certified to (status 'ok'), 1..100000.\n"
+"method: 'auto' (the exact coefficients), 'aberth', 'double' (the double-precision stage alone, its discs\n"
+"still certified) or 'gsl' (GSL's companion-matrix roots, certified the same way).\n"
+"region: not available in this build (raises NotImplementedError when given).\n\n"
+"Returns a fiv.Roots: numpy arrays center (complex128), radius (float64: the disc about the double centre\n"
+"holds the root), status, digits, cluster_size, stability, ... and the exact decimal texts of fiv roots'\n"
+"CSV (re_text, im_text, radius_text, ...), rows in fiv roots' order. Bad input raises ValueError (or\n"
+"TypeError for a wrong type) with the library's one-line message. The solve releases the GIL; Ctrl-C\n"
+"stops it and raises KeyboardInterrupt.");
+
+static PyObject *fiv_roots(PyObject *self, PyObject *args, PyObject *kw)
+{
+    (void)self;
+    static char *names[] = {"coeffs", "digits", "method", "descending", "region", NULL};
+    PyObject *coeffs, *region = Py_None;
+    long digits = 16;
+    const char *method = "auto";
+    int descending = 0;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "O|lspO:roots", names, &coeffs, &digits, &method, &descending, &region))
+        return NULL;
+    if (region != Py_None) {
+        PyErr_SetString(PyExc_NotImplementedError,
+                        "region: this libfiv has no regions (fiv roots --region); give region=None");
+        return NULL;
+    }
+    fiv_plain_poly_t *p = fivpy_poly(coeffs, descending);
+    if (!p) return NULL;
+    volatile int cancel = 0;
+    roots_job_t j = {.p = p};
+    fiv_plain_opts_default(&j.o);
+    j.o.digits = digits, j.o.method = method, j.o.cancel = &cancel;
+    int interrupted = fivpy_run(roots_work, &j, &cancel);
+    fiv_plain_poly_free(p);
+    return fivpy_roots_finish(interrupted, j.rc, j.out, &j.err);
+}
+
+/* ---- fiv.certify ---- */
+
+typedef struct {
+    const fiv_plain_poly_t *p;
+    const double *re, *im;
+    long n;
+    const volatile int *cancel;
+    fiv_plain_cert_t *out;
+    fiv_err_t err;
+    int rc;
+} cert_job_t;
+
+static void cert_work(void *arg)
+{
+    cert_job_t *j = arg;
+    j->rc = fiv_plain_certify(&j->out, j->p, j->re, j->im, j->n, j->cancel, &j->err);
+}
+
+PyObject *fivpy_cert_finish(int interrupted, int rc, fiv_plain_cert_t *out, const fiv_err_t *err)
+{
+    PyObject *res = NULL;
+    if (!interrupted && rc) fivpy_raise(rc, err);
+    else if (!interrupted) res = fivpy_cert_result(out);
+    fiv_plain_cert_free(out);
+    return res;
+}
+
+PyDoc_STRVAR(certify_doc,
+"certify(coeffs, approx, descending=False)\n"
+"--\n\n"
+"fiv certify: judges another program's roots approx (a sequence or array of complex or real numbers, each\n"
+"taken at its exact double value) against the certified roots of the polynomial coeffs (read exactly, as\n"
+"for fiv.roots). Each value is matched to a true root of its own, closest pairs first; status 'ok',\n"
+"'cluster', 'wrong' (fewer than 6 correct digits, or left over) or 'missing' (a root no value was matched\n"
+"to). Returns a fiv.Certificate. Releases the GIL; Ctrl-C raises KeyboardInterrupt.");
+
+static PyObject *fiv_certify(PyObject *self, PyObject *args, PyObject *kw)
+{
+    (void)self;
+    static char *names[] = {"coeffs", "approx", "descending", NULL};
+    PyObject *coeffs, *approx;
+    int descending = 0;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "OO|p:certify", names, &coeffs, &approx, &descending)) return NULL;
+    fiv_plain_poly_t *p = fivpy_poly(coeffs, descending);
+    if (!p) return NULL;
+    double *re, *im;
+    long n;
+    if (fivpy_values(approx, &re, &im, &n)) {
+        fiv_plain_poly_free(p);
+        return NULL;
+    }
+    volatile int cancel = 0;
+    cert_job_t j = {.p = p, .re = re, .im = im, .n = n, .cancel = &cancel};
+    int interrupted = fivpy_run(cert_work, &j, &cancel);
+    fiv_plain_poly_free(p);
+    PyMem_Free(re), PyMem_Free(im);
+    return fivpy_cert_finish(interrupted, j.rc, j.out, &j.err);
+}
+
+PyDoc_STRVAR(strerror_doc,
+"strerror(code)\n--\n\nWhat a libfiv status code means (fiv_strerror): 0 success, 2 bad input, 3 out of memory,\n"
+"4 a numerical limit, 5 cancelled.");
+
+static PyObject *fiv_strerror_py(PyObject *self, PyObject *arg)
+{
+    (void)self;
+    long code = PyLong_AsLong(arg);
+    if (code == -1 && PyErr_Occurred()) return NULL;
+    return PyUnicode_FromString(fiv_strerror((int)code));
+}
+
+static PyMethodDef methods[] = {
+    {"roots", (PyCFunction)(void (*)(void))fiv_roots, METH_VARARGS | METH_KEYWORDS, roots_doc},
+    {"certify", (PyCFunction)(void (*)(void))fiv_certify, METH_VARARGS | METH_KEYWORDS, certify_doc},
+    {"strerror", fiv_strerror_py, METH_O, strerror_doc},
+    {NULL, NULL, 0, NULL}};
+
+PyDoc_STRVAR(module_doc,
+"fiv: certified roots of polynomials and of friction-coupled systems (Butlin & Woodhouse's pin-on-disc\n"
+"model), from libfiv. Every root comes with a disc proven to hold it.\n\n"
+"  fiv.roots(coeffs, digits=16, ...)    every root of a polynomial given exactly\n"
+"  fiv.certify(coeffs, approx)          another program's roots judged\n"
+"  fiv.Model.paper(), Model.from_csv()  a modal table; model.roots(), .poly(), .perturb(), .certify()\n");
+
+static struct PyModuleDef module_def = {PyModuleDef_HEAD_INIT, "fiv", module_doc, -1, methods, NULL, NULL, NULL, NULL};
+
+PyMODINIT_FUNC PyInit_fiv(void)
+{
+    import_array();
+    PyObject *m = PyModule_Create(&module_def);
+    if (!m) return NULL;
+    if (PyModule_AddStringConstant(m, "__version__", FIV_VERSION_STRING) < 0 || fivpy_results_init(m) < 0 ||
+        fivpy_model_init(m) < 0) {
+        Py_DECREF(m);
+        return NULL;
+    }
+    return m;
+}

@@ -1,0 +1,74 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""A solve releases the GIL (another Python thread runs meanwhile) and stops on Ctrl-C: SIGINT sent to a
+subprocess in the middle of a long solve raises KeyboardInterrupt there within seconds, where the solve
+itself would run far longer."""
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+import fiv
+
+# (x - 1)(x - 2)...(x - 100) to 60000 digits: minutes of multiprecision sweeps
+CHILD = r"""
+import sys, time
+import fiv
+c = [1]
+for k in range(1, 101):
+    c = [0] + c
+    for i in range(len(c) - 1):
+        c[i] -= k * c[i + 1]
+print("solving", flush=True)
+t = time.monotonic()
+try:
+    fiv.roots(c, digits=60000)
+except KeyboardInterrupt:
+    print("interrupted %.2f" % (time.monotonic() - t), flush=True)
+    sys.exit(3)
+print("finished %.2f" % (time.monotonic() - t), flush=True)
+"""
+
+
+def test_ctrl_c_raises_keyboard_interrupt():
+    p = subprocess.Popen([sys.executable, "-c", CHILD], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         env=dict(os.environ))
+    assert p.stdout.readline().strip() == "solving"
+    time.sleep(1.5)
+    sent = time.monotonic()
+    p.send_signal(signal.SIGINT)
+    try:
+        out, err = p.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        raise AssertionError("the solve did not stop within 60 s of SIGINT")
+    assert p.returncode == 3, (p.returncode, out, err)
+    assert out.startswith("interrupted"), out
+    assert time.monotonic() - sent < 30
+
+
+def test_solve_releases_the_gil():
+    c = [1]
+    for k in range(1, 61):
+        c = [0] + c
+        for i in range(len(c) - 1):
+            c[i] -= k * c[i + 1]
+    ticks = []
+    done = threading.Event()
+
+    def solve():
+        fiv.roots(c, digits=20000)
+        done.set()
+
+    t = threading.Thread(target=solve)
+    t.start()
+    start = time.monotonic()
+    while not done.is_set():  # this thread keeps running Python while the solve runs
+        ticks.append(time.monotonic())
+        time.sleep(0.01)
+    t.join()
+    elapsed = time.monotonic() - start
+    assert elapsed > 0.2, "the solve was too quick to tell"
+    # with the GIL held by the solve, this loop would have run once or twice
+    assert len(ticks) > 0.3 * elapsed / 0.01, (len(ticks), elapsed)
