@@ -105,21 +105,6 @@ static int model_args_set(model_args_t *ma, PyObject *const *param)
 
 /* ---- roots ---- */
 
-typedef struct {
-    const fiv_plain_model_t *m;
-    const fiv_plain_model_args_t *a;
-    fiv_plain_opts_t o;
-    fiv_plain_roots_t *out;
-    fiv_err_t err;
-    int rc;
-} mroots_job_t;
-
-static void mroots_work(void *arg)
-{
-    mroots_job_t *j = arg;
-    j->rc = fiv_plain_model_roots(&j->out, j->m, j->a, &j->o, &j->err);
-}
-
 PyDoc_STRVAR(model_roots_doc,
 "roots(function='E1', mu=None, kn=None, kt=None, epsN0=None, zeta=None, modes=None, fmin=None, fmax=None,\n"
 "      reduced_poles=False, digits=16, method='auto')\n--\n\n"
@@ -144,32 +129,15 @@ static PyObject *model_roots(PyObject *self, PyObject *args, PyObject *kw)
         return NULL;
     }
     volatile int cancel = 0;
-    mroots_job_t j = {.m = ((model_object_t *)self)->m, .a = &ma.a};
+    fivpy_job_t j = {.m = ((model_object_t *)self)->m, .a = &ma.a};
     fiv_plain_opts_default(&j.o);
     j.o.digits = digits, j.o.method = method, j.o.cancel = &cancel;
-    int interrupted = fivpy_run(mroots_work, &j, &cancel);
+    int interrupted = fivpy_run(fivpy_roots_work, &j, &cancel);
     model_args_clear(&ma);
-    return fivpy_roots_finish(interrupted, j.rc, j.out, &j.err);
+    return fivpy_roots_finish(interrupted, j.rc, j.roots, &j.err);
 }
 
 /* ---- certify ---- */
-
-typedef struct {
-    const fiv_plain_model_t *m;
-    const fiv_plain_model_args_t *a;
-    const double *re, *im;
-    long n;
-    const volatile int *cancel;
-    fiv_plain_cert_t *out;
-    fiv_err_t err;
-    int rc;
-} mcert_job_t;
-
-static void mcert_work(void *arg)
-{
-    mcert_job_t *j = arg;
-    j->rc = fiv_plain_model_certify(&j->out, j->m, j->a, j->re, j->im, j->n, j->cancel, &j->err);
-}
 
 PyDoc_STRVAR(model_certify_doc,
 "certify(approx, function='E1', mu=None, kn=None, kt=None, epsN0=None, zeta=None, modes=None, fmin=None,\n"
@@ -195,11 +163,12 @@ static PyObject *model_certify(PyObject *self, PyObject *args, PyObject *kw)
         return NULL;
     }
     volatile int cancel = 0;
-    mcert_job_t j = {.m = ((model_object_t *)self)->m, .a = &ma.a, .re = re, .im = im, .n = n, .cancel = &cancel};
-    int interrupted = fivpy_run(mcert_work, &j, &cancel);
+    fivpy_job_t j = {.m = ((model_object_t *)self)->m, .a = &ma.a, .re = re, .im = im, .n = n};
+    j.o.cancel = &cancel;
+    int interrupted = fivpy_run(fivpy_cert_work, &j, &cancel);
     model_args_clear(&ma);
     PyMem_Free(re), PyMem_Free(im);
-    return fivpy_cert_finish(interrupted, j.rc, j.out, &j.err);
+    return fivpy_cert_finish(interrupted, j.rc, j.cert, &j.err);
 }
 
 /* ---- poly ---- */

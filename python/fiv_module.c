@@ -12,18 +12,17 @@
 
 /* ---- fiv.roots ---- */
 
-typedef struct {
-    const fiv_plain_poly_t *p;
-    fiv_plain_opts_t o;
-    fiv_plain_roots_t *out;
-    fiv_err_t err;
-    int rc;
-} roots_job_t;
-
-static void roots_work(void *arg)
+void fivpy_roots_work(void *arg)
 {
-    roots_job_t *j = arg;
-    j->rc = fiv_plain_roots(&j->out, j->p, &j->o, &j->err);
+    fivpy_job_t *j = arg;
+    j->rc = j->m ? fiv_plain_model_roots(&j->roots, j->m, j->a, &j->o, &j->err) : fiv_plain_roots(&j->roots, j->p, &j->o, &j->err);
+}
+
+void fivpy_cert_work(void *arg)
+{
+    fivpy_job_t *j = arg;
+    j->rc = j->m ? fiv_plain_model_certify(&j->cert, j->m, j->a, j->re, j->im, j->n, j->o.cancel, &j->err)
+                 : fiv_plain_certify(&j->cert, j->p, j->re, j->im, j->n, j->o.cancel, &j->err);
 }
 
 /* The result of a job: the Python object, or the library's error, or the interrupt (freeing out). */
@@ -72,31 +71,15 @@ static PyObject *fiv_roots(PyObject *self, PyObject *args, PyObject *kw)
     fiv_plain_poly_t *p = fivpy_poly(coeffs, descending);
     if (!p) return NULL;
     volatile int cancel = 0;
-    roots_job_t j = {.p = p};
+    fivpy_job_t j = {.p = p};
     fiv_plain_opts_default(&j.o);
     j.o.digits = digits, j.o.method = method, j.o.cancel = &cancel;
-    int interrupted = fivpy_run(roots_work, &j, &cancel);
+    int interrupted = fivpy_run(fivpy_roots_work, &j, &cancel);
     fiv_plain_poly_free(p);
-    return fivpy_roots_finish(interrupted, j.rc, j.out, &j.err);
+    return fivpy_roots_finish(interrupted, j.rc, j.roots, &j.err);
 }
 
 /* ---- fiv.certify ---- */
-
-typedef struct {
-    const fiv_plain_poly_t *p;
-    const double *re, *im;
-    long n;
-    const volatile int *cancel;
-    fiv_plain_cert_t *out;
-    fiv_err_t err;
-    int rc;
-} cert_job_t;
-
-static void cert_work(void *arg)
-{
-    cert_job_t *j = arg;
-    j->rc = fiv_plain_certify(&j->out, j->p, j->re, j->im, j->n, j->cancel, &j->err);
-}
 
 PyObject *fivpy_cert_finish(int interrupted, int rc, fiv_plain_cert_t *out, const fiv_err_t *err)
 {
@@ -132,11 +115,12 @@ static PyObject *fiv_certify(PyObject *self, PyObject *args, PyObject *kw)
         return NULL;
     }
     volatile int cancel = 0;
-    cert_job_t j = {.p = p, .re = re, .im = im, .n = n, .cancel = &cancel};
-    int interrupted = fivpy_run(cert_work, &j, &cancel);
+    fivpy_job_t j = {.p = p, .re = re, .im = im, .n = n};
+    j.o.cancel = &cancel;
+    int interrupted = fivpy_run(fivpy_cert_work, &j, &cancel);
     fiv_plain_poly_free(p);
     PyMem_Free(re), PyMem_Free(im);
-    return fivpy_cert_finish(interrupted, j.rc, j.out, &j.err);
+    return fivpy_cert_finish(interrupted, j.rc, j.cert, &j.err);
 }
 
 PyDoc_STRVAR(strerror_doc,

@@ -35,6 +35,22 @@ PyObject *fivpy_cert_result(const fiv_plain_cert_t *c);
 PyObject *fivpy_perturb_result(const fiv_plain_perturb_t *p);
 int fivpy_results_init(PyObject *module);
 
+/* A roots or certify job on the worker thread: of the polynomial p, or of the model m with its options a. */
+typedef struct {
+    const fiv_plain_poly_t *p;
+    const fiv_plain_model_t *m;
+    const fiv_plain_model_args_t *a;
+    fiv_plain_opts_t o;          /* roots: digits, method, cancel */
+    const double *re, *im;       /* certify: the n values */
+    long n;
+    fiv_plain_roots_t *roots;
+    fiv_plain_cert_t *cert;
+    fiv_err_t err;
+    int rc;
+} fivpy_job_t;
+void fivpy_roots_work(void *job);
+void fivpy_cert_work(void *job);
+
 /* A roots or certify job's end: the result object, the library's error raised, or NULL after an interrupt;
  * out is freed either way. */
 PyObject *fivpy_roots_finish(int interrupted, int rc, fiv_plain_roots_t *out, const fiv_err_t *err);
