@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* fiv.Model: a modal table (the paper's Table 1 or a CSV file) and, per call, the program's model options
- * (function, mu, kn, kt, epsN0, zeta, modes, fmin, fmax, reduced_poles), through fiv/plain.h. */
+ * (function, mu, kn, kt, epsN0, zeta, modes, fmin, fmax, reduced_poles), through fiv/plain.h: roots, certify,
+ * poly, perturb and boundary. */
 #include "fivpy.h"
 
 #include <errno.h>
@@ -304,6 +305,56 @@ static PyObject *model_perturb(PyObject *self, PyObject *args, PyObject *kw)
     return res;
 }
 
+/* ---- boundary ---- */
+
+typedef struct {
+    const fiv_plain_model_t *m;
+    const fiv_plain_model_args_t *a;
+    fiv_plain_boundary_args_t b;
+    fiv_plain_boundary_t *out;
+    fiv_err_t err;
+    int rc;
+} boundary_job_t;
+
+static void boundary_work(void *arg)
+{
+    boundary_job_t *j = arg;
+    j->rc = fiv_plain_model_boundary(&j->out, j->m, j->a, &j->b, &j->err);
+}
+
+PyDoc_STRVAR(model_boundary_doc,
+"boundary(vary, function='E1', mu=None, kn=None, kt=None, epsN0=None, zeta=None, modes=None, fmin=None,\n"
+"         fmax=None, reduced_poles=False, tol=1e-6, digits=16, scan=33, threads=0, conjugates=False)\n--\n\n"
+"fiv boundary --vary PARAM=LO:HI: every value of the parameter (mu, kn, kt, epsN0, zeta or f.MODE) at which a\n"
+"root's certified stability changes, each as a bracket [lo, hi] narrower than tol relative, found by a scan\n"
+"of scan values and bisection (kt follows a varied kn unless kt is given). Returns a fiv.Boundary with the\n"
+"crossings and fiv boundary's CSV. Releases the GIL; a Ctrl-C is raised once the search ends.\n" MODEL_ARGS_DOC);
+
+static PyObject *model_boundary(PyObject *self, PyObject *args, PyObject *kw)
+{
+    static char *names[] = {"vary", MODEL_KWS, "tol", "digits", "scan", "threads", "conjugates", NULL};
+    model_args_t ma = {0};
+    fiv_plain_model_args_default(&ma.a);
+    boundary_job_t j = {.m = ((model_object_t *)self)->m, .a = &ma.a};
+    fiv_plain_boundary_args_default(&j.b);
+    PyObject *param[5] = {NULL};
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "s|$sOOOOOzOOpdllip:boundary", names, &j.b.vary, &ma.a.function,
+                                     &param[0], &param[1], &param[2], &param[3], &param[4], &ma.a.modes, &ma.fmin,
+                                     &ma.fmax, &ma.a.reduced_poles, &j.b.tol, &j.b.digits, &j.b.scan, &j.b.threads,
+                                     &j.b.conjugates))
+        return NULL;
+    PyObject *res = NULL;
+    if (!model_args_set(&ma, param)) {
+        volatile int cancel = 0;
+        int interrupted = fivpy_run(boundary_work, &j, &cancel);
+        if (!interrupted && j.rc) fivpy_raise(j.rc, &j.err);
+        else if (!interrupted) res = fivpy_boundary_result(j.out);
+        fiv_plain_boundary_free(j.out);
+    }
+    model_args_clear(&ma);
+    return res;
+}
+
 /* ---- the modes ---- */
 
 static PyObject *model_modes(PyObject *self, void *unused)
@@ -332,6 +383,7 @@ static PyMethodDef model_methods[] = {
     {"certify", (PyCFunction)(void (*)(void))model_certify, METH_VARARGS | METH_KEYWORDS, model_certify_doc},
     {"poly", (PyCFunction)(void (*)(void))model_poly, METH_VARARGS | METH_KEYWORDS, model_poly_doc},
     {"perturb", (PyCFunction)(void (*)(void))model_perturb, METH_VARARGS | METH_KEYWORDS, model_perturb_doc},
+    {"boundary", (PyCFunction)(void (*)(void))model_boundary, METH_VARARGS | METH_KEYWORDS, model_boundary_doc},
     {NULL, NULL, 0, NULL}};
 
 static PyGetSetDef model_getset[] = {

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The result objects of fiv.roots, fiv.certify and Model.perturb: named tuples (structseq) of numpy arrays,
+/* The result objects of fiv.roots, fiv.certify, Model.perturb and Model.boundary: named tuples (structseq) of numpy arrays,
  * each field documented, filled from the plain-data results (fiv/plain.h) without computing anything. */
 #include "fivpy.h"
 
@@ -9,7 +9,7 @@
 #include <numpy/arrayobject.h>
 #include <string.h>
 
-static PyTypeObject *roots_type, *cert_type, *perturb_type;
+static PyTypeObject *roots_type, *cert_type, *perturb_type, *boundary_type;
 
 static PyStructSequence_Field roots_fields[] = {
     {"center", "numpy complex128 array: each root's centre, rounded to the nearest double"},
@@ -202,14 +202,63 @@ PyObject *fivpy_perturb_result(const fiv_plain_perturb_t *p)
     return fill(perturb_type, v, 12);
 }
 
+static PyStructSequence_Field boundary_fields[] = {
+    {"lo", "numpy float64 array: each crossing's bracket [lo, hi], the exact doubles at which the model was solved"},
+    {"hi", "numpy float64 array: the bracket's upper end"},
+    {"freq_hz", "numpy float64 array: the crossing root's frequency at lo, Hz (a double, not a certified decimal)"},
+    {"growth_lo", "numpy float64 array: the root's growth Re z at lo, 1/s"},
+    {"growth_hi", "numpy float64 array: its growth at hi"},
+    {"center_lo", "numpy complex128 array: the root's certified disc centre at lo"},
+    {"center_hi", "numpy complex128 array: its disc centre at hi"},
+    {"radius_lo", "numpy float64 array: the disc's radius at lo (rounded up)"},
+    {"radius_hi", "numpy float64 array: the disc's radius at hi"},
+    {"stability_lo", "numpy str array: the root's certified stability at lo"},
+    {"stability_hi", "numpy str array: at hi (different from stability_lo)"},
+    {"narrowed", "numpy bool array: the bracket met the tolerance"},
+    {"lo_used", "float: the range's lower end after narrowing marginal discs"},
+    {"hi_used", "float: the upper end after narrowing"},
+    {"marginal_lo", "int: roots marginal at the lower end, for which it was narrowed"},
+    {"marginal_hi", "int: roots marginal at the upper end"},
+    {"on_axis", "int: roots marginal at lo_used (proven on the imaginary axis, exact zeros)"},
+    {"roots", "int: roots per solve"},
+    {"solves", "int: certified solves"},
+    {"points", "int: values at which every root was certified"},
+    {"uncertified", "int: values skipped because a root could not be certified"},
+    {"unresolved", "int: finest steps where a crossing and recrossing could not be excluded"},
+    {"unnarrowed", "int: crossings whose bracket is wider than the tolerance"},
+    {"csv", "str: fiv boundary's CSV (param,lo,hi,freq_hz,growth_lo,growth_hi,stability_lo,stability_hi)"},
+    {NULL, NULL}};
+
+static PyStructSequence_Desc boundary_desc = {
+    "fiv.Boundary",
+    "fiv boundary: every value of one parameter at which a root's certified stability changes, one entry per "
+    "crossing, each a bracket [lo, hi] of two certified values.",
+    boundary_fields, 24};
+
+PyObject *fivpy_boundary_result(const fiv_plain_boundary_t *b)
+{
+    long n = b->n;
+    PyObject *v[24] = {doubles(b->lo, n), doubles(b->hi, n), doubles(b->freq_hz, n), doubles(b->growth_lo, n),
+                       doubles(b->growth_hi, n), complexes(b->re_lo, b->im_lo, n), complexes(b->re_hi, b->im_hi, n),
+                       doubles(b->radius_lo, n), doubles(b->radius_hi, n), words(b->stability_lo, n),
+                       words(b->stability_hi, n), bools(b->narrowed, n), PyFloat_FromDouble(b->lo_used),
+                       PyFloat_FromDouble(b->hi_used), PyLong_FromLong(b->marginal_lo), PyLong_FromLong(b->marginal_hi),
+                       PyLong_FromLong(b->on_axis), PyLong_FromLong(b->roots), PyLong_FromLong(b->solves),
+                       PyLong_FromLong(b->points), PyLong_FromLong(b->uncertified), PyLong_FromLong(b->unresolved),
+                       PyLong_FromLong(b->unnarrowed), PyUnicode_FromString(b->csv ? b->csv : "")};
+    return fill(boundary_type, v, 24);
+}
+
 int fivpy_results_init(PyObject *module)
 {
     roots_type = PyStructSequence_NewType(&roots_desc);
     cert_type = PyStructSequence_NewType(&cert_desc);
     perturb_type = PyStructSequence_NewType(&perturb_desc);
-    if (!roots_type || !cert_type || !perturb_type) return -1;
+    boundary_type = PyStructSequence_NewType(&boundary_desc);
+    if (!roots_type || !cert_type || !perturb_type || !boundary_type) return -1;
     if (PyModule_AddObjectRef(module, "Roots", (PyObject *)roots_type) < 0) return -1;
     if (PyModule_AddObjectRef(module, "Certificate", (PyObject *)cert_type) < 0) return -1;
     if (PyModule_AddObjectRef(module, "Perturbation", (PyObject *)perturb_type) < 0) return -1;
+    if (PyModule_AddObjectRef(module, "Boundary", (PyObject *)boundary_type) < 0) return -1;
     return 0;
 }

@@ -33,6 +33,7 @@ int fivpy_param_text(PyObject *obj, const char *name, const char **text, PyObjec
 PyObject *fivpy_roots_result(const fiv_plain_roots_t *r);
 PyObject *fivpy_cert_result(const fiv_plain_cert_t *c);
 PyObject *fivpy_perturb_result(const fiv_plain_perturb_t *p);
+PyObject *fivpy_boundary_result(const fiv_plain_boundary_t *b);
 int fivpy_results_init(PyObject *module);
 
 /* A roots or certify job on the worker thread: of the polynomial p, or of the model m with its options a. */

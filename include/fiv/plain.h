@@ -3,7 +3,8 @@
  * language) that cannot hold GMP, MPFR or MPC types. In: texts, doubles, longs; out: arrays of doubles,
  * ints and strings in structs the library allocates and frees. Nothing here computes anything of its
  * own: each call is the library call the program makes (fiv_solve_qpoly, fiv_solve_model,
- * fiv_certify_of_qpoly, fiv_certify_of_model, fiv_charpoly_mp, fiv_perturb_run), and the decimals are
+ * fiv_certify_of_qpoly, fiv_certify_of_model, fiv_charpoly_mp, fiv_perturb_run, fiv_boundary_find), and the
+ * decimals are
  * printed.h's, so that they are `fiv roots`' digit for digit.
  *
  * Every call returns FIV_OK or an error code of error.h (fiv_strerror names it) with one line in err;
@@ -171,6 +172,36 @@ typedef struct {
 int fiv_plain_model_perturb(fiv_plain_perturb_t **out, const fiv_plain_model_t *m, const fiv_plain_model_args_t *a,
                             const fiv_plain_perturb_args_t *p, fiv_err_t *err);
 void fiv_plain_perturb_free(fiv_plain_perturb_t *r);
+
+/* `fiv boundary`: every value of one parameter at which a root's certified stability changes, as brackets
+ * (boundary.h). kt follows a varied kn unless the model options give kt, as on the command line. */
+typedef struct {
+    const char *vary;        /* "PARAM=LO:HI" (params.h), required */
+    double tol;              /* relative bracket width (default 1e-6) */
+    long digits;             /* digits each root is certified to (default 16) */
+    long scan;               /* values of the initial scan (default 33) */
+    int threads;             /* 0: OpenMP's default */
+    int conjugates;          /* both members of each conjugate pair */
+} fiv_plain_boundary_args_t;
+
+void fiv_plain_boundary_args_default(fiv_plain_boundary_args_t *a);
+
+typedef struct {
+    long n;                                   /* crossings, sorted by lo, then frequency, then growth */
+    double *lo, *hi;                          /* the bracket: the exact doubles solved at */
+    double *freq_hz, *growth_lo, *growth_hi;  /* doubles (not certified decimals) */
+    double *re_lo, *im_lo, *re_hi, *im_hi;    /* the root's certified disc centres at lo and hi */
+    double *radius_lo, *radius_hi;            /* their radii, rounded up */
+    const char **stability_lo, **stability_hi;
+    int *narrowed;                            /* the bracket met the tolerance */
+    double lo_used, hi_used;                  /* the ends after narrowing marginal discs */
+    long marginal_lo, marginal_hi, on_axis, roots, solves, points, uncertified, unresolved, unnarrowed;
+    char *csv;                                /* fiv boundary's CSV, as the program prints it */
+} fiv_plain_boundary_t;
+
+int fiv_plain_model_boundary(fiv_plain_boundary_t **out, const fiv_plain_model_t *m, const fiv_plain_model_args_t *a,
+                             const fiv_plain_boundary_args_t *b, fiv_err_t *err);
+void fiv_plain_boundary_free(fiv_plain_boundary_t *b);
 
 #ifdef __cplusplus
 }

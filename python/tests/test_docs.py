@@ -13,10 +13,10 @@ def test_everything_has_a_docstring():
         obj = getattr(fiv, name)
         if callable(obj) and not (obj.__doc__ or "").strip():
             missing.append(name)
-    for name in ("paper", "from_csv", "roots", "certify", "poly", "perturb"):
+    for name in ("paper", "from_csv", "roots", "certify", "poly", "perturb", "boundary"):
         if not (getattr(fiv.Model, name).__doc__ or "").strip():
             missing.append("Model." + name)
-    for t in (fiv.Roots, fiv.Certificate, fiv.Perturbation):
+    for t in (fiv.Roots, fiv.Certificate, fiv.Perturbation, fiv.Boundary):
         for field in t._fields if hasattr(t, "_fields") else [f for f in dir(t) if not f.startswith("_")]:
             attr = getattr(t, field, None)
             if attr is not None and not callable(attr) and not (getattr(attr, "__doc__", "") or "").strip():
