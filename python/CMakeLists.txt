@@ -18,7 +18,7 @@ find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
 if(NOT (Python3_Interpreter_FOUND AND Python3_Development.Module_FOUND AND Python3_NumPy_FOUND))
   message(STATUS "fiv: the Python module is not built (it needs python3-dev and python3-numpy)")
   add_custom_target(fiv_python COMMAND ${CMAKE_COMMAND} -E echo
-                    "fiv: the Python module is not built (install python3-dev and python3-numpy, then reconfigure)")
+                    "fiv: the Python module is not built (install python3-dev and python3-numpy, then reconfigure)" VERBATIM)
   set(FIV_WITH_PYTHON OFF PARENT_SCOPE)
   return()
 endif()
