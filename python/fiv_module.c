@@ -146,7 +146,8 @@ PyDoc_STRVAR(module_doc,
 "model), from libfiv. Every root comes with a disc proven to hold it.\n\n"
 "  fiv.roots(coeffs, digits=16, ...)    every root of a polynomial given exactly\n"
 "  fiv.certify(coeffs, approx)          another program's roots judged\n"
-"  fiv.Model.paper(), Model.from_csv()  a modal table; model.roots(), .poly(), .perturb(), .certify()\n");
+"  fiv.Model.paper(), Model.from_csv()  a modal table; model.roots(), .poly(), .certify(), .perturb(),\n"
+"                                       .boundary()\n");
 
 static struct PyModuleDef module_def = {PyModuleDef_HEAD_INIT, "fiv", module_doc, -1, methods, NULL, NULL, NULL, NULL};
 
