@@ -177,10 +177,6 @@ static fiv_plain_poly_t *poly_of(PyObject *seq, int descending)
     Py_ssize_t n = PySequence_Fast_GET_SIZE(seq);
     fiv_err_t err;
     fiv_plain_poly_t *p = NULL;
-    if (n == 0 || n > FIV_DEGREE_MAX + 1) { /* the library's refusal, before any text is made */
-        int rc = fiv_plain_poly_new(&p, NULL, NULL, (long)n, descending, &err);
-        return rc ? (fivpy_raise(rc, &err), NULL) : p;
-    }
     PyObject **ro = PyMem_Calloc((size_t)n, sizeof *ro), **io = PyMem_Calloc((size_t)n, sizeof *io);
     const char **re = PyMem_Calloc((size_t)n, sizeof *re), **im = PyMem_Calloc((size_t)n, sizeof *im);
     int ok = ro && io && re && im, nonzero_im = 0;
@@ -215,6 +211,14 @@ fiv_plain_poly_t *fivpy_poly(PyObject *coeffs, int descending)
     if (!PySequence_Check(coeffs)) { /* a dict or a set would give its keys in some order */
         PyErr_Format(PyExc_TypeError, "coeffs: a sequence or numpy array of coefficients, not %.80s",
                      Py_TYPE(coeffs)->tp_name);
+        return NULL;
+    }
+    Py_ssize_t n = PySequence_Size(coeffs);
+    if (n < 0) return NULL;
+    if (n == 0 || n > FIV_DEGREE_MAX + 1) { /* the library's refusal, before any item is looked at */
+        fiv_err_t err;
+        fiv_plain_poly_t *none = NULL;
+        fivpy_raise(fiv_plain_poly_new(&none, NULL, NULL, (long)n, descending, &err), &err);
         return NULL;
     }
     PyObject *seq = PySequence_Fast(coeffs, "coeffs: a sequence or numpy array of coefficients");
