@@ -66,9 +66,9 @@ add_custom_command(
 # libfiv: the sources compiled once, position-independent, for both the static and the shared library
 # (-fno-semantic-interposition: calls inside the library stay direct, as in a static build).
 # src/ has one folder per layer, bottom-up as the data flow: core, model, poly, eval, engine, certify,
-# solve, experiments, sweep (the library); output, study, cli (the program). Internal headers are found
+# solve, experiments, sweep, plain (the library); output, study, cli (the program). Internal headers are found
 # by bare name inside the library and by the tests that check internals (FIV_INTERNAL_INCLUDES).
-set(FIV_LIB_LAYERS core model poly eval engine certify solve experiments sweep)
+set(FIV_LIB_LAYERS core model poly eval engine certify solve experiments sweep plain)
 set(FIV_LIB_SOURCES "")
 set(FIV_INTERNAL_INCLUDES "")
 foreach(layer ${FIV_LIB_LAYERS})
@@ -160,6 +160,12 @@ endif()
 
 if(FIV_INSTALL)
   include(${PROJECT_SOURCE_DIR}/cmake/install.cmake)
+endif()
+# The Python module fiv (python/), when Python's headers and NumPy are found.
+option(FIV_PYTHON "Build the Python module fiv when python3-dev and python3-numpy are installed" ${PROJECT_IS_TOP_LEVEL})
+set(FIV_WITH_PYTHON OFF)
+if(FIV_PYTHON)
+  add_subdirectory(python)
 endif()
 if(FIV_BUILD_TESTS)
   enable_testing()

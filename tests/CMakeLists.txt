@@ -46,3 +46,9 @@ set_tests_properties(api_doc PROPERTIES SKIP_RETURN_CODE 77)
 # The documentation names only files the repository has, and its links resolve.
 add_test(NAME docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs PROPERTIES SKIP_RETURN_CODE 77)
+# The Python module (python/): its pytest tests against the built module and the program.
+if(FIV_WITH_PYTHON)
+  add_test(NAME python COMMAND bash ${PROJECT_SOURCE_DIR}/python/tests/run.sh ${FIV_PYTHON_EXECUTABLE}
+           ${PROJECT_BINARY_DIR}/python $<TARGET_FILE:fiv> ${FIV_SANITIZE} ${CMAKE_C_COMPILER})
+  set_tests_properties(python PROPERTIES SKIP_RETURN_CODE 77)
+endif()
