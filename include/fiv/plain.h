@@ -45,6 +45,7 @@ typedef struct {
     const volatile int *cancel; /* NULL, or a flag that stops the solve (FIV_ECANCEL) once set: roots.h */
 } fiv_plain_opts_t;
 
+/* Sets the defaults: 16 digits, method auto, no isolate goal, no cancel flag. */
 void fiv_plain_opts_default(fiv_plain_opts_t *o);
 
 /* Every root, in the rows' order of `fiv roots` (by printed frequency, then growth). Arrays of n. */
@@ -70,7 +71,10 @@ typedef struct {
     long prec_max;           /* highest working precision, bits */
 } fiv_plain_roots_t;
 
+/* `fiv roots --poly`: every root of p, certified; *out is allocated (free with fiv_plain_roots_free, NULL
+ * after a failure). FIV_OK, or an error code with err set (fiv_strerror). */
 int fiv_plain_roots(fiv_plain_roots_t **out, const fiv_plain_poly_t *p, const fiv_plain_opts_t *o, fiv_err_t *err);
+/* Frees a result of fiv_plain_roots or fiv_plain_model_roots (NULL is allowed). */
 void fiv_plain_roots_free(fiv_plain_roots_t *r);
 
 /* ---- certify ---- */
@@ -101,9 +105,13 @@ void fiv_plain_cert_free(fiv_plain_cert_t *c);
 /* A modal table (opaque): Table 1 of the paper, or a CSV file as --model reads it (model.h). */
 typedef struct fiv_plain_model fiv_plain_model_t;
 
+/* Table 1 of the paper, compiled in; free with fiv_plain_model_free. FIV_OK or an error code. */
 int fiv_plain_model_new_paper(fiv_plain_model_t **out, fiv_err_t *err);
+/* A modal table read from the CSV file at path (refusals name file, line and problem in err). */
 int fiv_plain_model_new_csv(fiv_plain_model_t **out, const char *path, fiv_err_t *err);
+/* Frees a model (NULL is allowed). */
 void fiv_plain_model_free(fiv_plain_model_t *m);
+/* The number of modes in the table. */
 long fiv_plain_model_modes(const fiv_plain_model_t *m);
 /* Mode i's name ("pin2") and natural frequency (Hz); NULL and NaN out of range. */
 const char *fiv_plain_model_mode_name(const fiv_plain_model_t *m, long i);
@@ -119,6 +127,7 @@ typedef struct {
     int reduced_poles;       /* p_E1 without the exact factors of rank-one modes */
 } fiv_plain_model_args_t;
 
+/* Sets every model option to NULL (the defaults), E1, all modes, the whole band. */
 void fiv_plain_model_args_default(fiv_plain_model_args_t *a);
 
 /* `fiv roots [model options]`. */
@@ -137,8 +146,10 @@ typedef struct {
     char **coef;             /* degree + 1 texts */
 } fiv_plain_coefs_t;
 
+/* `fiv poly --prec prec`; *out freed with fiv_plain_coefs_free. FIV_OK or an error code. */
 int fiv_plain_model_poly(fiv_plain_coefs_t **out, const fiv_plain_model_t *m, const fiv_plain_model_args_t *a,
                          long prec, fiv_err_t *err);
+/* Frees a result of fiv_plain_model_poly (NULL is allowed). */
 void fiv_plain_coefs_free(fiv_plain_coefs_t *c);
 
 /* `fiv perturb`: each root's clouds and the verdict, rows by frequency then growth. */
@@ -156,6 +167,7 @@ typedef struct {
     int threads;             /* 0: OpenMP's default */
 } fiv_plain_perturb_args_t;
 
+/* Sets the defaults of fiv perturb (perturb.h's fiv_perturb_opts_default: the fields' comments above). */
 void fiv_plain_perturb_args_default(fiv_plain_perturb_args_t *a);
 
 typedef struct {
@@ -169,8 +181,10 @@ typedef struct {
     long trials[3];              /* members of the numerical, physical and table clouds */
 } fiv_plain_perturb_t;
 
+/* `fiv perturb [model options]`; *out freed with fiv_plain_perturb_free. FIV_OK or an error code. */
 int fiv_plain_model_perturb(fiv_plain_perturb_t **out, const fiv_plain_model_t *m, const fiv_plain_model_args_t *a,
                             const fiv_plain_perturb_args_t *p, fiv_err_t *err);
+/* Frees a result of fiv_plain_model_perturb (NULL is allowed). */
 void fiv_plain_perturb_free(fiv_plain_perturb_t *r);
 
 /* `fiv boundary`: every value of one parameter at which a root's certified stability changes, as brackets
@@ -184,6 +198,7 @@ typedef struct {
     int conjugates;          /* both members of each conjugate pair */
 } fiv_plain_boundary_args_t;
 
+/* Sets the boundary search's defaults (tol 1e-6, 16 digits, a scan of 33); vary stays NULL. */
 void fiv_plain_boundary_args_default(fiv_plain_boundary_args_t *a);
 
 typedef struct {
@@ -199,8 +214,10 @@ typedef struct {
     char *csv;                                /* fiv boundary's CSV, as the program prints it */
 } fiv_plain_boundary_t;
 
+/* `fiv boundary [model options] --vary`; *out freed with fiv_plain_boundary_free. FIV_OK or an error code. */
 int fiv_plain_model_boundary(fiv_plain_boundary_t **out, const fiv_plain_model_t *m, const fiv_plain_model_args_t *a,
                              const fiv_plain_boundary_args_t *b, fiv_err_t *err);
+/* Frees a result of fiv_plain_model_boundary (NULL is allowed). */
 void fiv_plain_boundary_free(fiv_plain_boundary_t *b);
 
 #ifdef __cplusplus
