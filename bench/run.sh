@@ -46,3 +46,5 @@ build-bench/bench/fivbench --out "$here" --shared "$shared" --pol build-bench/D_
 # the whole set also measures fiv sweep's throughput (bench/sweep_throughput.sh, a few minutes): its
 # section goes at the end of the RESULTS.md that fivbench has just written
 if [ $# -eq 0 ]; then bash "$here/sweep_throughput.sh"; fi
+# and what fiv roots --unstable saves (bench/region_saving.sh, a few seconds)
+if [ $# -eq 0 ]; then sh "$here/region_saving.sh" build-bench/fiv 7 >>"$here/RESULTS.md"; fi

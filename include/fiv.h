@@ -31,6 +31,7 @@
 #include "fiv/polyio.h"
 #include "fiv/qpoly.h"
 #include "fiv/reduce.h"
+#include "fiv/region.h"
 #include "fiv/roots.h"
 #include "fiv/rootset.h"
 #include "fiv/rootsfile.h"

@@ -21,6 +21,10 @@ void fiv_dist_upper(mpfr_t out, const mpc_t a, const mpc_t b);
 void fiv_abs_bound64(mpfr_t out, const mpc_t z, int up);
 /* Upper bound on sum_k absc[k] |z|^k, k = 0..n (absc upper bounds on |c_k|), by Horner rounded up. */
 void fiv_abs_horner_upper(mpfr_t out, mpfr_t *absc, long n, const mpc_t z);
+/* The disc D(z, r) held in doubles: *re, *im the centre's parts rounded to nearest, the returned radius
+ * r widened by that rounding and rounded up, so that the double disc holds D(z, r); +Inf when r is not
+ * finite or a part is beyond double's range (the double disc then says nothing). */
+double fiv_disc_double(double *re, double *im, const mpc_t z, const mpfr_t r);
 
 #ifdef __cplusplus
 }

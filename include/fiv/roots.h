@@ -153,6 +153,12 @@ typedef struct {
      * sets the precision cap and the known roots' digits); NULL: digits for all. The fewest bits
      * each root needs: the perturbation harness asks a root only what its cloud can show. */
     const long *digits_each;
+    /* A region of interest (region.h): region_outside(region_ctx, re, im, r) is nonzero when the disc of
+     * centre re + i im and radius r lies outside it. A root whose isolated disc it proves outside (and
+     * its conjugate partner's too) is final: refined no further, so not certified to the digits asked
+     * (its status says so). NULL: every root is refined. */
+    int (*region_outside)(const void *region_ctx, double re, double im, double r);
+    const void *region_ctx;
 } fiv_roots_opts_t;
 
 void fiv_roots_opts_default(fiv_roots_opts_t *o);

@@ -5,6 +5,7 @@
 
 #include <stdio.h>
 #include "fiv/model.h"
+#include "fiv/region.h"
 #include "fiv/roots.h"
 
 /* Exit statuses of CLI.md. 2 also when output could not be written (a full disk, a closed stdout, out
@@ -55,11 +56,13 @@ typedef struct {
     int double_centres;          /* a double method's approximations: printed with the full double */
     int positive;                /* leave out the lower member of each pair proven conjugate */
     const char *on_axis;         /* NULL, or [n]: the root is proven on the imaginary axis */
+    const fiv_region_t *region;  /* NULL, or only the rows whose disc is not proven outside it */
 } cli_print_opts_t;
 typedef struct {
     long ok, cluster, uncertified;   /* statuses as printed */
     long unstable, marginal, stable; /* stability of the printed discs */
     long left_out;                   /* rows --positive left out */
+    long region_out;                 /* rows left out as proven outside the region */
 } cli_root_counts_t;
 int cli_print_roots(const fiv_roots_t *r, const cli_print_opts_t *o, cli_root_counts_t *counts, int *exit_status,
                     fiv_err_t *err);

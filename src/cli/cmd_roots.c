@@ -18,6 +18,8 @@ typedef struct {
     int prec;       /* 0 adaptive, 1 double */
     int goal;       /* fiv_goal_t */
     int descending, certify, positive;
+    const char *region;
+    int unstable;
 } roots_args_t;
 
 static void defaults(void *p)
@@ -53,7 +55,27 @@ static const cli_opt_t opts[] = {
     {.name = "positive", .kind = CLI_FLAG, .offset = A(positive),
      .help = "one root of each conjugate pair: the rows in the lower half-plane whose conjugate is proven a root of "
              "its own are left out (real coefficients only)"},
+    {.name = "region", .metavar = "R", .kind = CLI_TEXT, .offset = A(region),
+     .domain = "right|left|upper|lower|inside|outside|real|box:RE0,RE1,F0,F1",
+     .help = "only the roots whose disc meets the region (closed): Re s >= 0, Re s <= 0, Im s >= 0, Im s <= 0, |s| <= 1, "
+             "|s| >= 1, the real axis, or RE0 <= Re s <= RE1 with frequency F0 <= Im s / 2 pi <= F1 Hz; a root whose disc "
+             "is proven outside is refined no further and left out (the summary counts them)"},
+    {.name = "unstable", .kind = CLI_FLAG, .offset = A(unstable),
+     .help = "only the roots not proven stable: --region right (the discs that meet Re s >= 0)"},
     {0}};
+
+/* What the rows left out were, on the summary line. */
+static void left_out(const roots_args_t *a, const cli_root_counts_t *k, long n)
+{
+    if (!k->left_out && !k->region_out) return;
+    fprintf(stderr, "; %ld printed (", n - k->left_out - k->region_out);
+    if (k->left_out) fprintf(stderr, "--positive: %ld conjugates left out%s", k->left_out, k->region_out ? "; " : "");
+    if (k->region_out && a->unstable)
+        fprintf(stderr, "--unstable: %ld left out, proven stable: their discs lie in Re s < 0", k->region_out);
+    else if (k->region_out)
+        fprintf(stderr, "--region %s: %ld left out, their discs proven outside it", a->region, k->region_out);
+    fprintf(stderr, ")");
+}
 
 static void summary(const fiv_solution_t *s, const roots_args_t *a, const cli_root_counts_t *k, double secs)
 {
@@ -69,7 +91,7 @@ static void summary(const fiv_solution_t *s, const roots_args_t *a, const cli_ro
     if (s->gsl_underflowed)
         fprintf(stderr, "; %ld of GSL's scaled coefficients underflowed to 0 in double", s->gsl_underflowed);
     fprintf(stderr, ")");
-    if (k->left_out) fprintf(stderr, "; %ld printed (--positive: %ld conjugates left out)", n - k->left_out, k->left_out);
+    left_out(a, k, n);
     fprintf(stderr, "; precision up to %ld bits%s; %.3f s\n", (long)s->roots.prec_max,
             s->method == FIV_METHOD_DOUBLE ? " (double-precision roots; their discs certified)" : "", secs);
 }
@@ -110,7 +132,14 @@ static int run(void *p)
         fiv_err_set(&err, FIV_EINPUT, "--certify judges double-precision results: use it with --method double or gsl");
     else if (a->certify && a->positive)
         fiv_err_set(&err, FIV_EINPUT, "--positive chooses rows of the roots table: --certify prints another table");
+    else if (a->unstable && a->region)
+        fiv_err_set(&err, FIV_EINPUT, "--unstable is --region right: give one of them");
+    else if (a->certify && (a->region || a->unstable))
+        fiv_err_set(&err, FIV_EINPUT, "--%s chooses rows of the roots table: --certify prints another table",
+                    a->region ? "region" : "unstable");
     else rc = FIV_OK;
+    fiv_region_t region;
+    if (!rc && (a->region || a->unstable)) rc = fiv_region_parse(&region, a->unstable ? "right" : a->region, &err);
     if (rc) goto bad;
     fiv_roots_opts_t ro;
     fiv_roots_opts_default(&ro);
@@ -118,6 +147,7 @@ static int run(void *p)
     ro.goal = a->goal;
     ro.want_cond = 1;
     ro.double_only = method == FIV_METHOD_DOUBLE;
+    if (a->region || a->unstable) fiv_region_opts(&ro, &region);
     if (a->digits > fiv_roots_digits_within_cap(&ro))
         fprintf(stderr, "fiv roots: --digits %ld needs more than the precision cap of %ld bits (about %ld digits): "
                         "roots that cannot reach it are reported uncertified\n",
@@ -150,7 +180,8 @@ static int run(void *p)
         rc = judge(&s, a->poly ? &q : NULL, a->poly ? NULL : &m, a->mo.f, t0, &err, &status);
     } else if (!rc) {
         cli_print_opts_t po = {a->digits, a->poly ? NULL : &m, a->mo.f,
-                               method == FIV_METHOD_DOUBLE || method == FIV_METHOD_GSL, a->positive, s.on_axis};
+                               method == FIV_METHOD_DOUBLE || method == FIV_METHOD_GSL, a->positive, s.on_axis,
+                               a->region || a->unstable ? &region : NULL};
         cli_root_counts_t k;
         if (!(rc = cli_print_roots(&s.roots, &po, &k, &status, &err)))
             summary(&s, a, &k, (double)(clock() - t0) / CLOCKS_PER_SEC);

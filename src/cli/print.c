@@ -7,6 +7,7 @@
 #include "cli.h"
 #include "fiv/decimal.h"
 #include "fiv/modal.h"
+#include "fiv/region.h"
 #include "fiv/stability.h"
 
 typedef struct {
@@ -65,6 +66,11 @@ static void write_rows(FILE *out, row_t *rows, long n, const cli_print_opts_t *o
           out);
     for (long i = 0; i < n; i++) {
         const row_t *w = &rows[i];
+        /* the printed disc lies in D(z, reach): proven outside, the row is no claim and is not printed */
+        if (o->region && fiv_region_disc_outside(o->region, w->root->z, w->d->reach)) {
+            k->region_out++;
+            continue;
+        }
         if (w->status == FIV_ROOT_UNCERTIFIED || (w->status == FIV_ROOT_CLUSTER && w->d->digits < (double)o->digits))
             *exit_status = EXIT_UNCERTIFIED;
         if (o->positive && lower_conjugate(w)) {

@@ -2,6 +2,9 @@
 /* Distances and modulus bounds rounded the safe way (bounds.h). */
 #include "fiv/bounds.h"
 
+#include <float.h>
+#include <math.h>
+
 /* |a - b| with each part of the exact difference rounded by `parts` and the modulus by `modulus`. */
 static void dist_rounded(mpfr_t out, const mpc_t a, const mpc_t b, mpfr_rnd_t parts, mpfr_rnd_t modulus)
 {
@@ -41,4 +44,15 @@ void fiv_abs_horner_upper(mpfr_t out, mpfr_t *absc, long n, const mpc_t z)
         mpfr_add(out, out, absc[k], MPFR_RNDU);
     }
     mpfr_clear(az);
+}
+
+double fiv_disc_double(double *re, double *im, const mpc_t z, const mpfr_t r)
+{
+    *re = mpfr_get_d(mpc_realref(z), MPFR_RNDN);
+    *im = mpfr_get_d(mpc_imagref(z), MPFR_RNDN);
+    double rd = mpfr_number_p(r) ? mpfr_get_d(r, MPFR_RNDU) : INFINITY;
+    if (!isfinite(*re) || !isfinite(*im) || !isfinite(rd)) return INFINITY;
+    /* each part rounded to nearest moves by at most 2^-53 of itself (or half the least subnormal); the
+     * sums' own roundings are covered by the factor */
+    return (rd + (fabs(*re) + fabs(*im)) * 0x1p-52 + DBL_TRUE_MIN) * (1 + 0x1p-50);
 }

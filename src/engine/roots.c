@@ -202,7 +202,8 @@ static void component_disc(mpc_t c, mpfr_t R, const fiv_state_t *s, const fiv_di
     mpfr_clears(t, dr, di, (mpfr_ptr)0);
 }
 
-/* Marks final the roots that meet the goal: an isolated disc with the digits asked, or an isolated
+/* Marks final the roots that meet the goal: an isolated disc with the digits asked (or proven outside the
+ * options' region), or an isolated
  * cluster whose enclosing disc has them (its k roots each known to the digits asked): at once when a
  * restart placed it as an m-gon (m >= 2: the m-fold law held from outside the cluster in to the
  * radius this precision resolves, so no sweep at this precision could separate its roots, and a
@@ -210,6 +211,14 @@ static void component_disc(mpc_t c, mpfr_t R, const fiv_state_t *s, const fiv_di
  * (after a level's sweeps, after a restart round, or at the next level: the sweeps or a doubling
  * between them let distinct roots closer than the digits asked separate, as the Mignotte pair
  * 1e-20 apart does: there the law breaks at the pair's distance, and no m-gon is placed). */
+/* A root of the region's no concern: its isolated disc proven outside it (the options' region). */
+static int region_out(const fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o, long i)
+{
+    if (!o->region_outside) return 0;
+    double re, im, r = fiv_disc_double(&re, &im, s->z[i], d->radius[i]);
+    return fiv_region_out(o, s, i, re, im, r);
+}
+
 long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o)
 {
     long left = 0;
@@ -220,7 +229,8 @@ long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o)
     for (long i = 0; i < s->n; i++) {
         if (s->final[i]) continue;
         if (d->comp_size[i] == 1) {
-            if (o->goal == FIV_GOAL_ISOLATE || fiv_disc_digits(s->z[i], d->radius[i]) >= fiv_want_digits(o, i))
+            if (o->goal == FIV_GOAL_ISOLATE || fiv_disc_digits(s->z[i], d->radius[i]) >= fiv_want_digits(o, i) ||
+                region_out(s, d, o, i))
                 s->final[i] = 1;
         } else if (o->goal == FIV_GOAL_DIGITS && d->comp[i] == i) {
             component_disc(c, R, s, d, i);

@@ -165,13 +165,24 @@ static void evaluate_all(fp_t *f, fiv_state_t *s, const fiv_eval_t *ev, double c
     }
 }
 
-/* Final: isolated with the digits asked (or merely isolated, for goal isolate). Returns those left. */
+/* Root i's isolated disc proven outside the options' region: the double disc about the high parts,
+ * widened by the low parts (the factor covers the sums' rounding). */
+static int region_out_dd(const fiv_state_t *s, const fp_t *f, const fiv_discs_t *d, const fiv_roots_opts_t *o, long i)
+{
+    const fiv_ddc_t *z = &f->z[i];
+    double r = (d->radius_d[i] + fabs(z->re.lo) + fabs(z->im.lo)) * (1 + 0x1p-50);
+    return fiv_region_out(o, s, i, z->re.hi, z->im.hi, r);
+}
+
+/* Final: isolated with the digits asked (or merely isolated, for goal isolate; or proven outside the
+ * region). Returns those left. */
 static long judge_fp(fiv_state_t *s, const fp_t *f, const fiv_discs_t *d, const fiv_roots_opts_t *o)
 {
     long left = 0;
     for (long i = 0; i < f->n; i++) {
         if (!s->final[i] && d->comp_size[i] == 1 && fiv_xd_is_finite(f->rad[i]) &&
-            (o->goal == FIV_GOAL_ISOLATE || digits_dd(&f->z[i], f->rad[i]) >= fiv_want_digits(o, i)))
+            (o->goal == FIV_GOAL_ISOLATE || digits_dd(&f->z[i], f->rad[i]) >= fiv_want_digits(o, i) ||
+             region_out_dd(s, f, d, o, i)))
             s->final[i] = 1;
         left += !s->final[i];
     }

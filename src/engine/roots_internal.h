@@ -78,6 +78,16 @@ typedef struct {
     long iterations;
 } fiv_state_t;
 
+/* The options' region test (region_outside) on root i's disc held in doubles (centre re + i im, radius r,
+ * holding the root's disc), and on its conjugate partner's, the mirror image, when it has one. */
+static inline int fiv_region_out(const fiv_roots_opts_t *o, const fiv_state_t *s, long i, double re, double im, double r)
+{
+    if (!o->region_outside || !isfinite(r)) return 0;
+    long j = s->partner[i];
+    return o->region_outside(o->region_ctx, re, im, r) &&
+           (j < 0 || j == i || o->region_outside(o->region_ctx, re, -im, r));
+}
+
 int fiv_state_init(fiv_state_t *s, long n, mpfr_prec_t prec);
 void fiv_state_clear(fiv_state_t *s);
 /* Raises the precision of every approximation to at least prec (the values are kept exactly). */

@@ -86,6 +86,7 @@ static int run(fiv_solution_t *s, setup_t *u, const fiv_roots_opts_t *o, fiv_err
 {
     fiv_roots_opts_t ro = *o;
     ro.double_only = s->method == FIV_METHOD_DOUBLE;
+    if (u->var_log2) ro.region_outside = NULL; /* the engine works in t = s / 2^M, the region is in s */
     int rc = s->method == FIV_METHOD_GSL ? gsl_validated(s, u, &ro, err) : fiv_roots_find(&s->roots, &u->ev, &ro, err);
     if (!rc && s->method == FIV_METHOD_DOUBLE && (rc = keep_approx(s)))
         rc = fiv_err_set(err, FIV_ENOMEM, "out of memory keeping %ld roots", s->roots.n);
