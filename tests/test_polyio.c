@@ -213,10 +213,8 @@ static void test_small_files(fiv_test_t *t)
          {{"-1"}, {"0"}, {"0"}, {"0"}, {"1"}}},
         {"newer sparse complex", "Degree=3;\nSparse;\nComplex;\nFloatingPoint;\n3 1 0\n0 0 -1.5\n", 3,
          0, 1, {{"0", "-3/2"}, {"0", "0"}, {"0", "0"}, {"1", "0"}}},
-        {"dense: further numbers ignored, as MPSolve does", "dri 0 1\n1 2\n3 4\n", 1, 0, 0,
-         {{"1"}, {"2"}}},
-        {"newer dense: further numbers ignored", "Degree=1;\nReal;\n1 2 3.5 1/2\n", 1, 0, 0,
-         {{"1"}, {"2"}}},
+        {"newer Rational, one number p/q each (MPSolve's documentation)", "Degree = 2; Dense; Rational; Real;\n6/1\n-5\n1/1\n",
+         2, 0, 0, {{"6"}, {"-5"}, {"1"}}},
         {"coef", "# c\n1\n-2.5\n", 1, 0, 0, {{"1"}, {"-5/2"}}},
         {"coef complex mixed", "1 2\n3\t4\n5\n", 2, 0, 1, {{"1", "2"}, {"3", "4"}, {"5", "0"}}},
         {"coef CRLF", "1\r\n\r\n2 -1\r\n", 1, 0, 1, {{"1", "0"}, {"2", "-1"}}},
@@ -311,9 +309,12 @@ static void test_bad_inputs(fiv_test_t *t)
         {"1\n2\0\n", 5, 2, "NUL byte"},
         /* legacy .pol */
         {"dri\n0\n3\n1\n2\n", 0, 5, "too few coefficients"},
-        {"dri\n0\n1\n1\n2\n3\nx\n", 0, 7, "trailing junk 'x'"},
-        {"drq\n0\n1\n1 2\n3 4\n5 6/7\n", 0, 6, "trailing junk '6/7'"},
-        {"sri 0 3 1\n3 1\n0 1\n", 0, 3, "trailing junk '0'"},
+        {"dri\n0\n1\n1\n2\n3\nx\n", 0, 6, "1 more number from '3' on: the file holds more than its degree 1 needs"},
+        {"dri 0 1\n1 2\n3 4\n", 0, 3, "2 more numbers from '3' on: the file holds more than its degree 1 needs (2 coefficients)"},
+        {"dri\n0\n1\n1\n2\nx\n", 0, 6, "trailing junk 'x'"},
+        {"drq\n0\n1\n1 2\n3 4\n5 6/7\n", 0, 6, "1 more number from '5' on"},
+        {"drq\n0\n1\n1 2\n3 4\n6/7\n", 0, 6, "trailing junk '6/7'"},
+        {"sri 0 3 1\n3 1\n0 1\n", 0, 3, "2 more numbers from '0' on, after the entries its header counts"},
         {"dri\n0\n-1\n", 0, 3, "degree"},
         {"dri\n0\n100001\n1\n", 0, 3, "degree"},
         {"dri\n0\n99999999999999999999999\n", 0, 3, "degree"},
@@ -345,7 +346,14 @@ static void test_bad_inputs(fiv_test_t *t)
         {"Degree=abc;\n", 0, 1, "Degree"},
         {"Degree=2; Real\n", 0, 1, "expected ';'"},
         {"Degree=2;\nReal;\n1\n2\n", 0, 4, "too few coefficients"},
-        {"Degree=1;\nReal;\n1\n2\n3\n;\n", 0, 6, "trailing junk ';'"},
+        {"Degree=1;\nReal;\n1\n2\n;\n", 0, 5, "trailing junk ';'"},
+        {"Degree=1;\nReal;\n1 2 3.5 1/2\n", 0, 3, "2 more numbers from '3.5' on"},
+        /* issue 30: Rational over numerator-denominator pairs is not read as other coefficients */
+        {"Degree = 2; Dense; Rational; Real;\n6 1\n-5 1\n1 1\n", 0, 3, "3 more numbers from '1' on: the file holds more than "
+                                                                       "its degree 2 needs (3 coefficients, each one number: a Rational one is p/q"},
+        {"Degree = 5;\nDegree = 2;\nReal;\n6\n-5\n1\n", 0, 2, "'Degree' after 'Degree' on line 1: each MPSolve header key is given once"},
+        {"Degree = 2;\nReal; Dense;\nSparse;\n0 1\n2 1\n", 0, 3, "'Sparse' after 'Dense' on line 2"},
+        {"Degree = 2;\nPrecision = 10; Real; Precision = 20;\n1\n2\n3\n", 0, 2, "'Precision' after 'Precision' on line 2"},
         {"Degree=2;\nReal;\nSparse;\n0 1\n0 2\n", 0, 5, "twice"},
         {"Degree=2;\nReal;\nSparse;\n3 1\n", 0, 4, "degree"},
         {"Degree=1;\n1 0\n", 0, 2, "too few coefficients"},
@@ -686,6 +694,16 @@ static void peer_file(fiv_test_t *t, const char *dir, const char *base, peer_tal
         FIV_CHECK(t, rc == FIV_EINPUT && strstr(err.msg, "umand31.pol:3: MPSolve user-program "
                                                          "polynomial (type 'uri'): no coefficients"),
                   "umand31 refused: %s", err.msg);
+        if (rc == FIV_OK) fiv_qpoly_clear(&p);
+        return;
+    }
+    if (strcmp(base, "exp50") == 0) {
+        /* Property: a .pol holding more numbers than its degree needs is refused at the first surplus
+         * number: exp50.pol holds exp100's 101 rational coefficients under "degree 50" (MPSolve drops
+         * the 50 after the first 51) */
+        FIV_CHECK(t, rc == FIV_EINPUT && strstr(err.msg, "exp50.pol:160: 100 more numbers from '1' on: the file holds "
+                                                         "more than its degree 50 needs (51 coefficients, each a numerator"),
+                  "exp50 refused: %s", err.msg);
         if (rc == FIV_OK) fiv_qpoly_clear(&p);
         return;
     }

@@ -20,9 +20,14 @@ extern "C" {
  *    as fiv poly writes);
  *  - MPSolve legacy .pol: '!' comments, a type code [ds][rc][iqf], input precision, degree, coefficients
  *    (dense: n+1 values from degree 0; sparse: a count, then "degree value" entries; complex: re im;
- *    rational: numerator denominator);
+ *    type q, rational: each value a numerator and a denominator, two integers);
  *  - MPSolve newer .pol: "Key = value;" / "Key;" header lines (Degree, Dense|Sparse, Real|Complex,
- *    Integer|Rational|FloatingPoint, Monomial, Precision), then coefficients as above.
+ *    Integer|Rational|FloatingPoint, Monomial, Precision; each key, or one of its alternatives, once),
+ *    then coefficients as above, each value one number (MPSolve's documentation writes a Rational one
+ *    as p/q, "45/9"; without Real each coefficient is "re im").
+ * A file holding more numbers than its degree (or its sparse count) needs is refused, naming the line
+ * of the first surplus number: MPSolve would drop them, and a wrong header would be read silently as
+ * another polynomial.
  * A user-program .pol (type code starting with 'u', or no coefficients) is FIV_EINPUT with a clear message.
  * A .pol lists its coefficients from degree 0 by definition: FIV_POLY_DESCENDING refuses it.
  * A UTF-8 byte order mark is skipped (UTF-16 and UTF-32 text is refused, naming its mark).

@@ -3,7 +3,8 @@
  * not blank or a comment decides the file's form; every later line must be in the same form (a file is
  * read one way or refused, never guessed line by line):
  *  - one root per line, "re im" or "re,im" (whitespace and/or one comma between), decimals; this is also
- *    MPSolve's -Ob and -Og output;
+ *    MPSolve's -Ob and -Og output; or one real root per line, "re" (np.savetxt of a real array: numpy
+ *    returns one when every root is real);
  *  - a table whose first line is a header naming the columns, the first being "re" (what `fiv roots`
  *    writes): the "re" and "im" columns are taken, the others ignored; columns are split by commas
  *    when the header has one, else by whitespace;

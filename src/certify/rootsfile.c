@@ -325,6 +325,7 @@ typedef struct {
     long array_closed;    /* the line of the closing ']' (0 while open) */
     size_t pend_b, pend_e; /* FORM_ARRAY: a real part waiting for its imaginary part */
     long pend_line;
+    int one_column;       /* FORM_PLAIN: the form's line held one number, a real root (np.savetxt of a real array) */
 } parser_t;
 
 static int header_column(const char *s, const fields_t *f, const char *col)
@@ -383,6 +384,12 @@ static int plain_line(parser_t *p, size_t b, size_t e, long line)
     split_tokens(&p->f, p->a.s, b, e, &commas);
     fields_t *f = &p->f;
     if (f->oom) return nomem(p, line);
+    if (line == p->form_line && f->n == 1 && commas == 0) p->one_column = 1;
+    if (p->one_column) {
+        if (f->n == 1 && commas == 0) return add_root(&p->a, f->b[0], f->e[0], 0, 0, NO_IM, 0, line);
+        return fail_at(p->a.err, p->a.name, line, "expected one real root per line, as line %ld has, found %ld fields",
+                       p->form_line, f->n);
+    }
     if (f->n == 2 && commas <= 1) return add_root(&p->a, f->b[0], f->e[0], f->b[1], f->e[1], 0, 0, line);
     if (line > p->form_line && line_form(p->a.s, b, e) != FORM_PLAIN) return refuse_line(p, b, e, line, "");
     return fail_at(p->a.err, p->a.name, line, "expected two numbers 're im' or 're,im', found %ld field%s%s", f->n,

@@ -90,6 +90,9 @@ int cli_certify_print(const fiv_cert_t *c, const fiv_given_roots_t *g, long var_
 /* One warning line on out when a file's variable is scaled (t = s / 2^M, M != 0) and the given values
  * look like roots in t, not s: more of them lie near a root once multiplied by 2^M than as given. */
 void cli_certify_scaled_hint(FILE *out, const fiv_cert_t *c, const fiv_given_roots_t *g, long var_log2);
+/* One warning line on out when the given values look like roots of the coefficient file read in the
+ * other order (more of them near a root once inverted than as given): give (or drop) --descending. */
+void cli_certify_order_hint(FILE *out, const fiv_cert_t *c, const fiv_given_roots_t *g, int descending);
 
 /* The subcommands (optable.h), each in its cmd_NAME.c. */
 extern const cli_command_t cli_cmd_poly, cli_cmd_roots, cli_cmd_certify, cli_cmd_perturb, cli_cmd_reduce, cli_cmd_locus,

@@ -92,6 +92,7 @@ static int run(void *p)
     cli_progress_stop(&pg);
     if (!rc) {
         rc = cli_certify_print(&c, &g, var_log2, &co, (double)(clock() - t0) / CLOCKS_PER_SEC, &err, &status);
+        if (!rc && a->poly) cli_certify_order_hint(stderr, &c, &g, a->descending);
         fiv_cert_clear(&c);
     }
     fiv_given_roots_clear(&g);

@@ -205,6 +205,7 @@ static int lex_long(lexer_t *lx, long *v, long lo, long hi, const char *what)
 typedef struct {
     int sparse, complex;
     char kind;
+    int rational; /* the newer header says Rational (each value one number, p/q) */
 } poltype_t;
 
 static int read_part(lexer_t *lx, char kind, mpq_t v)
@@ -304,21 +305,39 @@ static int is_number(const char *tok, char kind, mpq_t scratch)
     return fiv_q_set_decimal(scratch, tok, NULL) == FIV_OK;
 }
 
-/* After the last coefficient. A dense MPSolve reader stops after degree + 1 coefficients and
- * ignores what follows (the peer suite's exp50.pol holds exp100's 101 coefficients under
- * "degree 50", and its reference roots are those of the first 51), so further numbers are
- * ignored likewise; anything else is junk. Sparse files must end after their entries. */
-static int check_end(lexer_t *lx, const poltype_t *t)
+/* After the last coefficient: the end of the file. A number there means the file holds more than its
+ * degree needs (MPSolve's reader would take the first degree + 1 coefficients and drop the rest, as in
+ * the peer suite's exp50.pol, exp100's coefficients under "degree 50"; a header saying Rational over
+ * numerator-denominator pairs, "6 1", would be read as other coefficients): refused, never read as
+ * something else. Anything else is junk. */
+static int check_end(lexer_t *lx, const poltype_t *t, long degree)
 {
     mpq_t scratch;
     mpq_init(scratch);
-    int rc;
-    while ((rc = lex_next(lx)) == FIV_OK && !t->sparse && is_number(lx->tok, t->kind, scratch)) {
+    int rc = lex_next(lx);
+    long first = lx->tokline, more = 0;
+    char q[48], tok[48];
+    if (rc == FIV_OK && is_number(lx->tok, t->kind, scratch)) {
+        snprintf(tok, sizeof tok, "%s", quote(q, lx->tok));
+        do more++;
+        while ((rc = lex_next(lx)) == FIV_OK && is_number(lx->tok, t->kind, scratch));
     }
     mpq_clear(scratch);
+    if (rc != FIV_OK && rc != AT_EOF) return rc;
+    if (more && t->sparse)
+        return fail_at(lx->err, FIV_EINPUT, lx->name, first,
+                       "%ld more number%s from '%s' on, after the entries its header counts: refused rather than "
+                       "read as something else", more, more == 1 ? "" : "s", tok);
+    if (more)
+        return fail_at(lx->err, FIV_EINPUT, lx->name, first,
+                       "%ld more number%s from '%s' on: the file holds more than its degree %ld needs (%ld coefficients%s); "
+                       "refused rather than read as something else",
+                       more, more == 1 ? "" : "s", tok, degree, degree + 1,
+                       t->kind == 'q' ? ", each a numerator and a denominator"
+                       : t->complex   ? ", each re im (without 'Real;' a coefficient is complex)"
+                       : t->rational  ? ", each one number: a Rational one is p/q, '6/1', not '6 1'"
+                                      : "");
     if (rc == AT_EOF) return FIV_OK;
-    if (rc) return rc;
-    char q[48];
     return fail_at(lx->err, FIV_EINPUT, lx->name, lx->tokline,
                    "trailing junk '%s' after the last coefficient", quote(q, lx->tok));
 }
@@ -340,7 +359,7 @@ static int read_body(fiv_qpoly_t *p, lexer_t *lx, const poltype_t *t, long n, lo
     int rc = fiv_qpoly_init(p, n, t->complex);
     if (rc) return fail_at(lx->err, rc, lx->name, lx->tokline, "out of memory");
     rc = t->sparse ? read_sparse(lx, t, p, count) : read_dense(lx, t, p);
-    if (!rc) rc = check_end(lx, t);
+    if (!rc) rc = check_end(lx, t, n);
     if (!rc) rc = finish(p, lx->name, lx->tokline, lx->err);
     if (rc) fiv_qpoly_clear(p);
     return rc;
@@ -368,7 +387,7 @@ static int legacy_type(lexer_t *lx, poltype_t *t)
 /* type code, input precision (ignored: the decimals are exact), degree, [count,] coefficients. */
 static int read_legacy(fiv_qpoly_t *p, lexer_t *lx)
 {
-    poltype_t t = {0, 0, 'x'};
+    poltype_t t = {0, 0, 'x', 0};
     long prec, n, count = -1;
     int rc = lex_next(lx);
     if (!rc) rc = legacy_type(lx, &t);
@@ -385,10 +404,27 @@ static int read_legacy(fiv_qpoly_t *p, lexer_t *lx)
 
 /* ---- MPSolve newer .pol: "Key = value;" lines -------------------------------------------- */
 
+/* The header's keys, a group of alternatives counting as one key (Dense or Sparse, ...). */
+enum { KEY_DEGREE, KEY_PRECISION, KEY_LAYOUT, KEY_FIELD, KEY_NUMBERS, KEY_BASIS, KEY_COUNT };
+
 typedef struct {
     long degree; /* -1 until given */
     poltype_t t;
+    long key_line[KEY_COUNT]; /* the line each key was given on (0: not yet) */
+    char key_text[KEY_COUNT][32];
 } header_t;
+
+/* A key given a second time (or a second of its alternatives) is refused: never "the last one wins". */
+static int header_key(header_t *h, int key, const char *text, const char *name, long line, fiv_err_t *err)
+{
+    char q[48], r[48];
+    if (h->key_line[key])
+        return fail_at(err, FIV_EINPUT, name, line, "'%s' after '%s' on line %ld: each MPSolve header key is given once",
+                       quote(q, text), quote(r, h->key_text[key]), h->key_line[key]);
+    h->key_line[key] = line;
+    snprintf(h->key_text[key], sizeof h->key_text[key], "%s", text);
+    return FIV_OK;
+}
 
 /* s[b..e) without surrounding blanks. */
 static void trim_range(const char *s, size_t *b, size_t *e)
@@ -397,17 +433,21 @@ static void trim_range(const char *s, size_t *b, size_t *e)
     while (*e > *b && isspace((unsigned char)s[*e - 1])) (*e)--;
 }
 
-static int header_flag(header_t *h, const char *key)
+/* 1 when key is a flag (set in h), 0 when not; -1 with err set when it was given before. */
+static int header_flag(header_t *h, const char *key, const char *name, long line, fiv_err_t *err)
 {
     static const struct { const char *key; int what; } flags[] = {
         {"dense", 0}, {"sparse", 1}, {"real", 2}, {"complex", 3}, {"integer", 4},
         {"rational", 5}, {"floatingpoint", 6}, {"monomial", 7}};
+    static const int group[] = {KEY_LAYOUT, KEY_LAYOUT, KEY_FIELD, KEY_FIELD, KEY_NUMBERS, KEY_NUMBERS, KEY_NUMBERS, KEY_BASIS};
     for (size_t i = 0; i < sizeof flags / sizeof flags[0]; i++) {
         if (strcasecmp(key, flags[i].key) != 0) continue;
+        if (header_key(h, group[flags[i].what], key, name, line, err)) return -1;
         switch (flags[i].what) {
         case 0: case 1: h->t.sparse = flags[i].what == 1; break;
         case 2: case 3: h->t.complex = flags[i].what == 3; break;
-        default: break; /* every number is read exactly whatever its declared kind */
+        case 5: h->t.rational = 1; break; /* read as any number: exactly, whatever its declared kind */
+        default: break;
         }
         return 1;
     }
@@ -426,7 +466,8 @@ static int header_option(header_t *h, const char *s, size_t b, size_t e, const c
     if (ve - vb >= sizeof val) vb = ve = b; /* too long to be a value we take: refused below */
     snprintf(key, sizeof key, "%.*s", (int)(ke - kb < 31 ? ke - kb : 31), s + kb);
     snprintf(val, sizeof val, "%.*s", (int)(ve - vb < 47 ? ve - vb : 47), s + vb);
-    if (!eq && header_flag(h, key)) return FIV_OK;
+    int flag = eq ? 0 : header_flag(h, key, name, line, err);
+    if (flag) return flag > 0 ? FIV_OK : FIV_EINPUT;
     if (!strcasecmp(key, "secular") || !strcasecmp(key, "chebyshev"))
         return fail_at(err, FIV_EINPUT, name, line,
                        "MPSolve '%s' input is not supported (only Monomial)", quote(q, key));
@@ -438,6 +479,8 @@ static int header_option(header_t *h, const char *s, size_t b, size_t e, const c
         return fail_at(err, FIV_EINPUT, name, line, "%s needs an integer value%s, found '%s'",
                        isdeg ? "Degree" : "Precision",
                        isdeg ? " in [0, FIV_DEGREE_MAX = 100000]" : " >= 0", quote(q, val));
+    if (header_key(h, isdeg ? KEY_DEGREE : KEY_PRECISION, isdeg ? "Degree" : "Precision", name, line, err))
+        return FIV_EINPUT;
     if (isdeg) h->degree = v; /* Precision is ignored: the decimals are exact */
     return FIV_OK;
 }

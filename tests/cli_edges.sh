@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The rough edges a new user hit (issue 30), each as the command they typed: a one-column root file
+# (np.savetxt of a real array) is read; numpy-order coefficients read ascending get the --descending hint;
+# an MPSolve .pol with more numbers than its degree needs, or a header key given twice, is refused at
+# its line, never read as another polynomial.
+# Usage (ctest): bash tests/cli_edges.sh PATH_TO_FIV
+set -u
+FIV=${1:-}
+if [ -z "$FIV" ] || [ ! -x "$FIV" ]; then echo "cli_edges: no fiv; skipping" >&2; exit 77; fi
+T=$(mktemp -d "${TMPDIR:-/tmp}/fiv_edges.XXXXXX") || exit 1
+trap 'rm -rf "$T"' EXIT
+pass=0 fail=0
+check() { if eval "$2"; then pass=$((pass + 1)); echo "ok   $1"; else fail=$((fail + 1)); echo "FAIL $1"; fi; }
+run() { "$FIV" "$@" >"$T/out" 2>"$T/err"; RC=$?; }
+refused() { # refused FILE:LINE TEXT: exit 2, one line naming the place and saying TEXT, nothing on stdout
+    [ "$RC" -eq 2 ] && [ ! -s "$T/out" ] && [ "$(wc -l <"$T/err")" -eq 1 ] && grep -qF "$1: " "$T/err" && grep -qF "$2" "$T/err"
+}
+# (x - 2)(x - 3) ascending, and the same in numpy's order
+printf '6\n-5\n1\n' >"$T/asc.txt"
+printf '1\n-5\n6\n' >"$T/np.txt"
+# ---- one-column real roots: np.savetxt(f, np.roots([1, -5, 6])) ----
+printf '3.000000000000000444e+00\n1.999999999999999778e+00\n' >"$T/real.txt"
+run certify --poly "$T/asc.txt" --roots "$T/real.txt"
+check "one-column root file: read as real roots, both ok" \
+    '[ "$RC" -eq 0 ] && [ "$(awk -F, '"'"'NR > 1 && $5 == "ok" && $2 == "0"'"'"' "$T/out" | wc -l)" -eq 2 ]'
+printf '3\n2 0\n' >"$T/mixed.txt"
+run certify --poly "$T/asc.txt" --roots "$T/mixed.txt"
+check "one-column root file: a later line of two numbers is refused at its line" \
+    'refused mixed.txt:2 "expected one real root per line, as line 1 has"'
+# ---- numpy's order read ascending: the values are the reciprocals of the roots read ----
+printf '2 0\n3 0\n' >"$T/r23.txt"
+run certify --poly "$T/np.txt" --roots "$T/r23.txt"
+check "numpy order without --descending: wrong, and the hint to give --descending" \
+    '[ "$RC" -eq 1 ] && grep -q "2 wrong" "$T/err" && grep -q "near roots once inverted.*give --descending" "$T/err"'
+run certify --poly "$T/asc.txt" --roots "$T/r23.txt" --descending
+check "fiv's order given --descending: the hint to drop it" 'grep -q "near roots once inverted.*drop --descending" "$T/err"'
+run certify --poly "$T/np.txt" --roots "$T/r23.txt" --descending
+check "the right order: ok, no hint" '[ "$RC" -eq 0 ] && ! grep -q "inverted" "$T/err"'
+printf '7 0\n9 0\n' >"$T/r79.txt"
+run certify --poly "$T/np.txt" --roots "$T/r79.txt"
+check "values that are no polynomial's roots: no order hint" '[ "$RC" -eq 1 ] && ! grep -q "inverted" "$T/err"'
+# ---- MPSolve .pol: numbers beyond the degree, keys given twice ----
+printf 'Degree = 2; Dense; Rational; Real;\n6 1\n-5 1\n1 1\n' >"$T/pairs.pol"
+run roots --poly "$T/pairs.pol"
+check ".pol: Rational over numerator-denominator pairs: refused at the first surplus number, not misread" \
+    'refused pairs.pol:3 "more than its degree 2 needs" && grep -q "6/1" "$T/err"'
+printf 'Degree = 2; Dense; Rational; Real;\n6/1\n-5/1\n1\n' >"$T/ratio.pol"
+run roots --poly "$T/ratio.pol"
+check ".pol: Rational written p/q (MPSolve's documented form): roots 2 and 3" \
+    '[ "$RC" -eq 0 ] && [ "$(cut -d, -f1,2,7 "$T/out" | tail -n +2 | tr "\n" " ")" = "2.0000000000000000e+00,0,ok 3.0000000000000000e+00,0,ok " ]'
+printf 'drq\n0\n2\n6 1\n-5 1\n1 1\n' >"$T/legacy.pol"
+run roots --poly "$T/legacy.pol"
+check ".pol legacy drq: numerator-denominator pairs, roots 2 and 3" \
+    '[ "$RC" -eq 0 ] && [ "$(cut -d, -f1 "$T/out" | tail -n +2 | tr "\n" " ")" = "2.0000000000000000e+00 3.0000000000000000e+00 " ]'
+printf 'dri\n0\n1\n-2\n1\n7\n' >"$T/surplus.pol"
+run roots --poly "$T/surplus.pol"
+check ".pol legacy: a number beyond degree + 1 coefficients refused at its line" 'refused surplus.pol:6 "1 more number from '"'"'7'"'"'"'
+printf 'Degree = 5;\nDegree = 2;\nReal;\n6\n-5\n1\n' >"$T/twice.pol"
+run roots --poly "$T/twice.pol"
+check ".pol: Degree given twice refused at the second" 'refused twice.pol:2 "given once"'
+printf 'Degree = 2;\nReal;\nComplex;\n6 0\n-5 0\n1 0\n' >"$T/field.pol"
+run roots --poly "$T/field.pol"
+check ".pol: Real then Complex refused (one of the alternatives, once)" 'refused field.pol:3 "after '"'"'Real'"'"' on line 2"'
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
