@@ -3,7 +3,8 @@
 # The rough edges a new user hit (issue 30), each as the command they typed: a one-column root file
 # (np.savetxt of a real array) is read; numpy-order coefficients read ascending get the --descending hint;
 # an MPSolve .pol with more numbers than its degree needs, or a header key given twice, is refused at
-# its line, never read as another polynomial.
+# its line, never read as another polynomial; a modal table's header in any case, a hint when it is split
+# by ';' or tabs, and subsystems of any name (a pad) read, the paper's order keeping the pin first.
 # Usage (ctest): bash tests/cli_edges.sh PATH_TO_FIV
 set -u
 FIV=${1:-}
@@ -62,5 +63,32 @@ check ".pol: Degree given twice refused at the second" 'refused twice.pol:2 "giv
 printf 'Degree = 2;\nReal;\nComplex;\n6 0\n-5 0\n1 0\n' >"$T/field.pol"
 run roots --poly "$T/field.pol"
 check ".pol: Real then Complex refused (one of the alternatives, once)" 'refused field.pol:3 "after '"'"'Real'"'"' on line 2"'
+# ---- modal tables: headers in any case, a hint for ';' and tabs, subsystems of any name ----
+printf 'subsystem,mode,freq_hz,a11,a12,a22\npin,1,100,1,0.5,1\ndisc,2,200,1,0,1\n' >"$T/lower.csv"
+printf 'Subsystem,Mode,FREQ_HZ,A11,a12,A22\nPin,1,100,1,0.5,1\nDISC,2,200,1,0,1\n' >"$T/upper.csv"
+"$FIV" roots --model "$T/lower.csv" --mu 0.3 >"$T/lower.out" 2>/dev/null
+run roots --model "$T/upper.csv" --mu 0.3
+check "modal table: capitalised header and subsystems read as the lower-case table" \
+    '[ "$RC" -eq 0 ] && [ -s "$T/out" ] && cmp -s "$T/out" "$T/lower.out"'
+printf 'subsystem;mode;freq_hz;a11;a12;a22\npin;1;100;1;0,5;1\n' >"$T/semi.csv"
+run roots --model "$T/semi.csv"
+check "modal table split by ';': refused at line 1, saying the header is split by ';'" \
+    'refused semi.csv:1:1 "split by '"'"';'"'"'" && grep -q "commas" "$T/err"'
+printf 'subsystem\tmode\tfreq_hz\ta11\ta12\ta22\npin\t1\t100\t1\t0.5\t1\n' >"$T/tab.csv"
+run roots --model "$T/tab.csv"
+check "modal table split by tabs: refused at line 1, saying so" 'refused tab.csv:1:1 "split by tabs"'
+printf 'subsystem,mode,freq_hz,a11,a12,a22\npin,1,100,1,0.5,1\npad,1,200,1,0,1\n' >"$T/pad.csv"
+printf 'subsystem,mode,freq_hz,a11,a12,a22\npin,1,100,1,0.5,1\ndisc,1,200,1,0,1\n' >"$T/disc.csv"
+"$FIV" roots --model "$T/disc.csv" --mu 0.3 >"$T/disc.out" 2>/dev/null
+run roots --model "$T/pad.csv" --mu 0.3 --modes pad1,pin1
+check "modal table: a subsystem named pad reads, its mode is pad1 (--modes), the model the same as a disc's" \
+    '[ "$RC" -eq 0 ] && cmp -s "$T/out" "$T/disc.out"'
+run reduce --model "$T/pad.csv" --mu 0.3 --freq 150 --no-roots
+check "fiv reduce names a pad's modes after the pin's (the paper's order: the pin first)" \
+    '[ "$RC" -eq 0 ] && grep -q "selected: pin1,pad1" "$T/err"'
+printf 'subsystem,mode,freq_hz,a11,a12,a22\npad2,1,100,1,0.5,1\n' >"$T/pad2.csv"
+run roots --model "$T/pad2.csv"
+check "modal table: a subsystem name ending in a digit (pad2 + mode 1 would read as pad21) refused" \
+    'refused pad2.csv:2:1 "not a subsystem name"'
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

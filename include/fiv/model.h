@@ -12,12 +12,19 @@
 extern "C" {
 #endif
 
-typedef enum { FIV_PIN = 0, FIV_DISC = 1 } fiv_subsystem_t;
+/* A mode's subsystem: the pin, the disc, or another body the table names (a pad, a caliper). The model
+ * sums every mode alike; the name matters only where the paper's conventions do: the paper's order of
+ * mode names (the pin's modes first, then the others, fiv_selection_names) and the mode the study
+ * varies in a local model (the first that is not the pin's). */
+typedef enum { FIV_PIN = 0, FIV_DISC = 1, FIV_OTHER = 2 } fiv_subsystem_t;
+
+#define FIV_SUBSYSTEM_NAME_MAX 15 /* the longest subsystem name */
 
 typedef struct {
     fiv_subsystem_t sub;
+    char subsystem[FIV_SUBSYSTEM_NAME_MAX + 1]; /* as the table names it, lower-case: "pin", "disc", "pad" */
     int number;          /* the mode's number within its subsystem: pin 2 -> 2 */
-    char name[24];       /* "pin2", "disc5": the spelling of --modes */
+    char name[32];       /* subsystem and number, "pin2", "disc5", "pad1": the spelling of --modes */
     fiv_num_t f_hz;      /* natural frequency, Hz, > 0 */
     fiv_num_t a11, a12, a22; /* modal products at the contact, 1/kg */
     fiv_num_t zeta;      /* modal damping factor, >= 0 */
@@ -54,10 +61,14 @@ extern const char fiv_table1_name[]; /* name used in messages: "data/butlin_wood
 /* Parses a modal CSV held in memory. `name` is used in messages ("NAME:LINE:COL: ...").
  * Format: a UTF-8 byte order mark skipped (UTF-16 and UTF-32 text refused, naming its mark);
  * '#' comment lines and blank lines ignored; a header line naming the columns in any order;
- * required columns subsystem, mode, freq_hz, a11, a12, a22; optional zeta; others ignored.
+ * required columns subsystem, mode, freq_hz, a11, a12, a22; optional zeta; others ignored; column names
+ * in any case ("Subsystem", "FREQ_HZ"). A subsystem is any name of at most FIV_SUBSYSTEM_NAME_MAX
+ * letters, digits or '_', starting with a letter and not ending with a digit (the mode's name adds its
+ * number), taken in lower case: "pin" and "disc" are the paper's, any other (a pad) is FIV_OTHER.
  * Errors (FIV_EINPUT, one line naming file, line and column): not a number, NaN, frequency <= 0,
- * negative zeta, duplicate mode, unknown subsystem, bad mode number, wrong field count,
- * missing column, duplicate column, empty table. */
+ * negative zeta, duplicate mode, a subsystem that is no such name, bad mode number, wrong field count,
+ * missing column (saying so when the header is split by ';' or tabs, not commas), duplicate column,
+ * empty table. */
 int fiv_table_parse(fiv_table_t *t, const char *text, size_t len, const char *name, fiv_err_t *err);
 
 /* Reads and parses a file (path "-": standard input, named "<stdin>" in messages). A file that cannot

@@ -156,11 +156,12 @@ size_t fiv_selection_names(char *buf, size_t size, const fiv_selection_t *s, con
 {
     size_t len = 0;
     if (size) buf[0] = 0;
-    /* paper order: a pass over the pin modes, then one over the disc modes (each already by frequency) */
+    /* paper order: a pass over the pin modes, then one over the others' (the disc's; each already by
+     * frequency) */
     for (int pass = 0; pass < (order == FIV_ORDER_PAPER ? 2 : 1); pass++)
         for (long j = 0; j < s->n_modes; j++) {
             const fiv_mode_t *md = &m->table.modes[j];
-            if (!s->selected[j] || (order == FIV_ORDER_PAPER && (int)md->sub != (pass ? FIV_DISC : FIV_PIN)))
+            if (!s->selected[j] || (order == FIV_ORDER_PAPER && (md->sub == FIV_PIN) != (pass == 0)))
                 continue;
             size_t need = strlen(md->name) + (len ? 1 : 0);
             if (len + need < size) {

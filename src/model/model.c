@@ -134,10 +134,11 @@ static int is_inf_word(const char *s)
 /* ---------------------------------------------------------------------------------------------
  * Header */
 
+/* Column names in any case: "Subsystem" can only mean subsystem. */
 static int column_id(const char *name)
 {
     for (int k = 0; k < NCOLS; k++)
-        if (strcmp(name, col_names[k]) == 0) return k;
+        if (strcasecmp(name, col_names[k]) == 0) return k;
     return -1;
 }
 
@@ -147,14 +148,15 @@ static int check_names(const parser_t *p, char **names, size_t nf)
     for (size_t i = 0; i < nf; i++) {
         if (names[i][0] == '\0') return perr(p, i + 1, "header: column %zu has no name", i + 1);
         for (size_t j = 0; j < i; j++)
-            if (strcmp(names[i], names[j]) == 0)
+            if (strcasecmp(names[i], names[j]) == 0)
                 return perr(p, i + 1, "header: duplicate column '%s' (also column %zu)",
                             shown(q, names[i], 40), j + 1);
     }
     return FIV_OK;
 }
 
-static int check_required(const parser_t *p)
+/* split: what splits the header line when it is not commas ("';'", "tabs"), or NULL. */
+static int check_required(const parser_t *p, const char *split)
 {
     char missing[256] = "";
     for (int k = 0; k < COL_ZETA; k++) /* zeta is the only optional column */
@@ -163,6 +165,13 @@ static int check_required(const parser_t *p)
             strcat(missing, col_names[k]);
         }
     if (!missing[0]) return FIV_OK;
+    if (split)
+        return perr(p, 1,
+                    "header: missing required column(s) %s: the header is split by %s, and the columns of a modal "
+                    "table are split by commas%s",
+                    missing, split,
+                    split[0] == '\'' ? " (a spreadsheet's CSV export in a decimal-comma locale uses ';': export "
+                                       "with ',' separators and '.' decimals)" : "");
     return perr(p, 1,
                 "header: missing required column(s) %s (the first line that is not a comment "
                 "must name the columns subsystem, mode, freq_hz, a11, a12, a22)",
@@ -180,6 +189,7 @@ static int parse_header(parser_t *p, char *buf)
     }
     p->nfields = nf;
     p->header_line = p->line;
+    const char *split = strchr(buf, ';') ? "';'" : strchr(buf, '\t') ? "tabs" : NULL; /* before the cuts */
     char *cur = buf;
     for (size_t i = 0; i < nf; i++) names[i] = next_field(&cur);
     for (size_t i = 0; i < nf; i++) {
@@ -187,7 +197,7 @@ static int parse_header(parser_t *p, char *buf)
         if (p->kind[i] >= 0) p->pos[p->kind[i]] = i;
     }
     /* Missing columns first: a data line taken for the header is the likelier mistake. */
-    int rc = check_required(p);
+    int rc = check_required(p, split);
     if (rc == FIV_OK) rc = check_names(p, names, nf);
     free(names);
     return rc;
@@ -207,16 +217,32 @@ static int parse_number(const parser_t *p, fiv_num_t *x, const char *text, size_
     return FIV_OK;
 }
 
+/* Letters, digits and '_', starting with a letter and not ending with a digit: its modes' names
+ * ("pad" and 3: "pad3") then read back as one subsystem and one number. */
+static int subsystem_name_ok(const char *text)
+{
+    size_t len = strlen(text);
+    if (len == 0 || len > FIV_SUBSYSTEM_NAME_MAX || !isalpha((unsigned char)text[0]) ||
+        isdigit((unsigned char)text[len - 1]))
+        return 0;
+    for (size_t i = 0; i < len; i++)
+        if (!isalnum((unsigned char)text[i]) && text[i] != '_') return 0;
+    return 1;
+}
+
 static int parse_subsystem(const parser_t *p, fiv_mode_t *m, const char *text, size_t i)
 {
-    /* Case-insensitive: "Pin" can only mean pin; the mode's name is spelled lower-case anyway. */
-    if (strcasecmp(text, "pin") == 0) m->sub = FIV_PIN;
-    else if (strcasecmp(text, "disc") == 0) m->sub = FIV_DISC;
-    else {
-        char q[SHOWN_MAX];
-        return perr(p, i + 1, "column subsystem: unknown subsystem '%s' (expected pin or disc)",
-                    shown(q, text, 40));
-    }
+    char q[SHOWN_MAX];
+    if (!subsystem_name_ok(text))
+        return perr(p, i + 1,
+                    "column subsystem: '%s' is not a subsystem name (pin, disc, or any name of letters, digits and "
+                    "'_' up to %d characters, starting with a letter and not ending with a digit)",
+                    shown(q, text, 40), FIV_SUBSYSTEM_NAME_MAX);
+    /* in lower case: "Pin" can only mean pin, and the modes' names are spelled lower-case */
+    size_t k = 0;
+    for (; text[k]; k++) m->subsystem[k] = (char)tolower((unsigned char)text[k]);
+    m->subsystem[k] = '\0';
+    m->sub = !strcmp(m->subsystem, "pin") ? FIV_PIN : !strcmp(m->subsystem, "disc") ? FIV_DISC : FIV_OTHER;
     return FIV_OK;
 }
 
@@ -300,7 +326,7 @@ static int parse_row(parser_t *p, char *buf)
         int rc = p->kind[i] >= 0 ? parse_cell(p, &m, p->kind[i], text, i) : FIV_OK;
         if (rc) return rc;
     }
-    snprintf(m.name, sizeof m.name, "%s%d", m.sub == FIV_PIN ? "pin" : "disc", m.number);
+    snprintf(m.name, sizeof m.name, "%s%d", m.subsystem, m.number);
     return push_mode(p, &m);
 }
 
@@ -342,15 +368,15 @@ static int parse_lines(parser_t *p, const char *text, size_t len)
 }
 
 typedef struct {
-    int sub, number;
+    const char *name; /* the mode's name: subsystem and number */
     size_t line;
 } mode_key_t;
 
 static int cmp_key(const void *a, const void *b)
 {
     const mode_key_t *x = a, *y = b;
-    if (x->sub != y->sub) return x->sub < y->sub ? -1 : 1;
-    if (x->number != y->number) return x->number < y->number ? -1 : 1;
+    int c = strcmp(x->name, y->name);
+    if (c) return c;
     return (x->line > y->line) - (x->line < y->line);
 }
 
@@ -360,12 +386,11 @@ static int check_duplicates(parser_t *p)
 {
     mode_key_t *k = malloc(p->n * sizeof *k);
     if (!k) return nomem(p);
-    for (size_t i = 0; i < p->n; i++)
-        k[i] = (mode_key_t){(int)p->modes[i].sub, p->modes[i].number, p->lines[i]};
+    for (size_t i = 0; i < p->n; i++) k[i] = (mode_key_t){p->modes[i].name, p->lines[i]};
     qsort(k, p->n, sizeof *k, cmp_key);
     size_t dup = NO_FIELD, first = 0, group = 0;
     for (size_t i = 1; i < p->n; i++) {
-        if (k[i].sub != k[group].sub || k[i].number != k[group].number) {
+        if (strcmp(k[i].name, k[group].name)) {
             group = i;
         } else if (i == group + 1 && (dup == NO_FIELD || k[i].line < k[dup].line)) {
             dup = i;
@@ -375,8 +400,8 @@ static int check_duplicates(parser_t *p)
     int rc = FIV_OK;
     if (dup != NO_FIELD) {
         p->line = k[dup].line;
-        rc = perr(p, p->pos[COL_MODE] + 1, "column mode: duplicate mode %s%d (first at line %zu)",
-                  k[dup].sub == FIV_PIN ? "pin" : "disc", k[dup].number, k[first].line);
+        rc = perr(p, p->pos[COL_MODE] + 1, "column mode: duplicate mode %s (first at line %zu)", k[dup].name,
+                  k[first].line);
     }
     free(k);
     return rc;

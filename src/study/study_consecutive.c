@@ -63,7 +63,7 @@ static void one_variant(study_t *s, consecutive_t *out, const char *fig, const c
         snprintf(modes, sizeof modes, "%s,%s,%s", tm[j].name, tm[j + 1].name, tm[j + 2].name);
         const char *disc = NULL;
         for (size_t q = j; q < j + 3; q++)
-            if (tm[q].sub == FIV_DISC) { disc = tm[q].name; break; }
+            if (tm[q].sub != FIV_PIN) { disc = tm[q].name; break; } /* the disc's, or another body's */
         fiv_grid_t g;
         study_grid(&g, s, mu, disc ? disc : tm[j].name, 0);
         const fiv_cloud_t *gc = study_global_cloud(s, f, mu, kn, eps, &g);

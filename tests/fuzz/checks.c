@@ -148,10 +148,12 @@ static int check_mode(const fiv_mode_t *m, size_t i, char *why, size_t size)
 {
     char what[64], name[32];
     snprintf(what, sizeof what, "mode %zu", i);
-    if (m->sub != FIV_PIN && m->sub != FIV_DISC)
-        return broke(why, size, "%s: subsystem %d", what, (int)m->sub);
+    if (!memchr(m->subsystem, '\0', sizeof m->subsystem) || !m->subsystem[0])
+        return broke(why, size, "%s: subsystem name not a string", what);
+    fiv_subsystem_t sub = !strcmp(m->subsystem, "pin") ? FIV_PIN : !strcmp(m->subsystem, "disc") ? FIV_DISC : FIV_OTHER;
+    if (m->sub != sub) return broke(why, size, "%s: subsystem %d for '%s'", what, (int)m->sub, m->subsystem);
     if (m->number < 1) return broke(why, size, "%s: number %d < 1", what, m->number);
-    snprintf(name, sizeof name, "%s%d", m->sub == FIV_PIN ? "pin" : "disc", m->number);
+    snprintf(name, sizeof name, "%s%d", m->subsystem, m->number);
     if (!memchr(m->name, '\0', sizeof m->name) || strcmp(m->name, name) != 0)
         return broke(why, size, "%s: name '%.24s', expected '%s'", what, m->name, name);
     const fiv_num_t *v[] = {&m->f_hz, &m->a11, &m->a12, &m->a22, &m->zeta};
@@ -173,8 +175,7 @@ static int check_mode(const fiv_mode_t *m, size_t i, char *why, size_t size)
 static int cmp_mode_id(const void *a, const void *b)
 {
     const fiv_mode_t *x = a, *y = b;
-    if (x->sub != y->sub) return x->sub < y->sub ? -1 : 1;
-    return (x->number > y->number) - (x->number < y->number);
+    return strcmp(x->name, y->name);
 }
 
 /* A table read successfully: n > 0, sane modes, no mode twice; selecting all modes and building

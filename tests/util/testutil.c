@@ -103,7 +103,8 @@ void fiv_test_random_model(fiv_test_t *t, fiv_model_t *m, long n, int kn_inf, in
         fiv_mode_t *md = &tab.modes[j];
         md->sub = j % 3 ? FIV_DISC : FIV_PIN;
         md->number = (int)j + 1;
-        snprintf(md->name, sizeof md->name, "%s%ld", md->sub == FIV_PIN ? "pin" : "disc", j + 1);
+        snprintf(md->subsystem, sizeof md->subsystem, "%s", md->sub == FIV_PIN ? "pin" : "disc");
+        snprintf(md->name, sizeof md->name, "%s%d", md->subsystem, (int)(j + 1));
         fiv_num_from_double(&md->f_hz, fiv_test_loguniform(t, 20, 15000));
         fiv_num_from_double(&md->a11, fiv_test_uniform(t, 0.05, 9));
         fiv_num_from_double(&md->a12, fiv_test_uniform(t, -15, 15));
