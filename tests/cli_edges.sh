@@ -4,7 +4,8 @@
 # (np.savetxt of a real array) is read; numpy-order coefficients read ascending get the --descending hint;
 # an MPSolve .pol with more numbers than its degree needs, or a header key given twice, is refused at
 # its line, never read as another polynomial; a modal table's header in any case, a hint when it is split
-# by ';' or tabs, and subsystems of any name (a pad) read, the paper's order keeping the pin first.
+# by ';' or tabs, and subsystems of any name (a pad) read, the paper's order keeping the pin first;
+# certify's row for a value given twice describes itself.
 # Usage (ctest): bash tests/cli_edges.sh PATH_TO_FIV
 set -u
 FIV=${1:-}
@@ -90,5 +91,12 @@ printf 'subsystem,mode,freq_hz,a11,a12,a22\npad2,1,100,1,0.5,1\n' >"$T/pad2.csv"
 run roots --model "$T/pad2.csv"
 check "modal table: a subsystem name ending in a digit (pad2 + mode 1 would read as pad21) refused" \
     'refused pad2.csv:2:1 "not a subsystem name"'
+# ---- certify: a value given twice; the row left over describes itself, not the other value's root ----
+printf '2 0\n3 0\n3 0\n' >"$T/dup.txt"
+run certify --poly "$T/asc.txt" --roots "$T/dup.txt"
+check "certify, a value given twice: the extra row wrong, radius inf, 0 digits, no true root, disc_from none" \
+    '[ "$RC" -eq 1 ] && [ "$(sed -n 4p "$T/out" | cut -d, -f3-10,14,15)" = "inf,0,wrong,no,,,,0,none,3" ]'
+check "certify, a value given twice: the two matched rows ok with their own roots" \
+    '[ "$(sed -n 2,3p "$T/out" | cut -d, -f5,7 | tr "\n" " ")" = "ok,2.0000000000000000000000e+00 ok,3.0000000000000000000000e+00 " ]'
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -119,6 +119,12 @@ static void test_rootsfile(fiv_test_t *t)
         FIV_CHECK(t, mpfr_cmp_d(mpc_imagref(g.z[1]), 4e4) == 0 && mpfr_zero_p(mpc_realref(g.z[1])), "CSV values");
         fiv_given_roots_clear(&g);
     }
+    /* one real root a line (np.savetxt of a real array): imaginary parts 0 */
+    rc = parse(&g, "7\n-2.5e-3\n", &err);
+    FIV_CHECK(t, rc == 0 && g.n == 2 && mpfr_cmp_si(mpc_realref(g.z[0]), 7) == 0 && mpfr_zero_p(mpc_imagref(g.z[0])) &&
+                     mpfr_cmp_d(mpc_realref(g.z[1]), -2.5e-3) == 0 && mpfr_zero_p(mpc_imagref(g.z[1])),
+              "one column: real roots");
+    if (!rc) fiv_given_roots_clear(&g);
     rc = parse(&g, "re im\n1 2\n3 4\n", &err);
     FIV_CHECK(t, rc == 0 && g.n == 2, "whitespace header");
     if (!rc) fiv_given_roots_clear(&g);
@@ -126,7 +132,7 @@ static void test_rootsfile(fiv_test_t *t)
     static const struct { const char *text, *msg; } bad[] = {
         {"1 2\n3 abc\n", "r.txt:2: 'abc' is not a number"},
         {"1 2\n\n1 2 3\n", "r.txt:3: expected two numbers"},
-        {"7\n", "r.txt:1: expected two numbers"},
+        {"7\n8 1\n", "r.txt:2: expected one real root per line, as line 1 has"}, /* one column, one form */
         {"1,2,3\n", "r.txt:1: expected two numbers"},
         {"1 nan\n", "r.txt:1: 'nan' is not a number"},
         {"1 1e999999999999\n", "r.txt:1: '1e999999999999' is not a finite number"},
@@ -371,6 +377,12 @@ static void test_defects(fiv_test_t *t)
         if (!certify_roots(&c, r, n, d, n + 1)) {
             FIV_CHECK(t, c.row[n].status == FIV_CERT_WRONG && c.wrong == 1 && c.missing == 0 && c.ok == n,
                       "extra: %s, %ld wrong, %ld ok", fiv_cert_status_name(c.row[n].status), c.wrong, c.ok);
+            /* the value left over describes itself: none of the root another value was matched to */
+            const fiv_cert_row_t *x = &c.row[n];
+            FIV_CHECK(t, x->left_over && x->truth == -1 && x->exact == -1 && x->digits == 0 && x->digits_exact == 0 &&
+                             mpfr_inf_p(x->radius) && !x->isolated && mpfr_nan_p(x->solver_err),
+                      "extra: left over, no root, disc or digits of its own (truth %ld, digits %ld)", x->truth, x->digits);
+            for (long q = 0; q < n; q++) FIV_CHECK(t, !c.row[q].left_over, "extra: row %ld not left over", q);
             fiv_cert_clear(&c);
         }
     }

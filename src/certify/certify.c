@@ -291,6 +291,22 @@ static void row_init(fiv_cert_row_t *r, mpfr_prec_t prec)
     mpfr_set_zero(r->repr_err, 1);
     r->exact = -1;
     r->dominant = FIV_DOMINANT_NONE;
+    r->left_over = 0;
+}
+
+/* A value left over by the matching has no root of its own: nothing of another value's match is its. */
+static void left_over_row(fiv_cert_row_t *r)
+{
+    r->left_over = 1;
+    r->truth = r->exact = -1;
+    r->digits = r->digits_exact = 0;
+    mpfr_set_inf(r->radius, 1);
+    r->isolated = 0;
+    r->disc_from = FIV_DISC_TRUE_ROOT;
+    mpfr_set_nan(r->solver_err);
+    mpfr_set_zero(r->repr_err, 1);
+    r->dominant = FIV_DOMINANT_NONE;
+    r->status = FIV_CERT_WRONG;
 }
 
 /* The exact-model columns of a row whose true root is truth.r[k]. */
@@ -438,6 +454,7 @@ int _fiv_certify(fiv_cert_t *out, const fiv_eval_t *given, const fiv_eval_t *exa
                         o->max_digits);
             exact_columns(r, out, truth[i], o->max_digits);
             verdict(r, o->ok_digits);
+            if (!kept[i]) left_over_row(r);
         }
         for (long q = 0; q < nmiss; q++) {
             fiv_cert_row_t *r = &out->row[n + q];

@@ -24,7 +24,7 @@ static int print_rows(FILE *out, const fiv_cert_t *c, const long *line, long max
           out);
     for (long i = 0; i < c->n_rows && !rc; i++) {
         const fiv_cert_row_t *r = &c->row[i];
-        const fiv_decimal_disc_t *w = &truth[r->truth];
+        const fiv_decimal_disc_t *w = r->truth >= 0 ? &truth[r->truth] : NULL; /* NULL: left over */
         fiv_decimal_disc_t given;
         if (r->given >= 0) {
             if ((rc = fiv_decimal_disc(&given, r->z, r->radius, &go))) {
@@ -36,13 +36,14 @@ static int print_rows(FILE *out, const fiv_cert_t *c, const long *line, long max
         } else { /* a missing root: its own certified disc */
             fprintf(out, "%s,%s,%s,", w->re, w->im, w->radius);
         }
+        /* a value left over has no true root: those columns empty */
         fprintf(out, "%ld,%s,%s,%s,%s,%s,%ld,%s,", r->digits, fiv_cert_status_name(r->status),
-                r->isolated ? "yes" : "no", w->re, w->im, w->radius, r->digits_exact,
+                r->isolated ? "yes" : "no", w ? w->re : "", w ? w->im : "", w ? w->radius : "", r->digits_exact,
                 fiv_cert_dominant_name(r->dominant));
         if (mpfr_nan_p(r->solver_err)) fputs("nan", out);
         else mpfr_fprintf(out, "%.3RUe", r->solver_err);
         mpfr_fprintf(out, ",%.3RUe,%s,%ld\n", r->repr_err,
-                     r->disc_from == FIV_DISC_GIVEN_SET ? "given_set" : "true_root",
+                     r->left_over ? "none" : r->disc_from == FIV_DISC_GIVEN_SET ? "given_set" : "true_root",
                      r->given >= 0 ? line[r->given] : 0L);
     }
     for (long k = 0; k < m; k++) fiv_decimal_disc_clear(&truth[k]);
