@@ -12,8 +12,9 @@
  *    groups; a cluster of true roots sharing one disc is one group with room for as many values as it
  *    has roots). Two values -2, -2 for the roots -2 +- 1e-10 i each get one of them. A value left over
  *    (more values than roots, or every near root taken by closer values) is wrong and describes itself:
- *    no root of its own, so no disc (radius +Inf), no correct digits, no true root (truth = exact =
- *    -1); true roots left unmatched are rows of their own, status missing. A duplicated value is thus matched to the root
+ *    no root of its own, so no disc (radius +Inf), no correct digits, no true root (truth = -1; its
+ *    exact-model digits, against its own nearest exact root, stay); true roots left unmatched are rows of
+ *    their own, status missing. A duplicated value is thus matched to the root
  *    it left (and judged, usually wrong, against it), not reported beside a missing row.
  *  - disc: when there are exactly as many given values as roots, the engine's inclusion discs of the
  *    given set as it stands (fiv_roots_validate: Weierstrass radii, rounding bounded);
@@ -50,7 +51,8 @@ typedef struct {
     mpfr_t radius;         /* D(z, radius) is certified to hold the true root (its cluster); may be +Inf */
     int isolated;          /* that disc holds exactly one root */
     fiv_cert_disc_t disc_from;
-    int left_over;         /* a value with no root of its own: wrong, radius +Inf, digits 0, truth -1 */
+    int left_over;         /* a value with no root of its own: wrong, radius +Inf, digits 0, truth -1 (and
+                            * without an exact model digits_exact 0, exact -1) */
     long truth;            /* index into truth.r of the matched true root; -1 for a value left over */
     long digits;           /* correct significant digits against the polynomial as given */
     long exact;            /* index into exact.r of the nearest exact-model root; -1 without one */

@@ -39,8 +39,9 @@ extern "C" {
 typedef struct {
     long digits;        /* significant digits asked, >= 1 */
     long min_digits;    /* the larger part never with fewer significant digits */
-    int round_trip;     /* each part with every digit of its binary precision (reads back to the same
-                         * binary: another program's values as given), the radius covering that rounding */
+    int round_trip;     /* each part with the fewest digits that read back to the same binary at its
+                         * precision (another program's values as given: 0.8660254 is 8.660254e-01),
+                         * the radius covering that rounding */
     int guard;          /* digits below the radius' decade (default 1) */
     int radius_digits;  /* significant digits of the radius, rounded up (default 4) */
     long keep_digits;   /* more guard digits until the printed disc keeps these certified digits (0: none) */

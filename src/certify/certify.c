@@ -294,12 +294,15 @@ static void row_init(fiv_cert_row_t *r, mpfr_prec_t prec)
     r->left_over = 0;
 }
 
-/* A value left over by the matching has no root of its own: nothing of another value's match is its. */
-static void left_over_row(fiv_cert_row_t *r)
+/* A value left over by the matching has no root of its own: nothing of another value's match is its.
+ * Against an exact model its digits stay those to its own nearest exact root (the second question is
+ * not one of matching); without one they are the first column's, 0. */
+static void left_over_row(fiv_cert_row_t *r, int have_exact)
 {
     r->left_over = 1;
-    r->truth = r->exact = -1;
-    r->digits = r->digits_exact = 0;
+    r->truth = -1;
+    r->digits = 0;
+    if (!have_exact) r->exact = -1, r->digits_exact = 0;
     mpfr_set_inf(r->radius, 1);
     r->isolated = 0;
     r->disc_from = FIV_DISC_TRUE_ROOT;
@@ -454,7 +457,7 @@ int _fiv_certify(fiv_cert_t *out, const fiv_eval_t *given, const fiv_eval_t *exa
                         o->max_digits);
             exact_columns(r, out, truth[i], o->max_digits);
             verdict(r, o->ok_digits);
-            if (!kept[i]) left_over_row(r);
+            if (!kept[i]) left_over_row(r, out->exact.n > 0);
         }
         for (long q = 0; q < nmiss; q++) {
             fiv_cert_row_t *r = &out->row[n + q];

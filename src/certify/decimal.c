@@ -133,6 +133,27 @@ double fiv_disc_digits(const mpc_t z, const mpfr_t r)
     return out;
 }
 
+/* The fewest significant digits whose decimal reads back to x at x's precision (to nearest; a binary
+ * search below the count that always does): a given 0.8660254 is echoed as 8.660254e-01, not with the
+ * 17 digits that any double would need (8.6602539999999995e-01). */
+static long round_trip_digits(const mpfr_t x)
+{
+    if (mpfr_zero_p(x)) return 0;
+    long lo = 1, hi = (long)mpfr_get_str_ndigits(10, mpfr_get_prec(x));
+    mpfr_t y;
+    mpfr_init2(y, mpfr_get_prec(x));
+    while (lo < hi) { /* hi reads back */
+        long mid = lo + (hi - lo) / 2;
+        char *t = part_text(x, mid);
+        int back = t && mpfr_set_str(y, t, 10, MPFR_RNDN) == 0 && mpfr_equal_p(x, y);
+        free(t);
+        if (back) hi = mid;
+        else lo = mid + 1;
+    }
+    mpfr_clear(y);
+    return hi;
+}
+
 /* Significant digits of each part: both parts to the absolute position of the larger part's last
  * digit (decimal.h). */
 static void choose_digits(long *p_re, long *p_im, const mpc_t z, const mpfr_t r, const fiv_decimal_opts_t *o,
@@ -140,8 +161,8 @@ static void choose_digits(long *p_re, long *p_im, const mpc_t z, const mpfr_t r,
 {
     mpfr_srcptr re = mpc_realref(z), im = mpc_imagref(z);
     if (o->round_trip) {
-        *p_re = mpfr_zero_p(re) ? 0 : (long)mpfr_get_str_ndigits(10, mpfr_get_prec(re));
-        *p_im = mpfr_zero_p(im) ? 0 : (long)mpfr_get_str_ndigits(10, mpfr_get_prec(im));
+        *p_re = round_trip_digits(re);
+        *p_im = round_trip_digits(im);
         return;
     }
     int re_larger = mpfr_cmpabs(re, im) >= 0;

@@ -204,11 +204,8 @@ void fiv_sweep_params_text(char *text, const fiv_sweep_plan_t *p, long k)
     text[0] = 0;
     for (long q = 0; q < p->o.nvary; q++) {
         double v = fiv_design_value(&p->design, &p->o.vary[q], k, q);
-        char buf[40]; /* %.17g of a double: at most 24 characters */
-        for (int prec = 15; prec <= 17; prec++) { /* the shortest that reads back to v */
-            snprintf(buf, sizeof buf, "%.*g", prec, v);
-            if (strtod(buf, NULL) == v) break;
-        }
+        char buf[32];
+        fiv_shortest_decimal(buf, v);
         n += (size_t)snprintf(text + n, FIV_SWEEP_PARAMS_MAX - n, ",%s", buf);
     }
 }

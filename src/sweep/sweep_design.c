@@ -5,6 +5,8 @@
 #include <gsl/gsl_qrng.h>
 #include <gsl/gsl_rng.h>
 #include <math.h>
+#include <mpfr.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <strings.h>
 
@@ -120,8 +122,36 @@ void fiv_design_clear(fiv_design_t *d)
     d->u = NULL;
 }
 
+void fiv_shortest_decimal(char buf[32], double v)
+{
+    /* %.15g already gives the shortest text of a double that has one of at most 15 digits (%g drops
+     * the trailing zeros); 17 always reads back */
+    for (int prec = 15; prec <= 17; prec++) {
+        snprintf(buf, 32, "%.*g", prec, v);
+        if (strtod(buf, NULL) == v) return;
+    }
+}
+
+/* lo (1 - u) + hi u from the shortest decimals of lo and hi (the values as typed: "-0.6" reads to the
+ * double whose shortest decimal is "-0.6"), computed at 256 bits and rounded once to the nearest double:
+ * a grid's middle of -0.6:-0.3 is then -0.45 (the double arithmetic's roundings made it
+ * -0.44999999999999996); u is the design's double. */
 double fiv_design_value(const fiv_design_t *d, const fiv_vary_t *v, long k, long dim)
 {
     double u = d->u[k * d->dims + dim];
-    return v->lo * (1 - u) + v->hi * u;
+    if (u == 0) return v->lo;
+    if (u == 1) return v->hi;
+    char lo_text[32], hi_text[32];
+    fiv_shortest_decimal(lo_text, v->lo);
+    fiv_shortest_decimal(hi_text, v->hi);
+    mpfr_t lo, hi, x;
+    mpfr_inits2(256, lo, hi, x, (mpfr_ptr)0);
+    mpfr_set_str(lo, lo_text, 10, MPFR_RNDN);
+    mpfr_set_str(hi, hi_text, 10, MPFR_RNDN);
+    mpfr_sub(x, hi, lo, MPFR_RNDN);
+    mpfr_mul_d(x, x, u, MPFR_RNDN);
+    mpfr_add(x, x, lo, MPFR_RNDN);
+    double out = mpfr_get_d(x, MPFR_RNDN);
+    mpfr_clears(lo, hi, x, (mpfr_ptr)0);
+    return out;
 }
