@@ -5,7 +5,7 @@
 # an MPSolve .pol with more numbers than its degree needs, or a header key given twice, is refused at
 # its line, never read as another polynomial; a modal table's header in any case, a hint when it is split
 # by ';' or tabs, and subsystems of any name (a pad) read, the paper's order keeping the pin first;
-# certify's row for a value given twice describes itself.
+# certify's row for a value given twice describes itself; values echoed as shortest round-trip decimals.
 # Usage (ctest): bash tests/cli_edges.sh PATH_TO_FIV
 set -u
 FIV=${1:-}
@@ -98,5 +98,14 @@ check "certify, a value given twice: the extra row wrong, radius inf, 0 digits, 
     '[ "$RC" -eq 1 ] && [ "$(sed -n 4p "$T/out" | cut -d, -f3-10,14,15)" = "inf,0,wrong,no,,,,0,none,3" ]'
 check "certify, a value given twice: the two matched rows ok with their own roots" \
     '[ "$(sed -n 2,3p "$T/out" | cut -d, -f5,7 | tr "\n" " ")" = "ok,2.0000000000000000000000e+00 ok,3.0000000000000000000000e+00 " ]'
+# ---- values echoed as given, or as shortest round-trip decimals ----
+printf '1\n0\n1\n' >"$T/x2p1.txt"
+printf '0.8660254 0.5\n-0.8660254 -0.5\n' >"$T/given.txt"
+run certify --poly "$T/x2p1.txt" --roots "$T/given.txt"
+check "certify echoes a given 0.8660254 as 8.660254e-01 (shortest round trip), not 8.6602539999999995e-01" \
+    '[ "$(sed -n 2p "$T/out" | cut -d, -f1,2)" = "8.660254e-01,5e-01" ]'
+run sweep --vary mu=-0.6:-0.3 --samples 3 --design grid
+check "sweep echoes the grid middle of mu=-0.6:-0.3 as -0.45" \
+    '[ "$RC" -eq 0 ] && [ "$(cut -d, -f2 "$T/out" | tail -n +2 | sort -u | tr "\n" " ")" = "-0.3 -0.45 -0.6 " ]'
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
