@@ -5,7 +5,8 @@
 # an MPSolve .pol with more numbers than its degree needs, or a header key given twice, is refused at
 # its line, never read as another polynomial; a modal table's header in any case, a hint when it is split
 # by ';' or tabs, and subsystems of any name (a pad) read, the paper's order keeping the pin first;
-# certify's row for a value given twice describes itself; values echoed as shortest round-trip decimals.
+# certify's row for a value given twice describes itself; values echoed as shortest round-trip decimals;
+# a stopped sweep says what its checkpoints hold, --resume how many it reused, the wall time covers all.
 # Usage (ctest): bash tests/cli_edges.sh PATH_TO_FIV
 set -u
 FIV=${1:-}
@@ -107,5 +108,32 @@ check "certify echoes a given 0.8660254 as 8.660254e-01 (shortest round trip), n
 run sweep --vary mu=-0.6:-0.3 --samples 3 --design grid
 check "sweep echoes the grid middle of mu=-0.6:-0.3 as -0.45" \
     '[ "$RC" -eq 0 ] && [ "$(cut -d, -f2 "$T/out" | tail -n +2 | sort -u | tr "\n" " ")" = "-0.3 -0.45 -0.6 " ]'
+# ---- fiv sweep --out D: what a stop kept, what --resume reused, a wall time that covers everything ----
+S=(sweep --function E1 --kn 2e6 --epsN0 10 --vary mu=0.4:0.6 --samples 400 --threads 1)
+"$FIV" "${S[@]}" --out "$T/D" >"$T/out" 2>"$T/err" &
+pid=$!
+for _ in $(seq 1 600); do # until a few samples are checkpointed (a header line, then one line a sample)
+    [ "$(cat "$T/D/checkpoints/rank-0.ckpt" 2>/dev/null | wc -l)" -ge 4 ] && break
+    sleep 0.05
+done
+kill -INT $pid
+wait $pid
+RC=$?
+held=$(($(wc -l <"$T/D/checkpoints/rank-0.ckpt") - 1))
+check "sweep stopped by SIGINT: exit 130, one line saying the checkpoints hold the $held samples they hold" \
+    '[ "$RC" -eq 130 ] && [ "$(wc -l <"$T/err")" -eq 1 ] &&
+     grep -qF "D/checkpoints/rank-0.ckpt holds $held samples, kept for --resume" "$T/err" &&
+     grep -q "no output was written (.*D'"'"'s files unchanged but for its checkpoints)" "$T/err" && [ ! -e "$T/D/sweep.csv" ]'
+FIV_SWEEP_TIMING=1 "$FIV" "${S[@]}" --out "$T/D" --resume >"$T/out" 2>"$T/err"
+RC=$?
+check "--resume says how many samples it read back ($held of 400) and how many it computed" \
+    '[ "$RC" -eq 0 ] && grep -qF "fiv sweep: --resume: $held of 400 samples read back from $T/D/checkpoints, $((400 - held)) to compute" "$T/err" &&
+     grep -qF "; $held read back from the checkpoints;" "$T/err"'
+# the reported wall time spans every phase after the start (plan .. write, the charts' drawing in write):
+# at least their sum, up to the rounding of the printed values
+check "sweep's reported wall time covers every phase, the charts included" \
+    'awk '"'"'/s wall \(files and charts included\)/ { for (i = 1; i <= NF; i++) if ($(i + 1) == "s" && $(i + 2) == "wall") w = $i }
+          / timing: rank 0 / { for (i = 1; i <= NF; i++) if ($i ~ /^(plan|dz|ckpt|samples|wait|gather|write)$/) { split($(i + 1), v, "/"); sum += v[1] } }
+          END { exit !(w != "" && sum > 0 && w + 0.006 >= sum) }'"'"' "$T/err"'
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

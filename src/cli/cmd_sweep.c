@@ -17,6 +17,7 @@
 #include "cli_outdir.h"
 #include "fiv/constants.h"
 #include "fiv/sweep.h"
+#include "interrupt.h"
 #include "plot.h"
 #include "sweep_ranks.h"
 #include "sweep_timing.h"
@@ -362,18 +363,43 @@ static int send_block(const sweep_ranks_t *rk, fiv_sweep_sample_t *slots, long l
     return rc;
 }
 
+/* --resume: how many samples every rank read back from the checkpoints (rank 0 says it); their sum, 0
+ * when it could not be counted. */
+static long report_reused(const sweep_ranks_t *rk, long reused, long samples, const char *ckdir)
+{
+    long *all = calloc((size_t)rk->size, sizeof *all);
+    int ok = all != NULL;
+    if (ok) all[rk->rank] = reused;
+    if (sweep_ranks_max(rk, !ok) || sweep_ranks_allgather(rk, all, sizeof *all, rk->size)) ok = 0;
+    long sum = 0;
+    for (int r = 0; ok && r < rk->size; r++) sum += all[r];
+    if (rk->rank == 0 && ok)
+        fprintf(stderr, "fiv sweep: --resume: %ld of %ld samples read back from %s, %ld to compute\n", sum, samples, ckdir,
+                samples - sum);
+    free(all);
+    return ok ? sum : 0;
+}
+
+/* reused: samples read back from the checkpoints (the rate counts those computed). */
 static void summary_line(const fiv_sweep_plan_t *p, const sweep_args_t *a, const tally_t *t, const sweep_ranks_t *rk,
-                         double wall)
+                         double wall, long reused)
 {
     fprintf(stderr, "fiv sweep: %ld sample%s (%s", p->o.samples, p->o.samples == 1 ? "" : "s", fiv_design_name(p->o.design));
-    for (long q = 0; q < p->o.nvary; q++) fprintf(stderr, " %s=%g:%g", p->o.vary[q].name, p->o.vary[q].lo, p->o.vary[q].hi);
+    for (long q = 0; q < p->o.nvary; q++) {
+        char lo[32], hi[32];
+        fiv_shortest_decimal(lo, p->o.vary[q].lo);
+        fiv_shortest_decimal(hi, p->o.vary[q].hi);
+        fprintf(stderr, " %s=%s:%s", p->o.vary[q].name, lo, hi);
+    }
     fprintf(stderr, ") of p_%s, %ld root famil%s; samples with an unstable root %ld, marginal %ld, all stable %ld "
                     "(from the discs); %ld of %ld roots not certified; %ld failed sample%s",
             fiv_func_name(p->f), p->nfam, p->nfam == 1 ? "y" : "ies", t->samples_unstable, t->samples_marginal,
             t->samples_stable, t->uncertified, t->roots, t->failed, t->failed == 1 ? "" : "s");
     if (a->so.trials) fprintf(stderr, "; %ld noise trial%s per sample", a->so.trials, a->so.trials == 1 ? "" : "s");
-    fprintf(stderr, "; %d process%s; %.2f s wall, %.3g samples/s\n", rk->size, rk->size == 1 ? "" : "es", wall,
-            wall > 0 ? (double)p->o.samples / wall : 0.0);
+    if (reused) fprintf(stderr, "; %ld read back from the checkpoints", reused);
+    fprintf(stderr, "; %d process%s; %.2f s wall (files and charts included), %.3g samples/s%s\n", rk->size,
+            rk->size == 1 ? "" : "es", wall, wall > 0 ? (double)(p->o.samples - reused) / wall : 0.0,
+            reused ? " computed" : "");
 }
 
 /* Rank 0's files: the rows (stdout, or sweep.csv), samples.csv and families.csv in the --out folder. */
@@ -503,19 +529,22 @@ static int sweep_main(const sweep_ranks_t *rk, int argc, char **argv, sweep_timi
     /* the checkpoints: rank 0 makes their folder; every rank looks into it before any rank writes there */
     char ckdir[PATH_MAX + 16];
     fiv_sweep_ckpt_t ck = {-1, ""};
+    long reused = 0, reused_all = 0; /* samples of this rank's block, and of all, read back from the checkpoints */
     int local = rc;
     if (use_od && !local) local = make_ckpt_dir(&od, ckdir, sizeof ckdir, &err);
     if (a.out_dir && !(common = sweep_ranks_max(rk, local))) {
         snprintf(ckdir, sizeof ckdir, "%s/checkpoints", a.out_dir);
-        long found = 0, files = fiv_sweep_ckpt_count(ckdir);
+        long files = fiv_sweep_ckpt_count(ckdir);
         if (files < 0) local = fiv_err_set(&err, FIV_EINPUT, "%s: cannot read: %s", ckdir, strerror(errno));
         else if (files > 0 && !a.resume)
             local = fiv_err_set(&err, FIV_EINPUT, "--out %s holds the checkpoints of a sweep: add --resume to continue it, "
                                 "or choose another folder", a.out_dir);
         else if (a.resume)
-            local = fiv_sweep_ckpt_load(slots, lo, hi, &found, ckdir, &plan, &err);
+            local = fiv_sweep_ckpt_load(slots, lo, hi, &reused, ckdir, &plan, &err);
         if (!(common = sweep_ranks_max(rk, local)))
             common = sweep_ranks_max(rk, local = fiv_sweep_ckpt_open(&ck, ckdir, rk->rank, &plan, &err));
+        if (!common) cli_guard_kept(ck.path); /* a stop from here says what it holds */
+        if (!common && a.resume) reused_all = report_reused(rk, reused, plan.o.samples, ckdir);
     }
     if (!a.out_dir) common = sweep_ranks_max(rk, local);
     sweep_timing_lap(tm, SWEEP_PHASE_CKPT);
@@ -539,7 +568,6 @@ static int sweep_main(const sweep_ranks_t *rk, int argc, char **argv, sweep_timi
         common = sweep_ranks_max(rk, local);
         sweep_timing_lap(tm, SWEEP_PHASE_WAIT);
     }
-    double wall = seconds_since(&t0); /* the charts are not the sweep's time */
     if (!common && use_od) { /* the charts, the checkpoints beside the files, and the folder into place */
         draw_charts(&od, &plan, &sum);
         local = link_checkpoints(&od, ckdir, &err);
@@ -547,13 +575,14 @@ static int sweep_main(const sweep_ranks_t *rk, int argc, char **argv, sweep_timi
         use_od = 0;
         sweep_timing_lap(tm, SWEEP_PHASE_WRITE);
     }
+    double wall = seconds_since(&t0); /* everything: the solves, the files, the charts, the folder in place */
     if (use_od) cli_outdir_abort(&od);
     common = sweep_ranks_max(rk, local);
     int status = EXIT_CERTIFIED;
     report_error(rk, local, &err);
     if (common) status = exit_status(common);
     else if (r0) {
-        summary_line(&plan, &a, &t, rk, wall);
+        summary_line(&plan, &a, &t, rk, wall, reused_all);
         status = t.uncertified || t.failed ? EXIT_UNCERTIFIED : EXIT_CERTIFIED;
     }
     fiv_sweep_summary_clear(&sum);

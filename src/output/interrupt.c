@@ -4,8 +4,8 @@
  * This is the program's one piece of mutable state outside the commands' stacks: a signal handler can
  * reach nothing else. Everything the handler reads is published before it is needed through lock-free
  * atomics (the paths are written first, then the flag that makes them valid), and the handler calls
- * only async-signal-safe functions: kill, waitpid, openat, getdents64, unlinkat, lseek, close, unlink,
- * write, pthread_self, pthread_kill, _exit. (getdents64 is the system call under readdir; readdir
+ * only async-signal-safe functions: kill, waitpid, open, read, openat, getdents64, unlinkat, lseek,
+ * close, unlink, write, pthread_self, pthread_kill, _exit. (getdents64 is the system call under readdir; readdir
  * itself may allocate, which a handler must not.)
  *
  * A signal that reaches another thread (OpenMP's workers) is passed on to the main thread, so that the
@@ -26,8 +26,8 @@
 #include <unistd.h>
 
 static struct {
-    char tmp[PATH_MAX], final[PATH_MAX], lock[PATH_MAX];
-    atomic_int tmp_set, final_set, folder_done, lock_fd, child, stdout_state, main_ended;
+    char tmp[PATH_MAX], final[PATH_MAX], lock[PATH_MAX], kept[PATH_MAX];
+    atomic_int tmp_set, final_set, folder_done, lock_fd, child, stdout_state, main_ended, kept_set;
     atomic_flag ending;
     pthread_t main;
 } guard = {.lock_fd = -1, .ending = ATOMIC_FLAG_INIT};
@@ -146,6 +146,52 @@ static size_t append(char *buf, size_t at, size_t cap, const char *s)
     return at;
 }
 
+void cli_guard_kept(const char *path)
+{
+    atomic_store(&guard.kept_set, 0);
+    if (!path) return;
+    put(guard.kept, path);
+    atomic_store(&guard.kept_set, 1);
+}
+
+/* The records of the kept file: its complete lines after the first (a header), with open and read only;
+ * -1 when it cannot be read. */
+static long kept_records(void)
+{
+    int fd = open(guard.kept, O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return -1;
+    char buf[4096];
+    long lines = 0;
+    for (ssize_t got; (got = read(fd, buf, sizeof buf)) != 0;) {
+        if (got < 0) {
+            if (errno == EINTR) continue;
+            lines = 0;
+            break;
+        }
+        for (ssize_t i = 0; i < got; i++) lines += buf[i] == '\n';
+    }
+    close(fd);
+    return lines > 0 ? lines - 1 : 0;
+}
+
+/* "; PATH holds N samples, kept for --resume" with async-signal-safe calls only. */
+static size_t append_kept(char *line, size_t n, size_t cap)
+{
+    if (!atomic_load(&guard.kept_set)) return n;
+    long k = kept_records();
+    char num[24], *p = num + sizeof num;
+    *--p = 0;
+    unsigned long v = k < 0 ? 0 : (unsigned long)k;
+    do *--p = (char)('0' + v % 10), v /= 10;
+    while (v);
+    n = append(line, n, cap, "; ");
+    n = append(line, n, cap, guard.kept);
+    if (k < 0) return append(line, n, cap, " could not be read");
+    n = append(line, n, cap, " holds ");
+    n = append(line, n, cap, p);
+    return append(line, n, cap, k == 1 ? " sample, kept for --resume" : " samples, kept for --resume");
+}
+
 _Noreturn void cli_guard_fail(const char *what, int status)
 {
     sigset_t saved; /* never restored: the run ends here */
@@ -165,8 +211,10 @@ _Noreturn void cli_guard_fail(const char *what, int status)
         if (building) {
             n = append(line, n, sizeof line, " (");
             n = append(line, n, sizeof line, guard.final);
-            n = append(line, n, sizeof line, " unchanged)");
+            n = append(line, n, sizeof line,
+                       atomic_load(&guard.kept_set) ? "'s files unchanged but for its checkpoints)" : " unchanged)");
         }
+        n = append_kept(line, n, sizeof line);
     } else {
         if (committed || building) {
             n = append(line, n, sizeof line, guard.final);

@@ -28,6 +28,10 @@ void cli_guard_folder(const char *tmp, const char *final);
 void cli_guard_folder_done(void);
 /* The lock file held (fd open on it; NULL: none). It is unlinked, then closed, when released. */
 void cli_guard_lock(const char *path, int fd);
+/* A file of records kept when the run stops (a sweep's checkpoint, a header line then one record a line;
+ * NULL: none): a stop counts its complete records and says so ("PATH holds N samples, kept for
+ * --resume"), and the folder it is in is not said to be unchanged. */
+void cli_guard_kept(const char *path);
 /* The child waited for (0: none). */
 void cli_guard_child(pid_t pid);
 
