@@ -6,7 +6,8 @@
 # its line, never read as another polynomial; a modal table's header in any case, a hint when it is split
 # by ';' or tabs, and subsystems of any name (a pad) read, the paper's order keeping the pin first;
 # certify's row for a value given twice describes itself; values echoed as shortest round-trip decimals;
-# a stopped sweep says what its checkpoints hold, --resume how many it reused, the wall time covers all.
+# a stopped sweep says what its checkpoints hold, --resume how many it reused, the wall time covers all;
+# the centre digits printed are those the README's contract states.
 # Usage (ctest): bash tests/cli_edges.sh PATH_TO_FIV
 set -u
 FIV=${1:-}
@@ -135,5 +136,18 @@ check "sweep's reported wall time covers every phase, the charts included" \
     'awk '"'"'/s wall \(files and charts included\)/ { for (i = 1; i <= NF; i++) if ($(i + 1) == "s" && $(i + 2) == "wall") w = $i }
           / timing: rank 0 / { for (i = 1; i <= NF; i++) if ($i ~ /^(plan|dz|ckpt|samples|wait|gather|write)$/) { split($(i + 1), v, "/"); sum += v[1] } }
           END { exit !(w != "" && sum > 0 && w + 0.006 >= sum) }'"'"' "$T/err"'
+# ---- the centre digits: what the README's contract says is what is printed ----
+printf '2.000000000000000000000000000002\n-3.000000000000000000000000000001\n-1e-30\n1\n' >"$T/close.txt"
+run roots --poly "$T/close.txt" --digits 16
+sig() { echo "$1" | sed 's/e.*//; s/^-//; s/\.//; s/^0*//' | awk '{ print length($0) }'; }
+README=$(dirname "$0")/../README.md
+said=$(tr '\n' ' ' <"$README" | tr -s ' ' | sed -n 's/.*16 digits prints its root 1 + 1e-30 with \([0-9]*\) centre digits and a radius of \([0-9]*\) digits.*/\1 \2/p')
+near=$(awk -F, 'NR > 1 && $1 ~ /^1\.00000000000000000/ { print $1, $3 }' "$T/out")
+check "centre digits: rows clear of the others print at most N + 1 = 17 digits" \
+    '[ "$(sig "$(sed -n 2p "$T/out" | cut -d, -f1)")" -le 17 ] && [ "$(sig "$(sed -n 3p "$T/out" | cut -d, -f1)")" -le 17 ]'
+check "centre digits: the root 1 + 1e-30 prints with the digits and radius digits the README states ($said)" \
+    '[ -n "$said" ] && [ "$(sig "${near% *}") $(sig "${near#* }")" = "$said" ]'
+check "centre digits: that row keeps its claims as printed (ok, count_by isolated; test_printed checks such discs exactly)" \
+    'awk -F, '"'"'NR > 1 && $1 ~ /^1\.00000000000000000/ { exit !($7 == "ok" && $14 == "isolated") }'"'"' "$T/out"'
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -17,7 +17,10 @@
  *  - a smaller part below the larger part's last printed position prints "0" (the radius covers it).
  * When a disc must keep a number of certified digits (a row that claims them), or must stay clear of
  * the other roots' discs (a row that claims how many roots it holds), more guard digits are printed
- * until it does (at most 8 more); a claim that cannot be kept is reported to the caller.
+ * until it does: 1, 2, 4, 8 more, and for roots closer together than the digits asked tell apart, on in
+ * doubling steps up to the digits the disc certifies plus 2 (fiv_decimal_roots: (x-1)(x-1-1e-30)(x+2) at
+ * 16 digits prints 1 + 1e-30 with 33 digits), the radius with 2 more digits per guard digit (at most
+ * 16 more); a claim that cannot be kept is reported to the caller.
  * freq_hz = im / (2 pi) is printed at the significant digits of im, with its own radius covering the
  * printed disc's radius / 2 pi, the rounding of pi, of the division and of its own printing. */
 #ifndef FIV_DECIMAL_H
