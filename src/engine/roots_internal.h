@@ -79,13 +79,17 @@ typedef struct {
 } fiv_state_t;
 
 /* The options' region test (region_outside) on root i's disc held in doubles (centre re + i im, radius r,
- * holding the root's disc), and on its conjugate partner's, the mirror image, when it has one. */
+ * holding the root's disc), and on its conjugate partner's, the mirror image, when it has one. It is
+ * asked of the disc twice as wide: the disc a caller prints (its centre rounded to the digits the
+ * radius certifies plus a guard digit, the radius rounded up; within 1.2 r of the centre) then lies
+ * outside too, so a root left unrefined here is never one whose printed disc meets the region. */
 static inline int fiv_region_out(const fiv_roots_opts_t *o, const fiv_state_t *s, long i, double re, double im, double r)
 {
     if (!o->region_outside || !isfinite(r)) return 0;
     long j = s->partner[i];
-    return o->region_outside(o->region_ctx, re, im, r) &&
-           (j < 0 || j == i || o->region_outside(o->region_ctx, re, -im, r));
+    double wide = 2 * r;
+    return o->region_outside(o->region_ctx, re, im, wide) &&
+           (j < 0 || j == i || o->region_outside(o->region_ctx, re, -im, wide));
 }
 
 int fiv_state_init(fiv_state_t *s, long n, mpfr_prec_t prec);
