@@ -34,6 +34,7 @@
 #include "fiv/printed.h"
 #include "fiv/qpoly.h"
 #include "fiv/reduce.h"
+#include "fiv/region.h"
 #include "fiv/roots.h"
 #include "fiv/rootset.h"
 #include "fiv/rootsfile.h"

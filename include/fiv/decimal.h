@@ -17,7 +17,10 @@
  *  - a smaller part below the larger part's last printed position prints "0" (the radius covers it).
  * When a disc must keep a number of certified digits (a row that claims them), or must stay clear of
  * the other roots' discs (a row that claims how many roots it holds), more guard digits are printed
- * until it does (at most 8 more); a claim that cannot be kept is reported to the caller.
+ * until it does: 1, 2, 4, 8 more, and for roots closer together than the digits asked tell apart, on in
+ * doubling steps up to the digits the disc certifies plus 2 (fiv_decimal_roots: (x-1)(x-1-1e-30)(x+2) at
+ * 16 digits prints 1 + 1e-30 with 33 digits), the radius with 2 more digits per guard digit (at most
+ * 16 more); a claim that cannot be kept is reported to the caller.
  * freq_hz = im / (2 pi) is printed at the significant digits of im, with its own radius covering the
  * printed disc's radius / 2 pi, the rounding of pi, of the division and of its own printing. */
 #ifndef FIV_DECIMAL_H
@@ -39,8 +42,9 @@ extern "C" {
 typedef struct {
     long digits;        /* significant digits asked, >= 1 */
     long min_digits;    /* the larger part never with fewer significant digits */
-    int round_trip;     /* each part with every digit of its binary precision (reads back to the same
-                         * binary: another program's values as given), the radius covering that rounding */
+    int round_trip;     /* each part with the fewest digits that read back to the same binary at its
+                         * precision (another program's values as given: 0.8660254 is 8.660254e-01),
+                         * the radius covering that rounding */
     int guard;          /* digits below the radius' decade (default 1) */
     int radius_digits;  /* significant digits of the radius, rounded up (default 4) */
     long keep_digits;   /* more guard digits until the printed disc keeps these certified digits (0: none) */

@@ -157,6 +157,12 @@ typedef struct {
      * multiprecision stages look at it before every sweep and stop with FIV_ECANCEL, returning nothing.
      * The double and double-double stages, bounded in sweeps, are not interrupted. */
     const volatile int *cancel;
+    /* A region of interest (region.h): region_outside(region_ctx, re, im, r) is nonzero when the disc of
+     * centre re + i im and radius r lies outside it. A root whose isolated disc it proves outside (and
+     * its conjugate partner's too) is final: refined no further, so not certified to the digits asked
+     * (its status says so). NULL: every root is refined. */
+    int (*region_outside)(const void *region_ctx, double re, double im, double r);
+    const void *region_ctx;
 } fiv_roots_opts_t;
 
 /* The defaults: goal FIV_GOAL_DIGITS, 16 digits, every other field 0 (or NULL). */

@@ -5,6 +5,7 @@
 
 #include <stdio.h>
 #include "fiv/model.h"
+#include "fiv/region.h"
 #include "fiv/roots.h"
 
 /* Exit statuses (doc/output.md). 2 also when output could not be written (a full disk, a closed stdout, out
@@ -55,11 +56,13 @@ typedef struct {
     int double_centres;          /* a double method's approximations: printed with the full double */
     int positive;                /* leave out the lower member of each pair proven conjugate */
     const char *on_axis;         /* NULL, or [n]: the root is proven on the imaginary axis */
+    const fiv_region_t *region;  /* NULL, or only the rows whose disc is not proven outside it */
 } cli_print_opts_t;
 typedef struct {
     long ok, cluster, uncertified;   /* statuses as printed */
     long unstable, marginal, stable; /* stability of the printed discs */
     long left_out;                   /* rows --positive left out */
+    long region_out;                 /* rows left out as proven outside the region */
 } cli_root_counts_t;
 int cli_print_roots(const fiv_roots_t *r, const cli_print_opts_t *o, cli_root_counts_t *counts, int *exit_status,
                     fiv_err_t *err);
@@ -87,6 +90,9 @@ int cli_certify_print(const fiv_cert_t *c, const fiv_given_roots_t *g, long var_
 /* One warning line on out when a file's variable is scaled (t = s / 2^M, M != 0) and the given values
  * look like roots in t, not s: more of them lie near a root once multiplied by 2^M than as given. */
 void cli_certify_scaled_hint(FILE *out, const fiv_cert_t *c, const fiv_given_roots_t *g, long var_log2);
+/* One warning line on out when the given values look like roots of the coefficient file read in the
+ * other order (more of them near a root once inverted than as given): give (or drop) --descending. */
+void cli_certify_order_hint(FILE *out, const fiv_cert_t *c, const fiv_given_roots_t *g, int descending);
 
 /* The subcommands (optable.h), each in its cmd_NAME.c. */
 extern const cli_command_t cli_cmd_poly, cli_cmd_roots, cli_cmd_certify, cli_cmd_perturb, cli_cmd_reduce, cli_cmd_locus,
