@@ -39,5 +39,6 @@
 #include "fiv/stability.h"
 #include "fiv/study_cloud.h"
 #include "fiv/sweep.h"
+#include "fiv/verdict.h"
 
 #endif
