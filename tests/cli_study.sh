@@ -53,7 +53,7 @@ check "the joint cloud's anticlockwise instability near 3 kHz is found" \
     'grep "^| Global p_D anticlockwise: instability near 3 kHz" $R | grep -q "proven unstable at [1-9][0-9]* of 9 grid points in 2.5-4 kHz.*| reproduced |$"'
 # undamped, symmetric: the clockwise three-mode roots are proven on the axis, marginal, never unstable
 check "three modes undamped clockwise: 0 unstable, marginal" \
-    'grep "^| Fig. 8a.s three modes" $R | grep -q "clockwise 0 unstable, 2 marginal"'
+    'grep "^- Fig. 8a.s three modes" $R | grep -q "(fiv.s own check, not a statement of the paper).*clockwise 0 unstable, 2 marginal"'
 # the central question: one row per physical root (33 for p_E1 of 16 modes), sorted by frequency
 cq=$(sed -n '/^| frequency (Hz) | growth/,/^$/p' $R | tail -n +3 | grep '^|')
 check "central question: 33 rows (got $(echo "$cq" | grep -c .))" '[ "$(echo "$cq" | grep -c .)" -eq 33 ]'

@@ -29,9 +29,9 @@ static void global_stability(study_t *s)
     snprintf(found, sizeof found, "proven unstable roots: %ld clockwise, %ld anticlockwise (marginal %ld, %ld); least "
              "damped: %s, %s", u[0], u[1], marg[0], marg[1], study_growth_at(g0, sizeof g0, g[0], f[0]),
              study_growth_at(g1, sizeof g1, g[1], f[1]));
-    study_claim_table1(s, "Global p_D (rigid, constant friction) at the nominal |mu| = 0.5", "section 4.1 / Figs. 6-8: the "
-                "nominal global predictions (circles) are stable; the instabilities appear as the parameters vary",
-                found, u[0] == 0 && u[1] == 0 ? STUDY_REPRODUCED : STUDY_NOT);
+    /* not a claim of the paper (it states no nominal stability): fiv's own observation, said as fiv's */
+    fprintf(s->report, "\n- Global p_D (rigid, constant friction) at the nominal |mu| = %g, zeta = %s: %s.\n", s->mu,
+            s->zeta, found);
     /* the joint cloud of Figs. 6-8 (cached): the anticlockwise instability near 3 kHz */
     for (int d = 0; d < 2; d++) {
         fiv_grid_t gr;
@@ -57,7 +57,7 @@ static void global_stability(study_t *s)
                         "anticlockwise\"; section 4.1: \"the instability near 3.5 kHz in the anticlockwise direction\"; "
                         "section 5: \"near 3.6 kHz\""
                       : "section 7 / Fig. 18b: at 1 kHz clockwise \"the global model prediction of instability and "
-                        "sensitivity\"", found, b.points_unstable > 0 ? STUDY_REPRODUCED : STUDY_NOT);
+                        "sensitivity\"", found, fiv_claim_of_checks(b.points_unstable > 0, 1));
     }
 }
 
@@ -77,7 +77,7 @@ static void degrees(study_t *s)
              s->reduced_poles ? "; --reduced-poles drops exact factors" : "");
     study_claim(s, "Number of solutions with contact stiffness and velocity-dependent friction", "section 4.3: \"4N + 1 "
                 "and 2N + 1 solutions for E1 and E2\"", found,
-                s->reduced_poles ? STUDY_NA : n1 == 4 * N + 1 && n2 == 2 * N + 1 ? STUDY_REPRODUCED : STUDY_NOT);
+                s->reduced_poles ? STUDY_NA : fiv_claim_of_checks((n1 == 4 * N + 1) + (n2 == 2 * N + 1), 2));
     fiv_model_clear(&m);
 }
 
@@ -115,7 +115,7 @@ static void single_mode(study_t *s)
              within ? "lies" : "does not lie", n1 - 2 * near);
     study_claim_table1(s, "Single-mode models with contact stiffness and velocity-dependent friction", "section 4.3: \"the order "
                 "of the characteristic polynomial of each model is three for both E1 and E2\"", found,
-                n2 == 3 && n1 - 2 * near == 3 && within ? STUDY_REPRODUCED : n2 == 3 ? STUDY_PARTLY : STUDY_NOT);
+                fiv_claim_of_checks((n2 == 3) + (n1 - 2 * near == 3 && within), 2));
     if (n1 >= 0) fiv_rootset_clear(&r1);
     if (n2 >= 0) fiv_rootset_clear(&r2);
     fiv_model_clear(&m);
@@ -146,30 +146,44 @@ static void three_modes(study_t *s)
     snprintf(found, sizeof found, "zeta = 0: anticlockwise %ld proven unstable (growth %+.2f 1/s at %.2f Hz); clockwise %ld "
              "unstable, %ld marginal (roots proven on the imaginary axis: undamped and symmetric, never counted "
              "unstable)", u[0], g[0], f[0], u[1], marg[1]);
-    study_claim_table1(s, "Fig. 8a's three modes (pin 2, pin 3, disc 5), undamped, nominal |mu| = 0.5",
-                "section 4.1: the minimal model for the anticlockwise instability; clockwise predictions are stable "
-                "(PHYSICS.md: f ~ 3098 Hz, growth ~ +213 1/s anticlockwise)", found,
-                u[0] == 1 && u[1] == 0 ? STUDY_REPRODUCED : STUDY_NOT);
+    /* a check of fiv's own (the paper gives no undamped figure for these three modes): not a claims row */
+    fprintf(s->report, "\n- Fig. 8a's three modes (pin 2, pin 3, disc 5) at the nominal |mu| = %g, undamped (fiv's own "
+                       "check, not a statement of the paper): %s.\n", s->mu, found);
+}
+
+static long table_zeta_modes(const study_t *s)
+{
+    long n = 0;
+    for (size_t j = 0; j < s->table.n; j++) n += s->table.modes[j].has_zeta != 0;
+    return n;
 }
 
 static void damping(study_t *s)
 {
-    fprintf(s->report, "\n## 7. The unknown damping\n\nThe paper gives no damping. Proven-unstable roots (positive "
-                       "frequency) of the global models at nominal |mu| for uniform zeta:\n\n| zeta | D cw | D acw | E1 cw "
-                       "| E1 acw | least damped root, D acw |\n|---|---|---|---|---|---|\n");
-    const char *zetas[] = {"0.001", "0.002", "0.005", "0.01", "0.02"};
+    long own = table_zeta_modes(s);
+    fprintf(s->report, "\n## 8. The unknown damping\n\nThe paper gives no damping. Proven-unstable roots (positive "
+                       "frequency) of the global models at nominal |mu| for uniform zeta, zeta = 0 included (E1: kn = kt = %s, epsN0 = %s; E1 rigid: epsN0 = %s, as Figs. 12 and 21)%s:"
+                       "\n\n| zeta | D cw | D acw | E1 cw | E1 acw | E1 rigid cw | E1 rigid acw | least damped root, D acw |\n"
+                       "|---|---|---|---|---|---|---|---|\n",
+            s->kn, s->eps, s->eps, own ? "" : ". Where each root of the central question changes its stability with zeta: section 5");
+    if (own)
+        fprintf(s->report, "\n**The table gives its own zeta for %ld of its %zu modes:** those modes keep it in every row "
+                           "below; the zeta column applies to the other modes only.%s\n\n", own, s->table.n,
+                own == (long)s->table.n ? " Every mode has its own, so every row is the same model." : "");
+    const char *zetas[] = {"0", "0.0005", "0.001", "0.002", "0.005", "0.01", "0.02"};
     char saved[FIV_NUM_TEXT_MAX];
     snprintf(saved, sizeof saved, "%s", s->zeta);
-    for (size_t k = 0; k < 5; k++) {
+    for (size_t k = 0; k < sizeof zetas / sizeof *zetas; k++) {
         snprintf(s->zeta, sizeof s->zeta, "%s", zetas[k]);
-        long u[4];
+        long u[6];
         double gmax = NAN, fq = NAN;
-        for (int c = 0; c < 4; c++) {
+        for (int c = 0; c < 6; c++) {
             fiv_model_t m;
             fiv_err_t err;
             u[c] = -1;
-            if (study_model(&m, s, NULL, INFINITY, c % 2 ? -s->mu : s->mu, c < 2 ? "inf" : s->kn, c < 2 ? "0" : s->eps,
-                            &err))
+            /* D rigid; E1 with the finite contact (Figs. 16-17); E1 rigid with epsN0 (Figs. 12, 21) */
+            if (study_model(&m, s, NULL, INFINITY, c % 2 ? -s->mu : s->mu, c < 2 || c >= 4 ? "inf" : s->kn,
+                            c < 2 ? "0" : s->eps, &err))
                 continue;
             fiv_rootset_t rs;
             double g, f;
@@ -181,8 +195,8 @@ static void damping(study_t *s)
             fiv_model_clear(&m);
         }
         char ga[64];
-        fprintf(s->report, "| %s | %ld | %ld | %ld | %ld | %s |\n", zetas[k], u[0], u[1], u[2], u[3],
-                study_growth_at(ga, sizeof ga, gmax, fq));
+        fprintf(s->report, "| %s | %ld | %ld | %ld | %ld | %ld | %ld | %s |\n", zetas[k], u[0], u[1], u[2], u[3], u[4],
+                u[5], gmax == 0 ? "on the imaginary axis (undamped)" : study_growth_at(ga, sizeof ga, gmax, fq));
     }
     snprintf(s->zeta, sizeof s->zeta, "%s", saved);
 }
@@ -190,6 +204,7 @@ static void damping(study_t *s)
 void study_part_checks(study_t *s)
 {
     study_progress("checks without charts");
+    fprintf(s->report, "\n## 7. fiv's own checks (not statements of the paper)\n");
     global_stability(s);
     degrees(s);
     single_mode(s);

@@ -241,20 +241,30 @@ void study_local_case(study_t *s, const study_local_case_t *c, study_local_resul
         }
     }
     res->verdict = fiv_cloud_verdict(&res->cmp, STUDY_GOOD);
-    int verdict_ok = (c->expect >> res->verdict) & 1;
-    int inst_ok = 1;
-    switch (c->expect_unstable) {
-    case STUDY_EXPECT_CAPTURED: inst_ok = res->cmp.points_both_unstable > 0; break;
-    case STUDY_EXPECT_MISSED: inst_ok = res->global.points_unstable > 0 && res->local.points_unstable == 0; break;
-    case STUDY_EXPECT_OUTSIDE: inst_ok = res->local_outside.unstable > 0; break;
-    case STUDY_EXPECT_NONE: inst_ok = res->global.points_unstable == 0 && res->local.points_unstable == 0; break;
-    default: break;
-    }
-    res->claim = verdict_ok && inst_ok ? STUDY_REPRODUCED : verdict_ok || inst_ok ? STUDY_PARTLY : STUDY_NOT;
     /* the nominal model itself: a local instability the global model lacks there, or the reverse, is a
      * disagreement however close the clouds are */
     int nominal_differs = res->has_nominal && (res->global_nominal.unstable > 0) != (res->local_nominal.unstable > 0);
-    if (nominal_differs && res->claim == STUDY_REPRODUCED) res->claim = STUDY_PARTLY;
+    fiv_local_facts_t *fa = &res->facts;
+    memset(fa, 0, sizeof *fa);
+    fa->verdict = res->verdict, fa->points = res->cmp.points;
+    fa->global_unstable = res->global.points_unstable, fa->local_unstable = res->local.points_unstable;
+    fa->both_unstable = res->cmp.points_both_unstable, fa->local_only = res->cmp.points_local_only;
+    fa->local_outside = res->local_outside.unstable, fa->nominal_differs = nominal_differs;
+    fiv_cloud_band_t edge;
+    const fiv_cloud_t *clouds[2] = {gc, &lc};
+    long *near[2] = {&fa->global_near, &fa->local_near};
+    for (int q = 0; q < 2; q++) {
+        fiv_cloud_band(&edge, clouds[q], res->lo * (1 - FIV_CLAIM_NEAR_BAND), res->lo * (1 - 1e-12));
+        *near[q] = edge.points_unstable;
+        fiv_cloud_band(&edge, clouds[q], res->hi * (1 + 1e-12), res->hi * (1 + FIV_CLAIM_NEAR_BAND));
+        *near[q] += edge.points_unstable;
+    }
+    if (c->at_hz > 0) {
+        fiv_cloud_band(&edge, gc, c->at_hz * (1 - FIV_CLAIM_AT_HZ), c->at_hz * (1 + FIV_CLAIM_AT_HZ));
+        fa->global_at_hz = edge.points_unstable;
+    }
+    fiv_local_expect_t ex = {c->expect, c->expect_unstable, c->at_hz};
+    res->claim = fiv_claim_local(fa, &ex);
     if (c->quiet) {
         fiv_cloud_clear(&lc);
         return;

@@ -169,13 +169,18 @@ void study_part_consecutive(study_t *s)
     if (r15[1].ok) {
         snprintf(found, sizeof found, "anticlockwise: the global model proven unstable at %ld (triple, grid point) pairs "
                  "(largest %+.4g 1/s at %.0f Hz); the triples proven unstable at %ld pairs, at the same pairs as the "
-                 "global model %ld (largest local %+.4g 1/s at %.0f Hz); %ld of %ld triples miss an instability of their band", r15[1].global_unstable_pts,
+                 "global model %ld (largest local %+.4g 1/s at %.0f Hz); %ld of %ld triples miss an instability of their band; "
+                 "rule: the global model unstable at %.0f %% of the (triple, point) pairs at least, the triples at none "
+                 "of them", r15[1].global_unstable_pts,
                  r15[1].global_unstable_pts ? r15[1].g_gmax : 0, r15[1].global_unstable_pts ? r15[1].g_fmax : 0,
                  r15[1].local_unstable_pts, r15[1].both_pts, r15[1].local_unstable_pts ? r15[1].l_gmax : 0,
-                 r15[1].local_unstable_pts ? r15[1].l_fmax : 0, r15[1].misses, r15[1].triples);
+                 r15[1].local_unstable_pts ? r15[1].l_fmax : 0, r15[1].misses, r15[1].triples,
+                 100 * FIV_CLAIM_MIN_UNSTABLE_SHARE);
         study_claim_table1(s, "Fig. 15b: consecutive triples miss the anticlockwise instability", "section 5: \"the instability "
                     "near 3.6 kHz in the anticlockwise direction is not predicted\"", found,
-                    r15[1].misses > 0 ? STUDY_REPRODUCED : r15[1].global_unstable_pts == 0 ? STUDY_NOT : STUDY_PARTLY);
+                    fiv_claim_of_checks((r15[1].both_pts == 0 && r15[1].global_unstable_pts > 0) +
+                                            ((double)r15[1].global_unstable_pts >=
+                                             FIV_CLAIM_MIN_UNSTABLE_SHARE * (double)(r15[1].triples * s->samples)), 2));
         fprintf(s->report, "\n**Verdict (Fig. 15b):** %s.\n", found);
     }
     if (rk[0].ok && rk[1].ok) {
@@ -188,7 +193,7 @@ void study_part_consecutive(study_t *s)
         study_claim_table1(s, "Section 5: consecutive triples with contact stiffness (not shown in the paper)", "section 5: "
                     "\"remarkably good agreement across the bandwidth of the global model (not shown). In this case the "
                     "global model predictions are all stable\"", found,
-                    4 * good >= 3 * all && stable ? STUDY_REPRODUCED : 2 * good >= all || stable ? STUDY_PARTLY : STUDY_NOT);
+                    fiv_claim_of_checks((fiv_claim_of_share(good, all) == FIV_CLAIM_REPRODUCED) + stable, 2));
         fprintf(s->report, "\n**Section 5, finite kn (no figure in the paper):** %s.\n", found);
     }
     if (r16[0].ok && r16[1].ok) {
@@ -198,16 +203,22 @@ void study_part_consecutive(study_t *s)
                  r16[1].below, r16[0].spread_global_above, r16[0].spread_local_above, r16[1].spread_global_above,
                  r16[1].spread_local_above);
         long ok = r16[0].below_agree + r16[1].below_agree, all = r16[0].below + r16[1].below;
-        int wider = r16[0].spread_global_above > 1.5 * r16[0].spread_local_above;
-        study_claim_table1(s, "Fig. 16: consecutive triples with kn and epsN0", "section 5: \"similarly good agreement between "
-                    "local and global predictions below 8 kHz ... Above this frequency ... significantly greater "
-                    "sensitivity in the global predictions. This is largely a result of numerical sensitivity\"", found,
-                    4 * ok >= 3 * all && !wider ? STUDY_REPRODUCED : 4 * ok >= 3 * all ? STUDY_PARTLY : STUDY_NOT);
+        double ratio = r16[0].spread_local_above > 0 ? r16[0].spread_global_above / r16[0].spread_local_above : NAN;
+        int wider = fiv_claim_of_ratio(ratio) == FIV_CLAIM_REPRODUCED;
+        study_claim_table1(s, "Fig. 16: consecutive triples with kn and epsN0 agree below 8 kHz", "section 5: \"similarly "
+                    "good agreement between local and global predictions below 8 kHz\"", found, fiv_claim_of_share(ok, all));
+        char greater[300];
+        snprintf(greater, sizeof greater, "above 8 kHz the global roots move %.3g times as far as the triples' (clockwise; "
+                 "anticlockwise %.3g); rule: reproduced at a ratio of %g or more, partly above 1", ratio,
+                 r16[1].spread_local_above > 0 ? r16[1].spread_global_above / r16[1].spread_local_above : NAN,
+                 FIV_CLAIM_GREATER);
+        study_claim_table1(s, "Fig. 16: greater global sensitivity above 8 kHz", "section 5: \"Above this frequency ... "
+                    "significantly greater sensitivity in the global predictions. This is largely a result of numerical "
+                    "sensitivity\"", greater, fiv_claim_of_ratio(ratio));
         fprintf(s->report, "\n**Verdict (Fig. 16):** %s. With certified roots the global model's sensitivity above 8 kHz is "
                            "%s the triples' (a ratio of %.3g clockwise): %s\n", found,
                 wider ? "greater than" : "not greater than",
-                r16[0].spread_local_above > 0 ? r16[0].spread_global_above / r16[0].spread_local_above : NAN,
-                wider ? "the extra sensitivity the paper saw is there in the exact model."
+                ratio, wider ? "the extra sensitivity the paper saw is there in the exact model."
                       : "the greater sensitivity the paper saw is absent from the exact model, as the paper's own "
                         "explanation (numerical sensitivity) predicts; section 5 shows it root by root.");
     }

@@ -122,7 +122,7 @@ void study_part_nominal(study_t *s)
                            "ingredients has a significant effect\".\n", found);
         study_claim(s, "Fig. 2: contact stiffness and velocity-dependent friction change the nominal roots",
                     "section 3: \"the inclusion of these extra model ingredients has a significant effect which needs to "
-                    "be understood\"", found, mv > 0.01 ? STUDY_REPRODUCED : STUDY_NOT);
+                    "be understood\"", found, fiv_claim_of_checks(mv > 0.01, 1));
     }
     for (int c = 0; c < 3; c++)
         for (int d = 0; d < 2; d++)

@@ -40,58 +40,58 @@ void study_part_local(study_t *s)
     const study_local_case_t cases[] = {
         {"Fig. 6a", "fig06a", "pin3,disc4", s->mu, FIV_FUNC_D, RIGID, "pin3", 1,
          "section 4.1: \"the stable prediction in (a) is rather well approximated with similar trends in the root "
-         "locations as the parameters vary\"", GOODISH, STUDY_EXPECT_ANY, 0},
+         "locations as the parameters vary\"", GOODISH, STUDY_EXPECT_ANY, 0, 0},
         {"Fig. 6b", "fig06b", "pin3,disc4", -s->mu, FIV_FUNC_D, RIGID, "pin3", 1,
          "section 4.1: \"The local predictions in (b) are poor approximations of the global prediction ... Instability "
-         "in this case is predicted outside this bandwidth\"", BAD, STUDY_EXPECT_OUTSIDE, 0},
+         "in this case is predicted outside this bandwidth\"", BAD, STUDY_EXPECT_OUTSIDE, 0, 0},
         {"Fig. 7a", "fig07a", "pin2,pin3,disc3,disc4,disc5,disc6", -s->mu, FIV_FUNC_D, RIGID, "pin3", 1,
          "section 4.1: \"this six-mode local prediction compared with the global model ... there is now excellent "
-         "agreement\" (anticlockwise)", CLOSE, STUDY_EXPECT_CAPTURED, 0},
+         "agreement\" (anticlockwise)", CLOSE, STUDY_EXPECT_CAPTURED, 0, 0},
         {"Fig. 7b", "fig07b", "pin2,pin3", -s->mu, FIV_FUNC_D, RIGID, "pin3", 1,
          "section 4.1: \"the two-mode local predictions using just the second and third pin modes. There is still a "
-         "surprisingly good level of agreement\"", GOODISH, STUDY_EXPECT_ANY, 0},
+         "surprisingly good level of agreement\"", GOODISH, STUDY_EXPECT_ANY, 0, 0},
         {"Fig. 8a", "fig08a", "pin2,pin3,disc5", -s->mu, FIV_FUNC_D, RIGID, "pin3", 1,
          "section 4.1: \"to make an approximate prediction of the instability near 3.5 kHz in the anticlockwise "
          "direction the minimal model requires the second and third pin modes with the fifth disc mode\"",
-         GOODISH | (1u << FIV_LOCAL_POOR) | OVER, STUDY_EXPECT_CAPTURED, 0},
+         GOODISH | (1u << FIV_LOCAL_POOR) | OVER, STUDY_EXPECT_CAPTURED, 0, 0},
         {"Fig. 8b", "fig08b", "pin3,disc5,disc6", -s->mu, FIV_FUNC_D, RIGID, "pin3", 1,
          "section 4.1: \"A model that includes the third pin mode with the fifth and sixth disc modes is a much "
-         "poorer approximation\"", NOT_CLOSE, STUDY_EXPECT_MISSED, 0},
+         "poorer approximation\"", NOT_CLOSE, STUDY_EXPECT_MISSED, 0, 0},
         {"Fig. 9a", "fig09a", "pin3", s->mu, FIV_FUNC_D, s->kn, "0", "pin3", 1,
          "section 4.2: single mode, kn = 2e6: \"The agreement is surprisingly good ... there is no instability or region "
-         "of high sensitivity predicted by either the global or local models\"", GOODISH, STUDY_EXPECT_NONE, 0},
+         "of high sensitivity predicted by either the global or local models\"", GOODISH, STUDY_EXPECT_NONE, 0, 0},
         {"Fig. 9b", "fig09b", "pin3", -s->mu, FIV_FUNC_D, s->kn, "0", "pin3", 1,
-         "section 4.2 (as Fig. 9a, anticlockwise)", GOODISH, STUDY_EXPECT_NONE, 0},
+         "section 4.2 (as Fig. 9a, anticlockwise)", GOODISH, STUDY_EXPECT_NONE, 0, 0},
         {"Fig. 10a", "fig10a", "pin3", s->mu, FIV_FUNC_D, kn4, "0", "pin3", 1,
-         "section 4.2: kn = 4e6, \"the clockwise prediction is still a good approximation\"", GOODISH, STUDY_EXPECT_ANY, 0},
+         "section 4.2: kn = 4e6, \"the clockwise prediction is still a good approximation\"", GOODISH, STUDY_EXPECT_ANY, 0, 0},
         {"Fig. 10b", "fig10b", "pin3", -s->mu, FIV_FUNC_D, kn4, "0", "pin3", 1,
          "section 4.2: kn = 4e6, \"the anticlockwise predictions are beginning to diverge. This seems to be due to the "
-         "instability predicted in the global model\" (where the global instability lies: the section 4.2 row)", NOT_CLOSE | (1u << FIV_LOCAL_PARTIAL), STUDY_EXPECT_ANY, 0},
+         "instability predicted in the global model\" (where the global instability lies: the section 4.2 row)", NOT_CLOSE | (1u << FIV_LOCAL_PARTIAL), STUDY_EXPECT_ANY, 0, 0},
         {"Fig. 11a", "fig11a", "pin3,disc4", s->mu, FIV_FUNC_D, kn4, "0", "pin3", 1,
-         "section 4.2: kn = 4e6, pin 3 and disc 4 (clockwise: not discussed)", ANY, STUDY_EXPECT_ANY, 0},
+         "section 4.2: kn = 4e6, pin 3 and disc 4 (clockwise: not discussed)", ANY, STUDY_EXPECT_ANY, 0, 0},
         {"Fig. 11b", "fig11b", "pin3,disc4", -s->mu, FIV_FUNC_D, kn4, "0", "pin3", 1,
          "section 4.2: \"the model improves by simply including the nearest mode: in this case the fourth disc mode "
          "... the instability is only just predicted and the sensitivity is underestimated\"", ANY,
-         STUDY_EXPECT_CAPTURED, 0},
+         STUDY_EXPECT_CAPTURED, 0, 0},
         {"Fig. 12a", "fig12a", "pin2,pin3,disc5", s->mu, FIV_FUNC_E1, "inf", s->eps, "pin3", 1,
          "section 4.3: rigid contact, epsN0 = 10: \"The discrepancies in the clockwise direction in (a) converge towards "
          "the global predictions if the third and fourth disc modes are also included\"", NOT_CLOSE | (1u << FIV_LOCAL_PARTIAL),
-         STUDY_EXPECT_ANY, 0},
+         STUDY_EXPECT_ANY, 0, 0},
         {"Fig. 12b", "fig12b", "pin2,pin3,disc5", -s->mu, FIV_FUNC_E1, "inf", s->eps, "pin3", 1,
          "section 4.3: \"anticlockwise predictions only converging when the second pin mode is included ... similar to "
-         "... Fig. 8(a)\"", GOODISH | (1u << FIV_LOCAL_POOR) | OVER, STUDY_EXPECT_CAPTURED, 0},
+         "... Fig. 8(a)\"", GOODISH | (1u << FIV_LOCAL_POOR) | OVER, STUDY_EXPECT_CAPTURED, 0, 0},
         {"Fig. 13a", "fig13a", "pin3", s->mu, FIV_FUNC_E1, s->kn, s->eps, "pin3", 1,
          "section 4.3: kn = 2e6, epsN0 = 10, pin 3 alone: \"The single-mode approximation in this case is reasonable in "
-         "both directions\"", GOODISH, STUDY_EXPECT_ANY, 0},
+         "both directions\"", GOODISH, STUDY_EXPECT_ANY, 0, 0},
         {"Fig. 13b", "fig13b", "pin3", -s->mu, FIV_FUNC_E1, s->kn, s->eps, "pin3", 1, "section 4.3 (as Fig. 13a, anticlockwise)",
-         GOODISH, STUDY_EXPECT_ANY, 0},
+         GOODISH, STUDY_EXPECT_ANY, 0, 0},
         {"Fig. 14a", "fig14a", "disc3,disc4", s->mu, FIV_FUNC_E1, s->kn, s->eps, "disc3", 1,
          "section 4.3: \"Two-mode models using pairs of poles can often provide reasonable local approximations ... but "
          "... frequently miss features of the global predictions within the intended bandwidth of validity\" (disc 3 "
-         "varied by 10 %; direction not stated, clockwise here)", NOT_CLOSE | (1u << FIV_LOCAL_PARTIAL), STUDY_EXPECT_ANY, 0},
+         "varied by 10 %; direction not stated, clockwise here)", NOT_CLOSE | (1u << FIV_LOCAL_PARTIAL), STUDY_EXPECT_ANY, 0, 0},
         {"Fig. 14b", "fig14b", "pin2,disc3,disc4", s->mu, FIV_FUNC_E1, s->kn, s->eps, "disc3", 1,
          "section 4.3: \"these can sometimes be strongly affected by a nearby third mode\" (pin 2 added to Fig. 14a)", ANY,
-         STUDY_EXPECT_ANY, 0},
+         STUDY_EXPECT_ANY, 0, 0},
     };
     study_local_result_t res[sizeof cases / sizeof *cases];
     for (size_t k = 0; k < sizeof cases / sizeof *cases && cli_outdir_ok(s->out); k++) {
@@ -123,7 +123,7 @@ void study_part_local(study_t *s)
         study_claim(s, "Section 4.2: single-mode models diverge as kn rises to 4e6", "section 4.2 / Figs. 9-10: \"the "
                     "predictions diverge for higher values of the contact stiffness ... This seems to be due to the "
                     "instability predicted in the global model\"; section 5: \"kn ~ 4e6 seemed to mark the threshold\"",
-                    found, diverges && unstable[1] > unstable[0] ? STUDY_REPRODUCED : diverges ? STUDY_PARTLY : STUDY_NOT);
+                    found, fiv_claim_of_checks(diverges + (unstable[1] > unstable[0]), 2));
     }
     /* Fig. 14: a nearby third mode changes a two-mode model */
     if (res[16].ok && res[17].ok) {
@@ -134,6 +134,6 @@ void study_part_local(study_t *s)
         double a = res[16].cmp.local_median, b = res[17].cmp.local_median;
         int changed = fabs(a - b) > 0.5 * fmax(a, b) || res[16].verdict != res[17].verdict;
         study_claim(s, "Fig. 14: a third mode changes a two-mode model", "section 4.3: \"strongly affected by a nearby "
-                    "third mode\"", found, changed ? STUDY_REPRODUCED : STUDY_NOT);
+                    "third mode\"", found, fiv_claim_of_checks(changed != 0, 1));
     }
 }

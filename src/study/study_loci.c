@@ -128,7 +128,7 @@ static void one_locus(study_t *s, const char *fig, const char *base, const char 
     char claim[200], found[1600];
     snprintf(claim, sizeof claim, "%s limits (%s, %s)", fig, what, mu > 0 ? "clockwise" : "anticlockwise");
     snprintf(found, sizeof found, "%ld of %ld checks pass: %s", pass, l.nchecks, checks);
-    study_claim(s, claim, paper, found, pass == l.nchecks && l.nchecks ? STUDY_REPRODUCED : STUDY_NOT);
+    study_claim(s, claim, paper, found, fiv_claim_of_checks(pass, l.nchecks));
     fiv_locus_clear(&l);
     fiv_model_clear(&m);
 }

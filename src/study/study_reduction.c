@@ -57,6 +57,7 @@ typedef struct {
     const char *fig, *stem, *vary, *paper;
     unsigned expect;
     int expect_unstable;
+    double at_hz;            /* the frequency the paper names for the instability (0: none) */
 } reduction_case_t;
 
 static void one_reduction(study_t *s, const reduction_case_t *rc, study_local_result_t *res, char *sel, size_t size)
@@ -73,11 +74,11 @@ static void one_reduction(study_t *s, const reduction_case_t *rc, study_local_re
         snprintf(found, sizeof found, "selected: %s", sel);
         char paper[400];
         snprintf(paper, sizeof paper, "section 7: \"%s\"", rc->paper_sel_words);
-        study_claim(s, claim, paper, found, strcmp(found, rc->paper_sel) ? STUDY_NOT : STUDY_REPRODUCED);
+        study_claim(s, claim, paper, found, fiv_claim_of_checks(!strcmp(found, rc->paper_sel), 1));
     }
     const char *vary = rc->vary && study_has_modes(s, rc->vary) ? rc->vary : nearest_mode(s, sel, rc->f_hz);
     study_local_case_t c = {rc->fig, rc->stem, sel, rc->mu, rc->f, "inf", rc->eps, vary, 1, rc->paper, rc->expect,
-                            rc->expect_unstable, 0};
+                            rc->expect_unstable, 0, rc->at_hz};
     study_local_case(s, &c, res);
 }
 
@@ -91,7 +92,7 @@ typedef struct {
 
 static score_t score(study_t *s, const char *modes, double mu, const char *vary)
 {
-    study_local_case_t c = {"", "", modes, mu, FIV_FUNC_D, "inf", "0", vary, 1, "", ANY, STUDY_EXPECT_ANY, 1};
+    study_local_case_t c = {"", "", modes, mu, FIV_FUNC_D, "inf", "0", vary, 1, "", ANY, STUDY_EXPECT_ANY, 1, 0};
     study_local_result_t r;
     study_local_case(s, &c, &r);
     score_t sc = {r.cmp.local_median, r.cmp.points_global_only + r.cmp.points_local_only, r.ok};
@@ -154,7 +155,7 @@ static void leave_one_out(study_t *s, const char *sel, double mu, const char *va
                 "section 7: \"only upon inclusion of the third pin mode ... is reasonable agreement achieved ... inclusion "
                 "of any one of the neglected modes only improves the local model predictions slightly, but exclusion of "
                 "any one of the selected modes more significantly worsens agreement\"", found,
-                pin3_worse && removed_worse == removed ? STUDY_REPRODUCED : pin3_worse ? STUDY_PARTLY : STUDY_NOT);
+                fiv_claim_of_checks((pin3_worse != 0) + (removed_worse == removed), 2));
 }
 
 /* Fig. 20: the selection against frequency; how often a mode is kept. */
@@ -201,7 +202,7 @@ static void scan_chart(study_t *s, double mu, const char *base, const char *titl
             study_claim_table1(s, claim, "section 7: \"the importance of the third pin mode for clockwise predictions and the "
                         "second pin mode for anticlockwise predictions becomes very clear: their significance persists "
                         "across almost the whole frequency range considered\"", found,
-                        10 * kept >= 8 * sc.n_freq ? STUDY_REPRODUCED : 2 * kept >= sc.n_freq ? STUDY_PARTLY : STUDY_NOT);
+                        fiv_claim_of_share(kept, sc.n_freq));
         }
         fiv_scan_clear(&sc);
     }
@@ -219,7 +220,7 @@ static void two_modes(study_t *s, const reduction_case_t *cases, const study_loc
         char sel[256];
         if (select_modes(sel, sizeof sel, s, cases[k].f_hz, cases[k].mu, 2)) continue;
         const char *vary = cases[k].vary && study_has_modes(s, cases[k].vary) ? cases[k].vary : nearest_mode(s, sel, cases[k].f_hz);
-        study_local_case_t c = {"", "", sel, cases[k].mu, FIV_FUNC_D, "inf", "0", vary, 1, "", ANY, STUDY_EXPECT_ANY, 1};
+        study_local_case_t c = {"", "", sel, cases[k].mu, FIV_FUNC_D, "inf", "0", vary, 1, "", ANY, STUDY_EXPECT_ANY, 1, 0};
         study_local_result_t r;
         study_local_case(s, &c, &r);
         if (!r.ok) continue;
@@ -260,7 +261,7 @@ static void by_amplitude(study_t *s, const study_local_result_t *auto_acw)
     const char *vary = study_has_modes(s, "pin3") ? "pin3" : best[0]->name;
     study_local_case_t c = {"Section 6", "section6_amplitude_acw", list, -s->mu, FIV_FUNC_D, "inf", "0", vary, 1,
                             "section 6: \"cases where the global model predicted instability or sensitivity (or both) "
-                            "were often missed entirely\"", ANY, STUDY_EXPECT_MISSED, 0};
+                            "were often missed entirely\"", ANY, STUDY_EXPECT_MISSED, 0, 0};
     fprintf(s->report, "\n### Section 6: the three largest-amplitude modes of 1-5 kHz (|a11|), anticlockwise\n");
     study_local_result_t r;
     study_local_case(s, &c, &r);
@@ -281,26 +282,26 @@ void study_part_reduction(study_t *s)
         {3000, -s->mu, "selected: pin2,pin3,disc4,disc5",
          "The automatically selected modes were pin modes 2 and 3, and disc modes 4 and 5", FIV_FUNC_D, "0", "Fig. 18a", "fig18a", "pin3",
          "section 7 / Fig. 18a: \"The mode selection procedure has identified the importance of the second pin mode and "
-         "the agreement is very good, capturing both the instability and sensitivity\"", CLOSE, STUDY_EXPECT_CAPTURED},
+         "the agreement is very good, capturing both the instability and sensitivity\"", CLOSE, STUDY_EXPECT_CAPTURED, 0},
         {3000, s->mu, "selected: pin3,disc4,disc5",
          "For the disc rotating clockwise, the modes chosen are pin mode 3 and disc modes 4 and 5", FIV_FUNC_D, "0", "3 kHz clockwise", "reduce_3000_cw", "pin3",
          "section 7: \"For the disc rotating clockwise ... the agreement is similarly good (not shown)\"", CLOSE,
-         STUDY_EXPECT_ANY},
+         STUDY_EXPECT_ANY, 0},
         {1000, s->mu, "selected: pin2,pin3,disc2,disc3",
          "the reduced-order model identified consists of pin modes 2 and 3, and disc modes 2 and 3", FIV_FUNC_D, "0", "Fig. 18b", "fig18b", "pin2",
          "section 7 / Fig. 18b: \"The local model again captures the global model prediction of instability and "
-         "sensitivity\"", GOODISH, STUDY_EXPECT_CAPTURED},
+         "sensitivity\"", GOODISH, STUDY_EXPECT_CAPTURED, 0},
         {11000, s->mu, "selected: pin3,pin4,disc8,disc10,disc11,disc12",
          "pin modes 3 and 4 with disc modes 8, 10, 11 and 12 are identified", FIV_FUNC_D, "0", "Fig. 19", "fig19", "pin4",
          "section 7 / Fig. 19: \"only upon inclusion of the third pin mode ... is reasonable agreement achieved\"", GOODISH,
-         STUDY_EXPECT_ANY},
+         STUDY_EXPECT_ANY, 0},
         {1000, s->mu, NULL, NULL, FIV_FUNC_E1, s->eps, "Fig. 21a", "fig21a", "pin2",
          "section 7 / Fig. 21a (rigid contact, epsN0 = 10): \"The low frequency local model gives excellent agreement to "
-         "the global predictions\"", CLOSE, STUDY_EXPECT_ANY},
+         "the global predictions\"", CLOSE, STUDY_EXPECT_ANY, 0},
         {11000, -s->mu, NULL, NULL, FIV_FUNC_E1, s->eps, "Fig. 21b", "fig21b", "pin4",
          "section 7 / Fig. 21b: \"The high frequency local model represents the case where least agreement was seen ... "
          "the sensitivity and instability near 11.5 kHz is missed by the local model, but further tests indicate that "
-         "this is numerical sensitivity\"", ANY, STUDY_EXPECT_ANY},
+         "this is numerical sensitivity\"", ANY, STUDY_EXPECT_MISSED, 11500},
     };
     int n = (int)(sizeof cases / sizeof *cases);
     study_local_result_t res[6];
@@ -348,7 +349,7 @@ void study_part_reduction(study_t *s)
                                     "the paper saw near 11.5 kHz was numerical, as it suspected.");
         study_claim_table1(s, "Fig. 21b: the 11.5 kHz instability of the global E1 model is numerical", "section 7: \"further "
                     "tests indicate that this is numerical sensitivity\"", found,
-                    b.points_unstable == 0 ? STUDY_REPRODUCED : STUDY_NOT);
+                    fiv_claim_of_checks(b.points_unstable == 0, 1));
     }
     two_modes(s, cases, res, 4);
     if (s->paper_table) by_amplitude(s, &res[0]);

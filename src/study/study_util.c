@@ -123,9 +123,12 @@ long study_poles(double complex **z, const fiv_model_t *m)
 
 const char *study_verdict_name(study_verdict_t v)
 {
-    static const char *const names[] = {"reproduced", "**partly reproduced**", "**not reproduced**",
-                                        "not applicable"};
-    return v <= STUDY_NA ? names[v] : "?";
+    /* the claims table marks in bold what is not fully reproduced; the words are verdict.h's */
+    switch (v) {
+    case STUDY_PARTLY: return "**partly reproduced**";
+    case STUDY_NOT: return "**not reproduced**";
+    default: return fiv_claim_name(v);
+    }
 }
 
 /* Appends text to buf (of size, holding len) with each '|' written as "\|": a table cell's own bars. */

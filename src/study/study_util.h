@@ -11,13 +11,18 @@
 #include "fiv/roots.h"
 #include "fiv/rootset.h"
 #include "fiv/study_cloud.h"
+#include "fiv/verdict.h"
 #include "cli_outdir.h"
 #include "plot.h"
 
 #define STUDY_CLAIMS_MAX 80
 
-/* How a claim of the paper fares, computed from certified numbers. */
-typedef enum { STUDY_REPRODUCED = 0, STUDY_PARTLY, STUDY_NOT, STUDY_NA } study_verdict_t;
+/* How a claim of the paper fares, computed from certified numbers by verdict.h's rules. */
+typedef fiv_claim_t study_verdict_t;
+#define STUDY_REPRODUCED FIV_CLAIM_REPRODUCED
+#define STUDY_PARTLY FIV_CLAIM_PARTLY
+#define STUDY_NOT FIV_CLAIM_NOT
+#define STUDY_NA FIV_CLAIM_NA
 
 typedef struct {
     char text[1400];
@@ -116,13 +121,14 @@ const fiv_cloud_t *study_global_cloud(study_t *s, fiv_func_t f, double mu, const
                                       const fiv_grid_t *g);
 void study_cache_clear(study_t *s);
 
-/* A local model against the global one on the paper's grid: one chart and a verdict under it. */
+/* A local model against the global one on the paper's grid: one chart and a verdict under it. What the
+ * paper says of its instability: verdict.h's FIV_EXPECT_*. */
 enum {
-    STUDY_EXPECT_ANY = 0,      /* nothing */
-    STUDY_EXPECT_CAPTURED = 1, /* the local model is unstable at some grid point where the global one is */
-    STUDY_EXPECT_MISSED = 2,   /* the global model is unstable in the band, the local one never there */
-    STUDY_EXPECT_OUTSIDE = 3,  /* the local model is unstable outside its band */
-    STUDY_EXPECT_NONE = 4      /* neither model is unstable in the band */
+    STUDY_EXPECT_ANY = FIV_EXPECT_ANY,
+    STUDY_EXPECT_CAPTURED = FIV_EXPECT_CAPTURED,
+    STUDY_EXPECT_MISSED = FIV_EXPECT_MISSED,
+    STUDY_EXPECT_OUTSIDE = FIV_EXPECT_OUTSIDE,
+    STUDY_EXPECT_NONE = FIV_EXPECT_NONE
 };
 /* The grid as text: "mu -0.6..-0.4 x f.pin3 0.9..1.1 (11 x 11 points)". */
 void study_grid_text(char *buf, size_t size, const fiv_grid_t *g);
@@ -140,6 +146,7 @@ typedef struct {
     unsigned expect;      /* the verdicts (1 << fiv_local_verdict_t) that agree with the paper */
     int expect_unstable;  /* what the paper says of instability in the band: STUDY_EXPECT_* */
     int quiet;            /* numbers only: no chart, no text, no claims row */
+    double at_hz;         /* the frequency the paper names for the instability (0: none) */
 } study_local_case_t;
 
 typedef struct {
@@ -151,6 +158,7 @@ typedef struct {
     int has_nominal;                  /* the grid's middle point is the nominal model (odd samples) */
     fiv_cloud_band_t global_nominal, local_nominal; /* the band at that point */
     fiv_local_verdict_t verdict;
+    fiv_local_facts_t facts;          /* what fiv_claim_local judged */
     study_verdict_t claim;
 } study_local_result_t;
 
