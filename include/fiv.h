@@ -14,6 +14,7 @@
 #include "fiv/charpoly.h"
 #include "fiv/cpoly.h"
 #include "fiv/decimal.h"
+#include "fiv/double_pipeline.h"
 #include "fiv/error.h"
 #include "fiv/eval_modal.h"
 #include "fiv/eval_poly.h"

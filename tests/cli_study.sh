@@ -59,8 +59,22 @@ cq=$(sed -n '/^| frequency (Hz) | growth/,/^$/p' $R | tail -n +3 | grep '^|')
 check "central question: 33 rows (got $(echo "$cq" | grep -c .))" '[ "$(echo "$cq" | grep -c .)" -eq 33 ]'
 check "central question: sorted by frequency" \
     'echo "$cq" | awk -F"|" "{ f = \$2 + 0; if (NR > 1 && f < last) bad++; last = f } END { exit bad > 0 }"'
-check "central question: the 15 artefacts of the issue, 14 next to a pole" \
-    'grep -q "15 are numerical artefacts of the expanded double polynomial (at 5380, 6327, 6329, 7468, 7475, 8698, 8698, 9806, 9811, 11154, 11170, 11571, 11571, 12365, 12369 Hz)" $R && grep -q "14 of the 15 artefacts lie next to an uncoupled pole" $R'
+C=S/central_question.csv
+check "central_question.csv: the columns asked" \
+    '[ "$(head -1 $C)" = "freq_hz,growth,radius,digits,cond_monomial,cond_modal,pole_factor,nearest_pole,numerical_spread,double_pipeline_error,physical_spread,stability,flips_under_rounding,zeta_boundary,verdict" ]'
+check "central_question.csv: 33 rows sorted by frequency, each a certified root (a finite radius)" \
+    '[ "$(tail -n +2 $C | wc -l)" -eq 33 ] && tail -n +2 $C | awk -F, "{ if (NR > 1 && \$1 + 0 < last) bad++; last = \$1 + 0; if (!(\$3 + 0 < 1e-3)) bad++ } END { exit bad > 0 }"'
+check "central_question.csv: disc 9's pole (8697.89 Hz) is the one pole factor" \
+    '[ "$(tail -n +2 $C | awk -F, "\$7 == \"yes\"" | wc -l)" -eq 1 ] && tail -n +2 $C | awk -F, "\$7 == \"yes\"" | grep -q "^8\.69789[0-9]*e+03,.*,disc9,.*,pole factor$"'
+# the rule, read back from the printed numbers: robust means neither spread nor error reaches a tenth of the margin
+check "central_question.csv: every verdict one of the five words; robust rows small against their margin" \
+    'tail -n +2 $C | awk -F, "{ v = \$15; g = \$2 < 0 ? -\$2 : \$2; if (v != \"robust\" && v != \"pole factor\" && v != \"blurred by double precision\" && v != \"physically sensitive\" && v != \"stability changes under rounding\") bad++; if (v == \"robust\" && (\$9 >= 0.1 * g || \$10 >= 0.1 * g || \$11 >= 0.1 * g)) bad++ } END { exit bad > 0 }"'
+check "central_question.csv: blurred rows have a 2^-53 spread or pipeline error above their robust neighbours; 11571 Hz blurred" \
+    'tail -n +2 $C | grep "^1\.15708[0-9]*e+04" | grep -q ",blurred by double precision$" && ! tail -n +2 $C | grep "^5\.3799[0-9]*e+03" | grep -q ",blurred"'
+check "central_question.csv: no stability flips under 2^-53 at zeta 0.005; stability read from growth and radius" \
+    'tail -n +2 $C | awk -F, "{ if (\$13 != \"no\") bad++; if ((\$2 + \$3 < 0) != (\$12 == \"stable\")) bad++ } END { exit bad > 0 }"'
+check "central question table: says every row is a root of the exact model" \
+    'grep -q "^Every row is a certified root of the exact model" $R'
 # the 11 kHz local model is unstable at the nominal point where the global model is stable: not "reproduced"
 check "Fig. 19: the nominal local instability at 11.5 kHz, absent from the global model, is counted" \
     'grep "^| Fig. 19: local pin3,pin4" $R | grep -q "at the nominal point the two differ: global .*(stable), local +58[0-9.]* 1/s at 1152[0-9] Hz (unstable) | \*\*partly reproduced\*\* |$"'

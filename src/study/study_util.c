@@ -3,6 +3,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -140,6 +141,15 @@ static size_t cell(char *buf, size_t size, size_t len, const char *text)
     }
     buf[len] = 0;
     return len;
+}
+
+void study_answer(study_t *s, int slot, const char *fmt, ...)
+{
+    if (slot < 0 || slot >= STUDY_ANSWERS) return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(s->answer[slot], sizeof s->answer[slot], fmt, ap);
+    va_end(ap);
 }
 
 void study_claim(study_t *s, const char *claim, const char *paper, const char *found, study_verdict_t v)

@@ -12,6 +12,8 @@
 #include "fiv/rootset.h"
 #include "fiv/study_cloud.h"
 #include "fiv/verdict.h"
+#include "fiv/double_pipeline.h"
+#include "fiv/perturb.h"
 #include "cli_outdir.h"
 #include "plot.h"
 
@@ -29,6 +31,30 @@ typedef struct {
     study_verdict_t v;
 } study_claim_t;
 
+/* Where the stability of a model's roots changes with uniform zeta over [0, 0.02] (the boundary call):
+ * crossing k brackets [lo[k], hi[k]], its root z[k] at lo. ok 0 when it was not computed. */
+typedef struct {
+    int ok;
+    long n;
+    double *lo, *hi;
+    double complex *z;
+} study_crossings_t;
+void study_crossings_clear(study_crossings_t *c);
+
+/* The lines of "The answer", the report's first screen, in this order. */
+enum {
+    STUDY_ANSWER_UNSTABLE_D = 0, /* p_D: which roots are unstable, under what damping */
+    STUDY_ANSWER_UNSTABLE_E1,    /* p_E1 with the finite contact */
+    STUDY_ANSWER_UNSTABLE_E1R,   /* p_E1 rigid, epsN0 (Figs. 12, 21) */
+    STUDY_ANSWER_3K,             /* the 3 kHz anticlockwise instability (clouds) */
+    STUDY_ANSWER_115,            /* the 11.5 kHz instability of Fig. 21b */
+    STUDY_ANSWER_PREDICTIONS,    /* the paper's predictions: the claims' counts */
+    STUDY_ANSWER_LOCAL,          /* which local-model claims fail */
+    STUDY_ANSWER_DOUBLE,         /* where double precision misleads (the central question) */
+    STUDY_ANSWER_PIPELINE,       /* the rebuilt double pipeline */
+    STUDY_ANSWERS
+};
+
 typedef struct {
     cli_outdir_t *out;     /* output folder, being built */
     FILE *report;          /* report.md being written */
@@ -45,12 +71,18 @@ typedef struct {
     long nclaims;
     study_claim_t claims[STUDY_CLAIMS_MAX];
     struct study_cache *cache; /* global models' clouds, computed once (study_clouds.c) */
+    char answer[STUDY_ANSWERS][800]; /* "The answer"'s lines, by slot (empty: none), each linking its section */
 } study_t;
 
 /* The study itself, from a built table (cmd_study.c parses the options into s). */
 int study_run(study_t *s, fiv_err_t *err);
 
 void study_progress(const char *what);
+/* Sets the line of "The answer" in slot (printf-style). */
+void study_answer(study_t *s, int slot, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+/* The crossings of uniform zeta over [0, 0.02] of the model (f, mu, kn = kt, epsN0 as study_model
+ * takes them) from the boundary call (study_zeta.c); c->ok 0 when they could not be computed. */
+void study_zeta_crossings(study_t *s, study_crossings_t *c, fiv_func_t f, double mu, const char *kn, const char *eps);
 double study_now(void);
 
 /* A model of the table's modes `modes` (NULL: all) below fmax with friction mu and kn = kt, epsN0 as
@@ -167,6 +199,40 @@ typedef struct {
 void study_local_case(study_t *s, const study_local_case_t *c, study_local_result_t *res);
 /* The verdict sentence of a comparison into buf: numbers both ways and the instability per grid point. */
 void study_compare_text(char *buf, size_t size, const study_local_result_t *r);
+
+
+/* One root of the central question (study_central.c). */
+typedef struct {
+    long i;                    /* index in the perturbation run */
+    double complex z;
+    double radius, kappa, kappa_modal;
+    int pole_factor;
+    const char *pole;          /* the nearest uncoupled pole's mode */
+    double pole_hz;            /* its distance */
+    double band_hz;            /* distance to the nearest other root, Hz */
+    fiv_stability_t stability;
+    int flips;
+    int pipeline_wrong;        /* the double pipeline answers this root's question wrongly */
+    fiv_root_facts_t facts;
+    fiv_root_verdict_t verdict;
+    char zeta[160];            /* "lo..hi" of each crossing in zeta, ";" between; empty: none */
+} study_central_row_t;
+typedef struct {
+    long n;
+    study_central_row_t *row;  /* sorted by frequency */
+    int zeta_known;
+} study_central_t;
+/* Distance in Hz from z[i] to the nearest other root of z[0..n) (its conjugate excepted). */
+double study_band_hz(const double complex *z, long n, long i);
+/* The Fig. 16 clouds (global p_E1 clockwise, each triple's first disc mode over +-10 %), distinct, at most max. */
+long study_fig16_clouds(study_t *s, const fiv_cloud_t **out, long max);
+/* The rows of r's positive-frequency roots; dp (may be NULL) the double pipeline on the same roots, zc
+ * (may be NULL) the zeta crossings. 0, or -1 out of memory. */
+int study_central_rows(study_t *s, study_central_t *cq, const fiv_model_t *m, const fiv_perturb_t *r,
+                       const fiv_double_pipeline_t *dp, const study_crossings_t *zc);
+/* central_question.csv (name) and the report's table. */
+void study_central_write(study_t *s, const study_central_t *cq, const char *name);
+void study_central_clear(study_central_t *cq);
 
 /* The parts, one file each. */
 void study_part_nominal(study_t *s);       /* Fig. 2 (study_fig02.c) */
