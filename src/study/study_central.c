@@ -197,8 +197,3 @@ void study_central_write(study_t *s, const study_central_t *cq, const char *name
     if (f && fclose(f)) cli_outdir_fail(s->out, name, errno);
 }
 
-void study_crossings_clear(study_crossings_t *c)
-{
-    free(c->lo), free(c->hi), free(c->z);
-    memset(c, 0, sizeof *c);
-}

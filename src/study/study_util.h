@@ -33,11 +33,16 @@ typedef struct {
 
 /* Where the stability of a model's roots changes with uniform zeta over [0, 0.02] (the boundary call):
  * crossing k brackets [lo[k], hi[k]], its root z[k] at lo. ok 0 when it was not computed. */
+#define STUDY_ZETA_MAX 0.02 /* the damping range every conditional conclusion is stated over */
+#define STUDY_ZETA_TOL 1e-4 /* the brackets' relative width; the end zeta = 0 is narrowed to about 2e-6 */
 typedef struct {
     int ok;
     long n;
     double *lo, *hi;
     double complex *z;
+    int *unstable_below;       /* the root is unstable at lo (below the crossing), stable at hi */
+    double lo_used, hi_used;   /* the range actually judged (an end where a disc meets the axis narrowed) */
+    double seconds;
 } study_crossings_t;
 void study_crossings_clear(study_crossings_t *c);
 
