@@ -75,11 +75,22 @@ check "central_question.csv: no stability flips under 2^-53 at zeta 0.005; stabi
     'tail -n +2 $C | awk -F, "{ if (\$13 != \"no\") bad++; if ((\$2 + \$3 < 0) != (\$12 == \"stable\")) bad++ } END { exit bad > 0 }"'
 check "central question table: says every row is a root of the exact model" \
     'grep -q "^Every row is a certified root of the exact model" $R'
+# "The answer": first, at most 15 lines, each linking a section that exists; its claim counts are the table's
+ans=$(sed -n '/^## The answer/,/^<a id/p' $R | grep '^- ')
+check "the answer: before section 1, 1 to 15 lines" \
+    '[ "$(grep -n "^## The answer" $R | cut -d: -f1)" -lt "$(grep -n "^## 1\." $R | cut -d: -f1)" ] && [ "$(echo "$ans" | grep -c .)" -ge 5 ] && [ "$(echo "$ans" | grep -c .)" -le 15 ]'
+check "the answer: every line links to an anchor of the report" \
+    '! echo "$ans" | while read -r line; do a=$(echo "$line" | grep -o "(#[a-z]*)" | tr -d "(#)" | head -1); [ -n "$a" ] && grep -q "<a id=\"$a\"></a>" $R || echo bad; done | grep -q bad'
+tc=$(grep -o '[0-9]* claims: [0-9]* reproduced, [0-9]* partly, [0-9]* not reproduced' $R | head -1 | awk '{print $1, $3, $5, $7}')
+ac=$(echo "$ans" | grep -o 'of [0-9]* claims, [0-9]* reproduced, [0-9]* partly, [0-9]* not reproduced' | awk '{print $2, $4, $6, $8}')
+check "the answer: the claims counts are the table's ($ac against $tc)" '[ -n "$tc" ] && [ "$tc" = "$ac" ]'
+check "the answer: each damping-dependent line states its zeta" \
+    'echo "$ans" | grep "11.5 kHz" | grep -q "zeta" && echo "$ans" | grep "3 kHz" | grep -q "zeta in \[\|zeta <" && echo "$ans" | grep -q "^- p_D .* zeta"'
 # the 11 kHz local model is unstable at the nominal point where the global model is stable: not "reproduced"
 check "Fig. 19: the nominal local instability at 11.5 kHz, absent from the global model, is counted" \
     'grep "^| Fig. 19: local pin3,pin4" $R | grep -q "at the nominal point the two differ: global .*(stable), local +58[0-9.]* 1/s at 1152[0-9] Hz (unstable) | \*\*partly reproduced\*\* |$"'
-check "Fig. 21b: the certified global roots near 11.5 kHz are stable" \
-    'grep "^| Fig. 21b: the 11.5 kHz" $R | grep -q "11561.7 Hz -366 1/s (stable) 11570.9 Hz -364 1/s (stable) | reproduced |"'
+check "Fig. 21b: the certified global roots near 11.5 kHz are stable at zeta 0.005, the 11154 Hz root unstable below zeta 1.96e-5" \
+    'grep "^| Fig. 21b: the 11.5 kHz" $R | grep -q "11561.7 Hz -366 1/s (stable) 11570.9 Hz -364 1/s (stable); over the damping: .* at 11153.9[0-9] Hz, unstable for zeta < 1.95[0-9]*e-05, stable above .* | reproduced |"'
 
 # --model: the generic parts run, the paper's mode-by-mode checks are marked not applicable
 grep -v '^#' "$(dirname "$FIV")/../data/butlin_woodhouse_table1.csv" 2>/dev/null |

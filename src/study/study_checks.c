@@ -151,6 +151,23 @@ static void three_modes(study_t *s)
                        "check, not a statement of the paper): %s.\n", s->mu, found);
 }
 
+/* "f1, f2 Hz" of the roots proven unstable (positive frequency), at most four, then "and N more". */
+static void unstable_list(char *buf, size_t size, const fiv_rootset_t *rs)
+{
+    long shown = 0, more = 0;
+    buf[0] = 0;
+    for (long i = 0; i < rs->n; i++) {
+        if (cimag(rs->z[i]) < 0 || fiv_stability_d(creal(rs->z[i]), rs->radius[i]) != FIV_UNSTABLE) continue;
+        size_t l = strlen(buf);
+        if (shown < 4) snprintf(buf + l, size - l, "%s%.0f Hz", shown ? ", " : "", cimag(rs->z[i]) / FIV_TWO_PI), shown++;
+        else more++;
+    }
+    if (more) {
+        size_t l = strlen(buf);
+        snprintf(buf + l, size - l, " and %ld more", more);
+    }
+}
+
 static long table_zeta_modes(const study_t *s)
 {
     long n = 0;
@@ -161,7 +178,7 @@ static long table_zeta_modes(const study_t *s)
 static void damping(study_t *s)
 {
     long own = table_zeta_modes(s);
-    fprintf(s->report, "\n## 8. The unknown damping\n\nThe paper gives no damping. Proven-unstable roots (positive "
+    fprintf(s->report, "\n<a id=\"damping\"></a>\n\n## 8. The unknown damping\n\nThe paper gives no damping. Proven-unstable roots (positive "
                        "frequency) of the global models at nominal |mu| for uniform zeta, zeta = 0 included (E1: kn = kt = %s, epsN0 = %s; E1 rigid: epsN0 = %s, as Figs. 12 and 21)%s:"
                        "\n\n| zeta | D cw | D acw | E1 cw | E1 acw | E1 rigid cw | E1 rigid acw | least damped root, D acw |\n"
                        "|---|---|---|---|---|---|---|---|\n",
@@ -173,9 +190,12 @@ static void damping(study_t *s)
     const char *zetas[] = {"0", "0.0005", "0.001", "0.002", "0.005", "0.01", "0.02"};
     char saved[FIV_NUM_TEXT_MAX];
     snprintf(saved, sizeof saved, "%s", s->zeta);
-    for (size_t k = 0; k < sizeof zetas / sizeof *zetas; k++) {
+    enum { NZ = sizeof zetas / sizeof *zetas };
+    long unstable[NZ][6];
+    char at_zero[6][200] = {"", "", "", "", "", ""};
+    for (size_t k = 0; k < NZ; k++) {
         snprintf(s->zeta, sizeof s->zeta, "%s", zetas[k]);
-        long u[6];
+        long *u = unstable[k];
         double gmax = NAN, fq = NAN;
         for (int c = 0; c < 6; c++) {
             fiv_model_t m;
@@ -190,6 +210,7 @@ static void damping(study_t *s)
             if (study_roots(&rs, &m, c < 2 ? FIV_FUNC_D : FIV_FUNC_E1, NULL) >= 0) {
                 u[c] = study_unstable(&rs, NULL, &g, &f);
                 if (c == 1) gmax = g, fq = f;
+                if (k == 0) unstable_list(at_zero[c], sizeof at_zero[c], &rs);
                 fiv_rootset_clear(&rs);
             }
             fiv_model_clear(&m);
@@ -199,12 +220,32 @@ static void damping(study_t *s)
                 u[5], gmax == 0 ? "on the imaginary axis (undamped)" : study_growth_at(ga, sizeof ga, gmax, fq));
     }
     snprintf(s->zeta, sizeof s->zeta, "%s", saved);
+    if (own) return; /* the answer's damping lines are for a uniform zeta */
+    static const char *const names[3] = {"p_D (rigid contact, constant friction)", "p_E1 (finite contact)",
+                                         "p_E1 (rigid contact, epsN0, Figs. 12 and 21)"};
+    for (int mdl = 0; mdl < 3; mdl++) {
+        char line[700];
+        size_t l = (size_t)snprintf(line, sizeof line, "%s at the nominal |mu| = %g:", names[mdl], s->mu);
+        for (int d = 0; d < 2 && l < sizeof line; d++) {
+            int c = 2 * mdl + d;
+            long last = -1; /* the largest zeta of the table with an unstable root */
+            for (long k = 0; k < NZ; k++) if (unstable[k][c] > 0) last = k;
+            const char *dir = d ? "anticlockwise" : "clockwise";
+            if (last < 0)
+                l += (size_t)snprintf(line + l, sizeof line - l, " %s no root unstable at any zeta of 0..0.02;", dir);
+            else
+                l += (size_t)snprintf(line + l, sizeof line - l, " %s unstable at zeta 0 (%s), none at zeta >= %s;", dir,
+                                      at_zero[c], last + 1 < NZ ? zetas[last + 1] : "(none of the table)");
+        }
+        if (l < sizeof line) snprintf(line + l - 1, sizeof line - l + 1, " ([8](#damping)).");
+        study_answer(s, STUDY_ANSWER_UNSTABLE_D + mdl, "%s", line);
+    }
 }
 
 void study_part_checks(study_t *s)
 {
     study_progress("checks without charts");
-    fprintf(s->report, "\n## 7. fiv's own checks (not statements of the paper)\n");
+    fprintf(s->report, "\n<a id=\"own\"></a>\n\n## 7. fiv's own checks (not statements of the paper)\n");
     global_stability(s);
     degrees(s);
     single_mode(s);

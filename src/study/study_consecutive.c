@@ -148,7 +148,7 @@ static void table_head(study_t *s)
 void study_part_consecutive(study_t *s)
 {
     study_progress("consecutive three-mode models (Figs. 15-16)");
-    fprintf(s->report, "\n## 4. Consecutive three-mode models (Figs. 15-16, section 5)\n\nEvery triple of consecutive "
+    fprintf(s->report, "\n<a id=\"consecutive\"></a>\n\n## 4. Consecutive three-mode models (Figs. 15-16, section 5)\n\nEvery triple of consecutive "
                        "modes (frequency order); its first disc mode's frequency varied over +-10 %% (%ld values), the "
                        "same mode varied in the global model; each triple's roots kept to its band (lowest to highest "
                        "mode, widened by the varied mode's +-10 %%). Verdicts as in section 3.\n", s->samples);

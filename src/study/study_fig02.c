@@ -46,7 +46,7 @@ void study_part_nominal(study_t *s)
     study_progress("nominal roots (Fig. 2)");
     double fmax = 5000;
     if (s->table.n == 0 || s->table.modes[0].f_hz.d > fmax) fmax = INFINITY;
-    fprintf(s->report, "\n## 1. Nominal roots of the two modelling assumptions (Fig. 2)\n\n"
+    fprintf(s->report, "\n<a id=\"nominal\"></a>\n\n## 1. Nominal roots of the two modelling assumptions (Fig. 2)\n\n"
                        "Modes below %s, as the paper's Fig. 2: (a) rigid contact and constant friction (p_D); (b) kn = kt "
                        "= %s N/m and epsN0 = %s N s/m (p_E1 and p_E2). Every root certified to 16 digits; stability "
                        "read from each disc.\n\n", isinf(fmax) ? "any frequency" : "5 kHz", s->kn, s->eps);

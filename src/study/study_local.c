@@ -22,7 +22,7 @@
 void study_part_local(study_t *s)
 {
     study_progress("local against global models (Figs. 6-14)");
-    fprintf(s->report, "\n## 3. Local models against the global model (Figs. 6-14, sections 4.1-4.3)\n\n"
+    fprintf(s->report, "\n<a id=\"local\"></a>\n\n## 3. Local models against the global model (Figs. 6-14, sections 4.1-4.3)\n\n"
                        "Each figure is a cloud, as the paper's: |mu| over 0.4..0.6 and the natural frequency of one "
                        "mode (pin 3 unless stated) over +-10 %%, varied together on a %ld x %ld grid, the local and the "
                        "global model on the same grid. Every root is certified (10 digits); a root counts as unstable "

@@ -136,7 +136,7 @@ static void one_locus(study_t *s, const char *fig, const char *base, const char 
 void study_part_loci(study_t *s)
 {
     study_progress("root loci (Figs. 3-5)");
-    fprintf(s->report, "\n## 2. Root loci (Figs. 3-5, section 3)\n\nEach step starts from the previous roots and is "
+    fprintf(s->report, "\n<a id=\"loci\"></a>\n\n## 2. Root loci (Figs. 3-5, section 3)\n\nEach step starts from the previous roots and is "
                        "certified (16 digits); modes below 5 kHz, as the paper's Fig. 3; kt follows kn; the limits of "
                        "section 3 solved afresh at the extreme values and matched root by root.\n");
     for (int d = 0; d < 2 && cli_outdir_ok(s->out); d++) {

@@ -274,7 +274,7 @@ static void by_amplitude(study_t *s, const study_local_result_t *auto_acw)
 void study_part_reduction(study_t *s)
 {
     study_progress("automatic mode reduction (Figs. 18-21)");
-    fprintf(s->report, "\n## 6. Automatic mode reduction (Figs. 18-21, sections 6-7)\n\nSignificance S_D = |(a11 + mu "
+    fprintf(s->report, "\n<a id=\"reduction\"></a>\n\n## 6. Automatic mode reduction (Figs. 18-21, sections 6-7)\n\nSignificance S_D = |(a11 + mu "
                        "a12) / (w_n^2 - w_c^2)| (eq. 15) at 21 frequencies over w_c (1 +- 0.1), the top three at each, "
                        "their union. Each local model against the global one as a cloud (mu with the mode named varied "
                        "together), as in section 3.\n");
@@ -321,8 +321,8 @@ void study_part_reduction(study_t *s)
         char found[700];
         fiv_cloud_band_t b;
         fiv_cloud_band(&b, c21, 11000, 12000);
-        snprintf(found, sizeof found, "the certified global p_E1 (rigid, epsN0 = %s, anticlockwise) is proven unstable in "
-                 "11-12 kHz at %ld of %ld grid points (least damped there %+.4g 1/s at %.0f Hz)", s->eps,
+        snprintf(found, sizeof found, "at zeta %s the certified global p_E1 (rigid, epsN0 = %s, anticlockwise) is proven "
+                 "unstable in 11-12 kHz at %ld of %ld grid points (least damped there %+.4g 1/s at %.0f Hz)", s->zeta, s->eps,
                  b.points_unstable, c21->points, b.max_growth, b.max_growth_hz);
         fiv_model_t g;
         fiv_err_t err;
@@ -342,11 +342,16 @@ void study_part_reduction(study_t *s)
             }
             fiv_model_clear(&g);
         }
+        if (s->damping_115[0]) { /* the conclusion depends on the unknown damping: its range, from section 5b */
+            size_t l = strlen(found);
+            snprintf(found + l, sizeof found - l, "; over the damping: %s", s->damping_115);
+        }
         fprintf(s->report, "\n**The 11.5 kHz instability of Fig. 21b:** %s. %s\n", found,
                 b.points_unstable ? "The certified global model is unstable there: the paper's instability is physical "
-                                    "in this model."
-                                  : "The certified global model is stable there at every grid point: the instability "
-                                    "the paper saw near 11.5 kHz was numerical, as it suspected.");
+                                    "in this model at this damping."
+                                  : "At this damping the certified global model is stable there at every "
+                                    "grid point: at this damping the instability the paper saw near 11.5 kHz is not in "
+                                    "the exact model; below the zeta stated the nominal model has an unstable root there.");
         study_claim_table1(s, "Fig. 21b: the 11.5 kHz instability of the global E1 model is numerical", "section 7: \"further "
                     "tests indicate that this is numerical sensitivity\"", found,
                     fiv_claim_of_checks(b.points_unstable == 0, 1));

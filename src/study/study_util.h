@@ -76,6 +76,7 @@ typedef struct {
     long nclaims;
     study_claim_t claims[STUDY_CLAIMS_MAX];
     struct study_cache *cache; /* global models' clouds, computed once (study_clouds.c) */
+    char damping_115[300];     /* what the exact Fig. 21b model says near 11.5 kHz over zeta (section 5b) */
     char answer[STUDY_ANSWERS][800]; /* "The answer"'s lines, by slot (empty: none), each linking its section */
 } study_t;
 
@@ -88,6 +89,10 @@ void study_answer(study_t *s, int slot, const char *fmt, ...) __attribute__((for
 /* The crossings of uniform zeta over [0, 0.02] of the model (f, mu, kn = kt, epsN0 as study_model
  * takes them) from the boundary call (study_zeta.c); c->ok 0 when they could not be computed. */
 void study_zeta_crossings(study_t *s, study_crossings_t *c, fiv_func_t f, double mu, const char *kn, const char *eps);
+/* The same for a built model (its zeta ignored). */
+void study_zeta_crossings_of(study_crossings_t *c, const fiv_model_t *m, fiv_func_t f);
+/* The crossing whose root's frequency is nearest f_hz, -1 when none. */
+long study_crossing_near(const study_crossings_t *c, double f_hz);
 double study_now(void);
 
 /* A model of the table's modes `modes` (NULL: all) below fmax with friction mu and kn = kt, epsN0 as
@@ -246,6 +251,7 @@ void study_part_local(study_t *s);         /* Figs. 6-14 (study_local.c) */
 void study_part_consecutive(study_t *s);   /* Figs. 15-16 (study_consecutive.c) */
 void study_part_numerics(study_t *s);      /* Fig. 17 and the central question (study_numerics.c) */
 void study_part_reduction(study_t *s);     /* Figs. 18-21 (study_reduction.c) */
+void study_part_pipeline(study_t *s);      /* the paper's double pipeline rebuilt (study_pipeline.c) */
 void study_part_checks(study_t *s);        /* damping, degrees, single-mode models (study_checks.c) */
 
 #endif
