@@ -64,7 +64,7 @@ const fiv_cloud_t *study_global_cloud(study_t *s, fiv_func_t f, double mu, const
     fiv_model_t m;
     fiv_err_t err;
     if (study_model(&m, s, NULL, INFINITY, mu, kn, eps, &err)) return NULL;
-    int rc = fiv_cloud_run(&c->e[c->n].c, &m, f, g, 10, &err);
+    int rc = fiv_cloud_run(&c->e[c->n].c, &m, f, g, STUDY_CLOUD_DIGITS, &err);
     fiv_model_clear(&m);
     if (rc) {
         fprintf(s->report, "\n*The global cloud %s failed: %s.*\n", key, err.msg);
@@ -73,7 +73,7 @@ const fiv_cloud_t *study_global_cloud(study_t *s, fiv_func_t f, double mu, const
     strcpy(c->e[c->n].key, key);
     snprintf(c->e[c->n].csv, sizeof c->e[0].csv, "global_%s.csv", key);
     const fiv_cloud_t *cl = &c->e[c->n].c;
-    study_write_discs(s, c->e[c->n].csv, cl->z, cl->radius, cl->status, cl->points * cl->n, 1);
+    study_write_discs(s, c->e[c->n].csv, cl->z, cl->radius, cl->status, cl->points * cl->n, 1, STUDY_CLOUD_DIGITS);
     return &c->e[c->n++].c;
 }
 
@@ -208,7 +208,7 @@ void study_local_case(study_t *s, const study_local_case_t *c, study_local_resul
     fiv_cloud_t lc;
     if (!gc || study_model(&m, s, c->modes, INFINITY, c->mu, c->kn, c->eps, &err)) return;
     band_of(&res->lo, &res->hi, &m, c->vary);
-    int rc = fiv_cloud_run(&lc, &m, c->f, &g, 10, &err);
+    int rc = fiv_cloud_run(&lc, &m, c->f, &g, STUDY_CLOUD_DIGITS, &err);
     fiv_model_clear(&m);
     if (rc) {
         fprintf(s->report, "\n*%s: the local cloud failed: %s.*\n", c->fig, err.msg);
@@ -273,7 +273,7 @@ void study_local_case(study_t *s, const study_local_case_t *c, study_local_resul
     /* the chart: global circles, local dots, proven-unstable discs marked */
     char lcsv[128], title[256], caption[400], cn[96];
     snprintf(lcsv, sizeof lcsv, "%s_local.csv", c->stem);
-    study_write_discs(s, lcsv, lc.z, lc.radius, lc.status, lc.points * lc.n, 1);
+    study_write_discs(s, lcsv, lc.z, lc.radius, lc.status, lc.points * lc.n, 1, STUDY_CLOUD_DIGITS);
     const char *gcsv = global_csv(s, gc);
     study_pts_t pts[2];
     study_pts_of(&pts[0], gc->z, gc->points * gc->n);

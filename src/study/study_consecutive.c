@@ -71,7 +71,7 @@ static void one_variant(study_t *s, consecutive_t *out, const char *fig, const c
         fiv_err_t err;
         fiv_cloud_t lc;
         if (!gc || study_model(&m, s, modes, INFINITY, mu, kn, eps, &err)) { failed = 1; break; }
-        int rc = fiv_cloud_run(&lc, &m, f, &g, 10, &err);
+        int rc = fiv_cloud_run(&lc, &m, f, &g, STUDY_CLOUD_DIGITS, &err);
         fiv_model_clear(&m);
         if (rc) { failed = 1; break; }
         double lo = tm[j].f_hz.d, hi = tm[j + 2].f_hz.d;
@@ -112,8 +112,8 @@ static void one_variant(study_t *s, consecutive_t *out, const char *fig, const c
         char lcsv[96], gcsv[96], title[200], caption[500];
         snprintf(lcsv, sizeof lcsv, "%s_local.csv", stem);
         snprintf(gcsv, sizeof gcsv, "%s_global.csv", stem);
-        study_write_discs(s, lcsv, loc.z, loc.r, loc.st, loc.n, 1);
-        study_write_discs(s, gcsv, glo.z, glo.r, glo.st, glo.n, 1);
+        study_write_discs(s, lcsv, loc.z, loc.r, loc.st, loc.n, 1, STUDY_CLOUD_DIGITS);
+        study_write_discs(s, gcsv, glo.z, glo.r, glo.st, glo.n, 1, STUDY_CLOUD_DIGITS);
         study_pts_t pts[2];
         study_pts_of(&pts[0], glo.z, glo.n);
         study_pts_of(&pts[1], loc.z, loc.n);

@@ -25,11 +25,11 @@ void study_part_local(study_t *s)
     fprintf(s->report, "\n<a id=\"local\"></a>\n\n## 3. Local models against the global model (Figs. 6-14, sections 4.1-4.3)\n\n"
                        "Each figure is a cloud, as the paper's: |mu| over 0.4..0.6 and the natural frequency of one "
                        "mode (pin 3 unless stated) over +-10 %%, varied together on a %ld x %ld grid, the local and the "
-                       "global model on the same grid. Every root is certified (10 digits); a root counts as unstable "
+                       "global model on the same grid. Every root is certified (%d digits); a root counts as unstable "
                        "only when its disc lies in Re s > 0. A local root agrees with the global model when its "
                        "nearest global root (same grid point) is within %.0f %% of it; the band of validity is the local "
                        "model's lowest to highest mode frequency, widened by the varied mode's +-10 %%.\n",
-            s->samples, s->samples, 100 * STUDY_GOOD);
+            s->samples, s->samples, STUDY_CLOUD_DIGITS, 100 * STUDY_GOOD);
     if (!s->paper_table) {
         fprintf(s->report, "\nNot applicable: these figures name Table 1's modes (pin 2, pin 3, disc 3-6); the model "
                            "given is not Table 1 as printed.\n");

@@ -90,18 +90,18 @@ void study_write_points(const study_t *s, const char *name, const double complex
 }
 
 void study_write_discs(const study_t *s, const char *name, const double complex *z, const double *radius,
-                       const fiv_root_status_t *status, long n, int positive_only)
+                       const fiv_root_status_t *status, long n, int positive_only, long digits)
 {
     FILE *f = cli_outdir_open(s->out, name);
     if (!f) return;
-    fputs("freq_hz,growth,radius,status,stability,freq_radius\n", f);
+    fputs("freq_hz,growth,radius,status,stability,freq_radius,digits\n", f);
     for (long i = 0; i < n; i++) {
         if (positive_only && cimag(z[i]) < 0) continue;
         fiv_decimal_disc_t d;
         fiv_root_status_t st;
-        if (fiv_decimal_row_d(&d, &st, z[i], radius[i], status[i], 16) == FIV_OK)
-            fprintf(f, "%s,%s,%s,%s,%s,%s\n", d.freq, d.re, d.radius, fiv_root_status_name(st),
-                    fiv_stability_name(d.stability), d.freq_radius);
+        if (fiv_decimal_row_d(&d, &st, z[i], radius[i], status[i], digits) == FIV_OK)
+            fprintf(f, "%s,%s,%s,%s,%s,%s,%.1f\n", d.freq, d.re, d.radius, fiv_root_status_name(st),
+                    fiv_stability_name(d.stability), d.freq_radius, d.digits);
         else cli_outdir_fail(s->out, name, ENOMEM); /* a row left out: the file is not all there */
         fiv_decimal_disc_clear(&d);
     }
@@ -110,7 +110,7 @@ void study_write_discs(const study_t *s, const char *name, const double complex 
 
 void study_write_roots(const study_t *s, const char *name, const fiv_rootset_t *rs)
 {
-    study_write_discs(s, name, rs->z, rs->radius, rs->status, rs->n, 0);
+    study_write_discs(s, name, rs->z, rs->radius, rs->status, rs->n, 0, 16);
 }
 
 long study_poles(double complex **z, const fiv_model_t *m)

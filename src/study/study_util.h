@@ -107,11 +107,12 @@ int study_has_modes(const study_t *s, const char *list);
 long study_roots(fiv_rootset_t *rs, const fiv_model_t *m, fiv_func_t f, long *uncertified);
 /* Writes freq_hz,growth rows of z to NAME (header "freq_hz,growth"): points without discs (poles). */
 void study_write_points(const study_t *s, const char *name, const double complex *z, long n);
-/* Writes discs to NAME as printed certified (fiv/decimal.h): freq_hz,growth,radius,status,stability,
- * freq_radius (then the cloud's parameter columns, when values is not NULL); only those of positive
+/* Writes discs to NAME as printed certified to `digits` (fiv/decimal.h): freq_hz,growth,radius,status,stability,
+ * freq_radius,digits (status ok: the digits asked are certified; digits: those the printed disc holds) (then the cloud's parameter columns, when values is not NULL); only those of positive
  * frequency when positive_only. */
 void study_write_discs(const study_t *s, const char *name, const double complex *z, const double *radius,
-                       const fiv_root_status_t *status, long n, int positive_only);
+                       const fiv_root_status_t *status, long n, int positive_only, long digits);
+#define STUDY_CLOUD_DIGITS 10 /* digits every cloud root is certified to, and printed with */
 void study_write_roots(const study_t *s, const char *name, const fiv_rootset_t *rs);
 /* The uncoupled poles of m (two per mode), malloc'd; returns the count, -1 out of memory. */
 long study_poles(double complex **z, const fiv_model_t *m);
