@@ -119,5 +119,15 @@ check "poly E1 with epsN0 = 0: the header says p_D is written, degree 30" \
 "$FIV" poly --function E1 --epsN0 10 --kn 2e6 --modes pin3 > p.coef 2> err
 check "poly E1 with epsN0 > 0: the header says E1 P^2" 'head -1 p.coef | grep -q "^# fiv poly: p_E1(s) = E1(s) P(s)^2, "'
 
+# a table with its own zeta column: the header and the damping section say so; a locus swept in mu is
+# not titled with the model's own mu
+printf 'subsystem,mode,freq_hz,a11,a12,a22,zeta\npin,3,2656,5.72,16.89,49.85,0.001\ndisc,4,2083,2.20,0,0.14,0.002\n' > Z.csv
+"$FIV" study --model Z.csv --samples 3 --out ZS > /dev/null 2> err
+check "--model with a zeta column: the header names it, the damping section says every row is the same model" \
+    'grep -q "the table.s own zeta column for 2 of its 2 modes" ZS/report.md && grep -q "Every mode has its own, so every row is the same model" ZS/report.md'
+"$FIV" locus --model Z.csv --sweep mu=-1:1:41 --out ZL > /dev/null 2> err
+check "locus over mu: the title names the sweep's directions, not the model's mu" \
+    'grep -q "set title \"Root loci of D as mu goes -1 to 1, anticlockwise (mu < 0) to clockwise (mu > 0)\"" ZL/locus.gp && grep -q "ambiguous steps (where a root could not be followed" err'
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -129,9 +129,14 @@ static int run(void *p)
     if (follower)
         snprintf(tie, sizeof tie, "; %s", l.tie_kt ? "kt = kn at every value (no --kt given)" : "kt fixed by --kt");
     locus_ctx_t ctx = {&l, fmax_plot, ""};
-    snprintf(ctx.title, sizeof ctx.title, "Root loci of %s as %s goes %g to %g%s%s%s, %s (mu = %s)",
-             fiv_func_name(a->mo.f), name, sw.lo, sw.hi, *unit(name) ? " " : "", unit(name), l.tie_kt ? " (kt = kn)" : "",
-             m.c.mu.d >= 0 ? "clockwise" : "anticlockwise", m.c.mu.text);
+    /* the direction is mu's sign: when mu itself is swept the model's own mu is not the chart's */
+    char dir[128];
+    if (!strcmp(name, "mu"))
+        snprintf(dir, sizeof dir, "%s", sw.lo >= 0 ? "clockwise" : sw.hi <= 0 ? "anticlockwise"
+                                                                     : "anticlockwise (mu < 0) to clockwise (mu > 0)");
+    else snprintf(dir, sizeof dir, "%s (mu = %s)", m.c.mu.d >= 0 ? "clockwise" : "anticlockwise", m.c.mu.text);
+    snprintf(ctx.title, sizeof ctx.title, "Root loci of %s as %s goes %g to %g%s%s%s, %s", fiv_func_name(a->mo.f), name,
+             sw.lo, sw.hi, *unit(name) ? " " : "", unit(name), l.tie_kt ? " (kt = kn)" : "", dir);
     int charts = a->out_dir ? write_dir(&od, &ctx) : 0;
     cli_out_t out;
     cli_out_open(&out);
@@ -152,10 +157,12 @@ static int run(void *p)
     }
     fprintf(stderr,
             "fiv locus: %ld values x %ld %s of p_%s, %ld certified %s from the previous value's roots (%ld extra "
-            "%s), %ld ambiguous %s, %ld of %ld roots uncertified (%ld digits asked), %ld of %ld %s failed%s%s; %.2f s\n",
+            "%s), %ld ambiguous %s (where a root could not be followed: after %d halvings of the step some root "
+            "still moved more than a third of the way to another, a branch point or a near-collision; the roots there "
+            "are certified, only which path is which is unsure), %ld of %ld roots uncertified (%ld digits asked), %ld of %ld %s failed%s%s; %.2f s\n",
             l.steps, l.n, cli_plural(l.n, "root", "roots"), fiv_func_name(a->mo.f), l.solves,
             cli_plural(l.solves, "solve", "solves"), l.solves - l.steps, cli_plural(l.solves - l.steps, "substep", "substeps"),
-            l.ambiguous, cli_plural(l.ambiguous, "step", "steps"), l.uncertified, l.steps * l.n, lo.digits, failed, l.nchecks,
+            l.ambiguous, cli_plural(l.ambiguous, "step", "steps"), lo.max_splits, l.uncertified, l.steps * l.n, lo.digits, failed, l.nchecks,
             cli_plural(l.nchecks, "check", "checks"), a->out_dir ? (charts ? "; chart in " : "; data in ") : "",
             a->out_dir ? a->out_dir : "", l.seconds);
     /* ambiguous steps (branch points) are reported, not failures: the roots themselves are certified */

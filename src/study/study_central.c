@@ -160,7 +160,12 @@ void study_central_write(study_t *s, const study_central_t *cq, const char *name
                        "verdict differs); *blurred by double precision* when the larger of the 2^-53 spread and the "
                        "double pipeline's error reaches %.0f %% of the stability margin |growth| or (in Hz) %.0f %% of "
                        "the band (the distance to the nearest other root); *physically sensitive* when the Fig. 16 "
-                       "spread does; else *robust*. Spreads: the largest distance from the nominal root (1/s).\n\n"
+                       "spread does; else *robust*. Spreads: the largest distance from the nominal root (1/s). cond (monomial) "
+                       "is sum |c_k| |z|^k / (|z| |p'(z)|) of the full expanded p_E1 = E1 P^2, the polynomial the double "
+                       "pipeline expands; `fiv roots` prints the same formula for the polynomial its modal evaluator "
+                       "solves, with the exact pole factors left out (F Pf: disc 9's den_j divided out), so its numbers "
+                       "differ where those factors matter (3.2e14 against 1.17e15 at 11571 Hz); `fiv perturb "
+                       "--reduced-poles` gives `fiv roots`' numbers.\n\n"
                        "| frequency (Hz) | growth (1/s) | radius | cond (monomial) | cond (modal) | 2^-53 spread | double "
                        "pipeline error | Fig. 16 spread | band (Hz) | nearest pole (Hz away) | zeta where stability "
                        "changes | verdict |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",

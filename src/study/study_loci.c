@@ -96,8 +96,12 @@ static void one_locus(study_t *s, const char *fig, const char *base, const char 
     fprintf(s->report, "\n### %s (%s)\n", fig, mu > 0 ? "clockwise" : "anticlockwise");
     snprintf(name, sizeof name, "%s_paths.csv", base);
     char caption[700];
+    /* the crosses mark the sweep's last value; the paper's Fig. 5 crosses mark D's roots (epsN0 -> 0) instead */
+    int eps_sweep = !strncmp(sweep, "epsN0", 5);
     snprintf(caption, sizeof caption, "%s (frequency Im s / 2 pi in Hz across, growth Re s in 1/s up; circles: uncoupled "
-             "poles, crosses: the roots at the sweep's end; modes below %.0f Hz)", title, fmax);
+             "poles, crosses: the roots at the sweep's end%s; modes below %.0f Hz)", title,
+             eps_sweep ? ", epsN0 = 1e4, not the paper's crosses, which mark D's roots (epsN0 -> 0): the limit check "
+                         "epsN0 -> 0 below compares with those" : "", fmax);
     study_embed(s, base, caption, drawn, name);
     char zoom[160];
     snprintf(zoom, sizeof zoom, "%s_zoom.png", base);

@@ -10,17 +10,23 @@
 
 static void header(study_t *s, FILE *out)
 {
+    long own = 0;
+    for (size_t j = 0; j < s->table.n; j++) own += s->table.modes[j].has_zeta != 0;
+    char own_zeta[160];
+    if (own) snprintf(own_zeta, sizeof own_zeta, "Modal damping: the table's own zeta column for %ld of its %zu modes; "
+                      "for the rest uniform", own, s->table.n);
+    else snprintf(own_zeta, sizeof own_zeta, "Uniform modal damping");
     fprintf(out, "# fiv study: Butlin & Woodhouse, \"Friction-induced vibration: should low-order models be "
                        "believed?\", with certified roots\n\n");
     fprintf(out, "Model: %zu modes (%.0f Hz .. %.0f Hz) from %s%s. s = i omega; growth = Re s (1/s, > 0 unstable), "
-                       "frequency = Im s / 2 pi (Hz); mu > 0 clockwise, < 0 anticlockwise, nominal |mu| = %g. Uniform "
-                       "modal damping zeta = %s (the paper gives none). Finite contact: kn = kt = %s N/m; velocity-"
+                       "frequency = Im s / 2 pi (Hz); mu > 0 clockwise, < 0 anticlockwise, nominal |mu| = %g. %s "
+                       "zeta = %s (the paper gives none). Finite contact: kn = kt = %s N/m; velocity-"
                        "dependent friction: epsN0 = %s N s/m. Every root is certified: an inclusion disc proven to hold "
                        "exactly that root of the exact model; a root is *unstable* only when its whole disc lies in "
                        "Re s > 0, *stable* when it lies in Re s < 0, otherwise *marginal*. Parameter clouds: %ld values "
                        "per varied parameter.%s\n",
             s->table.n, s->table.modes[0].f_hz.d, s->table.modes[s->table.n - 1].f_hz.d, s->source,
-            s->paper_table ? " (Table 1 of the paper)" : "", s->mu, s->zeta, s->kn, s->eps, s->samples,
+            s->paper_table ? " (Table 1 of the paper)" : "", s->mu, own_zeta, s->zeta, s->kn, s->eps, s->samples,
             s->charts ? "" : " gnuplot was not found: charts skipped.");
     if (!s->paper_table)
         fprintf(out, "\n**Not Table 1.** The checks that name Table 1's modes (Figs. 6-14, section 6) and the "
