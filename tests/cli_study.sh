@@ -129,5 +129,12 @@ check "--model with a zeta column: the header names it, the damping section says
 check "locus over mu: the title names the sweep's directions, not the model's mu" \
     'grep -q "set title \"Root loci of D as mu goes -1 to 1, anticlockwise (mu < 0) to clockwise (mu > 0)\"" ZL/locus.gp && grep -q "ambiguous steps (where a root could not be followed" err'
 
+# every quotation of the paper is the paper's own words (the paper's text in the shared folder)
+PAPER=$(ls "${2:-/nonexistent}"/seed/*.txt 2>/dev/null | head -1)
+if [ -n "$PAPER" ] && command -v python3 > /dev/null; then
+    check "every quotation is in the paper ($(python3 "$(dirname "$0")/util/quotes_in_paper.py" $R "$PAPER" | tail -1))" \
+        'python3 "$(dirname "$0")/util/quotes_in_paper.py" $R "$PAPER" > /dev/null'
+fi
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
