@@ -216,6 +216,15 @@ void study_part_numerics(study_t *s)
             t.count[FIV_ROOT_ROBUST], fiv_root_verdict_name(FIV_ROOT_ROBUST),
             t.count[FIV_ROOT_FLIPS] ? " except those so marked" : "", t.worst_err, t.worst_err_hz, t.worst_err_digits,
             t.kmodal_max, t.kmax);
+    if (zc.ok) { /* the verdicts above are at the study's zeta; the stability they rest on, over the damping */
+        double top = 0;
+        for (long k = 0; k < zc.n; k++) top = fmax(top, zc.hi[k]);
+        fprintf(s->report, "\n**Over the damping (Fig. 17's model):** the verdicts above are at zeta = %s. Every root of "
+                           "this p_E1 is stable for zeta in [%.4g, %g]; %ld roots turn unstable below (their brackets: the "
+                           "zeta column; the lowest zeta judged is %.3g, where the undamped poles' discs meet the axis). "
+                           "The margins |growth| grow with zeta, so at larger zeta fewer roots are blurred, at smaller more.\n",
+                s->zeta, zc.n ? top : zc.lo_used, zc.hi_used, zc.n, zc.lo_used);
+    }
     study_answer(s, STUDY_ANSWER_DOUBLE, "Double precision: of %ld roots of p_E1 (clockwise, zeta %s), %ld are blurred "
                  "by the double pipeline (worst %.3g 1/s at %.0f Hz, %.1f correct digits), %ld change stability under "
                  "2^-53 rounding; none is an artefact: every one is a certified root of the exact model ([5](#central)).",

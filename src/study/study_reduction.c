@@ -16,7 +16,9 @@
 #define ANY 0xffu /* every verdict */
 
 /* The selection of eq. 15 at f_hz for friction mu (top modes at each sample): names in the paper's order. */
-static int select_modes(char *names, size_t size, study_t *s, double f_hz, double mu, long top)
+/* The eq. 15 selection at f_hz: the top modes at each of `samples` frequencies over +-10 % (0: the
+ * default 21; 1: f_hz alone), their union. */
+static int select_modes(char *names, size_t size, study_t *s, double f_hz, double mu, long top, long samples)
 {
     fiv_model_t g;
     fiv_err_t err;
@@ -24,6 +26,7 @@ static int select_modes(char *names, size_t size, study_t *s, double f_hz, doubl
     fiv_reduce_opts_t o;
     fiv_reduce_opts_default(&o);
     o.top = top;
+    if (samples > 0) o.samples = samples;
     fiv_selection_t sel;
     int rc = fiv_reduce_select(&sel, &g, f_hz, &o, &err);
     if (!rc) {
@@ -63,7 +66,7 @@ typedef struct {
 static void one_reduction(study_t *s, const reduction_case_t *rc, study_local_result_t *res, char *sel, size_t size)
 {
     memset(res, 0, sizeof *res);
-    if (select_modes(sel, size, s, rc->f_hz, rc->mu, 3)) return;
+    if (select_modes(sel, size, s, rc->f_hz, rc->mu, 3, 0)) return;
     const char *dir = rc->mu > 0 ? "clockwise" : "anticlockwise";
     fprintf(s->report, "\n%.0f Hz %s: `selected: %s`%s%s%s.\n", rc->f_hz, dir, sel, rc->paper_sel ? " (the paper: " : "",
             rc->paper_sel ? rc->paper_sel : "", rc->paper_sel ? ")" : "");
@@ -212,13 +215,14 @@ static void scan_chart(study_t *s, double mu, const char *base, const char *titl
 /* The conclusion: selections of two modes against those of three. */
 static void two_modes(study_t *s, const reduction_case_t *cases, const study_local_result_t *three, int n)
 {
-    fprintf(s->report, "\nTwo modes instead of three at each sample (the conclusion's warning):\n\n| case | top 2 "
-                       "selection | verdict | with three |\n|---|---|---|---|\n");
+    fprintf(s->report, "\nTwo-mode models (the conclusion's warning): the two most significant modes (eq. 15) at the "
+                       "frequency of interest alone, against the three-mode selection above:\n\n| case | two modes | "
+                       "verdict | with the selection |\n|---|---|---|---|\n");
     long worse_n = 0, done = 0;
     for (int k = 0; k < n && cli_outdir_ok(s->out); k++) {
         if (cases[k].f != FIV_FUNC_D || !three[k].ok) continue;
         char sel[256];
-        if (select_modes(sel, sizeof sel, s, cases[k].f_hz, cases[k].mu, 2)) continue;
+        if (select_modes(sel, sizeof sel, s, cases[k].f_hz, cases[k].mu, 2, 1)) continue; /* two modes exactly */
         const char *vary = cases[k].vary && study_has_modes(s, cases[k].vary) ? cases[k].vary : nearest_mode(s, sel, cases[k].f_hz);
         study_local_case_t c = {"", "", sel, cases[k].mu, FIV_FUNC_D, "inf", "0", vary, 1, "", ANY, STUDY_EXPECT_ANY, 1, 0};
         study_local_result_t r;
@@ -232,13 +236,15 @@ static void two_modes(study_t *s, const reduction_case_t *cases, const study_loc
                 fiv_local_verdict_name(r.verdict), fiv_local_verdict_name(three[k].verdict));
     }
     char found[300];
-    snprintf(found, sizeof found, "two-mode selections do worse than three-mode ones in %ld of %ld cases (a worse verdict, "
-             "or more missed unstable grid points)", worse_n, done);
+    snprintf(found, sizeof found, "two-mode models (the two most significant modes at the frequency of interest) do worse "
+             "than the selection in %ld of %ld cases (a worse verdict, or more missed unstable grid points); rule: a "
+             "share of %.0f %% reproduces \"often\", %.0f %% partly", worse_n, done, 100 * FIV_CLAIM_SHARE_REPRODUCED,
+             100 * FIV_CLAIM_SHARE_PARTLY);
     fprintf(s->report, "\n**Verdict:** %s.\n", found);
     study_claim(s, "Conclusion: two-mode models are unreliable", "section 8: \"Using two modes often resulted in unreliable "
                 "predictions\"; section 7: \"Choosing to keep just one or two of the most significant modes ... often "
                 "missed instabilities and sensitivities\"", found,
-                done && 2 * worse_n >= done ? STUDY_REPRODUCED : worse_n ? STUDY_PARTLY : STUDY_NOT);
+                fiv_claim_of_share(worse_n, done));
 }
 
 /* Section 6: the three largest-amplitude modes of 1-5 kHz (|a11|: D has no tangential term) near 3 kHz. */
