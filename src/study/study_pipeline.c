@@ -137,8 +137,9 @@ static void three_khz(study_t *s)
             b.points_unstable, c->points, s->zeta, g.axis[0].name, c->value[at * g.naxes], g.axis[1].name,
             c->value[at * g.naxes + 1], best, best_hz, dz);
     study_answer(s, STUDY_ANSWER_3K, "The 3 kHz anticlockwise instability (p_D, rigid, as |mu| and pin 3 vary): proven at "
-                 "%ld of %ld grid points at zeta %s, up to %+.4g 1/s at %.0f Hz; that root is %s ([5b](#pipeline)).",
-                 b.points_unstable, c->points, s->zeta, best, best_hz, dz);
+                 "%ld of %ld grid points at zeta %s, up to %+.4g 1/s at %.0f Hz; at that grid point (%s = %.4g, %s = %.4g) the "
+                 "root is %s ([5b](#pipeline)).", b.points_unstable, c->points, s->zeta, best, best_hz, g.axis[0].name,
+                 c->value[at * g.naxes], g.axis[1].name, c->value[at * g.naxes + 1], dz);
     study_crossings_clear(&zc);
 }
 
