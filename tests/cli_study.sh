@@ -86,6 +86,12 @@ ac=$(echo "$ans" | grep -o 'of [0-9]* claims, [0-9]* reproduced, [0-9]* partly, 
 check "the answer: the claims counts are the table's ($ac against $tc)" '[ -n "$tc" ] && [ "$tc" = "$ac" ]'
 check "the answer: each damping-dependent line states its zeta" \
     'echo "$ans" | grep "11.5 kHz" | grep -q "zeta" && echo "$ans" | grep "3 kHz" | grep -q "zeta in \[\|zeta <" && echo "$ans" | grep -q "^- p_D .* zeta"'
+# section 5b: the rebuilt double pipeline, three runs; a row "the wrong stability" has growths of opposite signs
+pl=$(sed -n '/^## 5b\./,/^<a id="reduction"/p' $R)
+check "5b: three runs judged, the undamped one with a false instability in 11-12 kHz and the exact +1.37 1/s at 11154.07 Hz" \
+    '[ "$(echo "$pl" | grep -c "wrong by the rule of section 5")" -eq 3 ] && echo "$pl" | grep "wrong by the rule" | tail -1 | grep -q "reports 1 unstable roots in 11-12 kHz (1 of them stable in the exact model); the exact model.s least damped root in 11-12 kHz: +1.37[0-9]* 1/s at 11154.07 Hz"'
+check "5b: every 'the wrong stability' row has certified and pipeline growths of opposite signs" \
+    '[ "$(echo "$pl" | grep -c "| the wrong stability |$")" -ge 1 ] && echo "$pl" | grep "| the wrong stability |$" | awk -F"|" "{ if ((\$3 > 0) == (\$4 > 0)) bad++ } END { exit bad > 0 }"'
 # the 11 kHz local model is unstable at the nominal point where the global model is stable: not "reproduced"
 check "Fig. 19: the nominal local instability at 11.5 kHz, absent from the global model, is counted" \
     'grep "^| Fig. 19: local pin3,pin4" $R | grep -q "at the nominal point the two differ: global .*(stable), local +58[0-9.]* 1/s at 1152[0-9] Hz (unstable) | \*\*partly reproduced\*\* |$"'

@@ -13,6 +13,7 @@ typedef struct {
     const char *name, *kn;
     double mu;
     int damping; /* run the boundary call (Fig. 17's model has it in section 5 already) */
+    const char *zeta; /* the damping of this run (NULL: the study's) */
 } pipeline_case_t;
 
 /* What the boundary call says of the root nearest f_hz (certified stability now: unstable_now): where
@@ -33,12 +34,19 @@ static void damping_text(char *buf, size_t size, const study_crossings_t *zc, do
 
 /* One case: the pipeline's roots against the certified ones: *wrong of them (-1 when not run), the
  * pipeline's unstable roots in 11-12 kHz, and what the exact model says there (exact115). */
-static void one_case(study_t *s, const pipeline_case_t *c, long *wrong, long *unstable_115, char *exact115, size_t size)
+static void one_case(study_t *s, const pipeline_case_t *c, long *wrong, long *unstable_115, long *false_115,
+                     char *exact115, size_t size)
 {
-    *wrong = -1, *unstable_115 = 0, exact115[0] = 0;
+    *wrong = -1, *unstable_115 = *false_115 = 0, exact115[0] = 0;
     fiv_model_t m;
     fiv_err_t err;
-    if (study_model(&m, s, NULL, INFINITY, c->mu, c->kn, s->eps, &err)) return;
+    char saved[FIV_NUM_TEXT_MAX];
+    snprintf(saved, sizeof saved, "%s", s->zeta);
+    if (c->zeta) snprintf(s->zeta, sizeof s->zeta, "%s", c->zeta);
+    int bad = study_model(&m, s, NULL, INFINITY, c->mu, c->kn, s->eps, &err);
+    const char *zeta_text = c->zeta ? c->zeta : saved;
+    snprintf(s->zeta, sizeof s->zeta, "%s", saved);
+    if (bad) return;
     fiv_rootset_t rs;
     if (study_roots(&rs, &m, FIV_FUNC_E1, NULL) < 0) {
         fiv_model_clear(&m);
@@ -59,7 +67,7 @@ static void one_case(study_t *s, const pipeline_case_t *c, long *wrong, long *un
     fprintf(s->report, "\n**%s** (p_E1, kn = kt = %s, epsN0 = %s, %s, zeta %s): %ld roots from the pipeline, %ld "
                        "certified.\n\n| frequency (Hz) | certified growth (1/s) | pipeline growth (1/s) | pipeline error "
                        "(1/s) | wrong because |\n|---|---|---|---|---|\n", c->name, c->kn, s->eps,
-            c->mu > 0 ? "clockwise" : "anticlockwise", s->zeta, dp.n, rs.n);
+            c->mu > 0 ? "clockwise" : "anticlockwise", zeta_text, dp.n, rs.n);
     for (long i = 0; i < rs.n; i++) {
         if (cimag(rs.z[i]) < 0) continue;
         upper++;
@@ -73,21 +81,26 @@ static void one_case(study_t *s, const pipeline_case_t *c, long *wrong, long *un
     }
     *wrong = wrong_up;
     double best = -INFINITY, best_hz = NAN;
-    for (long k = 0; k < dp.n; k++) {
-        double f = cimag(dp.z[k]) / FIV_TWO_PI;
-        if (f >= 11000 && f <= 12000 && creal(dp.z[k]) > 0) (*unstable_115)++;
+    for (long i = 0; i < rs.n; i++) { /* the pipeline's unstable roots near 11.5 kHz, and which are false */
+        if (dp.match[i] < 0) continue;
+        double complex w = dp.z[dp.match[i]];
+        double f = cimag(w) / FIV_TWO_PI;
+        if (f < 11000 || f > 12000 || !(creal(w) > 0)) continue;
+        (*unstable_115)++;
+        *false_115 += fiv_stability_d(creal(rs.z[i]), rs.radius[i]) != FIV_UNSTABLE;
     }
     for (long i = 0; i < rs.n; i++) {
         double f = cimag(rs.z[i]) / FIV_TWO_PI;
         if (f >= 11000 && f <= 12000 && creal(rs.z[i]) > best) best = creal(rs.z[i]), best_hz = f;
     }
     char dz[200] = "where its roots change stability with zeta: section 5's table";
+    if (c->zeta) snprintf(dz, sizeof dz, "at zeta %s (over the damping: the run above)", c->zeta);
     if (c->damping) damping_text(dz, sizeof dz, &zc, best_hz, 5, best > 0);
     snprintf(exact115, size, "the exact model's least damped root in 11-12 kHz: %+.4g 1/s at %.2f Hz, %s", best,
              best_hz, dz);
     fprintf(s->report, "\n%ld of %ld roots (positive frequency) wrong by the rule of section 5 (%ld with the wrong "
-                       "stability); the pipeline reports %ld unstable roots in 11-12 kHz; %s.\n", wrong_up, upper,
-            stab_wrong, *unstable_115, exact115);
+                       "stability); the pipeline reports %ld unstable roots in 11-12 kHz (%ld of them stable in the exact "
+                       "model); %s.\n", wrong_up, upper, stab_wrong, *unstable_115, *false_115, exact115);
     study_crossings_clear(&zc);
     fiv_double_pipeline_clear(&dp);
     free(band), fiv_rootset_clear(&rs), fiv_model_clear(&m);
@@ -155,17 +168,19 @@ void study_part_pipeline(study_t *s)
                        "reaches %.0f %% of the margin |growth| or %.0f %% of the band (section 5's rule). The damping over "
                        "which each answer holds: the boundary call over zeta in [0, %g].\n",
             100 * FIV_ROOT_MARGIN_SHARE, 100 * FIV_ROOT_BAND_SHARE, STUDY_ZETA_MAX);
-    const pipeline_case_t cases[2] = {{"Fig. 17", s->kn, s->mu, 0}, {"Fig. 21b", "inf", -s->mu, 1}};
-    long wrong[2], u115[2];
-    char exact[2][300];
-    for (int k = 0; k < 2; k++) one_case(s, &cases[k], &wrong[k], &u115[k], exact[k], sizeof exact[k]);
+    const pipeline_case_t cases[3] = {{"Fig. 17", s->kn, s->mu, 0, NULL}, {"Fig. 21b", "inf", -s->mu, 1, NULL},
+                                      {"Fig. 21b undamped", "inf", -s->mu, 0, "0"}};
+    long wrong[3], u115[3], f115[3];
+    char exact[3][300];
+    for (int k = 0; k < 3; k++) one_case(s, &cases[k], &wrong[k], &u115[k], &f115[k], exact[k], sizeof exact[k]);
     snprintf(s->damping_115, sizeof s->damping_115, "%s", exact[1]);
     if (wrong[0] >= 0 && wrong[1] >= 0) {
         study_answer(s, STUDY_ANSWER_PIPELINE, "The paper's double pipeline, rebuilt (double expansion, companion "
                      "eigenvalues, zeta %s): %ld wrong roots on Fig. 17's case, %ld on Fig. 21b's ([5b](#pipeline)).",
                      s->zeta, wrong[0], wrong[1]);
         study_answer(s, STUDY_ANSWER_115, "The 11.5 kHz instability of Fig. 21b: the rebuilt double pipeline reports %ld "
-                     "unstable roots in 11-12 kHz at zeta %s; %s ([5b](#pipeline)).", u115[1], s->zeta, exact[1]);
+                     "unstable roots in 11-12 kHz at zeta %s, %ld undamped (%ld of them stable in the exact model); %s "
+                     "([5b](#pipeline)).", u115[1], s->zeta, u115[2], f115[2], exact[1]);
     }
     three_khz(s);
 }
