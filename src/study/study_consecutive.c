@@ -215,8 +215,8 @@ void study_part_consecutive(study_t *s)
         study_claim_table1(s, "Fig. 16: greater global sensitivity above 8 kHz", "section 5: \"Above this frequency ... "
                     "significantly greater sensitivity in the global predictions. This is largely a result of numerical "
                     "sensitivity\"", greater, fiv_claim_of_ratio(ratio));
-        fprintf(s->report, "\n**Verdict (Fig. 16):** %s. With certified roots the global model's sensitivity above 8 kHz is "
-                           "%s the triples' (a ratio of %.3g clockwise): %s\n", found,
+        fprintf(s->report, "\n**Verdict (Fig. 16):** %s. With certified roots, at zeta %s, the global model's sensitivity above 8 "
+                           "kHz is %s the triples' (a ratio of %.3g clockwise): %s\n", found, s->zeta,
                 wider ? "greater than" : "not greater than",
                 ratio, wider ? "the extra sensitivity the paper saw is there in the exact model."
                       : "the greater sensitivity the paper saw is absent from the exact model, as the paper's own "
