@@ -134,6 +134,10 @@ check "--model with a zeta column: the header names it, the damping section says
 "$FIV" locus --model Z.csv --sweep mu=-1:1:41 --out ZL > /dev/null 2> err
 check "locus over mu: the title names the sweep's directions, not the model's mu" \
     'grep -q "set title \"Root loci of D as mu goes -1 to 1, anticlockwise (mu < 0) to clockwise (mu > 0)\"" ZL/locus.gp && grep -q "ambiguous steps (where a root could not be followed" err'
+# the chart clips the real roots' growth (+2e6 1/s): it says so on the chart, with the paths' largest growth
+gmax=$(tail -n +2 ZL/locus_paths.csv | awk -F, 'BEGIN { m = 0 } $2 + 0 > m { m = $2 + 0 } END { printf "%.4g", m }')
+check "locus chart: the unstable points above its range are counted on it, up to the paths' largest growth ($gmax)" \
+    'grep -q "set label 1 \"[0-9]* unstable points above the chart, up to +$gmax 1/s" ZL/locus.gp'
 
 # every quotation of the paper is the paper's own words (the paper's text in the shared folder)
 PAPER=$(ls "${2:-/nonexistent}"/seed/*.txt 2>/dev/null | head -1)

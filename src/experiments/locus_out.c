@@ -97,6 +97,23 @@ static void growth_range(const fiv_locus_t *l, double fmax_hz, int zoom, double 
     *hi = b + 0.06 * span;
 }
 
+/* Unstable points the growth range clips (real roots, far outliers) said on the chart itself, so that
+ * no instability is hidden by the range: a label with their count and the largest growth. */
+static void unstable_off_chart(FILE *out, const fiv_locus_t *l, double fmax_hz, double yhi)
+{
+    long n = 0;
+    double g = 0, f = 0;
+    for (long k = 0; k < l->ntrace * l->n; k++) {
+        double complex z = l->trace_z[k];
+        if (creal(z) <= yhi || creal(z) <= 0 || cimag(z) < 0 || cimag(z) / FIV_TWO_PI > fmax_hz) continue;
+        n++;
+        if (creal(z) > g) g = creal(z), f = cimag(z) / FIV_TWO_PI;
+    }
+    if (n) fprintf(out, "set label 1 \"%ld unstable points above the chart, up to %+.4g 1/s at %.4g Hz\" at graph 0.01, "
+                        "graph 0.97 front noenhanced tc rgb '#d02020'\n", n, g, f);
+    else fputs("unset label 1\n", out);
+}
+
 /* 1 when the full chart's growth range is much wider than the zoom's: a zoom is worth drawing. */
 static int zoom_differs(const fiv_locus_t *l, double fmax_hz)
 {
@@ -127,6 +144,7 @@ void fiv_locus_write_gnuplot(FILE *out, const fiv_locus_t *l, double fmax_hz, co
         fprintf(out, "set yrange [%.6g:%.6g]\nset terminal %s\nset output '%s/%s%s.%s'\nset title \"%s%s\" noenhanced\n",
                 ylo, yhi, terms[t][0], dir, base, terms[t][2], terms[t][1], title,
                 t == 2 ? " (zoom on the poles and end points)" : "");
+        unstable_off_chart(out, l, fmax_hz, yhi);
         fprintf(out,
                 "plot '%s/%s_paths.csv' skip 1 using 1:2 with lines lw 1.2 lc rgb '#3060c0' title 'root loci', \\\n"
                 "     '%s/%s_points.csv' skip 1 using (strcol(1) eq 'pole' ? $2 : 1/0):3 with points pt 6 ps 1.6 lw 1.5 "
