@@ -15,6 +15,7 @@
 #include "fiv/charpoly.h"
 #include "fiv/cpoly.h"
 #include "fiv/decimal.h"
+#include "fiv/double_pipeline.h"
 #include "fiv/error.h"
 #include "fiv/eval_modal.h"
 #include "fiv/eval_poly.h"
@@ -43,5 +44,6 @@
 #include "fiv/stability.h"
 #include "fiv/study_cloud.h"
 #include "fiv/sweep.h"
+#include "fiv/verdict.h"
 
 #endif

@@ -96,8 +96,12 @@ static void one_locus(study_t *s, const char *fig, const char *base, const char 
     fprintf(s->report, "\n### %s (%s)\n", fig, mu > 0 ? "clockwise" : "anticlockwise");
     snprintf(name, sizeof name, "%s_paths.csv", base);
     char caption[700];
+    /* the crosses mark the sweep's last value; the paper's Fig. 5 crosses mark D's roots (epsN0 -> 0) instead */
+    int eps_sweep = !strncmp(sweep, "epsN0", 5);
     snprintf(caption, sizeof caption, "%s (frequency Im s / 2 pi in Hz across, growth Re s in 1/s up; circles: uncoupled "
-             "poles, crosses: the roots at the sweep's end; modes below %.0f Hz)", title, fmax);
+             "poles, crosses: the roots at the sweep's end%s; modes below %.0f Hz)", title,
+             eps_sweep ? ", epsN0 = 1e4, not the paper's crosses, which mark D's roots (epsN0 -> 0): the limit check "
+                         "epsN0 -> 0 below compares with those" : "", fmax);
     study_embed(s, base, caption, drawn, name);
     char zoom[160];
     snprintf(zoom, sizeof zoom, "%s_zoom.png", base);
@@ -128,7 +132,7 @@ static void one_locus(study_t *s, const char *fig, const char *base, const char 
     char claim[200], found[1600];
     snprintf(claim, sizeof claim, "%s limits (%s, %s)", fig, what, mu > 0 ? "clockwise" : "anticlockwise");
     snprintf(found, sizeof found, "%ld of %ld checks pass: %s", pass, l.nchecks, checks);
-    study_claim(s, claim, paper, found, pass == l.nchecks && l.nchecks ? STUDY_REPRODUCED : STUDY_NOT);
+    study_claim(s, claim, paper, found, fiv_claim_of_checks(pass, l.nchecks));
     fiv_locus_clear(&l);
     fiv_model_clear(&m);
 }
@@ -136,7 +140,7 @@ static void one_locus(study_t *s, const char *fig, const char *base, const char 
 void study_part_loci(study_t *s)
 {
     study_progress("root loci (Figs. 3-5)");
-    fprintf(s->report, "\n## 2. Root loci (Figs. 3-5, section 3)\n\nEach step starts from the previous roots and is "
+    fprintf(s->report, "\n<a id=\"loci\"></a>\n\n## 2. Root loci (Figs. 3-5, section 3)\n\nEach step starts from the previous roots and is "
                        "certified (16 digits); modes below 5 kHz, as the paper's Fig. 3; kt follows kn; the limits of "
                        "section 3 solved afresh at the extreme values and matched root by root.\n");
     for (int d = 0; d < 2 && cli_outdir_ok(s->out); d++) {

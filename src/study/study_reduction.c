@@ -16,7 +16,9 @@
 #define ANY 0xffu /* every verdict */
 
 /* The selection of eq. 15 at f_hz for friction mu (top modes at each sample): names in the paper's order. */
-static int select_modes(char *names, size_t size, study_t *s, double f_hz, double mu, long top)
+/* The eq. 15 selection at f_hz: the top modes at each of `samples` frequencies over +-10 % (0: the
+ * default 21; 1: f_hz alone), their union. */
+static int select_modes(char *names, size_t size, study_t *s, double f_hz, double mu, long top, long samples)
 {
     fiv_model_t g;
     fiv_err_t err;
@@ -24,6 +26,7 @@ static int select_modes(char *names, size_t size, study_t *s, double f_hz, doubl
     fiv_reduce_opts_t o;
     fiv_reduce_opts_default(&o);
     o.top = top;
+    if (samples > 0) o.samples = samples;
     fiv_selection_t sel;
     int rc = fiv_reduce_select(&sel, &g, f_hz, &o, &err);
     if (!rc) {
@@ -57,12 +60,13 @@ typedef struct {
     const char *fig, *stem, *vary, *paper;
     unsigned expect;
     int expect_unstable;
+    double at_hz;            /* the frequency the paper names for the instability (0: none) */
 } reduction_case_t;
 
 static void one_reduction(study_t *s, const reduction_case_t *rc, study_local_result_t *res, char *sel, size_t size)
 {
     memset(res, 0, sizeof *res);
-    if (select_modes(sel, size, s, rc->f_hz, rc->mu, 3)) return;
+    if (select_modes(sel, size, s, rc->f_hz, rc->mu, 3, 0)) return;
     const char *dir = rc->mu > 0 ? "clockwise" : "anticlockwise";
     fprintf(s->report, "\n%.0f Hz %s: `selected: %s`%s%s%s.\n", rc->f_hz, dir, sel, rc->paper_sel ? " (the paper: " : "",
             rc->paper_sel ? rc->paper_sel : "", rc->paper_sel ? ")" : "");
@@ -73,11 +77,11 @@ static void one_reduction(study_t *s, const reduction_case_t *rc, study_local_re
         snprintf(found, sizeof found, "selected: %s", sel);
         char paper[400];
         snprintf(paper, sizeof paper, "section 7: \"%s\"", rc->paper_sel_words);
-        study_claim(s, claim, paper, found, strcmp(found, rc->paper_sel) ? STUDY_NOT : STUDY_REPRODUCED);
+        study_claim(s, claim, paper, found, fiv_claim_of_checks(!strcmp(found, rc->paper_sel), 1));
     }
     const char *vary = rc->vary && study_has_modes(s, rc->vary) ? rc->vary : nearest_mode(s, sel, rc->f_hz);
     study_local_case_t c = {rc->fig, rc->stem, sel, rc->mu, rc->f, "inf", rc->eps, vary, 1, rc->paper, rc->expect,
-                            rc->expect_unstable, 0};
+                            rc->expect_unstable, 0, rc->at_hz};
     study_local_case(s, &c, res);
 }
 
@@ -91,7 +95,7 @@ typedef struct {
 
 static score_t score(study_t *s, const char *modes, double mu, const char *vary)
 {
-    study_local_case_t c = {"", "", modes, mu, FIV_FUNC_D, "inf", "0", vary, 1, "", ANY, STUDY_EXPECT_ANY, 1};
+    study_local_case_t c = {"", "", modes, mu, FIV_FUNC_D, "inf", "0", vary, 1, "", ANY, STUDY_EXPECT_ANY, 1, 0};
     study_local_result_t r;
     study_local_case(s, &c, &r);
     score_t sc = {r.cmp.local_median, r.cmp.points_global_only + r.cmp.points_local_only, r.ok};
@@ -154,7 +158,7 @@ static void leave_one_out(study_t *s, const char *sel, double mu, const char *va
                 "section 7: \"only upon inclusion of the third pin mode ... is reasonable agreement achieved ... inclusion "
                 "of any one of the neglected modes only improves the local model predictions slightly, but exclusion of "
                 "any one of the selected modes more significantly worsens agreement\"", found,
-                pin3_worse && removed_worse == removed ? STUDY_REPRODUCED : pin3_worse ? STUDY_PARTLY : STUDY_NOT);
+                fiv_claim_of_checks((pin3_worse != 0) + (removed_worse == removed), 2));
 }
 
 /* Fig. 20: the selection against frequency; how often a mode is kept. */
@@ -201,7 +205,7 @@ static void scan_chart(study_t *s, double mu, const char *base, const char *titl
             study_claim_table1(s, claim, "section 7: \"the importance of the third pin mode for clockwise predictions and the "
                         "second pin mode for anticlockwise predictions becomes very clear: their significance persists "
                         "across almost the whole frequency range considered\"", found,
-                        10 * kept >= 8 * sc.n_freq ? STUDY_REPRODUCED : 2 * kept >= sc.n_freq ? STUDY_PARTLY : STUDY_NOT);
+                        fiv_claim_of_share(kept, sc.n_freq));
         }
         fiv_scan_clear(&sc);
     }
@@ -211,15 +215,16 @@ static void scan_chart(study_t *s, double mu, const char *base, const char *titl
 /* The conclusion: selections of two modes against those of three. */
 static void two_modes(study_t *s, const reduction_case_t *cases, const study_local_result_t *three, int n)
 {
-    fprintf(s->report, "\nTwo modes instead of three at each sample (the conclusion's warning):\n\n| case | top 2 "
-                       "selection | verdict | with three |\n|---|---|---|---|\n");
+    fprintf(s->report, "\nTwo-mode models (the conclusion's warning): the two most significant modes (eq. 15) at the "
+                       "frequency of interest alone, against the three-mode selection above:\n\n| case | two modes | "
+                       "verdict | with the selection |\n|---|---|---|---|\n");
     long worse_n = 0, done = 0;
     for (int k = 0; k < n && cli_outdir_ok(s->out); k++) {
         if (cases[k].f != FIV_FUNC_D || !three[k].ok) continue;
         char sel[256];
-        if (select_modes(sel, sizeof sel, s, cases[k].f_hz, cases[k].mu, 2)) continue;
+        if (select_modes(sel, sizeof sel, s, cases[k].f_hz, cases[k].mu, 2, 1)) continue; /* two modes exactly */
         const char *vary = cases[k].vary && study_has_modes(s, cases[k].vary) ? cases[k].vary : nearest_mode(s, sel, cases[k].f_hz);
-        study_local_case_t c = {"", "", sel, cases[k].mu, FIV_FUNC_D, "inf", "0", vary, 1, "", ANY, STUDY_EXPECT_ANY, 1};
+        study_local_case_t c = {"", "", sel, cases[k].mu, FIV_FUNC_D, "inf", "0", vary, 1, "", ANY, STUDY_EXPECT_ANY, 1, 0};
         study_local_result_t r;
         study_local_case(s, &c, &r);
         if (!r.ok) continue;
@@ -231,13 +236,15 @@ static void two_modes(study_t *s, const reduction_case_t *cases, const study_loc
                 fiv_local_verdict_name(r.verdict), fiv_local_verdict_name(three[k].verdict));
     }
     char found[300];
-    snprintf(found, sizeof found, "two-mode selections do worse than three-mode ones in %ld of %ld cases (a worse verdict, "
-             "or more missed unstable grid points)", worse_n, done);
+    snprintf(found, sizeof found, "two-mode models (the two most significant modes at the frequency of interest) do worse "
+             "than the selection in %ld of %ld cases (a worse verdict, or more missed unstable grid points); rule: a "
+             "share of %.0f %% reproduces \"often\", %.0f %% partly", worse_n, done, 100 * FIV_CLAIM_SHARE_REPRODUCED,
+             100 * FIV_CLAIM_SHARE_PARTLY);
     fprintf(s->report, "\n**Verdict:** %s.\n", found);
     study_claim(s, "Conclusion: two-mode models are unreliable", "section 8: \"Using two modes often resulted in unreliable "
                 "predictions\"; section 7: \"Choosing to keep just one or two of the most significant modes ... often "
                 "missed instabilities and sensitivities\"", found,
-                done && 2 * worse_n >= done ? STUDY_REPRODUCED : worse_n ? STUDY_PARTLY : STUDY_NOT);
+                fiv_claim_of_share(worse_n, done));
 }
 
 /* Section 6: the three largest-amplitude modes of 1-5 kHz (|a11|: D has no tangential term) near 3 kHz. */
@@ -260,7 +267,7 @@ static void by_amplitude(study_t *s, const study_local_result_t *auto_acw)
     const char *vary = study_has_modes(s, "pin3") ? "pin3" : best[0]->name;
     study_local_case_t c = {"Section 6", "section6_amplitude_acw", list, -s->mu, FIV_FUNC_D, "inf", "0", vary, 1,
                             "section 6: \"cases where the global model predicted instability or sensitivity (or both) "
-                            "were often missed entirely\"", ANY, STUDY_EXPECT_MISSED, 0};
+                            "were often missed entirely\"", ANY, STUDY_EXPECT_MISSED, 0, 0};
     fprintf(s->report, "\n### Section 6: the three largest-amplitude modes of 1-5 kHz (|a11|), anticlockwise\n");
     study_local_result_t r;
     study_local_case(s, &c, &r);
@@ -273,7 +280,7 @@ static void by_amplitude(study_t *s, const study_local_result_t *auto_acw)
 void study_part_reduction(study_t *s)
 {
     study_progress("automatic mode reduction (Figs. 18-21)");
-    fprintf(s->report, "\n## 6. Automatic mode reduction (Figs. 18-21, sections 6-7)\n\nSignificance S_D = |(a11 + mu "
+    fprintf(s->report, "\n<a id=\"reduction\"></a>\n\n## 6. Automatic mode reduction (Figs. 18-21, sections 6-7)\n\nSignificance S_D = |(a11 + mu "
                        "a12) / (w_n^2 - w_c^2)| (eq. 15) at 21 frequencies over w_c (1 +- 0.1), the top three at each, "
                        "their union. Each local model against the global one as a cloud (mu with the mode named varied "
                        "together), as in section 3.\n");
@@ -281,26 +288,26 @@ void study_part_reduction(study_t *s)
         {3000, -s->mu, "selected: pin2,pin3,disc4,disc5",
          "The automatically selected modes were pin modes 2 and 3, and disc modes 4 and 5", FIV_FUNC_D, "0", "Fig. 18a", "fig18a", "pin3",
          "section 7 / Fig. 18a: \"The mode selection procedure has identified the importance of the second pin mode and "
-         "the agreement is very good, capturing both the instability and sensitivity\"", CLOSE, STUDY_EXPECT_CAPTURED},
+         "the agreement is very good, capturing both the instability and sensitivity\"", CLOSE, STUDY_EXPECT_CAPTURED, 0},
         {3000, s->mu, "selected: pin3,disc4,disc5",
          "For the disc rotating clockwise, the modes chosen are pin mode 3 and disc modes 4 and 5", FIV_FUNC_D, "0", "3 kHz clockwise", "reduce_3000_cw", "pin3",
          "section 7: \"For the disc rotating clockwise ... the agreement is similarly good (not shown)\"", CLOSE,
-         STUDY_EXPECT_ANY},
+         STUDY_EXPECT_ANY, 0},
         {1000, s->mu, "selected: pin2,pin3,disc2,disc3",
          "the reduced-order model identified consists of pin modes 2 and 3, and disc modes 2 and 3", FIV_FUNC_D, "0", "Fig. 18b", "fig18b", "pin2",
          "section 7 / Fig. 18b: \"The local model again captures the global model prediction of instability and "
-         "sensitivity\"", GOODISH, STUDY_EXPECT_CAPTURED},
+         "sensitivity\"", GOODISH, STUDY_EXPECT_CAPTURED, 0},
         {11000, s->mu, "selected: pin3,pin4,disc8,disc10,disc11,disc12",
          "pin modes 3 and 4 with disc modes 8, 10, 11 and 12 are identified", FIV_FUNC_D, "0", "Fig. 19", "fig19", "pin4",
          "section 7 / Fig. 19: \"only upon inclusion of the third pin mode ... is reasonable agreement achieved\"", GOODISH,
-         STUDY_EXPECT_ANY},
+         STUDY_EXPECT_ANY, 0},
         {1000, s->mu, NULL, NULL, FIV_FUNC_E1, s->eps, "Fig. 21a", "fig21a", "pin2",
          "section 7 / Fig. 21a (rigid contact, epsN0 = 10): \"The low frequency local model gives excellent agreement to "
-         "the global predictions\"", CLOSE, STUDY_EXPECT_ANY},
+         "the global predictions\"", CLOSE, STUDY_EXPECT_ANY, 0},
         {11000, -s->mu, NULL, NULL, FIV_FUNC_E1, s->eps, "Fig. 21b", "fig21b", "pin4",
          "section 7 / Fig. 21b: \"The high frequency local model represents the case where least agreement was seen ... "
          "the sensitivity and instability near 11.5 kHz is missed by the local model, but further tests indicate that "
-         "this is numerical sensitivity\"", ANY, STUDY_EXPECT_ANY},
+         "this is numerical sensitivity\"", ANY, STUDY_EXPECT_MISSED, 11500},
     };
     int n = (int)(sizeof cases / sizeof *cases);
     study_local_result_t res[6];
@@ -320,8 +327,8 @@ void study_part_reduction(study_t *s)
         char found[700];
         fiv_cloud_band_t b;
         fiv_cloud_band(&b, c21, 11000, 12000);
-        snprintf(found, sizeof found, "the certified global p_E1 (rigid, epsN0 = %s, anticlockwise) is proven unstable in "
-                 "11-12 kHz at %ld of %ld grid points (least damped there %+.4g 1/s at %.0f Hz)", s->eps,
+        snprintf(found, sizeof found, "at zeta %s the certified global p_E1 (rigid, epsN0 = %s, anticlockwise) is proven "
+                 "unstable in 11-12 kHz at %ld of %ld grid points (least damped there %+.4g 1/s at %.0f Hz)", s->zeta, s->eps,
                  b.points_unstable, c21->points, b.max_growth, b.max_growth_hz);
         fiv_model_t g;
         fiv_err_t err;
@@ -341,14 +348,19 @@ void study_part_reduction(study_t *s)
             }
             fiv_model_clear(&g);
         }
+        if (s->damping_115[0]) { /* the conclusion depends on the unknown damping: its range, from section 5b */
+            size_t l = strlen(found);
+            snprintf(found + l, sizeof found - l, "; over the damping: %s", s->damping_115);
+        }
         fprintf(s->report, "\n**The 11.5 kHz instability of Fig. 21b:** %s. %s\n", found,
                 b.points_unstable ? "The certified global model is unstable there: the paper's instability is physical "
-                                    "in this model."
-                                  : "The certified global model is stable there at every grid point: the instability "
-                                    "the paper saw near 11.5 kHz was numerical, as it suspected.");
+                                    "in this model at this damping."
+                                  : "At this damping the certified global model is stable there at every "
+                                    "grid point: at this damping the instability the paper saw near 11.5 kHz is not in "
+                                    "the exact model; below the zeta stated the nominal model has an unstable root there.");
         study_claim_table1(s, "Fig. 21b: the 11.5 kHz instability of the global E1 model is numerical", "section 7: \"further "
                     "tests indicate that this is numerical sensitivity\"", found,
-                    b.points_unstable == 0 ? STUDY_REPRODUCED : STUDY_NOT);
+                    fiv_claim_of_checks(b.points_unstable == 0, 1));
     }
     two_modes(s, cases, res, 4);
     if (s->paper_table) by_amplitude(s, &res[0]);

@@ -3,6 +3,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -89,18 +90,18 @@ void study_write_points(const study_t *s, const char *name, const double complex
 }
 
 void study_write_discs(const study_t *s, const char *name, const double complex *z, const double *radius,
-                       const fiv_root_status_t *status, long n, int positive_only)
+                       const fiv_root_status_t *status, long n, int positive_only, long digits)
 {
     FILE *f = cli_outdir_open(s->out, name);
     if (!f) return;
-    fputs("freq_hz,growth,radius,status,stability,freq_radius\n", f);
+    fputs("freq_hz,growth,radius,status,stability,freq_radius,digits\n", f);
     for (long i = 0; i < n; i++) {
         if (positive_only && cimag(z[i]) < 0) continue;
         fiv_decimal_disc_t d;
         fiv_root_status_t st;
-        if (fiv_decimal_row_d(&d, &st, z[i], radius[i], status[i], 16) == FIV_OK)
-            fprintf(f, "%s,%s,%s,%s,%s,%s\n", d.freq, d.re, d.radius, fiv_root_status_name(st),
-                    fiv_stability_name(d.stability), d.freq_radius);
+        if (fiv_decimal_row_d(&d, &st, z[i], radius[i], status[i], digits) == FIV_OK)
+            fprintf(f, "%s,%s,%s,%s,%s,%s,%.1f\n", d.freq, d.re, d.radius, fiv_root_status_name(st),
+                    fiv_stability_name(d.stability), d.freq_radius, d.digits);
         else cli_outdir_fail(s->out, name, ENOMEM); /* a row left out: the file is not all there */
         fiv_decimal_disc_clear(&d);
     }
@@ -109,7 +110,7 @@ void study_write_discs(const study_t *s, const char *name, const double complex 
 
 void study_write_roots(const study_t *s, const char *name, const fiv_rootset_t *rs)
 {
-    study_write_discs(s, name, rs->z, rs->radius, rs->status, rs->n, 0);
+    study_write_discs(s, name, rs->z, rs->radius, rs->status, rs->n, 0, 16);
 }
 
 long study_poles(double complex **z, const fiv_model_t *m)
@@ -123,9 +124,12 @@ long study_poles(double complex **z, const fiv_model_t *m)
 
 const char *study_verdict_name(study_verdict_t v)
 {
-    static const char *const names[] = {"reproduced", "**partly reproduced**", "**not reproduced**",
-                                        "not applicable"};
-    return v <= STUDY_NA ? names[v] : "?";
+    /* the claims table marks in bold what is not fully reproduced; the words are verdict.h's */
+    switch (v) {
+    case STUDY_PARTLY: return "**partly reproduced**";
+    case STUDY_NOT: return "**not reproduced**";
+    default: return fiv_claim_name(v);
+    }
 }
 
 /* Appends text to buf (of size, holding len) with each '|' written as "\|": a table cell's own bars. */
@@ -137,6 +141,15 @@ static size_t cell(char *buf, size_t size, size_t len, const char *text)
     }
     buf[len] = 0;
     return len;
+}
+
+void study_answer(study_t *s, int slot, const char *fmt, ...)
+{
+    if (slot < 0 || slot >= STUDY_ANSWERS) return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(s->answer[slot], sizeof s->answer[slot], fmt, ap);
+    va_end(ap);
 }
 
 void study_claim(study_t *s, const char *claim, const char *paper, const char *found, study_verdict_t v)
