@@ -15,6 +15,7 @@
 #include "fiv/cpoly.h"
 #include "fiv/decimal.h"
 #include "fiv/error.h"
+#include "fiv/eval.h"
 #include "fiv/eval_modal.h"
 #include "fiv/eval_poly.h"
 #include "fiv/evaluator.h"

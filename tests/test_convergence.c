@@ -11,6 +11,7 @@
 #include "fiv/constants.h"
 #include "fiv/eval_poly.h"
 #include "fiv/evaluator.h"
+#include "fiv/solve.h" /* fiv_roots_of_model */
 #include "fiv/roots.h"
 #include "fiv/sources.h"
 #include "testutil.h"

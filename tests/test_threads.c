@@ -7,6 +7,7 @@
 
 #include "fiv/eval_poly.h"
 #include "fiv/evaluator.h"
+#include "fiv/solve.h" /* fiv_roots_of_model */
 #include "fiv/sources.h"
 #include "testutil.h"
 

@@ -13,7 +13,7 @@
 #define FIV_EVAL_MODAL_H
 
 #include "fiv/model.h"
-#include "fiv/roots.h"
+#include "fiv/eval.h"
 
 #ifdef __cplusplus
 extern "C" {

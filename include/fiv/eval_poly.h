@@ -8,7 +8,7 @@
 #define FIV_EVAL_POLY_H
 
 #include "fiv/cpoly.h"
-#include "fiv/roots.h"
+#include "fiv/eval.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -1,13 +1,13 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Which evaluator a model's polynomial gets, decided once, in the library, for every caller (roots,
- * certify, perturb, locus, reduce, the study), and the one convenience call that solves a model or a
- * polynomial from start to finish. */
+ * certify, perturb, locus, reduce, the study). The convenience calls that solve a model or a polynomial
+ * from start to finish with it (fiv_roots_of_model, fiv_roots_of_source) are in solve.h, above the engine. */
 #ifndef FIV_EVALUATOR_H
 #define FIV_EVALUATOR_H
 
 #include "fiv/cpoly.h"
 #include "fiv/model.h"
-#include "fiv/roots.h"
+#include "fiv/eval.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -31,15 +31,6 @@ int fiv_eval_model_init(fiv_eval_t *ev, const fiv_model_t *m, fiv_func_t f, fiv_
 
 /* The expansion's evaluator for a model (FIV_EVAL_EXPANDED above). */
 int fiv_eval_expanded_init(fiv_eval_t *ev, const fiv_model_t *m, fiv_func_t f, fiv_err_t *err);
-
-/* Every root of model m's polynomial for f, certified as o asks (o NULL: 16 digits): the evaluator of
- * kind (fiv_eval_model_init), the engine, and the evaluator released. A model with no roots gives
- * out->n = 0. *chosen may be NULL. */
-int fiv_roots_of_model(fiv_roots_t *out, const fiv_model_t *m, fiv_func_t f, fiv_eval_kind_t kind,
-                       const fiv_roots_opts_t *o, fiv_eval_kind_t *chosen, fiv_err_t *err);
-
-/* The same for a polynomial from a coefficient source (a file's exact rationals, a fixed cpoly). */
-int fiv_roots_of_source(fiv_roots_t *out, const fiv_coef_source_t *src, const fiv_roots_opts_t *o, fiv_err_t *err);
 
 #ifdef __cplusplus
 }

@@ -20,6 +20,8 @@
 
 #include "fiv/model.h"
 #include "fiv/qpoly.h"
+#include "fiv/cpoly.h"
+#include "fiv/evaluator.h" /* fiv_eval_kind_t */
 #include "fiv/roots.h"
 
 #ifdef __cplusplus
@@ -56,6 +58,15 @@ void fiv_solution_clear(fiv_solution_t *s);
 /* The most significant digits the engine's precision cap lets it certify for these options (at least
  * the digits it asks when the cap allows them): a request beyond it is reported uncertified. */
 long fiv_roots_digits_within_cap(const fiv_roots_opts_t *o);
+
+/* Every root of model m's polynomial for f, certified as o asks (o NULL: 16 digits): the evaluator of
+ * kind (fiv_eval_model_init), the engine, and the evaluator released. A model with no roots gives
+ * out->n = 0. *chosen may be NULL. */
+int fiv_roots_of_model(fiv_roots_t *out, const fiv_model_t *m, fiv_func_t f, fiv_eval_kind_t kind,
+                       const fiv_roots_opts_t *o, fiv_eval_kind_t *chosen, fiv_err_t *err);
+
+/* The same for a polynomial from a coefficient source (a file's exact rationals, a fixed cpoly). */
+int fiv_roots_of_source(fiv_roots_t *out, const fiv_coef_source_t *src, const fiv_roots_opts_t *o, fiv_err_t *err);
 
 #ifdef __cplusplus
 }

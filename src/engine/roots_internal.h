@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Pieces of the Aberth engine shared by its source files: internal, so under src/, not include/.
- *   roots.c         the driver (find, validate), judging and results
+ *   roots_state.c   the ground floor: working state, options' defaults and cap, threads, judging
+ *   roots_results.c the results (roots.h) from the final state and discs, and the rows needing no iteration
  *   roots_double.c  the double-precision stage
  *   roots_fp.c      the double-double tier: refinement and rigorous floating-point discs
  *   roots_mp.c      the multiprecision stages
@@ -8,8 +9,8 @@
  *   roots_radii.c   inclusion discs and their components, from MPFR or double-double data
  *   roots_secular.c secular restarts: ill-conditioned roots' noise approximations placed afresh
  *   roots_secular_state.c  which roots they place, in which frame, and what a root may take
- *   eval_secular.c  the secular form as an evaluator for the double stage
- *   roots_start.c   start points from a Newton polygon (for evaluators on coefficients) */
+ *   roots_secular_eval.c  the secular form as an evaluator for the double stage
+ *   roots.c         the driver on top (fiv_roots_find, fiv_roots_validate): the stages in order */
 #ifndef FIV_ROOTS_INTERNAL_H
 #define FIV_ROOTS_INTERNAL_H
 
@@ -20,18 +21,15 @@
 #include "fiv/decimal.h" /* fiv_disc_digits */
 #include "fiv/roots.h"
 
-/* Start points from the Newton polygon (upper convex hull of (k, log2|c_k|)): for each hull edge
- * from i to j, j - i points on the circle of radius 2^((l_i - l_j)/(j - i)). Each point is given as
- * log2 of its modulus and its angle, so radii beyond double's range are fine. Returns FIV_OK or
- * FIV_ENOMEM. */
-int fiv_start_points(double *log2r, double *angle, const double *log2c, long n);
-
 /* The larger precision of z's two parts (mpc_get_prec says 0 when they differ). */
 static inline mpfr_prec_t fiv_mpc_prec(const mpc_t z)
 {
     mpfr_prec_t a = mpfr_get_prec(mpc_realref(z)), b = mpfr_get_prec(mpc_imagref(z));
     return a > b ? a : b;
 }
+
+/* the most precision the engine takes unasked: a cluster's predicted need may raise the cap to it */
+#define FIV_PREC_HARD_CAP 65536
 
 /* Threads pay for one polynomial from this degree (each root's evaluation is then long enough). */
 #define FIV_THREADS_MIN_DEGREE 256
@@ -144,7 +142,7 @@ int fiv_discs_compute_dd(fiv_discs_t *d, fiv_xd_t *rad, const fiv_ddc_t *z, cons
 /* Does D(c, r) meet any disc other than those of component `comp`? */
 int fiv_discs_meets_other(const fiv_discs_t *d, mpc_t *z, const mpc_t c, const mpfr_t r, long comp);
 
-/* The secular form on n nodes b with weights L (eval_secular.c): an evaluator with a double Newton
+/* The secular form on n nodes b with weights L (roots_secular_eval.c): an evaluator with a double Newton
  * ratio only, for the double stage; sc must outlive ev. */
 typedef struct {
     long n;
@@ -256,7 +254,18 @@ static inline int fiv_mp_threads_pay(const fiv_eval_t *ev, int threads, long poi
 int fiv_cluster_restart(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
                         int keep_waiting, int only_met, mpfr_prec_t *want, long *placed);
 
-/* Judging (roots.c): marks final the roots that meet the goal; returns the number left. */
+/* Judging (roots_state.c): marks final the roots that meet the goal; returns the number left. */
 long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o);
+/* Enclosing disc of component comp: centre = mean of its approximations, radius = max(|z_i - c| + r_i). */
+void fiv_component_disc(mpc_t c, mpfr_t R, const fiv_state_t *s, const fiv_discs_t *d, long comp);
+
+/* ---- results (roots_results.c) ---- */
+
+/* out initialised for the evaluator's rows (iterated, exact zeros, known roots), the rows that need no
+ * iteration filled; checks o's digits. On failure out is cleared and err says why. */
+int fiv_results_begin(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts_t *o, fiv_err_t *err);
+/* The iterated rows of out from the final state s and its discs d. */
+void fiv_results_fill(fiv_roots_t *out, fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev,
+                      const fiv_roots_opts_t *o);
 
 #endif

@@ -14,7 +14,7 @@
 #include "fiv/bounds.h"
 #include "fiv/gsl_roots.h" /* fiv_balance_exponent */
 #include "fiv/sources.h"
-#include "roots_internal.h"
+#include "start_points.h"
 #include "xd.h"
 
 typedef struct fiv_eval_poly {

@@ -16,6 +16,7 @@
 #include "fiv/eval_modal.h"
 #include "fiv/eval_poly.h"
 #include "fiv/evaluator.h"
+#include "fiv/solve.h" /* fiv_roots_of_model */
 #include "fiv/modal.h"
 #include "fiv/rootset.h"
 #include "fiv/sources.h"

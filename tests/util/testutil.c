@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "testutil.h"
 #include "fiv/evaluator.h"
+#include "fiv/solve.h" /* fiv_roots_of_model */
 
 #include <math.h>
 #include <stdlib.h>

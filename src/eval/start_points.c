@@ -1,7 +1,9 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Start points from the Newton polygon of the coefficients' magnitudes (roots_internal.h). */
+/* Start points from the Newton polygon of the coefficients' magnitudes (start_points.h). */
+#include "start_points.h"
+
 #include "fiv/constants.h"
-#include "roots_internal.h"
+#include "fiv/error.h"
 
 #include <math.h>
 #include <stdlib.h>

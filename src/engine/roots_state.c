@@ -1,0 +1,232 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The ground floor of the Aberth engine: the working state every stage reads and writes, the options'
+ * defaults and precision cap, the thread count, and the judgement of which roots meet the goal. The
+ * stages (roots_double.c ... roots_cluster.c) stand on it; the driver (roots.c) on them. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "fiv/constants.h"
+#include "roots_internal.h"
+
+int fiv_default_threads(void)
+{
+#ifdef _OPENMP
+    return omp_get_max_threads();
+#else
+    return 1;
+#endif
+}
+
+void fiv_roots_opts_default(fiv_roots_opts_t *o)
+{
+    memset(o, 0, sizeof *o);
+    o->goal = FIV_GOAL_DIGITS;
+    o->digits = 16;
+}
+
+mpfr_prec_t fiv_roots_prec_cap(const fiv_roots_opts_t *o, long degree)
+{
+    if (o->max_prec) return o->max_prec;
+    /* enough for a root of multiplicity 8 to the digits asked, and never less than 4096 bits (a
+     * cluster restart that measures a higher multiplicity raises it, mp_levels) */
+    double bits = 8.0 * (double)o->digits * FIV_LOG2_10 + 64.0 * log2((double)degree + 2.0);
+    if (bits < 4096) bits = 4096;
+    if (bits > FIV_PREC_HARD_CAP) bits = FIV_PREC_HARD_CAP;
+    return (mpfr_prec_t)bits;
+}
+
+/* ---- working state ---- */
+
+int fiv_state_init(fiv_state_t *s, long n, mpfr_prec_t prec)
+{
+    size_t k = (size_t)(n > 0 ? n : 1);
+    memset(s, 0, sizeof *s);
+    s->prec = prec;
+    s->z = malloc(sizeof(mpc_t) * k);
+    s->ub = malloc(sizeof(mpfr_t) * k);
+    s->dpabs = malloc(sizeof(mpfr_t) * k);
+    s->final = calloc(k, 1);
+    s->at_noise = calloc(k, 1);
+    s->fresh = calloc(k, 1);
+    s->cluster = calloc(k, sizeof(long));
+    s->cluster_met = calloc(k, 1);
+    s->gon_want = calloc(k, sizeof *s->gon_want);
+    s->law_held = calloc(k, sizeof *s->law_held);
+    s->settled = calloc(k, 1);
+    s->partner = malloc(sizeof(long) * k);
+    s->slave = calloc(k, 1);
+    if (!s->z || !s->ub || !s->dpabs || !s->final || !s->at_noise || !s->fresh || !s->cluster || !s->cluster_met || !s->gon_want || !s->law_held || !s->settled ||
+        !s->partner || !s->slave) {
+        fiv_state_clear(s);
+        return FIV_ENOMEM;
+    }
+    s->n = n;
+    for (long i = 0; i < n; i++) {
+        s->partner[i] = -1;
+        mpc_init2(s->z[i], prec);
+        mpfr_init2(s->ub[i], 64);
+        mpfr_init2(s->dpabs[i], 64);
+        mpfr_set_inf(s->ub[i], 1);
+        mpfr_set_zero(s->dpabs[i], 1);
+    }
+    return FIV_OK;
+}
+
+void fiv_state_clear(fiv_state_t *s)
+{
+    for (long i = 0; i < s->n; i++) {
+        mpc_clear(s->z[i]);
+        mpfr_clear(s->ub[i]);
+        mpfr_clear(s->dpabs[i]);
+    }
+    free(s->z);
+    free(s->ub);
+    free(s->dpabs);
+    free(s->final);
+    free(s->at_noise);
+    free(s->fresh);
+    free(s->cluster);
+    free(s->cluster_met);
+    free(s->gon_want);
+    free(s->law_held);
+    free(s->settled);
+    free(s->partner);
+    free(s->slave);
+    memset(s, 0, sizeof *s);
+}
+
+void fiv_state_raise_prec(fiv_state_t *s, mpfr_prec_t prec)
+{
+    for (long i = 0; i < s->n; i++) {
+        mpfr_prec_t p = fiv_mpc_prec(s->z[i]);
+        if (p < prec) p = prec;
+        mpfr_prec_round(mpc_realref(s->z[i]), p, MPFR_RNDN); /* exact: never lowered */
+        mpfr_prec_round(mpc_imagref(s->z[i]), p, MPFR_RNDN);
+    }
+    s->prec = prec;
+}
+
+/* Real coefficients: pairs each approximation above the real axis with its mutual nearest below, and
+ * makes the pair exactly conjugate; approximations within 2^-40 |z| of the axis are put on it. Each
+ * pair is then iterated and evaluated once (the conjugate follows), which halves the work. */
+int fiv_state_pair_conjugates(fiv_state_t *s)
+{
+    long n = s->n;
+    double complex *zd = malloc(sizeof(double complex) * (size_t)(n > 0 ? n : 1));
+    if (!zd) return FIV_ENOMEM;
+    for (long i = 0; i < n; i++) zd[i] = mpc_get_dc(s->z[i], MPC_RNDNN);
+    for (long i = 0; i < n; i++)
+        if (fabs(cimag(zd[i])) <= 0x1p-40 * cabs(zd[i])) {
+            s->partner[i] = i;
+            mpfr_set_zero(mpc_imagref(s->z[i]), 1);
+        }
+    for (long i = 0; i < n; i++) {
+        if (s->partner[i] >= 0 || !(cimag(zd[i]) > 0)) continue;
+        long best = -1;
+        double bd = INFINITY;
+        for (long j = 0; j < n; j++)
+            if (s->partner[j] < 0 && cimag(zd[j]) < 0 && cabs(zd[j] - conj(zd[i])) < bd)
+                bd = cabs(zd[j] - conj(zd[i])), best = j;
+        if (best < 0 || bd > 1e-6 * cabs(zd[i])) continue;
+        int mutual = 1; /* no other root above the axis is nearer to best's conjugate */
+        for (long k = 0; k < n && mutual; k++)
+            if (k != i && s->partner[k] < 0 && cimag(zd[k]) > 0 && cabs(zd[k] - conj(zd[best])) < bd) mutual = 0;
+        if (!mutual) continue;
+        s->partner[i] = best;
+        s->partner[best] = i;
+        s->slave[best] = 1;
+        mpc_set_prec(s->z[best], fiv_mpc_prec(s->z[i]));
+        mpc_conj(s->z[best], s->z[i], MPC_RNDNN);
+    }
+    free(zd);
+    return FIV_OK;
+}
+
+void fiv_state_follow_partner(fiv_state_t *s, long i, double complex *zd)
+{
+    long j = s->partner[i];
+    if (j == i) {
+        mpfr_set_zero(mpc_imagref(s->z[i]), 1);
+        if (zd) zd[i] = creal(zd[i]);
+        return;
+    }
+    if (j < 0) return;
+    if (fiv_mpc_prec(s->z[j]) < fiv_mpc_prec(s->z[i])) mpc_set_prec(s->z[j], fiv_mpc_prec(s->z[i]));
+    mpc_conj(s->z[j], s->z[i], MPC_RNDNN);
+    if (zd) zd[j] = conj(zd[i]);
+    mpfr_set(s->ub[j], s->ub[i], MPFR_RNDU);
+    mpfr_set(s->dpabs[j], s->dpabs[i], MPFR_RNDN);
+    s->at_noise[j] = s->at_noise[i];
+    s->fresh[j] = s->fresh[i];
+}
+
+/* ---- judging ---- */
+
+/* Enclosing disc of a component: centre = mean of its approximations, radius = max(|z_i - c| + r_i). */
+void fiv_component_disc(mpc_t c, mpfr_t R, const fiv_state_t *s, const fiv_discs_t *d, long comp)
+{
+    long m = 0;
+    mpc_set_ui(c, 0, MPC_RNDNN);
+    for (long i = 0; i < s->n; i++)
+        if (d->comp[i] == comp) mpc_add(c, c, s->z[i], MPC_RNDNN), m++;
+    mpc_div_ui(c, c, (unsigned long)m, MPC_RNDNN);
+    mpfr_t t, dr, di;
+    mpfr_inits2(64, t, dr, di, (mpfr_ptr)0);
+    mpfr_set_zero(R, 1);
+    for (long i = 0; i < s->n; i++) {
+        if (d->comp[i] != comp) continue;
+        mpfr_sub(dr, mpc_realref(s->z[i]), mpc_realref(c), MPFR_RNDA);
+        mpfr_sub(di, mpc_imagref(s->z[i]), mpc_imagref(c), MPFR_RNDA);
+        mpfr_hypot(t, dr, di, MPFR_RNDU);
+        mpfr_add(t, t, d->radius[i], MPFR_RNDU);
+        if (mpfr_cmp(t, R) > 0) mpfr_set(R, t, MPFR_RNDU);
+    }
+    mpfr_clears(t, dr, di, (mpfr_ptr)0);
+}
+
+/* Marks final the roots that meet the goal: an isolated disc with the digits asked, or an isolated
+ * cluster whose enclosing disc has them (its k roots each known to the digits asked): at once when a
+ * restart placed it as an m-gon (m >= 2: the m-fold law held from outside the cluster in to the
+ * radius this precision resolves, so no sweep at this precision could separate its roots, and a
+ * double root is as final as a 20-fold one), else once it has met them at two judgements in a row
+ * (after a level's sweeps, after a restart round, or at the next level: the sweeps or a doubling
+ * between them let distinct roots closer than the digits asked separate, as the Mignotte pair
+ * 1e-20 apart does: there the law breaks at the pair's distance, and no m-gon is placed). */
+long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o)
+{
+    long left = 0;
+    mpc_t c;
+    mpfr_t R;
+    mpc_init2(c, s->prec);
+    mpfr_init2(R, 64);
+    for (long i = 0; i < s->n; i++) {
+        if (s->final[i]) continue;
+        if (d->comp_size[i] == 1) {
+            if (o->goal == FIV_GOAL_ISOLATE || fiv_disc_digits(s->z[i], d->radius[i]) >= fiv_want_digits(o, i))
+                s->final[i] = 1;
+        } else if (o->goal == FIV_GOAL_DIGITS && d->comp[i] == i) {
+            fiv_component_disc(c, R, s, d, i);
+            double want = 0;
+            for (long j = i; j < s->n; j++)
+                if (d->comp[j] == i && fiv_want_digits(o, j) > want) want = fiv_want_digits(o, j);
+            int met = fiv_disc_digits(c, R) >= want && !fiv_discs_meets_other(d, s->z, c, R, i);
+            int multiple = 0;
+            for (long j = i; j < s->n; j++)
+                if (d->comp[j] == i && s->cluster[j] >= 2) multiple = 1;
+            for (long j = i; j < s->n; j++) {
+                if (d->comp[j] != i) continue;
+                s->cluster_met[j] = met ? s->cluster_met[j] + 1 : 0;
+                if (s->cluster_met[j] >= 2 || (met && multiple)) s->final[j] = 1;
+            }
+        }
+    }
+    for (long i = 0; i < s->n; i++) left += !s->final[i];
+    mpc_clear(c);
+    mpfr_clear(R);
+    return left;
+}
