@@ -25,7 +25,9 @@
 
 #include <complex.h>
 #include <mpc.h>
+#include "fiv/disc.h"         /* fiv_disc_digits */
 #include "fiv/roots.h"
+#include "fiv/roots_screen.h" /* the rows' discs apart */
 #include "fiv/stability.h"
 
 #ifdef __cplusplus
@@ -86,25 +88,6 @@ int fiv_decimal_roots(fiv_decimal_disc_t *out, char *claim_kept, const fiv_roots
 
 /* "ok", "cluster", "uncertified": the status column of every root CSV. */
 const char *fiv_root_status_name(fiv_root_status_t s);
-
-/* Certified significant digits of D(z, r): -log10(r / (|z| - r)) rounded down, 0 when the disc holds 0,
- * +Inf for r = 0 (a point). */
-double fiv_disc_digits(const mpc_t z, const mpfr_t r);
-
-/* The rows' discs in double (centres rounded, radii rounded up), built once for the screen below. */
-typedef struct {
-    long n;
-    double complex *z;
-    double *r;
-} fiv_roots_screen_t;
-int fiv_roots_screen_init(fiv_roots_screen_t *s, const fiv_roots_t *r); /* FIV_OK or FIV_ENOMEM */
-void fiv_roots_screen_clear(fiv_roots_screen_t *s);
-
-/* 1 when D(c, R) meets the disc of a row of r other than row self (rows with self's own disc, the
- * members of its cluster, do not count): rigorous, the pairs the double screen s cannot separate
- * decided at 64 bits with directed rounding. */
-int fiv_roots_disc_meets_other(const fiv_roots_t *r, const fiv_roots_screen_t *s, long self, const mpc_t c,
-                               const mpfr_t R);
 
 /* x = the value of a decimal text ("1.5e+03", "0", "inf") rounded to nearest, at a precision set here
  * that tells apart any two texts of that length (for sorting rows by what they print). */

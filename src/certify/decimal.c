@@ -111,28 +111,6 @@ const char *fiv_root_status_name(fiv_root_status_t s)
     return s == FIV_ROOT_OK ? "ok" : s == FIV_ROOT_CLUSTER ? "cluster" : "uncertified";
 }
 
-double fiv_disc_digits(const mpc_t z, const mpfr_t r)
-{
-    if (!mpfr_number_p(r)) return 0;
-    if (mpfr_zero_p(r)) return INFINITY;
-    mpfr_t az, rel;
-    mpfr_inits2(64, az, rel, (mpfr_ptr)0);
-    fiv_abs_bound64(az, z, 0);
-    mpfr_sub(az, az, r, MPFR_RNDD);
-    double out = 0;
-    if (mpfr_sgn(az) > 0) {
-        /* rel = m 2^e, m in [1/2, 1): log10 in double (mpfr_log10 costs as much as a Horner step, and
-         * the engine asks this of every root at every level), understated by 1e-9 to cover its rounding */
-        mpfr_div(rel, r, az, MPFR_RNDU);
-        long e;
-        double m = mpfr_get_d_2exp(&e, rel, MPFR_RNDU);
-        out = -(log10(m) + (double)e * 0.30102999566398119521) - 1e-9;
-        if (out < 0) out = 0;
-    }
-    mpfr_clears(az, rel, (mpfr_ptr)0);
-    return out;
-}
-
 /* Significant digits of each part: both parts to the absolute position of the larger part's last
  * digit (decimal.h). */
 static void choose_digits(long *p_re, long *p_im, const mpc_t z, const mpfr_t r, const fiv_decimal_opts_t *o,
@@ -291,62 +269,6 @@ void fiv_decimal_disc_clear(fiv_decimal_disc_t *d)
     free(d->re), free(d->im), free(d->freq);
     d->re = d->im = d->freq = NULL;
     mpfr_clear(d->reach);
-}
-
-/* Whether rows i and j share one disc (a cluster's rows do). */
-static int same_disc(const fiv_root_t *a, const fiv_root_t *b)
-{
-    return mpc_cmp(a->z, b->z) == 0 && mpfr_equal_p(a->radius, b->radius);
-}
-
-int fiv_roots_screen_init(fiv_roots_screen_t *s, const fiv_roots_t *r)
-{
-    s->n = r->n;
-    s->z = malloc(sizeof(double complex) * (size_t)(r->n > 0 ? r->n : 1));
-    s->r = malloc(sizeof(double) * (size_t)(r->n > 0 ? r->n : 1));
-    if (!s->z || !s->r) {
-        fiv_roots_screen_clear(s);
-        return FIV_ENOMEM;
-    }
-    for (long j = 0; j < r->n; j++) {
-        s->z[j] = mpc_get_dc(r->r[j].z, MPC_RNDNN);
-        s->r[j] = mpfr_get_d(r->r[j].radius, MPFR_RNDU);
-    }
-    return FIV_OK;
-}
-
-void fiv_roots_screen_clear(fiv_roots_screen_t *s)
-{
-    free(s->z), free(s->r);
-    s->z = NULL, s->r = NULL;
-}
-
-int fiv_roots_disc_meets_other(const fiv_roots_t *r, const fiv_roots_screen_t *s, long self, const mpc_t c,
-                               const mpfr_t R)
-{
-    if (!mpfr_number_p(R)) return 1;
-    double complex cd = mpc_get_dc(c, MPC_RNDNN);
-    double Rd = mpfr_get_d(R, MPFR_RNDU), cabs_c = cabs(cd);
-    mpfr_t d, t;
-    mpfr_inits2(64, d, t, (mpfr_ptr)0);
-    int meets = 0;
-    for (long j = 0; j < r->n && !meets; j++) {
-        /* screen in double: the centres' rounding and the subtraction cost at most 1e-15 of their moduli */
-        double gap = cabs(cd - s->z[j]), scale = cabs_c + cabs(s->z[j]), rs = Rd + s->r[j];
-        if (isfinite(gap) && isfinite(scale) && isfinite(rs) && gap - 1e-15 * scale - 1e-300 > rs * (1 + 1e-15))
-            continue;
-        const fiv_root_t *w = &r->r[j];
-        if (j == self || same_disc(w, &r->r[self])) continue;
-        if (!mpfr_number_p(w->radius)) {
-            meets = 1;
-            break;
-        }
-        fiv_dist_lower(d, c, w->z);
-        mpfr_add(t, R, w->radius, MPFR_RNDU);
-        meets = mpfr_cmp(d, t) <= 0;
-    }
-    mpfr_clears(d, t, (mpfr_ptr)0);
-    return meets;
 }
 
 /* The claim a row makes about its disc's count of roots: ok and cluster rows, and isolated rows. */

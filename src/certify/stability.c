@@ -2,7 +2,8 @@
 /* Stability from discs, and roots proven on the imaginary axis (stability.h). */
 #include "fiv/stability.h"
 
-#include "fiv/decimal.h"
+#include "fiv/disc.h"
+#include "fiv/roots_screen.h"
 
 const char *fiv_stability_name(fiv_stability_t s)
 {

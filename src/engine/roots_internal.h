@@ -18,7 +18,7 @@
 #include <math.h>
 
 #include "fiv/bounds.h"
-#include "fiv/decimal.h" /* fiv_disc_digits */
+#include "fiv/disc.h" /* fiv_disc_digits */
 #include "fiv/roots.h"
 
 /* The larger precision of z's two parts (mpc_get_prec says 0 when they differ). */
