@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "fiv/charpoly.h"
+#include "fiv/model_vary.h"
 #include "fiv/params.h"
 #include "testutil.h"
 

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "fiv/match.h"
+#include "fiv/model_vary.h"
 #include "fiv/perturb.h"
 #include "fiv/rootset.h"
 #include "fiv/sweep.h"

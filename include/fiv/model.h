@@ -5,6 +5,7 @@
 #define FIV_MODEL_H
 
 #include <stddef.h>
+#include "fiv/contact.h" /* fiv_contact_t, fiv_func_t */
 #include "fiv/error.h"
 #include "fiv/num.h"
 
@@ -29,15 +30,6 @@ typedef struct {
     fiv_mode_t *modes;   /* owned; in table order */
     size_t n;
 } fiv_table_t;
-
-typedef enum { FIV_FUNC_D = 0, FIV_FUNC_E1 = 1, FIV_FUNC_E2 = 2 } fiv_func_t;
-
-typedef struct {
-    fiv_num_t mu;        /* friction coefficient: > 0 clockwise, < 0 anticlockwise */
-    fiv_num_t kn, kt;    /* contact stiffness, N/m, > 0; is_inf means rigid (1/k = 0) */
-    fiv_num_t epsN0;     /* velocity gradient of friction times preload, N s/m, >= 0 */
-    fiv_num_t zeta;      /* uniform damping factor for modes without their own */
-} fiv_contact_t;
 
 typedef struct {
     fiv_table_t table;   /* the selected modes, each with its zeta resolved */

@@ -2,8 +2,8 @@
 /* The model's named parameters, in one table: the contact parameters of fiv_contact_t (mu, kn, kt,
  * epsN0, zeta) and f.MODE, a factor on one mode's natural frequency. Whatever reads, sets, checks,
  * varies or sweeps a parameter by name goes through the table: fiv_contact_default and fiv_model_init's
- * checks, --vary (perturb) and --sweep (locus), fiv_model_vary and fiv_model_param, and the program's
- * model options, their help and the model's description. A new contact parameter is one row here (and
+ * checks, --vary (perturb) and --sweep (locus), fiv_model_vary and fiv_model_param (model_vary.h), and
+ * the program's model options, their help and the model's description. A new contact parameter is one row here (and
  * its field in fiv_contact_t, and its physics).
  *
  * The parameter strings --vary and --sweep are NAME=LO:HI[...] with LO and HI strict decimals (num.h: no
@@ -14,7 +14,7 @@
 
 #include <stddef.h>
 #include "fiv/error.h"
-#include "fiv/model.h"
+#include "fiv/contact.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -60,17 +60,6 @@ int fiv_param_affects(const fiv_param_t *p, fiv_func_t f, int tie);
 int fiv_param_check(const fiv_param_t *p, const fiv_num_t *x, fiv_err_t *err);
 /* "> 0, or inf for rigid", ">= 0", "finite": the domain as help and messages say it. */
 const char *fiv_param_domain_text(const fiv_param_t *p);
-
-/* A copy of src with parameter name set to value (f.MODE: that mode's frequency times value; zeta:
- * every mode's, the table's own zeta column included; a parameter that another follows does not move
- * it: see fiv_locus_opts_t.tie_kt). FIV_EINPUT for an unknown name or mode. */
-int fiv_model_vary(fiv_model_t *dst, const fiv_model_t *src, const char *name, double value, fiv_err_t *err);
-/* fiv_model_vary, and when tie, every parameter that follows name (kt following kn) set to value too. */
-int fiv_model_vary_tied(fiv_model_t *dst, const fiv_model_t *src, const char *name, double value, int tie,
-                        fiv_err_t *err);
-/* The value of parameter name in m, as fiv_model_vary sets it (f.MODE: 1, the factor of no change;
- * zeta: the first mode's). NaN for an unknown name. */
-double fiv_model_param(const fiv_model_t *m, const char *name);
 
 /* A physical range for the perturbation harness (perturb.h). */
 typedef struct {

@@ -8,6 +8,7 @@
 #include "fiv/constants.h"
 #include "fiv/locus.h"
 #include "fiv/modal.h"
+#include "fiv/model_vary.h"
 #include "fiv/params.h"
 
 void fiv_locus_opts_default(fiv_locus_opts_t *o)

@@ -9,6 +9,7 @@
 #include "fiv/locus.h"
 #include "fiv/match.h"
 #include "fiv/modal.h"
+#include "fiv/model_vary.h"
 #include "fiv/params.h"
 #include "fiv/sources.h"
 

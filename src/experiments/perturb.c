@@ -16,9 +16,10 @@
 #include "fiv/eval_modal.h"
 #include "fiv/eval_poly.h"
 #include "fiv/evaluator.h"
-#include "fiv/solve.h" /* fiv_roots_of_model */
 #include "fiv/modal.h"
+#include "fiv/model_vary.h"
 #include "fiv/rootset.h"
+#include "fiv/solve.h" /* fiv_roots_of_model */
 #include "fiv/sources.h"
 #include "fiv/stability.h"
 

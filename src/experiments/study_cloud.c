@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "fiv/constants.h"
+#include "fiv/model_vary.h"
 #include "fiv/perturb.h"
 #include "fiv/rootset.h"
 #include "fiv/study_cloud.h"

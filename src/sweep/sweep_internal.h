@@ -4,6 +4,7 @@
 #define FIV_SWEEP_INTERNAL_H
 
 #include <stddef.h>
+#include "fiv/model_vary.h"
 #include "fiv/sweep.h"
 
 /* FNV-1a, 64 bits: the plan's fingerprint and each record's checksum (against torn or damaged lines,
