@@ -6,10 +6,7 @@
 #include <stdio.h>
 #include "fiv/model.h"
 #include "fiv/roots.h"
-
-/* Exit statuses of CLI.md. 2 also when output could not be written (a full disk, a closed stdout, out
- * of memory): nothing was, or a message says what; a signal ends a run with 128 + signal. */
-enum { EXIT_CERTIFIED = 0, EXIT_UNCERTIFIED = 1, EXIT_BAD_INPUT = 2 };
+#include "cli_files.h" /* exit statuses, cli_out_t: the held standard output */
 
 /* The model options every model-building subcommand takes (optable.h reads them: cli_model_options and
  * the contact parameters of fiv/params.h). A subcommand's arguments begin with this struct. */
@@ -63,20 +60,6 @@ typedef struct {
 } cli_root_counts_t;
 int cli_print_roots(const fiv_roots_t *r, const cli_print_opts_t *o, cli_root_counts_t *counts, int *exit_status,
                     fiv_err_t *err);
-
-/* Standard output held in memory until the command has succeeded, so that a failure leaves no partial
- * output (cli_files.c). Out of memory for it ends the run (interrupt.h). */
-typedef struct {
-    char *buf;
-    size_t len;
-    FILE *f;
-    int error; /* set (an errno value) when what was written into f is not all there: commit refuses */
-} cli_out_t;
-void cli_out_open(cli_out_t *o);
-/* Writes it to standard output and frees it. A failed write is one message in err ("standard output:"
- * and the OS error; FIV_EINPUT, exit 2), with a regular file cut back to where it ended before. */
-int cli_out_commit(cli_out_t *o, fiv_err_t *err);
-void cli_out_discard(cli_out_t *o);
 
 /* What fiv certify prints of a judgement (certify_print.c): the CSV on standard output, the summary and
  * the scaled-variable hint on stderr; *status the exit status. FIV_OK, or the failure in err. */

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Standard output held in memory until the command has succeeded, then written with every write
- * checked (cli.h, cli_files.h). */
+ * checked (cli_files.h). */
 #include <errno.h>
 #include <fcntl.h>
 #include <stdlib.h>
@@ -8,22 +8,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "cli.h"
 #include "cli_files.h"
 #include "interrupt.h"
-
-int cli_write_all(int fd, const void *buf, size_t n)
-{
-    const char *p = buf;
-    while (n > 0) {
-        ssize_t w = write(fd, p, n);
-        if (w < 0 && errno == EINTR) continue;
-        if (w <= 0) return w < 0 ? errno : EIO;
-        p += w;
-        n -= (size_t)w;
-    }
-    return 0;
-}
 
 void cli_out_open(cli_out_t *o)
 {

@@ -5,11 +5,27 @@
 #define FIV_CLI_FILES_H
 
 #include <stddef.h>
-#include "cli.h"
 #include "cli_outdir.h"
+#include "cli_write.h"
+#include "fiv/error.h"
 
-/* Writes all n bytes to fd (retrying short writes and EINTR). Returns 0, or the errno of the failure. */
-int cli_write_all(int fd, const void *buf, size_t n);
+/* Exit statuses of CLI.md. 2 also when output could not be written (a full disk, a closed stdout, out
+ * of memory): nothing was, or a message says what; a signal ends a run with 128 + signal. */
+enum { EXIT_CERTIFIED = 0, EXIT_UNCERTIFIED = 1, EXIT_BAD_INPUT = 2 };
+
+/* Standard output held in memory until the command has succeeded, so that a failure leaves no partial
+ * output (cli_files.c). Out of memory for it ends the run (interrupt.h). */
+typedef struct {
+    char *buf;
+    size_t len;
+    FILE *f;
+    int error; /* set (an errno value) when what was written into f is not all there: commit refuses */
+} cli_out_t;
+void cli_out_open(cli_out_t *o);
+/* Writes it to standard output and frees it. A failed write is one message in err ("standard output:"
+ * and the OS error; FIV_EINPUT, exit 2), with a regular file cut back to where it ended before. */
+int cli_out_commit(cli_out_t *o, fiv_err_t *err);
+void cli_out_discard(cli_out_t *o);
 
 /* The end of a command: its --out folder d (NULL: none) already filled, out (its standard output) is
  * written, then d renamed into place. A failure at any step writes nothing more and leaves the folder

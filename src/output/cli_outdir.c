@@ -13,7 +13,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "cli_files.h"
+#include "cli_write.h"
 #include "interrupt.h"
 
 /* The file that marks a folder as fiv's own: only such a folder (or an empty one) is replaced. */
