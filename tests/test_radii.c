@@ -11,7 +11,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "roots_internal.h"
+#include "roots_state.h"
 #include "xd.h"
 #include "testutil.h"
 

@@ -17,7 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "roots_internal.h"
+#include "roots_state.h"
 #include "fiv/eval_poly.h"
 #include "fiv/sources.h"
 #include "testutil.h"

@@ -10,7 +10,7 @@
 #include <string.h>
 
 #include "fiv/constants.h"
-#include "roots_internal.h"
+#include "roots_state.h"
 
 /* ---- the multiprecision levels ---- */
 

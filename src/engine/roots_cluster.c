@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Cluster restarts (roots_internal.h): a component of k >= 2 discs whose roots are not yet certified
+/* Cluster restarts (roots_state.h): a component of k >= 2 discs whose roots are not yet certified
  * is treated as what it looks like, k roots close together (a multiple root, or roots closer than
  * the working precision resolves). Aberth converges only linearly there, so instead of sweeping:
  *  - its centre c: the centroid of the k approximations (far better conditioned than any one of
@@ -26,7 +26,7 @@
 #include <stdlib.h>
 
 #include "fiv/constants.h"
-#include "roots_internal.h"
+#include "roots_state.h"
 
 /* the most rings of a nest placed at once */
 #define NEST_RINGS 16

@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "roots_internal.h"
+#include "roots_state.h"
 
 /* |z|^2 without hypot's care (the stopping tests compare squares, in range for any root double holds). */
 static inline double abs2(double complex z) { return creal(z) * creal(z) + cimag(z) * cimag(z); }

@@ -10,7 +10,7 @@
 #include <string.h>
 
 #include "dd.h"
-#include "roots_internal.h"
+#include "roots_state.h"
 #include "xd.h"
 
 #define LOG10_2 0.30102999566398119521

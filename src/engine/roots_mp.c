@@ -6,7 +6,7 @@
 #include <stdlib.h>
 
 #include "fiv/constants.h"
-#include "roots_internal.h"
+#include "roots_state.h"
 
 /* A = sum_{j != i} 1 / (z_i - z_j). The sum only steers the iteration (the certificate does not use
  * it), so it is formed in double from double copies zd of the approximations, except for pairs that

@@ -1,11 +1,11 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The multiprecision stages' evaluations (roots_internal.h): one root's p, p', error bound and
+/* The multiprecision stages' evaluations (roots_state.h): one root's p, p', error bound and
  * Newton ratio, its bound and flags into the engine's state; the open roots of a sweep side by side
  * in threads when the evaluator allows it (each result is the root's own, so the thread count
  * changes nothing); and the plain MPFR arithmetic that steers the iteration. */
 #include <stdlib.h>
 
-#include "roots_internal.h"
+#include "roots_state.h"
 
 void fiv_mp_quotient(mpc_t N, const mpc_t p, const mpc_t dp, mpfr_t *t)
 {

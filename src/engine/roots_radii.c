@@ -1,11 +1,11 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Inclusion discs (roots_internal.h): Weierstrass radii from MPFR approximations or from the
+/* Inclusion discs (roots_state.h): Weierstrass radii from MPFR approximations or from the
  * floating-point tier's double-double ones, and the connected components of the discs. */
 #include <math.h>
 #include <stdlib.h>
 
 #include "dd.h"
-#include "roots_internal.h"
+#include "roots_state.h"
 #include "xd.h"
 
 typedef fiv_point_d_t point_d;

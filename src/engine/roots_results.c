@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "fiv/constants.h"
-#include "roots_internal.h"
+#include "roots_state.h"
 #include "xd.h"
 
 /* Real roots: an isolated disc whose centre moved onto the real axis, enlarged by the move, that still

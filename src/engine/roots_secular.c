@@ -14,7 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "roots_internal.h"
+#include "roots_state.h"
 #include "xd.h"
 
 #define SECULAR_MAX_RESTARTS 8

@@ -8,7 +8,7 @@
  * stage: the one Aberth iteration runs on it. */
 #include <math.h>
 
-#include "roots_internal.h"
+#include "roots_state.h"
 
 /* x - b_k for the nearest node k is taken apart from the sum: S has a pole there, and
  *     p / p' = (L_k + d R) / (R + d R' + (L_k + d R) T),   d = x - b_k,

@@ -1,12 +1,12 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The secular restarts (roots_secular.c) applied to the engine's state: which roots they place,
- * in which coordinates, and which of their values a root may take (roots_internal.h). */
+ * in which coordinates, and which of their values a root may take (roots_state.h). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "fiv/constants.h"
-#include "roots_internal.h"
+#include "roots_state.h"
 
 /* Whether root i may take the secular restarts' value zd[i]: one kept on the real axis only when that
  * value is real to double's resolution (else the half of a pair double cannot part would meet its

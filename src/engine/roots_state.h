@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Pieces of the Aberth engine shared by its source files: internal, so under src/, not include/.
- *   roots_state.c   the ground floor: working state, options' defaults and cap, threads, judging
+ *   roots_state.c   the ground floor: working state, options' defaults and cap, threads
+ *   roots_judge.c   which roots meet the goal, from their discs
  *   roots_results.c the results (roots.h) from the final state and discs, and the rows needing no iteration
  *   roots_double.c  the double-precision stage
  *   roots_fp.c      the double-double tier: refinement and rigorous floating-point discs
@@ -11,8 +12,8 @@
  *   roots_secular_state.c  which roots they place, in which frame, and what a root may take
  *   roots_secular_eval.c  the secular form as an evaluator for the double stage
  *   roots.c         the driver on top (fiv_roots_find, fiv_roots_validate): the stages in order */
-#ifndef FIV_ROOTS_INTERNAL_H
-#define FIV_ROOTS_INTERNAL_H
+#ifndef FIV_ROOTS_STATE_H
+#define FIV_ROOTS_STATE_H
 
 #include <complex.h> /* before mpc.h, which then declares mpc_get_dc */
 #include <math.h>
@@ -254,7 +255,7 @@ static inline int fiv_mp_threads_pay(const fiv_eval_t *ev, int threads, long poi
 int fiv_cluster_restart(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
                         int keep_waiting, int only_met, mpfr_prec_t *want, long *placed);
 
-/* Judging (roots_state.c): marks final the roots that meet the goal; returns the number left. */
+/* Judging (roots_judge.c): marks final the roots that meet the goal; returns the number left. */
 long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o);
 /* Enclosing disc of component comp: centre = mean of its approximations, radius = max(|z_i - c| + r_i). */
 void fiv_component_disc(mpc_t c, mpfr_t R, const fiv_state_t *s, const fiv_discs_t *d, long comp);
