@@ -40,3 +40,5 @@ set_tests_properties(install_consumers PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS
 # The licence: LICENSE and an SPDX line in every tracked source file.
 add_test(NAME licence COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/licence.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(licence PROPERTIES SKIP_RETURN_CODE 77)
+# No library function over 120 lines (src/core ... src/sweep).
+add_test(NAME function_length COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/function_length.sh ${PROJECT_SOURCE_DIR})

@@ -270,6 +270,247 @@ static void place_ring(fiv_state_t *s, const long *idx, long cnt, double log2r, 
     }
 }
 
+/* What a restart decides about one cluster, step by step (restart_one): its extent, its law and
+ * centre, the circle it goes on, and a nest's rings. */
+typedef struct {
+    long k, n;              /* the members; the degree */
+    long m;                 /* the multiplicity the law gives (0: none yet) */
+    double digits;          /* the most digits a member asks */
+    double log2R, log2gon;  /* the component's radius; the last m-gon's */
+    int exact, outward;     /* the centre exact (centre()); the law seen only from outward probes */
+    double log2err, log2A, log2probe; /* the local law A |z - c|^m, from the probe at 2^log2probe */
+    double log2c, log2_goal, log2_res, log2rho; /* |c|; the goal's, the resolved and the chosen radius */
+    int broke;              /* the law broke before the circle: structure inside */
+    double held, depth_to;  /* how deep the law held, and how deep it was asked */
+    long nrings;            /* a nest's rings (w->ring_*) */
+} cluster_t;
+
+/* The cluster's extent: the members a restart placed before, with their multiplicity (the m-gon of
+ * the last level, whose centroid is that level's centre; else every member), the centroid, the
+ * component's radius (the largest |z_i - c| + r_i), the last m-gon's radius, the digits asked. */
+static void cluster_extent(cluster_t *cl, work_t *w, const fiv_state_t *s, const fiv_discs_t *d,
+                           const fiv_roots_opts_t *o, const long *mem)
+{
+    long k = cl->k, m = 0;
+    for (long j = 0; j < k && !m; j++) {
+        long mj = s->cluster[mem[j]], cnt = 0;
+        if (mj < 2) continue;
+        for (long q = 0; q < k; q++) cnt += s->cluster[mem[q]] == mj;
+        if (cnt == mj) m = mj;
+    }
+    centroid(w, s, mem, k, m);
+    cl->m = m;
+    cl->log2R = -INFINITY, cl->log2gon = -INFINITY, cl->digits = 0;
+    for (long j = 0; j < k; j++) {
+        fiv_dist_upper(w->a, s->z[mem[j]], w->c);
+        if (m && s->cluster[mem[j]] == m) cl->log2gon = fiv_log2_abs(w->a);
+        mpfr_add(w->a, w->a, d->radius[mem[j]], MPFR_RNDU);
+        double l = fiv_log2_abs(w->a);
+        if (l > cl->log2R) cl->log2R = l;
+        if (fiv_want_digits(o, mem[j]) > cl->digits) cl->digits = fiv_want_digits(o, mem[j]);
+    }
+}
+
+/* The cluster's law and centre. *go = 0 when it is no cluster to restart (left to the sweeps): one
+ * spanning a whole circle of roots, as Kirrinnis' four are at first, is not small against its distance
+ * from 0; or no law of multiplicity >= 2 holds. */
+static int cluster_law(cluster_t *cl, work_t *w, const fiv_state_t *s, const fiv_eval_t *ev, const long *mem, int *go)
+{
+    long k = cl->k;
+    int rc = FIV_OK;
+    *go = 0;
+    mpc_abs(w->b, w->c, MPFR_RNDN);
+    if (!isfinite(cl->log2R) || cl->log2R > fiv_log2_abs(w->b) - 2) return FIV_OK;
+    if (cl->m) { /* seen before: the centre refined at this precision, the law asked again just inside the
+                  * last m-gon (now resolved far deeper), where a simple root beside the cluster no longer
+                  * counts; when it fails there the cluster has structure inside that m-gon: afresh */
+        if ((rc = centre(w, ev, cl->m, cl->log2R, &cl->exact))) return rc;
+        long m0 = cl->m;
+        int law = local_law(w, ev, k, cl->log2gon - 1, &cl->m, &cl->log2A, &cl->log2err, &cl->log2probe, &rc);
+        if (rc) return rc;
+        /* a new multiplicity (a simple root beside the cluster left the probes' range): Schroeder's
+         * step for it first, as the centre for m0 sits between the roots of t_{m-1} */
+        if (law && cl->m >= 2 && cl->m != m0 &&
+            ((rc = refine_centre(w, ev, cl->m, cl->log2R)) || (rc = centre(w, ev, cl->m, cl->log2R, &cl->exact))))
+            return rc;
+        if (!law || cl->m < 2) cl->m = 0, centroid(w, s, mem, k, 0);
+    }
+    if (!cl->m) { /* first sight: the multiplicity from the local law, the centre for it */
+        if ((rc = refine_centre(w, ev, k, cl->log2R))) return rc;
+        w->outward_ok = 1;
+        int law = local_law(w, ev, k, cl->log2R - 1, &cl->m, &cl->log2A, &cl->log2err, &cl->log2probe, &rc);
+        w->outward_ok = 0;
+        cl->outward = w->outward;
+        if (!law || rc || cl->m < 2) return rc;
+        if ((rc = centre(w, ev, cl->m, cl->log2R, &cl->exact))) return rc;
+    }
+    *go = 1;
+    return FIV_OK;
+}
+
+/* The circle the m-gon goes on: the goal's radius or the radius this precision resolves, whichever is
+ * larger; and how deep the law holds towards it. *go = 0 when there is none to aim at. */
+static int cluster_circle(cluster_t *cl, work_t *w, const fiv_eval_t *ev, int *go)
+{
+    *go = 0;
+    mpc_abs(w->b, w->c, MPFR_RNDN);
+    cl->log2c = fiv_log2_abs(w->b);
+    if (!isfinite(cl->log2c)) return FIV_OK; /* a cluster at 0 has no relative digits to aim at */
+    cl->log2_goal = goal_radius(cl->log2c, cl->digits, cl->n, cl->m);
+    cl->log2_res = resolved_radius(cl->log2err, cl->log2A, cl->m, cl->exact);
+    /* a law seen only from outward probes (its discs at the noise) is a multiple root's or that of
+     * roots closer than this precision resolves (1e20 + {0, 1, 2} at 160 bits): it only predicts the
+     * precision, never certifies a cluster here, so that the next precision can still separate them */
+    if (cl->outward && !(cl->log2_res > cl->log2_goal + 4)) return FIV_OK;
+    cl->log2rho = cl->log2_goal > cl->log2_res ? cl->log2_goal : cl->log2_res;
+    /* the law must hold all the way in to the circle: roots close but distinct (demi20's nineteen,
+     * 1e-21 apart at 1000) look m-fold from outside, and an m-gon inside their spread converges to
+     * nothing; and on below the goal as far as this precision resolves: roots closer than the goal
+     * but apart by more than the precision's reach (1e20 + {0, 1, 2} at 320 bits) are structure
+     * that Aberth separates, not an m-fold root */
+    int rc = FIV_OK;
+    cl->broke = 0;
+    cl->depth_to = cl->log2_res + 1 < cl->log2rho ? cl->log2_res + 1 : cl->log2rho;
+    cl->held = law_depth(w, ev, cl->m, cl->log2probe, cl->depth_to, cl->log2A, &cl->broke, &rc);
+    if (rc) return rc;
+    *go = 1;
+    return FIV_OK;
+}
+
+/* Below a break at 2^hcur of the law for mcur roots (centre w->c0): the candidates m' for the root
+ * inside, k - 1 (one simple root beside), mcur - 1, k - 2, mcur - 2, mcur - 3, then the slope `below`
+ * just under the break (last: from an off-centre point it can mislead, as for Kirrinnis' roots at 640
+ * bits). For each, the centre for m', the law below the break must give m' and hold from there in to
+ * its own circle: *inner = 2, the innermost m'-gon (cl takes its law and circle); or hold over a
+ * stretch and break again, the next level of a nest: *inner = 1, its multiplicity *mi, depth *hi and
+ * centre w->cn; else *inner = 0. */
+static int nest_candidates(cluster_t *cl, work_t *w, const fiv_eval_t *ev, long mcur, double hcur, long below,
+                           int *inner, long *mi, double *hi)
+{
+    long k = cl->k;
+    const long cand[] = {k - 1, mcur - 1, k - 2, mcur - 2, mcur - 3, below};
+    const int ncand = (int)(sizeof cand / sizeof *cand);
+    int rc = FIV_OK;
+    *inner = 0;
+    for (int q = 0; q < ncand && !*inner; q++) {
+        long m2 = cand[q], m3 = 0, seen = 0;
+        for (int u = 0; u < q; u++) seen |= cand[u] == m2;
+        if (m2 < 2 || m2 >= k || (cl->nrings > 0 && m2 >= mcur) || seen) continue;
+        int ex2 = 0, broke2 = 1;
+        double A2, e2, p2;
+        mpc_set(w->c, w->c0, MPC_RNDNN);
+        /* Schroeder's step for m' first: from c0, between the m'-fold root and its neighbours, it heads
+         * for the former, where Newton on t_{m'-1} (which also vanishes between them) then converges
+         * to it */
+        if ((rc = refine_centre(w, ev, m2, hcur)) || (rc = centre(w, ev, m2, hcur, &ex2))) return rc;
+        if (!local_law(w, ev, k, hcur - 1.5, &m3, &A2, &e2, &p2, &rc) || rc) {
+            if (rc) return rc;
+            continue;
+        }
+        if (m3 != m2) {
+            /* the law from this centre names another multiplicity: from a centre for m' it may see the
+             * m'+1 that the centre for m'+1 missed (spiral20 at 896 bits), or the whole component
+             * k-fold where the first law, off centre, said fewer (Kirrinnis' 40-fold root with its
+             * simple root 2^-12 away, at 448 bits); that one from here, not yet certain (its centre
+             * was for m') */
+            if (m3 < 2 || m3 > k || m3 == mcur || (cl->nrings > 0 && m3 > mcur)) continue;
+            m2 = m3, ex2 = 0;
+        }
+        double g2 = goal_radius(cl->log2c, cl->digits, cl->n, m2), r2 = resolved_radius(e2, A2, m2, ex2);
+        double rho2 = g2 > r2 ? g2 : r2;
+        double h2 = law_depth(w, ev, m2, p2, rho2, A2, &broke2, &rc);
+        if (rc) return rc;
+        if (!broke2) {
+            cl->m = m2, cl->exact = ex2, cl->log2A = A2, cl->log2err = e2, cl->log2probe = p2;
+            cl->log2_goal = g2, cl->log2_res = r2, cl->log2rho = rho2, cl->broke = 0, cl->held = hcur;
+            *inner = 2;
+        } else if (h2 < hcur - LAW_STEP / 2 && cl->nrings < NEST_RINGS) {
+            mpc_set(w->cn, w->c, MPC_RNDNN), *mi = m2, *hi = h2, *inner = 1;
+        }
+    }
+    return FIV_OK;
+}
+
+/* The law broke before the circle: an m'-fold root inside with the other roots at the break's
+ * distance (Kirrinnis' 20-fold roots have a simple root each beside them), or, where the law for m'
+ * holds over a stretch and breaks again (spiral20's nine scales, each 1e-6 inside the last), the next
+ * level of a nest: its outer roots go on a ring at the break, and the same question is asked inside,
+ * so that every level starts at its own scale. Without either, structure: the m-gon just outside
+ * it, and Aberth takes it from there. */
+static int cluster_nest(cluster_t *cl, work_t *w, const fiv_eval_t *ev)
+{
+    long mcur = cl->m;
+    double hcur = cl->held;
+    int rc = FIV_OK;
+    for (;;) {
+        mpc_set(w->c0, w->c, MPC_RNDNN);
+        long below = 0, mi = 0;
+        double Ab, eb, pb, hi = 0;
+        if (!local_law(w, ev, cl->k, hcur - 1.5, &below, &Ab, &eb, &pb, &rc)) below = 0;
+        if (rc) return rc;
+        int inner;
+        if ((rc = nest_candidates(cl, w, ev, mcur, hcur, below, &inner, &mi, &hi))) return rc;
+        if (inner == 2) return FIV_OK;
+        if (inner == 0) {
+            mpc_set(w->c, w->c0, MPC_RNDNN);
+            cl->m = mcur;
+            cl->log2rho = hcur + 1;
+            return FIV_OK;
+        }
+        /* this level's outer roots on a ring at its break, and inside at the next */
+        long r = cl->nrings++;
+        mpc_set_prec(w->ring_c[r], fiv_mpc_prec(w->c0));
+        mpc_set(w->ring_c[r], w->c0, MPC_RNDNN);
+        w->ring_k[r] = mcur - mi, w->ring_r[r] = hcur + 1;
+        mpc_set(w->c, w->cn, MPC_RNDNN);
+        mcur = mi, hcur = hi;
+    }
+}
+
+/* The precision that would resolve rho_goal, with room; but the law is only known down to the radius
+ * this precision resolves, and roots close but distinct may sit further in (mig1_500_1's ring of 31
+ * at 2^-112 looks 31-fold down to 2^-62 at 1792 bits): the prediction reaches at most twice as deep
+ * beyond that radius as the law was seen to hold (law_depth); the precision at least doubles and at
+ * most quadruples. */
+static mpfr_prec_t predicted_prec(const cluster_t *cl, mpfr_prec_t prec)
+{
+    double depth = cl->log2_res - cl->log2_goal, seen = 2 * (cl->log2probe - cl->held);
+    double bits = (double)cl->m * (depth < seen ? depth : seen) + 32, p = (double)prec;
+    return prec + (mpfr_prec_t)ceil(bits < p ? p : bits < 3 * p ? bits : 3 * p);
+}
+
+/* The cluster placed: the m members nearest the centre on the m-gon, turned off the axes (a real
+ * polynomial's symmetric points would sit on them), a nest's rings next (swept), and the other k - m
+ * (simple roots beside it, whose approximations may sit anywhere in the cluster) on a circle of half
+ * the component's radius around it: from the centre of a regular m-gon Aberth would see no repulsion
+ * and fall into the multiple root; from outside, it finds them. */
+static void place_cluster(const cluster_t *cl, work_t *w, fiv_state_t *s, long *mem, mpfr_prec_t want)
+{
+    long k = cl->k, m = cl->m;
+    for (long a = 0; a < k; a++) /* selection by distance to c: k is small */
+        for (long b = a + 1; b < k; b++) {
+            fiv_dist_upper(w->a, s->z[mem[a]], w->c);
+            fiv_dist_upper(w->b, s->z[mem[b]], w->c);
+            if (mpfr_cmp(w->b, w->a) < 0) {
+                long t = mem[a];
+                mem[a] = mem[b], mem[b] = t;
+            }
+        }
+    for (long j = 0; j < k; j++) s->cluster[mem[j]] = 0;
+    long at = m;
+    for (long r = cl->nrings - 1; r >= 0; r--) { /* a nest's rings, innermost first */
+        place_ring(s, mem + at, w->ring_k[r], w->ring_r[r], w->ring_c[r], 0.5 + 0.37 * (double)r, w->b);
+        for (long j = at; j < at + w->ring_k[r]; j++) s->cluster[mem[j]] = -1;
+        at += w->ring_k[r];
+    }
+    place_ring(s, mem + at, k - at, cl->log2R - 1, cl->nrings ? w->ring_c[0] : w->c, 0.7, w->b);
+    place_ring(s, mem, m, cl->log2rho, w->c, 0.3, w->a);
+    for (long j = 0; j < m; j++) {
+        s->cluster[mem[j]] = cl->broke ? -1 : m; /* a cluster with structure: swept, then looked at afresh */
+        s->gon_want[mem[j]] = want;
+    }
+}
+
 /* The cluster of the k roots mem[]: centre, local law, placement of the m nearest to the centre; *want
  * the precision the goal asks (0 when this one resolves it, or unknown), *placed 1 when roots moved. */
 static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
@@ -277,204 +518,27 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
 {
     *want = 0;
     *placed = 0;
-    long n = s->n;
     work_t w;
     work_init(&w, s->prec);
-    /* the members a restart placed before, with their multiplicity: the m-gon of the last level,
-     * whose centroid is that level's centre; else every member */
-    long m = 0;
-    for (long j = 0; j < k && !m; j++) {
-        long mj = s->cluster[mem[j]], cnt = 0;
-        if (mj < 2) continue;
-        for (long q = 0; q < k; q++) cnt += s->cluster[mem[q]] == mj;
-        if (cnt == mj) m = mj;
-    }
-    centroid(&w, s, mem, k, m);
-    /* the component's radius: the largest |z_i - c| + r_i; the last m-gon's radius */
-    double log2R = -INFINITY, log2gon = -INFINITY, digits = 0;
-    for (long j = 0; j < k; j++) {
-        fiv_dist_upper(w.a, s->z[mem[j]], w.c);
-        if (m && s->cluster[mem[j]] == m) log2gon = fiv_log2_abs(w.a);
-        mpfr_add(w.a, w.a, d->radius[mem[j]], MPFR_RNDU);
-        double l = fiv_log2_abs(w.a);
-        if (l > log2R) log2R = l;
-        if (fiv_want_digits(o, mem[j]) > digits) digits = fiv_want_digits(o, mem[j]);
-    }
-    int rc = FIV_OK;
-    double log2err = 0, log2A = 0, log2probe = 0;
-    /* a cluster is small against its distance from 0 (a component spanning a whole circle of roots,
-     * as Kirrinnis' four clusters are at first, is no cluster yet: sweeps split it) */
-    mpc_abs(w.b, w.c, MPFR_RNDN);
-    if (!isfinite(log2R) || log2R > fiv_log2_abs(w.b) - 2) {
-        goto done;
-    }
-    int exact = 0, outward = 0;
-    if (m) { /* seen before: the centre refined at this precision, the law asked again just inside the
-              * last m-gon (now resolved far deeper), where a simple root beside the cluster no longer
-              * counts; when it fails there the cluster has structure inside that m-gon: afresh */
-        if ((rc = centre(&w, ev, m, log2R, &exact))) goto done;
-        long m0 = m;
-        int law = local_law(&w, ev, k, log2gon - 1, &m, &log2A, &log2err, &log2probe, &rc);
-        if (rc) goto done;
-        /* a new multiplicity (a simple root beside the cluster left the probes' range): Schroeder's
-         * step for it first, as the centre for m0 sits between the roots of t_{m-1} */
-        if (law && m >= 2 && m != m0 &&
-            ((rc = refine_centre(&w, ev, m, log2R)) || (rc = centre(&w, ev, m, log2R, &exact))))
-            goto done;
-        if (!law || m < 2) m = 0, centroid(&w, s, mem, k, 0);
-    }
-    if (!m) { /* first sight: the multiplicity from the local law, the centre for it */
-        if ((rc = refine_centre(&w, ev, k, log2R))) goto done;
-        w.outward_ok = 1;
-        int law = local_law(&w, ev, k, log2R - 1, &m, &log2A, &log2err, &log2probe, &rc);
-        w.outward_ok = 0;
-        outward = w.outward;
-        if (!law || rc || m < 2) goto done;
-        if ((rc = centre(&w, ev, m, log2R, &exact))) goto done;
-    }
-    mpc_abs(w.b, w.c, MPFR_RNDN);
-    double log2c = fiv_log2_abs(w.b);
-    if (!isfinite(log2c)) goto done; /* a cluster at 0 has no relative digits to aim at */
-    double log2_goal = goal_radius(log2c, digits, n, m);
-    double log2_res = resolved_radius(log2err, log2A, m, exact);
-    /* a law seen only from outward probes (its discs at the noise) is a multiple root's or that of
-     * roots closer than this precision resolves (1e20 + {0, 1, 2} at 160 bits): it only predicts the
-     * precision, never certifies a cluster here, so that the next precision can still separate them */
-    if (outward && !(log2_res > log2_goal + 4)) goto done;
-    double log2rho = log2_goal > log2_res ? log2_goal : log2_res;
-    /* the law must hold all the way in to the circle: roots close but distinct (demi20's nineteen,
-     * 1e-21 apart at 1000) look m-fold from outside, and an m-gon inside their spread converges to
-     * nothing; and on below the goal as far as this precision resolves: roots closer than the goal
-     * but apart by more than the precision's reach (1e20 + {0, 1, 2} at 320 bits) are structure
-     * that Aberth separates, not an m-fold root */
-    int broke = 0;
-    double depth_to = log2_res + 1 < log2rho ? log2_res + 1 : log2rho;
-    double held = law_depth(&w, ev, m, log2probe, depth_to, log2A, &broke, &rc);
-    if (rc) goto done;
-    /* rings of a nest of clusters, outermost first: the roots between one level and the next */
-    long nrings = 0;
-    if (broke) {
-        /* an m'-fold root inside with the other roots at the break's distance (Kirrinnis' 20-fold roots
-         * have a simple root each beside them). Candidates m': k - 1 (one simple root beside), m - 1,
-         * k - 2, m - 2, m - 3, then the slope just below the break (last: from an off-centre point it
-         * can mislead, as for Kirrinnis' roots at 640 bits); for each, the centre for m', the law
-         * below the break must give m' and hold from there in to its own circle. Where it holds
-         * over a stretch and breaks again (spiral20's nine scales, each 1e-6 inside the last), that is
-         * the next level of a nest: its outer roots go on a ring at the break, and the same question
-         * is asked inside, so that every level starts at its own scale */
-        long mcur = m;
-        double hcur = held;
-        for (;;) {
-            mpc_set(w.c0, w.c, MPC_RNDNN);
-            long below = 0;
-            double Ab, eb, pb;
-            if (!local_law(&w, ev, k, hcur - 1.5, &below, &Ab, &eb, &pb, &rc)) below = 0;
-            if (rc) goto done;
-            const long cand[] = {k - 1, mcur - 1, k - 2, mcur - 2, mcur - 3, below};
-            const int ncand = (int)(sizeof cand / sizeof *cand);
-            int inner = 0; /* 1: a nest level found, 2: the innermost m'-gon */
-            long mi = 0;
-            double hi = 0;
-            for (int q = 0; q < ncand && !inner; q++) {
-                long m2 = cand[q], m3 = 0, seen = 0;
-                for (int u = 0; u < q; u++) seen |= cand[u] == m2;
-                if (m2 < 2 || m2 >= k || (nrings > 0 && m2 >= mcur) || seen) continue;
-                int ex2 = 0, broke2 = 1;
-                double A2, e2, p2;
-                mpc_set(w.c, w.c0, MPC_RNDNN);
-                /* Schroeder's step for m' first: from c0, between the m'-fold root and its neighbours,
-                 * it heads for the former, where Newton on t_{m'-1} (which also vanishes between them)
-                 * then converges to it */
-                if ((rc = refine_centre(&w, ev, m2, hcur)) || (rc = centre(&w, ev, m2, hcur, &ex2))) goto done;
-                if (!local_law(&w, ev, k, hcur - 1.5, &m3, &A2, &e2, &p2, &rc) || rc) {
-                    if (rc) goto done;
-                    continue;
-                }
-                if (m3 != m2) {
-                    /* the law from this centre names another multiplicity: from a centre for m' it
-                     * may see the m'+1 that the centre for m'+1 missed (spiral20 at 896 bits), or the
-                     * whole component k-fold where the first law, off centre, said fewer (Kirrinnis'
-                     * 40-fold root with its simple root 2^-12 away, at 448 bits); that one from here,
-                     * not yet certain (its centre was for m') */
-                    if (m3 < 2 || m3 > k || m3 == mcur || (nrings > 0 && m3 > mcur)) continue;
-                    m2 = m3, ex2 = 0;
-                }
-                double g2 = goal_radius(log2c, digits, n, m2), r2 = resolved_radius(e2, A2, m2, ex2);
-                double rho2 = g2 > r2 ? g2 : r2;
-                double h2 = law_depth(&w, ev, m2, p2, rho2, A2, &broke2, &rc);
-                if (rc) goto done;
-                if (!broke2) {
-                    m = m2, exact = ex2, log2A = A2, log2err = e2, log2probe = p2;
-                    log2_goal = g2, log2_res = r2, log2rho = rho2, broke = 0, held = hcur;
-                    inner = 2;
-                } else if (h2 < hcur - LAW_STEP / 2 && nrings < NEST_RINGS) {
-                    mpc_set(w.cn, w.c, MPC_RNDNN), mi = m2, hi = h2, inner = 1;
-                }
-            }
-            if (inner == 2) break;
-            if (inner == 0) { /* structure: the m-gon just outside it, and Aberth takes it from there */
-                mpc_set(w.c, w.c0, MPC_RNDNN);
-                m = mcur;
-                log2rho = hcur + 1;
-                break;
-            }
-            /* this level's outer roots on a ring at its break, and inside at the next */
-            mpc_set_prec(w.ring_c[nrings], fiv_mpc_prec(w.c0));
-            mpc_set(w.ring_c[nrings], w.c0, MPC_RNDNN);
-            w.ring_k[nrings] = mcur - mi, w.ring_r[nrings] = hcur + 1;
-            nrings++;
-            mpc_set(w.c, w.cn, MPC_RNDNN);
-            mcur = mi, hcur = hi;
-        }
-    }
-    if (!(log2rho < log2R)) {
+    cluster_t cl = {.k = k, .n = s->n};
+    int go = 0;
+    cluster_extent(&cl, &w, s, d, o, mem);
+    int rc = cluster_law(&cl, &w, s, ev, mem, &go);
+    if (!rc && go) rc = cluster_circle(&cl, &w, ev, &go);
+    if (!rc && go && cl.broke) rc = cluster_nest(&cl, &w, ev);
+    if (!rc && go && !(cl.log2rho < cl.log2R)) {
         /* the circle would be no tighter than the cluster already is; when the law held as deep as
          * this precision resolves and the cluster is the m-fold root alone, sweeps would only move its
          * members about that root, linearly: they are left as they are at this precision */
-        if (!broke && m == k && held <= depth_to + LAW_STEP)
+        if (!cl.broke && cl.m == k && cl.held <= cl.depth_to + LAW_STEP)
             for (long j = 0; j < k; j++) s->law_held[mem[j]] = s->prec;
-        goto done;
+        go = 0;
     }
-    if (log2_res > log2_goal && !broke) {
-        /* the bits that would resolve rho_goal, with room; but the law is only known down to the
-         * radius this precision resolves, and roots close but distinct may sit further in (mig1_500_1's
-         * ring of 31 at 2^-112 looks 31-fold down to 2^-62 at 1792 bits): the prediction reaches at
-         * most twice as deep beyond that radius as the law was seen to hold (law_depth); the
-         * precision at least doubles and at most quadruples */
-        double depth = log2_res - log2_goal, seen = 2 * (log2probe - held);
-        double bits = (double)m * (depth < seen ? depth : seen) + 32, p = (double)s->prec;
-        *want = s->prec + (mpfr_prec_t)ceil(bits < p ? p : bits < 3 * p ? bits : 3 * p);
+    if (!rc && go) {
+        if (cl.log2_res > cl.log2_goal && !cl.broke) *want = predicted_prec(&cl, s->prec);
+        place_cluster(&cl, &w, s, mem, *want);
+        *placed = (int)cl.m;
     }
-    /* the m members nearest the centre on the m-gon, turned off the axes (a real polynomial's symmetric
-     * points would sit on them); the others (simple roots nearby) stay where they are */
-    for (long a = 0; a < k; a++) /* selection by distance to c: k is small */
-        for (long b = a + 1; b < k; b++) {
-            fiv_dist_upper(w.a, s->z[mem[a]], w.c);
-            fiv_dist_upper(w.b, s->z[mem[b]], w.c);
-            if (mpfr_cmp(w.b, w.a) < 0) {
-                long t = mem[a];
-                mem[a] = mem[b], mem[b] = t;
-            }
-        }
-    for (long j = 0; j < k; j++) s->cluster[mem[j]] = 0;
-    /* a nest's rings next (swept), and the other k - m (simple roots beside it, whose approximations
-     * may sit anywhere in the cluster) on a circle of half the component's radius around it: from the
-     * centre of a regular m-gon Aberth would see no repulsion and fall into the multiple root; from
-     * outside, it finds them */
-    long at = m;
-    for (long r = nrings - 1; r >= 0; r--) { /* a nest's rings, innermost first */
-        place_ring(s, mem + at, w.ring_k[r], w.ring_r[r], w.ring_c[r], 0.5 + 0.37 * (double)r, w.b);
-        for (long j = at; j < at + w.ring_k[r]; j++) s->cluster[mem[j]] = -1;
-        at += w.ring_k[r];
-    }
-    place_ring(s, mem + at, k - at, log2R - 1, nrings ? w.ring_c[0] : w.c, 0.7, w.b);
-    place_ring(s, mem, m, log2rho, w.c, 0.3, w.a);
-    for (long j = 0; j < m; j++) {
-        s->cluster[mem[j]] = broke ? -1 : m; /* a cluster with structure: swept, then looked at afresh */
-        s->gon_want[mem[j]] = *want;
-    }
-    *placed = (int)m;
-done:
     work_clear(&w);
     return rc;
 }
