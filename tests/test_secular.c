@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The secular form and its restarts (eval_secular.c, roots_secular.c).
+/* The secular form and its restarts (roots_secular_eval.c, roots_secular.c).
  * 1. The secular evaluator's Newton ratio is p / p': for p = prod (s - k), k = 1..8, with weights
  *    from the known roots at nodes off the roots, at points between them and at a node itself (the
  *    pole the evaluator takes apart).
@@ -100,8 +100,11 @@ static void check_restarts(fiv_test_t *t, const char *what, const double complex
         if (mirror[k] >= 0) z[k] = conj(z[k - 1]);
         open[k] = 1;
     }
-    long iters = 0, restarts = 0;
-    int rc = fiv_secular_restarts(z, n, mirror, open, NULL, 64, &ev, 4096, threads, &iters, &restarts, &err);
+    long iters = 0;
+    fiv_secular_job_t job = {.z = z, .n = n, .mirror = mirror, .open = open, .shift = NULL, .bits0 = 64, .cap = 4096,
+                             .ev = &ev, .threads = threads, .iters = &iters};
+    int rc = fiv_secular_restarts(&job, &err);
+    long restarts = job.restarts;
     FIV_CHECK(t, rc == FIV_OK, "%s: restarts ran (%s)", what, rc ? err.msg : "ok");
     /* each root has an approximation within 1e-12 of it (relative), each approximation used once */
     long found = 0;
@@ -216,8 +219,11 @@ static void check_frame(fiv_test_t *t)
         open[k] = k < K, mirror[k] = -1;
         z[k] = truth[k] + (k < K ? 1e-23 * cexp(I * (0.7 + 2.4 * (double)k)) : 0);
     }
-    long iters = 0, restarts = 0;
-    int rc = fiv_secular_restarts(z, N, mirror, open, c, 256, &ev, PREC, 1, &iters, &restarts, &err);
+    long iters = 0;
+    fiv_secular_job_t job = {.z = z, .n = N, .mirror = mirror, .open = open, .shift = c, .bits0 = 256, .cap = PREC,
+                             .ev = &ev, .threads = 1, .iters = &iters};
+    int rc = fiv_secular_restarts(&job, &err);
+    long restarts = job.restarts;
     FIV_CHECK(t, rc == FIV_OK, "frame: restarts ran (%s)", rc ? err.msg : "ok");
     long found = 0;
     double worst = 0;

@@ -28,23 +28,24 @@ static long count_components(const fiv_discs_t *d, long n)
     return c;
 }
 
-static int cluster_step(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
-                        const mpfr_t lead, long sweeps, long *left, mpfr_prec_t *want, fiv_err_t *err)
+static int cluster_step(const fiv_stage_t *st, const mpfr_t lead, long sweeps, long *left, mpfr_prec_t *want)
 {
+    fiv_state_t *s = st->s;
+    fiv_discs_t *d = st->d;
     long comps = count_components(d, s->n);
     for (long round = 0; round <= 2 * s->n && *left > 0; round++) {
-        long placed = 0;
-        mpfr_prec_t w = 0;
-        int rc = fiv_cluster_restart(s, d, ev, o, round > 0, 0, &w, &placed);
-        if (w > *want) *want = w;
-        if (!rc && placed) rc = fiv_secular_clusters(s, d, ev, o, err);
-        if (!rc && placed) rc = fiv_mp_sweeps(s, ev, o, sweeps, 0, NULL);
-        if (!rc && placed) rc = fiv_mp_evaluate_stale(s, ev, o);
-        if (!rc && placed) rc = fiv_discs_compute(d, s->z, s->ub, lead);
-        if (rc) return fiv_err_set(err, rc, "out of memory in a cluster restart");
+        int rc = fiv_cluster_restart(st, round > 0, 0);
+        long placed = s->placed;
+        if (s->want > *want) *want = s->want;
+        if (!rc && placed) rc = fiv_secular_clusters(st);
+        if (!rc && placed) rc = fiv_mp_sweeps(st, sweeps, 0);
+        if (!rc && placed) rc = fiv_mp_evaluate_stale(st);
+        if (!rc && placed && (rc = fiv_discs_compute(d, s->z, s->ub, lead)))
+            fiv_stage_fail(st, rc, "computing discs after a cluster restart");
+        if (rc) return rc;
         if (!placed) break;
         long was_left = *left, was_comps = comps;
-        *left = fiv_judge(s, d, o);
+        *left = fiv_judge(s, d, st->o);
         comps = count_components(d, s->n);
         if (*left == was_left && comps == was_comps) break;
     }
@@ -55,11 +56,11 @@ static int cluster_step(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, co
     for (long i = 0; i < s->n; i++)
         if (s->cluster[i] > 0 && !s->final[i] && s->gon_want[i] <= s->prec) s->cluster[i] = -1, back++;
     if (!back) return FIV_OK;
-    int rc = fiv_secular_clusters(s, d, ev, o, err);
+    int rc = fiv_secular_clusters(st);
+    if (!rc) rc = fiv_mp_sweeps(st, sweeps, 0);
+    if (!rc && (rc = fiv_discs_compute(d, s->z, s->ub, lead))) fiv_stage_fail(st, rc, "computing discs");
     if (rc) return rc;
-    if ((rc = fiv_mp_sweeps(s, ev, o, sweeps, 0, NULL)) || (rc = fiv_discs_compute(d, s->z, s->ub, lead)))
-        return fiv_err_set(err, rc, "out of memory in the multiprecision stage");
-    *left = fiv_judge(s, d, o);
+    *left = fiv_judge(s, d, st->o);
     return FIV_OK;
 }
 
@@ -70,8 +71,21 @@ static mpfr_prec_t raised_cap(mpfr_prec_t cap, mpfr_prec_t want, mpfr_prec_t har
     return want <= cap ? cap : want < hard ? want : hard;
 }
 
-/* Sweeps without fewer roots moving before a level's sweeps are cut (fiv_mp_sweeps). */
+/* The tiers' sweeps and precisions, named once. Sweeps without fewer roots moving before a level's
+ * sweeps are cut (fiv_mp_sweeps): */
 #define STALL_SWEEPS 8
+/* Double stage sweeps at most, for n roots: */
+#define DOUBLE_SWEEPS(n) (200 + (n))
+/* Sweeps of a multiprecision level: each level after the first, and the first from approximations
+ * that a double stage or an earlier iteration left close; from start points only (far from the roots,
+ * beyond double's range), the first level converges from afar, linearly at first: */
+#define LEVEL_SWEEPS 60
+#define FIRST_LEVEL_SWEEPS_FROM_AFAR(n) (400 + 4 * (n))
+/* The first level's precision before its prediction (fiv_mp_first_prec), and that of the discs of
+ * double approximations judged as they stand (double_only without the floating-point tier, and
+ * validation at precision 0 where that tier cannot run): */
+#define FIRST_LEVEL_BITS 64
+#define AS_THEY_STAND_BITS 128
 
 /* A root not final that no restart placed and that the law does not hold still: sweeps owe it. */
 static int left_unplaced(const fiv_state_t *s)
@@ -81,55 +95,57 @@ static int left_unplaced(const fiv_state_t *s)
     return 0;
 }
 
-/* Levels from prec up to the cap, each with its sweeps, discs and judgement; d holds the last discs. */
-static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
-                     mpfr_prec_t prec, long sweeps_first, int iterate, fiv_err_t *err)
+/* A level's sweeps, discs and judgement, in up to two passes (sweeps cut where they stall, the
+ * clusters restarted; then the roots no restart took swept on to the end); *left the roots left,
+ * *want the precision the clusters ask for. */
+static int level_passes(const fiv_stage_t *st, mpfr_t lead, long sweeps, int iterate, long *left, mpfr_prec_t *want)
 {
+    fiv_state_t *s = st->s;
+    const fiv_roots_opts_t *o = st->o;
+    int rc = FIV_OK;
+    for (int pass = 0; pass < 2; pass++) {
+        if ((rc = fiv_mp_sweeps(st, sweeps, pass == 0 && !o->max_iter ? STALL_SWEEPS : 0))) return rc;
+        int stalled = s->stalled; /* the cluster step's own sweeps do not count */
+        st->ev->lead_lower(st->ev->ctx, lead);
+        if ((rc = fiv_discs_compute(st->d, s->z, s->ub, lead))) return fiv_stage_fail(st, rc, "computing discs");
+        *left = fiv_judge(s, st->d, o);
+        if (*left > 0 && iterate && (rc = cluster_step(st, lead, sweeps, left, want))) return rc;
+        if (!stalled || !left_unplaced(s)) break;
+    }
+    return FIV_OK;
+}
+
+/* Levels from prec up to the cap, each with its sweeps, discs and judgement; st->d holds the last discs. */
+static int mp_levels(const fiv_stage_t *st, mpfr_prec_t prec, long sweeps_first, int iterate)
+{
+    fiv_state_t *s = st->s;
+    const fiv_eval_t *ev = st->ev;
+    const fiv_roots_opts_t *o = st->o;
     mpfr_prec_t cap = fiv_roots_prec_cap(o, s->n), hard = o->max_prec ? o->max_prec : FIV_PREC_HARD_CAP;
     mpfr_t lead;
     mpfr_init2(lead, 64);
     int rc = FIV_OK;
     for (int level = 0;; level++) {
         fiv_state_raise_prec(s, prec);
-        if ((rc = ev->prepare(ev->ctx, prec, err))) break;
-        long sweeps = !iterate ? 0 : o->max_iter ? o->max_iter : level == 0 ? sweeps_first : 60;
+        if ((rc = ev->prepare(ev->ctx, prec, st->err))) break;
+        long sweeps = !iterate ? 0 : o->max_iter ? o->max_iter : level == 0 ? sweeps_first : LEVEL_SWEEPS;
         /* a cluster whose disc met the goal at the last precision is looked at again at this one by a
          * restart first (its centre by the Taylor coefficients, the law checked as deep as this
          * precision resolves), not by sweeps, which converge only linearly on a multiple root; roots
          * the law shows apart are handed back to the sweeps */
         if (level > 0 && iterate) {
-            mpfr_prec_t w = 0;
-            long placed = 0;
-            if ((rc = fiv_cluster_restart(s, d, ev, o, 0, 1, &w, &placed))) {
-                fiv_err_set(err, rc, "out of memory in a cluster restart");
-                break;
-            }
-            cap = raised_cap(cap, w, hard);
+            if ((rc = fiv_cluster_restart(st, 0, 1))) break;
+            cap = raised_cap(cap, s->want, hard);
         }
         /* sweeps cut where they stall, and the clusters restarted; roots that no restart took (a ring of
          * distinct roots this precision resolves takes some twenty sweeps before Aberth separates
          * it) are swept on to the end, and looked at again */
         long left = 0;
         mpfr_prec_t want = 0;
-        int stalled = 0;
-        for (int pass = 0; pass < 2; pass++) {
-            if ((rc = fiv_mp_sweeps(s, ev, o, sweeps, pass == 0 && !o->max_iter ? STALL_SWEEPS : 0, &stalled))) {
-                fiv_err_set(err, rc, "out of memory in the multiprecision stage");
-                break;
-            }
-            ev->lead_lower(ev->ctx, lead);
-            if ((rc = fiv_discs_compute(d, s->z, s->ub, lead))) {
-                fiv_err_set(err, rc, "out of memory computing discs");
-                break;
-            }
-            left = fiv_judge(s, d, o);
-            if (left > 0 && iterate && (rc = cluster_step(s, d, ev, o, lead, sweeps, &left, &want, err))) break;
-            if (!stalled || !left_unplaced(s)) break;
-        }
-        if (rc) break;
+        if ((rc = level_passes(st, lead, sweeps, iterate, &left, &want))) break;
         cap = raised_cap(cap, want, hard);
         if (left == 0 || !iterate || prec >= cap) break;
-        mpfr_prec_t next = fiv_mp_next_prec(s, d, o);
+        mpfr_prec_t next = fiv_mp_next_prec(s, st->d, o);
         if (want > next) next = want;
         if (next <= prec) next = 2 * prec;
         prec = next > cap ? cap : next;
@@ -145,7 +161,7 @@ static int mp_levels(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const
 static void double_stage_into(fiv_state_t *s, double complex *zd, fiv_roots_t *out, const fiv_eval_t *ev,
                               const fiv_roots_opts_t *o, int *have_double)
 {
-    long n = s->n, sweeps = o->max_iter ? o->max_iter : 200 + n;
+    long n = s->n, sweeps = o->max_iter ? o->max_iter : DOUBLE_SWEEPS(n);
     *have_double = fiv_double_stage(zd, n, ev, sweeps, o->threads, &out->iterations, &out->double_converged) == 0;
     if (*have_double)
         for (long i = 0; i < n; i++) mpc_set_dc(s->z[i], zd[i], MPC_RNDNN);
@@ -249,30 +265,27 @@ int fiv_roots_find(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts_
     fiv_state_t s;
     fiv_discs_t d;
     if ((rc = state_and_discs(&s, &d, n, out, err))) return rc;
+    const fiv_stage_t st = {&s, &d, ev, o, err};
     int have_double = 0;
     rc = start(&s, out, ev, o, &have_double, err);
     /* conjugate pairs, iterated once each; not for double_only, whose approximations are the result */
-    if (!rc && ev->is_real && !o->double_only && fiv_state_pair_conjugates(&s))
-        rc = fiv_err_set(err, FIV_ENOMEM, "out of memory (%ld roots)", n);
-    long left = n;
-    int fp_done = 0;
-    if (!rc && have_double && !o->no_fp_tier) {
-        left = fiv_fp_stage(&s, &d, ev, o, !o->double_only, err, &rc);
-        fp_done = left >= 0;
-        if (fp_done) out->prec_max = o->double_only ? 53 : 106;
-        if (fp_done) out->fp_certified = n - left;
+    if (!rc && ev->is_real && !o->double_only && (rc = fiv_state_pair_conjugates(&s)))
+        fiv_stage_fail(&st, rc, "pairing conjugates (%ld roots)", n);
+    s.left = n;
+    if (!rc && have_double && !o->no_fp_tier && !(rc = fiv_fp_stage(&st, !o->double_only)) && s.fp_done) {
+        out->prec_max = o->double_only ? 53 : 106;
+        out->fp_certified = n - s.left;
     }
-    if (!rc && (!fp_done || (left > 0 && !o->double_only))) {
-        /* double only without the tier: the double approximations as they stand, discs at 128 bits */
-        mpfr_prec_t prec = o->double_only ? 128 : 64;
-        if (!o->double_only && have_double && fp_done) rc = fiv_secular_refine(&s, &d, ev, o, &out->iterations, err);
-        if (!rc && !o->double_only && have_double) {
-            prec = fiv_mp_first_prec(&s, ev, o, err, &rc);
+    if (!rc && (!s.fp_done || (s.left > 0 && !o->double_only))) {
+        /* double only without the tier: the double approximations as they stand */
+        mpfr_prec_t prec = o->double_only ? AS_THEY_STAND_BITS : FIRST_LEVEL_BITS;
+        if (!o->double_only && have_double && s.fp_done) rc = fiv_secular_refine(&st);
+        if (!rc && !o->double_only && have_double && !(rc = fiv_mp_first_prec(&st, &prec))) {
             mpfr_prec_t cap = fiv_roots_prec_cap(o, n);
             if (prec > cap) prec = cap;
         }
-        long first_sweeps = have_double || s.iterations ? 60 : 400 + 4 * n;
-        if (!rc) rc = mp_levels(&s, &d, ev, o, prec, first_sweeps, !o->double_only, err);
+        long first_sweeps = have_double || s.iterations ? LEVEL_SWEEPS : FIRST_LEVEL_SWEEPS_FROM_AFAR(n);
+        if (!rc) rc = mp_levels(&st, prec, first_sweeps, !o->double_only);
         if (!rc) out->prec_max = s.prec;
     }
     if (!rc) {
@@ -296,14 +309,15 @@ int fiv_roots_validate(fiv_roots_t *out, const fiv_eval_t *ev, mpc_t *z, long n,
     fiv_state_t s;
     fiv_discs_t d;
     if ((rc = state_and_discs(&s, &d, n, out, err))) return rc;
+    const fiv_stage_t st = {&s, &d, ev, o, err};
     for (long i = 0; i < n; i++) {
         mpc_set_prec(s.z[i], fiv_mpc_prec(z[i]));
         mpc_set(s.z[i], z[i], MPC_RNDNN);
     }
-    long left = prec == 0 && !o->no_fp_tier ? fiv_fp_stage(&s, &d, ev, o, 0, err, &rc) : -1;
-    if (!rc && left >= 0) out->prec_max = 106;
-    if (!rc && left < 0) {
-        rc = mp_levels(&s, &d, ev, o, prec ? prec : 128, 0, 0, err);
+    if (prec == 0 && !o->no_fp_tier) rc = fiv_fp_stage(&st, 0);
+    if (!rc && s.fp_done) out->prec_max = 106;
+    if (!rc && !s.fp_done) {
+        rc = mp_levels(&st, prec ? prec : AS_THEY_STAND_BITS, 0, 0);
         if (!rc) out->prec_max = s.prec;
     }
     if (!rc) fiv_results_fill(out, &s, &d, ev, o);

@@ -543,14 +543,15 @@ static int restart_one(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
     return rc;
 }
 
-int fiv_cluster_restart(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
-                        int keep_waiting, int only_met, mpfr_prec_t *want, long *placed)
+int fiv_cluster_restart(const fiv_stage_t *st, int keep_waiting, int only_met)
 {
+    fiv_state_t *s = st->s;
+    const fiv_discs_t *d = st->d;
     long n = s->n;
-    *want = 0;
-    *placed = 0;
+    s->want = 0;
+    s->placed = 0;
     long *mem = malloc(sizeof(long) * (size_t)(n > 0 ? n : 1));
-    if (!mem) return FIV_ENOMEM;
+    if (!mem) return fiv_err_set(st->err, FIV_ENOMEM, "out of memory in a cluster restart (%ld roots)", n);
     int rc = FIV_OK;
     for (long c = 0; c < n && rc == FIV_OK; c++) {
         if (d->comp[c] != c || d->comp_size[c] < 2 || s->final[c]) continue;
@@ -569,12 +570,12 @@ int fiv_cluster_restart(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *
         }
         mpfr_prec_t w;
         int moved;
-        if ((rc = restart_one(s, d, ev, o, mem, k, &w, &moved))) break;
+        if ((rc = restart_one(s, d, st->ev, st->o, mem, k, &w, &moved))) break;
         if (!moved) /* left to Aberth */
             for (long j = 0; j < k; j++) s->cluster[mem[j]] = 0;
-        if (w > *want) *want = w;
-        *placed += moved;
+        if (w > s->want) s->want = w;
+        s->placed += moved;
     }
     free(mem);
-    return rc;
+    return rc ? fiv_stage_fail(st, rc, "in a cluster restart") : FIV_OK;
 }

@@ -225,20 +225,21 @@ static long correct_all(fp_t *f, fiv_state_t *s, const double complex *ratio, ch
     return moved;
 }
 
-static int discs_and_judge(fiv_state_t *s, fp_t *f, fiv_discs_t *d, const fiv_roots_opts_t *o, fiv_xd_t lead_lo,
-                           long *left, fiv_err_t *err)
+static int discs_and_judge(const fiv_stage_t *st, fp_t *f, fiv_xd_t lead_lo)
 {
-    int rc = fiv_discs_compute_dd(d, f->rad, f->z, f->ub, lead_lo, o->threads);
-    if (rc) return fiv_err_set(err, rc, "out of memory (%ld roots)", f->n);
-    *left = judge_fp(s, f, d, o);
+    int rc = fiv_discs_compute_dd(st->d, f->rad, f->z, f->ub, lead_lo, st->o->threads);
+    if (rc) return fiv_stage_fail(st, rc, "computing the discs of %ld roots", f->n);
+    st->s->left = judge_fp(st->s, f, st->d, st->o);
     return FIV_OK;
 }
 
-long fiv_fp_stage(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o, int refine,
-                  fiv_err_t *err, int *rc)
+int fiv_fp_stage(const fiv_stage_t *st, int refine)
 {
-    *rc = FIV_OK;
-    if (!ev->eval_dd) return -1;
+    fiv_state_t *s = st->s;
+    const fiv_eval_t *ev = st->ev;
+    const fiv_roots_opts_t *o = st->o;
+    s->fp_done = 0;
+    if (!ev->eval_dd) return FIV_OK;
     long n = s->n;
     size_t k = (size_t)(n > 0 ? n : 1);
     fp_t f;
@@ -247,10 +248,9 @@ long fiv_fp_stage(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fi
     if (fp_init(&f, n) || !ratio || !converged || !stale) {
         fp_clear(&f);
         free(ratio), free(converged), free(stale);
-        *rc = fiv_err_set(err, FIV_ENOMEM, "out of memory (%ld roots)", n);
-        return -1;
+        return fiv_err_set(st->err, FIV_ENOMEM, "out of memory (%ld roots)", n);
     }
-    long left = -1;
+    int rc = FIV_OK, ran = 0;
     int threads = fiv_opts_threads(o);
     for (long i = 0; i < n; i++) {
         f.usable[i] = dd_from_mpfr(&f.z[i].re, mpc_realref(s->z[i])) && dd_from_mpfr(&f.z[i].im, mpc_imagref(s->z[i]));
@@ -270,18 +270,21 @@ long fiv_fp_stage(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fi
      * for nothing (the rule only saves time; the discs after refinement decide) */
     int hopeless = refine && o->goal == FIV_GOAL_DIGITS;
     for (long i = 0; i < n && hopeless; i++) hopeless = fiv_want_digits(o, i) > 14;
-    if (!hopeless && (*rc = discs_and_judge(s, &f, d, o, lead_lo, &left, err))) goto done;
-    if (hopeless || (left > 0 && refine)) {
+    s->left = -1;
+    if (!hopeless && (rc = discs_and_judge(st, &f, lead_lo))) goto done;
+    if (hopeless || (s->left > 0 && refine)) {
         for (int sweep = 0; sweep < SWEEPS_MAX; sweep++) {
             memset(stale, 0, k);
             if (correct_all(&f, s, ratio, converged, stale) == 0) break;
             evaluate_all(&f, s, ev, ratio, stale, threads);
         }
-        if ((*rc = discs_and_judge(s, &f, d, o, lead_lo, &left, err))) goto done;
+        if ((rc = discs_and_judge(st, &f, lead_lo))) goto done;
     }
     for (long i = 0; i < n; i++) to_state(s, &f, i);
+    ran = 1;
 done:
     fp_clear(&f);
     free(ratio), free(converged), free(stale);
-    return *rc ? -1 : left;
+    s->fp_done = ran;
+    return rc;
 }

@@ -64,5 +64,6 @@ long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o)
     for (long i = 0; i < s->n; i++) left += !s->final[i];
     mpc_clear(c);
     mpfr_clear(R);
+    s->left = left;
     return left;
 }

@@ -127,10 +127,12 @@ static int evaluate_stale(sweep_eval_t *e, fiv_state_t *s, const fiv_eval_t *ev)
     return FIV_OK;
 }
 
-int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, long max_sweeps, long stall,
-                  int *stalled)
+int fiv_mp_sweeps(const fiv_stage_t *st, long max_sweeps, long stall)
 {
-    if (stalled) *stalled = 0;
+    fiv_state_t *s = st->s;
+    const fiv_eval_t *ev = st->ev;
+    const fiv_roots_opts_t *o = st->o;
+    s->stalled = 0;
     long n = s->n;
     double complex *zd = malloc(sizeof(double complex) * (size_t)(n > 0 ? n : 1));
     /* the active counts of the last stall sweeps, a ring */
@@ -207,7 +209,7 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *
              * at 128 bits), which the sweeps separate and a restart would leave a cluster; on the axis
              * for three times as long, they are a multiple root's (trv_m's two real double roots) */
             if (sweep >= stall && active >= seen[sweep % stall] && active >= 3 && (axis == 0 || sweep >= 3 * stall)) {
-                *stalled = 1;
+                s->stalled = 1;
                 break;
             }
             seen[sweep % stall] = active;
@@ -223,16 +225,16 @@ int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *
     mpc_clear(d);
     mpc_clear(t);
     mpfr_clear(q64);
-    return rc;
+    return rc ? fiv_stage_fail(st, rc, "in the multiprecision stage") : FIV_OK;
 }
 
-int fiv_mp_evaluate_stale(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o)
+int fiv_mp_evaluate_stale(const fiv_stage_t *st)
 {
     sweep_eval_t e;
-    int rc = sweep_eval_init(&e, s, ev, o);
-    if (!rc) rc = evaluate_stale(&e, s, ev);
-    sweep_eval_clear(&e, s->n);
-    return rc;
+    int rc = sweep_eval_init(&e, st->s, st->ev, st->o);
+    if (!rc) rc = evaluate_stale(&e, st->s, st->ev);
+    sweep_eval_clear(&e, st->s->n);
+    return rc ? fiv_stage_fail(st, rc, "in the multiprecision stage") : FIV_OK;
 }
 
 mpfr_prec_t fiv_mp_next_prec(const fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o)
@@ -275,11 +277,14 @@ static int noise_log2(const fiv_state_t *s, long i, const fiv_eval_t *ev, double
     return rc;
 }
 
-mpfr_prec_t fiv_mp_first_prec(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, fiv_err_t *err,
-                              int *rc)
+int fiv_mp_first_prec(const fiv_stage_t *st, mpfr_prec_t *prec_out)
 {
-    *rc = ev->prepare(ev->ctx, 64, err);
-    if (*rc) return 64;
+    fiv_state_t *s = st->s;
+    const fiv_eval_t *ev = st->ev;
+    const fiv_roots_opts_t *o = st->o;
+    *prec_out = 64;
+    int rc = ev->prepare(ev->ctx, 64, st->err);
+    if (rc) return rc;
     double worst = -64, most = 0;
     long open = 0;
     for (long i = 0; i < s->n; i++)
@@ -302,14 +307,12 @@ mpfr_prec_t fiv_mp_first_prec(fiv_state_t *s, const fiv_eval_t *ev, const fiv_ro
         }
         if (l > worst) worst = l;
     }
-    if (e) {
-        *rc = fiv_err_set(err, e, "out of memory evaluating p");
-        return 64;
-    }
+    if (e) return fiv_stage_fail(st, e, "evaluating p");
     double digits = o->goal == FIV_GOAL_DIGITS ? most : 4;
     double bits = 64 + worst + log2((double)s->n) + digits * FIV_LOG2_10 + 16;
     mpfr_prec_t prec = (mpfr_prec_t)(ceil(bits / 32) * 32);
-    return prec < 64 ? 64 : prec;
+    *prec_out = prec < 64 ? 64 : prec;
+    return FIV_OK;
 }
 
 void fiv_mp_release_stuck_reals(fiv_state_t *s)

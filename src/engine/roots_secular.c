@@ -274,10 +274,14 @@ static int secular_mem_alloc(secular_mem_t *m, long n)
     return -1;
 }
 
-int fiv_secular_restarts(double complex *z, long n, const long *mirror, const char *open, mpc_srcptr shift,
-                         mpfr_prec_t bits0, const fiv_eval_t *ev, mpfr_prec_t cap, int threads, long *iters,
-                         long *restarts, fiv_err_t *err)
+int fiv_secular_restarts(fiv_secular_job_t *job, fiv_err_t *err)
 {
+    double complex *z = job->z;
+    long n = job->n, *restarts = &job->restarts, *iters = job->iters;
+    const long *mirror = job->mirror;
+    const char *open = job->open;
+    const fiv_eval_t *ev = job->ev;
+    mpfr_prec_t bits0 = job->bits0;
     *restarts = 0;
     double complex lm;
     long le;
@@ -293,7 +297,8 @@ int fiv_secular_restarts(double complex *z, long n, const long *mirror, const ch
     for (int r = 0; r < SECULAR_MAX_RESTARTS; r++) {
         memcpy(m.b, z, sizeof(double complex) * (size_t)n);
         if (denominators(m.b, n, lm, le, m.dm, m.de)) break;
-        int v = weights(ev, &sc, mirror, shift, m.bits, cap, m.done, m.dm, m.de, &m.cache, m.idx, threads, err);
+        int v = weights(ev, &sc, mirror, job->shift, m.bits, job->cap, m.done, m.dm, m.de, &m.cache, m.idx, job->threads,
+                        err);
         if (v == 1) break;
         if ((rc = v)) break;
         memcpy(m.zs, m.b, sizeof(double complex) * (size_t)n);

@@ -32,9 +32,12 @@ static int secular_value_usable(const fiv_state_t *s, const double complex *zd, 
  * noise on ill-conditioned roots) are placed afresh by secular restarts, every root a node; the rest
  * keep their exact values, and so do all when fewer than SECULAR_MIN_ROOTS need it. Adds the restarts'
  * Aberth steps to *iters. */
-int fiv_secular_refine(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
-                       long *iters, fiv_err_t *err)
+int fiv_secular_refine(const fiv_stage_t *st)
 {
+    fiv_state_t *s = st->s;
+    const fiv_discs_t *d = st->d;
+    const fiv_eval_t *ev = st->ev;
+    const fiv_roots_opts_t *o = st->o;
     long n = s->n, need = 0;
     if (!ev->lead_d) return FIV_OK;
     double complex *zd = malloc(sizeof(double complex) * (size_t)n);
@@ -42,7 +45,7 @@ int fiv_secular_refine(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
     long *mirror = malloc(sizeof(long) * (size_t)n);
     if (!zd || !mark || !mirror) {
         free(zd), free(mark), free(mirror);
-        return fiv_err_set(err, FIV_ENOMEM, "out of memory (%ld roots)", n);
+        return fiv_err_set(st->err, FIV_ENOMEM, "out of memory (%ld roots)", n);
     }
     int in_range = 1;
     for (long i = 0; i < n && in_range; i++) {
@@ -53,15 +56,15 @@ int fiv_secular_refine(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *e
     }
     for (long i = 0; i < n; i++)
         if (s->slave[i] && s->partner[i] >= 0) mark[i] = mark[s->partner[i]];
-    long restarts = 0;
+    fiv_secular_job_t job = {.z = zd, .n = n, .mirror = mirror, .open = mark, .shift = NULL, .bits0 = 64,
+                             .cap = fiv_roots_prec_cap(o, n), .ev = ev, .threads = fiv_opts_threads(o),
+                             .iters = &s->iterations, .restarts = 0};
     int rc = FIV_OK;
     /* a few such roots (a double root's halves, a Mignotte pair) are clusters, which double cannot
      * part and the MPFR cluster restarts take; the restarts, a few evaluations of every node, pay
      * where many roots are noise (Wilkinson's, Kirrinnis', the spirals) */
-    if (in_range && need >= SECULAR_MIN_ROOTS)
-        rc = fiv_secular_restarts(zd, n, mirror, mark, NULL, 64, ev, fiv_roots_prec_cap(o, n), fiv_opts_threads(o),
-                                  iters, &restarts, err);
-    if (!rc && restarts > 0)
+    if (in_range && need >= SECULAR_MIN_ROOTS) rc = fiv_secular_restarts(&job, st->err);
+    if (!rc && job.restarts > 0)
         for (long i = 0; i < n; i++) {
             if (!mark[i] || s->slave[i] || !secular_value_usable(s, zd, n, i)) continue;
             mpc_set_dc(s->z[i], zd[i], MPC_RNDNN);
@@ -163,10 +166,12 @@ static long split_nests(group_t *stack, long top, long cap, const group_t *g, co
 static int place_group(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, group_t *g, frame_t *f,
                        mpc_t t, fiv_err_t *err)
 {
-    long restarts = 0, n = s->n;
-    int rc = fiv_secular_restarts(f->zd, n, f->mirror, f->open, g->c, s->prec, ev, s->prec, fiv_opts_threads(o),
-                                  &s->iterations, &restarts, err);
-    if (rc || restarts == 0) return rc;
+    long n = s->n;
+    fiv_secular_job_t job = {.z = f->zd, .n = n, .mirror = f->mirror, .open = f->open, .shift = g->c,
+                             .bits0 = s->prec, .cap = s->prec, .ev = ev, .threads = fiv_opts_threads(o),
+                             .iters = &s->iterations, .restarts = 0};
+    int rc = fiv_secular_restarts(&job, err);
+    if (rc || job.restarts == 0) return rc;
     for (long j = 0; j < g->k; j++) {
         long i = g->idx[j];
         if (!f->open[i] || !secular_value_usable(s, f->zd, n, i)) continue;
@@ -247,10 +252,10 @@ static int secular_clusters(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval
     return rc;
 }
 
-int fiv_secular_clusters(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
-                         fiv_err_t *err)
+int fiv_secular_clusters(const fiv_stage_t *st)
 {
-    int rc = secular_clusters(s, d, ev, o, err);
+    fiv_state_t *s = st->s;
+    int rc = secular_clusters(s, st->d, st->ev, st->o, st->err);
     for (long i = 0; i < s->n; i++)
         if (s->cluster[i] < 0) s->cluster[i] = 0;
     return rc;

@@ -3,6 +3,8 @@
  * defaults and precision cap, and the thread count. The stages (roots_double.c ... roots_cluster.c) and
  * the judgement (roots_judge.c) stand on it; the driver (roots.c) on them. */
 #include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -163,4 +165,19 @@ void fiv_state_follow_partner(fiv_state_t *s, long i, double complex *zd)
     mpfr_set(s->dpabs[j], s->dpabs[i], MPFR_RNDN);
     s->at_noise[j] = s->at_noise[i];
     s->fresh[j] = s->fresh[i];
+}
+
+int fiv_stage_fail(const fiv_stage_t *st, int rc, const char *where, ...)
+{
+    char at[256];
+    va_list ap;
+    va_start(ap, where);
+    vsnprintf(at, sizeof at, where, ap);
+    va_end(ap);
+    const char *what = rc == FIV_ENOMEM  ? "out of memory"
+                       : rc == FIV_ENUM  ? "a numerical limit was reached"
+                       : rc == FIV_EINPUT ? "bad input"
+                                          : "an evaluation failed";
+    if (rc == FIV_ENOMEM || rc == FIV_ENUM || rc == FIV_EINPUT) return fiv_err_set(st->err, rc, "%s %s", what, at);
+    return fiv_err_set(st->err, rc, "%s (code %d) %s", what, rc, at);
 }

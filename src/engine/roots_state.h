@@ -75,6 +75,12 @@ typedef struct {
     char *slave;       /* the conjugate of its partner, never evaluated: p(conj z) = conj p(z) */
     mpfr_prec_t prec;
     long iterations;
+    /* what the last stage counted (each stage returns a status only) */
+    long left;         /* roots not final at the last judgement */
+    int fp_done;       /* the floating-point tier ran (fiv_fp_stage; 0: it could not, s is as it was) */
+    int stalled;       /* the last fiv_mp_sweeps were cut where they stalled */
+    long placed;       /* roots the last cluster restart moved */
+    mpfr_prec_t want;  /* the precision the clusters of the last restart ask for (0: none known) */
 } fiv_state_t;
 
 int fiv_state_init(fiv_state_t *s, long n, mpfr_prec_t prec);
@@ -143,6 +149,24 @@ int fiv_discs_compute_dd(fiv_discs_t *d, fiv_xd_t *rad, const fiv_ddc_t *z, cons
 /* Does D(c, r) meet any disc other than those of component `comp`? */
 int fiv_discs_meets_other(const fiv_discs_t *d, mpc_t *z, const mpc_t c, const mpfr_t r, long comp);
 
+/* ---- the stages' context ---- */
+
+/* What every stage works on: the state and its discs, the evaluator, the options, and where a failure
+ * is told. A stage returns FIV_OK or an error code, err then set by the stage, which knows the cause;
+ * what it counts goes in the state (left, fp_done, stalled, placed, want). */
+typedef struct {
+    fiv_state_t *s;
+    fiv_discs_t *d;
+    const fiv_eval_t *ev;
+    const fiv_roots_opts_t *o;
+    fiv_err_t *err;
+} fiv_stage_t;
+
+/* err set for the failure rc of a callee that returns a code only (an evaluation, an allocation), the
+ * message rc's ("out of memory", "a numerical limit was reached" ...) followed by where it happened
+ * (printf-style: "in the multiprecision stage"). Returns rc. */
+int fiv_stage_fail(const fiv_stage_t *st, int rc, const char *where, ...) __attribute__((format(printf, 3, 4)));
+
 /* The secular form on n nodes b with weights L (roots_secular_eval.c): an evaluator with a double Newton
  * ratio only, for the double stage; sc must outlive ev. */
 typedef struct {
@@ -153,16 +177,27 @@ typedef struct {
 void fiv_eval_secular_init(fiv_eval_t *ev, fiv_secular_t *sc);
 
 /* Secular restarts (roots_secular.c): z[0..n) (in double's range) improved in place by restarts of
- * the double stage on p's secular form with the nodes shift + z (shift NULL: z itself), where the
- * evaluator gives its leading coefficient (lead_d); p at the nodes from bits0 bits (64: double-double
- * first, where the nodes are in double) up to cap; z[i] with mirror[i] = j >= 0 is held at conj(z[j])
- * (real coefficients, and a real shift: p there is conj p(z[j]), not evaluated), -1 for the others;
- * open[i] marks the roots the caller will take (a slave's mark is its master's): the others stay
- * where they are, nodes only. MPFR evaluations in up to `threads` threads (the result does not depend
- * on it). *restarts counts them (0: none ran). Returns FIV_OK or an evaluator's error. */
-int fiv_secular_restarts(double complex *z, long n, const long *mirror, const char *open, mpc_srcptr shift,
-                         mpfr_prec_t bits0, const fiv_eval_t *ev, mpfr_prec_t cap, int threads, long *iters,
-                         long *restarts, fiv_err_t *err);
+ * the double stage on p's secular form with the nodes shift + z, where the evaluator gives its leading
+ * coefficient (lead_d). */
+typedef struct {
+    double complex *z;     /* the approximations, improved in place */
+    long n;
+    /* z[i] with mirror[i] = j >= 0 is held at conj(z[j]) (real coefficients, and a real shift: p there
+     * is conj p(z[j]), not evaluated), -1 for the others */
+    const long *mirror;
+    /* the roots the caller will take (a slave's mark is its master's): the others stay where they
+     * are, nodes only */
+    const char *open;
+    mpc_srcptr shift;      /* NULL: the nodes are z itself */
+    mpfr_prec_t bits0;     /* p at the nodes from bits0 bits (64: double-double first, where the nodes */
+    mpfr_prec_t cap;       /* are in double) up to cap */
+    const fiv_eval_t *ev;
+    int threads;           /* MPFR evaluations in up to this many threads (the result does not depend on it) */
+    long *iters;           /* the restarts' Aberth steps added to *iters */
+    long restarts;         /* out: the restarts run (0: none) */
+} fiv_secular_job_t;
+/* Returns FIV_OK, or an evaluator's error with err set. */
+int fiv_secular_restarts(fiv_secular_job_t *job, fiv_err_t *err);
 
 /* A point the double stage can take: finite, and of a modulus comfortably inside double's range. */
 static inline int fiv_in_double_range(double complex z)
@@ -173,41 +208,36 @@ static inline int fiv_in_double_range(double complex z)
 
 /* The secular restarts applied to the engine's state (roots_secular_state.c). After the
  * floating-point tier: the roots it left with discs wider than double's resolution placed afresh
- * (d: the tier's discs; the restarts' Aberth steps added to *iters). */
-int fiv_secular_refine(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
-                       long *iters, fiv_err_t *err);
+ * (st->d: the tier's discs; the restarts' Aberth steps added to s->iterations). */
+int fiv_secular_refine(const fiv_stage_t *st);
 /* In the multiprecision stages: the roots a cluster restart left to the sweeps (cluster -1: placed
  * just outside a cluster's structure, or on the rings of a nest) placed afresh first, each component
  * of d in coordinates centred on it, and a nest that double does not resolve there in coordinates of
  * its own; their cluster marks are then 0 (the sweeps' from here). */
-int fiv_secular_clusters(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
-                         fiv_err_t *err);
+int fiv_secular_clusters(const fiv_stage_t *st);
 
 /* The floating-point tier (roots_fp.c): from the double stage's approximations in s (z at 53 bits),
  * refines them in double-double and certifies in floating point; on return s->z, s->ub, s->dpabs hold
- * exact values for every root, s->final marks those that meet the goal, and d their discs. Returns
- * the number of roots left, or -1 when the tier could not run (s is then as it was). refine = 0: the
- * approximations are judged as they stand (double_only, validation). */
-long fiv_fp_stage(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o, int refine,
-                  fiv_err_t *err, int *rc);
+ * exact values for every root, s->final marks those that meet the goal, st->d their discs, s->left the
+ * number of roots left and s->fp_done 1; s->fp_done 0 when the tier could not run (s is then as it
+ * was). refine = 0: the approximations are judged as they stand (double_only, validation). */
+int fiv_fp_stage(const fiv_stage_t *st, int refine);
 
 /* The multiprecision stages (roots_mp.c): Aberth sweeps at s->prec over the roots not final, until
  * each is at its noise level, or settled (its step far below the digits o asks: more precision than
  * the goal needs is not spent converging), or max_sweeps is reached (ub then describes every
  * approximation), or, with stall > 0, the number of roots still moving has not fallen for stall
- * sweeps (*stalled = 1: the approximations of a cluster this precision does not resolve only drift,
+ * sweeps (s->stalled = 1: the approximations of a cluster this precision does not resolve only drift,
  * converging linearly, and a restart places them at once); the first level's precision, from one
  * 64-bit evaluation of each root left (what 64 bits leave of its
  * relative radius, and the digits asked); the next level's, from the worst disc left; and the release
  * of roots kept on the real axis that did not converge there (half of a close complex pair). */
-int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, long max_sweeps, long stall,
-                  int *stalled);
-mpfr_prec_t fiv_mp_first_prec(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, fiv_err_t *err,
-                              int *rc);
+int fiv_mp_sweeps(const fiv_stage_t *st, long max_sweeps, long stall);
+int fiv_mp_first_prec(const fiv_stage_t *st, mpfr_prec_t *prec);
 mpfr_prec_t fiv_mp_next_prec(const fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o);
 void fiv_mp_release_stuck_reals(fiv_state_t *s);
 /* Evaluates every root not final whose bound does not describe it (fresh 0), masters only. */
-int fiv_mp_evaluate_stale(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o);
+int fiv_mp_evaluate_stale(const fiv_stage_t *st);
 
 /* The multiprecision evaluations (roots_mp_eval.c). One root's: p, p' at the working precision, the
  * error bound, and the Newton ratio p/p' at 64 bits. */
@@ -250,10 +280,9 @@ static inline int fiv_mp_threads_pay(const fiv_eval_t *ev, int threads, long poi
 /* Cluster restarts (roots_cluster.c): every component of k >= 2 discs not final has its roots placed
  * on a circle around its centre (they are then in s->cluster, not evaluated yet: fresh 0), except,
  * with keep_waiting, m-gons already placed for a higher precision, and, with only_met, components
- * whose disc did not meet the goal at the last judgement; *want is the precision the clusters ask for
- * next (0: none known), *placed the roots moved. */
-int fiv_cluster_restart(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
-                        int keep_waiting, int only_met, mpfr_prec_t *want, long *placed);
+ * whose disc did not meet the goal at the last judgement; s->want is the precision the clusters ask
+ * for next (0: none known), s->placed the roots moved. */
+int fiv_cluster_restart(const fiv_stage_t *st, int keep_waiting, int only_met);
 
 /* Judging (roots_judge.c): marks final the roots that meet the goal; returns the number left. */
 long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o);
