@@ -3,7 +3,8 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "fiv/eval_poly.h"
+#include "fiv/eval_poly.h" /* before bounds.h: complex.h ahead of mpc.h */
+#include "fiv/bounds.h"
 #include "fiv/roots.h"
 #include "fiv/sources.h"
 #include "testutil.h"
@@ -29,11 +30,7 @@ static check_t check_roots(const fiv_roots_t *res, const double complex *truth, 
         double bestd = INFINITY;
         for (long j = 0; j < res->n; j++) {
             if (used[j] >= res->r[j].cluster_size) continue;
-            mpc_t diff;
-            mpc_init2(diff, mpc_get_prec(res->r[j].z) + 64);
-            mpc_sub(diff, res->r[j].z, z, MPC_RNDNN);
-            mpc_abs(d, diff, MPFR_RNDN);
-            mpc_clear(diff);
+            fiv_dist_upper(d, res->r[j].z, z); /* rounded up: "inside" is then rigorous */
             if (mpfr_cmp(d, res->r[j].radius) <= 0 && mpfr_get_d(d, MPFR_RNDN) <= bestd) {
                 best = j;
                 bestd = mpfr_get_d(d, MPFR_RNDN);

@@ -59,7 +59,7 @@ long fiv_charpoly_degree(const fiv_model_t *m, fiv_func_t f);
  * fiv_charpoly_degree gives: D 1/kn (rigid: sum(a11 + mu a12)); E2 epsN0/kt (rigid or epsN0 = 0: 1);
  * E1 epsN0/(kn kt), epsN0 sum(a11)/kt when kn is rigid, 1/kn when kt is rigid, sum(a11 + mu a12) when
  * both are, and D's when epsN0 = 0. Zero when the sums cancel (the expansion then trims). The model's
- * numbers are read as the expansion reads them (one place: src/modal_params.h). FIV_OK or FIV_ENOMEM. */
+ * numbers are read as the expansion reads them (one place: src/eval/modal_params.h). FIV_OK or FIV_ENOMEM. */
 int fiv_charpoly_lead(mpfr_t out, const fiv_model_t *m, fiv_func_t f);
 
 /* 1 when mode md keeps a double pole in E1 (a11 a22 != a12^2 exactly). */

@@ -2,7 +2,7 @@
 /* The plain floating-point types of the engine's floating-point certified tier, as an evaluator
  * sees them (roots.h): a double-double number (hi + lo, about 106 bits) and a nonnegative magnitude
  * with an unbounded exponent (m 2^e), for bounds that leave double's range. The arithmetic on them
- * is internal to the library (src/dd.h, src/xd.h). */
+ * is internal to the library (src/core/dd.h, src/core/xd.h). */
 #ifndef FIV_FP_H
 #define FIV_FP_H
 

@@ -5,7 +5,7 @@
  *   D = S11 + mu S12 + 1/kn,  E1 = D + s eps [(S11 + 1/kn)(S22 + 1/kt) - S12^2],  E2 = 1 + s eps (S22 + 1/kt),
  * with their s-derivatives, and the pole factor P = prod den_j^(m_j) with P'/P, m_j = 2 for the modes
  * whose double pole survives in E1 (charpoly.h) and 1 otherwise. The characteristic polynomial is p = F P.
- * The sums are written once (src/modal_sums.h) for every arithmetic the library uses: plain double
+ * The sums are written once (src/eval/modal_sums.h) for every arithmetic the library uses: plain double
  * here, and double-double and MPC balls inside the modal evaluator (eval_modal.h). */
 #ifndef FIV_MODAL_H
 #define FIV_MODAL_H

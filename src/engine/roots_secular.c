@@ -2,7 +2,7 @@
 /* Secular restarts (Bini and Robol 2014, MPSolve's secsolve): where the double stage's approximations
  * of ill-conditioned roots are noise (Wilkinson's polynomials: condition numbers of 1e59), MPFR
  * sweeps on the coefficients spend dozens of sweeps in Aberth's global phase. Instead the current
- * approximations become the nodes of p's secular form (eval_secular.c), whose weights need one
+ * approximations become the nodes of p's secular form (roots_secular_eval.c), whose weights need one
  * accurate evaluation of p per node, and the same double stage iterates on that form: its roots are
  * far better conditioned there than in the coefficients, so each restart gains about what double
  * holds of the distance to the nodes. A few restarts leave approximations to about double's
@@ -297,8 +297,8 @@ int fiv_secular_restarts(fiv_secular_job_t *job, fiv_err_t *err)
     for (int r = 0; r < SECULAR_MAX_RESTARTS; r++) {
         memcpy(m.b, z, sizeof(double complex) * (size_t)n);
         if (denominators(m.b, n, lm, le, m.dm, m.de)) break;
-        int v = weights(ev, &sc, mirror, job->shift, m.bits, job->cap, m.done, m.dm, m.de, &m.cache, m.idx, job->threads,
-                        err);
+        int v = weights(ev, &sc, mirror, job->shift, m.bits, job->cap, m.done, m.dm, m.de, &m.cache, m.idx,
+                        job->threads, err);
         if (v == 1) break;
         if ((rc = v)) break;
         memcpy(m.zs, m.b, sizeof(double complex) * (size_t)n);

@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The modal form, written once for every arithmetic (included by modal_sums_*.c):
+/* The modal form, written once for every arithmetic (included by modal.c, modal_dd.c and modal_mp.c,
+ * each after its arithmetic's macros):
  *   S_pq = sum_j a_pq^(j) / den_j,  den_j = s^2 + b_j s + w2_j,  (1/den_j)' = -den_j' / den_j^2,
  *   D  = S11 + mu S12 + 1/kn,              D'  = S11' + mu S12',
  *   E1 = D + s eps G,  G = (S11 + 1/kn)(S22 + 1/kt) - S12^2,
