@@ -37,6 +37,12 @@ typedef struct {
     const char *what;  /* "the exact model", "the polynomial as given" ...: said in output */
 } fiv_coef_source_t;
 
+/* An M minimising max_k (e[k] + M k) - min_k (e[k] + M k) over the k = 0..n with e[k] != LONG_MIN
+ * (e[k] a binary exponent of coefficient k; the spread is convex in M, searched over |M| <= 200000). */
+long fiv_balance_exponent(const long *e, long n);
+/* That spread, max_k (e[k] + M k) - min_k (e[k] + M k), at M (0 when every e[k] is LONG_MIN). */
+long fiv_exponent_spread(const long *e, long n, long M);
+
 #ifdef __cplusplus
 }
 #endif

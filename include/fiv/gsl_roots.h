@@ -9,7 +9,7 @@
 #ifndef FIV_GSL_ROOTS_H
 #define FIV_GSL_ROOTS_H
 
-#include "fiv/cpoly.h"
+#include "fiv/cpoly.h" /* also fiv_balance_exponent */
 
 #ifdef __cplusplus
 extern "C" {
@@ -24,9 +24,6 @@ typedef struct {
                         * polynomial other than the one given: said, not hidden) */
 } fiv_gsl_roots_t;
 
-/* An M minimising max_k (e[k] + M k) - min_k (e[k] + M k) over the k = 0..n with e[k] != LONG_MIN
- * (e[k] a binary exponent of coefficient k; the spread is convex in M, searched over |M| <= 200000). */
-long fiv_balance_exponent(const long *e, long n);
 
 /* Solves p (real coefficients, any precision, taken as exact). out is initialised only on success.
  * Failures, each said as it is: FIV_EINPUT for complex coefficients; FIV_ENUM when the leading

@@ -1,5 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The evaluator interface's one function (eval.h). */
+/* The evaluators: the ways to evaluate p that the one Aberth engine asks for p, p' and a bound on the
+ * error (eval.h, the interface below both; eval_poly.c, eval_modal.c and the modal sums, the factory
+ * evaluator.c). Here the interface's one function. */
 #include "fiv/eval.h"
 
 #include <string.h>

@@ -12,7 +12,6 @@
 
 #include "dd.h"
 #include "fiv/bounds.h"
-#include "fiv/gsl_roots.h" /* fiv_balance_exponent */
 #include "fiv/sources.h"
 #include "start_points.h"
 #include "xd.h"

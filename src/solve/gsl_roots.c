@@ -8,34 +8,6 @@
 #include <math.h>
 #include <stdlib.h>
 
-static long spread_at(const long *e, long n, long M)
-{
-    long hi = LONG_MIN, lo = LONG_MAX;
-    for (long k = 0; k <= n; k++) {
-        if (e[k] == LONG_MIN) continue;
-        long v = e[k] + M * k;
-        hi = v > hi ? v : hi;
-        lo = v < lo ? v : lo;
-    }
-    return hi == LONG_MIN ? 0 : hi - lo;
-}
-
-long fiv_balance_exponent(const long *e, long n)
-{
-    long lo = -200000, hi = 200000; /* ternary search of a convex function over the integers */
-    while (hi - lo > 2) {
-        long m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
-        if (spread_at(e, n, m1) <= spread_at(e, n, m2)) hi = m2;
-        else lo = m1;
-    }
-    long best = lo, best_s = LONG_MAX;
-    for (long M = lo; M <= hi; M++) {
-        long s = spread_at(e, n, M);
-        if (s < best_s) best_s = s, best = M;
-    }
-    return best;
-}
-
 static int solve_scaled(double *z, const double *a, long m, fiv_err_t *err)
 {
     gsl_error_handler_t *old = gsl_set_error_handler_off();
@@ -85,7 +57,7 @@ int fiv_gsl_roots(fiv_gsl_roots_t *out, const fiv_cpoly_t *p, fiv_err_t *err)
         mpfr_clear(t);
         if (m >= 1 && a[m] == 0)
             rc = fiv_err_set(err, FIV_ENUM, "GSL: the coefficients' exponents span %ld bits, beyond double's range "
-                                            "even with s = 2^%ld t: the leading coefficient underflows", spread_at(e, m, M), M);
+                                            "even with s = 2^%ld t: the leading coefficient underflows", fiv_exponent_spread(e, m, M), M);
     }
     if (!rc && m >= 1) rc = solve_scaled(z, a, m, err);
     if (!rc) {
