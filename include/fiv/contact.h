@@ -6,6 +6,10 @@
 
 #include "fiv/num.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum { FIV_FUNC_D = 0, FIV_FUNC_E1 = 1, FIV_FUNC_E2 = 2 } fiv_func_t;
 
 typedef struct {
@@ -14,5 +18,9 @@ typedef struct {
     fiv_num_t epsN0;     /* velocity gradient of friction times preload, N s/m, >= 0 */
     fiv_num_t zeta;      /* uniform damping factor for modes without their own */
 } fiv_contact_t;
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif
