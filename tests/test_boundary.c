@@ -10,6 +10,7 @@
 
 #include "fiv/boundary.h"
 #include "fiv/constants.h"
+#include "fiv/model_vary.h"
 #include "fiv/params.h"
 #include "fiv/rootset.h"
 #include "fiv/stability.h"

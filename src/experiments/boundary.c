@@ -10,6 +10,7 @@
 #endif
 
 #include "boundary_internal.h"
+#include "fiv/model_vary.h"
 #include "fiv/params.h"
 
 void fiv_boundary_opts_default(fiv_boundary_opts_t *o)

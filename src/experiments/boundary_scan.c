@@ -9,6 +9,7 @@
 #include "boundary_internal.h"
 #include "fiv/constants.h"
 #include "fiv/match.h"
+#include "fiv/model_vary.h"
 #include "fiv/params.h"
 #include "fiv/perturb.h"
 #include "fiv/rootset.h"

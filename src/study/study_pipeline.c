@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fiv/model_vary.h"
 #include "study_util.h"
 
 typedef struct {

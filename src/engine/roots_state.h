@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Pieces of the Aberth engine shared by its source files: internal, so under src/, not include/.
- *   roots.c         the driver (find, validate), judging and results
+ *   roots_state.c   the ground floor: working state, options' defaults and cap, threads
+ *   roots_judge.c   which roots meet the goal, from their discs
+ *   roots_results.c the results (roots.h) from the final state and discs, and the rows needing no iteration
  *   roots_double.c  the double-precision stage
  *   roots_fp.c      the double-double tier: refinement and rigorous floating-point discs
  *   roots_mp.c      the multiprecision stages
@@ -8,23 +10,17 @@
  *   roots_radii.c   inclusion discs and their components, from MPFR or double-double data
  *   roots_secular.c secular restarts: ill-conditioned roots' noise approximations placed afresh
  *   roots_secular_state.c  which roots they place, in which frame, and what a root may take
- *   eval_secular.c  the secular form as an evaluator for the double stage
- *   roots_start.c   start points from a Newton polygon (for evaluators on coefficients) */
-#ifndef FIV_ROOTS_INTERNAL_H
-#define FIV_ROOTS_INTERNAL_H
+ *   roots_secular_eval.c  the secular form as an evaluator for the double stage
+ *   roots.c         the driver on top (fiv_roots_find, fiv_roots_validate): the stages in order */
+#ifndef FIV_ROOTS_STATE_H
+#define FIV_ROOTS_STATE_H
 
 #include <complex.h> /* before mpc.h, which then declares mpc_get_dc */
 #include <math.h>
 
 #include "fiv/bounds.h"
-#include "fiv/decimal.h" /* fiv_disc_digits */
+#include "fiv/disc.h" /* fiv_disc_digits */
 #include "fiv/roots.h"
-
-/* Start points from the Newton polygon (upper convex hull of (k, log2|c_k|)): for each hull edge
- * from i to j, j - i points on the circle of radius 2^((l_i - l_j)/(j - i)). Each point is given as
- * log2 of its modulus and its angle, so radii beyond double's range are fine. Returns FIV_OK or
- * FIV_ENOMEM. */
-int fiv_start_points(double *log2r, double *angle, const double *log2c, long n);
 
 /* The larger precision of z's two parts (mpc_get_prec says 0 when they differ). */
 static inline mpfr_prec_t fiv_mpc_prec(const mpc_t z)
@@ -32,6 +28,9 @@ static inline mpfr_prec_t fiv_mpc_prec(const mpc_t z)
     mpfr_prec_t a = mpfr_get_prec(mpc_realref(z)), b = mpfr_get_prec(mpc_imagref(z));
     return a > b ? a : b;
 }
+
+/* the most precision the engine takes unasked: a cluster's predicted need may raise the cap to it */
+#define FIV_PREC_HARD_CAP 65536
 
 /* Threads pay for one polynomial from this degree (each root's evaluation is then long enough). */
 #define FIV_THREADS_MIN_DEGREE 256
@@ -76,6 +75,12 @@ typedef struct {
     char *slave;       /* the conjugate of its partner, never evaluated: p(conj z) = conj p(z) */
     mpfr_prec_t prec;
     long iterations;
+    /* what the last stage counted (each stage returns a status only) */
+    long left;         /* roots not final at the last judgement */
+    int fp_done;       /* the floating-point tier ran (fiv_fp_stage; 0: it could not, s is as it was) */
+    int stalled;       /* the last fiv_mp_sweeps were cut where they stalled */
+    long placed;       /* roots the last cluster restart moved */
+    mpfr_prec_t want;  /* the precision the clusters of the last restart ask for (0: none known) */
 } fiv_state_t;
 
 /* The options' region test (region_outside) on root i's disc held in doubles (centre re + i im, radius r,
@@ -158,7 +163,25 @@ int fiv_discs_compute_dd(fiv_discs_t *d, fiv_xd_t *rad, const fiv_ddc_t *z, cons
 /* Does D(c, r) meet any disc other than those of component `comp`? */
 int fiv_discs_meets_other(const fiv_discs_t *d, mpc_t *z, const mpc_t c, const mpfr_t r, long comp);
 
-/* The secular form on n nodes b with weights L (eval_secular.c): an evaluator with a double Newton
+/* ---- the stages' context ---- */
+
+/* What every stage works on: the state and its discs, the evaluator, the options, and where a failure
+ * is told. A stage returns FIV_OK or an error code, err then set by the stage, which knows the cause;
+ * what it counts goes in the state (left, fp_done, stalled, placed, want). */
+typedef struct {
+    fiv_state_t *s;
+    fiv_discs_t *d;
+    const fiv_eval_t *ev;
+    const fiv_roots_opts_t *o;
+    fiv_err_t *err;
+} fiv_stage_t;
+
+/* err set for the failure rc of a callee that returns a code only (an evaluation, an allocation), the
+ * message rc's ("out of memory", "a numerical limit was reached" ...) followed by where it happened
+ * (printf-style: "in the multiprecision stage"). Returns rc. */
+int fiv_stage_fail(const fiv_stage_t *st, int rc, const char *where, ...) __attribute__((format(printf, 3, 4)));
+
+/* The secular form on n nodes b with weights L (roots_secular_eval.c): an evaluator with a double Newton
  * ratio only, for the double stage; sc must outlive ev. */
 typedef struct {
     long n;
@@ -168,16 +191,27 @@ typedef struct {
 void fiv_eval_secular_init(fiv_eval_t *ev, fiv_secular_t *sc);
 
 /* Secular restarts (roots_secular.c): z[0..n) (in double's range) improved in place by restarts of
- * the double stage on p's secular form with the nodes shift + z (shift NULL: z itself), where the
- * evaluator gives its leading coefficient (lead_d); p at the nodes from bits0 bits (64: double-double
- * first, where the nodes are in double) up to cap; z[i] with mirror[i] = j >= 0 is held at conj(z[j])
- * (real coefficients, and a real shift: p there is conj p(z[j]), not evaluated), -1 for the others;
- * open[i] marks the roots the caller will take (a slave's mark is its master's): the others stay
- * where they are, nodes only. MPFR evaluations in up to `threads` threads (the result does not depend
- * on it). *restarts counts them (0: none ran). Returns FIV_OK or an evaluator's error. */
-int fiv_secular_restarts(double complex *z, long n, const long *mirror, const char *open, mpc_srcptr shift,
-                         mpfr_prec_t bits0, const fiv_eval_t *ev, mpfr_prec_t cap, int threads, long *iters,
-                         long *restarts, fiv_err_t *err);
+ * the double stage on p's secular form with the nodes shift + z, where the evaluator gives its leading
+ * coefficient (lead_d). */
+typedef struct {
+    double complex *z;     /* the approximations, improved in place */
+    long n;
+    /* z[i] with mirror[i] = j >= 0 is held at conj(z[j]) (real coefficients, and a real shift: p there
+     * is conj p(z[j]), not evaluated), -1 for the others */
+    const long *mirror;
+    /* the roots the caller will take (a slave's mark is its master's): the others stay where they
+     * are, nodes only */
+    const char *open;
+    mpc_srcptr shift;      /* NULL: the nodes are z itself */
+    mpfr_prec_t bits0;     /* p at the nodes from bits0 bits (64: double-double first, where the nodes */
+    mpfr_prec_t cap;       /* are in double) up to cap */
+    const fiv_eval_t *ev;
+    int threads;           /* MPFR evaluations in up to this many threads (the result does not depend on it) */
+    long *iters;           /* the restarts' Aberth steps added to *iters */
+    long restarts;         /* out: the restarts run (0: none) */
+} fiv_secular_job_t;
+/* Returns FIV_OK, or an evaluator's error with err set. */
+int fiv_secular_restarts(fiv_secular_job_t *job, fiv_err_t *err);
 
 /* A point the double stage can take: finite, and of a modulus comfortably inside double's range. */
 static inline int fiv_in_double_range(double complex z)
@@ -188,41 +222,36 @@ static inline int fiv_in_double_range(double complex z)
 
 /* The secular restarts applied to the engine's state (roots_secular_state.c). After the
  * floating-point tier: the roots it left with discs wider than double's resolution placed afresh
- * (d: the tier's discs; the restarts' Aberth steps added to *iters). */
-int fiv_secular_refine(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
-                       long *iters, fiv_err_t *err);
+ * (st->d: the tier's discs; the restarts' Aberth steps added to s->iterations). */
+int fiv_secular_refine(const fiv_stage_t *st);
 /* In the multiprecision stages: the roots a cluster restart left to the sweeps (cluster -1: placed
  * just outside a cluster's structure, or on the rings of a nest) placed afresh first, each component
  * of d in coordinates centred on it, and a nest that double does not resolve there in coordinates of
  * its own; their cluster marks are then 0 (the sweeps' from here). */
-int fiv_secular_clusters(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
-                         fiv_err_t *err);
+int fiv_secular_clusters(const fiv_stage_t *st);
 
 /* The floating-point tier (roots_fp.c): from the double stage's approximations in s (z at 53 bits),
  * refines them in double-double and certifies in floating point; on return s->z, s->ub, s->dpabs hold
- * exact values for every root, s->final marks those that meet the goal, and d their discs. Returns
- * the number of roots left, or -1 when the tier could not run (s is then as it was). refine = 0: the
- * approximations are judged as they stand (double_only, validation). */
-long fiv_fp_stage(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o, int refine,
-                  fiv_err_t *err, int *rc);
+ * exact values for every root, s->final marks those that meet the goal, st->d their discs, s->left the
+ * number of roots left and s->fp_done 1; s->fp_done 0 when the tier could not run (s is then as it
+ * was). refine = 0: the approximations are judged as they stand (double_only, validation). */
+int fiv_fp_stage(const fiv_stage_t *st, int refine);
 
 /* The multiprecision stages (roots_mp.c): Aberth sweeps at s->prec over the roots not final, until
  * each is at its noise level, or settled (its step far below the digits o asks: more precision than
  * the goal needs is not spent converging), or max_sweeps is reached (ub then describes every
  * approximation), or, with stall > 0, the number of roots still moving has not fallen for stall
- * sweeps (*stalled = 1: the approximations of a cluster this precision does not resolve only drift,
+ * sweeps (s->stalled = 1: the approximations of a cluster this precision does not resolve only drift,
  * converging linearly, and a restart places them at once); the first level's precision, from one
  * 64-bit evaluation of each root left (what 64 bits leave of its
  * relative radius, and the digits asked); the next level's, from the worst disc left; and the release
  * of roots kept on the real axis that did not converge there (half of a close complex pair). */
-int fiv_mp_sweeps(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, long max_sweeps, long stall,
-                  int *stalled);
-mpfr_prec_t fiv_mp_first_prec(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o, fiv_err_t *err,
-                              int *rc);
+int fiv_mp_sweeps(const fiv_stage_t *st, long max_sweeps, long stall);
+int fiv_mp_first_prec(const fiv_stage_t *st, mpfr_prec_t *prec);
 mpfr_prec_t fiv_mp_next_prec(const fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o);
 void fiv_mp_release_stuck_reals(fiv_state_t *s);
 /* Evaluates every root not final whose bound does not describe it (fresh 0), masters only. */
-int fiv_mp_evaluate_stale(fiv_state_t *s, const fiv_eval_t *ev, const fiv_roots_opts_t *o);
+int fiv_mp_evaluate_stale(const fiv_stage_t *st);
 
 /* The multiprecision evaluations (roots_mp_eval.c). One root's: p, p' at the working precision, the
  * error bound, and the Newton ratio p/p' at 64 bits. */
@@ -265,12 +294,22 @@ static inline int fiv_mp_threads_pay(const fiv_eval_t *ev, int threads, long poi
 /* Cluster restarts (roots_cluster.c): every component of k >= 2 discs not final has its roots placed
  * on a circle around its centre (they are then in s->cluster, not evaluated yet: fresh 0), except,
  * with keep_waiting, m-gons already placed for a higher precision, and, with only_met, components
- * whose disc did not meet the goal at the last judgement; *want is the precision the clusters ask for
- * next (0: none known), *placed the roots moved. */
-int fiv_cluster_restart(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o,
-                        int keep_waiting, int only_met, mpfr_prec_t *want, long *placed);
+ * whose disc did not meet the goal at the last judgement; s->want is the precision the clusters ask
+ * for next (0: none known), s->placed the roots moved. */
+int fiv_cluster_restart(const fiv_stage_t *st, int keep_waiting, int only_met);
 
-/* Judging (roots.c): marks final the roots that meet the goal; returns the number left. */
+/* Judging (roots_judge.c): marks final the roots that meet the goal; returns the number left. */
 long fiv_judge(fiv_state_t *s, const fiv_discs_t *d, const fiv_roots_opts_t *o);
+/* Enclosing disc of component comp: centre = mean of its approximations, radius = max(|z_i - c| + r_i). */
+void fiv_component_disc(mpc_t c, mpfr_t R, const fiv_state_t *s, const fiv_discs_t *d, long comp);
+
+/* ---- results (roots_results.c) ---- */
+
+/* out initialised for the evaluator's rows (iterated, exact zeros, known roots), the rows that need no
+ * iteration filled; checks o's digits. On failure out is cleared and err says why. */
+int fiv_results_begin(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts_t *o, fiv_err_t *err);
+/* The iterated rows of out from the final state s and its discs d. */
+void fiv_results_fill(fiv_roots_t *out, fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev,
+                      const fiv_roots_opts_t *o);
 
 #endif
