@@ -32,7 +32,7 @@ check "every figure 2-21 has its section or caption (missing:${missing:- none})"
 absent=$(grep -o '](\([A-Za-z0-9_.]*\))' $R | sed 's/^](//; s/)$//' | sort -u | while read -r f; do [ -s "S/$f" ] || echo "$f"; done)
 check "every linked chart and CSV exists (absent: ${absent:-none})" '[ -z "$absent" ]'
 check "every chart caption names a paper figure or section" \
-    '! grep "^!\[" $R | grep -v "^!\[\(Fig\. [0-9]\|3 kHz\|Section 6\)" | grep -q .'
+    '! grep "^!\[" $R | grep -v "^!\[\(Fig\. [0-9]\|3 kHz\|Section [0-9]\)" | grep -q .'
 check "no NaN or infinite number printed" '! grep -qiE "(^|[^a-z])nan([^a-z]|$)|[+-]inf " $R'
 # claims: the counts line adds up to the rows, and each row has a verdict
 rows=$(sed -n '/^## The paper.s claims/,/^## Time/p' $R | sed 's/\\|//g' | grep -c '^| [^c-][^|]* |.*| \(reproduced\|\*\*partly reproduced\*\*\|\*\*not reproduced\*\*\|not applicable\) |$')

@@ -161,3 +161,10 @@ void study_part_loci(study_t *s)
                   "uncoupled poles, one to infinity; epsN0 -> infinity: the zeros of s det(G + H) (eq. 14)");
     }
 }
+
+/* The same locus for the parts beyond the paper's figures (study_parts.h). */
+void study_locus(study_t *s, const char *fig, const char *base, const char *what, double fmax, double mu,
+                 const char *eps, fiv_func_t f, const char *sweep, const char *paper)
+{
+    one_locus(s, fig, base, what, fmax, mu, eps, f, sweep, paper);
+}

@@ -4,7 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "study_util.h"
+#include "study_parts.h"
 
 static void header(study_t *s)
 {
@@ -44,8 +44,9 @@ int study_run(study_t *s, fiv_err_t *err)
     } parts[] = {{"Fig. 2", study_part_nominal},           {"Figs. 3-5", study_part_loci},
                  {"Figs. 6-14", study_part_local},         {"Figs. 15-16", study_part_consecutive},
                  {"Fig. 17", study_part_numerics},         {"Figs. 18-21", study_part_reduction},
-                 {"checks and damping", study_part_checks}};
-    double times[8];
+                 {"checks and damping", study_part_checks},
+                 {"mode sets", study_part_modesets}};
+    double times[sizeof parts / sizeof *parts];
     size_t np = sizeof parts / sizeof *parts;
     for (size_t k = 0; k < np; k++) {
         double t0 = study_now();

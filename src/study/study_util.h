@@ -14,7 +14,7 @@
 #include "cli_outdir.h"
 #include "plot.h"
 
-#define STUDY_CLAIMS_MAX 80
+#define STUDY_CLAIMS_MAX 120
 
 /* How a claim of the paper fares, computed from certified numbers. */
 typedef enum { STUDY_REPRODUCED = 0, STUDY_PARTLY, STUDY_NOT, STUDY_NA } study_verdict_t;
@@ -168,5 +168,8 @@ void study_part_consecutive(study_t *s);   /* Figs. 15-16 (study_consecutive.c) 
 void study_part_numerics(study_t *s);      /* Fig. 17 and the central question (study_numerics.c) */
 void study_part_reduction(study_t *s);     /* Figs. 18-21 (study_reduction.c) */
 void study_part_checks(study_t *s);        /* damping, degrees, single-mode models (study_checks.c) */
+/* A root locus as the part of Figs. 3-5 draws it (study_loci.c): chart, checks, verdict, claims row. */
+void study_locus(study_t *s, const char *fig, const char *base, const char *what, double fmax, double mu,
+                 const char *eps, fiv_func_t f, const char *sweep, const char *paper);
 
 #endif
