@@ -37,7 +37,8 @@ void study_discs_free(study_discs_t *d)
 }
 
 void study_discs_chart(study_t *s, const char *stem, const study_discs_t *global, const study_discs_t *local,
-                       double lo, double hi, const char *title, const char *caption, const char *local_name)
+                       double lo, double hi, const char *title, const char *caption, const char *global_name,
+                       const char *local_name)
 {
     char gcsv[128], lcsv[128];
     snprintf(gcsv, sizeof gcsv, "%s_global.csv", stem);
@@ -53,9 +54,9 @@ void study_discs_chart(study_t *s, const char *stem, const study_discs_t *global
     plot_t p = {.out = s->out, .name = stem, .title = title, .xlabel = "frequency Im s / 2 pi (Hz)",
                 .ylabel = "growth rate Re s (1/s)"};
     const char *unstable = "1:(strcol(5) eq \"unstable\" ? $2 : 1/0)";
-    plot_series_t ser[4] = {{gcsv, "1:2", "points pt 6 ps 1.1 lc rgb '#808080'", "global"},
+    plot_series_t ser[4] = {{gcsv, "1:2", "points pt 6 ps 1.1 lc rgb '#808080'", global_name},
                             {lcsv, "1:2", "points pt 7 ps 0.5 lc rgb '#d02020'", local_name},
-                            {gcsv, unstable, "points pt 9 ps 1.2 lc rgb 'black'", "proven unstable (global)"},
-                            {lcsv, unstable, "points pt 8 ps 1.0 lc rgb 'black'", "proven unstable (local)"}};
+                            {gcsv, unstable, "points pt 9 ps 1.2 lc rgb 'black'", "proven unstable (circles)"},
+                            {lcsv, unstable, "points pt 8 ps 1.0 lc rgb 'black'", "proven unstable (dots)"}};
     study_figure(s, &p, ser, 4, caption, &r);
 }

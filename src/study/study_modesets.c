@@ -79,7 +79,7 @@ static void singles(study_t *s, double mu, const char *fig, const char *stem, si
                  "the same values, each kept to the band its single-mode roots span; black triangles: proven unstable "
                  "(the paper's Fig. 9 shows pin 3 alone)", title, s->kn, s->samples, s->mu);
         study_discs_chart(s, stem, &glo, &loc, 0, s->table.modes[s->table.n - 1].f_hz.d * 1.1, title, caption,
-                          "single modes");
+                          "global", "single modes");
     }
     study_discs_free(&glo), study_discs_free(&loc);
 }

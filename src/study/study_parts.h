@@ -24,9 +24,10 @@ typedef struct {
 /* Appends the positive-frequency roots of c inside [lo, hi] Hz; FIV_ENOMEM (d unchanged) or FIV_OK. */
 int study_discs_add(study_discs_t *d, const fiv_cloud_t *c, double lo, double hi);
 void study_discs_free(study_discs_t *d);
-/* Writes both sets (study_write_discs) and draws them: global circles, local dots, proven-unstable
+/* Writes both sets (study_write_discs) and draws them: global (the reference) circles, local dots, proven-unstable
  * discs marked; the x range from lo to hi Hz, widened to every unstable root. */
 void study_discs_chart(study_t *s, const char *stem, const study_discs_t *global, const study_discs_t *local,
-                       double lo, double hi, const char *title, const char *caption, const char *local_name);
+                       double lo, double hi, const char *title, const char *caption, const char *global_name,
+                       const char *local_name);
 
 #endif
