@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "fiv/reduce.h"
+#include "fiv/verdict.h"
 #include "study_parts.h"
 
 #define SPLIT_TEXT_MAX 8192
@@ -302,10 +303,21 @@ void study_part_doublets(study_t *s)
                        "and each tangential half has S_D = 0: on the -+0.1 %% table `selected: %s`, `%s`, `%s` (as printed: "
                        "`%s`, `%s`, `%s`; a name 100 + n is row n's tangential half).\n", v[1].file, v[1].file, v[2].file,
             v[2].file, v[3].file, v[3].file, found, sel[0][1], sel[1][1], sel[2][1], sel[0][0], sel[1][0], sel[2][0]);
-    study_claim(s, "Eq. 17's premise: every mode rank one (a11 a22 = a12^2); Table 1's disc rows are not", "section 7: \"the "
+    /* the premise, row by row: a disc row with a12 = 0 is rank one only when a11 a22 = 0 */
+    long disc_rows = 0;
+    for (size_t j = 0; j < s->table.n; j++) disc_rows += s->table.modes[j].sub == FIV_DISC;
+    char premise[1200];
+    snprintf(premise, sizeof premise, "%ld of %ld disc rows have a12 = 0 with a11, a22 > 0 (not rank one); %s",
+             n_rows, disc_rows, found);
+    study_claim(s, "Eq. 17's premise for Table 1's disc rows: each mode rank one, a11 a22 = a12^2", "section 7: \"the "
                 "second term in square brackets is zero because a11a22 = a12^2 (for proportionally damped systems with "
-                "realvalued modal coefficients)\"", found,
-                exact_beyond == 0 && same_sel == 3 && row3 < rows && half3 == rows ? STUDY_PARTLY : STUDY_NOT);
+                "realvalued modal coefficients)\"", premise, fiv_claim_of_share(disc_rows - n_rows, disc_rows));
+    char orders[500];
+    snprintf(orders, sizeof orders, "a single-mode p_E1 with kn = kt = %s and epsN0 = %s has 3 roots for %ld of %ld disc "
+             "doublet rows as printed, and for both halves of %ld of them once split", s->kn, s->eps, row3, rows, half3);
+    study_claim(s, "Single-mode p_E1 of every disc row (kn, epsN0), as printed", "section 4.3: \"the order of the "
+                "characteristic polynomial of each model is three for both E1 and E2\"", orders,
+                fiv_claim_of_share(row3, rows));
     for (int k = 1; k < 4; k++)
         if (v[k].ok) fiv_table_clear(&v[k].table);
 }

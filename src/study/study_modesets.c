@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fiv/verdict.h"
 #include "study_parts.h"
 
 #define GOODISH ((1u << FIV_LOCAL_AGREES) | (1u << FIV_LOCAL_PARTIAL) | (1u << FIV_LOCAL_ROUGH))
@@ -118,13 +119,13 @@ static void steps(study_t *s)
         {"Section 4.1, + disc 5 (clockwise)", "sec41_disc5_cw", sets[1], s->mu, FIV_FUNC_D, "inf", "0", "pin3", 1,
          "section 4.1: \"Including the fifth disc mode forms a cluster of three modes centred on the third pin mode ... "
          "As for the two-mode case the local predictions for the clockwise direction are stable and approximate the "
-         "global predictions rather well (not shown)\"", GOODISH, STUDY_EXPECT_ANY, 0},
+         "global predictions rather well (not shown)\"", GOODISH, STUDY_EXPECT_ANY, 0, 0},
         {"Section 4.1, + disc 5", "sec41_disc5_acw", sets[1], -s->mu, FIV_FUNC_D, "inf", "0", "pin3", 1, paper_acw,
-         NOT_CLOSE, STUDY_EXPECT_ANY, 0},
+         NOT_CLOSE, STUDY_EXPECT_ANY, 0, 0},
         {"Section 4.1, + disc 5, disc 3", "sec41_disc3_acw", sets[2], -s->mu, FIV_FUNC_D, "inf", "0", "pin3", 1, paper_acw,
-         NOT_CLOSE, STUDY_EXPECT_ANY, 0},
+         NOT_CLOSE, STUDY_EXPECT_ANY, 0, 0},
         {"Section 4.1, + disc 5, disc 3, disc 6", "sec41_disc6_acw", sets[3], -s->mu, FIV_FUNC_D, "inf", "0", "pin3", 1,
-         paper_acw, NOT_CLOSE, STUDY_EXPECT_ANY, 0},
+         paper_acw, NOT_CLOSE, STUDY_EXPECT_ANY, 0, 0},
     };
     fprintf(s->report, "\n### Section 4.1 step by step: pin 3 and disc 4, then disc 5, disc 3, disc 6, then pin 2 (p_D, "
                        "rigid contact, constant friction)\n");
@@ -151,25 +152,27 @@ static void steps(study_t *s)
         }
         double ml = cloud_move(s, sets[k], -s->mu, "inf", lo, hi), mg = cloud_move(s, NULL, -s->mu, "inf", lo, hi);
         ratio[k] = ml / mg;
-        if (k >= 1 && k <= 3) more_sensitive += ratio[k] > 1.5;
+        if (k >= 1 && k <= 3) more_sensitive += fiv_claim_of_ratio(ratio[k]) == FIV_CLAIM_REPRODUCED;
         fprintf(s->report, "| %s | %.0f-%.0f | %.4g | %.4g | %.3g |\n", sets[k], lo, hi, ml, mg, ratio[k]);
     }
     char found[600];
     snprintf(found, sizeof found, "local over global movement of the band's roots: %.3g (pin 3, disc 4), %.3g (+ disc 5), "
-             "%.3g (+ disc 3), %.3g (+ disc 6), %.3g (+ pin 2, Fig. 7a); %ld of the 3 steps before pin 2 above 1.5; "
-             "verdicts of the three steps: %s, %s, %s", ratio[0], ratio[1], ratio[2], ratio[3], ratio[4], more_sensitive,
+             "%.3g (+ disc 3), %.3g (+ disc 6), %.3g (+ pin 2, Fig. 7a); %ld of the 3 steps before pin 2 at or above %g; "
+             "verdicts of the three steps: %s, %s, %s", ratio[0], ratio[1], ratio[2], ratio[3], ratio[4], more_sensitive, FIV_CLAIM_GREATER,
              res[1].ok ? fiv_local_verdict_name(res[1].verdict) : "failed",
              res[2].ok ? fiv_local_verdict_name(res[2].verdict) : "failed",
              res[3].ok ? fiv_local_verdict_name(res[3].verdict) : "failed");
     fprintf(s->report, "\n**Verdict (section 4.1's steps):** %s.\n", found);
-    int converged = fabs(ratio[4] - 1) < 0.5;
+    /* checks: each step before pin 2 FIV_CLAIM_GREATER times as sensitive as the global model (the ratio
+     * rule), and the pin 2 step not */
+    long passed = 0;
+    for (int k = 1; k <= 3; k++) passed += fiv_claim_of_ratio(ratio[k]) == FIV_CLAIM_REPRODUCED;
+    passed += fiv_claim_of_ratio(ratio[4]) != FIV_CLAIM_REPRODUCED;
     study_claim_table1(s, "Section 4.1: adding disc 5, disc 3, disc 6 leaves the anticlockwise model too sensitive; pin 2 "
                        "brings convergence", "section 4.1: \"much more sensitive than the global predictions. The results "
                        "continue to follow this pattern when the third and sixth disc modes are successively added. Only "
                        "upon inclusion of the second pin mode is convergence reached for the anticlockwise predictions\"",
-                       found, more_sensitive == 3 && converged ? STUDY_REPRODUCED
-                       : more_sensitive || converged           ? STUDY_PARTLY
-                                                               : STUDY_NOT);
+                       found, fiv_claim_of_checks(passed, 4));
 }
 
 static void minimal_and_kn4(study_t *s)
@@ -180,15 +183,15 @@ static void minimal_and_kn4(study_t *s)
                           "and third pin modes with the third and fourth disc modes (not shown)\"";
     const study_local_case_t cases[] = {
         {"Section 4.1 minimal model (clockwise)", "sec41_minimal_cw", "pin2,pin3,disc3,disc4", s->mu, FIV_FUNC_D, "inf",
-         "0", "pin3", 1, minimal, GOODISH, STUDY_EXPECT_ANY, 0},
+         "0", "pin3", 1, minimal, GOODISH, STUDY_EXPECT_ANY, 0, 0},
         {"Section 4.1 minimal model", "sec41_minimal_acw", "pin2,pin3,disc3,disc4", -s->mu, FIV_FUNC_D, "inf", "0", "pin3",
-         1, minimal, GOODISH, STUDY_EXPECT_ANY, 0},
+         1, minimal, GOODISH, STUDY_EXPECT_ANY, 0, 0},
         {"Section 4.2, kn = 4e6: pin 3 and disc 5", "sec42_kn4_pin3_disc5_acw", "pin3,disc5", -s->mu, FIV_FUNC_D, kn4, "0",
          "pin3", 1, "section 4.2: \"Inclusion of the fifth disc mode also results in reasonable agreement but is less "
-         "useful as the bandwidth of validity does not include the instability\"", GOODISH, STUDY_EXPECT_ANY, 0},
+         "useful as the bandwidth of validity does not include the instability\"", GOODISH, STUDY_EXPECT_ANY, 0, 0},
         {"Section 4.2, kn = 4e6: pin 2 added to pin 3 and disc 4", "sec42_kn4_pin2_acw", "pin2,pin3,disc4", -s->mu,
          FIV_FUNC_D, kn4, "0", "pin3", 1, "section 4.2: \"the second pin mode was extremely important and if included in "
-         "this model, it also improves the predictions enormously\"", CLOSE, STUDY_EXPECT_CAPTURED, 0},
+         "this model, it also improves the predictions enormously\"", CLOSE, STUDY_EXPECT_CAPTURED, 0, 0},
     };
     fprintf(s->report, "\n### Section 4.1's minimal model and section 4.2's kn = 4e6 variants (p_D)\n");
     study_local_result_t res[4];
@@ -199,10 +202,10 @@ static void minimal_and_kn4(study_t *s)
                  "%ld roots outside it (up to %+.4g 1/s at %.0f Hz); local verdict: %s", res[2].lo, res[2].hi,
                  res[2].global.points_unstable, res[2].global_outside.unstable, res[2].global_outside.max_growth,
                  res[2].global_outside.max_growth_hz, fiv_local_verdict_name(res[2].verdict));
-        int outside = res[2].global.points_unstable == 0 && res[2].global_outside.unstable > 0;
+        long passed = (res[2].global.points_unstable == 0) + (res[2].global_outside.unstable > 0);
         study_claim_table1(s, "Section 4.2, kn = 4e6: the instability lies outside pin 3 + disc 5's band",
                            "section 4.2: \"the bandwidth of validity does not include the instability\"", found,
-                           outside ? STUDY_REPRODUCED : STUDY_NOT);
+                           fiv_claim_of_checks(passed, 2));
     }
 }
 
@@ -234,7 +237,7 @@ void study_part_modesets(study_t *s)
     study_claim(s, "Single-mode models for every mode (kn = 2e6, p_D), both directions", "section 4.2: \"predictions using "
                 "the single-mode model for each uncoupled mode in both directions are consistently good approximations "
                 "of the corresponding roots of the global prediction\"", found,
-                all && good == all ? STUDY_REPRODUCED : 2 * good >= all ? STUDY_PARTLY : STUDY_NOT);
+                fiv_claim_of_share(good, all));
     steps(s);
     minimal_and_kn4(s);
 }
