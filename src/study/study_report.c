@@ -45,7 +45,9 @@ int study_run(study_t *s, fiv_err_t *err)
                  {"Figs. 6-14", study_part_local},         {"Figs. 15-16", study_part_consecutive},
                  {"Fig. 17", study_part_numerics},         {"Figs. 18-21", study_part_reduction},
                  {"checks and damping", study_part_checks},
-                 {"mode sets", study_part_modesets},       {"doublets", study_part_doublets}};
+                 {"E2", study_part_e2},                   {"eq. 16", study_part_significance},
+                 {"mode sets", study_part_modesets},       {"kn and epsN0 at high frequency", study_part_highfreq},
+                 {"doublets", study_part_doublets}};
     double times[sizeof parts / sizeof *parts];
     size_t np = sizeof parts / sizeof *parts;
     for (size_t k = 0; k < np; k++) {
