@@ -202,7 +202,7 @@ void study_part_doublets(study_t *s)
 {
     study_progress("Table 1's disc rows as doublets");
     fprintf(s->report, "\n## Table 1's disc rows as doublets (eq. 17's premise)\n\nEq. 17 drops its second term because "
-                       "\"a11 a22 = a12^2 (for proportionally damped systems with realvalued modal coefficients)\". ");
+                       "\"a11a22 = a12^2 (for proportionally damped systems with realvalued modal coefficients)\". ");
     long n_rows = 0;
     for (size_t j = 0; j < s->table.n; j++) n_rows += is_doublet(&s->table.modes[j]);
     if (!n_rows) {

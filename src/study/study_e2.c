@@ -22,9 +22,8 @@ static void loci(study_t *s)
                        "(clockwise shown).\n");
     study_locus(s, "Section 3 (E2, epsN0)", "e2_locus_eps", "p_E2 in epsN0 (1e-4..1e4 N s/m, kt = 2e6)", 5000, s->mu,
                 s->eps, FIV_FUNC_E2, "epsN0=1e-4:1e4:41",
-                "section 3: \"the root loci in each case begin or end at the uncoupled poles. When varying epsN0 the other "
-                "extreme of the loci are the roots of G22 + H22 + 1/kt\" (epsN0 written for the paper's product of "
-                "epsilon and N0)");
+                "section 3: \"the root loci in each case begin or end at the uncoupled poles\"; in epsN0 the other extreme "
+                "is the roots of G22 + H22 + 1/kt");
     study_locus(s, "Section 3 (E2, kt)", "e2_locus_kt", "p_E2 in kt (1e2..1e10 N/m, epsN0 = 10)", 5000, s->mu, s->eps,
                 FIV_FUNC_E2, "kt=1e2:1e10:41",
                 "section 3: \"when varying kt the other extreme is at the roots of E2 in the absence of kt\"");
