@@ -198,6 +198,38 @@ static void chart(study_t *s, const solved_t *printed, const solved_t *split, co
     study_discs_free(&ga), study_discs_free(&gb);
 }
 
+/* The anticlockwise instability near 3 kHz as the parameters vary (the joint cloud of mu and pin 3's
+ * frequency, p_D rigid, constant friction): unstable grid points in 2.5-4 kHz on a table. */
+static long cloud_3khz(study_t *s, const variant_t *v, double *gmax)
+{
+    *gmax = NAN;
+    if (!study_has_modes(s, "pin3")) return -1;
+    fiv_grid_t g;
+    study_grid(&g, s, -s->mu, "pin3", 1);
+    fiv_cloud_band_t b;
+    if (v->delta < 0) { /* the table as printed: the study's own cloud */
+        const fiv_cloud_t *c = study_global_cloud(s, FIV_FUNC_D, -s->mu, "inf", "0", &g);
+        if (!c) return -1;
+        fiv_cloud_band(&b, c, 2500, 4000);
+    } else {
+        fiv_table_t saved = s->table;
+        s->table = v->table;
+        fiv_model_t m;
+        fiv_err_t err;
+        fiv_cloud_t c;
+        int rc = study_model(&m, s, NULL, INFINITY, -s->mu, "inf", "0", &err);
+        s->table = saved;
+        if (rc) return -1;
+        rc = fiv_cloud_run(&c, &m, FIV_FUNC_D, &g, 10, &err);
+        fiv_model_clear(&m);
+        if (rc) return -1;
+        fiv_cloud_band(&b, &c, 2500, 4000);
+        fiv_cloud_clear(&c);
+    }
+    *gmax = b.max_growth;
+    return b.points_unstable;
+}
+
 void study_part_doublets(study_t *s)
 {
     study_progress("Table 1's disc rows as doublets");
@@ -280,6 +312,14 @@ void study_part_doublets(study_t *s)
         chart(s, &keep_printed, &keep_split, "p_E1 with kn = kt and epsN0, clockwise", 1e-3);
         fiv_rootset_clear(&keep_printed.rs), fiv_rootset_clear(&keep_split.rs);
     }
+    long c3[4];
+    double g3[4];
+    for (int k = 0; k < 4; k++) c3[k] = v[k].ok ? cloud_3khz(s, &v[k], &g3[k]) : -1, g3[k] = v[k].ok ? g3[k] : NAN;
+    fprintf(s->report, "\nThe anticlockwise instability near 3 kHz as the parameters vary (p_D, rigid contact, constant "
+                       "friction, mu over -0.6..-0.4 with pin 3's frequency over +-10 %%, %ld x %ld points): proven "
+                       "unstable grid points in 2.5-4 kHz, %s %ld (largest growth %+.4g 1/s), %s %ld (%+.4g), %s %ld "
+                       "(%+.4g), %s %ld (%+.4g).\n", s->samples, s->samples, v[0].name, c3[0], g3[0], v[1].name, c3[1],
+            g3[1], v[2].name, c3[2], g3[2], v[3].name, c3[3], g3[3]);
     long row3, half3, rows;
     single_orders(s, &v[1], &row3, &half3, &rows);
     char sel[3][2][160];
@@ -296,8 +336,10 @@ void study_part_doublets(study_t *s)
              "change their growth by up to %.3g 1/s and their frequency by up to %.3g Hz, by -+1 %% up to %.3g 1/s and "
              "%.3g Hz; a single-mode p_E1 (kn, epsN0) "
              "has 3 roots for %ld of %ld doublet rows as printed and for both halves of %ld of them; eq. 15's selections "
-             "at 1 kHz cw, 3 kHz acw, 11 kHz cw the same on the -+0.1 %% table for %ld of 3",
-             exact_beyond, NC, flips, 3 * NC, move_1e3, fmove_1e3, move_1e2, fmove_1e2, row3, rows, half3, same_sel);
+             "at 1 kHz cw, 3 kHz acw, 11 kHz cw the same on the -+0.1 %% table for %ld of 3; the 3 kHz anticlockwise "
+             "cloud unstable at %ld grid points as printed, %ld, %ld, %ld split (at f, -+0.1 %%, -+1 %%)",
+             exact_beyond, NC, flips, 3 * NC, move_1e3, fmove_1e3, move_1e2, fmove_1e2, row3, rows, half3, same_sel, c3[0],
+             c3[1], c3[2], c3[3]);
     fprintf(s->report, "\nThe tables are in the folder: [%s](%s), [%s](%s), [%s](%s).\n\n**What changes when the "
                        "doublets are split:** %s. Eq. 15 sees only a11 and a12, so each normal half ranks as its row did "
                        "and each tangential half has S_D = 0: on the -+0.1 %% table `selected: %s`, `%s`, `%s` (as printed: "
