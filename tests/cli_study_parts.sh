@@ -132,6 +132,6 @@ p=""
 for h in "## E2: root loci" "## The damped significance" "## Mode sets the paper" "## Contact stiffness and velocity" \
     "## Table 1's disc rows as doublets"; do grep -q "^$h" $R || p+=" no '$h';"; done
 for c in "Reduced E2 models at every" "Eq. 16: the damped" "Single-mode models for every mode" "Section 4.1: adding disc 5" \
-    "Section 7: with kn and epsN0" "Section 3: the wider-band" "Eq. 17's premise"; do grep -q "^| $c" $R || p+=" no claims row '$c';"; done
+    "Section 7: with kn and epsN0" "Section 3: the wider-band" "Eq. 17: its premise" "Section 4.3: single-mode p_E1"; do grep -q "^| $c" $R || p+=" no claims row '$c';"; done
 report "the parts and their claims rows are in the report" "$p"
 finish

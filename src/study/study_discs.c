@@ -38,13 +38,13 @@ void study_discs_free(study_discs_t *d)
 
 void study_discs_chart(study_t *s, const char *stem, const study_discs_t *global, const study_discs_t *local,
                        double lo, double hi, const char *title, const char *caption, const char *global_name,
-                       const char *local_name)
+                       const char *local_name, long digits)
 {
     char gcsv[128], lcsv[128];
     snprintf(gcsv, sizeof gcsv, "%s_global.csv", stem);
     snprintf(lcsv, sizeof lcsv, "%s_local.csv", stem);
-    study_write_discs(s, gcsv, global->z, global->radius, global->status, global->n, 1);
-    study_write_discs(s, lcsv, local->z, local->radius, local->status, local->n, 1);
+    study_write_discs(s, gcsv, global->z, global->radius, global->status, global->n, 1, digits);
+    study_write_discs(s, lcsv, local->z, local->radius, local->status, local->n, 1, digits);
     study_pts_t pts[2];
     study_pts_of(&pts[0], global->z, global->n);
     study_pts_of(&pts[1], local->z, local->n);

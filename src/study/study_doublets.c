@@ -193,7 +193,7 @@ static void chart(study_t *s, const solved_t *printed, const solved_t *split, co
                  "the exact pole factors of rank-one modes; black triangles: proven unstable", title, delta);
         snprintf(name, sizeof name, "doublets_split_roots");
         study_discs_chart(s, name, &ga, &gb, 0, s->table.modes[s->table.n - 1].f_hz.d * 1.1, title, caption,
-                          "as printed", "doublets split");
+                          "as printed", "doublets split", 16);
     }
     study_discs_free(&ga), study_discs_free(&gb);
 }
@@ -220,7 +220,7 @@ static long cloud_3khz(study_t *s, const variant_t *v, double *gmax)
         int rc = study_model(&m, s, NULL, INFINITY, -s->mu, "inf", "0", &err);
         s->table = saved;
         if (rc) return -1;
-        rc = fiv_cloud_run(&c, &m, FIV_FUNC_D, &g, 10, &err);
+        rc = fiv_cloud_run(&c, &m, FIV_FUNC_D, &g, STUDY_CLOUD_DIGITS, &err);
         fiv_model_clear(&m);
         if (rc) return -1;
         fiv_cloud_band(&b, &c, 2500, 4000);
@@ -351,13 +351,13 @@ void study_part_doublets(study_t *s)
     char premise[1200];
     snprintf(premise, sizeof premise, "%ld of %ld disc rows have a12 = 0 with a11, a22 > 0 (not rank one); %s",
              n_rows, disc_rows, found);
-    study_claim(s, "Eq. 17's premise for Table 1's disc rows: each mode rank one, a11 a22 = a12^2", "section 7: \"the "
+    study_claim(s, "Eq. 17: its premise, each mode rank one (a11 a22 = a12^2), for Table 1's disc rows", "section 7: \"the "
                 "second term in square brackets is zero because a11a22 = a12^2 (for proportionally damped systems with "
                 "realvalued modal coefficients)\"", premise, fiv_claim_of_share(disc_rows - n_rows, disc_rows));
     char orders[500];
     snprintf(orders, sizeof orders, "a single-mode p_E1 with kn = kt = %s and epsN0 = %s has 3 roots for %ld of %ld disc "
              "doublet rows as printed, and for both halves of %ld of them once split", s->kn, s->eps, row3, rows, half3);
-    study_claim(s, "Single-mode p_E1 of every disc row (kn, epsN0), as printed", "section 4.3: \"the order of the "
+    study_claim(s, "Section 4.3: single-mode p_E1 (kn, epsN0) of order three for every disc row as printed", "section 4.3: \"the order of the "
                 "characteristic polynomial of each model is three for both E1 and E2\"", orders,
                 fiv_claim_of_share(row3, rows));
     for (int k = 1; k < 4; k++)

@@ -28,7 +28,7 @@ static void moves(study_t *s, const study_local_case_t *c, double lo, double hi,
     fiv_err_t err;
     fiv_cloud_t lc;
     if (study_model(&m, s, c->modes, INFINITY, c->mu, c->kn, c->eps, &err)) return;
-    if (!fiv_cloud_run(&lc, &m, c->f, &g, 10, &err)) {
+    if (!fiv_cloud_run(&lc, &m, c->f, &g, STUDY_CLOUD_DIGITS, &err)) {
         *local = fiv_cloud_move(&lc, lc.points / 2, lo, hi);
         fiv_cloud_clear(&lc);
     }

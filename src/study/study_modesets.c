@@ -50,7 +50,7 @@ static void singles(study_t *s, double mu, const char *fig, const char *stem, si
         fiv_err_t err;
         fiv_cloud_t lc;
         if (!gc || study_model(&m, s, nm, INFINITY, mu, s->kn, "0", &err)) { failed = 1; break; }
-        int rc = fiv_cloud_run(&lc, &m, FIV_FUNC_D, &g, 10, &err);
+        int rc = fiv_cloud_run(&lc, &m, FIV_FUNC_D, &g, STUDY_CLOUD_DIGITS, &err);
         fiv_model_clear(&m);
         if (rc) { failed = 1; break; }
         double lo, hi;
@@ -80,7 +80,7 @@ static void singles(study_t *s, double mu, const char *fig, const char *stem, si
                  "the same values, each kept to the band its single-mode roots span; black triangles: proven unstable "
                  "(the paper's Fig. 9 shows pin 3 alone)", title, s->kn, s->samples, s->mu);
         study_discs_chart(s, stem, &glo, &loc, 0, s->table.modes[s->table.n - 1].f_hz.d * 1.1, title, caption,
-                          "global", "single modes");
+                          "global", "single modes", STUDY_CLOUD_DIGITS);
     }
     study_discs_free(&glo), study_discs_free(&loc);
 }
@@ -98,7 +98,7 @@ static double cloud_move(study_t *s, const char *modes, double mu, const char *k
     fiv_err_t err;
     fiv_cloud_t c;
     if (study_model(&m, s, modes, INFINITY, mu, kn, "0", &err)) return NAN;
-    int rc = fiv_cloud_run(&c, &m, FIV_FUNC_D, &g, 10, &err);
+    int rc = fiv_cloud_run(&c, &m, FIV_FUNC_D, &g, STUDY_CLOUD_DIGITS, &err);
     fiv_model_clear(&m);
     if (rc) return NAN;
     double move = fiv_cloud_move(&c, c.points / 2, lo, hi);
@@ -213,8 +213,8 @@ void study_part_modesets(study_t *s)
 {
     study_progress("mode sets (sections 4.1-4.2)");
     fprintf(s->report, "\n## Mode sets the paper discusses without a figure (sections 4.1-4.2)\n\nAs section 3: "
-                       "clouds over the paper's grid, every root certified (10 digits), a root unstable only when its "
-                       "disc lies in Re s > 0.\n");
+                       "clouds over the paper's grid, every root certified (%d digits), a root unstable only when its "
+                       "disc lies in Re s > 0.\n", STUDY_CLOUD_DIGITS);
     if (!s->paper_table) {
         fprintf(s->report, "\nNot applicable: these models name Table 1's modes.\n");
         study_claim(s, "Sections 4.1-4.2: mode sets without a figure", "sections 4.1-4.2", "the model is not Table 1",
