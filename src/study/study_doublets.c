@@ -233,7 +233,7 @@ static long cloud_3khz(study_t *s, const variant_t *v, double *gmax)
 void study_part_doublets(study_t *s)
 {
     study_progress("Table 1's disc rows as doublets");
-    fprintf(s->report, "\n## Table 1's disc rows as doublets (eq. 17's premise)\n\nEq. 17 drops its second term because "
+    fprintf(s->report, "\n<a id=\"doublets\"></a>\n\n## Table 1's disc rows as doublets (eq. 17's premise)\n\nEq. 17 drops its second term because "
                        "\"a11a22 = a12^2 (for proportionally damped systems with realvalued modal coefficients)\". ");
     long n_rows = 0;
     for (size_t j = 0; j < s->table.n; j++) n_rows += is_doublet(&s->table.modes[j]);

@@ -122,7 +122,7 @@ static void scan(study_t *s, long *agree, long *done)
 void study_part_e2(study_t *s)
 {
     study_progress("E2: loci and reduced models");
-    fprintf(s->report, "\n## E2: root loci and reduced models (sections 3 and 7, no figure in the paper)\n");
+    fprintf(s->report, "\n<a id=\"e2\"></a>\n\n## E2: root loci and reduced models (sections 3 and 7, no figure in the paper)\n");
     loci(s);
     fprintf(s->report, "\n### E2's reduced models (section 7, eq. 18)\n");
     long agree, done;

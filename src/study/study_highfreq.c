@@ -119,7 +119,7 @@ static void wide_locus(study_t *s)
 void study_part_highfreq(study_t *s)
 {
     study_progress("kn and epsN0 at high frequency");
-    fprintf(s->report, "\n## Contact stiffness and velocity-dependent friction at high frequency (sections 3 and 7)\n");
+    fprintf(s->report, "\n<a id=\"highfreq\"></a>\n\n## Contact stiffness and velocity-dependent friction at high frequency (sections 3 and 7)\n");
     if (s->paper_table) reduction(s);
     else study_claim(s, "Section 7: the reduction with kn and epsN0", "section 7", "the model is not Table 1", STUDY_NA);
     wide_locus(s);

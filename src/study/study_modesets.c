@@ -212,7 +212,7 @@ static void minimal_and_kn4(study_t *s)
 void study_part_modesets(study_t *s)
 {
     study_progress("mode sets (sections 4.1-4.2)");
-    fprintf(s->report, "\n## Mode sets the paper discusses without a figure (sections 4.1-4.2)\n\nAs section 3: "
+    fprintf(s->report, "\n<a id=\"modesets\"></a>\n\n## Mode sets the paper discusses without a figure (sections 4.1-4.2)\n\nAs section 3: "
                        "clouds over the paper's grid, every root certified (%d digits), a root unstable only when its "
                        "disc lies in Re s > 0.\n", STUDY_CLOUD_DIGITS);
     if (!s->paper_table) {

@@ -34,6 +34,9 @@ static void header(study_t *s, FILE *out)
                  "(#consecutive); [5. Fig. 17 and the central question](#central); [5b. the double pipeline](#pipeline); "
                  "[6. Figs. 18-21](#reduction); [7. fiv's own checks](#own); [8. damping](#damping); [the claims "
                  "table](#claims).\n");
+    fprintf(out, "\nWhat the paper discusses without a figure: [E2's loci and reduced models](#e2); [eq. 16](#eq16); "
+                 "[mode sets of sections 4.1-4.2](#modesets); [kn and epsN0 at high frequency](#highfreq); [Table 1's "
+                 "disc rows as doublets](#doublets).\n");
 }
 
 /* The claims' line of the answer: the counts, and the claims not reproduced by name. */

@@ -58,7 +58,7 @@ static long differing(study_t *s, double mu, const char *zeta, long **diff, long
 void study_part_significance(study_t *s)
 {
     study_progress("the damped significance measure (eq. 16)");
-    fprintf(s->report, "\n## The damped significance measure (eq. 16, section 7)\n\nEq. 16 puts the damping into eq. "
+    fprintf(s->report, "\n<a id=\"eq16\"></a>\n\n## The damped significance measure (eq. 16, section 7)\n\nEq. 16 puts the damping into eq. "
                        "15's denominator, |(a11 + mu a12) / (w_n^2 + 2 i zeta_n w_n w_c - w_c^2)|. The selection (top 3 "
                        "over +-10 %%, 21 samples) with each measure at every %.0f Hz of the band, both directions, at "
                        "uniform zeta (eq. 15 does not depend on it):\n\n| zeta | frequencies | clockwise: selection "
