@@ -351,7 +351,7 @@ void study_part_doublets(study_t *s)
     char premise[1200];
     snprintf(premise, sizeof premise, "%ld of %ld disc rows have a12 = 0 with a11, a22 > 0 (not rank one); %s",
              n_rows, disc_rows, found);
-    study_claim(s, "Eq. 17: its premise, each mode rank one (a11 a22 = a12^2), for Table 1's disc rows", "section 7: \"the "
+    study_claim(s, "Eq. 17: its premise, each mode rank one (a11 a22 = a12^2), for the table's disc rows", "section 7: \"the "
                 "second term in square brackets is zero because a11a22 = a12^2 (for proportionally damped systems with "
                 "realvalued modal coefficients)\"", premise, fiv_claim_of_share(disc_rows - n_rows, disc_rows));
     char orders[500];

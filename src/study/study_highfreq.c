@@ -111,9 +111,10 @@ static void wide_locus(study_t *s)
     snprintf(found, sizeof found, "%ld locus points between 9 and 11 kHz, %ld of them not certified to 16 digits", rows,
              not_ok);
     fprintf(s->report, "\nNear 10 kHz: %s.\n", found);
+    /* the paper's limit is reproduced when the points fail; a model without roots there has nothing to say */
     study_claim(s, "Section 3: the wider-band epsN0 locus fails near 10 kHz", "section 3: \"except in the region near 10 "
                 "kHz where numerical sensitivity is a limiting factor\"", found,
-                fiv_claim_of_share(not_ok, rows)); /* the paper's limit is reproduced when the points fail */
+                rows ? fiv_claim_of_share(not_ok, rows) : STUDY_NA);
 }
 
 void study_part_highfreq(study_t *s)
