@@ -234,7 +234,7 @@ void study_part_doublets(study_t *s)
 {
     study_progress("Table 1's disc rows as doublets");
     fprintf(s->report, "\n<a id=\"doublets\"></a>\n\n## Table 1's disc rows as doublets (eq. 17's premise)\n\nEq. 17 drops its second term because "
-                       "\"a11a22 = a12^2 (for proportionally damped systems with realvalued modal coefficients)\". ");
+                       "a11 a22 = a12^2, \"(for proportionally damped systems with realvalued modal coefficients)\". ");
     long n_rows = 0;
     for (size_t j = 0; j < s->table.n; j++) n_rows += is_doublet(&s->table.modes[j]);
     if (!n_rows) {
@@ -352,7 +352,7 @@ void study_part_doublets(study_t *s)
     snprintf(premise, sizeof premise, "%ld of %ld disc rows have a12 = 0 with a11, a22 > 0 (not rank one); %s",
              n_rows, disc_rows, found);
     study_claim(s, "Eq. 17: its premise, each mode rank one (a11 a22 = a12^2), for the table's disc rows", "section 7: \"the "
-                "second term in square brackets is zero because a11a22 = a12^2 (for proportionally damped systems with "
+                "second term in square brackets is zero because ... (for proportionally damped systems with "
                 "realvalued modal coefficients)\"", premise, fiv_claim_of_share(disc_rows - n_rows, disc_rows));
     char orders[500];
     snprintf(orders, sizeof orders, "a single-mode p_E1 with kn = kt = %s and epsN0 = %s has 3 roots for %ld of %ld disc "

@@ -26,7 +26,7 @@ static void loci(study_t *s)
                 "is the roots of G22 + H22 + 1/kt");
     study_locus(s, "Section 3 (E2, kt)", "e2_locus_kt", "p_E2 in kt (1e2..1e10 N/m, epsN0 = 10)", 5000, s->mu, s->eps,
                 FIV_FUNC_E2, "kt=1e2:1e10:41",
-                "section 3: \"when varying kt the other extreme is at the roots of E2 in the absence of kt\"");
+                "section 3: \"when varying k_t the other extreme is at the roots of E2 in the absence of k_t\"");
 }
 
 /* One reduced E2 model at f_hz, selected by meas (friction mu for eq. 15), against the global roots g,
