@@ -58,11 +58,12 @@ static int reduced_at(study_t *s, const fiv_model_t *global, const fiv_rootset_t
     return rc;
 }
 
-/* E2's reduced models at frequencies of interest over the band, both measures; returns how many of the
- * comparisons agree (to STUDY_GOOD) in *agree of *done. */
-static void scan(study_t *s, long *agree, long *done)
+/* E2's reduced models at frequencies of interest over the band, both measures; how many of the
+ * comparisons agree (to STUDY_GOOD) in *agree of *done, and the global roots of the bands left without a
+ * local partner in *unpartnered of *band_roots. */
+static void scan(study_t *s, long *agree, long *done, long *unpartnered, long *band_roots)
 {
-    *agree = *done = 0;
+    *agree = *done = *unpartnered = *band_roots = 0;
     fiv_model_t global;
     fiv_err_t err;
     fiv_rootset_t g;
@@ -94,6 +95,7 @@ static void scan(study_t *s, long *agree, long *done)
             }
             fiv_local_verdict_t v = fiv_cloud_verdict(&c, STUDY_GOOD);
             (*done)++, *agree += (CLOSE >> v) & 1;
+            *unpartnered += c.global_unpartnered, *band_roots += c.global_roots;
             fprintf(s->report, "| %s | %.2g %% | %ld of %ld ", names, 100 * c.local_median, c.global_unpartnered,
                     c.global_roots);
             for (char *c2 = names; *c2; c2++) *c2 = *c2 == ',' ? ';' : *c2; /* one CSV field */
@@ -125,11 +127,13 @@ void study_part_e2(study_t *s)
     fprintf(s->report, "\n<a id=\"e2\"></a>\n\n## E2: root loci and reduced models (sections 3 and 7, no figure in the paper)\n");
     loci(s);
     fprintf(s->report, "\n### E2's reduced models (section 7, eq. 18)\n");
-    long agree, done;
-    scan(s, &agree, &done);
-    char found[300];
+    long agree, done, unpartnered, band_roots;
+    scan(s, &agree, &done, &unpartnered, &band_roots);
+    char found[400];
     snprintf(found, sizeof found, "%ld of %ld reduced E2 models (eq. 18 and eq. 15 selections at every 1 kHz of the "
-             "band) have their roots within %.0f %% of the global E2's (median)", agree, done, 100 * STUDY_GOOD);
+             "band) have their roots within %.0f %% of the global E2's (median); %ld of the %ld global roots in their "
+             "bands have no local root that near (the bands span modes the models leave out)", agree, done,
+             100 * STUDY_GOOD, unpartnered, band_roots);
     fprintf(s->report, "\n**Verdict (E2's reduced models):** %s.\n", found);
     study_claim(s, "Reduced E2 models at every frequency", "section 7: \"The results for E2 are not shown, but give very "
                 "good agreement for all frequencies tested\"", found, fiv_claim_of_share(agree, done));
