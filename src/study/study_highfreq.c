@@ -16,8 +16,10 @@
 #define CLOSE ((1u << FIV_LOCAL_AGREES) | (1u << FIV_LOCAL_PARTIAL))
 #define ANY 0xffu
 
-/* How far the roots of [lo, hi] move over the grid (1/s): the local model's cloud and the global one's. */
-static void moves(study_t *s, const study_local_case_t *c, double lo, double hi, double *local, double *global)
+/* How far the roots of [lo, hi] move over the grid (1/s): the local model's cloud and the global one's;
+ * with a stem, both clouds' band on one chart. */
+static void moves(study_t *s, const study_local_case_t *c, double lo, double hi, double *local, double *global,
+                  const char *stem)
 {
     *local = *global = NAN;
     fiv_grid_t g;
@@ -30,6 +32,17 @@ static void moves(study_t *s, const study_local_case_t *c, double lo, double hi,
     if (study_model(&m, s, c->modes, INFINITY, c->mu, c->kn, c->eps, &err)) return;
     if (!fiv_cloud_run(&lc, &m, c->f, &g, STUDY_CLOUD_DIGITS, &err)) {
         *local = fiv_cloud_move(&lc, lc.points / 2, lo, hi);
+        study_discs_t gd = {0}, ld = {0};
+        if (stem && gc && !study_discs_add(&gd, gc, lo, hi) && !study_discs_add(&ld, &lc, lo, hi)) {
+            char title[200], caption[600];
+            snprintf(title, sizeof title, "%s: how far the roots move, local %s against global", c->fig, c->modes);
+            snprintf(caption, sizeof caption, "%s (p_E1, kn = kt = %s N/m, epsN0 = %s N s/m, %s): the roots in the band "
+                     "%.0f-%.0f Hz of the local model (dots) and of the global model (circles) as |mu| goes over "
+                     "0.4..0.6 (%ld values); black triangles: proven unstable", title, c->kn, c->eps,
+                     c->mu > 0 ? "clockwise" : "anticlockwise", lo, hi, s->samples);
+            study_discs_chart(s, stem, &gd, &ld, lo, hi, title, caption, "global", "local", STUDY_CLOUD_DIGITS);
+        }
+        study_discs_free(&gd), study_discs_free(&ld);
         fiv_cloud_clear(&lc);
     }
     fiv_model_clear(&m);
@@ -47,10 +60,10 @@ static void reduction(study_t *s)
          "global model predictions\"", CLOSE, STUDY_EXPECT_ANY, 0, 0},
         {"Section 7 (kn, epsN0, 11 kHz)", "highfreq_11000_cw", "pin3,pin4,disc8,disc10,disc11,disc12", s->mu, FIV_FUNC_E1,
          s->kn, s->eps, NULL, 1, "section 7: \"For higher frequencies the local model gives more robust predictions "
-         "than the global model\"", ANY, STUDY_EXPECT_ANY, 0, 0},
+         "than the global model\"", ANY, STUDY_EXPECT_ANY, 1, 0},
         {"Section 7 (kn, epsN0, 11 kHz, anticlockwise)", "highfreq_11000_acw", "pin2,pin4,disc8,disc10,disc11,disc12",
          -s->mu, FIV_FUNC_E1, s->kn, s->eps, NULL, 1, "section 7: \"For higher frequencies the local model gives "
-         "more robust predictions than the global model\"", ANY, STUDY_EXPECT_ANY, 0, 0}};
+         "more robust predictions than the global model\"", ANY, STUDY_EXPECT_ANY, 1, 0}};
     double ratio[3] = {NAN, NAN, NAN};
     char rows[3][200];
     for (int k = 0; k < 3 && cli_outdir_ok(s->out); k++) {
@@ -59,11 +72,19 @@ static void reduction(study_t *s)
         rows[k][0] = 0;
         if (!r.ok) continue;
         double ml, mg;
-        moves(s, &cases[k], r.lo, r.hi, &ml, &mg);
+        char stem[64];
+        snprintf(stem, sizeof stem, "%s_moves", cases[k].stem);
+        if (k) fprintf(s->report, "\n### %s: %s\n", cases[k].fig, cases[k].modes);
+        moves(s, &cases[k], r.lo, r.hi, &ml, &mg, k ? stem : NULL); /* 1 kHz: its agreement chart above */
         ratio[k] = mg / ml;
         snprintf(rows[k], sizeof rows[k], "%s: the band's roots move up to %.4g 1/s (global) and %.4g 1/s (local), ratio "
                  "%.3g", cases[k].fig, mg, ml, ratio[k]);
         fprintf(s->report, "\nOver the grid %s.\n", rows[k]);
+        if (k) { /* the 11 kHz selections: judged by how far their roots move, not by agreement */
+            char text[2000];
+            study_compare_text(text, sizeof text, &r);
+            fprintf(s->report, "\n%s\n", text);
+        }
     }
     char found[700];
     snprintf(found, sizeof found, "%s; %s", rows[1], rows[2]);
