@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "study_util.h"
+#include "study_parts.h"
 
 static void header(study_t *s, FILE *out)
 {
@@ -40,6 +40,9 @@ static void header(study_t *s, FILE *out)
                  "(#consecutive); [5. Fig. 17 and the central question](#central); [5b. the double pipeline](#pipeline); "
                  "[6. Figs. 18-21](#reduction); [7. fiv's own checks](#own); [8. damping](#damping); [the claims "
                  "table](#claims).\n");
+    fprintf(out, "\nWhat the paper discusses without a figure: [E2's loci and reduced models](#e2); [eq. 16](#eq16); "
+                 "[mode sets of sections 4.1-4.2](#modesets); [kn and epsN0 at high frequency](#highfreq); [Table 1's "
+                 "disc rows as doublets](#doublets).\n");
 }
 
 /* The claims' line of the answer: the counts, and the claims not reproduced by name. */
@@ -86,8 +89,11 @@ int study_run(study_t *s, fiv_err_t *err)
                  {"Figs. 6-14", study_part_local},         {"Figs. 15-16", study_part_consecutive},
                  {"Fig. 17", study_part_numerics},         {"double pipeline", study_part_pipeline},
                  {"Figs. 18-21", study_part_reduction},
-                 {"checks and damping", study_part_checks}};
-    double times[8];
+                 {"checks and damping", study_part_checks},
+                 {"E2", study_part_e2},                   {"eq. 16", study_part_significance},
+                 {"mode sets", study_part_modesets},       {"kn and epsN0 at high frequency", study_part_highfreq},
+                 {"doublets", study_part_doublets}};
+    double times[sizeof parts / sizeof *parts];
     size_t np = sizeof parts / sizeof *parts;
     for (size_t k = 0; k < np; k++) {
         double t0 = study_now();
