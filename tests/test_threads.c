@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* One polynomial in threads (roots_double.c's Jacobi sweeps, roots_fp.c's evaluations and radii from
- * degree 256; the MPFR stages' evaluations of a sweep when they are long enough): the certified roots are the
- * same to the last bit whatever the number of threads, for the modal form and for the expanded
- * coefficients, with simple roots and with clusters. */
+/* One polynomial in threads (roots_double.c's Jacobi sweeps, roots_fp.c's evaluations and radii, the
+ * MPFR stages' evaluations of a sweep, where roots_threads.h's rule says the work pays for a team: the
+ * inputs here are large enough that it does): the certified roots are the same to the last bit whatever
+ * the number of threads, for the modal form and for the expanded coefficients, with simple roots and with
+ * clusters. */
 #include <stdlib.h>
 
 #include "fiv/eval_poly.h"
@@ -50,7 +51,7 @@ static void same_in_threads(fiv_test_t *t, const char *what, const fiv_cpoly_t *
 }
 
 /* The MPFR stages in threads (sweeps long enough to take them): (s - 1)(s - 2)...(s - 60) at 16
- * digits (its roots need some 300 bits), s^80 + s + 1 at 100 digits, and (s - 1)^5 (s^60 - 2) (a
+ * digits (its roots need some 300 bits), s^300 + s + 1 at 100 digits (its sweeps long enough for threads), and (s - 1)^5 (s^60 - 2) (a
  * 5-fold cluster restarted) at 30 digits. */
 static void mp_stages(fiv_test_t *t)
 {
@@ -65,10 +66,10 @@ static void mp_stages(fiv_test_t *t)
     p.is_real = 1;
     same_in_threads(t, "(s - 1)...(s - 60)", &p, 16);
     fiv_cpoly_clear(&p);
-    fiv_cpoly_init(&p, 80, 64);
-    for (long k = 0; k <= 80; k++) mpc_set_ui(p.c[k], k == 0 || k == 1 || k == 80, MPC_RNDNN);
+    fiv_cpoly_init(&p, 300, 64);
+    for (long k = 0; k <= 300; k++) mpc_set_ui(p.c[k], k == 0 || k == 1 || k == 300, MPC_RNDNN);
     p.is_real = 1;
-    same_in_threads(t, "s^80 + s + 1", &p, 100);
+    same_in_threads(t, "s^300 + s + 1", &p, 100);
     fiv_cpoly_clear(&p);
     /* (s - 1)^5 (s^60 - 2): (s - 1)^5's binomial coefficients times s^60 - 2 */
     fiv_cpoly_init(&p, 65, 64);
@@ -81,6 +82,32 @@ static void mp_stages(fiv_test_t *t)
     p.is_real = 1;
     same_in_threads(t, "(s - 1)^5 (s^60 - 2)", &p, 30);
     fiv_cpoly_clear(&p);
+}
+
+/* The double stage's Jacobi sweeps and the discs in threads: p_E1 of a 600-mode model (degree 2401, each
+ * sweep and the discs long enough to pay for a team), the double stage alone, its discs certified. */
+static void double_stage_in_threads(fiv_test_t *t)
+{
+    fiv_model_t m;
+    fiv_test_random_model(t, &m, 600, 0, 0, 0);
+    fiv_roots_t r[2];
+    int rc[2];
+    for (int k = 0; k < 2; k++) {
+        fiv_roots_opts_t o;
+        fiv_roots_opts_default(&o);
+        o.double_only = 1;
+        o.threads = k + 1;
+        fiv_err_t err;
+        rc[k] = fiv_roots_of_model(&r[k], &m, FIV_FUNC_E1, FIV_EVAL_MODAL, &o, NULL, &err);
+    }
+    FIV_CHECK(t, !rc[0] && !rc[1], "degree 2401, double stage: solves");
+    if (!rc[0] && !rc[1]) {
+        FIV_CHECK(t, r[0].n == 2401, "degree 2401, double stage: degree %ld", r[0].n);
+        FIV_CHECK(t, same_roots(&r[0], &r[1]), "degree 2401, double stage: 1 and 2 threads give the same roots and discs");
+    }
+    for (int k = 0; k < 2; k++)
+        if (!rc[k]) fiv_roots_clear(&r[k]);
+    fiv_model_clear(&m);
 }
 
 int main(void)
@@ -108,15 +135,17 @@ int main(void)
         fiv_roots_clear(&r2);
     }
     fiv_model_clear(&m);
-    /* expanded coefficients: s^520 + s + 1 (well conditioned, degree past the threads' threshold) */
+    double_stage_in_threads(&t);
+    /* expanded coefficients: s^1200 + s + 1 (well conditioned, its double-double evaluations long enough
+     * to pay for threads) */
     fiv_cpoly_t p;
-    fiv_cpoly_init(&p, 520, 64);
-    for (long k = 0; k <= 520; k++) mpc_set_ui(p.c[k], k == 0 || k == 1 || k == 520, MPC_RNDNN);
+    fiv_cpoly_init(&p, 1200, 64);
+    for (long k = 0; k <= 1200; k++) mpc_set_ui(p.c[k], k == 0 || k == 1 || k == 1200, MPC_RNDNN);
     p.is_real = 1;
     p.coef_relerr = 0;
     fiv_fixed_source_t fs;
     fiv_coef_source_t src;
-    fiv_fixed_source_init(&fs, &src, &p, "s^520 + s + 1");
+    fiv_fixed_source_init(&fs, &src, &p, "s^1200 + s + 1");
     fiv_roots_t r1, r2;
     fiv_roots_opts_t o;
     fiv_roots_opts_default(&o);
@@ -125,9 +154,9 @@ int main(void)
     int rc1 = fiv_roots_of_source(&r1, &src, &o, &err);
     o.threads = 2;
     int rc2 = fiv_roots_of_source(&r2, &src, &o, &err);
-    FIV_CHECK(&t, rc1 == 0 && rc2 == 0, "s^520 + s + 1: solves");
+    FIV_CHECK(&t, rc1 == 0 && rc2 == 0, "s^1200 + s + 1: solves");
     if (!rc1 && !rc2) {
-        FIV_CHECK(&t, same_roots(&r1, &r2), "s^520 + s + 1: 1 and 2 threads give the same roots");
+        FIV_CHECK(&t, same_roots(&r1, &r2), "s^1200 + s + 1: 1 and 2 threads give the same roots");
         fiv_roots_clear(&r1);
         fiv_roots_clear(&r2);
     }

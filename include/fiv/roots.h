@@ -140,11 +140,11 @@ typedef struct {
     int no_fp_tier;         /* skip the double-double tier (tests and benchmarks of the MPFR path) */
     int keep_centres;       /* every disc around its approximation (no move onto the real axis) */
     int want_cond;          /* fill fiv_root_t.cond (for the modal form this costs an expansion of p) */
-    int threads;            /* OpenMP threads for one polynomial: the double and double-double tiers
-                             * from degree 256, the MPFR stages' evaluations of a sweep when they are
-                             * long enough (about half a millisecond; with an evaluator that allows it,
-                             * mp_threadsafe); 0: OpenMP's default, 1: none. The result does not
-                             * depend on it. */
+    int threads;            /* OpenMP threads for one polynomial, used only where a stage's work
+                             * pays for a team (about 20 ms of serial work a region: the large
+                             * degrees' double and double-double sweeps and discs, long MPFR sweeps
+                             * with an evaluator that allows it, mp_threadsafe); 0: OpenMP's
+                             * default, 1: none. The result does not depend on it. */
     /* Approximations to start from instead of the evaluator's start points (continuation), start_n of
      * them (= the evaluator's degree), any precision. */
     mpc_t *start;

@@ -101,24 +101,14 @@ static step_t step_root(const double complex *z, long n, long i, double complex 
     return out;
 }
 
-/* The Newton ratios at the open roots' points pt[0..count): by the evaluator's batch where it has
- * one, in fixed blocks (so that threads change nothing), else point by point; in threads only
- * when asked (the Jacobi sweeps of a large degree). */
-static void evaluate_open(const fiv_eval_t *ev, const double complex *pt, long count, double complex *ratio,
-                          int *noise, int *erc, int threads)
+/* The Newton ratios at the points pt[0..count): by the evaluator's batch where it has one, else point
+ * by point (a point's result is its own either way: blocks and threads change nothing). */
+static void evaluate_points(const fiv_eval_t *ev, const double complex *pt, long count, double complex *ratio,
+                            int *noise, int *erc)
 {
-    if (threads == 1 && ev->newton_d_many) { /* no parallel region: its set-up is not free */
-        ev->newton_d_many(ev->ctx, pt, count, ratio, noise, erc);
-        return;
-    }
-    long blocks = (count + FIV_EVAL_BLOCK - 1) / FIV_EVAL_BLOCK;
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads != 1)
-    for (long b = 0; b < blocks; b++) {
-        long lo = b * FIV_EVAL_BLOCK, m = count - lo < FIV_EVAL_BLOCK ? count - lo : FIV_EVAL_BLOCK;
-        if (ev->newton_d_many) ev->newton_d_many(ev->ctx, pt + lo, m, ratio + lo, noise + lo, erc + lo);
-        else
-            for (long j = lo; j < lo + m; j++) erc[j] = ev->newton_d(ev->ctx, pt[j], &ratio[j], &noise[j]);
-    }
+    if (ev->newton_d_many) ev->newton_d_many(ev->ctx, pt, count, ratio, noise, erc);
+    else
+        for (long j = 0; j < count; j++) erc[j] = ev->newton_d(ev->ctx, pt[j], &ratio[j], &noise[j]);
 }
 
 /* Gauss-Seidel order (each step sees the roots already moved this sweep) up to JACOBI_DEGREE; from
@@ -159,6 +149,24 @@ static int stage_mem_alloc(stage_mem_t *m, long n, int jacobi)
     return -1;
 }
 
+/* A Jacobi sweep's evaluations and steps in one region, block by block (a root's step needs only its
+ * own ratio and the sweep's starting points), so that a team, where the rule says it pays, is woken
+ * once a sweep and shares both; the steps go to m->st. */
+static void jacobi_sweep(const fiv_eval_t *ev, stage_mem_t *m, const double complex *z, long n, long cnt,
+                         int threads)
+{
+    memcpy(m->old, z, sizeof(double complex) * (size_t)n);
+    long blocks = (cnt + FIV_EVAL_BLOCK - 1) / FIV_EVAL_BLOCK;
+    int par = fiv_threads_pay(threads, fiv_work_double(cnt, 2 * n)); /* evaluations and Aberth sums */
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (par)
+    for (long b = 0; b < blocks; b++) {
+        long lo = b * FIV_EVAL_BLOCK, hi = cnt - lo < FIV_EVAL_BLOCK ? cnt : lo + FIV_EVAL_BLOCK;
+        evaluate_points(ev, m->pt + lo, hi - lo, m->ratio + lo, m->noise + lo, m->erc + lo);
+        for (long j = lo; j < hi; j++)
+            m->st[j] = step_root(m->old, n, m->open[j], m->ratio[j], m->erc[j], m->noise[j], m->noisy);
+    }
+}
+
 int fiv_double_stage(double complex *z, long n, const fiv_eval_t *ev, long max_sweeps, int threads, long *iters,
                      int *converged_count)
 {
@@ -171,13 +179,8 @@ int fiv_double_stage(double complex *z, long n, const fiv_eval_t *ev, long max_s
         long cnt = 0;
         for (long i = 0; i < n; i++)
             if (!m.done[i]) m.open[cnt] = i, m.pt[cnt++] = z[i];
-        evaluate_open(ev, m.pt, cnt, m.ratio, m.noise, m.erc, jacobi ? threads : 1);
-        if (jacobi) {
-            memcpy(m.old, z, sizeof(double complex) * (size_t)n);
-#pragma omp parallel for schedule(dynamic, 32) num_threads(threads) if (threads != 1)
-            for (long j = 0; j < cnt; j++)
-                m.st[j] = step_root(m.old, n, m.open[j], m.ratio[j], m.erc[j], m.noise[j], m.noisy);
-        }
+        if (jacobi) jacobi_sweep(ev, &m, z, n, cnt, threads);
+        else evaluate_points(ev, m.pt, cnt, m.ratio, m.noise, m.erc);
         for (long j = 0; j < cnt; j++) {
             long i = m.open[j];
             step_t r = jacobi ? m.st[j] : step_root(z, n, i, m.ratio[j], m.erc[j], m.noise[j], m.noisy);

@@ -117,11 +117,13 @@ static double digits_dd(const fiv_ddc_t *z, fiv_xd_t r)
     return d > 0 ? d : 0;
 }
 
-/* The evaluations of the points pt[0..count) into o, rc: by the evaluator's batch where it has one,
- * in fixed blocks (so that threads change nothing: each result is the point's own). */
-static void evaluate_points(const fiv_eval_t *ev, const fiv_ddc_t *pt, long count, fiv_eval_dd_t *o, int *rc,
+/* The evaluations of the points pt[0..count) of a degree-n polynomial into o, rc: by the evaluator's
+ * batch where it has one, in fixed blocks (so that threads change nothing: each result is the point's
+ * own), in threads where the rule of roots_threads.h says they pay. */
+static void evaluate_points(const fiv_eval_t *ev, const fiv_ddc_t *pt, long count, long n, fiv_eval_dd_t *o, int *rc,
                             int threads)
 {
+    if (!fiv_threads_pay(threads, fiv_work_dd(count, n))) threads = 1;
     if (threads == 1 && ev->eval_dd_many) { /* no parallel region: its set-up is not free */
         ev->eval_dd_many(ev->ctx, pt, count, o, rc);
         return;
@@ -145,7 +147,7 @@ static void evaluate_all(fp_t *f, fiv_state_t *s, const fiv_eval_t *ev, double c
     long n = f->n, cnt = 0;
     for (long i = 0; i < n; i++)
         if (!(s->final[i] || s->slave[i] || !f->usable[i] || (only && !only[i]))) f->idx[cnt] = i, f->pt[cnt++] = f->z[i];
-    evaluate_points(ev, f->pt, cnt, f->out, f->rc, n >= FIV_THREADS_MIN_DEGREE ? threads : 1);
+    evaluate_points(ev, f->pt, cnt, n, f->out, f->rc, threads);
     for (long c = 0; c < cnt; c++) {
         long i = f->idx[c];
         const fiv_eval_dd_t *o = &f->out[c];

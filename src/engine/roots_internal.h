@@ -9,7 +9,8 @@
  *   roots_secular.c secular restarts: ill-conditioned roots' noise approximations placed afresh
  *   roots_secular_state.c  which roots they place, in which frame, and what a root may take
  *   eval_secular.c  the secular form as an evaluator for the double stage
- *   roots_start.c   start points from a Newton polygon (for evaluators on coefficients) */
+ *   roots_start.c   start points from a Newton polygon (for evaluators on coefficients)
+ *   roots_threads.h when a stage uses a thread team */
 #ifndef FIV_ROOTS_INTERNAL_H
 #define FIV_ROOTS_INTERNAL_H
 
@@ -19,6 +20,7 @@
 #include "fiv/bounds.h"
 #include "fiv/decimal.h" /* fiv_disc_digits */
 #include "fiv/roots.h"
+#include "roots_threads.h"
 
 /* Start points from the Newton polygon (upper convex hull of (k, log2|c_k|)): for each hull edge
  * from i to j, j - i points on the circle of radius 2^((l_i - l_j)/(j - i)). Each point is given as
@@ -33,8 +35,6 @@ static inline mpfr_prec_t fiv_mpc_prec(const mpc_t z)
     return a > b ? a : b;
 }
 
-/* Threads pay for one polynomial from this degree (each root's evaluation is then long enough). */
-#define FIV_THREADS_MIN_DEGREE 256
 /* Points per call of an evaluator's batch form where the stages evaluate in threads: fixed, so that
  * the results do not depend on the number of threads. */
 #define FIV_EVAL_BLOCK 64
@@ -237,15 +237,11 @@ void fiv_mp_quotient(mpc_t N, const mpc_t p, const mpc_t dp, mpfr_t *t);
 /* x <- 1 - N A at x's precision by four plain products (it only steers); u: two temporaries of at
  * least that precision. */
 void fiv_mp_one_minus_product(mpc_t x, const mpc_t N, const mpc_t A, mpfr_t *u);
-/* A sweep's MPFR evaluations run in threads from this work: open roots x degree x limbs of the
- * precision (about half a millisecond: on a loaded machine waking the other threads costs tens of
- * microseconds, and a parallel region below that loses more than it gains). */
-#define FIV_MP_THREADS_MIN_WORK 8192
 /* Whether evaluating `points` points of a degree-`degree` polynomial at prec bits pays for threads:
- * the evaluator allows it and the work reaches FIV_MP_THREADS_MIN_WORK. */
+ * the evaluator allows it and the work passes the rule of roots_threads.h. */
 static inline int fiv_mp_threads_pay(const fiv_eval_t *ev, int threads, long points, long degree, mpfr_prec_t prec)
 {
-    return threads > 1 && ev->mp_threadsafe && points * degree * (long)((prec + 63) / 64) >= FIV_MP_THREADS_MIN_WORK;
+    return ev->mp_threadsafe && fiv_threads_pay(threads, fiv_work_mp(points, degree, prec));
 }
 
 /* Cluster restarts (roots_cluster.c): every component of k >= 2 discs not final has its roots placed

@@ -195,7 +195,7 @@ int fiv_discs_compute_dd(fiv_discs_t *d, fiv_xd_t *rad, const fiv_ddc_t *z, cons
     for (long i = 0; i < n; i++) zd[i] = dd_point_d(&z[i]);
     if (threads <= 0) threads = fiv_default_threads();
     /* each radius is its own product: threads change nothing in it */
-#pragma omp parallel for schedule(static) num_threads(threads) if (n >= FIV_THREADS_MIN_DEGREE && threads != 1)
+#pragma omp parallel for schedule(static) num_threads(threads) if (fiv_threads_pay(threads, fiv_work_disc(n, n)))
     for (long i = 0; i < n; i++) {
         /* as above: the product of the distances' lower bounds in double with its own exponent,
          * (n + 2) 2^-52 taken off for its roundings */
