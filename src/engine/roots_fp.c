@@ -151,9 +151,10 @@ static void evaluate_all(fp_t *f, fiv_state_t *s, const fiv_eval_t *ev, double c
     for (long c = 0; c < cnt; c++) {
         long i = f->idx[c];
         const fiv_eval_dd_t *o = &f->out[c];
-        if (f->rc[c]) {
+        if (f->rc[c]) { /* not refined here; its disc from an MPFR bound, so that it does not join every
+                         * other disc into one infinite component (roots_fp_pole.c) */
             f->usable[i] = 0;
-            f->ub[i] = fiv_xd_norm(INFINITY, 0);
+            if (fiv_fp_bound_by_mp(ev, &f->pt[c], &f->ub[i])) f->ub[i] = fiv_xd_norm(INFINITY, 0);
         } else {
             f->ub[i] = o->ub;
             f->dp[i] = fiv_xd_get_d_up(o->dp);

@@ -3,6 +3,7 @@
  *   roots.c         the driver (find, validate), judging and results
  *   roots_double.c  the double-precision stage
  *   roots_fp.c      the double-double tier: refinement and rigorous floating-point discs
+ *   roots_fp_pole.c its bound where double-double cannot evaluate (next to a pole), from MPFR
  *   roots_mp.c      the multiprecision stages
  *   roots_mp_eval.c their evaluations (in threads where the evaluator allows)
  *   roots_radii.c   inclusion discs and their components, from MPFR or double-double data
@@ -189,6 +190,10 @@ int fiv_secular_clusters(fiv_state_t *s, const fiv_discs_t *d, const fiv_eval_t 
  * exact values for every root, s->final marks those that meet the goal, and d their discs. Returns
  * the number of roots left, or -1 when the tier could not run (s is then as it was). refine = 0: the
  * approximations are judged as they stand (double_only, validation). */
+/* A rigorous bound ub >= |p(z)| at a double-double point where eval_dd cannot evaluate (next to a pole),
+ * from the evaluator's MPFR form (roots_fp_pole.c; it prepares the evaluator at its own precision).
+ * Returns 0, or -1 when that cannot either. */
+int fiv_fp_bound_by_mp(const fiv_eval_t *ev, const fiv_ddc_t *z, fiv_xd_t *ub);
 long fiv_fp_stage(fiv_state_t *s, fiv_discs_t *d, const fiv_eval_t *ev, const fiv_roots_opts_t *o, int refine,
                   fiv_err_t *err, int *rc);
 
