@@ -6,6 +6,7 @@
  *     --pol: polynomial files (coef or MPSolve .pol) added to the hostile family (run.sh: D_inf_cw.pol)
  *     --progress: progress on stderr even when it is not a terminal
  *   fivbench --gen-modal N     prints the synthetic N-mode table (gen_modal.c) as CSV
+ *   fivbench --gen-dense N V   prints the dense N-mode table of variant V (gen_dense.c) as CSV
  *
  * For every polynomial of the set (polyset.c; --quick: the paper's and the synthetic models, the latter
  * with only the settings issue 14's goals read) a certified reference is computed first (fiv at 40+
@@ -20,6 +21,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "gen_dense.h"
 #include "gen_modal.h"
 #include "results.h"
 
@@ -171,7 +173,8 @@ static double wall(void)
 static void usage(void)
 {
     fprintf(stderr, "usage: fivbench [--quick] [--out DIR] [--shared DIR] [--only NAME,...] [--pol FILE,...] [--budget S] [--timeout S] [--progress]\n"
-                    "       fivbench --gen-modal N\n");
+                    "       fivbench --gen-modal N\n"
+                    "       fivbench --gen-dense N exact|rounded|digits40|zeta0|near|doublets\n");
 }
 
 int main(int argc, char **argv)
@@ -196,6 +199,20 @@ int main(int argc, char **argv)
             }
             char *csv = bench_gen_modal_csv(n, BENCH_SYNTH_SEED);
             fputs(csv, stdout);
+            free(csv);
+            return 0;
+        } else if (!strcmp(argv[i], "--gen-dense") && i + 2 < argc) {
+            long n = atol(argv[i + 1]);
+            int v = bench_dense_variant(argv[i + 2]);
+            if (n < 4 || v < 0) {
+                fprintf(stderr, "fivbench: --gen-dense: N at least 4 and a variant exact, rounded, digits40, zeta0, near or doublets\n");
+                return 2;
+            }
+            char *csv = bench_gen_dense_csv(n, BENCH_SYNTH_SEED, (dense_variant_t)v);
+            if (!csv || fputs(csv, stdout) == EOF || fflush(stdout)) {
+                free(csv);
+                return 1;
+            }
             free(csv);
             return 0;
         } else {

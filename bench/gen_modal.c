@@ -20,22 +20,11 @@
 #include "gen_modal.h"
 
 #include <math.h>
-#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct {
-    uint64_t s;
-} rng_t;
-
-static double uniform(rng_t *r) /* [0, 1) */
-{
-    r->s ^= r->s >> 12;
-    r->s ^= r->s << 25;
-    r->s ^= r->s >> 27;
-    return (double)((r->s * 2685821657736338717ULL) >> 11) * 0x1p-53;
-}
+#include "xorshift.h"
 
 typedef struct {
     int pin, number;
@@ -52,26 +41,26 @@ static int cmp_f(const void *a, const void *b)
 char *bench_gen_modal_csv(long n, unsigned long seed)
 {
     if (n < 2) n = 2;
-    rng_t r = {seed * 0x9E3779B97F4A7C15ULL + 0x2545F4914F6CDD1DULL};
-    for (int i = 0; i < 8; i++) uniform(&r);
+    bench_rng_t r;
+    bench_rng_init(&r, seed);
     long npin = n / 4 > 0 ? n / 4 : 1, ndisc = n - npin;
     double fmax = 12500.0 * (double)n / 16.0, flo = 20.0, fdisc = 150.0;
     mode_t_ *m = calloc((size_t)n, sizeof *m);
     for (long k = 0; k < npin; k++) {
         mode_t_ *x = &m[k];
         x->pin = 1;
-        x->f = lround(flo * pow(fmax / flo, ((double)k + (k ? 0.8 * uniform(&r) : 0.0)) / (double)npin));
-        x->a11 = 0.05 + 8.25 * uniform(&r);
-        x->a22 = 1.0 + 74.0 * uniform(&r);
-        x->a12 = (uniform(&r) < 0.5 ? -1 : 1) * sqrt(x->a11 * x->a22);
+        x->f = lround(flo * pow(fmax / flo, ((double)k + (k ? 0.8 * bench_uniform(&r) : 0.0)) / (double)npin));
+        x->a11 = 0.05 + 8.25 * bench_uniform(&r);
+        x->a22 = 1.0 + 74.0 * bench_uniform(&r);
+        x->a12 = (bench_uniform(&r) < 0.5 ? -1 : 1) * sqrt(x->a11 * x->a22);
     }
     for (long k = 0; k < ndisc; k++) {
         mode_t_ *x = &m[npin + k];
         x->pin = 0;
-        x->f = lround(fdisc + (fmax - fdisc) * ((double)k + 0.1 + 0.8 * uniform(&r)) / (double)ndisc);
-        x->a11 = 0.05 + 2.20 * uniform(&r);
+        x->f = lround(fdisc + (fmax - fdisc) * ((double)k + 0.1 + 0.8 * bench_uniform(&r)) / (double)ndisc);
+        x->a11 = 0.05 + 2.20 * bench_uniform(&r);
         x->a12 = 0;
-        x->a22 = 0.01 + 0.89 * uniform(&r);
+        x->a22 = 0.01 + 0.89 * bench_uniform(&r);
     }
     qsort(m, (size_t)n, sizeof *m, cmp_f);
     for (long k = 1; k < n; k++)
