@@ -127,7 +127,7 @@ run_input() { # NAME FIV_ARGS POL
     f1=$(awk '$3 == "ok" {print $1}' "$w/$name.fiv1" | med)
     ms=$(awk '$3 == "ok" {print $1}' "$w/$name.mps_s" | med)
     mu=$(awk '$3 == "ok" {print $1}' "$w/$name.mps_u" | med)
-    best=$(printf '%s\n%s\n' "$ms" "$mu" | grep -v '^$' | sort -g | head -1)
+    best=$(printf '%s\n%s\n' "$ms" "$mu" | grep -v '^$' | sort -g | head -1 || :) # empty when neither finished
     row+=" $(awk -v a="$fm" -v b="$f1" 'BEGIN {if (a != "" && b > 0) printf "%.2f", a / b; else printf "-"}') |"
     row+=" $(awk -v a="$fm" -v b="$best" 'BEGIN {if (a != "" && b > 0) printf "%.3f", a / b; else printf "-"}') |"
     row+=" $(awk '{print $2}' "$w/$name.fiv" | sort -g | tail -1 | awk '{printf "%.0f", $1 / 1024}') | $(cat "$w/$name.status" 2>/dev/null) |"
