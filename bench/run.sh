@@ -48,3 +48,6 @@ build-bench/bench/fivbench --out "$here" --shared "$shared" --pol build-bench/D_
 if [ $# -eq 0 ]; then bash "$here/sweep_throughput.sh"; fi
 # and what fiv roots --unstable saves (bench/region_saving.sh, a few seconds)
 if [ $# -eq 0 ]; then sh "$here/region_saving.sh" build-bench/fiv 7 >>"$here/RESULTS.md"; fi
+# the dense family's findings, traced by hand (bench/tools/dense_trace.c): kept in their own file so
+# that a run keeps them in RESULTS.md
+if [ $# -eq 0 ]; then { echo; cat "$here/dense_findings.md"; } >>"$here/RESULTS.md"; fi

@@ -5,12 +5,14 @@
  *   roots_results.c the results (roots.h) from the final state and discs, and the rows needing no iteration
  *   roots_double.c  the double-precision stage
  *   roots_fp.c      the double-double tier: refinement and rigorous floating-point discs
+ *   roots_fp_pole.c its bound where double-double cannot evaluate (next to a pole), from MPFR
  *   roots_mp.c      the multiprecision stages
  *   roots_mp_eval.c their evaluations (in threads where the evaluator allows)
  *   roots_radii.c   inclusion discs and their components, from MPFR or double-double data
  *   roots_secular.c secular restarts: ill-conditioned roots' noise approximations placed afresh
  *   roots_secular_state.c  which roots they place, in which frame, and what a root may take
  *   roots_secular_eval.c  the secular form as an evaluator for the double stage
+ *   roots_threads.h when a stage uses a thread team
  *   roots.c         the driver on top (fiv_roots_find, fiv_roots_validate): the stages in order */
 #ifndef FIV_ROOTS_STATE_H
 #define FIV_ROOTS_STATE_H
@@ -21,6 +23,7 @@
 #include "fiv/bounds.h"
 #include "fiv/disc.h" /* fiv_disc_digits */
 #include "fiv/roots.h"
+#include "roots_threads.h"
 
 /* The larger precision of z's two parts (mpc_get_prec says 0 when they differ). */
 static inline mpfr_prec_t fiv_mpc_prec(const mpc_t z)
@@ -32,8 +35,6 @@ static inline mpfr_prec_t fiv_mpc_prec(const mpc_t z)
 /* the most precision the engine takes unasked: a cluster's predicted need may raise the cap to it */
 #define FIV_PREC_HARD_CAP 65536
 
-/* Threads pay for one polynomial from this degree (each root's evaluation is then long enough). */
-#define FIV_THREADS_MIN_DEGREE 256
 /* Points per call of an evaluator's batch form where the stages evaluate in threads: fixed, so that
  * the results do not depend on the number of threads. */
 #define FIV_EVAL_BLOCK 64
@@ -236,6 +237,10 @@ int fiv_secular_clusters(const fiv_stage_t *st);
  * number of roots left and s->fp_done 1; s->fp_done 0 when the tier could not run (s is then as it
  * was). refine = 0: the approximations are judged as they stand (double_only, validation). */
 int fiv_fp_stage(const fiv_stage_t *st, int refine);
+/* A rigorous bound ub >= |p(z)| at a double-double point where eval_dd cannot evaluate (next to a pole),
+ * from the evaluator's MPFR form (roots_fp_pole.c; it prepares the evaluator at its own precision).
+ * Returns 0, or -1 when that cannot either. */
+int fiv_fp_bound_by_mp(const fiv_eval_t *ev, const fiv_ddc_t *z, fiv_xd_t *ub);
 
 /* The multiprecision stages (roots_mp.c): Aberth sweeps at s->prec over the roots not final, until
  * each is at its noise level, or settled (its step far below the digits o asks: more precision than
@@ -280,15 +285,11 @@ void fiv_mp_quotient(mpc_t N, const mpc_t p, const mpc_t dp, mpfr_t *t);
 /* x <- 1 - N A at x's precision by four plain products (it only steers); u: two temporaries of at
  * least that precision. */
 void fiv_mp_one_minus_product(mpc_t x, const mpc_t N, const mpc_t A, mpfr_t *u);
-/* A sweep's MPFR evaluations run in threads from this work: open roots x degree x limbs of the
- * precision (about half a millisecond: on a loaded machine waking the other threads costs tens of
- * microseconds, and a parallel region below that loses more than it gains). */
-#define FIV_MP_THREADS_MIN_WORK 8192
 /* Whether evaluating `points` points of a degree-`degree` polynomial at prec bits pays for threads:
- * the evaluator allows it and the work reaches FIV_MP_THREADS_MIN_WORK. */
+ * the evaluator allows it and the work passes the rule of roots_threads.h. */
 static inline int fiv_mp_threads_pay(const fiv_eval_t *ev, int threads, long points, long degree, mpfr_prec_t prec)
 {
-    return threads > 1 && ev->mp_threadsafe && points * degree * (long)((prec + 63) / 64) >= FIV_MP_THREADS_MIN_WORK;
+    return ev->mp_threadsafe && fiv_threads_pay(threads, fiv_work_mp(points, degree, prec));
 }
 
 /* Cluster restarts (roots_cluster.c): every component of k >= 2 discs not final has its roots placed

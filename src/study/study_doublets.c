@@ -126,7 +126,7 @@ static void single_orders(study_t *s, const variant_t *exact, long *row3, long *
     for (size_t j = 0; j < s->table.n; j++) {
         if (!is_doublet(&s->table.modes[j])) continue;
         (*rows)++;
-        char names[3][24];
+        char names[3][sizeof s->table.modes[j].name];
         snprintf(names[0], sizeof names[0], "%s", s->table.modes[j].name);
         snprintf(names[1], sizeof names[1], "disc%d", s->table.modes[j].number);
         snprintf(names[2], sizeof names[2], "disc%d", 100 + s->table.modes[j].number);

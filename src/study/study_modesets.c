@@ -142,7 +142,7 @@ static void steps(study_t *s)
         double lo = INFINITY, hi = 0;
         for (size_t j = 0; j < s->table.n; j++) {
             const fiv_mode_t *md = &s->table.modes[j];
-            char key[32];
+            char key[sizeof md->name + 2];
             snprintf(key, sizeof key, ",%s,", md->name);
             char list[96];
             snprintf(list, sizeof list, ",%s,", sets[k]);
