@@ -110,7 +110,7 @@ static void scan(study_t *s, long *agree, long *done, long *unpartnered, long *b
     fiv_model_clear(&global);
     plot_t p = {.out = s->out, .name = "e2_reduced_scan", .title = "Section 7: reduced E2 models against the global E2",
                 .xlabel = "frequency of interest (Hz)", .ylabel = "median distance, local roots to global (%)",
-                .extra = "set logscale y"};
+                .extra = "set logscale y; set format y '%g'"};
     plot_series_t ser[2] = {{"e2_reduced_scan.csv", "1:(strcol(2) eq \"E2\" && $7 > 0 ? 100 * $7 : 1/0)",
                              "linespoints pt 7 lc rgb '#d02020'", "eq. 18 selection"},
                             {"e2_reduced_scan.csv", "1:(strcol(2) eq \"D\" && $7 > 0 ? 100 * $7 : 1/0)",
