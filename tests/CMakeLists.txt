@@ -52,5 +52,5 @@ if(FIV_WITH_PYTHON)
            ${PROJECT_BINARY_DIR}/python $<TARGET_FILE:fiv> ${FIV_SANITIZE} ${CMAKE_C_COMPILER})
   set_tests_properties(python PROPERTIES SKIP_RETURN_CODE 77)
 endif()
-# No library function over 120 lines (src/core ... src/sweep).
+# No library function over 120 lines (src/core ... src/sweep, src/plain).
 add_test(NAME function_length COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/function_length.sh ${PROJECT_SOURCE_DIR})

@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # No library function over 120 lines: every function body in the library's layer folders (src/core ...
-# src/sweep), from the line that opens it at column 0 to its closing brace at column 0, counted with
+# src/sweep, src/plain), from the line that opens it at column 0 to its closing brace at column 0, counted with
 # its signature. Prints each one over the limit (file:line name length) and fails when there is one.
 #     tests/function_length.sh [SRC_DIR [LIMIT]]
 set -u
 src=${1:-"$(cd "$(dirname "$0")/.." && pwd)"}
 limit=${2:-120}
-layers="core model poly eval engine certify solve experiments sweep"
+layers="core model poly eval engine certify solve experiments sweep plain"
 files=()
 for l in $layers; do
     for f in "$src"/src/"$l"/*.c "$src"/src/"$l"/*.h; do [ -e "$f" ] && files+=("$f"); done
