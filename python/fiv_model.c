@@ -108,22 +108,23 @@ static int model_args_set(model_args_t *ma, PyObject *const *param)
 
 PyDoc_STRVAR(model_roots_doc,
 "roots(function='E1', mu=None, kn=None, kt=None, epsN0=None, zeta=None, modes=None, fmin=None, fmax=None,\n"
-"      reduced_poles=False, digits=16, method='auto')\n--\n\n"
+"      reduced_poles=False, digits=16, method='auto', region=None)\n--\n\n"
 "fiv roots [model options]: every root of the model's characteristic polynomial p_D, p_E1 or p_E2, each with\n"
 "its certified disc, as a fiv.Roots (see fiv.roots). method 'auto' (the modal form unless it declines the\n"
-"model), 'aberth', 'modal', 'double' or 'gsl'.\n" MODEL_ARGS_DOC);
+"model), 'aberth', 'modal', 'double' or 'gsl'; region as fiv.roots' (fiv roots --region, 'unstable').\n"
+MODEL_ARGS_DOC);
 
 static PyObject *model_roots(PyObject *self, PyObject *args, PyObject *kw)
 {
-    static char *names[] = {MODEL_KWS, "digits", "method", NULL};
+    static char *names[] = {MODEL_KWS, "digits", "method", "region", NULL};
     model_args_t ma = {0};
     fiv_plain_model_args_default(&ma.a);
     PyObject *param[5] = {NULL};
     long digits = 16;
-    const char *method = "auto";
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sOOOOOzOOpls:roots", names, &ma.a.function, &param[0], &param[1],
+    const char *method = "auto", *region = NULL;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sOOOOOzOOplsz:roots", names, &ma.a.function, &param[0], &param[1],
                                      &param[2], &param[3], &param[4], &ma.a.modes, &ma.fmin, &ma.fmax,
-                                     &ma.a.reduced_poles, &digits, &method))
+                                     &ma.a.reduced_poles, &digits, &method, &region))
         return NULL;
     if (model_args_set(&ma, param)) {
         model_args_clear(&ma);
@@ -132,7 +133,7 @@ static PyObject *model_roots(PyObject *self, PyObject *args, PyObject *kw)
     volatile int cancel = 0;
     fivpy_job_t j = {.m = ((model_object_t *)self)->m, .a = &ma.a};
     fiv_plain_opts_default(&j.o);
-    j.o.digits = digits, j.o.method = method, j.o.cancel = &cancel;
+    j.o.digits = digits, j.o.method = method, j.o.cancel = &cancel, j.o.region = region;
     int interrupted = fivpy_run(fivpy_roots_work, &j, &cancel);
     model_args_clear(&ma);
     return fivpy_roots_finish(interrupted, j.rc, j.roots, &j.err);

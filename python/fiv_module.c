@@ -46,7 +46,11 @@ PyDoc_STRVAR(roots_doc,
 "digits: significant digits each root is certified to (status 'ok'), 1..100000.\n"
 "method: 'auto' (the exact coefficients), 'aberth', 'double' (the double-precision stage alone, its discs\n"
 "still certified) or 'gsl' (GSL's companion-matrix roots, certified the same way).\n"
-"region: not available in this build (raises NotImplementedError when given).\n\n"
+"region: None (every root), or only the roots whose disc meets a closed region of the s-plane, as fiv roots\n"
+"--region R: 'right' (Re s >= 0), 'left', 'upper' (Im s >= 0), 'lower', 'inside' (|s| <= 1), 'outside',\n"
+"'real', 'box:RE0,RE1,F0,F1' (RE0 <= Re s <= RE1, F0 <= Im s / 2 pi <= F1 Hz), or 'unstable' (fiv roots\n"
+"--unstable: 'right', the roots not proven stable). The others, proven outside, are left out and counted in\n"
+"the result's region_out. A bad region raises ValueError.\n\n"
 "Returns a fiv.Roots: numpy arrays center (complex128), radius (float64: the disc about the double centre\n"
 "holds the root), status, digits, cluster_size, stability, ... and the exact decimal texts of fiv roots'\n"
 "CSV (re_text, im_text, radius_text, ...), rows in fiv roots' order. Bad input raises ValueError (or\n"
@@ -57,23 +61,18 @@ static PyObject *fiv_roots(PyObject *self, PyObject *args, PyObject *kw)
 {
     (void)self;
     static char *names[] = {"coeffs", "digits", "method", "descending", "region", NULL};
-    PyObject *coeffs, *region = Py_None;
+    PyObject *coeffs;
     long digits = 16;
-    const char *method = "auto";
+    const char *method = "auto", *region = NULL;
     int descending = 0;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "O|lspO:roots", names, &coeffs, &digits, &method, &descending, &region))
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "O|lspz:roots", names, &coeffs, &digits, &method, &descending, &region))
         return NULL;
-    if (region != Py_None) {
-        PyErr_SetString(PyExc_NotImplementedError,
-                        "region: this libfiv has no regions (fiv roots --region); give region=None");
-        return NULL;
-    }
     fiv_plain_poly_t *p = fivpy_poly(coeffs, descending);
     if (!p) return NULL;
     volatile int cancel = 0;
     fivpy_job_t j = {.p = p};
     fiv_plain_opts_default(&j.o);
-    j.o.digits = digits, j.o.method = method, j.o.cancel = &cancel;
+    j.o.digits = digits, j.o.method = method, j.o.cancel = &cancel, j.o.region = region;
     int interrupted = fivpy_run(fivpy_roots_work, &j, &cancel);
     fiv_plain_poly_free(p);
     return fivpy_roots_finish(interrupted, j.rc, j.roots, &j.err);

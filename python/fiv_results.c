@@ -36,13 +36,15 @@ static PyStructSequence_Field roots_fields[] = {
     {"why", "str: why 'auto' chose it, or 'as asked'"},
     {"what", "str: what was certified ('the exact model', 'the polynomial as given', ...)"},
     {"prec_max", "int: the highest working precision the solve needed, bits"},
+    {"region_out", "int: roots left out as proven outside the region asked for (fiv roots --region's count; 0 "
+                   "without a region)"},
     {NULL, NULL}};
 
 static PyStructSequence_Desc roots_desc = {
     "fiv.Roots",
     "Every root of a polynomial with its certified disc, in the rows' order of fiv roots (by printed frequency, "
     "then growth). The arrays have one entry per root; the *_text lists are fiv roots' CSV texts, digit for digit.",
-    roots_fields, 19};
+    roots_fields, 20};
 
 static PyStructSequence_Field cert_fields[] = {
     {"given", "numpy int64 array: index of the given value; -1 for a true root no value was matched to"},
@@ -168,16 +170,16 @@ PyObject *fivpy_roots_result(const fiv_plain_roots_t *r)
     const char **real = PyMem_Calloc((size_t)(n > 0 ? n : 1), sizeof *real);
     if (!real) return PyErr_NoMemory();
     for (long i = 0; i < n; i++) real[i] = r->real[i] > 0 ? "yes" : r->real[i] == 0 ? "no" : "unknown";
-    PyObject *v[19] = {complexes(r->re, r->im, n), doubles(r->radius, n), words(r->status_text, n),
+    PyObject *v[20] = {complexes(r->re, r->im, n), doubles(r->radius, n), words(r->status_text, n),
                        doubles(r->digits, n), longs(r->cluster_size, n), words(r->stability_text, n), words(real, n),
                        bools(r->on_axis, n), doubles(r->cond, n), words(r->count_by, n),
                        text_list((const char *const *)r->re_text, n), text_list((const char *const *)r->im_text, n),
                        text_list((const char *const *)r->radius_text, n), text_list((const char *const *)r->freq_text, n),
                        text_list((const char *const *)r->freq_radius_text, n), PyUnicode_FromString(r->method),
                        PyUnicode_FromString(r->why ? r->why : ""), PyUnicode_FromString(r->what ? r->what : ""),
-                       PyLong_FromLong(r->prec_max)};
+                       PyLong_FromLong(r->prec_max), PyLong_FromLong(r->region_out)};
     PyMem_Free(real);
-    return fill(roots_type, v, 19);
+    return fill(roots_type, v, 20);
 }
 
 PyObject *fivpy_cert_result(const fiv_plain_cert_t *c)

@@ -43,14 +43,19 @@ typedef struct {
     const char *method;         /* "auto" (default, NULL too), "aberth", "modal" (a model only), "double", "gsl" */
     int isolate;                /* stop once every disc is isolated (fiv roots --goal isolate) */
     const volatile int *cancel; /* NULL, or a flag that stops the solve (FIV_ECANCEL) once set: roots.h */
+    const char *region;         /* NULL: every root; else only the roots whose disc meets this region, as
+                                 * fiv roots --region R (region.h: "right", ..., "box:RE0,RE1,F0,F1"), or
+                                 * "unstable" (fiv roots --unstable, which is "right"); a bad text is FIV_EINPUT */
 } fiv_plain_opts_t;
 
-/* Sets the defaults: 16 digits, method auto, no isolate goal, no cancel flag. */
+/* Sets the defaults: 16 digits, method auto, no isolate goal, no cancel flag, no region. */
 void fiv_plain_opts_default(fiv_plain_opts_t *o);
 
-/* Every root, in the rows' order of `fiv roots` (by printed frequency, then growth). Arrays of n. */
+/* Every root (with a region, every root whose disc meets it), in the rows' order of `fiv roots` (by printed
+ * frequency, then growth). Arrays of n. */
 typedef struct {
     long n;
+    long region_out;         /* roots left out as proven outside the region (0 without one) */
     double *re, *im;         /* the centre rounded to the nearest double */
     double *radius;          /* the disc about the double centre holds the root (its cluster): the certified
                               * radius plus the centre's rounding, rounded up; +inf when there is none */

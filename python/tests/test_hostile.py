@@ -84,12 +84,6 @@ def test_bad_options(kw):
     one_line(e)
 
 
-def test_region_not_in_this_library():
-    with pytest.raises(NotImplementedError) as e:
-        fiv.roots([2, -3, 1], region="right")
-    assert "region" in one_line(e)
-
-
 def test_certify_hostile():
     with pytest.raises(ValueError):
         fiv.certify([2, -3, 1], [1, math.nan])

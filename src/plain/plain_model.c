@@ -130,11 +130,12 @@ int fiv_plain_model_roots(fiv_plain_roots_t **out, const fiv_plain_model_t *m, c
     fiv_method_t method;
     fiv_model_t md;
     fiv_func_t f;
-    int rc = fiv_plain_engine_opts(&ro, &method, o, err);
+    fiv_region_t region;
+    int has_region, rc = fiv_plain_engine_opts(&ro, &method, &region, &has_region, o, err);
     if (rc || (rc = fiv_plain_model_of(&md, &f, m, a, err))) return rc;
     fiv_solution_t s;
     if (!(rc = fiv_solve_model(&s, &md, f, method, &ro, err))) {
-        rc = fiv_plain_roots_of(out, &s, ro.digits, err);
+        rc = fiv_plain_roots_of(out, &s, ro.digits, has_region ? &region : NULL, err);
         fiv_solution_clear(&s);
     }
     fiv_model_clear(&md);

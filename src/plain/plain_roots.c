@@ -7,6 +7,7 @@
 
 #include "fiv/certify.h"
 #include "fiv/printed.h"
+#include "fiv/region.h"
 #include "fiv/rootset.h"
 #include "fiv/stability.h"
 #include "plain_internal.h"
@@ -18,8 +19,10 @@ void fiv_plain_opts_default(fiv_plain_opts_t *o)
     o->method = "auto";
 }
 
-int fiv_plain_engine_opts(fiv_roots_opts_t *ro, fiv_method_t *method, const fiv_plain_opts_t *o, fiv_err_t *err)
+int fiv_plain_engine_opts(fiv_roots_opts_t *ro, fiv_method_t *method, fiv_region_t *region, int *has_region,
+                          const fiv_plain_opts_t *o, fiv_err_t *err)
 {
+    *has_region = 0;
     fiv_plain_opts_t def;
     if (!o) fiv_plain_opts_default(&def), o = &def;
     if (o->digits < 1 || o->digits > 100000)
@@ -30,12 +33,17 @@ int fiv_plain_engine_opts(fiv_roots_opts_t *ro, fiv_method_t *method, const fiv_
     if (!fiv_method_names[k])
         return fiv_err_set(err, FIV_EINPUT, "method: '%.40s' is not auto, aberth, modal, double or gsl", name);
     *method = (fiv_method_t)k;
+    /* "unstable" is fiv roots --unstable: --region right, the roots not proven stable */
+    if (o->region && fiv_region_parse(region, strcmp(o->region, "unstable") ? o->region : "right", err))
+        return FIV_EINPUT;
+    *has_region = o->region != NULL;
     fiv_roots_opts_default(ro);
     ro->digits = o->digits;
     ro->goal = o->isolate ? FIV_GOAL_ISOLATE : FIV_GOAL_DIGITS;
     ro->want_cond = 1;
     ro->double_only = *method == FIV_METHOD_DOUBLE;
     ro->cancel = o->cancel;
+    if (*has_region) fiv_region_opts(ro, region);
     return FIV_OK;
 }
 
@@ -97,15 +105,26 @@ static int fill_row(fiv_plain_roots_t *r, long k, const fiv_solution_t *s, const
                                                                                                           : FIV_ENOMEM;
 }
 
-int fiv_plain_roots_of(fiv_plain_roots_t **out, const fiv_solution_t *s, long digits, fiv_err_t *err)
+/* The row of printed root i is left out: its printed disc lies in D(z, reach), proven outside the region
+ * (fiv roots' rule, src/cli/print.c). */
+static int outside(const fiv_region_t *region, const fiv_solution_t *s, const fiv_printed_t *t, long i)
+{
+    return region && fiv_region_disc_outside(region, s->roots.r[i].z, t->disc[i].reach);
+}
+
+int fiv_plain_roots_of(fiv_plain_roots_t **out, const fiv_solution_t *s, long digits, const fiv_region_t *region,
+                       fiv_err_t *err)
 {
     *out = NULL;
-    long n = s->roots.n;
+    long n = s->roots.n, kept = 0;
     fiv_plain_roots_t *r = calloc(1, sizeof *r);
     fiv_printed_t t = {0};
-    int rc = r ? roots_alloc(r, n) : FIV_ENOMEM;
-    if (!rc) rc = fiv_printed_init(&t, &s->roots, digits, s->method == FIV_METHOD_DOUBLE || s->method == FIV_METHOD_GSL);
-    for (long k = 0; k < n && !rc; k++) rc = fill_row(r, k, s, &t, t.order[k]);
+    int rc = r ? fiv_printed_init(&t, &s->roots, digits, s->method == FIV_METHOD_DOUBLE || s->method == FIV_METHOD_GSL)
+               : FIV_ENOMEM;
+    for (long k = 0; k < n && !rc; k++) kept += !outside(region, s, &t, t.order[k]);
+    if (!rc) rc = roots_alloc(r, kept);
+    for (long k = 0, row = 0; k < n && !rc; k++)
+        if (!outside(region, s, &t, t.order[k])) rc = fill_row(r, row++, s, &t, t.order[k]);
     fiv_printed_clear(&t);
     if (rc) {
         fiv_plain_roots_free(r);
@@ -115,6 +134,7 @@ int fiv_plain_roots_of(fiv_plain_roots_t **out, const fiv_solution_t *s, long di
     r->why = s->why;
     r->what = s->what;
     r->prec_max = (long)s->roots.prec_max;
+    r->region_out = n - kept;
     *out = r;
     return FIV_OK;
 }
@@ -124,13 +144,14 @@ int fiv_plain_roots(fiv_plain_roots_t **out, const fiv_plain_poly_t *p, const fi
     *out = NULL;
     fiv_roots_opts_t ro;
     fiv_method_t method;
-    int rc = fiv_plain_engine_opts(&ro, &method, o, err);
+    fiv_region_t region;
+    int has_region, rc = fiv_plain_engine_opts(&ro, &method, &region, &has_region, o, err);
     if (rc) return rc;
     if (method == FIV_METHOD_MODAL)
         return fiv_err_set(err, FIV_EINPUT, "method modal evaluates a model's modal form: a polynomial has none");
     fiv_solution_t s;
     if ((rc = fiv_solve_qpoly(&s, &p->q, method, &ro, err))) return rc;
-    rc = fiv_plain_roots_of(out, &s, ro.digits, err);
+    rc = fiv_plain_roots_of(out, &s, ro.digits, has_region ? &region : NULL, err);
     fiv_solution_clear(&s);
     return rc;
 }
