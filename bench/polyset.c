@@ -15,6 +15,7 @@
 
 #include "polyset.h"
 #include "gen_modal.h"
+#include "pol_mpsolve.h"
 #include "fiv/charpoly.h"
 #include "fiv/model.h"
 #include "fiv/polyio.h"
@@ -253,13 +254,15 @@ static void hostile(bench_set_t *set, const char *only)
 
 static int cmp_str(const void *a, const void *b) { return strcmp(*(char *const *)a, *(char *const *)b); }
 
-/* A polynomial file (fiv's coef format or MPSolve's .pol, its decimals exact) into the set; one that
- * cannot be read is listed with why. */
+/* A polynomial file (fiv's coef format or MPSolve's .pol, its decimals exact) into the set, read as MPSolve
+ * reads it (pol_mpsolve.h: a .pol's numbers past its degree's needs dropped, as exp50.pol of MPSolve's
+ * suite needs, and the description says so); one that cannot be read is listed with why. */
 static void pol_file(bench_set_t *set, const char *path, const char *name, const char *family, const char *what)
 {
     fiv_qpoly_t q;
     fiv_err_t err;
-    if (fiv_poly_read(&q, path, &err)) {
+    int cut;
+    if (bench_pol_read_as_mpsolve(&q, path, &err, &cut)) {
         if (set->n_skipped < 64)
             snprintf(set->skipped[set->n_skipped++], sizeof set->skipped[0], "%.40s: %.150s", name, err.msg);
         return;
@@ -270,7 +273,8 @@ static void pol_file(bench_set_t *set, const char *path, const char *name, const
     }
     bench_poly_t *p = add(set, name, family);
     take_qpoly(p, &q);
-    snprintf(p->desc, sizeof p->desc, "%s: %s (degree %ld, %s)", what, name, p->degree, p->is_complex ? "complex" : "real");
+    snprintf(p->desc, sizeof p->desc, "%s: %s (degree %ld, %s%s)", what, name, p->degree, p->is_complex ? "complex" : "real",
+             cut ? "; the numbers past degree + 1 dropped, as MPSolve reads it (fiv refuses the file)" : "");
 }
 
 /* The name of a file without its folder and its extension. */

@@ -23,6 +23,9 @@ if(OpenMP_C_FOUND)
 endif()
 # The frontier charts' label placement lives with the bench (bench/chart_labels.c).
 target_sources(test_chart_labels PRIVATE ${PROJECT_SOURCE_DIR}/bench/chart_labels.c)
+# MPSolve's suite read as MPSolve reads it (exp50.pol's surplus dropped), shared with the bench.
+target_sources(test_roots_peer PRIVATE ${PROJECT_SOURCE_DIR}/bench/pol_mpsolve.c)
+target_sources(test_pol_mpsolve PRIVATE ${PROJECT_SOURCE_DIR}/bench/pol_mpsolve.c)
 # The fuzz targets' invariants (tests/fuzz/checks.c), replayed on the corpus and regress inputs.
 target_sources(test_fuzz_regress PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/checks.c)
 # Command-line tests: shell scripts run against the built program.

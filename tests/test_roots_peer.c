@@ -32,6 +32,7 @@
 #include "fiv/roots.h"
 #include "fiv/sources.h"
 #include "testutil.h"
+#include "../bench/pol_mpsolve.h"
 
 #include <ctype.h>
 #include <dirent.h>
@@ -611,34 +612,6 @@ static const char *slow_reason(const char *name)
     return NULL;
 }
 
-/* A .pol holding more numbers than its degree needs is refused by fiv_poly_read at the line of the first
- * surplus number (err says which); MPSolve reads the first degree + 1 coefficients, and the suite's .res
- * holds their roots (exp50.pol: exp100's coefficients under "degree 50"). That file is read here as
- * MPSolve reads it: its text up to that line. FIV_OK, or the error in err. */
-static int read_as_mpsolve(fiv_qpoly_t *q, const char *pol, fiv_err_t *err, int *cut)
-{
-    *cut = 0;
-    int rc = fiv_poly_read(q, pol, err);
-    const char *more = strstr(err->msg, " more number");
-    if (rc != FIV_EINPUT || !more) return rc;
-    const char *colon = strchr(err->msg + strlen(pol), ':');
-    long line = colon ? strtol(colon + 1, NULL, 10) : 0;
-    FILE *f = fopen(pol, "rb");
-    if (!f || line < 2) {
-        if (f) fclose(f);
-        return rc;
-    }
-    char *text = malloc(1 << 20);
-    size_t len = text ? fread(text, 1, (1 << 20) - 1, f) : 0, at = 0;
-    fclose(f);
-    if (!text) return rc;
-    for (long l = 1; l < line && at < len; at++) l += text[at] == '\n';
-    rc = fiv_poly_parse(q, text, at, pol, err);
-    free(text);
-    *cut = rc == FIV_OK;
-    return rc;
-}
-
 static void peer_file(fiv_test_t *t, const char *dir, const char *name, int quick, skipped_t *skipped,
                       skipped_t *notes, double *total)
 {
@@ -665,7 +638,9 @@ static void peer_file(fiv_test_t *t, const char *dir, const char *name, int quic
         res_text_clear(&rt);
         return;
     }
-    int cut = 0, rc = read_as_mpsolve(&q, pol, &err, &cut);
+    /* exp50.pol holds more numbers than its degree needs: fiv_poly_read refuses it, MPSolve drops the
+     * surplus and the .res holds the roots of what it reads; read here as MPSolve reads it (bench/) */
+    int cut = 0, rc = bench_pol_read_as_mpsolve(&q, pol, &err, &cut);
     FIV_CHECK(t, rc == FIV_OK, "%s: fiv_poly_read: %s", name, err.msg);
     FIV_CHECK(t, cut == !strcmp(name, "exp50"), "%s: %s than its degree needs, as exp50 alone of the suite", name,
               cut ? "holds more numbers" : "holds no more numbers");
