@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The Python module fiv: certified roots of polynomials and of the friction models of Butlin & Woodhouse,
  * through the library's plain-data entry points (fiv/plain.h). fiv.roots and fiv.certify here, the Model
- * type in fiv_model.c, the result types in fiv_results.c. */
+ * type in fiv_model.c, the solves both run in fiv_jobs.c, the result types in fiv_results.c. */
 #include "fivpy.h"
 
 #define PY_ARRAY_UNIQUE_SYMBOL fivpy_ARRAY_API
@@ -11,29 +11,6 @@
 #include "fiv/version.h"
 
 /* ---- fiv.roots ---- */
-
-void fivpy_roots_work(void *arg)
-{
-    fivpy_job_t *j = arg;
-    j->rc = j->m ? fiv_plain_model_roots(&j->roots, j->m, j->a, &j->o, &j->err) : fiv_plain_roots(&j->roots, j->p, &j->o, &j->err);
-}
-
-void fivpy_cert_work(void *arg)
-{
-    fivpy_job_t *j = arg;
-    j->rc = j->m ? fiv_plain_model_certify(&j->cert, j->m, j->a, j->re, j->im, j->n, j->o.cancel, &j->err)
-                 : fiv_plain_certify(&j->cert, j->p, j->re, j->im, j->n, j->o.cancel, &j->err);
-}
-
-/* The result of a job: the Python object, or the library's error, or the interrupt (freeing out). */
-PyObject *fivpy_roots_finish(int interrupted, int rc, fiv_plain_roots_t *out, const fiv_err_t *err)
-{
-    PyObject *res = NULL;
-    if (!interrupted && rc) fivpy_raise(rc, err);
-    else if (!interrupted) res = fivpy_roots_result(out);
-    fiv_plain_roots_free(out);
-    return res;
-}
 
 PyDoc_STRVAR(roots_doc,
 "roots(coeffs, digits=16, method='auto', descending=False, region=None)\n"
@@ -79,15 +56,6 @@ static PyObject *fiv_roots(PyObject *self, PyObject *args, PyObject *kw)
 }
 
 /* ---- fiv.certify ---- */
-
-PyObject *fivpy_cert_finish(int interrupted, int rc, fiv_plain_cert_t *out, const fiv_err_t *err)
-{
-    PyObject *res = NULL;
-    if (!interrupted && rc) fivpy_raise(rc, err);
-    else if (!interrupted) res = fivpy_cert_result(out);
-    fiv_plain_cert_free(out);
-    return res;
-}
 
 PyDoc_STRVAR(certify_doc,
 "certify(coeffs, approx, descending=False)\n"

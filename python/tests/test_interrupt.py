@@ -70,5 +70,7 @@ def test_solve_releases_the_gil():
     t.join()
     elapsed = time.monotonic() - start
     assert elapsed > 0.2, "the solve was too quick to tell"
-    # with the GIL held by the solve, this loop would have run once or twice
-    assert len(ticks) > 0.3 * elapsed / 0.01, (len(ticks), elapsed)
+    # with the GIL held by the solve, this loop would have run once or twice whatever the machine's load;
+    # a loaded machine (other tests beside this one) stretches each 10 ms sleep, so ask for a tenth of
+    # the ideal count and at least 5
+    assert len(ticks) >= max(5, 0.1 * elapsed / 0.01), (len(ticks), elapsed)
