@@ -100,4 +100,12 @@ for o in --vary --tol --digits --scan --threads --conjugates; do grep -q -e "$o"
 run_fiv --help
 grep -q "^  boundary" "$OUT" || p+=" fiv --help does not list boundary;"
 report "help" "$p"
+
+# 6. the summary echoes the range as given (shortest decimals, issue 30), not with binary noise
+run_fiv boundary --vary mu=0.1:0.2
+p=""
+grep -q '^fiv boundary: mu = 0\.1\.\.0\.2, ' "$ERR" || p+=" range echoed as: $(head -n 1 "$ERR");"
+grep -q '0\.1000000000000000' "$ERR" && p+=" binary noise in the summary;"
+grep -q 'the search varies it over 0\.1\.\.0\.2' "$ERR" || p+=" the model line's mu not said to be the options' value;"
+report "the summary echoes mu=0.1:0.2 as given" "$p"
 finish

@@ -35,6 +35,9 @@ void fiv_num_from_double(fiv_num_t *x, double d);
 /* rop = x rounded to nearest at rop's precision, read from the text. Infinity gives +Inf. */
 void fiv_num_get_mpfr(mpfr_t rop, const fiv_num_t *x);
 
+/* The shortest decimal that reads back to v (printf's %.15g, %.16g or %.17g). */
+void fiv_shortest_decimal(char buf[32], double v);
+
 #ifdef __cplusplus
 }
 #endif

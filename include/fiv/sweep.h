@@ -64,8 +64,6 @@ void fiv_design_clear(fiv_design_t *d);
 /* Parameter dim of sample k: lo (1 - u) + hi u, exactly lo at u = 0 and hi at u = 1, computed from lo's
  * and hi's shortest decimals and rounded once to the nearest double (the middle of -0.6:-0.3 is -0.45). */
 double fiv_design_value(const fiv_design_t *d, const fiv_vary_t *v, long k, long dim);
-/* The shortest decimal that reads back to v (printf's %.15g, %.16g or %.17g). */
-void fiv_shortest_decimal(char buf[32], double v);
 
 typedef struct {
     fiv_vary_t vary[FIV_SWEEP_VARY_MAX];

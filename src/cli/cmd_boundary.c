@@ -48,23 +48,27 @@ static const cli_opt_t opts[] = {
 /* The run's summary on stderr, after the output. */
 static void summary(const fiv_boundary_t *r, const fiv_model_t *m, const cli_model_opts_t *mo)
 {
-    fprintf(stderr, "fiv boundary: %s = %.17g..%.17g, p_%s, tol %g, %ld digits\n", r->param, r->lo, r->hi,
-            fiv_func_name(r->f), r->tol, r->digits);
+    char lo[32], hi[32], lo_used[32], hi_used[32]; /* the values as solved, in their shortest decimals */
+    fiv_shortest_decimal(lo, r->lo), fiv_shortest_decimal(hi, r->hi);
+    fiv_shortest_decimal(lo_used, r->lo_used), fiv_shortest_decimal(hi_used, r->hi_used);
+    fprintf(stderr, "fiv boundary: %s = %s..%s, p_%s, tol %g, %ld digits\n", r->param, lo, hi, fiv_func_name(r->f),
+            r->tol, r->digits);
     cli_model_describe(stderr, "fiv boundary: ", m, mo);
+    fprintf(stderr, "fiv boundary: (the model's %s above is the value the options give; the search varies it over %s..%s)\n",
+            r->param, lo, hi);
     if (r->marginal_lo || r->marginal_hi)
         fprintf(stderr,
                 "fiv boundary: ends narrowed where a root is marginal (its disc meets the imaginary axis): %ld %s at "
-                "%.17g (searched from %.17g), %ld at %.17g (searched to %.17g); not crossings\n",
-                r->marginal_lo, cli_plural(r->marginal_lo, "root", "roots"), r->lo, r->lo_used, r->marginal_hi, r->hi,
-                r->hi_used);
+                "%s (searched from %s), %ld at %s (searched to %s); not crossings\n",
+                r->marginal_lo, cli_plural(r->marginal_lo, "root", "roots"), lo, lo_used, r->marginal_hi, hi, hi_used);
     else if (r->lo_used != r->lo || r->hi_used != r->hi)
-        fprintf(stderr, "fiv boundary: searched %.17g..%.17g: the number of roots at an end differs from the rest\n",
-                r->lo_used, r->hi_used);
+        fprintf(stderr, "fiv boundary: searched %s..%s: the number of roots at an end differs from the rest\n",
+                lo_used, hi_used);
     fprintf(stderr,
-            "fiv boundary: %ld %s of %ld roots (%ld on the imaginary axis at %.17g), %ld %s wider than tol, %ld "
+            "fiv boundary: %ld %s of %ld roots (%ld on the imaginary axis at %s), %ld %s wider than tol, %ld "
             "unresolved %s (a crossing and recrossing within the finest step not excluded), %ld uncertified %s "
             "skipped; %ld certified %s at %ld values; %.2f s\n",
-            r->n, cli_plural(r->n, "crossing", "crossings"), r->roots, r->on_axis, r->lo_used, r->unnarrowed,
+            r->n, cli_plural(r->n, "crossing", "crossings"), r->roots, r->on_axis, lo_used, r->unnarrowed,
             cli_plural(r->unnarrowed, "bracket", "brackets"), r->unresolved, cli_plural(r->unresolved, "step", "steps"),
             r->uncertified, cli_plural(r->uncertified, "value", "values"), r->solves,
             cli_plural(r->solves, "solve", "solves"), r->points, r->seconds);

@@ -117,3 +117,13 @@ void fiv_num_get_mpfr(mpfr_t rop, const fiv_num_t *x)
     if (x->is_inf) mpfr_set_inf(rop, 1);
     else mpfr_set_str(rop, x->text, 0, MPFR_RNDN); /* base 0: decimal, or hex from fiv_num_from_double */
 }
+
+void fiv_shortest_decimal(char buf[32], double v)
+{
+    /* %.15g already gives the shortest text of a double that has one of at most 15 digits (%g drops
+     * the trailing zeros); 17 always reads back */
+    for (int prec = 15; prec <= 17; prec++) {
+        snprintf(buf, 32, "%.*g", prec, v);
+        if (strtod(buf, NULL) == v) return;
+    }
+}

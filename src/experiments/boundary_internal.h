@@ -49,7 +49,5 @@ int bnd_resolve(bnd_ctx_t *c, const bnd_point_t *a, const bnd_point_t *b);
 /* Counts a point's solves into c->r (and calls the progress callback). */
 void bnd_count(bnd_ctx_t *c, const bnd_point_t *p);
 
-/* The shortest decimal (%.Ng, N <= 17) that reads back to x, into buf. */
-void bnd_shortest(char *buf, size_t size, double x);
 
 #endif

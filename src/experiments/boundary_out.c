@@ -81,8 +81,8 @@ int fiv_boundary_write_csv(FILE *out, const fiv_boundary_t *r)
     for (long k = 0; k < r->n && !bad; k++) {
         const fiv_crossing_t *x = &r->crossing[k];
         char lo[40], hi[40], f[48], glo[48], ghi[48];
-        bnd_shortest(lo, sizeof lo, x->lo);
-        bnd_shortest(hi, sizeof hi, x->hi);
+        fiv_shortest_decimal(lo, x->lo);
+        fiv_shortest_decimal(hi, x->hi);
         print_freq(f, sizeof f, x->z_lo, x->radius_lo);
         print_growth(glo, sizeof glo, creal(x->z_lo), x->radius_lo, x->stability_lo);
         print_growth(ghi, sizeof ghi, creal(x->z_hi), x->radius_hi, x->stability_hi);

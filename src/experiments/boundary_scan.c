@@ -22,15 +22,6 @@ double bnd_x_of_t(const bnd_ctx_t *c, double t)
     double x = c->log_scale ? c->lo * pow(c->hi / c->lo, t) : c->lo + t * (c->hi - c->lo);
     return fmin(fmax(x, c->lo), c->hi);
 }
-
-void bnd_shortest(char *buf, size_t size, double x)
-{
-    for (int prec = 1; prec <= 17; prec++) {
-        snprintf(buf, size, "%.*g", prec, x);
-        if (strtod(buf, NULL) == x) return;
-    }
-}
-
 void bnd_point_clear(bnd_point_t *p)
 {
     free(p->z), free(p->radius), free(p->dz), free(p->verdict);
@@ -48,7 +39,7 @@ static int model_at(fiv_model_t *mv, const bnd_ctx_t *c, double x, fiv_err_t *er
     fiv_num_t dec;
     memset(&dec, 0, sizeof dec);
     dec.d = x;
-    bnd_shortest(dec.text, sizeof dec.text, x);
+    fiv_shortest_decimal(dec.text, x);
     *fiv_param_num(p, &mv->c) = dec;
     const fiv_param_t *follower = c->o->tie ? fiv_param_follower(c->param) : NULL;
     if (follower) *fiv_param_num(follower, &mv->c) = dec;

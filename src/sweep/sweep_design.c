@@ -121,17 +121,6 @@ void fiv_design_clear(fiv_design_t *d)
     free(d->u);
     d->u = NULL;
 }
-
-void fiv_shortest_decimal(char buf[32], double v)
-{
-    /* %.15g already gives the shortest text of a double that has one of at most 15 digits (%g drops
-     * the trailing zeros); 17 always reads back */
-    for (int prec = 15; prec <= 17; prec++) {
-        snprintf(buf, 32, "%.*g", prec, v);
-        if (strtod(buf, NULL) == v) return;
-    }
-}
-
 /* lo (1 - u) + hi u from the shortest decimals of lo and hi (the values as typed: "-0.6" reads to the
  * double whose shortest decimal is "-0.6"), computed at 256 bits and rounded once to the nearest double:
  * a grid's middle of -0.6:-0.3 is then -0.45 (the double arithmetic's roundings made it
