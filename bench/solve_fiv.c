@@ -61,9 +61,12 @@ int bench_solve_fiv(bench_roots_t *out, const bench_poly_t *p, const bench_setti
     for (long i = 0; i < res.n; i++) restarted += res.r[i].gon > 0, clustered += res.r[i].status == FIV_ROOT_CLUSTER;
     int k = snprintf(out->info, sizeof out->info, "up to %ld bits; %ld Aberth steps; %d/%ld roots converged in the double stage; %ld fp-certified",
                      (long)res.prec_max, res.iterations, res.double_converged, ev.degree, res.fp_certified);
-    if (clustered && k > 0 && (size_t)k < sizeof out->info)
+    /* a cut tail is fine (info is a note): the return value is looked at only so that GCC's
+     * -Wformat-truncation, an error in a -DFIV_WERROR bench build, knows the cut is seen */
+    if (clustered && k > 0 && (size_t)k < sizeof out->info &&
         snprintf(out->info + k, sizeof out->info - (size_t)k, "; %ld in clusters (counted by the discs' components), %ld placed by a cluster restart",
-                 clustered, restarted);
+                 clustered, restarted) < 0)
+        out->info[k] = 0;
     for (long i = 0; i < res.n; i++) {
         const fiv_root_t *r = &res.r[i];
         /* fiv double's approximations themselves: a cluster's row holds its disc's centre, which is
