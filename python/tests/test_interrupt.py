@@ -11,19 +11,18 @@ import time
 
 import fiv
 
-# (x - 1)(x - 2)...(x - 100) to 60000 digits: minutes of multiprecision sweeps
+# a degree-300 polynomial with random integer coefficients to 100000 digits: its multiprecision sweeps
+# run for minutes (measured: unfinished after 25 s in a plain build). (x - 1)...(x - 100) to 60000
+# digits, used before, finished in 1.43 s in an ASan build of the merged engine, before the signal.
 CHILD = r"""
-import sys, time
+import random, sys, time
 import fiv
-c = [1]
-for k in range(1, 101):
-    c = [0] + c
-    for i in range(len(c) - 1):
-        c[i] -= k * c[i + 1]
+random.seed(1)
+c = [random.randint(-1000, 1000) for _ in range(301)]
 print("solving", flush=True)
 t = time.monotonic()
 try:
-    fiv.roots(c, digits=60000)
+    fiv.roots(c, digits=100000)
 except KeyboardInterrupt:
     print("interrupted %.2f" % (time.monotonic() - t), flush=True)
     sys.exit(3)
