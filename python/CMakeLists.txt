@@ -31,6 +31,11 @@ Python3_add_library(fiv_python MODULE WITH_SOABI ${FIV_PYTHON_SOURCES})
 set_target_properties(fiv_python PROPERTIES OUTPUT_NAME fiv LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 # libfiv.a is position-independent: the module carries the library and needs no libfiv.so at run time
 target_link_libraries(fiv_python PRIVATE fivlib Python3::NumPy Threads::Threads)
+# where the NumPy it is built against lives: the module adds it to sys.path when the importing
+# interpreter (another python3 of the same version) cannot import numpy itself
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy, os; print(os.path.dirname(os.path.dirname(numpy.__file__)))"
+                OUTPUT_VARIABLE FIV_NUMPY_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
+target_compile_definitions(fiv_python PRIVATE FIV_NUMPY_SITE="${FIV_NUMPY_SITE}")
 
 if(FIV_INSTALL)
   if(NOT FIV_PYTHON_SITEARCH) # lib/python3.X/site-packages: the interpreter's own layout, under any prefix

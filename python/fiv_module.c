@@ -118,8 +118,29 @@ PyDoc_STRVAR(module_doc,
 
 static struct PyModuleDef module_def = {PyModuleDef_HEAD_INIT, "fiv", module_doc, -1, methods, NULL, NULL, NULL, NULL};
 
+/* The NumPy the module was built against (FIV_NUMPY_SITE, the folder that holds it) made importable where
+ * the importing interpreter has none of its own: e.g. a pyenv python3 of the same version on PATH beside
+ * Debian's python3-numpy. The folder goes last on sys.path, so an interpreter's own packages win. */
+static int numpy_reachable(void)
+{
+    PyObject *np = PyImport_ImportModule("numpy");
+    if (np) {
+        Py_DECREF(np);
+        return 0;
+    }
+    if (!PyErr_ExceptionMatches(PyExc_ImportError)) return -1;
+    PyErr_Clear();
+    PyObject *path = PySys_GetObject("path"); /* borrowed */
+    PyObject *dir = PyUnicode_FromString(FIV_NUMPY_SITE);
+    int rc = path && dir && PyList_Check(path) ? PyList_Append(path, dir) : -1;
+    Py_XDECREF(dir);
+    if (rc < 0 && !PyErr_Occurred()) PyErr_SetString(PyExc_ImportError, "fiv: sys.path is not a list");
+    return rc;
+}
+
 PyMODINIT_FUNC PyInit_fiv(void)
 {
+    if (numpy_reachable() < 0) return NULL;
     import_array();
     PyObject *m = PyModule_Create(&module_def);
     if (!m) return NULL;

@@ -25,6 +25,19 @@ if [ "$sanitize" = ON ]; then
 fi
 "$py" -m pytest -q -p no:cacheprovider "$here"
 rc=$?
+# the python3 on PATH, when it is another interpreter of the same version (a pyenv one, say, often
+# without NumPy): the module must import and solve there too, as the README's one-liner runs it
+other=$(command -v python3)
+if [ $rc -eq 0 ] && [ -n "$other" ] && [ "$("$other" -c 'import sys; print(sys.executable)' 2>/dev/null)" != "$("$py" -c 'import sys; print(sys.executable)')" ] &&
+    [ "$("$other" -c 'import sys; print(sys.version_info[:2])' 2>/dev/null)" = "$("$py" -c 'import sys; print(sys.version_info[:2])')" ]; then
+    got=$("$other" -c 'import fiv; r = fiv.roots([6, -5, 1]); print(sorted(round(z.real, 12) for z in r.center))' 2>&1)
+    if [ "$got" = "[2.0, 3.0]" ]; then
+        echo "python: the python3 on PATH ($other) imports the module and solves: $got"
+    else
+        echo "python: the python3 on PATH ($other) cannot use the module: $got" >&2
+        rc=1
+    fi
+fi
 if [ $rc -eq 5 ]; then
     echo "python: pytest collected no tests" >&2
     exit 1
