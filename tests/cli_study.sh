@@ -98,6 +98,20 @@ check "Fig. 19: the nominal local instability at 11.5 kHz, absent from the globa
 check "Fig. 21b: the certified global roots near 11.5 kHz are stable at zeta 0.005, the 11154 Hz root unstable below zeta 1.96e-5" \
     'grep "^| Fig. 21b: the 11.5 kHz" $R | grep -q "11561.7 Hz -366 1/s (stable) 11570.9 Hz -364 1/s (stable); over the damping: .* at 11153.9[0-9] Hz, unstable for zeta < 1.95[0-9]*e-05, stable above .* | reproduced |"'
 
+# Fig. 5's crosses are the paper's: the roots of p_D at the same modes and contact (epsN0 -> 0), each one
+# an independent fiv roots root of D (modes below 5 kHz, kn = kt = 2e6) within 1e-8 relative, and drawn
+for d in "a cw 0.5" "b acw -0.5"; do
+    read -r ab dn dmu <<< "$d" # check() has its own $1 and $2
+    P=S/fig05${ab}_locus_eps_E1_${dn}_points.csv
+    "$FIV" roots --function D --fmax 5000 --mu $dmu --kn 2e6 --zeta 0.005 --positive 2> /dev/null | tail -n +2 | cut -d, -f5,6 > D$ab.csv
+    far=$(grep '^D,' $P | cut -d, -f2,3 | awk -F, '$1 > 0' | while IFS=, read -r f g; do
+        awk -F, -v f="$f" -v g="$g" 'BEGIN { b = 1e300 } { d = sqrt(($1 - f)^2 + ($2 - g)^2) / sqrt($1^2 + $2^2); if (d < b) b = d } END { if (b > 1e-8) print f }' D$ab.csv; done)
+    check "Fig. 5$ab: $(grep -c '^D,' $P) crosses, each a root of p_D (far: ${far:-none}), as many as fiv roots gives" \
+        '[ -z "$far" ] && [ "$(grep "^D," $P | awk -F, "\$2 > 0" | wc -l)" -eq "$(wc -l < D$ab.csv)" ] && [ -s D$ab.csv ] &&
+         grep -q "strcol(1) eq .D. ? \$2 : 1/0):3 with points pt 2 .*title .roots of p_D (epsN0 -> 0)." S/fig05${ab}_locus_eps_E1_${dn}.gp &&
+         grep "^!\[Fig. 5$ab" $R | grep -q "crosses: the roots of p_D at the same modes and contact"'
+done
+
 # --model: the generic parts run, the paper's mode-by-mode checks are marked not applicable
 grep -v '^#' "$(dirname "$FIV")/../data/butlin_woodhouse_table1.csv" 2>/dev/null |
     awk -F, 'NR == 1 || ($1 == "disc" && $2 >= 3 && $2 <= 6) || ($1 == "pin" && $2 == 3)' > mini.csv

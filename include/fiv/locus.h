@@ -92,6 +92,10 @@ typedef struct {
     long nchecks;
     fiv_locus_check_t checks[2];
     double seconds;             /* wall time of the sweep and checks */
+    /* An epsN0 sweep of E1: the certified roots of p_D at the same modes and contact (epsN0 -> 0), the
+     * "simple coupled roots (from D)" the paper's Fig. 5 marks as crosses; otherwise nrigid = 0. */
+    long nrigid;
+    double complex *rigid;      /* [nrigid] */
 } fiv_locus_t;
 
 /* Runs the sweep on m (the swept parameter's value in m is ignored). A degree change along the sweep
@@ -112,11 +116,14 @@ void fiv_locus_check_describe(char *buf, size_t size, const fiv_locus_check_t *c
  *         with the output incomplete.
  * paths:  freq_hz,growth,NAME,root   a header line, then one block per root, blank line between (gnuplot
  *         draws each as a line); from the trace, so the substeps the continuation took smooth the curves
- * points: kind,freq_hz,growth        kind "pole" (uncoupled) or "final" (roots at the sweep's last value)
+ * points: kind,freq_hz,growth        kind "pole" (uncoupled), "final" (roots at the sweep's last value) or
+ *         "D" (the roots of p_D, epsN0 -> 0, of an epsN0 sweep of E1)
  * checks: check,at,roots,limits,matched,worst_rel,tol,left,asymptote,asymptote_err,pass
  * gnuplot: DIR/BASE_paths.csv and DIR/BASE_points.csv into DIR/BASE.png and .svg (and DIR/BASE_zoom.png
  *          when the loci run far beyond the poles and end points), the loci in the
- *          (frequency, growth) plane, positive frequencies up to fmax_hz, the asymptote dashed. */
+ *          (frequency, growth) plane, positive frequencies up to fmax_hz, the asymptote dashed; the crosses
+ *          are the "D" points where there are any (the sweep's last roots then small squares), else the
+ *          sweep's last roots. */
 int fiv_locus_write_csv(FILE *out, const fiv_locus_t *l);
 void fiv_locus_write_paths(FILE *out, const fiv_locus_t *l);
 void fiv_locus_write_points(FILE *out, const fiv_locus_t *l);

@@ -140,6 +140,22 @@ static void store(fiv_locus_t *l, long k, const fiv_rootset_t *rs)
     }
 }
 
+/* The roots of p_D at m's modes and contact (epsN0 -> 0): where an epsN0 sweep of E1 starts from. */
+static int rigid_roots(fiv_locus_t *l, const fiv_model_t *m, long digits, fiv_err_t *err)
+{
+    fiv_model_t md;
+    int rc = fiv_model_vary(&md, m, "epsN0", 0.0, err);
+    if (rc) return rc;
+    fiv_rootset_t rs;
+    rc = fiv_rootset_solve(&rs, &md, FIV_FUNC_D, digits, NULL, 0, err);
+    fiv_model_clear(&md);
+    if (rc) return rc;
+    l->rigid = rs.z, l->nrigid = rs.n;
+    rs.z = NULL;
+    fiv_rootset_clear(&rs);
+    return FIV_OK;
+}
+
 int fiv_locus_run(fiv_locus_t *l, const fiv_model_t *m, fiv_func_t f, const fiv_sweep_t *sw,
                   const fiv_locus_opts_t *o, fiv_err_t *err)
 {
@@ -185,6 +201,7 @@ int fiv_locus_run(fiv_locus_t *l, const fiv_model_t *m, fiv_func_t f, const fiv_
     if (!rc && !l->poles) rc = fiv_err_set(err, FIV_ENOMEM, "out of memory");
     if (!rc) fiv_uncoupled_poles(l->poles, m);
     if (!rc && o->checks) rc = fiv_locus_checks(l->checks, &l->nchecks, m, f, sw, o, err);
+    if (!rc && f == FIV_FUNC_E1 && !strcmp(sw->name, "epsN0")) rc = rigid_roots(l, m, o->digits, err);
     if (rc) {
         fiv_locus_clear(l);
         return rc;
@@ -203,5 +220,6 @@ void fiv_locus_clear(fiv_locus_t *l)
     free(l->poles);
     free(l->trace_value);
     free(l->trace_z);
+    free(l->rigid);
     memset(l, 0, sizeof *l);
 }

@@ -54,6 +54,8 @@ void fiv_locus_write_points(FILE *out, const fiv_locus_t *l)
         double complex z = l->z[(l->steps - 1) * l->n + i];
         fprintf(out, "final,%.10g,%.10g\n", cimag(z) / FIV_TWO_PI, creal(z));
     }
+    for (long i = 0; i < l->nrigid; i++)
+        fprintf(out, "D,%.10g,%.10g\n", cimag(l->rigid[i]) / FIV_TWO_PI, creal(l->rigid[i]));
 }
 
 void fiv_locus_write_checks(FILE *out, const fiv_locus_t *l)
@@ -149,9 +151,15 @@ void fiv_locus_write_gnuplot(FILE *out, const fiv_locus_t *l, double fmax_hz, co
                 "plot '%s/%s_paths.csv' skip 1 using 1:2 with lines lw 1.2 lc rgb '#3060c0' title 'root loci', \\\n"
                 "     '%s/%s_points.csv' skip 1 using (strcol(1) eq 'pole' ? $2 : 1/0):3 with points pt 6 ps 1.6 lw 1.5 "
                 "lc rgb '#202020' title 'uncoupled poles', \\\n"
-                "     '%s/%s_points.csv' skip 1 using (strcol(1) eq 'final' ? $2 : 1/0):3 with points pt 2 ps 1.6 lw 2 "
-                "lc rgb '#d02020' title 'roots at %s = %g'",
-                dir, base, dir, base, dir, base, l->sweep.name, l->value[l->steps - 1]);
+                "     '%s/%s_points.csv' skip 1 using (strcol(1) eq 'final' ? $2 : 1/0):3 with points %s "
+                "title 'roots at %s = %g'",
+                dir, base, dir, base, dir, base,
+                l->nrigid ? "pt 4 ps 0.9 lw 1 lc rgb '#808080'" : "pt 2 ps 1.6 lw 2 lc rgb '#d02020'", l->sweep.name,
+                l->value[l->steps - 1]);
+        if (l->nrigid) /* the paper's Fig. 5 crosses: where the epsN0 sweep starts, D's roots */
+            fprintf(out, ", \\\n     '%s/%s_points.csv' skip 1 using (strcol(1) eq 'D' ? $2 : 1/0):3 with points pt 2 "
+                         "ps 1.6 lw 2 lc rgb '#d02020' title 'roots of p_D (epsN0 -> 0)'",
+                    dir, base);
         if (asym)
             fprintf(out, ", \\\n     %.10g with lines dt 2 lw 1.5 lc rgb '#208020' title 'asymptote of the vanishing "
                          "roots, Re s = %.4g (eq. 13)'",

@@ -96,12 +96,13 @@ static void one_locus(study_t *s, const char *fig, const char *base, const char 
     fprintf(s->report, "\n### %s (%s)\n", fig, mu > 0 ? "clockwise" : "anticlockwise");
     snprintf(name, sizeof name, "%s_paths.csv", base);
     char caption[700];
-    /* the crosses mark the sweep's last value; the paper's Fig. 5 crosses mark D's roots (epsN0 -> 0) instead */
-    int eps_sweep = !strncmp(sweep, "epsN0", 5);
+    /* an epsN0 sweep's crosses are D's roots, as the paper's Fig. 5 ("both now correspond to epsN0 -> 0") */
+    int eps_sweep = l.nrigid > 0;
     snprintf(caption, sizeof caption, "%s (frequency Im s / 2 pi in Hz across, growth Re s in 1/s up; circles: uncoupled "
-             "poles, crosses: the roots at the sweep's end%s; modes below %.0f Hz)", title,
-             eps_sweep ? ", epsN0 = 1e4, not the paper's crosses, which mark D's roots (epsN0 -> 0): the limit check "
-                         "epsN0 -> 0 below compares with those" : "", fmax);
+             "poles, crosses: %s; modes below %.0f Hz)", title,
+             eps_sweep ? "the roots of p_D at the same modes and contact (kn = kt as the sweep, epsN0 -> 0), as the "
+                         "paper's crosses; small squares: the roots at the sweep's end, epsN0 = 1e4"
+                       : "the roots at the sweep's end", fmax);
     study_embed(s, base, caption, drawn, name);
     char zoom[160];
     snprintf(zoom, sizeof zoom, "%s_zoom.png", base);
