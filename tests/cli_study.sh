@@ -94,7 +94,7 @@ check "5b: every 'the wrong stability' row has certified and pipeline growths of
     '[ "$(echo "$pl" | grep -c "| the wrong stability |$")" -ge 1 ] && echo "$pl" | grep "| the wrong stability |$" | awk -F"|" "{ if ((\$3 > 0) == (\$4 > 0)) bad++ } END { exit bad > 0 }"'
 # the 11 kHz local model is unstable at the nominal point where the global model is stable: not "reproduced"
 check "Fig. 19: the nominal local instability at 11.5 kHz, absent from the global model, is counted" \
-    'grep "^| Fig. 19: local pin3,pin4" $R | grep -q "at the nominal point the two differ: global .*(stable), local +58[0-9.]* 1/s at 1152[0-9] Hz (unstable) | \*\*partly reproduced\*\* |$"'
+    'grep "^| Fig. 19: local pin3,pin4" $R | grep -q "at the nominal point the two differ: global .*(stable), local +58[0-9.]* 1/s at 1152[0-9] Hz (unstable); over the damping: .* | \*\*partly reproduced\*\* |$"'
 check "Fig. 21b: the certified global roots near 11.5 kHz are stable at zeta 0.005, the 11154 Hz root unstable below zeta 1.96e-5" \
     'grep "^| Fig. 21b: the 11.5 kHz" $R | grep -q "11561.7 Hz -366 1/s (stable) 11570.9 Hz -364 1/s (stable); over the damping: .* at 11153.9[0-9] Hz, unstable for zeta < 1.95[0-9]*e-05, stable above .* | reproduced |"'
 
@@ -111,6 +111,43 @@ for d in "a cw 0.5" "b acw -0.5"; do
          grep -q "strcol(1) eq .D. ? \$2 : 1/0):3 with points pt 2 .*title .roots of p_D (epsN0 -> 0)." S/fig05${ab}_locus_eps_E1_${dn}.gp &&
          grep "^!\[Fig. 5$ab" $R | grep -q "crosses: the roots of p_D at the same modes and contact"'
 done
+
+# local-model claims state the damping their nominal stability holds over: every claims row of a local
+# model says "holds for zeta in [a, b]" or "at zeta = 0.005 only"; where an end is a crossing (a > 1e-5,
+# b < 0.02) fiv roots agrees: the number of unstable roots of the global and the local model at a and b
+# is the one at 0.005, and just outside the end (0.5 %) one of them differs
+lrows=$(sed -n '/^## The paper.s claims/,/^## Time/p' $R | grep '^| [^|]*: local ')
+check "every local-model claims row states its zeta interval ($(echo "$lrows" | grep -c .) rows)" \
+    '[ "$(echo "$lrows" | grep -c .)" -ge 20 ] && ! echo "$lrows" | grep -v "holds for zeta in \[[0-9.e+-]*, [0-9.e+-]*\]\|at zeta = 0.005 only" | grep -q .'
+nunst() { # FUNCTION MU KN EPS ZETA [MODES]: the number of roots fiv roots proves unstable
+    "$FIV" roots --function "$1" --mu "$2" --kn "$3" --epsN0 "$4" --zeta "$5" ${6:+--modes "$6"} --digits 10 --positive 2> /dev/null |
+        awk -F, 'NR > 1 && $12 == "unstable"' | wc -l
+}
+bad_ends=""
+ends=0
+while IFS= read -r row; do
+    name=$(echo "$row" | cut -d'|' -f2)
+    modes=$(echo "$name" | sed 's/.*: local \([^ ]*\), .*/\1/')
+    fn=$(echo "$name" | sed 's/.*(p_\([A-Z0-9]*\),.*/\1/')
+    mu=0.5; echo "$name" | grep -q anticlockwise && mu=-0.5
+    kn=inf; echo "$name" | grep -q "kn = kt = " && kn=$(echo "$name" | sed 's/.*kn = kt = \([0-9e.+-]*\) N\/m.*/\1/')
+    eps=0; echo "$name" | grep -q "epsN0 = " && eps=$(echo "$name" | sed 's/.*epsN0 = \([0-9e.+-]*\) N s\/m.*/\1/')
+    iv=$(echo "$row" | grep -o "holds for zeta in \[[^]]*\]" | head -1 | tr -d '[],' | awk '{ print $5, $6 }')
+    [ -n "$iv" ] || continue
+    read -r a b <<< "$iv"
+    g0=$(nunst "$fn" $mu $kn $eps 0.005); l0=$(nunst "$fn" $mu $kn $eps 0.005 "$modes")
+    for end in "$a lo" "$b hi"; do
+        read -r z side <<< "$end"
+        if [ "$side" = lo ]; then awk -v z="$z" 'BEGIN { exit !(z > 1e-5) }' || continue; out=$(awk -v z="$z" 'BEGIN { printf "%.6g", z * 0.995 }')
+        else awk -v z="$z" 'BEGIN { exit !(z < 0.02) }' || continue; out=$(awk -v z="$z" 'BEGIN { printf "%.6g", z * 1.005 }'); fi
+        ends=$((ends + 1))
+        gi=$(nunst "$fn" $mu $kn $eps "$z"); li=$(nunst "$fn" $mu $kn $eps "$z" "$modes")
+        go=$(nunst "$fn" $mu $kn $eps "$out"); lo_=$(nunst "$fn" $mu $kn $eps "$out" "$modes")
+        if [ "$gi $li" != "$g0 $l0" ] || [ "$go $lo_" = "$g0 $l0" ]; then bad_ends="$bad_ends ${name%%:*}@$z($g0 $l0/$gi $li/$go $lo_)"; fi
+    done
+done <<< "$lrows"
+check "the intervals' crossing ends ($ends) agree with fiv roots just inside and just outside (bad:${bad_ends:- none})" \
+    '[ "$ends" -ge 5 ] && [ -z "$bad_ends" ]'
 
 # --model: the generic parts run, the paper's mode-by-mode checks are marked not applicable
 grep -v '^#' "$(dirname "$FIV")/../data/butlin_woodhouse_table1.csv" 2>/dev/null |

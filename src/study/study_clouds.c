@@ -87,6 +87,7 @@ static const char *global_csv(const study_t *s, const fiv_cloud_t *cl)
 
 void study_cache_clear(study_t *s)
 {
+    study_zeta_cache_clear(s);
     if (!s->cache) return;
     for (long k = 0; k < s->cache->n; k++) fiv_cloud_clear(&s->cache->e[k].c);
     free(s->cache);
@@ -197,6 +198,24 @@ void study_grid_text(char *buf, size_t size, const fiv_grid_t *g)
                  g->samples, g->samples);
 }
 
+/* Over which damping the nominal point's stability holds: the boundary call on the global and the local
+ * model at the nominal mu (one call a model, shared); the cloud's other grid points are not called. */
+static void nominal_damping(char *buf, size_t size, study_t *s, const study_local_case_t *c,
+                            const study_local_result_t *res)
+{
+    const study_crossings_t *zc[2] = {study_zeta_cached(s, NULL, c->f, c->mu, c->kn, c->eps),
+                                      study_zeta_cached(s, c->modes, c->f, c->mu, c->kn, c->eps)};
+    char holds[120];
+    study_zeta_holds_text(holds, sizeof holds, zc, 2, strtod(s->zeta, NULL));
+    if (res->has_nominal)
+        snprintf(buf, size, "the nominal point's stability (global %ld, local %ld roots of the band proven unstable) %s "
+                 "(the boundary call over zeta in [0, %g], both models; the other grid points at zeta = %s only)",
+                 res->global_nominal.unstable, res->local_nominal.unstable, holds, STUDY_ZETA_MAX, s->zeta);
+    else
+        snprintf(buf, size, "the nominal models' stability %s (the boundary call over zeta in [0, %g], both models; "
+                 "the grid points at zeta = %s only)", holds, STUDY_ZETA_MAX, s->zeta);
+}
+
 void study_local_case(study_t *s, const study_local_case_t *c, study_local_result_t *res)
 {
     memset(res, 0, sizeof *res);
@@ -298,12 +317,13 @@ void study_local_case(study_t *s, const study_local_case_t *c, study_local_resul
                             {lcsv, unstable_using, "points pt 8 ps 1.0 lc rgb 'black'", "proven unstable (local)"}};
     fprintf(s->report, "\n### %s: %s, %s\n", c->fig, c->modes, dir_name(c->mu));
     study_figure(s, &p, ser, 4, caption, &r);
-    char text[2000];
+    char text[2000], damping[400];
     study_compare_text(text, sizeof text, res);
-    fprintf(s->report, "\n%s\n\n**Verdict: %s.** The paper: %s. Against the paper: %s.\n", text,
+    nominal_damping(damping, sizeof damping, s, c, res);
+    fprintf(s->report, "\n%s\n\n**Verdict: %s.** The paper: %s. Against the paper: %s. Over the damping: %s.\n", text,
             fiv_local_verdict_name(res->verdict), c->paper,
-            s->paper_table ? study_verdict_name(res->claim) : "not applicable (the model is not Table 1)");
-    char claim[200], found[900], lm[32];
+            s->paper_table ? study_verdict_name(res->claim) : "not applicable (the model is not Table 1)", damping);
+    char claim[200], found[1300], lm[32];
     pct(lm, sizeof lm, res->cmp.local_median);
     snprintf(claim, sizeof claim, "%s: local %s, %s (%s)", c->fig, c->modes, dir_name(c->mu), cn);
     char peak[96] = "";
@@ -320,6 +340,8 @@ void study_local_case(study_t *s, const study_local_case_t *c, study_local_resul
              "the band: %ld%s", fiv_local_verdict_name(res->verdict), lm, res->cmp.global_unpartnered,
              res->cmp.global_roots, res->global.points_unstable, peak, res->local.points_unstable,
              res->cmp.points_both_unstable, res->local_outside.unstable, nominal);
+    size_t used = strlen(found);
+    snprintf(found + used, sizeof found - used, "; over the damping: %s", damping);
     study_claim_table1(s, claim, c->paper, found, res->claim);
     fiv_cloud_clear(&lc);
 }

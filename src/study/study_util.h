@@ -76,6 +76,7 @@ typedef struct {
     long nclaims;
     study_claim_t claims[STUDY_CLAIMS_MAX];
     struct study_cache *cache; /* global models' clouds, computed once (study_clouds.c) */
+    struct study_zeta_cache *zeta_cache; /* models' zeta crossings, computed once (study_zeta.c) */
     char damping_115[300];     /* what the exact Fig. 21b model says near 11.5 kHz over zeta (section 5b) */
     char answer[STUDY_ANSWERS][800]; /* "The answer"'s lines, by slot (empty: none), each linking its section */
 } study_t;
@@ -91,6 +92,18 @@ void study_answer(study_t *s, int slot, const char *fmt, ...) __attribute__((for
 void study_zeta_crossings(study_t *s, study_crossings_t *c, fiv_func_t f, double mu, const char *kn, const char *eps);
 /* The same for a built model (its zeta ignored). */
 void study_zeta_crossings_of(study_crossings_t *c, const fiv_model_t *m, fiv_func_t f);
+/* The crossings of the model of `modes` (NULL: all) as study_model builds it, computed once a study
+ * (study_zeta_cache_clear frees them); NULL when they could not be computed. */
+const study_crossings_t *study_zeta_cached(study_t *s, const char *modes, fiv_func_t f, double mu, const char *kn,
+                                           const char *eps);
+void study_zeta_cache_clear(study_t *s);
+/* Narrows [*a, *b] to the zeta around z0 over which no root of c changes its stability: the nearest
+ * crossings' bracket ends (the hi below z0, the lo above), else the ends judged. 0, or -1 when c is not
+ * known or a bracket holds z0. */
+int study_zeta_holds(const study_crossings_t *c, double z0, double *a, double *b);
+/* "holds for zeta in [a, b]" over every model of c[0..nc) (a rounded up, b down, 4 digits, so the
+ * interval printed lies inside), or "at zeta = Z0 only" when some stability changes at z0 or is unknown. */
+void study_zeta_holds_text(char *buf, size_t size, const study_crossings_t *const *c, int nc, double z0);
 /* The crossing whose root's frequency is nearest f_hz, -1 when none. */
 long study_crossing_near(const study_crossings_t *c, double f_hz);
 double study_now(void);
