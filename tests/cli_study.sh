@@ -149,6 +149,16 @@ done <<< "$lrows"
 check "the intervals' crossing ends ($ends) agree with fiv roots just inside and just outside (bad:${bad_ends:- none})" \
     '[ "$ends" -ge 5 ] && [ -z "$bad_ends" ]'
 
+# every locus chart draws its proven-unstable roots (red filled points from its own CSV's unstable rows:
+# growth > radius); Figs. 3b, 4b and 5a have some below 5 kHz
+nogp=""; for gp in S/fig0[345]*_locus_*.gp S/e2_locus_*.gp S/wide_locus_*.gp; do
+    b=$(basename "$gp" .gp)
+    [ "$(grep -c "'\./$b\.csv' skip 1 using (strcol(9) eq 'unstable' ? \$7 : 1/0):8 with points pt 7 .*title 'proven unstable" "$gp")" -ge 2 ] || nogp="$nogp $b"
+done
+check "every locus chart marks its proven-unstable roots (missing:${nogp:- none})" '[ -z "$nogp" ]'
+check "Figs. 3b, 4b, 5a: unstable rows below 5 kHz to mark, each with growth > radius" \
+    '! for b in fig03b_locus_kn_acw fig04b_locus_kn_E1_acw fig05a_locus_eps_E1_cw; do awk -F, "NR > 1 && \$9 == \"unstable\" && \$7 > 0 && \$7 < 5000 { n++; if (!(\$8 > \$5)) bad++ } END { exit !(n > 0 && !bad) }" S/$b.csv || echo bad; done | grep -q bad'
+
 # --model: the generic parts run, the paper's mode-by-mode checks are marked not applicable
 grep -v '^#' "$(dirname "$FIV")/../data/butlin_woodhouse_table1.csv" 2>/dev/null |
     awk -F, 'NR == 1 || ($1 == "disc" && $2 >= 3 && $2 <= 6) || ($1 == "pin" && $2 == 3)' > mini.csv

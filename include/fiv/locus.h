@@ -119,7 +119,8 @@ void fiv_locus_check_describe(char *buf, size_t size, const fiv_locus_check_t *c
  * points: kind,freq_hz,growth        kind "pole" (uncoupled), "final" (roots at the sweep's last value) or
  *         "D" (the roots of p_D, epsN0 -> 0, of an epsN0 sweep of E1)
  * checks: check,at,roots,limits,matched,worst_rel,tol,left,asymptote,asymptote_err,pass
- * gnuplot: DIR/BASE_paths.csv and DIR/BASE_points.csv into DIR/BASE.png and .svg (and DIR/BASE_zoom.png
+ * gnuplot: DIR/BASE_paths.csv, DIR/BASE_points.csv and DIR/BASE.csv (the csv writer's: its proven-unstable
+ *          rows drawn as red filled points) into DIR/BASE.png and .svg (and DIR/BASE_zoom.png
  *          when the loci run far beyond the poles and end points), the loci in the
  *          (frequency, growth) plane, positive frequencies up to fmax_hz, the asymptote dashed; the crosses
  *          are the "D" points where there are any (the sweep's last roots then small squares), else the

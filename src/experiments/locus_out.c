@@ -160,6 +160,10 @@ void fiv_locus_write_gnuplot(FILE *out, const fiv_locus_t *l, double fmax_hz, co
             fprintf(out, ", \\\n     '%s/%s_points.csv' skip 1 using (strcol(1) eq 'D' ? $2 : 1/0):3 with points pt 2 "
                          "ps 1.6 lw 2 lc rgb '#d02020' title 'roots of p_D (epsN0 -> 0)'",
                     dir, base);
+        /* every proven-unstable root of the sweep's values (its printed disc in Re s > 0), so none is hidden */
+        fprintf(out, ", \\\n     '%s/%s.csv' skip 1 using (strcol(9) eq 'unstable' ? $7 : 1/0):8 with points pt 7 ps 1.3 "
+                     "lc rgb '#e00000' title 'proven unstable (disc in Re s > 0)'",
+                dir, base);
         if (asym)
             fprintf(out, ", \\\n     %.10g with lines dt 2 lw 1.5 lc rgb '#208020' title 'asymptote of the vanishing "
                          "roots, Re s = %.4g (eq. 13)'",
