@@ -159,6 +159,13 @@ check "every locus chart marks its proven-unstable roots (missing:${nogp:- none}
 check "Figs. 3b, 4b, 5a: unstable rows below 5 kHz to mark, each with growth > radius" \
     '! for b in fig03b_locus_kn_acw fig04b_locus_kn_E1_acw fig05a_locus_eps_E1_cw; do awk -F, "NR > 1 && \$9 == \"unstable\" && \$7 > 0 && \$7 < 5000 { n++; if (!(\$8 > \$5)) bad++ } END { exit !(n > 0 && !bad) }" S/$b.csv || echo bad; done | grep -q bad'
 
+# every claims row with a verdict states the damping it holds over: its own zeta interval or bracket,
+# "at zeta = 0.005 only", or (read from the table alone) "does not depend on the damping"
+undated=$(sed -n '/^## The paper.s claims/,/^## Time/p' $R | grep '^| ' | tail -n +3 | grep -v '| not applicable |$' | grep -v 'zeta\|does not depend on the damping' | cut -d'|' -f2)
+check "every claims row states its damping (without: ${undated:-none})" '[ -z "$undated" ]'
+check "eq. 17's premise, read from the table, does not depend on the damping" \
+    'grep "^| Eq. 17: its premise" $R | grep -q "does not depend on the damping" && ! grep "^| Eq. 17: its premise" $R | grep -q "at zeta = 0.005 only"'
+
 # --model: the generic parts run, the paper's mode-by-mode checks are marked not applicable
 grep -v '^#' "$(dirname "$FIV")/../data/butlin_woodhouse_table1.csv" 2>/dev/null |
     awk -F, 'NR == 1 || ($1 == "disc" && $2 >= 3 && $2 <= 6) || ($1 == "pin" && $2 == 3)' > mini.csv

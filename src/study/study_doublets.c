@@ -349,8 +349,8 @@ void study_part_doublets(study_t *s)
     long disc_rows = 0;
     for (size_t j = 0; j < s->table.n; j++) disc_rows += s->table.modes[j].sub == FIV_DISC;
     char premise[1200];
-    snprintf(premise, sizeof premise, "%ld of %ld disc rows have a12 = 0 with a11, a22 > 0 (not rank one); %s",
-             n_rows, disc_rows, found);
+    snprintf(premise, sizeof premise, "%ld of %ld disc rows have a12 = 0 with a11, a22 > 0 (not rank one: the verdict, "
+             "read from the table's coefficients, does not depend on the damping); %s", n_rows, disc_rows, found);
     study_claim(s, "Eq. 17: its premise, each mode rank one (a11 a22 = a12^2), for the table's disc rows", "section 7: \"the "
                 "second term in square brackets is zero because ... (for proportionally damped systems with "
                 "realvalued modal coefficients)\"", premise, fiv_claim_of_share(disc_rows - n_rows, disc_rows));

@@ -157,6 +157,11 @@ void study_claim(study_t *s, const char *claim, const char *paper, const char *f
     if (s->nclaims >= STUDY_CLAIMS_MAX) return;
     study_claim_t *c = &s->claims[s->nclaims++];
     size_t n = 0, size = sizeof c->text;
+    /* every finding is computed at the study's damping: one that does not state its own range of zeta
+     * says so (the conditional conclusions state theirs) */
+    char dated[sizeof c->text];
+    if (v != STUDY_NA && !strstr(found, "zeta") && !strstr(found, "does not depend on the damping"))
+        snprintf(dated, sizeof dated, "%s; at zeta = %s only", found, s->zeta), found = dated;
     const char *cells[3] = {claim, paper, found};
     for (int k = 0; k < 3 && n + 3 < size; k++) {
         memcpy(c->text + n, "| ", 3); /* the separator itself, unescaped */
