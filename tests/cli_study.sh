@@ -159,6 +159,12 @@ check "every locus chart marks its proven-unstable roots (missing:${nogp:- none}
 check "Figs. 3b, 4b, 5a: unstable rows below 5 kHz to mark, each with growth > radius" \
     '! for b in fig03b_locus_kn_acw fig04b_locus_kn_E1_acw fig05a_locus_eps_E1_cw; do awk -F, "NR > 1 && \$9 == \"unstable\" && \$7 > 0 && \$7 < 5000 { n++; if (!(\$8 > \$5)) bad++ } END { exit !(n > 0 && !bad) }" S/$b.csv || echo bad; done | grep -q bad'
 
+# Fig. 15b's row: the global p_D (rigid, anticlockwise) keeps its number of unstable roots at its interval's ends
+iv15=$(grep "^| Fig. 15b: consecutive" $R | grep -o "global model.s stability at the nominal mu holds for zeta in \[[^]]*\]" | grep -o "\[.*\]" | tr -d '[],')
+read -r a15 b15 <<< "$iv15"
+check "Fig. 15b: the global model's zeta interval [$a15, $b15] keeps its unstable count (fiv roots at both ends and 0.005)" \
+    '[ -n "$b15" ] && [ "$(nunst D -0.5 inf 0 "$a15")" = "$(nunst D -0.5 inf 0 0.005)" ] && [ "$(nunst D -0.5 inf 0 "$b15")" = "$(nunst D -0.5 inf 0 0.005)" ]'
+
 # every claims row with a verdict states the damping it holds over: its own zeta interval or bracket,
 # "at zeta = 0.005 only", or (read from the table alone) "does not depend on the damping"
 undated=$(sed -n '/^## The paper.s claims/,/^## Time/p' $R | grep '^| ' | tail -n +3 | grep -v '| not applicable |$' | grep -v 'zeta\|does not depend on the damping' | cut -d'|' -f2)

@@ -145,6 +145,21 @@ static void table_head(study_t *s)
                        "local median distance |\n|---|---|---|---|---|---|---|\n");
 }
 
+/* Appends to buf over which damping the global model's stability at the nominal mu holds (one direction,
+ * mu as given; or both, mu and -mu, when dirs is 2): the boundary call, shared with the other claims. */
+static void global_damping(char *buf, size_t size, study_t *s, fiv_func_t f, double mu, const char *kn, const char *eps,
+                           int dirs)
+{
+    const study_crossings_t *zc[2] = {study_zeta_cached(s, NULL, f, mu, kn, eps),
+                                      dirs == 2 ? study_zeta_cached(s, NULL, f, -mu, kn, eps) : NULL};
+    char holds[120];
+    study_zeta_holds_text(holds, sizeof holds, zc, dirs, strtod(s->zeta, NULL));
+    size_t n = strlen(buf);
+    snprintf(buf + n, size - n, "; over the damping: the global model's stability at the nominal mu%s %s (the boundary "
+             "call over zeta in [0, %g]); the triples and the other grid points at zeta = %s only",
+             dirs == 2 ? " (both directions)" : "", holds, STUDY_ZETA_MAX, s->zeta);
+}
+
 void study_part_consecutive(study_t *s)
 {
     study_progress("consecutive three-mode models (Figs. 15-16)");
@@ -165,7 +180,7 @@ void study_part_consecutive(study_t *s)
         table_head(s);
         one_variant(s, &r16[d], d ? "Fig. 16b" : "Fig. 16a", d ? "fig16b" : "fig16a", mu, FIV_FUNC_E1, s->kn, s->eps, 1);
     }
-    char found[700];
+    char found[1000];
     if (r15[1].ok) {
         snprintf(found, sizeof found, "anticlockwise: the global model proven unstable at %ld (triple, grid point) pairs "
                  "(largest %+.4g 1/s at %.0f Hz); the triples proven unstable at %ld pairs, at the same pairs as the "
@@ -176,6 +191,7 @@ void study_part_consecutive(study_t *s)
                  r15[1].local_unstable_pts, r15[1].both_pts, r15[1].local_unstable_pts ? r15[1].l_gmax : 0,
                  r15[1].local_unstable_pts ? r15[1].l_fmax : 0, r15[1].misses, r15[1].triples,
                  100 * FIV_CLAIM_MIN_UNSTABLE_SHARE);
+        global_damping(found, sizeof found, s, FIV_FUNC_D, -s->mu, "inf", "0", 1);
         study_claim_table1(s, "Fig. 15b: consecutive triples miss the anticlockwise instability", "section 5: \"the instability "
                     "near 3.6 kHz in the anticlockwise direction is not predicted\"", found,
                     fiv_claim_of_checks((r15[1].both_pts == 0 && r15[1].global_unstable_pts > 0) +
@@ -188,6 +204,7 @@ void study_part_consecutive(study_t *s)
                  "(clockwise + anticlockwise); the global model proven unstable at %ld + %ld (triple, point) pairs", s->kn,
                  rk[0].agree + rk[0].rough, rk[1].agree + rk[1].rough, rk[0].triples, rk[1].triples,
                  rk[0].global_unstable_pts, rk[1].global_unstable_pts);
+        global_damping(found, sizeof found, s, FIV_FUNC_D, s->mu, s->kn, "0", 2);
         long good = rk[0].agree + rk[0].rough + rk[1].agree + rk[1].rough, all = rk[0].triples + rk[1].triples;
         int stable = rk[0].global_unstable_pts + rk[1].global_unstable_pts == 0;
         study_claim_table1(s, "Section 5: consecutive triples with contact stiffness (not shown in the paper)", "section 5: "
