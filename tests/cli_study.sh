@@ -220,5 +220,24 @@ if [ -n "$PAPER" ] && command -v python3 > /dev/null; then
         'python3 "$(dirname "$0")/util/quotes_in_paper.py" $R "$PAPER" > /dev/null'
 fi
 
+# The answer's damping lines come from certified crossings: for p_E1 with the finite contact (Table 1,
+# kn = kt = 2e6, epsN0 = 10), each direction's "none for zeta in [X, 0.02]" holds at X and at 0.02 by an
+# independent fiv roots, and some root is unstable a little below X (the last change is bracketed below X)
+line=$(grep -m1 '^- p_E1 (finite contact)' $R)
+ans_ok=1
+for dir in clockwise anticlockwise; do
+    mu=0.5
+    [ $dir = anticlockwise ] && mu=-0.5
+    x=$(echo "$line" | sed -E "s/.* $dir unstable at zeta 0 \([^)]*\), none for zeta in \[([0-9.e-]+), 0\.02\].*/\1/")
+    case $x in [0-9]*) ;; *) ans_ok=0; echo "  the answer's $dir line has no certified interval"; continue ;; esac
+    below=$(awk -v x="$x" 'BEGIN { printf "%.6g", x * 0.98 }')
+    for z in "$x" 0.02 "$below"; do
+        n=$("$FIV" roots --function E1 --kn 2e6 --epsN0 10 --mu $mu --zeta "$z" 2>/dev/null | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "stability") c = i } NR > 1 && $c == "unstable" { n++ } END { print n + 0 }')
+        if [ "$z" = "$below" ]; then [ "$n" -gt 0 ] || { ans_ok=0; echo "  $dir: no unstable root at zeta $z, below the printed $x"; }
+        else [ "$n" -eq 0 ] || { ans_ok=0; echo "  $dir: $n unstable roots at zeta $z, inside the printed [$x, 0.02]"; }; fi
+    done
+done
+check "the answer's damping intervals (p_E1, finite contact) hold at their ends and fail just below" '[ $ans_ok -eq 1 ]'
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

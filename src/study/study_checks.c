@@ -168,6 +168,41 @@ static void unstable_list(char *buf, size_t size, const fiv_rootset_t *rs)
     }
 }
 
+/* One direction's clause of The answer's damping line: from the certified crossings zc over zeta (the
+ * boundary call, study_zeta.c), where the model's roots change stability, and the grid's counts at
+ * zeta 0 and at the top of the range as a check; the grid's words alone (and saying so) when zc is not
+ * known. Returns the characters written, as snprintf. */
+static size_t answer_damping(char *buf, size_t size, const char *dir, const study_crossings_t *zc,
+                             const char *at_zero, long unstable_at_0, long unstable_at_top)
+{
+    if (!zc || !zc->ok) {
+        int k = snprintf(buf, size, " %s %s at the damping table's zeta values (the certified search failed);", dir,
+                         unstable_at_0 > 0 ? "unstable at zeta 0 only" : "no root unstable");
+        return k > 0 ? (size_t)k : 0;
+    }
+    char lo[32];
+    snprintf(lo, sizeof lo, "%.1e", zc->lo_used); /* the end zeta = 0 as narrowed (undamped poles on the axis) */
+    if (zc->n == 0) {
+        int k = snprintf(buf, size, " %s %s zeta in [%s, %g] (no certified change of stability);", dir,
+                         unstable_at_0 > 0 ? "some root unstable at every" : "no root unstable at any", lo, STUDY_ZETA_MAX);
+        return k > 0 ? (size_t)k : 0;
+    }
+    double last = 0; /* the highest zeta at which some root's stability changes: its bracket's hi */
+    for (long i = 0; i < zc->n; i++)
+        if (zc->hi[i] > last) last = zc->hi[i];
+    /* printed with 4 significant digits rounded up, so that the interval printed lies inside the certified one */
+    double e = floor(log10(last)), up = ceil(last * (1 + 1e-12) * pow(10, 3 - e)) / pow(10, 3 - e);
+    int k;
+    if (unstable_at_top == 0)
+        k = snprintf(buf, size, " %s unstable at zeta 0 (%s), none for zeta in [%.4g, %g] (certified: the last of the %ld "
+                     "changes of stability in [%s, %g] is bracketed below %.4g);", dir,
+                     unstable_at_0 > 0 ? at_zero : "none", up, STUDY_ZETA_MAX, zc->n, lo, STUDY_ZETA_MAX, up);
+    else
+        k = snprintf(buf, size, " %s unstable at zeta 0 (%s) and still at zeta %g (%ld certified changes of stability "
+                     "between);", dir, unstable_at_0 > 0 ? at_zero : "none", STUDY_ZETA_MAX, zc->n);
+    return k > 0 ? (size_t)k : 0;
+}
+
 static long table_zeta_modes(const study_t *s)
 {
     long n = 0;
@@ -224,18 +259,16 @@ static void damping(study_t *s)
     static const char *const names[3] = {"p_D (rigid contact, constant friction)", "p_E1 (finite contact)",
                                          "p_E1 (rigid contact, epsN0, Figs. 12 and 21)"};
     for (int mdl = 0; mdl < 3; mdl++) {
-        char line[700];
+        char line[900];
         size_t l = (size_t)snprintf(line, sizeof line, "%s at the nominal |mu| = %g:", names[mdl], s->mu);
         for (int d = 0; d < 2 && l < sizeof line; d++) {
             int c = 2 * mdl + d;
-            long last = -1; /* the largest zeta of the table with an unstable root */
-            for (long k = 0; k < NZ; k++) if (unstable[k][c] > 0) last = k;
             const char *dir = d ? "anticlockwise" : "clockwise";
-            if (last < 0)
-                l += (size_t)snprintf(line + l, sizeof line - l, " %s no root unstable at any zeta of 0..0.02;", dir);
-            else
-                l += (size_t)snprintf(line + l, sizeof line - l, " %s unstable at zeta 0 (%s), none at zeta >= %s;", dir,
-                                      at_zero[c], last + 1 < NZ ? zetas[last + 1] : "(none of the table)");
+            /* the certified changes of stability over zeta (the boundary call), not the table's grid */
+            const study_crossings_t *zc = study_zeta_cached(s, NULL, mdl ? FIV_FUNC_E1 : FIV_FUNC_D, d ? -s->mu : s->mu,
+                                                            mdl == 1 ? s->kn : "inf", mdl ? s->eps : "0");
+            l += answer_damping(line + l, sizeof line - l, dir, zc, at_zero[c], unstable[0][c],
+                                unstable[NZ - 1][c]);
         }
         if (l < sizeof line) snprintf(line + l - 1, sizeof line - l + 1, " ([8](#damping)).");
         study_answer(s, STUDY_ANSWER_UNSTABLE_D + mdl, "%s", line);
