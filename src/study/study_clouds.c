@@ -110,29 +110,33 @@ static void least_damped(char *buf, size_t size, const fiv_cloud_band_t *b)
                  fiv_stability_name(fiv_stability_d(b->max_growth, b->max_growth_radius)));
 }
 
+/* One model's part of the comparison text: its roots in the band, the points where one is proven
+ * unstable (with the largest growth), and its unstable roots outside the band. Returns what snprintf
+ * would have written (0 when size is 0). */
+static size_t model_bands(char *buf, size_t size, const char *Name, const char *name, long roots,
+                          const fiv_cloud_band_t *in, const fiv_cloud_band_t *out)
+{
+    if (!size) return 0;
+    size_t n = (size_t)snprintf(buf, size, "%s: %ld roots in the band, proven unstable at %ld points", Name, roots,
+                                in->points_unstable);
+    if (in->points_unstable && n < size)
+        n += (size_t)snprintf(buf + n, size - n, " (largest growth %+.4g 1/s at %.0f Hz)", in->max_growth,
+                              in->max_growth_hz);
+    if (out->unstable && n < size)
+        n += (size_t)snprintf(buf + n, size - n, "; outside the band %ld unstable %s roots (up to %+.4g 1/s at %.0f Hz)",
+                              out->unstable, name, out->max_growth, out->max_growth_hz);
+    return n;
+}
+
 void study_compare_text(char *buf, size_t size, const study_local_result_t *r)
 {
     const fiv_cloud_compare_t *c = &r->cmp;
     char lm[32], lw[32], gm[32];
     pct(lm, sizeof lm, c->local_median), pct(lw, sizeof lw, c->local_worst), pct(gm, sizeof gm, c->global_median);
-    size_t n = (size_t)snprintf(buf, size, "Band of validity %.0f-%.0f Hz, %ld grid points. Global: %ld roots in the band, "
-                                "proven unstable at %ld points", r->lo, r->hi, c->points, c->global_roots,
-                                r->global.points_unstable);
-    if (r->global.points_unstable && n < size)
-        n += (size_t)snprintf(buf + n, size - n, " (largest growth %+.4g 1/s at %.0f Hz)", r->global.max_growth,
-                              r->global.max_growth_hz);
-    if (r->global_outside.unstable && n < size)
-        n += (size_t)snprintf(buf + n, size - n, "; outside the band %ld unstable global roots (up to %+.4g 1/s at %.0f Hz)",
-                              r->global_outside.unstable, r->global_outside.max_growth, r->global_outside.max_growth_hz);
-    if (n < size)
-        n += (size_t)snprintf(buf + n, size - n, ". Local: %ld roots in the band, proven unstable at %ld points",
-                              c->local_roots, r->local.points_unstable);
-    if (r->local.points_unstable && n < size)
-        n += (size_t)snprintf(buf + n, size - n, " (largest growth %+.4g 1/s at %.0f Hz)", r->local.max_growth,
-                              r->local.max_growth_hz);
-    if (r->local_outside.unstable && n < size)
-        n += (size_t)snprintf(buf + n, size - n, "; outside the band %ld unstable local roots (up to %+.4g 1/s at %.0f Hz)",
-                              r->local_outside.unstable, r->local_outside.max_growth, r->local_outside.max_growth_hz);
+    size_t n = (size_t)snprintf(buf, size, "Band of validity %.0f-%.0f Hz, %ld grid points. ", r->lo, r->hi, c->points);
+    n += model_bands(buf + n, n < size ? size - n : 0, "Global", "global", c->global_roots, &r->global, &r->global_outside);
+    if (n < size) n += (size_t)snprintf(buf + n, size - n, ". ");
+    n += model_bands(buf + n, n < size ? size - n : 0, "Local", "local", c->local_roots, &r->local, &r->local_outside);
     if (r->has_nominal && n < size) {
         char gs[96], ls[96];
         least_damped(gs, sizeof gs, &r->global_nominal), least_damped(ls, sizeof ls, &r->local_nominal);
