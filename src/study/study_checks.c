@@ -176,8 +176,8 @@ static size_t answer_damping(char *buf, size_t size, const char *dir, const stud
                              const char *at_zero, long unstable_at_0, long unstable_at_top)
 {
     if (!zc || !zc->ok) {
-        int k = snprintf(buf, size, " %s %s at the damping table's zeta values (the certified search failed);", dir,
-                         unstable_at_0 > 0 ? "unstable at zeta 0 only" : "no root unstable");
+        int k = snprintf(buf, size, " %s %s at zeta 0; other damping: see the table (the certified search over zeta "
+                         "failed, so no interval is claimed);", dir, unstable_at_0 > 0 ? "unstable" : "no root unstable");
         return k > 0 ? (size_t)k : 0;
     }
     char lo[32];
