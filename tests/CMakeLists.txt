@@ -35,6 +35,11 @@ foreach(script ${FIV_CLI_TESTS})
   add_test(NAME ${name} COMMAND bash ${script} $<TARGET_FILE:fiv> ${FIV_SHARED_DIR})
   set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+# The bench's process runner (bench/tools/runproc.c): its fields and exit status on a command that succeeds,
+# one that fails and one that passes its limit (killed with its children, in time).
+include(${PROJECT_SOURCE_DIR}/bench/tools/runproc.cmake)
+add_test(NAME runproc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runproc.sh $<TARGET_FILE:runproc>)
+set_tests_properties(runproc PROPERTIES SKIP_RETURN_CODE 77)
 # libfiv installed and used by outside projects (pkg-config, find_package, add_subdirectory): its own
 # configure and build without sanitizers, on two cores.
 add_test(NAME install_consumers
