@@ -1,4 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
+# shellcheck shell=bash
 # The figures bench/cli_runs.sh and bench/goals.sh take from a file of timed runs (sourced). One run a line:
 #   INPUT COMMAND ROUND WALL_S CPU_S PEAK_KB STATUS CODE
 # as bench/tools/runproc prints them (STATUS ok, failed or timeout; fiv's exit status 1, some root not
@@ -9,6 +10,7 @@
 #   runs_paired RUNS INPUT A B FIELD     "median min max n" of A/B taken round by round (rounds both finished)
 #   runs_best_mps RUNS INPUT             mps_s or mps_u: the one with the lower median wall time (empty: neither finished)
 #   geo_mean                             the geometric mean, "max" and its name, of "NAME RATIO" lines on stdin
+#   replace_section RESULTS HEADING FILE the section "## HEADING" of RESULTS (to the next "## ") dropped, FILE's at the end
 
 runs_awk() { # MODE RUNS INPUT A B FIELD: the one awk program behind the figures
     awk -v mode="$1" -v input="$3" -v a="$4" -v b="${5:-}" -v field="${6:-wall}" '
@@ -48,4 +50,11 @@ geo_mean() {
 fmt_stat() {
     [ -n "$1" ] || { printf -- "-"; return 0; }
     awk -v d="${2:-3}" '{ f = "%." d "g"; if ($4 > 1) printf f " (" f "-" f ")", $1, $2, $3; else printf f, $1 }' <<<"$1"
+}
+replace_section() {
+    local rest
+    rest=$(mktemp)
+    awk -v h="## $2" '$0 == h { skip = 1; next } /^## / { skip = 0 } !skip' "$1" >"$rest"
+    { cat "$rest"; echo; cat "$3"; } >"$1"
+    rm -f "$rest"
 }

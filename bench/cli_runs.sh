@@ -114,8 +114,8 @@ one() {
     local name=$1 c=$2 r=$3 line
     local -a cmd
     case $c in
-    fiv) cmd=(env -u OMP_NUM_THREADS "$runproc" -t "$limit" -o "$w/run.out" -e "$w/$name.$c.err" -- $fiv roots "${src[@]}" --digits 16) ;;
-    fiv1) cmd=(env OMP_NUM_THREADS=1 "$runproc" -t "$limit" -o "$w/run.out" -e "$w/$name.$c.err" -- $fiv roots "${src[@]}" --digits 16) ;;
+    fiv) cmd=(env -u OMP_NUM_THREADS "$runproc" -t "$limit" -o "$w/run.out" -e "$w/$name.$c.err" -- "$fiv" roots "${src[@]}" --digits 16) ;;
+    fiv1) cmd=(env OMP_NUM_THREADS=1 "$runproc" -t "$limit" -o "$w/run.out" -e "$w/$name.$c.err" -- "$fiv" roots "${src[@]}" --digits 16) ;;
     mps_s) cmd=("$runproc" -t "$limit" -o "$w/run.out" -e "$w/run.err" -- mpsolve -as -o16 "$pol") ;;
     mps_u) cmd=("$runproc" -t "$limit" -o "$w/run.out" -e "$w/run.err" -- mpsolve -au -o16 "$pol") ;;
     esac
@@ -236,8 +236,4 @@ sec="$w/section"
     if [ -s "$w/summary" ]; then echo; cat "$w/summary"; fi
 } >"$sec"
 cat "$sec"
-if [ $write -eq 1 ]; then
-    res=bench/RESULTS.md
-    awk '/^## Whole processes beside the mpsolve program \(issue 29\)$/ {skip = 1; next} /^## / {skip = 0} !skip' $res >"$w/rest"
-    { cat "$w/rest"; echo; cat "$sec"; } >$res
-fi
+[ $write -eq 0 ] || replace_section bench/RESULTS.md "Whole processes beside the mpsolve program (issue 29)" "$sec"

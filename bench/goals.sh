@@ -254,8 +254,4 @@ threads_goal() { # every input: fiv's default threads against one thread, round 
     [ -z "$suite_note" ] || { echo; echo "$suite_note"; }
 } >"$w/section"
 cat "$w/section"
-if [ $write -eq 1 ]; then
-    res=bench/RESULTS.md
-    awk '/^## Issue 29.s goals, whole processes in one run$/ {skip = 1; next} /^## / {skip = 0} !skip' $res >"$w/rest"
-    { cat "$w/rest"; echo; cat "$w/section"; } >$res
-fi
+[ $write -eq 0 ] || replace_section bench/RESULTS.md "Issue 29's goals, whole processes in one run" "$w/section"

@@ -18,7 +18,8 @@
  * Prints one line on standard output:  WALL_S CPU_S PEAK_KB STATUS CODE
  *   WALL_S   seconds from just before the spawn to the command's end (to the kill, at the limit)
  *   CPU_S    user + system seconds of the command and its waited-for children (rusage)
- *   PEAK_KB  the largest resident set among them, kB (rusage's ru_maxrss)
+ *   PEAK_KB  the largest resident set among them, kB (rusage's ru_maxrss); at least runproc's own (about
+ *            1.3 MB), which the spawned child shares until its exec and the kernel counts as its peak
  *   STATUS   ok (exit status 0), failed (another exit status, or a signal) or timeout
  *   CODE     exit=N or signal=N
  * Exit status: 0 when the command exited 0, 1 when it failed, 124 at the limit (as timeout(1) does),
