@@ -232,9 +232,9 @@ threads_goal() { # every input: fiv's default threads against one thread, round 
     echo "|---|---|---|---|"
     ratio_goal dense_128_digits40 "dense 513 (128 modes, digits40) against MPSolve" 0.1
     ratio_goal dense_128_rounded "dense 513 (128 modes, rounded) against MPSolve" 0.1
-    seconds_goal dense_500_digits40 "dense 2001 (500 modes, digits40), default threads" 2
-    seconds_goal dense_1000_digits40 "dense 4001 (1000 modes, digits40), default threads" 6
-    seconds_goal dense_2500_digits40 "dense 10001 (2500 modes, digits40), default threads" 30
+    seconds_goal dense_500_digits40 "dense 2001 (500 modes, digits40), default threads ($(nproc) here)" 2
+    seconds_goal dense_1000_digits40 "dense 4001 (1000 modes, digits40), default threads ($(nproc) here)" 6
+    seconds_goal dense_2500_digits40 "dense 10001 (2500 modes, digits40), default threads ($(nproc) here)" 30
     memory_goal dense_2500_digits40 "dense 10001: fiv's peak memory"
     slope_goal
     fpml_goal E1_cw
