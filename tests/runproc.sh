@@ -63,12 +63,17 @@ at_least "${WALL:-0}" 0.3 || P+=" wall $WALL s for a 0.3 s sleep;"
 report "the wall time covers the whole command" "$P"
 
 P=""
-# 20 MB held in the shell's memory, and a loop that spends CPU time in the shell itself
-run sh -c 'x=$(head -c 20000000 /dev/zero | tr "\0" a); i=0; while [ $i -lt 100000 ]; do i=$((i + 1)); done'
+# 20 MB held in the shell's memory; then a loop that spends CPU time in one process, the shell itself
+run sh -c 'x=$(head -c 20000000 /dev/zero | tr "\0" a)'
 fields
 at_least "${PEAK:-0}" 20000 || P+=" peak $PEAK kB for a 20 MB string;"
+# (the shell's own count, from its times builtin: "XmY.YYs XmY.YYs", user and system, on its first line)
+run -o times.out sh -c 'i=0; while [ $i -lt 100000 ]; do i=$((i + 1)); done; times'
+fields
+own=$(head -1 times.out | awk '{ s = 0; for (i = 1; i <= 2; i++) { split($i, a, "m"); s += a[1] * 60 + a[2] } print s }')
 at_least "${CPU:-0}" 0.01 || P+=" CPU $CPU s for a busy loop;"
-at_least "$(awk -v w="${WALL:-0}" 'BEGIN { print w + 0.05 }')" "${CPU:-0}" || P+=" CPU $CPU s beyond one process's wall $WALL s;"
+awk -v c="${CPU:-0}" -v o="${own:-0}" 'BEGIN { d = c - o; exit !(d <= 0.02 + 0.1 * o && -d <= 0.02 + 0.1 * o) }' ||
+    P+=" CPU $CPU s where the shell counts ${own:-?} s itself;"
 report "peak memory and CPU time from the command's rusage" "$P"
 
 P=""
