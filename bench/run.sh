@@ -4,6 +4,8 @@
 #   ./bench/run.sh           the whole set (paper, synthetic 16..128 modes, classic, issue 3, MPSolve's suite),
 #                            then fiv sweep's throughput on MPI ranks (bench/sweep_throughput.sh)
 #   ./bench/run.sh --quick   the paper's polynomials only (a few minutes)
+#   ./bench/run.sh --goals [--quick]   issue 29's goals table alone (bench/goals.sh --write on MPSolve's
+#                            suite beside the checkout; 15-25 minutes, --quick about 7)
 # Further options go to fivbench (--only NAME,..., --budget S, --timeout S). Installs what is missing
 # (apt-get: the build, and the peers libmps-dev, libflint-arb-dev, libgsl-dev, gnuplot-nox; a peer
 # that cannot be installed is skipped with a message), builds in build-bench/ with -DFIV_BENCH=ON,
@@ -36,9 +38,14 @@ if ! flock -n 9; then
     echo "bench/run.sh: another bench/run.sh is running; waiting for it" >&2
     flock 9
 fi
+shared="$root/../shared"
+if [ "${1:-}" = --goals ]; then
+    shift
+    SUITE_DIR="$shared/peer-tests/mpsolve" bash "$here/goals.sh" --write "$@"
+    exit
+fi
 cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DFIV_WERROR=OFF -DFIV_SANITIZE=OFF -DFIV_BENCH=ON >/dev/null
 cmake --build build-bench -j"$(nproc)" --target fivbench >/dev/null
-shared="$root/../shared"
 # MPSolve's failure issue 15 names: p_D of Table 1 as fiv poly writes it (the mpsolve program dies of SIGFPE on it)
 cmake --build build-bench -j"$(nproc)" --target fiv >/dev/null
 build-bench/fiv poly --function D --kn inf --mu 0.5 --format mpsolve >build-bench/D_inf_cw.pol
