@@ -18,7 +18,8 @@
 # times (default 3), the commands of an input in turn; a command that passes the limit (LIMIT s,
 # default 60) or fails is not run again on that input and its row says so. Ratios are taken round by
 # round (fiv against one thread, fiv against MPSolve's faster command by median) and quoted as the
-# median (min-max) of the rounds' ratios; CPU time likewise. PEERS=0 leaves mpsolve out (fiv alone).
+# median (min-max) of the rounds' ratios; CPU time likewise. PEERS=0 leaves mpsolve out (fiv alone);
+# FIV=PATH times that program instead of build-bench/fiv (e.g. a baseline build, for before and after).
 # Prints a markdown section; with --write it replaces the section "## Whole processes beside the mpsolve
 # program (issue 29)" at the end of bench/RESULTS.md; --raw DIR appends every run to DIR/runs (the format
 # of bench/cli_lib.sh) and one line per input to DIR/inputs (NAME|SET|DEGREE|FIV'S ROOTS), for
@@ -43,7 +44,7 @@ peers=${PEERS:-1}
 b=build-bench
 cmake -S . -B $b -DCMAKE_BUILD_TYPE=Release -DFIV_WERROR=OFF -DFIV_SANITIZE=OFF -DFIV_BENCH=ON >/dev/null
 cmake --build $b -j2 --target fiv fivbench runproc >/dev/null
-fiv=$b/fiv
+fiv=${FIV:-$b/fiv} # FIV=PATH times another build of the program (a baseline) in the same way
 runproc=$b/bench/runproc
 w=$(mktemp -d)
 trap 'rm -rf "$w"' EXIT
@@ -226,6 +227,7 @@ sec="$w/section"
     echo "## Whole processes beside the mpsolve program (issue 29)"
     echo
     echo "Written by \`bench/cli_runs.sh $*\` ($(date -u '+%Y-%m-%d %H:%M UTC'), load $load0 at the start, $(cut -d' ' -f1-3 /proc/loadavg) at the end; ${rounds} rounds, each run limited to ${limit} s)."
+    [ -z "${FIV:-}" ] || echo "fiv: \`$FIV\` ($("$fiv" --version 2>/dev/null | head -1))."
     echo "Wall seconds of whole processes, median (min-max), each timed by bench/tools/runproc (its floor, /bin/true, ${floor} ms here):"
     echo "\`fiv roots ... --digits 16\` with default settings (fiv), the same with OMP_NUM_THREADS=1 (fiv 1t), \`mpsolve -as -o16\`"
     echo "(secsolve) and \`mpsolve -au -o16\` (unisolve) on the polynomial fiv poly writes. fiv/1t and fiv/mps are ratios taken"
