@@ -29,6 +29,17 @@ static inline int dc_inv(fiv_dc_t *z, fiv_dc_t x)
 
 /* ---- parameters ---- */
 
+/* a mode's a11 a22 - a12^2 from its decimals, rounded to double */
+static double det_d(const fiv_mode_t *md)
+{
+    fiv_cball_t b;
+    fiv_cball_init(&b, 640);
+    fiv_modal_det_ball(&b, md);
+    double d = mpfr_get_d(mpc_realref(b.c), MPFR_RNDN);
+    fiv_cball_clear(&b);
+    return d;
+}
+
 #define PM_T fiv_modal_pd_t
 #define PM_R double
 #define PM_R_INIT(x) (*(x) = 0)
@@ -39,6 +50,7 @@ static inline int dc_inv(fiv_dc_t *z, fiv_dc_t x)
 #define PM_MUL(z, x, y) (*(z) = *(x) * *(y))
 #define PM_MUL_2(z, x) (*(z) = 2 * *(x))
 #define PM_INV(z, x) (*(z) = 1 / *(x))
+#define PM_SET_DET(x, md) (*(x) = det_d(md))
 #define PM_FN params_init
 #define PM_CLEAR_FN params_clear
 #include "modal_params.h"
@@ -70,6 +82,7 @@ void fiv_modal_pd_clear(fiv_modal_pd_t *p) { params_clear(p); }
 #define MS_INV(z, x) dc_inv((z), *(x))
 #define MS_P_INIT(P) ((void)(P))
 #define MS_P_MUL(P, den) ((void)(P))
+#define MS_ABS2(x) ((x)->re * (x)->re + (x)->im * (x)->im)
 /* |1/den| times den's own conditioning at s: its rounding error relative to |den| (moduli as
  * |re| + |im|, within sqrt 2: a scale, not a bound) */
 #define MS_MAG(m11, m12, m22, j, s, r)                                                                   \
@@ -80,13 +93,23 @@ void fiv_modal_pd_clear(fiv_modal_pd_t *p) { params_clear(p); }
         m12 += fabs(p->a12[j]) * mr_;                                                                   \
         m22 += fabs(p->a22[j]) * mr_;                                                                   \
     } while (0)
-#define MS_MAG_TOTAL(mag, m11, m12, m22, s)                                                              \
+/* with mode k split off (k >= 0), its products enter G's scale through det_k, not a11 a22 */
+#define MS_MAG_TOTAL(mag, m11, m12, m22, s, k, rk)                                                       \
     do {                                                                                                \
-        double as_ = fabs((s)->re) + fabs((s)->im), mD_ = m11 + fabs(p->mu) * m12 + p->inv_kn;                 \
+        double as_ = fabs((s)->re) + fabs((s)->im), mk_ = 0, a11k_ = 0, a12k_ = 0, a22k_ = 0, dk_ = 0;   \
+        if ((k) >= 0) {                                                                                 \
+            double ar_ = fabs((rk)->re) + fabs((rk)->im);                                                \
+            mk_ = ar_ * (1 + (as_ * as_ + p->b[k] * as_ + p->w2[k]) * ar_);                              \
+            a11k_ = fabs(p->a11[k]), a12k_ = fabs(p->a12[k]), a22k_ = fabs(p->a22[k]);                   \
+            dk_ = fabs(p->det[k]);                                                                      \
+        }                                                                                               \
+        double mA_ = m11 + p->inv_kn, mB_ = m22 + p->inv_kt;                                            \
+        double mD_ = mA_ + fabs(p->mu) * m12 + (a11k_ + fabs(p->mu) * a12k_) * mk_;                     \
+        double mG_ = mA_ * mB_ + m12 * m12 + mk_ * (a11k_ * mB_ + a22k_ * mA_ + 2 * a12k_ * m12 + mk_ * dk_); \
         if (mag)                                                                                        \
             *(mag) = p->f == FIV_FUNC_D    ? mD_                                                        \
-                     : p->f == FIV_FUNC_E2 ? 1 + as_ * p->eps * (m22 + p->inv_kt)                       \
-                                           : mD_ + as_ * p->eps * ((m11 + p->inv_kn) * (m22 + p->inv_kt) + m12 * m12); \
+                     : p->f == FIV_FUNC_E2 ? 1 + as_ * p->eps * (mB_ + a22k_ * mk_)                     \
+                                           : mD_ + as_ * p->eps * mG_;                                  \
     } while (0)
 #include "modal_sums.h"
 

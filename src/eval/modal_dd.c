@@ -7,28 +7,28 @@
 
 #include "modal_internal.h"
 
-/* x = the decimal text's value as a ball: hi + lo from a 256-bit reading, radius the exact remainder
- * plus the reading's own error (2^-255 relative at most when inexact). */
-static void ddr_set_mpfr(fiv_ddr_t *x, mpfr_t v, int inexact)
+/* x = v as a ball: hi + lo from v, radius the exact remainder plus extra (v's own error, >= 0). */
+static void ddr_set_mpfr(fiv_ddr_t *x, mpfr_t v, double extra)
 {
     mpfr_t d;
-    mpfr_init2(d, 256);
+    mpfr_init2(d, mpfr_get_prec(v));
     x->c.hi = mpfr_get_d(v, MPFR_RNDN);
-    mpfr_sub_d(d, v, x->c.hi, MPFR_RNDN); /* exact: v and hi share v's 256-bit window */
+    mpfr_sub_d(d, v, x->c.hi, MPFR_RNDN); /* exact: v and hi share v's window */
     x->c.lo = mpfr_get_d(d, MPFR_RNDN);
     mpfr_sub_d(d, d, x->c.lo, MPFR_RNDN); /* exact likewise */
-    double r = fabs(mpfr_get_d(d, MPFR_RNDU));
-    if (inexact) r += fabs(mpfr_get_d(v, MPFR_RNDU)) * 0x1p-255;
-    x->r = fiv_ddb_round_up(r);
+    x->r = fiv_ddb_round_up(fabs(mpfr_get_d(d, MPFR_RNDU)) + extra);
     mpfr_clear(d);
 }
+
+/* a 256-bit reading's own error: 2^-255 relative at most when inexact */
+static double reading_error(mpfr_t v, int inexact) { return inexact ? fabs(mpfr_get_d(v, MPFR_RNDU)) * 0x1p-255 : 0; }
 
 static void ddr_set_num(fiv_ddr_t *x, const fiv_num_t *num)
 {
     mpfr_t v;
     mpfr_init2(v, 256);
     int inex = mpfr_set_str(v, num->text, 0, MPFR_RNDN);
-    ddr_set_mpfr(x, v, inex != 0);
+    ddr_set_mpfr(x, v, reading_error(v, inex != 0));
     mpfr_clear(v);
 }
 
@@ -37,8 +37,18 @@ static void ddr_set_pi(fiv_ddr_t *x)
     mpfr_t v;
     mpfr_init2(v, 256);
     mpfr_const_pi(v, MPFR_RNDN);
-    ddr_set_mpfr(x, v, 1);
+    ddr_set_mpfr(x, v, reading_error(v, 1));
     mpfr_clear(v);
+}
+
+/* det from its 640-bit ball (fiv_modal_det_ball): the centre's rounding plus the ball's radius */
+static void ddr_set_det(fiv_ddr_t *x, const fiv_mode_t *md)
+{
+    fiv_cball_t b;
+    fiv_cball_init(&b, 640);
+    fiv_modal_det_ball(&b, md);
+    ddr_set_mpfr(x, mpc_realref(b.c), fabs(mpfr_get_d(b.r, MPFR_RNDU)));
+    fiv_cball_clear(&b);
 }
 
 static void ddr_inv(fiv_ddr_t *z, const fiv_ddr_t *x)
@@ -56,6 +66,7 @@ static void ddr_inv(fiv_ddr_t *z, const fiv_ddr_t *x)
 #define PM_MUL(z, x, y) (*(z) = fiv_ddr_mul(*(x), *(y)))
 #define PM_MUL_2(z, x) (*(z) = fiv_ddr_make(fiv_dd_ldexp((x)->c, 1), 2 * (x)->r))
 #define PM_INV(z, x) ddr_inv((z), (x))
+#define PM_SET_DET(x, md) ddr_set_det((x), (md))
 #define PM_FN params_init
 #define PM_CLEAR_FN params_clear
 #include "modal_params.h"
@@ -102,6 +113,7 @@ static inline void pf_mul(pole_factor_t *P, const fiv_ddb_t *den)
 #define MS_INV(z, x) fiv_ddb_inv((z), *(x))
 #define MS_P_INIT(P) ((P)->m = fiv_ddb_exact(fiv_ddc_d(1, 0)), (P)->e = 0)
 #define MS_P_MUL(P, den) pf_mul((P), (den))
+#define MS_ABS2(x) ((x)->c.re.hi * (x)->c.re.hi + (x)->c.im.hi * (x)->c.im.hi)
 #include "modal_sums.h"
 
 int fiv_modal_sums_dd(const fiv_modal_pdd_t *p, const fiv_ddb_t *s, fiv_modal_out_dd_t *out)

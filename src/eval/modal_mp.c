@@ -8,6 +8,26 @@
 
 static void ball_inv(fiv_cball_t *z, const fiv_cball_t *x) { fiv_cball_inv(z, x); }
 
+void fiv_modal_det_ball(fiv_cball_t *det, const fiv_mode_t *md)
+{
+    mpfr_prec_t prec = mpfr_get_prec(mpc_realref(det->c)) + 64;
+    if (prec < 640) prec = 640;
+    fiv_cball_t a11, a12, a22;
+    fiv_cball_init(&a11, prec);
+    fiv_cball_init(&a12, prec);
+    fiv_cball_init(&a22, prec);
+    fiv_cball_set_str(&a11, md->a11.text);
+    fiv_cball_set_str(&a12, md->a12.text);
+    fiv_cball_set_str(&a22, md->a22.text);
+    fiv_cball_mul(&a11, &a11, &a22);
+    fiv_cball_mul(&a12, &a12, &a12);
+    fiv_cball_sub(&a11, &a11, &a12);
+    fiv_cball_set(det, &a11);              /* rounded to det's precision, the rounding in its radius */
+    fiv_cball_clear(&a11);
+    fiv_cball_clear(&a12);
+    fiv_cball_clear(&a22);
+}
+
 /* PM_R_INIT reads the precision from the parameter struct being set up (p in modal_params.h). */
 #define PM_T fiv_modal_pmp_t
 #define PM_R fiv_cball_t
@@ -19,6 +39,7 @@ static void ball_inv(fiv_cball_t *z, const fiv_cball_t *x) { fiv_cball_inv(z, x)
 #define PM_MUL(z, x, y) fiv_cball_mul((z), (x), (y))
 #define PM_MUL_2(z, x) fiv_cball_mul_si((z), (x), 2)
 #define PM_INV(z, x) ball_inv((z), (x))
+#define PM_SET_DET(x, md) fiv_modal_det_ball((x), (md))
 #define PM_FN params_init
 #define PM_CLEAR_FN params_clear
 #include "modal_params.h"
@@ -38,6 +59,12 @@ static int ball_inv_ok(fiv_cball_t *z, const fiv_cball_t *x)
     return fiv_cball_is_finite(z);
 }
 
+static double mp_abs2_approx(const fiv_cball_t *x)
+{
+    double re = mpfr_get_d(mpc_realref(x->c), MPFR_RNDN), im = mpfr_get_d(mpc_imagref(x->c), MPFR_RNDN);
+    return re * re + im * im;
+}
+
 #define MS_FN sums_mp
 #define MS_PARAMS fiv_modal_pmp_t
 #define MS_T fiv_cball_t
@@ -55,6 +82,7 @@ static int ball_inv_ok(fiv_cball_t *z, const fiv_cball_t *x)
 #define MS_INV(z, x) ball_inv_ok((z), (x))
 #define MS_P_INIT(P) fiv_cball_set_ui((P), 1)
 #define MS_P_MUL(P, den) fiv_cball_mul((P), (P), (den))
+#define MS_ABS2(x) mp_abs2_approx(x)
 #include "modal_sums.h"
 
 void fiv_modal_work_mp_init(fiv_modal_work_mp_t *w, mpfr_prec_t prec)

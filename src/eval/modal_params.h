@@ -1,10 +1,15 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The modal form's parameters, derived once for every arithmetic (included by modal_params_*.c):
- *   w = 2 pi f, w2 = w^2, b = 2 zeta w, a11, a12, a22 as read, mu, epsN0, 1/kn and 1/kt (0 when rigid).
+ *   w = 2 pi f, w2 = w^2, b = 2 zeta w, a11, a12, a22 as read, mu, epsN0, 1/kn and 1/kt (0 when rigid),
+ *   det = a11 a22 - a12^2 of each mode from its decimals (fiv_modal_det_ball: never the difference of
+ *   the rounded products, which would lose a near-rank-one mode's determinant), and split_w, in double,
+ *   the size |a11 a22| + a12^2 of the products whose difference det is (E1 only; 0 otherwise), which
+ *   picks the mode modal_sums.h splits off.
  * The including file defines the parameter struct PM_T (fiv_modal_p*_t) and, over its real number type
  * PM_R: PM_R_INIT(x) / PM_R_CLEAR(x) (set-up and release, may be empty), PM_SET_NUM(x, num) (a model
  * number from its text, with the error of reading it), PM_SET_PI(x), PM_SET_0(x), PM_MUL(z, x, y),
- * PM_MUL_2(z, x) (exact doubling), PM_INV(z, x) (1/x), and PM_FN, the name of the function defined. */
+ * PM_MUL_2(z, x) (exact doubling), PM_INV(z, x) (1/x), PM_SET_DET(x, md) (mode md's det, with its
+ * error), and PM_FN, the name of the function defined. */
 
 static int PM_FN(PM_T *p, const fiv_model_t *m, fiv_func_t f, const int *pole, const int *inert)
 {
@@ -13,15 +18,17 @@ static int PM_FN(PM_T *p, const fiv_model_t *m, fiv_func_t f, const int *pole, c
     p->f = f;
     p->pole = pole;
     p->inert = inert;
-    PM_R **arr[] = {&p->w2, &p->b, &p->a11, &p->a12, &p->a22};
+    PM_R **arr[] = {&p->w2, &p->b, &p->a11, &p->a12, &p->a22, &p->det};
     size_t count = (size_t)(n > 0 ? n : 1);
-    for (int k = 0; k < 5; k++) *arr[k] = NULL;
-    for (int k = 0; k < 5; k++) {
+    for (int k = 0; k < 6; k++) *arr[k] = NULL;
+    if (!(p->split_w = malloc(sizeof(double) * count))) return FIV_ENOMEM;
+    for (int k = 0; k < 6; k++) {
         if (!(*arr[k] = malloc(sizeof(PM_R) * count))) {
             for (int q = 0; q < k; q++) {
                 for (long j = 0; j < n; j++) PM_R_CLEAR(&(*arr[q])[j]);
                 free(*arr[q]);
             }
+            free(p->split_w);
             return FIV_ENOMEM;
         }
         for (long j = 0; j < n; j++) PM_R_INIT(&(*arr[k])[j]);
@@ -43,6 +50,9 @@ static int PM_FN(PM_T *p, const fiv_model_t *m, fiv_func_t f, const int *pole, c
         PM_SET_NUM(&p->a11[j], &md->a11);
         PM_SET_NUM(&p->a12[j], &md->a12);
         PM_SET_NUM(&p->a22[j], &md->a22);
+        PM_SET_DET(&p->det[j], md);
+        double a11 = md->a11.d, a12 = md->a12.d, a22 = md->a22.d;
+        p->split_w[j] = f == FIV_FUNC_E1 && !(inert && inert[j]) ? fabs(a11 * a22) + a12 * a12 : 0;
     }
     PM_R_INIT(&p->mu);
     PM_R_INIT(&p->eps);
@@ -68,8 +78,9 @@ static int PM_FN(PM_T *p, const fiv_model_t *m, fiv_func_t f, const int *pole, c
 
 static void PM_CLEAR_FN(PM_T *p)
 {
-    PM_R *arr[] = {p->w2, p->b, p->a11, p->a12, p->a22};
-    for (int k = 0; k < 5; k++) {
+    PM_R *arr[] = {p->w2, p->b, p->a11, p->a12, p->a22, p->det};
+    free(p->split_w);
+    for (int k = 0; k < 6; k++) {
         if (!arr[k]) continue;
         for (long j = 0; j < p->n; j++) PM_R_CLEAR(&arr[k][j]);
         free(arr[k]);

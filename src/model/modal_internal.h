@@ -43,6 +43,11 @@ double complex fiv_modal_pole_d(const fiv_mode_t *md, int upper);
 
 /* ---- the parameters in each arithmetic (modal_params.h) ---- */
 
+/* det = a11 a22 - a12^2 of a mode from its decimal text, as a real ball at det's precision: computed in
+ * balls at least 640 bits wide and then rounded, so that a determinant that is a tiny fraction of
+ * a11 a22 (a pin mode of rank one but for its 40th digit) is still known to det's own precision. */
+void fiv_modal_det_ball(fiv_cball_t *det, const fiv_mode_t *md);
+
 /* Plain double: the double values of the model's numbers (the public fiv_modal_d_t, modal.h). */
 typedef fiv_modal_d_t fiv_modal_pd_t;
 
@@ -51,7 +56,8 @@ typedef struct {
     long n;
     fiv_func_t f;
     const int *pole, *inert;
-    fiv_ddr_t *w2, *b, *a11, *a12, *a22;
+    fiv_ddr_t *w2, *b, *a11, *a12, *a22, *det;
+    double *split_w;
     fiv_ddr_t mu, inv_kn, inv_kt, eps;
 } fiv_modal_pdd_t;
 
@@ -61,7 +67,8 @@ typedef struct {
     fiv_func_t f;
     const int *pole, *inert;
     mpfr_prec_t prec;
-    fiv_cball_t *w2, *b, *a11, *a12, *a22;
+    fiv_cball_t *w2, *b, *a11, *a12, *a22, *det;
+    double *split_w;
     fiv_cball_t mu, inv_kn, inv_kt, eps;
 } fiv_modal_pmp_t;
 
@@ -76,6 +83,9 @@ int fiv_modal_pmp_init(fiv_modal_pmp_t *p, const fiv_model_t *m, fiv_func_t f, c
 void fiv_modal_pmp_clear(fiv_modal_pmp_t *p);
 
 /* ---- the sums in each arithmetic (modal_sums.h) ---- */
+
+/* temporaries modal_sums.h needs (MS_TEMPS) */
+#define FIV_MODAL_TEMPS 19
 
 /* Plain double: F, F', Pf'/Pf, and Fmag, the sum of the magnitudes of F's terms with each 1/den_j
  * weighted by den_j's conditioning at s (the scale of F's rounding error: a stopping test, no bound).
@@ -101,7 +111,7 @@ int fiv_modal_sums_dd(const fiv_modal_pdd_t *p, const fiv_ddb_t *s, fiv_modal_ou
  * when some den_j ball holds 0. */
 typedef struct {
     fiv_cball_t F, dF, L, P;
-    fiv_cball_t t[13]; /* modal_sums.h's MS_TEMPS */
+    fiv_cball_t t[FIV_MODAL_TEMPS];
 } fiv_modal_work_mp_t;
 void fiv_modal_work_mp_init(fiv_modal_work_mp_t *w, mpfr_prec_t prec);
 void fiv_modal_work_mp_clear(fiv_modal_work_mp_t *w);

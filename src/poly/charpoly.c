@@ -19,6 +19,8 @@ typedef struct {
     mpfr_prec_t prec;
     mpfr_t *w2, *b;            /* w_j^2 and 2 zeta_j w_j */
     mpfr_t *a11, *a12, *a22;
+    mpfr_t *det;               /* unused by the expansion (modal_params.h sets it) */
+    double *split_w;           /* likewise */
     mpfr_t mu, inv_kn, inv_kt, eps;
     mpfr_t *aD;                /* a11 + mu a12 */
 } expand_in_t;
@@ -33,6 +35,7 @@ typedef struct {
 #define PM_MUL(z, x, y) mpfr_mul(*(z), *(x), *(y), MPFR_RNDN)
 #define PM_MUL_2(z, x) mpfr_mul_2ui(*(z), *(x), 1, MPFR_RNDN)
 #define PM_INV(z, x) mpfr_ui_div(*(z), 1, *(x), MPFR_RNDN)
+#define PM_SET_DET(x, md) ((void)(md), mpfr_set_zero(*(x), 1)) /* the expansion never reads det */
 #define PM_FN params_init
 #define PM_CLEAR_FN params_clear
 #include "modal_params.h"

@@ -1,0 +1,190 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* E1's double pole split off in the modal sums (modal_sums.h), on a table of the dense family's shape:
+ * every fourth mode of tests/data/dense128_digits40.csv (32 modes, 8 of them pin modes of rank one but
+ * for their 40th digit, so det = a11 a22 - a12^2 is some 1e-40 of a11 a22). Two properties:
+ *  - the forms agree: next to each mode's pole (1e-8 to 1e-26 of |pole| away) the double-double ball of
+ *    F meets the 512-bit MPC ball at the same exact point (a rigorous bound cannot miss the other);
+ *  - the cure: every root of p_E1 is certified to 16 digits in the floating-point tier (no MPFR, at most
+ *    106 bits; before the split, G formed as A B - S12^2 carried a12's rounding in a11 a22 / den^2, the
+ *    solve went to 320 bits and the tier certified none of the 129), and every disc holds the root an
+ *    independent solve finds: the faithful expansion (never the modal sums), MPFR only, 24 digits. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fiv/evaluator.h"
+#include "fiv/model.h"
+#include "fiv/solve.h"
+#include "modal_internal.h"
+#include "testutil.h"
+
+/* the table's comment and header lines and every fourth mode row */
+static int read_quarter(fiv_table_t *tb, fiv_err_t *err)
+{
+    FILE *f = fopen(FIV_SOURCE_DIR "/tests/data/dense128_digits40.csv", "r");
+    if (!f) return -1;
+    char line[512], *text = calloc(1, 65536);
+    size_t len = 0;
+    long row = 0;
+    while (text && fgets(line, sizeof line, f)) {
+        int is_mode = strncmp(line, "pin,", 4) == 0 || strncmp(line, "disc,", 5) == 0;
+        if (is_mode && row++ % 4 != 0) continue;
+        size_t k = strlen(line);
+        if (len + k >= 65536) break;
+        memcpy(text + len, line, k);
+        len += k;
+    }
+    fclose(f);
+    int rc = text ? fiv_table_parse(tb, text, len, "dense32_digits40", err) : -1;
+    free(text);
+    return rc;
+}
+
+/* the exact point pole_j (1 + i delta) as double-double, from the pole at 256 bits */
+static fiv_ddc_t near_pole(const fiv_mode_t *md, double delta, mpc_t z)
+{
+    mpfr_t rad, t;
+    mpfr_init2(rad, 64);
+    mpfr_init2(t, 256);
+    fiv_modal_pole_mp(z, rad, md, 1);
+    mpc_t w;
+    mpc_init2(w, 256);
+    mpfr_mul_d(mpc_imagref(w), mpc_realref(z), delta, MPFR_RNDN);
+    mpfr_mul_d(mpc_realref(w), mpc_imagref(z), -delta, MPFR_RNDN);
+    mpc_add(z, z, w, MPC_RNDNN); /* z (1 + i delta) */
+    fiv_ddc_t s;
+    s.re.hi = mpfr_get_d(mpc_realref(z), MPFR_RNDN);
+    mpfr_sub_d(t, mpc_realref(z), s.re.hi, MPFR_RNDN);
+    s.re.lo = mpfr_get_d(t, MPFR_RNDN);
+    s.im.hi = mpfr_get_d(mpc_imagref(z), MPFR_RNDN);
+    mpfr_sub_d(t, mpc_imagref(z), s.im.hi, MPFR_RNDN);
+    s.im.lo = mpfr_get_d(t, MPFR_RNDN);
+    /* z = the double-double point exactly */
+    mpfr_set_d(mpc_realref(z), s.re.hi, MPFR_RNDN);
+    mpfr_add_d(mpc_realref(z), mpc_realref(z), s.re.lo, MPFR_RNDN);
+    mpfr_set_d(mpc_imagref(z), s.im.hi, MPFR_RNDN);
+    mpfr_add_d(mpc_imagref(z), mpc_imagref(z), s.im.lo, MPFR_RNDN);
+    mpc_clear(w);
+    mpfr_clear(rad);
+    mpfr_clear(t);
+    return s;
+}
+
+/* the double-double and the 512-bit balls of F near every mode's pole: how many points fail to meet */
+static long forms_disagree(const fiv_model_t *m, long *evaluated)
+{
+    fiv_err_t err;
+    fiv_modal_shape_t sh;
+    fiv_modal_pdd_t pdd;
+    fiv_modal_pmp_t pmp;
+    if (fiv_modal_shape_init(&sh, m, FIV_FUNC_E1, &err)) return -1;
+    fiv_modal_pdd_init(&pdd, m, FIV_FUNC_E1, sh.pole, sh.inert);
+    fiv_modal_pmp_init(&pmp, m, FIV_FUNC_E1, sh.pole, sh.inert, 512);
+    fiv_modal_work_mp_t w;
+    fiv_modal_work_mp_init(&w, 512);
+    fiv_cball_t s;
+    fiv_cball_init(&s, 512);
+    mpc_t z, d;
+    mpc_init2(z, 512);
+    mpc_init2(d, 512);
+    mpfr_t a;
+    mpfr_init2(a, 64);
+    long bad = 0;
+    const double deltas[] = {1e-8, 1e-14, 1e-20, 1e-26};
+    for (long j = 0; j < sh.n; j++) {
+        for (int q = 0; q < 4; q++) {
+            fiv_ddb_t sd = fiv_ddb_exact(near_pole(&m->table.modes[j], deltas[q], z));
+            fiv_modal_out_dd_t o;
+            fiv_cball_set_mpc(&s, z);
+            if (!fiv_modal_sums_dd(&pdd, &sd, &o) || !fiv_modal_sums_mp(&pmp, &s, &w)) continue;
+            (*evaluated)++;
+            mpfr_set_d(mpc_realref(d), o.F.c.re.hi, MPFR_RNDN);
+            mpfr_add_d(mpc_realref(d), mpc_realref(d), o.F.c.re.lo, MPFR_RNDN);
+            mpfr_set_d(mpc_imagref(d), o.F.c.im.hi, MPFR_RNDN);
+            mpfr_add_d(mpc_imagref(d), mpc_imagref(d), o.F.c.im.lo, MPFR_RNDN);
+            mpc_sub(d, d, w.F.c, MPC_RNDNN);
+            mpc_abs(a, d, MPFR_RNDD);
+            mpfr_sub(a, a, w.F.r, MPFR_RNDD);
+            bad += mpfr_cmp_d(a, o.F.r) > 0;
+        }
+    }
+    mpfr_clear(a);
+    mpc_clear(z);
+    mpc_clear(d);
+    fiv_cball_clear(&s);
+    fiv_modal_work_mp_clear(&w);
+    fiv_modal_pmp_clear(&pmp);
+    fiv_modal_pdd_clear(&pdd);
+    fiv_modal_shape_clear(&sh);
+    return bad;
+}
+
+/* discs of r that hold no root of ref (distances at 512 bits, each against its nearest reference) */
+static long outside(const fiv_roots_t *r, const fiv_roots_t *ref)
+{
+    mpc_t d;
+    mpfr_t a, best, lim;
+    mpc_init2(d, 512);
+    mpfr_inits2(512, a, best, lim, (mpfr_ptr)0);
+    long out = 0;
+    for (long i = 0; i < r->n; i++) {
+        long kb = -1;
+        for (long k = 0; k < ref->n; k++) {
+            mpc_sub(d, r->r[i].z, ref->r[k].z, MPC_RNDNN);
+            mpc_abs(a, d, MPFR_RNDD);
+            if (kb < 0 || mpfr_less_p(a, best)) mpfr_set(best, a, MPFR_RNDD), kb = k;
+        }
+        mpfr_add(lim, r->r[i].radius, ref->r[kb].radius, MPFR_RNDU);
+        out += mpfr_greater_p(best, lim);
+    }
+    mpc_clear(d);
+    mpfr_clears(a, best, lim, (mpfr_ptr)0);
+    return out;
+}
+
+int main(void)
+{
+    fiv_test_t t;
+    fiv_test_begin(&t, "test_modal_split");
+    fiv_err_t err;
+    fiv_table_t tb;
+    fiv_model_t m;
+    fiv_contact_t c;
+    fiv_contact_default(&c);
+    fiv_num_from_double(&c.mu, 0.5);
+    fiv_num_from_double(&c.kn, 2e6);
+    fiv_num_from_double(&c.kt, 2e6);
+    fiv_num_from_double(&c.epsN0, 10);
+    int ok = !read_quarter(&tb, &err) && !fiv_model_init(&m, &tb, &c, &err);
+    FIV_CHECK(&t, ok && m.table.n == 32, "the 32-mode table reads");
+    if (!ok) return fiv_test_end(&t);
+    long evaluated = 0, bad = forms_disagree(&m, &evaluated);
+    FIV_CHECK(&t, bad == 0 && evaluated >= 32 * 3, "double-double meets MPC next to every pole (%ld of %ld points do not)",
+              bad, evaluated);
+    fiv_roots_t r, ref;
+    fiv_roots_opts_t o;
+    fiv_roots_opts_default(&o);
+    o.threads = 1;
+    int rc = fiv_roots_of_model(&r, &m, FIV_FUNC_E1, FIV_EVAL_MODAL, &o, NULL, &err);
+    o.no_fp_tier = 1;
+    o.digits = 24;
+    int rc2 = fiv_roots_of_model(&ref, &m, FIV_FUNC_E1, FIV_EVAL_EXPANDED, &o, NULL, &err);
+    FIV_CHECK(&t, !rc && !rc2, "solves (modal form, 16 digits; the reference, the expansion in MPFR, 24 digits)");
+    if (!rc && !rc2) {
+        long certified = 0;
+        for (long i = 0; i < r.n; i++) certified += r.r[i].status == FIV_ROOT_OK;
+        FIV_CHECK(&t, r.n == 129 && certified == r.n, "degree 129, every root certified to 16 digits (%ld of %ld)",
+                  certified, r.n);
+        FIV_CHECK(&t, r.fp_certified == r.n && r.prec_max <= 106,
+                  "every root certified in floating point (%ld of %ld; precision up to %ld bits)", r.fp_certified, r.n,
+                  (long)r.prec_max);
+        long out = outside(&r, &ref);
+        FIV_CHECK(&t, ref.n == r.n && out == 0, "every disc holds a root of the expansion (%ld do not)", out);
+        fiv_roots_clear(&r);
+        fiv_roots_clear(&ref);
+    }
+    fiv_model_clear(&m);
+    fiv_table_clear(&tb);
+    mpfr_free_cache();
+    return fiv_test_end(&t);
+}
