@@ -4,10 +4,15 @@
  * for their 40th digit, so det = a11 a22 - a12^2 is some 1e-40 of a11 a22). Two properties:
  *  - the forms agree: next to each mode's pole (1e-8 to 1e-26 of |pole| away) the double-double ball of
  *    F meets the 512-bit MPC ball at the same exact point (a rigorous bound cannot miss the other);
+ *  - Pf = prod den_j^pole_j stays sharp off the axes: its ball's radius relative to its value grows by
+ *    about one rounding per product (at most (2N + 2) 2^-94 after its 2N products at z = -93441 - 93097i;
+ *    with |re| + |im| for the moduli it grew by up to 2 per product, 2.7e-24 here, 1e99 at 1000 modes,
+ *    where it joined every disc into one);
  *  - the cure: every root of p_E1 is certified to 16 digits in the floating-point tier (no MPFR, at most
  *    106 bits; before the split, G formed as A B - S12^2 carried a12's rounding in a11 a22 / den^2, the
  *    solve went to 320 bits and the tier certified none of the 129), and every disc holds the root an
  *    independent solve finds: the faithful expansion (never the modal sums), MPFR only, 24 digits. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -119,6 +124,24 @@ static long forms_disagree(const fiv_model_t *m, long *evaluated)
     return bad;
 }
 
+/* Pf's relative radius at a point off the axes, and its product count */
+static double pole_factor_rel(const fiv_model_t *m, long *products)
+{
+    fiv_err_t err;
+    fiv_modal_shape_t sh;
+    fiv_modal_pdd_t pdd;
+    if (fiv_modal_shape_init(&sh, m, FIV_FUNC_E1, &err)) return INFINITY;
+    fiv_modal_pdd_init(&pdd, m, FIV_FUNC_E1, sh.pole, sh.inert);
+    *products = 0;
+    for (long j = 0; j < sh.n; j++) *products += sh.pole[j];
+    fiv_ddb_t s = fiv_ddb_exact(fiv_ddc_d(-93440.7, -93097.1));
+    fiv_modal_out_dd_t o;
+    double rel = fiv_modal_sums_dd(&pdd, &s, &o) ? o.Pm.r / fiv_ddc_abs_down(o.Pm.c) : INFINITY;
+    fiv_modal_pdd_clear(&pdd);
+    fiv_modal_shape_clear(&sh);
+    return rel;
+}
+
 /* discs of r that hold no root of ref (distances at 512 bits, each against its nearest reference) */
 static long outside(const fiv_roots_t *r, const fiv_roots_t *ref)
 {
@@ -161,6 +184,10 @@ int main(void)
     long evaluated = 0, bad = forms_disagree(&m, &evaluated);
     FIV_CHECK(&t, bad == 0 && evaluated >= 32 * 3, "double-double meets MPC next to every pole (%ld of %ld points do not)",
               bad, evaluated);
+    long products = 0;
+    double rel = pole_factor_rel(&m, &products);
+    FIV_CHECK(&t, products > 32 && rel <= (double)(products + 2) * 0x1p-94,
+              "Pf's ball off the axes: relative radius %.3g after %ld products", rel, products);
     fiv_roots_t r, ref;
     fiv_roots_opts_t o;
     fiv_roots_opts_default(&o);

@@ -85,9 +85,30 @@ typedef struct {
     long e;
 } pole_factor_t;
 
+/* An upper bound on |x| itself (not |re| + |im|): the high parts' hypot, within 2^-51 rounded, plus the
+ * low parts. */
+static inline double modulus_up(fiv_ddc_t x)
+{
+    double q = x.re.hi * x.re.hi + x.im.hi * x.im.hi;
+    double h = (q < 0x1p1000 && q > 0x1p-1000 ? sqrt(q) : hypot(x.re.hi, x.im.hi)) * (1 + 0x1p-50);
+    return (h + fabs(x.re.lo) + fabs(x.im.lo)) * (1 + 0x1p-50);
+}
+
+/* The product of two balls as fiv_ddb_mul, its radius from the moduli's upper bounds. Along Pf's chain
+ * of 2N products the difference matters: with |re| + |im| (up to sqrt 2 |x|) the radius relative to
+ * the value grew by up to 2 per product, some 1e99 after 1000 modes at a point off the axes, and every
+ * root's disc joined every other; with the moduli it grows by about 2^-104 per product. FIV_DDC_MUL_EPS
+ * is relative to |x||y| (dd.h), so the bound is rigorous either way. */
+static inline fiv_ddb_t pf_ball_mul(fiv_ddb_t x, fiv_ddb_t y)
+{
+    double ax = modulus_up(x.c), ay = modulus_up(y.c);
+    fiv_ddc_t c = fiv_ddc_mul(x.c, y.c);
+    return fiv_ddb_make(c, fiv_ddb_round_up(ax * y.r + ay * x.r + x.r * y.r + FIV_DDC_MUL_EPS * ax * ay));
+}
+
 static inline void pf_mul(pole_factor_t *P, const fiv_ddb_t *den)
 {
-    P->m = fiv_ddb_mul(P->m, *den);
+    P->m = pf_ball_mul(P->m, *den);
     double big = fmax(fabs(P->m.c.re.hi), fabs(P->m.c.im.hi));
     if (big > 0x1p64 || (big < 0x1p-64 && big > 0)) {
         int k = ilogb(big);
