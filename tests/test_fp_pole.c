@@ -23,49 +23,24 @@ int main(void)
     fiv_table_t tb;
     fiv_model_t m;
     fiv_contact_t c;
-    fiv_contact_default(&c);
-    fiv_num_from_double(&c.mu, 0.5);
-    fiv_num_from_double(&c.kn, 2e6);
-    fiv_num_from_double(&c.kt, 2e6);
-    fiv_num_from_double(&c.epsN0, 10);
+    fiv_test_dense_contact(&c);
     int ok = !fiv_table_read(&tb, FIV_SOURCE_DIR "/tests/data/dense128_digits40.csv", &err) && !fiv_model_init(&m, &tb, &c, &err);
     FIV_CHECK(&t, ok, "the model reads");
     if (!ok) return fiv_test_end(&t);
     fiv_roots_t r, ref;
-    fiv_roots_opts_t o;
-    fiv_roots_opts_default(&o);
-    o.threads = 1;
-    int rc = fiv_roots_of_model(&r, &m, FIV_FUNC_E1, FIV_EVAL_MODAL, &o, NULL, &err);
-    o.no_fp_tier = 1;
-    o.digits = 24;
-    int rc2 = fiv_roots_of_model(&ref, &m, FIV_FUNC_E1, FIV_EVAL_MODAL, &o, NULL, &err);
-    if (getenv("FIV_TEST_VERBOSE")) fprintf(stderr, "fp_certified %ld prec_max %ld\n", r.fp_certified, (long)r.prec_max);
-    FIV_CHECK(&t, !rc && !rc2, "solves (16 digits; the reference, MPFR only, 24 digits)");
-    if (!rc && !rc2) {
-        long certified = 0, outside = 0;
+    int rc = fiv_test_solve_with_reference(&r, &ref, &m, FIV_EVAL_MODAL);
+    if (!rc && getenv("FIV_TEST_VERBOSE")) fprintf(stderr, "fp_certified %ld prec_max %ld\n", r.fp_certified, (long)r.prec_max);
+    FIV_CHECK(&t, !rc, "solves (16 digits; the reference, MPFR only, 24 digits)");
+    if (!rc) {
+        long certified = 0;
         for (long i = 0; i < r.n; i++) certified += r.r[i].status == FIV_ROOT_OK;
         FIV_CHECK(&t, r.n == 513 && certified == r.n, "degree 513, every root certified to 16 digits (%ld of %ld)",
                   certified, r.n);
         FIV_CHECK(&t, r.fp_certified > r.n / 2, "the floating-point tier certified most roots (%ld of %ld) beside the ones next "
                   "to a pole", r.fp_certified, r.n);
         /* each disc meets the disc of the reference root nearest its centre (the reference's are some
-         * 1e-24 of |z|: the test asks the 16-digit disc to hold the root), distances at 512 bits */
-        mpc_t d;
-        mpfr_t a, best, lim;
-        mpc_init2(d, 512);
-        mpfr_inits2(512, a, best, lim, (mpfr_ptr)0);
-        for (long i = 0; i < r.n; i++) {
-            long kb = -1;
-            for (long k = 0; k < ref.n; k++) {
-                mpc_sub(d, r.r[i].z, ref.r[k].z, MPC_RNDNN);
-                mpc_abs(a, d, MPFR_RNDD);
-                if (kb < 0 || mpfr_less_p(a, best)) mpfr_set(best, a, MPFR_RNDD), kb = k;
-            }
-            mpfr_add(lim, r.r[i].radius, ref.r[kb].radius, MPFR_RNDU);
-            outside += mpfr_greater_p(best, lim);
-        }
-        mpc_clear(d);
-        mpfr_clears(a, best, lim, (mpfr_ptr)0);
+         * 1e-24 of |z|: the test asks the 16-digit disc to hold the root) */
+        long outside = fiv_test_discs_missing(&r, &ref);
         FIV_CHECK(&t, outside == 0, "every disc holds a reference root (%ld do not)", outside);
         fiv_roots_clear(&r);
         fiv_roots_clear(&ref);

@@ -142,29 +142,6 @@ static double pole_factor_rel(const fiv_model_t *m, long *products)
     return rel;
 }
 
-/* discs of r that hold no root of ref (distances at 512 bits, each against its nearest reference) */
-static long outside(const fiv_roots_t *r, const fiv_roots_t *ref)
-{
-    mpc_t d;
-    mpfr_t a, best, lim;
-    mpc_init2(d, 512);
-    mpfr_inits2(512, a, best, lim, (mpfr_ptr)0);
-    long out = 0;
-    for (long i = 0; i < r->n; i++) {
-        long kb = -1;
-        for (long k = 0; k < ref->n; k++) {
-            mpc_sub(d, r->r[i].z, ref->r[k].z, MPC_RNDNN);
-            mpc_abs(a, d, MPFR_RNDD);
-            if (kb < 0 || mpfr_less_p(a, best)) mpfr_set(best, a, MPFR_RNDD), kb = k;
-        }
-        mpfr_add(lim, r->r[i].radius, ref->r[kb].radius, MPFR_RNDU);
-        out += mpfr_greater_p(best, lim);
-    }
-    mpc_clear(d);
-    mpfr_clears(a, best, lim, (mpfr_ptr)0);
-    return out;
-}
-
 int main(void)
 {
     fiv_test_t t;
@@ -173,11 +150,7 @@ int main(void)
     fiv_table_t tb;
     fiv_model_t m;
     fiv_contact_t c;
-    fiv_contact_default(&c);
-    fiv_num_from_double(&c.mu, 0.5);
-    fiv_num_from_double(&c.kn, 2e6);
-    fiv_num_from_double(&c.kt, 2e6);
-    fiv_num_from_double(&c.epsN0, 10);
+    fiv_test_dense_contact(&c);
     int ok = !read_quarter(&tb, &err) && !fiv_model_init(&m, &tb, &c, &err);
     FIV_CHECK(&t, ok && m.table.n == 32, "the 32-mode table reads");
     if (!ok) return fiv_test_end(&t);
@@ -189,15 +162,9 @@ int main(void)
     FIV_CHECK(&t, products > 32 && rel <= (double)(products + 2) * 0x1p-94,
               "Pf's ball off the axes: relative radius %.3g after %ld products", rel, products);
     fiv_roots_t r, ref;
-    fiv_roots_opts_t o;
-    fiv_roots_opts_default(&o);
-    o.threads = 1;
-    int rc = fiv_roots_of_model(&r, &m, FIV_FUNC_E1, FIV_EVAL_MODAL, &o, NULL, &err);
-    o.no_fp_tier = 1;
-    o.digits = 24;
-    int rc2 = fiv_roots_of_model(&ref, &m, FIV_FUNC_E1, FIV_EVAL_EXPANDED, &o, NULL, &err);
-    FIV_CHECK(&t, !rc && !rc2, "solves (modal form, 16 digits; the reference, the expansion in MPFR, 24 digits)");
-    if (!rc && !rc2) {
+    int rc = fiv_test_solve_with_reference(&r, &ref, &m, FIV_EVAL_EXPANDED);
+    FIV_CHECK(&t, !rc, "solves (modal form, 16 digits; the reference, the expansion in MPFR, 24 digits)");
+    if (!rc) {
         long certified = 0;
         for (long i = 0; i < r.n; i++) certified += r.r[i].status == FIV_ROOT_OK;
         FIV_CHECK(&t, r.n == 129 && certified == r.n, "degree 129, every root certified to 16 digits (%ld of %ld)",
@@ -205,7 +172,7 @@ int main(void)
         FIV_CHECK(&t, r.fp_certified == r.n && r.prec_max <= 106,
                   "every root certified in floating point (%ld of %ld; precision up to %ld bits)", r.fp_certified, r.n,
                   (long)r.prec_max);
-        long out = outside(&r, &ref);
+        long out = fiv_test_discs_missing(&r, &ref);
         FIV_CHECK(&t, ref.n == r.n && out == 0, "every disc holds a root of the expansion (%ld do not)", out);
         fiv_roots_clear(&r);
         fiv_roots_clear(&ref);

@@ -147,6 +147,54 @@ void fiv_test_table1_model(fiv_model_t *m, const char *mu, const char *kn, const
     fiv_table_clear(&tab);
 }
 
+void fiv_test_dense_contact(fiv_contact_t *c)
+{
+    fiv_contact_default(c);
+    fiv_num_from_double(&c->mu, 0.5);
+    fiv_num_from_double(&c->kn, 2e6);
+    fiv_num_from_double(&c->kt, 2e6);
+    fiv_num_from_double(&c->epsN0, 10);
+}
+
+int fiv_test_solve_with_reference(fiv_roots_t *r, fiv_roots_t *ref, const fiv_model_t *m, int ref_kind)
+{
+    fiv_err_t err;
+    fiv_roots_opts_t o;
+    fiv_roots_opts_default(&o);
+    o.threads = 1;
+    if (fiv_roots_of_model(r, m, FIV_FUNC_E1, FIV_EVAL_MODAL, &o, NULL, &err)) return -1;
+    o.no_fp_tier = 1;
+    o.digits = 24;
+    if (fiv_roots_of_model(ref, m, FIV_FUNC_E1, (fiv_eval_kind_t)ref_kind, &o, NULL, &err)) {
+        fiv_roots_clear(r);
+        return -1;
+    }
+    return 0;
+}
+
+long fiv_test_discs_missing(const fiv_roots_t *r, const fiv_roots_t *ref)
+{
+    mpc_t d;
+    mpfr_t a, best, lim;
+    mpc_init2(d, 512);
+    mpfr_inits2(512, a, best, lim, (mpfr_ptr)0);
+    long out = 0;
+    for (long i = 0; i < r->n; i++) {
+        long kb = -1;
+        for (long k = 0; k < ref->n; k++) {
+            mpc_sub(d, r->r[i].z, ref->r[k].z, MPC_RNDNN);
+            mpc_abs(a, d, MPFR_RNDD);
+            if (kb < 0 || mpfr_less_p(a, best)) mpfr_set(best, a, MPFR_RNDD), kb = k;
+        }
+        if (kb < 0) return r->n;
+        mpfr_add(lim, r->r[i].radius, ref->r[kb].radius, MPFR_RNDU);
+        out += mpfr_greater_p(best, lim);
+    }
+    mpc_clear(d);
+    mpfr_clears(a, best, lim, (mpfr_ptr)0);
+    return out;
+}
+
 void fiv_test_poly_from_roots(fiv_cpoly_t *p, const double complex *r, long n, mpfr_prec_t prec)
 {
     fiv_cpoly_init(p, n, prec);

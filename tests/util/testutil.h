@@ -58,6 +58,15 @@ void fiv_test_random_model(fiv_test_t *t, fiv_model_t *m, long n, int kn_inf, in
 /* Table 1 with the given contact parameters (kt = kn; "inf" allowed). */
 void fiv_test_table1_model(fiv_model_t *m, const char *mu, const char *kn, const char *epsN0,
                            const char *zeta);
+/* The contact the dense family is solved with (bench/cli_runs.sh): mu 0.5, kn = kt = 2e6, epsN0 10. */
+void fiv_test_dense_contact(fiv_contact_t *c);
+/* p_E1 of m solved with the modal form to 16 digits (one thread) into r, and a reference into ref: the
+ * evaluator ref_kind, MPFR only (no floating-point tier), 24 digits. 0 when both solve. */
+int fiv_test_solve_with_reference(fiv_roots_t *r, fiv_roots_t *ref, const fiv_model_t *m, int ref_kind);
+/* How many discs of r hold no root of ref: each against its nearest reference root (distance at 512
+ * bits, compared with the sum of the two radii). */
+long fiv_test_discs_missing(const fiv_roots_t *r, const fiv_roots_t *ref);
+
 /* p = prod (s - r_i) at precision prec, exact when prec holds every product of the double roots
  * (64 (n + 2) bits always do); is_real set when every coefficient is real. */
 void fiv_test_poly_from_roots(fiv_cpoly_t *p, const double complex *r, long n, mpfr_prec_t prec);
