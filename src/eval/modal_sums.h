@@ -56,12 +56,61 @@
         MS_MODE_MAG(j, rr);                                                                             \
     } while (0)
 
+#define MS_CAT_(a, b) a##b
+#define MS_CAT(a, b) MS_CAT_(a, b)
+#define MS_G_FN MS_CAT(MS_FN, _g)
+
+/* E1's G and G' into tmp[17], tmp[18] from the sums without mode k (tmp[6..11]) and mode k's 1/den and
+ * its derivative (tmp[13], tmp[14]; k < 0: no mode split off). Once per point, so kept out of line:
+ * inlined, it made MS_FN too large for the compiler to inline the double-double operations of the loop
+ * (1.7 times slower per mode). */
+__attribute__((noinline)) static void MS_G_FN(const MS_PARAMS *p, long k, MS_T *tmp)
+{
+    MS_T *den = &tmp[0], *dden = &tmp[1], *r = &tmp[2], *r2 = &tmp[3], *t = &tmp[4];
+    MS_T *S12 = &tmp[7], *d11 = &tmp[9], *d12 = &tmp[10], *d22 = &tmp[11];
+    MS_T *S11 = &tmp[6], *S22 = &tmp[8], *rk = &tmp[13], *rk2 = &tmp[14], *X = &tmp[15], *dX = &tmp[16];
+    MS_T *Gk = &tmp[17], *dGk = &tmp[18];
+    MS_ADD_R(r, S11, &p->inv_kn);           /* A' = S11' + 1/kn */
+    MS_ADD_R(r2, S22, &p->inv_kt);          /* B' = S22' + 1/kt */
+    MS_MUL(Gk, r, r2);
+    MS_MUL(t, S12, S12);
+    MS_SUB(Gk, Gk, t);                      /* G_k' = A' B' - S12'^2 */
+    MS_MUL(dGk, d11, r2);
+    MS_MUL(t, r, d22);
+    MS_ADD(dGk, dGk, t);
+    MS_MUL(t, S12, d12);
+    MS_MUL_2(t, t);
+    MS_SUB(dGk, dGk, t);                    /* its derivative */
+    if (k >= 0) {
+        MS_MUL_R(X, r2, &p->a11[k]);
+        MS_MUL_R(t, r, &p->a22[k]);
+        MS_ADD(X, X, t);
+        MS_MUL_R(t, S12, &p->a12[k]);
+        MS_MUL_2(t, t);
+        MS_SUB(X, X, t);                    /* X = a11 B' + a22 A' - 2 a12 S12' */
+        MS_MUL_R(dX, d22, &p->a11[k]);
+        MS_MUL_R(t, d11, &p->a22[k]);
+        MS_ADD(dX, dX, t);
+        MS_MUL_R(t, d12, &p->a12[k]);
+        MS_MUL_2(t, t);
+        MS_SUB(dX, dX, t);                  /* X' */
+        MS_MUL_R(t, rk, &p->det[k]);        /* r_k det_k */
+        MS_ADD(den, X, t);                  /* X + r_k det_k */
+        MS_ADD(dden, den, t);               /* X + 2 r_k det_k */
+        MS_MUL(den, den, rk);
+        MS_ADD(Gk, Gk, den);                /* G */
+        MS_MUL(dden, dden, rk2);
+        MS_ADD(dGk, dGk, dden);
+        MS_MUL(t, dX, rk);
+        MS_ADD(dGk, dGk, t);                /* G' */
+    }
+}
+
 static int MS_FN(const MS_PARAMS *p, const MS_T *s, MS_T *F, MS_T *dF, MS_T *L, MS_PT *P, MS_T *tmp, double *mag)
 {
     MS_T *den = &tmp[0], *dden = &tmp[1], *r = &tmp[2], *r2 = &tmp[3], *t = &tmp[4], *u = &tmp[5];
     MS_T *S11 = &tmp[6], *S12 = &tmp[7], *S22 = &tmp[8], *d11 = &tmp[9], *d12 = &tmp[10], *d22 = &tmp[11];
-    MS_T *L_sum = &tmp[12], *rk = &tmp[13], *rk2 = &tmp[14], *X = &tmp[15], *dX = &tmp[16];
-    MS_T *Gk = &tmp[17], *dGk = &tmp[18];
+    MS_T *L_sum = &tmp[12], *rk = &tmp[13], *rk2 = &tmp[14], *Gk = &tmp[17], *dGk = &tmp[18];
     double m11 = 0, m12 = 0, m22 = 0, best = 0;
     long k = -1; /* the mode split off: the largest split_w |r|^2 so far */
     (void)m11, (void)m12, (void)m22, (void)mag;
@@ -106,42 +155,7 @@ static int MS_FN(const MS_PARAMS *p, const MS_T *s, MS_T *F, MS_T *dF, MS_T *L, 
             MS_ADD_MODE(j, r, r2);
     }
     if (!ok) return 0;
-    if (p->f == FIV_FUNC_E1) {
-        MS_ADD_R(r, S11, &p->inv_kn);           /* A' = S11' + 1/kn */
-        MS_ADD_R(r2, S22, &p->inv_kt);          /* B' = S22' + 1/kt */
-        MS_MUL(Gk, r, r2);
-        MS_MUL(t, S12, S12);
-        MS_SUB(Gk, Gk, t);                      /* G_k' = A' B' - S12'^2 */
-        MS_MUL(dGk, d11, r2);
-        MS_MUL(t, r, d22);
-        MS_ADD(dGk, dGk, t);
-        MS_MUL(t, S12, d12);
-        MS_MUL_2(t, t);
-        MS_SUB(dGk, dGk, t);                    /* its derivative */
-        if (k >= 0) {
-            MS_MUL_R(X, r2, &p->a11[k]);
-            MS_MUL_R(t, r, &p->a22[k]);
-            MS_ADD(X, X, t);
-            MS_MUL_R(t, S12, &p->a12[k]);
-            MS_MUL_2(t, t);
-            MS_SUB(X, X, t);                    /* X = a11 B' + a22 A' - 2 a12 S12' */
-            MS_MUL_R(dX, d22, &p->a11[k]);
-            MS_MUL_R(t, d11, &p->a22[k]);
-            MS_ADD(dX, dX, t);
-            MS_MUL_R(t, d12, &p->a12[k]);
-            MS_MUL_2(t, t);
-            MS_SUB(dX, dX, t);                  /* X' */
-            MS_MUL_R(t, rk, &p->det[k]);        /* r_k det_k */
-            MS_ADD(den, X, t);                  /* X + r_k det_k */
-            MS_ADD(dden, den, t);               /* X + 2 r_k det_k */
-            MS_MUL(den, den, rk);
-            MS_ADD(Gk, Gk, den);                /* G */
-            MS_MUL(dden, dden, rk2);
-            MS_ADD(dGk, dGk, dden);
-            MS_MUL(t, dX, rk);
-            MS_ADD(dGk, dGk, t);                /* G' */
-        }
-    }
+    if (p->f == FIV_FUNC_E1) MS_G_FN(p, k, tmp);
 #ifdef MS_MAG
     MS_MAG_TOTAL(mag, m11, m12, m22, s, k, rk);
 #endif
@@ -177,4 +191,7 @@ static int MS_FN(const MS_PARAMS *p, const MS_T *s, MS_T *F, MS_T *dF, MS_T *L, 
     return 1;
 }
 #undef MS_ADD_MODE
+#undef MS_G_FN
+#undef MS_CAT
+#undef MS_CAT_
 #undef MS_MODE_MAG
