@@ -7,7 +7,7 @@
  *  - Pf = prod den_j^pole_j stays sharp off the axes: its ball's radius relative to its value grows by
  *    about one rounding per product (at most (2N + 2) 2^-94 after its 2N products at z = -93441 - 93097i;
  *    with |re| + |im| for the moduli it grew by up to 2 per product, 2.7e-24 here, 1e99 at 1000 modes,
- *    where it joined every disc into one);
+ *    where it joined every disc into one); the same of the MPC form at 512 bits, against 2^-406 of that;
  *  - the cure: every root of p_E1 is certified to 16 digits in the floating-point tier (no MPFR, at most
  *    106 bits; before the split, G formed as A B - S12^2 carried a12's rounding in a11 a22 / den^2, the
  *    solve went to 320 bits and the tier certified none of the 129), and every disc holds the root an
@@ -124,8 +124,9 @@ static long forms_disagree(const fiv_model_t *m, long *evaluated)
     return bad;
 }
 
-/* Pf's relative radius at a point off the axes, and its product count */
-static double pole_factor_rel(const fiv_model_t *m, long *products)
+/* Pf's relative radius at a point off the axes in double-double (returned) and, times 2^406, at 512
+ * bits (rel_mp), and its product count */
+static double pole_factor_rel(const fiv_model_t *m, long *products, double *rel_mp)
 {
     fiv_err_t err;
     fiv_modal_shape_t sh;
@@ -138,6 +139,30 @@ static double pole_factor_rel(const fiv_model_t *m, long *products)
     fiv_modal_out_dd_t o;
     double rel = fiv_modal_sums_dd(&pdd, &s, &o) ? o.Pm.r / fiv_ddc_abs_down(o.Pm.c) : INFINITY;
     fiv_modal_pdd_clear(&pdd);
+    /* the MPC form at 512 bits, its relative radius scaled by 2^406 to compare with the same bound */
+    fiv_modal_pmp_t pmp;
+    fiv_modal_work_mp_t w;
+    fiv_cball_t sm;
+    fiv_modal_pmp_init(&pmp, m, FIV_FUNC_E1, sh.pole, sh.inert, 512);
+    fiv_modal_work_mp_init(&w, 512);
+    fiv_cball_init(&sm, 512);
+    mpc_t z;
+    mpc_init2(z, 53);
+    mpc_set_d_d(z, -93440.7, -93097.1, MPC_RNDNN);
+    fiv_cball_set_mpc(&sm, z);
+    mpfr_t a;
+    mpfr_init2(a, 64);
+    if (fiv_modal_sums_mp(&pmp, &sm, &w)) {
+        mpc_abs(a, w.P.c, MPFR_RNDD);
+        mpfr_div(a, w.P.r, a, MPFR_RNDU);
+        mpfr_mul_2si(a, a, 406, MPFR_RNDU);
+        *rel_mp = mpfr_get_d(a, MPFR_RNDU);
+    }
+    mpfr_clear(a);
+    mpc_clear(z);
+    fiv_cball_clear(&sm);
+    fiv_modal_work_mp_clear(&w);
+    fiv_modal_pmp_clear(&pmp);
     fiv_modal_shape_clear(&sh);
     return rel;
 }
@@ -158,9 +183,10 @@ int main(void)
     FIV_CHECK(&t, bad == 0 && evaluated >= 32 * 3, "double-double meets MPC next to every pole (%ld of %ld points do not)",
               bad, evaluated);
     long products = 0;
-    double rel = pole_factor_rel(&m, &products);
+    double rel_mp = INFINITY, rel = pole_factor_rel(&m, &products, &rel_mp);
     FIV_CHECK(&t, products > 32 && rel <= (double)(products + 2) * 0x1p-94,
               "Pf's ball off the axes: relative radius %.3g after %ld products", rel, products);
+    FIV_CHECK(&t, rel_mp <= (double)(products + 2) * 0x1p-94, "the same at 512 bits: %.3g 2^-406", rel_mp);
     fiv_roots_t r, ref;
     int rc = fiv_test_solve_with_reference(&r, &ref, &m, FIV_EVAL_EXPANDED);
     FIV_CHECK(&t, !rc, "solves (modal form, 16 digits; the reference, the expansion in MPFR, 24 digits)");

@@ -59,6 +59,32 @@ static int ball_inv_ok(fiv_cball_t *z, const fiv_cball_t *x)
     return fiv_cball_is_finite(z);
 }
 
+/* P <- P den as fiv_cball_mul, but the radius from the moduli (mpc_abs rounded up) rather than
+ * |re| + |im|: along Pf's 2N products off the axes the latter lets the radius relative to the value grow
+ * by up to 2 per product (as in modal_dd.c's pf_ball_mul). |xy - x'y'| <= |x| ry + |y| rx + rx ry; the
+ * centre's rounding adds 2^(1-p) (|re| + |im|), once, as ball.c does. */
+static void pf_mul_mp(fiv_cball_t *P, const fiv_cball_t *den)
+{
+    mpfr_t ax, ay, r, t;
+    mpfr_inits2(64, ax, ay, r, t, (mpfr_ptr)0);
+    mpc_abs(ax, P->c, MPFR_RNDU);
+    mpc_abs(ay, den->c, MPFR_RNDU);
+    mpfr_mul(r, ax, den->r, MPFR_RNDU);
+    mpfr_mul(t, ay, P->r, MPFR_RNDU);
+    mpfr_add(r, r, t, MPFR_RNDU);
+    mpfr_mul(t, P->r, den->r, MPFR_RNDU);
+    mpfr_add(r, r, t, MPFR_RNDU);
+    if (mpc_mul(P->c, P->c, den->c, MPC_RNDNN)) {
+        mpfr_abs(ax, mpc_realref(P->c), MPFR_RNDU);
+        mpfr_abs(t, mpc_imagref(P->c), MPFR_RNDU);
+        mpfr_add(ax, ax, t, MPFR_RNDU);
+        mpfr_mul_2si(ax, ax, 1 - (long)mpc_get_prec(P->c), MPFR_RNDU);
+        mpfr_add(r, r, ax, MPFR_RNDU);
+    }
+    mpfr_set(P->r, r, MPFR_RNDU);
+    mpfr_clears(ax, ay, r, t, (mpfr_ptr)0);
+}
+
 static double mp_abs2_approx(const fiv_cball_t *x)
 {
     double re = mpfr_get_d(mpc_realref(x->c), MPFR_RNDN), im = mpfr_get_d(mpc_imagref(x->c), MPFR_RNDN);
@@ -81,7 +107,7 @@ static double mp_abs2_approx(const fiv_cball_t *x)
 #define MS_NEG(z, x) fiv_cball_mul_si((z), (x), -1)
 #define MS_INV(z, x) ball_inv_ok((z), (x))
 #define MS_P_INIT(P) fiv_cball_set_ui((P), 1)
-#define MS_P_MUL(P, den) fiv_cball_mul((P), (P), (den))
+#define MS_P_MUL(P, den) pf_mul_mp((P), (den))
 #define MS_ABS2(x) mp_abs2_approx(x)
 #include "modal_sums.h"
 
