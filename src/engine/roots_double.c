@@ -3,36 +3,12 @@
  * double Newton ratio, then a compensated polish where the evaluator has one. */
 #include <math.h>
 #include <stdlib.h>
-#include <string.h>
 
+#include "aberth_sum.h"
 #include "roots_state.h"
 
 /* |z|^2 without hypot's care (the stopping tests compare squares, in range for any root double holds). */
 static inline double abs2(double complex z) { return creal(z) * creal(z) + cimag(z) * cimag(z); }
-
-/* sum_{lo <= j < hi} 1 / (z_i - z_j) in double, by hand (C99's complex division is slow); as a SIMD
- * reduction, so that the divisions, the loop's cost, run several at a time. */
-static inline void inverse_sum(const double complex *z, long lo, long hi, double zr, double zi, double *sr, double *si)
-{
-    const double *zp = (const double *)z; /* C11 6.2.5: a complex is an array of two reals */
-    double ar = 0, ai = 0;
-#pragma omp simd reduction(+ : ar, ai)
-    for (long j = lo; j < hi; j++) {
-        double dr = zr - zp[2 * j], di = zi - zp[2 * j + 1], q = 1 / (dr * dr + di * di);
-        ar += dr * q;
-        ai -= di * q;
-    }
-    *sr += ar, *si += ai;
-}
-
-/* A = sum_{j != i} 1 / (z_i - z_j). */
-static double complex aberth_sum_d(const double complex *z, long n, long i)
-{
-    double ar = 0, ai = 0, zr = creal(z[i]), zi = cimag(z[i]);
-    inverse_sum(z, 0, i, zr, zi, &ar, &ai);
-    inverse_sum(z, i + 1, n, zr, zi, &ar, &ai);
-    return CMPLX(ar, ai);
-}
 
 /* z_i - N / (1 - N A), or z_i itself when that is not finite. */
 static double complex aberth_step(double complex zi, double complex ratio, double complex A, int *ok)
@@ -49,8 +25,10 @@ static double complex aberth_step(double complex zi, double complex ratio, doubl
  * anywhere in a root's pseudo-zero set, up to about 4 (n + 2) kappa 2^-53 away; with p evaluated as in
  * twice the precision the approximations move to the roots of the double data themselves, which the
  * coefficients' own rounding places within about kappa 2^-53 of the exact ones. */
-static void polish_d(double complex *z, long n, const fiv_eval_t *ev, long *iters, double complex *ratio, int *erc)
+static void polish_d(double complex *z, long n, const fiv_eval_t *ev, long *iters, double complex *ratio, int *erc,
+                     fiv_aberth_pts_t *pts)
 {
+    fiv_aberth_pts_set_all(pts, z);
     for (int sweep = 0; sweep < 2; sweep++) {
         /* every ratio at the sweep's start: z[i] does not move before its own step */
         if (ev->newton_dd_many) ev->newton_dd_many(ev->ctx, z, n, ratio, erc);
@@ -59,7 +37,8 @@ static void polish_d(double complex *z, long n, const fiv_eval_t *ev, long *iter
         for (long i = 0; i < n; i++) {
             int ok;
             if (erc[i]) continue;
-            z[i] = aberth_step(z[i], ratio[i], aberth_sum_d(z, n, i), &ok);
+            z[i] = aberth_step(z[i], ratio[i], fiv_aberth_sum_d(pts, i), &ok);
+            fiv_aberth_pts_set(pts, i, z[i]);
             *iters += ok;
         }
     }
@@ -67,17 +46,18 @@ static void polish_d(double complex *z, long n, const fiv_eval_t *ev, long *iter
 
 /* One root's step from its Newton ratio (erc: the evaluation's return, noise its at_noise): its new
  * value, and whether it is done (1), or failed (2: double cannot evaluate it there, or the step is
- * not finite; it stays where it is) or goes on (0). z is read, not written. */
+ * not finite; it stays where it is) or goes on (0), from the points pts (read, not written). */
 typedef struct {
     double complex z;
     int status;
     int stepped;
 } step_t;
 
-static step_t step_root(const double complex *z, long n, long i, double complex ratio, int erc, int noise,
+static step_t step_root(const fiv_aberth_pts_t *pts, long i, double complex ratio, int erc, int noise,
                         unsigned char *noisy)
 {
-    step_t out = {z[i], 0, 0};
+    double complex zi = fiv_aberth_pts_get(pts, i);
+    step_t out = {zi, 0, 0};
     /* a point double cannot evaluate (an iterate gone far out, a pole) stops that root only: the
      * multiprecision stage takes it from where it is */
     if (erc) {
@@ -89,15 +69,15 @@ static step_t step_root(const double complex *z, long n, long i, double complex 
      * ill-conditioned cluster, and freezing it at once would leave some other root without an
      * approximation; a few more sweeps let the others' repulsion sort them out. */
     if (noise) noisy[i]++;
-    if (noise && (abs2(ratio) <= 0x1p-52 * abs2(z[i]) || noisy[i] >= 12)) out.status = 1;
+    if (noise && (abs2(ratio) <= 0x1p-52 * abs2(zi) || noisy[i] >= 12)) out.status = 1;
     int ok;
-    out.z = aberth_step(z[i], ratio, aberth_sum_d(z, n, i), &ok);
+    out.z = aberth_step(zi, ratio, fiv_aberth_sum_d(pts, i), &ok);
     if (!ok) {
         out.status = 2;
         return out;
     }
     out.stepped = 1;
-    if (!out.status && abs2(out.z - z[i]) <= 0x1p-102 * abs2(z[i])) out.status = 1; /* no progress in double */
+    if (!out.status && abs2(out.z - zi) <= 0x1p-102 * abs2(zi)) out.status = 1; /* no progress in double */
     return out;
 }
 
@@ -120,15 +100,18 @@ typedef struct {
     char *done;
     unsigned char *noisy; /* sweeps spent at the noise level */
     long *open;           /* the open roots' indices this sweep */
-    double complex *pt, *ratio, *old;
+    double complex *pt, *ratio;
     int *noise, *erc;
     step_t *st;
+    fiv_aberth_pts_t pts; /* the points the Aberth sums read: z itself in Gauss-Seidel order, the
+                           * sweep's starting points in Jacobi order */
 } stage_mem_t;
 
 static void stage_mem_free(stage_mem_t *m)
 {
-    free(m->done), free(m->noisy), free(m->open), free(m->pt), free(m->ratio), free(m->old);
+    free(m->done), free(m->noisy), free(m->open), free(m->pt), free(m->ratio);
     free(m->noise), free(m->erc), free(m->st);
+    fiv_aberth_pts_clear(&m->pts);
 }
 
 static int stage_mem_alloc(stage_mem_t *m, long n, int jacobi)
@@ -141,9 +124,9 @@ static int stage_mem_alloc(stage_mem_t *m, long n, int jacobi)
     m->ratio = malloc(sizeof(double complex) * k);
     m->noise = malloc(sizeof(int) * k);
     m->erc = malloc(sizeof(int) * k);
-    m->old = jacobi ? malloc(sizeof(double complex) * k) : NULL;
     m->st = jacobi ? malloc(sizeof(step_t) * k) : NULL;
-    if (m->done && m->noisy && m->open && m->pt && m->ratio && m->noise && m->erc && (!jacobi || (m->old && m->st)))
+    int pts_rc = fiv_aberth_pts_init(&m->pts, n);
+    if (m->done && m->noisy && m->open && m->pt && m->ratio && m->noise && m->erc && (!jacobi || m->st) && !pts_rc)
         return 0;
     stage_mem_free(m);
     return -1;
@@ -155,7 +138,7 @@ static int stage_mem_alloc(stage_mem_t *m, long n, int jacobi)
 static void jacobi_sweep(const fiv_eval_t *ev, stage_mem_t *m, const double complex *z, long n, long cnt,
                          int threads)
 {
-    memcpy(m->old, z, sizeof(double complex) * (size_t)n);
+    fiv_aberth_pts_set_all(&m->pts, z);
     long blocks = (cnt + FIV_EVAL_BLOCK - 1) / FIV_EVAL_BLOCK;
     int par = fiv_threads_pay(threads, fiv_work_double(cnt, 2 * n)); /* evaluations and Aberth sums */
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (par)
@@ -163,7 +146,7 @@ static void jacobi_sweep(const fiv_eval_t *ev, stage_mem_t *m, const double comp
         long lo = b * FIV_EVAL_BLOCK, hi = cnt - lo < FIV_EVAL_BLOCK ? cnt : lo + FIV_EVAL_BLOCK;
         evaluate_points(ev, m->pt + lo, hi - lo, m->ratio + lo, m->noise + lo, m->erc + lo);
         for (long j = lo; j < hi; j++)
-            m->st[j] = step_root(m->old, n, m->open[j], m->ratio[j], m->erc[j], m->noise[j], m->noisy);
+            m->st[j] = step_root(&m->pts, m->open[j], m->ratio[j], m->erc[j], m->noise[j], m->noisy);
     }
 }
 
@@ -175,6 +158,7 @@ int fiv_double_stage(double complex *z, long n, const fiv_eval_t *ev, long max_s
     stage_mem_t m;
     if (stage_mem_alloc(&m, n, jacobi)) return -1;
     long left = n, failed = 0;
+    if (!jacobi) fiv_aberth_pts_set_all(&m.pts, z);
     for (long sweep = 0; sweep < max_sweeps && left > 0; sweep++) {
         long cnt = 0;
         for (long i = 0; i < n; i++)
@@ -183,8 +167,9 @@ int fiv_double_stage(double complex *z, long n, const fiv_eval_t *ev, long max_s
         else evaluate_points(ev, m.pt, cnt, m.ratio, m.noise, m.erc);
         for (long j = 0; j < cnt; j++) {
             long i = m.open[j];
-            step_t r = jacobi ? m.st[j] : step_root(z, n, i, m.ratio[j], m.erc[j], m.noise[j], m.noisy);
+            step_t r = jacobi ? m.st[j] : step_root(&m.pts, i, m.ratio[j], m.erc[j], m.noise[j], m.noisy);
             z[i] = r.z;
+            if (!jacobi) fiv_aberth_pts_set(&m.pts, i, r.z);
             *iters += r.stepped;
             if (r.status) m.done[i] = 1, left--;
             failed += r.status == 2;
@@ -192,7 +177,7 @@ int fiv_double_stage(double complex *z, long n, const fiv_eval_t *ev, long max_s
     }
     *converged_count = (int)(n - left - failed);
     int rc = failed == n ? -1 : 0; /* double cannot work here at all */
-    if (rc == 0 && ev->newton_dd) polish_d(z, n, ev, iters, m.ratio, m.erc);
+    if (rc == 0 && ev->newton_dd) polish_d(z, n, ev, iters, m.ratio, m.erc, &m.pts);
     stage_mem_free(&m);
     return rc;
 }

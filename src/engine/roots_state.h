@@ -3,7 +3,7 @@
  *   roots_state.c   the ground floor: working state, options' defaults and cap, threads
  *   roots_judge.c   which roots meet the goal, from their discs
  *   roots_results.c the results (roots.h) from the final state and discs, and the rows needing no iteration
- *   roots_double.c  the double-precision stage
+ *   roots_double.c  the double-precision stage (its Aberth sums in aberth_sum.c)
  *   roots_fp.c      the double-double tier: refinement and rigorous floating-point discs
  *   roots_fp_pole.c its bound where double-double cannot evaluate (next to a pole), from MPFR
  *   roots_mp.c      the multiprecision stages
