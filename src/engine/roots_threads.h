@@ -24,7 +24,9 @@
 /* the least serial work (ns) a region shares among threads: several scheduler time slices */
 #define FIV_THREADS_MIN_NS 20e6
 /* measured costs of one term (one point x one coefficient, or one point x one other root) */
-#define FIV_NS_TERM_DOUBLE 2.0   /* complex double: Horner step, Aberth sum term */
+#define FIV_NS_TERM_DOUBLE 3.0   /* complex double: an evaluator's term (a Horner step with its noise sum,
+                                  * 3.4 ns; the modal form, per unit of degree, 3.0) */
+#define FIV_NS_TERM_ABERTH 0.3   /* one term of the double Aberth sum (aberth_sum.c: 0.15 with AVX-512) */
 #define FIV_NS_TERM_DISC 5.0     /* a disc radius's product term (a distance's lower bound, frexp) */
 #define FIV_NS_TERM_DD 20.0      /* double-double ball Horner step, disc product term */
 #define FIV_NS_TERM_MP_LIMB 80.0 /* MPC Horner step, per 64-bit limb (about 100 ns at 64 bits, 400 at 384) */
@@ -35,10 +37,15 @@ static inline int fiv_threads_pay(int threads, double work_ns)
     return threads > 1 && work_ns >= FIV_THREADS_MIN_NS;
 }
 
-/* The serial work of points x terms in double, double-double, or MPFR at prec bits. */
+/* The serial work of points x terms in double (evaluations; Aberth sums), double-double, or MPFR at
+ * prec bits. */
 static inline double fiv_work_double(long points, long terms)
 {
     return (double)points * (double)terms * FIV_NS_TERM_DOUBLE;
+}
+static inline double fiv_work_aberth(long points, long terms)
+{
+    return (double)points * (double)terms * FIV_NS_TERM_ABERTH;
 }
 static inline double fiv_work_disc(long points, long terms)
 {
