@@ -17,6 +17,7 @@
 #include "fiv/eval_poly.h"
 #include "fiv/sources.h"
 #include "modal_internal.h"
+#include "pole_gaps.h"
 #include "xd.h"
 
 typedef struct {
@@ -251,19 +252,26 @@ static int known_root(void *ctx, long i, mpc_t z, mpfr_t radius, long *multiplic
 /* Each pole of Pf, as often as its order, a little off the pole itself (where the sums have no value)
  * and each copy in its own direction; then as many points as F's order at infinity adds (on the
  * negative real axis beyond the poles, where E1's and E2's contact root lies), or fewer, the
- * outermost left out, when F vanishes there. */
+ * outermost left out, when F vanishes there. Off by 2 %, or by half the gap to the next pole where
+ * that is less: from further out the approximations start among their neighbours' roots, and Aberth
+ * spends dozens of sweeps sorting them (2500 modes in 20 Hz-20 kHz: 78 sweeps at 2 %, 18 so). */
 static int start_points(void *ctx, double *log2r, double *angle)
 {
     const modal_t *em = ctx;
-    long n = em->sh.degree, k = 0;
-    double rmax = 1;
-    for (long j = 0; j < em->sh.n && k < n; j++) {
+    long n = em->sh.degree, k = 0, nm = em->sh.n > 0 ? em->sh.n : 1;
+    double rmax = 1, *gap = malloc(sizeof(double) * (size_t)nm);
+    double complex *up = malloc(sizeof(double complex) * (size_t)nm);
+    for (long j = 0; up && j < em->sh.n; j++) up[j] = fiv_modal_pole_d(&em->m->table.modes[j], 1);
+    int rc = gap && up ? fiv_pole_gaps(up, em->sh.n, gap) : FIV_ENOMEM;
+    free(up);
+    for (long j = 0; !rc && j < em->sh.n && k < n; j++) {
+        double off = fmax(fmin(0.02, 0.5 * gap[j]), 0x1p-20); /* coincident poles: still off the pole */
         for (int side = 0; side < 2 && k < n; side++) {
             double complex pole = fiv_modal_pole_d(&em->m->table.modes[j], side == 0);
             if (cabs(pole) > rmax) rmax = cabs(pole);
             for (int q = 0; q < em->sh.pole[j] && k < n; q++) {
                 double th = 0.7 + 2.3 * (double)q + 0.1 * (double)j;
-                double complex z = pole * (1 + 0.02 * CMPLX(cos(th), sin(th)));
+                double complex z = pole * (1 + off * CMPLX(cos(th), sin(th)));
                 log2r[k] = log2(cabs(z));
                 angle[k] = carg(z);
                 k++;
@@ -274,7 +282,8 @@ static int start_points(void *ctx, double *log2r, double *angle)
         log2r[k] = log2(2 * rmax) + (double)extra;
         angle[k] = FIV_PI - 0.01 * (double)(extra + 1);
     }
-    return FIV_OK;
+    free(gap);
+    return rc;
 }
 
 /* ---- set-up ---- */
