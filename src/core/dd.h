@@ -227,6 +227,18 @@ static inline double fiv_ddc_abs_up(fiv_ddc_t x)
     return (fiv_dd_abs_up(x.re) + fiv_dd_abs_up(x.im)) * (1 + 0x1p-50);
 }
 
+/* Upper bound on |x| within a few ulps of it: hypot of the high parts plus the low parts, rounded up.
+ * Where a bound is raised to the n-th power (Horner's |z|^k), fiv_ddc_abs_up's factor up to sqrt 2
+ * would grow to 2^(n/2). The squares' and the root's roundings (under 2^-52 relative) and hypot's
+ * (within an ulp) are covered by the factor 1 + 2^-50, the sum's by the last one. */
+static inline double fiv_ddc_modulus_up(fiv_ddc_t x)
+{
+    double q = x.re.hi * x.re.hi + x.im.hi * x.im.hi;
+    double h = (q < 0x1p1000 && q > 0x1p-1000 ? sqrt(q) : hypot(x.re.hi, x.im.hi)) * (1 + 0x1p-50);
+    double l = (fabs(x.re.lo) + fabs(x.im.lo)) * (1 + 0x1p-50);
+    return (h + l) * (1 + 0x1p-52);
+}
+
 /* Lower bound on |x|: hypot of the high parts, less the low parts, rounded down; 0 at the worst. */
 static inline double fiv_ddc_abs_down(fiv_ddc_t x)
 {

@@ -295,7 +295,7 @@ static int dd_lane(const fiv_eval_poly_t *ep, const fiv_ddc_t *z, dd_lane_t *ln)
 {
     if (scale_point(ep, CMPLX(z->re.hi, z->im.hi), &ln->sp)) return -1;
     ln->u = fiv_ddc_ldexp(*z, -ln->sp.rho);
-    ln->au = fiv_ddc_abs_up(ln->u);
+    ln->au = fiv_ddc_modulus_up(ln->u); /* raised to the n-th power below: a tight bound */
     return 0;
 }
 

@@ -1,0 +1,168 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Well-conditioned polynomials of high degree given by their coefficients are certified to 16 digits
+ * in the floating-point tier (double-double, no MPFR), and every disc it gives holds its root: x^n - 1
+ * against exp(2 pi i k / n) computed in MPFR, and sparse random integer polynomials against an
+ * MPFR-only solve of the same polynomial to 30 digits (each of whose discs must lie inside one of the
+ * tier's, one to one). */
+#include <math.h>
+#include <stdlib.h>
+
+#include "fiv/eval_poly.h" /* before bounds.h: complex.h ahead of mpc.h */
+#include "fiv/bounds.h"
+#include "fiv/roots.h"
+#include "fiv/sources.h"
+#include "testutil.h"
+
+static int solve(fiv_roots_t *res, const fiv_cpoly_t *p, long digits, int no_fp_tier)
+{
+    fiv_fixed_source_t fs;
+    fiv_coef_source_t src;
+    fiv_fixed_source_init(&fs, &src, p, "test polynomial");
+    fiv_eval_t ev;
+    fiv_err_t err;
+    fiv_roots_opts_t o;
+    fiv_roots_opts_default(&o);
+    o.digits = digits;
+    o.no_fp_tier = no_fp_tier;
+    int rc = fiv_eval_poly_init(&ev, &src, &err);
+    if (!rc) {
+        rc = fiv_roots_find(res, &ev, &o, &err);
+        fiv_eval_clear(&ev);
+    }
+    if (rc) fprintf(stderr, "solve: %s\n", err.msg);
+    fiv_fixed_source_clear(&fs);
+    return rc;
+}
+
+/* Discs of res holding each disc D(truth[i], truth_r[i]) entirely (dist rounded up + truth_r <= radius),
+ * each disc of res taken once: the count of truths so held. */
+static long held(const fiv_roots_t *res, mpc_t *truth, mpfr_t *truth_r, long n)
+{
+    char *used = calloc((size_t)res->n, 1);
+    mpfr_t d;
+    mpfr_init2(d, 64);
+    long count = 0;
+    for (long i = 0; i < n; i++) {
+        double complex t = mpc_get_dc(truth[i], MPC_RNDNN);
+        long best = -1;
+        double bestd = INFINITY;
+        for (long j = 0; j < res->n; j++) {
+            double dj = cabs(mpc_get_dc(res->r[j].z, MPC_RNDNN) - t);
+            if (!used[j] && dj < bestd) best = j, bestd = dj;
+        }
+        if (best < 0) continue;
+        fiv_dist_upper(d, res->r[best].z, truth[i]);
+        mpfr_add(d, d, truth_r[i], MPFR_RNDU);
+        if (mpfr_cmp(d, res->r[best].radius) <= 0) used[best] = 1, count++;
+    }
+    mpfr_clear(d);
+    free(used);
+    return count;
+}
+
+static long count_ok(const fiv_roots_t *res)
+{
+    long ok = 0;
+    for (long j = 0; j < res->n; j++) ok += res->r[j].status == FIV_ROOT_OK;
+    return ok;
+}
+
+/* Property: x^n - 1 (n = 500, 2000): every root certified to 16 digits in the floating-point tier,
+ * and each disc holds its n-th root of unity (computed at 256 bits; 2^-250 added to cover its error). */
+static void roots_of_unity(fiv_test_t *t)
+{
+    const long degrees[] = {500, 2000};
+    for (int c = 0; c < 2; c++) {
+        long n = degrees[c];
+        fiv_cpoly_t p;
+        fiv_cpoly_init(&p, n, 64);
+        for (long k = 0; k <= n; k++) mpc_set_ui(p.c[k], 0, MPC_RNDNN);
+        mpc_set_si(p.c[0], -1, MPC_RNDNN);
+        mpc_set_ui(p.c[n], 1, MPC_RNDNN);
+        p.is_real = 1;
+        fiv_roots_t res;
+        if (solve(&res, &p, 16, 0)) {
+            FIV_CHECK(t, 0, "x^%ld - 1: the solve failed", n);
+            fiv_cpoly_clear(&p);
+            continue;
+        }
+        mpc_t *w = malloc(sizeof(mpc_t) * (size_t)n);
+        mpfr_t *wr = malloc(sizeof(mpfr_t) * (size_t)n), th;
+        mpfr_init2(th, 256);
+        for (long k = 0; k < n; k++) {
+            mpc_init2(w[k], 256);
+            mpfr_init2(wr[k], 64);
+            mpfr_const_pi(th, MPFR_RNDN);
+            mpfr_mul_ui(th, th, (unsigned long)(2 * k), MPFR_RNDN);
+            mpfr_div_ui(th, th, (unsigned long)n, MPFR_RNDN);
+            mpfr_sin_cos(mpc_imagref(w[k]), mpc_realref(w[k]), th, MPFR_RNDN);
+            mpfr_set_ui_2exp(wr[k], 1, -250, MPFR_RNDU);
+        }
+        long h = held(&res, w, wr, n), ok = count_ok(&res);
+        FIV_CHECK(t, res.fp_certified == n && res.prec_max == 106,
+                  "x^%ld - 1: %ld of %ld roots certified in floating point (precision up to %ld bits)", n,
+                  res.fp_certified, n, (long)res.prec_max);
+        FIV_CHECK(t, ok == n && h == n, "x^%ld - 1: %ld ok, %ld of %ld roots of unity in their discs", n, ok, h, n);
+        for (long k = 0; k < n; k++) mpc_clear(w[k]), mpfr_clear(wr[k]);
+        free(w), free(wr);
+        mpfr_clear(th);
+        fiv_roots_clear(&res);
+        fiv_cpoly_clear(&p);
+    }
+}
+
+/* Property: a sparse random integer polynomial (degree 300-800, 3-8 terms with coefficients in
+ * [-1000, 1000], the constant and leading ones nonzero): every root certified to 16 digits in the
+ * floating-point tier, and each disc of an MPFR-only solve to 30 digits lies inside one of its discs. */
+static void sparse_random(fiv_test_t *t)
+{
+    for (int trial = 0; trial < 4; trial++) {
+        long n = fiv_test_int(t, 300, 800), terms = fiv_test_int(t, 3, 8);
+        fiv_cpoly_t p;
+        fiv_cpoly_init(&p, n, 64);
+        for (long k = 0; k <= n; k++) mpc_set_ui(p.c[k], 0, MPC_RNDNN);
+        for (long m = 0; m < terms; m++) {
+            long k = m == 0 ? 0 : m == 1 ? n : fiv_test_int(t, 1, n - 1), c = 0;
+            while (c == 0) c = fiv_test_int(t, -1000, 1000);
+            mpc_set_si(p.c[k], c, MPC_RNDNN);
+        }
+        p.is_real = 1;
+        fiv_roots_t fp, mp;
+        if (solve(&fp, &p, 16, 0) || solve(&mp, &p, 30, 1)) {
+            FIV_CHECK(t, 0, "sparse degree %ld: a solve failed", n);
+            fiv_cpoly_clear(&p);
+            continue;
+        }
+        mpc_t *z = malloc(sizeof(mpc_t) * (size_t)mp.n);
+        mpfr_t *r = malloc(sizeof(mpfr_t) * (size_t)mp.n);
+        for (long j = 0; j < mp.n; j++) {
+            mpfr_prec_t a = mpfr_get_prec(mpc_realref(mp.r[j].z)), b = mpfr_get_prec(mpc_imagref(mp.r[j].z));
+            mpc_init2(z[j], a > b ? a : b);
+            mpc_set(z[j], mp.r[j].z, MPC_RNDNN);
+            mpfr_init2(r[j], 64);
+            mpfr_set(r[j], mp.r[j].radius, MPFR_RNDU);
+        }
+        long h = held(&fp, z, r, mp.n), ok = count_ok(&fp), ok_mp = count_ok(&mp);
+        FIV_CHECK(t, fp.fp_certified == fp.n && fp.prec_max == 106,
+                  "sparse degree %ld (%ld terms): %ld of %ld roots certified in floating point (up to %ld bits)", n,
+                  terms, fp.fp_certified, fp.n, (long)fp.prec_max);
+        FIV_CHECK(t, ok == fp.n && ok_mp == mp.n && h == mp.n,
+                  "sparse degree %ld: %ld ok (MPFR-only %ld), %ld of %ld MPFR discs inside the tier's", n, ok, ok_mp, h,
+                  mp.n);
+        for (long j = 0; j < mp.n; j++) mpc_clear(z[j]), mpfr_clear(r[j]);
+        free(z), free(r);
+        fiv_roots_clear(&fp);
+        fiv_roots_clear(&mp);
+        fiv_cpoly_clear(&p);
+    }
+}
+
+int main(void)
+{
+    fiv_test_t t;
+    fiv_test_begin(&t, "test_poly_fp_tier");
+    roots_of_unity(&t);
+    sparse_random(&t);
+    mpfr_free_cache();
+    return fiv_test_end(&t);
+}
