@@ -3,7 +3,8 @@
  * in the floating-point tier (double-double, no MPFR), and every disc it gives holds its root: x^n - 1
  * against exp(2 pi i k / n) computed in MPFR, and sparse random integer polynomials against an
  * MPFR-only solve of the same polynomial to 30 digits (each of whose discs must lie inside one of the
- * tier's, one to one). */
+ * tier's, one to one); x^n - x - 1 likewise; and the evaluator's bounds at a point where |z|^n leaves
+ * double's range. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -12,6 +13,7 @@
 #include "fiv/roots.h"
 #include "fiv/sources.h"
 #include "testutil.h"
+#include "xd.h"
 
 static int solve(fiv_roots_t *res, const fiv_cpoly_t *p, long digits, int no_fp_tier)
 {
@@ -157,12 +159,126 @@ static void sparse_random(fiv_test_t *t)
     }
 }
 
+/* x^n + c_0 (c_0 = -1 or -x - 1 as terms) at double precision 64 bits. */
+static void binomial_poly(fiv_cpoly_t *p, long n, int with_x)
+{
+    fiv_cpoly_init(p, n, 64);
+    for (long k = 0; k <= n; k++) mpc_set_ui(p->c[k], 0, MPC_RNDNN);
+    mpc_set_si(p->c[0], -1, MPC_RNDNN);
+    if (with_x) mpc_set_si(p->c[1], -1, MPC_RNDNN);
+    mpc_set_ui(p->c[n], 1, MPC_RNDNN);
+    p->is_real = 1;
+}
+
+/* Property: x^2000 - x - 1 (whose double iterates wander out to |z| ~ 1.4, where |z|^2000 nears 2^1000):
+ * every root certified in the floating-point tier, each disc of an MPFR-only solve to 24 digits inside
+ * one of its discs. */
+static void x_n_minus_x_minus_1(fiv_test_t *t)
+{
+    long n = 2000;
+    fiv_cpoly_t p;
+    binomial_poly(&p, n, 1);
+    fiv_roots_t fp, mp;
+    if (solve(&fp, &p, 16, 0) || solve(&mp, &p, 24, 1)) {
+        FIV_CHECK(t, 0, "x^%ld - x - 1: a solve failed", n);
+        fiv_cpoly_clear(&p);
+        return;
+    }
+    mpc_t *z = malloc(sizeof(mpc_t) * (size_t)mp.n);
+    mpfr_t *r = malloc(sizeof(mpfr_t) * (size_t)mp.n);
+    for (long j = 0; j < mp.n; j++) {
+        mpfr_prec_t a = mpfr_get_prec(mpc_realref(mp.r[j].z)), b = mpfr_get_prec(mpc_imagref(mp.r[j].z));
+        mpc_init2(z[j], a > b ? a : b);
+        mpc_set(z[j], mp.r[j].z, MPC_RNDNN);
+        mpfr_init2(r[j], 64);
+        mpfr_set(r[j], mp.r[j].radius, MPFR_RNDU);
+    }
+    long h = held(&fp, z, r, mp.n), ok = count_ok(&fp);
+    FIV_CHECK(t, fp.fp_certified == n && fp.prec_max == 106,
+              "x^%ld - x - 1: %ld of %ld certified in floating point (up to %ld bits)", n, fp.fp_certified, n,
+              (long)fp.prec_max);
+    FIV_CHECK(t, ok == n && count_ok(&mp) == n && h == n, "x^%ld - x - 1: %ld ok, %ld of %ld MPFR discs inside", n, ok,
+              h, n);
+    for (long j = 0; j < mp.n; j++) mpc_clear(z[j]), mpfr_clear(r[j]);
+    free(z), free(r);
+    fiv_roots_clear(&fp);
+    fiv_roots_clear(&mp);
+    fiv_cpoly_clear(&p);
+}
+
+/* Property: at z = 1.4 e^(0.3 i) on x^3000 - 1 (|z|^3000 about 2^1456, beyond double), the double-double
+ * evaluation succeeds, its error bound holds against z^3000 - 1 in MPFR (256 bits, whose own error 2^-200
+ * |p| is allowed) and is tight (below 2^-80 |p|), and the double Newton ratio is p / p' to 1e-12. */
+static void far_point_bounds(fiv_test_t *t)
+{
+    long n = 3000;
+    fiv_cpoly_t p;
+    binomial_poly(&p, n, 0);
+    fiv_fixed_source_t fs;
+    fiv_coef_source_t src;
+    fiv_fixed_source_init(&fs, &src, &p, "test polynomial");
+    fiv_eval_t ev;
+    fiv_err_t err;
+    if (fiv_eval_poly_init(&ev, &src, &err)) {
+        FIV_CHECK(t, 0, "evaluator: %s", err.msg);
+        fiv_fixed_source_clear(&fs);
+        fiv_cpoly_clear(&p);
+        return;
+    }
+    double complex zd = 1.4 * cexp(0.3 * I);
+    fiv_ddc_t z = {{creal(zd), 0}, {cimag(zd), 0}};
+    fiv_eval_dd_t o;
+    int rc = ev.eval_dd(ev.ctx, &z, &o);
+    mpc_t exact, got;
+    mpfr_t d, e, a;
+    mpc_init2(exact, 256), mpc_init2(got, 256);
+    mpfr_inits2(256, d, e, a, (mpfr_ptr)0);
+    mpc_set_dc(exact, zd, MPC_RNDNN);
+    mpc_pow_ui(exact, exact, (unsigned long)n, MPC_RNDNN);
+    mpc_sub_ui(exact, exact, 1, MPC_RNDNN);
+    mpc_abs(a, exact, MPFR_RNDN);
+    FIV_CHECK(t, rc == 0, "x^%ld - 1 at |z| = 1.4: the double-double evaluation failed", n);
+    if (rc == 0) {
+        mpfr_set_d(mpc_realref(got), o.p.re.hi, MPFR_RNDN);
+        mpfr_add_d(mpc_realref(got), mpc_realref(got), o.p.re.lo, MPFR_RNDN);
+        mpfr_set_d(mpc_imagref(got), o.p.im.hi, MPFR_RNDN);
+        mpfr_add_d(mpc_imagref(got), mpc_imagref(got), o.p.im.lo, MPFR_RNDN);
+        mpc_mul_2si(got, got, o.p_exp, MPC_RNDNN);
+        fiv_dist_lower(d, got, exact);
+        fiv_xd_get_mpfr(e, o.err);
+        mpfr_t slack;
+        mpfr_init2(slack, 64);
+        mpfr_mul_2si(slack, a, -200, MPFR_RNDU);
+        mpfr_add(slack, slack, e, MPFR_RNDU);
+        FIV_CHECK(t, mpfr_cmp(d, slack) <= 0, "x^%ld - 1 at |z| = 1.4: |computed - exact| %g above the bound %g", n,
+                  mpfr_get_d(d, MPFR_RNDN), mpfr_get_d(e, MPFR_RNDN));
+        mpfr_mul_2si(slack, a, -80, MPFR_RNDN);
+        FIV_CHECK(t, mpfr_cmp(e, slack) <= 0, "x^%ld - 1 at |z| = 1.4: bound %g not below 2^-80 |p| = %g", n,
+                  mpfr_get_d(e, MPFR_RNDN), mpfr_get_d(slack, MPFR_RNDN));
+        fiv_xd_get_mpfr(e, o.ub);
+        FIV_CHECK(t, mpfr_cmp(e, a) >= 0, "x^%ld - 1 at |z| = 1.4: ub below |p|", n);
+        mpfr_clear(slack);
+    }
+    double complex ratio, want;
+    int noise = 0;
+    want = zd / (double)n * (1 - 1 / cpow(zd, (double)n)); /* the same, without overflow */
+    rc = ev.newton_d(ev.ctx, zd, &ratio, &noise);
+    FIV_CHECK(t, rc == 0 && cabs(ratio - want) <= 1e-12 * cabs(want), "x^%ld - 1 at |z| = 1.4: newton_d rc %d", n, rc);
+    mpc_clear(exact), mpc_clear(got);
+    mpfr_clears(d, e, a, (mpfr_ptr)0);
+    fiv_eval_clear(&ev);
+    fiv_fixed_source_clear(&fs);
+    fiv_cpoly_clear(&p);
+}
+
 int main(void)
 {
     fiv_test_t t;
     fiv_test_begin(&t, "test_poly_fp_tier");
     roots_of_unity(&t);
     sparse_random(&t);
+    x_n_minus_x_minus_1(&t);
+    far_point_bounds(&t);
     mpfr_free_cache();
     return fiv_test_end(&t);
 }

@@ -72,10 +72,17 @@ static int scale_point(const fiv_eval_poly_t *ep, double complex z, scaled_point
     return 0;
 }
 
-/* b_k (real, imaginary part, modulus); terms below 2^-1100 of the largest are dropped. */
-static void scaled_coef(const fiv_eval_poly_t *ep, long k, const scaled_point *s, double *br, double *bi, double *ba)
+/* Horner's running exponent: at a point of modulus far from 1 the terms |b_k| |u|^k of a high degree
+ * leave double's range (|u| up to 2^0.5, so 2^1000 at degree 2000), so the accumulated values are
+ * scaled by 2^-RESCALE_BITS whenever they pass 2^RESCALE_BITS (exactly: a power of 2), the coefficients
+ * still to come by the exponent E so gathered; the value is then v 2^E. */
+#define RESCALE_BITS 400
+
+/* b_k 2^-E (real, imaginary part, modulus); terms below 2^-1100 of the largest are dropped. */
+static void scaled_coef(const fiv_eval_poly_t *ep, long k, const scaled_point *s, long E, double *br, double *bi,
+                        double *ba)
 {
-    long e = ep->ex[k] + k * (long)s->rho - s->top; /* <= 0 */
+    long e = ep->ex[k] + k * (long)s->rho - s->top - E; /* <= 0 */
     *br = *bi = *ba = 0;
     if (ep->mabs[k] != 0 && e >= -1022) { /* the same products as ldexp, without its cost */
         double scale = pow2_normal(e);
@@ -85,9 +92,13 @@ static void scaled_coef(const fiv_eval_poly_t *ep, long k, const scaled_point *s
     }
 }
 
-/* 2^rho v / d, or -1 when it is not finite. */
+/* 2^rho v / d, or -1 when it is not finite. v and d are first scaled by the power of 2 that brings d
+ * near 1, so that |d|^2 cannot overflow where |d| is beyond 2^511 (a point far out at high degree). */
 static int unscaled_ratio(double vr, double vi, double dr, double di, int rho, double complex *ratio)
 {
+    int e;
+    fiv_frexp(fabs(dr) > fabs(di) ? dr : di, &e);
+    if (e > 500 || e < -500) vr = fiv_ldexp(vr, -e), vi = fiv_ldexp(vi, -e), dr = fiv_ldexp(dr, -e), di = fiv_ldexp(di, -e);
     double den = dr * dr + di * di;
     if (!(den > 0) || !isfinite(den) || !isfinite(vr) || !isfinite(vi)) return -1;
     double qr = (vr * dr + vi * di) / den, qi = (vi * dr - vr * di) / den;
@@ -100,12 +111,12 @@ static int unscaled_ratio(double vr, double vi, double dr, double di, int rho, d
 static int fast_point(const fiv_eval_poly_t *ep, double complex z, double *tr, double *ti, double *at)
 {
     *tr = fiv_ldexp(creal(z), -ep->M), *ti = fiv_ldexp(cimag(z), -ep->M);
-    double a = fabs(*tr) + fabs(*ti);
-    int e;
-    fiv_frexp(a, &e);
-    if (!(a > 0) || !isfinite(a) || (double)labs((long)e) * (double)ep->n > 900 - 2 * log2((double)ep->n + 2))
+    double a2 = *tr * *tr + *ti * *ti;
+    /* n |log2 |t|| within the room, from |t|^2 (in range wherever |t|^n may be: |t| in 2^+-0.9 at n 1000);
+     * the frexp exponent of |tr| + |ti| alone would send every point of modulus 1 to the slow path */
+    if (!(a2 > 0x1p-1000) || !(a2 < 0x1p1000) || fabs(log2(a2)) * 0.5 * (double)ep->n > 900 - 2 * log2((double)ep->n + 2))
         return 0;
-    *at = sqrt(*tr * *tr + *ti * *ti);
+    *at = sqrt(a2);
     return 1;
 }
 
@@ -148,14 +159,19 @@ static int newton_d(void *ctx, double complex z, double complex *ratio, int *at_
     ur = s.ur, ui = s.ui;
     /* Horner for q(u) / 2^top and its derivative, and the magnitude sum for the noise level */
     double vr = 0, vi = 0, dr = 0, di = 0, mag = 0;
+    long E = 0;
     for (long k = ep->n; k >= 0; k--) {
         double tr = dr * ur - di * ui + vr, ti = dr * ui + di * ur + vi;
         dr = tr, di = ti;
         double br, bi, ba;
-        scaled_coef(ep, k, &s, &br, &bi, &ba);
+        scaled_coef(ep, k, &s, E, &br, &bi, &ba);
         tr = vr * ur - vi * ui + br, ti = vr * ui + vi * ur + bi;
         vr = tr, vi = ti;
         mag = mag * s.au + ba;
+        if (mag > 0x1p400) { /* mag bounds |v| and, to a factor n, |d| (RESCALE_BITS) */
+            const double sc = 0x1p-400;
+            vr *= sc, vi *= sc, dr *= sc, di *= sc, mag *= sc, E += RESCALE_BITS;
+        }
     }
     *at_noise = hypot(vr, vi) <= 4.0 * (double)(ep->n + 2) * 0x1p-53 * mag;
     return unscaled_ratio(vr, vi, dr, di, s.rho, ratio);
@@ -237,10 +253,15 @@ static int newton_dd(void *ctx, double complex z, double complex *ratio)
     scaled_point s;
     if (scale_point(ep, z, &s)) return -1;
     comp_t c = {0};
+    long E = 0;
     for (long k = ep->n; k >= 0; k--) {
         double br, bi, ba;
-        scaled_coef(ep, k, &s, &br, &bi, &ba);
+        scaled_coef(ep, k, &s, E, &br, &bi, &ba);
         comp_step(&c, s.ur, s.ui, br, bi);
+        if (fabs(c.vr) + fabs(c.vi) + fabs(c.dr) + fabs(c.di) > 0x1p400) { /* RESCALE_BITS; steering only */
+            const double sc = 0x1p-400;
+            c.vr *= sc, c.vi *= sc, c.wr *= sc, c.wi *= sc, c.dr *= sc, c.di *= sc, E += RESCALE_BITS;
+        }
     }
     return unscaled_ratio(c.vr + c.wr, c.vi + c.wi, c.dr, c.di, s.rho, ratio);
 }
@@ -299,6 +320,18 @@ static int dd_lane(const fiv_eval_poly_t *ep, const fiv_ddc_t *z, dd_lane_t *ln)
     return 0;
 }
 
+/* The running exponent (RESCALE_BITS) in the Horner below, once the magnitude sum S (>= |v|) passes
+ * 2^400: v, the bounds and q' scaled by 2^-400, exactly but where a part underflows, which 2^-1000
+ * added to each bound covers (an underflow errs by less than 2^-1074 a part); E += 400. */
+static void rescale_dd(fiv_ddc_t *v, double *e, double *S, double *drop, double *av_prev, double *dr, double *di,
+                       long *E)
+{
+    *v = fiv_ddc_ldexp(*v, -RESCALE_BITS);
+    const double sc = 0x1p-400;
+    *e = *e * sc + 0x1p-1000, *S = *S * sc + 0x1p-1000, *drop = *drop * sc;
+    *av_prev = *av_prev * sc + 0x1p-1000, *dr *= sc, *di *= sc, *E += RESCALE_BITS;
+}
+
 /* The Horner above at L points side by side (L a constant where it is inlined; as in fast_horner, a
  * chain of double-double steps is latency-bound, and independent chains overlap), each lane's
  * arithmetic exactly that of one point. */
@@ -307,13 +340,14 @@ static inline void dd_horner(const fiv_eval_poly_t *ep, int L, const dd_lane_t *
     const double eps_add = FIV_DDC_ADD_EPS * (1 + 0x1p-90);
     fiv_ddc_t v[4];
     double e[4] = {0}, S[4] = {0}, drop[4] = {0}, dr[4] = {0}, di[4] = {0}, av_prev[4] = {0};
+    long E[4] = {0};
     for (int l = 0; l < L; l++) v[l] = fiv_ddc_d(0, 0);
     for (long k = ep->n; k >= 0; k--) {
         for (int l = 0; l < L; l++) {
             double ur = ln[l].u.re.hi, ui = ln[l].u.im.hi, au = ln[l].au;
             double tr = dr[l] * ur - di[l] * ui + v[l].re.hi, ti = dr[l] * ui + di[l] * ur + v[l].im.hi; /* q' in double */
             dr[l] = tr, di[l] = ti;
-            long sh = ep->ex[k] + k * (long)ln[l].sp.rho - ln[l].sp.top; /* <= 0 */
+            long sh = ep->ex[k] + k * (long)ln[l].sp.rho - ln[l].sp.top - E[l]; /* <= 0 */
             fiv_ddc_t b = fiv_ddc_d(0, 0);
             double ab = 0, dropped = 0;
             if (ep->mabs[k] != 0 && sh >= -900) {
@@ -329,6 +363,7 @@ static inline void dd_horner(const fiv_eval_poly_t *ep, int L, const dd_lane_t *
             S[l] = S[l] * au + ab;
             drop[l] = drop[l] * au + dropped;
             av_prev[l] = av;
+            if (S[l] > 0x1p400) rescale_dd(&v[l], &e[l], &S[l], &drop[l], &av_prev[l], &dr[l], &di[l], &E[l]);
         }
     }
     double grow = 1 + 5.0 * (double)(ep->n + 2) * 0x1p-53;
@@ -341,12 +376,13 @@ static inline void dd_horner(const fiv_eval_poly_t *ep, int L, const dd_lane_t *
             continue;
         }
         fiv_eval_dd_t *o = &out[l];
+        long top = sp->top + E[l];
         o->p = v[l];
-        o->p_exp = sp->top;
-        o->err = fiv_xd_mul_up(fiv_xd_d(err), fiv_xd_norm(0.5, sp->top + 1));
-        o->ub = fiv_xd_mul_up(fiv_xd_d((av + err) * (1 + 0x1p-50)), fiv_xd_norm(0.5, sp->top + 1));
+        o->p_exp = top;
+        o->err = fiv_xd_mul_up(fiv_xd_d(err), fiv_xd_norm(0.5, top + 1));
+        o->ub = fiv_xd_mul_up(fiv_xd_d((av + err) * (1 + 0x1p-50)), fiv_xd_norm(0.5, top + 1));
         o->at_noise = av <= err;
-        o->dp = fiv_xd_mul_up(fiv_xd_d(hypot(dr[l], di[l])), fiv_xd_norm(0.5, sp->top - sp->rho + 1));
+        o->dp = fiv_xd_mul_up(fiv_xd_d(hypot(dr[l], di[l])), fiv_xd_norm(0.5, top - sp->rho + 1));
         rc[l] = unscaled_ratio(v[l].re.hi + v[l].re.lo, v[l].im.hi + v[l].im.lo, dr[l], di[l], sp->rho, &o->ratio);
     }
 }
