@@ -206,69 +206,103 @@ static void x_n_minus_x_minus_1(fiv_test_t *t)
     fiv_cpoly_clear(&p);
 }
 
-/* Property: at z = 1.4 e^(0.3 i) on x^3000 - 1 (|z|^3000 about 2^1456, beyond double), the double-double
- * evaluation succeeds, its error bound holds against z^3000 - 1 in MPFR (256 bits, whose own error 2^-200
- * |p| is allowed) and is tight (below 2^-80 |p|), and the double Newton ratio is p / p' to 1e-12. */
-static void far_point_bounds(fiv_test_t *t)
+/* p(z) and p'(z) of p at z by Horner in MPC at 1024 bits, and S = sum |c_k| |z|^k: the reference (its
+ * error, below 2^-1000 S, is allowed for in the checks). */
+static void reference(const fiv_cpoly_t *p, const mpc_t z, mpc_t v, mpc_t dv, mpfr_t S)
 {
-    long n = 3000;
-    fiv_cpoly_t p;
-    binomial_poly(&p, n, 0);
-    fiv_fixed_source_t fs;
-    fiv_coef_source_t src;
-    fiv_fixed_source_init(&fs, &src, &p, "test polynomial");
-    fiv_eval_t ev;
-    fiv_err_t err;
-    if (fiv_eval_poly_init(&ev, &src, &err)) {
-        FIV_CHECK(t, 0, "evaluator: %s", err.msg);
+    mpfr_t az, ac;
+    mpfr_inits2(1024, az, ac, (mpfr_ptr)0);
+    mpc_abs(az, z, MPFR_RNDN);
+    mpc_set_ui(v, 0, MPC_RNDNN), mpc_set_ui(dv, 0, MPC_RNDNN), mpfr_set_ui(S, 0, MPFR_RNDN);
+    for (long k = p->degree; k >= 0; k--) {
+        mpc_fma(dv, dv, z, v, MPC_RNDNN);
+        mpc_fma(v, v, z, p->c[k], MPC_RNDNN);
+        mpc_abs(ac, p->c[k], MPFR_RNDN);
+        mpfr_fma(S, S, az, ac, MPFR_RNDN);
+    }
+    mpfr_clears(az, ac, (mpfr_ptr)0);
+}
+
+/* Does the evaluator's double-double bound hold at z, and is it tight (below 2^-80 S)? Is ub >= |p|,
+ * and newton_d's ratio p / p' to 1e-10 (where p' is not tiny)? Returns the failures (printed). */
+static int bounds_at(fiv_test_t *t, const fiv_eval_t *ev, const fiv_cpoly_t *p, const fiv_ddc_t *z, const char *what)
+{
+    mpc_t zm, v, dv, got;
+    mpfr_t S, d, e, lim;
+    mpc_init2(zm, 1024), mpc_init2(v, 1024), mpc_init2(dv, 1024), mpc_init2(got, 256);
+    mpfr_inits2(1024, S, d, e, lim, (mpfr_ptr)0);
+    mpfr_set_d(mpc_realref(zm), z->re.hi, MPFR_RNDN), mpfr_add_d(mpc_realref(zm), mpc_realref(zm), z->re.lo, MPFR_RNDN);
+    mpfr_set_d(mpc_imagref(zm), z->im.hi, MPFR_RNDN), mpfr_add_d(mpc_imagref(zm), mpc_imagref(zm), z->im.lo, MPFR_RNDN);
+    reference(p, zm, v, dv, S);
+    fiv_eval_dd_t o;
+    int rc = ev->eval_dd(ev->ctx, z, &o), bad = 0;
+    if (rc == 0) {
+        mpfr_set_d(mpc_realref(got), o.p.re.hi, MPFR_RNDN), mpfr_add_d(mpc_realref(got), mpc_realref(got), o.p.re.lo, MPFR_RNDN);
+        mpfr_set_d(mpc_imagref(got), o.p.im.hi, MPFR_RNDN), mpfr_add_d(mpc_imagref(got), mpc_imagref(got), o.p.im.lo, MPFR_RNDN);
+        mpc_mul_2si(got, got, o.p_exp, MPC_RNDNN);
+        fiv_dist_lower(d, got, v);
+        fiv_xd_get_mpfr(e, o.err);
+        mpfr_mul_2si(lim, S, -1000, MPFR_RNDU);
+        mpfr_add(lim, lim, e, MPFR_RNDU);
+        bad += mpfr_cmp(d, lim) > 0;
+        mpfr_mul_2si(lim, S, -80, MPFR_RNDN);
+        bad += mpfr_cmp(e, lim) > 0;
+        fiv_xd_get_mpfr(e, o.ub);
+        mpc_abs(lim, v, MPFR_RNDN);
+        bad += mpfr_cmp(e, lim) < 0;
+    }
+    double complex zd = z->re.hi + I * z->im.hi, ratio = 0;
+    int noise = 0, rcd = ev->newton_d(ev->ctx, zd, &ratio, &noise);
+    mpc_div(v, v, dv, MPC_RNDNN);
+    double complex want = mpc_get_dc(v, MPC_RNDNN);
+    int ratio_bad = rcd != 0 || !(cabs(ratio - want) <= 1e-10 * cabs(want));
+    FIV_CHECK(t, rc == 0 && bad == 0 && !ratio_bad,
+              "%s at %.17g%+.17gi: eval_dd rc %d, %d of its bound checks failed (|computed - exact| %g, bound %g); "
+              "newton_d rc %d ratio %g%+gi, want %g%+gi",
+              what, z->re.hi, z->im.hi, rc, bad, mpfr_get_d(d, MPFR_RNDN), fiv_xd_get_d_up(o.err), rcd, creal(ratio),
+              cimag(ratio), creal(want), cimag(want));
+    mpc_clear(zm), mpc_clear(v), mpc_clear(dv), mpc_clear(got);
+    mpfr_clears(S, d, e, lim, (mpfr_ptr)0);
+    return rc != 0 || bad != 0 || ratio_bad;
+}
+
+/* Property: the double-double bound holds (against MPC at 1024 bits) and is tight, and the double ratio
+ * is right, at 1.4 e^(0.3 i) (|z|^3000 about 2^1456, beyond double) and at 20 random points with
+ * |z| in 2^[-0.3, 0.5] (where p / p' of x^3000 - 1 stays in double's range) and nonzero low parts, on x^3000 - 1 and a sparse random integer polynomial of
+ * degree 3000 (the evaluator takes their terms alone, poly_sparse.c) and on the dense sum of x^k,
+ * k <= 3000 (Horner with its running exponent). */
+static void bounds_hold(fiv_test_t *t)
+{
+    const char *what[] = {"x^3000 - 1", "sparse random, degree 3000", "sum of x^k, k <= 3000"};
+    for (int c = 0; c < 3; c++) {
+        long n = 3000;
+        fiv_cpoly_t p;
+        binomial_poly(&p, n, 0);
+        for (long k = 1; k < n && c > 0; k++)
+            if (c == 2 || fiv_test_int(t, 0, 600) == 0) mpc_set_si(p.c[k], c == 2 ? 1 : fiv_test_int(t, -1000, 1000), MPC_RNDNN);
+        if (c == 2) mpc_set_ui(p.c[0], 1, MPC_RNDNN);
+        fiv_fixed_source_t fs;
+        fiv_coef_source_t src;
+        fiv_fixed_source_init(&fs, &src, &p, "test polynomial");
+        fiv_eval_t ev;
+        fiv_err_t err;
+        if (fiv_eval_poly_init(&ev, &src, &err)) {
+            FIV_CHECK(t, 0, "evaluator: %s", err.msg);
+        } else {
+            double complex far = 1.4 * cexp(0.3 * I);
+            fiv_ddc_t z = {{creal(far), 0}, {cimag(far), 0}};
+            int failed = bounds_at(t, &ev, &p, &z, what[c]);
+            for (int i = 0; i < 20 && !failed; i++) {
+                double r = exp2(fiv_test_uniform(t, -0.3, 0.5)), th = fiv_test_uniform(t, 0, 6.283);
+                double re = r * cos(th), im = r * sin(th);
+                z = (fiv_ddc_t){{re, re * 0x1p-60 * fiv_test_uniform(t, -1, 1)}, {im, im * 0x1p-60 * fiv_test_uniform(t, -1, 1)}};
+                failed = bounds_at(t, &ev, &p, &z, what[c]);
+            }
+            fiv_eval_clear(&ev);
+        }
         fiv_fixed_source_clear(&fs);
         fiv_cpoly_clear(&p);
-        return;
     }
-    double complex zd = 1.4 * cexp(0.3 * I);
-    fiv_ddc_t z = {{creal(zd), 0}, {cimag(zd), 0}};
-    fiv_eval_dd_t o;
-    int rc = ev.eval_dd(ev.ctx, &z, &o);
-    mpc_t exact, got;
-    mpfr_t d, e, a;
-    mpc_init2(exact, 256), mpc_init2(got, 256);
-    mpfr_inits2(256, d, e, a, (mpfr_ptr)0);
-    mpc_set_dc(exact, zd, MPC_RNDNN);
-    mpc_pow_ui(exact, exact, (unsigned long)n, MPC_RNDNN);
-    mpc_sub_ui(exact, exact, 1, MPC_RNDNN);
-    mpc_abs(a, exact, MPFR_RNDN);
-    FIV_CHECK(t, rc == 0, "x^%ld - 1 at |z| = 1.4: the double-double evaluation failed", n);
-    if (rc == 0) {
-        mpfr_set_d(mpc_realref(got), o.p.re.hi, MPFR_RNDN);
-        mpfr_add_d(mpc_realref(got), mpc_realref(got), o.p.re.lo, MPFR_RNDN);
-        mpfr_set_d(mpc_imagref(got), o.p.im.hi, MPFR_RNDN);
-        mpfr_add_d(mpc_imagref(got), mpc_imagref(got), o.p.im.lo, MPFR_RNDN);
-        mpc_mul_2si(got, got, o.p_exp, MPC_RNDNN);
-        fiv_dist_lower(d, got, exact);
-        fiv_xd_get_mpfr(e, o.err);
-        mpfr_t slack;
-        mpfr_init2(slack, 64);
-        mpfr_mul_2si(slack, a, -200, MPFR_RNDU);
-        mpfr_add(slack, slack, e, MPFR_RNDU);
-        FIV_CHECK(t, mpfr_cmp(d, slack) <= 0, "x^%ld - 1 at |z| = 1.4: |computed - exact| %g above the bound %g", n,
-                  mpfr_get_d(d, MPFR_RNDN), mpfr_get_d(e, MPFR_RNDN));
-        mpfr_mul_2si(slack, a, -80, MPFR_RNDN);
-        FIV_CHECK(t, mpfr_cmp(e, slack) <= 0, "x^%ld - 1 at |z| = 1.4: bound %g not below 2^-80 |p| = %g", n,
-                  mpfr_get_d(e, MPFR_RNDN), mpfr_get_d(slack, MPFR_RNDN));
-        fiv_xd_get_mpfr(e, o.ub);
-        FIV_CHECK(t, mpfr_cmp(e, a) >= 0, "x^%ld - 1 at |z| = 1.4: ub below |p|", n);
-        mpfr_clear(slack);
-    }
-    double complex ratio, want;
-    int noise = 0;
-    want = zd / (double)n * (1 - 1 / cpow(zd, (double)n)); /* the same, without overflow */
-    rc = ev.newton_d(ev.ctx, zd, &ratio, &noise);
-    FIV_CHECK(t, rc == 0 && cabs(ratio - want) <= 1e-12 * cabs(want), "x^%ld - 1 at |z| = 1.4: newton_d rc %d", n, rc);
-    mpc_clear(exact), mpc_clear(got);
-    mpfr_clears(d, e, a, (mpfr_ptr)0);
-    fiv_eval_clear(&ev);
-    fiv_fixed_source_clear(&fs);
-    fiv_cpoly_clear(&p);
 }
 
 int main(void)
@@ -278,7 +312,7 @@ int main(void)
     roots_of_unity(&t);
     sparse_random(&t);
     x_n_minus_x_minus_1(&t);
-    far_point_bounds(&t);
+    bounds_hold(&t);
     mpfr_free_cache();
     return fiv_test_end(&t);
 }

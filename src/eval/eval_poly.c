@@ -13,6 +13,7 @@
 #include "dd.h"
 #include "fiv/bounds.h"
 #include "fiv/sources.h"
+#include "poly_sparse.h"
 #include "start_points.h"
 #include "xd.h"
 
@@ -37,7 +38,15 @@ typedef struct fiv_eval_poly {
      * as 0: they only steer), evaluated by plain Horner where |t|^n stays in range */
     int M;
     double *gre, *gim, *gabs;
+    /* few nonzero terms (x^n - 1, x^n - x - 1): the floating-point forms by those terms alone
+     * (poly_sparse.h), where that costs under 1/SPARSE_GAIN of Horner's n + 1 steps */
+    int use_sparse;
+    fiv_sparse_t sparse;
 } fiv_eval_poly_t;
+
+/* How much cheaper than Horner (in products) the terms must be: a product there carries an
+ * extended-magnitude bound, several times a Horner step's work. */
+#define SPARSE_GAIN 8
 
 /* ---- double stage ---- */
 
@@ -148,6 +157,7 @@ static inline void fast_horner(const fiv_eval_poly_t *ep, int L, const double *u
 static int newton_d(void *ctx, double complex z, double complex *ratio, int *at_noise)
 {
     const fiv_eval_poly_t *ep = ctx;
+    if (ep->use_sparse) return fiv_sparse_newton(&ep->sparse, z, ratio, at_noise);
     double ur, ui, au;
     if (fast_point(ep, z, &ur, &ui, &au)) {
         int rc;
@@ -177,6 +187,13 @@ static int newton_d(void *ctx, double complex z, double complex *ratio, int *at_
     return unscaled_ratio(vr, vi, dr, di, s.rho, ratio);
 }
 
+/* newton_d at count points by the terms, one by one. */
+static void count_sparse_d(const fiv_eval_poly_t *ep, const double complex *z, long count, double complex *ratio,
+                           int *at_noise, int *rc)
+{
+    for (long i = 0; i < count; i++) rc[i] = fiv_sparse_newton(&ep->sparse, z[i], &ratio[i], &at_noise[i]);
+}
+
 /* newton_d at count points: the fast ones four at a time, the rest (and a last group of fewer than
  * four) one by one. Each point's result is what newton_d gives it. */
 static void newton_d_many(void *ctx, const double complex *z, long count, double complex *ratio, int *at_noise,
@@ -186,6 +203,7 @@ static void newton_d_many(void *ctx, const double complex *z, long count, double
     long lane[4];
     double ur[4], ui[4], au[4];
     int m = 0;
+    if (ep->use_sparse) count_sparse_d(ep, z, count, ratio, at_noise, rc), count = 0;
     for (long i = 0; i < count; i++) {
         if (!fast_point(ep, z[i], &ur[m], &ui[m], &au[m])) {
             rc[i] = newton_d(ctx, z[i], &ratio[i], &at_noise[i]);
@@ -244,6 +262,8 @@ static inline void comp_horner_fast(const fiv_eval_poly_t *ep, int L, const doub
 static int newton_dd(void *ctx, double complex z, double complex *ratio)
 {
     const fiv_eval_poly_t *ep = ctx;
+    int noise;
+    if (ep->use_sparse) return fiv_sparse_newton(&ep->sparse, z, ratio, &noise); /* in double-double already */
     double ur, ui, au;
     int rc;
     if (fast_point(ep, z, &ur, &ui, &au)) {
@@ -273,6 +293,8 @@ static void newton_dd_many(void *ctx, const double complex *z, long count, doubl
     long lane[4];
     double ur[4], ui[4], au;
     int m = 0;
+    for (long i = 0; i < count && ep->use_sparse; i++) rc[i] = newton_dd(ctx, z[i], &ratio[i]);
+    if (ep->use_sparse) count = 0;
     for (long i = 0; i < count; i++) {
         if (!fast_point(ep, z[i], &ur[m], &ui[m], &au)) {
             rc[i] = newton_dd(ctx, z[i], &ratio[i]);
@@ -390,6 +412,7 @@ static inline void dd_horner(const fiv_eval_poly_t *ep, int L, const dd_lane_t *
 static int eval_dd(void *ctx, const fiv_ddc_t *z, fiv_eval_dd_t *out)
 {
     const fiv_eval_poly_t *ep = ctx;
+    if (ep->use_sparse) return fiv_sparse_eval_dd(&ep->sparse, z, out);
     dd_lane_t ln;
     if (dd_lane(ep, z, &ln)) return -1;
     int rc;
@@ -404,6 +427,8 @@ static void eval_dd_many(void *ctx, const fiv_ddc_t *z, long count, fiv_eval_dd_
     dd_lane_t ln[4];
     long lane[4];
     int m = 0;
+    for (long i = 0; i < count && ep->use_sparse; i++) rc[i] = fiv_sparse_eval_dd(&ep->sparse, &z[i], &out[i]);
+    if (ep->use_sparse) count = 0;
     for (long i = 0; i < count; i++) {
         if (dd_lane(ep, &z[i], &ln[m])) {
             rc[i] = -1;
@@ -452,6 +477,7 @@ static void abs_eval_mp(const fiv_eval_poly_t *ep, const mpc_t z, mpfr_t out)
 static fiv_xd_t abs_eval(void *ctx, fiv_xd_t r)
 {
     const fiv_eval_poly_t *ep = ctx;
+    if (ep->use_sparse) return fiv_sparse_abs_eval(&ep->sparse, r);
     fiv_xd_t acc = fiv_xd_d(0);
     for (long k = ep->n; k >= 0; k--)
         acc = fiv_xd_add_up(fiv_xd_mul_up(acc, r), fiv_xd_norm(ep->mabs[k], ep->ex[k]));
@@ -579,6 +605,7 @@ static void poly_free(void *ctx)
     free(ep->gre);
     free(ep->gim);
     free(ep->gabs);
+    if (ep->use_sparse) fiv_sparse_clear(&ep->sparse);
     free(ep->ms);
     free(ep);
 }
@@ -607,6 +634,22 @@ static int global_scaling(fiv_eval_poly_t *ep)
         ep->gre[k] = ep->mre[k] * sc, ep->gim[k] = ep->mim[k] * sc, ep->gabs[k] = ep->mabs[k] * sc;
     }
     return FIV_OK;
+}
+
+/* The terms' form where it pays (SPARSE_GAIN), from the double-double arrays. */
+static int choose_sparse(fiv_eval_poly_t *ep)
+{
+    long *k = malloc(sizeof(long) * (size_t)(ep->n + 1)), m = 0;
+    if (!k) return FIV_ENOMEM;
+    for (long j = 0; j <= ep->n; j++)
+        if (ep->mabs[j] != 0) k[m++] = j;
+    int rc = FIV_OK;
+    if (fiv_sparse_cost(k, m) * SPARSE_GAIN < ep->n + 1) {
+        rc = fiv_sparse_init(&ep->sparse, k, m, ep->mre, ep->lre, ep->mim, ep->lim, ep->ex, ep->dd_relerr);
+        ep->use_sparse = rc == FIV_OK;
+    }
+    free(k);
+    return rc;
 }
 
 /* Fills the double and double-double arrays and the 64-bit magnitude bounds from coefficients at some
@@ -648,7 +691,7 @@ static int fill_magnitudes(fiv_eval_poly_t *ep, const fiv_cpoly_t *full)
         ep->mabs[k] = hypot(ep->mre[k], ep->mim[k]);
         ep->log2abs[k] = (double)e + log2(ep->mabs[k]);
     }
-    if (global_scaling(ep)) return FIV_ENOMEM;
+    if (global_scaling(ep) || choose_sparse(ep)) return FIV_ENOMEM;
     mpfr_init2(ep->lead_lo, 64);
     mpc_abs(ep->lead_lo, full->c[ep->n + ep->shift], MPFR_RNDD);
     mpfr_mul_d(ep->lead_lo, ep->lead_lo, 1 - 2 * full->coef_relerr - 0x1p-60, MPFR_RNDD);
