@@ -44,8 +44,14 @@ int fiv_roots_disc_meets_other(const fiv_roots_t *r, const fiv_roots_screen_t *s
     mpfr_t d, t;
     mpfr_inits2(64, d, t, (mpfr_ptr)0);
     int meets = 0;
+    double l1_c = fabs(creal(cd)) + fabs(cimag(cd));
     for (long j = 0; j < r->n && !meets; j++) {
-        /* screen in double: the centres' rounding and the subtraction cost at most 1e-15 of their moduli */
+        /* screen in double: the centres' rounding and the subtraction cost at most 1e-15 of their moduli;
+         * first by squares (no hypot: the printer screens every pair of n rows), |re| + |im| >= the
+         * moduli in the slack, 1e-14 more covering the squares' roundings; then as it was */
+        double dr = creal(cd) - creal(s->z[j]), di = cimag(cd) - cimag(s->z[j]), q = dr * dr + di * di;
+        double far = (Rd + s->r[j]) * (1 + 1e-15) + 1e-15 * (l1_c + fabs(creal(s->z[j])) + fabs(cimag(s->z[j]))) + 1e-300;
+        if (q > 1e-290 && q < 1e290 && far < 1e145 && q > far * far * (1 + 1e-14)) continue;
         double gap = cabs(cd - s->z[j]), scale = cabs_c + cabs(s->z[j]), rs = Rd + s->r[j];
         if (isfinite(gap) && isfinite(scale) && isfinite(rs) && gap - 1e-15 * scale - 1e-300 > rs * (1 + 1e-15))
             continue;
