@@ -305,6 +305,42 @@ static void bounds_hold(fiv_test_t *t)
     }
 }
 
+/* Property: eval_mp_value gives eval_mp's p(z) and bound exactly (the secular weights and cluster probes
+ * take it instead), at 10 random points of a random dense integer polynomial of degree 200, 160 bits. */
+static void value_only_is_eval_mp(fiv_test_t *t)
+{
+    long n = 200;
+    fiv_cpoly_t p;
+    fiv_cpoly_init(&p, n, 64);
+    for (long k = 0; k <= n; k++) mpc_set_si(p.c[k], fiv_test_int(t, -1000, 1000), MPC_RNDNN);
+    mpc_set_ui(p.c[n], 1, MPC_RNDNN);
+    p.is_real = 1;
+    fiv_fixed_source_t fs;
+    fiv_coef_source_t src;
+    fiv_fixed_source_init(&fs, &src, &p, "test polynomial");
+    fiv_eval_t ev;
+    fiv_err_t err;
+    int rc = fiv_eval_poly_init(&ev, &src, &err);
+    if (!rc) rc = ev.prepare(ev.ctx, 160, &err);
+    FIV_CHECK(t, rc == 0 && ev.eval_mp_value, "evaluator: %s", rc ? err.msg : "no eval_mp_value");
+    long same = 0;
+    for (int i = 0; i < 10 && rc == 0; i++) {
+        mpc_t z, v1, d1, v2;
+        mpfr_t e1, e2;
+        mpc_init2(z, 160), mpc_init2(v1, 160), mpc_init2(d1, 160), mpc_init2(v2, 160);
+        mpfr_inits2(64, e1, e2, (mpfr_ptr)0);
+        mpc_set_dc(z, exp2(fiv_test_uniform(t, -1, 1)) * cexp(I * fiv_test_uniform(t, 0, 6.283)), MPC_RNDNN);
+        int r1 = ev.eval_mp(ev.ctx, z, v1, d1, e1), r2 = ev.eval_mp_value(ev.ctx, z, v2, e2);
+        same += r1 == 0 && r2 == 0 && mpc_cmp(v1, v2) == 0 && mpfr_equal_p(e1, e2);
+        mpc_clear(z), mpc_clear(v1), mpc_clear(d1), mpc_clear(v2);
+        mpfr_clears(e1, e2, (mpfr_ptr)0);
+    }
+    FIV_CHECK(t, same == 10, "eval_mp_value: %ld of 10 points give eval_mp's value and bound", same);
+    if (ev.ctx) fiv_eval_clear(&ev);
+    fiv_fixed_source_clear(&fs);
+    fiv_cpoly_clear(&p);
+}
+
 int main(void)
 {
     fiv_test_t t;
@@ -313,6 +349,7 @@ int main(void)
     sparse_random(&t);
     x_n_minus_x_minus_1(&t);
     bounds_hold(&t);
+    value_only_is_eval_mp(&t);
     mpfr_free_cache();
     return fiv_test_end(&t);
 }

@@ -70,6 +70,10 @@ struct fiv_eval {
     /* At the prepared precision: p(z), p'(z), and err >= |computed p(z) - exact p(z)| (upward).
      * Returns 0 or an error code (FIV_ENOMEM ...). */
     int (*eval_mp)(void *ctx, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err);
+    /* eval_mp's p(z) and err alone (the same values), where the caller needs no p' (the secular
+     * form's weights, a cluster's probes): Horner without p' costs half the products. NULL: the
+     * engine calls eval_mp. */
+    int (*eval_mp_value)(void *ctx, const mpc_t z, mpc_t p, mpfr_t err);
     /* 1 when eval_mp only reads ctx, so that several threads may call it at once (the MPFR stages then
      * evaluate a sweep's roots side by side); 0 (the default) when it writes scratch in ctx. */
     int mp_threadsafe;

@@ -133,7 +133,7 @@ static double probe(work_t *w, const fiv_eval_t *ev, double log2r, double *log2p
     mpfr_add(mpc_realref(w->t), mpc_realref(w->t), w->a, MPFR_RNDN);
     mpfr_mul_d(w->a, w->a, 0.3, MPFR_RNDN);
     mpfr_add(mpc_imagref(w->t), mpc_imagref(w->t), w->a, MPFR_RNDN);
-    *rc = ev->eval_mp(ev->ctx, w->t, w->p, w->dp, w->err);
+    *rc = fiv_eval_value(ev, w->t, w->p, w->dp, w->err);
     *log2p = fiv_log2_abs_c(w->p);
     *log2err = fiv_log2_abs(w->err);
     return log2r + log2(1.0440306508910550); /* |1 + 0.3 i| */

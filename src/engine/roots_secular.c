@@ -177,7 +177,7 @@ static int weight_mp(const fiv_eval_t *ev, fiv_secular_t *sc, mpc_srcptr shift, 
     mpc_init2(p, P);
     mpc_init2(dp, P);
     mpfr_init2(e, 64);
-    int rc = ev->eval_mp(ev->ctx, z, p, dp, e);
+    int rc = fiv_eval_value(ev, z, p, dp, e); /* the weight needs p alone */
     if (!rc) {
         double complex pm;
         long pe;

@@ -107,6 +107,13 @@ int fiv_state_pair_conjugates(fiv_state_t *s);
 /* The slave of a pair takes its master's state, conjugated (zd: double copies to update, or NULL). */
 void fiv_state_follow_partner(fiv_state_t *s, long i, double complex *zd);
 
+/* p(z) and its error bound by the evaluator's value-only form where it has one, else by eval_mp (dp
+ * its scratch then): for callers that need no p'. */
+static inline int fiv_eval_value(const fiv_eval_t *ev, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err)
+{
+    return ev->eval_mp_value ? ev->eval_mp_value(ev->ctx, z, p, err) : ev->eval_mp(ev->ctx, z, p, dp, err);
+}
+
 /* ---- stages ---- */
 
 /* Aberth in double, Gauss-Seidel order, from z (n points) in place. Returns 0, or -1 when the evaluator

@@ -500,17 +500,17 @@ static void mul_add(mpc_t v, const mpc_t z, mpc_srcptr c, int c_real, mpfr_t t1,
     }
 }
 
-static int eval_mp(void *ctx, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err)
+/* Horner for p, and p' unless dp is NULL (p's steps are the same either way), with eval_mp's bound. */
+static int horner_mp(const fiv_eval_poly_t *ep, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err)
 {
-    const fiv_eval_poly_t *ep = ctx;
     const fiv_cpoly_t *q = &ep->cur;
     mpfr_t t1, t2, t3;
     mpfr_prec_t wp = mpc_get_prec(p);
     mpfr_inits2(wp, t1, t2, t3, (mpfr_ptr)0);
     mpc_set(p, q->c[q->degree], MPC_RNDNN);
-    mpc_set_ui(dp, 0, MPC_RNDNN);
+    if (dp) mpc_set_ui(dp, 0, MPC_RNDNN);
     for (long k = q->degree - 1; k >= 0; k--) {
-        mul_add(dp, z, p, 0, t1, t2, t3);
+        if (dp) mul_add(dp, z, p, 0, t1, t2, t3);
         mul_add(p, z, q->c[k], q->is_real, t1, t2, t3);
     }
     mpfr_clears(t1, t2, t3, (mpfr_ptr)0);
@@ -527,6 +527,10 @@ static int eval_mp(void *ctx, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err)
     mpfr_clear(g);
     return FIV_OK;
 }
+
+static int eval_mp(void *ctx, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err) { return horner_mp(ctx, z, p, dp, err); }
+
+static int eval_mp_value(void *ctx, const mpc_t z, mpc_t p, mpfr_t err) { return horner_mp(ctx, z, p, NULL, err); }
 
 /* The Taylor coefficient t_k(z) = p^(k)(z) / k! = sum_{j >= k} C(j, k) c_j z^(j-k) by one Horner pass
  * (the binomials exact, in GMP integers). Taylor coefficients only steer a cluster's centre (a root
@@ -739,6 +743,7 @@ int fiv_eval_poly_init(fiv_eval_t *ev, const fiv_coef_source_t *src, fiv_err_t *
     ev->eval_dd = eval_dd;
     ev->eval_dd_many = eval_dd_many;
     ev->eval_mp = eval_mp;
+    ev->eval_mp_value = eval_mp_value;
     ev->mp_threadsafe = 1; /* eval_mp reads only the prepared coefficients */
     ev->taylor_mp = taylor_mp;
     ev->lead_lower = lead_lower;
