@@ -62,6 +62,24 @@ static long held(const fiv_roots_t *res, mpc_t *truth, mpfr_t *truth_r, long n)
     return count;
 }
 
+/* held() with the discs of another solve's rows as the truths. */
+static long held_discs(const fiv_roots_t *res, const fiv_roots_t *ref)
+{
+    mpc_t *z = malloc(sizeof(mpc_t) * (size_t)ref->n);
+    mpfr_t *r = malloc(sizeof(mpfr_t) * (size_t)ref->n);
+    for (long j = 0; j < ref->n; j++) {
+        mpfr_prec_t a = mpfr_get_prec(mpc_realref(ref->r[j].z)), b = mpfr_get_prec(mpc_imagref(ref->r[j].z));
+        mpc_init2(z[j], a > b ? a : b);
+        mpc_set(z[j], ref->r[j].z, MPC_RNDNN);
+        mpfr_init2(r[j], 64);
+        mpfr_set(r[j], ref->r[j].radius, MPFR_RNDU);
+    }
+    long h = held(res, z, r, ref->n);
+    for (long j = 0; j < ref->n; j++) mpc_clear(z[j]), mpfr_clear(r[j]);
+    free(z), free(r);
+    return h;
+}
+
 static long count_ok(const fiv_roots_t *res)
 {
     long ok = 0;
@@ -135,24 +153,13 @@ static void sparse_random(fiv_test_t *t)
             fiv_cpoly_clear(&p);
             continue;
         }
-        mpc_t *z = malloc(sizeof(mpc_t) * (size_t)mp.n);
-        mpfr_t *r = malloc(sizeof(mpfr_t) * (size_t)mp.n);
-        for (long j = 0; j < mp.n; j++) {
-            mpfr_prec_t a = mpfr_get_prec(mpc_realref(mp.r[j].z)), b = mpfr_get_prec(mpc_imagref(mp.r[j].z));
-            mpc_init2(z[j], a > b ? a : b);
-            mpc_set(z[j], mp.r[j].z, MPC_RNDNN);
-            mpfr_init2(r[j], 64);
-            mpfr_set(r[j], mp.r[j].radius, MPFR_RNDU);
-        }
-        long h = held(&fp, z, r, mp.n), ok = count_ok(&fp), ok_mp = count_ok(&mp);
+        long h = held_discs(&fp, &mp), ok = count_ok(&fp), ok_mp = count_ok(&mp);
         FIV_CHECK(t, fp.fp_certified == fp.n && fp.prec_max == 106,
                   "sparse degree %ld (%ld terms): %ld of %ld roots certified in floating point (up to %ld bits)", n,
                   terms, fp.fp_certified, fp.n, (long)fp.prec_max);
         FIV_CHECK(t, ok == fp.n && ok_mp == mp.n && h == mp.n,
                   "sparse degree %ld: %ld ok (MPFR-only %ld), %ld of %ld MPFR discs inside the tier's", n, ok, ok_mp, h,
                   mp.n);
-        for (long j = 0; j < mp.n; j++) mpc_clear(z[j]), mpfr_clear(r[j]);
-        free(z), free(r);
         fiv_roots_clear(&fp);
         fiv_roots_clear(&mp);
         fiv_cpoly_clear(&p);
@@ -184,23 +191,12 @@ static void x_n_minus_x_minus_1(fiv_test_t *t)
         fiv_cpoly_clear(&p);
         return;
     }
-    mpc_t *z = malloc(sizeof(mpc_t) * (size_t)mp.n);
-    mpfr_t *r = malloc(sizeof(mpfr_t) * (size_t)mp.n);
-    for (long j = 0; j < mp.n; j++) {
-        mpfr_prec_t a = mpfr_get_prec(mpc_realref(mp.r[j].z)), b = mpfr_get_prec(mpc_imagref(mp.r[j].z));
-        mpc_init2(z[j], a > b ? a : b);
-        mpc_set(z[j], mp.r[j].z, MPC_RNDNN);
-        mpfr_init2(r[j], 64);
-        mpfr_set(r[j], mp.r[j].radius, MPFR_RNDU);
-    }
-    long h = held(&fp, z, r, mp.n), ok = count_ok(&fp);
+    long h = held_discs(&fp, &mp), ok = count_ok(&fp);
     FIV_CHECK(t, fp.fp_certified == n && fp.prec_max == 106,
               "x^%ld - x - 1: %ld of %ld certified in floating point (up to %ld bits)", n, fp.fp_certified, n,
               (long)fp.prec_max);
     FIV_CHECK(t, ok == n && count_ok(&mp) == n && h == n, "x^%ld - x - 1: %ld ok, %ld of %ld MPFR discs inside", n, ok,
               h, n);
-    for (long j = 0; j < mp.n; j++) mpc_clear(z[j]), mpfr_clear(r[j]);
-    free(z), free(r);
     fiv_roots_clear(&fp);
     fiv_roots_clear(&mp);
     fiv_cpoly_clear(&p);
