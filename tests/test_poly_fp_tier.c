@@ -337,6 +337,48 @@ static void value_only_is_eval_mp(fiv_test_t *t)
     fiv_cpoly_clear(&p);
 }
 
+/* Property: abs_eval (the condition numbers' sum |c_k| r^k) agrees with MPFR's to 1e-10 (its upward
+ * roundings compound: up to about n 2^-50) at r = 0.7, 1, 1.4 and 1e3 on a dense random integer
+ * polynomial of degree 3000 (r^3000 far beyond double at 1.4 and 1e3, where the double form rescales),
+ * and on x^3000 - 1 (by the terms). */
+static void abs_eval_agrees(fiv_test_t *t)
+{
+    for (int c = 0; c < 2; c++) {
+        long n = 3000;
+        fiv_cpoly_t p;
+        binomial_poly(&p, n, 0);
+        for (long k = 0; k < n && c == 0; k++) mpc_set_si(p.c[k], fiv_test_int(t, 1, 1000), MPC_RNDNN);
+        fiv_fixed_source_t fs;
+        fiv_coef_source_t src;
+        fiv_fixed_source_init(&fs, &src, &p, "test polynomial");
+        fiv_eval_t ev;
+        fiv_err_t err;
+        long good = 0;
+        const double rs[] = {0.7, 1, 1.4, 1e3};
+        if (!fiv_eval_poly_init(&ev, &src, &err)) {
+            mpfr_t want, a, rr, got;
+            mpfr_inits2(256, want, a, rr, got, (mpfr_ptr)0);
+            for (int i = 0; i < 4; i++) {
+                mpfr_set_d(rr, rs[i], MPFR_RNDN);
+                mpfr_set_ui(want, 0, MPFR_RNDN);
+                for (long k = n; k >= 0; k--) {
+                    mpc_abs(a, p.c[k], MPFR_RNDN);
+                    mpfr_fma(want, want, rr, a, MPFR_RNDN);
+                }
+                fiv_xd_get_mpfr(got, ev.abs_eval(ev.ctx, fiv_xd_d(rs[i])));
+                mpfr_sub(a, got, want, MPFR_RNDN);
+                mpfr_div(a, a, want, MPFR_RNDN);
+                good += fabs(mpfr_get_d(a, MPFR_RNDN)) <= 1e-10;
+            }
+            mpfr_clears(want, a, rr, got, (mpfr_ptr)0);
+            fiv_eval_clear(&ev);
+        }
+        FIV_CHECK(t, good == 4, "abs_eval on %s: %ld of 4 radii agree with MPFR", c ? "x^3000 - 1" : "a dense polynomial", good);
+        fiv_fixed_source_clear(&fs);
+        fiv_cpoly_clear(&p);
+    }
+}
+
 int main(void)
 {
     fiv_test_t t;
@@ -346,6 +388,7 @@ int main(void)
     x_n_minus_x_minus_1(&t);
     bounds_hold(&t);
     value_only_is_eval_mp(&t);
+    abs_eval_agrees(&t);
     mpfr_free_cache();
     return fiv_test_end(&t);
 }

@@ -38,6 +38,8 @@ typedef struct fiv_eval_poly {
      * as 0: they only steer), evaluated by plain Horner where |t|^n stays in range */
     int M;
     double *gre, *gim, *gabs;
+    long gtop;
+    int gabs_full;       /* no nonzero coefficient taken as 0 there (their exponents spread under 1000) */
     /* few nonzero terms (x^n - 1, x^n - x - 1): the floating-point forms by those terms alone
      * (poly_sparse.h), where that costs under 1/SPARSE_GAIN of Horner's n + 1 steps */
     int use_sparse;
@@ -473,11 +475,24 @@ static void abs_eval_mp(const fiv_eval_poly_t *ep, const mpc_t z, mpfr_t out)
     fiv_abs_horner_upper(out, ep->absc, ep->n, z);
 }
 
-/* sum |q_k| r^k by Horner on extended magnitudes (an estimate for condition numbers). */
+/* sum |q_k| r^k, an estimate for condition numbers: by Horner in double on the fast path's |b_k| at
+ * t = r / 2^M (values scaled by 2^-400 past 2^400, RESCALE_BITS), where those hold every nonzero
+ * coefficient and t is in double's range; else by Horner on extended magnitudes (several times the
+ * work a step, and a root's condition number is asked once per root: n^2 steps in all). */
 static fiv_xd_t abs_eval(void *ctx, fiv_xd_t r)
 {
     const fiv_eval_poly_t *ep = ctx;
     if (ep->use_sparse) return fiv_sparse_abs_eval(&ep->sparse, r);
+    long te = r.e - ep->M;
+    if (ep->gabs_full && r.m > 0 && isfinite(r.m) && te > -900 && te < 900) {
+        double t = fiv_ldexp(r.m, (int)te), v = 0, sc = 1;
+        long E = 0;
+        for (long k = ep->n; k >= 0; k--) {
+            v = v * t + ep->gabs[k] * sc;
+            if (v > 0x1p400) v *= 0x1p-400, sc *= 0x1p-400, E += RESCALE_BITS;
+        }
+        return fiv_xd_norm(v, E + ep->gtop);
+    }
     fiv_xd_t acc = fiv_xd_d(0);
     for (long k = ep->n; k >= 0; k--)
         acc = fiv_xd_add_up(fiv_xd_mul_up(acc, r), fiv_xd_norm(ep->mabs[k], ep->ex[k]));
@@ -632,8 +647,11 @@ static int global_scaling(fiv_eval_poly_t *ep)
     long top = LONG_MIN;
     for (long k = 0; k <= ep->n; k++)
         if (ep->mabs[k] != 0 && ep->ex[k] + k * M > top) top = ep->ex[k] + k * M;
+    ep->gtop = top;
+    ep->gabs_full = 1;
     for (long k = 0; k <= ep->n; k++) {
         long e = ep->ex[k] + k * M - top;
+        if (ep->mabs[k] != 0 && e < -1000) ep->gabs_full = 0;
         double sc = ep->mabs[k] != 0 && e >= -1000 ? fiv_pow2((int)e) : 0;
         ep->gre[k] = ep->mre[k] * sc, ep->gim[k] = ep->mim[k] * sc, ep->gabs[k] = ep->mabs[k] * sc;
     }
