@@ -13,6 +13,7 @@
 #include "dd.h"
 #include "fiv/bounds.h"
 #include "fiv/sources.h"
+#include "poly_sparse.h"
 #include "start_points.h"
 #include "xd.h"
 
@@ -37,7 +38,17 @@ typedef struct fiv_eval_poly {
      * as 0: they only steer), evaluated by plain Horner where |t|^n stays in range */
     int M;
     double *gre, *gim, *gabs;
+    long gtop;
+    int gabs_full;       /* no nonzero coefficient taken as 0 there (their exponents spread under 1000) */
+    /* few nonzero terms (x^n - 1, x^n - x - 1): the floating-point forms by those terms alone
+     * (poly_sparse.h), where that costs under 1/SPARSE_GAIN of Horner's n + 1 steps */
+    int use_sparse;
+    fiv_sparse_t sparse;
 } fiv_eval_poly_t;
+
+/* How much cheaper than Horner (in products) the terms must be: a product there carries an
+ * extended-magnitude bound, several times a Horner step's work. */
+#define SPARSE_GAIN 8
 
 /* ---- double stage ---- */
 
@@ -72,10 +83,17 @@ static int scale_point(const fiv_eval_poly_t *ep, double complex z, scaled_point
     return 0;
 }
 
-/* b_k (real, imaginary part, modulus); terms below 2^-1100 of the largest are dropped. */
-static void scaled_coef(const fiv_eval_poly_t *ep, long k, const scaled_point *s, double *br, double *bi, double *ba)
+/* Horner's running exponent: at a point of modulus far from 1 the terms |b_k| |u|^k of a high degree
+ * leave double's range (|u| up to 2^0.5, so 2^1000 at degree 2000), so the accumulated values are
+ * scaled by 2^-RESCALE_BITS whenever they pass 2^RESCALE_BITS (exactly: a power of 2), the coefficients
+ * still to come by the exponent E so gathered; the value is then v 2^E. */
+#define RESCALE_BITS 400
+
+/* b_k 2^-E (real, imaginary part, modulus); terms below 2^-1100 of the largest are dropped. */
+static void scaled_coef(const fiv_eval_poly_t *ep, long k, const scaled_point *s, long E, double *br, double *bi,
+                        double *ba)
 {
-    long e = ep->ex[k] + k * (long)s->rho - s->top; /* <= 0 */
+    long e = ep->ex[k] + k * (long)s->rho - s->top - E; /* <= 0 */
     *br = *bi = *ba = 0;
     if (ep->mabs[k] != 0 && e >= -1022) { /* the same products as ldexp, without its cost */
         double scale = pow2_normal(e);
@@ -85,9 +103,13 @@ static void scaled_coef(const fiv_eval_poly_t *ep, long k, const scaled_point *s
     }
 }
 
-/* 2^rho v / d, or -1 when it is not finite. */
+/* 2^rho v / d, or -1 when it is not finite. v and d are first scaled by the power of 2 that brings d
+ * near 1, so that |d|^2 cannot overflow where |d| is beyond 2^511 (a point far out at high degree). */
 static int unscaled_ratio(double vr, double vi, double dr, double di, int rho, double complex *ratio)
 {
+    int e;
+    fiv_frexp(fabs(dr) > fabs(di) ? dr : di, &e);
+    if (e > 500 || e < -500) vr = fiv_ldexp(vr, -e), vi = fiv_ldexp(vi, -e), dr = fiv_ldexp(dr, -e), di = fiv_ldexp(di, -e);
     double den = dr * dr + di * di;
     if (!(den > 0) || !isfinite(den) || !isfinite(vr) || !isfinite(vi)) return -1;
     double qr = (vr * dr + vi * di) / den, qi = (vi * dr - vr * di) / den;
@@ -100,12 +122,12 @@ static int unscaled_ratio(double vr, double vi, double dr, double di, int rho, d
 static int fast_point(const fiv_eval_poly_t *ep, double complex z, double *tr, double *ti, double *at)
 {
     *tr = fiv_ldexp(creal(z), -ep->M), *ti = fiv_ldexp(cimag(z), -ep->M);
-    double a = fabs(*tr) + fabs(*ti);
-    int e;
-    fiv_frexp(a, &e);
-    if (!(a > 0) || !isfinite(a) || (double)labs((long)e) * (double)ep->n > 900 - 2 * log2((double)ep->n + 2))
+    double a2 = *tr * *tr + *ti * *ti;
+    /* n |log2 |t|| within the room, from |t|^2 (in range wherever |t|^n may be: |t| in 2^+-0.9 at n 1000);
+     * the frexp exponent of |tr| + |ti| alone would send every point of modulus 1 to the slow path */
+    if (!(a2 > 0x1p-1000) || !(a2 < 0x1p1000) || fabs(log2(a2)) * 0.5 * (double)ep->n > 900 - 2 * log2((double)ep->n + 2))
         return 0;
-    *at = sqrt(*tr * *tr + *ti * *ti);
+    *at = sqrt(a2);
     return 1;
 }
 
@@ -137,6 +159,7 @@ static inline void fast_horner(const fiv_eval_poly_t *ep, int L, const double *u
 static int newton_d(void *ctx, double complex z, double complex *ratio, int *at_noise)
 {
     const fiv_eval_poly_t *ep = ctx;
+    if (ep->use_sparse) return fiv_sparse_newton(&ep->sparse, z, ratio, at_noise);
     double ur, ui, au;
     if (fast_point(ep, z, &ur, &ui, &au)) {
         int rc;
@@ -148,17 +171,29 @@ static int newton_d(void *ctx, double complex z, double complex *ratio, int *at_
     ur = s.ur, ui = s.ui;
     /* Horner for q(u) / 2^top and its derivative, and the magnitude sum for the noise level */
     double vr = 0, vi = 0, dr = 0, di = 0, mag = 0;
+    long E = 0;
     for (long k = ep->n; k >= 0; k--) {
         double tr = dr * ur - di * ui + vr, ti = dr * ui + di * ur + vi;
         dr = tr, di = ti;
         double br, bi, ba;
-        scaled_coef(ep, k, &s, &br, &bi, &ba);
+        scaled_coef(ep, k, &s, E, &br, &bi, &ba);
         tr = vr * ur - vi * ui + br, ti = vr * ui + vi * ur + bi;
         vr = tr, vi = ti;
         mag = mag * s.au + ba;
+        if (mag > 0x1p400) { /* mag bounds |v| and, to a factor n, |d| (RESCALE_BITS) */
+            const double sc = 0x1p-400;
+            vr *= sc, vi *= sc, dr *= sc, di *= sc, mag *= sc, E += RESCALE_BITS;
+        }
     }
     *at_noise = hypot(vr, vi) <= 4.0 * (double)(ep->n + 2) * 0x1p-53 * mag;
     return unscaled_ratio(vr, vi, dr, di, s.rho, ratio);
+}
+
+/* newton_d at count points by the terms, one by one. */
+static void count_sparse_d(const fiv_eval_poly_t *ep, const double complex *z, long count, double complex *ratio,
+                           int *at_noise, int *rc)
+{
+    for (long i = 0; i < count; i++) rc[i] = fiv_sparse_newton(&ep->sparse, z[i], &ratio[i], &at_noise[i]);
 }
 
 /* newton_d at count points: the fast ones four at a time, the rest (and a last group of fewer than
@@ -170,6 +205,7 @@ static void newton_d_many(void *ctx, const double complex *z, long count, double
     long lane[4];
     double ur[4], ui[4], au[4];
     int m = 0;
+    if (ep->use_sparse) count_sparse_d(ep, z, count, ratio, at_noise, rc), count = 0;
     for (long i = 0; i < count; i++) {
         if (!fast_point(ep, z[i], &ur[m], &ui[m], &au[m])) {
             rc[i] = newton_d(ctx, z[i], &ratio[i], &at_noise[i]);
@@ -228,6 +264,8 @@ static inline void comp_horner_fast(const fiv_eval_poly_t *ep, int L, const doub
 static int newton_dd(void *ctx, double complex z, double complex *ratio)
 {
     const fiv_eval_poly_t *ep = ctx;
+    int noise;
+    if (ep->use_sparse) return fiv_sparse_newton(&ep->sparse, z, ratio, &noise); /* in double-double already */
     double ur, ui, au;
     int rc;
     if (fast_point(ep, z, &ur, &ui, &au)) {
@@ -237,10 +275,15 @@ static int newton_dd(void *ctx, double complex z, double complex *ratio)
     scaled_point s;
     if (scale_point(ep, z, &s)) return -1;
     comp_t c = {0};
+    long E = 0;
     for (long k = ep->n; k >= 0; k--) {
         double br, bi, ba;
-        scaled_coef(ep, k, &s, &br, &bi, &ba);
+        scaled_coef(ep, k, &s, E, &br, &bi, &ba);
         comp_step(&c, s.ur, s.ui, br, bi);
+        if (fabs(c.vr) + fabs(c.vi) + fabs(c.dr) + fabs(c.di) > 0x1p400) { /* RESCALE_BITS; steering only */
+            const double sc = 0x1p-400;
+            c.vr *= sc, c.vi *= sc, c.wr *= sc, c.wi *= sc, c.dr *= sc, c.di *= sc, E += RESCALE_BITS;
+        }
     }
     return unscaled_ratio(c.vr + c.wr, c.vi + c.wi, c.dr, c.di, s.rho, ratio);
 }
@@ -252,6 +295,8 @@ static void newton_dd_many(void *ctx, const double complex *z, long count, doubl
     long lane[4];
     double ur[4], ui[4], au;
     int m = 0;
+    for (long i = 0; i < count && ep->use_sparse; i++) rc[i] = newton_dd(ctx, z[i], &ratio[i]);
+    if (ep->use_sparse) count = 0;
     for (long i = 0; i < count; i++) {
         if (!fast_point(ep, z[i], &ur[m], &ui[m], &au)) {
             rc[i] = newton_dd(ctx, z[i], &ratio[i]);
@@ -295,8 +340,20 @@ static int dd_lane(const fiv_eval_poly_t *ep, const fiv_ddc_t *z, dd_lane_t *ln)
 {
     if (scale_point(ep, CMPLX(z->re.hi, z->im.hi), &ln->sp)) return -1;
     ln->u = fiv_ddc_ldexp(*z, -ln->sp.rho);
-    ln->au = fiv_ddc_abs_up(ln->u);
+    ln->au = fiv_ddc_modulus_up(ln->u); /* raised to the n-th power below: a tight bound */
     return 0;
+}
+
+/* The running exponent (RESCALE_BITS) in the Horner below, once the magnitude sum S (>= |v|) passes
+ * 2^400: v, the bounds and q' scaled by 2^-400, exactly but where a part underflows, which 2^-1000
+ * added to each bound covers (an underflow errs by less than 2^-1074 a part); E += 400. */
+static void rescale_dd(fiv_ddc_t *v, double *e, double *S, double *drop, double *av_prev, double *dr, double *di,
+                       long *E)
+{
+    *v = fiv_ddc_ldexp(*v, -RESCALE_BITS);
+    const double sc = 0x1p-400;
+    *e = *e * sc + 0x1p-1000, *S = *S * sc + 0x1p-1000, *drop = *drop * sc;
+    *av_prev = *av_prev * sc + 0x1p-1000, *dr *= sc, *di *= sc, *E += RESCALE_BITS;
 }
 
 /* The Horner above at L points side by side (L a constant where it is inlined; as in fast_horner, a
@@ -307,13 +364,14 @@ static inline void dd_horner(const fiv_eval_poly_t *ep, int L, const dd_lane_t *
     const double eps_add = FIV_DDC_ADD_EPS * (1 + 0x1p-90);
     fiv_ddc_t v[4];
     double e[4] = {0}, S[4] = {0}, drop[4] = {0}, dr[4] = {0}, di[4] = {0}, av_prev[4] = {0};
+    long E[4] = {0};
     for (int l = 0; l < L; l++) v[l] = fiv_ddc_d(0, 0);
     for (long k = ep->n; k >= 0; k--) {
         for (int l = 0; l < L; l++) {
             double ur = ln[l].u.re.hi, ui = ln[l].u.im.hi, au = ln[l].au;
             double tr = dr[l] * ur - di[l] * ui + v[l].re.hi, ti = dr[l] * ui + di[l] * ur + v[l].im.hi; /* q' in double */
             dr[l] = tr, di[l] = ti;
-            long sh = ep->ex[k] + k * (long)ln[l].sp.rho - ln[l].sp.top; /* <= 0 */
+            long sh = ep->ex[k] + k * (long)ln[l].sp.rho - ln[l].sp.top - E[l]; /* <= 0 */
             fiv_ddc_t b = fiv_ddc_d(0, 0);
             double ab = 0, dropped = 0;
             if (ep->mabs[k] != 0 && sh >= -900) {
@@ -329,6 +387,7 @@ static inline void dd_horner(const fiv_eval_poly_t *ep, int L, const dd_lane_t *
             S[l] = S[l] * au + ab;
             drop[l] = drop[l] * au + dropped;
             av_prev[l] = av;
+            if (S[l] > 0x1p400) rescale_dd(&v[l], &e[l], &S[l], &drop[l], &av_prev[l], &dr[l], &di[l], &E[l]);
         }
     }
     double grow = 1 + 5.0 * (double)(ep->n + 2) * 0x1p-53;
@@ -341,12 +400,13 @@ static inline void dd_horner(const fiv_eval_poly_t *ep, int L, const dd_lane_t *
             continue;
         }
         fiv_eval_dd_t *o = &out[l];
+        long top = sp->top + E[l];
         o->p = v[l];
-        o->p_exp = sp->top;
-        o->err = fiv_xd_mul_up(fiv_xd_d(err), fiv_xd_norm(0.5, sp->top + 1));
-        o->ub = fiv_xd_mul_up(fiv_xd_d((av + err) * (1 + 0x1p-50)), fiv_xd_norm(0.5, sp->top + 1));
+        o->p_exp = top;
+        o->err = fiv_xd_mul_up(fiv_xd_d(err), fiv_xd_norm(0.5, top + 1));
+        o->ub = fiv_xd_mul_up(fiv_xd_d((av + err) * (1 + 0x1p-50)), fiv_xd_norm(0.5, top + 1));
         o->at_noise = av <= err;
-        o->dp = fiv_xd_mul_up(fiv_xd_d(hypot(dr[l], di[l])), fiv_xd_norm(0.5, sp->top - sp->rho + 1));
+        o->dp = fiv_xd_mul_up(fiv_xd_d(hypot(dr[l], di[l])), fiv_xd_norm(0.5, top - sp->rho + 1));
         rc[l] = unscaled_ratio(v[l].re.hi + v[l].re.lo, v[l].im.hi + v[l].im.lo, dr[l], di[l], sp->rho, &o->ratio);
     }
 }
@@ -354,6 +414,7 @@ static inline void dd_horner(const fiv_eval_poly_t *ep, int L, const dd_lane_t *
 static int eval_dd(void *ctx, const fiv_ddc_t *z, fiv_eval_dd_t *out)
 {
     const fiv_eval_poly_t *ep = ctx;
+    if (ep->use_sparse) return fiv_sparse_eval_dd(&ep->sparse, z, out);
     dd_lane_t ln;
     if (dd_lane(ep, z, &ln)) return -1;
     int rc;
@@ -368,6 +429,8 @@ static void eval_dd_many(void *ctx, const fiv_ddc_t *z, long count, fiv_eval_dd_
     dd_lane_t ln[4];
     long lane[4];
     int m = 0;
+    for (long i = 0; i < count && ep->use_sparse; i++) rc[i] = fiv_sparse_eval_dd(&ep->sparse, &z[i], &out[i]);
+    if (ep->use_sparse) count = 0;
     for (long i = 0; i < count; i++) {
         if (dd_lane(ep, &z[i], &ln[m])) {
             rc[i] = -1;
@@ -412,10 +475,24 @@ static void abs_eval_mp(const fiv_eval_poly_t *ep, const mpc_t z, mpfr_t out)
     fiv_abs_horner_upper(out, ep->absc, ep->n, z);
 }
 
-/* sum |q_k| r^k by Horner on extended magnitudes (an estimate for condition numbers). */
+/* sum |q_k| r^k, an estimate for condition numbers: by Horner in double on the fast path's |b_k| at
+ * t = r / 2^M (values scaled by 2^-400 past 2^400, RESCALE_BITS), where those hold every nonzero
+ * coefficient and t is in double's range; else by Horner on extended magnitudes (several times the
+ * work a step, and a root's condition number is asked once per root: n^2 steps in all). */
 static fiv_xd_t abs_eval(void *ctx, fiv_xd_t r)
 {
     const fiv_eval_poly_t *ep = ctx;
+    if (ep->use_sparse) return fiv_sparse_abs_eval(&ep->sparse, r);
+    long te = r.e - ep->M;
+    if (ep->gabs_full && r.m > 0 && isfinite(r.m) && te > -900 && te < 900) {
+        double t = fiv_ldexp(r.m, (int)te), v = 0, sc = 1;
+        long E = 0;
+        for (long k = ep->n; k >= 0; k--) {
+            v = v * t + ep->gabs[k] * sc;
+            if (v > 0x1p400) v *= 0x1p-400, sc *= 0x1p-400, E += RESCALE_BITS;
+        }
+        return fiv_xd_norm(v, E + ep->gtop);
+    }
     fiv_xd_t acc = fiv_xd_d(0);
     for (long k = ep->n; k >= 0; k--)
         acc = fiv_xd_add_up(fiv_xd_mul_up(acc, r), fiv_xd_norm(ep->mabs[k], ep->ex[k]));
@@ -438,17 +515,17 @@ static void mul_add(mpc_t v, const mpc_t z, mpc_srcptr c, int c_real, mpfr_t t1,
     }
 }
 
-static int eval_mp(void *ctx, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err)
+/* Horner for p, and p' unless dp is NULL (p's steps are the same either way), with eval_mp's bound. */
+static int horner_mp(const fiv_eval_poly_t *ep, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err)
 {
-    const fiv_eval_poly_t *ep = ctx;
     const fiv_cpoly_t *q = &ep->cur;
     mpfr_t t1, t2, t3;
     mpfr_prec_t wp = mpc_get_prec(p);
     mpfr_inits2(wp, t1, t2, t3, (mpfr_ptr)0);
     mpc_set(p, q->c[q->degree], MPC_RNDNN);
-    mpc_set_ui(dp, 0, MPC_RNDNN);
+    if (dp) mpc_set_ui(dp, 0, MPC_RNDNN);
     for (long k = q->degree - 1; k >= 0; k--) {
-        mul_add(dp, z, p, 0, t1, t2, t3);
+        if (dp) mul_add(dp, z, p, 0, t1, t2, t3);
         mul_add(p, z, q->c[k], q->is_real, t1, t2, t3);
     }
     mpfr_clears(t1, t2, t3, (mpfr_ptr)0);
@@ -465,6 +542,10 @@ static int eval_mp(void *ctx, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err)
     mpfr_clear(g);
     return FIV_OK;
 }
+
+static int eval_mp(void *ctx, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err) { return horner_mp(ctx, z, p, dp, err); }
+
+static int eval_mp_value(void *ctx, const mpc_t z, mpc_t p, mpfr_t err) { return horner_mp(ctx, z, p, NULL, err); }
 
 /* The Taylor coefficient t_k(z) = p^(k)(z) / k! = sum_{j >= k} C(j, k) c_j z^(j-k) by one Horner pass
  * (the binomials exact, in GMP integers). Taylor coefficients only steer a cluster's centre (a root
@@ -543,6 +624,7 @@ static void poly_free(void *ctx)
     free(ep->gre);
     free(ep->gim);
     free(ep->gabs);
+    if (ep->use_sparse) fiv_sparse_clear(&ep->sparse);
     free(ep->ms);
     free(ep);
 }
@@ -565,12 +647,31 @@ static int global_scaling(fiv_eval_poly_t *ep)
     long top = LONG_MIN;
     for (long k = 0; k <= ep->n; k++)
         if (ep->mabs[k] != 0 && ep->ex[k] + k * M > top) top = ep->ex[k] + k * M;
+    ep->gtop = top;
+    ep->gabs_full = 1;
     for (long k = 0; k <= ep->n; k++) {
         long e = ep->ex[k] + k * M - top;
+        if (ep->mabs[k] != 0 && e < -1000) ep->gabs_full = 0;
         double sc = ep->mabs[k] != 0 && e >= -1000 ? fiv_pow2((int)e) : 0;
         ep->gre[k] = ep->mre[k] * sc, ep->gim[k] = ep->mim[k] * sc, ep->gabs[k] = ep->mabs[k] * sc;
     }
     return FIV_OK;
+}
+
+/* The terms' form where it pays (SPARSE_GAIN), from the double-double arrays. */
+static int choose_sparse(fiv_eval_poly_t *ep)
+{
+    long *k = malloc(sizeof(long) * (size_t)(ep->n + 1)), m = 0;
+    if (!k) return FIV_ENOMEM;
+    for (long j = 0; j <= ep->n; j++)
+        if (ep->mabs[j] != 0) k[m++] = j;
+    int rc = FIV_OK;
+    if (fiv_sparse_cost(k, m) * SPARSE_GAIN < ep->n + 1) {
+        rc = fiv_sparse_init(&ep->sparse, k, m, ep->mre, ep->lre, ep->mim, ep->lim, ep->ex, ep->dd_relerr);
+        ep->use_sparse = rc == FIV_OK;
+    }
+    free(k);
+    return rc;
 }
 
 /* Fills the double and double-double arrays and the 64-bit magnitude bounds from coefficients at some
@@ -612,7 +713,7 @@ static int fill_magnitudes(fiv_eval_poly_t *ep, const fiv_cpoly_t *full)
         ep->mabs[k] = hypot(ep->mre[k], ep->mim[k]);
         ep->log2abs[k] = (double)e + log2(ep->mabs[k]);
     }
-    if (global_scaling(ep)) return FIV_ENOMEM;
+    if (global_scaling(ep) || choose_sparse(ep)) return FIV_ENOMEM;
     mpfr_init2(ep->lead_lo, 64);
     mpc_abs(ep->lead_lo, full->c[ep->n + ep->shift], MPFR_RNDD);
     mpfr_mul_d(ep->lead_lo, ep->lead_lo, 1 - 2 * full->coef_relerr - 0x1p-60, MPFR_RNDD);
@@ -660,6 +761,7 @@ int fiv_eval_poly_init(fiv_eval_t *ev, const fiv_coef_source_t *src, fiv_err_t *
     ev->eval_dd = eval_dd;
     ev->eval_dd_many = eval_dd_many;
     ev->eval_mp = eval_mp;
+    ev->eval_mp_value = eval_mp_value;
     ev->mp_threadsafe = 1; /* eval_mp reads only the prepared coefficients */
     ev->taylor_mp = taylor_mp;
     ev->lead_lower = lead_lower;
