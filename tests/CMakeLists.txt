@@ -20,6 +20,7 @@ endforeach()
 # test_perturb checks that the library leaves OpenMP's thread count as it was (omp.h).
 if(OpenMP_C_FOUND)
   target_link_libraries(test_perturb PRIVATE OpenMP::OpenMP_C)
+  target_link_libraries(test_charpoly_threads PRIVATE OpenMP::OpenMP_C)
 endif()
 # The frontier charts' label placement lives with the bench (bench/chart_labels.c).
 target_sources(test_chart_labels PRIVATE ${PROJECT_SOURCE_DIR}/bench/chart_labels.c)

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* When the engine's stages use a thread team: the one rule, with the costs it estimates work from.
+/* When the engine's stages use a thread team: the costs the rule (core/thread_rule.h) estimates work from.
  *
  * A parallel region is not free, and on a machine whose cores are shared with other processes it can
  * cost far more than its set-up. Its end is a barrier that every thread of the team must reach: when
@@ -21,8 +21,8 @@
 
 #include <mpfr.h>
 
-/* the least serial work (ns) a region shares among threads: several scheduler time slices */
-#define FIV_THREADS_MIN_NS 20e6
+#include "thread_rule.h"
+
 /* measured costs of one term (one point x one coefficient, or one point x one other root) */
 #define FIV_NS_TERM_DOUBLE 3.0   /* complex double: an evaluator's term (a Horner step with its noise sum,
                                   * 3.4 ns; the modal form, per unit of degree, 3.0) */
@@ -30,12 +30,6 @@
 #define FIV_NS_TERM_DISC 5.0     /* a disc radius's product term (a distance's lower bound, frexp) */
 #define FIV_NS_TERM_DD 20.0      /* double-double ball Horner step, disc product term */
 #define FIV_NS_TERM_MP_LIMB 80.0 /* MPC Horner step, per 64-bit limb (about 100 ns at 64 bits, 400 at 384) */
-
-/* Whether a region of about work_ns nanoseconds of serial work pays for `threads` threads. */
-static inline int fiv_threads_pay(int threads, double work_ns)
-{
-    return threads > 1 && work_ns >= FIV_THREADS_MIN_NS;
-}
 
 /* The serial work of points x terms in double (evaluations; Aberth sums), double-double, or MPFR at
  * prec bits. */

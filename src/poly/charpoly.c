@@ -7,6 +7,11 @@
 
 #include "fiv/qpoly.h"
 #include "modal_internal.h"
+#include "thread_rule.h"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 /* Model quantities at one working precision, derived by the modal form's one derivation
  * (modal_params.h). In magnitude mode every input is replaced by its absolute value and every
@@ -290,31 +295,62 @@ static long top_nonzero(const fiv_mpoly_t *mag)
     return k;
 }
 
+/* Measured serial cost of one pass of the expansion, per squared mode count (each mode updates six
+ * polynomials of degree up to 4N, some 70 MPFR operations a coefficient): both passes took about 19 s
+ * at 2500 modes (1 and 2 limbs). The rule needs the order of magnitude only. */
+#define FIV_NS_EXPAND_PASS_PER_MODE2 1400.0
+
+/* The magnitude pass (64 bits) and the first value pass (wp) are independent: on two threads, where
+ * the rule says they pay, they run side by side; each does the same operations in the same order as
+ * alone, so the coefficients are the same bits either way. Non-zero: out of memory. */
+static int expand_both(fiv_mpoly_t *mag, fiv_mpoly_t *val, const fiv_model_t *m, fiv_func_t f,
+                       mpfr_prec_t wp)
+{
+    int threads = 1;
+#ifdef _OPENMP
+    threads = omp_get_max_threads();
+#endif
+    double n = (double)m->table.n;
+    int par = fiv_threads_pay(threads, FIV_NS_EXPAND_PASS_PER_MODE2 * n * n);
+    int bad_mag = 0, bad_val = 0;
+#pragma omp parallel sections num_threads(2) if (par)
+    {
+#pragma omp section
+        bad_mag = fiv_mpoly_init(mag, 0, 64) || expand(mag, m, f, 64, 1);
+#pragma omp section
+        bad_val = fiv_mpoly_init(val, 0, wp) || expand(val, m, f, wp, 0);
+    }
+    (void)par;
+    return bad_mag || bad_val;
+}
+
 int fiv_charpoly_mp(fiv_mpoly_t *p, const fiv_model_t *m, fiv_func_t f, mpfr_prec_t prec,
                     fiv_charpoly_info_t *info, fiv_err_t *err)
 {
     if (prec < 2 || prec > (1L << 24))
         return fiv_err_set(err, FIV_EINPUT, "precision %ld bits out of range", (long)prec);
     if (m->table.n == 0) return fiv_err_set(err, FIV_EINPUT, "the model has no modes");
-    fiv_mpoly_t mag, val = {-1, NULL, 0};
-    if (fiv_mpoly_init(&mag, 0, 64) || expand(&mag, m, f, 64, 1)) {
+    long n = (long)m->table.n;
+    mpfr_prec_t cap = 16 * prec + 1024;
+    mpfr_prec_t wp = prec + 32 + (mpfr_prec_t)ceil(log2((double)(16 * n + 64)));
+    fiv_mpoly_t mag = {-1, NULL, 0}, val = {-1, NULL, 0};
+    if (expand_both(&mag, &val, m, f, wp)) {
         fiv_mpoly_clear(&mag);
+        fiv_mpoly_clear(&val);
         return fiv_err_set(err, FIV_ENOMEM, "out of memory expanding the characteristic polynomial");
     }
     long sdeg = top_nonzero(&mag);
     if (sdeg < 0) {
         fiv_mpoly_clear(&mag);
+        fiv_mpoly_clear(&val);
         return fiv_err_set(err, FIV_EINPUT, "%s vanishes identically for this model",
                            fiv_func_name(f));
     }
-    long n = (long)m->table.n;
-    mpfr_prec_t cap = 16 * prec + 1024;
-    mpfr_prec_t wp = prec + 32 + (mpfr_prec_t)ceil(log2((double)(16 * n + 64)));
     double worst = 0;
     long zeroed = 0;
-    for (;;) {
-        fiv_mpoly_clear(&val);
-        if (fiv_mpoly_init(&val, 0, wp) || expand(&val, m, f, wp, 0)) {
+    for (int first = 1;; first = 0) {
+        if (!first) fiv_mpoly_clear(&val);
+        if (!first && (fiv_mpoly_init(&val, 0, wp) || expand(&val, m, f, wp, 0))) {
             fiv_mpoly_clear(&mag);
             fiv_mpoly_clear(&val);
             return fiv_err_set(err, FIV_ENOMEM, "out of memory expanding the characteristic polynomial");
