@@ -134,11 +134,13 @@ else
     grep -q $'\r.*fiv perturb: [0-9]* of 33 solves' tty.txt || p+=" perturb drew no count;"
     on_tty locus --modes pin2,pin3 --function E1 --kn 2e6 --sweep mu=0.4:0.6:9
     grep -q $'\r.*fiv locus: [0-9]* of 9 values' tty.txt || p+=" locus drew no count;"
-    on_tty roots --function E1 --kn 2e6 --epsN0 10 --digits 3000 # past a second (2 s here), a clock
+    # past a second, a clock: 8000 digits take about 3 s in a plain build here (3000 took 0.7 s once the
+    # engine got faster, and the case then passed only in the slower sanitized build)
+    on_tty roots --function E1 --kn 2e6 --epsN0 10 --digits 8000
     grep -q $'\r.*fiv roots: solving, [0-9]* s' tty.txt || p+=" roots (past a second) drew no clock;"
     grep -q $'fiv roots: 65 roots' tty.txt || p+=" the summary is missing;"
     "$FIV" roots --function E1 --kn 2e6 --epsN0 10 >r65.csv 2>/dev/null
-    on_tty certify --function E1 --kn 2e6 --epsN0 10 --roots r65.csv --digits 3000
+    on_tty certify --function E1 --kn 2e6 --epsN0 10 --roots r65.csv --digits 6000 # about 2.7 s here
     grep -q $'\r.*fiv certify: certifying, [0-9]* s' tty.txt || p+=" certify (past a second) drew no clock;"
     report "progress on stderr when it is a terminal" "$p"
     run_fiv perturb --modes pin2,pin3 --function E1 --kn 2e6 --trials 30 --samples 3
