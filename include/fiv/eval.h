@@ -77,6 +77,10 @@ struct fiv_eval {
     /* 1 when eval_mp only reads ctx, so that several threads may call it at once (the MPFR stages then
      * evaluate a sweep's roots side by side); 0 (the default) when it writes scratch in ctx. */
     int mp_threadsafe;
+    /* The terms one double or double-double evaluation costs, for the thread rule: Horner's n + 1
+     * steps, fewer where the evaluator uses a sparse form (a few nonzero terms by their powers).
+     * 0 (the default): the degree. */
+    long eval_terms;
     /* At the prepared precision, the Taylor coefficients p^(k)(z) / k! and p^(k+1)(z) / (k+1)! into tk,
      * tk1 (their precision): the centre of a cluster of k roots is a root of the first, found far
      * better than any of the roots themselves. Steering only, no bound. NULL: not available (the

@@ -140,7 +140,7 @@ static void jacobi_sweep(const fiv_eval_t *ev, stage_mem_t *m, const double comp
 {
     fiv_aberth_pts_set_all(&m->pts, z);
     long blocks = (cnt + FIV_EVAL_BLOCK - 1) / FIV_EVAL_BLOCK;
-    int par = fiv_threads_pay(threads, fiv_work_double(cnt, n) + fiv_work_aberth(cnt, n));
+    int par = fiv_threads_pay(threads, fiv_work_double(cnt, fiv_eval_terms(ev, n)) + fiv_work_aberth(cnt, n));
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (par)
     for (long b = 0; b < blocks; b++) {
         long lo = b * FIV_EVAL_BLOCK, hi = cnt - lo < FIV_EVAL_BLOCK ? cnt : lo + FIV_EVAL_BLOCK;

@@ -123,7 +123,7 @@ static double digits_dd(const fiv_ddc_t *z, fiv_xd_t r)
 static void evaluate_points(const fiv_eval_t *ev, const fiv_ddc_t *pt, long count, long n, fiv_eval_dd_t *o, int *rc,
                             int threads)
 {
-    if (!fiv_threads_pay(threads, fiv_work_dd(count, n))) threads = 1;
+    if (!fiv_threads_pay(threads, fiv_work_dd(count, fiv_eval_terms(ev, n)))) threads = 1;
     if (threads == 1 && ev->eval_dd_many) { /* no parallel region: its set-up is not free */
         ev->eval_dd_many(ev->ctx, pt, count, o, rc);
         return;

@@ -21,6 +21,7 @@
 
 #include <mpfr.h>
 
+#include "fiv/eval.h"
 #include "thread_rule.h"
 
 /* measured costs of one term (one point x one coefficient, or one point x one other root) */
@@ -52,6 +53,12 @@ static inline double fiv_work_dd(long points, long terms)
 static inline double fiv_work_mp(long points, long terms, mpfr_prec_t prec)
 {
     return (double)points * (double)terms * (double)((prec + 63) / 64) * FIV_NS_TERM_MP_LIMB;
+}
+
+/* The terms one double or double-double evaluation of ev costs at degree n (its eval_terms, else n). */
+static inline long fiv_eval_terms(const fiv_eval_t *ev, long n)
+{
+    return ev->eval_terms > 0 ? ev->eval_terms : n;
 }
 
 #endif

@@ -43,6 +43,7 @@ typedef struct fiv_eval_poly {
     /* few nonzero terms (x^n - 1, x^n - x - 1): the floating-point forms by those terms alone
      * (poly_sparse.h), where that costs under 1/SPARSE_GAIN of Horner's n + 1 steps */
     int use_sparse;
+    long sparse_cost; /* fiv_sparse_cost of its terms: the steps of one sparse evaluation */
     fiv_sparse_t sparse;
 } fiv_eval_poly_t;
 
@@ -666,9 +667,11 @@ static int choose_sparse(fiv_eval_poly_t *ep)
     for (long j = 0; j <= ep->n; j++)
         if (ep->mabs[j] != 0) k[m++] = j;
     int rc = FIV_OK;
-    if (fiv_sparse_cost(k, m) * SPARSE_GAIN < ep->n + 1) {
+    long cost = fiv_sparse_cost(k, m);
+    if (cost * SPARSE_GAIN < ep->n + 1) {
         rc = fiv_sparse_init(&ep->sparse, k, m, ep->mre, ep->lre, ep->mim, ep->lim, ep->ex, ep->dd_relerr);
         ep->use_sparse = rc == FIV_OK;
+        ep->sparse_cost = cost;
     }
     free(k);
     return rc;
@@ -763,6 +766,7 @@ int fiv_eval_poly_init(fiv_eval_t *ev, const fiv_coef_source_t *src, fiv_err_t *
     ev->eval_mp = eval_mp;
     ev->eval_mp_value = eval_mp_value;
     ev->mp_threadsafe = 1; /* eval_mp reads only the prepared coefficients */
+    ev->eval_terms = ep->use_sparse ? ep->sparse_cost : 0; /* the MPFR form is Horner's still */
     ev->taylor_mp = taylor_mp;
     ev->lead_lower = lead_lower;
     ev->lead_d = lead_d;
