@@ -40,6 +40,15 @@ endforeach()
 include(${PROJECT_SOURCE_DIR}/bench/tools/runproc.cmake)
 add_test(NAME runproc COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runproc.sh $<TARGET_FILE:runproc>)
 set_tests_properties(runproc PROPERTIES SKIP_RETURN_CODE 77)
+# The outside check of fiv's printed discs in Arb (bench/tools/disc_check.c): accepts fiv's discs, rejects
+# planted faults (skipped where Arb is not installed).
+include(${PROJECT_SOURCE_DIR}/bench/tools/disc_check.cmake)
+if(TARGET disc_check)
+  add_test(NAME disc_check COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disc_check.sh $<TARGET_FILE:disc_check> $<TARGET_FILE:fiv> ${FIV_SHARED_DIR})
+else()
+  add_test(NAME disc_check COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disc_check.sh "" $<TARGET_FILE:fiv>)
+endif()
+set_tests_properties(disc_check PROPERTIES SKIP_RETURN_CODE 77)
 # libfiv installed and used by outside projects (pkg-config, find_package, add_subdirectory): its own
 # configure and build without sanitizers, on two cores.
 add_test(NAME install_consumers

@@ -3,14 +3,17 @@
  * printed (rows ok and cluster of CSV) holds roots of the polynomial POLY, and as many as it claims.
  *
  * How: Arb's acb_poly_find_roots (Weierstrass-Durand-Kerner in ball arithmetic), seeded with the
- * printed centres, gives n balls each holding a root of p; when it reports all n isolated (pairwise
- * disjoint), each ball holds exactly one root and together they hold all n. Then, with Arb's rigorous
- * comparisons, a ball B(m, e) lies inside the printed disc D(c, r) when |m - c| + e <= r, outside it
- * when |m - c| - e > r. An ok disc must hold exactly one ball and meet no other; a cluster disc
- * (its cluster_size rows print the same disc) exactly cluster_size; every ball must lie in some disc,
- * except as many as the table has uncertified rows. Anything closer than the balls can tell at
- * the precision cap is "not decided". Exact zero roots are divided out exactly first (a multiple root
- * never isolates in Durand-Kerner); other multiple roots stay not decided.
+ * printed centres, gives balls each holding a root of p (Arb's documented guarantee). A cluster disc
+ * (its cluster_size rows print the same disc) is counted by Pellet's test on p(c + r z) (Rouche):
+ * exactly cluster_size roots inside. The balls that meet no counted cluster disc must be pairwise
+ * disjoint and as many as the roots left; then each holds exactly one root and together with the
+ * counted discs they hold all n. Then, with Arb's rigorous comparisons, a ball B(m, e) lies inside
+ * the printed disc D(c, r) when |m - c| + e <= r, outside it when |m - c| - e > r. An ok disc must
+ * hold exactly one ball and meet no other (a cluster disc Pellet's test could not count: cluster_size
+ * balls); every ball must lie in some disc, except as many as the table has uncertified rows.
+ * Anything closer than the balls can tell at the precision cap is "not decided" (the precision is
+ * doubled from 128 bits until everything is decided). Exact zero roots are divided out exactly first
+ * (a multiple root never isolates in Durand-Kerner).
  * The check is only as exact as POLY: a file stating "# precision: B bits, faithful" (fiv poly's
  * output for a model) has every coefficient widened by one unit in its last place at B bits, and
  * the expansion that wrote it is fiv's own code; the summary line says which. Exit status 0: every
@@ -34,6 +37,7 @@ typedef struct {
     double cre, cim, rd; /* for the quick rejection test only */
     int quick; /* the doubles are normal numbers (or zero), so the quick test may be used */
     long held, overlaps; /* balls inside, balls neither inside nor outside */
+    int pellet; /* a cluster disc Pellet's test proved to hold exactly claimed roots */
 } disc_t;
 
 typedef struct {
@@ -174,6 +178,7 @@ typedef struct {
     double *re, *im, *rd; /* doubles of the same, for the quick test */
     long *in;             /* a disc holding the ball, -1 none */
     char *unsure;         /* the ball meets some disc it is not inside of */
+    char *excluded;       /* the ball meets a disc Pellet's test counted: its roots are counted there */
 } balls_t;
 
 static int quick_outside(const balls_t *b, long i, const disc_t *g)
@@ -185,27 +190,118 @@ static int quick_outside(const balls_t *b, long i, const disc_t *g)
     return dx > slack || dy > slack;
 }
 
-/* Every ball against every disc; 1 when everything was decided. */
-static int match(balls_t *b, disc_t *d, long nd, slong prec)
+/* 1 when balls i and j are proven disjoint */
+static int balls_apart(const balls_t *b, long i, long j, slong prec)
 {
-    long nb = b->m + (b->low > 0);
-    int decided = 1;
-    for (long k = 0; k < nd; k++) d[k].held = d[k].overlaps = 0;
+    if (quick_ok(b->re[i]) && quick_ok(b->im[i]) && quick_ok(b->rd[i]) && quick_ok(b->re[j]) && quick_ok(b->im[j]) && quick_ok(b->rd[j])) {
+        double slack = 2 * (b->rd[i] + b->rd[j]);
+        if (fabs(b->re[i] - b->re[j]) - (fabs(b->re[i]) + fabs(b->re[j])) * 0x1p-50 > slack) return 1;
+        if (fabs(b->im[i] - b->im[j]) - (fabs(b->im[i]) + fabs(b->im[j])) * 0x1p-50 > slack) return 1;
+    }
+    acb_t z;
+    arb_t dist, e;
+    acb_init(z);
+    arb_init(dist);
+    arb_init(e);
+    acb_sub(z, b->mid + i, b->mid + j, prec);
+    acb_abs(dist, z, prec);
+    arb_set_arf(e, b->rad + i);
+    arb_add_arf(e, e, b->rad + j, prec);
+    int apart = arb_gt(dist, e);
+    acb_clear(z);
+    arb_clear(dist);
+    arb_clear(e);
+    return apart;
+}
+
+/* Every ball not counted by Pellet's test, against every other disc. Returns 1 when the balls
+ * account for every root (pairwise disjoint, as many as the roots Pellet's test did not count), so
+ * that each holds exactly one; *decided then says whether every disc was decided. */
+static int match(balls_t *b, disc_t *d, long nd, long n, slong prec, int *decided)
+{
+    long nb = b->m + (b->low > 0), free_roots = 0, pellet_roots = 0;
+    *decided = 1;
+    for (long k = 0; k < nd; k++) {
+        d[k].held = d[k].overlaps = 0;
+        if (d[k].pellet) pellet_roots += d[k].claimed;
+    }
     for (long i = 0; i < nb; i++) {
         long weight = i < b->m ? 1 : b->low;
         b->in[i] = -1;
-        b->unsure[i] = 0;
+        b->unsure[i] = b->excluded[i] = 0;
+        for (long k = 0; k < nd && !b->excluded[i]; k++)
+            b->excluded[i] = d[k].pellet && !quick_outside(b, i, d + k) && relation(b->mid + i, b->rad + i, d + k, prec) >= 0;
+        if (b->excluded[i]) continue;
+        free_roots += weight;
         for (long k = 0; k < nd; k++) {
-            if (quick_outside(b, i, d + k)) continue;
+            if (d[k].pellet || quick_outside(b, i, d + k)) continue;
             int rel = relation(b->mid + i, b->rad + i, d + k, prec);
             if (rel > 0) { d[k].held += weight; b->in[i] = k; }
             if (rel == 0) { d[k].overlaps++; b->unsure[i] = 1; }
         }
-        if (b->in[i] < 0 && b->unsure[i]) decided = 0;
+        if (b->in[i] < 0 && b->unsure[i]) *decided = 0;
     }
+    int accounted = free_roots + pellet_roots == n;
+    for (long i = 0; i < nb && accounted; i++)
+        for (long j = i + 1; j < nb && accounted; j++)
+            if (!b->excluded[i] && !b->excluded[j] && !balls_apart(b, i, j, prec)) accounted = 0;
     for (long k = 0; k < nd; k++)
-        if (d[k].overlaps && d[k].held <= d[k].claimed) decided = 0;
-    return decided;
+        if (!d[k].pellet && d[k].overlaps && d[k].held <= d[k].claimed) *decided = 0;
+    if (!accounted) *decided = 0;
+    return accounted;
+}
+
+/* Pellet's test (Rouche's theorem on the unit circle): when the coefficients b_j of p(c + r z)
+ * satisfy |b_k| > sum_{j != k} |b_j|, the open disc D(c, r) holds exactly k roots of p. */
+static int pellet(const acb_poly_t p, const disc_t *g, slong prec)
+{
+    if (arb_is_zero(g->r) || g->claimed < 2 || g->claimed >= p->length) return 0;
+    acb_poly_t s;
+    arb_t a, sum, bk, pw;
+    acb_poly_init(s);
+    arb_init(a);
+    arb_init(sum);
+    arb_init(bk);
+    arb_init(pw);
+    acb_poly_taylor_shift(s, p, g->c, prec);
+    arb_one(pw);
+    for (slong j = 0; j < s->length; j++) {
+        acb_abs(a, s->coeffs + j, prec);
+        arb_mul(a, a, pw, prec);
+        if (j == g->claimed) arb_set(bk, a);
+        else arb_add(sum, sum, a, prec);
+        arb_mul(pw, pw, g->r, prec);
+    }
+    int holds = s->length > g->claimed && arb_gt(bk, sum);
+    acb_poly_clear(s);
+    arb_clear(a);
+    arb_clear(sum);
+    arb_clear(bk);
+    arb_clear(pw);
+    return holds;
+}
+
+/* Pellet's test on each cluster disc not yet counted; two counted discs that may meet are dropped. */
+static void count_clusters(disc_t *d, long nd, const acb_poly_t p, slong prec)
+{
+    for (long k = 0; k < nd; k++)
+        if (!d[k].pellet && d[k].claimed >= 2 && d[k].rows == d[k].claimed) d[k].pellet = pellet(p, d + k, prec);
+    for (long k = 0; k < nd; k++)
+        for (long l = k + 1; l < nd && d[k].pellet; l++) {
+            if (!d[l].pellet) continue;
+            acb_t z;
+            arb_t dist, rr;
+            acb_init(z);
+            arb_init(dist);
+            arb_init(rr);
+            acb_sub(z, d[k].c, d[l].c, prec);
+            acb_abs(dist, z, prec);
+            arb_add(rr, d[k].r, d[l].r, prec);
+            if (!arb_gt(dist, rr)) d[k].pellet = d[l].pellet = 0;
+            acb_clear(z);
+            arb_clear(dist);
+            arb_clear(rr);
+        }
 }
 
 static void set_balls(balls_t *b, acb_srcptr roots, slong prec)
@@ -237,7 +333,8 @@ static int balls_init(balls_t *b, long m, long low)
     b->rd = malloc((size_t)nb * sizeof(double));
     b->in = malloc((size_t)nb * sizeof(long));
     b->unsure = malloc((size_t)nb);
-    if (!b->rad || !b->re || !b->im || !b->rd || !b->in || !b->unsure) return 0;
+    b->excluded = malloc((size_t)nb);
+    if (!b->rad || !b->re || !b->im || !b->rd || !b->in || !b->unsure || !b->excluded) return 0;
     for (long i = 0; i < nb; i++) arf_init(b->rad + i);
     return 1;
 }
@@ -253,6 +350,7 @@ static void balls_clear(balls_t *b)
     free(b->rd);
     free(b->in);
     free(b->unsure);
+    free(b->excluded);
 }
 
 #define SHOW 20 /* fault lines shown of each kind */
@@ -264,14 +362,23 @@ static double nearest(const balls_t *b, const disc_t *g)
     return best;
 }
 
+/* A cluster's rows must be as many as its cluster_size says: a fault whatever the roots are. */
+static void report_sizes(tally_t *ty, const disc_t *d, long nd, const dc_table_t *t, const char *csv)
+{
+    for (long k = 0; k < nd; k++) {
+        const dc_row_t *row = t->rows + d[k].first;
+        if (row->cluster && d[k].rows != d[k].claimed && ty->size_faults++ < SHOW)
+            printf("fault: %s:%ld: cluster_size %ld, but %ld rows print this disc (%s)\n", csv, row->line, d[k].claimed, d[k].rows, row->text);
+    }
+}
+
 static void report_discs(tally_t *ty, const balls_t *b, const disc_t *d, long nd, const dc_table_t *t, const char *csv)
 {
     for (long k = 0; k < nd; k++) {
         const disc_t *g = d + k;
         const dc_row_t *row = t->rows + g->first;
-        if (row->cluster && g->rows != g->claimed && ty->size_faults++ < SHOW)
-            printf("fault: %s:%ld: cluster_size %ld, but %ld rows print this disc (%s)\n", csv, row->line, g->claimed, g->rows, row->text);
-        if (g->held > g->claimed) {
+        if (g->pellet) ty->contained++; /* Pellet's test counted its roots */
+        else if (g->held > g->claimed) {
             if (ty->wrong_count++ < SHOW)
                 printf("fault: %s:%ld: the disc %s holds %ld roots of p, claims %ld\n", csv, row->line, row->text, g->held, g->claimed);
         } else if (g->overlaps) ty->undecided++;
@@ -285,7 +392,7 @@ static void report_discs(tally_t *ty, const balls_t *b, const disc_t *d, long nd
     }
     for (long i = 0; i < b->m + (b->low > 0); i++) {
         long weight = i < b->m ? 1 : b->low;
-        if (b->in[i] >= 0) continue;
+        if (b->in[i] >= 0 || b->excluded[i]) continue;
         if (b->unsure[i]) { ty->unsure_roots += weight; continue; }
         if (ty->lost_roots < SHOW && t->uncertified == 0)
             printf("fault: the root of p at %.17g%+.17gi (radius %.1e) lies in no printed disc\n", b->re[i], b->im[i], b->rd[i]);
@@ -300,40 +407,43 @@ static int usage(void)
     return 2;
 }
 
-/* Raises the precision until every ball is isolated and every disc decided, or the cap. */
+/* Raises the precision until every disc is decided, or the cap; returns whether the balls accounted
+ * for every root at the last precision (*decided: and every disc was decided). */
 static int solve_and_match(balls_t *b, disc_t *d, long nd, const dc_poly_t *p, const dc_table_t *t,
-                           slong max_prec, slong maxiter, slong *prec_out, long *isolated_out)
+                           slong max_prec, slong maxiter, slong *prec_out, long *isolated_out, int *decided)
 {
     long m = b->m;
     acb_ptr roots = _acb_vec_init(m + 1), seeds = _acb_vec_init(m + 1);
-    acb_poly_t q;
+    acb_poly_t q, full;
     acb_poly_init(q);
-    int decided = 0;
-    slong prec = 128;
-    long isolated = 0;
-    make_seeds(seeds, m, t, b->low > 0 ? b->low : 0, prec);
-    for (; prec <= max_prec; prec *= 2) {
+    acb_poly_init(full);
+    int accounted = 0;
+    make_seeds(seeds, m, t, b->low > 0 ? b->low : 0, 128);
+    for (slong prec = 128; prec <= max_prec; prec *= 2) {
         *prec_out = prec;
         if (m > 0) {
             make_poly(q, p, b->low, prec);
-            isolated = acb_poly_find_roots(roots, q, seeds, maxiter, prec);
+            *isolated_out = acb_poly_find_roots(roots, q, seeds, maxiter, prec);
             for (long i = 0; i < m; i++) acb_get_mid(seeds + i, roots + i);
         }
-        if (isolated < m) continue;
         set_balls(b, roots, prec);
         for (long k = 0; k < nd; k++) { /* the printed decimals as balls at this precision */
             const dc_row_t *row = t->rows + d[k].first;
             arb_set_fmpq(acb_realref(d[k].c), row->re, prec);
             arb_set_fmpq(acb_imagref(d[k].c), row->im, prec);
             arb_set_fmpq(d[k].r, row->radius, prec);
+            d[k].pellet = 0;
         }
-        if ((decided = match(b, d, nd, prec))) break;
+        make_poly(full, p, 0, prec);
+        count_clusters(d, nd, full, prec);
+        accounted = match(b, d, nd, p->degree, prec, decided);
+        if (*decided) break;
     }
-    *isolated_out = isolated;
     acb_poly_clear(q);
+    acb_poly_clear(full);
     _acb_vec_clear(roots, m + 1);
     _acb_vec_clear(seeds, m + 1);
-    return decided;
+    return accounted;
 }
 
 int main(int argc, char **argv)
@@ -363,9 +473,11 @@ int main(int argc, char **argv)
     if (nd < 0 || !balls_init(&b, n - low, low)) { fprintf(stderr, "disc_check: out of memory\n"); return 2; }
     slong prec = 0;
     long isolated = 0;
-    int decided = solve_and_match(&b, d, nd, &p, &t, max_prec, maxiter, &prec, &isolated);
+    int decided = 0;
+    int accounted = solve_and_match(&b, d, nd, &p, &t, max_prec, maxiter, &prec, &isolated, &decided);
     tally_t ty = {0};
-    if (isolated == b.m) report_discs(&ty, &b, d, nd, &t, csv);
+    report_sizes(&ty, d, nd, &t, csv);
+    if (accounted) report_discs(&ty, &b, d, nd, &t, csv);
     else ty.undecided = nd;
     long fault_rows = t.count + t.uncertified != n;
     if (fault_rows) printf("fault: %s: %ld rows (%ld certified, %ld uncertified) for a polynomial of degree %ld\n", csv, t.count + t.uncertified, t.count, t.uncertified, n);
@@ -375,8 +487,9 @@ int main(int argc, char **argv)
     printf("disc_check: %s, degree %ld (%ld exact zero roots divided out), coefficients %s", polyfile, n, low,
            p.faithful_bits ? "faithful to " : "exact as written");
     if (p.faithful_bits) printf("%ld bits as the file states, each widened by one unit in its last place (the expansion is the writer's own code, for a model fiv's)", p.faithful_bits);
-    printf("\ndisc_check: %s: %ld rows (%ld ok/cluster in %ld discs, %ld uncertified); Arb %s acb_poly_find_roots at %ld bits: %ld of %ld roots isolated; %.2f s\n",
-           csv, t.count + t.uncertified, t.count, nd, t.uncertified, arb_version, (long)prec, isolated, b.m, seconds() - t0);
+    printf("\ndisc_check: %s: %ld rows (%ld ok/cluster in %ld discs, %ld uncertified); Arb %s acb_poly_find_roots at %ld bits: %ld of %ld roots isolated by Arb, %s; %.2f s\n",
+           csv, t.count + t.uncertified, t.count, nd, t.uncertified, arb_version, (long)prec, isolated, b.m,
+           accounted ? "every root in one ball or a counted cluster disc" : "the balls do not account for every root", seconds() - t0);
     printf("disc_check: checked %ld discs: contained %ld, outside %ld, wrong count %ld, not decided %ld; roots in no disc %ld (uncertified rows %ld), roots not decided %ld: %s\n",
            nd, ty.contained, ty.outside, ty.wrong_count, ty.undecided, ty.lost_roots, t.uncertified, ty.unsure_roots,
            faults ? "FAULT" : decided && !ty.undecided ? "every disc holds its roots" : "NOT DECIDED");
