@@ -418,13 +418,16 @@ static int solve_and_match(balls_t *b, disc_t *d, long nd, const dc_poly_t *p, c
     acb_poly_init(q);
     acb_poly_init(full);
     int accounted = 0;
-    make_seeds(seeds, m, t, b->low > 0 ? b->low : 0, 128);
     for (slong prec = 128; prec <= max_prec; prec *= 2) {
         *prec_out = prec;
         if (m > 0) {
             make_poly(q, p, b->low, prec);
-            *isolated_out = acb_poly_find_roots(roots, q, seeds, maxiter, prec);
-            for (long i = 0; i < m; i++) acb_get_mid(seeds + i, roots + i);
+            /* Each level starts again from the printed centres (a level whose arithmetic was too
+             * short can throw its points far off): Durand-Kerner converges quadratically from them,
+             * so log2(prec / 32) sweeps and a few more. The balls are rigorous however many. */
+            slong sweeps = maxiter + (slong)ceil(log2((double)prec / 32));
+            make_seeds(seeds, m, t, b->low > 0 ? b->low : 0, prec);
+            *isolated_out = acb_poly_find_roots(roots, q, seeds, sweeps, prec);
         }
         set_balls(b, roots, prec);
         for (long k = 0; k < nd; k++) { /* the printed decimals as balls at this precision */
@@ -448,7 +451,7 @@ static int solve_and_match(balls_t *b, disc_t *d, long nd, const dc_poly_t *p, c
 
 int main(int argc, char **argv)
 {
-    slong max_prec = 8192, maxiter = 50;
+    slong max_prec = 8192, maxiter = 4;
     int a = 1;
     for (; a + 1 < argc && !strncmp(argv[a], "--", 2); a += 2) {
         if (!strcmp(argv[a], "--max-prec")) max_prec = atol(argv[a + 1]);
