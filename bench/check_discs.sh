@@ -12,6 +12,7 @@
 #   SUITE_DIR=DIR  MPSolve's .pol files (default ../shared/peer-tests/mpsolve beside the checkout)
 #   ONLY=REGEX     only the inputs whose name matches
 #   KEEP=DIR       keep every polynomial, CSV and checker output there
+#   MAX_PREC=BITS  the checker's precision cap (default 1024; what it cannot decide below is "not decided")
 set -u
 here=$(cd "$(dirname "$0")/.." && pwd)
 b=$here/build-bench
@@ -75,7 +76,7 @@ while IFS='|' read -r name kind arg digits; do
         echo "$name digits $digits: fiv roots failed: $(head -n 1 "$w/$tag.err")"; skipped=$((skipped + 1)); continue
     fi
     t0=$(date +%s.%N)
-    nice "$check" "$w/$tag.poly" "$w/$tag.roots" >"$w/$tag.check" 2>&1
+    nice "$check" --max-prec "${MAX_PREC:-1024}" "$w/$tag.poly" "$w/$tag.roots" >"$w/$tag.check" 2>&1
     rc=$?
     t1=$(date +%s.%N)
     line=$(grep '^disc_check: checked' "$w/$tag.check" | sed 's/^disc_check: //')

@@ -4,8 +4,8 @@
 # prints on small polynomials (its own, and MPSolve's wilk20 and mig1_100 when ../shared has them),
 # including an ok disc whose centre is moved by 0.9 of its radius from an exact root (still true), and
 # rejects planted faults: a centre moved by 2 and by 1.1 radii, a radius halved below the centre's
-# true error, a row deleted, a cluster_size changed. The 0.9 / 1.1 pair fails a containment test
-# loose or strict by more than 10 %. Bad input: exit 2 with one line naming file and line.
+# true error, a row deleted, a row replaced by a copy of its neighbour, a cluster_size changed. The
+# 0.9 / 1.1 pair fails a containment test loose or strict by more than 10 %. Bad input: exit 2 with one line naming file and line.
 #
 # Usage (ctest): bash tests/disc_check.sh DISC_CHECK FIV [SHARED_DIR]   (exit 77: skipped)
 set -u
@@ -40,7 +40,8 @@ accepts() {
     report "accepts fiv's discs on $1" "$p"
 }
 # plant CSV OUT LINE OP [ARG]: a copy of CSV with row LINE changed: move F (re += F radius, exactly),
-# halve (radius / 2), delete, cluster N (cluster_size N on every cluster row)
+# halve (radius / 2), delete, dup (the next row replaced by this one), cluster N (cluster_size N on
+# every cluster row)
 plant() {
     python3 - "$@" <<'EOF'
 import sys
@@ -58,6 +59,8 @@ elif op == 'halve':
 rows[line - 1] = ','.join(f)
 if op == 'delete':
     del rows[line - 1]
+if op == 'dup':
+    rows[line] = rows[line - 1]
 if op == 'cluster':
     for k in range(1, len(rows)):
         g = rows[k].split(',')
@@ -114,6 +117,8 @@ else
     rejects "a radius halved below the centre's true error (0.9 of the old radius)" roots5.coef halved.csv "OUTSIDE: halved.csv:$row:"
     plant roots5.csv deleted.csv "$row" delete
     rejects "a row deleted" roots5.coef deleted.csv "lies in no printed disc"
+    plant roots5.csv dup.csv "$row" dup
+    rejects "two ok rows printing one disc" roots5.coef dup.csv "2 ok rows print the same disc"
 fi
 plant clusters.csv cluster2.csv 2 cluster 1
 rejects "a cluster_size changed (2 to 1 on the double roots and the zeros)" clusters.coef cluster2.csv "cluster_size 1"

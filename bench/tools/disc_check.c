@@ -60,8 +60,10 @@ static long make_discs(disc_t **out, const dc_table_t *t, slong prec)
     if (!d) return -1;
     for (long k = 0; k < t->count; k++) {
         const dc_row_t *row = t->rows + k;
-        if (row->cluster && nd > 0 && t->rows[d[nd - 1].first].cluster && !strcmp(t->rows[d[nd - 1].first].text, row->text)) {
+        /* rows of one status printing the same disc: a cluster's, or ok rows that (wrongly) share one */
+        if (nd > 0 && t->rows[d[nd - 1].first].cluster == row->cluster && !strcmp(t->rows[d[nd - 1].first].text, row->text)) {
             d[nd - 1].rows++;
+            if (!row->cluster) d[nd - 1].claimed++;
             continue;
         }
         disc_t *g = d + nd++;
@@ -362,13 +364,43 @@ static double nearest(const balls_t *b, const disc_t *g)
     return best;
 }
 
-/* A cluster's rows must be as many as its cluster_size says: a fault whatever the roots are. */
-static void report_sizes(tally_t *ty, const disc_t *d, long nd, const dc_table_t *t, const char *csv)
+/* 1 when the printed discs g and h are proven to meet (|c_g - c_h| < r_g + r_h) */
+static int discs_meet(const disc_t *g, const disc_t *h, slong prec)
+{
+    if (g->quick && h->quick) {
+        double slack = 2 * (g->rd + h->rd);
+        if (fabs(g->cre - h->cre) - (fabs(g->cre) + fabs(h->cre)) * 0x1p-50 > slack) return 0;
+        if (fabs(g->cim - h->cim) - (fabs(g->cim) + fabs(h->cim)) * 0x1p-50 > slack) return 0;
+    }
+    acb_t z;
+    arb_t dist, rr;
+    acb_init(z);
+    arb_init(dist);
+    arb_init(rr);
+    acb_sub(z, g->c, h->c, prec);
+    acb_abs(dist, z, prec);
+    arb_add(rr, g->r, h->r, prec);
+    int meet = arb_lt(dist, rr);
+    acb_clear(z);
+    arb_clear(dist);
+    arb_clear(rr);
+    return meet;
+}
+
+/* What the table says of itself, whatever the roots are: a cluster's rows as many as its
+ * cluster_size, an ok row's disc printed by no other row, and every disc clear of every other (a
+ * row that claims how many roots its disc holds must print a disc clear of the others). */
+static void report_sizes(tally_t *ty, const disc_t *d, long nd, const dc_table_t *t, const char *csv, slong prec)
 {
     for (long k = 0; k < nd; k++) {
         const dc_row_t *row = t->rows + d[k].first;
         if (row->cluster && d[k].rows != d[k].claimed && ty->size_faults++ < SHOW)
             printf("fault: %s:%ld: cluster_size %ld, but %ld rows print this disc (%s)\n", csv, row->line, d[k].claimed, d[k].rows, row->text);
+        if (!row->cluster && d[k].rows > 1 && ty->size_faults++ < SHOW)
+            printf("fault: %s:%ld: %ld ok rows print the same disc (%s), each claiming it holds exactly one root\n", csv, row->line, d[k].rows, row->text);
+        for (long l = k + 1; l < nd; l++)
+            if (discs_meet(d + k, d + l, prec) && ty->size_faults++ < SHOW)
+                printf("fault: %s:%ld and %ld: the discs %s and %s meet\n", csv, row->line, t->rows[d[l].first].line, row->text, t->rows[d[l].first].text);
     }
 }
 
@@ -377,7 +409,10 @@ static void report_discs(tally_t *ty, const balls_t *b, const disc_t *d, long nd
     for (long k = 0; k < nd; k++) {
         const disc_t *g = d + k;
         const dc_row_t *row = t->rows + g->first;
-        if (g->pellet) ty->contained++; /* Pellet's test counted its roots */
+        if (g->pellet && !row->cluster) { /* ok rows sharing a disc that holds as many roots */
+            if (ty->wrong_count++ < SHOW)
+                printf("fault: %s:%ld: the disc %s holds %ld roots of p (Pellet's test), printed as %ld ok rows each claiming exactly one\n", csv, row->line, row->text, g->claimed, g->rows);
+        } else if (g->pellet) ty->contained++; /* Pellet's test counted its roots */
         else if (g->held > g->claimed) {
             if (ty->wrong_count++ < SHOW)
                 printf("fault: %s:%ld: the disc %s holds %ld roots of p, claims %ld\n", csv, row->line, row->text, g->held, g->claimed);
@@ -479,7 +514,7 @@ int main(int argc, char **argv)
     int decided = 0;
     int accounted = solve_and_match(&b, d, nd, &p, &t, max_prec, maxiter, &prec, &isolated, &decided);
     tally_t ty = {0};
-    report_sizes(&ty, d, nd, &t, csv);
+    report_sizes(&ty, d, nd, &t, csv, prec);
     if (accounted) report_discs(&ty, &b, d, nd, &t, csv);
     else ty.undecided = nd;
     long fault_rows = t.count + t.uncertified != n;
