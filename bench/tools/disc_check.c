@@ -496,10 +496,13 @@ int main(int argc, char **argv)
     if (argc - a != 2 || max_prec < 128 || maxiter < 1) return usage();
     const char *polyfile = argv[a], *csv = argv[a + 1];
     char msg[512];
-    dc_poly_t p;
-    dc_table_t t;
+    dc_poly_t p = {0};
+    dc_table_t t = {0};
     if (dc_read_poly(&p, polyfile, msg) || dc_read_table(&t, csv, msg)) {
         fprintf(stderr, "%s\n", msg);
+        dc_table_clear(&t);
+        dc_poly_clear(&p);
+        flint_cleanup();
         return 2;
     }
     long n = p.degree, low = 0;
