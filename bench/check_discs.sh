@@ -12,7 +12,8 @@
 #   SUITE_DIR=DIR  MPSolve's .pol files (default ../shared/peer-tests/mpsolve beside the checkout)
 #   ONLY=REGEX     only the inputs whose name matches
 #   KEEP=DIR       keep every polynomial, CSV and checker output there
-#   MAX_PREC=BITS  the checker's precision cap (default 1024; what it cannot decide below is "not decided")
+#   MIN_PREC=BITS, MAX_PREC=BITS  the checker's first precision and its cap (default 128 and 1024; what it
+#                  cannot decide below the cap is "not decided"); POLY_PREC=BITS fiv poly's (default 1024)
 set -u
 here=$(cd "$(dirname "$0")/.." && pwd)
 b=$here/build-bench
@@ -53,7 +54,7 @@ prepare() {
         read -r n v <<<"$3"
         "$b/bench/fivbench" --gen-dense "$n" "$v" >"$f.csv" || return 1
         src=(--model "$f.csv" "${E1[@]}")
-        "$fiv" poly "${src[@]}" --prec 1024 >"$f.poly" || return 1 ;;
+        "$fiv" poly "${src[@]}" --prec "${POLY_PREC:-1024}" >"$f.poly" || return 1 ;;
     xn_1) awk -v n="$3" 'BEGIN {print "dri\n0\n" n; print -1; for (k = 1; k < n; k++) print 0; print 1}' >"$f.poly" ;;
     xn_x_1) awk -v n="$3" 'BEGIN {print "dri\n0\n" n; print -1; print -1; for (k = 2; k < n; k++) print 0; print 1}' >"$f.poly" ;;
     random)
@@ -76,7 +77,7 @@ while IFS='|' read -r name kind arg digits; do
         echo "$name digits $digits: fiv roots failed: $(head -n 1 "$w/$tag.err")"; skipped=$((skipped + 1)); continue
     fi
     t0=$(date +%s.%N)
-    nice "$check" --max-prec "${MAX_PREC:-1024}" "$w/$tag.poly" "$w/$tag.roots" >"$w/$tag.check" 2>&1
+    nice "$check" --min-prec "${MIN_PREC:-128}" --max-prec "${MAX_PREC:-1024}" "$w/$tag.poly" "$w/$tag.roots" >"$w/$tag.check" 2>&1
     rc=$?
     t1=$(date +%s.%N)
     line=$(grep '^disc_check: checked' "$w/$tag.check" | sed 's/^disc_check: //')

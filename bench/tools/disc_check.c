@@ -437,7 +437,7 @@ static void report_discs(tally_t *ty, const balls_t *b, const disc_t *d, long nd
 
 static int usage(void)
 {
-    fprintf(stderr, "usage: disc_check [--max-prec BITS] [--maxiter N] POLY CSV\n"
+    fprintf(stderr, "usage: disc_check [--min-prec BITS] [--max-prec BITS] [--maxiter N] POLY CSV\n"
                     "  POLY: MPSolve .pol or fiv's coef format; CSV: the output of fiv roots on it\n");
     return 2;
 }
@@ -445,7 +445,7 @@ static int usage(void)
 /* Raises the precision until every disc is decided, or the cap; returns whether the balls accounted
  * for every root at the last precision (*decided: and every disc was decided). */
 static int solve_and_match(balls_t *b, disc_t *d, long nd, const dc_poly_t *p, const dc_table_t *t,
-                           slong max_prec, slong maxiter, slong *prec_out, long *isolated_out, int *decided)
+                           slong min_prec, slong max_prec, slong maxiter, slong *prec_out, long *isolated_out, int *decided)
 {
     long m = b->m;
     acb_ptr roots = _acb_vec_init(m + 1), seeds = _acb_vec_init(m + 1);
@@ -453,7 +453,7 @@ static int solve_and_match(balls_t *b, disc_t *d, long nd, const dc_poly_t *p, c
     acb_poly_init(q);
     acb_poly_init(full);
     int accounted = 0;
-    for (slong prec = 128; prec <= max_prec; prec *= 2) {
+    for (slong prec = min_prec; prec <= max_prec; prec *= 2) {
         *prec_out = prec;
         if (m > 0) {
             make_poly(q, p, b->low, prec);
@@ -486,14 +486,15 @@ static int solve_and_match(balls_t *b, disc_t *d, long nd, const dc_poly_t *p, c
 
 int main(int argc, char **argv)
 {
-    slong max_prec = 8192, maxiter = 4;
+    slong max_prec = 8192, maxiter = 4, min_prec = 128;
     int a = 1;
     for (; a + 1 < argc && !strncmp(argv[a], "--", 2); a += 2) {
         if (!strcmp(argv[a], "--max-prec")) max_prec = atol(argv[a + 1]);
         else if (!strcmp(argv[a], "--maxiter")) maxiter = atol(argv[a + 1]);
+        else if (!strcmp(argv[a], "--min-prec")) min_prec = atol(argv[a + 1]);
         else return usage();
     }
-    if (argc - a != 2 || max_prec < 128 || maxiter < 1) return usage();
+    if (argc - a != 2 || min_prec < 64 || max_prec < min_prec || maxiter < 1) return usage();
     const char *polyfile = argv[a], *csv = argv[a + 1];
     char msg[512];
     dc_poly_t p = {0};
@@ -515,7 +516,7 @@ int main(int argc, char **argv)
     slong prec = 0;
     long isolated = 0;
     int decided = 0;
-    int accounted = solve_and_match(&b, d, nd, &p, &t, max_prec, maxiter, &prec, &isolated, &decided);
+    int accounted = solve_and_match(&b, d, nd, &p, &t, min_prec, max_prec, maxiter, &prec, &isolated, &decided);
     tally_t ty = {0};
     report_sizes(&ty, d, nd, &t, csv, prec);
     if (accounted) report_discs(&ty, &b, d, nd, &t, csv);
