@@ -532,8 +532,8 @@ int main(int argc, char **argv)
     printf("\ndisc_check: %s: %ld rows (%ld ok/cluster in %ld discs, %ld uncertified); Arb %s acb_poly_find_roots at %ld bits: %ld of %ld roots isolated by Arb, %s; %.2f s\n",
            csv, t.count + t.uncertified, t.count, nd, t.uncertified, arb_version, (long)prec, isolated, b.m,
            accounted ? "every root in one ball or a counted cluster disc" : "the balls do not account for every root", seconds() - t0);
-    printf("disc_check: checked %ld discs: contained %ld, outside %ld, wrong count %ld, not decided %ld; roots in no disc %ld (uncertified rows %ld), roots not decided %ld: %s\n",
-           nd, ty.contained, ty.outside, ty.wrong_count, ty.undecided, ty.lost_roots, t.uncertified, ty.unsure_roots,
+    printf("disc_check: checked %ld discs: contained %ld, outside %ld, wrong count %ld, not decided %ld; roots in no disc %ld (uncertified rows %ld), roots not decided %ld; the table against itself: %ld faults: %s\n",
+           nd, ty.contained, ty.outside, ty.wrong_count, ty.undecided, ty.lost_roots, t.uncertified, ty.unsure_roots, ty.size_faults,
            faults ? "FAULT" : decided && !ty.undecided ? "every disc holds its roots" : "NOT DECIDED");
     balls_clear(&b);
     free_discs(d, nd);
