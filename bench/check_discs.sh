@@ -8,7 +8,8 @@
 # cmake -DFIV_BENCH=ON). A model's polynomial is what `fiv poly --prec 1024` writes (faithful, fiv's own
 # expansion: the checker widens each coefficient by one unit in its last place and says so).
 # One line per input, then a total. Exit status 0: every disc of every input contained; 1: a disc
-# misses its roots somewhere; 3: nothing wrong found but something not decided.
+# misses its roots somewhere; 3: nothing wrong found but something not decided or not run (an input fiv
+# refuses as bad input, exit 2, as exp50.pol, is counted apart and does not change the status).
 #   SUITE_DIR=DIR  MPSolve's .pol files (default ../shared/peer-tests/mpsolve beside the checkout)
 #   ONLY=REGEX     only the inputs whose name matches
 #   KEEP=DIR       keep every polynomial, CSV and checker output there
@@ -65,7 +66,7 @@ prepare() {
     [ "$2" = dense ] || src=(--poly "$f.poly")
 }
 
-total=0 good=0 faults=0 undecided=0 skipped=0
+total=0 good=0 faults=0 undecided=0 skipped=0 refused=0
 while IFS='|' read -r name kind arg digits; do
     [ -n "${ONLY:-}" ] && ! [[ $name =~ $ONLY ]] && continue
     total=$((total + 1))
@@ -73,8 +74,12 @@ while IFS='|' read -r name kind arg digits; do
     if ! prepare "$tag" "$kind" "$arg" 2>"$w/$tag.err"; then
         echo "$name digits $digits: input not written ($(head -n 1 "$w/$tag.err"))"; skipped=$((skipped + 1)); continue
     fi
-    if ! nice "$fiv" roots "${src[@]}" --digits "$digits" >"$w/$tag.roots" 2>"$w/$tag.err"; then
-        echo "$name digits $digits: fiv roots failed: $(head -n 1 "$w/$tag.err")"; skipped=$((skipped + 1)); continue
+    nice "$fiv" roots "${src[@]}" --digits "$digits" >"$w/$tag.roots" 2>"$w/$tag.err"
+    rc=$?
+    if [ "$rc" -eq 2 ]; then # refused as bad input (exp50.pol's surplus numbers): nothing printed to check
+        echo "$name digits $digits: refused by fiv: $(head -n 1 "$w/$tag.err")"; refused=$((refused + 1)); continue
+    elif [ "$rc" -ne 0 ]; then
+        echo "$name digits $digits: fiv roots failed (exit $rc): $(head -n 1 "$w/$tag.err")"; skipped=$((skipped + 1)); continue
     fi
     t0=$(date +%s.%N)
     nice "$check" --min-prec "${MIN_PREC:-128}" --max-prec "${MAX_PREC:-1024}" "$w/$tag.poly" "$w/$tag.roots" >"$w/$tag.check" 2>&1
@@ -91,7 +96,7 @@ while IFS='|' read -r name kind arg digits; do
     printf '%s digits %s: %s (Arb %s, %.1f s): %s\n' "$name" "$digits" "${line:-no summary}" "${bits#at }" "$(echo "$t1 - $t0" | bc)" "$verdict"
     [ "$rc" -eq 1 ] && grep -E '^(OUTSIDE|fault)' "$w/$tag.check" | head -n 5 | sed 's/^/    /'
 done < <(inputs)
-echo "check_discs.sh: $total inputs checked against $fiv: $good every disc contained, $faults with a disc missing its roots, $undecided not decided, $skipped not run"
+echo "check_discs.sh: $total inputs checked against $fiv: $good every disc contained, $faults with a disc missing its roots, $undecided not decided, $skipped not run, $refused refused by fiv as bad input"
 [ "$faults" -gt 0 ] && exit 1
 [ "$undecided" -gt 0 ] || [ "$skipped" -gt 0 ] && exit 3
 exit 0
