@@ -34,4 +34,17 @@ p=""
 [ "$(disagree)" -eq 0 ] || p+=" $(disagree) rows where count_by disagrees with status;"
 [ "$(col count_by | grep -cx none)" -gt 0 ] || p+=" no uncertified row;"
 report "E1 --prec double: none exactly on the uncertified rows" "$p"
+# A doublet split into two rank-one pin modes of one frequency and damping: p_E1 holds their pole factor
+# twice, an exact double root the modal form knows in closed form from each mode. Its two rows print one
+# disc; each must count the two roots in it (cluster, 2), and no two ok rows may print the same disc
+# (before: both rows said ok, isolated, cluster_size 1).
+printf 'subsystem,mode,freq_hz,a11,a12,a22,zeta\npin,1,400,4,2,1,0.01\npin,2,400,1,-3,9,0.01\ndisc,1,900,1.5,0,0.3,0.01\npin,3,1500,9,-3,1,0.01\ndisc,2,2600,2,0,0.2,0.01\n' > doublet.csv
+run_fiv roots --model doublet.csv --function E1 --kn 2e6 --epsN0 10 --digits 16
+p=""
+[ "$(disagree)" -eq 0 ] || p+=" $(disagree) rows where count_by disagrees with status and cluster_size;"
+shared=$(paste -d, <(col re) <(col im) <(col radius) <(col status) | awk -F, '$4 == "ok" { n[$1 "," $2 "," $3]++ } END { for (k in n) if (n[k] > 1) c++; print c + 0 }')
+[ "$shared" -eq 0 ] || p+=" $shared discs printed by more than one ok row;"
+pole=$(paste -d, <(col freq_hz) <(col status) <(col cluster_size) | awk -F, '$1 > 399 && $1 < 401 && $2 == "cluster" && $3 == 2' | wc -l)
+[ "$pole" -ge 2 ] || p+=" the double root at 400 Hz is not one cluster of 2 ($pole rows);"
+report "a doublet's exact double root: its rows count the two roots of their one disc" "$p"
 finish

@@ -118,6 +118,35 @@ static int results_init(fiv_roots_t *out, long total)
     return FIV_OK;
 }
 
+/* Orders known rows by their discs (centre, then radius), so that rows sharing one disc are adjacent. */
+static int cmp_disc(const void *a, const void *b)
+{
+    const fiv_root_t *x = *(const fiv_root_t *const *)a, *y = *(const fiv_root_t *const *)b;
+    int c = mpfr_cmp(mpc_realref(x->z), mpc_realref(y->z));
+    if (!c) c = mpfr_cmp(mpc_imagref(x->z), mpc_imagref(y->z));
+    return c ? c : mpfr_cmp(x->radius, y->radius);
+}
+
+/* Known rows that print one disc hold one multiple root: two modes with the same pole (a doublet
+ * split into two rank-one modes of one frequency and damping) each give it as a simple root, and
+ * printed so each would claim a disc holding two roots to hold one. The rows of a disc are as many as
+ * the roots in it (rows repeat per multiplicity), so each gets that count as its cluster size. */
+static int merge_shared_discs(fiv_root_t *rows, long k)
+{
+    if (k < 2) return FIV_OK;
+    fiv_root_t **by = malloc(sizeof *by * (size_t)k);
+    if (!by) return FIV_ENOMEM;
+    for (long i = 0; i < k; i++) by[i] = &rows[i];
+    qsort(by, (size_t)k, sizeof *by, cmp_disc);
+    for (long lo = 0, hi; lo < k; lo = hi) {
+        for (hi = lo + 1; hi < k && cmp_disc(&by[lo], &by[hi]) == 0; hi++) continue;
+        if (hi - lo > by[lo]->cluster_size)
+            for (long i = lo; i < hi; i++) by[i]->cluster_size = hi - lo;
+    }
+    free(by);
+    return FIV_OK;
+}
+
 /* The rows that need no iteration: exact zero roots (radius 0, real, from results_init) after the
  * iterated ones, then the evaluator's known roots. */
 static int known_rows(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_opts_t *o, fiv_err_t *err)
@@ -129,8 +158,9 @@ static int known_rows(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_op
         out->r[ev->degree + i].cluster_size = ev->zero_roots;
         out->r[ev->degree + i].status = ev->zero_roots > 1 ? FIV_ROOT_CLUSTER : FIV_ROOT_OK;
     }
+    fiv_root_t *known = &out->r[ev->degree + ev->zero_roots];
     for (long i = 0; i < ev->known_roots; i++) {
-        fiv_root_t *r = &out->r[ev->degree + ev->zero_roots + i];
+        fiv_root_t *r = &known[i];
         mpc_set_prec(r->z, (mpfr_prec_t)((double)o->digits * FIV_LOG2_10) + 64);
         int rc = ev->known_root(ev->ctx, i, r->z, r->radius, &r->cluster_size);
         if (rc) return fiv_err_set(err, rc, "out of memory computing a known root");
@@ -138,6 +168,10 @@ static int known_rows(fiv_roots_t *out, const fiv_eval_t *ev, const fiv_roots_op
         mpc_set(r->approx, r->z, MPC_RNDNN);
         r->digits = fiv_disc_digits(r->z, r->radius);
         r->is_real = mpfr_zero_p(mpc_imagref(r->z)) != 0;
+    }
+    if (merge_shared_discs(known, ev->known_roots)) return fiv_err_set(err, FIV_ENOMEM, "out of memory (known roots)");
+    for (long i = 0; i < ev->known_roots; i++) {
+        fiv_root_t *r = &known[i];
         r->status = r->cluster_size > 1 ? FIV_ROOT_CLUSTER : FIV_ROOT_OK;
         if (o->goal == FIV_GOAL_DIGITS && r->digits < (double)o->digits) r->status = FIV_ROOT_UNCERTIFIED;
     }
