@@ -53,6 +53,9 @@ def test_solve_releases_the_gil():
         c = [0] + c
         for i in range(len(c) - 1):
             c[i] -= k * c[i + 1]
+    # Wilkinson's polynomial plus 1: without it the roots are the integers 1..60, found exact, and the
+    # solve took 0.19 s whatever the digits asked (too quick to tell); so it takes about 1.3 s
+    c[0] += 1
     ticks = []
     done = threading.Event()
 
