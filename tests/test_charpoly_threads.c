@@ -41,12 +41,9 @@ int main(void)
     fprintf(stderr, "test_charpoly_threads: skipped: built without OpenMP\n");
     return 77;
 #else
-    fiv_err_t err;
     fiv_table_t tb;
     fiv_model_t m;
-    fiv_contact_t c;
-    fiv_test_dense_contact(&c);
-    int ok = !fiv_table_read(&tb, FIV_SOURCE_DIR "/tests/data/dense128_digits40.csv", &err) && !fiv_model_init(&m, &tb, &c, &err);
+    int ok = !fiv_test_dense128_model(&tb, &m);
     FIV_CHECK(&t, ok, "the model reads");
     if (!ok) return fiv_test_end(&t);
     const mpfr_prec_t precs[] = {53, 200};

@@ -84,22 +84,7 @@ static verdict_t judge(const fiv_roots_t *res, mpc_t *r, long n)
 
 static int solve(fiv_roots_t *res, const fiv_cpoly_t *p, long digits)
 {
-    fiv_fixed_source_t fs;
-    fiv_coef_source_t src;
-    fiv_fixed_source_init(&fs, &src, p, "cluster test");
-    fiv_eval_t ev;
-    fiv_err_t err;
-    fiv_roots_opts_t o;
-    fiv_roots_opts_default(&o);
-    o.digits = digits;
-    int rc = fiv_eval_poly_init(&ev, &src, &err);
-    if (!rc) {
-        rc = fiv_roots_find(res, &ev, &o, &err);
-        fiv_eval_clear(&ev);
-    }
-    if (rc) fprintf(stderr, "solve: %s\n", err.msg);
-    fiv_fixed_source_clear(&fs);
-    return rc;
+    return fiv_test_solve_poly(res, p, digits, 0);
 }
 
 static void set_root(mpc_t z, const char *re, const char *im)

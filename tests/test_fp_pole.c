@@ -19,12 +19,9 @@ int main(void)
 {
     fiv_test_t t;
     fiv_test_begin(&t, "test_fp_pole");
-    fiv_err_t err;
     fiv_table_t tb;
     fiv_model_t m;
-    fiv_contact_t c;
-    fiv_test_dense_contact(&c);
-    int ok = !fiv_table_read(&tb, FIV_SOURCE_DIR "/tests/data/dense128_digits40.csv", &err) && !fiv_model_init(&m, &tb, &c, &err);
+    int ok = !fiv_test_dense128_model(&tb, &m);
     FIV_CHECK(&t, ok, "the model reads");
     if (!ok) return fiv_test_end(&t);
     fiv_roots_t r, ref;

@@ -17,23 +17,7 @@
 
 static int solve(fiv_roots_t *res, const fiv_cpoly_t *p, long digits, int no_fp_tier)
 {
-    fiv_fixed_source_t fs;
-    fiv_coef_source_t src;
-    fiv_fixed_source_init(&fs, &src, p, "test polynomial");
-    fiv_eval_t ev;
-    fiv_err_t err;
-    fiv_roots_opts_t o;
-    fiv_roots_opts_default(&o);
-    o.digits = digits;
-    o.no_fp_tier = no_fp_tier;
-    int rc = fiv_eval_poly_init(&ev, &src, &err);
-    if (!rc) {
-        rc = fiv_roots_find(res, &ev, &o, &err);
-        fiv_eval_clear(&ev);
-    }
-    if (rc) fprintf(stderr, "solve: %s\n", err.msg);
-    fiv_fixed_source_clear(&fs);
-    return rc;
+    return fiv_test_solve_poly(res, p, digits, no_fp_tier);
 }
 
 /* Discs of res holding each disc D(truth[i], truth_r[i]) entirely (dist rounded up + truth_r <= radius),

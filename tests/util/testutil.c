@@ -156,6 +156,40 @@ void fiv_test_dense_contact(fiv_contact_t *c)
     fiv_num_from_double(&c->epsN0, 10);
 }
 
+int fiv_test_dense128_model(fiv_table_t *tb, fiv_model_t *m)
+{
+    fiv_err_t err;
+    fiv_contact_t c;
+    fiv_test_dense_contact(&c);
+    if (fiv_table_read(tb, FIV_SOURCE_DIR "/tests/data/dense128_digits40.csv", &err)) return -1;
+    if (fiv_model_init(m, tb, &c, &err)) {
+        fiv_table_clear(tb);
+        return -1;
+    }
+    return 0;
+}
+
+int fiv_test_solve_poly(fiv_roots_t *res, const fiv_cpoly_t *p, long digits, int no_fp_tier)
+{
+    fiv_fixed_source_t fs;
+    fiv_coef_source_t src;
+    fiv_fixed_source_init(&fs, &src, p, "test polynomial");
+    fiv_eval_t ev;
+    fiv_err_t err;
+    fiv_roots_opts_t o;
+    fiv_roots_opts_default(&o);
+    o.digits = digits;
+    o.no_fp_tier = no_fp_tier;
+    int rc = fiv_eval_poly_init(&ev, &src, &err);
+    if (!rc) {
+        rc = fiv_roots_find(res, &ev, &o, &err);
+        fiv_eval_clear(&ev);
+    }
+    if (rc) fprintf(stderr, "solve: %s\n", err.msg);
+    fiv_fixed_source_clear(&fs);
+    return rc;
+}
+
 int fiv_test_solve_with_reference(fiv_roots_t *r, fiv_roots_t *ref, const fiv_model_t *m, int ref_kind)
 {
     fiv_err_t err;

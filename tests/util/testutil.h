@@ -60,6 +60,12 @@ void fiv_test_table1_model(fiv_model_t *m, const char *mu, const char *kn, const
                            const char *zeta);
 /* The contact the dense family is solved with (bench/cli_runs.sh): mu 0.5, kn = kt = 2e6, epsN0 10. */
 void fiv_test_dense_contact(fiv_contact_t *c);
+/* tests/data/dense128_digits40.csv (the bench's dense 128-mode table, variant digits40) with that
+ * contact, into tb and m (then fiv_model_clear, fiv_table_clear). 0 when it reads. */
+int fiv_test_dense128_model(fiv_table_t *tb, fiv_model_t *m);
+/* The polynomial p solved from its coefficients to `digits` digits into res (no_fp_tier: MPFR only);
+ * a failure's message on stderr. 0 when it solves. */
+int fiv_test_solve_poly(fiv_roots_t *res, const fiv_cpoly_t *p, long digits, int no_fp_tier);
 /* p_E1 of m solved with the modal form to 16 digits (one thread) into r, and a reference into ref: the
  * evaluator ref_kind, MPFR only (no floating-point tier), 24 digits. 0 when both solve. */
 int fiv_test_solve_with_reference(fiv_roots_t *r, fiv_roots_t *ref, const fiv_model_t *m, int ref_kind);
