@@ -3,8 +3,8 @@
  *   w = 2 pi f, w2 = w^2, b = 2 zeta w, a11, a12, a22 as read, mu, epsN0, 1/kn and 1/kt (0 when rigid),
  *   det = a11 a22 - a12^2 of each mode from its decimals (fiv_modal_det_ball: never the difference of
  *   the rounded products, which would lose a near-rank-one mode's determinant), and split_w, in double,
- *   the size |a11 a22| + a12^2 of the products whose difference det is (E1 only; 0 otherwise), which
- *   picks the mode modal_sums.h splits off.
+ *   the size |a11 a22| + a12^2 of the products whose difference det is (E1 only, and only for a mode
+ *   near rank one, |det| < 2^-30 of that size; 0 otherwise), which picks the mode modal_sums.h splits off.
  * The including file defines the parameter struct PM_T (fiv_modal_p*_t) and, over its real number type
  * PM_R: PM_R_INIT(x) / PM_R_CLEAR(x) (set-up and release, may be empty), PM_SET_NUM(x, num) (a model
  * number from its text, with the error of reading it), PM_SET_PI(x), PM_SET_0(x), PM_MUL(z, x, y),
@@ -52,7 +52,10 @@ static int PM_FN(PM_T *p, const fiv_model_t *m, fiv_func_t f, const int *pole, c
         PM_SET_NUM(&p->a22[j], &md->a22);
         PM_SET_DET(&p->det[j], md);
         double a11 = md->a11.d, a12 = md->a12.d, a22 = md->a22.d;
-        p->split_w[j] = f == FIV_FUNC_E1 && !(inert && inert[j]) ? fabs(a11 * a22) + a12 * a12 : 0;
+        double prod = fabs(a11 * a22) + a12 * a12, det = a11 * a22 - a12 * a12;
+        /* only a mode near rank one is split off: elsewhere the whole sums lose at most 30 bits to the
+         * cancellation and the split's cost per point is not repaid (the paper's E1: 0.56 -> 0.71 ms) */
+        p->split_w[j] = f == FIV_FUNC_E1 && !(inert && inert[j]) && fabs(det) < 0x1p-30 * prod ? prod : 0;
     }
     PM_R_INIT(&p->mu);
     PM_R_INIT(&p->eps);
