@@ -348,13 +348,7 @@ int fiv_charpoly_mp(fiv_mpoly_t *p, const fiv_model_t *m, fiv_func_t f, mpfr_pre
     }
     double worst = 0;
     long zeroed = 0;
-    for (int first = 1;; first = 0) {
-        if (!first) fiv_mpoly_clear(&val);
-        if (!first && (fiv_mpoly_init(&val, 0, wp) || expand(&val, m, f, wp, 0))) {
-            fiv_mpoly_clear(&mag);
-            fiv_mpoly_clear(&val);
-            return fiv_err_set(err, FIV_ENOMEM, "out of memory expanding the characteristic polynomial");
-        }
+    for (;;) {
         /* deficit: how many more bits the worst coefficient needs */
         double g = gamma_bound(n, wp), need = 0;
         worst = 0;
@@ -375,6 +369,12 @@ int fiv_charpoly_mp(fiv_mpoly_t *p, const fiv_model_t *m, fiv_func_t f, mpfr_pre
         if (need <= 0 || wp >= cap) break;
         mpfr_prec_t next = wp + (mpfr_prec_t)(isinf(need) ? prec : ceil(need)) + 32;
         wp = next > cap ? cap : next;
+        fiv_mpoly_clear(&val); /* the value pass again, at wp */
+        if (fiv_mpoly_init(&val, 0, wp) || expand(&val, m, f, wp, 0)) {
+            fiv_mpoly_clear(&mag);
+            fiv_mpoly_clear(&val);
+            return fiv_err_set(err, FIV_ENOMEM, "out of memory expanding the characteristic polynomial");
+        }
     }
     /* At the cap, coefficients whose bound still exceeds their value cancel to zero. */
     double g = gamma_bound(n, wp);
