@@ -19,7 +19,9 @@ endforeach()
 get_filename_component(_fiv_libdir "${CMAKE_INSTALL_FULL_LIBDIR}" REALPATH)
 if(NOT _fiv_libdir IN_LIST FIV_SYSTEM_LIBDIRS)
   file(RELATIVE_PATH _fiv_bin_to_lib ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
-  set_target_properties(fiv PROPERTIES INSTALL_RPATH "$ORIGIN/${_fiv_bin_to_lib}" INSTALL_RPATH_USE_LINK_PATH ON)
+  if(NOT FIV_PROGRAM_STATIC) # a static program has no dynamic section to hold one
+    set_target_properties(fiv PROPERTIES INSTALL_RPATH "$ORIGIN/${_fiv_bin_to_lib}" INSTALL_RPATH_USE_LINK_PATH ON)
+  endif()
   set_target_properties(fivshared PROPERTIES INSTALL_RPATH "$ORIGIN" INSTALL_RPATH_USE_LINK_PATH ON)
 endif()
 

@@ -30,7 +30,8 @@ p=""
 head -n 1 "$OUT" | grep -qx "fiv $VERSION (libfiv $VERSION)" || p+=" first line '$(head -n 1 "$OUT")', expected fiv $VERSION;"
 [ -s "$ERR" ] && p+=" stderr not empty;"
 report version "$p"
-# the optional parts it lists are those the program was linked with: OpenMP with libgomp, MPI with libmpi;
+# the optional parts it lists are those the program was linked with: OpenMP with libgomp (shared, or
+# its GOMP_parallel inside a static program), MPI with libmpi;
 # the Python module when the build made one (build/python/fiv*: the extension or its package, beside the program)
 p=""
 parts=$(grep '^optional parts: ' "$OUT")
@@ -38,9 +39,11 @@ part() { # part NAME: yes or no, as --version says
     sed -n "s/.*[:,] $1 \(yes\|no\).*/\1/p" <<<"$parts"
 }
 linked() { readelf -d "$FIV" 2>/dev/null | grep -q "NEEDED.*\[$1"; }
+# a static program (FIV_STATIC_PROGRAM) holds libgomp itself: its entry point for parallel regions is defined
+has_symbol() { readelf -Ws "$FIV" 2>/dev/null | awk -v s="$1" '$NF == s && $7 != "UND" { f = 1 } END { exit !f }'; }
 for name in OpenMP MPI "Python module"; do
     case $name in
-    OpenMP) linked libgomp && want=yes || want=no ;;
+    OpenMP) { linked libgomp || has_symbol GOMP_parallel; } && want=yes || want=no ;;
     MPI) linked libmpi && want=yes || want=no ;;
     *) compgen -G "$(dirname "$FIV")/python/fiv*" >/dev/null && want=yes || want=no ;;
     esac

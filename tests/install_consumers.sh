@@ -161,8 +161,13 @@ fi
 p=""
 printf -- '-6\n11\n-6\n1\n' | env -u LD_LIBRARY_PATH "$P/bin/fiv" roots --poly - >"$T/prog.out" 2>&1 || p+=" exit $?;"
 [ "$(grep -c ',ok,' "$T/prog.out")" -eq 3 ] || p+=" installed fiv does not find the 3 roots of (s-1)(s-2)(s-3);"
-# RUNPATH $ORIGIN-relative (the moved prefix still works): the program's to lib/, the library's to itself
-readelf -d "$P/bin/fiv" | grep -Eq 'R(UN)?PATH.*\[\$ORIGIN/\.\./lib' || p+=" bin/fiv has no RUNPATH \$ORIGIN/../lib;"
+# RUNPATH $ORIGIN-relative (the moved prefix still works): the program's to lib/ (unless it is one static
+# executable, FIV_STATIC_PROGRAM, which needs no shared library at all), the library's to itself
+if readelf -d "$P/bin/fiv" | grep -q 'NEEDED'; then
+    readelf -d "$P/bin/fiv" | grep -Eq 'R(UN)?PATH.*\[\$ORIGIN/\.\./lib' || p+=" bin/fiv has no RUNPATH \$ORIGIN/../lib;"
+else
+    readelf -h "$P/bin/fiv" | grep -q 'Type:.*EXEC' || p+=" bin/fiv needs no shared library but is not a static executable;"
+fi
 readelf -d "$LIB/libfiv.so.0" | grep -Eq 'R(UN)?PATH.*\[\$ORIGIN' || p+=" libfiv.so.0 has no RUNPATH \$ORIGIN;"
 report installed_program "$p"
 
