@@ -39,6 +39,8 @@ while [ $# -gt 0 ]; do
 done
 [ $# -gt 0 ] || { echo "usage: bench/cli_runs.sh [--write] [--raw DIR] SET[:FILTER] ...  (sets: paper, dense, structured, suite)" >&2; exit 2; }
 rounds=${ROUNDS:-3}
+rounds_fast=${ROUNDS_FAST:-15}
+fast_s=${FAST_S:-0.1}
 limit=${LIMIT:-60}
 peers=${PEERS:-1}
 b=build-bench
@@ -163,11 +165,20 @@ run_input() { # NAME SET KIND ARG
     prepare "$name" "$3" "$4"
     local -a cmds=(fiv fiv1)
     [ "$peers" = 1 ] && [ -s "$pol" ] && cmds+=(mps_s mps_u)
-    for ((r = 0; r < rounds; r++)); do
+    # inputs whose fiv run takes under FAST_S (default 0.1 s) get ROUNDS_FAST rounds in all (default 15): a
+    # few milliseconds' process swings by 10-20 % on a shared machine, more rounds narrow the median
+    local all=$rounds fast
+    for ((r = 0; r < all; r++)); do
         for c in "${cmds[@]}"; do
             [ "$(runs_count "$runs" "$name" "$c" timeout)$(runs_count "$runs" "$name" "$c" failed)" = 00 ] || continue
             one "$name" "$c" "$r"
         done
+        if [ $r -eq $((rounds - 1)) ]; then
+            fast=$(runs_stat "$runs" "$name" fiv wall | cut -d' ' -f1)
+            if [ -n "$fast" ] && awk -v t="$fast" -v f="$fast_s" 'BEGIN { exit !(t < f) }'; then
+                all=$((rounds > rounds_fast ? rounds : rounds_fast))
+            fi
+        fi
     done
     local deg best roots
     deg=$(degree "$name")
@@ -226,7 +237,7 @@ sec="$w/section"
 {
     echo "## Whole processes beside the mpsolve program (issue 29)"
     echo
-    echo "Written by \`bench/cli_runs.sh $*\` ($(date -u '+%Y-%m-%d %H:%M UTC'), load $load0 at the start, $(cut -d' ' -f1-3 /proc/loadavg) at the end; ${rounds} rounds, each run limited to ${limit} s)."
+    echo "Written by \`bench/cli_runs.sh $*\` ($(date -u '+%Y-%m-%d %H:%M UTC'), load $load0 at the start, $(cut -d' ' -f1-3 /proc/loadavg) at the end; ${rounds} rounds, ${rounds_fast} on inputs whose fiv run took under ${fast_s} s, each run limited to ${limit} s)."
     [ -z "${FIV:-}" ] || echo "fiv: \`$FIV\` ($("$fiv" --version 2>/dev/null | head -1))."
     echo "Wall seconds of whole processes, median (min-max), each timed by bench/tools/runproc (its floor, /bin/true, ${floor} ms here):"
     echo "\`fiv roots ... --digits 16\` with default settings (fiv), the same with OMP_NUM_THREADS=1 (fiv 1t), \`mpsolve -as -o16\`"

@@ -38,6 +38,8 @@ done
 rounds=${ROUNDS:-5}
 limit=${LIMIT:-30}
 rounds_large=${ROUNDS_LARGE:-3}
+rounds_fast=${ROUNDS_FAST:-15} # cli_runs.sh: inputs whose fiv run takes under FAST_S s get this many rounds
+fast_s=${FAST_S:-0.1}
 limit_large=${LIMIT_LARGE:-120}
 large='^dense_(500|1000|2500)_digits40$'
 if [ $quick -eq 1 ]; then
@@ -64,7 +66,7 @@ else
     [ -n "$from" ] || echo "goals.sh: $suite_note" >&2
 fi
 if [ -n "$from" ]; then # the run's own times, loads and options
-    IFS='|' read -r start load0 end load1 args rounds limit rounds_large limit_large <"$from/meta"
+    IFS='|' read -r start load0 end load1 args rounds limit rounds_large limit_large rounds_fast fast_s <"$from/meta"
     if awk -F'|' '$2 == "suite" { f = 1 } END { exit !f }' "$raw/inputs"; then suite_note=""; fi
 else
     mkdir -p "$raw"
@@ -72,11 +74,11 @@ else
     : >>"$raw/inputs"
     : >>"$raw/runs"
     : >"$raw/large.md"
-    [ ${#small[@]} -eq 0 ] || ROUNDS=$rounds LIMIT=$limit bash bench/cli_runs.sh --raw "$raw" "${small[@]}" >"$raw/small.md"
+    [ ${#small[@]} -eq 0 ] || ROUNDS=$rounds ROUNDS_FAST=$rounds_fast FAST_S=$fast_s LIMIT=$limit bash bench/cli_runs.sh --raw "$raw" "${small[@]}" >"$raw/small.md"
     [ ${#large_sets[@]} -eq 0 ] || ROUNDS=$rounds_large LIMIT=$limit_large PEERS=${MPSOLVE_LARGE:-0} bash bench/cli_runs.sh --raw "$raw" "${large_sets[@]}" >"$raw/large.md"
     end=$(date -u '+%H:%M UTC')
     load1=$(cut -d' ' -f1-3 /proc/loadavg)
-    echo "$start|$load0|$end|$load1|$args|$rounds|$limit|$rounds_large|$limit_large" >"$raw/meta"
+    echo "$start|$load0|$end|$load1|$args|$rounds|$limit|$rounds_large|$limit_large|$rounds_fast|$fast_s" >"$raw/meta"
 fi
 
 # FPML (Cameron and Steckley's double Laguerre-Aberth, Fortran, uncertified) cannot be built here: its times
@@ -220,7 +222,7 @@ threads_goal() { # every input: fiv's default threads against one thread, round 
     echo
     echo "Written by \`bench/goals.sh $args\` ($start to $end, load $load0 at the start, $load1 at the end)."
     echo "Every figure is from this run: whole processes timed by bench/tools/runproc, the commands of an input in turn,"
-    echo "$rounds rounds (limit $limit s) on the small inputs and $rounds_large (limit $limit_large s) on the dense tables of degree 2001 and"
+    echo "$rounds rounds (limit $limit s) on the small inputs (${rounds_fast:-$rounds} on those whose fiv run took under ${fast_s:-0} s) and $rounds_large (limit $limit_large s) on the dense tables of degree 2001 and"
     echo "above. A ratio is taken round by round and quoted as the median (min-max) of the rounds; a goal is met when that"
     echo "median (for a time, fiv's median) meets the target; on inputs of a few milliseconds single ratios within about"
     echo "10 % of 1 are noise on a shared machine (the min-max says how much). MPSolve's best is the faster of \`mpsolve -as -o16\` and"
