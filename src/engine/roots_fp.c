@@ -21,7 +21,7 @@ typedef struct {
     long n;
     fiv_ddc_t *z;
     fiv_xd_t *ub, *rad;
-    double *dp;
+    fiv_xd_t *dp;   /* |p'| (for cond), its exponent unbounded: at degree 513 it is past double's range */
     char *usable;   /* the evaluator works here (else the root goes to MPFR) */
     char *noise;    /* its value is at the noise level of double-double */
     /* evaluate_all's scratch, made once: the roots it evaluates, their points and results */
@@ -38,7 +38,7 @@ static int fp_init(fp_t *f, long n)
     f->z = malloc(sizeof(fiv_ddc_t) * k);
     f->ub = malloc(sizeof(fiv_xd_t) * k);
     f->rad = malloc(sizeof(fiv_xd_t) * k);
-    f->dp = malloc(sizeof(double) * k);
+    f->dp = malloc(sizeof(fiv_xd_t) * k);
     f->usable = malloc(k);
     f->noise = calloc(k, 1);
     f->idx = malloc(sizeof(long) * k);
@@ -103,7 +103,7 @@ static void to_state(fiv_state_t *s, const fp_t *f, long i)
     mpfr_set_d(mpc_imagref(s->z[i]), f->z[i].im.hi, MPFR_RNDN);
     mpfr_add_d(mpc_imagref(s->z[i]), mpc_imagref(s->z[i]), f->z[i].im.lo, MPFR_RNDN);
     fiv_xd_get_mpfr(s->ub[i], f->ub[i]);
-    mpfr_set_d(s->dpabs[i], f->dp[i], MPFR_RNDN);
+    fiv_xd_get_mpfr(s->dpabs[i], f->dp[i]); /* exact at 64 bits */
     s->fresh[i] = 1;
 }
 
@@ -157,7 +157,7 @@ static void evaluate_all(fp_t *f, fiv_state_t *s, const fiv_eval_t *ev, double c
             if (fiv_fp_bound_by_mp(ev, &f->pt[c], &f->ub[i])) f->ub[i] = fiv_xd_norm(INFINITY, 0);
         } else {
             f->ub[i] = o->ub;
-            f->dp[i] = fiv_xd_get_d_up(o->dp);
+            f->dp[i] = o->dp;
             f->noise[i] = o->at_noise;
             ratio[i] = o->ratio;
         }
@@ -270,7 +270,7 @@ int fiv_fp_stage(const fiv_stage_t *st, int refine)
         f.usable[i] = dd_from_mpfr(&f.z[i].re, mpc_realref(s->z[i])) && dd_from_mpfr(&f.z[i].im, mpc_imagref(s->z[i]));
         if (!f.usable[i] && !s->final[i]) goto done; /* an approximation beyond double-double: MPFR judges them all */
         f.ub[i] = fiv_xd_norm(INFINITY, 0);
-        f.dp[i] = 0;
+        f.dp[i] = fiv_xd_d(0);
     }
     mpfr_t lead;
     mpfr_init2(lead, 64);
