@@ -186,7 +186,7 @@ static void paper_degrees(fiv_test_t *t)
 }
 
 /* Property: a leading coefficient that cancels exactly (sum of a11 + mu a12 = 0 with 1/kn = 0) is
- * trimmed and reported, and epsN0 = 0 makes E2 equal P (monic, degree 2N). */
+ * trimmed and reported (at 53 and 128 bits), and epsN0 = 0 makes E2 equal P (monic, degree 2N). */
 static void trimming(fiv_test_t *t)
 {
     fiv_model_t m;
@@ -204,10 +204,14 @@ static void trimming(fiv_test_t *t)
     fiv_mpoly_clear(&p);
     fiv_num_parse(&m.table.modes[1].a11, "-0.25", NULL);
     fiv_num_parse(&m.table.modes[1].a12, "0", NULL);  /* 0.3 - 0.05 - 0.25 = 0 exactly in decimals */
-    fiv_charpoly_mp(&p, &m, FIV_FUNC_D, 128, &info, &err);
-    FIV_CHECK(t, p.degree < 2 && info.trimmed >= 1, "cancelling lead: degree %ld trimmed %ld", p.degree,
-              info.trimmed);
-    fiv_mpoly_clear(&p);
+    /* at 53 bits too: the loop passes 1074 bits there, where 2^-wp is no double (the bound read as 0,
+     * and a residue of -4.4e-398 stood as the leading coefficient) */
+    for (mpfr_prec_t prec = 53; prec <= 128; prec += 75) {
+        fiv_charpoly_mp(&p, &m, FIV_FUNC_D, prec, &info, &err);
+        FIV_CHECK(t, p.degree < 2 && info.trimmed >= 1, "cancelling lead at %ld bits: degree %ld trimmed %ld",
+                  (long)prec, p.degree, info.trimmed);
+        fiv_mpoly_clear(&p);
+    }
     fiv_charpoly_mp(&p, &m, FIV_FUNC_E2, 128, &info, &err);
     FIV_CHECK(t, p.degree == 4 && mpfr_cmp_ui(p.c[4], 1) == 0, "E2 with epsN0 = 0 is P: degree %ld", p.degree);
     fiv_mpoly_clear(&p);

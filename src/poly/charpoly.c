@@ -282,10 +282,10 @@ long fiv_charpoly_degree(const fiv_model_t *m, fiv_func_t f)
 /* Bound on the relative error of the expansion's terms at working precision wp: every term is a
  * product of at most 2N + 4 rounded factors built with a few roundings each, summed; a generous
  * count of roundings per term times the unit roundoff. */
-static double gamma_bound(long n, mpfr_prec_t wp)
-{
-    return (double)(16 * n + 64) * ldexp(1.0, -(int)wp);
-}
+static double gamma_count(long n) { return (double)(16 * n + 64); }
+
+/* The bound as a double, for wp <= 1000 (2^-wp is then a normal double). */
+static double gamma_bound(long n, mpfr_prec_t wp) { return gamma_count(n) * ldexp(1.0, -(int)wp); }
 
 /* Highest k with mag_k != 0 (-1 if none). */
 static long top_nonzero(const fiv_mpoly_t *mag)
@@ -350,7 +350,10 @@ int fiv_charpoly_mp(fiv_mpoly_t *p, const fiv_model_t *m, fiv_func_t f, mpfr_pre
     long zeroed = 0;
     for (;;) {
         /* deficit: how many more bits the worst coefficient needs */
-        double g = gamma_bound(n, wp), need = 0;
+        /* the bound's power of two apart: 2^-wp is no double past 1074 bits, where an exact
+         * cancellation takes the loop (it read as a zero bound, which stopped the loop and kept the
+         * rounding residue of a cancelled coefficient as its value) */
+        double gc = gamma_count(n), need = 0;
         worst = 0;
         for (long k = 0; k <= sdeg; k++) {
             if (mpfr_zero_p(mag.c[k])) continue;
@@ -360,7 +363,7 @@ int fiv_charpoly_mp(fiv_mpoly_t *p, const fiv_model_t *m, fiv_func_t f, mpfr_pre
                 long e_mag, e_val;
                 double mm = mpfr_get_d_2exp(&e_mag, mag.c[k], MPFR_RNDN);
                 double vv = fabs(mpfr_get_d_2exp(&e_val, val.c[k], MPFR_RNDN));
-                ratio = log2(g * mm / vv) + (double)(e_mag - e_val);
+                ratio = log2(gc * mm / vv) + (double)(e_mag - e_val - wp);
             }
             double deficit = ratio + (double)prec + 1;
             if (deficit > need) need = deficit;
@@ -377,12 +380,12 @@ int fiv_charpoly_mp(fiv_mpoly_t *p, const fiv_model_t *m, fiv_func_t f, mpfr_pre
         }
     }
     /* At the cap, coefficients whose bound still exceeds their value cancel to zero. */
-    double g = gamma_bound(n, wp);
     for (long k = 0; k <= sdeg; k++) {
         if (mpfr_zero_p(mag.c[k]) || mpfr_zero_p(val.c[k])) continue;
         mpfr_t bound;
         mpfr_init2(bound, 64);
-        mpfr_mul_d(bound, mag.c[k], g, MPFR_RNDU);
+        mpfr_mul_ui(bound, mag.c[k], (unsigned long)gamma_count(n), MPFR_RNDU);
+        mpfr_mul_2si(bound, bound, -(long)wp, MPFR_RNDU); /* exact */
         if (mpfr_cmpabs(val.c[k], bound) <= 0) {
             mpfr_set_zero(val.c[k], 1);
             zeroed++;
