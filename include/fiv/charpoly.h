@@ -52,6 +52,16 @@ typedef struct {
 int fiv_charpoly_double(fiv_xpoly_t *p, const fiv_model_t *m, fiv_func_t f, fiv_err_t *err);
 void fiv_xpoly_clear(fiv_xpoly_t *p);
 
+/* log2 |c_k| of the characteristic polynomial, k = 0..*degree (the degree fiv_charpoly_mp reports; -Inf
+ * for a coefficient that is exactly 0), for estimates such as the coefficient condition number: each
+ * |c_k| within a relative FIV_CHARPOLY_LOG2ABS_TOL of its exact value. From the expansion in double
+ * with an unbounded exponent (several times cheaper than MPFR's) when its rounding bound, from the
+ * term magnitudes, proves that at every coefficient and that the leading one does not vanish; else from
+ * fiv_charpoly_mp at 53 bits (*faithful = 1 then; faithful may be NULL). *log2c is allocated here (free). */
+#define FIV_CHARPOLY_LOG2ABS_TOL 0x1p-20
+int fiv_charpoly_log2abs(double **log2c, long *degree, int *faithful, const fiv_model_t *m, fiv_func_t f,
+                         fiv_err_t *err);
+
 /* Structural degree of f for this model from the closed form (4N+1 for E1 with finite k, epsN0 > 0, ...),
  * before any cancellation. */
 long fiv_charpoly_degree(const fiv_model_t *m, fiv_func_t f);

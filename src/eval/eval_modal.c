@@ -132,28 +132,20 @@ static int make_fallback(modal_t *em, fiv_err_t *err)
     return rc;
 }
 
-/* sum |c_k| r^k of F Pf, from the expansion's magnitudes (53 bits are plenty for an estimate). */
+/* sum |c_k| r^k of F Pf, from the |c_k| of fiv_charpoly_log2abs (an estimate: cond to a few digits). */
 static fiv_xd_t abs_eval(void *ctx, fiv_xd_t r)
 {
     modal_t *em = ctx;
     if (!em->log2c) {
         fiv_err_t e;
-        fiv_mpoly_t c;
-        if (make_reduced(em, &e) || fiv_charpoly_mp(&c, &em->reduced, em->f, 53, NULL, &e))
+        long degree;
+        if (make_reduced(em, &e) || fiv_charpoly_log2abs(&em->log2c, &degree, NULL, &em->reduced, em->f, &e))
             return fiv_xd_norm(NAN, 0);
-        em->log2c = malloc(sizeof(double) * (size_t)(em->sh.degree + 1));
-        if (!em->log2c || c.degree != em->sh.degree) {
+        if (degree != em->sh.degree) {
             free(em->log2c);
             em->log2c = NULL;
-            fiv_mpoly_clear(&c);
             return fiv_xd_norm(NAN, 0);
         }
-        for (long k = 0; k <= c.degree; k++) {
-            long e2;
-            double mant = mpfr_zero_p(c.c[k]) ? 0 : mpfr_get_d_2exp(&e2, c.c[k], MPFR_RNDN);
-            em->log2c[k] = mant == 0 ? -INFINITY : log2(fabs(mant)) + (double)e2;
-        }
-        fiv_mpoly_clear(&c);
     }
     fiv_xd_t acc = fiv_xd_d(0);
     for (long k = em->sh.degree; k >= 0; k--) {

@@ -7,6 +7,7 @@
 
 #include "fiv/qpoly.h"
 #include "modal_internal.h"
+#include "charpoly_bound.h"
 #include "thread_rule.h"
 
 #ifdef _OPENMP
@@ -45,160 +46,31 @@ typedef struct {
 #define PM_CLEAR_FN params_clear
 #include "modal_params.h"
 
-static int in_init(expand_in_t *in, const fiv_model_t *m, mpfr_prec_t wp, int magnitude)
-{
-    in->prec = wp;
-    in->aD = NULL;
-    if (params_init(in, m, FIV_FUNC_D, NULL, NULL)) return FIV_ENOMEM;
-    long n = in->n;
-    if (!(in->aD = malloc(sizeof(mpfr_t) * (size_t)(n > 0 ? n : 1)))) {
-        params_clear(in);
-        return FIV_ENOMEM;
-    }
-    if (magnitude) mpfr_abs(in->mu, in->mu, MPFR_RNDN);
-    for (long j = 0; j < n; j++) {
-        if (magnitude) {
-            mpfr_abs(in->a11[j], in->a11[j], MPFR_RNDN);
-            mpfr_abs(in->a12[j], in->a12[j], MPFR_RNDN);
-            mpfr_abs(in->a22[j], in->a22[j], MPFR_RNDN);
-        }
-        mpfr_init2(in->aD[j], wp);
-        mpfr_mul(in->aD[j], in->mu, in->a12[j], MPFR_RNDN);
-        mpfr_add(in->aD[j], in->aD[j], in->a11[j], MPFR_RNDN);
-    }
-    return FIV_OK;
-}
+/* The expansion in MPFR at a working precision: expand_mp and its helpers. */
+#define CE_IN expand_in_t
+#define CE_PARAMS_INIT params_init
+#define CE_PARAMS_CLEAR params_clear
+#define CE_R mpfr_t
+#define CE_R_INIT(x, wp) mpfr_init2((x), (wp))
+#define CE_R_CLEAR(x) mpfr_clear(x)
+#define CE_MUL(z, x, y) mpfr_mul((z), (x), (y), MPFR_RNDN)
+#define CE_ADD(z, x, y) mpfr_add((z), (x), (y), MPFR_RNDN)
+#define CE_SUB(z, x, y) mpfr_sub((z), (x), (y), MPFR_RNDN)
+#define CE_SQR(z, x) mpfr_sqr((z), (x), MPFR_RNDN)
+#define CE_MUL_SI(z, x, i) mpfr_mul_si((z), (x), (i), MPFR_RNDN)
+#define CE_SET_UI(z, u) mpfr_set_ui((z), (u), MPFR_RNDN)
+#define CE_SET_ZERO(z) mpfr_set_zero((z), 1)
+#define CE_ABS(z) mpfr_abs((z), (z), MPFR_RNDN)
+#define CE_IS_ZERO(x) mpfr_zero_p(x)
+#define CE_POLY fiv_mpoly_t
+#define CE_PINIT(p, d, wp) fiv_mpoly_init((p), (d), (wp))
+#define CE_PCLEAR(p) fiv_mpoly_clear(p)
+#define CE_PSET_DEGREE(p, d) fiv_mpoly_set_degree((p), (d))
+#define CE_PSET(d, s) fiv_mpoly_set((d), (s))
+#define CE_PADDMUL(r, a, x, sh) fiv_mpoly_addmul_shift((r), (a), (x), (sh))
+#define CE_NAME(f) f##_mp
+#include "charpoly_expand.h"
 
-static void in_clear(expand_in_t *in)
-{
-    for (long j = 0; j < in->n; j++) mpfr_clear(in->aD[j]);
-    free(in->aD);
-    params_clear(in);
-}
-
-/* p <- p * (s^2 + b s + w2), in place, degree grows by two. FIV_ENOMEM leaves p as it was. */
-static int mul_quadratic(fiv_mpoly_t *p, const mpfr_t w2, const mpfr_t b, mpfr_t t)
-{
-    long n = p->degree;
-    if (fiv_mpoly_set_degree(p, n + 2)) return FIV_ENOMEM;
-    for (long k = n + 2; k >= 0; k--) {
-        /* new c_k = c_{k-2} + b c_{k-1} + w2 c_k, with the old coefficients */
-        if (k <= n) mpfr_mul(p->c[k], p->c[k], w2, MPFR_RNDN);
-        else mpfr_set_zero(p->c[k], 1);
-        if (k - 1 >= 0 && k - 1 <= n) {
-            mpfr_mul(t, p->c[k - 1], b, MPFR_RNDN);
-            mpfr_add(p->c[k], p->c[k], t, MPFR_RNDN);
-        }
-        if (k - 2 >= 0 && k - 2 <= n) mpfr_add(p->c[k], p->c[k], p->c[k - 2], MPFR_RNDN);
-    }
-    return FIV_OK;
-}
-
-/* Expansion state after the first k modes, with PQ = prod den_j^(1 + dbl_j) (dbl_j = 1 for a mode
- * whose double pole survives in E1, see fiv_charpoly_double_pole):
- *   W_x = S_x PQ for x in {D, 11, 22, 12} (S_D = S11 + mu S12),  H = G PQ for E1,
- *   G = (S11 + 1/kn)(S22 + 1/kt) - S12^2.
- * Adding mode k (den = s^2 + b s + w2, delta = a11 a22 - a12^2):
- *   X = a11 (W22 + PQ/kt) + a22 (W11 + PQ/kn) - 2 a12 W12            (old W, PQ)
- *   H <- (H den + X) den + delta PQ   if dbl,   H den + X   otherwise
- *   W_x <- (W_x den + a_x PQ) den     if dbl,   W_x den + a_x PQ otherwise
- *   PQ <- PQ den^(1 + dbl). */
-typedef struct {
-    fiv_mpoly_t PQ, W[4], H;
-} expand_state_t;
-
-enum { W_D = 0, W_11 = 1, W_22 = 2, W_12 = 3 };
-
-/* r += x * a, with x = mpfr */
-static int axpy(fiv_mpoly_t *r, const mpfr_t x, const fiv_mpoly_t *a) { return fiv_mpoly_addmul_shift(r, a, x, 0); }
-
-/* Every step below that allocates leaves its polynomial as it was when it cannot (mpoly.h), so the
- * expansion goes on safely and its failures are collected in `bad` (non-zero: out of memory). */
-static int add_mode(expand_state_t *st, const expand_in_t *in, long j, int need_w, int need_h,
-                     int dbl, int magnitude, mpfr_t t, mpfr_t x)
-{
-    const mpfr_t *a[4] = {&in->aD[j], &in->a11[j], &in->a22[j], &in->a12[j]};
-    const mpfr_t *w2 = &in->w2[j], *b = &in->b[j];
-    int bad = 0;
-    if (need_h) {
-        fiv_mpoly_t X;
-        bad |= fiv_mpoly_init(&X, 0, st->PQ.prec);
-        bad |= axpy(&X, in->a11[j], &st->W[W_22]);
-        mpfr_mul(x, in->a11[j], in->inv_kt, MPFR_RNDN);
-        bad |= axpy(&X, x, &st->PQ);
-        bad |= axpy(&X, in->a22[j], &st->W[W_11]);
-        mpfr_mul(x, in->a22[j], in->inv_kn, MPFR_RNDN);
-        bad |= axpy(&X, x, &st->PQ);
-        mpfr_mul_si(x, in->a12[j], magnitude ? 2 : -2, MPFR_RNDN);
-        bad |= axpy(&X, x, &st->W[W_12]);
-        bad |= mul_quadratic(&st->H, *w2, *b, t);
-        mpfr_set_ui(x, 1, MPFR_RNDN);
-        bad |= axpy(&st->H, x, &X);
-        if (dbl) {
-            bad |= mul_quadratic(&st->H, *w2, *b, t);
-            /* delta = a11 a22 - a12^2 (magnitude: |a11 a22| + a12^2) */
-            mpfr_mul(x, in->a11[j], in->a22[j], MPFR_RNDN);
-            mpfr_sqr(t, in->a12[j], MPFR_RNDN);
-            if (magnitude) mpfr_add(x, x, t, MPFR_RNDN);
-            else mpfr_sub(x, x, t, MPFR_RNDN);
-            bad |= axpy(&st->H, x, &st->PQ);
-        }
-        fiv_mpoly_clear(&X);
-    }
-    for (int q = 0; q < 4; q++) {
-        if (!(need_w & (1 << q))) continue;
-        bad |= mul_quadratic(&st->W[q], *w2, *b, t);
-        bad |= axpy(&st->W[q], *a[q], &st->PQ);
-        if (dbl) bad |= mul_quadratic(&st->W[q], *w2, *b, t);
-    }
-    bad |= mul_quadratic(&st->PQ, *w2, *b, t);
-    if (dbl) bad |= mul_quadratic(&st->PQ, *w2, *b, t);
-    return bad;
-}
-
-enum { NEED_D = 1 << W_D, NEED_11 = 1 << W_11, NEED_22 = 1 << W_22, NEED_12 = 1 << W_12 };
-
-/* The expansion at working precision wp; magnitude != 0 gives the term magnitudes instead. */
-static int expand(fiv_mpoly_t *out, const fiv_model_t *m, fiv_func_t f, mpfr_prec_t wp, int magnitude)
-{
-    expand_in_t in;
-    if (in_init(&in, m, wp, magnitude)) return FIV_ENOMEM;
-    int has_eps = !mpfr_zero_p(in.eps);
-    int need_h = f == FIV_FUNC_E1 && has_eps;
-    int need_w = f == FIV_FUNC_D ? NEED_D : f == FIV_FUNC_E2 ? (has_eps ? NEED_22 : 0)
-               : need_h ? NEED_D | NEED_11 | NEED_22 | NEED_12 : NEED_D;
-    expand_state_t st;
-    mpfr_t t, x;
-    mpfr_inits2(wp, t, x, (mpfr_ptr)0);
-    int bad = fiv_mpoly_init(&st.PQ, 0, wp) | fiv_mpoly_init(&st.H, 0, wp);
-    for (int q = 0; q < 4; q++) bad |= fiv_mpoly_init(&st.W[q], 0, wp);
-    if (!bad) {
-        mpfr_set_ui(st.PQ.c[0], 1, MPFR_RNDN);
-        mpfr_mul(st.H.c[0], in.inv_kn, in.inv_kt, MPFR_RNDN); /* G with no mode: 1/(kn kt) */
-    }
-    for (long j = 0; j < in.n && !bad; j++) {
-        int dbl = need_h && (!m->reduced_poles || fiv_charpoly_double_pole(&m->table.modes[j]));
-        bad |= add_mode(&st, &in, j, need_w, need_h, dbl, magnitude, t, x);
-    }
-    if (!bad && !(bad = fiv_mpoly_set_degree(out, 0))) mpfr_set_zero(out->c[0], 1);
-    if (!bad && f == FIV_FUNC_E2) { /* E2 P = P + s eps (W22 + P/kt) */
-        bad |= fiv_mpoly_set(out, &st.PQ);
-        if (has_eps) {
-            bad |= axpy(&st.W[W_22], in.inv_kt, &st.PQ);
-            bad |= fiv_mpoly_addmul_shift(out, &st.W[W_22], in.eps, 1);
-        }
-    } else if (!bad) { /* D P Q = W_D + PQ/kn, and for E1 + s eps H */
-        bad |= fiv_mpoly_set(out, &st.W[W_D]);
-        bad |= axpy(out, in.inv_kn, &st.PQ);
-        if (need_h) bad |= fiv_mpoly_addmul_shift(out, &st.H, in.eps, 1);
-    }
-    mpfr_clears(t, x, (mpfr_ptr)0);
-    fiv_mpoly_clear(&st.PQ);
-    for (int q = 0; q < 4; q++) fiv_mpoly_clear(&st.W[q]);
-    fiv_mpoly_clear(&st.H);
-    in_clear(&in);
-    return bad ? FIV_ENOMEM : FIV_OK;
-}
 
 int fiv_charpoly_lead(mpfr_t out, const fiv_model_t *m, fiv_func_t f)
 {
@@ -279,14 +151,6 @@ long fiv_charpoly_degree(const fiv_model_t *m, fiv_func_t f)
     }
 }
 
-/* Bound on the relative error of the expansion's terms at working precision wp: every term is a
- * product of at most 2N + 4 rounded factors built with a few roundings each, summed; a generous
- * count of roundings per term times the unit roundoff. */
-static double gamma_count(long n) { return (double)(16 * n + 64); }
-
-/* The bound as a double, for wp <= 1000 (2^-wp is then a normal double). */
-static double gamma_bound(long n, mpfr_prec_t wp) { return gamma_count(n) * ldexp(1.0, -(int)wp); }
-
 /* Highest k with mag_k != 0 (-1 if none). */
 static long top_nonzero(const fiv_mpoly_t *mag)
 {
@@ -316,9 +180,9 @@ static int expand_both(fiv_mpoly_t *mag, fiv_mpoly_t *val, const fiv_model_t *m,
 #pragma omp parallel sections num_threads(2) if (par)
     {
 #pragma omp section
-        bad_mag = fiv_mpoly_init(mag, 0, 64) || expand(mag, m, f, 64, 1);
+        bad_mag = fiv_mpoly_init(mag, 0, 64) || expand_mp(mag, m, f, 64, 1);
 #pragma omp section
-        bad_val = fiv_mpoly_init(val, 0, wp) || expand(val, m, f, wp, 0);
+        bad_val = fiv_mpoly_init(val, 0, wp) || expand_mp(val, m, f, wp, 0);
     }
     (void)par;
     return bad_mag || bad_val;
@@ -373,7 +237,7 @@ int fiv_charpoly_mp(fiv_mpoly_t *p, const fiv_model_t *m, fiv_func_t f, mpfr_pre
         mpfr_prec_t next = wp + (mpfr_prec_t)(isinf(need) ? prec : ceil(need)) + 32;
         wp = next > cap ? cap : next;
         fiv_mpoly_clear(&val); /* the value pass again, at wp */
-        if (fiv_mpoly_init(&val, 0, wp) || expand(&val, m, f, wp, 0)) {
+        if (fiv_mpoly_init(&val, 0, wp) || expand_mp(&val, m, f, wp, 0)) {
             fiv_mpoly_clear(&mag);
             fiv_mpoly_clear(&val);
             return fiv_err_set(err, FIV_ENOMEM, "out of memory expanding the characteristic polynomial");
@@ -426,7 +290,7 @@ int fiv_charpoly_double(fiv_xpoly_t *p, const fiv_model_t *m, fiv_func_t f, fiv_
     int rc = fiv_charpoly_mp(&ref, m, f, 128, NULL, err); /* the degree, its trimming, the reference */
     if (rc) return rc;
     int bad = fiv_mpoly_init(&val, 0, 53) | fiv_mpoly_init(&mag, 0, 64);
-    if (bad || expand(&val, m, f, 53, 0) || expand(&mag, m, f, 64, 1)) {
+    if (bad || expand_mp(&val, m, f, 53, 0) || expand_mp(&mag, m, f, 64, 1)) {
         fiv_mpoly_clear(&val);
         fiv_mpoly_clear(&mag);
         fiv_mpoly_clear(&ref);
