@@ -8,9 +8,19 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "fiv/constants.h"
+
 #include "charpoly_bound.h"
 #include "modal_internal.h"
 #include "sxpoly.h"
+#include "thread_rule.h"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+/* Measured serial cost of one fiv_sx_t pass per squared mode count (E1, 1000 modes: 0.27 s). */
+#define FIV_NS_SX_PASS_PER_MODE2 270.0
 
 /* The same model quantities in fiv_sx_t (53 bits, an unbounded exponent), each number read from its
  * decimals rounded once, as MPFR at 53 bits reads it. */
@@ -35,22 +45,12 @@ static fiv_sx_t sx_of_num(const fiv_num_t *num)
     return r;
 }
 
-static fiv_sx_t sx_pi(void)
-{
-    mpfr_t v;
-    mpfr_init2(v, 53);
-    mpfr_const_pi(v, MPFR_RNDN);
-    fiv_sx_t r = fiv_sx_from_mpfr(v);
-    mpfr_clear(v);
-    return r;
-}
-
 #define PM_T expand_sx_in_t
 #define PM_R fiv_sx_t
 #define PM_R_INIT(x) (*(x) = fiv_sx_zero())
 #define PM_R_CLEAR(x) ((void)(x))
 #define PM_SET_NUM(x, num) (*(x) = sx_of_num(num))
-#define PM_SET_PI(x) (*(x) = sx_pi())
+#define PM_SET_PI(x) (*(x) = fiv_sx_d(FIV_PI)) /* pi rounded to nearest, as MPFR at 53 bits has it */
 #define PM_SET_0(x) (*(x) = fiv_sx_zero())
 #define PM_MUL(z, x, y) (*(z) = fiv_sx_mul(*(x), *(y)))
 #define PM_MUL_2(z, x) (*(z) = fiv_sx_norm(2 * (x)->m, (x)->e))
@@ -109,8 +109,22 @@ static int log2abs_faithful(double **log2c, long *degree, const fiv_model_t *m, 
 static int log2abs_sx(double **log2c, long *degree, const fiv_model_t *m, fiv_func_t f)
 {
     fiv_sxpoly_t val, mag;
-    int bad = fiv_sxpoly_init(&val, 0) | fiv_sxpoly_init(&mag, 0);
-    if (bad || expand_sx(&val, m, f, 53, 0) || expand_sx(&mag, m, f, 53, 1)) {
+    int bad = fiv_sxpoly_init(&val, 0) | fiv_sxpoly_init(&mag, 0), bad_val = 0, bad_mag = 0, threads = 1;
+#ifdef _OPENMP
+    threads = omp_get_max_threads();
+#endif
+    /* the two passes are independent: side by side where the rule says a team pays (the same bits) */
+    double n = (double)m->table.n;
+    int par = !bad && fiv_threads_pay(threads, FIV_NS_SX_PASS_PER_MODE2 * n * n);
+#pragma omp parallel sections num_threads(2) if (par)
+    {
+#pragma omp section
+        bad_val = !bad && expand_sx(&val, m, f, 53, 0);
+#pragma omp section
+        bad_mag = !bad && expand_sx(&mag, m, f, 53, 1);
+    }
+    (void)par;
+    if (bad || bad_val || bad_mag) {
         fiv_sxpoly_clear(&val);
         fiv_sxpoly_clear(&mag);
         return -1;

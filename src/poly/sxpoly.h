@@ -49,7 +49,16 @@ static inline fiv_sx_t fiv_sx_norm(double m, long e)
 
 static inline fiv_sx_t fiv_sx_d(double x) { return fiv_sx_norm(x, 0); }
 
-static inline fiv_sx_t fiv_sx_mul(fiv_sx_t a, fiv_sx_t b) { return fiv_sx_norm(a.m * b.m, a.e + b.e); }
+/* Both normalised (or 0): |a.m b.m| in [1/4, 1), so one doubling at most; the same bits as fiv_sx_norm. */
+static inline fiv_sx_t fiv_sx_mul(fiv_sx_t a, fiv_sx_t b)
+{
+    fiv_sx_t r = {a.m * b.m, a.e + b.e};
+    if (fabs(r.m) >= 0.5) return r;
+    if (r.m == 0) return fiv_sx_zero();
+    r.m *= 2;
+    r.e--;
+    return r;
+}
 
 static inline fiv_sx_t fiv_sx_add(fiv_sx_t a, fiv_sx_t b)
 {
