@@ -260,14 +260,18 @@ static int start_points(void *ctx, double *log2r, double *angle)
     const modal_t *em = ctx;
     long n = em->sh.degree, k = 0, nm = em->sh.n > 0 ? em->sh.n : 1;
     double rmax = 1, *gap = malloc(sizeof(double) * (size_t)nm);
-    double complex *up = malloc(sizeof(double complex) * (size_t)nm);
-    for (long j = 0; up && j < em->sh.n; j++) up[j] = fiv_modal_pole_d(&em->m->table.modes[j], 1);
-    int rc = gap && up ? fiv_pole_gaps(up, em->sh.n, gap) : FIV_ENOMEM;
-    free(up);
+    /* each mode's two poles computed once (fiv_modal_pole_d works in MPFR from the decimals): upper
+     * ones at [0, n), lower at [n, 2n) */
+    double complex *poles = malloc(sizeof(double complex) * (size_t)(2 * nm));
+    for (long j = 0; poles && j < em->sh.n; j++) {
+        poles[j] = fiv_modal_pole_d(&em->m->table.modes[j], 1);
+        poles[em->sh.n + j] = fiv_modal_pole_d(&em->m->table.modes[j], 0);
+    }
+    int rc = gap && poles ? fiv_pole_gaps(poles, em->sh.n, gap) : FIV_ENOMEM;
     for (long j = 0; !rc && j < em->sh.n && k < n; j++) {
         double off = fmax(fmin(0.02, 0.5 * gap[j]), 0x1p-20); /* coincident poles: still off the pole */
         for (int side = 0; side < 2 && k < n; side++) {
-            double complex pole = fiv_modal_pole_d(&em->m->table.modes[j], side == 0);
+            double complex pole = poles[side == 0 ? j : em->sh.n + j];
             if (cabs(pole) > rmax) rmax = cabs(pole);
             for (int q = 0; q < em->sh.pole[j] && k < n; q++) {
                 double th = 0.7 + 2.3 * (double)q + 0.1 * (double)j;
@@ -283,6 +287,7 @@ static int start_points(void *ctx, double *log2r, double *angle)
         angle[k] = FIV_PI - 0.01 * (double)(extra + 1);
     }
     free(gap);
+    free(poles);
     return rc;
 }
 

@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The modal form's parameters, derived once for every arithmetic (included by modal_params_*.c):
  *   w = 2 pi f, w2 = w^2, b = 2 zeta w, a11, a12, a22 as read, mu, epsN0, 1/kn and 1/kt (0 when rigid),
- *   det = a11 a22 - a12^2 of each mode from its decimals (fiv_modal_det_ball: never the difference of
- *   the rounded products, which would lose a near-rank-one mode's determinant), and split_w, in double,
+ *   det = a11 a22 - a12^2 of each mode split off from its decimals (fiv_modal_det_ball: never the
+ *   difference of the rounded products, which would lose a near-rank-one mode's determinant; 0 for the
+ *   other modes, whose det is never read), and split_w, in double,
  *   the size |a11 a22| + a12^2 of the products whose difference det is (E1 only, and only for a mode
  *   near rank one, |det| < 2^-30 of that size; 0 otherwise), which picks the mode modal_sums.h splits off.
  * The including file defines the parameter struct PM_T (fiv_modal_p*_t) and, over its real number type
@@ -50,12 +51,15 @@ static int PM_FN(PM_T *p, const fiv_model_t *m, fiv_func_t f, const int *pole, c
         PM_SET_NUM(&p->a11[j], &md->a11);
         PM_SET_NUM(&p->a12[j], &md->a12);
         PM_SET_NUM(&p->a22[j], &md->a22);
-        PM_SET_DET(&p->det[j], md);
         double a11 = md->a11.d, a12 = md->a12.d, a22 = md->a22.d;
         double prod = fabs(a11 * a22) + a12 * a12, det = a11 * a22 - a12 * a12;
         /* only a mode near rank one is split off: elsewhere the whole sums lose at most 30 bits to the
          * cancellation and the split's cost per point is not repaid (the paper's E1: 0.56 -> 0.71 ms) */
         p->split_w[j] = f == FIV_FUNC_E1 && !(inert && inert[j]) && fabs(det) < 0x1p-30 * prod ? prod : 0;
+        /* det is read only for a mode split off; elsewhere its 640-bit ball from the decimals was most of
+         * the set-up's time (the paper's E1: 16 modes, none split, about 8 % of a solve) */
+        if (p->split_w[j] > 0) PM_SET_DET(&p->det[j], md);
+        else PM_SET_0(&p->det[j]);
     }
     PM_R_INIT(&p->mu);
     PM_R_INIT(&p->eps);
