@@ -27,7 +27,7 @@ typedef struct {
     const int *pole;     /* order of den_j in P (m_j above; the modal evaluator's own set-up may lower it) */
     const int *inert;    /* 1 for a mode with no term in f's sums (a11 = a12 = 0 for D, a22 = 0 for E2, all three for E1) */
     double *w2, *b, *a11, *a12, *a22;  /* w_j^2, 2 zeta_j w_j, the modal products */
-    double *det;         /* a11 a22 - a12^2 of each mode, from its decimals (not from the rounded products) */
+    double *det;         /* a11 a22 - a12^2 of each mode split off (split_w > 0), from its decimals; 0 elsewhere */
     double *split_w;     /* E1: |a11 a22| + a12^2, which picks the mode whose double pole is split off */
     double mu, inv_kn, inv_kt, eps;
     int *own;            /* the arrays pole and inert point into (owned), or NULL */

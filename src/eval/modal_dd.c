@@ -118,6 +118,12 @@ static inline void pf_mul(pole_factor_t *P, const fiv_ddb_t *den)
 }
 
 #define MS_FN sums_dd
+/* every double-double operation of the sums inlined: GCC's own choice left fiv_ddb_add and others out
+ * of line in the loop over modes once the split of G made the function larger (the paper's E1: 0.56 ms
+ * against 0.55 so, one process solving it 300 times, 3 runs) */
+#if defined(__GNUC__)
+#define MS_FN_ATTR __attribute__((flatten))
+#endif
 #define MS_PARAMS fiv_modal_pdd_t
 #define MS_T fiv_ddb_t
 #define MS_PT pole_factor_t

@@ -29,9 +29,16 @@
  * (|x|^2 roughly, in double: it only chooses the mode split off) and, optionally (plain arithmetic),
  * MS_MAG(m11, m12, m22, j, s, r) and MS_MAG_TOTAL(mag, m11, m12, m22, s, k, rk) to accumulate a
  * rounding-error scale (k the mode split off or -1, rk its 1/den). tmp points at MS_TEMPS temporaries of type MS_T. Every
- * operation allows its output to alias an input. */
+ * operation allows its output to alias an input. MS_FN_ATTR, optional, is put on the functions defined
+ * (an inlining attribute). Optionally (plain double, without a pole factor) MS_BLOCK_DECL declares
+ * what MS_BLOCK(j, r, u, r2) reads: MS_BLOCK sets r = 1/den_j, u = den_j'/den_j and r2 = (1/den_j)' as
+ * the operations above would, or returns 0 where MS_INV would (modal_terms.h makes them a block of
+ * modes at once, in vectors); the sums are still added in mode order. */
 
 #define MS_TEMPS FIV_MODAL_TEMPS
+#ifndef MS_FN_ATTR
+#define MS_FN_ATTR
+#endif
 
 /* mode j's terms a_pq r and a_pq r' into the sums (and its rounding scale) */
 #ifdef MS_MAG
@@ -64,7 +71,7 @@
  * its derivative (tmp[13], tmp[14]; k < 0: no mode split off). Once per point, so kept out of line:
  * inlined, it made MS_FN too large for the compiler to inline the double-double operations of the loop
  * (1.7 times slower per mode). */
-__attribute__((noinline)) static void MS_G_FN(const MS_PARAMS *p, long k, MS_T *tmp)
+__attribute__((noinline)) MS_FN_ATTR static void MS_G_FN(const MS_PARAMS *p, long k, MS_T *tmp)
 {
     MS_T *den = &tmp[0], *dden = &tmp[1], *r = &tmp[2], *r2 = &tmp[3], *t = &tmp[4];
     MS_T *S12 = &tmp[7], *d11 = &tmp[9], *d12 = &tmp[10], *d22 = &tmp[11];
@@ -106,7 +113,7 @@ __attribute__((noinline)) static void MS_G_FN(const MS_PARAMS *p, long k, MS_T *
     }
 }
 
-static int MS_FN(const MS_PARAMS *p, const MS_T *s, MS_T *F, MS_T *dF, MS_T *L, MS_PT *P, MS_T *tmp, double *mag)
+MS_FN_ATTR static int MS_FN(const MS_PARAMS *p, const MS_T *s, MS_T *F, MS_T *dF, MS_T *L, MS_PT *P, MS_T *tmp, double *mag)
 {
     MS_T *den = &tmp[0], *dden = &tmp[1], *r = &tmp[2], *r2 = &tmp[3], *t = &tmp[4], *u = &tmp[5];
     MS_T *S11 = &tmp[6], *S12 = &tmp[7], *S22 = &tmp[8], *d11 = &tmp[9], *d12 = &tmp[10], *d22 = &tmp[11];
@@ -123,8 +130,18 @@ static int MS_FN(const MS_PARAMS *p, const MS_T *s, MS_T *F, MS_T *dF, MS_T *L, 
     MS_SET_0(L_sum);
     MS_P_INIT(P);
     int ok = 1;
+#ifdef MS_BLOCK
+    MS_BLOCK_DECL;
+    (void)dden;
+#endif
     for (long j = 0; j < p->n && ok; j++) {
         if (p->inert[j] && p->pole[j] == 0) continue;
+#ifdef MS_BLOCK
+        if (!MS_BLOCK(j, r, u, r2)) {           /* r, den'/den and (1/den)' made ahead, a block of modes */
+            ok = 0;
+            break;
+        }
+#else
         MS_ADD_R(t, s, &p->b[j]);
         MS_MUL(den, t, s);
         MS_ADD_R(den, den, &p->w2[j]);          /* den = (s + b) s + w2 */
@@ -136,14 +153,17 @@ static int MS_FN(const MS_PARAMS *p, const MS_T *s, MS_T *F, MS_T *dF, MS_T *L, 
         }
         for (int q = 0; q < p->pole[j]; q++) MS_P_MUL(P, den);
         MS_MUL(u, dden, r);                     /* den'/den */
+#endif
         if (p->pole[j] == 1) MS_ADD(L_sum, L_sum, u);
         else if (p->pole[j] == 2) {
             MS_MUL_2(t, u);
             MS_ADD(L_sum, L_sum, t);            /* Pf'/Pf */
         }
         if (p->inert[j]) continue;
+#ifndef MS_BLOCK
         MS_MUL(r2, u, r);
         MS_NEG(r2, r2);                         /* (1/den)' = -(den'/den) / den */
+#endif
         double wj = p->split_w[j] > 0 ? p->split_w[j] * MS_ABS2(r) : 0;
         if (wj > best) { /* j is split off instead of k, whose terms join the sums */
             if (k >= 0) MS_ADD_MODE(k, rk, rk2);
@@ -192,6 +212,7 @@ static int MS_FN(const MS_PARAMS *p, const MS_T *s, MS_T *F, MS_T *dF, MS_T *L, 
 }
 #undef MS_ADD_MODE
 #undef MS_G_FN
+#undef MS_FN_ATTR
 #undef MS_CAT
 #undef MS_CAT_
 #undef MS_MODE_MAG
