@@ -39,13 +39,21 @@ if(FIV_HAVE_FMA)
   add_compile_options(-mfma)
 endif()
 add_compile_options(-ffp-contract=off)
-# Aberth's correction sum (src/engine/aberth_sum.c) also in an AVX-512 form, taken at run time where
-# the processor has it and the compiler can build it: never -march=native.
+# Aberth's correction sum (src/engine/aberth_sum.c) and the modal terms (src/eval/modal_terms.c) also in
+# an AVX-512 form, taken at run time where the processor has it and the compiler can build it: never
+# -march=native.
 include(CheckCSourceCompiles)
 check_c_source_compiles("__attribute__((target(\"avx512f\"))) static int f(int x) { return x + 1; }
 int main(void) { return __builtin_cpu_supports(\"avx512f\") ? f(-1) : 0; }" FIV_HAVE_TARGET_AVX512)
 if(FIV_HAVE_TARGET_AVX512)
-  set_property(SOURCE src/engine/aberth_sum.c APPEND PROPERTY COMPILE_DEFINITIONS FIV_HAVE_TARGET_AVX512)
+  set_property(SOURCE src/engine/aberth_sum.c src/eval/modal_terms.c APPEND PROPERTY COMPILE_DEFINITIONS
+               FIV_HAVE_TARGET_AVX512)
+endif()
+# GCC 12's straight-line vectorizer turns complex products (a*b - c*d, a*d + c*b) into vfmaddsub, one
+# rounding for two, despite -ffp-contract=off: the double modal sums' bits then hung on its choices and
+# differed from their vector terms' (src/eval/modal_terms.c; test_modal_terms compares them bit for bit).
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
+  set_property(SOURCE src/eval/modal.c APPEND PROPERTY COMPILE_OPTIONS -fno-tree-slp-vectorize)
 endif()
 # POSIX for getline, strdup, mkstemp, rename; the code itself is C11.
 add_compile_definitions(_POSIX_C_SOURCE=200809L)

@@ -8,6 +8,7 @@
 
 #include "fiv/constants.h"
 #include "modal_internal.h"
+#include "modal_terms.h"
 
 /* ---- double complex, by hand: C99's complex division calls a slow library routine ---- */
 
@@ -113,7 +114,37 @@ void fiv_modal_pd_clear(fiv_modal_pd_t *p) { params_clear(p); }
     } while (0)
 #include "modal_sums.h"
 
+/* The same sums with each mode's 1/den, den'/den and (1/den)' made a block of modes at once in vectors
+ * (modal_terms.h: the same operations lane by lane, so the same bits; the sums still in mode order). */
+static inline int block_terms(const fiv_modal_pd_t *p, const fiv_dc_t *s, fiv_modal_terms_t *blk, long j,
+                              fiv_dc_t *r, fiv_dc_t *u, fiv_dc_t *r2)
+{
+    if (j >= blk->hi) fiv_modal_terms_d(blk, p->b, p->w2, j, j + FIV_MODAL_BLOCK < p->n ? j + FIV_MODAL_BLOCK : p->n,
+                                        s->re, s->im);
+    long i = j - blk->lo;
+    double q = blk->q[i];
+    if (!(q > 0) || !isfinite(q)) return 0; /* as dc_inv */
+    *r = dc(blk->rr[i], blk->ri[i]);
+    *u = dc(blk->ur[i], blk->ui[i]);
+    *r2 = dc(blk->r2r[i], blk->r2i[i]);
+    return 1;
+}
+#undef MS_FN
+#define MS_FN sums_d_vec
+#define MS_BLOCK_DECL fiv_modal_terms_t blk_; blk_.lo = blk_.hi = 0 /* the block is filled on first use */
+#define MS_BLOCK(j, r, u, r2) block_terms(p, s, &blk_, (j), (r), (u), (r2))
+#include "modal_sums.h"
+#undef MS_BLOCK
+#undef MS_BLOCK_DECL
+
 int fiv_modal_sums_d(const fiv_modal_pd_t *p, fiv_dc_t s, fiv_modal_out_d_t *out)
+{
+    fiv_dc_t tmp[MS_TEMPS];
+    int P;
+    return sums_d_vec(p, &s, &out->F, &out->dF, &out->L, &P, tmp, &out->Fmag);
+}
+
+int fiv_modal_sums_d_scalar(const fiv_modal_pd_t *p, fiv_dc_t s, fiv_modal_out_d_t *out)
 {
     fiv_dc_t tmp[MS_TEMPS];
     int P;

@@ -98,6 +98,8 @@ typedef struct {
     double Fmag;
 } fiv_modal_out_d_t;
 int fiv_modal_sums_d(const fiv_modal_pd_t *p, fiv_dc_t s, fiv_modal_out_d_t *out);
+/* The same with every term formed one mode at a time (no vectors): the same bits (test_modal_terms). */
+int fiv_modal_sums_d_scalar(const fiv_modal_pd_t *p, fiv_dc_t s, fiv_modal_out_d_t *out);
 
 /* Double-double balls: F, F', Pf'/Pf as balls, and Pf = Pm 2^Pe (Pm a ball). Returns 0 when some den_j
  * ball may hold 0 (s on or near a pole) or a value left the range the bounds hold in. */
