@@ -5,6 +5,7 @@
  * processor has it (never -march=native: the build runs on other machines). The same bits either way,
  * the lanes' order being fixed. */
 #include "aberth_sum.h"
+#include "vec_native.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -56,14 +57,8 @@ double complex fiv_aberth_sum_lanes(const fiv_aberth_pts_t *p, long i)
 }
 
 #if defined(__GNUC__)
-/* The build's own vectors (two doubles, four with AVX): a type wider than the registers would be
- * split by the compiler through memory, several times slower than the plain loop. */
-#if defined(__AVX__)
-#define NATIVE_W 4
-#else
-#define NATIVE_W 2
-#endif
-typedef double native_v __attribute__((vector_size(NATIVE_W * sizeof(double))));
+#define NATIVE_W FIV_NATIVE_W /* the build's own vectors (vec_native.h) */
+typedef fiv_native_v native_v;
 #define NATIVE_PARTS (AB_LANES / NATIVE_W)
 
 /* the terms of z_j, lo <= j < hi (both multiples of AB_LANES), into the lanes ar, ai */

@@ -5,6 +5,7 @@
  * time (never -march=native), as src/engine/aberth_sum.c does. Lanes never meet, so the bits are the
  * scalar ones whatever the width. */
 #include "modal_terms.h"
+#include "vec_native.h"
 
 #include <math.h>
 #include <string.h>
@@ -32,12 +33,8 @@ void fiv_modal_terms_scalar(fiv_modal_terms_t *t, const double *b, const double 
 }
 
 #if defined(__GNUC__)
-#if defined(__AVX__)
-#define NATIVE_W 4
-#else
-#define NATIVE_W 2
-#endif
-typedef double native_v __attribute__((vector_size(NATIVE_W * sizeof(double))));
+#define NATIVE_W FIV_NATIVE_W /* the build's own vectors (vec_native.h) */
+typedef fiv_native_v native_v;
 
 /* The vector body, one function per width V (type VT): modes lo .. lo + count - 1, count a multiple of V,
  * the same expressions as one_mode lane by lane. */
