@@ -6,7 +6,8 @@
  *     --pol: polynomial files (coef or MPSolve .pol) added to the hostile family (run.sh: D_inf_cw.pol)
  *     --progress: progress on stderr even when it is not a terminal
  *   fivbench --gen-modal N     prints the synthetic N-mode table (gen_modal.c) as CSV
- *   fivbench --gen-dense N V   prints the dense N-mode table of variant V (gen_dense.c) as CSV
+ *   fivbench --gen-dense N V   prints the dense N-mode table of variant V (gen_dense.c) as CSV; V may mix
+ *                              variants (digits40+near), options --seed, --band, --pins, --zeta
  *
  * For every polynomial of the set (polyset.c; --quick: the paper's and the synthetic models, the latter
  * with only the settings issue 14's goals read) a certified reference is computed first (fiv at 40+
@@ -174,7 +175,39 @@ static void usage(void)
 {
     fprintf(stderr, "usage: fivbench [--quick] [--out DIR] [--shared DIR] [--only NAME,...] [--pol FILE,...] [--budget S] [--timeout S] [--progress]\n"
                     "       fivbench --gen-modal N\n"
-                    "       fivbench --gen-dense N exact|rounded|digits40|zeta0|near|doublets\n");
+                    "       fivbench --gen-dense N exact|rounded|digits40|zeta0|near|doublets[+zeta0|+near|+doublets...]\n"
+                    "                [--seed S] [--band LO HI] [--pins FRACTION] [--zeta LO HI]\n");
+}
+
+/* fivbench --gen-dense N SPEC [--seed S] [--band LO HI] [--pins F] [--zeta LO HI]: argv[0] is N */
+static int gen_dense(int argc, char **argv)
+{
+    bench_dense_opts_t o;
+    bench_dense_opts_default(&o);
+    long n = atol(argv[0]);
+    int bad = n < 4 || bench_dense_spec_parse(&o, argv[1]) != 0;
+    for (int i = 2; i < argc && !bad; i++) {
+        if (!strcmp(argv[i], "--seed") && i + 1 < argc) o.seed = strtoul(argv[++i], NULL, 10);
+        else if (!strcmp(argv[i], "--band") && i + 2 < argc) o.flo = atof(argv[i + 1]), o.fhi = atof(argv[i + 2]), i += 2;
+        else if (!strcmp(argv[i], "--pins") && i + 1 < argc) o.pin_frac = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--zeta") && i + 2 < argc) o.zeta_lo = atof(argv[i + 1]), o.zeta_hi = atof(argv[i + 2]), i += 2;
+        else bad = 1;
+    }
+    bad = bad || !(o.flo > 0 && o.fhi > 7.5 * o.flo) || !(o.pin_frac >= 0 && o.pin_frac < 1) ||
+          (o.zeta_hi > 0 && !(o.zeta_lo > 0 && o.zeta_lo <= o.zeta_hi && o.zeta_hi < 1));
+    if (bad) {
+        fprintf(stderr, "fivbench: --gen-dense N SPEC [--seed S] [--band LO HI] [--pins F] [--zeta LO HI]: N at least 4; "
+                        "SPEC exact, rounded or digits40, then any of +zeta0, +near, +doublets (or one of those alone); "
+                        "HI > 7.5 LO > 0; F in [0, 1); 0 < zeta LO <= HI < 1\n");
+        return 2;
+    }
+    char *csv = bench_gen_dense_table(n, &o);
+    if (!csv || fputs(csv, stdout) == EOF || fflush(stdout)) {
+        free(csv);
+        return 1;
+    }
+    free(csv);
+    return 0;
 }
 
 int main(int argc, char **argv)
@@ -202,19 +235,7 @@ int main(int argc, char **argv)
             free(csv);
             return 0;
         } else if (!strcmp(argv[i], "--gen-dense") && i + 2 < argc) {
-            long n = atol(argv[i + 1]);
-            int v = bench_dense_variant(argv[i + 2]);
-            if (n < 4 || v < 0) {
-                fprintf(stderr, "fivbench: --gen-dense: N at least 4 and a variant exact, rounded, digits40, zeta0, near or doublets\n");
-                return 2;
-            }
-            char *csv = bench_gen_dense_csv(n, BENCH_SYNTH_SEED, (dense_variant_t)v);
-            if (!csv || fputs(csv, stdout) == EOF || fflush(stdout)) {
-                free(csv);
-                return 1;
-            }
-            free(csv);
-            return 0;
+            return gen_dense(argc - i - 1, argv + i + 1);
         } else {
             usage();
             return 2;
