@@ -15,6 +15,9 @@
 #   KEEP=DIR       keep every polynomial, CSV and checker output there
 #   MIN_PREC=BITS, MAX_PREC=BITS  the checker's first precision and its cap (default 128 and 1024; what it
 #                  cannot decide below the cap is "not decided"); POLY_PREC=BITS fiv poly's (default 1024)
+#   INPUTS=FILE    these inputs instead, one a line NAME|KIND|ARG|DIGITS: KIND dense (ARG: fivbench
+#                  --gen-dense's arguments, "500 digits40 --band 10 40000"), model (ARG: a table's CSV),
+#                  pol (ARG: a .pol file), xn_1 or xn_x_1 (ARG: n), random (ARG: the degree)
 set -u
 here=$(cd "$(dirname "$0")/.." && pwd)
 b=$here/build-bench
@@ -29,6 +32,7 @@ E1=(--function E1 --kn 2e6 --epsN0 10 --mu 0.5)
 
 inputs() {
     local n v f
+    if [ -n "${INPUTS:-}" ]; then grep -v '^#' "$INPUTS"; return; fi
     for n in 128 500; do for v in exact rounded digits40 zeta0 near doublets; do echo "dense_${n}_$v|dense|$n $v|16"; done; done
     echo "dense_128_exact|dense|128 exact|40"
     for n in 100 1000 2000; do echo "x^$n-1|xn_1|$n|16"; echo "x^$n-x-1|xn_x_1|$n|16"; done
@@ -52,9 +56,12 @@ prepare() {
     local f=$w/$1 n v
     case $2 in
     dense)
-        read -r n v <<<"$3"
-        "$b/bench/fivbench" --gen-dense "$n" "$v" >"$f.csv" || return 1
+        read -r -a v <<<"$3"
+        "$b/bench/fivbench" --gen-dense "${v[@]}" >"$f.csv" || return 1
         src=(--model "$f.csv" "${E1[@]}")
+        "$fiv" poly "${src[@]}" --prec "${POLY_PREC:-1024}" >"$f.poly" || return 1 ;;
+    model)
+        src=(--model "$3" "${E1[@]}")
         "$fiv" poly "${src[@]}" --prec "${POLY_PREC:-1024}" >"$f.poly" || return 1 ;;
     xn_1) awk -v n="$3" 'BEGIN {print "dri\n0\n" n; print -1; for (k = 1; k < n; k++) print 0; print 1}' >"$f.poly" ;;
     xn_x_1) awk -v n="$3" 'BEGIN {print "dri\n0\n" n; print -1; print -1; for (k = 2; k < n; k++) print 0; print 1}' >"$f.poly" ;;
@@ -63,7 +70,7 @@ prepare() {
             for (k = 0; k <= n; k++) { s = (s * 16807) % 2147483647; c = s % 2001 - 1000; if (k == n && c == 0) c = 1; print c } }' >"$f.poly" ;;
     pol) cp "$3" "$f.poly" || return 1 ;;
     esac
-    [ "$2" = dense ] || src=(--poly "$f.poly")
+    [ "$2" = dense ] || [ "$2" = model ] || src=(--poly "$f.poly")
 }
 
 total=0 good=0 faults=0 undecided=0 skipped=0 refused=0
