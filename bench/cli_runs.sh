@@ -11,6 +11,10 @@
 #              table (--model), mpsolve the polynomial fiv poly writes (--format mpsolve, 256 bits)
 #   structured x^n - 1 and x^n - x - 1 (n = 100, 1000, 2000, 10000), random integer coefficients in
 #              [-1000, 1000] (Park-Miller from seed 2024) at degrees 1000 and 10000
+#   unseen     inputs of the same kinds that the engine was not tuned on: dense tables of other seeds, N,
+#              bands, pin fractions, damping and mixed variants (fivbench --gen-dense's options), Table 1
+#              tiled 32 times over 1-1.4x its frequencies (Table 1's own products; degree 2049), x^n - 1
+#              and x^n - x - 1 at n = 5000, random integers of another seed (7) at degrees 2000 and 5000
 #   suite      MPSolve's test polynomials (the directory given as SUITE_DIR)
 # Every run goes through bench/tools/runproc (built here): wall time from the monotonic clock around
 # spawn..wait4, CPU time and peak memory from wait4's rusage, the process group killed at the limit;
@@ -37,7 +41,7 @@ while [ $# -gt 0 ]; do
     *) break ;;
     esac
 done
-[ $# -gt 0 ] || { echo "usage: bench/cli_runs.sh [--write] [--raw DIR] SET[:FILTER] ...  (sets: paper, dense, structured, suite)" >&2; exit 2; }
+[ $# -gt 0 ] || { echo "usage: bench/cli_runs.sh [--write] [--raw DIR] SET[:FILTER] ...  (sets: paper, dense, structured, unseen, suite)" >&2; exit 2; }
 rounds=${ROUNDS:-3}
 limit=${LIMIT:-60}
 peers=${PEERS:-1}
@@ -70,35 +74,58 @@ inputs() {
         done
         echo "random_int_1000|random|1000"
         echo "random_int_10000|random|10000" ;;
+    unseen)
+        echo "dense_u128_s5_digits40|dense|128 digits40 --seed 5"
+        echo "dense_u500_band10-40k_digits40|dense|500 digits40 --band 10 40000"
+        echo "dense_u500_band50-5k_digits40|dense|500 digits40 --band 50 5000"
+        echo "dense_u500_pinshalf_digits40|dense|500 digits40 --pins 0.5"
+        echo "dense_u500_zeta.0005-.05_digits40|dense|500 digits40 --zeta 0.0005 0.05"
+        echo "dense_u300_s11_digits40+near+doublets|dense|300 digits40+near+doublets --seed 11"
+        echo "dense_u1500_s13_rounded+zeta0|dense|1500 rounded+zeta0 --seed 13"
+        echo "table1_tiled_32|table1x|32"
+        echo "x^5000-1|xn_1|5000"
+        echo "x^5000-x-1|xn_x_1|5000"
+        echo "random_int_2000_s7|random|2000 7"
+        echo "random_int_5000_s7|random|5000 7" ;;
     suite)
         local f
         for f in "${SUITE_DIR:?SUITE_DIR: the directory of MPSolve test polynomials}"/*.pol; do
             echo "$(basename "$f" .pol)|pol|$f"
         done ;;
-    *) echo "cli_runs.sh: no set '$1' (paper, dense, structured, suite)" >&2; exit 2 ;;
+    *) echo "cli_runs.sh: no set '$1' (paper, dense, structured, unseen, suite)" >&2; exit 2 ;;
     esac
 }
 
 # prepare NAME KIND ARG: the input's files; sets src (fiv's options) and pol (mpsolve's file, or empty)
 prepare() {
-    local name=$1 kind=$2 arg=$3 f="$w/$1" n v
+    local name=$1 kind=$2 arg=$3 f="$w/$1" n v opts
     pol=
     case $kind in
     model) read -r -a src <<<"$arg" ;;
     dense)
-        read -r n v <<<"$arg"
-        $b/bench/fivbench --gen-dense "$n" "$v" >"$f.csv"
+        read -r n v opts <<<"$arg"
+        # shellcheck disable=SC2086 # opts: fivbench --gen-dense's options, one word each
+        $b/bench/fivbench --gen-dense "$n" "$v" $opts >"$f.csv"
+        src=(--model "$f.csv" "${E1[@]}") ;;
+    table1x) # Table 1 tiled ARG times: copy c's frequencies scaled by 1 + 0.4 c / ARG (plus < 1 mHz), its products
+        { echo "subsystem,mode,freq_hz,a11,a12,a22"
+          awk -F, -v K="$arg" '/^#/ || /^subsystem/ { next } { row[++n] = $0 }
+            END { for (c = 0; c < K; c++) for (i = 1; i <= n; i++) { split(row[i], a, ",")
+                fr = a[3] * (1 + 0.4 * c / K) + 0.001 * ((i * 7919 + c * 104729) % 997) / 997
+                printf "%.3f %s,%d,%.3f,%s,%s,%s\n", fr, a[1], 100 * c + a[2], fr, a[4], a[5], a[6] } }' \
+              data/butlin_woodhouse_table1.csv | sort -g | cut -d' ' -f2; } >"$f.csv"
         src=(--model "$f.csv" "${E1[@]}") ;;
     xn_1) awk -v n="$arg" 'BEGIN {print "dri\n0\n" n; print -1; for (k = 1; k < n; k++) print 0; print 1}' >"$f.pol" ;;
     xn_x_1) awk -v n="$arg" 'BEGIN {print "dri\n0\n" n; print -1; print -1; for (k = 2; k < n; k++) print 0; print 1}' >"$f.pol" ;;
     random)
-        # Park and Miller's generator from the seed (exact in any awk's doubles): the same integers everywhere
-        awk -v n="$arg" 'BEGIN {s = 2024; print "dri\n0\n" n
+        # Park and Miller's generator from the seed (exact in any awk's doubles; ARG "DEGREE [SEED]", 2024 by default)
+        read -r n v <<<"$arg"
+        awk -v n="$n" -v s="${v:-2024}" 'BEGIN {print "dri\n0\n" n
             for (k = 0; k <= n; k++) { s = (s * 16807) % 2147483647; c = s % 2001 - 1000; if (k == n && c == 0) c = 1; print c } }' >"$f.pol" ;;
     pol) pol=$arg ;;
     esac
     case $kind in
-    model | dense)
+    model | dense | table1x)
         if [ "$peers" = 1 ]; then
             # the polynomial for mpsolve, exactly as fiv expands it (256-bit coefficients)
             pol=$f.pol
