@@ -205,7 +205,8 @@ static void reference(const fiv_cpoly_t *p, const mpc_t z, mpc_t v, mpc_t dv, mp
 
 /* Does the evaluator's double-double bound hold at z, and is it tight (below 2^-80 S)? Is ub >= |p|,
  * and newton_d's ratio p / p' to 1e-10 (where p' is not tiny)? Returns the failures (printed). */
-static int bounds_at(fiv_test_t *t, const fiv_eval_t *ev, const fiv_cpoly_t *p, const fiv_ddc_t *z, const char *what)
+static int bounds_at(fiv_test_t *t, const fiv_eval_t *ev, const fiv_cpoly_t *p, const fiv_ddc_t *z, const char *what,
+                     int check_ratio)
 {
     mpc_t zm, v, dv, got;
     mpfr_t S, d, e, lim;
@@ -235,7 +236,7 @@ static int bounds_at(fiv_test_t *t, const fiv_eval_t *ev, const fiv_cpoly_t *p, 
     int noise = 0, rcd = ev->newton_d(ev->ctx, zd, &ratio, &noise);
     mpc_div(v, v, dv, MPC_RNDNN);
     double complex want = mpc_get_dc(v, MPC_RNDNN);
-    int ratio_bad = rcd != 0 || !(cabs(ratio - want) <= 1e-10 * cabs(want));
+    int ratio_bad = check_ratio && (rcd != 0 || !(cabs(ratio - want) <= 1e-10 * cabs(want)));
     FIV_CHECK(t, rc == 0 && bad == 0 && !ratio_bad,
               "%s at %.17g%+.17gi: eval_dd rc %d, %d of its bound checks failed (|computed - exact| %g, bound %g); "
               "newton_d rc %d ratio %g%+gi, want %g%+gi",
@@ -247,7 +248,8 @@ static int bounds_at(fiv_test_t *t, const fiv_eval_t *ev, const fiv_cpoly_t *p, 
 }
 
 /* Property: the double-double bound holds (against MPC at 1024 bits) and is tight, and the double ratio
- * is right, at 1.4 e^(0.3 i) (|z|^3000 about 2^1456, beyond double) and at 20 random points with
+ * is right, at 1.4 e^(0.3 i) (|z|^3000 about 2^1456, beyond double), at 1.5 e^(0.7 i) (the scaled
+ * |u|^3000 about 2^-1245, below it) and at 20 random points with
  * |z| in 2^[-0.3, 0.5] (where p / p' of x^3000 - 1 stays in double's range) and nonzero low parts, on x^3000 - 1 and a sparse random integer polynomial of
  * degree 3000 (the evaluator takes their terms alone, poly_sparse.c) and on the dense sum of x^k,
  * k <= 3000 (Horner with its running exponent). */
@@ -271,12 +273,18 @@ static void bounds_hold(fiv_test_t *t)
         } else {
             double complex far = 1.4 * cexp(0.3 * I);
             fiv_ddc_t z = {{creal(far), 0}, {cimag(far), 0}};
-            int failed = bounds_at(t, &ev, &p, &z, what[c]);
+            int failed = bounds_at(t, &ev, &p, &z, what[c], 1);
+            /* |z| = 1.5: z = u 2^1 with |u| = 0.75, |u|^3000 about 2^-1245, where Horner's values fall
+             * below the underflow allowance unless its running exponent also rises (the bound only:
+             * newton_d's Horner in double has no such exponent, and steers only) */
+            far = 1.5 * cexp(0.7 * I);
+            z = (fiv_ddc_t){{creal(far), 0}, {cimag(far), 0}};
+            failed += bounds_at(t, &ev, &p, &z, what[c], 0);
             for (int i = 0; i < 20 && !failed; i++) {
                 double r = exp2(fiv_test_uniform(t, -0.3, 0.5)), th = fiv_test_uniform(t, 0, 6.283);
                 double re = r * cos(th), im = r * sin(th);
                 z = (fiv_ddc_t){{re, re * 0x1p-60 * fiv_test_uniform(t, -1, 1)}, {im, im * 0x1p-60 * fiv_test_uniform(t, -1, 1)}};
-                failed = bounds_at(t, &ev, &p, &z, what[c]);
+                failed = bounds_at(t, &ev, &p, &z, what[c], 1);
             }
             fiv_eval_clear(&ev);
         }

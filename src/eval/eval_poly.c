@@ -330,7 +330,9 @@ static int start_points(void *ctx, double *log2r, double *angle)
  * coefficients' own error dd_relerr sum |b_k||u|^k, and terms too small to scale (below 2^-900 of the
  * largest) bounded by their magnitudes. Each bound is summed in double rounding to nearest and
  * enlarged at the end by 1 + 5 (n + 2) 2^-53, which covers its roundings (four per step), plus
- * 2^-1000 per step for underflow. p' in plain double (it only steers). One point of it: z = u 2^rho. */
+ * 2^-1000 per step for underflow. p' in plain double (it only steers). One point of it: z = u 2^rho.
+ * The values carry a running exponent E both ways (rescale_dd down, rescale_up_dd up), so that neither
+ * the growth of |u|^k (|u| up to 2^0.5) nor its decay leaves the range where those allowances are small. */
 typedef struct {
     scaled_point sp;
     fiv_ddc_t u;
@@ -357,6 +359,18 @@ static void rescale_dd(fiv_ddc_t *v, double *e, double *S, double *drop, double 
     *av_prev = *av_prev * sc + 0x1p-1000, *dr *= sc, *di *= sc, *E += RESCALE_BITS;
 }
 
+/* The other way: once S falls below 2^-400 (at |u| < 1 the terms b_k u^k of a high degree decay, to
+ * 2^-2000 at degree 4000, where the underflow allowance of 2^-1000 a step would swamp the value), v,
+ * the bounds and q' scaled by 2^400, exactly (every part is then far below 2^624: none overflows; a bound
+ * that would, being infinite, declines the point); E -= 400. */
+static void rescale_up_dd(fiv_ddc_t *v, double *e, double *S, double *drop, double *av_prev, double *dr, double *di,
+                          long *E)
+{
+    *v = fiv_ddc_ldexp(*v, RESCALE_BITS);
+    const double sc = 0x1p400;
+    *e *= sc, *S *= sc, *drop *= sc, *av_prev *= sc, *dr *= sc, *di *= sc, *E -= RESCALE_BITS;
+}
+
 /* The Horner above at L points side by side (L a constant where it is inlined; as in fast_horner, a
  * chain of double-double steps is latency-bound, and independent chains overlap), each lane's
  * arithmetic exactly that of one point. */
@@ -372,7 +386,11 @@ static inline void dd_horner(const fiv_eval_poly_t *ep, int L, const dd_lane_t *
             double ur = ln[l].u.re.hi, ui = ln[l].u.im.hi, au = ln[l].au;
             double tr = dr[l] * ur - di[l] * ui + v[l].re.hi, ti = dr[l] * ui + di[l] * ur + v[l].im.hi; /* q' in double */
             dr[l] = tr, di[l] = ti;
-            long sh = ep->ex[k] + k * (long)ln[l].sp.rho - ln[l].sp.top - E[l]; /* <= 0 */
+            long sh = ep->ex[k] + k * (long)ln[l].sp.rho - ln[l].sp.top - E[l]; /* <= -E */
+            while (sh > RESCALE_BITS) { /* after a rise of E's (rescale_up_dd): the coefficient in range */
+                rescale_dd(&v[l], &e[l], &S[l], &drop[l], &av_prev[l], &dr[l], &di[l], &E[l]);
+                sh -= RESCALE_BITS;
+            }
             fiv_ddc_t b = fiv_ddc_d(0, 0);
             double ab = 0, dropped = 0;
             if (ep->mabs[k] != 0 && sh >= -900) {
@@ -389,6 +407,7 @@ static inline void dd_horner(const fiv_eval_poly_t *ep, int L, const dd_lane_t *
             drop[l] = drop[l] * au + dropped;
             av_prev[l] = av;
             if (S[l] > 0x1p400) rescale_dd(&v[l], &e[l], &S[l], &drop[l], &av_prev[l], &dr[l], &di[l], &E[l]);
+            else if (S[l] < 0x1p-400 && S[l] > 0 && k > 0) rescale_up_dd(&v[l], &e[l], &S[l], &drop[l], &av_prev[l], &dr[l], &di[l], &E[l]);
         }
     }
     double grow = 1 + 5.0 * (double)(ep->n + 2) * 0x1p-53;
