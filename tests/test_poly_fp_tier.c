@@ -249,7 +249,7 @@ static int bounds_at(fiv_test_t *t, const fiv_eval_t *ev, const fiv_cpoly_t *p, 
 
 /* Property: the double-double bound holds (against MPC at 1024 bits) and is tight, and the double ratio
  * is right, at 1.4 e^(0.3 i) (|z|^3000 about 2^1456, beyond double), at 1.5 e^(0.7 i) (the scaled
- * |u|^3000 about 2^-1245, below it) and at 20 random points with
+ * |u|^3000 about 2^-1245, below it), at 0.63 e^(0.4 i) (most terms too small to scale) and at 20 random points with
  * |z| in 2^[-0.3, 0.5] (where p / p' of x^3000 - 1 stays in double's range) and nonzero low parts, on x^3000 - 1 and a sparse random integer polynomial of
  * degree 3000 (the evaluator takes their terms alone, poly_sparse.c) and on the dense sum of x^k,
  * k <= 3000 (Horner with its running exponent). */
@@ -280,6 +280,12 @@ static void bounds_hold(fiv_test_t *t)
             far = 1.5 * cexp(0.7 * I);
             z = (fiv_ddc_t){{creal(far), 0}, {cimag(far), 0}};
             failed += bounds_at(t, &ev, &p, &z, what[c], 0);
+            /* |z| = 0.63 on the dense sum (Horner's; p / p' of the sparse two is beyond double there): |u| =
+             * 1.26, the terms of degree above about 900 dropped, and Horner's first 2000 steps exact zeros (an
+             * underflow allowance for each would grow with |u|^k to 2^16) */
+            far = 0.63 * cexp(0.4 * I);
+            z = (fiv_ddc_t){{creal(far), 0}, {cimag(far), 0}};
+            if (c == 2) failed += bounds_at(t, &ev, &p, &z, what[c], 1);
             for (int i = 0; i < 20 && !failed; i++) {
                 double r = exp2(fiv_test_uniform(t, -0.3, 0.5)), th = fiv_test_uniform(t, 0, 6.283);
                 double re = r * cos(th), im = r * sin(th);

@@ -328,15 +328,15 @@ static int start_points(void *ctx, double *log2r, double *angle)
  * + eps_add' |v_k| (v the computed values; |fl(x y) - x y| <= eps_mul |x||y|, |fl(x + y) - (x + y)| <=
  * eps_add |x + y| <= eps_add' |fl(x + y)|), so |v_0 - q(u)| <= e_0 for the double-double b_k; then the
  * coefficients' own error dd_relerr sum |b_k||u|^k, and terms too small to scale (below 2^-900 of the
- * largest) bounded by their magnitudes. Each bound is summed in double rounding to nearest and
- * enlarged at the end by 1 + 5 (n + 2) 2^-53, which covers its roundings (four per step), plus
- * 2^-1000 per step for underflow. p' in plain double (it only steers). One point of it: z = u 2^rho.
+ * largest) bounded by their magnitudes (below 2^-1000, by their magnitudes where Horner ends). Each
+ * bound is summed in double rounding to nearest and enlarged at the end by 1 + 5 (n + 2) 2^-53, which
+ * covers its roundings (four per step), plus 2^-1000 per step that does arithmetic, for underflow. p' in plain double (it only steers). One point of it: z = u 2^rho.
  * The values carry a running exponent E both ways (rescale_dd down, rescale_up_dd up), so that neither
  * the growth of |u|^k (|u| up to 2^0.5) nor its decay leaves the range where those allowances are small. */
 typedef struct {
     scaled_point sp;
     fiv_ddc_t u;
-    double au;
+    double au, log2_au; /* |u| rounded up, and log2 of that (for the far-dropped terms' bound) */
 } dd_lane_t;
 
 static int dd_lane(const fiv_eval_poly_t *ep, const fiv_ddc_t *z, dd_lane_t *ln)
@@ -344,6 +344,7 @@ static int dd_lane(const fiv_eval_poly_t *ep, const fiv_ddc_t *z, dd_lane_t *ln)
     if (scale_point(ep, CMPLX(z->re.hi, z->im.hi), &ln->sp)) return -1;
     ln->u = fiv_ddc_ldexp(*z, -ln->sp.rho);
     ln->au = fiv_ddc_modulus_up(ln->u); /* raised to the n-th power below: a tight bound */
+    ln->log2_au = log2(ln->au);
     return 0;
 }
 
@@ -380,6 +381,10 @@ static inline void dd_horner(const fiv_eval_poly_t *ep, int L, const dd_lane_t *
     fiv_ddc_t v[4];
     double e[4] = {0}, S[4] = {0}, drop[4] = {0}, dr[4] = {0}, di[4] = {0}, av_prev[4] = {0};
     long E[4] = {0};
+    /* terms below 2^-1000 of the scale, too small for drop's double: each bounded where it ends, as
+     * 2^far_log2 (the largest such exponent in the scale of E = 0) times far_count */
+    double far_log2[4] = {-INFINITY, -INFINITY, -INFINITY, -INFINITY};
+    long far_count[4] = {0};
     for (int l = 0; l < L; l++) v[l] = fiv_ddc_d(0, 0);
     for (long k = ep->n; k >= 0; k--) {
         for (int l = 0; l < L; l++) {
@@ -397,12 +402,20 @@ static inline void dd_horner(const fiv_eval_poly_t *ep, int L, const dd_lane_t *
                 double sc = fiv_pow2((int)sh); /* exact scaling: sh >= -900 keeps the parts normal */
                 b = fiv_ddc_make((fiv_dd_t){ep->mre[k] * sc, ep->lre[k] * sc}, (fiv_dd_t){ep->mim[k] * sc, ep->lim[k] * sc});
                 ab = ep->mabs[k] * sc * (1 + 0x1p-50); /* |b| <= |b_hi| (1 + 2^-52), mabs within an ulp of |b_hi| */
-            } else if (ep->mabs[k] != 0) { /* |b_k| < 2^(sh + 1): left out of the value, into the bound */
-                dropped = sh > -1000 ? ldexp(2.0, (int)sh) : 0x1p-999;
+            } else if (ep->mabs[k] != 0 && sh > -1000) { /* |b_k| < 2^(sh + 1): left out of the value, into the bound */
+                dropped = ldexp(2.0, (int)sh);
+            } else if (ep->mabs[k] != 0) { /* its end: |b_k| |u|^k < 2^(sh + 1 + k log2 |u|) (+1: log2's rounding) */
+                double kl = (double)k * ln[l].log2_au, lg = (double)(sh + 1 + E[l]) + kl + fabs(kl) * 0x1p-40 + 1;
+                if (lg > far_log2[l]) far_log2[l] = lg;
+                far_count[l]++;
             }
             v[l] = fiv_ddc_add(fiv_ddc_mul(v[l], ln[l].u), b);
             double av = fiv_ddc_abs_up(v[l]);
-            e[l] = e[l] * au + FIV_DDC_MUL_EPS * av_prev[l] * au + eps_add * av + 0x1p-1000;
+            /* the underflow allowance where the step did arithmetic: while every term so far is dropped, v
+             * stays exactly 0 and e 0 (at |u| > 1 an allowance a step there would grow with |u|^k, to
+             * 2^18 at degree 3000 and |u| = 1.26) */
+            double uf = e[l] != 0 || av_prev[l] != 0 || ab != 0 ? 0x1p-1000 : 0;
+            e[l] = e[l] * au + FIV_DDC_MUL_EPS * av_prev[l] * au + eps_add * av + uf;
             S[l] = S[l] * au + ab;
             drop[l] = drop[l] * au + dropped;
             av_prev[l] = av;
@@ -413,7 +426,12 @@ static inline void dd_horner(const fiv_eval_poly_t *ep, int L, const dd_lane_t *
     double grow = 1 + 5.0 * (double)(ep->n + 2) * 0x1p-53;
     for (int l = 0; l < L; l++) {
         const scaled_point *sp = &ln[l].sp;
-        double err = (e[l] + ep->dd_relerr * S[l] * (1 + 0x1p-40) + drop[l]) * grow * (1 + 0x1p-50);
+        double far = 0; /* far_count terms, each below 2^far_log2 2^-E; 2^-1074 where that underflows */
+        if (far_count[l]) {
+            double x = ceil(far_log2[l] - (double)E[l]);
+            far = (double)far_count[l] * (x < -1074 ? 0x1p-1074 : x > 1023 ? INFINITY : ldexp(1.0, (int)x));
+        }
+        double err = (e[l] + ep->dd_relerr * S[l] * (1 + 0x1p-40) + drop[l] + far) * grow * (1 + 0x1p-50);
         double av = fiv_ddc_abs_up(v[l]);
         if (!isfinite(err) || !isfinite(av) || !isfinite(dr[l]) || !isfinite(di[l])) {
             rc[l] = -1;
