@@ -14,7 +14,7 @@
 #   unseen     inputs of the same kinds that the engine was not tuned on: dense tables of other seeds, N,
 #              bands, pin fractions, damping and mixed variants (fivbench --gen-dense's options), Table 1
 #              tiled 32 times over 1-1.4x its frequencies (Table 1's own products; degree 2049), x^n - 1
-#              and x^n - x - 1 at n = 5000, random integers of another seed (7) at degrees 2000 and 5000
+#              and x^n - x - 1 at n = 5000, random integers of other seeds at degrees 2000 (7), 4000 (123), 5000 (7)
 #   suite      MPSolve's test polynomials (the directory given as SUITE_DIR)
 # Every run goes through bench/tools/runproc (built here): wall time from the monotonic clock around
 # spawn..wait4, CPU time and peak memory from wait4's rusage, the process group killed at the limit;
@@ -86,6 +86,7 @@ inputs() {
         echo "x^5000-1|xn_1|5000"
         echo "x^5000-x-1|xn_x_1|5000"
         echo "random_int_2000_s7|random|2000 7"
+        echo "random_int_4000_s123|random|4000 123"
         echo "random_int_5000_s7|random|5000 7" ;;
     suite)
         local f
