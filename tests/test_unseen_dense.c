@@ -21,28 +21,18 @@ int main(void)
     fiv_test_begin(&t, "test_unseen_dense");
     fiv_table_t tb;
     fiv_model_t m;
-    fiv_contact_t c;
-    fiv_err_t err;
-    fiv_test_dense_contact(&c);
-    int ok = !fiv_table_read(&tb, FIV_SOURCE_DIR "/tests/data/unseen64_mixed.csv", &err);
-    if (ok && fiv_model_init(&m, &tb, &c, &err)) fiv_table_clear(&tb), ok = 0;
+    int ok = !fiv_test_dense_model(&tb, &m, FIV_SOURCE_DIR "/tests/data/unseen64_mixed.csv");
     FIV_CHECK(&t, ok, "the model reads");
     if (!ok) return fiv_test_end(&t);
     fiv_roots_t r, ref;
     int rc = fiv_test_solve_with_reference(&r, &ref, &m, FIV_EVAL_EXPANDED);
     FIV_CHECK(&t, !rc, "solves (16 digits; the reference, MPFR only on the expansion, 24 digits)");
     if (!rc) {
-        long certified = 0;
-        for (long i = 0; i < r.n; i++) certified += r.r[i].status == FIV_ROOT_OK;
-        FIV_CHECK(&t, r.n == 257 && certified == r.n, "degree 257, every root certified to 16 digits (%ld of %ld)",
-                  certified, r.n);
-        FIV_CHECK(&t, r.fp_certified == r.n && (long)r.prec_max <= 106,
-                  "the floating-point tier certified every root (%ld of %ld; the solve up to %ld bits)", r.fp_certified,
-                  r.n, (long)r.prec_max);
-        long outside = fiv_test_discs_missing(&r, &ref);
-        FIV_CHECK(&t, outside == 0, "every disc holds a reference root (%ld do not)", outside);
-        fiv_roots_clear(&r);
-        fiv_roots_clear(&ref);
+        long certified = fiv_test_count_ok(&r);
+        FIV_CHECK(&t, r.n == 257 && certified == r.n && r.fp_certified == r.n && (long)r.prec_max <= 106,
+                  "degree 257, every root ok at 16 digits (%ld of %ld), by the floating-point tier (%ld; the solve up "
+                  "to %ld bits)", certified, r.n, r.fp_certified, (long)r.prec_max);
+        fiv_test_check_discs_clear(&t, &r, &ref);
     }
     fiv_model_clear(&m);
     fiv_table_clear(&tb);

@@ -158,10 +158,22 @@ void fiv_test_dense_contact(fiv_contact_t *c)
 
 int fiv_test_dense128_model(fiv_table_t *tb, fiv_model_t *m)
 {
+    return fiv_test_dense_model(tb, m, FIV_SOURCE_DIR "/tests/data/dense128_digits40.csv");
+}
+
+long fiv_test_count_ok(const fiv_roots_t *r)
+{
+    long ok = 0;
+    for (long i = 0; i < r->n; i++) ok += r->r[i].status == FIV_ROOT_OK;
+    return ok;
+}
+
+int fiv_test_dense_model(fiv_table_t *tb, fiv_model_t *m, const char *path)
+{
     fiv_err_t err;
     fiv_contact_t c;
     fiv_test_dense_contact(&c);
-    if (fiv_table_read(tb, FIV_SOURCE_DIR "/tests/data/dense128_digits40.csv", &err)) return -1;
+    if (fiv_table_read(tb, path, &err)) return -1;
     if (fiv_model_init(m, tb, &c, &err)) {
         fiv_table_clear(tb);
         return -1;
@@ -227,6 +239,14 @@ long fiv_test_discs_missing(const fiv_roots_t *r, const fiv_roots_t *ref)
     mpc_clear(d);
     mpfr_clears(a, best, lim, (mpfr_ptr)0);
     return out;
+}
+
+void fiv_test_check_discs_clear(fiv_test_t *t, fiv_roots_t *r, fiv_roots_t *ref)
+{
+    long outside = fiv_test_discs_missing(r, ref);
+    FIV_CHECK(t, outside == 0, "every disc holds a reference root (%ld do not)", outside);
+    fiv_roots_clear(r);
+    fiv_roots_clear(ref);
 }
 
 void fiv_test_poly_from_roots(fiv_cpoly_t *p, const double complex *r, long n, mpfr_prec_t prec)

@@ -63,6 +63,10 @@ void fiv_test_dense_contact(fiv_contact_t *c);
 /* tests/data/dense128_digits40.csv (the bench's dense 128-mode table, variant digits40) with that
  * contact, into tb and m (then fiv_model_clear, fiv_table_clear). 0 when it reads. */
 int fiv_test_dense128_model(fiv_table_t *tb, fiv_model_t *m);
+/* The same for the table at path (a file of tests/data/, say). */
+int fiv_test_dense_model(fiv_table_t *tb, fiv_model_t *m, const char *path);
+/* How many roots of r have status ok. */
+long fiv_test_count_ok(const fiv_roots_t *r);
 /* The polynomial p solved from its coefficients to `digits` digits into res (no_fp_tier: MPFR only);
  * a failure's message on stderr. 0 when it solves. */
 int fiv_test_solve_poly(fiv_roots_t *res, const fiv_cpoly_t *p, long digits, int no_fp_tier);
@@ -72,6 +76,8 @@ int fiv_test_solve_with_reference(fiv_roots_t *r, fiv_roots_t *ref, const fiv_mo
 /* How many discs of r hold no root of ref: each against its nearest reference root (distance at 512
  * bits, compared with the sum of the two radii). */
 long fiv_test_discs_missing(const fiv_roots_t *r, const fiv_roots_t *ref);
+/* Checks that every disc of r holds a root of ref (fiv_test_discs_missing), then clears both. */
+void fiv_test_check_discs_clear(fiv_test_t *t, fiv_roots_t *r, fiv_roots_t *ref);
 
 /* p = prod (s - r_i) at precision prec, exact when prec holds every product of the double roots
  * (64 (n + 2) bits always do); is_real set when every coefficient is real. */
