@@ -20,7 +20,9 @@
  * spiral20's nest), just outside that structure or on rings at each of its scales; the roots so
  * placed through the secular restarts (fiv_secular_clusters), then a few sweeps, the discs, the
  * judgement; until a round changes nothing (a nest deeper than this precision shows takes a round
- * per scale it then shows). *want: the precision the clusters ask for. */
+ * per scale it then shows). An m-gon already placed at this precision for a higher one is left as
+ * it is (it was placed by the level's first restart, or by an earlier pass: a restart would place it
+ * again where it is). *want: the precision the clusters ask for. */
 static long count_components(const fiv_discs_t *d, long n)
 {
     long c = 0;
@@ -34,7 +36,7 @@ static int cluster_step(const fiv_stage_t *st, const mpfr_t lead, long sweeps, l
     fiv_discs_t *d = st->d;
     long comps = count_components(d, s->n);
     for (long round = 0; round <= 2 * s->n && *left > 0; round++) {
-        int rc = fiv_cluster_restart(st, round > 0, 0);
+        int rc = fiv_cluster_restart(st, 1, 0);
         long placed = s->placed;
         if (s->want > *want) *want = s->want;
         if (!rc && placed) rc = fiv_secular_clusters(st);
@@ -132,16 +134,18 @@ static int mp_levels(const fiv_stage_t *st, mpfr_prec_t prec, long sweeps_first,
         /* a cluster whose disc met the goal at the last precision is looked at again at this one by a
          * restart first (its centre by the Taylor coefficients, the law checked as deep as this
          * precision resolves), not by sweeps, which converge only linearly on a multiple root; roots
-         * the law shows apart are handed back to the sweeps */
+         * the law shows apart are handed back to the sweeps. So is an m-gon the last level placed at the
+         * radius it resolved: its first evaluation here would only show it wider than the goal */
+        mpfr_prec_t want = 0;
         if (level > 0 && iterate) {
             if ((rc = fiv_cluster_restart(st, 0, 1))) break;
             cap = raised_cap(cap, s->want, hard);
+            want = s->want;
         }
         /* sweeps cut where they stall, and the clusters restarted; roots that no restart took (a ring of
          * distinct roots this precision resolves takes some twenty sweeps before Aberth separates
          * it) are swept on to the end, and looked at again */
         long left = 0;
-        mpfr_prec_t want = 0;
         if ((rc = level_passes(st, lead, sweeps, iterate, &left, &want))) break;
         cap = raised_cap(cap, want, hard);
         if (left == 0 || !iterate || prec >= cap) break;
