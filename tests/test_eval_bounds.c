@@ -5,7 +5,7 @@
  * value, known to within a tiny radius from a 424-bit ball evaluation:
  *     |computed - exact| <= claimed error      (a claimed error that is ever too small fails)
  * for the double-double tier (eval_dd: both the modal form and the expansion) and the MPFR tier
- * (eval_mp at 128 bits). Near a root the computed value is all rounding, so there the claim is the
+ * (eval_mp at 128 bits, and the expansion's at 64 bits, whose Horner runs in long double). Near a root the computed value is all rounding, so there the claim is the
  * error bound itself; a bound made optimistic (a rounding constant too small, a dropped input
  * radius) fails here. The evaluators may decline a point (a pole): that is counted, not failed.
  * An evaluator's batch forms (eval_dd_many, newton_d_many, newton_dd_many) must give every point
@@ -32,6 +32,7 @@ typedef struct {
     long points, declined, bad;
     long batched, batch_differs; /* points also run through the batch forms; those not identical */
     double worst;  /* log2 of the largest |computed - exact| / claimed error */
+    mpfr_prec_t prec; /* eval_mp's precision (0: 128) */
 } tally_t;
 
 /* The exact p at z within the ball (c, r). */
@@ -85,7 +86,8 @@ static void check_point(tally_t *dd, tally_t *mp, const fiv_eval_t *ev, referenc
     } else {
         dd->declined++;
     }
-    mpc_set_prec(v, 128);
+    mpc_set_prec(v, mp->prec ? mp->prec : 128);
+    mpc_set_prec(dv, mp->prec ? mp->prec : 128);
     if (ev->eval_mp(ev->ctx, zm, v, dv, err) == 0) judge(mp, v, err, c, r);
     else mp->declined++;
     mpc_clear(zm), mpc_clear(c), mpc_clear(v), mpc_clear(dv);
@@ -258,7 +260,7 @@ static void horner_ref(void *ctx, const mpc_t z, mpc_t c, mpfr_t r)
     mpc_clear(v);
 }
 
-static void expanded_cases(fiv_test_t *t, tally_t *dd, tally_t *mp)
+static void expanded_cases(fiv_test_t *t, tally_t *dd, tally_t *mp, tally_t *mp64)
 {
     for (int trial = 0; trial < 30; trial++) {
         long n = fiv_test_int(t, 2, 40);
@@ -280,6 +282,10 @@ static void expanded_cases(fiv_test_t *t, tally_t *dd, tally_t *mp)
         if (fiv_eval_poly_init(&ev, &src, &err) == 0) {
             ev.prepare(ev.ctx, 128, &err);
             check_points(t, dd, mp, &ev, horner_ref, &fs.p, w, n, NULL, 0, scale);
+            /* at 64 bits, where the Horner runs in long double (poly_ld.h) on z rounded to 64 bits */
+            tally_t again = *dd;
+            ev.prepare(ev.ctx, 64, &err);
+            check_points(t, &again, mp64, &ev, horner_ref, &fs.p, w, n, NULL, 0, scale);
             fiv_eval_clear(&ev);
         }
         fiv_fixed_source_clear(&fs);
@@ -303,13 +309,15 @@ int main(void)
 {
     fiv_test_t t;
     fiv_test_begin(&t, "test_eval_bounds");
-    tally_t mdd = {0, 0, 0, 0, 0, -INFINITY}, mmp = mdd, edd = mdd, emp = mdd;
+    tally_t mdd = {0, 0, 0, 0, 0, -INFINITY, 0}, mmp = mdd, edd = mdd, emp = mdd, emp64 = mdd;
+    emp64.prec = 64;
     modal_cases(&t, &mdd, &mmp);
-    expanded_cases(&t, &edd, &emp);
+    expanded_cases(&t, &edd, &emp, &emp64);
     report(&t, "modal form, double-double", &mdd);
     report(&t, "modal form, MPFR at 128 bits", &mmp);
     report(&t, "expanded, double-double", &edd);
     report(&t, "expanded, MPFR at 128 bits", &emp);
+    report(&t, "expanded, MPFR at 64 bits", &emp64);
     /* the expansion has both batch forms: they must have been exercised */
     FIV_CHECK(&t, edd.batched > 100, "expanded: only %ld points through the batch forms", edd.batched);
     mpfr_free_cache();

@@ -13,6 +13,7 @@
 #include "dd.h"
 #include "fiv/bounds.h"
 #include "fiv/sources.h"
+#include "poly_ld.h"
 #include "poly_sparse.h"
 #include "start_points.h"
 #include "xd.h"
@@ -23,6 +24,8 @@ typedef struct fiv_eval_poly {
     long n;              /* degree of q */
     fiv_cpoly_t cur;     /* q at the prepared precision */
     int have_cur;
+    fiv_poly_ld_t cur_ld; /* cur in long double when prepared at 64 bits and that is MPFR's (poly_ld.h) */
+    int have_ld;
     /* q_k = (mre_k + i mim_k) 2^ex_k, max(|mre|, |mim|) in [0.5, 1); the double-double tier adds the
      * low parts lre, lim (q_k to within dd_relerr of the exact coefficient) */
     double *mre, *mim, *lre, *lim;
@@ -458,7 +461,8 @@ static int prepare(void *ctx, mpfr_prec_t prec, fiv_err_t *err)
     int rc = ep->src.get(ep->src.ctx, &full, prec, err);
     if (rc) return rc;
     if (ep->have_cur) fiv_cpoly_clear(&ep->cur);
-    ep->have_cur = 0;
+    if (ep->have_ld) fiv_poly_ld_clear(&ep->cur_ld);
+    ep->have_cur = ep->have_ld = 0;
     if (fiv_cpoly_init(&ep->cur, ep->n, prec)) {
         fiv_cpoly_clear(&full);
         return fiv_err_set(err, FIV_ENOMEM, "out of memory for %ld coefficients", ep->n + 1);
@@ -467,6 +471,7 @@ static int prepare(void *ctx, mpfr_prec_t prec, fiv_err_t *err)
     ep->cur.is_real = full.is_real;
     ep->cur.coef_relerr = full.coef_relerr;
     ep->have_cur = 1;
+    ep->have_ld = prec == 64 && fiv_poly_ld_init(&ep->cur_ld, &ep->cur);
     fiv_cpoly_clear(&full);
     return FIV_OK;
 }
@@ -520,16 +525,22 @@ static void mul_add(mpc_t v, const mpc_t z, mpc_srcptr c, int c_real, mpfr_t t1,
 static int horner_mp(const fiv_eval_poly_t *ep, const mpc_t z, mpc_t p, mpc_t dp, mpfr_t err)
 {
     const fiv_cpoly_t *q = &ep->cur;
-    mpfr_t t1, t2, t3;
     mpfr_prec_t wp = mpc_get_prec(p);
-    mpfr_inits2(wp, t1, t2, t3, (mpfr_ptr)0);
-    mpc_set(p, q->c[q->degree], MPC_RNDNN);
-    if (dp) mpc_set_ui(dp, 0, MPC_RNDNN);
-    for (long k = q->degree - 1; k >= 0; k--) {
-        if (dp) mul_add(dp, z, p, 0, t1, t2, t3);
-        mul_add(p, z, q->c[k], q->is_real, t1, t2, t3);
+    /* at 64 bits the same steps in long double where they are MPFR's (z taken to 64 bits first: the
+     * bound below has room for that rounding, n u sum |c_k| |z|^k at most) */
+    int done = ep->have_ld && wp == 64 && (!dp || mpc_get_prec(dp) == 64) &&
+               fiv_poly_ld_horner(&ep->cur_ld, z, p, dp);
+    if (!done) {
+        mpfr_t t1, t2, t3;
+        mpfr_inits2(wp, t1, t2, t3, (mpfr_ptr)0);
+        mpc_set(p, q->c[q->degree], MPC_RNDNN);
+        if (dp) mpc_set_ui(dp, 0, MPC_RNDNN);
+        for (long k = q->degree - 1; k >= 0; k--) {
+            if (dp) mul_add(dp, z, p, 0, t1, t2, t3);
+            mul_add(p, z, q->c[k], q->is_real, t1, t2, t3);
+        }
+        mpfr_clears(t1, t2, t3, (mpfr_ptr)0);
     }
-    mpfr_clears(t1, t2, t3, (mpfr_ptr)0);
     /* Each Horner step, v z (four rounded products, two rounded sums) then + c_k, errs by at most
      * about 5u |v||z| + u |c_k| in modulus (u = 2^-prec), so the total stays below 6 n u sum|c_k||z|^k;
      * (8n + 8) u covers it with room, plus the coefficients' own error against the exact ones. */
@@ -610,6 +621,7 @@ static void poly_free(void *ctx)
     fiv_eval_poly_t *ep = ctx;
     if (!ep) return;
     if (ep->have_cur) fiv_cpoly_clear(&ep->cur);
+    if (ep->have_ld) fiv_poly_ld_clear(&ep->cur_ld);
     if (ep->absc) {
         for (long k = 0; k <= ep->n; k++) mpfr_clear(ep->absc[k]);
         mpfr_clear(ep->lead_lo);
