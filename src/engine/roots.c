@@ -20,9 +20,10 @@
  * spiral20's nest), just outside that structure or on rings at each of its scales; the roots so
  * placed through the secular restarts (fiv_secular_clusters), then a few sweeps, the discs, the
  * judgement; until a round changes nothing (a nest deeper than this precision shows takes a round
- * per scale it then shows). An m-gon already placed at this precision for a higher one is left as
- * it is (it was placed by the level's first restart, or by an earlier pass: a restart would place it
- * again where it is). *want: the precision the clusters ask for. */
+ * per scale it then shows). An m-gon already placed for a higher precision is left as it is, in the
+ * first round too: this precision has nothing new to show it, and a restart could only read the edge
+ * of what it resolves as structure (kir1_40 at 320 bits: two of its 40-fold roots then called broken
+ * and swept, 33 sweeps of 123 roots). *want: the precision the clusters ask for. */
 static long count_components(const fiv_discs_t *d, long n)
 {
     long c = 0;
@@ -134,8 +135,7 @@ static int mp_levels(const fiv_stage_t *st, mpfr_prec_t prec, long sweeps_first,
         /* a cluster whose disc met the goal at the last precision is looked at again at this one by a
          * restart first (its centre by the Taylor coefficients, the law checked as deep as this
          * precision resolves), not by sweeps, which converge only linearly on a multiple root; roots
-         * the law shows apart are handed back to the sweeps. So is an m-gon the last level placed at the
-         * radius it resolved: its first evaluation here would only show it wider than the goal */
+         * the law shows apart are handed back to the sweeps */
         mpfr_prec_t want = 0;
         if (level > 0 && iterate) {
             if ((rc = fiv_cluster_restart(st, 0, 1))) break;

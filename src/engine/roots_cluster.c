@@ -555,15 +555,12 @@ int fiv_cluster_restart(const fiv_stage_t *st, int keep_waiting, int only_met)
     int rc = FIV_OK;
     for (long c = 0; c < n && rc == FIV_OK; c++) {
         if (d->comp[c] != c || d->comp_size[c] < 2 || s->final[c]) continue;
-        long k = 0, waiting = 0, met = 0, gon = 0;
+        long k = 0, waiting = 0, met = 0;
         for (long i = c; i < n; i++)
             if (d->comp[i] == c)
-                mem[k++] = i, waiting += s->cluster[i] > 0 && s->gon_want[i] > s->prec, met += s->cluster_met[i] > 0,
-                    gon += s->cluster[i] > 0;
+                mem[k++] = i, waiting += s->cluster[i] > 0 && s->gon_want[i] > s->prec, met += s->cluster_met[i] > 0;
         if (keep_waiting && waiting == k) continue; /* an m-gon placed for the next precision */
-        /* an m-gon left by the last level sits at the radius that precision resolved, wider than the
-         * goal's: evaluated as it stands at this one it could not certify, so it is placed afresh first */
-        if (only_met && met < k && gon < k) continue;
+        if (only_met && met < k) continue;
         /* each member on its own from here: the conjugate of a member is in the mirrored cluster (or in
          * this one), and the k-gon is not symmetric */
         for (long j = 0; j < k; j++) {

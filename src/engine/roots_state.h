@@ -302,8 +302,7 @@ static inline int fiv_mp_threads_pay(const fiv_eval_t *ev, int threads, long poi
 /* Cluster restarts (roots_cluster.c): every component of k >= 2 discs not final has its roots placed
  * on a circle around its centre (they are then in s->cluster, not evaluated yet: fresh 0), except,
  * with keep_waiting, m-gons already placed for a higher precision, and, with only_met, components
- * whose disc did not meet the goal at the last judgement (unless they are an earlier precision's m-gon,
- * which is placed afresh at this one before it is evaluated); s->want is the precision the clusters ask
+ * whose disc did not meet the goal at the last judgement; s->want is the precision the clusters ask
  * for next (0: none known), s->placed the roots moved. */
 int fiv_cluster_restart(const fiv_stage_t *st, int keep_waiting, int only_met);
 
