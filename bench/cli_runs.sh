@@ -196,8 +196,12 @@ run_input() { # NAME SET KIND ARG
     # inputs whose fiv run takes under FAST_S (default 0.1 s) get ROUNDS_FAST rounds in all (default 15): a
     # few milliseconds' process swings by 10-20 % on a shared machine, more rounds narrow the median
     local all=$rounds fast
+    local -a order
     for ((r = 0; r < all; r++)); do
-        for c in "${cmds[@]}"; do
+        # odd rounds run the commands in the reverse order: none always follows the same other program
+        order=("${cmds[@]}")
+        [ $((r % 2)) -eq 0 ] || order=($(printf '%s\n' "${cmds[@]}" | tac))
+        for c in "${order[@]}"; do
             [ "$(runs_count "$runs" "$name" "$c" timeout)$(runs_count "$runs" "$name" "$c" failed)" = 00 ] || continue
             one "$name" "$c" "$r"
         done
