@@ -53,8 +53,9 @@ endif()
 # GCC 12's straight-line vectorizer turns complex products (a*b - c*d, a*d + c*b) into vfmaddsub, one
 # rounding for two, despite -ffp-contract=off: the double modal sums' bits then hung on its choices and
 # differed from their vector terms' (src/eval/modal_terms.c; test_modal_terms compares them bit for bit).
+# modal_terms.c's own scalar form (a block's tail) has the same shapes; its vectors are explicit types.
 if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
-  set_property(SOURCE src/eval/modal.c APPEND PROPERTY COMPILE_OPTIONS -fno-tree-slp-vectorize)
+  set_property(SOURCE src/eval/modal.c src/eval/modal_terms.c APPEND PROPERTY COMPILE_OPTIONS -fno-tree-slp-vectorize)
 endif()
 # POSIX for getline, strdup, mkstemp, rename; the code itself is C11.
 add_compile_definitions(_POSIX_C_SOURCE=200809L)

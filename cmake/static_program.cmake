@@ -9,7 +9,7 @@
 # dlopen (used only for offloading to accelerators, which fiv never asks for) needs the shared glibc.
 # fiv_static_program_ok(OUT) sets OUT and FIV_STATIC_ARCHIVES (GSL, GMP, MPFR and MPC archives).
 include_guard(GLOBAL)
-include(CheckCSourceCompiles)
+include(CheckCSourceRuns)
 
 function(fiv_static_program_ok out)
   set(${out} OFF PARENT_SCOPE)
@@ -25,16 +25,23 @@ function(fiv_static_program_ok out)
     endif()
     list(APPEND archives ${FIV_${lib}_ARCHIVE})
   endforeach()
-  # -static must link a program that uses libgomp (OpenMP's archive is in GCC's own folder)
+  # -static must link and run a program that uses libgomp (OpenMP's archive is in GCC's own folder), MPC
+  # and GSL from the archives found (so that they match the headers, and an old glibc's static threads
+  # that link but fail at run time are caught)
   set(CMAKE_REQUIRED_FLAGS "-static ${OpenMP_C_FLAGS}")
+  set(CMAKE_REQUIRED_INCLUDES ${GSL_INCLUDE_DIRS})
+  set(CMAKE_REQUIRED_LIBRARIES ${archives} m)
   set(CMAKE_REQUIRED_QUIET ON)
-  check_c_source_compiles("#include <omp.h>
+  check_c_source_runs("#include <omp.h>
+#include <mpc.h>
+#include <gsl/gsl_sf_bessel.h>
 int main(void) { int n = 0;
 #pragma omp parallel reduction(+ : n)
   n += 1;
-  return n > 0 ? 0 : 1; }" FIV_CAN_LINK_STATIC)
-  if(NOT FIV_CAN_LINK_STATIC)
-    message(STATUS "fiv program linked dynamically: a -static OpenMP program does not link here")
+  mpc_t z; mpc_init2(z, 64); mpc_set_ui(z, 1, MPC_RNDNN); int one = mpc_cmp_si(z, 1) == 0; mpc_clear(z);
+  return n > 0 && one && gsl_sf_bessel_J0(0.0) == 1.0 ? 0 : 1; }" FIV_STATIC_PROGRAM_RUNS)
+  if(NOT FIV_STATIC_PROGRAM_RUNS)
+    message(STATUS "fiv program linked dynamically: a -static program with OpenMP, MPC and GSL does not link or run here")
     return()
   endif()
   set(FIV_STATIC_ARCHIVES ${archives} PARENT_SCOPE)

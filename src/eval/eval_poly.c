@@ -394,8 +394,10 @@ static inline void dd_horner(const fiv_eval_poly_t *ep, int L, const dd_lane_t *
             double ur = ln[l].u.re.hi, ui = ln[l].u.im.hi, au = ln[l].au;
             double tr = dr[l] * ur - di[l] * ui + v[l].re.hi, ti = dr[l] * ui + di[l] * ur + v[l].im.hi; /* q' in double */
             dr[l] = tr, di[l] = ti;
-            long sh = ep->ex[k] + k * (long)ln[l].sp.rho - ln[l].sp.top - E[l]; /* <= -E */
-            while (sh > RESCALE_BITS) { /* after a rise of E's (rescale_up_dd): the coefficient in range */
+            long sh = ep->ex[k] + k * (long)ln[l].sp.rho - ln[l].sp.top - E[l]; /* <= -E if c_k != 0 */
+            /* after a rise of E's (rescale_up_dd): the coefficient in range; a zero coefficient's ex is
+             * no exponent, and scaling down by it would flush v for nothing */
+            while (ep->mabs[k] != 0 && sh > RESCALE_BITS) {
                 rescale_dd(&v[l], &e[l], &S[l], &drop[l], &av_prev[l], &dr[l], &di[l], &E[l]);
                 sh -= RESCALE_BITS;
             }

@@ -16,13 +16,16 @@
 #define FIV_LD_EXP 2000
 
 /* long double is a 64-bit significand rounded to nearest, ties to even, here and now: not where an
- * emulator computes it in double, or another precision control is set. */
+ * emulator computes it in double, another precision control is set, or a host program has set a
+ * directed rounding (each thread has its own x87 control word, so the check runs in the thread that
+ * evaluates). The tie 1 + 2^-64 stays 1 (nearest even, or down/toward zero); 1 + 1.5 2^-64 goes up
+ * (nearest; down/toward zero would not). */
 static int ld_is_mpfr64(void)
 {
 #if LDBL_MANT_DIG == 64
-    volatile long double one = 1, ulp = 0x1p-63L, half = 0x1p-64L;
-    long double up = one + ulp, tie = one + half;
-    return up - one == ulp && tie == one;
+    volatile long double one = 1, ulp = 0x1p-63L, half = 0x1p-64L, above = 0x1.8p-64L;
+    long double up = one + ulp, tie = one + half, near = one + above;
+    return up - one == ulp && tie == one && near == up;
 #else
     return 0;
 #endif
@@ -82,7 +85,7 @@ static inline void ld_mul_add(long double *vr, long double *vi, long double zr, 
 int fiv_poly_ld_horner(const fiv_poly_ld_t *q, const mpc_t z, mpc_t p, mpc_t dp)
 {
     mpfr_srcptr a = mpc_realref(z), b = mpc_imagref(z);
-    if (q->n < 0 || !exp_ok(a, FIV_LD_EXP) || !exp_ok(b, FIV_LD_EXP)) return 0;
+    if (q->n < 0 || !exp_ok(a, FIV_LD_EXP) || !exp_ok(b, FIV_LD_EXP) || !ld_is_mpfr64()) return 0;
     long ea = mpfr_zero_p(a) ? LONG_MIN : mpfr_get_exp(a), eb = mpfr_zero_p(b) ? LONG_MIN : mpfr_get_exp(b);
     long e = ea > eb ? ea : eb;
     if (e != LONG_MIN && ((e > 0 ? e : -e) + 1) * (q->n + 1) > FIV_LD_EXP) return 0;

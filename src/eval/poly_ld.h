@@ -23,8 +23,11 @@ void fiv_poly_ld_clear(fiv_poly_ld_t *q);
 
 /* Horner for p(z), and p'(z) unless dp is NULL, in the steps and order of eval_poly.c's MPFR Horner, into
  * p and dp (64 bits): z rounded to 64 bits first (exactly z where it has 64 bits or fewer, as a
- * double or a 64-bit value). Returns 1 when done; 0 (nothing written) when z is outside the range
- * where no intermediate value can leave long double's exponent range. */
+ * double or a 64-bit value). So the values are MPFR's bit for bit only for such a z; for a longer one
+ * the rounding of z adds a relative 2^-64 to each part, well inside the (8n + 8) 2^-64 bound the
+ * evaluator states (and printed radii may then differ in their last digits from a build without this
+ * path). Returns 1 when done; 0 (nothing written) when z is outside the range where no intermediate
+ * value can leave long double's exponent range, or long double does not round as MPFR here. */
 int fiv_poly_ld_horner(const fiv_poly_ld_t *q, const mpc_t z, mpc_t p, mpc_t dp);
 
 #endif

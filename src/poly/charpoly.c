@@ -196,7 +196,7 @@ int fiv_charpoly_mp(fiv_mpoly_t *p, const fiv_model_t *m, fiv_func_t f, mpfr_pre
     if (m->table.n == 0) return fiv_err_set(err, FIV_EINPUT, "the model has no modes");
     long n = (long)m->table.n;
     mpfr_prec_t cap = 16 * prec + 1024;
-    mpfr_prec_t wp = prec + 32 + (mpfr_prec_t)ceil(log2((double)(16 * n + 64)));
+    mpfr_prec_t wp = prec + 32 + (mpfr_prec_t)ceil(log2(gamma_count(n)));
     fiv_mpoly_t mag = {-1, NULL, 0}, val = {-1, NULL, 0};
     if (expand_both(&mag, &val, m, f, wp)) {
         fiv_mpoly_clear(&mag);

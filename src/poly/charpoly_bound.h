@@ -6,10 +6,13 @@
 #include <math.h>
 #include <mpfr.h>
 
-/* Bound on the relative error of the expansion's terms at working precision wp: every term is a
- * product of at most 2N + 4 rounded factors built with a few roundings each, summed; a generous
- * count of roundings per term (this) times the unit roundoff 2^-wp, kept apart. */
-static inline double gamma_count(long n) { return (double)(16 * n + 64); }
+/* Bound on the relative error of the expansion's terms at working precision wp: the count of roundings
+ * a term can pass through (this) times the unit roundoff 2^-wp, kept apart. Counted per mode: w_j^2
+ * carries 7 roundings (f read, pi, f pi, squared), a quadratic factor's product then 1 more and its
+ * additions 2, so 10 a quadratic; E1 with double poles multiplies by two quadratics and adds one product
+ * (2): about 22 per mode, and the final products 8. 24N + 64 covers that with room (16N + 64 before
+ * 2026-12-25 did not, past 9 modes). */
+static inline double gamma_count(long n) { return (double)(24 * n + 64); }
 
 /* The bound as a double, for wp <= 1000 (2^-wp is then a normal double). */
 static inline double gamma_bound(long n, mpfr_prec_t wp) { return gamma_count(n) * ldexp(1.0, -(int)wp); }
