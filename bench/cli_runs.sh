@@ -240,7 +240,8 @@ set_summary() {
     [ $# -gt 1 ] || return 0
     g=$(for n in "$@"; do
         best=$(runs_best_mps "$runs" "$n")
-        [ -n "$best" ] && echo "$n $(runs_paired "$runs" "$n" fiv "$best" wall | cut -d' ' -f1)"
+        # (not `[ -n ] && echo`: its false status, last in the loop, fails the pipeline under pipefail)
+        [ -z "$best" ] || echo "$n $(runs_paired "$runs" "$n" fiv "$best" wall | cut -d' ' -f1)"
     done | geo_mean)
     t=$(for n in "$@"; do echo "$n $(runs_paired "$runs" "$n" fiv fiv1 wall | cut -d' ' -f1)"; done | geo_mean)
     [ -z "$g" ] || { read -r gm mx who k <<<"$g"; echo "- $set: fiv/mps over the $k inputs both finished: geometric mean **$gm**, largest **$mx** ($who)."; }
