@@ -29,18 +29,14 @@ int main(void)
     if (!rc && getenv("FIV_TEST_VERBOSE")) fprintf(stderr, "fp_certified %ld prec_max %ld\n", r.fp_certified, (long)r.prec_max);
     FIV_CHECK(&t, !rc, "solves (16 digits; the reference, MPFR only, 24 digits)");
     if (!rc) {
-        long certified = 0;
-        for (long i = 0; i < r.n; i++) certified += r.r[i].status == FIV_ROOT_OK;
+        long certified = fiv_test_count_ok(&r);
         FIV_CHECK(&t, r.n == 513 && certified == r.n, "degree 513, every root certified to 16 digits (%ld of %ld)",
                   certified, r.n);
         FIV_CHECK(&t, r.fp_certified > r.n / 2, "the floating-point tier certified most roots (%ld of %ld) beside the ones next "
                   "to a pole", r.fp_certified, r.n);
         /* each disc meets the disc of the reference root nearest its centre (the reference's are some
          * 1e-24 of |z|: the test asks the 16-digit disc to hold the root) */
-        long outside = fiv_test_discs_missing(&r, &ref);
-        FIV_CHECK(&t, outside == 0, "every disc holds a reference root (%ld do not)", outside);
-        fiv_roots_clear(&r);
-        fiv_roots_clear(&ref);
+        fiv_test_check_discs_clear(&t, &r, &ref);
     }
     fiv_model_clear(&m);
     fiv_table_clear(&tb);

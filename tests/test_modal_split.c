@@ -191,17 +191,14 @@ int main(void)
     int rc = fiv_test_solve_with_reference(&r, &ref, &m, FIV_EVAL_EXPANDED);
     FIV_CHECK(&t, !rc, "solves (modal form, 16 digits; the reference, the expansion in MPFR, 24 digits)");
     if (!rc) {
-        long certified = 0;
-        for (long i = 0; i < r.n; i++) certified += r.r[i].status == FIV_ROOT_OK;
+        long certified = fiv_test_count_ok(&r);
         FIV_CHECK(&t, r.n == 129 && certified == r.n, "degree 129, every root certified to 16 digits (%ld of %ld)",
                   certified, r.n);
         FIV_CHECK(&t, r.fp_certified == r.n && r.prec_max <= 106,
                   "every root certified in floating point (%ld of %ld; precision up to %ld bits)", r.fp_certified, r.n,
                   (long)r.prec_max);
-        long out = fiv_test_discs_missing(&r, &ref);
-        FIV_CHECK(&t, ref.n == r.n && out == 0, "every disc holds a root of the expansion (%ld do not)", out);
-        fiv_roots_clear(&r);
-        fiv_roots_clear(&ref);
+        FIV_CHECK(&t, ref.n == r.n, "the expansion's reference has every root (%ld of %ld)", ref.n, r.n);
+        fiv_test_check_discs_clear(&t, &r, &ref);
     }
     fiv_model_clear(&m);
     fiv_table_clear(&tb);

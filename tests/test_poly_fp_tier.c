@@ -64,13 +64,6 @@ static long held_discs(const fiv_roots_t *res, const fiv_roots_t *ref)
     return h;
 }
 
-static long count_ok(const fiv_roots_t *res)
-{
-    long ok = 0;
-    for (long j = 0; j < res->n; j++) ok += res->r[j].status == FIV_ROOT_OK;
-    return ok;
-}
-
 /* Property: x^n - 1 (n = 500, 2000): every root certified to 16 digits in the floating-point tier,
  * and each disc holds its n-th root of unity (computed at 256 bits; 2^-250 added to cover its error). */
 static void roots_of_unity(fiv_test_t *t)
@@ -102,7 +95,7 @@ static void roots_of_unity(fiv_test_t *t)
             mpfr_sin_cos(mpc_imagref(w[k]), mpc_realref(w[k]), th, MPFR_RNDN);
             mpfr_set_ui_2exp(wr[k], 1, -250, MPFR_RNDU);
         }
-        long h = held(&res, w, wr, n), ok = count_ok(&res);
+        long h = held(&res, w, wr, n), ok = fiv_test_count_ok(&res);
         FIV_CHECK(t, res.fp_certified == n && res.prec_max == 106,
                   "x^%ld - 1: %ld of %ld roots certified in floating point (precision up to %ld bits)", n,
                   res.fp_certified, n, (long)res.prec_max);
@@ -137,7 +130,7 @@ static void sparse_random(fiv_test_t *t)
             fiv_cpoly_clear(&p);
             continue;
         }
-        long h = held_discs(&fp, &mp), ok = count_ok(&fp), ok_mp = count_ok(&mp);
+        long h = held_discs(&fp, &mp), ok = fiv_test_count_ok(&fp), ok_mp = fiv_test_count_ok(&mp);
         FIV_CHECK(t, fp.fp_certified == fp.n && fp.prec_max == 106,
                   "sparse degree %ld (%ld terms): %ld of %ld roots certified in floating point (up to %ld bits)", n,
                   terms, fp.fp_certified, fp.n, (long)fp.prec_max);
@@ -175,11 +168,11 @@ static void x_n_minus_x_minus_1(fiv_test_t *t)
         fiv_cpoly_clear(&p);
         return;
     }
-    long h = held_discs(&fp, &mp), ok = count_ok(&fp);
+    long h = held_discs(&fp, &mp), ok = fiv_test_count_ok(&fp);
     FIV_CHECK(t, fp.fp_certified == n && fp.prec_max == 106,
               "x^%ld - x - 1: %ld of %ld certified in floating point (up to %ld bits)", n, fp.fp_certified, n,
               (long)fp.prec_max);
-    FIV_CHECK(t, ok == n && count_ok(&mp) == n && h == n, "x^%ld - x - 1: %ld ok, %ld of %ld MPFR discs inside", n, ok,
+    FIV_CHECK(t, ok == n && fiv_test_count_ok(&mp) == n && h == n, "x^%ld - x - 1: %ld ok, %ld of %ld MPFR discs inside", n, ok,
               h, n);
     fiv_roots_clear(&fp);
     fiv_roots_clear(&mp);

@@ -7,6 +7,10 @@
 #ifndef FIV_THREAD_RULE_H
 #define FIV_THREAD_RULE_H
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 /* the least serial work (ns) a region shares among threads: several scheduler time slices */
 #define FIV_THREADS_MIN_NS 20e6
 
@@ -14,6 +18,16 @@
 static inline int fiv_threads_pay(int threads, double work_ns)
 {
     return threads > 1 && work_ns >= FIV_THREADS_MIN_NS;
+}
+
+/* The same for the threads OpenMP gives a region now (a caller with no thread option of its own). */
+static inline int fiv_threads_pay_now(double work_ns)
+{
+#ifdef _OPENMP
+    return fiv_threads_pay(omp_get_max_threads(), work_ns);
+#else
+    return fiv_threads_pay(1, work_ns);
+#endif
 }
 
 #endif

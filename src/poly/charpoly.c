@@ -10,10 +10,6 @@
 #include "charpoly_bound.h"
 #include "thread_rule.h"
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 /* Model quantities at one working precision, derived by the modal form's one derivation
  * (modal_params.h). In magnitude mode every input is replaced by its absolute value and every
  * subtraction by an addition, so the same expansion yields, for each coefficient, the sum of the
@@ -70,7 +66,6 @@ typedef struct {
 #define CE_PADDMUL(r, a, x, sh) fiv_mpoly_addmul_shift((r), (a), (x), (sh))
 #define CE_NAME(f) f##_mp
 #include "charpoly_expand.h"
-
 
 int fiv_charpoly_lead(mpfr_t out, const fiv_model_t *m, fiv_func_t f)
 {
@@ -170,12 +165,8 @@ static long top_nonzero(const fiv_mpoly_t *mag)
 static int expand_both(fiv_mpoly_t *mag, fiv_mpoly_t *val, const fiv_model_t *m, fiv_func_t f,
                        mpfr_prec_t wp)
 {
-    int threads = 1;
-#ifdef _OPENMP
-    threads = omp_get_max_threads();
-#endif
     double n = (double)m->table.n;
-    int par = fiv_threads_pay(threads, FIV_NS_EXPAND_PASS_PER_MODE2 * n * n);
+    int par = fiv_threads_pay_now(FIV_NS_EXPAND_PASS_PER_MODE2 * n * n);
     int bad_mag = 0, bad_val = 0;
 #pragma omp parallel sections num_threads(2) if (par)
     {

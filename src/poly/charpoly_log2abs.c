@@ -15,10 +15,6 @@
 #include "sxpoly.h"
 #include "thread_rule.h"
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 /* Measured serial cost of one fiv_sx_t pass per squared mode count (E1, 1000 modes: 0.27 s). */
 #define FIV_NS_SX_PASS_PER_MODE2 270.0
 
@@ -109,13 +105,10 @@ static int log2abs_faithful(double **log2c, long *degree, const fiv_model_t *m, 
 static int log2abs_sx(double **log2c, long *degree, const fiv_model_t *m, fiv_func_t f)
 {
     fiv_sxpoly_t val, mag;
-    int bad = fiv_sxpoly_init(&val, 0) | fiv_sxpoly_init(&mag, 0), bad_val = 0, bad_mag = 0, threads = 1;
-#ifdef _OPENMP
-    threads = omp_get_max_threads();
-#endif
+    int bad = fiv_sxpoly_init(&val, 0) | fiv_sxpoly_init(&mag, 0), bad_val = 0, bad_mag = 0;
     /* the two passes are independent: side by side where the rule says a team pays (the same bits) */
     double n = (double)m->table.n;
-    int par = !bad && fiv_threads_pay(threads, FIV_NS_SX_PASS_PER_MODE2 * n * n);
+    int par = !bad && fiv_threads_pay_now(FIV_NS_SX_PASS_PER_MODE2 * n * n);
 #pragma omp parallel sections num_threads(2) if (par)
     {
 #pragma omp section
